@@ -203,11 +203,24 @@ def test_resource_with_capacity_above_its_users_is_accepted(solver: str) -> None
 
 
 def test_generated_medium_mission_verifies_on_both() -> None:
+    # seeded with the greedy schedule (opt-in) so a 1 s cap still ends on the MILP's own incumbent
     m = generate(4, 20, seed=5)
     for cls in (MilpScheduler, HighsMilpScheduler):
-        res = cls().solve(m, dataclasses.replace(SolveParams(), time_limit=1.0, threads=1))
+        res = cls(warm_start="greedy").solve(m, dataclasses.replace(SolveParams(), time_limit=1.0, threads=1))
         assert res.feasible and verify(m, res).ok, res.message
         assert res.makespan is not None and res.lower_bound is not None and res.lower_bound <= res.makespan
+        assert res.fallback_from is None
+
+
+def test_cold_start_without_incumbent_falls_back_to_the_auction() -> None:
+    # the paper's rule: a first solve starts cold; no incumbent at the cap -> the auction, said so
+    m = generate(5, 30, seed=1)
+    res = HighsMilpScheduler().solve(m, dataclasses.replace(SolveParams(), time_limit=0.2, threads=1))
+    assert verify(m, res).ok
+    assert res.fallback_from == "milp-highs" and res.solver == "auction" and "auction" in res.message
+    # the opt-in greedy seed always has an incumbent, so no fallback
+    seeded = HighsMilpScheduler(warm_start="greedy").solve(m, dataclasses.replace(SolveParams(), time_limit=0.2, threads=1))
+    assert verify(m, seeded).ok and seeded.fallback_from is None
 
 
 @pytest.mark.parametrize("solver", MILPS)

@@ -11,6 +11,7 @@ from ortools.sat.python import cp_model
 from fleet.model.mission import Mission
 from fleet.model.objective import evaluate
 from fleet.model.schedule import Assignment, Progress, Result, Schedule, Status
+from fleet.schedulers.auction import auction_schedule
 from fleet.schedulers.base import Clock, SolveParams, finish, notify
 from fleet.schedulers.cpsat.bounds import static_bound
 from fleet.schedulers.cpsat.diagnose import diagnose
@@ -32,6 +33,11 @@ SHOP_MIN_TASKS: int | None = None
 SHOP_FIRST_SHARE = 0.3
 #: share of the time limit the dispatching warm start may use (at most 1 s)
 DISPATCH_SHARE = 0.05
+#: the presolve-free first phase on non-job-shop models: this share of the time, at most QUICK_MAX s,
+#: and only when at least 2 * QUICK_MIN s are left
+QUICK_SHARE = 0.1
+QUICK_MAX = 1.0
+QUICK_MIN = 0.05
 #: seconds kept back from the solver for reading the solution out and verifying it
 RESERVE = 0.05
 
@@ -85,6 +91,7 @@ class CpSatScheduler:
         if not mission.tasks:
             return finish(self.name, mission, Status.OPTIMAL, [], runtime_s=clock.elapsed, lower_bound=0.0)
         greedy: list[Assignment] | None = None
+        start_name = "greedy"
         if warm is None or not verify(mission, warm).ok:
             placed, _ = list_schedule(mission, params)
             greedy = placed or None
@@ -93,6 +100,20 @@ class CpSatScheduler:
         greedy_obj = math.inf
         if greedy is not None:
             greedy_obj = penalised(mission, params, Schedule.of(mission.name, greedy))
+        if not is_large(mission):
+            # The auction is as cheap as greedy on small missions and often better: start from the better.
+            bid, _ = auction_schedule(mission, params)
+            if bid and penalised(mission, params, Schedule.of(mission.name, bid)) < greedy_obj - 1e-9:
+                greedy, start_name = bid, "auction"
+                greedy_obj = penalised(mission, params, Schedule.of(mission.name, bid))
+        reported = greedy_obj if warm is not None else math.inf
+        first_history: list[Progress] = []
+        if greedy is not None and greedy_obj < reported - 1e-9:
+            # The warm start is a verified schedule we hold: the caller hears of it at once.
+            start = Schedule.of(mission.name, greedy)
+            first_history.append(Progress(clock.elapsed, evaluate(mission, start), start.makespan, None, start_name))
+            notify(params, first_history[0])
+            reported = greedy_obj
         hint = params.initial_schedule or (Schedule.of(mission.name, greedy) if greedy else None)
         if params.initial_schedule is None:
             # Job-shop-like missions get a much better warm start from priority dispatching.
@@ -106,13 +127,13 @@ class CpSatScheduler:
             if greedy is None:
                 return finish(self.name, mission, Status.UNKNOWN, runtime_s=clock.elapsed, message=why)
             return finish(
-                "greedy", mission, Status.FEASIBLE, greedy, runtime_s=clock.elapsed, fallback_from=self.name,
-                message=f"{why}; returning the greedy schedule",
+                start_name, mission, Status.FEASIBLE, greedy, runtime_s=clock.elapsed, fallback_from=self.name,
+                message=f"{why}; returning the {start_name} schedule", history=first_history,
                 lower_bound=static_bound(mission, params),
             )
 
         if greedy is not None and is_large(mission):
-            return self._large(mission, params, clock, hint, greedy, greedy_obj, warm is not None)
+            return self._large(mission, params, clock, hint, greedy, greedy_obj, first_history)
         grid = make_grid(mission, params)
         try:
             v, scaled = build(mission, params, grid, clock=clock)
@@ -122,9 +143,23 @@ class CpSatScheduler:
             return fallback(f"building the CP-SAT model took more than the {params.time_limit:g} s limit")
         if clock.remaining <= RESERVE:
             return fallback(f"building the CP-SAT model took {clock.elapsed:.2f} s of the {params.time_limit:g} s limit")
+        cb = _Incumbents(v, params, clock, reported)
+        cb.history.extend(first_history)
+        if not (scaled.pure_makespan and grid.exact) and clock.remaining - RESERVE > 2 * QUICK_MIN:
+            # Presolve (with probing) takes a large share of the first second on travel models: a short
+            # run without it finds the first improvements far sooner; the full search below then
+            # starts from its best schedule.
+            quick = cp_model.CpSolver()
+            configure(quick, params, min(QUICK_MAX, QUICK_SHARE * (clock.remaining - RESERVE)))
+            quick.parameters.cp_model_presolve = False
+            code = quick.solve(v.model, cb)
+            if code in (cp_model.OPTIMAL, cp_model.INFEASIBLE) or clock.remaining <= RESERVE + QUICK_MIN:
+                return self._result(mission, params, clock, v, grid, scaled, quick, code, cb, greedy, greedy_obj, fallback)
+            if cb.assignments is not None:
+                v.model.clear_hints()
+                add_hint(v, Schedule.of(mission.name, cb.assignments))
         solver = cp_model.CpSolver()
         configure(solver, params, clock.remaining - RESERVE)
-        cb = _Incumbents(v, params, clock, greedy_obj if warm is not None else math.inf)
         shop = (
             SHOP_MIN_TASKS is not None and len(mission.tasks) >= SHOP_MIN_TASKS
             and scaled.pure_makespan and grid.exact and applies(mission, params)
@@ -190,7 +225,7 @@ class CpSatScheduler:
         hint: Schedule | None,
         greedy: list[Assignment],
         greedy_obj: float,
-        reported: bool,
+        history: list[Progress],
     ) -> Result:
         """Tail LNS from the warm start (see lns.py); the full model would not even be built in time."""
         centre = Schedule.of(mission.name, greedy)
@@ -202,8 +237,8 @@ class CpSatScheduler:
         start = on_grid(mission, grid, params, centre)
         if start is None or not verify(mission, Schedule.of(mission.name, start)).ok:
             start = list(centre.assignments)
-        history: list[Progress] = []
-        best_seen = [greedy_obj if reported else math.inf]
+        history = list(history)
+        best_seen = [greedy_obj]  # the warm start has been reported already
 
         def on_improve(assignments: list[Assignment], value: float) -> None:
             if value < best_seen[0] - 1e-9:
@@ -248,7 +283,8 @@ class CpSatScheduler:
             return finish(self.name, mission, Status.INFEASIBLE, runtime_s=clock.elapsed, message=f"infeasible: {reason}")
         if code == cp_model.MODEL_INVALID:
             return fallback(f"CP-SAT rejected the model: {v.model.validate()}")
-        if code not in (cp_model.OPTIMAL, cp_model.FEASIBLE) or cb.assignments is None:
+        searched = code in (cp_model.OPTIMAL, cp_model.FEASIBLE)  # else the bound below means nothing
+        if cb.assignments is None:
             return fallback("CP-SAT found no schedule within the time limit")
         assignments = cb.assignments
         note = ""
@@ -256,7 +292,7 @@ class CpSatScheduler:
             # Rounding onto the grid can cost a little; never hand back worse than the warm start.
             assignments, note = greedy, "the greedy warm start is better than CP-SAT's grid solution"
         lb = static_bound(mission, params)
-        if scaled.pure_makespan and scaled.makespan_weight > 0:
+        if searched and scaled.pure_makespan and scaled.makespan_weight > 0:
             ticks = math.ceil(solver.best_objective_bound / scaled.makespan_weight - 1e-9)
             slack = 0 if grid.exact else 2 * len(mission.tasks)  # rounding up adds < 1 tick per task and leg
             lb = max(lb, grid.seconds(ticks - slack))

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
+from typing import Literal
 from dataclasses import dataclass
 
 from fleet.model.mission import Mission
@@ -50,13 +51,18 @@ class RawSolution:
     message: str = ""
 
 
+#: True: warm-start from params.initial_schedule when it covers the mission; "greedy": else from
+#: the greedy schedule; False: never.
+WarmStart = bool | Literal["greedy"]
+
 #: report(seconds since the back-end was called, MILP objective) for each improving incumbent, live.
 Report = Callable[[float, float], None]
 Backend = Callable[[Formulation, SolveParams, Clock, dict[int, float] | None, Report], RawSolution]
 
 
 def solve_milp(
-    name: str, mission: Mission, params: SolveParams, travel: Travel, backend: Backend, warm_start: bool = True
+    name: str, mission: Mission, params: SolveParams, travel: Travel, backend: Backend,
+    warm_start: WarmStart = True,
 ) -> Result:
     clock = Clock(params.time_limit)
     check_supported(mission, params, name)
@@ -72,9 +78,13 @@ def solve_milp(
         )
         return _fallback(name, mission, params, clock, why, history)
 
-    # Warm start: the given schedule if it covers the mission, else the greedy one.
+    # Warm start from a given schedule only (the paper warm-starts replans from the current plan;
+    # a first solve starts cold, which is why its auction fallback exists). ``warm_start="greedy"``
+    # also seeds a cold solve with the greedy schedule: an improvement on the paper, opt-in.
     warm_schedule = params.initial_schedule if warm_start else None
-    if warm_start and (warm_schedule is None or not _covers(mission, warm_schedule)):
+    if warm_schedule is not None and not _covers(mission, warm_schedule):
+        warm_schedule = None
+    if warm_start == "greedy" and warm_schedule is None:
         placed, _ = list_schedule(mission, params)
         warm_schedule = Schedule.of(mission.name, placed) if placed else None
     if warm_schedule is not None and warm_schedule.assignments:
@@ -218,16 +228,16 @@ def _fallback(name: str, mission: Mission, params: SolveParams, clock: Clock, wh
 
 class MilpBackend:
     """The shell both MILP back-ends share: the paper's model (eq. 1-8) handed to one engine.
-    ``travel`` chooses the paper's travel variant (see formulation); ``warm_start`` starts from
-    params.initial_schedule, else the greedy schedule."""
+    ``travel`` chooses the paper's travel variant (see formulation); ``warm_start`` (see WarmStart)
+    says where a warm start may come from."""
 
     name = ""
 
-    def __init__(self, travel: Travel = "duration", warm_start: bool = True) -> None:
+    def __init__(self, travel: Travel = "duration", warm_start: WarmStart = True) -> None:
         if travel not in TRAVEL_VARIANTS:
             raise ValueError(f"travel must be one of {TRAVEL_VARIANTS}, got {travel!r}")
         self.travel: Travel = travel
-        self.warm_start = warm_start
+        self.warm_start: WarmStart = warm_start
 
     def engine(self) -> Backend:
         raise NotImplementedError
