@@ -11,6 +11,7 @@ class FleetError(Exception):
     def __init__(self, message: str, *, source: str | None = None, field: str | None = None) -> None:
         self.source = source
         self.field = field
+        self.bare = message  # without the file and field prefix, to re-raise with more context
         prefix = ""
         if source:
             prefix += f"{source}: "

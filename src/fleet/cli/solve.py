@@ -11,7 +11,7 @@ import typer
 from fleet.cli import app
 from fleet.cli.output import emit_json, err, out, print_result
 from fleet.errors import InputError
-from fleet.model import Mission, Progress, load_mission, load_result, mission_json_schema, read_fjsp
+from fleet.model import Mission, Progress, Schedule, load_mission, load_result, mission_json_schema, read_fjsp
 from fleet.model.schema import ScheduleSpec
 from fleet.schedulers import solve as run_solver
 from fleet.verify import verify as check
@@ -33,6 +33,12 @@ def _progress(p: Progress) -> None:
     err.print(f"[dim]{p.time_s:7.3f} s  {p.solver:>8}  makespan {p.makespan:.2f}  objective {p.objective:.3f}[/dim]")
 
 
+def _schedule_option(path: Path | None, flag: str) -> Schedule | None:
+    if path is None:
+        return None
+    return load_result(path).schedule
+
+
 @app.command()
 def solve(
     mission: Annotated[Path, typer.Argument(help="mission file (YAML/JSON) or a standard instance")],
@@ -45,13 +51,29 @@ def solve(
     out_dir: Annotated[Path | None, typer.Option("--out", help="write schedule.json here")] = None,
     json_out: Annotated[bool, typer.Option("--json", help="print the schedule as JSON on stdout")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no live progress")] = False,
+    hint: Annotated[Path | None, typer.Option(help="a fleet-schedule/1 file to start from (must be feasible)")] = None,
+    frozen: Annotated[
+        Path | None, typer.Option(help="a fleet-schedule/1 file whose assignments are kept as they are")
+    ] = None,
 ) -> None:
     """Schedule a mission file (or an imported FJSP instance)."""
     m = read_problem(mission, format)
+    initial = _schedule_option(hint, "--hint")
+    kept = _schedule_option(frozen, "--frozen")
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)  # before solving: an unusable --out fails fast
     callbacks = [] if (quiet or json_out) else [_progress]
-    result = run_solver(m, solver=solver, time_limit=time_limit, gap=gap, threads=threads, seed=seed, callbacks=callbacks)
+    try:
+        result = run_solver(
+            m, solver=solver, time_limit=time_limit, gap=gap, threads=threads, seed=seed, callbacks=callbacks,
+            initial_schedule=initial, frozen=kept.assignments if kept is not None else None,
+        )
+    except InputError as exc:
+        # name the file the bad hint or frozen set came from
+        where = {"initial_schedule": hint, "frozen": frozen}.get(exc.field or "")
+        if where is not None and exc.source is None:
+            raise InputError(exc.bare, source=str(where), field=exc.field) from None
+        raise
     if out_dir is not None:
         result.save(out_dir / "schedule.json")
     if json_out:

@@ -346,7 +346,7 @@ def choose(
     if reoptimize or not candidates:
         result = solve(
             m, solver=solver, time_limit=time_limit, seed=seed, initial_schedule=res.initial,
-            frozen=res.frozen, stability=stability,
+            frozen=res.frozen, stability=stability, strict_hint=False,  # the plan re-based to now: an order
         )
         message = result.message
         if not result.feasible and solver != "greedy":

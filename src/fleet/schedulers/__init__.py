@@ -48,8 +48,12 @@ def solve(
     *,
     release_time: float = 0.0,
     stability: float = 0.0,
+    strict_hint: bool = True,
 ) -> Result:
-    """Schedule a mission. The time limit covers model building; the Result is always complete."""
+    """Schedule a mission. The time limit covers model building; the Result is always complete.
+
+    A given ``initial_schedule`` must be feasible (it may leave tasks out); ``strict_hint=False``
+    accepts one whose times are stale, as the replanner's are, and uses it as an order only."""
     if frozen is None:
         frozen_map: dict[str, list[Assignment]] = {}
     elif isinstance(frozen, Mapping):
@@ -69,7 +73,7 @@ def solve(
         stability=stability,
         callbacks=tuple(callbacks or ()),
     )
-    check_params(mission, params)
+    check_params(mission, params, strict_hint=strict_hint)
     return get_scheduler(solver).solve(mission, params)
 
 

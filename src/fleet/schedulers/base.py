@@ -46,8 +46,10 @@ class Scheduler(Protocol):
     def solve(self, mission: Mission, params: SolveParams) -> Result: ...
 
 
-def check_params(mission: Mission, params: SolveParams) -> None:
-    """Reject caps and warm-start data that cannot be used, naming what is wrong."""
+def check_params(mission: Mission, params: SolveParams, *, strict_hint: bool = False) -> None:
+    """Reject caps and warm-start data that cannot be used, naming what is wrong. ``strict_hint``
+    also rejects a hint that breaks any hard constraint (what a caller hands in by hand must be a
+    schedule); the replanner's hints are only an order (see HINT_BLOCKERS)."""
     if not params.time_limit > 0:
         raise InputError(f"time limit must be > 0 seconds, got {params.time_limit!r}", field="time_limit")
     if not 0.0 <= params.gap < 1.0:
@@ -72,7 +74,7 @@ def check_params(mission: Mission, params: SolveParams) -> None:
                 raise InputError(f"unknown task {a.task!r}", field="initial_schedule")
             if a.robot not in mission.robot_index:
                 raise InputError(f"task {a.task!r}: unknown robot {a.robot!r}", field="initial_schedule")
-    check_warm_start(mission, params)
+    check_warm_start(mission, params, strict_hint=strict_hint)
 
 
 #: Violations that make a hint unusable: who does what cannot be repaired. Its times are only an
@@ -82,8 +84,9 @@ def check_params(mission: Mission, params: SolveParams) -> None:
 HINT_BLOCKERS = frozenset({"eligibility", "duplicate"})
 
 
-def check_warm_start(mission: Mission, params: SolveParams) -> None:
-    """Reject a frozen set that is infeasible on its own, and a hint that breaks hard constraints."""
+def check_warm_start(mission: Mission, params: SolveParams, *, strict_hint: bool = False) -> None:
+    """Reject a frozen set that is infeasible on its own, and a hint that breaks hard constraints
+    (with ``strict_hint`` any of them; else only HINT_BLOCKERS). A partial hint is not infeasible."""
     from fleet.verify import verify
 
     if params.frozen:
@@ -98,7 +101,7 @@ def check_warm_start(mission: Mission, params: SolveParams) -> None:
             raise InputError(f"frozen assignments are infeasible: {report.violations[0].message}", field="frozen")
     if params.initial_schedule is not None:
         report = verify(mission, params.initial_schedule)
-        bad = [v for v in report.violations if v.kind in HINT_BLOCKERS]
+        bad = [v for v in report.violations if (v.kind != "missing" if strict_hint else v.kind in HINT_BLOCKERS)]
         if bad:
             raise InputError(f"the hint is infeasible: {bad[0].message}", field="initial_schedule")
 

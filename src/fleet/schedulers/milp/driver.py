@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
-from typing import Literal
 from dataclasses import dataclass
+from typing import Literal
 
 from fleet.model.mission import Mission
 from fleet.model.objective import evaluate
