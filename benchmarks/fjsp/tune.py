@@ -35,6 +35,11 @@ SETTINGS: dict[str, tuple[dict[str, Any], dict[str, Any]]] = {
     "workers8": ({"num_workers": 8}, {}),
     "probing0": ({"cp_model_probing_level": 0}, {}),
     "lin2": ({"linearization_level": 2}, {}),
+    "interleave": ({"interleave_search": True}, {}),
+    "lns_phase": ({}, {"lns": 40}),
+    "lns_phase50": ({}, {"lns": 40, "lns_share": 0.5}),
+    "no_lns_phase": ({}, {"lns": None}),
+    "interleave_plain": ({"interleave_search": True}, {"cuts": False, "hint": False}),
 }
 
 
@@ -49,6 +54,9 @@ def run(setting: str, instance: str, seed: int, time_limit: float, threads: int)
     solver.SEARCH.update(search)
     if switches.get("cuts") is False:
         constraints.MAX_CUTS = 0
+    if "lns" in switches:
+        solver.LNS_MIN_TASKS = switches["lns"]
+        solver.LNS_FIRST_SHARE = switches.get("lns_share", solver.LNS_FIRST_SHARE)
     if switches.get("shop"):
         solver.SHOP_MIN_TASKS = 40
     if switches.get("cumulative"):
@@ -56,6 +64,7 @@ def run(setting: str, instance: str, seed: int, time_limit: float, threads: int)
     mission = read_fjsp(HERE / "brandimarte" / f"{instance}.fjs")
     if switches.get("hint") is False:
         solver.list_schedule = lambda m, p: ([], "hint disabled by tune.py")  # type: ignore[assignment]
+        solver.auction_schedule = lambda m, p: ([], "hint disabled by tune.py")  # type: ignore[assignment]
         solver.dispatch = lambda *a, **k: None  # type: ignore[assignment]
     t0 = time.perf_counter()
     res = solve(mission, solver="cpsat", time_limit=time_limit, threads=threads, seed=seed)

@@ -31,6 +31,10 @@ from fleet.verify import verify
 #: benchmarks/fjsp/tune.py --settings shop_lns turns it on.
 SHOP_MIN_TASKS: int | None = None
 SHOP_FIRST_SHARE = 0.3
+#: job-shop-like missions from this size on: a full search for LNS_FIRST_SHARE of the time, then
+#: CP-SAT's LNS alone (use_lns_only) from its best schedule; measured in docs/cpsat.md
+LNS_MIN_TASKS: int | None = None
+LNS_FIRST_SHARE = 0.3
 #: share of the time limit the dispatching warm start may use (at most 1 s)
 DISPATCH_SHARE = 0.05
 #: the presolve-free first phase on non-job-shop models: this share of the time, at most QUICK_MAX s,
@@ -38,6 +42,7 @@ DISPATCH_SHARE = 0.05
 QUICK_SHARE = 0.1
 QUICK_MAX = 1.0
 QUICK_MIN = 0.05
+QUICK_SEARCH: dict[str, object] = {"cp_model_presolve": False}
 #: seconds kept back from the solver for reading the solution out and verifying it
 RESERVE = 0.05
 
@@ -151,7 +156,8 @@ class CpSatScheduler:
             # starts from its best schedule.
             quick = cp_model.CpSolver()
             configure(quick, params, min(QUICK_MAX, QUICK_SHARE * (clock.remaining - RESERVE)))
-            quick.parameters.cp_model_presolve = False
+            for key, value in QUICK_SEARCH.items():
+                setattr(quick.parameters, key, value)
             code = quick.solve(v.model, cb)
             if code in (cp_model.OPTIMAL, cp_model.INFEASIBLE) or clock.remaining <= RESERVE + QUICK_MIN:
                 return self._result(mission, params, clock, v, grid, scaled, quick, code, cb, greedy, greedy_obj, fallback)
@@ -164,12 +170,39 @@ class CpSatScheduler:
             SHOP_MIN_TASKS is not None and len(mission.tasks) >= SHOP_MIN_TASKS
             and scaled.pure_makespan and grid.exact and applies(mission, params)
         )
+        lns_phase = (
+            not shop and LNS_MIN_TASKS is not None and len(mission.tasks) >= LNS_MIN_TASKS
+            and scaled.pure_makespan and grid.exact and applies(mission, params)
+        )
         if shop:
             # First a full search (it proves the easy instances), then our own LNS on both threads.
             configure(solver, params, SHOP_FIRST_SHARE * (clock.remaining - RESERVE))
+        elif lns_phase:
+            configure(solver, params, LNS_FIRST_SHARE * (clock.remaining - RESERVE))
         code = solver.solve(v.model, cb)
         if shop and code == cp_model.FEASIBLE and cb.assignments is not None and clock.remaining > RESERVE + 0.2:
             return self._shop(mission, params, clock, v, grid, scaled, solver, cb)
+        unfinished = code in (cp_model.FEASIBLE, cp_model.UNKNOWN)
+        if lns_phase and unfinished and clock.remaining > RESERVE + 0.2:
+            # Job shops: the full search has proved what it could (and found the bound); the rest of
+            # the time both threads run CP-SAT's neighbourhood search from its best schedule. Without
+            # a schedule yet (a loaded machine), the full search simply goes on.
+            bound = solver.best_objective_bound if code == cp_model.FEASIBLE else None
+            found = cb.assignments
+            lns_only = found is not None
+            if found is not None:
+                v.model.clear_hints()
+                add_hint(v, Schedule.of(mission.name, found))
+            solver = cp_model.CpSolver()
+            configure(solver, params, clock.remaining - RESERVE)
+            solver.parameters.use_lns_only = lns_only
+            code = solver.solve(v.model, cb)
+            if code == cp_model.UNKNOWN and cb.assignments is not None:
+                code = cp_model.FEASIBLE  # the first phase found a schedule, whatever this one says
+            if code == cp_model.FEASIBLE and bound is not None:
+                bound = max(bound, solver.best_objective_bound)
+            return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback,
+                                bound=bound)
         return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback)
 
     def _shop(
@@ -274,6 +307,7 @@ class CpSatScheduler:
         greedy: list[Assignment] | None,
         greedy_obj: float,
         fallback: Callable[[str], Result],
+        bound: float | None = None,
     ) -> Result:
         grid_note = "" if grid.exact else f" on the {1 / grid.scale:g} s time grid"
         if code == cp_model.INFEASIBLE:
@@ -290,13 +324,16 @@ class CpSatScheduler:
         note = ""
         if greedy is not None and greedy_obj < cb.own_best - 1e-9:
             # Rounding onto the grid can cost a little; never hand back worse than the warm start.
-            assignments, note = greedy, "the greedy warm start is better than CP-SAT's grid solution"
+            assignments, note = greedy, "the warm start is better than CP-SAT's grid solution"
         lb = static_bound(mission, params)
         if searched and scaled.pure_makespan and scaled.makespan_weight > 0:
-            ticks = math.ceil(solver.best_objective_bound / scaled.makespan_weight - 1e-9)
+            objective_bound = solver.best_objective_bound if bound is None else bound
+            ticks = math.ceil(objective_bound / scaled.makespan_weight - 1e-9)
             slack = 0 if grid.exact else 2 * len(mission.tasks)  # rounding up adds < 1 tick per task and leg
             lb = max(lb, grid.seconds(ticks - slack))
         proven = code == cp_model.OPTIMAL and grid.exact
+        if grid.exact and scaled.pure_makespan and Schedule.of(mission.name, assignments).makespan <= lb + 1e-9:
+            proven = True  # the schedule meets a proven bound (e.g. the full search's, after the LNS phase)
         status = Status.OPTIMAL if proven else Status.FEASIBLE
         message = note
         if code == cp_model.OPTIMAL and not grid.exact and not note:

@@ -1,0 +1,73 @@
+"""The CP-SAT back-end's phases: the auction or greedy warm start reported at once, the
+presolve-free first phase on travel models, the LNS phase on job shops. Every schedule verifies."""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+
+from fleet.bench.missions import generate
+from fleet.model import read_fjsp
+from fleet.model.objective import evaluate
+from fleet.model.schedule import Progress, Schedule, Status
+from fleet.schedulers import solve
+from fleet.schedulers.auction import auction_schedule
+from fleet.schedulers.base import SolveParams
+from fleet.schedulers.cpsat import solver as cpsat_solver
+from fleet.schedulers.greedy import list_schedule
+from fleet.verify import verify
+from tests.conftest import DATA
+
+
+def test_warm_start_is_the_better_heuristic_and_is_reported_first() -> None:
+    m = generate(5, 30, seed=2)  # the auction beats greedy here (docs/benchmarks.md)
+    greedy = evaluate(m, Schedule.of(m.name, list_schedule(m, SolveParams())[0]))
+    bid = evaluate(m, Schedule.of(m.name, auction_schedule(m, SolveParams())[0]))
+    assert bid < greedy
+    seen: list[Progress] = []
+    res = solve(m, solver="cpsat", time_limit=1.0, threads=2, callbacks=[seen.append])
+    assert verify(m, res).ok
+    first = seen[0]
+    assert first.solver == "auction" and first.objective == pytest.approx(bid) and first.time_s < 0.5
+    assert res.history[0] == first  # the Result's history starts with it too
+    assert all(b.objective < a.objective for a, b in itertools.pairwise(seen))  # only improvements
+    assert res.objective is not None and res.objective <= bid + 1e-9
+
+
+def test_quick_phase_off_and_on_give_verified_schedules(monkeypatch: pytest.MonkeyPatch) -> None:
+    m = generate(3, 15, seed=1)
+    with_quick = solve(m, solver="cpsat", time_limit=1.5, threads=2)
+    monkeypatch.setattr(cpsat_solver, "QUICK_MAX", 0.0)  # no time for the first phase: one full search
+    monkeypatch.setattr(cpsat_solver, "QUICK_MIN", 10.0)
+    without = solve(m, solver="cpsat", time_limit=1.5, threads=2)
+    for res in (with_quick, without):
+        assert verify(m, res).ok and res.solver == "cpsat" and res.status is Status.FEASIBLE
+
+
+def test_quick_phase_alone_when_no_time_is_left_still_returns_its_best(monkeypatch: pytest.MonkeyPatch) -> None:
+    # the first phase takes all but the reserve: the result is its incumbent, verified
+    monkeypatch.setattr(cpsat_solver, "QUICK_SHARE", 1.0)
+    m = generate(3, 10, seed=0)
+    res = solve(m, solver="cpsat", time_limit=0.5, threads=2)
+    assert verify(m, res).ok and res.feasible
+
+
+def test_lns_phase_on_a_job_shop_keeps_the_first_phase_bound(monkeypatch: pytest.MonkeyPatch) -> None:
+    # Kacem 4: the full search finds 11 at once but cannot prove it in 0.3 s, so the LNS phase runs
+    monkeypatch.setattr(cpsat_solver, "LNS_MIN_TASKS", 5)
+    monkeypatch.setattr(cpsat_solver, "LNS_FIRST_SHARE", 0.1)
+    m = read_fjsp(DATA / "cpsat" / "kacem" / "Kacem4.fjs")
+    res = solve(m, solver="cpsat", time_limit=3.0, threads=2)
+    assert verify(m, res).ok and res.makespan == 11, res.message
+    assert res.lower_bound == 10 and res.status is Status.FEASIBLE  # the bound is the full search's
+
+
+def test_lns_phase_result_meeting_the_bound_is_optimal(monkeypatch: pytest.MonkeyPatch) -> None:
+    # Kacem 1 is proven in the first phase or, if not, its LNS result meets the bound: optimal either way
+    monkeypatch.setattr(cpsat_solver, "LNS_MIN_TASKS", 5)
+    monkeypatch.setattr(cpsat_solver, "LNS_FIRST_SHARE", 0.02)
+    m = read_fjsp(DATA / "cpsat" / "kacem" / "Kacem1.fjs")
+    res = solve(m, solver="cpsat", time_limit=3.0, threads=2)
+    assert verify(m, res).ok and res.makespan == 11
+    assert res.status is Status.OPTIMAL and res.lower_bound == 11 and res.gap == 0
