@@ -39,6 +39,7 @@ SETTINGS: dict[str, tuple[dict[str, Any], dict[str, Any]]] = {
     "lns_phase": ({}, {"lns": 40}),
     "lns_phase50": ({}, {"lns": 40, "lns_share": 0.5}),
     "no_lns_phase": ({}, {"lns": None}),
+    "lns120": ({}, {"lns": 120}),
     "interleave_plain": ({"interleave_search": True}, {"cuts": False, "hint": False}),
 }
 

@@ -33,7 +33,7 @@ SHOP_MIN_TASKS: int | None = None
 SHOP_FIRST_SHARE = 0.3
 #: job-shop-like missions from this size on: a full search for LNS_FIRST_SHARE of the time, then
 #: CP-SAT's LNS alone (use_lns_only) from its best schedule; measured in docs/cpsat.md
-LNS_MIN_TASKS: int | None = None
+LNS_MIN_TASKS: int | None = 120
 LNS_FIRST_SHARE = 0.3
 #: share of the time limit the dispatching warm start may use (at most 1 s)
 DISPATCH_SHARE = 0.05
