@@ -169,8 +169,10 @@ cases:
     place: {move_book_0: "on living_room_0 next_to couch_0"}
   - team: house
     text: "Place the book on the bed next to the lamp and the cellphone."
+    # the lamp stands on table_4: a next-to on the bed needs it there too, so it moves first
     expect:
-      move_book_0: [[pick, place], bed_0, [], []]
+      move_lamp_0: [[pick, place], bed_0, [], []]
+      move_book_0: [[pick, place], bed_0, [move_lamp_0], []]
     place: {move_book_0: "on bed_0 next_to lamp_0"}
   - team: house
     text: "Move the kettle and the jug to the kitchen. Place the kettle next to the jug on the counter."

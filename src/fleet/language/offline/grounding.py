@@ -21,6 +21,10 @@ from fleet.language.offline.lexicon import (
 from fleet.model import Mission
 from fleet.model.scene import Scene
 
+#: words that name no class of their own even when one class name starts with them
+GENERIC_HEADS = frozenset({"toy", "item", "thing", "object", "electric", "hand", "bath", "credit", "hard", "file",
+                           "phone", "laptop", "soap", "spray", "tennis", "pencil", "carrying", "board", "milk"})
+
 #: classes preferred when an object is brought "to the kitchen" and needs a surface in that room.
 SURFACE_PREFERENCE = ("table", "counter", "chest_of_drawers", "shelves", "bench", "couch", "chair", "bed", "stool")
 
@@ -48,6 +52,11 @@ class World:
             words = c.replace("_", " ")
             self.object_phrases[words] = c
             self.object_phrases[plural(words)] = c
+            if "_" in c:
+                # "c-clamp" for the class c_clamp: PARTNR writes some class names with a hyphen
+                hyphen = c.replace("_", "-")
+                self.object_phrases.setdefault(hyphen, c)
+                self.object_phrases.setdefault(plural(hyphen), c)
         for phrase, alts in OBJECT_ALIASES.items():
             for c in alts.split("|"):  # the first alternative the world has
                 if c in classes:
@@ -95,6 +104,11 @@ class World:
             same = sorted({c for c in self.object_phrases.values() if c.split("_")[-1] in (head, parts[-1])})
             if len(same) == 1 and len(parts) == 1 and head not in ("toy", "item", "thing", "object"):
                 return same[0]
+            # "the picture" for the picture frame: the one class of the world whose name starts
+            # with that word (not a generic word, and no other class shares it)
+            lead = sorted({c for c in self.object_phrases.values() if c.split("_")[0] in (head, parts[-1]) and "_" in c})
+            if len(lead) == 1 and len(parts) == 1 and head not in GENERIC_HEADS and not same:
+                return lead[0]
         return None
 
     def _exact_object(self, w: str) -> str | None:

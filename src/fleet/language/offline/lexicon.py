@@ -114,6 +114,8 @@ OBJECT_GROUPS: dict[str, tuple[str, ...]] = {
     "silverware": ("fork", "knife", "spoon"), "utensils": ("fork", "knife", "spoon", "spatula", "ladle"),
 }
 
+#: toys whose class name does not start with "toy" ("all the toys" includes them)
+TOY_CLASSES = frozenset({"action_figure", "android_figure", "stuffed_toy", "doll", "board_game", "teddy_bear"})
 #: objects the parser recognises without a world (PARTNR's object classes, and the trial's).
 KNOWN_OBJECTS: tuple[str, ...] = (
     "action_figure", "android_figure", "apple", "backpack", "baseballbat", "basket", "bath_towel",
@@ -143,7 +145,7 @@ DETERMINERS = frozenset({
     "large", "little", "nearby", "old", "favorite", "favourite",
 })
 #: "another table", "a new table", "the other couch": a different instance than before.
-ANOTHER = frozenset({"another", "other", "new", "different", "second", "separate"})
+ANOTHER = frozenset({"another", "other", "new", "different", "second", "separate", "next"})
 ALL_WORDS = ("all of the", "all the", "all of", "all", "each of the", "each of", "every", "each")
 
 PRONOUNS = frozenset({"it", "them", "they", "those", "these", "both", "all", "everything", "each", "one"})

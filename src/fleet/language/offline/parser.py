@@ -33,6 +33,7 @@ from fleet.language.offline.lexicon import (
     ROOMS,
     VERB_FORMS,
     VERBS,
+    TOY_CLASSES,
     slug,
 )
 from fleet.language.offline.typos import CORRECTABLE_EXTRA, correct_typos
@@ -77,7 +78,7 @@ _PREP = re.compile(
     r"\b(on top of|" + _NEXT + r"|in front of|out of|inside of|onto|into|inside|within|from|to|on|in|at|with|for|so that|so|by|under|behind)\b"
 )
 _BARRIER = re.compile(
-    r"(?:,|;)?\s*\b(?:and then|after all (?:this|that)|after that|afterwards|afterward|then|finally|lastly|subsequently|next(?!\s+to))\b,?\s*"
+    r"(?:,|;)?\s*\b(?:and then|after all (?:this|that)|after that|afterwards|afterward|then|finally|lastly|subsequently|(?<!the )next(?!\s+to))\b,?\s*"
 )
 _REPORT_NOUN = r"(?:make|do|write up|draw up|put together|prepare|produce|create|send|give|deliver|generate|file|submit|provide)\s+(?:an?\s+|the\s+|one\s+)?(?:\w+\s+)?(?:reports?|summary|summaries|write-ups?)\b"
 _VERB_SPLIT = re.compile(r"(?:\s+(?=placing\b|arranging\b|setting\b)|,?\s*as well as\s+|,\s*(?:and\s+)?(?:also\s+)?|\s+and\s+(?:also\s+)?|\s+also\s+)(?=(?:(?:help me|please|could you|can you|let's|lets)\s+)?(?:" + _VERB_ALT + r")\b|" + _REPORT_NOUN
@@ -726,6 +727,11 @@ class Parser:
                 return [*self.last_objects, last_ref]
             return list(self.last_objects) if self.last_objects else None
         if words in PRONOUNS or raw in ("them all", "all of them", "both of them", "each of them", "them both", "it", "them", "they", "each one", "each", "all"):
+            if raw in ("them all", "all of them", "all") and self.scene is not None:
+                # "move all of them": what the last step put down and what it put them next to
+                refs = [op.next_to for op in self.ops if op.kind == "move" and op.obj in self.last_objects
+                        and op.next_to in self.scene.object_index]
+                return list(dict.fromkeys([*self.last_objects, *(r for r in refs if r)])) or None
             return list(self.last_objects) if self.last_objects else None
         plural_items = bool(re.search(r"\s+(?:items|things|pieces)$", words)) or words.split()[-1:] == ["food"]
         words = re.sub(r"\s+(?:of them|items?|things|pieces)$", "", words)
@@ -739,7 +745,7 @@ class Parser:
                 return group
         cls = self.world.object_class(words)
         if cls is None and words in ("toys", "toy items") and self.scene is not None:
-            toys = [o.id for o in self.scene.objects if o.cls.startswith("toy")]
+            toys = [o.id for o in self.scene.objects if o.cls.startswith("toy") or o.cls in TOY_CLASSES]
             if source is not None:
                 toys = [o for o in toys if self.world.room_of(o) == self.world.room_of(source)] or toys
             return toys or None
@@ -1005,6 +1011,10 @@ class Parser:
                 if key in it or it["objs"] is None:
                     continue
                 donors = [j for j in items[k + 1:] if key in j and j["objs"] is not None]
+                if key in ("to_np", "to_prep") and it.get("next_np") and self._reference(it["next_np"]) in self.world.where:
+                    # "placing the lamp next to the vase, and the ramekin on the coffee table": the
+                    # lamp goes where the vase is; the table is the ramekin's own
+                    continue
                 if key in ("to_np", "from_np", "to_prep", "each_other") and donors:
                     it[key] = donors[0][key]
                     if key == "from_np":
@@ -1052,7 +1062,8 @@ class Parser:
                 self.warnings.append(f"unknown place {it['from_np']!r} in {orig!r}")
                 return
             if src_place is not None and self.scene is not None and it["np"] not in ("them", "it"):
-                at_src: list[str] = self._objects(it["np"], src_place.id) or objs
+                at_src: list[str] = (self._objects_at(it["np"], self._objects(it["np"], None) or objs, it["from_np"], src_place)
+                                     or self._objects(it["np"], src_place.id) or objs)
                 _w, count, every, _a = self._quantity(it["np"])
                 if not (it.get("donated_from") and ((count is not None and len(at_src) < count) or every)):
                     # "both jugs / all the mugs and the hat that is in the laundry room": the hat's
@@ -1126,6 +1137,21 @@ class Parser:
                         and self.scene.furniture_index[there].cls == self.scene.furniture_index[dest.id].cls
                         and self.scene.furniture_index[there].room == self.scene.furniture_index[dest.id].room):
                     dest = Place(there, "furniture")
+                elif (dest.kind == "furniture" and self.scene is not None and there in self.scene.furniture_index
+                        and there != dest.id and re.search(r"\b(?:another|other)\b", it["to_np"])
+                        and self.scene.furniture_index[there].cls == self.scene.furniture_index[dest.id].cls
+                        and all(self.world.where.get(o) != there for o in objs)):
+                    # "next to the mouse pad on the other table": "the other table" is the one the
+                    # mouse pad is on (the object cannot be next to it anywhere else)
+                    dest = Place(there, "furniture")
+                if (dest.kind == "furniture" and self.scene is not None and ref in self.scene.object_index
+                        and self.world.where.get(ref, "") != dest.id and it.get("own_to")
+                        and not any(ref in x["objs"] for x in items_real)
+                        and not any(op.kind == "move" and op.obj == ref and not op.extra.get("room_only") for op in self.ops)):
+                    # "place the lamp next to the vase on the stool": the vase must be on the stool too
+                    # (unless an earlier step put it on a piece of furniture on purpose)
+                    self._emit_moves([ref], dest, it.get("to_prep", "on"), None, False, None, orig, pend_src)
+                    new_objects.append(ref)
             if holder_np:
                 holder = self._holder(holder_np, dest)
                 if holder:
@@ -1198,6 +1224,24 @@ class Parser:
             return here == dest.id
         return self.world.room_of(objs[0]) == dest.id
 
+    def _objects_at(self, np: str, objs: list[str], place_np: str, place: Place) -> list[str] | None:
+        """"The shoes in the chest of drawers" with shoes in three chests: a plural phrase keeps
+        every object held by furniture that fits the place phrase, not only by the first one."""
+        if self.scene is None or place.kind != "furniture" or len(objs) < 2:
+            return None
+        if re.search(r"\b(?:these|those|them|objects|items|things|everything)\b", np):
+            return None  # "all these objects": the ones named before, wherever they are now
+        _w, number, everything, _a = self._quantity(_clean_np(np).lower())
+        if not (everything or _looks_plural(_w)) or number is not None:
+            return None
+        if re.search(r"\b(?:another|other|new|different|same)\b", place_np):
+            return None
+        cls = self.scene.furniture_index[place.id].cls
+        m = re.search(r"\b(" + _ROOM_RE + r")\b", place_np.lower())
+        rooms = set(self.world.rooms_of_class(ROOMS[m.group(1)])) if m else None
+        holders = {f.id for f in self.scene.furniture if f.cls == cls and (rooms is None or f.room in rooms)}
+        return [o for o in objs if self.world.where.get(o) in holders] or None
+
     def _holder(self, np: str, dest: Place) -> Place | None:
         objs = self._objects(np, None)
         if not objs or self.scene is None:
@@ -1245,6 +1289,21 @@ class Parser:
         for op in earlier:
             last[op.obj] = op  # type: ignore[index]
         chain = [last[o] for o in objs if o in last]
+        if chain and all(op.group < self.group for op in chain) and self.scene is not None:
+            # "First, bring the cups to the table. Then, place them next to the teapot": a later
+            # step of its own, so the cups are placed again (next to it) after they arrived
+            ops_before = len(self.ops)
+            for k, op in enumerate(chain):
+                link = ref if ref is not None else (chain[k - 1].obj if k > 0 else None)
+                if link is None or link == op.obj:
+                    continue
+                new = Op("move", obj=op.obj, target=op.target, relation=op.relation, source=op.target,
+                         group=self.group, desc=_move_desc(op.obj or "", op.target or "", op.relation, link),
+                         next_to=link, extra={"room_only": False})
+                self.ops.append(new)
+            if len(self.ops) > ops_before:
+                self.refinements += 1
+                return True
         if ref is not None:
             for op in chain:
                 if self.scene is not None and ref in self.scene.furniture_index and op.extra.get("room_only") \
@@ -1370,13 +1429,14 @@ class Parser:
         targets: list[tuple[str, str]] = []  # (id, "object"|"furniture")
         for piece in [p for p in re.split(r",\s*(?:and\s+)?|\s+and\s+", rest) if p.strip()]:
             piece = piece.strip()
-            objs = self._objects(re.sub(r"\s+(?:in|on|from) .*$", "", piece), None)
+            head_np = re.sub(r"\s+(?:in|on|from) .*$", "", piece)
+            objs = self._objects(head_np, None)
             if objs:
                 src = re.search(r"\b(?:in|on|from) (.+)$", piece)
                 if src and self.scene is not None:
                     p = self._place(src.group(1))
                     if p:
-                        objs = self._objects(re.sub(r"\s+(?:in|on|from) .*$", "", piece), p.id) or objs
+                        objs = self._objects_at(head_np, objs, src.group(1), p) or self._objects(head_np, p.id) or objs
                 targets.extend((o, "object") for o in objs)
                 continue
             p = self._place(piece)
