@@ -79,7 +79,8 @@ class World:
             # the world's own class names win over the lexicon's ("stand" is a class of its own there)
             words = c.replace("_", " ")
             self.furniture_phrases[words] = (c, "")
-            self.furniture_phrases.setdefault(plural(words), (c, ""))
+            if plural(words) not in {x.replace("_", " ") for x in fclasses}:
+                self.furniture_phrases[plural(words)] = (c, "")  # "the bedside tables" too
         if self.scene:
             for o in self.scene.objects:
                 self.where[o.id] = o.target

@@ -88,6 +88,9 @@ FURNITURE: dict[str, tuple[str, str]] = {
     "filing cabinet": ("filing_cabinet", ""), "wardrobe": ("wardrobe", ""), "ottoman": ("ottoman", ""),
     "floor": ("floor", ""),
 }
+#: furniture qualifiers that say which kind of room the piece stands in
+QUALIFIER_ROOMS: dict[str, str] = {"dining": "dining_room", "bedside": "bedroom", "coffee": "living_room", "sofa": "living_room",
+                                   "tv": "living_room", "console": "living_room", "desk": "office"}
 #: furniture classes that hold things inside (place ... within).
 CONTAINERS = frozenset({"cabinet", "fridge", "chest_of_drawers", "wardrobe", "filing_cabinet", "washer_dryer", "oven"})
 

@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-from fleet.language.offline.grounding import Place, World, room_phrases
+from fleet.language.offline.grounding import Place, World, room_phrases, same_room_class
 from fleet.language.offline.lexicon import (
     ALL_WORDS,
     ANOTHER,
@@ -30,6 +30,7 @@ from fleet.language.offline.lexicon import (
     PHRASAL,
     POWER_VERBS,
     PRONOUNS,
+    QUALIFIER_ROOMS,
     ROOMS,
     VERB_FORMS,
     VERBS,
@@ -205,6 +206,14 @@ class Parser:
         sentence = self._extract_constraints(sentence)
         if not sentence.strip(" ,;"):
             return
+        # "Clear up the dining table by bringing the items to the kitchen": the gerund is the task,
+        # and what is cleared is where its objects come from
+        m = re.match(r"^(?:(?:please|help me|let's|can you|could you)\s+)?(?:clear|tidy|clean|empty|declutter|free)(?:\s+(?:up|off|out))?\s+"
+                     r"(the .+?|my .+?)\s+by\s+(\w+ing)\s+(.+)$", sentence, flags=re.I)
+        if m and VERBS.get(VERB_FORMS.get(m.group(2).lower(), "")) == "move":
+            verb, what = VERB_FORMS[m.group(2).lower()], m.group(3)
+            pp = re.match(r"^(.+?)\s+(to|into|onto|over to|in|on)\s+(.+)$", what)
+            sentence = f"{verb} {pp.group(1)} from {m.group(1)} {pp.group(2)} {pp.group(3)}" if pp else f"{verb} {what}"
         # "..., while I clean the couch": a second clause at the same time
         parts = re.split(r",?\s+(?:while|as)\s+(?=(?:i|we|you)\s)", sentence, flags=re.I)
         if len(parts) > 1:
@@ -846,6 +855,10 @@ class Parser:
         cands = self.world.furniture_of(cls, room_cls)
         if not cands:
             return None
+        if room_cls is None and _qual in QUALIFIER_ROOMS:
+            # "the dining table", "the bedside table": a table in that kind of room, when there is one
+            cands = [c for c in cands if same_room_class(self.scene.room_index[self.scene.furniture_index[c].room].cls,
+                                                         QUALIFIER_ROOMS[_qual])] or cands
         if room_cls is None and self.there_room is not None:
             # "place it on the chair there": in the room the object was just taken to
             cands = [c for c in cands if self.scene.furniture_index[c].room == self.there_room] or cands
@@ -1289,6 +1302,10 @@ class Parser:
         for op in earlier:
             last[op.obj] = op  # type: ignore[index]
         chain = [last[o] for o in objs if o in last]
+        if ref is None and len({op.target for op in chain}) > 1:
+            # "the cable on the table and the mat and the pineapple on the bedside table, placing
+            # them next to each other": only things put on the same piece can be next to each other
+            chain = [op for op in chain if op.target == chain[-1].target]
         if chain and all(op.group < self.group for op in chain) and self.scene is not None:
             # "First, bring the cups to the table. Then, place them next to the teapot": a later
             # step of its own, so the cups are placed again (next to it) after they arrived
@@ -1351,7 +1368,15 @@ class Parser:
             # piece of furniture in the room it was moved to ("... to the bedroom. Place it on the bed.")
             latest = [op for op in self.ops if op.kind == "move" and op.obj == o]
             same = [op for op in latest if op.group == self.group]
-            if not same and latest and latest[-1].target == target and (dest.kind == "furniture" or latest[-1].extra.get("room_only")):
+            changed_since = bool(latest) and any(op.obj == o and op.kind != "move" for op in self.ops[self.ops.index(latest[-1]) + 1:])
+            if changed_since and not same and latest[-1].extra.get("room_only") and self.scene is not None \
+                    and self.world.room_of(latest[-1].target or "") == self.world.room_of(target):
+                # "bring the books to the bedroom, then dust them and arrange them on the chest of
+                # drawers": the placement comes after the dusting, so the first trip ends on the floor
+                first = latest[-1]
+                first.target, first.relation = self.world.room_of(first.target or "") or first.target, "floor"
+                first.desc = _move_desc(o, first.target or "", first.relation, first.next_to)
+            elif not same and latest and latest[-1].target == target and (dest.kind == "furniture" or latest[-1].extra.get("room_only")):
                 # moved there already in an earlier step: only the placement detail is new
                 same = latest[-1:]
             if same and self.scene is not None and dest.kind in ("furniture", "room"):
@@ -1461,6 +1486,13 @@ class Parser:
         if not targets:
             self.unparsed.append(orig)
             return
+        flag = {"clean": "is_clean", "fill": "is_filled", "power_on": "is_powered_on", "power_off": "is_powered_on"}.get(kind)
+        if flag and self.scene is not None and len(targets) > 1:
+            # "I will wash them" after moving a plate, a cup and a candle: only what can be washed
+            able = [(t, w) for t, w in targets if w != "object" or flag in self.scene.object_index[t].states]
+            if able and len(able) < len(targets):
+                self.warnings.append(f"{', '.join(t for t, _ in targets if (t, _) not in able)}: cannot be {kind.replace('_', ' ')}ed; left out")
+                targets = able
         objs_here = []
         for tid, what in targets:
             verb = {"power_on": "Turn on", "power_off": "Turn off"}.get(kind, kind.capitalize())
