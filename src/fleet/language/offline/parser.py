@@ -184,8 +184,28 @@ class Parser:
     # -- top level ------------------------------------------------------------------------------
     def parse(self, instruction: str) -> ParseOutput:
         text = re.sub(r"\s+", " ", instruction.replace("?", ".")).strip()
+        follow_up: int | None = None  # the group a sentence's own follow-up step left behind
         for sentence in _sentences(text):
+            start_group, start_ops = self.group, len(self.ops)
+            unordered = not re.match(r"^(?:" + "|".join(re.escape(w) for w in (*ORDER_AFTER, *ORDER_FIRST)) + r")\b", sentence.lower())
+            if follow_up is not None and unordered:
+                # "Put the glass in the fridge and then fill it. Also, wipe the shelves.": the filling
+                # only follows the glass; the shelves join the first step, not the follow-up
+                top, self.group = self.group, follow_up
+                self._sentence(sentence)
+                if self.group == follow_up:
+                    self.group = top
+                    continue
+                follow_up = None
+                continue
             self._sentence(sentence)
+            follow_up = None
+            new = self.ops[start_ops:]
+            last = [op for op in new if op.group == self.group]
+            moved_before = {op.obj for op in self.ops if op.kind == "move" and op.group == self.group - 1}
+            if self.group > start_group and last and all(
+                    op.kind in ("clean", "fill", "power_on", "power_off") and op.obj in moved_before for op in last):
+                follow_up = self.group - 1
         if self.pending:
             self.unparsed.append(self.pending_clause)
             self.warnings.append(f"no destination for: {self.pending_clause!r}")
@@ -834,6 +854,10 @@ class Parser:
                 return None
             if another and len(rooms) > 1:
                 rooms = [r for r in rooms if r not in (exclude or set())] or rooms
+            elif len(rooms) > 1 and near_objects and self.scene is not None:
+                # "take the book to the bedroom" in a house with two bedrooms, the book in one of
+                # them: the other one (a move into the room it is already in would change nothing)
+                rooms = [r for r in rooms if all(self.world.room_of(o) != r for o in near_objects)] or rooms
             elif another:
                 self.warnings.append(f"'{np.strip()}': the world has only one {words}")
             kind = "room" if self.scene is not None else "location"
@@ -874,6 +898,11 @@ class Parser:
             if near_objects:
                 used |= {self.world.where.get(o, "") for o in near_objects}
             rest = [c for c in cands if c not in used]
+            if rest and room_cls is not None and near_objects:
+                # "over to another chest of drawers in the bedroom", said of a thing in one of two
+                # bedrooms: another one in that bedroom
+                rooms_now = {self.world.room_of(o) for o in near_objects}
+                rest = [c for c in rest if self.scene.furniture_index[c].room in rooms_now] or rest
             if rest:
                 cands = rest
             else:
