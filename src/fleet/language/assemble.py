@@ -220,13 +220,21 @@ def _calls(op: Op, scene: Scene | None, where: dict[str, str]) -> list[dict[str,
         tap = min(taps, key=lambda f: (scene.room_path_length(room, f.room), f.id))
         rel = next((o.relation for o in scene.objects if o.id == op.obj), "on")
         back: dict[str, Any] = {"object": op.obj, "relation": "within" if rel == "within" else "on", "target": here}
+        # an object kept in a closed cabinet is taken out (and put back) with the door opened
+        holder = scene.furniture_index.get(here)
+        shut = holder is not None and holder.openable and not holder.is_open and rel == "within"
+        pick = [{"skill": "pick", "args": {"object": op.obj}}]
+        put = [{"skill": "place", "args": back}]
+        if shut:
+            pick = [{"skill": "open", "args": {"target": here}}, *pick, {"skill": "close", "args": {"target": here}}]
+            put = [{"skill": "open", "args": {"target": here}}, *put, {"skill": "close", "args": {"target": here}}]
         return [
             {"skill": "navigate", "args": {"target": op.obj}},
-            {"skill": "pick", "args": {"object": op.obj}},
+            *pick,
             {"skill": "navigate", "args": {"target": tap.id}},
             {"skill": op.kind, "args": {"object" if op.kind == "fill" else "target": op.obj}},
             {"skill": "navigate", "args": {"target": here}},
-            {"skill": "place", "args": back},
+            *put,
         ]
     if op.kind in ("clean", "power_on", "power_off", "open", "close"):
         return [{"skill": "navigate", "args": {"target": t}}, {"skill": op.kind, "args": {"target": t}}]

@@ -32,9 +32,9 @@ from fleet.language.offline.lexicon import (
     PRONOUNS,
     QUALIFIER_ROOMS,
     ROOMS,
+    TOY_CLASSES,
     VERB_FORMS,
     VERBS,
-    TOY_CLASSES,
     slug,
 )
 from fleet.language.offline.typos import CORRECTABLE_EXTRA, correct_typos
@@ -1186,8 +1186,10 @@ class Parser:
                     # "next to the mouse pad on the other table": "the other table" is the one the
                     # mouse pad is on (the object cannot be next to it anywhere else)
                     dest = Place(there, "furniture")
+                ref_moves = [op for op in self.ops if op.kind == "move" and op.obj == ref]
+                loose = bool(ref_moves) and ref_moves[-1].extra.get("room_only") and ref_moves[-1].group < self.group
                 if (dest.kind == "furniture" and self.scene is not None and ref in self.scene.object_index
-                        and self.world.where.get(ref, "") != dest.id and it.get("own_to")
+                        and (self.world.where.get(ref, "") != dest.id or loose) and it.get("own_to")
                         and not any(ref in x["objs"] for x in items_real)
                         and not any(op.kind == "move" and op.obj == ref and not op.extra.get("room_only") for op in self.ops)):
                     # "place the lamp next to the vase on the stool": the vase must be on the stool too
@@ -1397,14 +1399,16 @@ class Parser:
             # piece of furniture in the room it was moved to ("... to the bedroom. Place it on the bed.")
             latest = [op for op in self.ops if op.kind == "move" and op.obj == o]
             same = [op for op in latest if op.group == self.group]
-            changed_since = bool(latest) and any(op.obj == o and op.kind != "move" for op in self.ops[self.ops.index(latest[-1]) + 1:])
-            if changed_since and not same and latest[-1].extra.get("room_only") and self.scene is not None \
-                    and self.world.room_of(latest[-1].target or "") == self.world.room_of(target):
-                # "bring the books to the bedroom, then dust them and arrange them on the chest of
-                # drawers": the placement comes after the dusting, so the first trip ends on the floor
+            if not same and latest and latest[-1].extra.get("room_only") and dest.kind == "furniture" and self.scene is not None \
+                    and latest[-1].group < self.group and self.world.room_of(latest[-1].target or "") == self.world.room_of(target):
+                # "First, bring the books to the bedroom. Then (dust them and) arrange them on the
+                # chest of drawers": a later step of its own, after everything of the first step
+                # (and after the dusting); the first trip ends on the floor, so it does not already
+                # put them on the chest of drawers
                 first = latest[-1]
-                first.target, first.relation = self.world.room_of(first.target or "") or first.target, "floor"
-                first.desc = _move_desc(o, first.target or "", first.relation, first.next_to)
+                if first.target == target:
+                    first.target, first.relation = self.world.room_of(first.target or "") or first.target, "floor"
+                    first.desc = _move_desc(o, first.target or "", first.relation, first.next_to)
             elif not same and latest and latest[-1].target == target and (dest.kind == "furniture" or latest[-1].extra.get("room_only")):
                 # moved there already in an earlier step: only the placement detail is new
                 same = latest[-1:]
