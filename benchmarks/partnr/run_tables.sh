@@ -3,13 +3,15 @@
 # benchmarks/partnr/results/NAME/ (episodes.csv, table.md, success.png), then pastes the tables
 # into docs/results.md (benchmarks/partnr/update_results.py). Methods whose scheduler is not
 # registered (milp, auction before that branch merges) are skipped with a note in the table;
-# re-run this script after the merge to fill them in. WORKERS (default 2) sets --workers.
-# SKIP_TABLES=1 runs only the sweeps.
+# re-run this script after the merge to fill them in. WORKERS (default 1) sets --workers.
+# SKIP_TABLES=1 runs only the sweeps. Everything runs under nice -n 19 (the machine is shared).
+# The frozen-code tables fresh-frozen and fresh2-frozen are not rerun here: they need the code of
+# their commit (docs/results.md, "The fresh PARTNR sample", gives the commands).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ALL=fleet,fleet-milp,fleet-auction,fleet-milp-uniform,fleet-base,decentralized,centralized
-W=${WORKERS:-2}
-fleet() { nice -n 10 env PYTHONPATH=src:. "${PYTHON:-.venv/bin/python}" -c 'import sys; from fleet.cli import main; sys.exit(main(sys.argv[1:]))' "$@"; }
+W=${WORKERS:-1}
+fleet() { nice -n 19 env PYTHONPATH=src:. "${PYTHON:-/work/venv/bin/python}" -c 'import sys; from fleet.cli import main; sys.exit(main(sys.argv[1:]))' "$@"; }
 run() {
   local out=$1; shift
   local t0=$SECONDS
@@ -23,12 +25,14 @@ if [ -z "${SKIP_TABLES:-}" ]; then
 : > benchmarks/partnr/results/runtime.txt
 run gen300       --n 300 --agents 2 --methods $ALL --seed 0
 run dev          --episodes benchmarks/partnr_dev/episodes.jsonl --methods $ALL --seed 0
+run fresh        --episodes benchmarks/partnr_fresh/episodes.jsonl --methods $ALL --seed 0
+run fresh2       --episodes benchmarks/partnr_fresh2/episodes.jsonl --methods $ALL --seed 0
 run gen300-3ag   --n 300 --agents 3 --methods $ALL --seed 0
 run gen300-noise --n 300 --agents 2 --methods $ALL --seed 0 --noise drop_edge=0.1,wrong_capability=0.1,duration_sigma=0.3
 run gen300-rough --n 300 --agents 2 --methods $ALL --seed 0 --scenario benchmarks/partnr/rough.yaml
 fi
 # the LLM decision-error sweep (epsilon in 0, 0.05, 0.1, 0.2; emulated errors, not a measured LLM)
-sweep() { local out=$1; shift; echo "== $out"; nice -n 10 env PYTHONPATH=src:. "${PYTHON:-.venv/bin/python}" benchmarks/partnr/sweep.py "$@" --workers "$W" --out "benchmarks/partnr/results/$out" | tail -n 6; }
+sweep() { local out=$1; shift; echo "== $out"; nice -n 19 env PYTHONPATH=src:. "${PYTHON:-/work/venv/bin/python}" benchmarks/partnr/sweep.py "$@" --workers "$W" --out "benchmarks/partnr/results/$out" | tail -n 6; }
 sweep sweep-gen300 --n 300 --agents 2 --seed 0
 sweep sweep-dev --episodes benchmarks/partnr_dev/episodes.jsonl --seed 0
-nice -n 10 "${PYTHON:-.venv/bin/python}" benchmarks/partnr/update_results.py
+nice -n 19 "${PYTHON:-/work/venv/bin/python}" benchmarks/partnr/update_results.py
