@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-from fleet.language.offline.grounding import Place, World, room_phrases
+from fleet.language.offline.grounding import Place, World, room_phrases, same_room_class
 from fleet.language.offline.lexicon import (
     ALL_WORDS,
     ANOTHER,
@@ -30,7 +30,9 @@ from fleet.language.offline.lexicon import (
     PHRASAL,
     POWER_VERBS,
     PRONOUNS,
+    QUALIFIER_ROOMS,
     ROOMS,
+    TOY_CLASSES,
     VERB_FORMS,
     VERBS,
     slug,
@@ -77,7 +79,7 @@ _PREP = re.compile(
     r"\b(on top of|" + _NEXT + r"|in front of|out of|inside of|onto|into|inside|within|from|to|on|in|at|with|for|so that|so|by|under|behind)\b"
 )
 _BARRIER = re.compile(
-    r"(?:,|;)?\s*\b(?:and then|after all (?:this|that)|after that|afterwards|afterward|then|finally|lastly|subsequently|next(?!\s+to))\b,?\s*"
+    r"(?:,|;)?\s*\b(?:and then|after all (?:this|that)|after that|afterwards|afterward|then|finally|lastly|subsequently|(?<!the )next(?!\s+to))\b,?\s*"
 )
 _REPORT_NOUN = r"(?:make|do|write up|draw up|put together|prepare|produce|create|send|give|deliver|generate|file|submit|provide)\s+(?:an?\s+|the\s+|one\s+)?(?:\w+\s+)?(?:reports?|summary|summaries|write-ups?)\b"
 _VERB_SPLIT = re.compile(r"(?:\s+(?=placing\b|arranging\b|setting\b)|,?\s*as well as\s+|,\s*(?:and\s+)?(?:also\s+)?|\s+and\s+(?:also\s+)?|\s+also\s+)(?=(?:(?:help me|please|could you|can you|let's|lets)\s+)?(?:" + _VERB_ALT + r")\b|" + _REPORT_NOUN
@@ -182,8 +184,28 @@ class Parser:
     # -- top level ------------------------------------------------------------------------------
     def parse(self, instruction: str) -> ParseOutput:
         text = re.sub(r"\s+", " ", instruction.replace("?", ".")).strip()
+        follow_up: int | None = None  # the group a sentence's own follow-up step left behind
         for sentence in _sentences(text):
+            start_group, start_ops = self.group, len(self.ops)
+            unordered = not re.match(r"^(?:" + "|".join(re.escape(w) for w in (*ORDER_AFTER, *ORDER_FIRST)) + r")\b", sentence.lower())
+            if follow_up is not None and unordered:
+                # "Put the glass in the fridge and then fill it. Also, wipe the shelves.": the filling
+                # only follows the glass; the shelves join the first step, not the follow-up
+                top, self.group = self.group, follow_up
+                self._sentence(sentence)
+                if self.group == follow_up:
+                    self.group = top
+                    continue
+                follow_up = None
+                continue
             self._sentence(sentence)
+            follow_up = None
+            new = self.ops[start_ops:]
+            last = [op for op in new if op.group == self.group]
+            moved_before = {op.obj for op in self.ops if op.kind == "move" and op.group == self.group - 1}
+            if self.group > start_group and last and all(
+                    op.kind in ("clean", "fill", "power_on", "power_off") and op.obj in moved_before for op in last):
+                follow_up = self.group - 1
         if self.pending:
             self.unparsed.append(self.pending_clause)
             self.warnings.append(f"no destination for: {self.pending_clause!r}")
@@ -204,6 +226,14 @@ class Parser:
         sentence = self._extract_constraints(sentence)
         if not sentence.strip(" ,;"):
             return
+        # "Clear up the dining table by bringing the items to the kitchen": the gerund is the task,
+        # and what is cleared is where its objects come from
+        m = re.match(r"^(?:(?:please|help me|let's|can you|could you)\s+)?(?:clear|tidy|clean|empty|declutter|free)(?:\s+(?:up|off|out))?\s+"
+                     r"(the .+?|my .+?)\s+by\s+(\w+ing)\s+(.+)$", sentence, flags=re.I)
+        if m and VERBS.get(VERB_FORMS.get(m.group(2).lower(), "")) == "move":
+            verb, what = VERB_FORMS[m.group(2).lower()], m.group(3)
+            pp = re.match(r"^(.+?)\s+(to|into|onto|over to|in|on)\s+(.+)$", what)
+            sentence = f"{verb} {pp.group(1)} from {m.group(1)} {pp.group(2)} {pp.group(3)}" if pp else f"{verb} {what}"
         # "..., while I clean the couch": a second clause at the same time
         parts = re.split(r",?\s+(?:while|as)\s+(?=(?:i|we|you)\s)", sentence, flags=re.I)
         if len(parts) > 1:
@@ -726,6 +756,11 @@ class Parser:
                 return [*self.last_objects, last_ref]
             return list(self.last_objects) if self.last_objects else None
         if words in PRONOUNS or raw in ("them all", "all of them", "both of them", "each of them", "them both", "it", "them", "they", "each one", "each", "all"):
+            if raw in ("them all", "all of them", "all") and self.scene is not None:
+                # "move all of them": what the last step put down and what it put them next to
+                refs = [op.next_to for op in self.ops if op.kind == "move" and op.obj in self.last_objects
+                        and op.next_to in self.scene.object_index]
+                return list(dict.fromkeys([*self.last_objects, *(r for r in refs if r)])) or None
             return list(self.last_objects) if self.last_objects else None
         plural_items = bool(re.search(r"\s+(?:items|things|pieces)$", words)) or words.split()[-1:] == ["food"]
         words = re.sub(r"\s+(?:of them|items?|things|pieces)$", "", words)
@@ -739,7 +774,7 @@ class Parser:
                 return group
         cls = self.world.object_class(words)
         if cls is None and words in ("toys", "toy items") and self.scene is not None:
-            toys = [o.id for o in self.scene.objects if o.cls.startswith("toy")]
+            toys = [o.id for o in self.scene.objects if o.cls.startswith("toy") or o.cls in TOY_CLASSES]
             if source is not None:
                 toys = [o for o in toys if self.world.room_of(o) == self.world.room_of(source)] or toys
             return toys or None
@@ -819,6 +854,10 @@ class Parser:
                 return None
             if another and len(rooms) > 1:
                 rooms = [r for r in rooms if r not in (exclude or set())] or rooms
+            elif len(rooms) > 1 and near_objects and self.scene is not None:
+                # "take the book to the bedroom" in a house with two bedrooms, the book in one of
+                # them: the other one (a move into the room it is already in would change nothing)
+                rooms = [r for r in rooms if all(self.world.room_of(o) != r for o in near_objects)] or rooms
             elif another:
                 self.warnings.append(f"'{np.strip()}': the world has only one {words}")
             kind = "room" if self.scene is not None else "location"
@@ -840,6 +879,10 @@ class Parser:
         cands = self.world.furniture_of(cls, room_cls)
         if not cands:
             return None
+        if room_cls is None and _qual in QUALIFIER_ROOMS:
+            # "the dining table", "the bedside table": a table in that kind of room, when there is one
+            cands = [c for c in cands if same_room_class(self.scene.room_index[self.scene.furniture_index[c].room].cls,
+                                                         QUALIFIER_ROOMS[_qual])] or cands
         if room_cls is None and self.there_room is not None:
             # "place it on the chair there": in the room the object was just taken to
             cands = [c for c in cands if self.scene.furniture_index[c].room == self.there_room] or cands
@@ -855,6 +898,11 @@ class Parser:
             if near_objects:
                 used |= {self.world.where.get(o, "") for o in near_objects}
             rest = [c for c in cands if c not in used]
+            if rest and room_cls is not None and near_objects:
+                # "over to another chest of drawers in the bedroom", said of a thing in one of two
+                # bedrooms: another one in that bedroom
+                rooms_now = {self.world.room_of(o) for o in near_objects}
+                rest = [c for c in rest if self.scene.furniture_index[c].room in rooms_now] or rest
             if rest:
                 cands = rest
             else:
@@ -1005,6 +1053,10 @@ class Parser:
                 if key in it or it["objs"] is None:
                     continue
                 donors = [j for j in items[k + 1:] if key in j and j["objs"] is not None]
+                if key in ("to_np", "to_prep") and it.get("next_np") and self._reference(it["next_np"]) in self.world.where:
+                    # "placing the lamp next to the vase, and the ramekin on the coffee table": the
+                    # lamp goes where the vase is; the table is the ramekin's own
+                    continue
                 if key in ("to_np", "from_np", "to_prep", "each_other") and donors:
                     it[key] = donors[0][key]
                     if key == "from_np":
@@ -1052,7 +1104,8 @@ class Parser:
                 self.warnings.append(f"unknown place {it['from_np']!r} in {orig!r}")
                 return
             if src_place is not None and self.scene is not None and it["np"] not in ("them", "it"):
-                at_src: list[str] = self._objects(it["np"], src_place.id) or objs
+                at_src: list[str] = (self._objects_at(it["np"], self._objects(it["np"], None) or objs, it["from_np"], src_place)
+                                     or self._objects(it["np"], src_place.id) or objs)
                 _w, count, every, _a = self._quantity(it["np"])
                 if not (it.get("donated_from") and ((count is not None and len(at_src) < count) or every)):
                     # "both jugs / all the mugs and the hat that is in the laundry room": the hat's
@@ -1126,6 +1179,23 @@ class Parser:
                         and self.scene.furniture_index[there].cls == self.scene.furniture_index[dest.id].cls
                         and self.scene.furniture_index[there].room == self.scene.furniture_index[dest.id].room):
                     dest = Place(there, "furniture")
+                elif (dest.kind == "furniture" and self.scene is not None and there in self.scene.furniture_index
+                        and there != dest.id and re.search(r"\b(?:another|other)\b", it["to_np"])
+                        and self.scene.furniture_index[there].cls == self.scene.furniture_index[dest.id].cls
+                        and all(self.world.where.get(o) != there for o in objs)):
+                    # "next to the mouse pad on the other table": "the other table" is the one the
+                    # mouse pad is on (the object cannot be next to it anywhere else)
+                    dest = Place(there, "furniture")
+                ref_moves = [op for op in self.ops if op.kind == "move" and op.obj == ref]
+                loose = bool(ref_moves) and ref_moves[-1].extra.get("room_only") and ref_moves[-1].group < self.group
+                if (dest.kind == "furniture" and self.scene is not None and ref in self.scene.object_index
+                        and (self.world.where.get(ref, "") != dest.id or loose) and it.get("own_to")
+                        and not any(ref in x["objs"] for x in items_real)
+                        and not any(op.kind == "move" and op.obj == ref and not op.extra.get("room_only") for op in self.ops)):
+                    # "place the lamp next to the vase on the stool": the vase must be on the stool too
+                    # (unless an earlier step put it on a piece of furniture on purpose)
+                    self._emit_moves([ref], dest, it.get("to_prep", "on"), None, False, None, orig, pend_src)
+                    new_objects.append(ref)
             if holder_np:
                 holder = self._holder(holder_np, dest)
                 if holder:
@@ -1198,6 +1268,24 @@ class Parser:
             return here == dest.id
         return self.world.room_of(objs[0]) == dest.id
 
+    def _objects_at(self, np: str, objs: list[str], place_np: str, place: Place) -> list[str] | None:
+        """"The shoes in the chest of drawers" with shoes in three chests: a plural phrase keeps
+        every object held by furniture that fits the place phrase, not only by the first one."""
+        if self.scene is None or place.kind != "furniture" or len(objs) < 2:
+            return None
+        if re.search(r"\b(?:these|those|them|objects|items|things|everything)\b", np):
+            return None  # "all these objects": the ones named before, wherever they are now
+        _w, number, everything, _a = self._quantity(_clean_np(np).lower())
+        if not (everything or _looks_plural(_w)) or number is not None:
+            return None
+        if re.search(r"\b(?:another|other|new|different|same)\b", place_np):
+            return None
+        cls = self.scene.furniture_index[place.id].cls
+        m = re.search(r"\b(" + _ROOM_RE + r")\b", place_np.lower())
+        rooms = set(self.world.rooms_of_class(ROOMS[m.group(1)])) if m else None
+        holders = {f.id for f in self.scene.furniture if f.cls == cls and (rooms is None or f.room in rooms)}
+        return [o for o in objs if self.world.where.get(o) in holders] or None
+
     def _holder(self, np: str, dest: Place) -> Place | None:
         objs = self._objects(np, None)
         if not objs or self.scene is None:
@@ -1245,6 +1333,25 @@ class Parser:
         for op in earlier:
             last[op.obj] = op  # type: ignore[index]
         chain = [last[o] for o in objs if o in last]
+        if ref is None and len({op.target for op in chain}) > 1:
+            # "the cable on the table and the mat and the pineapple on the bedside table, placing
+            # them next to each other": only things put on the same piece can be next to each other
+            chain = [op for op in chain if op.target == chain[-1].target]
+        if chain and all(op.group < self.group for op in chain) and self.scene is not None:
+            # "First, bring the cups to the table. Then, place them next to the teapot": a later
+            # step of its own, so the cups are placed again (next to it) after they arrived
+            ops_before = len(self.ops)
+            for k, op in enumerate(chain):
+                link = ref if ref is not None else (chain[k - 1].obj if k > 0 else None)
+                if link is None or link == op.obj:
+                    continue
+                new = Op("move", obj=op.obj, target=op.target, relation=op.relation, source=op.target,
+                         group=self.group, desc=_move_desc(op.obj or "", op.target or "", op.relation, link),
+                         next_to=link, extra={"room_only": False})
+                self.ops.append(new)
+            if len(self.ops) > ops_before:
+                self.refinements += 1
+                return True
         if ref is not None:
             for op in chain:
                 if self.scene is not None and ref in self.scene.furniture_index and op.extra.get("room_only") \
@@ -1292,7 +1399,17 @@ class Parser:
             # piece of furniture in the room it was moved to ("... to the bedroom. Place it on the bed.")
             latest = [op for op in self.ops if op.kind == "move" and op.obj == o]
             same = [op for op in latest if op.group == self.group]
-            if not same and latest and latest[-1].target == target and (dest.kind == "furniture" or latest[-1].extra.get("room_only")):
+            if not same and latest and latest[-1].extra.get("room_only") and dest.kind == "furniture" and self.scene is not None \
+                    and latest[-1].group < self.group and self.world.room_of(latest[-1].target or "") == self.world.room_of(target):
+                # "First, bring the books to the bedroom. Then (dust them and) arrange them on the
+                # chest of drawers": a later step of its own, after everything of the first step
+                # (and after the dusting); the first trip ends on the floor, so it does not already
+                # put them on the chest of drawers
+                first = latest[-1]
+                if first.target == target:
+                    first.target, first.relation = self.world.room_of(first.target or "") or first.target, "floor"
+                    first.desc = _move_desc(o, first.target or "", first.relation, first.next_to)
+            elif not same and latest and latest[-1].target == target and (dest.kind == "furniture" or latest[-1].extra.get("room_only")):
                 # moved there already in an earlier step: only the placement detail is new
                 same = latest[-1:]
             if same and self.scene is not None and dest.kind in ("furniture", "room"):
@@ -1370,13 +1487,14 @@ class Parser:
         targets: list[tuple[str, str]] = []  # (id, "object"|"furniture")
         for piece in [p for p in re.split(r",\s*(?:and\s+)?|\s+and\s+", rest) if p.strip()]:
             piece = piece.strip()
-            objs = self._objects(re.sub(r"\s+(?:in|on|from) .*$", "", piece), None)
+            head_np = re.sub(r"\s+(?:in|on|from) .*$", "", piece)
+            objs = self._objects(head_np, None)
             if objs:
                 src = re.search(r"\b(?:in|on|from) (.+)$", piece)
                 if src and self.scene is not None:
                     p = self._place(src.group(1))
                     if p:
-                        objs = self._objects(re.sub(r"\s+(?:in|on|from) .*$", "", piece), p.id) or objs
+                        objs = self._objects_at(head_np, objs, src.group(1), p) or self._objects(head_np, p.id) or objs
                 targets.extend((o, "object") for o in objs)
                 continue
             p = self._place(piece)
@@ -1401,6 +1519,13 @@ class Parser:
         if not targets:
             self.unparsed.append(orig)
             return
+        flag = {"clean": "is_clean", "fill": "is_filled", "power_on": "is_powered_on", "power_off": "is_powered_on"}.get(kind)
+        if flag and self.scene is not None and len(targets) > 1:
+            # "I will wash them" after moving a plate, a cup and a candle: only what can be washed
+            able = [(t, w) for t, w in targets if w != "object" or flag in self.scene.object_index[t].states]
+            if able and len(able) < len(targets):
+                self.warnings.append(f"{', '.join(t for t, _ in targets if (t, _) not in able)}: cannot be {kind.replace('_', ' ')}ed; left out")
+                targets = able
         objs_here = []
         for tid, what in targets:
             verb = {"power_on": "Turn on", "power_off": "Turn off"}.get(kind, kind.capitalize())
