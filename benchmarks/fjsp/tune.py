@@ -40,6 +40,7 @@ SETTINGS: dict[str, tuple[dict[str, Any], dict[str, Any]]] = {
     "lns_phase50": ({}, {"lns": 40, "lns_share": 0.5}),
     "no_lns_phase": ({}, {"lns": None}),
     "lns120": ({}, {"lns": 120}),
+    "lns120_15": ({}, {"lns": 120, "lns_share": 0.15}),
     "interleave_plain": ({"interleave_search": True}, {"cuts": False, "hint": False}),
 }
 

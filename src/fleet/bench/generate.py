@@ -95,6 +95,14 @@ class Draft:
     used: set[str] = field(default_factory=set)  # objects already given a goal
     ties: list[tuple[str, list[int]]] = field(default_factory=list)  # (constraint type, goal indices)
 
+    def room(self, room_id: str) -> str:
+        """The room's word in the text. Where two rooms of the house share it ("the bedroom" with two
+        bedrooms) the text would not say which one the ground truth means: draw another episode."""
+        kind = room_kind(room_id)
+        if sum(1 for r in self.scene.rooms if room_kind(r.id) == kind) > 1:
+            raise Rejected(f"two rooms are called {room_word(room_id)!r}")
+        return room_word(room_id)
+
     def pick(self, options: Sequence[tuple[str, str]]) -> str:
         tid, text = self.rng.choice(list(options))
         self.templates.append(tid)
@@ -111,7 +119,7 @@ def _where(scene: Scene, obj: SceneObject) -> tuple[str, str]:
 def _loc_phrases(d: Draft, obj: SceneObject, level: str) -> list[tuple[str, str]]:
     """Ways to say where an object is, at room or furniture precision."""
     furn, room = _where(d.scene, obj)
-    r = room_word(room)
+    r = d.room(room)
     if level == "room" or furn == room:
         return [("loc.from_room", f"from the {r}"), ("loc.in_room", f"that is in the {r}")]
     cls = d.scene.furniture_index[furn].cls
@@ -186,7 +194,7 @@ def _object_np(d: Draft, obj: SceneObject, allow_multi: bool = True) -> tuple[st
         if level == "furniture" and not same_place:
             # several pieces of one class in the room: name the class without "the"
             fcls = d.scene.furniture_index[obj.target].cls
-            phr = [("loc.any_furn", f"from the {plural(fcls)} in the {room_word(_where(d.scene, obj)[1])}")]
+            phr = [("loc.any_furn", f"from the {plural(fcls)} in the {d.room(_where(d.scene, obj)[1])}")]
         text += " " + d.pick([(t, x.replace("that is ", "that are ")) for t, x in phr])
     return text, mates, mode, n
 
@@ -216,9 +224,9 @@ def _dest_phrase(d: Draft, cls: str, room: str, handles: list[str], rel: str, mo
     prep = d.pick([(f"rel.{rel}.{tid}", word) for tid, word in preps])
     art = the_furn(cls) if len(handles) == 1 else a_furn(cls)
     return prep + " " + d.pick([
-        ("dest.furn_room", f"{art} in the {room_word(room)}"),
-        ("dest.room_furn", f"{art.split(' ')[0]} {room_word(room)} {noun(cls)}" if cls != "shelves"
-         else f"the {room_word(room)} shelves"),
+        ("dest.furn_room", f"{art} in the {d.room(room)}"),
+        ("dest.room_furn", f"{art.split(' ')[0]} {d.room(room)} {noun(cls)}" if cls != "shelves"
+         else f"the {d.room(room)} shelves"),
     ])
 
 
@@ -291,7 +299,7 @@ def clause_move(d: Draft, group: int = 0) -> str:
                              and all(_where(d.scene, m)[1] != r.id for b in batch for m in b[0])])
         for mates_i, mode_i, n_i in batch:
             _objects_goals(d, mates_i, mode_i, n_i, kind="room", targets=[room], group=group)
-        r = room_word(room)
+        r = d.room(room)
         return d.pick([
             ("move.room", f"move {objs_text} to the {r}"),
             ("take.room", f"take {objs_text} to the {r}"),
@@ -337,10 +345,10 @@ def clause_another(d: Draft, group: int = 0) -> str:
     rel = _consistent_rel(d, targets)
     d.goals.append(Goal("place", [o.id], relation=rel, targets=list(targets), group=group))
     d.used.add(o.id)
-    where = f" in the {room_word(f.room)}" if in_room else ""
+    where = f" in the {d.room(f.room)}" if in_room else ""
     other = "other shelves" if f.cls == "shelves" else f"another {noun(f.cls)}"
     prep = "on" if rel == "on" else "in"
-    src = f"{the_furn(f.cls)} in the {room_word(f.room)}"
+    src = f"{the_furn(f.cls)} in the {d.room(f.room)}"
     return d.pick([
         ("another.move", f"move the {noun(o.cls)} from {src} to {other}{where}"),
         ("another.put", f"put the {noun(o.cls)} that is {prep} {src} {prep} {other}{where}"),
@@ -365,7 +373,7 @@ def clause_same(d: Draft, group: int = 0, different: bool = False) -> str:
     d.goals.append(Goal("place", [a.id], targets=handles, group=group))
     d.goals.append(Goal("place", [b.id], targets=handles, group=group))
     d.used.update({a.id, b.id})
-    r = room_word(room)
+    r = d.room(room)
     if different:
         d.ties.append(("DifferentArgConstraint", [first, first + 1]))
         return d.pick([
@@ -400,7 +408,7 @@ def clause_next_to(d: Draft, group: int = 0) -> str:
         no, nr = _the(d, o), f"the {noun(r.cls)}"
         d.goals.append(Goal("place", [o.id], targets=[furn.id], next_to=r.id, group=group))
         d.used.update({o.id, r.id})
-        rw = room_word(furn.room)
+        rw = d.room(furn.room)
         if sum(1 for f in d.scene.furniture if f.cls == furn.cls and f.room == furn.room) > 1:
             return d.pick([("next.beside", f"put {no} beside {nr} in the {rw}"),
                            ("next.near_ref", f"set {no} down near {nr} in the {rw}")])
@@ -423,7 +431,7 @@ def clause_next_to(d: Draft, group: int = 0) -> str:
         d.goals.append(Goal("place", [a.id], targets=handles, group=group))
         d.goals.append(Goal("place", [b.id], targets=handles, next_to=a.id, group=group))
         d.used.update({a.id, b.id})
-        dest = f"{the_furn(cls)} in the {room_word(room)}"
+        dest = f"{the_furn(cls)} in the {d.room(room)}"
         return d.pick([
             ("pair.each_other", f"move {na} and {nb} to {dest} and place them next to each other"),
             ("pair.side", f"put {na} and {nb} side by side on {dest}"),
@@ -439,8 +447,8 @@ def clause_next_to(d: Draft, group: int = 0) -> str:
     d.goals.append(Goal("room", [o.id], targets=[f.room], next_to=f.id, group=group))
     d.used.add(o.id)
     return d.pick([
-        ("nextf.move", f"move {no} to the {room_word(f.room)} and put it next to {the_furn(f.cls)}"),
-        ("nextf.leave", f"leave {no} by {the_furn(f.cls)} in the {room_word(f.room)}"),
+        ("nextf.move", f"move {no} to the {d.room(f.room)} and put it next to {the_furn(f.cls)}"),
+        ("nextf.leave", f"leave {no} by {the_furn(f.cls)} in the {d.room(f.room)}"),
     ])
 
 
@@ -482,7 +490,7 @@ def clause_state(d: Draft, group: int = 0, allow_then: bool = True) -> tuple[str
         f = d.rng.choice(fcands)
         d.goals.append(Goal("state", [f.id], predicate="is_clean", group=group))
         d.used.add(f.id)
-        return _state_text(d, "is_clean", f"{the_furn(f.cls)} in the {room_word(f.room)}", furniture=True,
+        return _state_text(d, "is_clean", f"{the_furn(f.cls)} in the {d.room(f.room)}", furniture=True,
                            speaker=d.rng.random() < 0.2), False
     cands: list[tuple[SceneObject, str, str]] = []
     for o in _singles(d):
@@ -535,8 +543,8 @@ def clause_multi_step(d: Draft, group: int) -> tuple[str, str]:
     if d.rng.random() < 0.5:
         room = d.rng.choice([r.id for r in d.scene.rooms if r.id != src_room])
         d.goals.append(Goal("room", [o.id], targets=[room], group=group))
-        one = d.pick([("ms.take", f"take {name} to the {room_word(room)}"),
-                      ("ms.bring", f"bring {name} into the {room_word(room)}")])
+        one = d.pick([("ms.take", f"take {name} to the {d.room(room)}"),
+                      ("ms.bring", f"bring {name} into the {d.room(room)}")])
         first_idx = len(d.goals) - 1
         # "then put it on the X" without naming a room means a piece of furniture in that room
         here = sorted({f.cls for f in d.scene.furniture if f.room == room and f.cls not in ("washer_dryer", "oven")})

@@ -34,7 +34,7 @@ SHOP_FIRST_SHARE = 0.3
 #: job-shop-like missions from this size on: a full search for LNS_FIRST_SHARE of the time, then
 #: CP-SAT's LNS alone (use_lns_only) from its best schedule; measured in docs/cpsat.md
 LNS_MIN_TASKS: int | None = 120
-LNS_FIRST_SHARE = 0.3
+LNS_FIRST_SHARE = 0.15
 #: share of the time limit the dispatching warm start may use (at most 1 s)
 DISPATCH_SHARE = 0.05
 #: the presolve-free first phase on non-job-shop models: this share of the time, at most QUICK_MAX s,
