@@ -15,6 +15,8 @@ object moved away meanwhile) it re-observes and retries, up to three attempts pe
   object ("someone is doing it": the task counts as done for ordering from then on). A call it has
   no skill for fails (the tool call errors) and it drops that task for itself. So it may attempt
   what it cannot do, duplicate work, and start a successor while the predecessor is still in hand.
+  With `--frontend llm` an LLM makes each agent's pick instead of the rule (`llm_picker.py`:
+  PARTNR's decentralized baseline is an LLM planner per agent); everything else stays the same.
 - `centralized` (SMART-LLM): decompose (the front-end), then allocate every task in one pass to the
   capable agent with the fewest tasks so far (ties: team order; a task nobody can do goes to the
   agent with the most of its skills); each agent executes its list in order, starting a task once
@@ -62,11 +64,12 @@ from __future__ import annotations
 
 import heapq
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from fleet.bench.episodes import Episode
+from fleet.bench.llm_picker import PickView
 from fleet.bench.noise import DecisionErrors, rng_for
 from fleet.bench.replay import Call
 from fleet.errors import InputError
@@ -113,13 +116,14 @@ class _Agent:
     queue: list[str] = field(default_factory=list)
     type: str = "robot"
     known: set[str] = field(default_factory=set)  # objects in its world graph (partial observability)
+    picks: int = 0  # LLM planning decisions (with an LLM picker)
     explored: set[str] = field(default_factory=set)  # rooms it has seen
 
 
 class _Loop:
     def __init__(self, kind: str, mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]],
                  episode: Episode, seed: int, scenario: Scenario | None, partial_obs: bool = True,
-                 errors: DecisionErrors | None = None) -> None:
+                 errors: DecisionErrors | None = None, picker: Callable[[PickView], str] | None = None) -> None:
         self.kind, self.mission, self.episode = kind, mission, episode
         self.actions = {t.id: [dict(c) for c in actions.get(t.id, [])] for t in mission.tasks}
         self.order = [t.id for t in mission.tasks]
@@ -129,6 +133,8 @@ class _Loop:
         self.state = HouseholdState.initial(episode.scene, {a.id: a.start for a in episode.agents})
         self.agents = {a.id: _Agent(a.id, a.skill_set, type=a.type) for a in episode.agents}
         self.errors = errors
+        self.picker = picker if kind == "decentralized" else None
+        self.now = 0.0
         self.partial_obs = partial_obs and kind == "decentralized"
         self.team_skills = frozenset().union(*(a.skills for a in self.agents.values())) - {"rearrange", "wait"}
         self.instruction = episode.instruction.lower()
@@ -259,6 +265,8 @@ class _Loop:
             open_tasks = [t for t in self.order if t not in ag.believed_done and t not in ag.dropped]
             if not open_tasks:
                 return False
+            if self.picker is not None:
+                return self._llm_pick(ag)
             for tid in open_tasks:
                 if all(p in ag.believed_done or p in ag.dropped for p in self.after[tid]):
                     return tid
@@ -270,6 +278,25 @@ class _Loop:
             ag.queue.pop(0)
             return head
         return None
+
+    def _llm_pick(self, ag: _Agent) -> str | bool | None:
+        """The agent's LLM chooses its next subtask; each choice is a planning cycle of its budget."""
+        assert self.picker is not None
+        if ag.picks >= self.episode.budget.max_actions_per_agent:
+            return False  # PARTNR: a planner stops at its replanning threshold
+        ag.picks += 1
+        view = PickView(
+            self.episode.instruction, ag.id, sorted(ag.skills),
+            [{"id": t.id, "description": t.description, "needs": sorted(t.requires), "after": list(t.after),
+              "believed_done": t.id in ag.believed_done or t.id in ag.dropped} for t in self.mission.tasks],
+            sorted(ag.known), self.now,
+        )
+        choice = self.picker(view)
+        if choice == "done":
+            return False
+        if choice == "wait" or choice not in self.actions:
+            return None
+        return choice
 
     def _task_ended(self, ag: _Agent, tid: str, ok: bool, skill: str, reason: str) -> None:
         if tid == EXPLORE:
@@ -438,6 +465,7 @@ class _Loop:
                     self._task_ended(ag, ag.task, True, call["skill"], "")
                     ag.task = None
             if ag.task is None:
+                self.now = t
                 if ag.used >= budget.max_actions_per_agent:
                     ag.stopped = True
                     continue
@@ -495,6 +523,8 @@ class _Loop:
         res = self.result
         if self.errors is not None:
             res.llm_decisions, res.decision_errors = self.errors.decisions, list(self.errors.errors)
+        if self.picker is not None:
+            res.llm_decisions = sum(a.picks for a in self.agents.values())  # real LLM decisions, not emulated
         res.makespan = t_last
         res.idle_s = sum(max(0.0, t_last - a.busy) for a in self.agents.values()) / max(1, len(self.agents))
         return res
@@ -528,12 +558,15 @@ class _Loop:
 
 def run_baseline(kind: str, mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]], episode: Episode,
                  *, seed: int = 0, scenario: Scenario | None = None, partial_obs: bool = True,
-                 errors: DecisionErrors | None = None) -> BaselineResult:
+                 errors: DecisionErrors | None = None,
+                 picker: Callable[[PickView], str] | None = None) -> BaselineResult:
     """`partial_obs` applies to `decentralized` only; `errors` draws its LLM decisions (the
-    decentralized agents' steps, the centralized allocations); None makes no decision errors."""
+    decentralized agents' steps, the centralized allocations); None makes no decision errors.
+    `picker` (decentralized only, e.g. `llm_picker.LLMPicker`) chooses each agent's next subtask
+    instead of the rule (first open subtask whose predecessors it believes done)."""
     if kind not in ("decentralized", "centralized", "base"):
         raise InputError(f"unknown baseline {kind!r}", field="method")
-    return _Loop(kind, mission, actions, episode, seed, scenario, partial_obs, errors).run()
+    return _Loop(kind, mission, actions, episode, seed, scenario, partial_obs, errors, picker).run()
 
 
 __all__ = ["BaselineResult", "run_baseline"]

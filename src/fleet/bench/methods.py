@@ -238,7 +238,15 @@ def run_method(name: str, episode: Episode, *, seed: int = 0, fe: FrontEnd | Non
                 from fleet.bench.baselines import run_baseline
 
                 errs = DecisionErrors(noise.decision_error, rng_for(seed, f"decisions:{name}:{episode.episode_id}"))
-                res = run_baseline(m.kind, mission, actions, episode, seed=seed, scenario=scenario, errors=errs)
+                picker = None
+                if m.kind == "decentralized" and frontend == "llm" and llm is not None:
+                    from fleet.bench.llm_picker import LLMPicker
+
+                    picker = LLMPicker(llm)  # PARTNR's decentralized agents: an LLM plans every step
+                res = run_baseline(m.kind, mission, actions, episode, seed=seed, scenario=scenario, errors=errs,
+                                   picker=picker)
+                if picker is not None:
+                    out.llm_calls += picker.calls
                 attempted = res.attempted
                 out.calls, out.failed_calls, out.replans = res.calls, res.failed_calls, res.replans
                 out.makespan, out.idle_s, out.explored = res.makespan, res.idle_s, res.explored

@@ -40,7 +40,8 @@ def run_job(job: Job) -> list[Outcome]:
     fe = front_end(job.episode, job.frontend, job.llm, job.noise, job.seed)
     outs = []
     for m in job.methods:
-        o = run_method(m, job.episode, seed=job.seed, fe=fe, noise=job.noise, scenario=job.scenario)
+        o = run_method(m, job.episode, seed=job.seed, fe=fe, noise=job.noise, scenario=job.scenario,
+                       frontend=job.frontend, llm=job.llm)  # with the LLM front-end, decentralized plans by LLM too
         o.trace = []  # not shipped between processes
         outs.append(o)
     return outs
