@@ -41,6 +41,7 @@ SETTINGS: dict[str, tuple[dict[str, Any], dict[str, Any]]] = {
     "no_lns_phase": ({}, {"lns": None}),
     "lns120": ({}, {"lns": 120}),
     "lns120_15": ({}, {"lns": 120, "lns_share": 0.15}),
+    "lns120_05": ({}, {"lns": 120, "lns_share": 0.05}),
     "interleave_plain": ({"interleave_search": True}, {"cuts": False, "hint": False}),
 }
 

@@ -193,6 +193,9 @@ class CpSatScheduler:
             if found is not None:
                 v.model.clear_hints()
                 add_hint(v, Schedule.of(mission.name, found))
+            if bound is not None and v.makespan is not None and scaled.makespan_weight > 0:
+                # The proven bound, told to the model: the LNS stops once a schedule meets it.
+                v.model.add(v.makespan >= math.ceil(bound / scaled.makespan_weight - 1e-9))
             solver = cp_model.CpSolver()
             configure(solver, params, clock.remaining - RESERVE)
             solver.parameters.use_lns_only = lns_only
