@@ -118,6 +118,7 @@ def build_graph(out: ParseOutput, team: Mission, scene: Scene | None) -> tuple[l
     per_robot: dict[str, dict[str, float]] = {}
     actions: dict[str, list[dict[str, Any]]] = {}
     where: dict[str, str] = {o.id: o.target for o in scene.objects} if scene else {}
+    inside = inside_at_start(scene)
     for i, op in enumerate(ops):
         tid = ids[i]
         skills = list(KIND_SKILLS[op.kind])
@@ -125,7 +126,7 @@ def build_graph(out: ParseOutput, team: Mission, scene: Scene | None) -> tuple[l
         location = op.target if op.target in locs else where.get(op.target or "")
         if location not in locs:
             location = None
-        calls = _calls(op, scene, where)
+        calls = _calls(op, scene, where, inside)
         if any(c["skill"] == "open" for c in calls) and op.kind == "move":
             skills += ["open", "close"]
         base = sum(SKILL_TIME_S[c["skill"]] for c in calls if c["skill"] != "navigate") if calls else sum(SKILL_TIME_S[s] for s in skills)
@@ -178,8 +179,17 @@ def _carry(scene: Scene | None, locs: dict[str, tuple[float, float]], a: str, b:
     return math.dist(locs[a], locs[b])
 
 
-def _calls(op: Op, scene: Scene | None, where: dict[str, str]) -> list[dict[str, Any]]:
-    """Skill calls (episode trace vocabulary) for one operation; `where` tracks object places."""
+def inside_at_start(scene: Scene | None) -> set[str]:
+    """Objects that start inside furniture (rather than on it)."""
+    return {o.id for o in scene.objects if o.relation == "within"} if scene else set()
+
+
+def _calls(op: Op, scene: Scene | None, where: dict[str, str], inside: set[str] | None = None) -> list[dict[str, Any]]:
+    """Skill calls (episode trace vocabulary) for one operation; `where` tracks object places and
+    `inside` the objects that are in (not on) their furniture by then: an object an earlier step
+    put into a closed cabinet is taken out again with the door opened."""
+    if inside is None:
+        inside = inside_at_start(scene)
     t = op.target
     if op.kind in ("inspect_visual", "inspect_thermal"):
         return [{"skill": "navigate", "args": {"target": t}}, {"skill": op.kind, "args": {"target": t}}]
@@ -190,7 +200,7 @@ def _calls(op: Op, scene: Scene | None, where: dict[str, str]) -> list[dict[str,
     if op.kind == "move" and op.obj:
         calls: list[dict[str, Any]] = [{"skill": "navigate", "args": {"target": op.obj}}]
         holder = scene.furniture_index.get(where.get(op.obj, ""))
-        if holder is not None and holder.openable and not holder.is_open and any(o.id == op.obj and o.relation == "within" for o in scene.objects):
+        if holder is not None and holder.openable and not holder.is_open and op.obj in inside:
             calls += [{"skill": "open", "args": {"target": holder.id}}, {"skill": "pick", "args": {"object": op.obj}},
                       {"skill": "close", "args": {"target": holder.id}}]
         else:
@@ -208,6 +218,10 @@ def _calls(op: Op, scene: Scene | None, where: dict[str, str]) -> list[dict[str,
         if opened:
             calls.append({"skill": "close", "args": {"target": t}})
         where[op.obj] = t or ""
+        if op.relation == "within":
+            inside.add(op.obj)
+        else:
+            inside.discard(op.obj)
         return calls
     if op.kind in ("clean", "fill") and op.obj:
         here = where.get(op.obj, "")
@@ -218,7 +232,7 @@ def _calls(op: Op, scene: Scene | None, where: dict[str, str]) -> list[dict[str,
         if not taps or room is None:
             return [{"skill": "navigate", "args": {"target": op.obj}}, {"skill": op.kind, "args": {"object" if op.kind == "fill" else "target": op.obj}}]
         tap = min(taps, key=lambda f: (scene.room_path_length(room, f.room), f.id))
-        rel = next((o.relation for o in scene.objects if o.id == op.obj), "on")
+        rel = "within" if op.obj in inside else "on"
         back: dict[str, Any] = {"object": op.obj, "relation": "within" if rel == "within" else "on", "target": here}
         # an object kept in a closed cabinet is taken out (and put back) with the door opened
         holder = scene.furniture_index.get(here)

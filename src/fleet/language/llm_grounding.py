@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from fleet.language.assemble import KIND_SKILLS, _calls
+from fleet.language.assemble import KIND_SKILLS, _calls, inside_at_start
 from fleet.language.offline.parser import Op, Parser
 from fleet.language.skills import canonical
 from fleet.model import Mission
@@ -36,6 +36,7 @@ def ground_actions(tasks: list[dict[str, Any]], team: Mission, world: Scene,
     """task id -> skill calls, for the tasks whose description grounds in the world."""
     parser = Parser(team, world)
     where = {o.id: o.target for o in world.objects}
+    inside = inside_at_start(world)
     out: dict[str, list[dict[str, Any]]] = {}
     for t in _order(tasks):
         skills = {canonical(c) for c in t["capabilities"]}
@@ -56,7 +57,7 @@ def ground_actions(tasks: list[dict[str, Any]], team: Mission, world: Scene,
         fitting = [op for op in ops if set(KIND_SKILLS[op.kind]) <= skills | {"navigate"} and op.kind != "report"]
         calls: list[dict[str, Any]] = []
         for op in fitting:
-            calls += _calls(op, world, where)
+            calls += _calls(op, world, where, inside)
         if calls and any(c["skill"] in OBJECT_SKILLS | {"inspect_visual", "inspect_thermal"} for c in calls):
             out[t["id"]] = calls
         elif skills & OBJECT_SKILLS:
