@@ -628,8 +628,10 @@ class Parser:
             if re.search(r"\b(?:can|should|may|will)\s+(?:stay|remain)\b|\bas (?:they|it) (?:are|is)\b", low) or first in ("leave", "keep"):
                 self.warnings.append(f"no-op kept as is: {orig!r}")
                 return
-            m = re.match(r"^(?:i|we)\s+(?:want|need|would like|'d like|wish)\s+(?!to\b)(.+)$", low)
-            if m and _PREP.search(m.group(1)) and self._objects(_PREP.split(_relative_source(m.group(1)))[0], None):
+            m = re.match(r"^(?:i|we)(?:\s+(?:want|need|would like|wish)|\s*'d like)\s+(?!to\b)(.+)$", low)
+            wished = _PREP.split(_relative_source(m.group(1)))[0] if m and _PREP.search(m.group(1)) else ""
+            # (a list of objects is judged by its first item: "two phones and all of the cushions")
+            if m and wished and (self._objects(wished, None) or self._objects(re.split(r"\s*(?:,|\band\b)\s*", wished)[0], None)):
                 # "I want the kettle in a chest of drawers": a wish for where an object ends up
                 return self._move(m.group(1), orig, clause_verb="put")
             if FRAMING.match(low) or re.match(r"^(?:i|we)\s+(?:want|need|would like)\b", low) or not self._names_anything(low):
