@@ -12,7 +12,7 @@ from collections.abc import Callable
 
 from fleet.model.mission import Mission, Task
 from fleet.schedulers.base import Clock, SolveParams
-from fleet.schedulers.cpsat.bounds import min_team_duration
+from fleet.schedulers.bounds import earliest_finish, min_team_duration, ready_time
 
 #: family -> how to remove it from (mission, params)
 Relaxation = Callable[[Mission, SolveParams], tuple[Mission, SolveParams]]
@@ -32,32 +32,28 @@ RELAXATIONS: dict[str, Relaxation] = {
 
 
 def static_reason(mission: Mission, params: SolveParams) -> str:
-    finish: dict[str, float] = {}
+    """A window too short for its task, or a deadline the predecessors make unreachable (the
+    first such task in topological order); "" when neither."""
+    finish = earliest_finish(mission, params)
     for tid in mission.topological_order:
         task = mission.task(tid)
-        frozen = params.frozen.get(tid)
-        if frozen:
-            finish[tid] = max(a.end for a in frozen)
+        if params.frozen.get(tid) or task.window is None:
             continue
         d = min_team_duration(mission, tid)
-        ready = max([params.release_time, *(finish[p] for p in task.after)])
-        lo = ready
-        if task.window is not None:
-            lo = max(lo, task.window[0])
-            if task.window[0] + d > task.window[1] + 1e-9:
-                return (
-                    f"window: task {tid!r} needs {d:g} s but its window [{task.window[0]:g}, {task.window[1]:g}] "
-                    f"is shorter"
-                )
-            if lo + d > task.window[1] + 1e-9:
-                chain = [p for p in task.after if finish[p] == ready]
-                why = f"its predecessors end at {ready:g} at the earliest ({chain[0]!r})" if chain else (
-                    f"nothing may start before {ready:g}")
-                return (
-                    f"window vs precedence: task {tid!r} cannot end by its deadline {task.window[1]:g}: {why}, "
-                    f"and it takes {d:g} s"
-                )
-        finish[tid] = lo + d
+        if task.window[0] + d > task.window[1] + 1e-9:
+            return (
+                f"window: task {tid!r} needs {d:g} s but its window [{task.window[0]:g}, {task.window[1]:g}] "
+                f"is shorter"
+            )
+        if finish[tid] > task.window[1] + 1e-9:
+            ready = ready_time(mission, params, tid, finish)
+            chain = [p for p in task.after if finish[p] == ready]
+            why = f"its predecessors end at {ready:g} at the earliest ({chain[0]!r})" if chain else (
+                f"nothing may start before {ready:g}")
+            return (
+                f"window vs precedence: task {tid!r} cannot end by its deadline {task.window[1]:g}: {why}, "
+                f"and it takes {d:g} s"
+            )
     return ""
 
 

@@ -13,7 +13,7 @@ from fleet.model.objective import evaluate
 from fleet.model.schedule import Assignment, Progress, Result, Schedule, Status
 from fleet.schedulers.auction import auction_schedule
 from fleet.schedulers.base import Clock, SolveParams, finish, notify
-from fleet.schedulers.cpsat.bounds import static_bound
+from fleet.schedulers.bounds import static_bound
 from fleet.schedulers.cpsat.diagnose import diagnose
 from fleet.schedulers.cpsat.dispatch import applies, dispatch
 from fleet.schedulers.cpsat.grid import Grid, make_grid

@@ -16,6 +16,7 @@ from fleet.model.mission import Mission
 from fleet.model.objective import evaluate
 from fleet.model.schedule import Progress, Result, Schedule, Status
 from fleet.schedulers.base import Clock, SolveParams, finish, notify
+from fleet.schedulers.bounds import earliest_finish
 from fleet.schedulers.greedy import list_schedule
 from fleet.schedulers.milp.formulation import (
     TRAVEL_VARIANTS,
@@ -174,33 +175,15 @@ def _makespan_estimate(mission: Mission, objective: float) -> float:
 
 def critical_path_bound(mission: Mission, params: SolveParams) -> float:
     """Longest precedence chain with each task's shortest duration, from its earliest start."""
-    end: dict[str, float] = {}
-    for tid in mission.topological_order:
-        t = mission.task(tid)
-        if tid in params.frozen:
-            end[tid] = max(a.end for a in params.frozen[tid])
-            continue
-        s = params.release_time
-        if t.window is not None:
-            s = max(s, t.window[0])
-        for p in t.after:
-            s = max(s, end[p])
-        end[tid] = s + min(mission.duration(tid, r) for r in mission.eligible_robots(tid))
-    return max(end.values(), default=0.0)
+    return max(earliest_finish(mission, params).values(), default=0.0)
 
 
 def _infeasible_hint(mission: Mission, params: SolveParams) -> str:
     """Which constraint family makes the model infeasible, where a cheap check can tell."""
-    end: dict[str, float] = {}
+    end = earliest_finish(mission, params)
     for tid in mission.topological_order:
         t = mission.task(tid)
-        if tid in params.frozen:
-            end[tid] = max(a.end for a in params.frozen[tid])
-            continue
-        s = params.release_time if t.window is None else max(params.release_time, t.window[0])
-        s = max([s, *(end[p] for p in t.after)])
-        end[tid] = s + min(mission.duration(tid, r) for r in mission.eligible_robots(tid))
-        if t.window is not None and end[tid] > t.window[1] + 1e-9:
+        if tid not in params.frozen and t.window is not None and end[tid] > t.window[1] + 1e-9:
             chain = " after its predecessors" if t.after else ""
             return f"time windows: task {tid!r} cannot end by {t.window[1]:g} even alone{chain} (earliest end {end[tid]:g})"
     families = []
