@@ -33,10 +33,8 @@ def _progress(p: Progress) -> None:
     err.print(f"[dim]{p.time_s:7.3f} s  {p.solver:>8}  makespan {p.makespan:.2f}  objective {p.objective:.3f}[/dim]")
 
 
-def _schedule_option(path: Path | None, flag: str) -> Schedule | None:
-    if path is None:
-        return None
-    return load_result(path).schedule
+def _schedule_option(path: Path | None) -> Schedule | None:
+    return None if path is None else load_result(path).schedule
 
 
 @app.command()
@@ -58,8 +56,8 @@ def solve(
 ) -> None:
     """Schedule a mission file (or an imported FJSP instance)."""
     m = read_problem(mission, format)
-    initial = _schedule_option(hint, "--hint")
-    kept = _schedule_option(frozen, "--frozen")
+    initial = _schedule_option(hint)
+    kept = _schedule_option(frozen)
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)  # before solving: an unusable --out fails fast
     callbacks = [] if (quiet or json_out) else [_progress]

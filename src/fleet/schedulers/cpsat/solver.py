@@ -108,9 +108,9 @@ class CpSatScheduler:
         if not is_large(mission):
             # The auction is as cheap as greedy on small missions and often better: start from the better.
             bid, _ = auction_schedule(mission, params)
-            if bid and penalised(mission, params, Schedule.of(mission.name, bid)) < greedy_obj - 1e-9:
-                greedy, start_name = bid, "auction"
-                greedy_obj = penalised(mission, params, Schedule.of(mission.name, bid))
+            bid_obj = penalised(mission, params, Schedule.of(mission.name, bid)) if bid else math.inf
+            if bid_obj < greedy_obj - 1e-9:
+                greedy, greedy_obj, start_name = bid, bid_obj, "auction"
         reported = greedy_obj if warm is not None else math.inf
         first_history: list[Progress] = []
         if greedy is not None and greedy_obj < reported - 1e-9:
@@ -166,14 +166,9 @@ class CpSatScheduler:
                 add_hint(v, Schedule.of(mission.name, cb.assignments))
         solver = cp_model.CpSolver()
         configure(solver, params, clock.remaining - RESERVE)
-        shop = (
-            SHOP_MIN_TASKS is not None and len(mission.tasks) >= SHOP_MIN_TASKS
-            and scaled.pure_makespan and grid.exact and applies(mission, params)
-        )
-        lns_phase = (
-            not shop and LNS_MIN_TASKS is not None and len(mission.tasks) >= LNS_MIN_TASKS
-            and scaled.pure_makespan and grid.exact and applies(mission, params)
-        )
+        job_shop = scaled.pure_makespan and grid.exact and applies(mission, params)
+        shop = job_shop and SHOP_MIN_TASKS is not None and len(mission.tasks) >= SHOP_MIN_TASKS
+        lns_phase = job_shop and not shop and LNS_MIN_TASKS is not None and len(mission.tasks) >= LNS_MIN_TASKS
         if shop:
             # First a full search (it proves the easy instances), then our own LNS on both threads.
             configure(solver, params, SHOP_FIRST_SHARE * (clock.remaining - RESERVE))
