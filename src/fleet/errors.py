@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from fleet.text import one_line
+
 
 class FleetError(Exception):
     """Base of every error fleet raises on purpose. Messages name the file, field and id."""
@@ -19,7 +21,7 @@ class FleetError(Exception):
             prefix += f"{source}: "
         if field:
             prefix += f"{field}: "
-        super().__init__(prefix + message)
+        super().__init__(one_line(prefix + message))
 
     def details(self) -> dict[str, Any]:
         """Structured detail an API returns beside the message (none by default)."""

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import json
 
-import pytest
-
 from fleet.language import build_mission
 from fleet.language.partnr_world import partnr_scene, partnr_team
 from tests.language.houses import PARTNR, graph
@@ -16,7 +14,6 @@ def _entry(name: str, episode: str) -> dict:
     return next(e for e in json.loads((PARTNR / name).read_text()) if str(e["episode_id"]) == episode)
 
 
-@pytest.mark.skipif(not PARTNR.exists(), reason="PARTNR development set not present")
 def test_partnr_rearrange_other_table() -> None:
     e = _entry("300_rearrange_train_template.json", "252")  # vase and plant to the other living room table
     w = partnr_scene(e)
@@ -32,7 +29,6 @@ def test_partnr_rearrange_other_table() -> None:
         assert w.furniture_index[loc].room == "living_room_0" or w.room_index[w.furniture_index[loc].room].cls == "living_room"
 
 
-@pytest.mark.skipif(not PARTNR.exists(), reason="PARTNR development set not present")
 def test_partnr_object_states_kettle() -> None:
     e = _entry("30_train_object_states.json", "5")
     w = partnr_scene(e)
@@ -47,7 +43,6 @@ def test_partnr_object_states_kettle() -> None:
     assert p.mission.eligible_robots("fill_kettle_0") == ("agent_1",)
 
 
-@pytest.mark.skipif(not PARTNR.exists(), reason="PARTNR development set not present")
 def test_partnr_temporal_elided_verbs() -> None:
     e = next(x for x in json.loads((PARTNR / "300_temporal_train_template.json").read_text())
              if x["instruction"].startswith("First, move the electronic cable, then the android figure"))

@@ -17,7 +17,7 @@ import typer
 
 from fleet.cli import app
 from fleet.cli.output import emit_json, out, print_result
-from fleet.cli.plan import fitness_table, graph_table, show_refusal, verified_label, write_plan_artifacts
+from fleet.cli.plan import print_plan_tables, show_refusal, verified_label, write_plan_artifacts
 from fleet.cli.run import print_summary, write_artifacts
 from fleet.errors import InputError
 from fleet.examples import example_path
@@ -77,8 +77,7 @@ def demo(
         emit_json({"schedule": result.to_dict(), "run": summary.to_dict(), "artifacts": str(out_dir)})
         return
     out.print(f"[bold]instruction[/bold]: {DEMO_INSTRUCTION}")
-    out.print(graph_table(parsed))
-    out.print(fitness_table(parsed))
+    print_plan_tables(parsed)
     print_result(result)
     out.print(verified_label(parsed, result.feasible and verify(mission, result).ok), markup=False, highlight=False)
     if transport is None:
