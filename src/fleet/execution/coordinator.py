@@ -93,6 +93,12 @@ class Coordinator:
         self.moving: dict[str, str] = {}  # robot -> location it is driving to ahead of its next task
         self.res_used: dict[str, int] = dict.fromkeys(self.mission.resources, 0)
         self.res_wait: dict[str, set[str]] = {}
+        self.place_wait: set[str] = set()  # robots holding back from a taken single-server place
+        uses_at: dict[str, set[str | None]] = {}
+        for t in self.mission.tasks:
+            for u in t.uses:
+                uses_at.setdefault(u, set()).add(t.location)
+        self.place_of = {u: next(iter(locs)) for u, locs in uses_at.items() if len(locs) == 1 and None not in locs}
         self.waiting_preds: dict[str, int] = {}
         self.triggers: list[tuple[str, str]] = []
         self.reported: dict[str, float] = {}  # task -> delay seconds reported while it ran
@@ -343,15 +349,23 @@ class Coordinator:
         w = self.world
         task = w.mission.task(tid)
         rs = w.robots[rid]
-        if task.location is not None and rs.location != task.location:
-            self.drive(rid, tid, task.location)
+        start = self.start_place(tid)
+        if start is not None and rs.location != start:
+            if start == task.location and self.place_taken(rid, task):
+                return  # woken when the place's resource is released or a robot moves or comes back
+            self.make_room(rid, start)
+            self.drive(rid, tid, start)
             return
+        if start is not None:
+            if self.yield_place(rid, start):
+                return
+            self.make_room(rid, start)  # it is here for a task: robots with nothing more to do here leave
         ts = w.tasks[tid]
         if ts.state != "released":
             return
         team = ts.planned[0] if ts.planned else (rid,)
         for r in team:
-            if not self.idle(r) or self.head(r) != tid or (task.location is not None and w.robots[r].location != task.location):
+            if not self.idle(r) or self.head(r) != tid or (start is not None and w.robots[r].location != start):
                 return
         for u in task.uses:
             if self.res_used[u] >= w.mission.resources[u]:
@@ -359,8 +373,81 @@ class Coordinator:
                 return
         self.start_task(tid, tuple(team))
 
+    def start_place(self, tid: str) -> str | None:
+        """Where a task begins: its location, or, when its calls begin with a drive elsewhere (pick
+        at A, place at the task's location B), the place of that drive's target."""
+        w = self.world
+        task = w.mission.task(tid)
+        calls = self.actions.get(tid) or ()
+        if not calls or calls[0].get("skill") != "navigate":
+            return task.location
+        target = calls[0].get("args", {}).get("target")
+        hh = w.household
+        if hh is not None and isinstance(target, str) and target in hh.placement and hh.placement[target].relation == "held":
+            return task.location  # in someone's hands: nowhere to go ahead to
+        place = hh.place_of(target) if hh is not None and isinstance(target, str) else target
+        return place if place in w.mission.location_ids else task.location
+
+    def place_taken(self, rid: str, task: Any) -> bool:
+        """A single-server place (a resource that only tasks at one location use) is taken while
+        as many other robots as it has units work at it, drive to it, or stand at it about to start
+        a task there: a robot then waits where it is rather than crowd the place. A robot that is
+        offline there does not hold it (its outage may never end)."""
+        w = self.world
+        loc = task.location
+        for u in task.uses:
+            if self.place_of.get(u) != loc:
+                continue
+            there = 0
+            for r, rs in w.robots.items():
+                if r == rid:
+                    continue
+                if r in self.moving:
+                    there += self.moving[r] == loc
+                elif r in self.robot_exec:
+                    there += w.mission.task(self.robot_exec[r]).location == loc
+                elif rs.online and rs.location == loc:
+                    nxt = self.head(r)
+                    there += nxt is not None and w.mission.task(nxt).location == loc
+            if max(there, self.res_used[u]) >= w.mission.resources[u]:
+                self.res_wait.setdefault(u, set()).add(rid)
+                self.place_wait.add(rid)
+                return True
+        return False
+
+    def yield_place(self, rid: str, loc: str) -> bool:
+        """A robot standing at a single-server place that another robot works at (it came back
+        online there) waits at its start instead, and comes back when the place is free."""
+        w = self.world
+        if loc not in self.place_of.values() or w.robots[rid].location != loc:
+            return False
+        busy = any(r != rid and w.mission.task(t).location == loc for r, t in self.robot_exec.items())
+        home = w.mission.robot(rid).start
+        if not busy or home is None or home == loc or home not in w.mission.location_ids or home in self.place_of.values():
+            return False
+        self.drive(rid, self.head(rid), home)
+        return True
+
+    def make_room(self, rid: str, loc: str) -> None:
+        """Robots parked at a single-server place with nothing more to do there drive back to
+        their start when another robot heads for the place or is there for a task, so it is not
+        crowded."""
+        w = self.world
+        if loc not in self.place_of.values():
+            return
+        for r, rs in w.robots.items():
+            if r == rid or not self.idle(r) or rs.location != loc:
+                continue
+            nxt = self.head(r)
+            home = w.mission.robot(r).start
+            if (nxt is None or w.mission.task(nxt).location is None) and home is not None and home != loc \
+                    and home in w.mission.location_ids and home not in self.place_of.values():
+                self.drive(r, nxt, home)
+
     def drive(self, rid: str, tid: str | None, target: str) -> None:
         w = self.world
+        self.dirty.update(self.place_wait)  # a robot leaving may free a place another one waits for
+        self.place_wait.clear()
         robot = w.mission.robot(rid)
         call = SkillCall("navigate", {"target": target})
         nominal = nominal_duration(call, robot, w)
@@ -389,7 +476,9 @@ class Coordinator:
             self.emit("task_started", robot=team[0], task=tid, data={"robots": list(team), "attempt": w.tasks[tid].attempts + 1,
                                                                     **plan.to_dict()})
         # The robot is already there: the leading drive is a no-op.
-        calls = [c for i, c in enumerate(calls) if not (i == 0 and c.skill == "navigate" and c.args.get("target") == task.location)]
+        start = self.start_place(tid)
+        calls = [c for i, c in enumerate(calls) if not (i == 0 and c.skill == "navigate" and c.args.get("target") in (task.location, start)
+                                                         and w.robots[team[0]].location == start)]
         ex = Execution(tid, team, calls)
         self.execs[tid] = ex
         for r in team:
@@ -418,6 +507,8 @@ class Coordinator:
                                 "end": round(self.sim.now + nominal, 6)}
         if target is not None and target in w.mission.location_ids:
             data["from_xy"], data["to_xy"] = w.robots[ex.lead].position(self.sim.now), w.xy_of(target)
+            self.dirty.update(self.place_wait)
+            self.place_wait.clear()
         self.emit("skill_started", robot=ex.lead, task=ex.task, data=data)
         work = Work(ex.task, call.skill, target, None, nominal, fallible=call.skill != "navigate")
         self.command(lambda: self._start_skill(ex.lead, work))

@@ -81,17 +81,20 @@ def build_residual(
     online_ids = set(online)
     running = dict(running)
     busy = {r for members, _ in running.values() for r in members}
+    impossible: dict[str, str] = {}
     for tid in mission.topological_order:  # one pinned task per idle robot, its predecessors done
         rid = (pinned or {}).get(tid)
-        if rid is not None and rid not in busy and tid not in running and states.get(tid) in ("pending", "released") \
-                and rid in online_ids and mission.is_eligible(rid, tid) and mission.task(tid).team_size == 1 \
+        if rid is None or tid in running or states.get(tid) not in ("pending", "released"):
+            continue
+        if rid not in online_ids:  # its object is in an offline robot's hands: it waits for that robot
+            impossible[tid] = f"no capable robot online (the object is held by {rid}, offline)"
+        elif rid not in busy and mission.is_eligible(rid, tid) and mission.task(tid).team_size == 1 \
                 and all(states.get(p) == "done" for p in mission.task(tid).after):
             running[tid] = ((rid,), now + mission.duration(tid, rid))
             busy.add(rid)
-    impossible: dict[str, str] = {}
     unfinished = [tid for tid in mission.topological_order if states[tid] in ("pending", "released", "running")]
     for tid in unfinished:
-        if tid in running:
+        if tid in running or tid in impossible:
             continue
         task = mission.task(tid)
         bad = [p for p in task.after if p in impossible or states[p] in ("failed", "impossible")]
