@@ -9,7 +9,7 @@ from typing import Any
 from fleet.language import LLMConfig, Parsed, build_mission
 from fleet.model import Mission, Result
 from fleet.model.scene import Scene
-from fleet.schedulers import solve
+from fleet.schedulers import solve, solver_name
 
 
 @dataclass(frozen=True)
@@ -39,4 +39,4 @@ def plan(
     """Language front-end then scheduler: the parsed mission and its schedule. A partial reading is
     refused (`fleet.language.PartialReading`) unless `allow_partial`."""
     parsed = build_mission(instruction, team, world, frontend=frontend, llm=llm, allow_partial=allow_partial)
-    return Plan(parsed, solve(parsed.mission, solver=solver, time_limit=time_limit, **solve_options))
+    return Plan(parsed, solve(parsed.mission, solver=solver_name(solver), time_limit=time_limit, **solve_options))

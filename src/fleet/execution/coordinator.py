@@ -45,6 +45,7 @@ from fleet.model.schedule import Schedule
 from fleet.robots.base import Work
 from fleet.robots.inprocess import InProcessRobots
 from fleet.schedulers import solve
+from fleet.schedulers import solver_name as checked_solver
 from fleet.verify import verify
 
 __all__ = ["Coordinator", "EventHook", "Execution", "LogMismatch"]
@@ -254,7 +255,7 @@ class Coordinator:
         if self.schedule is not None:
             assignments, solver_name, message = list(self.schedule.assignments), "given", "schedule given with the mission"
         else:
-            result = solve(self.mission, solver=self.solver, time_limit=self.time_limit, seed=self.seed)
+            result = solve(self.mission, solver=checked_solver(self.solver), time_limit=self.time_limit, seed=self.seed)
             if not result.feasible:
                 result = solve(self.mission, solver="greedy", time_limit=self.time_limit, seed=self.seed)
             if not result.feasible:

@@ -34,7 +34,7 @@ from fleet.execution.skills import SkillCall
 from fleet.model.mission import FrozenDict, Mission, Task
 from fleet.model.objective import evaluate
 from fleet.model.schedule import Assignment, Result, Schedule
-from fleet.schedulers import solve
+from fleet.schedulers import solve, solver_name
 from fleet.verify import verify
 
 MIN_DURATION = 1e-3  # a running task about to end still needs a positive duration in the model
@@ -400,7 +400,7 @@ def _solve(m: Mission, res: Residual, *, solver: str, time_limit: float, seed: i
            hint: bool) -> Result | str:
     """A solve of the residual, or the reason it could not run."""
     try:
-        return solve(m, solver=solver, time_limit=time_limit, seed=seed, initial_schedule=res.initial if hint else None,
+        return solve(m, solver=solver_name(solver), time_limit=time_limit, seed=seed, initial_schedule=res.initial if hint else None,
                      frozen=res.frozen, stability=stability, strict_hint=False)  # the plan re-based to now: an order
     except FleetError as exc:
         return str(exc)

@@ -12,20 +12,26 @@ predecessors and successors allow; a local optimum is kicked with a few random m
 solution, until the budget or the patience runs out.
 
 Frozen work is laid down first and never moved; with a hint (`initial_schedule`) the stability
-term counts every task moved to another robot, as CP-SAT's objective does. Missions with team
-tasks outside the frozen work are left to CP-SAT.
+term counts every task moved to another robot, as CP-SAT's objective does. A team task keeps a
+crew (its members start together and the task lasts as long as its slowest member, as in
+`fleet.verify`); its moves change its place in the order or swap one member for another
+eligible robot.
 """
 
 from __future__ import annotations
 
+import bisect
 import random
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from fleet.model.mission import Mission
 from fleet.model.schedule import Assignment, Schedule
 from fleet.schedulers.base import SolveParams, penalised
+from fleet.schedulers.tables import tables
 from fleet.schedulers.timeline import ResourceTimeline, lay_down
 
 INF = float("inf")
@@ -39,12 +45,25 @@ SPOTS = 3
 CHECKPOINT = 16
 #: random moves per kick
 KICK_MOVES = 3
+#: from this many tasks on, a descent moves tasks of the robots that finish last, to the
+#: TARGETS robots that finish first (and along their own route), at the cheapest detour: a move
+#: costs a decode of the order's tail, and the full neighbourhood has millions of them
+LARGE = 400
+TARGETS = 6
+#: robots that finish last whose tasks a large descent tries before giving up
+CRITICAL = 4
+
+
+#: above this many places the distance matrix is not worth its memory (size limits: sizes.py)
+MAX_PLACES = 6000
 
 
 def applies(mission: Mission, params: SolveParams) -> bool:
-    """Some task to move, and every task that is not frozen done by one robot."""
+    """Some task to move, a team for every team task, and a distance matrix that fits."""
     free = [t for t in mission.tasks if t.id not in params.frozen]
-    return bool(free) and all(t.team_size == 1 for t in free)
+    if not free or len(mission.locations) > MAX_PLACES:
+        return False
+    return all(t.team_size <= len(mission.eligible_robots(t.id)) for t in free if t.team_size > 1)
 
 
 @dataclass
@@ -60,7 +79,11 @@ class _Data:
     dur: list[dict[int, float]]
     cost: list[dict[int, float]]
     loc: list[int]  # location index, -1 when the task has none
-    travel: list[list[list[float]]]  # robot -> origin (index, last = unknown) -> target
+    # Travel from origin (place index; the last row is "unknown": 0) to target is
+    # dist[origin][target] / speed[robot], as Mission.travel_time computes it (a table: speed 1).
+    dist: list[list[float]]
+    speed: list[float]
+    size: list[int]  # team size per task
     uses: list[list[int]]
     capacity: list[int]
     lo: list[float]
@@ -77,11 +100,37 @@ class _Data:
     span0: float
     cost0: float
     busy0: list[list[tuple[float, float]]]
-    # The stability term: the robot each task had in params.initial_schedule (-1: none).
-    was: list[int]
+    # The stability term: the robots each task had in params.initial_schedule (empty: none); a
+    # task counts as moved when one of them no longer does it.
+    was: list[frozenset[int]]
     always_moved: int
     stability: float
     frozen: list[Assignment]
+    # Crews of team tasks: robot[t] >= len(robots) stands for crews[robot[t] - len(robots)].
+    crews: list[tuple[int, ...]] = field(default_factory=list)
+    crew_code: dict[tuple[int, ...], int] = field(default_factory=dict)
+
+    def code(self, crew: tuple[int, ...]) -> int:
+        """The robot[] entry of a crew (its members sorted)."""
+        crew = tuple(sorted(crew))
+        got = self.crew_code.get(crew)
+        if got is None:
+            got = self.crew_code[crew] = len(self.robots) + len(self.crews)
+            self.crews.append(crew)
+        return got
+
+    def members(self, r: int) -> tuple[int, ...]:
+        return (r,) if r < len(self.robots) else self.crews[r - len(self.robots)]
+
+
+def _distances(mission: Mission, places: list[str]) -> list[list[float]]:
+    """Place-to-place distances (and a last row of zeros for "unknown"), vectorised: numpy's hypot
+    may differ from Mission.distance's math.hypot in the last bit, far inside verify's 1e-5 s."""
+    xy = np.array([mission.locations[p] for p in places], dtype=float).reshape(-1, 2)
+    d = np.hypot(xy[None, :, 0] - xy[:, None, 0], xy[None, :, 1] - xy[:, None, 1])
+    rows: list[list[float]] = d.tolist()
+    rows.append([0.0] * len(places))
+    return rows
 
 
 def _data(mission: Mission, params: SolveParams) -> _Data:
@@ -94,12 +143,12 @@ def _data(mission: Mission, params: SolveParams) -> _Data:
     pindex = {p: i for i, p in enumerate(places)}
     origins: list[str | None] = [*places, None]
     if mission.travel is None:
-        # Coordinates: one distance matrix, divided by each robot's speed as Mission.travel_time does.
-        dist = [[0.0 if o is None or o == t else mission.distance(o, t) for t in places] for o in origins]
-        travel = [[[x / r.speed for x in row] for row in dist] for r in mission.robots]
-    else:
-        table = [[mission.travel_time(robots[0], o, t) for t in places] for o in origins]
-        travel = [table] * len(robots)  # a table does not depend on the robot
+        dist = _distances(mission, places)
+        speed = [r.speed for r in mission.robots]
+    else:  # a table does not depend on the robot
+        dist = [[mission.travel_time(robots[0], o, t) for t in places] for o in origins]
+        speed = [1.0] * len(robots)
+    tab = tables(mission)
     resources = list(mission.resources)
     res_index = {r: i for i, r in enumerate(resources)}
     tasks = [mission.task(t) for t in ids]
@@ -108,14 +157,14 @@ def _data(mission: Mission, params: SolveParams) -> _Data:
     frozen, frozen_end = laid.assignments, laid.end
     worked = {a.robot for a in frozen}
     here0 = [len(places) if (h := laid.here[r]) is None else pindex[h] for r in robots]
-    was = [-1] * len(ids)
-    always_moved = 0  # hinted with a team (or an unknown robot): moved whichever one robot does it
+    was: list[frozenset[int]] = [frozenset()] * len(ids)
+    always_moved = 0  # hinted with an unknown robot: moved whoever does it
     if params.stability > 0 and params.initial_schedule is not None:
         before = params.initial_schedule.by_task()
         for i, tid in enumerate(ids):
             had = {a.robot for a in before.get(tid, [])}
-            if len(had) == 1 and next(iter(had)) in rindex:
-                was[i] = rindex[next(iter(had))]
+            if had and had <= set(rindex):
+                was[i] = frozenset(rindex[r] for r in had)
             elif had:
                 always_moved += 1
     return _Data(
@@ -124,11 +173,13 @@ def _data(mission: Mission, params: SolveParams) -> _Data:
         places=places,
         preds=[[index[p] for p in t.after if p in index] for t in tasks],
         succs=[[index[s] for s in mission.successors[t.id] if s in index] for t in tasks],
-        eligible=[[rindex[r] for r in mission.eligible_robots(t.id)] for t in tasks],
-        dur=[{rindex[r]: mission.duration(t.id, r) for r in mission.eligible_robots(t.id)} for t in tasks],
-        cost=[{rindex[r]: mission.cost(r, t.id) for r in mission.eligible_robots(t.id)} for t in tasks],
+        eligible=[[rindex[r] for r in tab.eligible[t.id]] for t in tasks],
+        dur=[{rindex[r]: d for r, d in tab.durations[t.id].items()} for t in tasks],
+        cost=[{rindex[r]: mission.cost(r, t.id) for r in tab.eligible[t.id]} for t in tasks],
         loc=[pindex[t.location] if t.location is not None else -1 for t in tasks],
-        travel=travel,
+        dist=dist,
+        speed=speed,
+        size=[t.team_size for t in tasks],
         uses=[[res_index[u] for u in t.uses] for t in tasks],
         capacity=[mission.resources[r] for r in resources],
         lo=[
@@ -154,29 +205,38 @@ def _data(mission: Mission, params: SolveParams) -> _Data:
 
 @dataclass
 class _State:
-    """Everything a decode carries from one task to the next: a checkpoint to resume from."""
+    """What a decode carries from one task to the next, but the task times: a checkpoint."""
 
     free: list[float]
     used: list[bool]
     here: list[int]
-    end: list[float]
-    start: list[float]
     busy: list[list[tuple[float, float]]]
     cost: float
     span: float
+
+
+@dataclass
+class _Checkpoints:
+    """The state before every CHECKPOINT-th position of one decode, and its task times: a decode
+    of an order with the same first k tasks and robots resumes from the checkpoint before k, the
+    times of those tasks being the same."""
+
+    states: list[_State] = field(default_factory=list)
+    end: list[float] = field(default_factory=list)
+    start: list[float] = field(default_factory=list)
 
 
 def _decode(
     d: _Data,
     order: Sequence[int],
     robot: Sequence[int],
-    resume: tuple[int, _State] | None = None,
-    keep: list[_State] | None = None,
+    resume: tuple[int, _Checkpoints] | None = None,
+    keep: _Checkpoints | None = None,
 ) -> tuple[float, list[float]] | None:
     """Objective (eq. 1 plus stability) and start times, or None when a deadline is missed.
 
-    `resume` = (k, state before position k of an order with the same first k tasks and robots)
-    skips that prefix; `keep` collects the state before every CHECKPOINT-th position."""
+    `resume` = (k, checkpoints of an order with the same first k tasks and robots) skips that
+    prefix; `keep` collects the checkpoints of this decode."""
     if resume is None:
         k = 0
         free, used, here = list(d.free0), list(d.used0), list(d.here0)
@@ -184,54 +244,89 @@ def _decode(
         busy = d.busy0
         cost, span = d.cost0, d.span0
     else:
-        k, st = resume
-        free, used, here, end, start = list(st.free), list(st.used), list(st.here), list(st.end), list(st.start)
+        first, cp = resume
+        st = cp.states[first // CHECKPOINT]
+        k = first // CHECKPOINT * CHECKPOINT
+        free, used, here, end, start = list(st.free), list(st.used), list(st.here), list(cp.end), list(cp.start)
         busy = st.busy
         cost, span = st.cost, st.span
     timelines = [ResourceTimeline(c, sorted(b)) for c, b in zip(d.capacity, busy, strict=True)]
+    n_robots = len(d.robots)
+    dist, speed, crews = d.dist, d.speed, d.crews
+    lo, preds, loc, dur, uses, hi, costs = d.lo, d.preds, d.loc, d.dur, d.uses, d.hi, d.cost
+    copied: list[list[tuple[float, float]]] = [list(tl.intervals) for tl in timelines] if keep is not None else []
+    touched: set[int] = set()  # resources used since the last checkpoint: the others share its copy
     for pos in range(k, len(order)):
-        if keep is not None and pos % CHECKPOINT == 0:
-            keep.append(_State(list(free), list(used), list(here), list(end), list(start),
-                               [list(tl.intervals) for tl in timelines], cost, span))
+        if keep is not None and not pos % CHECKPOINT:
+            for u in touched:
+                copied[u] = list(timelines[u].intervals)
+            touched.clear()
+            keep.states.append(_State(list(free), list(used), list(here), list(copied), cost, span))
         t = order[pos]
         r = robot[t]
-        ready = d.lo[t]
-        for p in d.preds[t]:
+        ready = lo[t]
+        for p in preds[t]:
             if end[p] > ready:
                 ready = end[p]
-        lt = d.loc[t]
-        at = free[r]
-        if lt >= 0:
-            at += d.travel[r][here[r]][lt]
-        if at > ready:
-            ready = at
-        length = d.dur[t][r]
-        if d.uses[t]:
+        lt = loc[t]
+        if r < n_robots:
+            at = free[r]
+            if lt >= 0:
+                at += dist[here[r]][lt] / speed[r]
+            if at > ready:
+                ready = at
+            length = dur[t][r]
+        else:  # a crew starts together and works as long as its slowest member
+            length = 0.0
+            row = dur[t]
+            for m in crews[r - n_robots]:
+                at = free[m]
+                if lt >= 0:
+                    at += dist[here[m]][lt] / speed[m]
+                if at > ready:
+                    ready = at
+                if row[m] > length:
+                    length = row[m]
+        shared = uses[t]
+        if shared:
             while True:  # a common start for all the task's resources, as in greedy
                 nxt = ready
-                for u in d.uses[t]:
+                for u in shared:
                     nxt = timelines[u].earliest(nxt, length)
                 if nxt == ready:
                     break
                 ready = nxt
         finish = ready + length
-        if finish > d.hi[t] + 1e-9:
+        if finish > hi[t] + 1e-9:
             return None
-        for u in d.uses[t]:
+        for u in shared:
             timelines[u].add(ready, finish)
-        start[t], end[t] = ready, finish
-        free[r] = finish
-        used[r] = True
-        if lt >= 0:
-            here[r] = lt
+            touched.add(u)
+        start[t] = ready
+        end[t] = finish
         if finish > span:
             span = finish
-        cost += d.cost[t][r]
+        if r < n_robots:
+            free[r] = finish
+            used[r] = True
+            if lt >= 0:
+                here[r] = lt
+            cost += costs[t][r]
+        else:
+            for m in crews[r - n_robots]:
+                free[m] = finish
+                used[m] = True
+                if lt >= 0:
+                    here[m] = lt
+                cost += costs[t][m]
+    if keep is not None:
+        keep.end, keep.start = end, start
     value = d.alpha * span + d.lam * cost
     if d.beta:
         value += d.beta * sum(f for f, u in zip(free, used, strict=True) if u)
     if d.stability:
-        value += d.stability * (d.always_moved + sum(1 for t, w in enumerate(d.was) if w >= 0 and robot[t] != w))
+        moved = sum(1 for t, w in enumerate(d.was) if w and not w <= set(d.members(robot[t])))
+        value += d.stability * (d.always_moved + moved)
     return value, start
 
 
@@ -240,14 +335,17 @@ def _assignments(d: _Data, mission: Mission, order: Sequence[int], robot: Sequen
     here: list[str | None] = [d.places[i] if i < len(d.places) else None for i in d.here0]
     out: list[Assignment] = list(d.frozen)
     for t in order:
-        r = robot[t]
-        tid, rid = d.ids[t], d.robots[r]
+        crew = d.members(robot[t])
+        tid = d.ids[t]
         task = mission.task(tid)
-        leg = mission.travel_time(rid, here[r], task.location) if task.location else 0.0
-        origin = here[r] if task.location else None
-        out.append(Assignment(tid, rid, start[t], start[t] + d.dur[t][r], origin, leg))
-        if task.location is not None:
-            here[r] = task.location
+        end = start[t] + max(d.dur[t][m] for m in crew)
+        for m in crew:
+            rid = d.robots[m]
+            leg = mission.travel_time(rid, here[m], task.location) if task.location else 0.0
+            origin = here[m] if task.location else None
+            out.append(Assignment(tid, rid, start[t], end, origin, leg))
+            if task.location is not None:
+                here[m] = task.location
     return out
 
 
@@ -269,6 +367,17 @@ class _Search:
         hi = min((pos[s] for s in d.succs[t]), default=len(rest))
         here = min(max(order.index(t), lo), hi)  # where t is now, for moves that only change its robot
         out: list[tuple[int, int]] = []
+        if d.size[t] > 1:  # a crew: another place in the order, or one member swapped at its place
+            crew = d.members(robot[t])
+            places = {lo, hi, here, *(i for i in range(lo, hi) if robot[rest[i]] in crew)}
+            if self.spots is not None and len(places) > 2 * self.spots:
+                places = {lo, hi, here, *self.rng.sample(sorted(places), 2 * self.spots)}
+            out.extend((robot[t], i) for i in sorted(places))
+            for m in crew:
+                for r in d.eligible[t]:
+                    if r not in crew:
+                        out.append((d.code((*(x for x in crew if x != m), r)), here))
+            return out
         for r in d.eligible[t]:
             spots = {i for i in range(lo, hi) if robot[rest[i]] == r}
             spots.add(hi)
@@ -298,10 +407,10 @@ class _Search:
             if robot[x] == r and d.loc[x] >= 0:
                 nxt = d.loc[x]
                 break
-        leg = d.travel[r]
+        leg = d.dist
         if nxt < 0:
-            return leg[here][lt]
-        return leg[here][lt] + leg[lt][nxt] - leg[here][nxt]
+            return leg[here][lt] / d.speed[r]
+        return (leg[here][lt] + leg[lt][nxt] - leg[here][nxt]) / d.speed[r]
 
     def apply(self, order: list[int], robot: list[int], t: int, r: int, i: int) -> tuple[list[int], list[int]]:
         rest = [x for x in order if x != t]
@@ -315,7 +424,7 @@ class _Search:
         that misses no deadline (else False, and nothing is searched)."""
         d = self.d
         improved = True
-        checkpoints: list[_State] = []
+        checkpoints = _Checkpoints()
         got = _decode(d, order, robot, keep=checkpoints)
         if got is None:
             return False
@@ -330,11 +439,11 @@ class _Search:
                 j = order.index(t)
                 for r, i in self.moves(order, robot, t):
                     cand_order, cand_robot = self.apply(order, robot, t, r, i)
-                    c = min(i, j) // CHECKPOINT  # the first min(i, j) tasks are as in `order`
-                    got = _decode(d, cand_order, cand_robot, resume=(c * CHECKPOINT, checkpoints[c]))
+                    # the first min(i, j) tasks are as in `order`
+                    got = _decode(d, cand_order, cand_robot, resume=(min(i, j), checkpoints))
                     if got is not None and got[0] < value - 1e-9:
                         order, robot, value = cand_order, cand_robot, got[0]
-                        checkpoints = []
+                        checkpoints = _Checkpoints()
                         _decode(d, order, robot, keep=checkpoints)
                         improved = True
                         if value < self.best - 1e-9:
@@ -342,6 +451,152 @@ class _Search:
                             self.on_best(order, robot, value, got[1])
                         break
         return True
+
+    def descend_large(self, order: list[int], robot: list[int], deadline: float) -> bool:
+        """First-improvement descent for large missions: a task that holds up the last one (`_chain`),
+        or of one of the CRITICAL robots that finish last, goes to one of the TARGETS eligible robots
+        that finish first or elsewhere on its own route, at the place with the smallest travel
+        detour within what precedence allows, or as early in the order as its predecessors allow."""
+        d = self.d
+        n_robots = len(d.robots)
+        checkpoints = _Checkpoints()
+        got = _decode(d, order, robot, keep=checkpoints)
+        if got is None:
+            return False
+        value, start = got
+        while time.perf_counter() < deadline:
+            where = [0] * len(order)
+            for i, x in enumerate(order):
+                where[x] = i
+            routes: list[list[int]] = [[] for _ in range(n_robots)]  # positions of each robot's tasks
+            finish = [0.0] * n_robots
+            for i, x in enumerate(order):
+                for m in d.members(robot[x]):
+                    routes[m].append(i)
+                    end = start[x] + d.dur[x][m]
+                    if end > finish[m]:
+                        finish[m] = end
+            by_finish = sorted(range(n_robots), key=lambda r: (finish[r], self.rng.random()))
+            rank = {r: k for k, r in enumerate(by_finish)}
+            accepted = False
+            chain = self._chain(order, robot, routes, start)
+            self.rng.shuffle(chain)
+            pools = [chain, *([order[i] for i in routes[c]] for c in reversed(by_finish[-CRITICAL:]))]
+            seen: set[int] = set()
+            for pool in pools:
+                tasks = [x for x in pool if robot[x] < n_robots and x not in seen]
+                seen.update(tasks)
+                if pool is not chain:
+                    self.rng.shuffle(tasks)
+                for t in tasks:
+                    if time.perf_counter() >= deadline:
+                        return True
+                    j = where[t]
+                    targets = sorted((r for r in d.eligible[t] if r != robot[t]), key=rank.__getitem__)[:TARGETS]
+                    moves = self._spots(order, robot, routes, where, t, [robot[t], *targets])
+                    lo = max((where[p] + 1 - (where[p] > j) for p in d.preds[t]), default=0)
+                    if lo < j:
+                        moves.append((robot[t], lo))  # as early in the order as its predecessors allow
+                    for r, i in moves:
+                        cand_order = order[:j] + order[j + 1:]
+                        cand_order.insert(i, t)
+                        cand_robot = list(robot)
+                        cand_robot[t] = r
+                        got = _decode(d, cand_order, cand_robot, resume=(min(i, j), checkpoints))
+                        if got is not None and got[0] < value - 1e-9:
+                            order[:], robot[:] = cand_order, cand_robot
+                            value, start = got
+                            checkpoints = _Checkpoints()
+                            _decode(d, order, robot, keep=checkpoints)
+                            if value < self.best - 1e-9:
+                                self.best = value
+                                self.on_best(list(order), list(robot), value, start)
+                            accepted = True
+                            break
+                    if accepted:
+                        break
+                if accepted:
+                    break
+            if not accepted:
+                return True  # a local optimum of this neighbourhood
+        return True
+
+    def _chain(self, order: list[int], robot: list[int], routes: list[list[int]], start: list[float]) -> list[int]:
+        """The tasks that hold the last one up: from the task that ends last, back through whatever
+        its start waited for (a predecessor, the robot's previous task and the leg from it, or a
+        resource's previous user), to a task that started as early as it could."""
+        d = self.d
+        ends = [start[x] + max(d.dur[x][m] for m in d.members(robot[x])) for x in range(len(order))]
+        pos = {x: i for i, x in enumerate(order)}
+        cur = max(range(len(order)), key=ends.__getitem__)
+        chain: list[int] = []
+        users: dict[int, list[int]] = {}
+        for x in order:
+            for u in d.uses[x]:
+                users.setdefault(u, []).append(x)
+        while cur >= 0 and len(chain) < len(order):
+            chain.append(cur)
+            s = start[cur]
+            if s <= d.lo[cur] + 1e-9:
+                break
+            nxt = next((p for p in d.preds[cur] if abs(ends[p] - s) <= 1e-6), -1)
+            if nxt < 0:
+                for m in d.members(robot[cur]):
+                    k = bisect.bisect_left(routes[m], pos[cur])
+                    if k > 0:
+                        prev = order[routes[m][k - 1]]
+                        leg = d.dist[d.loc[prev]][d.loc[cur]] / d.speed[m] if d.loc[prev] >= 0 <= d.loc[cur] else 0.0
+                        if ends[prev] + leg >= s - 1e-6:
+                            nxt = prev
+                            break
+            if nxt < 0:
+                nxt = next((x for u in d.uses[cur] for x in users[u] if x != cur and abs(ends[x] - s) <= 1e-6), -1)
+            cur = nxt
+        return chain
+
+    def _spots(
+        self, order: list[int], robot: list[int], routes: list[list[int]], where: list[int], t: int, robots: list[int]
+    ) -> list[tuple[int, int]]:
+        """For each robot, the insertion index (in the order without t) with the smallest travel
+        detour between two of its consecutive tasks, within the precedence range of t."""
+        d = self.d
+        j = where[t]
+        lo = max((where[p] + 1 - (where[p] > j) for p in d.preds[t]), default=0)
+        hi = min((where[s] - (where[s] > j) for s in d.succs[t]), default=len(order) - 1)
+        lt = d.loc[t]
+        dist = d.dist
+        out: list[tuple[int, int]] = []
+        for r in robots:
+            stops = [p - (p > j) for p in routes[r] if p != j]
+            first = bisect.bisect_left(stops, lo)
+            best, at = INF, -1
+            here = d.here0[r]
+            if first > 0:
+                prev = order[stops[first - 1] + (stops[first - 1] >= j)]
+                if d.loc[prev] >= 0:
+                    here = d.loc[prev]
+            for k in range(first, len(stops) + 1):
+                i = stops[k] if k < len(stops) else hi
+                if i > hi:
+                    i = hi
+                nxt = -1
+                if k < len(stops):
+                    nxt = d.loc[order[stops[k] + (stops[k] >= j)]]
+                if lt < 0:
+                    cost = 0.0
+                elif nxt < 0:
+                    cost = dist[here][lt]
+                else:
+                    cost = dist[here][lt] + dist[lt][nxt] - dist[here][nxt]
+                if cost < best and not (r == robot[t] and i == j):
+                    best, at = cost, i
+                if k < len(stops) and nxt >= 0:
+                    here = nxt
+                if i >= hi:
+                    break
+            if at >= 0:
+                out.append((r, at))
+        return out
 
     def kick(self, order: list[int], robot: list[int]) -> tuple[list[int], list[int]]:
         for _ in range(KICK_MOVES):
@@ -368,14 +623,19 @@ def improve(
     d = _data(mission, params)
     index = {t: i for i, t in enumerate(d.ids)}
     rindex = {r: i for i, r in enumerate(d.robots)}
-    robot = [0] * len(d.ids)
+    crews: dict[int, list[int]] = {}
     first: dict[int, float] = {}
     for a in start:
         if a.task in index:
-            robot[index[a.task]] = rindex[a.robot]
+            if a.robot not in rindex:
+                return None
+            crews.setdefault(index[a.task], []).append(rindex[a.robot])
             first[index[a.task]] = a.start
-    if len(first) != len(d.ids) or any(robot[t] not in d.dur[t] for t in first):
-        return None  # a start without some task, or on a robot that may not do it
+    if len(first) != len(d.ids) or any(
+        len(set(crews[t])) != d.size[t] or any(r not in d.dur[t] for r in crews[t]) for t in first
+    ):
+        return None  # a start without some task, with the wrong crew, or on a robot that may not do it
+    robot = [crews[t][0] if d.size[t] == 1 else d.code(tuple(crews[t])) for t in range(len(d.ids))]
     order = sorted(range(len(d.ids)), key=lambda t: (first[t], t))  # ids are topological: ties keep precedence
     got = _decode(d, order, robot)
     if got is None:
@@ -390,11 +650,12 @@ def improve(
 
     search = _Search(d, random.Random(params.seed), on_best)
     search.best = got[0]
+    descend = search.descend_large if len(d.ids) >= LARGE else search.descend
     stale = 0
     while time.perf_counter() < deadline and stale < PATIENCE:
         before = best[2]
-        if not search.descend(order, robot, deadline):  # the kick missed a deadline: from the best
-            search.descend(best[0], best[1], deadline)
+        if not descend(order, robot, deadline):  # the kick missed a deadline: from the best
+            descend(list(best[0]), list(best[1]), deadline)
         stale = 0 if best[2] < before - 1e-9 else stale + 1
         order, robot = search.kick(best[0], best[1])
     if best[2] >= min(got[0], penalised(mission, params, Schedule.of(mission.name, start))) - 1e-9:
@@ -403,8 +664,9 @@ def improve(
 
 
 def hinted_start(mission: Mission, params: SolveParams) -> list[Assignment] | None:
-    """The hint as a starting point: usable when it gives every task that is not frozen one
-    eligible robot; its times only order the tasks, so a stale hint (the replanner's) will do."""
+    """The hint as a starting point: usable when it gives every task that is not frozen a crew of
+    its size of eligible robots; its times only order the tasks, so a stale hint (the
+    replanner's) will do."""
     if params.initial_schedule is None:
         return None
     by_task = params.initial_schedule.by_task()
@@ -413,7 +675,8 @@ def hinted_start(mission: Mission, params: SolveParams) -> list[Assignment] | No
         if t.id in params.frozen:
             continue
         members = by_task.get(t.id, [])
-        if len(members) != 1 or not mission.is_eligible(members[0].robot, t.id):
+        robots = {a.robot for a in members}
+        if len(robots) != t.team_size or not all(mission.is_eligible(r, t.id) for r in robots):
             return None
-        out.append(members[0])
+        out.extend(members)
     return out

@@ -45,10 +45,10 @@ class Busy(FleetError):
 
 
 def _solve_and_verify(mission: Mission, solver: str, time_limit: float, seed: int) -> tuple[Result, dict[str, Any]]:
-    from fleet.schedulers import solve
+    from fleet.schedulers import solve, solver_name
     from fleet.verify import verify
 
-    result = solve(mission, solver=solver, time_limit=time_limit, seed=seed)
+    result = solve(mission, solver=solver_name(solver), time_limit=time_limit, seed=seed)
     if not result.feasible:
         return result, {"ok": False, "violations": []}
     report = verify(mission, result)

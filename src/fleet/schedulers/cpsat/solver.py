@@ -5,39 +5,31 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any
 
 from ortools.sat.python import cp_model
 
 from fleet.model.mission import Mission
-from fleet.model.objective import evaluate
-from fleet.model.schedule import Assignment, Progress, Result, Schedule, Status
+from fleet.model.schedule import Assignment, Result, Schedule, Status
 from fleet.schedulers.auction import auction_schedule
-from fleet.schedulers.base import Clock, SolveParams, finish, notify, penalised
-from fleet.schedulers.bounds import static_bound
+from fleet.schedulers.base import BuildTimeout, Clock, SolveParams, finish, penalised
+from fleet.schedulers.bounds import lower_bound, makespan_from_objective
 from fleet.schedulers.cpsat.diagnose import diagnose
 from fleet.schedulers.cpsat.dispatch import applies, dispatch
 from fleet.schedulers.cpsat.grid import Grid, make_grid
-from fleet.schedulers.cpsat.hint import add_hint, on_grid
-from fleet.schedulers.cpsat.lns import ROBOTS_PER_STEP, TAIL, improve, is_large
-from fleet.schedulers.cpsat.model import build, compact, extract
+from fleet.schedulers.cpsat.hint import add_hint
+from fleet.schedulers.cpsat.incumbents import Incumbents, Reporter
+from fleet.schedulers.cpsat.model import build, is_large
 from fleet.schedulers.cpsat.objective import Scaled
-from fleet.schedulers.cpsat.shop_lns import improve_shop
-from fleet.schedulers.cpsat.variables import BuildTimeout, Variables
+from fleet.schedulers.cpsat.options import CpSatOptions, configure
+from fleet.schedulers.cpsat.shop import shop_phase
+from fleet.schedulers.cpsat.variables import Variables
 from fleet.schedulers.greedy import list_schedule
 from fleet.schedulers.local_search import applies as local_search_applies
 from fleet.schedulers.local_search import hinted_start
 from fleet.schedulers.local_search import improve as local_search
 from fleet.verify import verify
 
-#: job-shop-like missions from this size on get our LNS (shop_lns.py) after a first full search.
-#: Off by default: on Brandimarte it measured worse than CP-SAT's own search (docs/cpsat.md);
-#: benchmarks/scripts/fjsp_tune.py --settings shop_lns turns it on.
-SHOP_MIN_TASKS: int | None = None
-SHOP_FIRST_SHARE = 0.3
-#: job-shop-like missions from this size on: a full search for LNS_FIRST_SHARE of the time, then
-#: CP-SAT's LNS alone (use_lns_only) from its best schedule; measured in docs/cpsat.md
-LNS_MIN_TASKS: int | None = 120
-LNS_FIRST_SHARE = 0.15
 #: share of the time limit the dispatching warm start may use (at most 1 s)
 DISPATCH_SHARE = 0.05
 #: the presolve-free first phase on non-job-shop models: this share of the time, at most QUICK_MAX s,
@@ -46,103 +38,67 @@ QUICK_SHARE = 0.1
 QUICK_MAX = 1.0
 QUICK_MIN = 0.05
 QUICK_SEARCH: dict[str, object] = {"cp_model_presolve": False}
-#: the auction is tried as a warm start up to this many tasks
-AUCTION_MAX_TASKS = 1000
 #: the local search (local_search.py) before CP-SAT: this share of the time limit, at most LOCAL_MAX s
 LOCAL_SHARE = 0.03
 LOCAL_MAX = 0.3
-#: seconds kept back from the solver for reading the solution out and verifying it
+#: seconds kept back from the search for reading the solution out, verifying it (here and in the
+#: portfolio) and computing the lower bound: a fixed part and one per task (about 0.4 s at 2 000
+#: tasks, where verify and bounds.lower_bound take 0.1-0.2 s each)
 RESERVE = 0.05
-
-
-class _Incumbents(cp_model.CpSolverSolutionCallback):
-    """Keeps the best schedule seen (by true eq. 1) and reports each improvement."""
-
-    def __init__(self, v: Variables, params: SolveParams, clock: Clock, reported: float) -> None:
-        super().__init__()
-        self.v, self.params, self.clock = v, params, clock
-        self.reported = reported  # best objective the caller has already been told about
-        self.own_best = math.inf
-        self.assignments: list[Assignment] | None = None
-        self.history: list[Progress] = []
-
-    def on_solution_callback(self) -> None:
-        placed = extract(self.v, self.Value)
-        sched = Schedule.of(self.v.mission.name, placed)
-        obj = penalised(self.v.mission, self.params, sched)
-        # Off the grid (travel, fine data) the legs were rounded up: re-time exactly. On an exact grid
-        # there is nothing to win, and job shops report thousands of incumbents.
-        exact = None if self.v.grid.exact else compact(self.v.mission, self.params, placed)
-        if exact is not None:
-            exact_sched = Schedule.of(self.v.mission.name, exact)
-            exact_obj = penalised(self.v.mission, self.params, exact_sched)
-            if exact_obj < obj:
-                placed, sched, obj = exact, exact_sched, exact_obj
-        if obj < self.own_best - 1e-9:
-            self.own_best = obj
-            self.assignments = placed
-        if obj < self.reported - 1e-9:
-            self.reported = obj
-            p = Progress(self.clock.elapsed, obj, sched.makespan, None, "cpsat")
-            self.history.append(p)
-            notify(self.params, p)
-
-
-#: CP-SAT search parameters on top of OR-Tools' defaults; none tried with benchmarks/scripts/fjsp_tune.py beat them
-#: (docs/cpsat.md); the tuning script overrides this mapping to compare settings.
-SEARCH: dict[str, object] = {}
-
-
-def configure(solver: cp_model.CpSolver, params: SolveParams, seconds: float) -> None:
-    solver.parameters.max_time_in_seconds = max(0.01, seconds)
-    solver.parameters.relative_gap_limit = params.gap
-    solver.parameters.num_workers = params.effective_threads
-    solver.parameters.random_seed = params.seed
-    for key, value in SEARCH.items():
-        setattr(solver.parameters, key, value)
+RESERVE_PER_TASK = 2e-4
 
 
 class CpSatScheduler:
     name = "cpsat"
 
+    def __init__(self, **options: Any) -> None:
+        self.options = CpSatOptions.of(options)
+
     def solve(self, mission: Mission, params: SolveParams, *, warm: Schedule | None = None) -> Result:
         """`warm` is a schedule to start from (the portfolio passes greedy's); params.initial_schedule
         wins when given, since the caller chose it."""
-        clock = Clock(params.time_limit)
+        clock = Clock.of(params)
+        opts = self.options
+        reserve = RESERVE + RESERVE_PER_TASK * len(mission.tasks)
         if not mission.tasks:
             return finish(self.name, mission, Status.OPTIMAL, [], runtime_s=clock.elapsed, lower_bound=0.0)
         greedy: list[Assignment] | None = None
         start_name = "greedy"
-        if warm is None or not verify(mission, warm).ok:
-            placed, _ = list_schedule(mission, params)
+        deadline = clock.start + params.time_limit - reserve  # for the heuristics (time.perf_counter())
+        if warm is None:
+            placed, _ = list_schedule(mission, params, deadline=deadline)
             greedy = placed or None
         else:
-            greedy = list(warm.assignments)
+            greedy = list(warm.assignments)  # the portfolio's greedy schedule, verified
         greedy_obj = math.inf
         if greedy is not None:
             greedy_obj = penalised(mission, params, Schedule.of(mission.name, greedy))
-        if len(mission.tasks) <= AUCTION_MAX_TASKS:
-            # The auction costs about as much as greedy (0.1 s at 20 x 500) and is often better, on
-            # large missions by 2-9% (docs/cpsat.md): start from the better.
-            bid, _ = auction_schedule(mission, params)
+        if opts.warm_start and clock.remaining > reserve:
+            # The auction costs about as much as greedy and is often better, on large missions by
+            # 2-9% (docs/cpsat.md): start from the better.
+            bid, _ = auction_schedule(mission, params, deadline=deadline)
             bid_obj = penalised(mission, params, Schedule.of(mission.name, bid)) if bid else math.inf
             if bid_obj < greedy_obj - 1e-9:
                 greedy, greedy_obj, start_name = bid, bid_obj, "auction"
-        told = _Reporter(mission, params, clock, greedy_obj if warm is not None else math.inf)
+        told = Reporter(mission, params, clock, greedy_obj if warm is not None else math.inf)
         if greedy is not None:
             told(greedy, greedy_obj, start_name)  # a verified schedule we hold: the caller hears of it at once
         job_shop_like = applies(mission, params) and not (mission.objective.beta or mission.objective.lambda_)
-        if greedy is not None and not is_large(mission) and not job_shop_like and local_search_applies(mission, params):
+        searchable = opts.warm_start and local_search_applies(mission, params)
+        if greedy is not None and searchable and not is_large(mission) and not job_shop_like:
             # A few hundred milliseconds of local search get most of the way to CP-SAT's eventual
             # schedule long before CP-SAT's first improvement; CP-SAT starts from its result.
             # Pure-makespan job shops get the priority dispatcher below instead (tuned on Brandimarte).
-            local = _local(mission, params, greedy, min(LOCAL_MAX, LOCAL_SHARE * params.time_limit), told)
+            budget = min(LOCAL_MAX, LOCAL_SHARE * params.time_limit, clock.remaining - reserve)
+            local = _local(mission, params, greedy, budget, told) if budget > 0 else None
             if local is not None and local[1] < greedy_obj - 1e-9:
                 greedy, greedy_obj, start_name = local[0], local[1], "local-search"
-        hint = params.initial_schedule or (Schedule.of(mission.name, greedy) if greedy else None)
+        hint = params.initial_schedule
+        if hint is None and opts.warm_start and greedy is not None:
+            hint = Schedule.of(mission.name, greedy)
         if start_name == "local-search" and greedy is not None:
             hint = Schedule.of(mission.name, greedy)  # it searched from the hint, if there was one, and did better
-        if params.initial_schedule is None:
+        if params.initial_schedule is None and opts.warm_start:
             # Job-shop-like missions get a much better warm start from priority dispatching.
             better = dispatch(mission, params, clock, budget=min(1.0, DISPATCH_SHARE * params.time_limit))
             if better is not None and (
@@ -156,119 +112,67 @@ class CpSatScheduler:
             return finish(
                 start_name, mission, Status.FEASIBLE, greedy, runtime_s=clock.elapsed, fallback_from=self.name,
                 message=f"{why}; returning the {start_name} schedule", history=told.history,
-                lower_bound=static_bound(mission, params),
+                lower_bound=lower_bound(mission, params),
             )
 
         if greedy is not None and is_large(mission):
-            return self._large(mission, params, clock, hint, greedy, greedy_obj, told)
+            return self._large(mission, params, clock, hint, greedy, greedy_obj, told, reserve)
+        if clock.remaining <= reserve:
+            return fallback(f"the {params.time_limit:g} s limit was used up before CP-SAT could start "
+                            f"(loading, checks and warm start took {clock.elapsed:.2f} s)")
         grid = make_grid(mission, params)
         try:
-            v, scaled = build(mission, params, grid, clock=clock)
+            v, scaled = build(mission, params, grid, clock=clock, options=opts)
             if hint is not None:
                 add_hint(v, hint)
         except BuildTimeout:
             return fallback(f"building the CP-SAT model took more than the {params.time_limit:g} s limit")
-        if clock.remaining <= RESERVE:
+        if clock.remaining <= reserve:
             return fallback(f"building the CP-SAT model took {clock.elapsed:.2f} s of the {params.time_limit:g} s limit")
-        cb = _Incumbents(v, params, clock, told.reported)
+        cb = Incumbents(v, params, clock, told.reported)
         cb.history.extend(told.history)
-        if not (scaled.pure_makespan and grid.exact) and clock.remaining - RESERVE > 2 * QUICK_MIN:
+        if not (scaled.pure_makespan and grid.exact) and clock.remaining - reserve > 2 * QUICK_MIN:
             # Presolve (with probing) takes a large share of the first second on travel models: a short
             # run without it finds the first improvements far sooner; the full search below then
             # starts from its best schedule.
             quick = cp_model.CpSolver()
-            configure(quick, params, min(QUICK_MAX, QUICK_SHARE * (clock.remaining - RESERVE)))
+            configure(quick, params, opts, min(QUICK_MAX, QUICK_SHARE * (clock.remaining - reserve)))
             for key, value in QUICK_SEARCH.items():
                 setattr(quick.parameters, key, value)
             code = quick.solve(v.model, cb)
-            if code in (cp_model.OPTIMAL, cp_model.INFEASIBLE) or clock.remaining <= RESERVE + QUICK_MIN:
+            if code in (cp_model.OPTIMAL, cp_model.INFEASIBLE) or clock.remaining <= reserve + QUICK_MIN:
                 return self._result(mission, params, clock, v, grid, scaled, quick, code, cb, greedy, greedy_obj, fallback)
             if cb.assignments is not None:
                 v.model.clear_hints()
                 add_hint(v, Schedule.of(mission.name, cb.assignments))
         solver = cp_model.CpSolver()
-        configure(solver, params, clock.remaining - RESERVE)
+        configure(solver, params, opts, clock.remaining - reserve)
         job_shop = scaled.pure_makespan and grid.exact and applies(mission, params)
-        shop = job_shop and SHOP_MIN_TASKS is not None and len(mission.tasks) >= SHOP_MIN_TASKS
-        lns_phase = job_shop and not shop and LNS_MIN_TASKS is not None and len(mission.tasks) >= LNS_MIN_TASKS
+        shop = job_shop and opts.shop_min_tasks is not None and len(mission.tasks) >= opts.shop_min_tasks
         if shop:
-            # First a full search (it proves the easy instances), then our own LNS on both threads.
-            configure(solver, params, SHOP_FIRST_SHARE * (clock.remaining - RESERVE))
-        elif lns_phase:
-            configure(solver, params, LNS_FIRST_SHARE * (clock.remaining - RESERVE))
+            # A full search first: it proves the easy instances and finds the bound.
+            configure(solver, params, opts, opts.shop_first_share * (clock.remaining - reserve))
         code = solver.solve(v.model, cb)
-        if shop and code == cp_model.FEASIBLE and cb.assignments is not None and clock.remaining > RESERVE + 0.2:
-            return self._shop(mission, params, clock, v, grid, scaled, solver, cb)
-        unfinished = code in (cp_model.FEASIBLE, cp_model.UNKNOWN)
-        if lns_phase and unfinished and clock.remaining > RESERVE + 0.2:
-            # Job shops: the full search has proved what it could (and found the bound); the rest of
-            # the time both threads run CP-SAT's neighbourhood search from its best schedule. Without
-            # a schedule yet (a loaded machine), the full search simply goes on.
-            bound = solver.best_objective_bound if code == cp_model.FEASIBLE else None
-            found = cb.assignments
-            lns_only = found is not None
-            if found is not None:
-                v.model.clear_hints()
-                add_hint(v, Schedule.of(mission.name, found))
-            if bound is not None and v.makespan is not None and scaled.makespan_weight > 0:
-                # The proven bound, told to the model: the LNS stops once a schedule meets it.
-                v.model.add(v.makespan >= math.ceil(bound / scaled.makespan_weight - 1e-9))
+        if not shop or code not in (cp_model.FEASIBLE, cp_model.UNKNOWN) or clock.remaining <= reserve + 0.2:
+            return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback)
+        bound = solver.best_objective_bound if code == cp_model.FEASIBLE else None
+        complete = hint is not None and len(hint.assignments) == len(mission.tasks)
+        if cb.assignments is None and hint is not None and complete and verify(mission, hint).ok:
+            # CP-SAT has not even taken the hint yet (a loaded machine): the phase starts from it.
+            cb.offer(list(hint.assignments), penalised(mission, params, hint), "dispatch")
+        if cb.assignments is None:
+            # No schedule at all: the full search simply goes on.
             solver = cp_model.CpSolver()
-            configure(solver, params, clock.remaining - RESERVE)
-            solver.parameters.use_lns_only = lns_only
+            configure(solver, params, opts, clock.remaining - reserve)
             code = solver.solve(v.model, cb)
-            if code == cp_model.UNKNOWN and cb.assignments is not None:
-                code = cp_model.FEASIBLE  # the first phase found a schedule, whatever this one says
-            if code == cp_model.FEASIBLE and bound is not None:
-                bound = max(bound, solver.best_objective_bound)
-            return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback,
-                                bound=bound)
-        return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback)
-
-    def _shop(
-        self,
-        mission: Mission,
-        params: SolveParams,
-        clock: Clock,
-        v: Variables,
-        grid: Grid,
-        scaled: Scaled,
-        solver: cp_model.CpSolver,
-        cb: _Incumbents,
-    ) -> Result:
-        """Job-shop LNS (shop_lns.py) from CP-SAT's first incumbent; the bound comes from the full search."""
-        assert cb.assignments is not None
-        lb_ticks = math.ceil(solver.best_objective_bound / scaled.makespan_weight - 1e-9)
-        current = {tid: (grid.up(a.start), a.robot) for tid, a in ((a.task, a) for a in cb.assignments)}
-
-        def as_assignments(sol: dict[str, tuple[int, str]]) -> list[Assignment]:
-            return [
-                Assignment(t, r, grid.seconds(s), grid.seconds(s) + mission.duration(t, r)) for t, (s, r) in sol.items()
-            ]
-
-        def on_improve(sol: dict[str, tuple[int, str]], span: int) -> None:
-            if grid.seconds(span) * mission.objective.alpha < cb.reported - 1e-9:
-                cb.reported = grid.seconds(span) * mission.objective.alpha
-                p = Progress(clock.elapsed, cb.reported, grid.seconds(span), grid.seconds(lb_ticks), self.name)
-                cb.history.append(p)
-                notify(params, p)
-
-        best, steps = improve_shop(v, current, clock, RESERVE, params.seed, params.effective_threads, on_improve)
-        assignments = as_assignments(best)
-        makespan = Schedule.of(mission.name, assignments).makespan
-        lb = max(static_bound(mission, params), grid.seconds(lb_ticks))
-        status = Status.OPTIMAL if makespan <= lb + 1e-9 else Status.FEASIBLE
-        res = finish(
-            self.name, mission, status, assignments, runtime_s=clock.elapsed, lower_bound=lb, history=cb.history,
-            message=f"job-shop LNS: {steps} neighbourhoods after a {SHOP_FIRST_SHARE:.0%} full search",
-        )
-        report = verify(mission, res)
-        if not report.ok:
-            return finish(
-                self.name, mission, Status.FEASIBLE, cb.assignments, runtime_s=clock.elapsed, lower_bound=lb,
-                history=cb.history, message=f"job-shop LNS result failed verification ({report.violations[0].message})",
-            )
-        return res
+            return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback)
+        # The rest of the time: CP-SAT's neighbourhood search beside the tabu search (shop.py).
+        out = shop_phase(params, opts, clock, v, scaled, cb, bound, reserve)
+        note = f"job-shop phase: {out.rounds} CP-SAT neighbourhood rounds"
+        if opts.tabu:
+            note += f", {out.tabu_improvements} tabu-search improvements"
+        return self._result(mission, params, clock, v, grid, scaled, solver, out.code, cb, greedy, greedy_obj, fallback,
+                            bound=out.bound, note=note)
 
     def _large(
         self,
@@ -278,44 +182,28 @@ class CpSatScheduler:
         hint: Schedule | None,
         greedy: list[Assignment],
         greedy_obj: float,
-        told: _Reporter,
+        told: Reporter,
+        reserve: float,
     ) -> Result:
-        """The full model would not even be built in time: the local search gets all the time (from the
-        hint when it is usable); missions with team tasks get the tail LNS from the warm start (lns.py)."""
+        """The full model would not even be built in time: the local search gets all the time, from
+        the hint when it is usable and better than the warm start."""
         centre = Schedule.of(mission.name, greedy)
         complete = hint is not None and len(hint.by_task()) == len(mission.tasks)
         if hint is not None and complete and verify(mission, hint).ok and penalised(mission, params, hint) < greedy_obj:
             centre = hint
-        if local_search_applies(mission, params):
-            # The local search, its neighbourhood cut to the cheapest detours, re-routes all robots;
-            # measured better than the tail re-optimisation below at 2 and 10 s (docs/cpsat.md), so it
-            # gets all the time.
-            local = _local(mission, params, list(centre.assignments), max(0.0, clock.remaining - RESERVE), told)
-            best = list(centre.assignments)
+        best = list(centre.assignments)
+        note = "no improvement method applies"
+        if self.options.warm_start and local_search_applies(mission, params):
+            # Its neighbourhood cut to the cheapest detours, the local search re-routes all robots.
+            local = _local(mission, params, best, max(0.0, clock.remaining - reserve), told)
             note = "no local-search move improved the warm start"
             if local is not None and local[1] < penalised(mission, params, centre):
                 found = Schedule.of(mission.name, local[0])
                 note = f"local search took the warm start from {centre.makespan:.1f} to {found.makespan:.1f} s makespan"
                 best = local[0]
-            return finish(
-                self.name, mission, Status.FEASIBLE, best, runtime_s=clock.elapsed,
-                lower_bound=static_bound(mission, params), message=f"large mission: {note}", history=told.history,
-            )
-        # Sub-missions are solved on the grid, so their fixed surroundings must lie on it too.
-        grid = make_grid(mission, params, horizon_s=2 * centre.makespan + 1.0)
-        start = on_grid(mission, grid, params, centre)
-        if start is None or not verify(mission, Schedule.of(mission.name, start)).ok:
-            start = list(centre.assignments)
-        best, steps, improved = improve(mission, params, start, clock, lambda a, v: told(a, v, self.name), RESERVE)
-        if penalised(mission, params, Schedule.of(mission.name, best)) > penalised(mission, params, centre):
-            best = list(centre.assignments)  # re-timing on the grid cost more than the search won
-        message = (
-            f"large mission: {improved} of {steps} tail re-optimisations (exact CP-SAT on {TAIL} tasks x "
-            f"{ROBOTS_PER_STEP} robots) improved the warm start"
-        )
         return finish(
             self.name, mission, Status.FEASIBLE, best, runtime_s=clock.elapsed,
-            lower_bound=static_bound(mission, params), message=message, history=told.history,
+            lower_bound=lower_bound(mission, params), message=f"large mission: {note}", history=told.history,
         )
 
     def _result(
@@ -328,11 +216,12 @@ class CpSatScheduler:
         scaled: Scaled,
         solver: cp_model.CpSolver,
         code: cp_model.CpSolverStatus,
-        cb: _Incumbents,
+        cb: Incumbents,
         greedy: list[Assignment] | None,
         greedy_obj: float,
         fallback: Callable[[str], Result],
         bound: float | None = None,
+        note: str = "",
     ) -> Result:
         grid_note = "" if grid.exact else f" on the {1 / grid.scale:g} s time grid"
         if code == cp_model.INFEASIBLE:
@@ -348,30 +237,44 @@ class CpSatScheduler:
         if cb.assignments is None:
             return fallback("CP-SAT found no schedule within the time limit")
         assignments = cb.assignments
-        note = ""
         if greedy is not None and greedy_obj < cb.own_best - 1e-9:
             # Rounding onto the grid can cost a little; never hand back worse than the warm start.
             assignments, note = greedy, "the warm start is better than CP-SAT's grid solution"
-        lb = static_bound(mission, params)
-        if searched and scaled.pure_makespan and scaled.makespan_weight > 0:
-            objective_bound = solver.best_objective_bound if bound is None else bound
-            ticks = math.ceil(objective_bound / scaled.makespan_weight - 1e-9)
-            slack = 0 if grid.exact else 2 * len(mission.tasks)  # rounding up adds < 1 tick per task and leg
-            lb = max(lb, grid.seconds(ticks - slack))
-        proven = code == cp_model.OPTIMAL and grid.exact
-        if grid.exact and scaled.pure_makespan and Schedule.of(mission.name, assignments).makespan <= lb + 1e-9:
-            proven = True  # the schedule meets a proven bound (e.g. the full search's, after the LNS phase)
-        status = Status.OPTIMAL if proven else Status.FEASIBLE
+        lb = lower_bound(mission, params)
+        mk = Schedule.of(mission.name, assignments).makespan
+        alpha, beta = mission.objective.alpha, mission.objective.beta
+        # Rounding durations and legs up onto the grid adds less than a tick per task and per leg on
+        # any path, so the grid's optimum is at most this much above the true one (makespan).
+        slack = 0.0 if grid.exact else grid.seconds(2 * len(mission.tasks))
+        objective_bound: float | None = None  # eq. 1 (+ stability), for the true mission
+        if searched:
+            raw = solver.best_objective_bound if bound is None else bound
+            if scaled.pure_makespan and scaled.makespan_weight > 0:
+                lb = max(lb, grid.seconds(math.ceil(raw / scaled.makespan_weight - 1e-9)) - slack)
+                objective_bound = alpha * lb
+            else:
+                objective_bound = max(0.0, scaled.eq1_bound(raw) - (alpha + beta * len(mission.robots)) * slack)
+                lb = max(lb, makespan_from_objective(mission, params, objective_bound))
+        # Proven outright: on an exact grid, or the schedule meets a proven makespan bound (e.g. the
+        # full search's, after the job-shop phase). Proven on the grid only: the rest of optima.
+        exact_proof = (code == cp_model.OPTIMAL and grid.exact) or (scaled.pure_makespan and mk <= lb + 1e-9)
+        grid_proof = code == cp_model.OPTIMAL and not exact_proof
+        if exact_proof and scaled.pure_makespan:
+            lb = mk
+            objective_bound = alpha * mk
+        status = Status.OPTIMAL if exact_proof or grid_proof else Status.FEASIBLE
         message = note
-        if code == cp_model.OPTIMAL and not grid.exact and not note:
-            message = f"optimal{grid_note}"
-        if proven and scaled.pure_makespan:
-            lb = Schedule.of(mission.name, assignments).makespan
-        if proven and params.stability > 0:
+        if status is Status.OPTIMAL and params.stability > 0:
             message = "optimal including the stability penalty"
+        if grid_proof:
+            objective = penalised(mission, params, Schedule.of(mission.name, assignments))
+            within = max(0.0, objective - (objective_bound or 0.0))
+            message = (f"optimal on the {1 / grid.scale:g} s time grid (durations and travel rounded up to it): "
+                       f"at most {within:.3g} above the true optimum of the objective")
+        extra = {} if objective_bound is None else {"objective_bound": objective_bound}
         res = finish(
             self.name, mission, status, assignments, runtime_s=clock.elapsed, lower_bound=lb, message=message,
-            history=cb.history,
+            history=cb.history, extra=extra,
         )
         report = verify(mission, res)
         if not report.ok:
@@ -379,26 +282,8 @@ class CpSatScheduler:
         return res
 
 
-class _Reporter:
-    """Tells the callbacks of each schedule better (by the model's objective) than any told so far,
-    and keeps what it told for the Result's history."""
-
-    def __init__(self, mission: Mission, params: SolveParams, clock: Clock, reported: float) -> None:
-        self.mission, self.params, self.clock = mission, params, clock
-        self.reported = reported
-        self.history: list[Progress] = []
-
-    def __call__(self, placed: list[Assignment], value: float, name: str) -> None:
-        if value < self.reported - 1e-9:
-            self.reported = value
-            sched = Schedule.of(self.mission.name, placed)
-            p = Progress(self.clock.elapsed, evaluate(self.mission, sched), sched.makespan, None, name)
-            self.history.append(p)
-            notify(self.params, p)
-
-
 def _local(
-    mission: Mission, params: SolveParams, warm: list[Assignment], budget: float, told: _Reporter
+    mission: Mission, params: SolveParams, warm: list[Assignment], budget: float, told: Reporter
 ) -> tuple[list[Assignment], float] | None:
     """The local search's verified schedule and its value (eq. 1 + stability), or None; a replan
     searches around its hint, a cold solve around the warm start."""
@@ -417,7 +302,7 @@ def _feasible(mission: Mission, params: SolveParams, seconds: float) -> bool | N
     grid = make_grid(mission, params)
     v, _ = build(mission, params, grid)
     solver = cp_model.CpSolver()
-    configure(solver, params, seconds)
+    configure(solver, params, CpSatOptions(), seconds)
     solver.parameters.stop_after_first_solution = True
     code = solver.solve(v.model)
     if code in (cp_model.OPTIMAL, cp_model.FEASIBLE):

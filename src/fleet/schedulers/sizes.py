@@ -1,0 +1,43 @@
+"""The mission sizes `fleet solve` promises a schedule for within its time limit.
+
+Beyond them the heuristics that give the first schedule (greedy, the auction) and the local
+search's tables grow past what a time limit of seconds can hold (measured in docs/benchmarks.md,
+"Scaling"); `fleet solve --no-size-limit` tries anyway, and the Python API does not check.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from fleet.errors import InputError
+from fleet.model.mission import Mission
+
+MAX_TASKS = 10_000
+MAX_ROBOTS = 200
+#: a mission file above this size is refused before it is parsed (a JSON mission of MAX_TASKS
+#: tasks takes about 14 MB; parsing a YAML one takes seconds per thousand tasks)
+MAX_FILE_BYTES = 16_000_000
+
+
+def check_size(mission: Mission, source: str | None = None) -> None:
+    """InputError naming the limit and the option that lifts it, for a mission beyond it."""
+    n, r = len(mission.tasks), len(mission.robots)
+    if n <= MAX_TASKS and r <= MAX_ROBOTS:
+        return
+    what = f"{n} tasks" if n > MAX_TASKS else f"{r} robots"
+    raise InputError(
+        f"{what} is more than fleet schedules within a time limit (at most {MAX_TASKS} tasks and "
+        f"{MAX_ROBOTS} robots); --no-size-limit lifts the limit",
+        source=source, field="tasks" if n > MAX_TASKS else "robots",
+    )
+
+
+def check_file_size(path: Path) -> None:
+    """InputError for a mission file too large to read within a time limit, before reading it."""
+    size = path.stat().st_size if path.is_file() else 0
+    if size > MAX_FILE_BYTES:
+        raise InputError(
+            f"{size / 1e6:.0f} MB is more than fleet reads and schedules within a time limit (at most "
+            f"{MAX_FILE_BYTES / 1e6:.0f} MB, {MAX_TASKS} tasks and {MAX_ROBOTS} robots); --no-size-limit lifts the limit",
+            source=str(path),
+        )
