@@ -33,28 +33,23 @@ from fleet.language.offline.senses import (
 )
 from fleet.language.offline.state import Op, ParseState
 from fleet.language.offline.text import pretty
+from fleet.language.offline.vocabulary import alternation, inspect_noun_forms, inspect_verb_forms
 from fleet.language.offline.words import Words
-from fleet.language.skills import canonical
+from fleet.language.skills import canonical, robot_skills
 
 # -- vocabulary ------------------------------------------------------------------------------------
-_ACTION_VERBS = (
-    r"inspect(?:s|ed|ing)?|characteri[sz](?:e|es|ed|ing)|check(?:s|ed|ing)?|scan(?:s|ned|ning)?|examin(?:e|es|ed|ing)|"
-    r"survey(?:s|ed|ing)?|analy[sz](?:e|es|ed|ing)|assess(?:es|ed|ing)?|imag(?:e|es|ed|ing)|observ(?:e|es|ed|ing)|"
-    r"investigat(?:e|es|ed|ing)|look(?:s|ed|ing)? (?:at|over|into)|measur(?:e|es|ed|ing)|captur(?:e|es|ed|ing)|"
-    r"stud(?:y|ies|ied|ying)|evaluat(?:e|es|ed|ing)|monitor(?:s|ed|ing)?|sens(?:e|es|ed|ing)|qa|view(?:s|ed|ing)?"
-)
+_ACTION_VERBS = alternation(inspect_verb_forms())
 _LIGHT_VERBS = (
     r"take|takes|took|taking|taken|get|gets|got|getting|gotten|do|does|did|doing|done|use|uses|used|using|point|points|pointed|pointing|"
     r"run|runs|ran|running|perform|performs|performed|performing|carry out|carries out|carried out|carrying out|conduct|conducts|conducted|"
     r"collect|collects|collected|collecting|gather|gathers|gathered|gathering|grab|grabs|grabbed|snap|snaps|snapped|shoot|shoots|shot|"
     r"record|records|recorded|recording|make|makes|made|acquire|acquires|acquired|obtain|obtains|obtained|produce|need|needs|needed|"
-    r"want|wants|require|requires|required|have|has|had|send|sends|sent|let|give|gives|given|apply|applies|applied|put|complete|finish"
+    r"want|wants|require|requires|required|have|has|had|send|sends|sent|let|give|gives|given|apply|applies|applied|put|complete|finish|"
+    r"aim|aims|aimed|aiming|direct|directs|directed|directing|train|trains|trained|training|turn|turns|turned|bring|brings|deploy|deploys|"
+    r"request|requests|requested|appreciate|love|welcome|employ|employs|employing|handle|handles|handled|handling|cover|covers|covering|"
+    r"take care of|takes care of|look after|looks after|(?:is|are) responsible for|(?:is|are) in charge of|deal with|deals with"
 )
-_ACTION_NOUNS = (
-    r"inspections?|checks?|checkups?|scans?|surveys?|characteri[sz]ations?|analys[ie]s|assessments?|readings?|images?|imaging|"
-    r"pictures?|photos?|photographs?|data|measurements?|looks?|qa|examinations?|works?|tasks?|jobs?|ones?|signatures?|shots?|"
-    r"snapshots?|captures?|views?|passes?|sweeps?|observations?|imagery|evaluations?|reads?"
-)
+_ACTION_NOUNS = alternation(inspect_noun_forms())
 _GENERIC_ACTION = (
     r"(?:know|find out|see|learn) what(?:'s| is) (?:going on|happening|there)|needs? (?:some )?attention|needs? checking|"
     r"check (?:on|up on)|look into|take care of|have a look|attend to|deal with"
@@ -73,7 +68,9 @@ _ALL_SENSE_WORDS = sorted({w for ws in (*SENSE_MODIFIERS.values(), *SENSE_NOUNS.
 _SENSE_ALT = "|".join(re.escape(w) for w in _ALL_SENSE_WORDS)
 _MOD = r"(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r")"
 _NOUNS_SENSED = r"(?:" + "|".join(re.escape(w) for t in SENSE_NOUNS.values() for w in t) + r")"
-_INSTRUMENT = r"(?:cameras?|sensors?|imagers?|vlm|vision-language model|vision language model|model|lens|payload|spot|robot|drone|one|ones|unit|camera system)"
+_INSTRUMENT = (r"(?:cameras?|sensors?|imagers?|scanners?|thermometers?|pyrometers?|detectors?|devices?|instruments?|optics|lens(?:es)?|"
+               r"payloads?|vlm|vision-language model|vision language model|vision model|model|spot|robot|drone|one|ones|unit|camera system|"
+               r"camera head|rig|modules?|eyes?)")
 
 #: household words: an instruction with these is read by the household parser
 HOUSEHOLD = re.compile(r"\b(?:(?:bring|put|place|carry|relocate|arrange|transfer|store|deliver|stow|fetch|shift|clean|wash|wipe|dust|rinse|"
@@ -81,6 +78,10 @@ HOUSEHOLD = re.compile(r"\b(?:(?:bring|put|place|carry|relocate|arrange|transfer
                        r"(?!(?:\s+\w+)?\s+(?:robots?|spots?|agents?|points?|pois?|thermal|visual|photos?|pictures?|images?|readings?|scans?|looks?|"
                        r"inspections?|checks?|data|measurements?|snapshots?|infrared|ir|rgb|colou?r|heat|temperature)\b)"
                        r"|(?:turn|switch|power)\s+(?:\w+\s+)?(?:on|off))\b")
+
+
+#: the skills of household work on objects
+_OBJECT_SKILLS = frozenset({"pick", "place", "open", "close", "clean", "fill", "power_on", "power_off"})
 
 
 @dataclass
@@ -107,6 +108,9 @@ class Frame:
     bad_agent: str = ""
     text: str = ""  # the piece of the sentence it was read from
     in_order: bool = False  # "visually and thermally, in that order": its senses one after another
+    respectively: bool = False  # "the IR and the RGB camera on POI 1 and POI 2 respectively": paired
+    only: bool = False  # "only the first one", "thermal only": checked against the rest of the reading
+    except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
 
 
 @dataclass
@@ -116,14 +120,20 @@ class Reading:
     relations: list[tuple[int, int]] = field(default_factory=list)
     capacity: str | None = None  # poi | location
     permitted: bool = False
+    #: "in parallel", "at the same time" said of work (no order; at odds with a one-robot rule)
+    parallel: list[str] = field(default_factory=list)
     #: (sentence, text of the span, why)
     unread: list[tuple[str, str]] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
 
 
 def applies(instruction: str, st: ParseState) -> bool:
-    """Read by frames: no world, and no household action (those keep the household parser)."""
-    return st.scene is None and not HOUSEHOLD.search(instruction.lower())
+    """Read by frames: no world, and no household action a robot of the team could do ("take a
+    photo" is an inspection for a team that cannot pick anything up)."""
+    if st.scene is not None:
+        return False
+    handles = {c for r in st.team.robots for c in robot_skills(r.capabilities)} & _OBJECT_SKILLS
+    return not handles or not HOUSEHOLD.search(instruction.lower())
 
 
 # -- reading ---------------------------------------------------------------------------------------
@@ -147,6 +157,8 @@ class _Reader:
         self.group = 0
         self.robot_names = self._robot_names()
         self._intro = False  # the sentence introduces places ("There are two POIs")
+        self._pre_marks: list[tuple[int, int, str]] = []
+        self._no_start = False
 
     def _robot_names(self) -> list[tuple[str, str]]:
         """(pattern, robot id): ids as written ("spot_ir", "Spot-IR", "spot ir", "Spot A")."""
@@ -171,11 +183,20 @@ class _Reader:
             else:
                 self.reading.permitted = True
             self._around_capacity(w, a, b)
+        w.use_fillers()
         head = w.find(_SEQ_HEAD, 0, min(n, 8), free=True)
         if head and head[0][0] == 0:
             w.use(head[0][0], head[0][1])
             self.step += 1
         items: list[_Item] = []
+        # "..., and once that is finished, ...": an ordering the readers of "is finished" must leave whole
+        self._pre_marks = []
+        self._no_start = False
+        for a, b, _m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:that|this|it|they|those|these|both|all|all of that|everything)"
+                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?\s+(?:done|finished|complete|completed|over|ready)",
+                               free=True):
+            w.use(a, b)
+            self._pre_marks.append((a, b, "then"))
         self._correlatives(w, items)
         self._agents(w, items)
         self._instruments(w, items)
@@ -191,11 +212,18 @@ class _Reader:
         first_frame = len(self.reading.frames)
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
+        self._sense_scope(mine)
         prev = next((f for f in reversed(self.reading.frames[:first_frame]) if f.kind in ("inspect", "navigate") and not f.negative), None)
         if mine and prev is not None and not self._intro and all(f.kind == "places" for f in mine):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
             for f in mine:
                 f.kind, f.senses, f.action, f.scope = prev.kind, list(prev.senses), True, False
+        if self.reading.frames[first_frame:]:
+            # "Do both at every POI in parallel": what the schedule does anyway unless a rule says otherwise
+            for a, b, _m in w.find(r"(?:all\s+)?(?:in parallel|simultaneously|concurrently|at the same time|at once)", free=True):
+                w.use(a, b)
+                self.reading.parallel.append(w.source(a, b))
+        w.use_framing()
         for a, b in w.unread():
             self.reading.unread.append((w.source(a, b), self._why(w, a, b)))
         for f in self.reading.frames[first_frame:]:
@@ -205,6 +233,20 @@ class _Reader:
                 if mnt.kind == "unknown":
                     have = ", ".join(placefind.pois(self.team)) or "none"
                     self.reading.unread.append((mnt.said, f"the team has no such place (its points of interest: {have})"))
+
+    def _sense_scope(self, mine: list[Frame]) -> None:
+        """"Using the thermal imager, survey POI 1", "Inspect every POI apart from POI 2, visually and
+        thermally": a piece that names only senses gives them to the sentence's work that names none."""
+        scopes = [f for f in mine if (f.senses or f.all_senses) and not (f.mentions or f.action or f.negative or f.same or f.agent)
+                  and f.kind == "inspect"]
+        work = [f for f in mine if f not in scopes and f.kind == "inspect" and not f.senses and not f.all_senses and not f.negative
+                and (f.action or f.mentions)]
+        if len(scopes) != 1 or not work or any(g.group == scopes[0].group for g in work):
+            return
+        for f in work:
+            f.senses, f.all_senses = list(scopes[0].senses), scopes[0].all_senses
+            f.missing = f.missing + scopes[0].missing
+        scopes[0].kind, scopes[0].missing = "senses", []
 
     def _labels(self, w: Words) -> None:
         """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""
@@ -244,39 +286,50 @@ class _Reader:
     # readers of the whole sentence ----------------------------------------------------------------
     def _correlatives(self, w: Words, items: list[_Item]) -> None:
         """"both a thermal and a visual ...", "both ways", "both visually and thermally": no place."""
-        for a, b, _m in w.find(r"(?:both|all|either|every) ways?|all (?:the )?(?:modalities|senses|sensors)|(?:a\s+)?full|in full|fully|thoroughly|completely", free=True):
+        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors)|(?:a\s+)?full|in full|fully|thoroughly|completely", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
         for a, b, _m in w.find(r"both(?=\s+(?:(?:a|an|the)\s+)?(?:" + _SENSE_ALT + r"))", free=True):
             w.use(a, b)
+        # "both characterizations", "all kinds of inspection": every sense
+        for a, b, _m in w.find(r"(?:both|all|the two|two|all the)(?:\s+(?:kinds|types|sorts) of)?(?=\s+(?:" + _ACTION_NOUNS + r")\b)", free=True):
+            nxt = w.tokens[b] if b < len(w) else ""
+            if nxt.endswith("s") or w.tokens[b - 1] == "of":
+                w.use(a, b)
+                items.append(_Item(a, b, "all"))
 
     def _agents(self, w: Words, items: list[_Item]) -> None:
         for pat, rid in self.robot_names:
-            for a, b, _m in w.find(r"(?:have|get|let|ask|tell|use|send|with|by|using)?\s*(?:" + pat + r")(?:'s)?", free=True):
+            for a, b, _m in w.find(r"(?:have|get|let|ask|tell|use|send|with|by|using)?\s*(?:" + pat + r")(?:\s*'s)?", free=True):
                 w.use(a, b)
                 items.append(_Item(a, b, "agent", rid))
         # "the IR Spot", "the RGB one", "the thermal robot"
-        for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:the|an?)\s+((?:" + _MOD + r")(?:\s*(?:/|-|and)\s*" + _MOD + r")*)\s+(?:spot|robot|one|unit|drone)(?:'s)?"
-                              r"(?:\s+(?:camera|sensor|imager))?", free=True):
-            said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] for x in re.split(r"[\s/\-]+", m.group(1)))]
+        # ("a visual one" after "a thermal inspection" is an inspection: a robot is "the ... one")
+        mods = r"((?:" + _MOD + r")(?:\s*(?:/|-|and)\s*" + _MOD + r")*)"
+        for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone)|an?\s+" + mods
+                              + r"\s+(?:spot|robot|unit|drone))(?:\s*'s)?(?:\s+(?:camera|sensor|imager))?", free=True):
+            said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] for x in re.split(r"[\s/\-]+", m.group(1) or m.group(2)))]
             robots = [r for r, ss in self.senses.of_robot.items() if set(said) & set(ss)]
             w.use(a, b)
             items.extend(_Item(a, b, "sense", s) for s in said)
             if len(robots) == 1:
                 items.append(_Item(a, b, "agent", robots[0]))
-        for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+        for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
         for a, b, _m in w.find(r"(?:on|of|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
             w.use(a, b)  # "the IR camera on one Spot, the RGB camera on the other"
 
     def _instruments(self, w: Words, items: list[_Item]) -> None:
-        ins = (r"(?:with|using|via|through|by|on|from|point|points|pointing|use|uses)?\s*(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|"
-               r"each robot's|both robots'|the robots'|the robot's)?\s*((?:" + _MOD + r")(?:\s*(?:/|-|and|&|or)\s*(?:the\s+)?" + _MOD + r")*)?\s*" + _INSTRUMENT
+        ins = (r"(?:(?:with|using|via|through|by|on|from|point|points|pointing|use|uses|aim|aims|aiming|direct|train|employ|employing|deploy|deploying)\s+)?"
+               r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|each robot\s*'s|both robots|the robots|the robot\s*'s)\s+)?"
+               r"(?:((?:" + _MOD + r")(?:\s*(?:/|-|and|&|or)\s*(?:the\s+)?" + _MOD + r")*)\s+)?" + _INSTRUMENT
                + r"(?:\s+(?:only|alone))?")
         for a, b, m in w.find(ins, free=True):
             text = m.group(0)
             mods = m.group(1)
+            if a > 0 and w.tokens[a - 1] == "followed" and w.tokens[a] == "by":
+                a += 1  # "a thermal inspection followed by a visual one": "followed by" is the connective
             last = text.split()[-1] if text.split() else ""
             head = text.split()[-2] if last in ("only", "alone") and len(text.split()) > 1 else last
             quantified = re.search(r"\b(?:each|both|every|all)\b", text) is not None
@@ -308,19 +361,27 @@ class _Reader:
     def _quantified(self, w: Words, items: list[_Item]) -> None:
         """"every thermal task", "any visual characterization", "all thermal work": every task of
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
-        for a, b, _m in w.find(r"(?:any|every|all(?: the)?|each)(?=\s+(?:of the\s+)?(?:" + _MOD + r"|" + _NOUNS_SENSED + r"))|any", free=True):
+        for a, b, _m in w.find(r"(?:any|every|all(?: the)?|each)(?=\s+(?:of the\s+)?(?:" + _MOD + r"|" + _NOUNS_SENSED + r"))|any|"
+                               r"the first(?=\s+(?:" + _MOD + r")\s+(?:" + _ACTION_NOUNS + r")\s+(?:\w+\s+)?(?:starts?|begins?|started|begun|starting|beginning)\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "any"))
+        for a, b, _m in w.find(r"(?:must|have|should|would|will|need|were|are|have been)\s+all(?=\s+(?:be|have|get|been|done|finished|completed?)\b)|"
+                               r"(?:is|are) all (?:we|i|you) (?:need|want|require)|(?:is|are) all (?:that is|that's) (?:needed|required)", free=True):
+            w.use(a, b)  # "must all be done", "is all we need"
         for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
                                r"(?:done|finished|completed?|over|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?)", free=True):
             w.use(a, b)
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
-        for a, b, _m in w.find(r"in (?:that|this|the same|the given|the stated) (?:order|sequence)|respectively|in sequence", free=True):
+        for a, b, _m in w.find(r"in (?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "in_order"))
-        for a, b, _m in w.find(r"(?:only|just|solely|exclusively)(?=\s+(?:" + _SENSE_ALT + r"|the\b|a\b|an\b|" + _ACTION_VERBS + r"))", free=True):
+        for a, b, _m in w.find(r"respectively|in (?:the same|that) order respectively", free=True):
             w.use(a, b)
+            items.append(_Item(a, b, "respectively"))
+        for a, b, _m in w.find(r"(?:only|solely|exclusively)(?!\s+(?:then|after|when|once|before|until|till|if|as soon|following|prior))|alone", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "only"))
 
     def _sense_words(self, w: Words, items: list[_Item]) -> None:
         # a modifier before a noun names the sense ("a thermal picture" is thermal, not a photo)
@@ -337,7 +398,7 @@ class _Reader:
             for table in (SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS):
                 if any(t in ws for ws in table.values()):
                     w.use(i, i + 1)
-                    self._add_sense(items, i, i + 1, t)
+                    self._add_sense(items, i, i + 1, t, weak=table is not SENSE_MODIFIERS)
                     if table is not SENSE_MODIFIERS:
                         items.append(_Item(i, i + 1, "action"))
                     break
@@ -348,11 +409,16 @@ class _Reader:
                     items.extend(_Item(i, i + 1, "sense", s) for s in found)
                     items.append(_Item(i, i + 1, "action"))
 
-    def _add_sense(self, items: list[_Item], a: int, b: int, word: str) -> None:
+    def _add_sense(self, items: list[_Item], a: int, b: int, word: str, weak: bool = False) -> None:
+        """A sense word; `weak` for a noun or verb that implies a sense ("photograph", "film"), which
+        a sense said outright in the same frame overrides ("Film POI 1 thermally", "Snap thermal images")."""
         sense = sense_of_word(word.strip())
         if sense is None:
             return
-        items.append(_Item(a, b, "sense" if sense in self.senses.capability else "missing", sense))
+        if sense not in self.senses.capability:
+            items.append(_Item(a, b, "missing", sense))
+        else:
+            items.append(_Item(a, b, "wsense" if weak else "sense", sense))
 
     def _negation(self, w: Words, items: list[_Item]) -> None:
         body = w.joined()
@@ -360,6 +426,7 @@ class _Reader:
             if m.group(0) in ("no", "not", "none", "nothing") and re.search(r"\b(?:may|can|should|must|is to|will)\s+(?:start|begin|be started|take place)\b", body):
                 w.use(a, b)  # "no thermal work may start until ...": an ordering, read by the connective
                 items.append(_Item(a, b, "any"))
+                self._no_start = True  # "No X may begin before Y is done": Y comes first
                 continue
             w.use(a, b)
             items.append(_Item(a, b, "neg"))
@@ -403,11 +470,14 @@ class _Reader:
         n = len(w)
         marks: list[tuple[int, int, str]] = [(i, i + 1, ",") for i, t in enumerate(w.tokens)
                                              if t in (",", ";", ":", "(", ")", "-", "–", "—") and not w.used[i]]
+        marks.extend(self._pre_marks)
         connectives = (
             (_SEQ_HEAD, "then"),
             (r"second|secondly|third|thirdly|last|lastly", "then"),
             (r"(?:only\s+)?(?:before|prior to|ahead of)(?:\s+(?:you|we|they|starting|beginning|doing))?", "before"),
-            (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?", "after"),
+            (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
+             r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
+            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|come before|comes before|go before|goes before)", "before"),
             (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?wait\s+(?:until|till|for)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
             (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of", "except"),
@@ -432,12 +502,21 @@ class _Reader:
             lo, hi, lab, sp = piece
             if lab == "and":
                 w.use(*sp)
+            if lab == "and" and groups and len(groups[-1]) == 1 and groups[-1][0][2] != "and" and self._senses_only(items, *groups[-1][0][:2]) \
+                    and not any(it.kind == "report" for it in items if lo <= it.lo < hi):
+                groups[-1].append(piece)  # "Thermally and visually characterize all of them": the senses of one frame
+                continue
             if lab == "and" and groups and not self._starts_frame(w, items, lo, hi, groups[-1][0][0], groups[-1][-1][1]):
                 groups[-1].append(piece)
                 continue
             groups.append([piece])
         here: list[tuple[int, str, tuple[int, int]]] = []  # (frame index, label before it, its mark)
         carry: tuple[str, tuple[int, int]] = (",", (0, 0))
+        label_agent: str | None = None
+
+        def agent_only(f: Frame) -> bool:
+            return f.agent is not None and not (f.senses or f.mentions or f.action or f.negative or f.same or f.all_senses) and f.kind == "inspect"
+
         for gi, g in enumerate(groups):
             lo, hi, lab, sp = g[0][0], g[-1][1], g[0][2], g[0][3]
             mine = [it for it in items if lo <= it.lo < hi]
@@ -460,11 +539,32 @@ class _Reader:
             if carry[0] != ",":
                 (lab, sp), carry = carry, (",", (0, 0))
             if frame.in_order and here and not (frame.senses or frame.mentions or frame.action):
-                # ", in that order" is said of the clause before ("visually and thermally")
+                # ", in that order" is said of the clause before: of its frames when it has several
+                # ("Thermally check POI 1 and visually check POI 2, in that order"), else of its senses
+                # or places ("visually and thermally")
                 said_with = self.reading.frames[here[-1][0]].group
-                for f in self.reading.frames:
-                    f.in_order = f.in_order or f.group == said_with
+                chain = [idx for idx, _lab, _sp in here if self.reading.frames[idx].kind == "inspect"]
+                if len(chain) > 1:
+                    self.reading.relations.extend(itertools.pairwise(chain))
+                else:
+                    for f in self.reading.frames:
+                        f.in_order = f.in_order or f.group == said_with
                 continue
+            if agent_only(frame) and gi + 1 < len(groups) and w.tokens[g[-1][1]:g[-1][1] + 1] == [":"]:
+                # "Spot-IR: thermal survey of both POIs": the robot does what follows the colon
+                label_agent = frame.agent
+                continue
+            if label_agent is not None and frame.agent is None:
+                frame.agent = label_agent
+            if frame.kind == "places" and here and lab == "," and not frame.first:
+                # "Thermally and visually inspect POI 1, POI 2": a list of the places of the frame before
+                prev = self.reading.frames[here[-1][0]]
+                ends = [it.hi for it in items if it.kind == "place" and prev.lo <= it.lo < prev.hi]
+                if ends and max(ends) == prev.hi and all(m.kind == "explicit" for m in frame.mentions):
+                    prev.mentions.extend(frame.mentions)
+                    prev.hi, prev.text = frame.hi, w.source(prev.lo, frame.hi)
+                    w.use(*sp)
+                    continue
             if frame.kind == "places" and here and lab in ("then", "before", "after", "until"):
                 # "check the bedroom and then the living room": the verb is elided
                 prev = self.reading.frames[here[-1][0]]
@@ -472,6 +572,7 @@ class _Reader:
             if lab == "except":
                 # "all POIs except POI 2": what follows is taken out of what was said before
                 frame.negative = True
+                frame.except_ = True
                 frame.kind = "inspect" if frame.kind == "places" else frame.kind
                 w.use(*sp)
             if lab != "and" or not here:
@@ -484,6 +585,11 @@ class _Reader:
             self.reading.frames.append(frame)
             here.append((len(self.reading.frames) - 1, lab, sp))
         self._relate(w, here)
+
+    @staticmethod
+    def _senses_only(items: list[_Item], lo: int, hi: int) -> bool:
+        mine = [it for it in items if lo <= it.lo < hi]
+        return bool(mine) and all(it.kind in ("sense", "wsense", "missing") for it in mine)
 
     def _starts_frame(self, w: Words, items: list[_Item], lo: int, hi: int, plo: int, phi: int) -> bool:
         """Does the piece after an "and" start a frame of its own (an action, a sense, an agent, a
@@ -498,9 +604,9 @@ class _Reader:
             # "Examine POI 1 and POI 2 with the IR camera": one frame; "Image POI 1 with the
             # thermal camera and POI 2 with the colour camera": two
             return any(it.kind in ("sense", "all", "agent", "missing") for it in before) and bool(kinds & {"sense", "all", "agent", "missing"})
-        if kinds <= {"sense", "missing", "place"} and not any(it.kind in ("action", "nav", "report", "same", "neg") for it in before):
+        if kinds <= {"sense", "wsense", "missing", "place"} and not any(it.kind in ("action", "nav", "report", "same", "neg") for it in before):
             # "thermal and visual inspections", "visually and thermally characterize": one frame is fine too
-            return any(it.kind == "sense" for it in before)
+            return any(it.kind in ("sense", "wsense") for it in before)
         return True
 
     def _relate(self, w: Words, here: list[tuple[int, str, tuple[int, int]]]) -> None:
@@ -510,8 +616,10 @@ class _Reader:
             if pos == 0:
                 continue
             prev = here[pos - 1][0]
-            if lab == "before":
+            if lab == "before" and not self._no_start:
                 rel.append((prev, idx))
+            elif lab == "before":
+                rel.append((idx, prev))
             elif lab in ("after", "until"):
                 rel.append((idx, prev))
             elif lab == "once" and pos + 1 < len(here):
@@ -532,8 +640,9 @@ class _Reader:
         if not mine:
             return None
         f = Frame(k, lo, hi, 0, text=w.source(lo, hi))
+        strong = any(it.kind == "sense" for it in mine)
         for it in mine:
-            if it.kind == "sense":
+            if it.kind == "sense" or (it.kind == "wsense" and not strong):
                 f.senses.append(str(it.value))
             elif it.kind == "missing":
                 f.missing.append(str(it.value))
@@ -543,6 +652,7 @@ class _Reader:
                 f.agent = str(it.value)
             elif it.kind == "place":
                 f.mentions.append(it.value)  # type: ignore[arg-type]
+                f.only = f.only or it.value.only  # type: ignore[attr-defined]
             elif it.kind == "neg":
                 f.negative = True
             elif it.kind == "same":
@@ -559,6 +669,10 @@ class _Reader:
                 f.any_ = True
             elif it.kind == "in_order":
                 f.in_order = True
+            elif it.kind == "respectively":
+                f.respectively = True
+            elif it.kind == "only":
+                f.only = True
         f.senses = list(dict.fromkeys(f.senses))
         if f.kind == "navigate" and (f.action or f.senses or f.all_senses):
             f.kind = "inspect"  # "send the robots to characterize ...": the trip is part of it
@@ -597,6 +711,13 @@ def _resolve_places(r: _Reader) -> None:
     frames = r.reading.frames
     last: tuple[tuple[str, ...], bool] | None = None  # the places said last, and whether distributively
     scope: dict[int, tuple[tuple[str, ...], bool]] = {}
+    for f in frames:
+        # "Thermal first, then visual, for each point of interest": places said for the whole
+        # sentence hold for its frames before them too
+        named = [m for m in f.mentions if m.kind in ("explicit", "all")]
+        if f.scope and named and len(named) == len(f.mentions):
+            ps = tuple(dict.fromkeys(p for m in named for p in m.places))
+            scope.setdefault(f.sentence, (ps, any(m.distributive for m in named) and len(ps) > 1))
     for i, f in enumerate(frames):
         explicit = [m for m in f.mentions if m.kind in ("explicit", "all")]
         refs = [m for m in f.mentions if m.kind == "ref"]
@@ -606,9 +727,15 @@ def _resolve_places(r: _Reader) -> None:
             places.extend(m.places)
             distributive = distributive or m.distributive
         for m in refs:
-            if last is not None:
+            if m.said in ("both", "both of them", "them both") and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
+                places.extend(placefind.pois(r.team))  # "Only the first POI needs a scan; both need pictures"
+            elif last is not None:
                 places.extend(last[0])
                 distributive = distributive or m.distributive or (last[1] and m.distributive)
+            elif r.reading.capacity is not None and m.said in ("them", "all of them", "both of them", "each of them", "them all", "each one"):
+                # "Every POI has room for one robot only. Characterize all of them.": the places of the rule
+                places.extend(placefind.pois(r.team))
+                distributive = distributive or m.distributive
         others = [m for m in f.mentions if m.kind == "other"]
         if others and last is not None:
             places.extend(p for p in placefind.pois(r.team) if p not in last[0])
@@ -621,7 +748,7 @@ def _resolve_places(r: _Reader) -> None:
             if f.places:
                 last = (f.places, f.distributive)
             continue
-        if f.kind in ("places", "report"):
+        if f.kind in ("places", "report", "senses"):
             continue  # a report with no place is one report on everything
         # no place said: the sentence's scope, the next frame of the same clause, or the last places
         if f.sentence in scope:
@@ -659,7 +786,8 @@ def _resolve_senses(r: _Reader) -> None:
         if not f.senses and f.same:
             prev_group = next((g.group for g in reversed(frames[:i]) if g.kind == "inspect" and g.senses and not g.negative), None)
             f.senses = list(dict.fromkeys(s for g in frames[:i] if g.group == prev_group for s in g.senses))
-            if f.same and not f.mentions:
+            if f.same and not f.mentions and not any(g.sentence == f.sentence and g.places for g in frames[:i]):
+                # "Then head to POI 2 and do the same" keeps the place of its own sentence
                 f.places = tuple(dict.fromkeys(p for g in frames[:i] if g.group == prev_group for p in g.places))
         mates = [g for g in frames if g.group == f.group and g is not f]
         acting = f.action or any(g.action for g in mates)
@@ -695,11 +823,23 @@ def emit(st: ParseState, reading: Reading) -> None:
     tasks: list[tuple[str, str]] = []  # (sense | "navigate", place)
     of_frame: dict[int, list[tuple[str, str]]] = {}
     for i, f in enumerate(frames):
+        if f.respectively and not len(f.senses) == len(f.places) > 1:
+            # "Use the IR camera and the RGB camera on POI 1 and POI 2 respectively": one frame per place
+            mates = [g for g in frames[:i + 1] if g.sentence == f.sentence and g.group == f.group and g.kind == "inspect"
+                     and not g.negative and g.places == f.places]
+            if len(mates) == len(f.places) > 1 and all(len(g.senses) == 1 for g in mates):
+                for g, p in zip(mates, f.places, strict=True):
+                    g.places, g.respectively = (p,), False
+    for i, f in enumerate(frames):
         if f.kind == "inspect" and not f.negative:
             if f.any_ and not f.places:
                 mine = [t for t in tasks if t[0] in f.senses]
+            elif f.respectively and len(f.senses) == len(f.places) > 1:
+                mine = list(zip(f.senses, f.places, strict=True))  # the first sense at the first place ...
             else:
                 mine = [(s, p) for p in f.places for s in f.senses]
+                if f.respectively:
+                    reading.unread.append((f.text, "'respectively' pairs lists of the same length"))
             of_frame[i] = mine
             tasks.extend(t for t in mine if t not in tasks)
         elif f.kind == "navigate":
@@ -716,12 +856,19 @@ def emit(st: ParseState, reading: Reading) -> None:
                 of_frame[i] = [(s, p) for p in here for s in f.senses]
                 f.places = here
                 tasks.extend(t for t in of_frame[i] if t not in tasks)
-    # negations take tasks out
-    for f in frames:
+    # negations take tasks out; an exception only out of the frames of its sentence before it
+    for i, f in enumerate(frames):
         if not f.negative:
             continue
         ss = set(f.senses) or {t[0] for t in tasks}
         ps = set(f.places) or {t[1] for t in tasks}
+        if f.except_:
+            for j in of_frame:
+                if j < i and frames[j].sentence == f.sentence:
+                    of_frame[j] = [t for t in of_frame[j] if not (t[0] in ss and t[1] in ps)]
+            still = {t for j in of_frame for t in of_frame[j] if not frames[j].negative}
+            tasks = [t for t in tasks if t in still]
+            continue
         tasks = [t for t in tasks if not (t[0] in ss and t[1] in ps)]
     # a trip to a place that is inspected is part of the inspection
     inspected = {p for s, p in tasks if s != "navigate"}
@@ -751,17 +898,23 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue  # reported already
         if f.kind in ("inspect", "navigate") and not f.negative and not f.places and not f.any_ and (f.senses or f.action or f.kind == "navigate"):
             reading.unread.append((f.text, "where? no place was named (say the points of interest, e.g. 'both POIs')"))
+    _check_only(reading, frames, tasks, of_frame)
+    if reading.capacity is not None:
+        reading.unread.extend((p, "at odds with one robot at a place at a time") for p in reading.parallel)
     keep = set(tasks)
     # the order: relations and steps
     edges: set[tuple[tuple[str, str], tuple[str, str]]] = set()
 
-    def relate(a: int, b: int) -> None:
+    def relate(a: int, b: int, restated: bool = False) -> None:
+        """Every task of frame a before every task of frame b (place by place when either side is
+        distributive); with `restated`, tasks both frames name keep their own order ("Inspect both
+        POIs. Do the thermal ones first, then all the visual inspections.")."""
         fa, fb = frames[a], frames[b]
         ta, tb = of_frame.get(a, []), of_frame.get(b, [])
         distributive = (fa.distributive or fb.distributive) and not (fa.any_ or fb.any_)
         for x in ta:
             for y in tb:
-                if x == y or (distributive and x[1] != y[1]):
+                if x == y or (distributive and x[1] != y[1]) or (restated and (y in ta or x in tb)):
                     continue
                 edges.add((x, y))
 
@@ -777,7 +930,7 @@ def emit(st: ParseState, reading: Reading) -> None:
     for s0, s1 in itertools.pairwise(ordered):
         for a in by_step[s0]:
             for b in by_step[s1]:
-                relate(a, b)
+                relate(a, b, restated=True)
     # "visually and thermally, in that order": each sense after the one said before it, place by place
     for g in dict.fromkeys(f.group for f in frames if f.in_order):
         members = [f for f in frames if f.group == g and f.kind == "inspect" and not f.negative]
@@ -826,6 +979,26 @@ def emit(st: ParseState, reading: Reading) -> None:
         st.capacity_rule = reading.capacity
     if len(st.ops) == base and not reading.unread and frames:
         reading.unread.append((frames[-1].text, "no task is asked for"))
+
+
+def _check_only(reading: Reading, frames: list[Frame], tasks: list[tuple[str, str]],
+                of_frame: dict[int, list[tuple[str, str]]]) -> None:
+    """"only" says a frame's tasks are all there is of its senses (at other places) or of its
+    places (in other senses): "visually inspect only the first one", "POI 2: thermal only". A
+    reading is taken when one of the two holds for what the rest of the instruction asks; when the
+    rest asks for more either way ("Inspect both POIs thermally and visually. Only POI 2 needs a
+    visual inspection."), the "only" is reported, never dropped."""
+    work = [t for t in tasks if t[0] != "navigate"]
+    for i, f in enumerate(frames):
+        if not f.only or f.negative or f.kind != "inspect" or not f.places:
+            continue
+        mine = set(of_frame.get(i, []))
+        ss = {s for s, _p in mine} or set(f.senses)
+        other_places = [t for t in work if t not in mine and t[0] in ss and t[1] not in f.places]
+        other_senses = [t for t in work if t not in mine and t[1] in f.places and t[0] not in ss]
+        if other_places and other_senses:
+            reading.unread.append((f.text, "'only' is contradicted by other tasks asked for: "
+                                   + ", ".join(f"{s} at {pretty(p)}" for s, p in other_places + other_senses)))
 
 
 def _reports(st: ParseState, reading: Reading, base: int) -> None:

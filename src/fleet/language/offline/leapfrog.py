@@ -22,31 +22,42 @@ _NUM_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "s
 _NUM = r"(\d+(?:\.\d+)?|" + "|".join(_NUM_WORDS) + r")"
 _UNIT = r"(?:m|meters?|metres?)"
 _LEN = _NUM + r"\s+" + _UNIT
-_SEG = r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?)"
+_SEG = (r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?|moves?|advances?|strides?|"
+        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?)")
 _VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:push|hop|step|creep|inch)(?:es|s|ed|ped|ping|ing)?\s+(?:forward|ahead|on|onwards?)|"
          r"mov(?:e|es|ed|ing)\s+(?:forward|ahead|onwards?|down|along|up)|go(?:es)?\s+(?:forward|ahead|down|along)|head(?:s)?\s+(?:down|forward)|"
-         r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*")
+         r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*|"
+         r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
+         r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
 _LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
          r"(?:lane|corridor|route|path|track|course)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
-         r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?")
+         r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
+         r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 _ALTERNATE = (
-    r"(?:while\s+|by\s+)?(?:alternat\w*|(?:take|taking|takes|in) turns|turn by turn|by turns|leap-?frog\w*(?:\s+(?:each other|one another|fashion|style))?|"
-    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|then they swap|swap(?:ping)? roles|keep alternating(?: like that)?|"
+    r"(?:while\s+|by\s+|in\s+)?(?:alternat\w*|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
+    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style))?|one (?:robot |spot )?at a time|"
+    r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
+    r"(?:holding|holds|waiting|waits|covering|covers|watching|watches|staying|stays|standing|stands|resting|rests)(?:\s+(?:still|put|overwatch|guard))?|"
+    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*)"
+    r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
+    r"(?:\s+(?:robots|spots))?(?:\s+(?:each|every|per|after each|after every|at each|at every)\s+(?:time|turn|" + _SEG + r"))?|trading off|keep alternating(?: like that)?|"
     r"one (?:robot )?(?:always )?(?:holds?|holding|keeps?|keeping|covers?|covering|provides?|providing|watch(?:es|ing)?|stays?|staying|stands?|standing|waits?|waiting)"
-    r"(?:\s+(?:overwatch|guard|watch|cover|still|position|in place))?\s+(?:while|as|when)\s+the other(?:\s+one)?\s+(?:moves?|advances?|bounds?|goes)|"
+    r"(?:\s+(?:overwatch|guard|watch|cover|still|position|in place|put|back|behind|stationary))?\s+(?:while|as|when)\s+the other(?:\s+one)?\s+(?:moves?|advances?|bounds?|goes)"
+    r"(?:\s+" + _LEN + r")?(?:\s+(?:forward|ahead|on))?|"
     r"one (?:robot )?(?:moving|moves?|advances?|advancing|bounds?|bounding|goes|going)(?:\s+" + _LEN + r")?\s+(?:while|as)\s+the other(?:\s+one)?\s+"
     r"(?:holds?|holding|covers?|covering|waits?|waiting|stays?|staying|stands?|standing|remains?|keeps?)(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
     r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
-    r"each waits for the other'?s? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
+    r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
     r"(?:so that\s+)?one (?:of them\s+)?is always (?:stationary|still|holding|in place)|"
     r"(?:then|and)\s+the other(?:\s+one)?\s+(?:moves?|advances?|goes|bounds?)(?:\s+" + _LEN + r")?|stops)"
     r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?"
 )
 _FILLER = (r"(?:please|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
-           r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them)")
+           r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
+           r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time)")
 
 
 @dataclass
@@ -58,6 +69,8 @@ class Advance:
     lane: bool = False
     alternate: bool = False
     first: str | None = None
+    first_said: bool = False  # said outright, not taken from who was named moving first
+    movers_said: list[str] = field(default_factory=list)
     said: bool = False  # an advance verb or a segment was read
     unread: list[tuple[str, str]] = field(default_factory=list)
     #: the sentences that said it (the span to report when something is missing)
@@ -77,18 +90,22 @@ def is_advance(instruction: str) -> bool:
     """Does the instruction ask for an advance (a segment length, or an advance verb with a lane)?"""
     w = Words.of(_normal(instruction))
     segment = any(w.find(p) for p in _segment_patterns())
-    verb = bool(w.find(_VERB)) and bool(w.find(_LANE) or w.find(_LEN) or w.find(_ALTERNATE))
-    return segment or (verb and bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|alternat\w*|(?:take|taking) turns|overwatch")))
+    verb, lane, alternate = bool(w.find(_VERB)), bool(w.find(_LANE) or w.find(_LEN)), bool(w.find(_ALTERNATE))
+    named = bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|overwatch|alternat\w*"))
+    return segment or (verb and (lane or alternate) and named) or (verb and lane and alternate)
 
 
 def _segment_patterns() -> tuple[str, ...]:
     return (
         r"(?:in\s+)?(?:" + _SEG + r")\s+of\s+" + _LEN,
         r"(?:in\s+)?" + _LEN + r"\s+(?:long\s+)?" + _SEG,
+        _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
         _LEN + r"\s+(?:at a time|per\s+(?:" + _SEG + r"|move|robot|turn)|each(?:\s+time)?|apiece|a go)",
         r"every\s+" + _LEN,
-        r"(?:each|every)\s+" + _SEG + r"\s+(?:is|being|of|will be|should be)\s+" + _LEN,
-        r"(?:one|each|it)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?)\s+" + _LEN,
+        r"(?:each|every)\s+" + _SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + _LEN + r"(?:\s+long)?",
+        r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?|hops?)\s+" + _LEN,
+        _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
+        r"(?:alternating|switching|swapping|trading off|changing)(?:\s+(?:the\s+)?(?:robots?|spots?|the lead|leader|roles))?\s+every\s+" + _LEN,
     )
 
 
@@ -109,26 +126,43 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             spec.segment = _num(next(g for g in m.groups() if g))
             w.use(a, b)
             cue = True
+    # who goes first, said outright ("Start with Spot B", "let robot B lead", "The first bound is Spot A's")
     for pat, rid in robots:
-        # "spot_a advances 3 m and holds, then spot_b ...": the robot named first goes first
-        for a, b, _m in w.find(r"(?:start(?:ing)?\s+with|begin(?:ning)?\s+with|led by)\s+(?:" + pat + r")|(?:" + pat + r")\s+(?:leads|leading|goes first|going first|"
-                              r"moves first|moving first|first|starts|starting|begins|go(?:es)? ahead first|takes the (?:first|lead)(?:\s+(?:" + _SEG + r"|turn|move))?|is first|leads off|opens)", free=True):
-            if spec.first is None:
-                spec.first = rid
+        for a, b, _m in w.find(r"(?:start(?:ing)?\s+with|begin(?:ning)?\s+with|led by|open(?:ing)?\s+with|the first (?:" + _SEG + r"|turn|move|one|go) (?:is|goes to|belongs to|will be|should be)"
+                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading|goes first|going first|go first|"
+                              r"moves first|moving first|move first|first|starts|starting|start|begins|begin|go(?:es)? ahead first|(?:takes?|taking) the (?:first|lead)(?:\s+(?:" + _SEG
+                              + r"|turn|move))?|is first|leads off|opens|in front|up front)", free=True):
+            if not spec.first_said:
+                spec.first, spec.first_said = rid, True
             w.use(a, b)
             cue = True
-        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:advances?|moves?|goes|bounds?)(?:\s+" + _LEN + r")?(?:\s+and holds)?)?", free=True):
-            w.use(a, b)
-            if m.group(1) and spec.segment is None:
-                spec.segment = _num(m.group(1))  # "spot_a advances 3 m and holds, then spot_b ..."
-            if m.group(0).strip() != m.group(0).strip().split()[0] or re.search(r"advances?|moves?|goes|bounds?", m.group(0)):
-                if spec.first is None:
-                    spec.first = rid
-                elif spec.first != rid:
-                    spec.alternate = True
-                cue = True
-    for a, b, _m in w.find(r"and holds?|(?:and\s+)?stops?", free=True):
+    # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
+    movers = []
+    for pat, rid in robots:
+        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + _LEN + r")?(?:\s+and holds)?)?", free=True):
+            movers.append((a, b, m, rid))
+    for a, b, m, rid in sorted(movers, key=lambda x: x[0]):
         w.use(a, b)
+        if m.group(1) and spec.segment is None:
+            spec.segment = _num(m.group(1))
+        if m.group(0).strip() != m.group(0).strip().split()[0] or re.search(r"advances?|moves?|goes|bounds?|hops?|steps?", m.group(0)):
+            if spec.first is None:
+                spec.first = rid
+            elif spec.first != rid or spec.movers_said:
+                spec.alternate = spec.alternate or spec.first != rid or any(r != rid for r in spec.movers_said)
+            spec.movers_said.append(rid)
+            cue = True
+    for a, b, _m in w.find(r"and holds?|(?:and\s+)?stops?|past (?:it|them|the other(?: one)?|each other|one another)", free=True):
+        w.use(a, b)
+    # the repetition the legs already are: "and so on", "swap and repeat", "until both are at the end"
+    for a, b, _m in w.find(r"(?:,\s*)?(?:and\s+)?(?:so on|so forth|etc|repeat(?:ing)?(?:\s+(?:it|that|this|the pattern|the cycle))?|keep going|carry on|continue|"
+                           r"again|and again|over and over)(?:\s+(?:like that|like this|in the same way|the same way))?"
+                           r"(?:\s+(?:until|till|to)\s+(?:the end|the far end|you reach the end|they reach the end|both (?:are|get|have got) (?:at|to) the end|done))?|"
+                           r"(?:until|till)\s+(?:you|they|both(?: robots)?|each(?: robot)?|the robots|both of them|we|you've|they've|we've|you have|they have)\s+(?:reach|reaches|get to|gets to|are at|is at|arrive at|"
+                           r"hit|has covered|have covered|has advanced|have advanced|has moved|have moved|have gone|has gone|have travelled|have traveled|covered|advanced)"
+                           r"|(?:until|till|to)\s+the\s+end", free=True):
+        w.use(a, b)
+        cue = True
     for a, b, m in w.find(r"(?:(?:down|along|up|over|across|through|for|by)\s+)?(?:a total of\s+|the\s+(?:full\s+|whole\s+|entire\s+)?|another\s+)?" + _LEN
                           + r"(?:\s+(?:in total|total|overall|forward|ahead|long))?(?:\s+(?:lane|corridor|route|path|track))?", free=True):
         spec.total = _num(m.group(1))
@@ -138,6 +172,8 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         spec.lane = True
         w.use(a, b)
         cue = True
+    if any(re.fullmatch(r"bound(?:s|ed|ing)?|bounding", t) for t in w.tokens):
+        spec.alternate = True  # a bound is one robot moving while the other covers it
     verbs = w.find(_VERB, free=True)
     for a, b, _m in verbs:
         w.use(a, b)
@@ -150,6 +186,8 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     spec.said = spec.said or spec.segment is not None
     for a, b, _m in w.find(_FILLER, free=True):
         w.use(a, b)
+    w.use_fillers()
+    w.use_framing()
     for a, b in w.unread():
         spec.unread.append((w.source(a, b), "not understood in an advance"))
     return True
@@ -232,6 +270,9 @@ def robot_patterns(st: ParseState) -> list[tuple[str, str]]:
     for r in st.team.robots:
         parts = [p for p in re.split(r"[_\-\s]+", r.id.lower()) if p]
         out.append((r"[-_ ]?".join(re.escape(p) for p in parts), r.id))
+        if len(parts) == 2 and len(parts[1]) <= 2:
+            # "spot_a" is also "robot A", "unit A", "Spot A"
+            out.append((r"(?:robot|unit|spot|agent|rover|dog)[-_ ]?" + re.escape(parts[1]), r.id))
     return sorted(out, key=lambda x: -len(x[0]))
 
 
