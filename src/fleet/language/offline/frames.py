@@ -618,9 +618,7 @@ class _Reader:
             prev = here[pos - 1][0]
             if lab == "before" and not self._no_start:
                 rel.append((prev, idx))
-            elif lab == "before":
-                rel.append((idx, prev))
-            elif lab in ("after", "until"):
+            elif lab == "before" or lab in ("after", "until"):
                 rel.append((idx, prev))
             elif lab == "once" and pos + 1 < len(here):
                 rel.append((idx, here[pos + 1][0]))  # "..., and once both are done, visually inspect them"
@@ -932,8 +930,8 @@ def emit(st: ParseState, reading: Reading) -> None:
             for b in by_step[s1]:
                 relate(a, b, restated=True)
     # "visually and thermally, in that order": each sense after the one said before it, place by place
-    for g in dict.fromkeys(f.group for f in frames if f.in_order):
-        members = [f for f in frames if f.group == g and f.kind == "inspect" and not f.negative]
+    for grp in dict.fromkeys(f.group for f in frames if f.in_order):
+        members = [f for f in frames if f.group == grp and f.kind == "inspect" and not f.negative]
         order_said = list(dict.fromkeys(sense for f in members for sense in f.senses))
         for first, then in itertools.pairwise(order_said):
             for p in dict.fromkeys(p for f in members for p in f.places):
