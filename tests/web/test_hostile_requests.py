@@ -61,7 +61,7 @@ def test_a_malformed_json_body_is_the_documented_422_naming_body(client: TestCli
 
 @pytest.mark.parametrize(
     ("name", "words"),
-    [("complex_key.yaml", "a key must be a plain value"), ("deep_nesting.yaml", "nested too deeply"), ("long_integer.yaml", "digits")],
+    [("complex_key.yaml", "a key must be a plain value"), ("deep_nesting.yaml", "nested more than"), ("long_integer.yaml", "digits")],
 )
 def test_a_mission_text_the_parser_trips_over_is_a_400_naming_mission(client: TestClient, name: str, words: str) -> None:
     r = client.post("/api/solve", json={"mission": (DATA / "web" / name).read_text()})
