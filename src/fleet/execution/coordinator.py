@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import json
 import queue
-import statistics
 import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
@@ -784,6 +783,3 @@ def _perception_skills(task: Any) -> list[str]:
 
     return [PERCEPTION[c] for c in task.requires if c in PERCEPTION]
 
-
-def median(xs: Sequence[float]) -> float | None:
-    return None if not xs else float(statistics.median(xs))
