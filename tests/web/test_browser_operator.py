@@ -140,6 +140,8 @@ def test_plan_run_offline_replan_stop_history_export(page: Any, server: str, tmp
     assert page.locator("#events li").count() > count and page.evaluate(ROBOT_XY) != xy  # paced, moving
     page.check(f"#history-table tr[data-run='{rid}'] input.pick")
     page.check(f"#history-table tr[data-run='{rid2}'] input.pick")
+    page.click("#history-refresh")  # a refresh (also when a replay ends) keeps the ticks
+    page.wait_for_function("() => document.querySelectorAll('#history-table input.pick:checked').length === 2")
     page.click("#compare")
     page.wait_for_selector("#compare-b .main-svg")
     table = page.inner_text("#compare-table")

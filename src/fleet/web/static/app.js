@@ -1133,6 +1133,7 @@ async function refreshHistory() {
   let data;
   try { data = await api("GET", "/api/runs"); } catch (err) { return; }
   const body = $("history-table").tBodies[0];
+  const ticked = new Set(picked());  // a refresh (a run ended, another began) keeps the operator's ticks
   clear(body);
   data.runs.forEach((r) => {
     const tr = el("tr");
@@ -1142,6 +1143,7 @@ async function refreshHistory() {
     box.type = "checkbox";
     box.className = "pick";
     box.value = r.run_id;
+    box.checked = ticked.has(r.run_id);
     box.setAttribute("aria-label", "compare run " + r.run_id);
     box.addEventListener("change", syncCompare);
     tick.appendChild(box);
