@@ -21,7 +21,7 @@ from tests.conftest import KACEM
 
 
 def test_warm_start_is_the_better_heuristic_and_is_reported_first() -> None:
-    m = generate(5, 30, seed=2)  # the auction beats greedy here (docs/benchmarks.md)
+    m = generate(5, 30, seed=2)  # the auction beats greedy here (docs/benchmark-results.md)
     greedy = evaluate(m, Schedule.of(m.name, list_schedule(m, SolveParams())[0]))
     bid = evaluate(m, Schedule.of(m.name, auction_schedule(m, SolveParams())[0]))
     assert bid < greedy

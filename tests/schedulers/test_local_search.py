@@ -46,7 +46,7 @@ def test_improves_generated_missions_and_verifies(size: tuple[int, int], seed: i
 
 def test_reaches_the_proven_optimum_of_a_small_mission() -> None:
     # gen-2x8-s0: greedy and the auction give 200.6 s; CBC and HiGHS prove 172.06 s optimal
-    # (docs/benchmarks.md). The search gets there from greedy's schedule.
+    # (docs/benchmark-results.md). The search gets there from greedy's schedule.
     m = generate(2, 8, seed=0)
     start, _ = list_schedule(m, PARAMS)
     got = improve(m, PARAMS, start, 0.5)
