@@ -1,4 +1,4 @@
-"""Golden tests for fleet.bench.evaluation: every rule of research/partnr.md section 2.
+"""Golden tests for fleet.bench.evaluation: every rule of docs/evaluation.md section 1.
 
 The cases port what PARTNR's own test_evaluation.py checks (dependency tables, constraint
 tables, unroll expectations, percent complete) plus the quirks, in our own words. States are a

@@ -1,4 +1,4 @@
-"""`fleet solve`, `fleet verify` and `fleet schema` through the CLI entry point (specs/cli.md)."""
+"""`fleet solve`, `fleet verify` and `fleet schema` through the CLI entry point."""
 
 from __future__ import annotations
 

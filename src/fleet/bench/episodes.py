@@ -1,4 +1,4 @@
-"""Benchmark episodes in the `fleet-episode/1` format (specs/episode-format.md): reader and writer.
+"""Benchmark episodes in the `fleet-episode/1` format (docs/evaluation.md, section 3): reader and writer.
 
 A suite is JSON Lines (one episode per line) or a JSON file `{"episodes": [...]}`; a file holding
 one episode object is read as a suite of one. Every rejection is an InputError naming the file

@@ -1,4 +1,4 @@
-"""PARTNR's evaluation semantics on a symbolic state (research/partnr.md, section 2).
+"""PARTNR's evaluation semantics on a symbolic state (docs/evaluation.md, section 1).
 
 An episode's goal is a list of propositions (predicates over handles), dependencies that decide
 whether a proposition is queried at a step, and constraints that can invalidate a proposition
@@ -586,7 +586,7 @@ class Tracker:
 
 
 def categories_of(ev: Evaluation) -> list[str]:
-    """PARTNR's task types from the evaluation alone (research/partnr.md 3.1). `heterogeneous` here
+    """PARTNR's task types from the evaluation alone (PARTNR's task categories, docs/evaluation.md). `heterogeneous` here
     means an object-state proposition; the episode reader can refine it by agent skills."""
     names = {p.function_name for p in ev.propositions}
     out = []

@@ -2,7 +2,7 @@
 
 PARTNR's instruction templates (`benchmarks/data/partnr/instructions/*.json`) give, per task, a list
 of samplers `{number, object_classes, furniture_names, allowed_regions, [object_states]}` that
-say which objects start where in an HSSD house (research/partnr.md 1.3). We rebuild the part of
+say which objects start where in an HSSD house (PARTNR's dataset, facebookresearch/partnr-planner). We rebuild the part of
 the house they mention symbolically:
 
 - a room per allowed region (`laundryroom/mudroom_0` becomes `laundryroom_mudroom_0`); all rooms
@@ -22,7 +22,7 @@ Instructions name furniture that no sampler mentions ("put it on the bedroom tab
 annotation adds it (`furniture: {table_50: bedroom_2}`), as it adds rooms and a faucet where
 the task needs one. The evaluation is written by hand in a compact line form (see
 `parse_proposition`); temporal groups and ties by hand, dependencies and the terminal set are
-attached by PARTNR's automatic rules (research/partnr.md 2.2).
+attached by PARTNR's automatic rules (docs/evaluation.md, section 1).
 """
 
 from __future__ import annotations
@@ -262,7 +262,7 @@ def evaluation_from_lines(
     different: Sequence[Sequence[int]] = (),
 ) -> Evaluation:
     """Propositions from compact lines, temporal groups (default: one group), ties; then PARTNR's
-    automatic dependencies (a)-(d) and the terminal set (research/partnr.md 2.2)."""
+    automatic dependencies (a)-(d) and the terminal set (docs/evaluation.md, section 1)."""
     props = [parse_proposition(x) for x in lines]
     n = len(props)
     groups = [list(g) for g in (groups or [list(range(n))])]

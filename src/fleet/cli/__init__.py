@@ -1,4 +1,4 @@
-"""The `fleet` command line: thin typer commands over the public API (specs/cli.md).
+"""The `fleet` command line: thin typer commands over the public API (exit codes: docs/formats.md).
 
 Each command group lives in its own module and registers itself on `app`; `main` maps FleetError
 to its exit code and a one-line message, so bad input never shows a traceback.

@@ -2,7 +2,7 @@
 
 One definition serves the simulator (execution), trace replay and the PARTNR-style evaluator
 (benchmark), so that "what a skill does" cannot drift between them. Rules follow
-specs/episode-format.md: the agent must have the skill and be at the target; pick needs empty
+docs/evaluation.md (the episode format): the agent must have the skill and be at the target; pick needs empty
 hands; place needs the object in hand and, for `within`, open furniture; fill and clean of objects
 need a faucet in the agent's room (for every class: we keep the rule simple rather than guess
 which classes PARTNR washes under a tap); next_to needs the reference on the target furniture,

@@ -1,4 +1,4 @@
-"""A symbolic world (the `scene` of specs/episode-format.md): rooms, doors, furniture, objects.
+"""A symbolic world (the `scene` of a `fleet-episode/1` file, docs/evaluation.md): rooms, doors, furniture, objects.
 
 This is static data: where things start. The changing state (what is where now, who holds what)
 lives in `fleet.execution.household`. The language front-end grounds instructions in a Scene; the

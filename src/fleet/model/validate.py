@@ -1,4 +1,4 @@
-"""The loader's rules (specs/mission-format.md), checked whenever a Mission is built.
+"""The loader's rules (docs/formats.md), checked whenever a Mission is built.
 
 Each failure raises InputError naming the file, the field and the ids involved.
 """
