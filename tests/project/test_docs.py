@@ -28,13 +28,27 @@ def _id(p: Path) -> str:
     return str(p.relative_to(ROOT))
 
 
+def anchors(text: str) -> set[str]:
+    """The anchors a Markdown renderer gives the headings (GitHub's rule: lower case, punctuation
+    dropped, spaces to hyphens)."""
+    out = set()
+    for line in text.splitlines():
+        m = re.match(r"#{1,6}\s+(.*)", line)
+        if m:
+            out.add(re.sub(r"[^\w\- ]", "", m.group(1).strip().lower()).replace(" ", "-"))
+    return out
+
+
 def broken_links(doc: Path, text: str) -> list[str]:
     broken = []
     for target in LINK.findall(text):
-        if re.match(r"[a-z]+:", target) or target.startswith("#"):
+        if re.match(r"[a-z]+:", target):
             continue
-        path = target.split("#", 1)[0]
-        if path and not (doc.parent / path).exists():
+        path, _, anchor = target.partition("#")
+        dest = doc.parent / path if path else doc
+        unknown_anchor = bool(anchor) and dest.suffix == ".md" and dest.exists() and (
+            anchor not in anchors(dest.read_text(encoding="utf-8")))
+        if not dest.exists() or unknown_anchor:
             broken.append(target)
     return broken
 
@@ -80,7 +94,12 @@ def test_nothing_outside_the_repository_is_cited(doc: Path) -> None:
 
 def test_the_checks_catch_what_they_look_for() -> None:
     doc = ROOT / "docs" / "benchmarks.md"
-    assert broken_links(doc, "see [the results](no-such-page.md) and [ok](benchmarks.md#solvers)") == ["no-such-page.md"]
+    assert broken_links(doc, "see [the results](no-such-page.md) and [ok](benchmarks.md#solver-comparison)") == [
+        "no-such-page.md"]
+    assert broken_links(doc, "[gone](benchmarks.md#no-such-heading), [here](#input-fuzzing)") == [
+        "benchmarks.md#no-such-heading"]
+    assert anchors("## 4. Generated episodes\n### 20 robots x 500 tasks (`large`)") == {
+        "4-generated-episodes", "20-robots-x-500-tasks-large"}
     assert missing_files("run `benchmarks/scripts/no_such.py`; it writes --out benchmarks/results/new") == [
         "benchmarks/scripts/no_such.py"]
     assert machine_commands("PYTHONPATH=src:. .venv/bin/python x.py; /work/main/x; python -c 'import fleet'") == [
