@@ -48,6 +48,15 @@ def test_priced_out_bidder_stays_out_instead_of_looping() -> None:
     assert won == {"b0": "o0"}
 
 
+@pytest.mark.timeout(20)
+def test_tied_bidders_priced_out_of_too_few_objects_end_at_once() -> None:
+    # Three bidders tie on two objects with the smallest price step: one must stay out after a
+    # few rounds, not after (stay-out margin / eps) rounds of price war (found by hypothesis).
+    options = {b: [(1.05, 1.0, "o1"), (1.05, 1.0, "o2")] for b in ("b1", "b2", "b3")}
+    won = assign(options, 1e-9)
+    assert len(won) == 2 and set(won.values()) == {"o1", "o2"}
+
+
 def test_equal_bids_go_to_the_lower_robot_id() -> None:
     m = Mission("tie", (Robot("r2"), Robot("r1")), (Task("a", duration=2.0),))
     res = solve(m, solver="auction")

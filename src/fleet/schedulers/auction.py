@@ -72,7 +72,9 @@ def assign(options: dict[str, list[tuple[float, float, str]]], eps: float) -> di
     owner: dict[str, str] = {}
     worst = max((o[-1][0] for o in options.values() if o), default=0.0)
     best = min((o[0][0] for o in options.values() if o), default=0.0)
-    stay_out = -(worst + (worst - best) + 1.0)  # benefit of staying out, below every real benefit
+    # Staying out is worth less than every real option, by a margin on the bids' own scale: a
+    # fixed margin would take margin / eps rounds of price war when the bids tie (eps tiny).
+    stay_out = -(worst + (worst - best) + max(worst - best, eps))
     queue = deque(sorted(options))
     won: dict[str, str] = {}
     while queue:
