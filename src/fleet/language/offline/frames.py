@@ -59,8 +59,9 @@ _NAV_VERBS = (r"go|goes|going|went|head|heads|heading|headed|navigate|navigates|
 _REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|draw up|put together|send|deliver|generate|provide|give|make|do)\s+"
            r"(?:(?:an?|the|one|a single|a separate|separate|a final|a short|a brief|a combined|a joint)\s+)?(?:\w+\s+)?(?:reports?|summary|summaries|write-ups?)"
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")
-_NEGATION = (r"(?:don't|do not|dont|never)\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|need|worry about)?|"
-             r"no need (?:for|to)|skip(?:ping)?|leave out|forget(?: about)?|without|nothing|no|not|none")
+_NEGATION = (r"(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
+             r"need|needs|require|requires|want|worry about))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
+             r"no need (?:for|to)|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
 _SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
              r"followed by|only then|lastly|last of all|once (?:that's|that is|this is|it's|it is|they're|they are|those are|these are)\s+(?:done|finished|complete)|"
              r"when (?:that's|that is|this is|it's|it is|they're|they are)\s+(?:done|finished|complete)|(?:once|when) (?:done|finished|complete|completed|over))")
@@ -423,7 +424,18 @@ class _Reader:
     def _negation(self, w: Words, items: list[_Item]) -> None:
         body = w.joined()
         for a, b, m in w.find(_NEGATION, free=True):
-            if m.group(0) in ("no", "not", "none", "nothing") and re.search(r"\b(?:may|can|should|must|is to|will)\s+(?:start|begin|be started|take place)\b", body):
+            rest = w.tokens[b:]
+            cut = next((k for k, t in enumerate(rest) if t in (";", ":")), len(rest))
+            if any(t in ("until", "till") for t in rest[:cut]):
+                # "Don't photograph POI 2 until it has been thermally inspected": only after it
+                w.use(a, b)
+                continue
+            if any(t in ("before",) for t in rest[:cut]) and m.group(0).split()[0] in ("don't", "do", "dont", "never", "not"):
+                # "Do not photograph POI 2 before it has been thermally inspected": the other first
+                w.use(a, b)
+                self._no_start = True
+                continue
+            if m.group(0) in ("no", "not", "none", "nothing") and re.search(r"\b(?:may|can|should|must|is to|will)\s+(?:not\s+)?(?:start|begin|be started|take place)\b", body):
                 w.use(a, b)  # "no thermal work may start until ...": an ordering, read by the connective
                 items.append(_Item(a, b, "any"))
                 self._no_start = True  # "No X may begin before Y is done": Y comes first
@@ -480,7 +492,7 @@ class _Reader:
             (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|come before|comes before|go before|goes before)", "before"),
             (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?wait\s+(?:until|till|for)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
-            (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of", "except"),
+            (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),
             (r"and|plus|as well as|while|whilst|&|\+|along with|together with|and also|also|but", "and"),
         )
         for pattern, label in connectives:
@@ -604,6 +616,10 @@ class _Reader:
             # "Examine POI 1 and POI 2 with the IR camera": one frame; "Image POI 1 with the
             # thermal camera and POI 2 with the colour camera": two
             return any(it.kind in ("sense", "all", "agent", "missing") for it in before) and bool(kinds & {"sense", "all", "agent", "missing"})
+        if kinds <= {"sense", "wsense", "missing"} and before and max(before, key=lambda it: it.hi).kind in ("sense", "wsense", "missing") \
+                and max(before, key=lambda it: it.hi).hi >= max((it.hi for it in before), default=0):
+            # "inspect POI 1 visually and thermally": senses after the senses that end the piece before
+            return False
         if kinds <= {"sense", "wsense", "missing", "place"} and not any(it.kind in ("action", "nav", "report", "same", "neg") for it in before):
             # "thermal and visual inspections", "visually and thermally characterize": one frame is fine too
             return any(it.kind in ("sense", "wsense") for it in before)
@@ -858,6 +874,10 @@ def emit(st: ParseState, reading: Reading) -> None:
     for i, f in enumerate(frames):
         if not f.negative:
             continue
+        if not (f.senses or f.all_senses or f.mentions or f.action or f.same):
+            # "but never at night": a negation of nothing the reader knows takes nothing out
+            reading.unread.append((f.text, "a constraint was not understood"))
+            continue
         ss = set(f.senses) or {t[0] for t in tasks}
         ps = set(f.places) or {t[1] for t in tasks}
         if f.except_:
@@ -917,6 +937,11 @@ def emit(st: ParseState, reading: Reading) -> None:
                 edges.add((x, y))
 
     for a, b in reading.relations:
+        if not of_frame.get(a) or not of_frame.get(b):
+            # an order said of work that is not asked for (or was taken out) would be lost
+            said = frames[a] if not of_frame.get(a) else frames[b]
+            reading.unread.append((said.text, "an ordering was said of work that is not asked for"))
+            continue
         relate(a, b)
     task_frames = [i for i in of_frame if of_frame[i]]
     # "afterwards" at the end of a piece, and "then": a new step
