@@ -62,7 +62,7 @@ _REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|d
 _NEGATION = (r"(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
              r"need|needs|require|requires|want|worry about))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
              r"no need (?:for|to)|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
-_SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
+_SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|follow(?:s|ed)?\s+(?:(?:it|this|that|them)\s+)?(?:up\s+)?with|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
              r"followed by|only then|lastly|last of all|once (?:that's|that is|this is|it's|it is|they're|they are|those are|these are)\s+(?:done|finished|complete)|"
              r"when (?:that's|that is|this is|it's|it is|they're|they are)\s+(?:done|finished|complete)|(?:once|when) (?:done|finished|complete|completed|over))")
 _ALL_SENSE_WORDS = sorted({w for ws in (*SENSE_MODIFIERS.values(), *SENSE_NOUNS.values(), *SENSE_VERBS.values()) for w in ws}, key=len, reverse=True)
@@ -448,8 +448,12 @@ class _Reader:
                 w.use(c, d)
 
     def _same(self, w: Words, items: list[_Item]) -> None:
-        for a, b, _m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly)(?:\s+(?:for|with|at|on|to))?|"
-                               r"repeat (?:it|that|this)(?:\s+(?:for|with|at|on))?", free=True):
+        for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
+                               r"(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?|"
+                               r"(?:repeat|redo)(?:\s+(?:it|that|this|them|those|the same|this step|that step|the process|the procedure|the job|the whole thing))?"
+                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)", free=True):
+            if m.group(0).split()[0] in ("repeat", "redo") and len(m.group(0).split()) == 1:
+                continue  # "repeat" alone says nothing of where
             w.use(a, b)
             items.append(_Item(a, b, "same"))
 

@@ -109,6 +109,12 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
             add(a, b, Mention(a, b, (ps[k - 1] if k > 0 else ps[-1],), "explicit", only=_only(m.group(0))))
         else:
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+    # "the second point of interest but not the first": the noun said once for both
+    tail = r"(?=$|\s+(?:[,;:)]|(?:and|but|only|too|also|alone|either|then|as well|visually|thermally)(?![\w'])))"
+    for a, b, m in words.find(pre + r"the\s+(" + "|".join(_ORDINALS) + r")" + post + tail, lo, hi, free=True):
+        k = _ORDINALS[m.group(1)]
+        if ps and (k == -1 or k <= len(ps)):
+            add(a, b, Mention(a, b, (ps[k - 1] if k > 0 else ps[-1],), "explicit", only=_only(m.group(0))))
     # "one report per point", "per POI": every one of them, one by one
     for a, b, _m in words.find(r"per\s+" + _NOUN, lo, hi, free=True):
         if ps:
@@ -155,11 +161,13 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
     subject = r"(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b)"
     for a, b, m in words.find(r"each one|each of them|both of them|all of them|them all|them both|them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+other)|both|there|which|"
+                              r"(?:that|this|the)\s+(?:very\s+)?same\s+(?:" + _NOUN + r"|one)|"
                               r"(?:a|any|that|this|the same)\s+" + _NOUN, lo, hi, free=True):
         t = m.group(0)
         # a singular reference to places said together is bound place by place ("the visual
         # inspection waits until the thermal inspection of that POI is done")
-        singular = t in ("it", "its", "each", "each one", "each of them", "which") or re.match(r"(?:a|any|that|this|the same)\s", t) is not None
+        singular = t in ("it", "its", "each", "each one", "each of them", "which") or re.match(r"(?:a|any|that|this|the same)\s", t) is not None \
+            or "same" in t
         add(a, b, Mention(a, b, (), "ref", distributive=singular, said=t))
     # a plural noun alone ("the POIs", "points of interest") is every POI
     for a, b, _m in words.find(_NOUN_PL, lo, hi, free=True):

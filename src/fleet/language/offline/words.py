@@ -11,6 +11,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from fleet.language.offline.senses import SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS
+
 
 def _split(text: str) -> list[str]:
     return text.split()
@@ -18,6 +20,10 @@ def _split(text: str) -> list[str]:
 
 #: a word (ids such as poi_1 and spot-ir included), a number, or one punctuation mark
 _TOKEN = re.compile(r"[a-z0-9]+(?:[_'’.-][a-z0-9]+)*|[,;:()+&/\-–—]")
+
+#: sense words that are hyphenated compounds of their own ("visible-light", "heat-map")
+_SENSE_WORDS = frozenset(w for table in (SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS) for ws in table.values() for w in ws)
+_SENSE_HEADS = frozenset(w for ws in SENSE_MODIFIERS.values() for w in ws)
 
 #: "'s" that is not a possessive
 _CONTRACTIONS = frozenset(_split("it's that's let's what's there's here's he's she's who's where's how's one's"))
@@ -89,6 +95,15 @@ class Words:
                 # a possessive is its noun and "'s": "POI 2's scan", "Spot A's turn", "each robot's camera"
                 w.tokens.extend((tok[:-2], "'s"))
                 w.spans.extend(((m.start(), m.end() - 2), (m.end() - 2, m.end())))
+                continue
+            parts = tok.split("-")
+            if len(parts) > 1 and tok not in _SENSE_WORDS and parts[0] in _SENSE_HEADS and all(p.isalpha() for p in parts):
+                # "a heat-signature sweep", "the IR-camera": the modifier and its noun, as if written apart
+                pos = m.start()
+                for p in parts:
+                    w.tokens.append(p)
+                    w.spans.append((pos, pos + len(p)))
+                    pos += len(p) + 1
                 continue
             w.tokens.append(tok)
             w.spans.append((m.start(), m.end()))
