@@ -94,7 +94,7 @@ def is_advance(instruction: str) -> bool:
     segment = any(w.find(p) for p in _segment_patterns())
     verb, lane, alternate = bool(w.find(_VERB)), bool(w.find(_LANE) or w.find(_LEN)), bool(w.find(_ALTERNATE))
     named = bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|overwatch|alternat\w*"))
-    if w.find(r"(?:advances|moves|goes|bounds|hops|steps)\s+" + _LEN) and (verb and (lane or alternate) or len(w.find(_LEN)) > 1):
+    if w.find(r"(?:advances|moves|goes|bounds|hops|steps)\s+" + _LEN) and ((verb and (lane or alternate)) or len(w.find(_LEN)) > 1):
         return True  # "spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane"
     return segment or (verb and (lane or alternate) and named) or (verb and lane and alternate)
 
