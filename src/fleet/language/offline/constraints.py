@@ -113,6 +113,11 @@ _RESTRICT = (
     r"(?:at|in|on|to)\s+(?:different|separate|distinct)\s+" + _PLACE + r"\b",
     r"(?:no|never a|not a single)\s+" + _PLACE + r"\s+(?:\S+\s+){0,3}?(?:shared|occupied|visited|used|entered|worked on)\b",
     r"(?:it's|it is|that's|that is)\s+(?:forbidden|prohibited|not allowed|not permitted|banned|unsafe|dangerous)\s+(?:for|to)\b",
+    # "Make sure a POI is free before a robot goes there", "a robot must leave a POI before the other one enters it"
+    r"(?:a|the|each|every|any|that)\s+" + _PLACE + r"\s+(?:(?:is|are|be|has to be|must be|should be|needs to be|is to be)\s+)(?:free|clear|empty|vacant|vacated|unoccupied)\b"
+    r"(?=.*\b(?:before|until|till|when|once)\b.*\b(?:robot|agent|unit|spot|other|another|second|next)s?\b)",
+    r"(?:leaves?|exits?|vacates?|clears?|frees? up)\s+(?:a|the|that|each|its|any)\s+" + _PLACE
+    + r"\s+before\s+(?:the other|another|a second|the next|any other|a different)\b",
     # "a second robot may only enter a POI once the first has left"
     r"(?:a|the|any)\s+(?:second|other|next|another)\s+(?:robot|agent|unit|spot)\b(?=.*\b(?:once|after|until|till|when|before)\b.*\b(?:left|leaves|gone|finished|done|clear|out|departed|moved on)\b)",
     # "but not at the same POI simultaneously" (the robots said before)
@@ -171,12 +176,29 @@ def read_capacity(words: Words, lo: int, hi: int) -> list[tuple[int, int, str, s
         body = words.joined(a, end)
         scope = "location" if re.search(r"\b(?:rooms?|locations?|places?)\b", body) else "poi"
         found.append((a, end, verdict, scope))
+    return _rules_across_commas(words, lo, hi, _agreements(words, lo, hi, found))
+
+
+#: a clause that only agrees with the permission said before it ("that's fine", "no problem")
+AGREEMENT = (r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|allowed|acceptable|no problem|not a problem)"
+             r"(?:\s+(?:too|as well|with me|by me))?|no problem|no worries")
+
+
+def _agreements(words: Words, lo: int, hi: int, found: list[tuple[int, int, str, str]]) -> list[tuple[int, int, str, str]]:
+    """`found` and the clauses that agree with its last permission."""
+    stops = [i for i in range(lo, hi) if words.tokens[i] in (",", ";", ":", "(", ")", "-", "–", "—")]
+    bounds = [lo - 1, *stops, hi]
+    found = list(found)
     for c0, c1 in itertools.pairwise(bounds):
         # "Robots can share POIs, that's fine": a clause that only agrees with the permission before it
         if found and found[-1][2] == "permitted" and found[-1][1] <= c0 and not any(words.used[c0 + 1:c1]) and re.fullmatch(
-                r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|allowed|acceptable|no problem)"
-                r"(?:\s+(?:too|as well|with me|by me))?|no problem|no worries", words.joined(c0 + 1, c1)):
+                AGREEMENT, words.joined(c0 + 1, c1)):
             found.append((c0 + 1, c1, "permitted", found[-1][3]))
+    return found
+
+
+def _rules_across_commas(words: Words, lo: int, hi: int, found: list[tuple[int, int, str, str]]) -> list[tuple[int, int, str, str]]:
+    """`found` and the rules said across commas."""
     # "one POI, one robot(, at any moment)": a rule said across commas
     for a, b, _m in words.find(r"(?:one|a single|1)\s+" + _PLACE + r"\s*,\s*(?:one|a single|1)\s+" + _ROBOT
                                + r"(?:\s*,\s*(?:" + _TIME + r"|at (?:any|all) (?:given |one )?(?:time|times|moment|point)|at all times|always))?|"
@@ -197,7 +219,8 @@ def _holds(body: str, verdict: str) -> bool:
                           r"(?:room|space|capacity|place) for|\b(?:second|other|next|another) (?:robot|agent|unit|spot)\b|^(?:but )?(?:not|never) |"
                           r"^too \w+ (?:for|to)|^(?:cannot|can't|won't|doesn't|don't|do not|does not) (?:fit|hold|take|host|accommodate)|"
                           r"^(?:at|in|on|to) (?:different|separate|distinct) |^(?:no|never a|not a single) \w+ .*(?:shared|occupied|visited|used|entered|worked)|"
-                          r"^(?:it's|it is|that's|that is) (?:forbidden|prohibited|not allowed|not permitted|banned|unsafe|dangerous)", body)
+                          r"^(?:it's|it is|that's|that is) (?:forbidden|prohibited|not allowed|not permitted|banned|unsafe|dangerous)|"
+                          r"^(?:leaves?|exits?|vacates?|clears?|frees? up) .*\bbefore\b|^\w+ \S+ (?:\w+ ){0,3}(?:free|clear|empty|vacant|vacated|unoccupied)\b", body)
         return bool(turns or ((has_place or has_time) and robots))
     if re.match(r"(?:sharing|to share|doubling up|double up)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b", body):
         return True

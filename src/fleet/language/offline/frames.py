@@ -21,7 +21,7 @@ import re
 from dataclasses import dataclass, field
 
 from fleet.language.offline import places as placefind
-from fleet.language.offline.constraints import read_capacity
+from fleet.language.offline.constraints import AGREEMENT, read_capacity
 from fleet.language.offline.senses import (
     ADVERB,
     SENSE_MODIFIERS,
@@ -40,7 +40,7 @@ from fleet.language.skills import canonical, robot_skills
 # -- vocabulary ------------------------------------------------------------------------------------
 _ACTION_VERBS = alternation(inspect_verb_forms())
 _LIGHT_VERBS = (
-    r"take|takes|took|taking|taken|get|gets|got|getting|gotten|do|does|did|doing|done|use|uses|used|using|point|points|pointed|pointing|"
+    r"bring back|brings back|come back with|comes back with|return with|returns with|report back with|take|takes|took|taking|taken|get|gets|got|getting|gotten|do|does|did|doing|done|use|uses|used|using|point|points|pointed|pointing|"
     r"run|runs|ran|running|perform|performs|performed|performing|carry out|carries out|carried out|carrying out|conduct|conducts|conducted|"
     r"collect|collects|collected|collecting|gather|gathers|gathered|gathering|grab|grabs|grabbed|snap|snaps|snapped|shoot|shoots|shot|"
     r"record|records|recorded|recording|make|makes|made|acquire|acquires|acquired|obtain|obtains|obtained|produce|need|needs|needed|"
@@ -61,7 +61,7 @@ _REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|d
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")
 _NEGATION = (r"(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
              r"need|needs|require|requires|want|worry about))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
-             r"no need (?:for|to)|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
+             r"no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
 _SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|follow(?:s|ed)?\s+(?:(?:it|this|that|them)\s+)?(?:up\s+)?with|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
              r"followed by|only then|lastly|last of all|once (?:that's|that is|this is|it's|it is|they're|they are|those are|these are)\s+(?:done|finished|complete)|"
              r"when (?:that's|that is|this is|it's|it is|they're|they are)\s+(?:done|finished|complete)|(?:once|when) (?:done|finished|complete|completed|over))")
@@ -177,6 +177,8 @@ class _Reader:
         if n == 0:
             return
         self._labels(w)
+        if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
+            w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
         for a, b, verdict, scope in read_capacity(w, 0, n):
             w.use(a, b)
             if verdict == "exclusive":
@@ -323,7 +325,7 @@ class _Reader:
 
     def _instruments(self, w: Words, items: list[_Item]) -> None:
         ins = (r"(?:(?:with|using|via|through|by|on|from|point|points|pointing|use|uses|aim|aims|aiming|direct|train|employ|employing|deploy|deploying)\s+)?"
-               r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|each robot\s*'s|both robots|the robots|the robot\s*'s)\s+)?"
+               r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|the two|their two|each robot\s*'s|both robots|the robots|the robot\s*'s)\s+)?"
                r"(?:((?:" + _MOD + r")(?:\s*(?:/|-|and|&|or)\s*(?:the\s+)?" + _MOD + r")*)\s+)?" + _INSTRUMENT
                + r"(?:\s+(?:only|alone))?")
         for a, b, m in w.find(ins, free=True):
@@ -333,7 +335,7 @@ class _Reader:
                 a += 1  # "a thermal inspection followed by a visual one": "followed by" is the connective
             last = text.split()[-1] if text.split() else ""
             head = text.split()[-2] if last in ("only", "alone") and len(text.split()) > 1 else last
-            quantified = re.search(r"\b(?:each|both|every|all)\b", text) is not None
+            quantified = re.search(r"\b(?:each|both|every|all|two)\b", text) is not None
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
             w.use(a, b)
@@ -640,7 +642,7 @@ class _Reader:
                 rel.append((prev, idx))
             elif lab == "before" or lab in ("after", "until"):
                 rel.append((idx, prev))
-            elif lab == "once" and pos + 1 < len(here):
+            elif lab == "once" and pos + 1 < len(here) and here[pos + 1][1] != "and":
                 rel.append((idx, here[pos + 1][0]))  # "..., and once both are done, visually inspect them"
             elif lab == "once":
                 rel.append((idx, prev))
@@ -927,18 +929,22 @@ def emit(st: ParseState, reading: Reading) -> None:
     # the order: relations and steps
     edges: set[tuple[tuple[str, str], tuple[str, str]]] = set()
 
-    def relate(a: int, b: int, restated: bool = False) -> None:
+    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None) -> int:
         """Every task of frame a before every task of frame b (place by place when either side is
-        distributive); with `restated`, tasks both frames name keep their own order ("Inspect both
-        POIs. Do the thermal ones first, then all the visual inspections.")."""
+        distributive); with `restated` (the tasks frames of b's step or later name), a task said
+        again later keeps its later place in the order ("Inspect both POIs. Do the thermal ones
+        first, then all the visual inspections."). Returns how many pairs it ordered."""
         fa, fb = frames[a], frames[b]
         ta, tb = of_frame.get(a, []), of_frame.get(b, [])
         distributive = (fa.distributive or fb.distributive) and not (fa.any_ or fb.any_)
+        made = 0
         for x in ta:
             for y in tb:
-                if x == y or (distributive and x[1] != y[1]) or (restated and (y in ta or x in tb)):
+                if x == y or (distributive and x[1] != y[1]) or (restated is not None and x in restated):
                     continue
                 edges.add((x, y))
+                made += 1
+        return made
 
     for a, b in reading.relations:
         if not of_frame.get(a) or not of_frame.get(b):
@@ -946,7 +952,8 @@ def emit(st: ParseState, reading: Reading) -> None:
             said = frames[a] if not of_frame.get(a) else frames[b]
             reading.unread.append((said.text, "an ordering was said of work that is not asked for"))
             continue
-        relate(a, b)
+        if not relate(a, b):
+            reading.unread.append((frames[b].text, "the ordering relates no two different tasks"))
     task_frames = [i for i in of_frame if of_frame[i]]
     # "afterwards" at the end of a piece, and "then": a new step
     steps = {i: f.step for i, f in enumerate(frames)}
@@ -955,9 +962,13 @@ def emit(st: ParseState, reading: Reading) -> None:
         by_step.setdefault(steps[i], []).append(i)
     ordered = sorted(by_step)
     for s0, s1 in itertools.pairwise(ordered):
+        later = frozenset(t for s in ordered if s >= s1 for j in by_step[s] for t in of_frame[j])
+        made = 0
         for a in by_step[s0]:
             for b in by_step[s1]:
-                relate(a, b, restated=True)
+                made += relate(a, b, restated=later)
+        if not made:
+            reading.unread.append((frames[by_step[s1][0]].text, "the ordering relates no two different tasks"))
     # "visually and thermally, in that order": each sense after the one said before it, place by place
     for grp in dict.fromkeys(f.group for f in frames if f.in_order):
         members = [f for f in frames if f.group == grp and f.kind == "inspect" and not f.negative]

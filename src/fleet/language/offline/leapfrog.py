@@ -17,7 +17,7 @@ from fleet.language.offline.state import Op, ParseState
 from fleet.language.offline.words import Words
 from fleet.model import Robot
 
-_NUM_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
+_NUM_WORDS = {"half a dozen": 6, "a dozen": 12, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
               "eleven": 11, "twelve": 12, "fifteen": 15, "sixteen": 16, "eighteen": 18, "twenty": 20, "thirty": 30}
 _NUM = r"(\d+(?:\.\d+)?|" + "|".join(_NUM_WORDS) + r")"
 _UNIT = r"(?:m|meters?|metres?)"
@@ -29,13 +29,14 @@ _VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:
          r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*|"
          r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
          r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
-_LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
+_LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+)?(?:end|length)|"
+         r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
          r"(?:lane|corridor|route|path|track|course)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 _ALTERNATE = (
-    r"(?:while\s+|by\s+|in\s+)?(?:alternat\w*|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
+    r"(?:while\s+|by\s+|in\s+)?(?:alternat\w*(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
     r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style))?|one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + _LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + _LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
@@ -83,7 +84,13 @@ def _num(text: str) -> float:
     return float(text) if re.match(r"\d", text) else float(_NUM_WORDS[text])
 
 
+def _centimetres(m: re.Match[str]) -> str:
+    return f"{float(m.group(1)) / 100:g} m"
+
+
 def _normal(text: str) -> str:
+    # centimetres as metres: "300 cm per bound" is 3 m
+    text = re.sub(r"\b(\d+(?:\.\d+)?)\s*-?\s*(?:cm|centimet(?:er|re)s?)\b", _centimetres, text, flags=re.I)
     text = re.sub(r"(\d)(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
     return re.sub(r"\b(\d+|" + "|".join(_NUM_WORDS) + r")\s*-\s*(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
 

@@ -55,7 +55,11 @@ FILLER_PHRASES = (
     r"will you|would you mind|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
-    r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after)"
+    r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after|(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+(?:looking|hoping|asking)\s+for|"
+    # an order said not to matter adds none
+    r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)|"
+    r"(?:the\s+)?(?:order|sequence) (?:doesn't|does not|won't|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
+    r"(?:otherwise|apart from that|other than that|besides that|beyond that|aside from that|for the rest)(?=\s*,|\s+\w))"
 )
 
 #: words a label before a colon is made of ("Safety rule:", "Important note:")
