@@ -133,7 +133,8 @@ items:
   category: ordering
   team: examples/teams/cross_modal.yaml
   text: "1) Thermally inspect both POIs. 2) Visually inspect both POIs."
-  expect: {"tasks": [{"key": "T1", "requires": ["thermal_qa"], "location": "poi_1"}, {"key": "V1", "requires": ["visual_qa"], "location": "poi_1"}, {"key": "T2", "requires": ["thermal_qa"], "location": "poi_2"}, {"key": "V2", "requires": ["visual_qa"], "location": "poi_2"}], "exclusive": false, "order": [["T1", "V1"], ["T1", "V2"], ["T2", "V1"], ["T2", "V2"]]}
+  note: "numbers label a list (as in hand-021), they do not order it; corrected after the first measurement"
+  expect: {"tasks": [{"key": "T1", "requires": ["thermal_qa"], "location": "poi_1"}, {"key": "V1", "requires": ["visual_qa"], "location": "poi_1"}, {"key": "T2", "requires": ["thermal_qa"], "location": "poi_2"}, {"key": "V2", "requires": ["visual_qa"], "location": "poi_2"}], "exclusive": false, "order": []}
 - id: k27
   category: ordering
   team: examples/teams/cross_modal.yaml

@@ -133,6 +133,8 @@ _PERMIT = (
     r"(?:feel free to|you may|you can|it's ok to|it is ok to|it's fine to|it is fine to|go ahead and)\s+(?:have|let|put|send|keep)\b",
     r"(?:it\s+)?(?:doesn't|does not|don't|do not|won't|will not) matter\s+(?:if|whether|when)\b|(?:i|we) (?:don't|do not) mind\s+(?:if|whether)?",
     r"(?:sharing|to share|doubling up on|double up on)\s+(?:a\s+|the\s+|one\s+|any\s+)?" + _PLACE + r"\s+(?:is|'s|would be|will be)\s+(?:fine|ok|okay|allowed|permitted|acceptable|no problem)\b",
+    r"(?:overlapping|overlap|doubling up|crowding|being together)\s+(?:at|on|in)\s+(?:a\s+|the\s+|one\s+|any\s+)?" + _PLACE
+    + r"\s+(?:is|'s|would be|will be)\s+(?:fine|ok|okay|allowed|permitted|acceptable|no problem)\b",
 )
 
 
@@ -176,6 +178,12 @@ def read_capacity(words: Words, lo: int, hi: int) -> list[tuple[int, int, str, s
         body = words.joined(a, end)
         scope = "location" if re.search(r"\b(?:rooms?|locations?|places?)\b", body) else "poi"
         found.append((a, end, verdict, scope))
+    for k, (a, end, verdict, scope) in enumerate(found):
+        # "Each POI: one robot max": the places the rule is about, said before its colon
+        if a > lo and words.tokens[a - 1] == ":":
+            c = max([i for i in stops if i < a - 1], default=lo - 1) + 1
+            if re.fullmatch(r"(?:at\s+|for\s+|on\s+)?(?:each|every|any|all|a|per|the)?\s*(?:single\s+)?" + _PLACE_WORD, words.joined(c, a - 1)):
+                found[k] = (c, end, verdict, scope)
     return _rules_across_commas(words, lo, hi, _agreements(words, lo, hi, found))
 
 
@@ -220,9 +228,9 @@ def _holds(body: str, verdict: str) -> bool:
                           r"^too \w+ (?:for|to)|^(?:cannot|can't|won't|doesn't|don't|do not|does not) (?:fit|hold|take|host|accommodate)|"
                           r"^(?:at|in|on|to) (?:different|separate|distinct) |^(?:no|never a|not a single) \w+ .*(?:shared|occupied|visited|used|entered|worked)|"
                           r"^(?:it's|it is|that's|that is) (?:forbidden|prohibited|not allowed|not permitted|banned|unsafe|dangerous)|"
-                          r"^(?:leaves?|exits?|vacates?|clears?|frees? up) .*\bbefore\b|^\w+ \S+ (?:\w+ ){0,3}(?:free|clear|empty|vacant|vacated|unoccupied)\b", body)
+                          r"^(?:leaves?|exits?|vacates?|clears?|frees? up) .*\bbefore\b|^(?:one|1|a single) \w+ (?:max|maximum|tops|at most)\b|^\w+ \S+ (?:\w+ ){0,3}(?:free|clear|empty|vacant|vacated|unoccupied)\b", body)
         return bool(turns or ((has_place or has_time) and robots))
-    if re.match(r"(?:sharing|to share|doubling up|double up)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b", body):
+    if re.match(r"(?:sharing|to share|doubling up|double up|overlapping|overlap|crowding|being together)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b", body):
         return True
     body = re.sub(r"\b(?:doesn't|does not|don't|do not|won't|will not) (?:matter|mind)\b", "", body)
     negated = re.search(r"\b(?:not|never|n't|cannot)\b", body) and not re.search(r"\bno (?:limit|restriction|constraint|cap|rule)", body)

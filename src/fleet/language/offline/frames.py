@@ -62,7 +62,7 @@ _REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|d
 _NEGATION = (r"(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
              r"need|needs|require|requires|want|worry about))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
              r"no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
-_SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|follow(?:s|ed)?\s+(?:(?:it|this|that|them)\s+)?(?:up\s+)?with|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
+_SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|(?:end|ends|finish|finishes|finish off|close|wrap up|conclude)\s+(?:up\s+)?with|follow(?:s|ed)?\s+(?:(?:it|this|that|them)\s+)?(?:up\s+)?with|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
              r"followed by|only then|lastly|last of all|once (?:that's|that is|this is|it's|it is|they're|they are|those are|these are)\s+(?:done|finished|complete)|"
              r"when (?:that's|that is|this is|it's|it is|they're|they are)\s+(?:done|finished|complete)|(?:once|when) (?:done|finished|complete|completed|over))")
 _ALL_SENSE_WORDS = sorted({w for ws in (*SENSE_MODIFIERS.values(), *SENSE_NOUNS.values(), *SENSE_VERBS.values()) for w in ws}, key=len, reverse=True)
@@ -159,6 +159,7 @@ class _Reader:
         self.robot_names = self._robot_names()
         self._intro = False  # the sentence introduces places ("There are two POIs")
         self._pre_marks: list[tuple[int, int, str]] = []
+        self._pre_neg: list[tuple[int, int]] = []
         self._no_start = False
 
     def _robot_names(self) -> list[tuple[str, str]]:
@@ -191,10 +192,22 @@ class _Reader:
         if head and head[0][0] == 0:
             w.use(head[0][0], head[0][1])
             self.step += 1
+        # "Visually inspect both POIs. Before that, thermally inspect them.": before the sentence before
+        earlier = w.find(r"(?:but\s+)?(?:before|prior to|ahead of)\s+(?:that|this|doing that|doing so|doing this|all that|any of that)|but first", 0, min(n, 5), free=True)
+        before_prev = bool(earlier) and earlier[0][0] == 0 and k > 0
+        if before_prev:
+            w.use(earlier[0][0], earlier[0][1])
+        # "Leave POI 2 alone": a negation around its places
+        for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan))", free=True):
+            w.use(a, a + 1)
+            w.use(b - len(lm.group(2).split()), b)
+            self._pre_neg.append((a, a + 1))
         items: list[_Item] = []
         # "..., and once that is finished, ...": an ordering the readers of "is finished" must leave whole
         self._pre_marks = []
         self._no_start = False
+        items.extend(_Item(a, b, "neg") for a, b in self._pre_neg)
+        self._pre_neg = []
         for a, b, _m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:that|this|it|they|those|these|both|all|all of that|everything)"
                                r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?\s+(?:done|finished|complete|completed|over|ready)",
                                free=True):
@@ -216,6 +229,11 @@ class _Reader:
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
         self._sense_scope(mine)
+        if before_prev:
+            said_before = [i for i, f in enumerate(self.reading.frames[:first_frame]) if f.sentence == k - 1]
+            for i in range(first_frame, len(self.reading.frames)):
+                self.reading.relations.extend((i, j) for j in said_before
+                                              if self.reading.frames[j].kind in ("inspect", "navigate") and not self.reading.frames[j].negative)
         prev = next((f for f in reversed(self.reading.frames[:first_frame]) if f.kind in ("inspect", "navigate") and not f.negative), None)
         if mine and prev is not None and not self._intro and all(f.kind == "places" for f in mine):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
@@ -574,6 +592,9 @@ class _Reader:
                 continue
             if label_agent is not None and frame.agent is None:
                 frame.agent = label_agent
+                if frame.kind == "places":
+                    # "Spot-IR: POI 1 and POI 2": the robot's own inspection at those places
+                    frame.kind, frame.action, frame.scope = "inspect", True, False
             if frame.kind == "places" and here and lab == "," and not frame.first:
                 # "Thermally and visually inspect POI 1, POI 2": a list of the places of the frame before
                 prev = self.reading.frames[here[-1][0]]
@@ -747,7 +768,13 @@ def _resolve_places(r: _Reader) -> None:
             places.extend(m.places)
             distributive = distributive or m.distributive
         for m in refs:
-            if m.said in ("both", "both of them", "them both") and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
+            if m.said in ("the latter", "the former"):
+                # the last or the first of the places said last, when several were said
+                if last is not None and len(last[0]) > 1:
+                    places.append(last[0][-1] if m.said == "the latter" else last[0][0])
+                else:
+                    r.reading.unread.append((m.said, "which place? several must be said before"))
+            elif m.said in ("both", "both of them", "them both") and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
                 places.extend(placefind.pois(r.team))  # "Only the first POI needs a scan; both need pictures"
             elif last is not None:
                 places.extend(last[0])

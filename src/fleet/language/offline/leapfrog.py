@@ -54,7 +54,8 @@ _ALTERNATE = (
     r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
     r"(?:so that\s+)?one (?:of them\s+)?is always (?:stationary|still|holding|in place)|"
-    r"(?:then|and)\s+the other(?:\s+one)?\s+(?:moves?|advances?|goes|bounds?)(?:\s+" + _LEN + r")?|stops)"
+    r"(?:then|and)\s+the other(?:\s+one)?\s+(?:moves?|advances?|goes|bounds?|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
+    r"(?:\s+(?:it|them|the first(?:\s+one)?))?(?:\s+by)?(?:\s+" + _LEN + r")?|stops)"
     r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?"
 )
 _FILLER = (r"(?:please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
@@ -75,6 +76,7 @@ class Advance:
     first_said: bool = False  # said outright, not taken from who was named moving first
     movers_said: list[str] = field(default_factory=list)
     said: bool = False  # an advance verb or a segment was read
+    count: int | None = None  # "in four bounds per robot": how many legs each robot makes
     unread: list[tuple[str, str]] = field(default_factory=list)
     #: the sentences that said it (the span to report when something is missing)
     sentences: list[str] = field(default_factory=list)
@@ -111,7 +113,7 @@ def _segment_patterns() -> tuple[str, ...]:
         r"(?:in\s+)?(?:" + _SEG + r")\s+of\s+" + _LEN,
         r"(?:in\s+)?" + _LEN + r"\s+(?:long\s+)?" + _SEG,
         _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
-        _LEN + r"\s+(?:at a time|per\s+(?:" + _SEG + r"|move|robot|turn)|each(?:\s+time)?|apiece|a go)",
+        _LEN + r"\s+(?:at a time|per\s+(?:" + _SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + _SEG + r"|move|turn))?|a go)",
         r"every\s+" + _LEN,
         r"(?:each|every)\s+" + _SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + _LEN + r"(?:\s+long)?",
         r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?|hops?)\s+" + _LEN,
@@ -132,6 +134,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         said = next((g for g in m.groups() if g), None)  # "one advances 3 m while the other holds"
         if said is not None and spec.segment is None:
             spec.segment = _num(said)
+    for a, b, m in w.find(r"in\s+" + _NUM + r"\s+(?:equal\s+)?" + _SEG + r"\s+(?:per|for each|each)\s+(?:robot|spot)|in\s+" + _NUM + r"\s+equal\s+" + _SEG, free=True):
+        spec.count = int(_num(m.group(1) or m.group(2)))  # "in four bounds per robot": the distance in four
+        w.use(a, b)
+        cue = True
     for pattern in _segment_patterns():
         for a, b, m in w.find(pattern, free=True):
             spec.segment = _num(next(g for g in m.groups() if g))
@@ -140,11 +146,20 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # who goes first, said outright ("Start with Spot B", "let robot B lead", "The first bound is Spot A's")
     for pat, rid in robots:
         for a, b, _m in w.find(r"(?:start(?:ing)?\s+with|begin(?:ning)?\s+with|led by|open(?:ing)?\s+with|the first (?:" + _SEG + r"|turn|move|one|go) (?:is|goes to|belongs to|will be|should be)"
-                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading|goes first|going first|go first|"
+                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading(?:\s+off)?|goes first|going first|go first|"
                               r"moves first|moving first|move first|first|starts|starting|start|begins|begin|go(?:es)? ahead first|(?:takes?|taking) the (?:first|lead)(?:\s+(?:" + _SEG
                               + r"|turn|move))?|is first|leads off|opens|in front|up front)", free=True):
             if not spec.first_said:
                 spec.first, spec.first_said = rid, True
+            w.use(a, b)
+            cue = True
+    # "B first", "A leads": a robot by the capital letter its id ends in (a lower-case "a" is an article)
+    letters = {r.id.lower().split("_")[-1]: r.id for r in st.team.robots if len(re.split(r"[_\-\s]+", r.id)) == 2
+               and len(re.split(r"[_\-\s]+", r.id)[-1]) == 1}
+    for a, b, m in w.find(r"([a-z])\s+(?:goes first|moves first|first|leads|leading|starts|begins)", free=True):
+        said = w.text[w.spans[a][0]:w.spans[a][1]]
+        if m.group(1) in letters and said.isupper() and not spec.first_said:
+            spec.first, spec.first_said = letters[m.group(1)], True
             w.use(a, b)
             cue = True
     # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
@@ -211,6 +226,11 @@ def emit(st: ParseState, spec: Advance) -> None:
         st.warnings.append(f"{why}: {span!r}")
     movers = [r for r in st.team.robots if "navigate" in _skills(r.capabilities)]
     span = spec.sentences[0] if spec.sentences else "the advance"
+    if spec.segment is None and spec.count:
+        # "in four bounds per robot": the distance (or the lane) in that many legs
+        whole = spec.total if spec.total is not None else lane_length(st, movers, 1e-3)
+        if whole is not None:
+            spec.segment = round(whole / spec.count, 3)
     if spec.segment is None:
         st.unparsed.append(span)
         st.warnings.append(f"how long is each segment? say 'in 3 m segments': {span!r}")

@@ -159,7 +159,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
     # references: "it", "them", "each one", "each of them", "both of them", "both", "each", "there", "its", "a POI"
     # ("it" and "they" before a verb are the robots: "after it inspects POI 1")
     subject = r"(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b)"
-    for a, b, m in words.find(r"each one|each of them|both of them|all of them|them all|them both|them|they" + subject + r"|it" + subject
+    for a, b, m in words.find(r"the latter|the former|each one|each of them|both of them|all of them|them all|them both|them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+other)|both|there|which|"
                               r"(?:that|this|the)\s+(?:very\s+)?same\s+(?:" + _NOUN + r"|one)|"
                               r"(?:a|any|that|this|the same)\s+" + _NOUN, lo, hi, free=True):

@@ -39,6 +39,8 @@ FINITE = frozenset({"is", "are", "was", "were", "will", "would", "have", "has", 
 
 
 def sentences(text: str) -> list[str]:
+    # "POI no. 2", "No. 1": the abbreviation's point ends no sentence
+    text = re.sub(r"\b(no|nr|num|nos)\.\s*(?=\d)", r"\1 ", text, flags=re.I)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out = []
     for p in parts:

@@ -42,6 +42,7 @@ basically actually really simply mainly generally essentially honestly literally
 maybe perhaps probably possibly ideally hopefully preferably quickly carefully safely properly gently efficiently
 promptly asap soon cheers hi hello hey guys folks team's robot's yourself ourselves try always
 you've we've i've they've appreciate love welcome grateful there's here's
+quick brief short detailed close closer careful good proper fresh new decent clear high-resolution high-res
 """))
 
 #: phrases that say nothing about the tasks: closers ("that's all", "nothing else": the list said is
@@ -55,6 +56,7 @@ FILLER_PHRASES = (
     r"will you|would you mind|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
+    r"(?:would|will|'d) be (?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
     r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after|(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+(?:looking|hoping|asking)\s+for|"
     # an order said not to matter adds none
     r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)|"
