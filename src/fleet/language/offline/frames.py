@@ -69,7 +69,7 @@ _ALL_SENSE_WORDS = sorted({w for ws in (*SENSE_MODIFIERS.values(), *SENSE_NOUNS.
 _SENSE_ALT = "|".join(re.escape(w) for w in _ALL_SENSE_WORDS)
 _MOD = r"(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r")"
 _NOUNS_SENSED = r"(?:" + "|".join(re.escape(w) for t in SENSE_NOUNS.values() for w in t) + r")"
-_INSTRUMENT = (r"(?:cameras?|sensors?|imagers?|scanners?|thermometers?|pyrometers?|detectors?|devices?|instruments?|optics|lens(?:es)?|"
+_INSTRUMENT = (r"(?:cameras?|cams?|sensors?|imagers?|scanners?|thermometers?|pyrometers?|detectors?|devices?|instruments?|optics|lens(?:es)?|"
                r"payloads?|vlm|vision-language model|vision language model|vision model|model|spot|robot|drone|one|ones|unit|camera system|"
                r"camera head|rig|modules?|eyes?)")
 
@@ -450,7 +450,7 @@ class _Reader:
                 # "Don't photograph POI 2 until it has been thermally inspected": only after it
                 w.use(a, b)
                 continue
-            if any(t in ("before",) for t in rest[:cut]) and m.group(0).split()[0] in ("don't", "do", "dont", "never", "not"):
+            if any(t in ("before",) for t in rest[:cut]) and m.group(0).split()[0] in ("don't", "do", "dont", "never", "not", "no"):
                 # "Do not photograph POI 2 before it has been thermally inspected": the other first
                 w.use(a, b)
                 self._no_start = True

@@ -55,7 +55,7 @@ def _poi_number(team: Mission, n: int) -> str | None:
 
 def _only(said: str) -> bool:
     """"only POI 2", "POI 2 alone", "nothing but POI 2": a mention said as the only one."""
-    return bool(re.match(r"(?:only|just|solely|exclusively|nothing|none)\b", said) or re.search(r"\b(?:only|alone)$", said))
+    return bool(re.match(r"(?:only|just|solely|exclusively|nothing|none)\b", said) or re.search(r"\b(?:only|alone|by itself|on its own|nothing else)$", said))
 
 
 def _num(tok: str) -> int:
@@ -78,7 +78,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
 
     pre = r"(?:(?:only|just|solely|exclusively|nothing but|nothing except|none but)\s+)?"
     ords = "|".join(_ORDINALS)
-    post = r"(?:\s+(?:only|alone))?"
+    post = r"(?:\s+(?:only|alone|by itself|on its own|and nothing else))?"
     # "POI 1", "points of interest 1 and 2", "POIs 1, 2", "poi_2", "point of interest two"
     for a, b, m in words.find(pre + r"(?:the\s+)?" + _NOUN + r"\s*(?:#\s*|(?:number|no|nr|num)\s+)?(" + _NUMS + r")" + post, lo, hi, free=True):
         nums = [_num(t) for t in re.findall(_NUM, m.group(1))]
@@ -127,7 +127,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
         add(a, b, Mention(a, b, (), "ref"))
     # "each of the two POIs", "both points of interest", "all (of the) POIs", "every point", "the two points"
     count = r"(?:" + "|".join(_NUM_WORDS) + r"|\d+)"
-    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:each and every|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
+    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
             + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + _NOUN_PL
             + r"|" + count + r"\s+" + _NOUN_PL)
     for a, b, m in words.find(r"(?:at|for|on|of|in|to)?\s*(?:" + coll + r")", lo, hi, free=True):

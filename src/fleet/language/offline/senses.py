@@ -19,11 +19,11 @@ from fleet.model import Mission
 SENSE_MODIFIERS: dict[str, tuple[str, ...]] = {
     "thermal": ("thermal", "thermally", "infrared", "infra-red", "ir", "heat", "temperature", "temperatures",
                 "thermographic", "thermographically", "thermography", "thermic", "thermo", "flir", "lwir", "hot",
-                "heat-sensing", "heat-seeking"),
+                "heat-sensing", "heat-seeking", "radiometric", "radiometrically", "pyrometric", "bolometric", "thermographical"),
     "visual": ("visual", "visually", "visuals", "rgb", "color", "colour", "optical", "optically", "vlm", "vision",
                "vision-language", "visible", "visible-light", "visible-spectrum", "normal", "regular", "ordinary", "camera-based", "daylight",
                "photographic", "photographically", "colored", "coloured", "full-colour", "full-color", "true-colour", "true-color",
-               "optic", "vision-based"),
+               "optic", "vision-based", "sight", "eyesight", "eye", "pictorially"),
     "acoustic": ("acoustic", "acoustically", "audio", "sound", "sounds", "noise", "microphone", "ultrasonic"),
     "gas": ("gas", "gases", "chemical", "chemically", "methane", "smell", "odour", "odor", "air-quality"),
     "depth": ("lidar", "depth", "3d", "laser"),
