@@ -178,6 +178,7 @@ class _Reader:
         if n == 0:
             return
         self._labels(w)
+        counted = self._count_label(w)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
         for a, b, verdict, scope in read_capacity(w, 0, n):
@@ -229,6 +230,10 @@ class _Reader:
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
         self._sense_scope(mine)
+        if counted is not None:
+            read_things = sum(len(f.senses) or 1 for f in mine if f.kind in ("inspect", "report", "navigate") and not f.negative)
+            if read_things != counted[1]:
+                self.reading.unread.append((counted[0], f"{counted[1]} things were said, {read_things} read"))
         if before_prev:
             said_before = [i for i, f in enumerate(self.reading.frames[:first_frame]) if f.sentence == k - 1]
             for i in range(first_frame, len(self.reading.frames)):
@@ -280,6 +285,13 @@ class _Reader:
             for a, b, _m in w.find(pattern, free=True):
                 w.use(a, b)
                 self._intro = self._intro or pattern.startswith("(?:there")
+
+    def _count_label(self, w: Words) -> tuple[str, int] | None:
+        """"Two things at each POI: ...": the number of things said, checked against what is read."""
+        for a, b, m in w.find(r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)", free=True):
+            w.use(a, b)
+            return w.source(a, b), {"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1))
+        return None
 
     def _around_capacity(self, w: Words, a: int, b: int) -> None:
         """A time phrase or a reason said in a clause of its own next to a capacity statement
