@@ -52,6 +52,24 @@ def exclusive(text: str) -> bool:
      {V1: [], T1: [V1], V2: [], T2: [V2]}),
     ("At POI 1, first inspect thermally, then inspect visually.", {T1: [], V1: [T1]}),
     ("Prior to any thermal imaging, take photos of both points of interest.", {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}),
+    # "not ... until" and "no ... before" say an order, not a negation
+    ("Do not begin the visual inspection of POI 2 until POI 2 has been thermally inspected.", {T2: [], V2: [T2]}),
+    ("Don't photograph POI 1 before it has been thermally inspected.", {T1: [], V1: [T1]}),
+    ("Inspect both POIs visually and thermally. Start no visual task before the thermal ones are complete.",
+     {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}),
+    ("Visually inspect both POIs. Before that, thermally inspect both POIs.", {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}),
+    ("Take a photo of POI 1 once the thermal scan of POI 1 is done, and thermally scan POI 1.", {T1: [], V1: [T1]}),
+    ("Inspect POI 1 visually and thermally; the visual inspection has to come last.", {T1: [], V1: [T1]}),
+    # negation and exceptions said other ways
+    ("Photograph POI 1 and POI 2 without any thermal inspection.", {V1: [], V2: []}),
+    ("POI 2 doesn't need a visual inspection; thermally inspect it, and inspect POI 1 visually and thermally.", {T1: [], V1: [], T2: []}),
+    ("Leave POI 2 alone; inspect POI 1 thermally and visually.", {T1: [], V1: []}),
+    ("Thermally inspect POI 1 as well as POI 2, but visually inspect neither.", {T1: [], T2: []}),
+    # places and references said other ways
+    ("Thermally inspect the second point of interest but not the first.", {T2: []}),
+    ("Thermally inspect POI 1 and POI 2, and photograph the latter.", {T1: [], T2: [], V2: []}),
+    ("Perform a heat-signature sweep of POI 2. Repeat for POI 1.", {T2: [], T1: []}),
+    ("Spot-IR: POI 1 and POI 2. Spot-RGB: POI 2.", {T1: [], T2: [], V2: []}),
 ])
 def test_frames(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -65,6 +83,12 @@ def test_frames(text: str, want: dict[str, list[str]]) -> None:
     ("Inspect both POIs visually and thermally. Robots should avoid being at the same point of interest at the same time.", True),
     ("Visually and thermally inspect both POIs. The robots may work at the same POI at the same time.", False),
     ("Characterize both POIs thermally and visually. Two robots at the same POI is fine.", False),
+    ("Inspect both POIs thermally and visually. A robot must leave a POI before the other one enters it.", True),
+    ("Inspect both POIs thermally and visually. Make sure a POI is free before a robot goes there.", True),
+    ("Thermally and visually inspect both POIs. Each POI: one robot max.", True),
+    ("Photographically and thermally check both POIs. Limit each POI to one robot at a time.", True),
+    ("Inspect both POIs thermally and visually. The robots can work at the same POI at once; that's no problem.", False),
+    ("Thermally and visually inspect both POIs. Overlapping at a POI is fine.", False),
 ])
 def test_capacity_rules_and_permissions(text: str, excl: bool) -> None:
     p = build_mission(text, CROSS_TEAM)
@@ -119,6 +143,8 @@ def test_what_the_team_lacks_is_refused(name: str, span: str, why: str) -> None:
     "Inspect both POIs thermally, but never at night.",
     "Visually inspect POI 1 before lunch.",
     "Thermally inspect both points of interest, keeping the robots apart.",
+    "Three things: thermally inspect POI 1, photograph POI 2.",
+    "Thermally inspect POI 1. Then photograph the latter.",
 ])
 def test_a_constraint_or_ordering_word_is_never_dropped(text: str) -> None:
     with pytest.raises(PartialReading) as ei:
@@ -139,6 +165,11 @@ def test_a_refusal_suggests_a_phrasing_it_reads() -> None:
     ("Leapfrog the full 12 meters. Each bound is 6 meters, and the robots alternate, Spot A first.", "spot_a"),
     ("We need to get both Spots to the far end of the lane (12 m). Alternate them: one moves 2 m, stops, then the other "
      "moves 2 m. Spot B starts.", "spot_b"),
+    ("spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane.", "spot_b"),
+    ("Advance 12 m; the robots move 6 m in turn, Spot B first.", "spot_b"),
+    ("Advance 12-metre distance in 4-metre bounds, robots alternating, B first.", "spot_b"),
+    ("Advance 12 m in four bounds per robot, alternating, spot_a first.", "spot_a"),
+    ("Leapfrog 12 m, 300 cm per bound, Spot A first.", "spot_a"),
 ])
 def test_leapfrog_across_sentences(text: str, first: str) -> None:
     p = build_mission(text, LEAP_TEAM)
