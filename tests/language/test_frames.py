@@ -89,6 +89,7 @@ def test_frames(text: str, want: dict[str, list[str]]) -> None:
     ("Photographically and thermally check both POIs. Limit each POI to one robot at a time.", True),
     ("Inspect both POIs thermally and visually. The robots can work at the same POI at once; that's no problem.", False),
     ("Thermally and visually inspect both POIs. Overlapping at a POI is fine.", False),
+    ("Thermally and visually inspect both POIs. There is no problem with both robots at one POI.", False),
 ])
 def test_capacity_rules_and_permissions(text: str, excl: bool) -> None:
     p = build_mission(text, CROSS_TEAM)

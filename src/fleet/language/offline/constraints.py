@@ -131,6 +131,7 @@ _PERMIT = (
     r"(?:two|both|multiple|several|more than one)\s+" + _ROBOT + r"\b(?=.*\b(?:fine|ok|okay|alright|acceptable|allowed|permitted|no problem)\b)",
     r"(?:both|the two|the|two|all|several|multiple)?\s*" + _ROBOT + r"\s+(?:may|can|could|are allowed to|are free to|are welcome to|are permitted to|may both|can both)\b",
     r"(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\s+on\b",
+    r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b",
     r"(?:any number of|as many)\s+" + _ROBOT,
     r"(?:feel free to|you may|you can|it's ok to|it is ok to|it's fine to|it is fine to|go ahead and)\s+(?:have|let|put|send|keep)\b",
     r"(?:it\s+)?(?:doesn't|does not|don't|do not|won't|will not) matter\s+(?:if|whether|when)\b|(?:i|we) (?:don't|do not) mind\s+(?:if|whether)?",
@@ -224,6 +225,8 @@ def _holds(body: str, verdict: str) -> bool:
     has_time = re.search(_TIME, body) is not None
     robots = re.search(r"\b(?:" + _ROBOT + r"|both|two|they|them|one|any number|as many)\b", body) is not None
     if verdict == "exclusive":
+        if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\b", body):
+            return False  # "There is no problem with both robots at one POI": a permission
         turns = re.search(r"turns|wait for|wait their|side by side|crowd|to itself|to themselves|single[- ]server|exclusive|occupancy|"
                           r"one at a time|one after|one by one|fits|\bper\b|(?:one|single|1)-(?:robot|agent|unit|occupan|spot)|one-at-a-time|"
                           r"(?:room|space|capacity|place) for|\b(?:second|other|next|another) (?:robot|agent|unit|spot)\b|^(?:but )?(?:not|never) |"
@@ -233,6 +236,8 @@ def _holds(body: str, verdict: str) -> bool:
                           r"^(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining) |^(?:a )?(?:limit|cap) of |"
                           r"^(?:leaves?|exits?|vacates?|clears?|frees? up) .*\bbefore\b|^(?:one|1|a single) \w+ (?:max|maximum|tops|at most)\b|^\w+ \S+ (?:\w+ ){0,3}(?:free|clear|empty|vacant|vacated|unoccupied)\b", body)
         return bool(turns or ((has_place or has_time) and robots))
+    if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b", body):
+        return True
     if re.match(r"(?:sharing|to share|doubling up|double up|overlapping|overlap|crowding|being together)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b", body):
         return True
     body = re.sub(r"\b(?:doesn't|does not|don't|do not|won't|will not) (?:matter|mind)\b", "", body)

@@ -278,7 +278,7 @@ class _Reader:
         """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""
         self._intro = False
         for pattern in (r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|to do|todo|plan|"
-                        r"also note|please note|reminder|ps|nb|the job|job|mission|goal)\s*:",
+                        r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal)\s*:",
                         r"\(\s*\d+\s*\)|\d+\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):
