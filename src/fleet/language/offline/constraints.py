@@ -86,7 +86,9 @@ _LEAD_IN = (r"(?:(?:and|but|with|while|so|so that|such that|making sure|ensuring
             r"note|important|constraint|rule|please make sure|remember|provided|as long as|with the (?:additional )?(?:constraint|rule|condition) that)\s+)*")
 #: anchors of a restriction to one robot per place at a time
 _RESTRICT = (
-    r"(?:only|just|at most|no more than|not more than|never more than|a maximum of|maximum of|max|up to)\s+(?:one|1|a single|single)\b",
+    r"(?:only|just|at most|no more than|not more than|never more than|a maximum of|maximum of|max|up to|a limit of|limit of|a cap of)\s+(?:one|1|a single|single)\b",
+    r"(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining)\s+(?:each|every|a|the|any|all)\s+" + _PLACE
+    + r"\s+to\s+(?:only\s+|just\s+)?(?:one|a single|1)\b",
     r"(?:one|a single|single|1)\s+" + _ROBOT + r"\b",
     r"one at a time|single[- ]occupancy|singly|single[- ]server|exclusive(?:ly)?|"
     r"to (?:itself|themselves|himself|herself)|(?:a|each|one) robot per\b",
@@ -113,6 +115,11 @@ _RESTRICT = (
     r"(?:at|in|on|to)\s+(?:different|separate|distinct)\s+" + _PLACE + r"\b",
     r"(?:no|never a|not a single)\s+" + _PLACE + r"\s+(?:\S+\s+){0,3}?(?:shared|occupied|visited|used|entered|worked on)\b",
     r"(?:it's|it is|that's|that is)\s+(?:forbidden|prohibited|not allowed|not permitted|banned|unsafe|dangerous)\s+(?:for|to)\b",
+    # "Make sure a POI is free before a robot goes there", "a robot must leave a POI before the other one enters it"
+    r"(?:a|the|each|every|any|that)\s+" + _PLACE + r"\s+(?:(?:is|are|be|has to be|must be|should be|needs to be|is to be)\s+)(?:free|clear|empty|vacant|vacated|unoccupied)\b"
+    r"(?=.*\b(?:before|until|till|when|once)\b.*\b(?:robot|agent|unit|spot|other|another|second|next)s?\b)",
+    r"(?:leaves?|exits?|vacates?|clears?|frees? up)\s+(?:a|the|that|each|its|any)\s+" + _PLACE
+    + r"\s+before\s+(?:the other|another|a second|the next|any other|a different)\b",
     # "a second robot may only enter a POI once the first has left"
     r"(?:a|the|any)\s+(?:second|other|next|another)\s+(?:robot|agent|unit|spot)\b(?=.*\b(?:once|after|until|till|when|before)\b.*\b(?:left|leaves|gone|finished|done|clear|out|departed|moved on)\b)",
     # "but not at the same POI simultaneously" (the robots said before)
@@ -124,10 +131,13 @@ _PERMIT = (
     r"(?:two|both|multiple|several|more than one)\s+" + _ROBOT + r"\b(?=.*\b(?:fine|ok|okay|alright|acceptable|allowed|permitted|no problem)\b)",
     r"(?:both|the two|the|two|all|several|multiple)?\s*" + _ROBOT + r"\s+(?:may|can|could|are allowed to|are free to|are welcome to|are permitted to|may both|can both)\b",
     r"(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\s+on\b",
+    r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b",
     r"(?:any number of|as many)\s+" + _ROBOT,
     r"(?:feel free to|you may|you can|it's ok to|it is ok to|it's fine to|it is fine to|go ahead and)\s+(?:have|let|put|send|keep)\b",
     r"(?:it\s+)?(?:doesn't|does not|don't|do not|won't|will not) matter\s+(?:if|whether|when)\b|(?:i|we) (?:don't|do not) mind\s+(?:if|whether)?",
     r"(?:sharing|to share|doubling up on|double up on)\s+(?:a\s+|the\s+|one\s+|any\s+)?" + _PLACE + r"\s+(?:is|'s|would be|will be)\s+(?:fine|ok|okay|allowed|permitted|acceptable|no problem)\b",
+    r"(?:overlapping|overlap|doubling up|crowding|being together)\s+(?:at|on|in)\s+(?:a\s+|the\s+|one\s+|any\s+)?" + _PLACE
+    + r"\s+(?:is|'s|would be|will be)\s+(?:fine|ok|okay|allowed|permitted|acceptable|no problem)\b",
 )
 
 
@@ -171,12 +181,35 @@ def read_capacity(words: Words, lo: int, hi: int) -> list[tuple[int, int, str, s
         body = words.joined(a, end)
         scope = "location" if re.search(r"\b(?:rooms?|locations?|places?)\b", body) else "poi"
         found.append((a, end, verdict, scope))
+    for k, (a, end, verdict, scope) in enumerate(found):
+        # "Each POI: one robot max": the places the rule is about, said before its colon
+        if a > lo and words.tokens[a - 1] == ":":
+            c = max([i for i in stops if i < a - 1], default=lo - 1) + 1
+            if re.fullmatch(r"(?:at\s+|for\s+|on\s+)?(?:each|every|any|all|a|per|the)?\s*(?:single\s+)?" + _PLACE_WORD, words.joined(c, a - 1)):
+                found[k] = (c, end, verdict, scope)
+    return _rules_across_commas(words, lo, hi, _agreements(words, lo, hi, found))
+
+
+#: a clause that only agrees with the permission said before it ("that's fine", "no problem")
+AGREEMENT = (r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|allowed|acceptable|no problem|not a problem)"
+             r"(?:\s+(?:too|as well|with me|by me))?|no problem|no worries")
+
+
+def _agreements(words: Words, lo: int, hi: int, found: list[tuple[int, int, str, str]]) -> list[tuple[int, int, str, str]]:
+    """`found` and the clauses that agree with its last permission."""
+    stops = [i for i in range(lo, hi) if words.tokens[i] in (",", ";", ":", "(", ")", "-", "–", "—")]
+    bounds = [lo - 1, *stops, hi]
+    found = list(found)
     for c0, c1 in itertools.pairwise(bounds):
         # "Robots can share POIs, that's fine": a clause that only agrees with the permission before it
         if found and found[-1][2] == "permitted" and found[-1][1] <= c0 and not any(words.used[c0 + 1:c1]) and re.fullmatch(
-                r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|allowed|acceptable|no problem)"
-                r"(?:\s+(?:too|as well|with me|by me))?|no problem|no worries", words.joined(c0 + 1, c1)):
+                AGREEMENT, words.joined(c0 + 1, c1)):
             found.append((c0 + 1, c1, "permitted", found[-1][3]))
+    return found
+
+
+def _rules_across_commas(words: Words, lo: int, hi: int, found: list[tuple[int, int, str, str]]) -> list[tuple[int, int, str, str]]:
+    """`found` and the rules said across commas."""
     # "one POI, one robot(, at any moment)": a rule said across commas
     for a, b, _m in words.find(r"(?:one|a single|1)\s+" + _PLACE + r"\s*,\s*(?:one|a single|1)\s+" + _ROBOT
                                + r"(?:\s*,\s*(?:" + _TIME + r"|at (?:any|all) (?:given |one )?(?:time|times|moment|point)|at all times|always))?|"
@@ -192,14 +225,20 @@ def _holds(body: str, verdict: str) -> bool:
     has_time = re.search(_TIME, body) is not None
     robots = re.search(r"\b(?:" + _ROBOT + r"|both|two|they|them|one|any number|as many)\b", body) is not None
     if verdict == "exclusive":
+        if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\b", body):
+            return False  # "There is no problem with both robots at one POI": a permission
         turns = re.search(r"turns|wait for|wait their|side by side|crowd|to itself|to themselves|single[- ]server|exclusive|occupancy|"
                           r"one at a time|one after|one by one|fits|\bper\b|(?:one|single|1)-(?:robot|agent|unit|occupan|spot)|one-at-a-time|"
                           r"(?:room|space|capacity|place) for|\b(?:second|other|next|another) (?:robot|agent|unit|spot)\b|^(?:but )?(?:not|never) |"
                           r"^too \w+ (?:for|to)|^(?:cannot|can't|won't|doesn't|don't|do not|does not) (?:fit|hold|take|host|accommodate)|"
                           r"^(?:at|in|on|to) (?:different|separate|distinct) |^(?:no|never a|not a single) \w+ .*(?:shared|occupied|visited|used|entered|worked)|"
-                          r"^(?:it's|it is|that's|that is) (?:forbidden|prohibited|not allowed|not permitted|banned|unsafe|dangerous)", body)
+                          r"^(?:it's|it is|that's|that is) (?:forbidden|prohibited|not allowed|not permitted|banned|unsafe|dangerous)|"
+                          r"^(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining) |^(?:a )?(?:limit|cap) of |"
+                          r"^(?:leaves?|exits?|vacates?|clears?|frees? up) .*\bbefore\b|^(?:one|1|a single) \w+ (?:max|maximum|tops|at most)\b|^\w+ \S+ (?:\w+ ){0,3}(?:free|clear|empty|vacant|vacated|unoccupied)\b", body)
         return bool(turns or ((has_place or has_time) and robots))
-    if re.match(r"(?:sharing|to share|doubling up|double up)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b", body):
+    if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b", body):
+        return True
+    if re.match(r"(?:sharing|to share|doubling up|double up|overlapping|overlap|crowding|being together)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b", body):
         return True
     body = re.sub(r"\b(?:doesn't|does not|don't|do not|won't|will not) (?:matter|mind)\b", "", body)
     negated = re.search(r"\b(?:not|never|n't|cannot)\b", body) and not re.search(r"\bno (?:limit|restriction|constraint|cap|rule)", body)

@@ -21,7 +21,7 @@ import re
 from dataclasses import dataclass, field
 
 from fleet.language.offline import places as placefind
-from fleet.language.offline.constraints import read_capacity
+from fleet.language.offline.constraints import AGREEMENT, read_capacity
 from fleet.language.offline.senses import (
     ADVERB,
     SENSE_MODIFIERS,
@@ -40,7 +40,7 @@ from fleet.language.skills import canonical, robot_skills
 # -- vocabulary ------------------------------------------------------------------------------------
 _ACTION_VERBS = alternation(inspect_verb_forms())
 _LIGHT_VERBS = (
-    r"take|takes|took|taking|taken|get|gets|got|getting|gotten|do|does|did|doing|done|use|uses|used|using|point|points|pointed|pointing|"
+    r"bring back|brings back|come back with|comes back with|return with|returns with|report back with|take|takes|took|taking|taken|get|gets|got|getting|gotten|do|does|did|doing|done|use|uses|used|using|point|points|pointed|pointing|"
     r"run|runs|ran|running|perform|performs|performed|performing|carry out|carries out|carried out|carrying out|conduct|conducts|conducted|"
     r"collect|collects|collected|collecting|gather|gathers|gathered|gathering|grab|grabs|grabbed|snap|snaps|snapped|shoot|shoots|shot|"
     r"record|records|recorded|recording|make|makes|made|acquire|acquires|acquired|obtain|obtains|obtained|produce|need|needs|needed|"
@@ -59,16 +59,17 @@ _NAV_VERBS = (r"go|goes|going|went|head|heads|heading|headed|navigate|navigates|
 _REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|draw up|put together|send|deliver|generate|provide|give|make|do)\s+"
            r"(?:(?:an?|the|one|a single|a separate|separate|a final|a short|a brief|a combined|a joint)\s+)?(?:\w+\s+)?(?:reports?|summary|summaries|write-ups?)"
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")
-_NEGATION = (r"(?:don't|do not|dont|never)\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|need|worry about)?|"
-             r"no need (?:for|to)|skip(?:ping)?|leave out|forget(?: about)?|without|nothing|no|not|none")
-_SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
+_NEGATION = (r"(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
+             r"need|needs|require|requires|want|worry about))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
+             r"no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
+_SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|(?:end|ends|finish|finishes|finish off|close|wrap up|conclude)\s+(?:up\s+)?with|follow(?:s|ed)?\s+(?:(?:it|this|that|them)\s+)?(?:up\s+)?with|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
              r"followed by|only then|lastly|last of all|once (?:that's|that is|this is|it's|it is|they're|they are|those are|these are)\s+(?:done|finished|complete)|"
              r"when (?:that's|that is|this is|it's|it is|they're|they are)\s+(?:done|finished|complete)|(?:once|when) (?:done|finished|complete|completed|over))")
 _ALL_SENSE_WORDS = sorted({w for ws in (*SENSE_MODIFIERS.values(), *SENSE_NOUNS.values(), *SENSE_VERBS.values()) for w in ws}, key=len, reverse=True)
 _SENSE_ALT = "|".join(re.escape(w) for w in _ALL_SENSE_WORDS)
 _MOD = r"(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r")"
 _NOUNS_SENSED = r"(?:" + "|".join(re.escape(w) for t in SENSE_NOUNS.values() for w in t) + r")"
-_INSTRUMENT = (r"(?:cameras?|sensors?|imagers?|scanners?|thermometers?|pyrometers?|detectors?|devices?|instruments?|optics|lens(?:es)?|"
+_INSTRUMENT = (r"(?:cameras?|cams?|sensors?|imagers?|scanners?|thermometers?|pyrometers?|detectors?|devices?|instruments?|optics|lens(?:es)?|"
                r"payloads?|vlm|vision-language model|vision language model|vision model|model|spot|robot|drone|one|ones|unit|camera system|"
                r"camera head|rig|modules?|eyes?)")
 
@@ -158,6 +159,7 @@ class _Reader:
         self.robot_names = self._robot_names()
         self._intro = False  # the sentence introduces places ("There are two POIs")
         self._pre_marks: list[tuple[int, int, str]] = []
+        self._pre_neg: list[tuple[int, int]] = []
         self._no_start = False
 
     def _robot_names(self) -> list[tuple[str, str]]:
@@ -176,6 +178,9 @@ class _Reader:
         if n == 0:
             return
         self._labels(w)
+        counted = self._count_label(w)
+        if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
+            w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
         for a, b, verdict, scope in read_capacity(w, 0, n):
             w.use(a, b)
             if verdict == "exclusive":
@@ -188,10 +193,22 @@ class _Reader:
         if head and head[0][0] == 0:
             w.use(head[0][0], head[0][1])
             self.step += 1
+        # "Visually inspect both POIs. Before that, thermally inspect them.": before the sentence before
+        earlier = w.find(r"(?:but\s+)?(?:before|prior to|ahead of)\s+(?:that|this|doing that|doing so|doing this|all that|any of that)|but first", 0, min(n, 5), free=True)
+        before_prev = bool(earlier) and earlier[0][0] == 0 and k > 0
+        if before_prev:
+            w.use(earlier[0][0], earlier[0][1])
+        # "Leave POI 2 alone": a negation around its places
+        for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan))", free=True):
+            w.use(a, a + 1)
+            w.use(b - len(lm.group(2).split()), b)
+            self._pre_neg.append((a, a + 1))
         items: list[_Item] = []
         # "..., and once that is finished, ...": an ordering the readers of "is finished" must leave whole
         self._pre_marks = []
         self._no_start = False
+        items.extend(_Item(a, b, "neg") for a, b in self._pre_neg)
+        self._pre_neg = []
         for a, b, _m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:that|this|it|they|those|these|both|all|all of that|everything)"
                                r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?\s+(?:done|finished|complete|completed|over|ready)",
                                free=True):
@@ -213,6 +230,15 @@ class _Reader:
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
         self._sense_scope(mine)
+        if counted is not None:
+            read_things = sum(len(f.senses) or 1 for f in mine if f.kind in ("inspect", "report", "navigate") and not f.negative)
+            if read_things != counted[1]:
+                self.reading.unread.append((counted[0], f"{counted[1]} things were said, {read_things} read"))
+        if before_prev:
+            said_before = [i for i, f in enumerate(self.reading.frames[:first_frame]) if f.sentence == k - 1]
+            for i in range(first_frame, len(self.reading.frames)):
+                self.reading.relations.extend((i, j) for j in said_before
+                                              if self.reading.frames[j].kind in ("inspect", "navigate") and not self.reading.frames[j].negative)
         prev = next((f for f in reversed(self.reading.frames[:first_frame]) if f.kind in ("inspect", "navigate") and not f.negative), None)
         if mine and prev is not None and not self._intro and all(f.kind == "places" for f in mine):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
@@ -252,13 +278,20 @@ class _Reader:
         """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""
         self._intro = False
         for pattern in (r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|to do|todo|plan|"
-                        r"also note|please note|reminder|ps|nb|the job|job|mission|goal)\s*:",
+                        r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal)\s*:",
                         r"\(\s*\d+\s*\)|\d+\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
                 w.use(a, b)
                 self._intro = self._intro or pattern.startswith("(?:there")
+
+    def _count_label(self, w: Words) -> tuple[str, int] | None:
+        """"Two things at each POI: ...": the number of things said, checked against what is read."""
+        for a, b, m in w.find(r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)", free=True):
+            w.use(a, b)
+            return w.source(a, b), {"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1))
+        return None
 
     def _around_capacity(self, w: Words, a: int, b: int) -> None:
         """A time phrase or a reason said in a clause of its own next to a capacity statement
@@ -322,7 +355,7 @@ class _Reader:
 
     def _instruments(self, w: Words, items: list[_Item]) -> None:
         ins = (r"(?:(?:with|using|via|through|by|on|from|point|points|pointing|use|uses|aim|aims|aiming|direct|train|employ|employing|deploy|deploying)\s+)?"
-               r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|each robot\s*'s|both robots|the robots|the robot\s*'s)\s+)?"
+               r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|the two|their two|each robot\s*'s|both robots|the robots|the robot\s*'s)\s+)?"
                r"(?:((?:" + _MOD + r")(?:\s*(?:/|-|and|&|or)\s*(?:the\s+)?" + _MOD + r")*)\s+)?" + _INSTRUMENT
                + r"(?:\s+(?:only|alone))?")
         for a, b, m in w.find(ins, free=True):
@@ -332,7 +365,7 @@ class _Reader:
                 a += 1  # "a thermal inspection followed by a visual one": "followed by" is the connective
             last = text.split()[-1] if text.split() else ""
             head = text.split()[-2] if last in ("only", "alone") and len(text.split()) > 1 else last
-            quantified = re.search(r"\b(?:each|both|every|all)\b", text) is not None
+            quantified = re.search(r"\b(?:each|both|every|all|two)\b", text) is not None
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
             w.use(a, b)
@@ -423,7 +456,18 @@ class _Reader:
     def _negation(self, w: Words, items: list[_Item]) -> None:
         body = w.joined()
         for a, b, m in w.find(_NEGATION, free=True):
-            if m.group(0) in ("no", "not", "none", "nothing") and re.search(r"\b(?:may|can|should|must|is to|will)\s+(?:start|begin|be started|take place)\b", body):
+            rest = w.tokens[b:]
+            cut = next((k for k, t in enumerate(rest) if t in (";", ":")), len(rest))
+            if any(t in ("until", "till") for t in rest[:cut]):
+                # "Don't photograph POI 2 until it has been thermally inspected": only after it
+                w.use(a, b)
+                continue
+            if any(t in ("before",) for t in rest[:cut]) and m.group(0).split()[0] in ("don't", "do", "dont", "never", "not", "no"):
+                # "Do not photograph POI 2 before it has been thermally inspected": the other first
+                w.use(a, b)
+                self._no_start = True
+                continue
+            if m.group(0) in ("no", "not", "none", "nothing") and re.search(r"\b(?:may|can|should|must|is to|will)\s+(?:not\s+)?(?:start|begin|be started|take place)\b", body):
                 w.use(a, b)  # "no thermal work may start until ...": an ordering, read by the connective
                 items.append(_Item(a, b, "any"))
                 self._no_start = True  # "No X may begin before Y is done": Y comes first
@@ -436,8 +480,12 @@ class _Reader:
                 w.use(c, d)
 
     def _same(self, w: Words, items: list[_Item]) -> None:
-        for a, b, _m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly)(?:\s+(?:for|with|at|on|to))?|"
-                               r"repeat (?:it|that|this)(?:\s+(?:for|with|at|on))?", free=True):
+        for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
+                               r"(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?|"
+                               r"(?:repeat|redo)(?:\s+(?:it|that|this|them|those|the same|this step|that step|the process|the procedure|the job|the whole thing))?"
+                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)", free=True):
+            if m.group(0).split()[0] in ("repeat", "redo") and len(m.group(0).split()) == 1:
+                continue  # "repeat" alone says nothing of where
             w.use(a, b)
             items.append(_Item(a, b, "same"))
 
@@ -480,7 +528,7 @@ class _Reader:
             (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|come before|comes before|go before|goes before)", "before"),
             (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?wait\s+(?:until|till|for)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
-            (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of", "except"),
+            (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),
             (r"and|plus|as well as|while|whilst|&|\+|along with|together with|and also|also|but", "and"),
         )
         for pattern, label in connectives:
@@ -556,6 +604,9 @@ class _Reader:
                 continue
             if label_agent is not None and frame.agent is None:
                 frame.agent = label_agent
+                if frame.kind == "places":
+                    # "Spot-IR: POI 1 and POI 2": the robot's own inspection at those places
+                    frame.kind, frame.action, frame.scope = "inspect", True, False
             if frame.kind == "places" and here and lab == "," and not frame.first:
                 # "Thermally and visually inspect POI 1, POI 2": a list of the places of the frame before
                 prev = self.reading.frames[here[-1][0]]
@@ -604,6 +655,10 @@ class _Reader:
             # "Examine POI 1 and POI 2 with the IR camera": one frame; "Image POI 1 with the
             # thermal camera and POI 2 with the colour camera": two
             return any(it.kind in ("sense", "all", "agent", "missing") for it in before) and bool(kinds & {"sense", "all", "agent", "missing"})
+        if kinds <= {"sense", "wsense", "missing"} and before and max(before, key=lambda it: it.hi).kind in ("sense", "wsense", "missing") \
+                and max(before, key=lambda it: it.hi).hi >= max((it.hi for it in before), default=0):
+            # "inspect POI 1 visually and thermally": senses after the senses that end the piece before
+            return False
         if kinds <= {"sense", "wsense", "missing", "place"} and not any(it.kind in ("action", "nav", "report", "same", "neg") for it in before):
             # "thermal and visual inspections", "visually and thermally characterize": one frame is fine too
             return any(it.kind in ("sense", "wsense") for it in before)
@@ -620,7 +675,7 @@ class _Reader:
                 rel.append((prev, idx))
             elif lab == "before" or lab in ("after", "until"):
                 rel.append((idx, prev))
-            elif lab == "once" and pos + 1 < len(here):
+            elif lab == "once" and pos + 1 < len(here) and here[pos + 1][1] != "and":
                 rel.append((idx, here[pos + 1][0]))  # "..., and once both are done, visually inspect them"
             elif lab == "once":
                 rel.append((idx, prev))
@@ -725,7 +780,13 @@ def _resolve_places(r: _Reader) -> None:
             places.extend(m.places)
             distributive = distributive or m.distributive
         for m in refs:
-            if m.said in ("both", "both of them", "them both") and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
+            if m.said in ("the latter", "the former"):
+                # the last or the first of the places said last, when several were said
+                if last is not None and len(last[0]) > 1:
+                    places.append(last[0][-1] if m.said == "the latter" else last[0][0])
+                else:
+                    r.reading.unread.append((m.said, "which place? several must be said before"))
+            elif m.said in ("both", "both of them", "them both") and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
                 places.extend(placefind.pois(r.team))  # "Only the first POI needs a scan; both need pictures"
             elif last is not None:
                 places.extend(last[0])
@@ -858,6 +919,10 @@ def emit(st: ParseState, reading: Reading) -> None:
     for i, f in enumerate(frames):
         if not f.negative:
             continue
+        if not (f.senses or f.all_senses or f.mentions or f.action or f.same):
+            # "but never at night": a negation of nothing the reader knows takes nothing out
+            reading.unread.append((f.text, "a constraint was not understood"))
+            continue
         ss = set(f.senses) or {t[0] for t in tasks}
         ps = set(f.places) or {t[1] for t in tasks}
         if f.except_:
@@ -903,21 +968,31 @@ def emit(st: ParseState, reading: Reading) -> None:
     # the order: relations and steps
     edges: set[tuple[tuple[str, str], tuple[str, str]]] = set()
 
-    def relate(a: int, b: int, restated: bool = False) -> None:
+    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None) -> int:
         """Every task of frame a before every task of frame b (place by place when either side is
-        distributive); with `restated`, tasks both frames name keep their own order ("Inspect both
-        POIs. Do the thermal ones first, then all the visual inspections.")."""
+        distributive); with `restated` (the tasks frames of b's step or later name), a task said
+        again later keeps its later place in the order ("Inspect both POIs. Do the thermal ones
+        first, then all the visual inspections."). Returns how many pairs it ordered."""
         fa, fb = frames[a], frames[b]
         ta, tb = of_frame.get(a, []), of_frame.get(b, [])
         distributive = (fa.distributive or fb.distributive) and not (fa.any_ or fb.any_)
+        made = 0
         for x in ta:
             for y in tb:
-                if x == y or (distributive and x[1] != y[1]) or (restated and (y in ta or x in tb)):
+                if x == y or (distributive and x[1] != y[1]) or (restated is not None and x in restated):
                     continue
                 edges.add((x, y))
+                made += 1
+        return made
 
     for a, b in reading.relations:
-        relate(a, b)
+        if not of_frame.get(a) or not of_frame.get(b):
+            # an order said of work that is not asked for (or was taken out) would be lost
+            said = frames[a] if not of_frame.get(a) else frames[b]
+            reading.unread.append((said.text, "an ordering was said of work that is not asked for"))
+            continue
+        if not relate(a, b):
+            reading.unread.append((frames[b].text, "the ordering relates no two different tasks"))
     task_frames = [i for i in of_frame if of_frame[i]]
     # "afterwards" at the end of a piece, and "then": a new step
     steps = {i: f.step for i, f in enumerate(frames)}
@@ -926,9 +1001,13 @@ def emit(st: ParseState, reading: Reading) -> None:
         by_step.setdefault(steps[i], []).append(i)
     ordered = sorted(by_step)
     for s0, s1 in itertools.pairwise(ordered):
+        later = frozenset(t for s in ordered if s >= s1 for j in by_step[s] for t in of_frame[j])
+        made = 0
         for a in by_step[s0]:
             for b in by_step[s1]:
-                relate(a, b, restated=True)
+                made += relate(a, b, restated=later)
+        if not made:
+            reading.unread.append((frames[by_step[s1][0]].text, "the ordering relates no two different tasks"))
     # "visually and thermally, in that order": each sense after the one said before it, place by place
     for grp in dict.fromkeys(f.group for f in frames if f.in_order):
         members = [f for f in frames if f.group == grp and f.kind == "inspect" and not f.negative]

@@ -17,7 +17,7 @@ from fleet.language.offline.state import Op, ParseState
 from fleet.language.offline.words import Words
 from fleet.model import Robot
 
-_NUM_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
+_NUM_WORDS = {"half a dozen": 6, "a dozen": 12, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
               "eleven": 11, "twelve": 12, "fifteen": 15, "sixteen": 16, "eighteen": 18, "twenty": 20, "thirty": 30}
 _NUM = r"(\d+(?:\.\d+)?|" + "|".join(_NUM_WORDS) + r")"
 _UNIT = r"(?:m|meters?|metres?)"
@@ -29,14 +29,17 @@ _VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:
          r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*|"
          r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
          r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
-_LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
+_LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+)?(?:end|length)|"
+         r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
          r"(?:lane|corridor|route|path|track|course)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 _ALTERNATE = (
-    r"(?:while\s+|by\s+|in\s+)?(?:alternat\w*|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
-    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style))?|one (?:robot |spot )?at a time|"
+    r"(?:while\s+|by\s+|in\s+)?(?:alternat\w*(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
+    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style))?|one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
+    r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + _LEN + r")?|"
+    r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + _LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
     r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
     r"(?:holding|holds|waiting|waits|covering|covers|watching|watches|staying|stays|standing|stands|resting|rests)(?:\s+(?:still|put|overwatch|guard))?|"
     r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*)"
@@ -50,11 +53,12 @@ _ALTERNATE = (
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
     r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
-    r"(?:so that\s+)?one (?:of them\s+)?is always (?:stationary|still|holding|in place)|"
-    r"(?:then|and)\s+the other(?:\s+one)?\s+(?:moves?|advances?|goes|bounds?)(?:\s+" + _LEN + r")?|stops)"
+    r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
+    r"(?:then|and)\s+the other(?:\s+one)?\s+(?:moves?|advances?|goes|bounds?|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
+    r"(?:\s+(?:it|them|the first(?:\s+one)?))?(?:\s+by)?(?:\s+" + _LEN + r")?|stops)"
     r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?"
 )
-_FILLER = (r"(?:please|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+_FILLER = (r"(?:please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time)")
@@ -72,6 +76,7 @@ class Advance:
     first_said: bool = False  # said outright, not taken from who was named moving first
     movers_said: list[str] = field(default_factory=list)
     said: bool = False  # an advance verb or a segment was read
+    count: int | None = None  # "in four bounds per robot": how many legs each robot makes
     unread: list[tuple[str, str]] = field(default_factory=list)
     #: the sentences that said it (the span to report when something is missing)
     sentences: list[str] = field(default_factory=list)
@@ -81,7 +86,13 @@ def _num(text: str) -> float:
     return float(text) if re.match(r"\d", text) else float(_NUM_WORDS[text])
 
 
+def _centimetres(m: re.Match[str]) -> str:
+    return f"{float(m.group(1)) / 100:g} m"
+
+
 def _normal(text: str) -> str:
+    # centimetres as metres: "300 cm per bound" is 3 m
+    text = re.sub(r"\b(\d+(?:\.\d+)?)\s*-?\s*(?:cm|centimet(?:er|re)s?)\b", _centimetres, text, flags=re.I)
     text = re.sub(r"(\d)(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
     return re.sub(r"\b(\d+|" + "|".join(_NUM_WORDS) + r")\s*-\s*(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
 
@@ -92,6 +103,8 @@ def is_advance(instruction: str) -> bool:
     segment = any(w.find(p) for p in _segment_patterns())
     verb, lane, alternate = bool(w.find(_VERB)), bool(w.find(_LANE) or w.find(_LEN)), bool(w.find(_ALTERNATE))
     named = bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|overwatch|alternat\w*"))
+    if w.find(r"(?:advances|moves|goes|bounds|hops|steps)\s+" + _LEN) and ((verb and (lane or alternate)) or len(w.find(_LEN)) > 1):
+        return True  # "spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane"
     return segment or (verb and (lane or alternate) and named) or (verb and lane and alternate)
 
 
@@ -100,7 +113,7 @@ def _segment_patterns() -> tuple[str, ...]:
         r"(?:in\s+)?(?:" + _SEG + r")\s+of\s+" + _LEN,
         r"(?:in\s+)?" + _LEN + r"\s+(?:long\s+)?" + _SEG,
         _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
-        _LEN + r"\s+(?:at a time|per\s+(?:" + _SEG + r"|move|robot|turn)|each(?:\s+time)?|apiece|a go)",
+        _LEN + r"\s+(?:at a time|per\s+(?:" + _SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + _SEG + r"|move|turn))?|a go)",
         r"every\s+" + _LEN,
         r"(?:each|every)\s+" + _SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + _LEN + r"(?:\s+long)?",
         r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?|hops?)\s+" + _LEN,
@@ -121,6 +134,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         said = next((g for g in m.groups() if g), None)  # "one advances 3 m while the other holds"
         if said is not None and spec.segment is None:
             spec.segment = _num(said)
+    for a, b, m in w.find(r"in\s+" + _NUM + r"\s+(?:equal\s+)?" + _SEG + r"\s+(?:per|for each|each)\s+(?:robot|spot)|in\s+" + _NUM + r"\s+equal\s+" + _SEG, free=True):
+        spec.count = int(_num(m.group(1) or m.group(2)))  # "in four bounds per robot": the distance in four
+        w.use(a, b)
+        cue = True
     for pattern in _segment_patterns():
         for a, b, m in w.find(pattern, free=True):
             spec.segment = _num(next(g for g in m.groups() if g))
@@ -129,11 +146,20 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # who goes first, said outright ("Start with Spot B", "let robot B lead", "The first bound is Spot A's")
     for pat, rid in robots:
         for a, b, _m in w.find(r"(?:start(?:ing)?\s+with|begin(?:ning)?\s+with|led by|open(?:ing)?\s+with|the first (?:" + _SEG + r"|turn|move|one|go) (?:is|goes to|belongs to|will be|should be)"
-                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading|goes first|going first|go first|"
+                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading(?:\s+off)?|goes first|going first|go first|"
                               r"moves first|moving first|move first|first|starts|starting|start|begins|begin|go(?:es)? ahead first|(?:takes?|taking) the (?:first|lead)(?:\s+(?:" + _SEG
                               + r"|turn|move))?|is first|leads off|opens|in front|up front)", free=True):
             if not spec.first_said:
                 spec.first, spec.first_said = rid, True
+            w.use(a, b)
+            cue = True
+    # "B first", "A leads": a robot by the capital letter its id ends in (a lower-case "a" is an article)
+    letters = {r.id.lower().split("_")[-1]: r.id for r in st.team.robots if len(re.split(r"[_\-\s]+", r.id)) == 2
+               and len(re.split(r"[_\-\s]+", r.id)[-1]) == 1}
+    for a, b, m in w.find(r"([a-z])\s+(?:goes first|moves first|first|leads|leading|starts|begins)", free=True):
+        said = w.text[w.spans[a][0]:w.spans[a][1]]
+        if m.group(1) in letters and said.isupper() and not spec.first_said:
+            spec.first, spec.first_said = letters[m.group(1)], True
             w.use(a, b)
             cue = True
     # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
@@ -200,6 +226,11 @@ def emit(st: ParseState, spec: Advance) -> None:
         st.warnings.append(f"{why}: {span!r}")
     movers = [r for r in st.team.robots if "navigate" in _skills(r.capabilities)]
     span = spec.sentences[0] if spec.sentences else "the advance"
+    if spec.segment is None and spec.count:
+        # "in four bounds per robot": the distance (or the lane) in that many legs
+        whole = spec.total if spec.total is not None else lane_length(st, movers, 1e-3)
+        if whole is not None:
+            spec.segment = round(whole / spec.count, 3)
     if spec.segment is None:
         st.unparsed.append(span)
         st.warnings.append(f"how long is each segment? say 'in 3 m segments': {span!r}")

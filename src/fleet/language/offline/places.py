@@ -55,7 +55,7 @@ def _poi_number(team: Mission, n: int) -> str | None:
 
 def _only(said: str) -> bool:
     """"only POI 2", "POI 2 alone", "nothing but POI 2": a mention said as the only one."""
-    return bool(re.match(r"(?:only|just|solely|exclusively|nothing|none)\b", said) or re.search(r"\b(?:only|alone)$", said))
+    return bool(re.match(r"(?:only|just|solely|exclusively|nothing|none)\b", said) or re.search(r"\b(?:only|alone|by itself|on its own|nothing else)$", said))
 
 
 def _num(tok: str) -> int:
@@ -78,7 +78,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
 
     pre = r"(?:(?:only|just|solely|exclusively|nothing but|nothing except|none but)\s+)?"
     ords = "|".join(_ORDINALS)
-    post = r"(?:\s+(?:only|alone))?"
+    post = r"(?:\s+(?:only|alone|by itself|on its own|and nothing else))?"
     # "POI 1", "points of interest 1 and 2", "POIs 1, 2", "poi_2", "point of interest two"
     for a, b, m in words.find(pre + r"(?:the\s+)?" + _NOUN + r"\s*(?:#\s*|(?:number|no|nr|num)\s+)?(" + _NUMS + r")" + post, lo, hi, free=True):
         nums = [_num(t) for t in re.findall(_NUM, m.group(1))]
@@ -109,6 +109,12 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
             add(a, b, Mention(a, b, (ps[k - 1] if k > 0 else ps[-1],), "explicit", only=_only(m.group(0))))
         else:
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+    # "the second point of interest but not the first": the noun said once for both
+    tail = r"(?=$|\s+(?:[,;:)]|(?:and|but|only|too|also|alone|either|then|as well|visually|thermally)(?![\w'])))"
+    for a, b, m in words.find(pre + r"the\s+(" + "|".join(_ORDINALS) + r")" + post + tail, lo, hi, free=True):
+        k = _ORDINALS[m.group(1)]
+        if ps and (k == -1 or k <= len(ps)):
+            add(a, b, Mention(a, b, (ps[k - 1] if k > 0 else ps[-1],), "explicit", only=_only(m.group(0))))
     # "one report per point", "per POI": every one of them, one by one
     for a, b, _m in words.find(r"per\s+" + _NOUN, lo, hi, free=True):
         if ps:
@@ -121,7 +127,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
         add(a, b, Mention(a, b, (), "ref"))
     # "each of the two POIs", "both points of interest", "all (of the) POIs", "every point", "the two points"
     count = r"(?:" + "|".join(_NUM_WORDS) + r"|\d+)"
-    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:each and every|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
+    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
             + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + _NOUN_PL
             + r"|" + count + r"\s+" + _NOUN_PL)
     for a, b, m in words.find(r"(?:at|for|on|of|in|to)?\s*(?:" + coll + r")", lo, hi, free=True):
@@ -142,7 +148,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
         distributive = bool(re.match(r"(?:each|every|any|either)\b", text_q))
         add(aa, b, Mention(aa, b, tuple(ps), "all", distributive=distributive))
     # "everywhere", "at every location": every POI
-    for a, b, _m in words.find(r"everywhere|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
+    for a, b, _m in words.find(r"everywhere|everything|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
         if ps:
             add(a, b, Mention(a, b, tuple(ps), "all"))
     # named locations of the team ("the kitchen", "home", "a_4", "living room")
@@ -153,13 +159,15 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
     # references: "it", "them", "each one", "each of them", "both of them", "both", "each", "there", "its", "a POI"
     # ("it" and "they" before a verb are the robots: "after it inspects POI 1")
     subject = r"(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b)"
-    for a, b, m in words.find(r"each one|each of them|both of them|all of them|them all|them both|them|they" + subject + r"|it" + subject
+    for a, b, m in words.find(r"the latter|the former|each one|each of them|both of them|all of them|them all|them both|them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+other)|both|there|which|"
+                              r"(?:that|this|the)\s+(?:very\s+)?same\s+(?:" + _NOUN + r"|one)|"
                               r"(?:a|any|that|this|the same)\s+" + _NOUN, lo, hi, free=True):
         t = m.group(0)
         # a singular reference to places said together is bound place by place ("the visual
         # inspection waits until the thermal inspection of that POI is done")
-        singular = t in ("it", "its", "each", "each one", "each of them", "which") or re.match(r"(?:a|any|that|this|the same)\s", t) is not None
+        singular = t in ("it", "its", "each", "each one", "each of them", "which") or re.match(r"(?:a|any|that|this|the same)\s", t) is not None \
+            or "same" in t
         add(a, b, Mention(a, b, (), "ref", distributive=singular, said=t))
     # a plural noun alone ("the POIs", "points of interest") is every POI
     for a, b, _m in words.find(_NOUN_PL, lo, hi, free=True):

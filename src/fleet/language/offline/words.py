@@ -11,6 +11,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from fleet.language.offline.senses import SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS
+
 
 def _split(text: str) -> list[str]:
     return text.split()
@@ -18,6 +20,10 @@ def _split(text: str) -> list[str]:
 
 #: a word (ids such as poi_1 and spot-ir included), a number, or one punctuation mark
 _TOKEN = re.compile(r"[a-z0-9]+(?:[_'’.-][a-z0-9]+)*|[,;:()+&/\-–—]")
+
+#: sense words that are hyphenated compounds of their own ("visible-light", "heat-map")
+_SENSE_WORDS = frozenset(w for table in (SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS) for ws in table.values() for w in ws)
+_SENSE_HEADS = frozenset(w for ws in SENSE_MODIFIERS.values() for w in ws)
 
 #: "'s" that is not a possessive
 _CONTRACTIONS = frozenset(_split("it's that's let's what's there's here's he's she's who's where's how's one's"))
@@ -36,6 +42,7 @@ basically actually really simply mainly generally essentially honestly literally
 maybe perhaps probably possibly ideally hopefully preferably quickly carefully safely properly gently efficiently
 promptly asap soon cheers hi hello hey guys folks team's robot's yourself ourselves try always
 you've we've i've they've appreciate love welcome grateful there's here's
+quick brief short detailed close closer careful good proper fresh new decent clear high-resolution high-res
 """))
 
 #: phrases that say nothing about the tasks: closers ("that's all", "nothing else": the list said is
@@ -49,7 +56,12 @@ FILLER_PHRASES = (
     r"will you|would you mind|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
-    r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after)"
+    r"(?:would|will|'d) be (?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
+    r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after|(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+(?:looking|hoping|asking)\s+for|"
+    # an order said not to matter adds none
+    r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)|"
+    r"(?:the\s+)?(?:order|sequence) (?:doesn't|does not|won't|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
+    r"(?:otherwise|apart from that|other than that|besides that|beyond that|aside from that|for the rest)(?=\s*,|\s+\w))"
 )
 
 #: words a label before a colon is made of ("Safety rule:", "Important note:")
@@ -89,6 +101,15 @@ class Words:
                 # a possessive is its noun and "'s": "POI 2's scan", "Spot A's turn", "each robot's camera"
                 w.tokens.extend((tok[:-2], "'s"))
                 w.spans.extend(((m.start(), m.end() - 2), (m.end() - 2, m.end())))
+                continue
+            parts = tok.split("-")
+            if len(parts) > 1 and tok not in _SENSE_WORDS and parts[0] in _SENSE_HEADS and all(p.isalpha() for p in parts):
+                # "a heat-signature sweep", "the IR-camera": the modifier and its noun, as if written apart
+                pos = m.start()
+                for p in parts:
+                    w.tokens.append(p)
+                    w.spans.append((pos, pos + len(p)))
+                    pos += len(p) + 1
                 continue
             w.tokens.append(tok)
             w.spans.append((m.start(), m.end()))
