@@ -15,8 +15,11 @@ def invocation(ctx: typer.Context) -> str:
     that differs from its default (so a results stamp names exactly what made the numbers)."""
     import shlex
 
-    parts = ctx.command_path.split()
-    parts[0] = "fleet"
+    names, c = [], ctx
+    while c.parent is not None:  # the root's name is "python -m fleet" under -m: always write "fleet"
+        names.append(c.info_name or "")
+        c = c.parent
+    parts = ["fleet", *reversed(names)]
     for p in ctx.command.params:
         if not getattr(p, "opts", None) or p.name is None or getattr(p, "param_type_name", "") != "option":
             continue
