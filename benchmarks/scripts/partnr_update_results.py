@@ -9,6 +9,7 @@ Markers in docs/results.md say where each table goes; the script replaces what i
   and idle time on the runs every method solved, success under disturbances, method errors;
 - `<!-- trials:NAME -->`: benchmarks/results/trials/NAME/ (table and plot);
 - `<!-- sweep:NAME -->`: benchmarks/results/partnr/NAME/ of the decision-error sweep;
+- `<!-- real:NAME -->`: benchmarks/results/partnr/NAME/report.json of partnr_real_model.py --out;
 - `<!-- parser -->`: the offline front-end's failure classes on the gen300 suite;
 - `<!-- runtime -->`: benchmarks/results/partnr/runtime.txt (wall time per configuration).
 
@@ -19,6 +20,7 @@ results only, and docs/results.md shows each of them once. `--check` only report
 
 from __future__ import annotations
 
+import json
 import re
 import sys
 from collections import defaultdict
@@ -59,6 +61,30 @@ def sweep(name: str) -> str:
             + (folder / "runtime.txt").read_text(encoding="utf-8") + "```\n")
 
 
+def real(name: str) -> str:
+    """The real-model runs: one row per run, then what went wrong in each LLM episode."""
+    folder = PARTNR / name
+    rep = json.loads((folder / "report.json").read_text(encoding="utf-8"))
+    runs = [("`fleet`, LLM front-end", rep["llm"].get("fleet")),
+            ("`decentralized`, LLM front-end", rep["llm"].get("decentralized")),
+            ("`decentralized`, the model picking over the offline task list",
+             rep["llm_picker_on_offline_tasks"].get("decentralized")),
+            ("`fleet`, offline front-end (reference)", rep["offline"].get("fleet")),
+            ("`decentralized`, offline front-end (reference)", rep["offline"].get("decentralized"))]
+    out = [f"{_stamp(folder)}.", "", f"Model: {rep['model']}. Episodes: {', '.join(rep['episodes'])}.", "",
+           "| run | success | percent complete | LLM calls | front-end issues | method errors | wall s |",
+           "|---|---|---|---|---|---|---|"]
+    for label, s in runs:
+        if s is None:
+            continue
+        issues = ", ".join(f"{k} {v}" for k, v in s["front_end_issues"].items()) or "-"
+        out.append(f"| {label} | {s['success']:.2f} (n={s['episodes']}) | {s['percent_complete']:.2f} | "
+                   f"{s['llm_calls']} | {issues} | {s['errors']} | {s['wall_s']:.0f} |")
+    notes = [f"- {e['method']} on {e['episode_id']}: {(e['issue'] or e['error']).replace('|', '/')}"
+             for e in rep["per_episode"] if e["issue"] or e["error"]]
+    return "\n".join(out + (["", *notes] if notes else [])) + "\n"
+
+
 KEYWORDS = re.compile(r"\b(another|same|different|other|next to|by the|beside|side by side|each other|power|turn|"
                       r"fill|wash|clean|rinse|wipe|dust|both|all|every|one of|guests|help|tidy|shift|set|relocate)\b")
 
@@ -91,7 +117,7 @@ def runtime(_: str) -> str:
     return "```\n" + (PARTNR / "runtime.txt").read_text(encoding="utf-8") + "```\n"
 
 
-MAKERS = {"suite": suite, "trials": trials, "sweep": sweep}
+MAKERS = {"suite": suite, "trials": trials, "sweep": sweep, "real": real}
 
 
 def update(text: str) -> tuple[str, list[str]]:
