@@ -286,3 +286,22 @@ def test_paced_run_takes_injections_between_instants(tmp_path) -> None:
     assert len(inj) == 1 and 10.0 < inj[0]["t"] < 40.0  # taken while the paced clock ran, c still on t1
     assert s.actual["t1"]["end"] == pytest.approx(40.0 + 30.0)
     assert time.perf_counter() - t0 >= (s.makespan / 100.0) * 0.9  # paced, not as fast as possible
+
+
+def test_a_place_is_single_server_only_if_every_task_there_uses_the_resource() -> None:
+    # Only `long` uses the shelf; the short tasks at the same table do not, so the table is no
+    # single-server place: `long` starts beside them, and a robot back online at the table
+    # neither makes room nor shuttles between the table and its start while waiting.
+    from collections import Counter
+
+    mission = load_mission(DATA / "execution" / "shared_table.yaml")
+    offline = scenario_from_dict({"format": "fleet-scenario/1",
+                                  "disturbances": [{"at": 12, "kind": "robot_offline", "robot": "a", "duration": 10}]})
+    for scenario, makespan in ((None, 70.0), (offline, 80.0)):
+        events: list[dict] = []
+        s = run_mission(mission, scenario=scenario, solver="auto", on_event=events.append)
+        assert s.success and s.makespan == pytest.approx(makespan)
+        started = {e["task"]: (e["robot"], e["t"]) for e in events if e["kind"] == "task_started"}
+        assert started["long"] == ("b", pytest.approx(10.0))
+        drives = Counter(e["robot"] for e in events if e["kind"] == "skill_started" and e["data"].get("ahead"))
+        assert max(drives.values()) == 1

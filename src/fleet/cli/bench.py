@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import typer
 
 from fleet.cli import app
@@ -15,7 +17,8 @@ def invocation(ctx: typer.Context) -> str:
     that differs from its default (so a results stamp names exactly what made the numbers)."""
     import shlex
 
-    names, c = [], ctx
+    names: list[str] = []
+    c: Any = ctx
     while c.parent is not None:  # the root's name is "python -m fleet" under -m: always write "fleet"
         names.append(c.info_name or "")
         c = c.parent

@@ -99,7 +99,10 @@ class Coordinator:
         for t in self.mission.tasks:
             for u in t.uses:
                 uses_at.setdefault(u, set()).add(t.location)
-        self.place_of = {u: next(iter(locs)) for u, locs in uses_at.items() if len(locs) == 1 and None not in locs}
+        # A resource is a place's single server only if every task at the place uses it (a POI);
+        # a container that tasks placing things there use (a drawer they fetch from) is not.
+        self.place_of = {u: loc for u, locs in uses_at.items() if len(locs) == 1 and None not in locs
+                         for loc in locs if all(u in t.uses for t in self.mission.tasks if t.location == loc)}
         self.waiting_preds: dict[str, int] = {}
         self.triggers: list[tuple[str, str]] = []
         self.reported: dict[str, float] = {}  # task -> delay seconds reported while it ran
@@ -390,7 +393,7 @@ class Coordinator:
         return place if place in w.mission.location_ids else task.location
 
     def place_taken(self, rid: str, task: Any) -> bool:
-        """A single-server place (a resource that only tasks at one location use) is taken while
+        """A single-server place (a resource that the tasks at one location, and only they, all use) is taken while
         as many other robots as it has units work at it, drive to it, or stand at it about to start
         a task there: a robot then waits where it is rather than crowd the place. A robot that is
         offline there does not hold it (its outage may never end)."""
