@@ -67,6 +67,8 @@ def test_sweep_tables(suite) -> None:  # type: ignore[no-untyped-def]
     assert sw[0.0].to_json() == plain.to_json()
     md = sweep_table(sw)
     assert md.splitlines()[2].startswith(f"| fleet | 0 | {plain.by_category('fleet')['constraint_free']['success']:.2f} |")
+    assert md.splitlines()[0].endswith("| method errors |")
+    assert all(line.endswith(f"| {sum(sw[0.0].errors('fleet').values())} |") for line in md.splitlines()[2:3])
     gap = gap_table(sw).splitlines()
     het = sw[0.5].by_category("fleet")["heterogeneous"]["success"] - \
         sw[0.5].by_category("decentralized")["heterogeneous"]["success"]

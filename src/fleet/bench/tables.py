@@ -44,17 +44,18 @@ def _cell(res: BenchResult, method: str, cat: str) -> float | None:
 
 
 def sweep_table(sweep: dict[float, BenchResult]) -> str:
-    """Success per category and the macro-average, one row per (method, ε)."""
+    """Success per category and the macro-average, one row per (method, ε), with the method errors."""
     first = next(iter(sweep.values()))
     cats = [*PAPER_CATEGORIES, "spatial"]
-    head = "| method | ε | " + " | ".join(c.replace("_", "-") for c in cats) + " | average | LLM decisions | wrong decisions |"
-    lines = [head, "|" + "---|" * (len(cats) + 5)]
+    head = "| method | ε | " + " | ".join(c.replace("_", "-") for c in cats) + " | average | LLM decisions | wrong decisions | method errors |"
+    lines = [head, "|" + "---|" * (len(cats) + 6)]
     for m in first.methods:
         for e, res in sweep.items():
             vals = [_cell(res, m, c) for c in cats]
             ex = res.extras(m)
             lines.append(f"| {m} | {e:g} | " + " | ".join("-" if v is None else f"{v:.2f}" for v in vals)
-                         + f" | **{res.average(m)['success']:.2f}** | {ex['llm_decisions']:.1f} | {ex['decision_errors']:.2f} |")
+                         + f" | **{res.average(m)['success']:.2f}** | {ex['llm_decisions']:.1f} | {ex['decision_errors']:.2f} | "
+                         f"{sum(res.errors(m).values())} |")
     return "\n".join(lines) + "\n"
 
 
@@ -92,13 +93,14 @@ def write_sweep(sweep: dict[float, BenchResult], out: Path) -> dict[str, Path]:
     paths = {"csv": out / "sweep.csv", "md": out / "sweep.md"}
     with paths["csv"].open("w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["eps", "method", "category", "n", "success", "percent_complete"])
+        w.writerow(["eps", "method", "category", "n", "success", "percent_complete", "method_errors"])
         for e, res in sweep.items():
             for m in res.methods:
+                errs = sum(res.errors(m).values())
                 for c, v in res.by_category(m).items():
-                    w.writerow([e, m, c, int(v["n"]), round(v["success"], 4), round(v["percent_complete"], 4)])
+                    w.writerow([e, m, c, int(v["n"]), round(v["success"], 4), round(v["percent_complete"], 4), errs])
                 avg = res.average(m)
-                w.writerow([e, m, "average", "", round(avg["success"], 4), round(avg["percent_complete"], 4)])
+                w.writerow([e, m, "average", "", round(avg["success"], 4), round(avg["percent_complete"], 4), errs])
     read = {e: read_only(r) for e, r in sweep.items()}
     n_read = len({o.episode_id for o in next(iter(read.values())).outcomes})
     paths["md"].write_text(sweep_table(sweep) + "\n" + gap_table(sweep) + "\n"
