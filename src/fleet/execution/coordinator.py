@@ -420,12 +420,14 @@ class Coordinator:
         return False
 
     def yield_place(self, rid: str, loc: str) -> bool:
-        """A robot standing at a single-server place that another robot works at (it came back
-        online there) waits at its start instead, and comes back when the place is free."""
+        """A robot standing at a single-server place that another robot works at or drives to (it
+        came back online there, and the place was free while it was offline) waits at its start
+        instead, and comes back when the place is free."""
         w = self.world
         if loc not in self.place_of.values() or w.robots[rid].location != loc:
             return False
-        busy = any(r != rid and w.mission.task(t).location == loc for r, t in self.robot_exec.items())
+        busy = any(r != rid and w.mission.task(t).location == loc for r, t in self.robot_exec.items()) \
+            or any(r != rid and target == loc for r, target in self.moving.items())
         home = w.mission.robot(rid).start
         if not busy or home is None or home == loc or home not in w.mission.location_ids or home in self.place_of.values():
             return False
