@@ -71,15 +71,16 @@ def real(name: str) -> str:
              rep["llm_picker_on_offline_tasks"].get("decentralized")),
             ("`fleet`, offline front-end (reference)", rep["offline"].get("fleet")),
             ("`decentralized`, offline front-end (reference)", rep["offline"].get("decentralized"))]
-    out = [f"{_stamp(folder)}.", "", f"Model: {rep['model']}. Episodes: {', '.join(rep['episodes'])}.", "",
-           "| run | success | percent complete | LLM calls | front-end issues | method errors | wall s |",
-           "|---|---|---|---|---|---|---|"]
+    out = [f"{_stamp(folder)}.", "", f"Model: {rep['model']}. Episodes: {', '.join(rep['episodes'])}. "
+           f"The LLM front-end runs took {rep['llm_wall_s']:.0f} s wall.", "",
+           "| run | success | percent complete | LLM calls | front-end issues | method errors |",
+           "|---|---|---|---|---|---|"]
     for label, s in runs:
         if s is None:
             continue
         issues = ", ".join(f"{k} {v}" for k, v in s["front_end_issues"].items()) or "-"
         out.append(f"| {label} | {s['success']:.2f} (n={s['episodes']}) | {s['percent_complete']:.2f} | "
-                   f"{s['llm_calls']} | {issues} | {s['errors']} | {s['wall_s']:.0f} |")
+                   f"{s['llm_calls']} | {issues} | {s['errors']} |")
     notes = [f"- {e['method']} on {e['episode_id']}: {(e['issue'] or e['error']).replace('|', '/')}"
              for e in rep["per_episode"] if e["issue"] or e["error"]]
     return "\n".join(out + (["", *notes] if notes else [])) + "\n"
