@@ -25,6 +25,8 @@ run() { local out=$1; shift; timed "$out" fleet bench partnr "$@" --workers "$W"
 mkdir -p benchmarks/results/partnr benchmarks/results/trials
 : > benchmarks/results/partnr/runtime.txt
 T0=$SECONDS  # CPU seconds are those of the finished children: on a shared machine wall time grows with the load, CPU time does not
+run final         --episodes benchmarks/data/partnr_final/episodes.jsonl --methods $ALL
+run final-rough   --episodes benchmarks/data/partnr_final/episodes.jsonl --methods $ALL --scenario $ROUGH
 run fresh3        --episodes benchmarks/data/partnr_fresh3/episodes.jsonl --methods $ALL
 run fresh3-rough  --episodes benchmarks/data/partnr_fresh3/episodes.jsonl --methods $ALL --scenario $ROUGH
 run gen300        --n 300 --agents 2 --methods $ALL
