@@ -92,10 +92,10 @@ def test_random_missions_verify(mission: Mission, release_time: float) -> None:
 
 
 @pytest.mark.timeout(60)
-@pytest.mark.parametrize("duration", [1e14, 1e16])
+@pytest.mark.parametrize("duration", [2.5e7, 5e7])
 def test_bidding_ends_when_equal_bids_are_too_large_for_a_tiny_price_step(duration: float) -> None:
-    # Two robots bidding the same ~1e16 s for two tasks: a fixed 1e-9 price step is below the
-    # floats' resolution there, so prices never moved and the bidding ran on (issue: 20 s and more).
+    # Two robots bidding the same 5e7 s for two tasks (together the largest supported horizon): a
+    # fixed 1e-9 price step is below the floats' resolution there (7.5e-9), so prices never moved.
     robots = (Robot("a", frozenset({"x"})), Robot("b", frozenset({"x"})))
     m = Mission("huge", robots, (Task("t1", duration=duration, requires=frozenset({"x"})),
                                  Task("t2", duration=duration, requires=frozenset({"x"}))))

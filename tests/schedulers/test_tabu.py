@@ -87,3 +87,27 @@ def test_every_move_leaves_an_acyclic_verified_schedule(seed: int) -> None:
         if it % 40 == 0:
             assert verify(m, Schedule.of(m.name, tabu._assignments(g))).ok
     assert verify(m, Schedule.of(m.name, tabu._assignments(g))).ok
+
+
+def _path_through(g: object, v: int, k: int, at: int) -> float:
+    """Estimated longest path through v inserted at index `at` of machine k's order (no shortcut)."""
+    s = g.seq[k]  # type: ignore[attr-defined]
+    r, p, q = g.r, g.p, g.q  # type: ignore[attr-defined]
+    head = max(g.jh[v], r[s[at - 1]] + p[s[at - 1]] if at else g.shop.release)  # type: ignore[attr-defined]
+    tail = max(g.jt[v], p[s[at]] + q[s[at]] if at < len(s) else 0.0)  # type: ignore[attr-defined]
+    return head + g.shop.dur[v][k] + tail  # type: ignore[attr-defined]
+
+
+@pytest.mark.parametrize("name", ["Mk04", "Mk10"])
+def test_reassignment_takes_the_best_place_on_each_machine(name: str) -> None:
+    # The scan starts after the operations that end before v can start; no place it skips is better.
+    m, start = _start(name)
+    g = tabu._graph(tabu.shop_of(m, PARAMS), start)
+    assert g is not None
+    checked = 0
+    for v in range(len(g.mach)):
+        for est, _, k, at, _ in tabu._reassignments(g, v):
+            best = min(_path_through(g, v, k, i) for i in range(len(g.seq[k]) + 1))
+            assert est == pytest.approx(best) and _path_through(g, v, k, at) == pytest.approx(best)
+            checked += 1
+    assert checked > 50

@@ -28,6 +28,7 @@ shop takes a few milliseconds.
 
 from __future__ import annotations
 
+import bisect
 import itertools
 import random
 import threading
@@ -291,9 +292,12 @@ def _reassignments(g: _Graph, v: int) -> list[_Move]:
         if k == g.mach[v]:
             continue
         s = g.seq[k]
-        best, at = float("inf"), 0
+        # Ends grow and tails shrink along a machine: of the places after operations that end by
+        # rj, the last is best, so the scan starts there.
+        lo = bisect.bisect_right(s, rj, key=lambda u: r[u] + p[u])
+        best, at = float("inf"), lo
         prev = release
-        for i in range(len(s) + 1):
+        for i in range(lo, len(s) + 1):
             if i:
                 u = s[i - 1]
                 prev = r[u] + p[u]
@@ -354,12 +358,13 @@ class _Search:
             rng.shuffle(head)
             moves[:tie] = head
         for est, v, k, at, flips in moves:
-            if est >= best:
-                forbidden = tabu.get((v, -1 - k), 0) > it or any(tabu.get((b, a), 0) > it for a, b in flips)
-                if forbidden:
-                    continue
+            forbidden = tabu.get((v, -1 - k), 0) > it or any(tabu.get((b, a), 0) > it for a, b in flips)
+            if forbidden and est >= best:
+                continue
             m, i = g.move(v, k, at)
-            if g.time():
+            # A tabu move is made only when it really beats the best schedule (aspiration): the
+            # estimate covers the touched operations alone, so it must be checked exactly.
+            if g.time() and not (forbidden and g.cmax >= best):
                 expiry = it + TENURE_MIN + rng.randrange(TENURE_SPAN)
                 for a, b in flips:
                     tabu[(a, b)] = expiry  # a preceded b: putting it back is tabu
