@@ -169,11 +169,23 @@ def test_kacem_optimal_makespans(name: str, best: int) -> None:
 
 
 def test_kacem4_reaches_the_optimum() -> None:
-    # The optimum 11 is found at once; proving it takes CP-SAT several seconds (docs/cpsat.md).
+    # The optimum 11 is found at once and the bound 10 soon after; the proof takes CP-SAT seconds
+    # more (docs/cpsat.md). A 10% gap limit ends the search at 11 over 10 however loaded the
+    # machine is, and stopping there is not a proof.
     m = read_fjsp(KACEM / "Kacem4.fjs")
-    res = run(m, time_limit=5.0)
+    res = run(m, time_limit=60.0, gap=0.1)
     assert res.makespan == 11
-    assert res.lower_bound is not None and 10 <= res.lower_bound <= 11
+    assert res.lower_bound in (10, 11)
+    assert res.status is (Status.OPTIMAL if res.lower_bound == 11 else Status.FEASIBLE), res.message
+
+
+def test_a_search_stopped_at_the_gap_limit_is_not_called_optimal() -> None:
+    # CP-SAT says OPTIMAL when it stops at relative_gap_limit; Kacem 4's optimum is 11, so a larger
+    # lower bound, or "optimal" above 11, would be a false proof.
+    m = read_fjsp(KACEM / "Kacem4.fjs")
+    res = run(m, time_limit=30.0, gap=0.5)
+    assert res.lower_bound is not None and res.lower_bound <= 11
+    assert res.status is Status.FEASIBLE or res.makespan == 11
 
 
 def test_infeasible_deadline_is_blamed_on_windows() -> None:

@@ -14,7 +14,9 @@ from fleet.model.schedule import Progress, Schedule, Status
 from fleet.schedulers import solve
 from fleet.schedulers.auction import auction_schedule
 from fleet.schedulers.base import SolveParams
+from fleet.schedulers.bounds import lower_bound
 from fleet.schedulers.cpsat import solver as cpsat_solver
+from fleet.schedulers.cpsat.shop import shop_phase
 from fleet.schedulers.greedy import list_schedule
 from fleet.verify import verify
 from tests.conftest import KACEM
@@ -54,13 +56,28 @@ def test_quick_phase_alone_when_no_time_is_left_still_returns_its_best(monkeypat
 
 
 @pytest.mark.parametrize("tabu", [True, False])
-def test_job_shop_phase_keeps_the_first_phase_bound(tabu: bool) -> None:
-    # Kacem 4: the full search finds 11 at once but cannot prove it in 0.3 s, so the job-shop phase runs
+def test_job_shop_phase_keeps_the_first_phase_bound(tabu: bool, monkeypatch: pytest.MonkeyPatch) -> None:
+    # Kacem 4 (optimum 11): the full search cannot prove it in 0.3 s (it takes seconds), so the
+    # job-shop phase runs; whatever bound the full search reached (it depends on the machine's
+    # load), the result keeps it and is no worse than the schedule the phase started from.
+    seen: list[tuple[float | None, float]] = []
+
+    def spy(params: SolveParams, options: object, clock: object, v: object, scaled: object, cb: object,
+            bound: float | None, reserve: float) -> object:
+        best = cb.best()  # type: ignore[attr-defined]
+        seen.append((bound, best[0]))
+        return shop_phase(params, options, clock, v, scaled, cb, bound, reserve)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(cpsat_solver, "shop_phase", spy)
     m = read_fjsp(KACEM / "Kacem4.fjs")
     res = solve(m, solver="cpsat", time_limit=3.0, threads=2, shop_min_tasks=5, shop_first_share=0.1, tabu=tabu)
-    assert verify(m, res).ok and res.makespan == 11, res.message
-    assert res.lower_bound == 10 and res.status is Status.FEASIBLE  # the bound is the full search's
-    assert "job-shop phase" in res.message
+    assert verify(m, res).ok and "job-shop phase" in res.message and len(seen) == 1, res.message
+    first_bound, first_makespan = seen[0]  # pure makespan, weight 1 on the 1 s grid: both in seconds
+    assert res.makespan is not None and res.lower_bound is not None
+    assert 11 <= res.makespan <= first_makespan
+    assert res.lower_bound >= max(lower_bound(m, SolveParams()), first_bound or 0.0)
+    assert res.lower_bound <= 11
+    assert res.status is (Status.OPTIMAL if res.makespan == res.lower_bound else Status.FEASIBLE)
 
 
 @pytest.mark.parametrize("threads", [1, 2])

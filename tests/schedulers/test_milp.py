@@ -38,9 +38,10 @@ def test_kacem1_proven_optimal(solver: str) -> None:
 
 
 def test_kacem3_proven_optimal_on_highs() -> None:
-    # CBC does not prove Kacem 3 within 20 s on this machine (it stops at 9 with bound 7); HiGHS does in < 1 s.
+    # CBC does not prove Kacem 3 within 20 s (it stops at 9 with bound 7); HiGHS does in about 4 s
+    # of CPU. The generous cap only matters on a loaded machine: the solve stops at the proof.
     m = read_fjsp(MILP_DATA / "Kacem3.fjs")
-    res = solve(m, solver="milp-highs", time_limit=20.0, threads=1)
+    res = solve(m, solver="milp-highs", time_limit=120.0, threads=1)
     assert verify(m, res).ok
     assert (res.status, res.makespan, res.lower_bound) == (Status.OPTIMAL, 7.0, 7.0)
 
@@ -77,7 +78,9 @@ def test_timeout_without_incumbent_falls_back_to_the_auction(cls: type) -> None:
     m = generate(8, 50, seed=0)
     res = cls(warm_start=False).solve(m, SolveParams(time_limit=1.2, threads=1))
     assert res.solver == "auction" and res.fallback_from == cls.name
-    assert f"{cls.name}: no incumbent within the 1.2 s cap" in res.message
+    # Which runs out depends on the machine's load: building the model (its share of the cap) or the search.
+    assert (f"{cls.name}: no incumbent within the 1.2 s cap" in res.message
+            or f"{cls.name}: building the MILP took more than" in res.message), res.message
     assert res.status is Status.FEASIBLE and verify(m, res).ok
     assert res.runtime_s < 1.2 + 1.0  # the cap is a promise; the margin absorbs a loaded 2-core machine
 

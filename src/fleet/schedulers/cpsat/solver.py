@@ -233,6 +233,8 @@ class CpSatScheduler:
             return finish(self.name, mission, Status.INFEASIBLE, runtime_s=clock.elapsed, message=f"infeasible: {reason}")
         if code == cp_model.MODEL_INVALID:
             return fallback(f"CP-SAT rejected the model: {v.model.validate()}")
+        if code == cp_model.OPTIMAL and bound is None and solver.best_objective_bound < solver.objective_value - 1e-9:
+            code = cp_model.FEASIBLE  # stopped at the relative gap limit (`gap`), not a proof
         searched = code in (cp_model.OPTIMAL, cp_model.FEASIBLE)  # else the bound below means nothing
         if cb.assignments is None:
             return fallback("CP-SAT found no schedule within the time limit")
