@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import json
 import math
 import os
 import sys
@@ -16,10 +18,11 @@ from fleet.cli import app
 from fleet.cli.output import TABLE_ROWS, emit_json, err, out, print_result
 from fleet.errors import InputError
 from fleet.model import Mission, Progress, Schedule, load_mission, load_result, mission_json_schema, read_fjsp
+from fleet.model.io import mission_from_dict, read_document
 from fleet.model.schema import ScheduleSpec
 from fleet.schedulers import solve as run_solver
 from fleet.schedulers import solver_name
-from fleet.schedulers.sizes import check_file_size, check_size
+from fleet.schedulers.sizes import check_document_size, check_file_size, check_fjsp_size, check_size
 from fleet.verify import verify as check
 
 
@@ -29,10 +32,21 @@ class InputFormat(StrEnum):
     fjsp = "fjsp"
 
 
-def read_problem(path: Path, fmt: InputFormat = InputFormat.auto) -> Mission:
+def read_problem(path: Path, fmt: InputFormat = InputFormat.auto, size_limit: bool = False) -> Mission:
+    """The mission in a file; with `size_limit`, one beyond the sizes is refused before it is built."""
     if fmt is InputFormat.fjsp or (fmt is InputFormat.auto and path.suffix.lower() == ".fjs"):
+        if size_limit:
+            check_fjsp_size(path)
         return read_fjsp(path)
-    return load_mission(path)
+    if size_limit and path.suffix.lower() == ".json":
+        # Counting at C speed first; the mission's reader checks (and reports) anything malformed.
+        with contextlib.suppress(ValueError, RecursionError, OSError):
+            check_document_size(json.loads(path.read_bytes()), str(path))
+    if not size_limit or path.suffix.lower() == ".json":
+        return load_mission(path)
+    data = read_document(path)
+    check_document_size(data, str(path))
+    return mission_from_dict(data, source=str(path))
 
 
 def _progress(p: Progress) -> None:
@@ -97,7 +111,7 @@ def solve(
         raise InputError(f"must be a number of seconds > 0, got {time_limit!r}", field="--time-limit")
     if size_limit:
         check_file_size(mission)
-    m = read_problem(mission, format)
+    m = read_problem(mission, format, size_limit)
     initial = _schedule_option(hint)
     kept = _schedule_option(frozen)
     if out_dir is not None:

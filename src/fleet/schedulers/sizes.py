@@ -8,6 +8,7 @@ search's tables grow past what a time limit of seconds can hold (measured in doc
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 from fleet.errors import InputError
 from fleet.model.mission import Mission
@@ -21,7 +22,30 @@ MAX_FILE_BYTES = 16_000_000
 
 def check_size(mission: Mission, source: str | None = None) -> None:
     """InputError naming the limit and the option that lifts it, for a mission beyond it."""
-    n, r = len(mission.tasks), len(mission.robots)
+    check_counts(len(mission.tasks), len(mission.robots), source)
+
+
+def check_document_size(data: Any, source: str | None = None) -> None:
+    """check_size on a parsed mission document, before the Mission is built (building and checking
+    100 000 tasks takes tens of seconds); anything malformed is left to the mission's own checks."""
+    if isinstance(data, dict):
+        tasks, robots = data.get("tasks"), data.get("robots")
+        check_counts(len(tasks) if isinstance(tasks, list) else 0, len(robots) if isinstance(robots, list) else 0,
+                     source)
+
+
+def check_fjsp_size(path: Path) -> None:
+    """check_size on an FJSP file from its header and each job's operation count, before parsing it."""
+    lines = [ln.split() for ln in path.read_text(errors="replace").splitlines() if ln.split()]
+    try:
+        machines = int(lines[0][1])
+        operations = sum(int(toks[0]) for toks in lines[1:])
+    except (IndexError, ValueError):
+        return  # the parser names what is wrong
+    check_counts(operations, machines, str(path))
+
+
+def check_counts(n: int, r: int, source: str | None = None) -> None:
     if n <= MAX_TASKS and r <= MAX_ROBOTS:
         return
     what = f"{n} tasks" if n > MAX_TASKS else f"{r} robots"
