@@ -111,3 +111,13 @@ def test_reassignment_takes_the_best_place_on_each_machine(name: str) -> None:
             assert est == pytest.approx(best) and _path_through(g, v, k, at) == pytest.approx(best)
             checked += 1
     assert checked > 50
+
+
+def test_a_release_time_shifts_the_critical_path_but_the_search_still_runs() -> None:
+    # With params.release_time every head starts there: the critical path begins at the release.
+    m, start = _start("Mk01")
+    params = SolveParams(time_limit=5.0, threads=1, release_time=50.0)
+    shifted = [type(a)(a.task, a.robot, a.start + 50.0, a.end + 50.0) for a in start]
+    got = tabu.improve(m, params, shifted, time.perf_counter() + 0.3)
+    assert got is not None and got[1] < Schedule.of(m.name, shifted).makespan
+    assert min(a.start for a in got[0]) >= 50.0 and verify(m, Schedule.of(m.name, got[0])).ok

@@ -200,7 +200,7 @@ class _Graph:
         r, p, q, cmax = self.r, self.p, self.q, self.cmax
         eps = 1e-9 * max(1.0, cmax)
         release = self.shop.release
-        starts = [o for o in range(len(r)) if r[o] <= release + eps and p[o] + q[o] >= cmax - eps]
+        starts = [o for o in range(len(r)) if r[o] <= release + eps and r[o] + p[o] + q[o] >= cmax - eps]
         cur = rng.choice(starts)
         path = [cur]
         while q[cur] > eps:

@@ -31,8 +31,10 @@ class CpSatOptions:
     #: after a full search for shop_first_share of the time; None: one full search throughout
     shop_min_tasks: int | None = 120
     shop_first_share: float = 0.15
-    #: in the job-shop phase, the tabu search (tabu.py) runs beside CP-SAT
+    #: in the job-shop phase, the tabu search (tabu.py) runs beside CP-SAT; on every pure-makespan
+    #: job shop it first improves the dispatching hint for tabu_first_share of the time (at most 1 s)
     tabu: bool = True
+    tabu_first_share: float = 0.05
     #: in the job-shop phase, CP-SAT runs its neighbourhood search alone (use_lns_only); False: its
     #: full search, which can still prove the optimum
     shop_lns: bool = True
@@ -55,9 +57,10 @@ class CpSatOptions:
                         raise InputError(f"unknown CP-SAT parameter {name!r}", field=key)
             if key in ("cuts", "global_cumulative", "warm_start", "tabu", "shop_lns") and not isinstance(value, bool):
                 raise InputError(f"must be true or false, got {value!r}", field=key)
-        share = options.get("shop_first_share", cls.shop_first_share)
-        if not 0.0 <= share <= 1.0:
-            raise InputError(f"must be in [0, 1], got {share!r}", field="shop_first_share")
+        for key in ("shop_first_share", "tabu_first_share"):
+            share = options.get(key, getattr(cls, key))
+            if not (isinstance(share, int | float) and 0.0 <= share <= 1.0):
+                raise InputError(f"must be in [0, 1], got {share!r}", field=key)
         return cls(**options)
 
 

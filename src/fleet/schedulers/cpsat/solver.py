@@ -4,6 +4,7 @@ improving incumbent, and always hand back a verified schedule (at worst the gree
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -11,6 +12,7 @@ from ortools.sat.python import cp_model
 
 from fleet.model.mission import Mission
 from fleet.model.schedule import Assignment, Result, Schedule, Status
+from fleet.schedulers import tabu
 from fleet.schedulers.auction import auction_schedule
 from fleet.schedulers.base import BuildTimeout, Clock, SolveParams, finish, penalised
 from fleet.schedulers.bounds import lower_bound, makespan_from_objective
@@ -32,6 +34,8 @@ from fleet.verify import verify
 
 #: share of the time limit the dispatching warm start may use (at most 1 s)
 DISPATCH_SHARE = 0.05
+#: the tabu search on the dispatching schedule before CP-SAT, at most this many seconds
+TABU_FIRST_MAX = 1.0
 #: the presolve-free first phase on non-job-shop models: this share of the time, at most QUICK_MAX s,
 #: and only when at least 2 * QUICK_MIN s are left
 QUICK_SHARE = 0.1
@@ -105,6 +109,17 @@ class CpSatScheduler:
                 greedy is None or penalised(mission, params, Schedule.of(mission.name, better)) < greedy_obj
             ):
                 hint = Schedule.of(mission.name, better)
+        tabu_hint: Schedule | None = None  # the tabu search's schedule, when it improved the hint
+        if hint is not None and params.initial_schedule is None and job_shop_like and opts.tabu and not is_large(mission):
+            # A second of tabu search takes a dispatching schedule most of the way (Brandimarte Mk10:
+            # 255 to about 215) long before CP-SAT's first improvement, which a loaded machine
+            # delays by seconds; CP-SAT starts from its best.
+            budget = min(TABU_FIRST_MAX, opts.tabu_first_share * params.time_limit, clock.remaining - reserve)
+            alpha = mission.objective.alpha
+            found = tabu.improve(mission, params, hint.assignments, time.perf_counter() + budget,
+                                 lambda placed, mk: told(placed, alpha * mk, "tabu")) if budget > 0 else None
+            if found is not None and verify(mission, candidate := Schedule.of(mission.name, found[0])).ok:
+                hint = tabu_hint = candidate
 
         def fallback(why: str) -> Result:
             if greedy is None:
@@ -131,6 +146,8 @@ class CpSatScheduler:
             return fallback(f"building the CP-SAT model took {clock.elapsed:.2f} s of the {params.time_limit:g} s limit")
         cb = Incumbents(v, params, clock, told.reported)
         cb.history.extend(told.history)
+        if tabu_hint is not None:  # held whether or not CP-SAT takes the hint in time
+            cb.offer(list(tabu_hint.assignments), penalised(mission, params, tabu_hint), "tabu")
         if not (scaled.pure_makespan and grid.exact) and clock.remaining - reserve > 2 * QUICK_MIN:
             # Presolve (with probing) takes a large share of the first second on travel models: a short
             # run without it finds the first improvements far sooner; the full search below then
