@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import platform
 import statistics
 import subprocess
 import sys
@@ -158,6 +159,7 @@ def main() -> int:
     ap.add_argument("--limits", default="2,10")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--out", type=Path, default=Path("benchmarks/results/scaling"))
+    ap.add_argument("--plot", type=Path, default=None, help="where the plot goes (default: --out/scaling.png)")
     args = ap.parse_args()
     sizes = [tuple(int(x) for x in s.split("x")) for s in args.sizes.split(",")]
     limits = [float(x) for x in args.limits.split(",")]
@@ -169,12 +171,16 @@ def main() -> int:
                 rows.append(measure(n_robots, n_tasks, seed, limits, args.threads, Path(tmp)))
                 load.append(os.getloadavg()[0])
     args.out.mkdir(parents=True, exist_ok=True)
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     meta = {"command": "python benchmarks/scripts/scaling.py " + " ".join(sys.argv[1:]),
+            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "commit": commit,
+            "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
             "load_average": [min(load), max(load)], "threads": args.threads, "teams": TEAMS}
     (args.out / "scaling.json").write_text(json.dumps({"meta": meta, "rows": rows}, indent=2, default=str) + "\n")
-    (args.out / "scaling.md").write_text(f"`{meta['command']}` (load average {min(load):.1f}-{max(load):.1f})\n\n"
+    (args.out / "scaling.md").write_text(f"`{meta['command']}` ({meta['date']}, commit {commit}, {meta['machine']}, "
+                                         f"load average {min(load):.1f}-{max(load):.1f})\n\n"
                                          + markdown(rows, limits))
-    plot(rows, limits, args.out / "scaling.png")
+    plot(rows, limits, args.plot or args.out / "scaling.png")
     print(markdown(rows, limits))
     return 0
 
