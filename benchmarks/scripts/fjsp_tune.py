@@ -85,6 +85,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{len(plan)} runs planned, more than --max-runs {args.max_runs}", file=sys.stderr)
         return 2
     results: list[dict[str, Any]] = []
+    if args.out:
+        args.out.parent.mkdir(parents=True, exist_ok=True)  # before the runs: a bad --out fails fast
     with ProcessPoolExecutor(max_workers=args.jobs, max_tasks_per_child=1) as pool:
         futures = [pool.submit(run, s, args.family, i, seed, args.time_limit, args.threads) for s, i, seed in plan]
         for fut in futures:
