@@ -1,8 +1,8 @@
 """The mission sizes `fleet solve` promises a schedule for within its time limit.
 
 Beyond them the heuristics that give the first schedule (greedy, the auction) and the local
-search's tables grow past what a time limit of seconds can hold (measured in docs/benchmarks.md,
-"Scaling"); `fleet solve --no-size-limit` tries anyway, and the Python API does not check.
+search's tables grow past what a time limit of seconds can hold (the scaling curve in
+docs/cpsat.md); `fleet solve --no-size-limit` tries anyway, and the Python API does not check.
 """
 
 from __future__ import annotations
