@@ -8,6 +8,7 @@ import itertools
 import pytest
 
 from fleet.bench.missions import generate
+from fleet.errors import InputError
 from fleet.model import read_fjsp
 from fleet.model.objective import evaluate
 from fleet.model.schedule import Progress, Schedule, Status
@@ -19,7 +20,7 @@ from fleet.schedulers.cpsat import solver as cpsat_solver
 from fleet.schedulers.cpsat.shop import shop_phase
 from fleet.schedulers.greedy import list_schedule
 from fleet.verify import verify
-from tests.conftest import KACEM
+from tests.conftest import KACEM, ROOT
 
 
 def test_warm_start_is_the_better_heuristic_and_is_reported_first() -> None:
@@ -88,3 +89,22 @@ def test_job_shop_phase_result_meeting_the_bound_is_optimal(threads: int) -> Non
     assert verify(m, res).ok and res.makespan == 11
     assert res.status is Status.OPTIMAL and res.lower_bound == 11 and res.gap == 0
     assert res.runtime_s < 2.5  # it stops once a schedule meets the bound
+
+
+def test_tabu_search_improves_the_dispatching_hint_before_cpsat() -> None:
+    # Mk04's dispatching schedule is no local optimum: the tabu search's first second improves it,
+    # its schedules are reported as "tabu" before CP-SAT's, and switching it off leaves none.
+    m = read_fjsp(ROOT / "benchmarks" / "data" / "fjsp" / "brandimarte" / "Mk04.fjs")
+    res = solve(m, solver="cpsat", time_limit=2.0, threads=2)
+    assert verify(m, res).ok
+    names = [p.solver for p in res.history]
+    assert "tabu" in names and ("cpsat" not in names or names.index("tabu") < names.index("cpsat"))
+    off = solve(m, solver="cpsat", time_limit=1.0, threads=2, tabu_first_share=0.0)
+    assert verify(m, off).ok and "tabu" not in [p.solver for p in off.history]
+
+
+@pytest.mark.parametrize("share", [-0.1, 1.5, "half"])
+def test_a_share_outside_0_1_is_refused(share: object) -> None:
+    m = read_fjsp(KACEM / "Kacem1.fjs")
+    with pytest.raises(InputError, match="tabu_first_share"):
+        solve(m, solver="cpsat", time_limit=1.0, tabu_first_share=share)
