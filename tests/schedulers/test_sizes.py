@@ -84,3 +84,10 @@ def test_a_time_limit_that_is_not_a_positive_number_exits_2(limit: str, capsys: 
 def test_solve_refuses_a_time_limit_that_is_not_a_positive_number(limit: float) -> None:
     with pytest.raises(InputError, match="time"):
         solve(read_fjsp(KACEM / "Kacem1.fjs"), solver="cpsat", time_limit=limit)
+
+
+def test_a_missing_fjsp_file_is_left_to_the_reader(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "missing.fjs"
+    assert main(["solve", str(path), "-q"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "no such file" in err and "Traceback" not in err

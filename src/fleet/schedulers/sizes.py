@@ -36,12 +36,12 @@ def check_document_size(data: Any, source: str | None = None) -> None:
 
 def check_fjsp_size(path: Path) -> None:
     """check_size on an FJSP file from its header and each job's operation count, before parsing it."""
-    lines = [ln.split() for ln in path.read_text(errors="replace").splitlines() if ln.split()]
     try:
+        lines = [ln.split() for ln in path.read_text(errors="replace").splitlines() if ln.split()]
         machines = int(lines[0][1])
         operations = sum(int(toks[0]) for toks in lines[1:])
-    except (IndexError, ValueError):
-        return  # the parser names what is wrong
+    except (OSError, IndexError, ValueError):
+        return  # the reader names what is wrong (a missing file, a malformed line)
     check_counts(operations, machines, str(path))
 
 
