@@ -180,3 +180,21 @@ def test_leapfrog_across_sentences(text: str, first: str) -> None:
         assert nxt["dependencies"] == [prev["id"]]  # strictly alternating
     assert all(t["location"] == t["id"].replace("advance_", "").rsplit("_", 1)[0] + "_seg_" + t["id"].rsplit("_", 1)[1]
                for t in p.task_graph)
+
+
+@pytest.mark.parametrize(("text", "legs"), [
+    ("Leapfrog the robots in 3 m bounds for a total distance of 6 m.", 4),
+    ("Alternate the Spots, 2 m per hop, until the pair has advanced 4 m.", 4),
+    ("Take turns in 4 m segments until both have covered 8 m.", 4),
+])
+def test_leapfrog_totals_said_with_a_segment_noun(text: str, legs: int) -> None:
+    assert len(build_mission(text, LEAP_TEAM).task_graph) == legs
+
+
+@pytest.mark.parametrize("text", [
+    "Leapfrog in 3 m bounds, 4 m per bound, over 12 m.",
+    "Advance 12 m in 3 m segments, alternating, for a total of 9 m.",
+])
+def test_two_lengths_for_one_thing_are_reported_not_overwritten(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, LEAP_TEAM)

@@ -138,9 +138,21 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         spec.count = int(_num(m.group(1) or m.group(2)))  # "in four bounds per robot": the distance in four
         w.use(a, b)
         cue = True
+    # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
+    # "until the team has advanced 12 m"
+    for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + _LEN
+                          + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|the\s+robots|both(?:\s+robots)?|they|you|we|each(?:\s+robot)?)(?:\s+(?:both|each))?\s+"
+                          r"(?:has|have|'ve)?\s*(?:advanced|covered|gone|moved|travell?ed|made)\s+" + _LEN, free=True):
+        _said_total(spec, _num(m.group(1) or m.group(2)), w.source(a, b))
+        w.use(a, b)
+        cue = True
     for pattern in _segment_patterns():
         for a, b, m in w.find(pattern, free=True):
-            spec.segment = _num(next(g for g in m.groups() if g))
+            seg = _num(next(g for g in m.groups() if g))
+            if spec.segment is not None and spec.segment != seg:
+                # two segment lengths: never let the later one win in silence
+                spec.unread.append((w.source(a, b), f"two segment lengths were said ({spec.segment:g} m and {seg:g} m)"))
+            spec.segment = seg
             w.use(a, b)
             cue = True
     # who goes first, said outright ("Start with Spot B", "let robot B lead", "The first bound is Spot A's")
@@ -191,7 +203,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         cue = True
     for a, b, m in w.find(r"(?:(?:down|along|up|over|across|through|for|by)\s+)?(?:a total of\s+|the\s+(?:full\s+|whole\s+|entire\s+)?|another\s+)?" + _LEN
                           + r"(?:\s+(?:in total|total|overall|forward|ahead|long))?(?:\s+(?:lane|corridor|route|path|track))?", free=True):
-        spec.total = _num(m.group(1))
+        _said_total(spec, _num(m.group(1)), w.source(a, b))
         w.use(a, b)
         cue = True
     for a, b, _m in w.find(_LANE, free=True):
@@ -217,6 +229,12 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for a, b in w.unread():
         spec.unread.append((w.source(a, b), "not understood in an advance"))
     return True
+
+
+def _said_total(spec: Advance, total: float, span: str) -> None:
+    if spec.total is not None and spec.total != total:
+        spec.unread.append((span, f"two distances were said ({spec.total:g} m and {total:g} m)"))
+    spec.total = total
 
 
 def emit(st: ParseState, spec: Advance) -> None:
