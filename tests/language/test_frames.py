@@ -70,6 +70,11 @@ def exclusive(text: str) -> bool:
     ("Thermally inspect POI 1 and POI 2, and photograph the latter.", {T1: [], T2: [], V2: []}),
     ("Perform a heat-signature sweep of POI 2. Repeat for POI 1.", {T2: [], T1: []}),
     ("Spot-IR: POI 1 and POI 2. Spot-RGB: POI 2.", {T1: [], T2: [], V2: []}),
+    # "the same" at another place repeats all the work said at the last place, with its order
+    ("Photograph POI 2, then thermally scan it. Do likewise at POI 1.", {V2: [], T2: [V2], V1: [], T1: [V1]}),
+    ("Scan POI 1 thermally. Take a photo of it as well. The same for POI 2.", FOUR),
+    # a passive "it" is the place, not a robot
+    ("Photograph POI 2 once it has been thermally scanned.", {T2: [], V2: [T2]}),
 ])
 def test_frames(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import itertools
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, read_capacity
@@ -112,6 +112,7 @@ class Frame:
     respectively: bool = False  # "the IR and the RGB camera on POI 1 and POI 2 respectively": paired
     only: bool = False  # "only the first one", "thermal only": checked against the rest of the reading
     except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
+    stepless: bool = False  # a copy made by "the same at POI 2": ordered by the relations it copied only
 
 
 @dataclass
@@ -862,12 +863,64 @@ def _resolve_senses(r: _Reader) -> None:
                 f.bad_agent = f"{f.agent} cannot inspect {' or '.join(lacking)}ly"
 
 
+def _copy_same(r: _Reader) -> None:
+    """"Thermal reading at POI 1, then a visual check there; same at POI 2": "the same" at other
+    places repeats all the work said last at one place, with the order said among it."""
+    frames = r.reading.frames
+    out: list[Frame] = []
+    index: dict[int, list[int]] = {}
+    relations = list(r.reading.relations)
+    for i, f in enumerate(frames):
+        index[i] = [len(out)]
+        out.append(f)
+        if not (f.same and f.kind == "inspect" and not f.negative and not f.senses and not f.all_senses and f.places):
+            continue
+        work = [j for j in range(i) if frames[j].kind == "inspect" and not frames[j].negative and not frames[j].same and frames[j].places]
+        if not work:
+            continue
+        here = frames[work[-1]].places
+        sources: list[int] = []
+        for j in reversed(work):
+            if frames[j].places != here:
+                break
+            sources.insert(0, j)
+        if len(sources) < 2 or set(here) & set(f.places):
+            continue
+        stepless = f.step <= max(frames[j].step for j in sources)
+        groups: dict[int, int] = {}
+        copies: list[int] = []
+        for k, j in enumerate(sources):
+            src = frames[j]
+            if src.group not in groups:
+                r.group += 1
+                groups[src.group] = r.group
+            g = f if k == 0 else replace(f, mentions=list(f.mentions))
+            g.senses, g.all_senses, g.in_order, g.same = list(src.senses), src.all_senses, src.in_order, False
+            g.group, g.stepless = groups[src.group], stepless
+            if k:
+                out.append(g)
+            copies.append(len(out) - 1)
+        index[i] = copies
+        at = dict(zip(sources, copies, strict=True))
+        for a, b in r.reading.relations:
+            if a in at and b in at:
+                relations.append((-1 - at[a], -1 - at[b]))  # already in the new numbering
+        for a, b in itertools.combinations(sources, 2):
+            if frames[a].step < frames[b].step:
+                relations.append((-1 - at[a], -1 - at[b]))
+    if len(out) == len(frames):
+        return
+    r.reading.frames = out
+    r.reading.relations = [(-1 - a if a < 0 else index[a][0], -1 - b if b < 0 else index[b][0]) for a, b in relations]
+
+
 def read(st: ParseState, texts: list[str]) -> Reading:
     """The frames of the sentences of an instruction."""
     r = _Reader(st)
     for k, text in enumerate(texts):
         r.sentence(k, text)
     _resolve_places(r)
+    _copy_same(r)
     _resolve_senses(r)
     for f in r.reading.frames:
         if f.bad_agent:
@@ -998,7 +1051,8 @@ def emit(st: ParseState, reading: Reading) -> None:
     steps = {i: f.step for i, f in enumerate(frames)}
     by_step: dict[int, list[int]] = {}
     for i in task_frames:
-        by_step.setdefault(steps[i], []).append(i)
+        if not frames[i].stepless:
+            by_step.setdefault(steps[i], []).append(i)
     ordered = sorted(by_step)
     for s0, s1 in itertools.pairwise(ordered):
         later = frozenset(t for s in ordered if s >= s1 for j in by_step[s] for t in of_frame[j])

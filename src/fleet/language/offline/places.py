@@ -158,7 +158,9 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
             add(a, b, Mention(a, b, (loc,), "explicit"))
     # references: "it", "them", "each one", "each of them", "both of them", "both", "each", "there", "its", "a POI"
     # ("it" and "they" before a verb are the robots: "after it inspects POI 1")
-    subject = r"(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b)"
+    # ... unless the verb is passive: "after it has been thermally characterized", "once they have been"
+    passive = r"\s+(?:(?:has|have|had)\s+been|(?:is|are|was|were|gets?|got)\s+(?:\w+ly\s+)?(?:\w+ed|done|taken|seen|shot|finished|complete))\b"
+    subject = r"(?:(?=" + passive + r")|(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b))"
     for a, b, m in words.find(r"the latter|the former|each one|each of them|both of them|all of them|them all|them both|them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+other)|both|there|which|"
                               r"(?:that|this|the)\s+(?:very\s+)?same\s+(?:" + _NOUN + r"|one)|"
