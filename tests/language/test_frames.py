@@ -75,6 +75,8 @@ def exclusive(text: str) -> bool:
     ("Scan POI 1 thermally. Take a photo of it as well. The same for POI 2.", FOUR),
     # a passive "it" is the place, not a robot
     ("Photograph POI 2 once it has been thermally scanned.", {T2: [], V2: [T2]}),
+    # a partitive "one of them" takes the place said beside it
+    ("Scan both POIs thermally. Just one of them, POI 2, also needs a photo.", {T1: [], T2: [], V2: []}),
 ])
 def test_frames(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -151,6 +153,7 @@ def test_what_the_team_lacks_is_refused(name: str, span: str, why: str) -> None:
     "Thermally inspect both points of interest, keeping the robots apart.",
     "Three things: thermally inspect POI 1, photograph POI 2.",
     "Thermally inspect POI 1. Then photograph the latter.",
+    "Scan both POIs thermally. One of them needs a photo as well.",
 ])
 def test_a_constraint_or_ordering_word_is_never_dropped(text: str) -> None:
     with pytest.raises(PartialReading) as ei:

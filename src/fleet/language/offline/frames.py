@@ -781,6 +781,11 @@ def _resolve_places(r: _Reader) -> None:
             places.extend(m.places)
             distributive = distributive or m.distributive
         for m in refs:
+            if re.search(r"\b(?:one|either|any|some)\s+of\s+" + re.escape(m.said) + r"\b", f.text.lower()):
+                # "only one of them, POI 1": the place said beside it picks which one; alone it is a question
+                if not explicit and (f.text, "which one? name the point of interest") not in r.reading.unread:
+                    r.reading.unread.append((f.text, "which one? name the point of interest"))
+                continue
             if m.said in ("the latter", "the former"):
                 # the last or the first of the places said last, when several were said
                 if last is not None and len(last[0]) > 1:
