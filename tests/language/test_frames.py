@@ -77,6 +77,9 @@ def exclusive(text: str) -> bool:
     ("Photograph POI 2 once it has been thermally scanned.", {T2: [], V2: [T2]}),
     # a partitive "one of them" takes the place said beside it
     ("Scan both POIs thermally. Just one of them, POI 2, also needs a photo.", {T1: [], T2: [], V2: []}),
+    # "first" on a whole step orders step by step; a backward "each" alone orders place by place
+    ("Photos of both POIs first, then a thermal scan of each.", {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}),
+    ("Photograph both POIs, then a thermal scan of each.", {V1: [], V2: [], T1: [V1], T2: [V2]}),
 ])
 def test_frames(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want

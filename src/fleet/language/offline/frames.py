@@ -1026,14 +1026,18 @@ def emit(st: ParseState, reading: Reading) -> None:
     # the order: relations and steps
     edges: set[tuple[tuple[str, str], tuple[str, str]]] = set()
 
-    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None) -> int:
+    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None, phase: bool = False) -> int:
         """Every task of frame a before every task of frame b (place by place when either side is
         distributive); with `restated` (the tasks frames of b's step or later name), a task said
         again later keeps its later place in the order ("Inspect both POIs. Do the thermal ones
         first, then all the visual inspections."). Returns how many pairs it ordered."""
         fa, fb = frames[a], frames[b]
         ta, tb = of_frame.get(a, []), of_frame.get(b, [])
-        distributive = (fa.distributive or fb.distributive) and not (fa.any_ or fb.any_)
+        # "Thermal inspection of both POIs first, then a visual inspection of each": a "first" on
+        # the whole earlier step orders step by step; a backward "each" only spreads the later work
+        later = fb.distributive and not (phase and not fa.distributive and re.search(r"\bfirst\b", fa.text.lower())
+                                         and all(m.kind == "ref" for m in fb.mentions))
+        distributive = (fa.distributive or later) and not (fa.any_ or fb.any_)
         made = 0
         for x in ta:
             for y in tb:
@@ -1064,7 +1068,7 @@ def emit(st: ParseState, reading: Reading) -> None:
         made = 0
         for a in by_step[s0]:
             for b in by_step[s1]:
-                made += relate(a, b, restated=later)
+                made += relate(a, b, restated=later, phase=True)
         if not made:
             reading.unread.append((frames[by_step[s1][0]].text, "the ordering relates no two different tasks"))
     # "visually and thermally, in that order": each sense after the one said before it, place by place
