@@ -182,6 +182,13 @@ def test_a_refusal_suggests_a_phrasing_it_reads() -> None:
     ("Advance 12-metre distance in 4-metre bounds, robots alternating, B first.", "spot_b"),
     ("Advance 12 m in four bounds per robot, alternating, spot_a first.", "spot_a"),
     ("Leapfrog 12 m, 300 cm per bound, Spot A first.", "spot_a"),
+    # alternation and totals said other ways
+    ("Leapfrog 12 m in 6 m bounds, the robots never moving together, spot_b first.", "spot_b"),
+    ("Strictly alternating, move the Spots 4 m per bound over 12 m; Spot A leads.", "spot_a"),
+    ("Only one robot moves at a time: 3 m per turn until the pair is 12 m down the lane. Spot B starts.", "spot_b"),
+    ("Hop forward by 6 m, alternating the robots, until they have covered 12 m, spot_a first.", "spot_a"),
+    ("Each robot advances 4 m while the other holds, for a total of 12 m; spot_b first.", "spot_b"),
+    ("Run a leapfrog manoeuvre over 12 m with 6 m segments, spot_a first.", "spot_a"),
 ])
 def test_leapfrog_across_sentences(text: str, first: str) -> None:
     p = build_mission(text, LEAP_TEAM)

@@ -36,8 +36,8 @@ _LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|t
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 _ALTERNATE = (
-    r"(?:while\s+|by\s+|in\s+)?(?:alternat\w*(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
-    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style))?|one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
+    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
+    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style|maneuver|manoeuvre|pattern|formation|movement))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + _LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + _LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
     r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
@@ -48,8 +48,9 @@ _ALTERNATE = (
     r"one (?:robot )?(?:always )?(?:holds?|holding|keeps?|keeping|covers?|covering|provides?|providing|watch(?:es|ing)?|stays?|staying|stands?|standing|waits?|waiting)"
     r"(?:\s+(?:overwatch|guard|watch|cover|still|position|in place|put|back|behind|stationary))?\s+(?:while|as|when)\s+the other(?:\s+one)?\s+(?:moves?|advances?|bounds?|goes)"
     r"(?:\s+" + _LEN + r")?(?:\s+(?:forward|ahead|on))?|"
-    r"one (?:robot )?(?:moving|moves?|advances?|advancing|bounds?|bounding|goes|going)(?:\s+" + _LEN + r")?\s+(?:while|as)\s+the other(?:\s+one)?\s+"
+    r"(?:one|each) (?:robot )?(?:moving|moves?|advances?|advancing|bounds?|bounding|goes|going)(?:\s+" + _LEN + r")?\s+(?:while|as)\s+the other(?:\s+one)?\s+"
     r"(?:holds?|holding|covers?|covering|waits?|waiting|stays?|staying|stands?|standing|remains?|keeps?)(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:and\s+)?never (?:move\s+|moving\s+|go\s+|going\s+)?(?:together|at once|simultaneously)|"
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
     r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
@@ -115,6 +116,8 @@ def _segment_patterns() -> tuple[str, ...]:
         _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
         _LEN + r"\s+(?:at a time|per\s+(?:" + _SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + _SEG + r"|move|turn))?|a go)",
         r"every\s+" + _LEN,
+        r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + _LEN,
+        _LEN + r"\s+(?:each|every|per|a)\s+turn",
         r"(?:each|every)\s+" + _SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + _LEN + r"(?:\s+long)?",
         r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?|hops?)\s+" + _LEN,
         _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
@@ -141,8 +144,9 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
     # "until the team has advanced 12 m"
     for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + _LEN
-                          + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|the\s+robots|both(?:\s+robots)?|they|you|we|each(?:\s+robot)?)(?:\s+(?:both|each))?\s+"
-                          r"(?:has|have|'ve)?\s*(?:advanced|covered|gone|moved|travell?ed|made)\s+" + _LEN, free=True):
+                          + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|the\s+robots|both(?:\s+robots|\s+of\s+them)?|they|you|we|each(?:\s+robot)?|you've|they've|we've)"
+                          r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made)|"
+                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?)\s+" + _LEN, free=True):
         _said_total(spec, _num(m.group(1) or m.group(2)), w.source(a, b))
         w.use(a, b)
         cue = True
