@@ -189,6 +189,11 @@ def test_a_refusal_suggests_a_phrasing_it_reads() -> None:
     ("Hop forward by 6 m, alternating the robots, until they have covered 12 m, spot_a first.", "spot_a"),
     ("Each robot advances 4 m while the other holds, for a total of 12 m; spot_b first.", "spot_b"),
     ("Run a leapfrog manoeuvre over 12 m with 6 m segments, spot_a first.", "spot_a"),
+    # counted legs, per robot or in total, and the robot said to go second
+    ("Each robot makes two 6 m bounds, alternating, spot_b first.", "spot_b"),
+    ("Six hops in total, 4 m apiece, taking turns, Spot A first.", "spot_a"),
+    ("Leapfrog 12 m in 3 m bounds with spot_a going second.", "spot_b"),
+    ("Take turns, 6 m every turn, down the lane; spot_a leads.", "spot_a"),
 ])
 def test_leapfrog_across_sentences(text: str, first: str) -> None:
     p = build_mission(text, LEAP_TEAM)
@@ -212,6 +217,8 @@ def test_leapfrog_totals_said_with_a_segment_noun(text: str, legs: int) -> None:
 @pytest.mark.parametrize("text", [
     "Leapfrog in 3 m bounds, 4 m per bound, over 12 m.",
     "Advance 12 m in 3 m segments, alternating, for a total of 9 m.",
+    "Leapfrog in four 3 m bounds, alternating, spot_a first.",
+    "Each robot makes two 3 m bounds over 12 m, alternating.",
 ])
 def test_two_lengths_for_one_thing_are_reported_not_overwritten(text: str) -> None:
     with pytest.raises(PartialReading):

@@ -20,6 +20,8 @@ from fleet.model import Robot
 _NUM_WORDS = {"half a dozen": 6, "a dozen": 12, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
               "eleven": 11, "twelve": 12, "fifteen": 15, "sixteen": 16, "eighteen": 18, "twenty": 20, "thirty": 30}
 _NUM = r"(\d+(?:\.\d+)?|" + "|".join(_NUM_WORDS) + r")"
+#: a count of legs ("four bounds"); "one" is left out: "one moves 2 m" is a robot
+_COUNT = r"(\d+|" + "|".join(k for k in _NUM_WORDS if k != "one") + r")"
 _UNIT = r"(?:m|meters?|metres?)"
 _LEN = _NUM + r"\s+" + _UNIT
 _SEG = (r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?|moves?|advances?|strides?|"
@@ -78,6 +80,7 @@ class Advance:
     movers_said: list[str] = field(default_factory=list)
     said: bool = False  # an advance verb or a segment was read
     count: int | None = None  # "in four bounds per robot": how many legs each robot makes
+    legs: int | None = None  # "eight bounds in total": how many legs all robots make together
     unread: list[tuple[str, str]] = field(default_factory=list)
     #: the sentences that said it (the span to report when something is missing)
     sentences: list[str] = field(default_factory=list)
@@ -111,13 +114,13 @@ def is_advance(instruction: str) -> bool:
 
 def _segment_patterns() -> tuple[str, ...]:
     return (
+        _LEN + r"\s+(?:each|every|per|a)\s+turn",
         r"(?:in\s+)?(?:" + _SEG + r")\s+of\s+" + _LEN,
         r"(?:in\s+)?" + _LEN + r"\s+(?:long\s+)?" + _SEG,
         _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
         _LEN + r"\s+(?:at a time|per\s+(?:" + _SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + _SEG + r"|move|turn))?|a go)",
         r"every\s+" + _LEN,
         r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + _LEN,
-        _LEN + r"\s+(?:each|every|per|a)\s+turn",
         r"(?:each|every)\s+" + _SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + _LEN + r"(?:\s+long)?",
         r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?|hops?)\s+" + _LEN,
         _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
@@ -139,6 +142,22 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             spec.segment = _num(said)
     for a, b, m in w.find(r"in\s+" + _NUM + r"\s+(?:equal\s+)?" + _SEG + r"\s+(?:per|for each|each)\s+(?:robot|spot)|in\s+" + _NUM + r"\s+equal\s+" + _SEG, free=True):
         spec.count = int(_num(m.group(1) or m.group(2)))  # "in four bounds per robot": the distance in four
+        w.use(a, b)
+        cue = True
+    # a count of legs: "each robot should make four 3 m bounds", "eight bounds in total, 3 m each"
+    for a, b, m in w.find(_COUNT + r"\s+(?:" + _LEN + r"\s+)?" + _SEG + r"(?:\s+(?:in total|total|overall|altogether))?", free=True):
+        n, said = int(_num(m.group(1))), w.source(a, b)
+        if m.group(2):
+            seg = _num(m.group(2))
+            if spec.segment is not None and spec.segment != seg:
+                spec.unread.append((said, f"two segment lengths were said ({spec.segment:g} m and {seg:g} m)"))
+            spec.segment = seg
+        if re.search(r"\b(?:in total|total|overall|altogether)\b", w.text.lower()):
+            spec.legs = n
+        elif re.search(r"\b(?:each|every|per)\s+(?:robot|spot)\b|\bapiece\b", w.text.lower()):
+            spec.count = n
+        else:
+            spec.unread.append((said, "how many legs: per robot or in total?"))
         w.use(a, b)
         cue = True
     # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
@@ -167,6 +186,16 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
                               + r"|turn|move))?|is first|leads off|opens|in front|up front)", free=True):
             if not spec.first_said:
                 spec.first, spec.first_said = rid, True
+            w.use(a, b)
+            cue = True
+    # the robot said to go second: "with spot_b moving first and spot_a following"
+    for pat, rid in robots:
+        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")\s+(?:following|follows|goes second|moves second|going second|moving second|second)", free=True):
+            others = [r.id for r in st.team.robots if r.id != rid]
+            if spec.first == rid or len(others) != 1:
+                spec.unread.append((w.source(a, b), "which robot goes first?"))
+            elif spec.first is None:
+                spec.first = others[0]
             w.use(a, b)
             cue = True
     # "B first", "A leads": a robot by the capital letter its id ends in (a lower-case "a" is an article)
@@ -248,6 +277,19 @@ def emit(st: ParseState, spec: Advance) -> None:
         st.warnings.append(f"{why}: {span!r}")
     movers = [r for r in st.team.robots if "navigate" in _skills(r.capabilities)]
     span = spec.sentences[0] if spec.sentences else "the advance"
+    if spec.legs is not None:
+        if spec.legs % max(1, len(movers)):
+            st.unparsed.append(span)
+            st.warnings.append(f"{spec.legs} legs do not split evenly between {len(movers)} robots: {span!r}")
+            return
+        spec.count = spec.legs // max(1, len(movers))
+    if spec.segment is not None and spec.count:
+        whole = spec.segment * spec.count
+        if spec.total is not None and abs(spec.total - whole) > 1e-6:
+            st.unparsed.append(span)
+            st.warnings.append(f"{spec.count} legs of {spec.segment:g} m are not {spec.total:g} m: {span!r}")
+            return
+        spec.total = whole
     if spec.segment is None and spec.count:
         # "in four bounds per robot": the distance (or the lane) in that many legs
         whole = spec.total if spec.total is not None else lane_length(st, movers, 1e-3)
