@@ -284,12 +284,12 @@ def emit(st: ParseState, spec: Advance) -> None:
             return
         spec.count = spec.legs // max(1, len(movers))
     if spec.segment is not None and spec.count:
-        whole = spec.segment * spec.count
-        if spec.total is not None and abs(spec.total - whole) > 1e-6:
+        legs = spec.segment * spec.count
+        if spec.total is not None and abs(spec.total - legs) > 1e-6:
             st.unparsed.append(span)
             st.warnings.append(f"{spec.count} legs of {spec.segment:g} m are not {spec.total:g} m: {span!r}")
             return
-        spec.total = whole
+        spec.total = legs
     if spec.segment is None and spec.count:
         # "in four bounds per robot": the distance (or the lane) in that many legs
         whole = spec.total if spec.total is not None else lane_length(st, movers, 1e-3)
