@@ -79,6 +79,8 @@ def exclusive(text: str) -> bool:
     ("Scan both POIs thermally. Just one of them, POI 2, also needs a photo.", {T1: [], T2: [], V2: []}),
     # "first" on a whole step orders step by step; a backward "each" alone orders place by place
     ("Photos of both POIs first, then a thermal scan of each.", {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}),
+    # framing that says nothing about the work
+    ("Requesting a photo of POI 1 and of POI 2 alike.", {V1: [], V2: []}),
     ("Photograph both POIs, then a thermal scan of each.", {V1: [], V2: [], T1: [V1], T2: [V2]}),
 ])
 def test_frames(text: str, want: dict[str, list[str]]) -> None:
@@ -100,6 +102,9 @@ def test_frames(text: str, want: dict[str, list[str]]) -> None:
     ("Inspect both POIs thermally and visually. The robots can work at the same POI at once; that's no problem.", False),
     ("Thermally and visually inspect both POIs. Overlapping at a POI is fine.", False),
     ("Thermally and visually inspect both POIs. There is no problem with both robots at one POI.", False),
+    ("Thermally and visually inspect both POIs, avoiding any overlapping of the robots at a POI.", True),
+    ("Thermally and visually inspect both POIs. No doubling up of robots at a POI, please.", True),
+    ("Bearing that in mind, thermally and visually inspect both POIs. Avoid crowding at the POIs.", True),
 ])
 def test_capacity_rules_and_permissions(text: str, excl: bool) -> None:
     p = build_mission(text, CROSS_TEAM)

@@ -55,6 +55,7 @@ FILLER_PHRASES = (
     r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|could you|can you|would you|"
     r"will you|would you mind|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
+    r"(?:with|bearing|keeping|having)\s+(?:that|this|these|those|all that|all this)\s+in mind|(?:i am\s+|we are\s+|i'm\s+|we're\s+)?requesting|alike|"
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
     r"(?:would|will|'d) be (?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
     r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after|(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+(?:looking|hoping|asking)\s+for|"
