@@ -199,6 +199,8 @@ def test_a_refusal_suggests_a_phrasing_it_reads() -> None:
     ("Six hops in total, 4 m apiece, taking turns, Spot A first.", "spot_a"),
     ("Leapfrog 12 m in 3 m bounds with spot_a going second.", "spot_b"),
     ("Take turns, 6 m every turn, down the lane; spot_a leads.", "spot_a"),
+    # robots by the capital letter their ids end in
+    ("B moves 6 m, then A moves 6 m, then B again, and so on, until both have gone 12 m.", "spot_b"),
 ])
 def test_leapfrog_across_sentences(text: str, first: str) -> None:
     p = build_mission(text, LEAP_TEAM)
@@ -224,6 +226,7 @@ def test_leapfrog_totals_said_with_a_segment_noun(text: str, legs: int) -> None:
     "Advance 12 m in 3 m segments, alternating, for a total of 9 m.",
     "Leapfrog in four 3 m bounds, alternating, spot_a first.",
     "Each robot makes two 3 m bounds over 12 m, alternating.",
+    "spot_a moves 3 m, then spot_b moves 4 m, alternating over 12 m.",
 ])
 def test_two_lengths_for_one_thing_are_reported_not_overwritten(text: str) -> None:
     with pytest.raises(PartialReading):

@@ -212,8 +212,17 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for pat, rid in robots:
         for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + _LEN + r")?(?:\s+and holds)?)?", free=True):
             movers.append((a, b, m, rid))
+    # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
+    for letter, rid in letters.items():
+        for a, b, m in w.find(r"(?:then|and)?\s*" + letter + r"(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + _LEN
+                              + r")?(?:\s+and holds)?|\s+again)", free=True):
+            k = next(i for i in range(a, b) if w.tokens[i] == letter)
+            if w.text[w.spans[k][0]:w.spans[k][1]].isupper():
+                movers.append((a, b, m, rid))
     for a, b, m, rid in sorted(movers, key=lambda x: x[0]):
         w.use(a, b)
+        if m.group(1) and spec.segment is not None and _num(m.group(1)) != spec.segment:
+            spec.unread.append((w.source(a, b), f"two segment lengths were said ({spec.segment:g} m and {_num(m.group(1)):g} m)"))
         if m.group(1) and spec.segment is None:
             spec.segment = _num(m.group(1))
         if m.group(0).strip() != m.group(0).strip().split()[0] or re.search(r"advances?|moves?|goes|bounds?|hops?|steps?", m.group(0)):
