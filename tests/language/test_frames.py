@@ -70,6 +70,18 @@ def exclusive(text: str) -> bool:
     ("Thermally inspect POI 1 and POI 2, and photograph the latter.", {T1: [], T2: [], V2: []}),
     ("Perform a heat-signature sweep of POI 2. Repeat for POI 1.", {T2: [], T1: []}),
     ("Spot-IR: POI 1 and POI 2. Spot-RGB: POI 2.", {T1: [], T2: [], V2: []}),
+    # "the same" at another place repeats all the work said at the last place, with its order
+    ("Photograph POI 2, then thermally scan it. Do likewise at POI 1.", {V2: [], T2: [V2], V1: [], T1: [V1]}),
+    ("Scan POI 1 thermally. Take a photo of it as well. The same for POI 2.", FOUR),
+    # a passive "it" is the place, not a robot
+    ("Photograph POI 2 once it has been thermally scanned.", {T2: [], V2: [T2]}),
+    # a partitive "one of them" takes the place said beside it
+    ("Scan both POIs thermally. Just one of them, POI 2, also needs a photo.", {T1: [], T2: [], V2: []}),
+    # "first" on a whole step orders step by step; a backward "each" alone orders place by place
+    ("Photos of both POIs first, then a thermal scan of each.", {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}),
+    # framing that says nothing about the work
+    ("Requesting a photo of POI 1 and of POI 2 alike.", {V1: [], V2: []}),
+    ("Photograph both POIs, then a thermal scan of each.", {V1: [], V2: [], T1: [V1], T2: [V2]}),
 ])
 def test_frames(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -90,6 +102,9 @@ def test_frames(text: str, want: dict[str, list[str]]) -> None:
     ("Inspect both POIs thermally and visually. The robots can work at the same POI at once; that's no problem.", False),
     ("Thermally and visually inspect both POIs. Overlapping at a POI is fine.", False),
     ("Thermally and visually inspect both POIs. There is no problem with both robots at one POI.", False),
+    ("Thermally and visually inspect both POIs, avoiding any overlapping of the robots at a POI.", True),
+    ("Thermally and visually inspect both POIs. No doubling up of robots at a POI, please.", True),
+    ("Bearing that in mind, thermally and visually inspect both POIs. Avoid crowding at the POIs.", True),
 ])
 def test_capacity_rules_and_permissions(text: str, excl: bool) -> None:
     p = build_mission(text, CROSS_TEAM)
@@ -146,6 +161,7 @@ def test_what_the_team_lacks_is_refused(name: str, span: str, why: str) -> None:
     "Thermally inspect both points of interest, keeping the robots apart.",
     "Three things: thermally inspect POI 1, photograph POI 2.",
     "Thermally inspect POI 1. Then photograph the latter.",
+    "Scan both POIs thermally. One of them needs a photo as well.",
 ])
 def test_a_constraint_or_ordering_word_is_never_dropped(text: str) -> None:
     with pytest.raises(PartialReading) as ei:
@@ -171,6 +187,20 @@ def test_a_refusal_suggests_a_phrasing_it_reads() -> None:
     ("Advance 12-metre distance in 4-metre bounds, robots alternating, B first.", "spot_b"),
     ("Advance 12 m in four bounds per robot, alternating, spot_a first.", "spot_a"),
     ("Leapfrog 12 m, 300 cm per bound, Spot A first.", "spot_a"),
+    # alternation and totals said other ways
+    ("Leapfrog 12 m in 6 m bounds, the robots never moving together, spot_b first.", "spot_b"),
+    ("Strictly alternating, move the Spots 4 m per bound over 12 m; Spot A leads.", "spot_a"),
+    ("Only one robot moves at a time: 3 m per turn until the pair is 12 m down the lane. Spot B starts.", "spot_b"),
+    ("Hop forward by 6 m, alternating the robots, until they have covered 12 m, spot_a first.", "spot_a"),
+    ("Each robot advances 4 m while the other holds, for a total of 12 m; spot_b first.", "spot_b"),
+    ("Run a leapfrog manoeuvre over 12 m with 6 m segments, spot_a first.", "spot_a"),
+    # counted legs, per robot or in total, and the robot said to go second
+    ("Each robot makes two 6 m bounds, alternating, spot_b first.", "spot_b"),
+    ("Six hops in total, 4 m apiece, taking turns, Spot A first.", "spot_a"),
+    ("Leapfrog 12 m in 3 m bounds with spot_a going second.", "spot_b"),
+    ("Take turns, 6 m every turn, down the lane; spot_a leads.", "spot_a"),
+    # robots by the capital letter their ids end in
+    ("B moves 6 m, then A moves 6 m, then B again, and so on, until both have gone 12 m.", "spot_b"),
 ])
 def test_leapfrog_across_sentences(text: str, first: str) -> None:
     p = build_mission(text, LEAP_TEAM)
@@ -180,3 +210,24 @@ def test_leapfrog_across_sentences(text: str, first: str) -> None:
         assert nxt["dependencies"] == [prev["id"]]  # strictly alternating
     assert all(t["location"] == t["id"].replace("advance_", "").rsplit("_", 1)[0] + "_seg_" + t["id"].rsplit("_", 1)[1]
                for t in p.task_graph)
+
+
+@pytest.mark.parametrize(("text", "legs"), [
+    ("Leapfrog the robots in 3 m bounds for a total distance of 6 m.", 4),
+    ("Alternate the Spots, 2 m per hop, until the pair has advanced 4 m.", 4),
+    ("Take turns in 4 m segments until both have covered 8 m.", 4),
+])
+def test_leapfrog_totals_said_with_a_segment_noun(text: str, legs: int) -> None:
+    assert len(build_mission(text, LEAP_TEAM).task_graph) == legs
+
+
+@pytest.mark.parametrize("text", [
+    "Leapfrog in 3 m bounds, 4 m per bound, over 12 m.",
+    "Advance 12 m in 3 m segments, alternating, for a total of 9 m.",
+    "Leapfrog in four 3 m bounds, alternating, spot_a first.",
+    "Each robot makes two 3 m bounds over 12 m, alternating.",
+    "spot_a moves 3 m, then spot_b moves 4 m, alternating over 12 m.",
+])
+def test_two_lengths_for_one_thing_are_reported_not_overwritten(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, LEAP_TEAM)

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import itertools
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, read_capacity
@@ -112,6 +112,7 @@ class Frame:
     respectively: bool = False  # "the IR and the RGB camera on POI 1 and POI 2 respectively": paired
     only: bool = False  # "only the first one", "thermal only": checked against the rest of the reading
     except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
+    stepless: bool = False  # a copy made by "the same at POI 2": ordered by the relations it copied only
 
 
 @dataclass
@@ -780,6 +781,11 @@ def _resolve_places(r: _Reader) -> None:
             places.extend(m.places)
             distributive = distributive or m.distributive
         for m in refs:
+            if re.search(r"\b(?:one|either|any|some)\s+of\s+" + re.escape(m.said) + r"\b", f.text.lower()):
+                # "only one of them, POI 1": the place said beside it picks which one; alone it is a question
+                if not explicit and (f.text, "which one? name the point of interest") not in r.reading.unread:
+                    r.reading.unread.append((f.text, "which one? name the point of interest"))
+                continue
             if m.said in ("the latter", "the former"):
                 # the last or the first of the places said last, when several were said
                 if last is not None and len(last[0]) > 1:
@@ -862,12 +868,64 @@ def _resolve_senses(r: _Reader) -> None:
                 f.bad_agent = f"{f.agent} cannot inspect {' or '.join(lacking)}ly"
 
 
+def _copy_same(r: _Reader) -> None:
+    """"Thermal reading at POI 1, then a visual check there; same at POI 2": "the same" at other
+    places repeats all the work said last at one place, with the order said among it."""
+    frames = r.reading.frames
+    out: list[Frame] = []
+    index: dict[int, list[int]] = {}
+    relations = list(r.reading.relations)
+    for i, f in enumerate(frames):
+        index[i] = [len(out)]
+        out.append(f)
+        if not (f.same and f.kind == "inspect" and not f.negative and not f.senses and not f.all_senses and f.places):
+            continue
+        work = [j for j in range(i) if frames[j].kind == "inspect" and not frames[j].negative and not frames[j].same and frames[j].places]
+        if not work:
+            continue
+        here = frames[work[-1]].places
+        sources: list[int] = []
+        for j in reversed(work):
+            if frames[j].places != here:
+                break
+            sources.insert(0, j)
+        if len(sources) < 2 or set(here) & set(f.places):
+            continue
+        stepless = f.step <= max(frames[j].step for j in sources)
+        groups: dict[int, int] = {}
+        copies: list[int] = []
+        for k, j in enumerate(sources):
+            src = frames[j]
+            if src.group not in groups:
+                r.group += 1
+                groups[src.group] = r.group
+            g = f if k == 0 else replace(f, mentions=list(f.mentions))
+            g.senses, g.all_senses, g.in_order, g.same = list(src.senses), src.all_senses, src.in_order, False
+            g.group, g.stepless = groups[src.group], stepless
+            if k:
+                out.append(g)
+            copies.append(len(out) - 1)
+        index[i] = copies
+        at = dict(zip(sources, copies, strict=True))
+        for a, b in r.reading.relations:
+            if a in at and b in at:
+                relations.append((-1 - at[a], -1 - at[b]))  # already in the new numbering
+        for a, b in itertools.combinations(sources, 2):
+            if frames[a].step < frames[b].step:
+                relations.append((-1 - at[a], -1 - at[b]))
+    if len(out) == len(frames):
+        return
+    r.reading.frames = out
+    r.reading.relations = [(-1 - a if a < 0 else index[a][0], -1 - b if b < 0 else index[b][0]) for a, b in relations]
+
+
 def read(st: ParseState, texts: list[str]) -> Reading:
     """The frames of the sentences of an instruction."""
     r = _Reader(st)
     for k, text in enumerate(texts):
         r.sentence(k, text)
     _resolve_places(r)
+    _copy_same(r)
     _resolve_senses(r)
     for f in r.reading.frames:
         if f.bad_agent:
@@ -968,14 +1026,18 @@ def emit(st: ParseState, reading: Reading) -> None:
     # the order: relations and steps
     edges: set[tuple[tuple[str, str], tuple[str, str]]] = set()
 
-    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None) -> int:
+    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None, phase: bool = False) -> int:
         """Every task of frame a before every task of frame b (place by place when either side is
         distributive); with `restated` (the tasks frames of b's step or later name), a task said
         again later keeps its later place in the order ("Inspect both POIs. Do the thermal ones
         first, then all the visual inspections."). Returns how many pairs it ordered."""
         fa, fb = frames[a], frames[b]
         ta, tb = of_frame.get(a, []), of_frame.get(b, [])
-        distributive = (fa.distributive or fb.distributive) and not (fa.any_ or fb.any_)
+        # "Thermal inspection of both POIs first, then a visual inspection of each": a "first" on
+        # the whole earlier step orders step by step; a backward "each" only spreads the later work
+        later = fb.distributive and not (phase and not fa.distributive and re.search(r"\bfirst\b", fa.text.lower())
+                                         and all(m.kind == "ref" for m in fb.mentions))
+        distributive = (fa.distributive or later) and not (fa.any_ or fb.any_)
         made = 0
         for x in ta:
             for y in tb:
@@ -998,14 +1060,15 @@ def emit(st: ParseState, reading: Reading) -> None:
     steps = {i: f.step for i, f in enumerate(frames)}
     by_step: dict[int, list[int]] = {}
     for i in task_frames:
-        by_step.setdefault(steps[i], []).append(i)
+        if not frames[i].stepless:
+            by_step.setdefault(steps[i], []).append(i)
     ordered = sorted(by_step)
     for s0, s1 in itertools.pairwise(ordered):
         later = frozenset(t for s in ordered if s >= s1 for j in by_step[s] for t in of_frame[j])
         made = 0
         for a in by_step[s0]:
             for b in by_step[s1]:
-                made += relate(a, b, restated=later)
+                made += relate(a, b, restated=later, phase=True)
         if not made:
             reading.unread.append((frames[by_step[s1][0]].text, "the ordering relates no two different tasks"))
     # "visually and thermally, in that order": each sense after the one said before it, place by place

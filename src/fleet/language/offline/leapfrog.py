@@ -20,6 +20,8 @@ from fleet.model import Robot
 _NUM_WORDS = {"half a dozen": 6, "a dozen": 12, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
               "eleven": 11, "twelve": 12, "fifteen": 15, "sixteen": 16, "eighteen": 18, "twenty": 20, "thirty": 30}
 _NUM = r"(\d+(?:\.\d+)?|" + "|".join(_NUM_WORDS) + r")"
+#: a count of legs ("four bounds"); "one" is left out: "one moves 2 m" is a robot
+_COUNT = r"(\d+|" + "|".join(k for k in _NUM_WORDS if k != "one") + r")"
 _UNIT = r"(?:m|meters?|metres?)"
 _LEN = _NUM + r"\s+" + _UNIT
 _SEG = (r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?|moves?|advances?|strides?|"
@@ -36,8 +38,8 @@ _LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|t
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 _ALTERNATE = (
-    r"(?:while\s+|by\s+|in\s+)?(?:alternat\w*(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
-    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style))?|one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
+    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
+    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style|maneuver|manoeuvre|pattern|formation|movement))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + _LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + _LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
     r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
@@ -48,8 +50,9 @@ _ALTERNATE = (
     r"one (?:robot )?(?:always )?(?:holds?|holding|keeps?|keeping|covers?|covering|provides?|providing|watch(?:es|ing)?|stays?|staying|stands?|standing|waits?|waiting)"
     r"(?:\s+(?:overwatch|guard|watch|cover|still|position|in place|put|back|behind|stationary))?\s+(?:while|as|when)\s+the other(?:\s+one)?\s+(?:moves?|advances?|bounds?|goes)"
     r"(?:\s+" + _LEN + r")?(?:\s+(?:forward|ahead|on))?|"
-    r"one (?:robot )?(?:moving|moves?|advances?|advancing|bounds?|bounding|goes|going)(?:\s+" + _LEN + r")?\s+(?:while|as)\s+the other(?:\s+one)?\s+"
+    r"(?:one|each) (?:robot )?(?:moving|moves?|advances?|advancing|bounds?|bounding|goes|going)(?:\s+" + _LEN + r")?\s+(?:while|as)\s+the other(?:\s+one)?\s+"
     r"(?:holds?|holding|covers?|covering|waits?|waiting|stays?|staying|stands?|standing|remains?|keeps?)(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:and\s+)?never (?:move\s+|moving\s+|go\s+|going\s+)?(?:together|at once|simultaneously)|"
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
     r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
@@ -77,6 +80,7 @@ class Advance:
     movers_said: list[str] = field(default_factory=list)
     said: bool = False  # an advance verb or a segment was read
     count: int | None = None  # "in four bounds per robot": how many legs each robot makes
+    legs: int | None = None  # "eight bounds in total": how many legs all robots make together
     unread: list[tuple[str, str]] = field(default_factory=list)
     #: the sentences that said it (the span to report when something is missing)
     sentences: list[str] = field(default_factory=list)
@@ -110,11 +114,13 @@ def is_advance(instruction: str) -> bool:
 
 def _segment_patterns() -> tuple[str, ...]:
     return (
+        _LEN + r"\s+(?:each|every|per|a)\s+turn",
         r"(?:in\s+)?(?:" + _SEG + r")\s+of\s+" + _LEN,
         r"(?:in\s+)?" + _LEN + r"\s+(?:long\s+)?" + _SEG,
         _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
         _LEN + r"\s+(?:at a time|per\s+(?:" + _SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + _SEG + r"|move|turn))?|a go)",
         r"every\s+" + _LEN,
+        r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + _LEN,
         r"(?:each|every)\s+" + _SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + _LEN + r"(?:\s+long)?",
         r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?|hops?)\s+" + _LEN,
         _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
@@ -138,9 +144,38 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         spec.count = int(_num(m.group(1) or m.group(2)))  # "in four bounds per robot": the distance in four
         w.use(a, b)
         cue = True
+    # a count of legs: "each robot should make four 3 m bounds", "eight bounds in total, 3 m each"
+    for a, b, m in w.find(_COUNT + r"\s+(?:" + _LEN + r"\s+)?" + _SEG + r"(?:\s+(?:in total|total|overall|altogether))?", free=True):
+        n, said = int(_num(m.group(1))), w.source(a, b)
+        if m.group(2):
+            seg = _num(m.group(2))
+            if spec.segment is not None and spec.segment != seg:
+                spec.unread.append((said, f"two segment lengths were said ({spec.segment:g} m and {seg:g} m)"))
+            spec.segment = seg
+        if re.search(r"\b(?:in total|total|overall|altogether)\b", w.text.lower()):
+            spec.legs = n
+        elif re.search(r"\b(?:each|every|per)\s+(?:robot|spot)\b|\bapiece\b", w.text.lower()):
+            spec.count = n
+        else:
+            spec.unread.append((said, "how many legs: per robot or in total?"))
+        w.use(a, b)
+        cue = True
+    # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
+    # "until the team has advanced 12 m"
+    for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + _LEN
+                          + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|the\s+robots|both(?:\s+robots|\s+of\s+them)?|they|you|we|each(?:\s+robot)?|you've|they've|we've)"
+                          r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made)|"
+                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?)\s+" + _LEN, free=True):
+        _said_total(spec, _num(m.group(1) or m.group(2)), w.source(a, b))
+        w.use(a, b)
+        cue = True
     for pattern in _segment_patterns():
         for a, b, m in w.find(pattern, free=True):
-            spec.segment = _num(next(g for g in m.groups() if g))
+            seg = _num(next(g for g in m.groups() if g))
+            if spec.segment is not None and spec.segment != seg:
+                # two segment lengths: never let the later one win in silence
+                spec.unread.append((w.source(a, b), f"two segment lengths were said ({spec.segment:g} m and {seg:g} m)"))
+            spec.segment = seg
             w.use(a, b)
             cue = True
     # who goes first, said outright ("Start with Spot B", "let robot B lead", "The first bound is Spot A's")
@@ -151,6 +186,16 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
                               + r"|turn|move))?|is first|leads off|opens|in front|up front)", free=True):
             if not spec.first_said:
                 spec.first, spec.first_said = rid, True
+            w.use(a, b)
+            cue = True
+    # the robot said to go second: "with spot_b moving first and spot_a following"
+    for pat, rid in robots:
+        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")\s+(?:following|follows|goes second|moves second|going second|moving second|second)", free=True):
+            others = [r.id for r in st.team.robots if r.id != rid]
+            if spec.first == rid or len(others) != 1:
+                spec.unread.append((w.source(a, b), "which robot goes first?"))
+            elif spec.first is None:
+                spec.first = others[0]
             w.use(a, b)
             cue = True
     # "B first", "A leads": a robot by the capital letter its id ends in (a lower-case "a" is an article)
@@ -167,8 +212,17 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for pat, rid in robots:
         for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + _LEN + r")?(?:\s+and holds)?)?", free=True):
             movers.append((a, b, m, rid))
+    # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
+    for letter, rid in letters.items():
+        for a, b, m in w.find(r"(?:then|and)?\s*" + letter + r"(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + _LEN
+                              + r")?(?:\s+and holds)?|\s+again)", free=True):
+            k = next(i for i in range(a, b) if w.tokens[i] == letter)
+            if w.text[w.spans[k][0]:w.spans[k][1]].isupper():
+                movers.append((a, b, m, rid))
     for a, b, m, rid in sorted(movers, key=lambda x: x[0]):
         w.use(a, b)
+        if m.group(1) and spec.segment is not None and _num(m.group(1)) != spec.segment:
+            spec.unread.append((w.source(a, b), f"two segment lengths were said ({spec.segment:g} m and {_num(m.group(1)):g} m)"))
         if m.group(1) and spec.segment is None:
             spec.segment = _num(m.group(1))
         if m.group(0).strip() != m.group(0).strip().split()[0] or re.search(r"advances?|moves?|goes|bounds?|hops?|steps?", m.group(0)):
@@ -191,7 +245,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         cue = True
     for a, b, m in w.find(r"(?:(?:down|along|up|over|across|through|for|by)\s+)?(?:a total of\s+|the\s+(?:full\s+|whole\s+|entire\s+)?|another\s+)?" + _LEN
                           + r"(?:\s+(?:in total|total|overall|forward|ahead|long))?(?:\s+(?:lane|corridor|route|path|track))?", free=True):
-        spec.total = _num(m.group(1))
+        _said_total(spec, _num(m.group(1)), w.source(a, b))
         w.use(a, b)
         cue = True
     for a, b, _m in w.find(_LANE, free=True):
@@ -219,6 +273,12 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     return True
 
 
+def _said_total(spec: Advance, total: float, span: str) -> None:
+    if spec.total is not None and spec.total != total:
+        spec.unread.append((span, f"two distances were said ({spec.total:g} m and {total:g} m)"))
+    spec.total = total
+
+
 def emit(st: ParseState, spec: Advance) -> None:
     """The legs of the advance as operations (and the unread spans of its sentences)."""
     for span, why in spec.unread:
@@ -226,6 +286,19 @@ def emit(st: ParseState, spec: Advance) -> None:
         st.warnings.append(f"{why}: {span!r}")
     movers = [r for r in st.team.robots if "navigate" in _skills(r.capabilities)]
     span = spec.sentences[0] if spec.sentences else "the advance"
+    if spec.legs is not None:
+        if spec.legs % max(1, len(movers)):
+            st.unparsed.append(span)
+            st.warnings.append(f"{spec.legs} legs do not split evenly between {len(movers)} robots: {span!r}")
+            return
+        spec.count = spec.legs // max(1, len(movers))
+    if spec.segment is not None and spec.count:
+        legs = spec.segment * spec.count
+        if spec.total is not None and abs(spec.total - legs) > 1e-6:
+            st.unparsed.append(span)
+            st.warnings.append(f"{spec.count} legs of {spec.segment:g} m are not {spec.total:g} m: {span!r}")
+            return
+        spec.total = legs
     if spec.segment is None and spec.count:
         # "in four bounds per robot": the distance (or the lane) in that many legs
         whole = spec.total if spec.total is not None else lane_length(st, movers, 1e-3)
