@@ -19,7 +19,7 @@ schedules: read the gap as an upper limit on how far from optimal a schedule is.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 
 from fleet.model.mission import Mission
 from fleet.schedulers.base import SolveParams
@@ -31,7 +31,7 @@ MAX_GROUPS = 64
 
 def min_team_duration(mission: Mission, tid: str) -> float:
     """The shortest a task can take: a team is at least as slow as its k-th fastest eligible robot."""
-    durs = sorted(mission.duration(tid, r) for r in mission.eligible_robots(tid))
+    durs = sorted(tables(mission).durations[tid].values())
     return durs[min(mission.task(tid).team_size, len(durs)) - 1]
 
 
@@ -41,9 +41,13 @@ def ready_time(mission: Mission, params: SolveParams, tid: str, finish: dict[str
     return max([params.release_time, *(finish[p] for p in mission.task(tid).after)])
 
 
-def earliest_finish(mission: Mission, params: SolveParams) -> dict[str, float]:
-    """task -> its earliest end: frozen work as it is, every other task started as soon as its
-    predecessors, the release time and its window allow, with its shortest (team) duration."""
+def earliest_times(
+    mission: Mission, params: SolveParams, arrival: Mapping[str, float] | None = None
+) -> tuple[dict[str, float], dict[str, float]]:
+    """task -> its earliest start and its earliest end: frozen work as it is (an end, no start),
+    every other task started as soon as its predecessors, the release time, its window and (when
+    given) `arrival[task]` allow, with its shortest (team) duration."""
+    start: dict[str, float] = {}
     finish: dict[str, float] = {}
     for tid in mission.topological_order:
         frozen = params.frozen.get(tid)
@@ -54,8 +58,16 @@ def earliest_finish(mission: Mission, params: SolveParams) -> dict[str, float]:
         ready = ready_time(mission, params, tid, finish)
         if window is not None:
             ready = max(ready, window[0])
+        if arrival is not None and tid in arrival:
+            ready = max(ready, arrival[tid])
+        start[tid] = ready
         finish[tid] = ready + min_team_duration(mission, tid)
-    return finish
+    return start, finish
+
+
+def earliest_finish(mission: Mission, params: SolveParams) -> dict[str, float]:
+    """task -> its earliest end (`earliest_times`)."""
+    return earliest_times(mission, params)[1]
 
 
 def static_bound(mission: Mission, params: SolveParams) -> float:
@@ -98,25 +110,15 @@ def lower_bound(mission: Mission, params: SolveParams | None = None) -> float:
         return max((a.end for ms in params.frozen.values() for a in ms), default=0.0)
     tab = tables(mission)
     eligible = {t: frozenset(tab.eligible[t]) for t in free}
-    shortest = {t: sorted(tab.durations[t].values())[min(task[t].team_size, len(eligible[t])) - 1] for t in free}
+    shortest = {t: min_team_duration(mission, t) for t in free}
     travel = mission.has_travel and not params.frozen  # frozen work moves robots: starts say nothing
     start_of = {r.id: r.start for r in mission.robots}
     # Critical path with arrival from the robots' starts.
-    finish: dict[str, float] = {}
-    head: dict[str, float] = {}
-    for tid in mission.topological_order:
-        frozen = params.frozen.get(tid)
-        if frozen:
-            finish[tid] = max(a.end for a in frozen)
-            continue
-        t = task[tid]
-        ready = ready_time(mission, params, tid, finish)
-        if t.window is not None:
-            ready = max(ready, t.window[0])
-        if travel and t.location is not None:
-            ready = max(ready, params.release_time + min(tab.travel(r, start_of[r], t.location) for r in eligible[tid]))
-        head[tid] = ready
-        finish[tid] = ready + shortest[tid]
+    arrival = {
+        tid: params.release_time + min(tab.travel(r, start_of[r], loc) for r in eligible[tid])
+        for tid in free if travel and (loc := task[tid].location) is not None
+    }
+    head, finish = earliest_times(mission, params, arrival)
     best = max(finish.values(), default=0.0)
     tail: dict[str, float] = {}
     for tid in reversed(mission.topological_order):
