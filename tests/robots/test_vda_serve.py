@@ -3,9 +3,7 @@ and the console's robot rows carry what the vehicles report (connection, last no
 
 from __future__ import annotations
 
-import time
 from collections import Counter
-from typing import Any
 
 from fastapi.testclient import TestClient
 
@@ -14,19 +12,10 @@ from fleet.model import load_mission
 from fleet.web import create_app
 from tests.conftest import EXAMPLES
 from tests.robots.conftest import SPEED, VehicleProcess, finished, needs_mosquitto
+from tests.web.runs import run_ended
 
 CROSS = EXAMPLES / "cross_modal_pois.yaml"
 pytestmark = needs_mosquitto
-
-
-def _finished(client: TestClient, rid: str, timeout: float = 240.0) -> dict[str, Any]:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        info = client.get(f"/api/runs/{rid}").json()
-        if info["status"] != "running":
-            return info
-        time.sleep(0.2)
-    raise AssertionError(f"run {rid} did not end")
 
 
 def test_a_dashboard_run_commands_the_vehicles(broker, vehicles, tmp_path) -> None:
@@ -38,7 +27,7 @@ def test_a_dashboard_run_commands_the_vehicles(broker, vehicles, tmp_path) -> No
     with TestClient(create_app(out_dir=tmp_path, transport=transport)) as client:
         run = client.post("/api/runs", json={"example": "cross_modal_pois.yaml", "solver": "greedy", "speed": SPEED})
         assert run.status_code == 202, run.text
-        info = _finished(client, run.json()["run_id"])
+        info = run_ended(client, run.json()["run_id"], timeout=240.0, poll=0.2)
         assert info["status"] == "finished", info
         robots = client.get(f"/api/runs/{run.json()['run_id']}/state").json()["robots"]
     # the work was done by the vehicle processes, each task once

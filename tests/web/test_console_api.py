@@ -20,6 +20,7 @@ from fleet.verify import verify
 from fleet.web import create_app
 from fleet.web.console import Console
 from tests.conftest import EXAMPLES
+from tests.web.runs import run_ended
 from tests.web.sse import sse, states
 
 
@@ -27,16 +28,6 @@ from tests.web.sse import sse, states
 def client(tmp_path: Path) -> Iterator[TestClient]:
     with TestClient(create_app(out_dir=tmp_path)) as c:
         yield c
-
-
-def _finished(client: TestClient, rid: str, timeout: float = 30.0) -> dict[str, Any]:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        info = client.get(f"/api/runs/{rid}").json()
-        if info["status"] != "running":
-            return info
-        time.sleep(0.05)
-    raise AssertionError(f"run {rid} did not end")
 
 
 def test_teams_worlds_and_missions_are_offered_separately(client: TestClient) -> None:
@@ -110,7 +101,7 @@ def test_the_run_executes_the_plan_shown_and_the_console_state_follows_the_log(c
 def test_history_outlives_the_server_and_replays(tmp_path: Path) -> None:
     with TestClient(create_app(out_dir=tmp_path)) as c:
         rid = c.post("/api/runs", json={"example": "leapfrog.yaml", "solver": "greedy"}).json()["run_id"]
-        info = _finished(c, rid)
+        info = run_ended(c, rid)
         before = c.get(f"/api/runs/{rid}/state").json()
         events_csv = c.get(f"/api/runs/{rid}/export/events.csv").text
     assert info["status"] == "finished" and info["status_text"].startswith("finished: succeeded")
