@@ -65,6 +65,11 @@ class BenchResult:
                              "percent_complete": sum(o.percent_complete for o in sel) / len(sel)}
         return rows
 
+    def category_cells(self, method: str) -> list[str]:
+        """The paper's category columns of a table row: `0.85 (n=26)`, or `-` without episodes."""
+        bc = self.by_category(method)
+        return [f"{bc[c]['success']:.2f} (n={int(bc[c]['n'])})" if c in bc else "-" for c in PAPER_CATEGORIES]
+
     def average(self, method: str, categories: Sequence[str] = PAPER_CATEGORIES) -> dict[str, float]:
         cats = [c for c in self.by_category(method).items() if c[0] in categories]
         if not cats:
@@ -194,8 +199,7 @@ def suite_table(plain: BenchResult, disturbed: BenchResult | None = None) -> str
             "| success under disturbances | method errors |")
     lines = [head, "|" + "---|" * 9]
     for m in plain.methods:
-        bc = plain.by_category(m)
-        cells = [f"{bc[c]['success']:.2f} (n={int(bc[c]['n'])})" if c in bc else "-" for c in PAPER_CATEGORIES]
+        cells = plain.category_cells(m)
         eff = plain.efficiency(m, common)
         errors = error_cell(plain.errors(m))
         rough = "-"
@@ -224,8 +228,7 @@ def markdown_table(res: BenchResult) -> str:
             "| LLM calls | LLM decisions (emulated) | wrong decisions |")
     lines = [head, "|" + "---|" * 13]
     for m in res.methods:
-        bc = res.by_category(m)
-        cells = [f"{bc[c]['success']:.2f} (n={int(bc[c]['n'])})" if c in bc else "-" for c in PAPER_CATEGORIES]
+        cells = res.category_cells(m)
         avg = res.average(m)
         ex = res.extras(m)
         eff = res.efficiency(m, common)
