@@ -85,6 +85,12 @@ HOUSEHOLD = re.compile(r"\b(?:(?:bring|put|place|carry|relocate|arrange|transfer
 _OBJECT_SKILLS = frozenset({"pick", "place", "open", "close", "clean", "fill", "power_on", "power_off"})
 
 
+
+#: items that only switch a frame's flag on: item kind -> Frame attribute
+_FLAG_OF_ITEM = {"all": "all_senses", "neg": "negative", "same": "same", "action": "action", "first": "first",
+                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only"}
+
+
 @dataclass
 class Frame:
     sentence: int
@@ -696,37 +702,21 @@ class _Reader:
         f = Frame(k, lo, hi, 0, text=w.source(lo, hi))
         strong = any(it.kind == "sense" for it in mine)
         for it in mine:
-            if it.kind == "sense" or (it.kind == "wsense" and not strong):
+            if it.kind in _FLAG_OF_ITEM:
+                setattr(f, _FLAG_OF_ITEM[it.kind], True)
+            elif it.kind == "sense" or (it.kind == "wsense" and not strong):
                 f.senses.append(str(it.value))
             elif it.kind == "missing":
                 f.missing.append(str(it.value))
-            elif it.kind == "all":
-                f.all_senses = True
             elif it.kind == "agent":
                 f.agent = str(it.value)
             elif it.kind == "place":
                 f.mentions.append(it.value)  # type: ignore[arg-type]
                 f.only = f.only or it.value.only  # type: ignore[attr-defined]
-            elif it.kind == "neg":
-                f.negative = True
-            elif it.kind == "same":
-                f.same = True
-            elif it.kind == "action":
-                f.action = True
             elif it.kind == "nav":
                 f.kind = "navigate" if f.kind == "inspect" else f.kind
             elif it.kind == "report":
                 f.kind = "report"
-            elif it.kind == "first":
-                f.first = True
-            elif it.kind == "any":
-                f.any_ = True
-            elif it.kind == "in_order":
-                f.in_order = True
-            elif it.kind == "respectively":
-                f.respectively = True
-            elif it.kind == "only":
-                f.only = True
         f.senses = list(dict.fromkeys(f.senses))
         if f.kind == "navigate" and (f.action or f.senses or f.all_senses):
             f.kind = "inspect"  # "send the robots to characterize ...": the trip is part of it
