@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given
 
 from fleet.model import Assignment, Mission, Progress, Robot, Status, Task, evaluate, load_mission
 from fleet.model.mission import FrozenDict
 from fleet.schedulers import solve
 from fleet.verify import verify
 from tests.conftest import EXAMPLES
+from tests.strategies import BOUNDED, missions
 
 
 def _solve(m: Mission, **kw: object) -> dict[str, Assignment]:
@@ -126,3 +128,79 @@ def test_examples_schedule_and_verify(name: str) -> None:
         # after spot_a's first walk the eight 4 s segments run back to back: 3 + 8 x 4.
         assert max(a.end for a in placed.values()) == pytest.approx(35.0)
         assert [placed[f"advance_{r}_{i}"].start for i in (1, 2) for r in "ab"] == [3.0, 7.0, 11.0, 15.0]
+
+
+def _reference(m: Mission) -> list[tuple[str, str, float, float]]:
+    """The earliest-finish rule by brute force: every ready (task, robot) pair evaluated exactly at
+    every step, ties by topological position. Single-robot tasks only."""
+    from fleet.schedulers.timeline import ResourceTimeline
+
+    order = {tid: i for i, tid in enumerate(m.topological_order)}
+    free = {r.id: 0.0 for r in m.robots}
+    here = {r.id: r.start for r in m.robots}
+    lines = {res: ResourceTimeline(cap) for res, cap in m.resources.items()}
+    end: dict[str, float] = {}
+    out = []
+    dropped: set[tuple[str, str]] = set()
+    while len(end) < len(m.tasks):
+        pairs = []
+        for t in m.tasks:
+            if t.id in end or any(p not in end for p in t.after):
+                continue
+            base = max([0.0, *(end[p] for p in t.after), *([t.window[0]] if t.window else [])])
+            for r in m.eligible_robots(t.id):
+                if (t.id, r) in dropped:
+                    continue
+                d = m.duration(t.id, r)
+                s = max(base, free[r] + (m.travel_time(r, here[r], t.location) if t.location else 0.0))
+                while t.uses:
+                    nxt = s
+                    for res in t.uses:
+                        nxt = lines[res].earliest(nxt, d)
+                    if nxt == s:
+                        break
+                    s = nxt
+                pairs.append((s + d, order[t.id], t.id, r, s))
+        f, _, tid, rid, s = min(pairs)
+        task = m.task(tid)
+        if task.window is not None and f > task.window[1] + 1e-9:
+            dropped.add((tid, rid))
+            continue
+        end[tid] = f
+        free[rid] = f
+        if task.location is not None:
+            here[rid] = task.location
+        for res in task.uses:
+            lines[res].add(s, f)
+        out.append((tid, rid, s, f))
+    return out
+
+
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("size", [(4, 90), (8, 160)])
+def test_many_ready_tasks_give_the_brute_force_schedule(size: tuple[int, int], seed: int) -> None:
+    # Hundreds of ready candidates per robot take the vectorised path and the exact evaluation of
+    # resource tasks in bound order; the schedule must be the pairwise rule's, placement by placement.
+    from fleet.bench.missions import generate
+    from fleet.schedulers.base import SolveParams
+    from fleet.schedulers.greedy import list_schedule
+
+    m = generate(*size, seed, teams=0.0)
+    placed, why = list_schedule(m, SolveParams())
+    assert why == ""
+    got = [(a.task, a.robot, a.start, a.end) for a in placed]
+    want = _reference(m)
+    assert [g[:2] for g in got] == [w[:2] for w in want]
+    assert all(abs(g[2] - w[2]) < 1e-9 and abs(g[3] - w[3]) < 1e-9 for g, w in zip(got, want, strict=True))
+    assert verify(m, solve(m, solver="greedy")).ok
+
+
+@BOUNDED
+@given(missions(max_robots=4, max_tasks=8, teams=False))
+def test_random_single_robot_missions_give_the_brute_force_schedule(m: Mission) -> None:
+    from fleet.schedulers.base import SolveParams
+    from fleet.schedulers.greedy import list_schedule
+
+    placed, why = list_schedule(m, SolveParams())
+    assert why == ""
+    assert [(a.task, a.robot) for a in placed] == [(t, r) for t, r, _, _ in _reference(m)]

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from fleet.bench import readings, trial_corpus
+from fleet.bench import trial_corpus
 from fleet.cli.bench import bench_app
 from fleet.cli.output import emit_json, out
 
@@ -22,6 +22,8 @@ def phrasings_cmd(
     corpus_out: Annotated[Path, typer.Option("--out", help="With --write-corpus: where to write it.")] = trial_corpus.OUT,
 ) -> None:
     """Read each phrasing with the offline front-end: correct, refused, misread (reported) or silent misread."""
+    from fleet.bench import readings  # with the front-end: imported only by this command
+
     if write_corpus:
         n = trial_corpus.write_corpus(seed, corpus_out)
         out.print(f"{n} phrasings -> {corpus_out}", markup=False, highlight=False)

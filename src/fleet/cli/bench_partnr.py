@@ -7,10 +7,6 @@ from typing import Annotated
 
 import typer
 
-from fleet.bench.episodes import load_episode
-from fleet.bench.evaluation import Quirks
-from fleet.bench.partnr_sets import build_set, stale_files, write_set
-from fleet.bench.replay import load_trace, replay
 from fleet.cli.bench import bench_app, invocation
 from fleet.cli.output import emit_json, out
 from fleet.errors import InputError
@@ -28,6 +24,11 @@ def replay_cmd(
     as_json: Annotated[bool, typer.Option("--json", help="Machine-readable output on stdout.")] = False,
 ) -> None:
     """Apply each call of TRACE to EPISODE, evaluate after every call, report per proposition."""
+    # The benchmark's modules are imported by its commands, so the rest of the CLI starts fast.
+    from fleet.bench.episodes import load_episode
+    from fleet.bench.evaluation import Quirks
+    from fleet.bench.replay import load_trace, replay
+
     try:
         quirks = Quirks.of(quirk or [])
     except ValueError as exc:
@@ -149,6 +150,8 @@ def build_set_cmd(
     check: Annotated[bool, typer.Option("--check", help="Only check that the files are up to date (exit 1 if not).")] = False,
 ) -> None:
     """Build an annotated PARTNR set: every episode solved by the oracle, its trace kept for replay."""
+    from fleet.bench.partnr_sets import build_set, stale_files, write_set
+
     built = build_set(annotations, instructions)
     target = out_dir or annotations.parent
     if check:

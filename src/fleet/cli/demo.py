@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -21,12 +21,13 @@ from fleet.cli.plan import print_plan_tables, show_refusal, verified_label, writ
 from fleet.cli.run import print_summary, write_artifacts
 from fleet.errors import InputError
 from fleet.examples import example_path
-from fleet.execution import RunSummary, Scenario, load_scenario, run_mission
-from fleet.language import PartialReading, build_mission
 from fleet.model import load_team
 from fleet.model.schedule import Result
 from fleet.schedulers import solve as run_solver
 from fleet.verify import verify
+
+if TYPE_CHECKING:  # the front-end and the execution layer are imported when the demo runs
+    from fleet.execution import RunSummary, Scenario
 
 #: the paper's own wording of the trial
 DEMO_INSTRUCTION = (
@@ -52,6 +53,9 @@ def demo(
         raise InputError(f"expected mqtt (a local broker) or mqtt://HOST:PORT, got {transport!r}", field="transport")
     if not speed > 0:
         raise InputError(f"must be > 0, got {speed!r}", field="speed")
+    from fleet.execution import load_scenario, run_mission
+    from fleet.language import PartialReading, build_mission
+
     try:
         parsed = build_mission(DEMO_INSTRUCTION, load_team(example_path(DEMO_TEAM)))
     except PartialReading as exc:
@@ -98,6 +102,7 @@ def _over_mqtt(transport: str, out_dir: Path, scenario: Scenario, seed: int, spe
     process per robot (their logs in OUT/vehicles/), the coordinator as master control. The
     scenario's delays happen on the robots themselves, so they are left out; its noise and
     failure rate go to the vehicles."""
+    from fleet.execution import run_mission
     from fleet.execution.remote import REMOTE_KINDS
     from fleet.model import load_mission
     from fleet.robots.vda5050.broker import LocalBroker

@@ -5,7 +5,7 @@ from __future__ import annotations
 import csv
 import json
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 import yaml
@@ -13,12 +13,14 @@ import yaml
 from fleet.cli import app
 from fleet.cli.output import DataTable, data_table, emit_json, err, out, print_result, print_table
 from fleet.errors import InputError
-from fleet.language import LLMConfig, Parsed, PartialReading, build_mission
 from fleet.model import Result, load_team, mission_to_dict, save_mission
 from fleet.model.scene import Scene, load_scene
 from fleet.schedulers import solve as run_solver
 from fleet.schedulers import solver_name
 from fleet.verify import verify
+
+if TYPE_CHECKING:  # the front-end is imported by the command that runs it, so `fleet solve` starts fast
+    from fleet.language import Parsed, PartialReading
 
 
 def write_plan_artifacts(out_dir: Path, parsed: Parsed, result: Result, world: Scene | None = None) -> list[Path]:
@@ -118,6 +120,8 @@ def plan(
     json_out: Annotated[bool, typer.Option("--json", help="print {mission, schedule, unparsed, warnings, usage}")] = False,
 ) -> None:
     """Plan an instruction for a team: task graph, fitness, schedule and artifacts."""
+    from fleet.language import LLMConfig, PartialReading, build_mission
+
     if frontend not in ("offline", "llm"):
         raise InputError(f"unknown frontend {frontend!r}; choose offline or llm", field="--frontend")
     team_m = load_team(team)

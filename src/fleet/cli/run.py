@@ -4,20 +4,21 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from fleet.cli import app
 from fleet.cli.output import DataTable, data_table, emit_json, err, out, print_table
 from fleet.errors import InputError
-from fleet.execution import RunSummary, load_scenario, resume_run, run_mission
-from fleet.execution.runner import check_actions, find_run
 from fleet.model import Mission, load_mission, load_result
 from fleet.model.io import read_document
 from fleet.model.scene import Scene, load_scene
 from fleet.model.schedule import Schedule
 from fleet.verify import verify
+
+if TYPE_CHECKING:  # the execution layer is imported by the commands that run, so `fleet solve` starts fast
+    from fleet.execution import RunSummary
 
 DEFAULT_DB = Path("fleet-out/runs.db")
 
@@ -44,6 +45,8 @@ def read_target(path: Path) -> tuple[Mission, Schedule | None, dict[str, list[di
                              source=str(path / "schedule.json"))
     actions: dict[str, list[dict[str, Any]]] = {}
     if (path / "actions.json").is_file():
+        from fleet.execution.runner import check_actions
+
         raw = read_document(path / "actions.json")
         if not isinstance(raw, dict):
             raise InputError("must map task ids to lists of skill calls", source=str(path / "actions.json"))
@@ -117,6 +120,9 @@ def run(
 ) -> None:
     """Execute a mission closed-loop, in the simulator or on VDA 5050 vehicles (--transport), with
     disturbances and replanning."""
+    from fleet.execution import load_scenario, resume_run, run_mission
+    from fleet.execution.runner import find_run
+
     args = list(target or [])
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)  # before the run: an unusable --out fails fast

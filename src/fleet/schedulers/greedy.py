@@ -1,25 +1,34 @@
 """Greedy list scheduling by earliest finish time, with travel, windows, resources and teams.
 
 At each step the (ready task, robot) pair that would finish first is placed at the end of that
-robot's queue. Candidate finish times only grow as robots and resources fill up, so a heap with
-lazy re-evaluation keeps this near O(n log n) per robot instead of rescanning every pair each step.
+robot's queue. A robot's candidates change only when the robot moves on, so each robot keeps its
+ready single-robot tasks in arrays and recomputes their finish times in one vectorised pass when
+it is placed, instead of re-evaluating pair by pair: with hundreds of ready tasks per robot a
+pairwise heap re-evaluates each of them after every placement. Finish times ignoring resources
+are lower bounds, so tasks that use a resource are evaluated exactly only when they could win.
+Team tasks, which depend on several robots, stay in a heap with lazy re-evaluation.
 It is the fallback of last resort and the default warm start, so it never needs more than one pass.
 """
 
 from __future__ import annotations
 
 import heapq
+import math
 import time
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+
+import numpy as np
 
 from fleet.model.mission import Mission
 from fleet.model.schedule import Assignment, Progress, Result, Status
 from fleet.schedulers.base import Clock, SolveParams, finish, notify
-from fleet.schedulers.tables import tables
+from fleet.schedulers.tables import Tables, tables
 from fleet.schedulers.timeline import lay_down
 
 INF = float("inf")
+#: a candidate: (finish, topological index, task, team); tuples compare as the selection rule
+Candidate = tuple[float, int, str, tuple[str, ...]]
 
 
 @dataclass
@@ -42,6 +51,93 @@ class GreedyScheduler:
         return result
 
 
+class _Pool:
+    """The ready single-robot tasks one robot may do. Lists are the record (a dead slot has base
+    inf); numpy copies of them are brought up to date only when a robot has many candidates."""
+
+    #: up to this many live candidates a plain loop is faster than the arrays' per-call overhead
+    SMALL = 32
+
+    def __init__(self) -> None:
+        self.base: list[float] = []
+        self.dur: list[float] = []
+        self.x: list[float] = []  # nan where the task has no location
+        self.y: list[float] = []
+        self.order: list[int] = []
+        self.tids: list[str] = []
+        self.located: list[str | None] = []
+        self.slot: dict[str, int] = {}
+        self.alive = 0
+        self.unlocated = 0  # slots, live or dead, without a location (their travel is 0, not nan)
+        self._synced = 0
+        self._arr = np.empty((0, 5))  # base, dur, x, y, order
+
+    def __len__(self) -> int:
+        return len(self.base)
+
+    def add(self, tid: str, base: float, dur: float, loc: str | None, xy: tuple[float, float] | None, order: int) -> None:
+        if len(self.base) >= 2 * self.alive + 16:
+            self._compact()
+        self.slot[tid] = len(self.base)
+        self.base.append(base)
+        self.dur.append(dur)
+        x, y = xy if xy is not None else (math.nan, math.nan)
+        self.x.append(x)
+        self.y.append(y)
+        self.order.append(order)
+        self.tids.append(tid)
+        self.located.append(loc)
+        self.alive += 1
+        self.unlocated += loc is None
+
+    def remove(self, tid: str) -> bool:
+        i = self.slot.pop(tid, None)
+        if i is None:
+            return False
+        self.base[i] = INF
+        if i < self._synced:
+            self._arr[i, 0] = INF
+        self.alive -= 1
+        return True
+
+    def _compact(self) -> None:
+        keep = [i for i, b in enumerate(self.base) if b != INF]
+        for name in ("base", "dur", "x", "y", "order", "tids", "located"):
+            col = getattr(self, name)
+            setattr(self, name, [col[i] for i in keep])
+        self.slot = {tid: j for j, tid in enumerate(self.tids)}
+        self.unlocated = sum(loc is None for loc in self.located)
+        self._synced = 0
+
+    def arrays(self) -> np.ndarray:
+        n = len(self.base)
+        if self._synced < n:
+            if len(self._arr) < n or self._synced == 0:
+                grown = np.empty((max(2 * n, 64), 5))
+                grown[: self._synced] = self._arr[: self._synced]
+                self._arr = grown
+            k = self._synced
+            self._arr[k:n] = np.column_stack(
+                (self.base[k:], self.dur[k:], self.x[k:], self.y[k:], self.order[k:])
+            )
+            self._synced = n
+        return self._arr[:n]
+
+    def bounds(self, tab: Tables, rid: str, st: _RobotState) -> np.ndarray:
+        """Each slot's finish on this robot ignoring resources (inf for dead slots), vectorised."""
+        a = self.arrays()
+        if st.location is None:
+            travel = np.zeros(len(a))
+        elif tab.mission.travel is not None:
+            travel = np.fromiter((tab.travel(rid, st.location, loc) for loc in self.located), float, len(a))
+        else:
+            x0, y0 = tab._xy[st.location]
+            travel = np.hypot(a[:, 2] - x0, a[:, 3] - y0) / tab.speed[rid]
+            if self.unlocated:
+                travel[np.isnan(travel)] = 0.0
+        return np.maximum(st.free_at + travel, a[:, 0]) + a[:, 1]
+
+
 def list_schedule(mission: Mission, params: SolveParams, deadline: float | None = None) -> tuple[list[Assignment], str]:
     """Place every task; returns the assignments, or an empty list and the reason it got stuck (or
     that time.perf_counter() passed `deadline`)."""
@@ -54,11 +150,14 @@ def list_schedule(mission: Mission, params: SolveParams, deadline: float | None 
 
     order = {tid: i for i, tid in enumerate(mission.topological_order)}
     waiting = {t.id: sum(1 for p in t.after if p not in end) for t in mission.tasks if t.id not in end}
-    heap: list[tuple[float, int, str, tuple[str, ...]]] = []
     tab = tables(mission)
     leg, durations, task_of = tab.travel, tab.durations, tab.task
     successors = dict(mission.successors)
     base: dict[str, float] = {}  # earliest start from predecessors, release and window: fixed once ready
+    pools = {r.id: _Pool() for r in mission.robots}
+    best: dict[str, Candidate | None] = {r.id: None for r in mission.robots}  # valid unless dirty
+    dirty: set[str] = set()
+    heap: list[Candidate] = []  # team tasks
 
     def evaluate(tid: str, team: Sequence[str]) -> tuple[float, float, list[tuple[str, float, str | None]]]:
         task = task_of[tid]
@@ -84,20 +183,53 @@ def list_schedule(mission: Mission, params: SolveParams, deadline: float | None 
             ready = nxt
         return ready, ready + d, legs
 
-    def finish_on(tid: str, rid: str) -> float:
-        """evaluate(tid, (rid,))[1], without building the legs (most evaluations are of this kind)."""
-        task = task_of[tid]
-        if task.uses:
-            return evaluate(tid, (rid,))[1]
-        st = robots[rid]
-        ready = base[tid]
-        at = st.free_at + (leg(rid, st.location, task.location) if task.location else 0.0)
-        return (at if at > ready else ready) + durations[tid][rid]
+    def candidate(tid: str, rid: str, bound: float) -> Candidate:
+        """The pair's candidate, from its resource-free finish `bound` (exact without resources)."""
+        f = evaluate(tid, (rid,))[1] if task_of[tid].uses else bound
+        return (f, order[tid], tid, (rid,))
 
-    def pick_team(tid: str) -> tuple[str, ...] | None:
+    def refresh(rid: str) -> None:
+        """Recompute a robot's least candidate. Bounds ignore resources, so a task using one is
+        evaluated exactly, in bound order, only while its bound could still beat the best so far."""
+        pool = pools[rid]
+        best[rid] = None
+        if not pool.alive:
+            return
+        st = robots[rid]
+        ranked: Iterable[tuple[float, int, int]]
+        if pool.alive <= _Pool.SMALL:
+            rows = []
+            for j, b0 in enumerate(pool.base):
+                if b0 != INF:
+                    loc = pool.located[j]
+                    at = st.free_at + (leg(rid, st.location, loc) if loc else 0.0)
+                    rows.append(((at if at > b0 else b0) + pool.dur[j], pool.order[j], j))
+            first = min(rows)
+            if not task_of[pool.tids[first[2]]].uses:
+                best[rid] = (first[0], first[1], pool.tids[first[2]], (rid,))
+                return
+            ranked = sorted(rows)
+        else:
+            bounds = pool.bounds(tab, rid, st)
+            orders = pool.arrays()[:, 4]
+            top = float(bounds.min())
+            ties = np.flatnonzero(bounds == top)
+            i = int(ties[np.argmin(orders[ties])])
+            if not task_of[pool.tids[i]].uses:
+                best[rid] = (top, pool.order[i], pool.tids[i], (rid,))
+                return
+            ranked = ((float(bounds[j]), pool.order[j], int(j)) for j in np.lexsort((orders, bounds)))
+        got: Candidate | None = None
+        for b, o, j in ranked:
+            if b == INF or (got is not None and (b, o) >= got[:2]):
+                break
+            c = candidate(pool.tids[j], rid, b)
+            if got is None or c < got:
+                got = c
+        best[rid] = got
+
+    def pick_team(tid: str) -> tuple[str, ...]:
         task = task_of[tid]
-        if task.team_size == 1:
-            return None
         ranked = sorted(
             tab.eligible[tid],
             key=lambda r: (
@@ -117,44 +249,71 @@ def list_schedule(mission: Mission, params: SolveParams, deadline: float | None 
         if task.window is not None and task.window[0] > ready:
             ready = task.window[0]
         base[tid] = ready
-        team = pick_team(tid)
-        if team is not None:
-            _, f, _ = evaluate(tid, team)
-            heapq.heappush(heap, (f, order[tid], tid, team))
+        if task.team_size > 1:
+            team = pick_team(tid)
+            heapq.heappush(heap, (evaluate(tid, team)[1], order[tid], tid, team))
             return
+        loc = task.location
+        xy = tab._xy.get(loc) if loc is not None else None  # no coordinates with a travel table
         for rid in tab.eligible[tid]:
-            heapq.heappush(heap, (finish_on(tid, rid), order[tid], tid, (rid,)))
+            d = durations[tid][rid]
+            pools[rid].add(tid, ready, d, loc, xy, order[tid])
+            if rid in dirty:
+                continue
+            st = robots[rid]
+            at = st.free_at + (leg(rid, st.location, loc) if loc else 0.0)
+            c = candidate(tid, rid, (at if at > ready else ready) + d)
+            cur = best[rid]
+            if cur is None or c < cur:
+                best[rid] = c
 
+    def team_top() -> Candidate | None:
+        """The heap's least team candidate, re-evaluated until its entry is current."""
+        while heap:
+            f, o, tid, team = heap[0]
+            if tid not in remaining:
+                heapq.heappop(heap)
+                continue
+            fresh = pick_team(tid)
+            f2 = evaluate(tid, fresh)[1]
+            if fresh != team or f2 > f + 1e-9:
+                heapq.heapreplace(heap, (f2, o, tid, fresh))
+                continue
+            return heap[0]
+        return None
+
+    remaining = set(waiting)
     for tid, n in waiting.items():
         if n == 0:
             push(tid)
-    remaining = set(waiting)
-    pops = 0
-    while heap:
-        pops += 1
-        if deadline is not None and pops % 256 == 0 and time.perf_counter() > deadline:
+    steps = 0
+    while remaining:
+        steps += 1
+        if deadline is not None and steps % 64 == 0 and time.perf_counter() > deadline:
             return [], "greedy ran out of time"
-        f, _, tid, team = heapq.heappop(heap)
-        if tid not in remaining:
-            continue
+        for rid in dirty:
+            refresh(rid)
+        dirty.clear()
+        pick = team_top()
+        for cand in best.values():
+            if cand is not None and (pick is None or cand < pick):
+                pick = cand
+        if pick is None:
+            break
+        _, _, tid, team = pick
         task = task_of[tid]
-        if task.team_size > 1:
-            fresh_team = pick_team(tid)
-            assert fresh_team is not None
-            if fresh_team != team:
-                _, f2, _ = evaluate(tid, fresh_team)
-                heapq.heappush(heap, (f2, order[tid], tid, fresh_team))
-                continue
-        f2 = finish_on(tid, team[0]) if len(team) == 1 else evaluate(tid, team)[1]
-        if f2 > f + 1e-9:
-            heapq.heappush(heap, (f2, order[tid], tid, team))  # stale: state moved on since it was pushed
-            continue
         s, f2, legs = evaluate(tid, team)
         if task.window is not None and f2 > task.window[1] + 1e-9:
             # Finishing times only grow, so this pair can never meet the deadline; drop it.
-            if not any(entry[2] == tid for entry in heap):
+            if len(team) > 1:
+                return [], f"greedy cannot finish task {tid!r} by its deadline {task.window[1]:g}"
+            pools[team[0]].remove(tid)
+            dirty.add(team[0])
+            if not any(tid in p.slot for p in pools.values()):
                 return [], f"greedy cannot finish task {tid!r} by its deadline {task.window[1]:g}"
             continue
+        if len(team) > 1:
+            heapq.heappop(heap)
         remaining.discard(tid)
         end[tid] = f2
         for rid, travel, origin in legs:
@@ -162,8 +321,20 @@ def list_schedule(mission: Mission, params: SolveParams, deadline: float | None 
             robots[rid].free_at = f2
             if task.location is not None:
                 robots[rid].location = task.location
+            dirty.add(rid)
+        for rid in tab.eligible[tid]:
+            if pools[rid].remove(tid):
+                cur = best[rid]
+                if cur is not None and cur[2] == tid:
+                    dirty.add(rid)
         for res in task.uses:
             timelines[res].add(s, f2)
+        if task.uses:
+            # A robot's best that uses one of these resources may now start later.
+            used = set(task.uses)
+            for rid, cur in best.items():
+                if cur is not None and used.intersection(task_of[cur[2]].uses):
+                    dirty.add(rid)
         for succ in successors[tid]:
             if succ in waiting:
                 waiting[succ] -= 1
