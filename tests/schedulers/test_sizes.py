@@ -55,6 +55,37 @@ def test_a_json_mission_of_100k_tasks_is_refused_before_it_is_built(
     _refused(path, "100000 tasks", capsys)
 
 
+@pytest.mark.parametrize("style", ["block", "flow"])
+def test_a_yaml_mission_of_60k_tasks_is_refused_before_it_is_parsed(
+    style: str, tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # PyYAML would take about half a minute to read it; the id keys are counted first.
+    path = tmp_path / f"tasks_60k_{style}.yaml"
+    if style == "block":
+        tasks = "".join(f"  - id: t{i}\n    duration: 1\n    requires: [x]\n" for i in range(60_000))
+    else:
+        tasks = "  [" + ", ".join(f"{{id: t{i}, duration: 1, requires: [x]}}" for i in range(60_000)) + "]\n"
+    path.write_text("name: big\nrobots:\n  - {id: r, capabilities: [x]}\ntasks:\n" + tasks)
+
+    def refuse(*args: object, **kwargs: object) -> None:
+        raise AssertionError("the YAML was parsed before its size was checked")
+
+    monkeypatch.setattr(cli_solve, "parse_text", refuse)
+    _not_built(monkeypatch)
+    assert main(["solve", str(path), "--time-limit", "5", "-q"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and str(path) in err and "60001 entries with an id" in err
+    assert "at most 10000 tasks and 200 robots" in err and "--no-size-limit" in err
+
+
+def test_a_yaml_mission_within_the_sizes_is_not_refused_by_the_id_count(tmp_path: Path) -> None:
+    # Only keys that begin an entry are counted, not an "id:" inside a text.
+    path = tmp_path / "ids_in_text.yaml"
+    path.write_text("name: m\nrobots:\n  - {id: r, capabilities: [x]}\ntasks:\n"
+                    + "".join(f"  - {{id: t{i}, duration: 1, requires: [x], description: 'see id: {i}'}}\n" for i in range(50)))
+    assert main(["solve", str(path), "--time-limit", "5", "-q"]) == 0
+
+
 def test_an_fjsp_file_of_1000_machines_is_refused_and_no_size_limit_schedules_it(
     capsys: pytest.CaptureFixture[str],
 ) -> None:

@@ -18,11 +18,11 @@ from fleet.cli import app
 from fleet.cli.output import TABLE_ROWS, emit_json, err, out, print_result
 from fleet.errors import InputError
 from fleet.model import Mission, Progress, Schedule, load_mission, load_result, mission_json_schema, read_fjsp
-from fleet.model.io import mission_from_dict, read_document
+from fleet.model.io import mission_from_dict, parse_text, read_text
 from fleet.model.schema import ScheduleSpec
 from fleet.schedulers import solve as run_solver
 from fleet.schedulers import solver_name
-from fleet.schedulers.sizes import check_document_size, check_file_size, check_fjsp_size, check_size
+from fleet.schedulers.sizes import check_document_size, check_file_size, check_fjsp_size, check_size, check_yaml_size
 from fleet.verify import verify as check
 
 
@@ -44,7 +44,9 @@ def read_problem(path: Path, fmt: InputFormat = InputFormat.auto, size_limit: bo
             check_document_size(json.loads(path.read_bytes()), str(path))
     if not size_limit or path.suffix.lower() == ".json":
         return load_mission(path)
-    data = read_document(path)
+    text = read_text(path)
+    check_yaml_size(text, str(path))
+    data = parse_text(text, str(path))
     check_document_size(data, str(path))
     return mission_from_dict(data, source=str(path))
 

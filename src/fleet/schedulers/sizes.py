@@ -7,6 +7,7 @@ search's tables grow past what a time limit of seconds can hold (the scaling cur
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -18,6 +19,8 @@ MAX_ROBOTS = 200
 #: a mission file above this size is refused before it is parsed (a JSON mission of MAX_TASKS
 #: tasks takes about 14 MB; parsing a YAML one takes seconds per thousand tasks)
 MAX_FILE_BYTES = 16_000_000
+#: a key `id` where a mapping entry begins, in block or flow style: each robot and task has one
+_ID_KEY = re.compile(r"""(?:^[ \t]*(?:-[ \t]+)*|[{,][ \t]*)["']?id["']?[ \t]*:""", re.M)
 
 
 def check_size(mission: Mission, source: str | None = None) -> None:
@@ -32,6 +35,19 @@ def check_document_size(data: Any, source: str | None = None) -> None:
         tasks, robots = data.get("tasks"), data.get("robots")
         check_counts(len(tasks) if isinstance(tasks, list) else 0, len(robots) if isinstance(robots, list) else 0,
                      source)
+
+
+def check_yaml_size(text: str, source: str | None = None) -> None:
+    """check_counts before a YAML mission is parsed (PyYAML reads a few thousand tasks a second, so
+    a file far beyond the sizes would take minutes to refuse): its `id` keys bound its robots and
+    tasks from above."""
+    ids = sum(1 for _ in _ID_KEY.finditer(text))
+    if ids > MAX_TASKS + MAX_ROBOTS:
+        raise InputError(
+            f"{ids} entries with an id is more than fleet schedules within a time limit (at most {MAX_TASKS} "
+            f"tasks and {MAX_ROBOTS} robots); --no-size-limit lifts the limit",
+            source=source, field="tasks",
+        )
 
 
 def check_fjsp_size(path: Path) -> None:
