@@ -4,6 +4,7 @@ schedule in time, naming the limit and the option that lifts it."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -70,3 +71,21 @@ def test_a_file_too_large_to_read_in_time_is_refused_before_parsing(
     assert main(["solve", str(POIS), "-q"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and str(POIS) in err and "--no-size-limit" in err and "MB" in err
+
+
+def test_a_limit_too_short_for_the_first_schedule_is_said_before_solving(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # 3 000 tasks x 8 robots: greedy alone needs more than 0.05 s, so the note comes first and the
+    # schedule still comes back, verified.
+    from fleet.bench.missions import inspection
+    from fleet.model.io import mission_to_dict
+
+    path = tmp_path / "inspection_3000.json"
+    path.write_text(json.dumps(mission_to_dict(inspection(3000, 8))))
+    assert main(["solve", str(path), "--time-limit", "0.05", "--json"]) == 0
+    captured = capsys.readouterr()
+    assert "a first schedule of 3000 tasks needs about" in captured.err
+    assert "later than the limit" in captured.err
+    data = json.loads(captured.out)
+    assert data["solver"] == "greedy" and len(data["assignments"]) == 3000

@@ -80,6 +80,9 @@ def command_started() -> float:
 OUTPUT_S = 0.2
 OUTPUT_S_PER_ROW = 1e-3
 OUTPUT_S_PER_ASSIGNMENT = 5e-5
+#: greedy's cost per (task, eligible robot) pair and verifying a schedule, measured on large
+#: inspection missions (benchmarks/scripts/time_limit.py): the first schedule cannot come sooner
+FIRST_S_PER_PAIR = 1e-5
 
 
 def _schedule_option(path: Path | None) -> Schedule | None:
@@ -124,9 +127,11 @@ def solve(
     assignments = sum(t.team_size for t in m.tasks)
     writing = OUTPUT_S + OUTPUT_S_PER_ASSIGNMENT * assignments + OUTPUT_S_PER_ROW * min(assignments, TABLE_ROWS)
     loaded = time.perf_counter() - started
-    if loaded + writing >= time_limit and not quiet:
-        err.print(f"note: loading took {loaded:.2f} s of the {time_limit:g} s limit; the first schedule found "
-                  "comes back, later than the limit", markup=False, highlight=False)
+    first = FIRST_S_PER_PAIR * sum(len(m.eligible_robots(t.id)) for t in m.tasks)
+    if loaded + first + writing >= time_limit and not quiet:
+        err.print(f"note: loading took {loaded:.2f} s, a first schedule of {len(m.tasks)} tasks needs about "
+                  f"{first:.2f} s and writing it about {writing:.2f} s: more than the {time_limit:g} s limit; the "
+                  "first schedule found comes back, later than the limit", markup=False, highlight=False)
     try:
         result = run_solver(
             m, solver=solver_name(solver), time_limit=max(1e-3, time_limit - writing), gap=gap, threads=threads,
