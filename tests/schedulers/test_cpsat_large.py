@@ -66,7 +66,8 @@ def test_cold_large_mission_is_re_routed_by_the_local_search_and_beats_both_heur
     assert verify(m, res).ok
     assert res.objective is not None and greedy.objective is not None and auction.objective is not None
     assert res.objective < min(greedy.objective, auction.objective) - 1e-6
-    assert "local search took the warm start" in res.message
+    assert "local search took the" in res.message
+    assert res.solver == res.extra["made_by"] == "local-search" and res.fallback_from == "cpsat"
     assert "local-search" in [p.solver for p in seen]
     # A hinted solve searches on from the hint and never hands back worse.
     again = solve(m, solver="cpsat", time_limit=1.5, threads=2, initial_schedule=res.schedule)

@@ -112,8 +112,12 @@ def summary_line(result: Result) -> str:
             text += f" (lower bound {bound:.3f}, gap {100 * gap:.2f}%)"
         parts.append(text)
     parts.append(f"{result.runtime_s:.3f} s")
+    made_by = result.extra.get("made_by")
+    maker = made_by if isinstance(made_by, str) and made_by else result.solver
     if result.fallback_from:
-        parts.append(f"made by {result.solver} (fallback from {result.fallback_from})")
+        parts.append(f"made by {maker} (fallback from {result.fallback_from})")
+    elif maker != result.solver:
+        parts.append(f"made by {maker} ({result.solver})")
     lines = ["; ".join(parts)]
     terms = result.extra.get("objective_terms")
     if isinstance(terms, dict):

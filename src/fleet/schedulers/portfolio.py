@@ -1,7 +1,10 @@
-"""The anytime portfolio behind `solver="auto"`: greedy at once, then CP-SAT in the time left.
+"""The anytime portfolio behind `solver="auto"`: the cheap heuristics first, then CP-SAT in the time left.
 
-Greedy's schedule is reported as the first incumbent and handed to CP-SAT as its warm start;
-whichever schedule is better (by eq. 1 plus any stability penalty) comes back. Every returned
+Greedy runs first, then the auction (each verified; each improvement is reported at once), so a
+short time limit still returns the better of the two; CP-SAT starts from that schedule. Whichever
+schedule is best by eq. 1 plus any stability penalty comes back, so `auto` never returns anything
+worse than a heuristic it ran; `extra["heuristics"]` holds the objective of each heuristic that
+finished and `extra["made_by"]` the method that made the returned schedule. Every returned
 schedule has passed fleet.verify; a back-end whose schedule does not is dropped and the result
 says so.
 """
@@ -14,13 +17,14 @@ from typing import Any
 from fleet.errors import FleetError
 from fleet.model.mission import Mission
 from fleet.model.schedule import Progress, Result, Status
-from fleet.schedulers.base import Clock, SolveParams, notify, penalised
+from fleet.schedulers.auction import OUT_OF_TIME, auction_schedule
+from fleet.schedulers.base import Clock, SolveParams, finish, notify, penalised
 from fleet.schedulers.bounds import lower_bound
 from fleet.schedulers.cpsat.options import CpSatOptions
 from fleet.schedulers.greedy import GreedyScheduler
 from fleet.verify import verify
 
-#: below this many seconds left after greedy, CP-SAT is not started
+#: below this many seconds left after the heuristics, CP-SAT is not started
 MIN_CPSAT_SECONDS = 0.02
 
 
@@ -28,7 +32,7 @@ class PortfolioScheduler:
     name = "auto"
 
     def __init__(self, **options: Any) -> None:
-        self.options = options  # CP-SAT's (cpsat/options.py), checked now, used once greedy has run
+        self.options = options  # CP-SAT's (cpsat/options.py), checked now, used once the heuristics have run
         CpSatOptions.of(options)
 
     def solve(self, mission: Mission, params: SolveParams) -> Result:
@@ -36,49 +40,70 @@ class PortfolioScheduler:
         notes: list[str] = []
         history: list[Progress] = []
         best: Result | None = None
+        ran: dict[str, float] = {}  # heuristic -> objective (eq. 1 + stability) of its verified schedule
 
-        greedy = GreedyScheduler().solve(mission, dataclasses.replace(params, callbacks=()))
+        def consider(res: Result) -> None:
+            nonlocal best
+            report = verify(mission, res)
+            if not report.ok:
+                notes.append(f"{res.solver} schedule dropped, it failed verification: {report.violations[0].message}")
+                return
+            score = ran[res.solver] = _score(mission, params, res)
+            if best is None or score < _score(mission, params, best) - 1e-9:
+                best = res
+                assert res.objective is not None and res.makespan is not None
+                p = Progress(clock.elapsed, res.objective, res.makespan, None, res.solver)
+                history.append(p)
+                notify(params, p)
+
+        quiet = dataclasses.replace(params, callbacks=())
+        greedy = GreedyScheduler().solve(mission, quiet)
         if greedy.feasible:
-            report = verify(mission, greedy)
-            if report.ok:
-                best = greedy
-                assert greedy.objective is not None and greedy.makespan is not None
-                first = Progress(clock.elapsed, greedy.objective, greedy.makespan, None, "greedy")
-                history.append(first)
-                notify(params, first)
-            else:
-                notes.append(f"greedy schedule dropped, it failed verification: {report.violations[0].message}")
+            consider(greedy)
         elif greedy.message:
             notes.append(f"greedy: {greedy.message}")
+        if clock.remaining >= MIN_CPSAT_SECONDS:
+            # The auction costs a few times greedy's pass and is often shorter (2-9% on large
+            # generated missions): with the deadline at the limit, it runs before CP-SAT is loaded.
+            placed, why = auction_schedule(mission, params, deadline=clock.start + params.time_limit)
+            if placed:
+                consider(finish("auction", mission, Status.FEASIBLE, placed, runtime_s=clock.elapsed))
+            elif why == OUT_OF_TIME:
+                notes.append(f"the auction ran out of time ({clock.elapsed:.2f} s)")
+            elif why:
+                notes.append(f"auction: {why}")
 
         cpsat: Result | None = None
-        left = clock.remaining
-        if left >= MIN_CPSAT_SECONDS:
+        if clock.remaining >= MIN_CPSAT_SECONDS:
 
             def record(p: Progress) -> None:
                 history.append(p)
                 notify(params, p)
 
             try:
-                # Loading OR-Tools takes a few tenths of a second: only now, with greedy's schedule in hand.
+                # Loading OR-Tools takes a few tenths of a second: only now, with a schedule in hand.
                 from fleet.schedulers.cpsat.solver import CpSatScheduler
 
                 # CP-SAT counts on the portfolio's clock, so its progress times need no shift.
                 sub = dataclasses.replace(params, callbacks=(record,), started=clock.start)
-                cpsat = CpSatScheduler(**self.options).solve(mission, sub, warm=best.schedule if best is not None else None)
+                cpsat = CpSatScheduler(**self.options).solve(
+                    mission, sub, warm=best.schedule if best is not None else None,
+                    warm_solver=best.solver if best is not None else "greedy", auction=False,
+                )
             except FleetError:
                 raise
-            except Exception as exc:  # a solver bug must not cost the caller the greedy schedule
+            except Exception as exc:  # a solver bug must not cost the caller the heuristics' schedule
                 notes.append(f"cpsat failed: {type(exc).__name__}: {exc}")
         else:
-            notes.append(f"no time left for cpsat after greedy ({clock.elapsed:.3f} s)")
+            notes.append(f"no time left for cpsat after the heuristics ({clock.elapsed:.3f} s)")
 
+        heuristic = best  # the best heuristic schedule (greedy's or the auction's)
         if cpsat is not None:
             if cpsat.feasible:
                 report = verify(mission, cpsat)
                 if not report.ok:
                     notes.append(f"cpsat schedule dropped, it failed verification: {report.violations[0].message}")
-                elif best is None or _score(mission, params, cpsat) <= _score(mission, params, best):
+                elif best is None or _score(mission, params, cpsat) <= _score(mission, params, best) + 1e-9:
                     best = cpsat
             if cpsat.message:
                 notes.append(f"{cpsat.solver}: {cpsat.message}")
@@ -90,17 +115,16 @@ class PortfolioScheduler:
                 self.name, status, greedy.schedule, runtime_s=clock.elapsed, message=message, history=tuple(history),
             )
         fallback = None
-        if best.solver != "cpsat":
+        if best is heuristic:
             fallback = "cpsat"
-            if best is not greedy:  # CP-SAT's own fallback: its warm start (auction or local search)
-                notes.insert(0, f"cpsat found nothing better than its {best.solver} warm start")
-            elif cpsat is None or not cpsat.feasible:
-                notes.insert(0, "cpsat gave no schedule; greedy's is returned")
+            if cpsat is None or not cpsat.feasible:
+                notes.insert(0, f"cpsat gave no schedule; the {best.solver} schedule is returned")
             else:
-                notes.insert(0, "cpsat did not improve on greedy")
+                notes.insert(0, f"cpsat did not improve on the {best.solver} schedule")
+        made_by = best.extra.get("made_by", best.solver)
         # A proven optimum or lower bound from CP-SAT holds for the mission whichever schedule we keep.
         lower = best.lower_bound
-        extra = dict(best.extra)
+        extra = {**best.extra, "made_by": made_by, "heuristics": ran}
         if cpsat is not None and cpsat.lower_bound is not None:
             lower = max(lower or 0.0, cpsat.lower_bound)
         if cpsat is not None and "objective_bound" in cpsat.extra:

@@ -27,6 +27,7 @@ class Incumbents(cp_model.CpSolverSolutionCallback):
         self.reported = reported  # best objective the caller has already been told about
         self.own_best = math.inf
         self.assignments: list[Assignment] | None = None
+        self.maker = ""  # the method that made `assignments` (cpsat, tabu, local-search, ...)
         self.history: list[Progress] = []
         self.lock = threading.Lock()
 
@@ -50,6 +51,7 @@ class Incumbents(cp_model.CpSolverSolutionCallback):
             if obj < self.own_best - 1e-9:
                 self.own_best = obj
                 self.assignments = placed
+                self.maker = name
             if obj < self.reported - 1e-9:
                 self.reported = obj
                 p = Progress(self.clock.elapsed, obj, Schedule.of(self.v.mission.name, placed).makespan, None, name)

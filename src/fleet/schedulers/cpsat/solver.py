@@ -58,9 +58,14 @@ class CpSatScheduler:
     def __init__(self, **options: Any) -> None:
         self.options = CpSatOptions.of(options)
 
-    def solve(self, mission: Mission, params: SolveParams, *, warm: Schedule | None = None) -> Result:
-        """`warm` is a schedule to start from (the portfolio passes greedy's); params.initial_schedule
-        wins when given, since the caller chose it."""
+    def solve(
+        self, mission: Mission, params: SolveParams, *, warm: Schedule | None = None, warm_solver: str = "greedy",
+        auction: bool = True,
+    ) -> Result:
+        """`warm` is a verified schedule to start from, made by `warm_solver` (the portfolio passes the
+        better of greedy's and the auction's, and `auction=False` since it ran the auction already);
+        params.initial_schedule wins when given, since the caller chose it. `extra["made_by"]` of the
+        Result names the method that made its schedule."""
         clock = Clock.of(params)
         opts = self.options
         reserve = RESERVE + RESERVE_PER_TASK * len(mission.tasks)
@@ -73,11 +78,11 @@ class CpSatScheduler:
             placed, _ = list_schedule(mission, params, deadline=deadline)
             greedy = placed or None
         else:
-            greedy = list(warm.assignments)  # the portfolio's greedy schedule, verified
+            greedy, start_name = list(warm.assignments), warm_solver  # the portfolio's, verified
         greedy_obj = math.inf
         if greedy is not None:
             greedy_obj = penalised(mission, params, Schedule.of(mission.name, greedy))
-        if opts.warm_start and clock.remaining > reserve:
+        if auction and opts.warm_start and clock.remaining > reserve:
             # The auction costs about as much as greedy and is often better, on large missions by
             # 2-9% (docs/cpsat.md): start from the better.
             bid, _ = auction_schedule(mission, params, deadline=deadline)
@@ -127,11 +132,11 @@ class CpSatScheduler:
             return finish(
                 start_name, mission, Status.FEASIBLE, greedy, runtime_s=clock.elapsed, fallback_from=self.name,
                 message=f"{why}; returning the {start_name} schedule", history=told.history,
-                lower_bound=lower_bound(mission, params),
+                lower_bound=lower_bound(mission, params), extra={"made_by": start_name},
             )
 
         if greedy is not None and is_large(mission):
-            return self._large(mission, params, clock, hint, greedy, greedy_obj, told, reserve)
+            return self._large(mission, params, clock, hint, greedy, greedy_obj, start_name, told, reserve)
         if clock.remaining <= reserve:
             return fallback(f"the {params.time_limit:g} s limit was used up before CP-SAT could start "
                             f"(loading, checks and warm start took {clock.elapsed:.2f} s)")
@@ -158,7 +163,7 @@ class CpSatScheduler:
                 setattr(quick.parameters, key, value)
             code = quick.solve(v.model, cb)
             if code in (cp_model.OPTIMAL, cp_model.INFEASIBLE) or clock.remaining <= reserve + QUICK_MIN:
-                return self._result(mission, params, clock, v, grid, scaled, quick, code, cb, greedy, greedy_obj, fallback)
+                return self._result(mission, params, clock, v, grid, scaled, quick, code, cb, greedy, greedy_obj, fallback, start_name=start_name)
             if cb.assignments is not None:
                 v.model.clear_hints()
                 add_hint(v, Schedule.of(mission.name, cb.assignments))
@@ -171,7 +176,7 @@ class CpSatScheduler:
             configure(solver, params, opts, opts.shop_first_share * (clock.remaining - reserve))
         code = solver.solve(v.model, cb)
         if not shop or code not in (cp_model.FEASIBLE, cp_model.UNKNOWN) or clock.remaining <= reserve + 0.2:
-            return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback)
+            return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback, start_name=start_name)
         bound = solver.best_objective_bound if code == cp_model.FEASIBLE else None
         complete = hint is not None and len(hint.assignments) == len(mission.tasks)
         if cb.assignments is None and hint is not None and complete and verify(mission, hint).ok:
@@ -182,14 +187,14 @@ class CpSatScheduler:
             solver = cp_model.CpSolver()
             configure(solver, params, opts, clock.remaining - reserve)
             code = solver.solve(v.model, cb)
-            return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback)
+            return self._result(mission, params, clock, v, grid, scaled, solver, code, cb, greedy, greedy_obj, fallback, start_name=start_name)
         # The rest of the time: CP-SAT's neighbourhood search beside the tabu search (shop.py).
         out = shop_phase(params, opts, clock, v, scaled, cb, bound, reserve)
         note = f"job-shop phase: {out.rounds} CP-SAT neighbourhood rounds"
         if opts.tabu:
             note += f", {out.tabu_improvements} tabu-search improvements"
         return self._result(mission, params, clock, v, grid, scaled, solver, out.code, cb, greedy, greedy_obj, fallback,
-                            bound=out.bound, note=note)
+                            start_name=start_name, bound=out.bound, note=note)
 
     def _large(
         self,
@@ -199,15 +204,17 @@ class CpSatScheduler:
         hint: Schedule | None,
         greedy: list[Assignment],
         greedy_obj: float,
+        start_name: str,
         told: Reporter,
         reserve: float,
     ) -> Result:
         """The full model would not even be built in time: the local search gets all the time, from
-        the hint when it is usable and better than the warm start."""
-        centre = Schedule.of(mission.name, greedy)
+        the hint when it is usable and better than the warm start. The Result is named after the
+        method that made its schedule, as a fallback from cpsat."""
+        centre, made_by = Schedule.of(mission.name, greedy), start_name
         complete = hint is not None and len(hint.by_task()) == len(mission.tasks)
         if hint is not None and complete and verify(mission, hint).ok and penalised(mission, params, hint) < greedy_obj:
-            centre = hint
+            centre, made_by = hint, "hint"
         best = list(centre.assignments)
         note = "no improvement method applies"
         if self.options.warm_start and local_search_applies(mission, params):
@@ -216,11 +223,13 @@ class CpSatScheduler:
             note = "no local-search move improved the warm start"
             if local is not None and local[1] < penalised(mission, params, centre):
                 found = Schedule.of(mission.name, local[0])
-                note = f"local search took the warm start from {centre.makespan:.1f} to {found.makespan:.1f} s makespan"
-                best = local[0]
+                note = (f"local search took the {made_by} schedule from {centre.makespan:.1f} to "
+                        f"{found.makespan:.1f} s makespan")
+                best, made_by = local[0], "local-search"
         return finish(
-            self.name, mission, Status.FEASIBLE, best, runtime_s=clock.elapsed,
-            lower_bound=lower_bound(mission, params), message=f"large mission: {note}", history=told.history,
+            made_by, mission, Status.FEASIBLE, best, runtime_s=clock.elapsed, fallback_from=self.name,
+            lower_bound=lower_bound(mission, params), message=f"large mission, no CP-SAT model: {note}",
+            history=told.history, extra={"made_by": made_by},
         )
 
     def _result(
@@ -237,6 +246,7 @@ class CpSatScheduler:
         greedy: list[Assignment] | None,
         greedy_obj: float,
         fallback: Callable[[str], Result],
+        start_name: str = "greedy",
         bound: float | None = None,
         note: str = "",
     ) -> Result:
@@ -255,10 +265,11 @@ class CpSatScheduler:
         searched = code in (cp_model.OPTIMAL, cp_model.FEASIBLE)  # else the bound below means nothing
         if cb.assignments is None:
             return fallback("CP-SAT found no schedule within the time limit")
-        assignments = cb.assignments
+        assignments, made_by = cb.assignments, cb.maker
         if greedy is not None and greedy_obj < cb.own_best - 1e-9:
             # Rounding onto the grid can cost a little; never hand back worse than the warm start.
-            assignments, note = greedy, "the warm start is better than CP-SAT's grid solution"
+            assignments, made_by = greedy, start_name
+            note = "the warm start is better than CP-SAT's grid solution"
         lb = lower_bound(mission, params)
         mk = Schedule.of(mission.name, assignments).makespan
         alpha, beta = mission.objective.alpha, mission.objective.beta
@@ -290,7 +301,9 @@ class CpSatScheduler:
             within = max(0.0, objective - (objective_bound or 0.0))
             message = (f"optimal on the {1 / grid.scale:g} s time grid (durations and travel rounded up to it): "
                        f"at most {within:.3g} above the true optimum of the objective")
-        extra = {} if objective_bound is None else {"objective_bound": objective_bound}
+        extra: dict[str, object] = {"made_by": made_by}
+        if objective_bound is not None:
+            extra["objective_bound"] = objective_bound
         res = finish(
             self.name, mission, status, assignments, runtime_s=clock.elapsed, lower_bound=lb, message=message,
             history=cb.history, extra=extra,
