@@ -112,16 +112,14 @@ def auction_schedule(
     end: dict[str, float] = dict(frozen.end)
     out: list[Assignment] = list(frozen.assignments)
     topo = {tid: i for i, tid in enumerate(mission.topological_order)}
-    cost_cache: dict[tuple[str, str], float] = {}
     tab = tables(mission)
     leg, durations, task_of, eligible = tab.travel, tab.durations, tab.task, tab.eligible
     successors = dict(mission.successors)
 
+    costs = tab.costs if lam else None
+
     def bid_cost(rid: str, tid: str) -> float:
-        v = cost_cache.get((rid, tid))
-        if v is None:
-            v = cost_cache[(rid, tid)] = lam * mission.cost(rid, tid) if lam else 0.0
-        return v
+        return lam * costs[tid][rid] if costs is not None else 0.0
 
     ready_at: dict[str, float] = {}
     waiting = {t.id: sum(1 for p in t.after if p not in end) for t in mission.tasks if t.id not in end}

@@ -20,7 +20,7 @@ eligible robot.
 
 from __future__ import annotations
 
-import bisect
+import itertools
 import random
 import time
 from collections.abc import Callable, Sequence
@@ -31,6 +31,7 @@ import numpy as np
 from fleet.model.mission import Mission
 from fleet.model.schedule import Assignment, Schedule
 from fleet.schedulers.base import SolveParams, penalised
+from fleet.schedulers.insertion import Gaps, Geometry, gaps, rank
 from fleet.schedulers.tables import tables
 from fleet.schedulers.timeline import ResourceTimeline, lay_down
 
@@ -45,13 +46,15 @@ SPOTS = 3
 CHECKPOINT = 16
 #: random moves per kick
 KICK_MOVES = 3
-#: from this many tasks on, a descent moves tasks of the robots that finish last, to the
-#: TARGETS robots that finish first (and along their own route), at the cheapest detour: a move
-#: costs a decode of the order's tail, and the full neighbourhood has millions of them
+#: from this many tasks on, a descent moves the tasks on a longest path to the places where an
+#: estimate from heads and tails (insertion.py) says the path through them is shortest, and only
+#: the RANKED best of those moves are decoded: a move costs a decode of the order's tail, and the
+#: full neighbourhood has millions of them
 LARGE = 400
-TARGETS = 6
-#: robots that finish last whose tasks a large descent tries before giving up
-CRITICAL = 4
+RANKED = 24
+#: on large missions the caller hears of an improvement at most this often (seconds): building the
+#: schedule for it costs as much as a few moves
+REPORT_EVERY = 0.25
 
 
 #: above this many places the distance matrix is not worth its memory (size limits: sizes.py)
@@ -175,7 +178,7 @@ def _data(mission: Mission, params: SolveParams) -> _Data:
         succs=[[index[s] for s in mission.successors[t.id] if s in index] for t in tasks],
         eligible=[[rindex[r] for r in tab.eligible[t.id]] for t in tasks],
         dur=[{rindex[r]: d for r, d in tab.durations[t.id].items()} for t in tasks],
-        cost=[{rindex[r]: mission.cost(r, t.id) for r in tab.eligible[t.id]} for t in tasks],
+        cost=[{rindex[r]: c for r, c in tab.costs[t.id].items()} for t in tasks],
         loc=[pindex[t.location] if t.location is not None else -1 for t in tasks],
         dist=dist,
         speed=speed,
@@ -236,7 +239,7 @@ def _decode(
     """Objective (eq. 1 plus stability) and start times, or None when a deadline is missed.
 
     `resume` = (k, checkpoints of an order with the same first k tasks and robots) skips that
-    prefix; `keep` collects the checkpoints of this decode."""
+    prefix; `keep` (empty) collects the checkpoints of this decode."""
     if resume is None:
         k = 0
         free, used, here = list(d.free0), list(d.used0), list(d.here0)
@@ -250,6 +253,8 @@ def _decode(
         free, used, here, end, start = list(st.free), list(st.used), list(st.here), list(cp.end), list(cp.start)
         busy = st.busy
         cost, span = st.cost, st.span
+        if keep is not None:
+            keep.states = cp.states[: k // CHECKPOINT]  # the prefix is the same: so are its checkpoints
     timelines = [ResourceTimeline(c, sorted(b)) for c, b in zip(d.capacity, busy, strict=True)]
     n_robots = len(d.robots)
     dist, speed, crews = d.dist, d.speed, d.crews
@@ -349,6 +354,20 @@ def _assignments(d: _Data, mission: Mission, order: Sequence[int], robot: Sequen
     return out
 
 
+def _insertion(d: _Data, g: Gaps, col: int, t: int, order: list[int], where: list[int]) -> int | None:
+    """Where task t goes in the order without it for gap `col` of g (right after the gap's first
+    task, or later if t's predecessors say so), or None when t's precedence no longer fits there."""
+    j = where[t]
+    before, after = int(g.prev_task[col]), int(g.next_task[col])
+    first = 0 if before < 0 else where[before] + 1 - (where[before] > j)
+    last = len(order) - 1 if after < 0 else where[after] - (where[after] > j)
+    for p in d.preds[t]:
+        first = max(first, where[p] + 1 - (where[p] > j))
+    for s in d.succs[t]:
+        last = min(last, where[s] - (where[s] > j))
+    return first if first <= last else None
+
+
 class _Search:
     def __init__(
         self, d: _Data, rng: random.Random, on_best: Callable[[list[int], list[int], float, list[float]], None]
@@ -357,6 +376,7 @@ class _Search:
         self.best = INF
         # Large missions: only the SPOTS cheapest places (by travel detour) per robot and task.
         self.spots = SPOTS if len(d.ids) > FULL_NEIGHBOURHOOD else None
+        self._geometry: Geometry | None = None  # the arrays of insertion.py, built on first use
 
     def moves(self, order: list[int], robot: list[int], t: int) -> list[tuple[int, int]]:
         """(robot, insertion index in the order without t) pairs for re-inserting task t."""
@@ -453,12 +473,13 @@ class _Search:
         return True
 
     def descend_large(self, order: list[int], robot: list[int], deadline: float) -> bool:
-        """First-improvement descent for large missions: a task that holds up the last one (`_chain`),
-        or of one of the CRITICAL robots that finish last, goes to one of the TARGETS eligible robots
-        that finish first or elsewhere on its own route, at the place with the smallest travel
-        detour within what precedence allows, or as early in the order as its predecessors allow."""
+        """First-improvement descent for large missions: a task on a longest path of the decoded
+        schedule moves to another place on any eligible robot's route (its own included); the
+        RANKED moves with the shortest estimated longest path through the task (insertion.py) are
+        decoded, in that order, and the first that improves the objective is made."""
         d = self.d
         n_robots = len(d.robots)
+        geo = self.geometry()
         checkpoints = _Checkpoints()
         got = _decode(d, order, robot, keep=checkpoints)
         if got is None:
@@ -469,134 +490,94 @@ class _Search:
             for i, x in enumerate(order):
                 where[x] = i
             routes: list[list[int]] = [[] for _ in range(n_robots)]  # positions of each robot's tasks
-            finish = [0.0] * n_robots
             for i, x in enumerate(order):
                 for m in d.members(robot[x]):
                     routes[m].append(i)
-                    end = start[x] + d.dur[x][m]
-                    if end > finish[m]:
-                        finish[m] = end
-            by_finish = sorted(range(n_robots), key=lambda r: (finish[r], self.rng.random()))
-            rank = {r: k for k, r in enumerate(by_finish)}
-            accepted = False
-            chain = self._chain(order, robot, routes, start)
-            self.rng.shuffle(chain)
-            pools = [chain, *([order[i] for i in routes[c]] for c in reversed(by_finish[-CRITICAL:]))]
-            seen: set[int] = set()
-            for pool in pools:
-                tasks = [x for x in pool if robot[x] < n_robots and x not in seen]
-                seen.update(tasks)
-                if pool is not chain:
-                    self.rng.shuffle(tasks)
-                for t in tasks:
-                    if time.perf_counter() >= deadline:
-                        return True
-                    j = where[t]
-                    targets = sorted((r for r in d.eligible[t] if r != robot[t]), key=rank.__getitem__)[:TARGETS]
-                    moves = self._spots(order, robot, routes, where, t, [robot[t], *targets])
-                    lo = max((where[p] + 1 - (where[p] > j) for p in d.preds[t]), default=0)
-                    if lo < j:
-                        moves.append((robot[t], lo))  # as early in the order as its predecessors allow
-                    for r, i in moves:
-                        cand_order = order[:j] + order[j + 1:]
-                        cand_order.insert(i, t)
-                        cand_robot = list(robot)
-                        cand_robot[t] = r
-                        got = _decode(d, cand_order, cand_robot, resume=(min(i, j), checkpoints))
-                        if got is not None and got[0] < value - 1e-9:
-                            order[:], robot[:] = cand_order, cand_robot
-                            value, start = got
-                            checkpoints = _Checkpoints()
-                            _decode(d, order, robot, keep=checkpoints)
-                            if value < self.best - 1e-9:
-                                self.best = value
-                                self.on_best(list(order), list(robot), value, start)
-                            accepted = True
-                            break
-                    if accepted:
-                        break
-                if accepted:
-                    break
-            if not accepted:
+            end = [start[x] + max(d.dur[x][m] for m in d.members(robot[x])) for x in range(len(order))]
+            tail = self._tails(order, robot, routes, start, end)
+            span = max(end)
+            pool = [x for x in range(len(order)) if start[x] + tail[x] >= span - 1e-6 and robot[x] < n_robots]
+            lo, hi, ready, prec_tail = [], [], [], []
+            for t in pool:
+                j = where[t]
+                lo.append(max((where[p] + 1 - (where[p] > j) for p in d.preds[t]), default=0))
+                hi.append(min((where[s] - (where[s] > j) for s in d.succs[t]), default=len(order) - 1))
+                ready.append(max([d.lo[t], *(end[p] for p in d.preds[t])]))
+                prec_tail.append(max((tail[s] for s in d.succs[t]), default=0.0))
+            g = gaps(geo, routes, order, d.here0, d.free0, end, tail)
+            ranked = rank(geo, g, pool, [where[t] for t in pool], lo, hi, ready, prec_tail, span, RANKED)
+            # Several moves per ranking: after the first, only those on robots no move has touched,
+            # their places looked up again in the changed order (the estimate is older, the decode exact).
+            touched: set[int] = set()
+            for _, t, r, col in ranked:
+                if time.perf_counter() >= deadline:
+                    return True
+                if t in touched or r in touched or robot[t] in touched:
+                    continue
+                if touched:
+                    for k, x in enumerate(order):
+                        where[x] = k
+                j = where[t]
+                at = _insertion(d, g, col, t, order, where)
+                if at is None:
+                    continue
+                i = at
+                cand_order = order[:j] + order[j + 1:]
+                cand_order.insert(i, t)
+                cand_robot = list(robot)
+                cand_robot[t] = r
+                kept = _Checkpoints()
+                got = _decode(d, cand_order, cand_robot, resume=(min(i, j), checkpoints), keep=kept)
+                if got is not None and got[0] < value - 1e-9:
+                    touched.update((t, r, robot[t]))
+                    order[:], robot[:] = cand_order, cand_robot
+                    value, start = got
+                    checkpoints = kept
+                    if value < self.best - 1e-9:
+                        self.best = value
+                        self.on_best(list(order), list(robot), value, start)
+            if not touched:
                 return True  # a local optimum of this neighbourhood
         return True
 
-    def _chain(self, order: list[int], robot: list[int], routes: list[list[int]], start: list[float]) -> list[int]:
-        """The tasks that hold the last one up: from the task that ends last, back through whatever
-        its start waited for (a predecessor, the robot's previous task and the leg from it, or a
-        resource's previous user), to a task that started as early as it could."""
+    def _tails(
+        self, order: list[int], robot: list[int], routes: list[list[int]], start: list[float], end: list[float]
+    ) -> list[float]:
+        """Per task, the longest path from its start to the end of the decoded schedule, over its
+        duration and then a precedence successor, the next task on a member's route (with the leg
+        between two placed tasks) or the next task on one of its resources."""
         d = self.d
-        ends = [start[x] + max(d.dur[x][m] for m in d.members(robot[x])) for x in range(len(order))]
-        pos = {x: i for i, x in enumerate(order)}
-        cur = max(range(len(order)), key=ends.__getitem__)
-        chain: list[int] = []
+        n = len(order)
+        after: list[list[tuple[int, float]]] = [[] for _ in range(n)]  # (next task, leg) per member
+        for m, stops in enumerate(routes):
+            for a, b in itertools.pairwise(stops):
+                x, y = order[a], order[b]
+                leg = d.dist[d.loc[x]][d.loc[y]] / d.speed[m] if d.loc[x] >= 0 <= d.loc[y] else 0.0
+                after[x].append((y, leg))
         users: dict[int, list[int]] = {}
-        for x in order:
+        for x in sorted(range(n), key=start.__getitem__):
             for u in d.uses[x]:
                 users.setdefault(u, []).append(x)
-        while cur >= 0 and len(chain) < len(order):
-            chain.append(cur)
-            s = start[cur]
-            if s <= d.lo[cur] + 1e-9:
-                break
-            nxt = next((p for p in d.preds[cur] if abs(ends[p] - s) <= 1e-6), -1)
-            if nxt < 0:
-                for m in d.members(robot[cur]):
-                    k = bisect.bisect_left(routes[m], pos[cur])
-                    if k > 0:
-                        prev = order[routes[m][k - 1]]
-                        leg = d.dist[d.loc[prev]][d.loc[cur]] / d.speed[m] if d.loc[prev] >= 0 <= d.loc[cur] else 0.0
-                        if ends[prev] + leg >= s - 1e-6:
-                            nxt = prev
-                            break
-            if nxt < 0:
-                nxt = next((x for u in d.uses[cur] for x in users[u] if x != cur and abs(ends[x] - s) <= 1e-6), -1)
-            cur = nxt
-        return chain
+        for line in users.values():
+            for x, y in itertools.pairwise(line):
+                after[x].append((y, 0.0))
+        tail = [0.0] * n
+        for x in reversed(order):  # every arc goes forward in the order
+            best = 0.0
+            for s in d.succs[x]:
+                if tail[s] > best:
+                    best = tail[s]
+            for y, leg in after[x]:
+                if leg + tail[y] > best:
+                    best = leg + tail[y]
+            tail[x] = end[x] - start[x] + best
+        return tail
 
-    def _spots(
-        self, order: list[int], robot: list[int], routes: list[list[int]], where: list[int], t: int, robots: list[int]
-    ) -> list[tuple[int, int]]:
-        """For each robot, the insertion index (in the order without t) with the smallest travel
-        detour between two of its consecutive tasks, within the precedence range of t."""
-        d = self.d
-        j = where[t]
-        lo = max((where[p] + 1 - (where[p] > j) for p in d.preds[t]), default=0)
-        hi = min((where[s] - (where[s] > j) for s in d.succs[t]), default=len(order) - 1)
-        lt = d.loc[t]
-        dist = d.dist
-        out: list[tuple[int, int]] = []
-        for r in robots:
-            stops = [p - (p > j) for p in routes[r] if p != j]
-            first = bisect.bisect_left(stops, lo)
-            best, at = INF, -1
-            here = d.here0[r]
-            if first > 0:
-                prev = order[stops[first - 1] + (stops[first - 1] >= j)]
-                if d.loc[prev] >= 0:
-                    here = d.loc[prev]
-            for k in range(first, len(stops) + 1):
-                i = stops[k] if k < len(stops) else hi
-                if i > hi:
-                    i = hi
-                nxt = -1
-                if k < len(stops):
-                    nxt = d.loc[order[stops[k] + (stops[k] >= j)]]
-                if lt < 0:
-                    cost = 0.0
-                elif nxt < 0:
-                    cost = dist[here][lt]
-                else:
-                    cost = dist[here][lt] + dist[lt][nxt] - dist[here][nxt]
-                if cost < best and not (r == robot[t] and i == j):
-                    best, at = cost, i
-                if k < len(stops) and nxt >= 0:
-                    here = nxt
-                if i >= hi:
-                    break
-            if at >= 0:
-                out.append((r, at))
-        return out
+    def geometry(self) -> Geometry:
+        if self._geometry is None:
+            d = self.d
+            self._geometry = Geometry.of(d.dist, d.speed, d.dur, d.loc, len(d.robots))
+        return self._geometry
 
     def kick(self, order: list[int], robot: list[int]) -> tuple[list[int], list[int]]:
         for _ in range(KICK_MOVES):
@@ -642,11 +623,18 @@ def improve(
         return None
     best = (order, robot, got[0], got[1])
 
+    told = [time.perf_counter() - REPORT_EVERY, got[0]]  # when the caller was last told, and of what
+
+    def tell() -> None:
+        if on_improve is not None and best[2] < told[1]:
+            told[:] = [time.perf_counter(), best[2]]
+            on_improve(_assignments(d, mission, best[0], best[1], best[3]), best[2])
+
     def on_best(order: list[int], robot: list[int], value: float, start: list[float]) -> None:
         nonlocal best
         best = (order, robot, value, start)
-        if on_improve is not None:
-            on_improve(_assignments(d, mission, order, robot, start), value)
+        if time.perf_counter() - told[0] >= (REPORT_EVERY if len(d.ids) >= LARGE else 0.0):
+            tell()
 
     search = _Search(d, random.Random(params.seed), on_best)
     search.best = got[0]
@@ -658,6 +646,7 @@ def improve(
             descend(list(best[0]), list(best[1]), deadline)
         stale = 0 if best[2] < before - 1e-9 else stale + 1
         order, robot = search.kick(best[0], best[1])
+    tell()
     if best[2] >= min(got[0], penalised(mission, params, Schedule.of(mission.name, start))) - 1e-9:
         return None  # compared with `start` itself too: decoding it may already cost more
     return _assignments(d, mission, best[0], best[1], best[3]), best[2]

@@ -12,7 +12,7 @@ import math
 import weakref
 from dataclasses import dataclass, field
 
-from fleet.model.mission import Mission, Task
+from fleet.model.mission import UNIFORM_FITNESS, Mission, Task
 
 
 @dataclass
@@ -24,6 +24,24 @@ class Tables:
     speed: dict[str, float]
     _dist: dict[tuple[str, str], float] = field(default_factory=dict)
     _xy: dict[str, tuple[float, float]] = field(default_factory=dict)
+    _costs: dict[str, dict[str, float]] | None = None
+
+    @property
+    def costs(self) -> dict[str, dict[str, float]]:
+        """task -> {eligible robot: Mission.cost(robot, task)}, the same floats, computed once."""
+        if self._costs is None:
+            m, o = self.mission, self.mission.objective
+            fitness = {r: dict(row) for r, row in m.fitness.items()} if m.fitness is not None else {}
+            start = {r.id: r.start for r in m.robots}
+            self._costs = {}
+            for tid, robots in self.eligible.items():
+                loc = self.task[tid].location
+                row = self._costs[tid] = {}
+                for r in robots:
+                    f = fitness.get(r, {}).get(tid, UNIFORM_FITNESS) if m.fitness is not None else UNIFORM_FITNESS
+                    travel = m.travel_time(r, start[r], loc) if o.tau else 0.0
+                    row[r] = 1.0 / (1.0 + o.gamma * f) + o.tau * travel
+        return self._costs
 
     def travel(self, robot: str, origin: str | None, target: str | None) -> float:
         if origin is None or target is None or origin == target:
