@@ -13,6 +13,10 @@ when two robots contend for two tasks at once).
 
 Team tasks (team_size k) are not auctioned: when ready they take the k robots that would finish them
 first (ties by robot id), before the round's single-robot auction.
+
+The bids on tasks without resources are computed as arrays (the same floats as one at a time), and
+each bidder keeps only its k best options (k bidders): at 50 robots x 2 000 tasks a round prices
+thousands of pairs.
 """
 
 from __future__ import annotations
@@ -22,6 +26,8 @@ import time
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
+
+import numpy as np
 
 from fleet.model.mission import Mission
 from fleet.model.schedule import Assignment, Result, Status
@@ -202,6 +208,39 @@ def auction_schedule(
                 if waiting[succ] == 0:
                     make_ready(succ)
 
+    # Tasks without resources are bid on as arrays: rows in topological order, columns per robot.
+    cols = list(robots)
+    row_of = {tid: i for i, tid in enumerate(mission.topological_order)}
+    n = len(row_of)
+    places = tab.places
+    dur_of = np.full((n, len(cols)), INF)
+    cost_of = np.zeros((n, len(cols)))
+    for tid, i in row_of.items():
+        for c, rid in enumerate(cols):
+            if rid in durations[tid]:
+                dur_of[i, c] = durations[tid][rid]
+                if lam:
+                    cost_of[i, c] = costs[tid][rid]  # type: ignore[index]
+    loc_of = np.array([places.index.get(task_of[tid].location or "", 0) for tid in row_of], dtype=np.int64)
+    located = np.array([task_of[tid].location is not None for tid in row_of], dtype=bool)
+    name_rank = np.empty(n, dtype=np.int64)  # each task's place in id order (sorted() breaks ties by id)
+    for k, tid in enumerate(sorted(row_of)):
+        name_rank[row_of[tid]] = k
+    latest = np.array([INF if (w := task_of[tid].window) is None else w[1] for tid in row_of])
+    speeds = np.array([tab.speed[r] for r in cols])
+
+    def plain_finish(rows: np.ndarray) -> np.ndarray:
+        """timing()'s finish of each task (rows) on each robot (columns), inf where not eligible."""
+        free = np.array([robots[r].free_at for r in cols])
+        idle = np.array([robots[r].idle for r in cols])
+        ready = np.array([ready_at[mission.topological_order[i]] for i in rows.tolist()])[:, None]
+        legs = np.stack([places.row(robots[r].here) for r in cols], axis=1)[loc_of[rows]] if places.names else 0.0
+        if places.coordinates:
+            legs = legs / speeds
+        start = np.where(located[rows][:, None], np.maximum(ready, free + np.maximum(0.0, legs - idle)),
+                         np.maximum(ready, free))
+        return start + dur_of[rows]
+
     def deadline_ok(tid: str, fin: float) -> bool:
         w = task_of[tid].window
         return w is None or fin <= w[1] + 1e-9
@@ -230,27 +269,53 @@ def auction_schedule(
         if not singles:
             continue
 
+        # Bids as (cost, finish, other side's id); tasks with resources one by one, the rest as arrays.
         by_robot: dict[str, list[tuple[float, float, str]]] = {}
         by_task: dict[str, list[tuple[float, float, str]]] = {}
         for tid in singles:
+            if not task_of[tid].uses:
+                continue
             for rid in eligible[tid]:
                 f = finish_on(tid, rid)
                 if not deadline_ok(tid, f):
                     continue
-                c = bid_cost(rid, tid) + f
-                by_robot.setdefault(rid, []).append((c, f, tid))
-                by_task.setdefault(tid, []).append((c, f, rid))
-        stuck = [t for t in singles if t not in by_task]
+                bid = bid_cost(rid, tid) + f
+                by_robot.setdefault(rid, []).append((bid, f, tid))
+                by_task.setdefault(tid, []).append((bid, f, rid))
+        plain = [tid for tid in singles if not task_of[tid].uses]
+        rows = np.array([row_of[tid] for tid in plain], dtype=np.int64)
+        finish = plain_finish(rows)  # the same floats as timing()
+        cost = finish + lam * cost_of[rows] if lam else finish
+        ok = (finish < INF) & (finish <= latest[rows][:, None] + 1e-9)  # eligible and in time
+        has_task, has_robot = ok.any(axis=1), ok.any(axis=0)
+        stuck = [t for k, t in enumerate(plain) if not has_task[k]] + [
+            t for t in singles if task_of[t].uses and t not in by_task]
         if stuck:
+            stuck.sort(key=topo.__getitem__)
             w = task_of[stuck[0]].window
             return [], f"auction cannot finish task {stuck[0]!r} by its deadline {w[1]:g}" if w else f"auction cannot place {stuck[0]!r}"
         # The smaller side bids, so that every bidder can be served; K best options suffice per bidder.
-        if len(by_robot) <= len(by_task):
-            options, robots_bid = by_robot, True
+        bidding_robots = {cols[c] for c in np.flatnonzero(has_robot).tolist()} | set(by_robot)
+        robots_bid = len(bidding_robots) <= len(plain) + len(by_task)
+        options: dict[str, list[tuple[float, float, str]]] = {}
+        if robots_bid:
+            k = len(bidding_robots)
+            for c, rid in enumerate(cols):
+                if rid not in bidding_robots:
+                    continue
+                at = np.flatnonzero(ok[:, c])
+                if len(at) > k:  # the k best by (cost, finish, task id), as sorted() orders them
+                    at = at[np.lexsort((name_rank[rows[at]], finish[at, c], cost[at, c]))[:k]]
+                mine = [(cost[i, c], finish[i, c], plain[i]) for i in at.tolist()]
+                options[rid] = sorted(mine + by_robot.get(rid, []))[:k]
         else:
-            options, robots_bid = by_task, False
-        k = len(options)
-        options = {b: sorted(opts)[:k] for b, opts in options.items()}
+            k = len(plain) + len(by_task)
+            for i, tid in enumerate(plain):
+                at = np.flatnonzero(ok[i])
+                options[tid] = sorted((cost[i, c], finish[i, c], cols[c]) for c in at.tolist())[:k]
+            for tid, opts in by_task.items():
+                options[tid] = sorted(opts)[:k]
+        options = {b: [(float(v), float(f), o) for v, f, o in opts] for b, opts in options.items()}
         spread = max(o[-1][0] for o in options.values()) - min(o[0][0] for o in options.values())
         # A price step below the bids' resolution would never move a price: at large magnitudes
         # (1e16 s tasks) a fixed tiny epsilon makes the bidding run on forever.

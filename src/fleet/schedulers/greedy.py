@@ -10,7 +10,6 @@ never needs more than one pass (0.3-0.5 s at 50 robots x 2 000 tasks).
 from __future__ import annotations
 
 import heapq
-import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -80,33 +79,14 @@ def list_schedule(mission: Mission, params: SolveParams, deadline: float | None 
     for i, tid in enumerate(topo):  # rows of tasks that are not plain stay out of `ends` by ready_base
         for r, d in durations[tid].items():
             dur[i, col_of[r]] = d
-    # Places tasks are at, then the robots' other places; coordinates in that order.
-    places = sorted({t.location for t in mission.tasks if t.location is not None})
-    targets = len(places)
-    places += sorted({st.location for st in robots.values() if st.location is not None} - set(places))
-    place_of = {p: k for k, p in enumerate(places)}
+    places = tab.places
+    place_of, coords = places.index, places.coordinates
     loc_index = np.array([place_of.get(task_of[tid].location or "", 0) for tid in topo], dtype=np.int64)
     located = np.array([task_of[tid].location is not None for tid in topo], dtype=bool)
-    coords = mission.travel is None
-    xs = [mission.locations[p][0] for p in places] if coords else []
-    ys = [mission.locations[p][1] for p in places] if coords else []
     speeds = np.array([tab.speed[r] for r in cols])
     free = np.array([robots[r].free_at for r in cols])  # robots[r].free_at per column
     at_place = np.array([-1 if (p := robots[r].location) is None else place_of[p] for r in cols])
-    rows: dict[str | None, np.ndarray] = {}  # origin -> travel to every place (speed 1 for coordinates)
-
-    def travel_row(origin: str | None) -> np.ndarray:
-        got = rows.get(origin)
-        if got is None:
-            if origin is None:
-                got = np.zeros(len(places))
-            elif coords:  # the floats of Tables.travel, before the division by speed
-                x0, y0 = mission.locations[origin]
-                got = np.array([math.hypot(x - x0, y - y0) for x, y in zip(xs, ys, strict=True)])
-            else:  # a table: the same seconds for every robot, to the places of tasks
-                got = np.array([leg(cols[0], origin, p) for p in places[:targets]] + [0.0] * (len(places) - targets))
-            rows[origin] = got
-        return got
+    travel_row = places.row
 
     ready_base = np.full(n, INF)  # base per row while the task waits in the matrix, else inf
     ends = np.full((n, len(cols)), INF)  # finish time of each waiting plain task on each robot
@@ -114,7 +94,7 @@ def list_schedule(mission: Mission, params: SolveParams, deadline: float | None 
     def update_column(rid: str) -> None:
         c = col_of[rid]
         st = robots[rid]
-        if places:
+        if places.names:
             at = travel_row(st.location)[loc_index]
             if coords:
                 at = at / tab.speed[rid]

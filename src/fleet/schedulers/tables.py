@@ -10,9 +10,47 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from fleet.model.mission import UNIFORM_FITNESS, Mission, Task
+
+
+@dataclass
+class Places:
+    """The places of a mission by index, for the list schedulers' vectorised finish times: the
+    tasks' places first (`targets` of them), then the robots' start places. `row(origin)` is the
+    travel from origin to every place at speed 1 (coordinates: the distances of Tables.travel, to
+    the bit, before the division by the robot's speed; a table: its seconds to the tasks' places,
+    0 to the rest); rows are memoised."""
+
+    mission: Mission
+    names: list[str]
+    index: dict[str, int]
+    targets: int
+    travel: Callable[[str, str | None, str | None], float]
+    _rows: dict[str | None, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def coordinates(self) -> bool:
+        return self.mission.travel is None
+
+    def row(self, origin: str | None) -> np.ndarray:
+        got = self._rows.get(origin)
+        if got is None:
+            if origin is None or not self.names:
+                got = np.zeros(len(self.names))
+            elif self.coordinates:
+                x0, y0 = self.mission.locations[origin]
+                got = np.array([math.hypot(x - x0, y - y0) for x, y in (self.mission.locations[p] for p in self.names)])
+            else:
+                robot = self.mission.robots[0].id  # a table gives every robot the same seconds
+                got = np.array([self.travel(robot, origin, p) for p in self.names[: self.targets]]
+                               + [0.0] * (len(self.names) - self.targets))
+            self._rows[origin] = got
+        return got
 
 
 @dataclass
@@ -25,6 +63,17 @@ class Tables:
     _dist: dict[tuple[str, str], float] = field(default_factory=dict)
     _xy: dict[str, tuple[float, float]] = field(default_factory=dict)
     _costs: dict[str, dict[str, float]] | None = None
+    _places: Places | None = None
+
+    @property
+    def places(self) -> Places:
+        if self._places is None:
+            m = self.mission
+            names = sorted({t.location for t in m.tasks if t.location is not None})
+            targets = len(names)
+            names += sorted({r.start for r in m.robots if r.start is not None} - set(names))
+            self._places = Places(m, names, {p: k for k, p in enumerate(names)}, targets, self.travel)
+        return self._places
 
     @property
     def costs(self) -> dict[str, dict[str, float]]:
