@@ -6,7 +6,9 @@ to its exit code and a one-line message, so bad input never shows a traceback.
 
 from __future__ import annotations
 
+import importlib
 import sys
+from pathlib import Path
 
 import click
 import typer
@@ -31,18 +33,28 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-# Registration by import: each module adds its commands to `app`.
-from fleet.cli import solve as _solve  # noqa: F401
-from fleet.cli import demo as _demo  # noqa: F401
-from fleet.cli import bench as _bench  # noqa: F401
-from fleet.cli import serve as _serve  # noqa: F401
-from fleet.cli import plan as _plan  # noqa: F401
-from fleet.cli import bench_language as _bench_language  # noqa: F401
-from fleet.cli import bench_partnr as _bench_partnr  # noqa: F401
-from fleet.cli import bench_trials as _bench_trials  # noqa: F401
-from fleet.cli import run as _run  # noqa: F401
-from fleet.cli import robot as _robot  # noqa: F401
-from fleet.cli import bench_solvers as _bench_solvers  # noqa: F401
+#: the modules that register commands on `app` when imported
+COMMAND_MODULES = ("solve", "demo", "bench", "serve", "plan", "bench_language", "bench_partnr", "bench_trials",
+                   "run", "robot", "bench_solvers")
+#: commands whose module alone makes a complete app (it holds solve, verify and schema): `fleet solve`
+#: then does not load the language, execution and benchmark layers, 0.3-1 s of its time limit
+ALONE = {"solve": "solve", "verify": "solve", "schema": "solve"}
+
+
+def started_as_fleet() -> bool:
+    """Is fleet the process (`fleet ...` or `python -m fleet ...`), rather than imported?"""
+    main = sys.modules.get("__main__")
+    spec = getattr(main, "__spec__", None)
+    return (spec is not None and spec.name == "fleet.__main__") or Path(getattr(main, "__file__", "") or "").name == "fleet"
+
+
+def _register() -> None:
+    first = next((a for a in sys.argv[1:] if not a.startswith("-")), None) if started_as_fleet() else None
+    for name in (ALONE[first],) if first in ALONE else COMMAND_MODULES:
+        importlib.import_module(f"fleet.cli.{name}")
+
+
+_register()
 
 
 def main(argv: list[str] | None = None) -> int:

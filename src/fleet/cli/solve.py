@@ -6,7 +6,6 @@ import contextlib
 import json
 import math
 import os
-import sys
 import time
 from enum import StrEnum
 from pathlib import Path
@@ -14,7 +13,7 @@ from typing import Annotated
 
 import typer
 
-from fleet.cli import app
+from fleet.cli import app, started_as_fleet
 from fleet.cli.output import TABLE_ROWS, emit_json, err, out, print_result
 from fleet.errors import InputError
 from fleet.model import Mission, Progress, Schedule, load_mission, load_result, mission_json_schema, read_fjsp
@@ -58,10 +57,7 @@ def command_started() -> float:
     process when fleet is the process (`fleet solve ...`: interpreter start-up and imports count),
     else (main() called in-process, as the tests do) now."""
     now = time.perf_counter()
-    main = sys.modules.get("__main__")
-    spec = getattr(main, "__spec__", None)
-    entry = (spec is not None and spec.name == "fleet.__main__") or Path(getattr(main, "__file__", "") or "").name == "fleet"
-    if not entry:
+    if not started_as_fleet():
         return now
     try:  # field 22 of /proc/self/stat: start time in clock ticks after boot
         ticks = int(Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()[19])
