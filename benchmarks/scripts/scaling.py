@@ -12,7 +12,7 @@ need two robots). Per size and seed:
   wall clock of the whole command (interpreter start-up, loading, solving, writing), peak memory
   (the child's maximum resident set), the time of its first schedule (the first entry of the
   result's history, counted from the start of the process), makespan, status, lower bound and the
-  solver that made the schedule; the schedule is checked with `fleet.verify` here.
+  method that made the schedule (`made_by`); the schedule is checked with `fleet.verify` here.
 
 Writes `scaling.json`, `scaling.md` (one row per size and seed) and `scaling.png` (time and
 quality against size) to --out. Run it on an otherwise idle machine; the load average is recorded.
@@ -59,7 +59,7 @@ def run_cli(path: Path, limit: float, threads: int) -> dict[str, Any]:
         return row
     data = json.loads(out.read_text())
     row.update(
-        solver=data["solver"], status=data["status"], makespan=data["makespan"], lower_bound=data["lower_bound"],
+        solver=data["solver"], made_by=data.get("made_by", data["solver"]), status=data["status"], makespan=data["makespan"], lower_bound=data["lower_bound"],
         gap=data["gap"], message=data["message"],
         first_schedule_s=data["history"][0]["time_s"] if data.get("history") else None,
     )
@@ -94,18 +94,18 @@ def markdown(rows: list[dict[str, Any]], limits: list[float]) -> str:
     head = ["size", "seed", "greedy", "auction", "lower bound"]
     for limit in limits:
         head += [f"auto {limit:g} s", f"vs auction {limit:g} s", f"wall {limit:g} s", f"first schedule {limit:g} s",
-                 f"peak MB {limit:g} s"]
+                 f"peak MB {limit:g} s", f"made by {limit:g} s"]
     lines = ["| " + " | ".join(head) + " |", "|---|---:|" + "---:|" * (len(head) - 2)]
     for r in rows:
         cells = [f"{r['robots']} x {r['tasks']}", str(r["seed"]), f"{r['greedy']['makespan']:.1f}",
                  f"{r['auction']['makespan']:.1f}", f"{r['lower_bound']:.1f}"]
         for a in r["auto"]:
             if "makespan" not in a:
-                cells += ["error", "-", f"{a['wall_s']:.2f}", "-", f"{a['peak_rss_mb']:.0f}"]
+                cells += ["error", "-", f"{a['wall_s']:.2f}", "-", f"{a['peak_rss_mb']:.0f}", "-"]
                 continue
             flag = "" if a.get("verified") else " (NOT VERIFIED)"
             cells += [f"{a['makespan']:.1f}{flag}", f"{a['makespan'] / r['auction']['makespan']:.3f}",
-                      f"{a['wall_s']:.2f}", f"{a['first_schedule_s']:.2f}", f"{a['peak_rss_mb']:.0f}"]
+                      f"{a['wall_s']:.2f}", f"{a['first_schedule_s']:.2f}", f"{a['peak_rss_mb']:.0f}", a["made_by"]]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 

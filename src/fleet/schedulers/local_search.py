@@ -52,6 +52,9 @@ KICK_MOVES = 3
 #: full neighbourhood has millions of them
 LARGE = 400
 RANKED = 24
+#: when none of the RANKED best moves improves, the next (DEEPER - 1) * RANKED are tried before the
+#: descent stops
+DEEPER = 4
 #: on large missions the caller hears of an improvement at most this often (seconds): building the
 #: schedule for it costs as much as a few moves
 REPORT_EVERY = 0.25
@@ -485,6 +488,7 @@ class _Search:
         if got is None:
             return False
         value, start = got
+        deep = False  # the last round's RANKED moves all failed: this one tries the next ones
         while time.perf_counter() < deadline:
             where = [0] * len(order)
             for i, x in enumerate(order):
@@ -505,7 +509,10 @@ class _Search:
                 ready.append(max([d.lo[t], *(end[p] for p in d.preds[t])]))
                 prec_tail.append(max((tail[s] for s in d.succs[t]), default=0.0))
             g = gaps(geo, routes, order, d.here0, d.free0, end, tail)
-            ranked = rank(geo, g, pool, [where[t] for t in pool], lo, hi, ready, prec_tail, span, RANKED)
+            limit = RANKED * DEEPER if deep else RANKED
+            ranked = rank(geo, g, pool, [where[t] for t in pool], lo, hi, ready, prec_tail, span, limit)
+            if deep:
+                ranked = ranked[RANKED:]  # the first RANKED were tried in the last round
             # Several moves per ranking: after the first, only those on robots no move has touched,
             # their places looked up again in the changed order (the estimate is older, the decode exact).
             touched: set[int] = set()
@@ -536,8 +543,9 @@ class _Search:
                     if value < self.best - 1e-9:
                         self.best = value
                         self.on_best(list(order), list(robot), value, start)
-            if not touched:
+            if not touched and deep:
                 return True  # a local optimum of this neighbourhood
+            deep = not touched
         return True
 
     def _tails(
