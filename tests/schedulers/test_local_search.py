@@ -251,3 +251,19 @@ def test_resuming_a_decode_from_a_checkpoint_gives_the_full_decode(seed: int) ->
         cand_order, cand_robot = search.apply(order, robot, t, r, i)
         assert ls._decode(d, cand_order, cand_robot, resume=(min(i, order.index(t)), checkpoints)) == ls._decode(
             d, cand_order, cand_robot)
+
+
+def test_large_descent_moves_the_longest_path_and_beats_the_auction() -> None:
+    # 500 tasks: the descent of large missions (tasks on a longest path, ranked by insertion.py).
+    m = generate(20, 500, 1, teams=0.05)
+    start, why = auction_schedule(m, PARAMS)
+    assert not why
+    seen: list[float] = []
+    got = improve(m, PARAMS, start, 3.0, lambda a, v: seen.append(v))
+    assert got is not None
+    found = Schedule.of(m.name, got[0])
+    assert verify(m, found).ok
+    assert got[1] == pytest.approx(evaluate(m, found))
+    assert got[1] < _value(m, start) - 1e-6 and found.makespan < Schedule.of(m.name, start).makespan
+    assert seen and seen[-1] == pytest.approx(got[1])  # the best is reported before the search returns
+    assert {a.task for a in found.assignments} == {t.id for t in m.tasks}

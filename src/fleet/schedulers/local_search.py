@@ -57,7 +57,7 @@ RANKED = 24
 DEEPER = 4
 #: on large missions the caller hears of an improvement at most this often (seconds): building the
 #: schedule for it costs as much as a few moves
-REPORT_EVERY = 0.25
+REPORT_EVERY = 0.5
 
 
 #: above this many places the distance matrix is not worth its memory (size limits: sizes.py)

@@ -213,7 +213,8 @@ class CpSatScheduler:
         method that made its schedule, as a fallback from cpsat."""
         centre, made_by = Schedule.of(mission.name, greedy), start_name
         complete = hint is not None and len(hint.by_task()) == len(mission.tasks)
-        if hint is not None and complete and verify(mission, hint).ok and penalised(mission, params, hint) < greedy_obj:
+        # verify (0.05-0.2 s at 2 000 tasks) only a hint that would be worth it
+        if hint is not None and complete and penalised(mission, params, hint) < greedy_obj and verify(mission, hint).ok:
             centre, made_by = hint, "hint"
         best = list(centre.assignments)
         note = "no improvement method applies"
