@@ -476,10 +476,12 @@ class _Search:
         return True
 
     def descend_large(self, order: list[int], robot: list[int], deadline: float) -> bool:
-        """First-improvement descent for large missions: a task on a longest path of the decoded
-        schedule moves to another place on any eligible robot's route (its own included); the
-        RANKED moves with the shortest estimated longest path through the task (insertion.py) are
-        decoded, in that order, and the first that improves the objective is made."""
+        """Descent for large missions: a task on a longest path of the decoded schedule moves to
+        another place on any eligible robot's route (its own included). The RANKED moves with the
+        shortest estimated longest path through the task (insertion.py) are decoded in that order
+        and each that improves the objective is made, those after the first only on robots no move
+        of the round has touched; a round without one tries the next ranks, a second ends the
+        descent."""
         d = self.d
         n_robots = len(d.robots)
         geo = self.geometry()
@@ -570,7 +572,10 @@ class _Search:
             for x, y in itertools.pairwise(line):
                 after[x].append((y, 0.0))
         tail = [0.0] * n
-        for x in reversed(order):  # every arc goes forward in the order
+        # Precedence and route arcs go forward in the order; a resource arc against it (a task
+        # fitted into an earlier gap of the resource) finds its target's tail not yet computed,
+        # which only weakens the estimate.
+        for x in reversed(order):
             best = 0.0
             for s in d.succs[x]:
                 if tail[s] > best:
