@@ -1,21 +1,17 @@
 """Greedy list scheduling by earliest finish time, with travel, windows, resources and teams.
 
 At each step the (ready task, robot) pair that would finish first is placed at the end of that
-robot's queue. A robot's candidates change only when the robot moves on, so each robot keeps its
-ready single-robot tasks in arrays and recomputes their finish times in one vectorised pass when
-it is placed, instead of re-evaluating pair by pair: with hundreds of ready tasks per robot a
-pairwise heap re-evaluates each of them after every placement. Finish times ignoring resources
-are lower bounds, so tasks that use a resource are evaluated exactly only when they could win.
-Team tasks, which depend on several robots, stay in a heap with lazy re-evaluation.
-It is the fallback of last resort and the default warm start, so it never needs more than one pass.
+robot's queue. The plain tasks' finish times sit in a numpy matrix (a robot's column is re-timed
+when it takes a task); the others' only grow as robots and resources fill up, so a heap with lazy
+re-evaluation holds them. It is the fallback of last resort and the first schedule of "auto", so it
+never needs more than one pass (0.3-0.5 s at 50 robots x 2 000 tasks).
 """
 
 from __future__ import annotations
 
 import heapq
-import math
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,12 +19,10 @@ import numpy as np
 from fleet.model.mission import Mission
 from fleet.model.schedule import Assignment, Progress, Result, Status
 from fleet.schedulers.base import Clock, SolveParams, finish, notify
-from fleet.schedulers.tables import Tables, tables
+from fleet.schedulers.tables import tables
 from fleet.schedulers.timeline import lay_down
 
 INF = float("inf")
-#: a candidate: (finish, topological index, task, team); tuples compare as the selection rule
-Candidate = tuple[float, int, str, tuple[str, ...]]
 
 
 @dataclass
@@ -51,96 +45,15 @@ class GreedyScheduler:
         return result
 
 
-class _Pool:
-    """The ready single-robot tasks one robot may do. Lists are the record (a dead slot has base
-    inf); numpy copies of them are brought up to date only when a robot has many candidates."""
-
-    #: up to this many live candidates a plain loop is faster than the arrays' per-call overhead
-    SMALL = 32
-
-    def __init__(self) -> None:
-        self.base: list[float] = []
-        self.dur: list[float] = []
-        self.x: list[float] = []  # nan where the task has no location
-        self.y: list[float] = []
-        self.order: list[int] = []
-        self.tids: list[str] = []
-        self.located: list[str | None] = []
-        self.slot: dict[str, int] = {}
-        self.alive = 0
-        self.unlocated = 0  # slots, live or dead, without a location (their travel is 0, not nan)
-        self._synced = 0
-        self._arr = np.empty((0, 5))  # base, dur, x, y, order
-
-    def __len__(self) -> int:
-        return len(self.base)
-
-    def add(self, tid: str, base: float, dur: float, loc: str | None, xy: tuple[float, float] | None, order: int) -> None:
-        if len(self.base) >= 2 * self.alive + 16:
-            self._compact()
-        self.slot[tid] = len(self.base)
-        self.base.append(base)
-        self.dur.append(dur)
-        x, y = xy if xy is not None else (math.nan, math.nan)
-        self.x.append(x)
-        self.y.append(y)
-        self.order.append(order)
-        self.tids.append(tid)
-        self.located.append(loc)
-        self.alive += 1
-        self.unlocated += loc is None
-
-    def remove(self, tid: str) -> bool:
-        i = self.slot.pop(tid, None)
-        if i is None:
-            return False
-        self.base[i] = INF
-        if i < self._synced:
-            self._arr[i, 0] = INF
-        self.alive -= 1
-        return True
-
-    def _compact(self) -> None:
-        keep = [i for i, b in enumerate(self.base) if b != INF]
-        for name in ("base", "dur", "x", "y", "order", "tids", "located"):
-            col = getattr(self, name)
-            setattr(self, name, [col[i] for i in keep])
-        self.slot = {tid: j for j, tid in enumerate(self.tids)}
-        self.unlocated = sum(loc is None for loc in self.located)
-        self._synced = 0
-
-    def arrays(self) -> np.ndarray:
-        n = len(self.base)
-        if self._synced < n:
-            if len(self._arr) < n or self._synced == 0:
-                grown = np.empty((max(2 * n, 64), 5))
-                grown[: self._synced] = self._arr[: self._synced]
-                self._arr = grown
-            k = self._synced
-            self._arr[k:n] = np.column_stack(
-                (self.base[k:], self.dur[k:], self.x[k:], self.y[k:], self.order[k:])
-            )
-            self._synced = n
-        return self._arr[:n]
-
-    def bounds(self, tab: Tables, rid: str, st: _RobotState) -> np.ndarray:
-        """Each slot's finish on this robot ignoring resources (inf for dead slots), vectorised."""
-        a = self.arrays()
-        if st.location is None:
-            travel = np.zeros(len(a))
-        elif tab.mission.travel is not None:
-            travel = np.fromiter((tab.travel(rid, st.location, loc) for loc in self.located), float, len(a))
-        else:
-            x0, y0 = tab._xy[st.location]
-            travel = np.hypot(a[:, 2] - x0, a[:, 3] - y0) / tab.speed[rid]
-            if self.unlocated:
-                travel[np.isnan(travel)] = 0.0
-        return np.maximum(st.free_at + travel, a[:, 0]) + a[:, 1]
-
-
 def list_schedule(mission: Mission, params: SolveParams, deadline: float | None = None) -> tuple[list[Assignment], str]:
     """Place every task; returns the assignments, or an empty list and the reason it got stuck (or
-    that time.perf_counter() passed `deadline`)."""
+    that time.perf_counter() passed `deadline`).
+
+    The plain tasks (one robot, no resource, no window) keep their finish time on every robot in
+    one matrix, updated a robot's column at a time with numpy when that robot takes a task (the
+    same floats as the scalar rule); the others (teams, resources, windows) go through a heap with
+    lazy re-evaluation. Each step takes the smaller of the matrix's minimum and the heap's top,
+    ties by topological order, then robot id, as one heap of all pairs would."""
     # Frozen work is laid down first, in time order, so robots and resources start where it leaves them.
     frozen = lay_down(mission, params.frozen)
     robots = {r.id: _RobotState(frozen.free_at[r.id], frozen.here[r.id]) for r in mission.robots}
@@ -148,16 +61,47 @@ def list_schedule(mission: Mission, params: SolveParams, deadline: float | None 
     end: dict[str, float] = dict(frozen.end)
     out: list[Assignment] = list(frozen.assignments)
 
-    order = {tid: i for i, tid in enumerate(mission.topological_order)}
+    topo = mission.topological_order
+    order = {tid: i for i, tid in enumerate(topo)}
     waiting = {t.id: sum(1 for p in t.after if p not in end) for t in mission.tasks if t.id not in end}
+    heap: list[tuple[float, int, str, tuple[str, ...]]] = []
     tab = tables(mission)
     leg, durations, task_of = tab.travel, tab.durations, tab.task
     successors = dict(mission.successors)
     base: dict[str, float] = {}  # earliest start from predecessors, release and window: fixed once ready
-    pools = {r.id: _Pool() for r in mission.robots}
-    best: dict[str, Candidate | None] = {r.id: None for r in mission.robots}  # valid unless dirty
-    dirty: set[str] = set()
-    heap: list[Candidate] = []  # team tasks
+
+    # The matrix: rows in topological order, columns in robot-id order (the heap's tie-break).
+    cols = sorted(robots)
+    col_of = {r: c for c, r in enumerate(cols)}
+    plain = [(t := task_of[tid]).team_size == 1 and not t.uses and t.window is None for tid in topo]
+    n = len(topo)
+    dur = np.full((n, len(cols)), INF)
+    for i, tid in enumerate(topo):  # rows of tasks that are not plain stay out of `ends` by ready_base
+        for r, d in durations[tid].items():
+            dur[i, col_of[r]] = d
+    places = tab.places
+    place_of, coords = places.index, places.coordinates
+    loc_index = np.array([place_of.get(task_of[tid].location or "", 0) for tid in topo], dtype=np.int64)
+    located = np.array([task_of[tid].location is not None for tid in topo], dtype=bool)
+    speeds = np.array([tab.speed[r] for r in cols])
+    free = np.array([robots[r].free_at for r in cols])  # robots[r].free_at per column
+    at_place = np.array([-1 if (p := robots[r].location) is None else place_of[p] for r in cols])
+    travel_row = places.row
+
+    ready_base = np.full(n, INF)  # base per row while the task waits in the matrix, else inf
+    ends = np.full((n, len(cols)), INF)  # finish time of each waiting plain task on each robot
+
+    def update_column(rid: str) -> None:
+        c = col_of[rid]
+        st = robots[rid]
+        if places.names:
+            at = travel_row(st.location)[loc_index]
+            if coords:
+                at = at / tab.speed[rid]
+            at = np.where(located, st.free_at + at, st.free_at)
+        else:
+            at = np.full(n, st.free_at)
+        ends[:, c] = np.maximum(at, ready_base) + dur[:, c]
 
     def evaluate(tid: str, team: Sequence[str]) -> tuple[float, float, list[tuple[str, float, str | None]]]:
         task = task_of[tid]
@@ -183,53 +127,20 @@ def list_schedule(mission: Mission, params: SolveParams, deadline: float | None 
             ready = nxt
         return ready, ready + d, legs
 
-    def candidate(tid: str, rid: str, bound: float) -> Candidate:
-        """The pair's candidate, from its resource-free finish `bound` (exact without resources)."""
-        f = evaluate(tid, (rid,))[1] if task_of[tid].uses else bound
-        return (f, order[tid], tid, (rid,))
+    def legs_to(place: str) -> np.ndarray:
+        """Travel of every robot (column) from where it is to `place` (coordinates; hypot is
+        symmetric to the bit, so the row from the place serves)."""
+        return np.where(at_place >= 0, travel_row(place)[at_place] / speeds, 0.0)
 
-    def refresh(rid: str) -> None:
-        """Recompute a robot's least candidate. Bounds ignore resources, so a task using one is
-        evaluated exactly, in bound order, only while its bound could still beat the best so far."""
-        pool = pools[rid]
-        best[rid] = None
-        if not pool.alive:
-            return
-        st = robots[rid]
-        ranked: Iterable[tuple[float, int, int]]
-        if pool.alive <= _Pool.SMALL:
-            rows = []
-            for j, b0 in enumerate(pool.base):
-                if b0 != INF:
-                    loc = pool.located[j]
-                    at = st.free_at + (leg(rid, st.location, loc) if loc else 0.0)
-                    rows.append(((at if at > b0 else b0) + pool.dur[j], pool.order[j], j))
-            first = min(rows)
-            if not task_of[pool.tids[first[2]]].uses:
-                best[rid] = (first[0], first[1], pool.tids[first[2]], (rid,))
-                return
-            ranked = sorted(rows)
-        else:
-            bounds = pool.bounds(tab, rid, st)
-            orders = pool.arrays()[:, 4]
-            top = float(bounds.min())
-            ties = np.flatnonzero(bounds == top)
-            i = int(ties[np.argmin(orders[ties])])
-            if not task_of[pool.tids[i]].uses:
-                best[rid] = (top, pool.order[i], pool.tids[i], (rid,))
-                return
-            ranked = ((float(bounds[j]), pool.order[j], int(j)) for j in np.lexsort((orders, bounds)))
-        got: Candidate | None = None
-        for b, o, j in ranked:
-            if b == INF or (got is not None and (b, o) >= got[:2]):
-                break
-            c = candidate(pool.tids[j], rid, b)
-            if got is None or c < got:
-                got = c
-        best[rid] = got
-
-    def pick_team(tid: str) -> tuple[str, ...]:
+    def pick_team(tid: str) -> tuple[str, ...] | None:
         task = task_of[tid]
+        if task.team_size == 1:
+            return None
+        if coords:  # the k robots that would finish it first alone, ties by id (the columns' order)
+            i = order[tid]
+            alone = (free + legs_to(task.location) if task.location else free) + dur[i]
+            ranked_cols = np.argsort(alone, kind="stable")[: task.team_size]
+            return tuple(cols[c] for c in ranked_cols.tolist() if alone[c] < INF)
         ranked = sorted(
             tab.eligible[tid],
             key=lambda r: (
@@ -249,98 +160,88 @@ def list_schedule(mission: Mission, params: SolveParams, deadline: float | None 
         if task.window is not None and task.window[0] > ready:
             ready = task.window[0]
         base[tid] = ready
-        if task.team_size > 1:
-            team = pick_team(tid)
-            heapq.heappush(heap, (evaluate(tid, team)[1], order[tid], tid, team))
+        i = order[tid]
+        if plain[i]:
+            ready_base[i] = ready
+            if task.location is None:
+                ends[i] = np.maximum(free, ready) + dur[i]
+            elif coords:
+                ends[i] = np.maximum(free + legs_to(task.location), ready) + dur[i]
+            else:
+                for rid in tab.eligible[tid]:
+                    st = robots[rid]
+                    at = st.free_at + leg(rid, st.location, task.location)
+                    ends[i, col_of[rid]] = (at if at > ready else ready) + durations[tid][rid]
             return
-        loc = task.location
-        xy = tab._xy.get(loc) if loc is not None else None  # no coordinates with a travel table
+        team = pick_team(tid)
+        if team is not None:
+            _, f, _ = evaluate(tid, team)
+            heapq.heappush(heap, (f, i, tid, team))
+            return
         for rid in tab.eligible[tid]:
-            d = durations[tid][rid]
-            pools[rid].add(tid, ready, d, loc, xy, order[tid])
-            if rid in dirty:
-                continue
-            st = robots[rid]
-            at = st.free_at + (leg(rid, st.location, loc) if loc else 0.0)
-            c = candidate(tid, rid, (at if at > ready else ready) + d)
-            cur = best[rid]
-            if cur is None or c < cur:
-                best[rid] = c
-
-    def team_top() -> Candidate | None:
-        """The heap's least team candidate, re-evaluated until its entry is current."""
-        while heap:
-            f, o, tid, team = heap[0]
-            if tid not in remaining:
-                heapq.heappop(heap)
-                continue
-            fresh = pick_team(tid)
-            f2 = evaluate(tid, fresh)[1]
-            if fresh != team or f2 > f + 1e-9:
-                heapq.heapreplace(heap, (f2, o, tid, fresh))
-                continue
-            return heap[0]
-        return None
+            heapq.heappush(heap, (evaluate(tid, (rid,))[1], i, tid, (rid,)))
 
     remaining = set(waiting)
-    for tid, n in waiting.items():
-        if n == 0:
+    for tid in topo:
+        if tid in waiting and waiting[tid] == 0:
             push(tid)
     steps = 0
     while remaining:
         steps += 1
         if deadline is not None and steps % 64 == 0 and time.perf_counter() > deadline:
             return [], "greedy ran out of time"
-        for rid in dirty:
-            refresh(rid)
-        dirty.clear()
-        pick = team_top()
-        for cand in best.values():
-            if cand is not None and (pick is None or cand < pick):
-                pick = cand
-        if pick is None:
+        i, c = divmod(int(ends.argmin()), len(cols))
+        best = (float(ends[i, c]), i, topo[i], (cols[c],))  # a matrix entry is always current
+        chosen: tuple[str, tuple[str, ...]] | None = None
+        # Heap entries that sort before it are popped and checked, as in one heap of all pairs.
+        while heap and (best[0] == INF or heap[0] < best):
+            f, k, tid, team = heapq.heappop(heap)
+            if tid not in remaining:
+                continue
+            task = task_of[tid]
+            if task.team_size > 1:
+                fresh_team = pick_team(tid)
+                assert fresh_team is not None
+                if fresh_team != team:
+                    heapq.heappush(heap, (evaluate(tid, fresh_team)[1], k, tid, fresh_team))
+                    continue
+            f2 = evaluate(tid, team)[1]
+            if f2 > f + 1e-9:
+                heapq.heappush(heap, (f2, k, tid, team))  # stale: state moved on since it was pushed
+                continue
+            if task.window is not None and f2 > task.window[1] + 1e-9:
+                # Finishing times only grow, so this pair can never meet the deadline; drop it.
+                if not any(entry[2] == tid for entry in heap):
+                    return [], f"greedy cannot finish task {tid!r} by its deadline {task.window[1]:g}"
+                continue
+            chosen = (tid, team)
             break
-        _, _, tid, team = pick
-        task = task_of[tid]
+        if chosen is None:
+            if best[0] == INF:
+                break
+            chosen = (topo[i], (cols[c],))
+            ends[i, :] = INF
+            ready_base[i] = INF
+        tid, team = chosen
         s, f2, legs = evaluate(tid, team)
-        if task.window is not None and f2 > task.window[1] + 1e-9:
-            # Finishing times only grow, so this pair can never meet the deadline; drop it.
-            if len(team) > 1:
-                return [], f"greedy cannot finish task {tid!r} by its deadline {task.window[1]:g}"
-            pools[team[0]].remove(tid)
-            dirty.add(team[0])
-            if not any(tid in p.slot for p in pools.values()):
-                return [], f"greedy cannot finish task {tid!r} by its deadline {task.window[1]:g}"
-            continue
-        if len(team) > 1:
-            heapq.heappop(heap)
+        task = task_of[tid]
         remaining.discard(tid)
         end[tid] = f2
         for rid, travel, origin in legs:
             out.append(Assignment(tid, rid, s, f2, origin, travel))
-            robots[rid].free_at = f2
+            robots[rid].free_at = free[col_of[rid]] = f2
             if task.location is not None:
                 robots[rid].location = task.location
-            dirty.add(rid)
-        for rid in tab.eligible[tid]:
-            if pools[rid].remove(tid):
-                cur = best[rid]
-                if cur is not None and cur[2] == tid:
-                    dirty.add(rid)
+                at_place[col_of[rid]] = place_of[task.location]
+            update_column(rid)
         for res in task.uses:
             timelines[res].add(s, f2)
-        if task.uses:
-            # A robot's best that uses one of these resources may now start later.
-            used = set(task.uses)
-            for rid, cur in best.items():
-                if cur is not None and used.intersection(task_of[cur[2]].uses):
-                    dirty.add(rid)
         for succ in successors[tid]:
             if succ in waiting:
                 waiting[succ] -= 1
                 if waiting[succ] == 0:
                     push(succ)
     if remaining:
-        stuck = sorted(remaining, key=order.__getitem__)
-        return [], f"greedy could not place {len(stuck)} task(s), first {stuck[0]!r}"
+        stuck_tasks = sorted(remaining, key=order.__getitem__)
+        return [], f"greedy could not place {len(stuck_tasks)} task(s), first {stuck_tasks[0]!r}"
     return out, ""
