@@ -33,6 +33,7 @@ from typing import Any
 from fleet.errors import FleetError
 from fleet.execution.agent import Agent, AgentPlan, DeterministicAgent
 from fleet.execution.events import EventHook, EventStream, LogMismatch
+from fleet.execution.lanes import keep_right, length
 from fleet.execution.replan import build_residual, choose, pinned_by_hands, route_ahead
 from fleet.execution.scenario import Disturbance, Scenario, scenario_from_dict
 from fleet.execution.simulator import DISTURBANCE, ONLINE, Simulator
@@ -457,11 +458,26 @@ class Coordinator:
         call = SkillCall("navigate", {"target": target})
         nominal = nominal_duration(call, robot, w)
         self.moving[rid] = target
-        self.emit("skill_started", robot=rid, task=tid, data={
-            "skill": "navigate", "args": dict(call.args), "ahead": True, "end": round(self.sim.now + nominal, 6),
-            "from_xy": w.robots[rid].position(self.sim.now), "to_xy": w.xy_of(target),
-        })
+        data: dict[str, Any] = {"skill": "navigate", "args": dict(call.args), "ahead": True}
+        nominal = self._route(rid, target, nominal, data)
+        self.emit("skill_started", robot=rid, task=tid, data=data)
         self.command(lambda: self._start_skill(rid, Work(None, "navigate", target, None, nominal, fallible=False)))
+
+    def _route(self, rid: str, target: str, nominal: float, data: dict[str, Any]) -> float:
+        """Fill a drive's from/to (and keep-right via points, `fleet.execution.lanes`) into its
+        skill_started data; the drive's duration, longer by the detour's share."""
+        w = self.world
+        now = self.sim.now
+        start, goal = w.robots[rid].position(now), w.xy_of(target)
+        data["from_xy"], data["to_xy"] = start, goal
+        if start is not None and goal is not None and nominal > 0:
+            others = [rs.motion for r, rs in w.robots.items() if r != rid and rs.online and rs.motion is not None]
+            path = keep_right(start, goal, now, nominal, others)
+            if len(path) > 2:
+                data["via_xy"] = [list(p) for p in path[1:-1]]
+                nominal *= length(path) / length((start, goal))
+        data["end"] = round(now + nominal, 6)
+        return nominal
 
     def _start_skill(self, rid: str, work: Work) -> None:
         self.robots.dispatch(rid, [work], 1)
@@ -506,14 +522,14 @@ class Coordinator:
             return
         nominal = nominal_duration(call, robot, w)
         rest = sum(nominal_duration(c, robot, w) for c in ex.calls[ex.index + 1:] if c.skill != "navigate")
-        ex.expected_end = self.sim.now + nominal + rest
         target = call.args.get("target") if call.skill == "navigate" else None
-        data: dict[str, Any] = {"skill": call.skill, "args": dict(call.args), "robots": list(ex.robots),
-                                "end": round(self.sim.now + nominal, 6)}
+        data: dict[str, Any] = {"skill": call.skill, "args": dict(call.args), "robots": list(ex.robots)}
         if target is not None and target in w.mission.location_ids:
-            data["from_xy"], data["to_xy"] = w.robots[ex.lead].position(self.sim.now), w.xy_of(target)
+            nominal = self._route(ex.lead, target, nominal, data)
             self.dirty.update(self.place_wait)
             self.place_wait.clear()
+        data["end"] = round(self.sim.now + nominal, 6)
+        ex.expected_end = self.sim.now + nominal + rest
         self.emit("skill_started", robot=ex.lead, task=ex.task, data=data)
         work = Work(ex.task, call.skill, target, None, nominal, fallible=call.skill != "navigate")
         self.command(lambda: self._start_skill(ex.lead, work))

@@ -9,6 +9,8 @@ from typing import Any
 
 import numpy as np
 
+from fleet.execution import lanes
+from fleet.execution.lanes import Motion
 from fleet.execution.world import World
 
 
@@ -137,21 +139,24 @@ def trajectories(events: Sequence[Mapping[str, Any]], world: World) -> dict[str,
         xy = world.mission.locations.get(r.start) if r.start else None
         if xy is not None:
             knots[r.id] = [(0.0, float(xy[0]), float(xy[1]))]
-    moving: dict[str, tuple[float, float]] = {}
+    moving: dict[str, Motion] = {}
     for e in events:
         rid, kind, data = e.get("robot"), e["kind"], e.get("data") or {}
         if rid is None or rid not in knots:
             continue
+        t = float(e["t"])
         if kind == "skill_started" and data.get("skill") == "navigate" and data.get("to_xy") is not None:
             _, x, y = knots[rid][-1]
-            knots[rid].append((float(e["t"]), x, y))
-            moving[rid] = (float(data["to_xy"][0]), float(data["to_xy"][1]))
+            knots[rid].append((t, x, y))
+            path = ((x, y), *((float(p[0]), float(p[1])) for p in data.get("via_xy") or ()),
+                    (float(data["to_xy"][0]), float(data["to_xy"][1])))
+            moving[rid] = (t, float(data.get("end", t)), path)
         elif kind == "skill_finished" and rid in moving:
-            x, y = moving.pop(rid)
-            knots[rid].append((float(e["t"]), x, y))
+            knots[rid].extend(lanes.knots(moving.pop(rid), t))  # the drive took until now
         elif kind == "robot_offline" and rid in moving and data.get("position") is not None:
-            moving.pop(rid)
-            knots[rid].append((float(e["t"]), float(data["position"][0]), float(data["position"][1])))
+            t0, t1, path = moving.pop(rid)
+            knots[rid].extend(k for k in lanes.knots((t0, t1, path), t1)[:-1] if k[0] < t)  # via points passed
+            knots[rid].append((t, float(data["position"][0]), float(data["position"][1])))
     return knots
 
 

@@ -24,6 +24,8 @@ from typing import Any
 from fleet.errors import InputError
 from fleet.execution.household import HouseholdState
 from fleet.execution.household import apply as apply_skill
+from fleet.execution.lanes import Motion
+from fleet.execution.lanes import position as motion_position
 from fleet.model.mission import FrozenDict, Mission, Task
 from fleet.model.scene import Scene
 
@@ -172,18 +174,14 @@ class RobotState:
     xy: tuple[float, float] | None = None  # position when standing; start of `motion` when moving
     online: bool = True
     task: str | None = None  # the task it is working on
-    motion: tuple[float, float, tuple[float, float], tuple[float, float]] | None = None  # t0, t1, from, to
+    motion: Motion | None = None  # t0, t1, path (from, via..., to): `fleet.execution.lanes`
     busy_s: float = 0.0
     skill_started: float | None = None
 
     def position(self, t: float) -> tuple[float, float] | None:
         if self.motion is None:
             return self.xy
-        t0, t1, a, b = self.motion
-        if t1 <= t0:
-            return b
-        f = min(1.0, max(0.0, (t - t0) / (t1 - t0)))
-        return (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]))
+        return motion_position(self.motion, t)
 
 
 @dataclass
@@ -308,7 +306,8 @@ class World:
             rs = self.robots[r]
             rs.skill_started = t
             if data.get("skill") == "navigate" and data.get("to_xy") is not None and rs.xy is not None:
-                rs.motion = (t, float(data["end"]), rs.xy, tuple(data["to_xy"]))  # type: ignore[assignment]
+                path = (rs.xy, *(_xy(p) for p in data.get("via_xy") or ()), _xy(data["to_xy"]))
+                rs.motion = (t, float(data["end"]), path)
 
     def _on_skill_finished(self, t: float, rid: str | None, tid: str | None, data: Mapping[str, Any]) -> None:
         assert rid is not None
@@ -405,6 +404,10 @@ class World:
 
     def _on_run_finished(self, t: float, rid: str | None, tid: str | None, data: Mapping[str, Any]) -> None:
         self.finished = True
+
+
+def _xy(p: Sequence[Any]) -> tuple[float, float]:
+    return (float(p[0]), float(p[1]))
 
 
 def _known_to_scene(scene: Scene, target: Any) -> bool:
