@@ -289,6 +289,10 @@ class Coordinator:
         table = w.mission.travel is not None
         positions = {rid: ((self.moving[rid] if table else None) if rid in self.moving else rs.location, rs.position(now))
                      for rid, rs in w.robots.items()}
+        for rid in w.robots:
+            home = self.yield_target(rid)
+            if home is not None:  # it has to clear the place: plan it from where it waits (yield_place)
+                positions[rid] = (home, w.xy_of(home))
         # Tasks given up only for want of an online robot are reconsidered at every replan.
         revive = [tid for tid, ts in w.tasks.items() if ts.state == "impossible" and _for_want_of_robot(ts.reason)]
         states = {tid: ("pending" if tid in revive else ts.state) for tid, ts in w.tasks.items()}
@@ -423,16 +427,27 @@ class Coordinator:
         """A robot standing at a single-server place that another robot works at or drives to (it
         came back online there, and the place was free while it was offline) waits at its start
         instead, and comes back when the place is free."""
-        w = self.world
-        if loc not in self.place_of.values() or w.robots[rid].location != loc:
+        if self.world.robots[rid].location != loc:
             return False
+        home = self.yield_target(rid)
+        if home is None:
+            return False
+        self.drive(rid, self.head(rid), home)
+        return True
+
+    def yield_target(self, rid: str) -> str | None:
+        """The start an idle robot standing at a single-server place must clear it to (another
+        robot works at the place or drives to it), or None."""
+        w = self.world
+        loc = w.robots[rid].location
+        if not self.idle(rid) or loc is None or loc not in self.place_of.values():
+            return None
         busy = any(r != rid and w.mission.task(t).location == loc for r, t in self.robot_exec.items()) \
             or any(r != rid and target == loc for r, target in self.moving.items())
         home = w.mission.robot(rid).start
         if not busy or home is None or home == loc or home not in w.mission.location_ids or home in self.place_of.values():
-            return False
-        self.drive(rid, self.head(rid), home)
-        return True
+            return None
+        return home
 
     def make_room(self, rid: str, loc: str) -> None:
         """Robots parked at a single-server place with nothing more to do there drive back to
