@@ -1,4 +1,5 @@
-"""The decision-error sweep of docs/results.md: all methods at ε in {0, 0.05, 0.1, 0.2}.
+"""The decision-error sweep of docs/results.md: the methods of `SWEEP_METHODS` (one per kind of
+LLM decisions) at ε in {0, 0.05, 0.1, 0.2}.
 
     nice -n 10 env python benchmarks/scripts/partnr_sweep.py \\
         --n 300 --agents 2 --workers 2 --out benchmarks/results/partnr/sweep-gen300
@@ -19,10 +20,9 @@ from pathlib import Path
 
 from fleet.bench.episodes import load_suite
 from fleet.bench.generate import generate_suite
-from fleet.bench.methods import DEFAULT_METHODS
 from fleet.bench.runner import read_result
 from fleet.bench.stamp import stamp_line
-from fleet.bench.tables import SWEEP_EPS, run_sweep, write_sweep
+from fleet.bench.tables import SWEEP_EPS, SWEEP_METHODS, run_sweep, write_sweep
 
 
 def main() -> None:
@@ -33,7 +33,7 @@ def main() -> None:
     ap.add_argument("--episodes")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--eps", default=",".join(f"{e:g}" for e in SWEEP_EPS))
-    ap.add_argument("--methods", default=",".join(DEFAULT_METHODS))
+    ap.add_argument("--methods", default=",".join(SWEEP_METHODS))
     ap.add_argument("--out", required=True)
     ap.add_argument("--plain", help="episodes.csv of the plain run of the same episodes and seed: the ε = 0 rows, not rerun")
     a = ap.parse_args()

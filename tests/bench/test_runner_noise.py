@@ -76,3 +76,11 @@ def test_sweep_tables(suite) -> None:  # type: ignore[no-untyped-def]
     read = read_only(sw[0.5])
     assert read.outcomes and all(not o.parse_issue for o in read.outcomes)
     assert len(read.outcomes) == sum(not o.parse_issue for o in sw[0.5].outcomes) < len(sw[0.5].outcomes)
+
+
+def test_sweep_takes_only_the_swept_methods_of_a_given_plain_run(suite) -> None:  # type: ignore[no-untyped-def]
+    plain = run_bench(suite[:2], ("fleet", "fleet-base", "decentralized"))
+    sw = run_sweep(suite[:2], ("fleet", "decentralized"), (0.0, 0.5), given={0.0: plain})
+    assert sw[0.0].methods == ("fleet", "decentralized")
+    assert {o.method for o in sw[0.0].outcomes} == {"fleet", "decentralized"}
+    assert [line.split(" | ")[0] for line in sweep_table(sw).splitlines()[2:]] == ["| fleet"] * 2 + ["| decentralized"] * 2

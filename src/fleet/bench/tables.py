@@ -18,6 +18,9 @@ from fleet.bench.noise import NO_NOISE, Noise
 from fleet.bench.runner import ALL_CATEGORIES, PAPER_CATEGORIES, BenchResult, run_bench
 
 SWEEP_EPS = (0.0, 0.05, 0.1, 0.2)
+#: The methods the sweep runs, one per kind of LLM decisions: fleet's other back-ends make the same
+#: decisions as `fleet`, the uniform-fitness MILP those of `fleet-base`, and their rows repeat them.
+SWEEP_METHODS = ("fleet", "fleet-base", "decentralized", "centralized")
 
 
 def run_sweep(episodes: Sequence[Episode], methods: Sequence[str], eps: Sequence[float] = SWEEP_EPS, *,
@@ -27,8 +30,10 @@ def run_sweep(episodes: Sequence[Episode], methods: Sequence[str], eps: Sequence
     """`given`: results already run at some ε (the plain run is ε = 0), used instead of a rerun."""
     out: dict[float, BenchResult] = {}
     for e in eps:
-        if given and e in given:
-            out[e] = given[e]
+        if given and e in given:  # only the swept methods of it
+            g = given[e]
+            out[e] = BenchResult([o for o in g.outcomes if o.method in methods], tuple(m for m in g.methods if m in methods),
+                                 dict(g.skipped), g.wall_s)
             continue
         cb = (lambda k, n, e=e: progress(e, k, n)) if progress else None
         out[e] = run_bench(episodes, methods, seeds=seeds, workers=workers,
