@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
+from itertools import pairwise
 
 Point = tuple[float, float]
 Path = tuple[Point, ...]
@@ -28,7 +29,7 @@ _SAMPLES = 64  # time samples when checking two drives against each other
 
 
 def length(path: Sequence[Point]) -> float:
-    return sum(math.dist(a, b) for a, b in zip(path, path[1:], strict=False))
+    return sum(math.dist(a, b) for a, b in pairwise(path))
 
 
 def point_at(path: Sequence[Point], f: float) -> Point:
@@ -37,7 +38,7 @@ def point_at(path: Sequence[Point], f: float) -> Point:
     if total <= 0.0 or f <= 0.0:
         return path[0]
     left = min(1.0, f) * total
-    for a, b in zip(path, path[1:], strict=False):
+    for a, b in pairwise(path):
         seg = math.dist(a, b)
         if left <= seg and seg > 0.0:
             g = left / seg
@@ -58,7 +59,7 @@ def knots(motion: Motion, t_end: float) -> list[tuple[float, float, float]]:
     t0, _, path = motion
     total = length(path)
     out, done = [], 0.0
-    for a, b in zip(path, path[1:], strict=False):
+    for a, b in pairwise(path):
         done += math.dist(a, b)
         f = done / total if total > 0 else 1.0
         out.append((t0 + f * (t_end - t0), b[0], b[1]))
