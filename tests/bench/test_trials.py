@@ -80,12 +80,13 @@ def test_fleet_does_not_crowd_a_poi_where_a_robot_stopped(missions) -> None:  # 
 
 def test_a_robot_back_online_at_a_poi_makes_way_for_the_robot_driving_there(missions) -> None:  # type: ignore[no-untyped-def]
     # Spot-IR set off for POI 2 while Spot-RGB was offline there; Spot-RGB, back online before
-    # Spot-IR arrives, used to restart its reading, and Spot-IR arrived at a taken POI.
+    # Spot-IR arrives, used to restart its reading, and Spot-IR arrived at a taken POI. Now it
+    # clears POI 2, planned from where it would wait, and goes to its reading at POI 1 first.
     m = missions["cross_modal"]
     run = run_one("cross_modal", m, "fleet", 0, load_scenario(DATA / "trials_cross_modal_back_online.yaml"))
     assert run.success and run.conflicts == 0
     rgb = [(loc, a) for loc, a, _ in presence(run.events, m)["spot_rgb"]]
-    assert rgb[:3] == [("home", 0.0), ("poi_2", pytest.approx(20.9, abs=0.1)), ("home", pytest.approx(90.9, abs=0.1))]
+    assert rgb[:3] == [("home", 0.0), ("poi_2", pytest.approx(20.9, abs=0.1)), ("poi_1", pytest.approx(82.8, abs=0.1))]
 
 
 def test_disturbances_are_drawn_per_seed_and_shared_by_the_methods(missions) -> None:  # type: ignore[no-untyped-def]

@@ -97,3 +97,24 @@ def test_a_robot_back_online_at_a_busy_single_server_place_goes_to_its_work_else
     assert busy and busy[0]["t"] < back  # the place is taken when it comes back
     first = next(e for e in events if e["t"] >= back and e["kind"] == "skill_started" and e.get("robot") == "spot_rgb")
     assert first["data"]["args"]["target"] == "poi_1"
+
+
+def test_a_robot_waiting_for_a_taken_poi_waits_short_of_it_and_follows_in_closely() -> None:
+    from fleet.bench.trial_baselines import conflicts
+    from fleet.bench.trials import load_trials
+    from fleet.execution.coordinator import HOLD_M
+
+    m = load_trials(["cross_modal"])["cross_modal"]
+    assert verify(m, solve(m, solver="greedy").schedule).ok
+    # Spot-RGB's reading at POI 2 runs 30 s late, so Spot-IR is done at POI 1 first and must wait for POI 2
+    sc = Scenario(name="late-at-poi-2", disturbances=(Disturbance(30.0, "delay", robot="spot_rgb", duration=30.0),))
+    events: list[dict[str, Any]] = []
+    summary = run_mission(m, scenario=sc, on_event=events.append)
+    assert summary.success and conflicts(events, m) == 0
+    hold = next(e for e in events if e["kind"] == "skill_started" and e["data"].get("hold_m"))
+    assert hold["robot"] == "spot_ir" and hold["data"]["args"]["target"] == "poi_2"
+    assert math.dist(hold["data"]["to_xy"], m.locations["poi_2"]) == pytest.approx(HOLD_M)
+    left = next(e["t"] for e in events if e["kind"] == "skill_started" and e.get("robot") == "spot_rgb"
+                and e["t"] > hold["t"] and e["data"].get("skill") == "navigate")
+    arrived = next(e["t"] for e in events if e["kind"] == "task_started" and e["task"] == "thermal_poi_2")
+    assert left <= arrived <= left + HOLD_M / m.robot("spot_ir").speed + 1e-6  # only the last metres after the place frees

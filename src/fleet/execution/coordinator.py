@@ -23,6 +23,7 @@ resumes after the last logged event.
 from __future__ import annotations
 
 import json
+import math
 import queue
 import threading
 import time
@@ -47,6 +48,9 @@ from fleet.robots.inprocess import InProcessRobots
 from fleet.schedulers import solve
 from fleet.schedulers import solver_name as checked_solver
 from fleet.verify import verify
+
+#: how far short of a taken single-server place a robot waits for it (metres; a Spot is 1.1 m long)
+HOLD_M = 2.5
 
 __all__ = ["Coordinator", "EventHook", "Execution", "LogMismatch"]
 
@@ -92,6 +96,7 @@ class Coordinator:
         self.execs: dict[str, Execution] = {}
         self.robot_exec: dict[str, str] = {}
         self.moving: dict[str, str] = {}  # robot -> location it is driving to ahead of its next task
+        self.holds: dict[str, tuple[float, float]] = {}  # robots driving to a point short of a taken place (moving too)
         self.res_used: dict[str, int] = dict.fromkeys(self.mission.resources, 0)
         self.res_wait: dict[str, set[str]] = {}
         self.place_wait: set[str] = set()  # robots holding back from a taken single-server place
@@ -360,6 +365,7 @@ class Coordinator:
         start = self.start_place(tid)
         if start is not None and rs.location != start:
             if start == task.location and self.place_taken(rid, task):
+                self.hold(rid, tid, start)
                 return  # woken when the place's resource is released or a robot moves or comes back
             self.make_room(rid, start)
             self.drive(rid, tid, start)
@@ -465,6 +471,27 @@ class Coordinator:
                     and home in w.mission.location_ids and home not in self.place_of.values():
                 self.drive(r, nxt, home)
 
+    def hold(self, rid: str, tid: str, place: str) -> None:
+        """A robot that waits for a taken single-server place drives up to HOLD_M short of it, on
+        its way there, and waits at that point (off the place, so not in conflict with the robot at
+        it). Only on open sites: in a household a robot is always at a room, furniture or object."""
+        w = self.world
+        here, there = w.robots[rid].position(self.sim.now), w.xy_of(place)
+        if w.household is not None or here is None or there is None:
+            return
+        d = math.dist(here, there)
+        if d <= HOLD_M + 1e-6:
+            return
+        f = HOLD_M / d
+        point = (there[0] + f * (here[0] - there[0]), there[1] + f * (here[1] - there[1]))
+        nominal = (d - HOLD_M) / w.mission.robot(rid).speed
+        self.moving[rid] = place
+        self.holds[rid] = point
+        data: dict[str, Any] = {"skill": "navigate", "args": {"target": place}, "ahead": True, "hold_m": HOLD_M}
+        nominal = self._route(rid, point, nominal, data)
+        self.emit("skill_started", robot=rid, task=tid, data=data)
+        self.command(lambda: self._start_skill(rid, Work(None, "navigate", place, None, nominal, fallible=False)))
+
     def drive(self, rid: str, tid: str | None, target: str) -> None:
         w = self.world
         self.dirty.update(self.place_wait)  # a robot leaving may free a place another one waits for
@@ -478,15 +505,17 @@ class Coordinator:
         self.emit("skill_started", robot=rid, task=tid, data=data)
         self.command(lambda: self._start_skill(rid, Work(None, "navigate", target, None, nominal, fallible=False)))
 
-    def _route(self, rid: str, target: str, nominal: float, data: dict[str, Any]) -> float:
+    def _route(self, rid: str, target: str | tuple[float, float], nominal: float, data: dict[str, Any]) -> float:
         """Fill a drive's from/to (and keep-right via points, `fleet.execution.lanes`) into its
-        skill_started data; the drive's duration, longer by the detour's share."""
+        skill_started data; the drive's duration, longer by the detour's share. `target`: a
+        location or a point."""
         w = self.world
         now = self.sim.now
-        start, goal = w.robots[rid].position(now), w.xy_of(target)
+        start, goal = w.robots[rid].position(now), (w.xy_of(target) if isinstance(target, str) else target)
         data["from_xy"], data["to_xy"] = start, goal
         if start is not None and goal is not None and nominal > 0:
-            others = [rs.motion for r, rs in w.robots.items() if r != rid and rs.online and rs.motion is not None]
+            others = [rs.motion if rs.motion is not None else (now, math.inf, (rs.xy, rs.xy))
+                      for r, rs in w.robots.items() if r != rid and (rs.motion is not None or rs.xy is not None)]
             path = keep_right(start, goal, now, nominal, others)
             if len(path) > 2:
                 data["via_xy"] = [list(p) for p in path[1:-1]]
@@ -620,8 +649,10 @@ class Coordinator:
         w = self.world
         if rid in self.moving:
             target = self.moving.pop(rid)
+            point = self.holds.pop(rid, None)
             self.emit("skill_finished", robot=rid, task=self.head(rid), data={
-                "skill": "navigate", "args": {"target": target}, "ok": True, "location": target, "to_xy": w.xy_of(target)})
+                "skill": "navigate", "args": {"target": target}, "ok": True,
+                "location": None if point is not None else target, "to_xy": point or w.xy_of(target)})
             self.dirty.add(rid)
             nxt = self.head(rid)
             planned_n = None if nxt is None else w.tasks[nxt].planned
@@ -754,6 +785,7 @@ class Coordinator:
         if rid in self.moving:
             self.robots.cancel(rid)
             del self.moving[rid]
+            self.holds.pop(rid, None)
         self.emit("robot_offline", robot=rid, data={"interrupted": interrupted, "position": w.robots[rid].position(self.clock()),
                                                    **data})
         self.triggers.append(("robot_offline", rid))

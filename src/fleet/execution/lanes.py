@@ -3,9 +3,10 @@
 The simulator's robots drive straight from place to place. Two robots that swap places (each
 heading for where the other is) would then meet head-on on one line. The rule a fleet operator
 gives such robots is "keep right": when a robot starts a drive that would come within
-`CLEARANCE_M` of another robot's drive in progress, it shifts `LANE_OFFSET_M` to the right of its
+`CLEARANCE_M` of another robot, it shifts `LANE_OFFSET_M` to the right of its
 direction of travel for the middle of the drive (ramping out over at most `RAMP_M` and back in
-before the goal), if that keeps it farther from the other robot. The detour's extra length is
+before the goal), if that keeps it farther from the other robot. Standing and offline robots are
+obstacles too (a stopped robot is still there). The detour's extra length is
 driven at the robot's speed, so it costs its real time.
 
 A path is a tuple of points (from, via..., to); a robot's motion is (t0, t1, path), covered at a
@@ -22,10 +23,11 @@ Point = tuple[float, float]
 Path = tuple[Point, ...]
 Motion = tuple[float, float, Path]
 
-CLEARANCE_M = 1.0  # closer than this, two drives in progress are a head-on (or crossing) conflict
+CLEARANCE_M = 1.0  # closer than this to another robot (driving, standing or offline), a drive keeps right
 LANE_OFFSET_M = 1.0  # how far right of the straight line the later robot passes
 RAMP_M = 3.0  # longest stretch over which it moves out to the lane (and back in)
 _SAMPLES = 64  # time samples when checking two drives against each other
+_GAIN_M = 0.05  # the lane must pass at least this much farther than the straight line
 
 
 def length(path: Sequence[Point]) -> float:
@@ -79,7 +81,8 @@ def closest(a: Motion, b: Motion) -> float:
 def keep_right(start: Point, goal: Point, t0: float, duration: float, others: Iterable[Motion]) -> Path:
     """The path of a drive from `start` to `goal` starting at t0 that would take `duration`
     seconds straight: the straight line, or the keep-right lane when the straight line comes
-    within CLEARANCE_M of another drive in progress and the lane passes it at a larger distance."""
+    within CLEARANCE_M of another robot (its drive in progress, or where it stands) and the lane
+    passes it at a larger distance."""
     straight: Path = (start, goal)
     others = list(others)
     d = math.dist(start, goal)
@@ -100,4 +103,4 @@ def keep_right(start: Point, goal: Point, t0: float, duration: float, others: It
                   (start[0] + ramp * ux + LANE_OFFSET_M * rx, start[1] + ramp * uy + LANE_OFFSET_M * ry),
                   (goal[0] - ramp * ux + LANE_OFFSET_M * rx, goal[1] - ramp * uy + LANE_OFFSET_M * ry),
                   goal)
-    return lane if worst(lane) > near else straight
+    return lane if worst(lane) > near + _GAIN_M else straight  # a robot at the goal itself is no reason

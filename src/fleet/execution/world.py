@@ -323,6 +323,8 @@ class World:
                 rs.location = data["location"]
                 if data.get("to_xy") is not None:
                     rs.xy = tuple(data["to_xy"])  # type: ignore[assignment]
+            elif data.get("skill") == "navigate" and data.get("ok") and "location" in data and data.get("to_xy") is not None:
+                rs.location, rs.xy = None, _xy(data["to_xy"])  # stopped at a point short of a place (a hold)
         if data.get("ok") and self.household is not None and data.get("skill") not in (None, "work"):
             args = data.get("args") or {}
             if data.get("skill") == "navigate" and not _known_to_scene(self.household.scene, args.get("target")):
