@@ -34,7 +34,7 @@ from typing import Any
 from fleet.errors import FleetError
 from fleet.execution.agent import Agent, AgentPlan, DeterministicAgent
 from fleet.execution.events import EventHook, EventStream, LogMismatch
-from fleet.execution.lanes import keep_right, length
+from fleet.execution.lanes import Motion, keep_right, length
 from fleet.execution.replan import build_residual, choose, pinned_by_hands, route_ahead
 from fleet.execution.scenario import Disturbance, Scenario, scenario_from_dict
 from fleet.execution.simulator import DISTURBANCE, ONLINE, Simulator
@@ -514,8 +514,12 @@ class Coordinator:
         start, goal = w.robots[rid].position(now), (w.xy_of(target) if isinstance(target, str) else target)
         data["from_xy"], data["to_xy"] = start, goal
         if start is not None and goal is not None and nominal > 0:
-            others = [rs.motion if rs.motion is not None else (now, math.inf, (rs.xy, rs.xy))
-                      for r, rs in w.robots.items() if r != rid and (rs.motion is not None or rs.xy is not None)]
+            others: list[Motion] = []
+            for r, rs in w.robots.items():
+                if r != rid and rs.motion is not None:
+                    others.append(rs.motion)
+                elif r != rid and rs.xy is not None:
+                    others.append((now, math.inf, (rs.xy, rs.xy)))  # standing (or offline) where it is
             path = keep_right(start, goal, now, nominal, others)
             if len(path) > 2:
                 data["via_xy"] = [list(p) for p in path[1:-1]]
