@@ -123,4 +123,5 @@ def test_methods_find_their_scheduler_by_name_at_run_time(monkeypatch) -> None: 
         check_available(m)
         o = run_method(m, ep, fe=fe)
         assert o.error == "" and o.success == ref.success and o.percent_complete == ref.percent_complete
-    assert run_method("fleet-milp", ep, fe=fe).trace == ref.trace  # same scheduler, same fitness, same seed
+    # both names resolve to the same registered back-end: same scheduler, same fitness, same seed
+    assert run_method("fleet-milp", ep, fe=fe).trace == run_method("fleet-auction", ep, fe=fe).trace

@@ -88,6 +88,11 @@ class DeterministicAgent:
         else:
             calls.extend(derive_work(task, robot))
         again = world.tasks[task.id].attempts > 0 if task.id in world.tasks else False
+        hh = world.household
+        held = hh.holding.get(robot.id) if hh is not None else None
+        if held is not None and any(c.skill == "pick" and c.args.get("object") == held for c in calls):
+            # it fetched the object ahead (or before a cut-short start): the rest keeps its share
+            return AgentPlan(resume(fit_durations(calls, robot, world, duration), robot, world))
         return AgentPlan(fit_durations(resume(calls, robot, world) if again else calls, robot, world, duration))
 
 

@@ -34,6 +34,7 @@ from typing import Any
 from fleet.errors import FleetError
 from fleet.execution.agent import Agent, AgentPlan, DeterministicAgent
 from fleet.execution.events import EventHook, EventStream, LogMismatch
+from fleet.execution.fetch import fetch_prefixes, plan_view
 from fleet.execution.lanes import Motion, keep_right, length
 from fleet.execution.replan import build_residual, choose, pinned_by_hands, route_ahead
 from fleet.execution.scenario import Disturbance, Scenario, scenario_from_dict
@@ -115,6 +116,12 @@ class Coordinator:
         self.recheck_n = 0
         self.dirty: set[str] = set()
         self.stopped = False
+        # moves that fetch ahead (fleet.execution.fetch); robots doing so; moves that must not any more
+        hh = self.world.household
+        self.prefixes = fetch_prefixes(self.mission, self.actions, hh.scene.object_index) if hh is not None else {}
+        self.fetching: dict[str, Execution] = {}
+        self.no_ahead: set[str] = set()
+        self.fetched_from: dict[str, tuple[str, str]] = {}  # task -> where its object was (relation, target)
 
     # -- events -------------------------------------------------------------------------------
     def clock(self) -> float:
@@ -263,18 +270,32 @@ class Coordinator:
         if self.schedule is not None:
             assignments, solver_name, message = list(self.schedule.assignments), "given", "schedule given with the mission"
         else:
-            result = solve(self.mission, solver=checked_solver(self.solver), time_limit=self.time_limit, seed=self.seed)
+            view = self.view(self.mission)
+            result = solve(view, solver=checked_solver(self.solver), time_limit=self.time_limit, seed=self.seed)
             if not result.feasible:
-                result = solve(self.mission, solver="greedy", time_limit=self.time_limit, seed=self.seed)
+                result = solve(view, solver="greedy", time_limit=self.time_limit, seed=self.seed)
             if not result.feasible:
                 raise FleetError(f"no initial plan: {result.message}")
             assignments, solver_name, message = list(result.schedule.assignments), result.solver, result.message
         latency = time.perf_counter() - started
         self.emit("plan", data={
             "solver": solver_name, "message": message, "latency_s": round(latency, 6),
-            "verified": verify(self.mission, Schedule.of(self.mission.name, assignments)).ok,
+            "verified": verify(self.view(self.mission), Schedule.of(self.mission.name, assignments)).ok,
             "assignments": [[a.task, a.robot, round(a.start, 6), round(a.end, 6)] for a in assignments],
         })
+
+    def view(self, mission: Mission, places: Sequence[str] = ()) -> Mission:
+        """The mission as the schedulers see it: moves that fetch ahead with their fetch as travel."""
+        w = self.world
+        if not self.prefixes or w.household is None:
+            return mission
+        live = {t: k for t, k in self.prefixes.items() if t not in self.no_ahead and t in mission.task_index}
+        holders = {ex.task: r for r, ex in self.fetching.items()}
+        for rid, obj in w.household.holding.items():
+            for t in live:
+                if obj and self.actions[t][0].get("args", {}).get("target") == obj:
+                    holders.setdefault(t, rid)
+        return plan_view(mission, self.actions, live, w.household, w.skill_times, places, holders)
 
     def planned(self) -> dict[str, tuple[tuple[str, ...], float, float]]:
         return {tid: ts.planned for tid, ts in self.world.tasks.items() if ts.planned is not None}
@@ -304,7 +325,7 @@ class Coordinator:
         affected = [d for kind, d in triggers if kind in ("new_task", "perception_contradiction")]
         planned = self.planned()
         res = build_residual(
-            w.mission, now=now, states=states, running=running, online=[r for r, rs in w.robots.items() if rs.online],
+            self.view(w.mission, [p for p, _ in positions.values() if p is not None]), now=now, states=states, running=running, online=[r for r, rs in w.robots.items() if rs.online],
             positions=positions, planned=planned, affected=[tid for d in affected for tid in d.split(",") if tid],
             routes=routes, pinned=pinned_by_hands(w.household.holding, self.actions, states) if w.household else None,
         )
@@ -351,7 +372,7 @@ class Coordinator:
 
     def idle(self, rid: str) -> bool:
         rs = self.world.robots[rid]
-        return rs.online and rid not in self.robot_exec and rid not in self.moving
+        return rs.online and rid not in self.robot_exec and rid not in self.moving and rid not in self.fetching
 
     def advance(self, rid: str) -> None:
         if not self.idle(rid):
@@ -362,6 +383,11 @@ class Coordinator:
         w = self.world
         task = w.mission.task(tid)
         rs = w.robots[rid]
+        if self.fetch_ahead(rid, tid) or self.put_back(rid, tid):
+            return
+        if tid in self.prefixes and w.tasks[tid].state != "released" and w.household is not None \
+                and w.household.holding.get(rid) == self.actions[tid][0].get("args", {}).get("target"):
+            return  # fetched: it carries the object over once the task is released (a carried object is in the room)
         start = self.start_place(tid)
         if start is not None and rs.location != start:
             if start == task.location and self.place_taken(rid, task):
@@ -386,6 +412,94 @@ class Coordinator:
                 self.res_wait.setdefault(u, set()).update(team)
                 return
         self.start_task(tid, tuple(team))
+
+    def fetch_ahead(self, rid: str, tid: str) -> bool:
+        """A move that fetches ahead (fleet.execution.fetch) starts with the fetch as soon as it is
+        the robot's next task, its predecessors done or not: the drive to the object and the fetch
+        skills. The task itself (the carry and the placement) starts there once it is released:
+        a carried object already counts as in the destination's room."""
+        w = self.world
+        hh = w.household
+        k = self.prefixes.get(tid)
+        if k is None or hh is None or tid in self.no_ahead or w.tasks[tid].state not in ("pending", "released"):
+            return False
+        obj = self.actions[tid][0].get("args", {}).get("target")
+        if hh.holding.get(rid) is not None or not isinstance(obj, str) or hh.placement.get(obj) is None \
+                or hh.placement[obj].relation not in ("on", "floor"):
+            return False  # hands full, or the object held or inside something (it could not go back)
+        self.fetched_from[tid] = (hh.placement[obj].relation, hh.placement[obj].target)
+        robot = w.mission.robot(rid)
+        plan = self.agent.plan(w.mission.task(tid), robot, w, w.mission.duration(tid, rid), self.actions[tid])
+        calls = plan.calls[:k]
+        if not calls or calls[0].skill != "navigate":
+            return False
+        self.fetching[rid] = Execution(tid, (rid,), list(calls))
+        self.next_fetch(rid)
+        return True
+
+    def put_back(self, rid: str, tid: str) -> bool:
+        """A robot that holds an object it fetched ahead for another task than its next one (a
+        replan gave it other work first, say for a robot gone offline) puts it back where it was,
+        so its hands are free; that move then runs whole."""
+        w = self.world
+        hh = w.household
+        held = hh.holding.get(rid) if hh is not None else None
+        if held is None:
+            return False
+        mine = next((t for t in self.prefixes if t != tid and t in self.fetched_from
+                     and self.actions[t][0].get("args", {}).get("target") == held), None)
+        if mine is None or (self.actions.get(tid) or [{}])[0].get("args", {}).get("target") == held:
+            return False
+        relation, target = self.fetched_from.pop(mine)
+        self.no_ahead.add(mine)
+        call = SkillCall("place", {"object": held, "relation": "on" if relation == "floor" else relation, "target": target})
+        self.fetching[rid] = Execution(mine, (rid,), [call])
+        self.next_fetch(rid)
+        return True
+
+    def next_fetch(self, rid: str) -> None:
+        w = self.world
+        ex = self.fetching[rid]
+        if ex.index >= len(ex.calls):
+            del self.fetching[rid]
+            self.dirty.add(rid)
+            return
+        call = ex.calls[ex.index]
+        robot = w.mission.robot(rid)
+        outcome = check(call, robot, w)
+        if not outcome:
+            self.emit("skill_finished", robot=rid, task=ex.task, data={
+                "skill": call.skill, "args": dict(call.args), "ok": False, "reason": f"precondition failed: {outcome.reason}",
+                "robots": [rid], "ahead": True})
+            self.stop_fetch(rid)
+            return
+        nominal = nominal_duration(call, robot, w)
+        target = self._fetch_place(call)
+        data: dict[str, Any] = {"skill": call.skill, "args": dict(call.args), "robots": [rid], "ahead": True}
+        if target is not None:
+            nominal = self._route(rid, target, nominal, data)
+        data["end"] = round(self.sim.now + nominal, 6)
+        ex.expected_end = self.sim.now + nominal
+        self.emit("skill_started", robot=rid, task=ex.task, data=data)
+        work = Work(ex.task, call.skill, target, None, nominal, fallible=call.skill != "navigate")
+        self.command(lambda: self._start_skill(rid, work))
+
+    def _fetch_place(self, call: SkillCall) -> str | None:
+        """The mission location a fetch's drive goes to: its target, or the place of the object it drives to."""
+        w = self.world
+        if call.skill != "navigate":
+            return None
+        target = str(call.args.get("target"))
+        if target not in w.mission.location_ids and w.household is not None and target in w.household.placement:
+            target = w.household.place_of(target)
+        return target if target in w.mission.location_ids else None
+
+    def stop_fetch(self, rid: str) -> None:
+        """A fetch ahead that failed: the move runs whole when it starts (and replans see it so)."""
+        ex = self.fetching.pop(rid)
+        self.no_ahead.add(ex.task)
+        self.dirty.add(rid)
+        self.triggers.append(("skill_failure", ex.task))
 
     def start_place(self, tid: str) -> str | None:
         """Where a task begins: its location, or, when its calls begin with a drive elsewhere (pick
@@ -513,7 +627,7 @@ class Coordinator:
         now = self.sim.now
         start, goal = w.robots[rid].position(now), (w.xy_of(target) if isinstance(target, str) else target)
         data["from_xy"], data["to_xy"] = start, goal
-        if start is not None and goal is not None and nominal > 0:
+        if start is not None and goal is not None and nominal > 0 and w.household is None:  # open sites: households drive by doors
             others: list[Motion] = []
             for r, rs in w.robots.items():
                 if r != rid and rs.motion is not None:
@@ -663,6 +777,9 @@ class Coordinator:
             if planned_n is not None:
                 self.dirty.update(planned_n[0])
             return
+        if rid in self.fetching:
+            self._fetch_skill_end(rid, report.kind == "done", str(report.data.get("reason", "")))
+            return
         tid = self.robot_exec.get(rid)
         if tid is None:
             return
@@ -690,6 +807,26 @@ class Coordinator:
             self.reading(rid, tid, str(target), modality)
         ex.index += 1
         self.next_call(ex)
+
+    def _fetch_skill_end(self, rid: str, ok: bool, reason: str) -> None:
+        w = self.world
+        ex = self.fetching[rid]
+        call = ex.calls[ex.index]
+        if ok and w.household is not None and call.skill not in ("navigate", "work", "wait"):
+            again = check(call, w.mission.robot(rid), w)
+            if not again.ok:
+                ok, reason = False, f"the world changed during the skill: {again.reason}"
+        data: dict[str, Any] = {"skill": call.skill, "args": dict(call.args), "ok": ok, "reason": reason,
+                                "robots": [rid], "ahead": True}
+        place = self._fetch_place(call)
+        if place is not None and ok:  # the robot is at the object's place now (a mission location)
+            data["location"], data["to_xy"] = place, w.xy_of(place)
+        self.emit("skill_finished", robot=rid, task=ex.task, data=data)
+        if not ok:
+            self.stop_fetch(rid)
+            return
+        ex.index += 1
+        self.next_fetch(rid)
 
     def reading(self, rid: str, tid: str, target: str, modality: str) -> None:
         finding = "nominal"
@@ -790,6 +927,9 @@ class Coordinator:
             self.robots.cancel(rid)
             del self.moving[rid]
             self.holds.pop(rid, None)
+        if rid in self.fetching:
+            self.robots.cancel(rid)
+            del self.fetching[rid]
         self.emit("robot_offline", robot=rid, data={"interrupted": interrupted, "position": w.robots[rid].position(self.clock()),
                                                    **data})
         self.triggers.append(("robot_offline", rid))

@@ -1,0 +1,122 @@
+"""Moves whose fetch runs ahead of their predecessors (fleet.execution.fetch and the coordinator)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from fleet.bench.generate import generate_suite
+from fleet.bench.methods import front_end, run_method
+from fleet.bench.replay import replay
+from fleet.execution import run_mission
+from fleet.execution.fetch import PREFIX, fetch_prefixes, plan_view, split_seconds
+from fleet.execution.household import HouseholdState
+from fleet.model import Mission, Robot, Task
+from fleet.schedulers import solve
+from fleet.verify import verify
+
+
+def _move(obj: str, dest: str, next_to: str | None = None) -> list[dict[str, Any]]:
+    place: dict[str, Any] = {"object": obj, "relation": "on", "target": dest}
+    if next_to:
+        place["next_to"] = next_to
+    return [{"skill": "navigate", "args": {"target": obj}}, {"skill": "pick", "args": {"object": obj}},
+            {"skill": "navigate", "args": {"target": dest}}, {"skill": "place", "args": place}]
+
+
+def _chain() -> tuple[Mission, dict[str, list[dict[str, Any]]]]:
+    robots = (Robot("r", frozenset({"pick", "place"}), 1.0, "k"), Robot("h", frozenset({"pick", "place"}), 1.0, "k"))
+    tasks = (Task("a", duration=10.0, requires=frozenset({"pick", "place"}), location="t"),
+             Task("b", duration=10.0, requires=frozenset({"pick", "place"}), location="t", after=("a",)),
+             Task("c", duration=10.0, requires=frozenset({"pick", "place"}), location="t", after=("b",)))
+    actions = {"a": _move("x", "t"), "b": _move("y", "t", next_to="x"), "c": _move("x", "s")}
+    return Mission("chain", robots, tasks, locations={"k": (0.0, 0.0), "t": (5.0, 0.0), "s": (9.0, 0.0)}), actions
+
+
+def test_a_move_fetches_ahead_unless_an_earlier_step_handles_its_object() -> None:
+    m, actions = _chain()
+    got = fetch_prefixes(m, actions, {"x", "y"})
+    assert got == {"a": 2, "b": 2}  # c moves x again, which a (before it) placed
+    opened = {**actions, "b": [actions["b"][0], {"skill": "open", "args": {"target": "cab"}}, *actions["b"][1:]]}
+    assert "b" not in fetch_prefixes(m, opened, {"x", "y"})  # fetching from inside something: whole task
+
+
+def test_a_move_whose_object_an_unordered_step_handles_keeps_its_whole_task() -> None:
+    m, actions = _chain()
+    loose = m.with_tasks([*m.tasks[:2], Task("d", duration=5.0, requires=frozenset({"pick", "place"}), location="s")])
+    got = fetch_prefixes(loose, {**actions, "d": _move("y", "s")}, {"x", "y"})
+    assert "b" not in got and "a" in got  # d moves y in no order with b, which places y
+
+
+def test_the_fetch_share_follows_the_skill_times() -> None:
+    calls = _move("x", "t")
+    assert split_seconds(calls, 2, 10.0, {"pick": 3.0, "place": 1.0}) == pytest.approx(7.5)
+
+
+def _episode_with_chain() -> Any:
+    for g in generate_suite(40, seed=0):
+        fe = front_end(g.episode)
+        if fe.mission is None:
+            continue
+        prefixes = fetch_prefixes(fe.mission, fe.actions, g.episode.scene.object_index)
+        if sum(bool(fe.mission.task(t).after) for t in prefixes) >= 2:
+            return g.episode, fe, prefixes
+    raise AssertionError("no generated episode with a chain of moves that fetch ahead")
+
+
+def test_the_planning_view_has_the_fetch_as_travel_and_the_carry_in_the_task() -> None:
+    ep, fe, prefixes = _episode_with_chain()
+    hh = HouseholdState.initial(ep.scene)
+    view = plan_view(fe.mission, fe.actions, prefixes, hh, {})
+    for tid in prefixes:
+        t, real = view.task(tid), fe.mission.task(tid)
+        assert t.location == PREFIX + tid and view.locations[t.location] == fe.mission.locations[real.location]
+        obj = fe.actions[tid][0]["args"]["target"]
+        src = hh.place_of(obj)
+        for r in view.robots:
+            share = split_seconds(fe.actions[tid], 2, fe.mission.duration(tid, r.id), {})
+            carry = ep.scene.distance(src, real.location) if src != real.location else 0.0
+            assert view.duration(tid, r.id) == pytest.approx(fe.mission.duration(tid, r.id) - share + carry, abs=1e-5)
+            start = r.start
+            into = (ep.scene.distance(start, src) if start != src else 0.0) + share
+            assert view.travel_time(r.id, start, t.location) == pytest.approx(into, abs=1e-5)
+    result = solve(view, solver="greedy")
+    assert verify(view, result.schedule).ok
+
+
+def test_the_next_objects_fetch_overlaps_the_previous_placement() -> None:
+    ep, fe, _ = _episode_with_chain()
+    events: list[dict[str, Any]] = []
+    summary = run_mission(fe.mission, actions={k: [dict(c) for c in v] for k, v in fe.actions.items()},
+                          world=ep.scene, on_event=events.append)
+    assert summary.success
+    plan = next(e for e in events if e["kind"] == "plan")
+    assert plan["data"]["verified"]
+    ahead = [e for e in events if e["kind"] == "skill_finished" and e["data"].get("ahead") and e["data"]["skill"] == "pick"]
+    done = {e["task"]: e["t"] for e in events if e["kind"] == "task_done"}
+    early = [e for e in ahead if any(done[p] > e["t"] for p in fe.mission.task(e["task"]).after)]
+    assert early  # some object was picked before its predecessor's placement was done
+    assert run_method("fleet", ep, fe=fe).success and replay(ep, run_method("fleet", ep, fe=fe).trace).success
+
+
+def test_a_robot_given_other_work_first_puts_an_object_it_fetched_ahead_back() -> None:
+    from fleet.execution import Disturbance, Scenario
+
+    # the first generated chain episode; one agent drops out for good early, so the other one,
+    # holding the object it fetched ahead, must first do the work it was waiting for
+    ep, fe, _ = _episode_with_chain()
+    for rob in (a.id for a in ep.agents):
+        for at in range(1, 30, 2):
+            events: list[dict[str, Any]] = []
+            sc = Scenario(name="gone", disturbances=(Disturbance(float(at), "robot_offline", robot=rob, duration=500.0),))
+            summary = run_mission(fe.mission, actions={k: [dict(c) for c in v] for k, v in fe.actions.items()},
+                                  world=ep.scene, on_event=events.append, scenario=sc)
+            back = [e for e in events if e["kind"] == "skill_finished" and e["data"].get("ahead") and e["data"]["skill"] == "place"]
+            if back:
+                assert back[0]["data"]["ok"] and summary.success
+                picked = next(e for e in events if e["kind"] == "skill_finished" and e["data"]["skill"] == "pick"
+                              and e["data"]["args"]["object"] == back[0]["data"]["args"]["object"])
+                assert picked["t"] <= back[0]["t"] and picked["robot"] == back[0]["robot"]
+                return
+    raise AssertionError("no drop-out made a robot put an object back")
