@@ -147,3 +147,12 @@ def test_workers_change_only_the_wall_time() -> None:
     one = run_trials(["cross_modal"], seeds=[0, 1, 2], disturbed=True, workers=1)
     two = run_trials(["cross_modal"], seeds=[0, 1, 2], disturbed=True, workers=2)
     assert [r.row() for r in one.runs] == [r.row() for r in two.runs]
+
+
+def test_fleet_passes_the_other_spot_at_a_distance_where_decentralized_meets_it(missions) -> None:  # type: ignore[no-untyped-def]
+    # the Spots swap POIs: fleet's later drive keeps right of the other one (fleet.execution.lanes)
+    res = run_trials(["cross_modal"], ["fleet", "decentralized"], seeds=range(5))
+    seps = {m: [r.min_separation_m or 0.0 for r in res.runs if r.method == m] for m in ("fleet", "decentralized")}
+    assert min(seps["fleet"]) > 0.0 and sorted(seps["fleet"])[2] >= 0.95  # noise can move the pass onto a ramp
+    assert res.aggregate("cross_modal", "fleet")["min_separation_m"] > res.aggregate("cross_modal", "decentralized")["min_separation_m"] == 0.0
+    assert all(r.conflicts == 0 for r in res.runs if r.method == "fleet")

@@ -115,6 +115,7 @@ def test_a_robot_given_other_work_first_puts_an_object_it_fetched_ahead_back() -
             back = [e for e in events if e["kind"] == "skill_finished" and e["data"].get("ahead") and e["data"]["skill"] == "place"]
             if back:
                 assert back[0]["data"]["ok"] and summary.success
+                assert all(e["data"]["verified"] for e in events if e["kind"] in ("plan", "replan"))
                 picked = next(e for e in events if e["kind"] == "skill_finished" and e["data"]["skill"] == "pick"
                               and e["data"]["args"]["object"] == back[0]["data"]["args"]["object"])
                 assert picked["t"] <= back[0]["t"] and picked["robot"] == back[0]["robot"]
