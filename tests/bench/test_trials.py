@@ -80,12 +80,13 @@ def test_fleet_does_not_crowd_a_poi_where_a_robot_stopped(missions) -> None:  # 
 
 def test_a_robot_back_online_at_a_poi_makes_way_for_the_robot_driving_there(missions) -> None:  # type: ignore[no-untyped-def]
     # Spot-IR set off for POI 2 while Spot-RGB was offline there; Spot-RGB, back online before
-    # Spot-IR arrives, used to restart its reading, and Spot-IR arrived at a taken POI.
+    # Spot-IR arrives, used to restart its reading, and Spot-IR arrived at a taken POI. Now it
+    # clears POI 2, planned from where it would wait, and goes to its reading at POI 1 first.
     m = missions["cross_modal"]
     run = run_one("cross_modal", m, "fleet", 0, load_scenario(DATA / "trials_cross_modal_back_online.yaml"))
     assert run.success and run.conflicts == 0
     rgb = [(loc, a) for loc, a, _ in presence(run.events, m)["spot_rgb"]]
-    assert rgb[:3] == [("home", 0.0), ("poi_2", pytest.approx(20.9, abs=0.1)), ("home", pytest.approx(90.9, abs=0.1))]
+    assert rgb[:3] == [("home", 0.0), ("poi_2", pytest.approx(20.9, abs=0.1)), ("poi_1", pytest.approx(82.8, abs=0.1))]
 
 
 def test_disturbances_are_drawn_per_seed_and_shared_by_the_methods(missions) -> None:  # type: ignore[no-untyped-def]
@@ -146,3 +147,12 @@ def test_workers_change_only_the_wall_time() -> None:
     one = run_trials(["cross_modal"], seeds=[0, 1, 2], disturbed=True, workers=1)
     two = run_trials(["cross_modal"], seeds=[0, 1, 2], disturbed=True, workers=2)
     assert [r.row() for r in one.runs] == [r.row() for r in two.runs]
+
+
+def test_fleet_passes_the_other_spot_at_a_distance_where_decentralized_meets_it(missions) -> None:  # type: ignore[no-untyped-def]
+    # the Spots swap POIs: fleet's later drive keeps right of the other one (fleet.execution.lanes)
+    res = run_trials(["cross_modal"], ["fleet", "decentralized"], seeds=range(5))
+    seps = {m: [r.min_separation_m or 0.0 for r in res.runs if r.method == m] for m in ("fleet", "decentralized")}
+    assert min(seps["fleet"]) > 0.0 and sorted(seps["fleet"])[2] >= 0.95  # noise can move the pass onto a ramp
+    assert res.aggregate("cross_modal", "fleet")["min_separation_m"] > res.aggregate("cross_modal", "decentralized")["min_separation_m"] == 0.0
+    assert all(r.conflicts == 0 for r in res.runs if r.method == "fleet")
