@@ -119,6 +119,7 @@ class Frame:
     only: bool = False  # "only the first one", "thermal only": checked against the rest of the reading
     except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
     stepless: bool = False  # a copy made by "the same at POI 2": ordered by the relations it copied only
+    after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
 
 
 @dataclass
@@ -168,6 +169,7 @@ class _Reader:
         self._pre_marks: list[tuple[int, int, str]] = []
         self._pre_neg: list[tuple[int, int]] = []
         self._no_start = False
+        self._whole_marks: set[tuple[int, int]] = set()
 
     def _robot_names(self) -> list[tuple[str, str]]:
         """(pattern, robot id): ids as written ("spot_ir", "Spot-IR", "spot ir", "Spot A")."""
@@ -216,11 +218,15 @@ class _Reader:
         self._no_start = False
         items.extend(_Item(a, b, "neg") for a, b in self._pre_neg)
         self._pre_neg = []
-        for a, b, _m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:that|this|it|they|those|these|both|all|all of that|everything)"
-                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?\s+(?:done|finished|complete|completed|over|ready)",
+        self._whole_marks = set()
+        for a, b, m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:all\s+(?:of\s+)?)?(?:that|this|it|they|those|these|both|all|everything)"
+                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?(?:\s+(?:all|both|each|fully|completely|entirely|totally))?"
+                               r"\s+(?:done|finished|complete|completed|over|ready)",
                                free=True):
             w.use(a, b)
             self._pre_marks.append((a, b, "then"))
+            if re.search(r"\b(?:all|both|everything|fully|completely|entirely|totally)\b", m.group(0)):
+                self._whole_marks.add((a, b))  # "once all of that is finished": after the whole step, not place by place
         self._correlatives(w, items)
         self._agents(w, items)
         self._instruments(w, items)
@@ -568,6 +574,7 @@ class _Reader:
         here: list[tuple[int, str, tuple[int, int]]] = []  # (frame index, label before it, its mark)
         carry: tuple[str, tuple[int, int]] = (",", (0, 0))
         label_agent: str | None = None
+        whole = False  # an empty "once all of that is done" piece before the next frame
 
         def agent_only(f: Frame) -> bool:
             return f.agent is not None and not (f.senses or f.mentions or f.action or f.negative or f.same or f.all_senses) and f.kind == "inspect"
@@ -584,10 +591,14 @@ class _Reader:
                         self.step += 1
                         self.reading.frames[here[-1][0]].step = self.step
                         w.use(*sp)
-                    elif not here and later and lab in ("then", "once", "after"):
-                        # "Once finished, ...", "After that, ...": after the sentence before
+                    elif later and lab in ("then", "once", "after") and (
+                            not here or (lab != "then" and re.search(r"\b(?:done|finished|complete|completed|over|ready)$", w.joined(lo, hi)))):
+                        # "Once finished, ...", "After that, ...": after the sentence before; "X, and
+                        # once that is done, Y": a clause of nothing but "that is done" is the
+                        # subordinate one, so Y is the later step, not the earlier
                         self.step += 1
                         w.use(*sp)
+                        whole = whole or sp in self._whole_marks
                     else:
                         carry = (lab, sp)
                 continue
@@ -639,6 +650,8 @@ class _Reader:
             if lab == "then":
                 self.step += 1
                 w.use(*sp)
+                frame.after_all = sp in self._whole_marks
+            frame.after_all, whole = frame.after_all or whole, False
             frame.step = self.step
             self.reading.frames.append(frame)
             here.append((len(self.reading.frames) - 1, lab, sp))
@@ -782,12 +795,12 @@ def _resolve_places(r: _Reader) -> None:
                     places.append(last[0][-1] if m.said == "the latter" else last[0][0])
                 else:
                     r.reading.unread.append((m.said, "which place? several must be said before"))
-            elif m.said in ("both", "both of them", "them both") and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
+            elif re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
                 places.extend(placefind.pois(r.team))  # "Only the first POI needs a scan; both need pictures"
             elif last is not None:
                 places.extend(last[0])
                 distributive = distributive or m.distributive or (last[1] and m.distributive)
-            elif r.reading.capacity is not None and m.said in ("them", "all of them", "both of them", "each of them", "them all", "each one"):
+            elif r.reading.capacity is not None and re.fullmatch(r"them|them all|each one|(?:all|both|each|the two) of (?:them|these|those)", m.said):
                 # "Every POI has room for one robot only. Characterize all of them.": the places of the rule
                 places.extend(placefind.pois(r.team))
                 distributive = distributive or m.distributive
@@ -940,8 +953,8 @@ def emit(st: ParseState, reading: Reading) -> None:
     for i, f in enumerate(frames):
         if f.kind == "inspect" and not f.negative:
             if f.any_ and not f.places:
-                mine = [t for t in tasks if t[0] in f.senses]
-            elif f.respectively and len(f.senses) == len(f.places) > 1:
+                continue  # every task of its senses: read once the negations took theirs out
+            if f.respectively and len(f.senses) == len(f.places) > 1:
                 mine = list(zip(f.senses, f.places, strict=True))  # the first sense at the first place ...
             else:
                 mine = [(s, p) for p in f.places for s in f.senses]
@@ -952,17 +965,6 @@ def emit(st: ParseState, reading: Reading) -> None:
         elif f.kind == "navigate":
             of_frame[i] = [("navigate", p) for p in f.places]
             tasks.extend(t for t in of_frame[i] if t not in tasks)
-    # "any visual work" said before the work: every task of the sense, once all are known; when
-    # there is none, the work is asked for at the places of the sentence ("Prior to any thermal
-    # imaging, take photos of both POIs")
-    for i, f in enumerate(frames):
-        if f.kind == "inspect" and f.any_ and not f.places and not f.negative:
-            of_frame[i] = [t for t in tasks if t[0] in f.senses]
-            if not of_frame[i]:
-                here = tuple(dict.fromkeys(p for g in frames if g.sentence == f.sentence and g is not f for p in g.places))
-                of_frame[i] = [(s, p) for p in here for s in f.senses]
-                f.places = here
-                tasks.extend(t for t in of_frame[i] if t not in tasks)
     # negations take tasks out; an exception only out of the frames of its sentence before it
     for i, f in enumerate(frames):
         if not f.negative:
@@ -981,6 +983,18 @@ def emit(st: ParseState, reading: Reading) -> None:
             tasks = [t for t in tasks if t in still]
             continue
         tasks = [t for t in tasks if not (t[0] in ss and t[1] in ps)]
+    # "any visual work" said before the work: every task of the sense, once all are known and negations
+    # took theirs out (a later "any visual work" brings back nothing excepted); when
+    # there is none, the work is asked for at the places of the sentence ("Prior to any thermal
+    # imaging, take photos of both POIs")
+    for i, f in enumerate(frames):
+        if f.kind == "inspect" and f.any_ and not f.places and not f.negative:
+            of_frame[i] = [t for t in tasks if t[0] in f.senses]
+            if not of_frame[i]:
+                here = tuple(dict.fromkeys(p for g in frames if g.sentence == f.sentence and g is not f for p in g.places))
+                of_frame[i] = [(s, p) for p in here for s in f.senses]
+                f.places = here
+                tasks.extend(t for t in of_frame[i] if t not in tasks)
     # a trip to a place that is inspected is part of the inspection
     inspected = {p for s, p in tasks if s != "navigate"}
     tasks = [t for t in tasks if not (t[0] == "navigate" and t[1] in inspected)]
@@ -1027,7 +1041,7 @@ def emit(st: ParseState, reading: Reading) -> None:
         # the whole earlier step orders step by step; a backward "each" only spreads the later work
         later = fb.distributive and not (phase and not fa.distributive and re.search(r"\bfirst\b", fa.text.lower())
                                          and all(m.kind == "ref" for m in fb.mentions))
-        distributive = (fa.distributive or later) and not (fa.any_ or fb.any_)
+        distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
         made = 0
         for x in ta:
             for y in tb:

@@ -161,14 +161,15 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
     # ... unless the verb is passive: "after it has been thermally characterized", "once they have been"
     passive = r"\s+(?:(?:has|have|had)\s+been|(?:is|are|was|were|gets?|got)\s+(?:\w+ly\s+)?(?:\w+ed|done|taken|seen|shot|finished|complete))\b"
     subject = r"(?:(?=" + passive + r")|(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b))"
-    for a, b, m in words.find(r"the latter|the former|each one|each of them|both of them|all of them|them all|them both|them|they" + subject + r"|it" + subject
+    for a, b, m in words.find(r"the latter|the former|each one|(?:each|both|all|the two|the pair|either)\s+of\s+(?:them|these|those|the two)|them all|them both|"
+                              r"them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+other)|both|there|which|"
                               r"(?:that|this|the)\s+(?:very\s+)?same\s+(?:" + _NOUN + r"|one)|"
                               r"(?:a|any|that|this|the same)\s+" + _NOUN, lo, hi, free=True):
         t = m.group(0)
         # a singular reference to places said together is bound place by place ("the visual
         # inspection waits until the thermal inspection of that POI is done")
-        singular = t in ("it", "its", "each", "each one", "each of them", "which") or re.match(r"(?:a|any|that|this|the same)\s", t) is not None \
+        singular = t in ("it", "its", "each", "each one", "which") or t.startswith(("each of", "either of")) or re.match(r"(?:a|any|that|this|the same)\s", t) is not None \
             or "same" in t
         add(a, b, Mention(a, b, (), "ref", distributive=singular, said=t))
     # a plural noun alone ("the POIs", "points of interest") is every POI

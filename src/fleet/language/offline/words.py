@@ -49,7 +49,7 @@ quick brief short detailed close closer careful good proper fresh new decent cle
 #: the whole job, which the reading already is), hedges and polite frames ("if you can", "go ahead
 #: and", "don't forget to"), read before the negation reader so "nothing" is not a negation
 FILLER_PHRASES = (
-    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
+    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything)(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
     r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
     r"no more than that|(?:and\s+)?(?:no|nothing) other (?:work|tasks?|jobs?)(?:\s+(?:is needed|needed|required))?|"
     r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|could you|can you|would you|"

@@ -1,0 +1,49 @@
+"""The frame reader by meaning: what a clause says, wherever it stands and however it is worded,
+and the guards that report a clause rather than read it wrong in silence."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import load_team
+from tests.language.houses import TEAMS
+
+CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
+LEAP_TEAM = load_team(TEAMS / "leapfrog.yaml")
+V1, T1, V2, T2 = "visual_poi_1", "thermal_poi_1", "visual_poi_2", "thermal_poi_2"
+
+
+def read(text: str, team=CROSS_TEAM) -> dict[str, list[str]]:  # type: ignore[no-untyped-def]
+    """task id -> sorted dependencies; nothing unread."""
+    return {t["id"]: sorted(t["dependencies"]) for t in build_mission(text, team).task_graph}
+
+
+def refused(text: str, team=CROSS_TEAM) -> list[str]:  # type: ignore[no-untyped-def]
+    """The spans a refusal names (the test fails if the reading is accepted)."""
+    with pytest.raises(PartialReading) as err:
+        build_mission(text, team)
+    return [u["text"] for u in err.value.unread]
+
+
+@pytest.mark.parametrize("text", [
+    "Take visual and thermal readings at both POIs, except that POI 2 needs no photo. Do all thermal work before any visual work.",
+    "Inspect both POIs in both ways except for a photo of poi_2. Any thermal task comes before any visual task.",
+])
+def test_an_exception_stays_out_when_a_later_sentence_says_any_work_of_its_sense(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph POI 1 and POI 2, and once that is all finished, thermally inspect the two of them.",
+    "Do a visual check of both POIs; when all of it is done, do a thermal check of both.",
+])
+def test_a_clause_of_only_that_is_done_makes_what_follows_the_later_step(text: str) -> None:
+    assert read(text) == {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}
+
+
+def test_once_all_of_that_is_done_orders_the_whole_step_not_place_by_place() -> None:
+    text = "Thermally inspect each POI. Then, once all of that is complete, photograph them."
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+    # without "all", "each ... them" still goes place by place
+    assert read("Thermally inspect each POI, then photograph it.") == {T1: [], T2: [], V1: [T1], V2: [T2]}
