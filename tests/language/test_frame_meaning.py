@@ -47,3 +47,26 @@ def test_once_all_of_that_is_done_orders_the_whole_step_not_place_by_place() -> 
     assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
     # without "all", "each ... them" still goes place by place
     assert read("Thermally inspect each POI, then photograph it.") == {T1: [], T2: [], V1: [T1], V2: [T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Both points of interest need a thermal and a visual characterization for the final report.",
+    "Photos and thermal images of poi_1 and poi_2 are wanted for our report.",
+])
+def test_a_report_the_work_is_for_is_not_a_report_to_write(text: str) -> None:
+    assert read(text) == {V1: [], T1: [], V2: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Thermally inspect POI 1 and POI 2. Skip the photo of POI 2, but do it for POI 1.",
+    "Thermally inspect POI 1 and POI 2. No photo of POI 2, but take one at POI 1.",
+    "Thermally inspect both POIs. Don't photograph the second one; do that at the first one though.",
+])
+def test_a_pro_verb_after_a_negation_repeats_the_negated_action_at_its_own_places(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: []}
+
+
+def test_places_said_after_the_work_with_nothing_to_do_there_are_reported() -> None:
+    # an apposition names no new place and is read
+    assert read("Photograph the POIs, both of them.") == {V1: [], V2: []}
+    assert refused("Photograph POI 1 visually. Skip POI 1 thermally, but POI 2 by all means.")

@@ -88,7 +88,7 @@ _OBJECT_SKILLS = frozenset({"pick", "place", "open", "close", "clean", "fill", "
 
 #: items that only switch a frame's flag on: item kind -> Frame attribute
 _FLAG_OF_ITEM = {"all": "all_senses", "neg": "negative", "same": "same", "action": "action", "first": "first",
-                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only"}
+                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro"}
 
 
 @dataclass
@@ -119,6 +119,7 @@ class Frame:
     only: bool = False  # "only the first one", "thermal only": checked against the rest of the reading
     except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
     stepless: bool = False  # a copy made by "the same at POI 2": ordered by the relations it copied only
+    pro: bool = False  # "do it for the first": the senses of the action said last, even a negated one
     after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
 
 
@@ -230,6 +231,11 @@ class _Reader:
         self._correlatives(w, items)
         self._agents(w, items)
         self._instruments(w, items)
+        # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places
+        for a, b, _m in w.find(r"(?:(?:do|does|perform|repeat)\s+(?:it|that|this|so|one|them|those)|(?:take|get|grab|snap|shoot|make|run|capture|record|collect)\s+(?:one|some|them|those))"
+                               r"(?=\s+(?:for|at|on|to|with|in|of)\b)", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "pro"))
         for m in placefind.find(w, self.team, 0, n):
             w.use(m.lo, m.hi)
             items.append(_Item(m.lo, m.hi, "place", m))
@@ -506,6 +512,11 @@ class _Reader:
         for a, b, _m in w.find(_GENERIC_ACTION, free=True):
             w.use(a, b)
             items.append(_Item(a, b, "action"))
+        # "... are required for the report", "to be included in the final report": what the work is
+        # for, not a report to write
+        for a, b, _m in w.find(r"(?:for|in|into|towards?)\s+(?:the|a|an|our|my|your|its|their)\s+(?:\w+\s+)?(?:reports?|summary|write-up)", free=True):
+            if w.tokens[a - 1:a] != ["write"] and any(it.kind in ("sense", "wsense", "action") for it in items):
+                w.use(a, b)
         for a, b, _m in w.find(_REPORT, free=True):
             w.use(a, b)
             items.append(_Item(a, b, "report"))
@@ -733,6 +744,8 @@ class _Reader:
         f.senses = list(dict.fromkeys(f.senses))
         if f.kind == "navigate" and (f.action or f.senses or f.all_senses):
             f.kind = "inspect"  # "send the robots to characterize ...": the trip is part of it
+        if f.pro:
+            f.same = True
         if f.action or f.senses or f.all_senses or f.same or f.negative or f.agent or f.kind != "inspect":
             for a, b, _m in w.find(_LIGHT_VERBS, lo, hi, free=True):
                 w.use(a, b)
@@ -768,6 +781,7 @@ def _resolve_places(r: _Reader) -> None:
     frames = r.reading.frames
     last: tuple[tuple[str, ...], bool] | None = None  # the places said last, and whether distributively
     scope: dict[int, tuple[tuple[str, ...], bool]] = {}
+    taken: set[int] = set()  # sentences whose scope a frame took
     for f in frames:
         # "Thermal first, then visual, for each point of interest": places said for the whole
         # sentence hold for its frames before them too
@@ -821,6 +835,7 @@ def _resolve_places(r: _Reader) -> None:
         # no place said: the sentence's scope, the next frame of the same clause, or the last places
         if f.sentence in scope:
             f.places, f.distributive = scope[f.sentence]
+            taken.add(f.sentence)
             continue
         nxt = next((g for g in frames[i + 1:] if g.group == f.group and g.sentence == f.sentence and g.mentions), None)
         if nxt is not None and not f.same:
@@ -842,6 +857,14 @@ def _resolve_places(r: _Reader) -> None:
             continue
         if last is not None:
             f.places, f.distributive = last
+    for i, f in enumerate(frames):
+        said = {p for g in frames[:i] if g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}
+        if f.kind == "places" and f.sentence not in taken and said and not set(f.places) <= said \
+                and not any(g.kind in ("inspect", "navigate", "report") and not g.mentions for g in frames[i + 1:]):
+            # places said after the work of their sentence, with nothing to do there: no frame took
+            # them, so what they are for was not understood (an apposition, "the POIs, both of
+            # them", names no new place)
+            r.reading.unread.append((f.text, "what should be done there was not understood"))
 
 
 def _resolve_senses(r: _Reader) -> None:
@@ -852,7 +875,7 @@ def _resolve_senses(r: _Reader) -> None:
         if f.all_senses and not f.senses:
             f.senses = list(r.senses.all)
         if not f.senses and f.same:
-            prev_group = next((g.group for g in reversed(frames[:i]) if g.kind == "inspect" and g.senses and not g.negative), None)
+            prev_group = next((g.group for g in reversed(frames[:i]) if g.kind == "inspect" and g.senses and (f.pro or not g.negative)), None)
             f.senses = list(dict.fromkeys(s for g in frames[:i] if g.group == prev_group for s in g.senses))
             if f.same and not f.mentions and not any(g.sentence == f.sentence and g.places for g in frames[:i]):
                 # "Then head to POI 2 and do the same" keeps the place of its own sentence
@@ -881,7 +904,7 @@ def _copy_same(r: _Reader) -> None:
     for i, f in enumerate(frames):
         index[i] = [len(out)]
         out.append(f)
-        if not (f.same and f.kind == "inspect" and not f.negative and not f.senses and not f.all_senses and f.places):
+        if not (f.same and not f.pro and f.kind == "inspect" and not f.negative and not f.senses and not f.all_senses and f.places):
             continue
         work = [j for j in range(i) if frames[j].kind == "inspect" and not frames[j].negative and not frames[j].same and frames[j].places]
         if not work:
