@@ -70,3 +70,26 @@ def test_places_said_after_the_work_with_nothing_to_do_there_are_reported() -> N
     # an apposition names no new place and is read
     assert read("Photograph the POIs, both of them.") == {V1: [], V2: []}
     assert refused("Photograph POI 1 visually. Skip POI 1 thermally, but POI 2 by all means.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("spot_ir: thermally inspect poi_2 and then poi_1. spot_rgb: photograph poi_1 and then poi_2.",
+     {T2: [], T1: [T2], V1: [], V2: [V1]}),
+    ("Photograph POI 2 and then POI 1. Thermally inspect POI 1.", {V2: [], V1: [V2], T1: []}),
+])
+def test_an_elided_then_orders_the_places_of_its_own_action_only(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Take a thermal image of each POI and a photo of POI 2; the photo waits until both thermal images are done.",
+    "Thermally inspect each POI, and photograph POI 2 after all the thermal inspections.",
+])
+def test_both_or_all_of_a_sense_is_every_task_of_it_not_place_by_place(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V2: [T1, T2]}
+
+
+def test_an_enumerated_first_step_on_both_orders_a_later_each_as_a_whole() -> None:
+    assert read("First, thermal images of both POIs; second, a photo of each.") == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+    # without an enumeration, "followed by ... of each" goes place by place
+    assert read("Thermally inspect both POIs, followed by a photo of each.") == {T1: [], T2: [], V1: [T1], V2: [T2]}

@@ -338,6 +338,10 @@ class _Reader:
     # readers of the whole sentence ----------------------------------------------------------------
     def _correlatives(self, w: Words, items: list[_Item]) -> None:
         """"both a thermal and a visual ...", "both ways", "both visually and thermally": no place."""
+        # "after both IR ones are done", "all the thermal inspections": every task of the sense
+        for a, b, _m in w.find(r"(?:both|all(?: of)?(?: the)?|the two)(?=\s+(?:" + _MOD + r")\s+(?:ones|(?:" + _ACTION_NOUNS + r")s|tasks|jobs|images|photos|scans|readings)\b)", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "any"))
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors)|(?:a\s+)?full|in full|fully|thoroughly|completely", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
@@ -550,7 +554,7 @@ class _Reader:
             (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
              r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
             (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|come before|comes before|go before|goes before)", "before"),
-            (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?wait\s+(?:until|till|for)|until|till", "until"),
+            (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)\s+(?:until|till|for)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
             (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),
             (r"and|plus|as well as|while|whilst|&|\+|along with|together with|and also|also|but", "and"),
@@ -631,6 +635,7 @@ class _Reader:
                 # "Spot-IR: thermal survey of both POIs": the robot does what follows the colon
                 label_agent = frame.agent
                 continue
+            places_only = frame.kind == "places"
             if label_agent is not None and frame.agent is None:
                 frame.agent = label_agent
                 if frame.kind == "places":
@@ -645,10 +650,16 @@ class _Reader:
                     prev.hi, prev.text = frame.hi, w.source(prev.lo, frame.hi)
                     w.use(*sp)
                     continue
-            if frame.kind == "places" and here and lab in ("then", "before", "after", "until"):
+            elided_then = False
+            if places_only and here and lab in ("then", "before", "after", "until"):
                 # "check the bedroom and then the living room": the verb is elided
                 prev = self.reading.frames[here[-1][0]]
                 frame.kind, frame.senses, frame.action, frame.scope = prev.kind, list(prev.senses), True, False
+                frame.agent = frame.agent or prev.agent
+                # the order is between the two places of this action only, not a step of the whole
+                # instruction ("spot_rgb: POI 1 and then POI 2. spot_ir: POI 2 and then POI 1.")
+                elided_then = lab == "then"
+                lab = "after_local" if elided_then else lab
             if lab == "except":
                 # "all POIs except POI 2": what follows is taken out of what was said before
                 frame.negative = True
@@ -665,6 +676,9 @@ class _Reader:
             frame.after_all, whole = frame.after_all or whole, False
             frame.step = self.step
             self.reading.frames.append(frame)
+            if elided_then:
+                self.reading.relations.append((here[-1][0], len(self.reading.frames) - 1))
+                w.use(*sp)
             here.append((len(self.reading.frames) - 1, lab, sp))
         self._relate(w, here)
 
@@ -1060,10 +1074,11 @@ def emit(st: ParseState, reading: Reading) -> None:
         first, then all the visual inspections."). Returns how many pairs it ordered."""
         fa, fb = frames[a], frames[b]
         ta, tb = of_frame.get(a, []), of_frame.get(b, [])
-        # "Thermal inspection of both POIs first, then a visual inspection of each": a "first" on
-        # the whole earlier step orders step by step; a backward "each" only spreads the later work
-        later = fb.distributive and not (phase and not fa.distributive and re.search(r"\bfirst\b", fa.text.lower())
-                                         and all(m.kind == "ref" for m in fb.mentions))
+        # "Thermal inspection of both POIs first, then a visual inspection of each", "First, X of
+        # both; second, Y of each": a "first" on the whole earlier step orders step by step; a
+        # backward "each" only spreads the later work
+        enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
+        later = fb.distributive and not (phase and not fa.distributive and enumerated and all(m.kind == "ref" for m in fb.mentions))
         distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
         made = 0
         for x in ta:
