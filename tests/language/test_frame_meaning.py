@@ -93,3 +93,44 @@ def test_an_enumerated_first_step_on_both_orders_a_later_each_as_a_whole() -> No
     assert read("First, thermal images of both POIs; second, a photo of each.") == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
     # without an enumeration, "followed by ... of each" goes place by place
     assert read("Thermally inspect both POIs, followed by a photo of each.") == {T1: [], T2: [], V1: [T1], V2: [T2]}
+
+
+def alternating_first(text: str) -> str:
+    """The robot of the first leg of a strictly alternating advance."""
+    graph = build_mission(text, LEAP_TEAM).task_graph
+    for prev, nxt in zip(graph, graph[1:], strict=False):
+        assert nxt["dependencies"] == [prev["id"]]
+    return str(graph[0]["id"]).removeprefix("advance_").rsplit("_", 1)[0]
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    ("Alternate in 3 m segments down the lane, the robot in the right lane first.", "spot_b"),
+    ("The left-lane Spot leads; leapfrog 12 m in 4 m hops.", "spot_a"),
+    ("Leapfrog 12 m in 6 m bounds, starting with the right-lane one.", "spot_b"),
+])
+def test_a_robot_is_named_by_what_only_its_profile_says(text: str, first: str) -> None:
+    assert alternating_first(text) == first
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    ("spot_a, then spot_b, and so on: leapfrog 12 m in 3 m steps.", "spot_a"),
+    ("Leapfrog 6 m: spot_b hops forward 3 m, then spot_a, then spot_b, then spot_a.", "spot_b"),
+    ("Advance 12 m, 6 m per hop; spot_a waits while spot_b makes the opening move.", "spot_b"),
+    ("Bounding overwatch, 4 m per bound, 12 m; spot_b advances first.", "spot_b"),
+])
+def test_who_goes_first_said_as_a_list_a_hold_or_any_verb_with_first(text: str, first: str) -> None:
+    assert alternating_first(text) == first
+
+
+@pytest.mark.parametrize("text", [
+    "Leapfrog 12 m. Each step is 3 m. Either robot may start.",
+    "Advance 12 m; step length 3 m; take turns; it doesn't matter who starts.",
+    "Advance the lane in 3 m hops, one moving while the other waits.",
+    "Advance 12 m in 3 m segments; while one robot moves, the other one holds still.",
+    "Leapfrog both Spots down their lanes in 3 m hops, alternating.",
+])
+def test_segments_alternation_and_no_preference_said_other_ways(text: str) -> None:
+    graph = build_mission(text, LEAP_TEAM).task_graph
+    assert len(graph) == 8
+    for prev, nxt in zip(graph, graph[1:], strict=False):
+        assert nxt["dependencies"] == [prev["id"]]

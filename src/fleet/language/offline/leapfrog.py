@@ -32,8 +32,8 @@ _VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:
          r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
          r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
 _LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+)?(?:end|length)|"
-         r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
-         r"(?:lane|corridor|route|path|track|course)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
+         r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
+         r"(?:lanes?|corridors?|routes?|paths?|tracks?|course)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
@@ -53,6 +53,10 @@ _ALTERNATE = (
     r"(?:one|each) (?:robot )?(?:moving|moves?|advances?|advancing|bounds?|bounding|goes|going)(?:\s+" + _LEN + r")?\s+(?:while|as)\s+the other(?:\s+one)?\s+"
     r"(?:holds?|holding|covers?|covering|waits?|waiting|stays?|staying|stands?|standing|remains?|keeps?)(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     r"(?:and\s+)?never (?:move\s+|moving\s+|go\s+|going\s+)?(?:together|at once|simultaneously)|"
+    r"while (?:one|the one|one robot|one spot) (?:moves?|advances?|bounds?|goes)\s*,?\s*the other(?:\s+one)?\s+"
+    r"(?:holds?|waits?|covers?|stays?|stands?|remains?|watches)(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:while|as|whilst)\s+the other(?:\s+one|\s+robot|\s+spot)?\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch)"
+    r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
     r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
@@ -122,6 +126,9 @@ def _segment_patterns() -> tuple[str, ...]:
         r"every\s+" + _LEN,
         r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + _LEN,
         r"(?:each|every)\s+" + _SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + _LEN + r"(?:\s+long)?",
+        r"(?:the\s+)?" + _SEG + r"\s+(?:are|is|will be|should be|must be)\s+" + _LEN + r"(?:\s+(?:long|each|apiece))?",
+        r"(?:the\s+)?(?:segment|step|leg|bound|hop)\s+(?:length|size)\s*(?:of|is|=|:)?\s*" + _LEN,
+        _LEN + r"\s+(?:segment|step|leg|bound|hop)\s+(?:length|size)",
         r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?|hops?)\s+" + _LEN,
         _LEN + r"\s+(?:each|every|per|a|for each)\s+" + _SEG,
         r"(?:alternating|switching|swapping|trading off|changing)(?:\s+(?:the\s+)?(?:robots?|spots?|the lead|leader|roles))?\s+every\s+" + _LEN,
@@ -181,13 +188,20 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # who goes first, said outright ("Start with Spot B", "let robot B lead", "The first bound is Spot A's")
     for pat, rid in robots:
         for a, b, _m in w.find(r"(?:start(?:ing)?\s+with|begin(?:ning)?\s+with|led by|open(?:ing)?\s+with|the first (?:" + _SEG + r"|turn|move|one|go) (?:is|goes to|belongs to|will be|should be)"
-                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading(?:\s+off)?|goes first|going first|go first|"
-                              r"moves first|moving first|move first|first|starts|starting|start|begins|begin|go(?:es)? ahead first|(?:takes?|taking) the (?:first|lead)(?:\s+(?:" + _SEG
-                              + r"|turn|move))?|is first|leads off|opens|in front|up front)", free=True):
+                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading(?:\s+off)?|"
+                              r"(?:[a-z]+(?:s|ing)\s+|go\s+|move\s+)?first|starts|starting|start|begins|begin|go(?:es)? ahead first|"
+                              r"(?:takes?|taking|makes?|making|does|doing) the (?:first|lead|opening|initial)(?:\s+(?:" + _SEG
+                              + r"|turn|move|go))?|is first|leads off|opens|in front|up front)", free=True):
             if not spec.first_said:
                 spec.first, spec.first_said = rid, True
             w.use(a, b)
             cue = True
+    # "either robot can start", "no preference on who starts": no robot is asked to go first
+    for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
+                          r"(?:there is\s+|with\s+)?no preference (?:on|about|for|as to|regarding) (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)|"
+                          r"(?:it\s+)?(?:doesn't|does not) matter (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)", free=True):
+        w.use(a, b)
+        cue = True
     # the robot said to go second: "with spot_b moving first and spot_a following"
     for pat, rid in robots:
         for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")\s+(?:following|follows|goes second|moves second|going second|moving second|second)", free=True):
@@ -207,10 +221,17 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             spec.first, spec.first_said = letters[m.group(1)], True
             w.use(a, b)
             cue = True
+    # "spot_b holds while spot_a makes the first move": one robot holding while the other moves
+    for pat, _rid in robots:
+        for a, b, _m in w.find(r"(?:" + pat + r")\s+(?:holds?|waits?|stays?|covers?|stands?(?:\s+still)?|remains?(?:\s+still)?|keeps? watch)(?:\s+(?:position|overwatch|still|put))?\s+(?:while|as|whilst)", free=True):
+            w.use(a, b)
+            spec.alternate = True
+            cue = True
     # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
     movers = []
     for pat, rid in robots:
-        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + _LEN + r")?(?:\s+and holds)?)?", free=True):
+        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+(?:forward|ahead|on|up))?(?:\s+" + _LEN
+                              + r")?(?:\s+and holds)?)?", free=True):
             movers.append((a, b, m, rid))
     # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
     for letter, rid in letters.items():
@@ -219,13 +240,17 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             k = next(i for i in range(a, b) if w.tokens[i] == letter)
             if w.text[w.spans[k][0]:w.spans[k][1]].isupper():
                 movers.append((a, b, m, rid))
-    for a, b, m, rid in sorted(movers, key=lambda x: x[0]):
+    movers.sort(key=lambda x: x[0])
+    # "spot_b, then spot_a, then spot_b, and so on": a bare name that a "then" name follows is the first of the list
+    listed = {k for k in range(len(movers) - 1) if re.match(r"(?:and\s+)?then\b", movers[k + 1][2].group(0).strip())
+              and all(t in (",", "and") for t in w.tokens[movers[k][1]:movers[k + 1][0]])}
+    for k, (a, b, m, rid) in enumerate(movers):
         w.use(a, b)
         if m.group(1) and spec.segment is not None and _num(m.group(1)) != spec.segment:
             spec.unread.append((w.source(a, b), f"two segment lengths were said ({spec.segment:g} m and {_num(m.group(1)):g} m)"))
         if m.group(1) and spec.segment is None:
             spec.segment = _num(m.group(1))
-        if m.group(0).strip() != m.group(0).strip().split()[0] or re.search(r"advances?|moves?|goes|bounds?|hops?|steps?", m.group(0)):
+        if k in listed or m.group(0).strip() != m.group(0).strip().split()[0] or re.search(r"advances?|moves?|goes|bounds?|hops?|steps?", m.group(0)):
             if spec.first is None:
                 spec.first = rid
             elif spec.first != rid or spec.movers_said:
@@ -377,7 +402,27 @@ def robot_patterns(st: ParseState) -> list[tuple[str, str]]:
         if len(parts) == 2 and len(parts[1]) <= 2:
             # "spot_a" is also "robot A", "unit A", "Spot A"
             out.append((r"(?:robot|unit|spot|agent|rover|dog)[-_ ]?" + re.escape(parts[1]), r.id))
+    out.extend(_profile_patterns(st))
     return sorted(out, key=lambda x: -len(x[0]))
+
+
+def _profile_patterns(st: ParseState) -> list[tuple[str, str]]:
+    """(pattern, robot id) for a robot named by what only its profile says: "the left-lane robot",
+    "the Spot in the right lane" (profiles "Spot quadruped, left lane" and "..., right lane")."""
+    words = {r.id: re.findall(r"[a-z]{3,}", (r.profile or "").lower()) for r in st.team.robots}
+    out = []
+    for r in st.team.robots:
+        mine = words[r.id]
+        others = set().union(*(set(ws) for rid, ws in words.items() if rid != r.id)) if len(words) > 1 else set()
+        for k, word in enumerate(mine):
+            if word in others or any(word in ws for rid, ws in words.items() if rid != r.id):
+                continue
+            noun = mine[k + 1] if k + 1 < len(mine) and mine[k + 1] in others else None  # "left lane": the word it qualifies
+            said = re.escape(word) + (r"(?:[-\s]+" + re.escape(noun) + r")?" if noun else "")
+            head = r"(?:robot|spot|one|unit|quadruped|rover|dog)"
+            out.append((r"(?:the\s+)?" + said + r"(?:\s+" + head + r")?", r.id))
+            out.append((r"(?:the\s+)?" + head + r"\s+(?:in|on|of)\s+the\s+" + said, r.id))
+    return out
 
 
 def read(st: ParseState, instruction: str, sentences: list[str]) -> list[str]:
