@@ -134,3 +134,25 @@ def test_segments_alternation_and_no_preference_said_other_ways(text: str) -> No
     assert len(graph) == 8
     for prev, nxt in zip(graph, graph[1:], strict=False):
         assert nxt["dependencies"] == [prev["id"]]
+
+
+@pytest.mark.parametrize("text", [
+    "Inspect both POIs visually and thermally, POI 2 before POI 1.",
+    "Handle poi_2 before poi_1, photos and thermal images at each.",
+    "Thermally and visually inspect both POIs. Start with POI 2 and finish it before moving on to POI 1.",
+    "Photograph and thermally inspect the two POIs, with POI 1 done last.",
+])
+def test_an_order_said_of_whole_places_orders_all_the_work_there(text: str) -> None:
+    graph = read(text)
+    assert set(graph) == {V1, T1, V2, T2}
+    assert set(graph[V1]) >= {V2, T2} and set(graph[T1]) >= {V2, T2}
+    assert not set(graph[V2]) & {V1, T1} and not set(graph[T2]) & {V1, T1}
+
+
+def test_a_postposed_ordinal_makes_its_frame_the_later_step() -> None:
+    assert read("Photo first, thermal second, at each POI.") == {V1: [], T1: [V1], V2: [], T2: [V2]}
+
+
+def test_an_elided_verb_phrase_after_a_plural_is_the_action_said_last_on_the_whole_set() -> None:
+    text = "Both POIs must be inspected thermally. Once they have been, photograph each of them."
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}

@@ -119,6 +119,7 @@ class Frame:
     only: bool = False  # "only the first one", "thermal only": checked against the rest of the reading
     except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
     stepless: bool = False  # a copy made by "the same at POI 2": ordered by the relations it copied only
+    event: bool = False  # places said with an order of their own ("with POI 2 done last"): all the work there
     pro: bool = False  # "do it for the first": the senses of the action said last, even a negated one
     after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
 
@@ -259,7 +260,8 @@ class _Reader:
                 self.reading.relations.extend((i, j) for j in said_before
                                               if self.reading.frames[j].kind in ("inspect", "navigate") and not self.reading.frames[j].negative)
         prev = next((f for f in reversed(self.reading.frames[:first_frame]) if f.kind in ("inspect", "navigate") and not f.negative), None)
-        if mine and prev is not None and not self._intro and all(f.kind == "places" for f in mine):
+        related = any(a >= first_frame or b >= first_frame for a, b in self.reading.relations)
+        if mine and prev is not None and not self._intro and not related and all(f.kind == "places" for f in mine):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
             for f in mine:
                 f.kind, f.senses, f.action, f.scope = prev.kind, list(prev.senses), True, False
@@ -417,6 +419,9 @@ class _Reader:
     def _quantified(self, w: Words, items: list[_Item]) -> None:
         """"every thermal task", "any visual characterization", "all thermal work": every task of
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
+        for a, b, _m in w.find(r"(?:start|starts|starting|begin|begins|beginning)\s+(?:with|at)(?=\s+\S)", free=True):
+            w.use(a, b)  # "Start with POI 2", "begin with the thermal scans": that first
+            items.append(_Item(a, b, "first"))
         for a, b, _m in w.find(r"(?:any|every|all(?: the)?|each)(?=\s+(?:of the\s+)?(?:" + _MOD + r"|" + _NOUNS_SENSED + r"))|any|"
                                r"the first(?=\s+(?:" + _MOD + r")\s+(?:" + _ACTION_NOUNS + r")\s+(?:\w+\s+)?(?:starts?|begins?|started|begun|starting|beginning)\b)", free=True):
             w.use(a, b)
@@ -527,6 +532,7 @@ class _Reader:
             for c, d, _m2 in w.find(r"(?:on|for|about|per|of)?\s*(?:the\s+)?(?:findings|results|inspections?|observations|outcome)", b, min(b + 5, len(w)), free=True):
                 w.use(c, d)
         for a, b, _m in w.find(r"(?:happens?|comes?|goes?|is done|are done|be done|should be done|done|go)?\s*first|firstly|to begin with|to start with|"
+                
                                r"at first|beforehand", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "first"))
@@ -601,10 +607,13 @@ class _Reader:
             if frame is None:
                 if lab in ("then", "before", "after", "until", "once"):
                     later = any(any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups[gi + 1:])
-                    if here and not later and lab == "then":
+                    postposed = here and lab == "then" and sp[0] == self.reading.frames[here[-1][0]].hi and (
+                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later", w.joined(*sp))
+                    if here and (not later or postposed) and lab == "then":
                         # "... and the visual inspection afterwards": the piece before comes later
                         self.step += 1
                         self.reading.frames[here[-1][0]].step = self.step
+                        self.reading.frames[here[-1][0]].event = True
                         w.use(*sp)
                     elif later and lab in ("then", "once", "after") and (
                             not here or (lab != "then" and re.search(r"\b(?:done|finished|complete|completed|over|ready)$", w.joined(lo, hi)))):
@@ -641,7 +650,8 @@ class _Reader:
                 if frame.kind == "places":
                     # "Spot-IR: POI 1 and POI 2": the robot's own inspection at those places
                     frame.kind, frame.action, frame.scope = "inspect", True, False
-            if frame.kind == "places" and here and lab == "," and not frame.first:
+            ordered_next = gi + 1 < len(groups) and groups[gi + 1][0][2] in ("before", "after", "until", "then")
+            if frame.kind == "places" and here and lab == "," and not frame.first and not ordered_next:
                 # "Thermally and visually inspect POI 1, POI 2": a list of the places of the frame before
                 prev = self.reading.frames[here[-1][0]]
                 ends = [it.hi for it in items if it.kind == "place" and prev.lo <= it.lo < prev.hi]
@@ -650,9 +660,16 @@ class _Reader:
                     prev.hi, prev.text = frame.hi, w.source(prev.lo, frame.hi)
                     w.use(*sp)
                     continue
+            said_before = [g for g in self.reading.frames if g.kind == "inspect" and g.senses and not g.negative]
+            if places_only and said_before and all(m.kind == "ref" for m in frame.mentions) \
+                    and re.search(r"\b(?:has|have|had)(?: all| both)?(?: been)?$", frame.text.lower()):
+                # "Once they have been, ...": the verb phrase is elided, the action said last on them
+                frame.kind, frame.senses, frame.action, frame.scope = "inspect", list(said_before[-1].senses), True, False
+                places_only = False
             elided_then = False
-            if places_only and here and lab in ("then", "before", "after", "until"):
-                # "check the bedroom and then the living room": the verb is elided
+            if places_only and here and lab in ("then", "before", "after", "until") and self.reading.frames[here[-1][0]].kind != "places":
+                # "check the bedroom and then the living room": the verb is elided ("POI 2 before
+                # POI 1" relates two places, each all the work there)
                 prev = self.reading.frames[here[-1][0]]
                 frame.kind, frame.senses, frame.action, frame.scope = prev.kind, list(prev.senses), True, False
                 frame.agent = frame.agent or prev.agent
@@ -766,6 +783,10 @@ class _Reader:
         elif f.mentions and not f.first:
             f.kind = "places"  # "At each point of interest, ...", "Both POIs: ...": places for the sentence
             f.scope = True
+            # "Do poi_1 before poi_2", "finish POI 2", "move on to POI 1": all the work at a place
+            for a, b, _m in w.find(r"do|does|doing|handle|handles|handling|tackle|tackles|finish|finishes|finishing|complete|completes|completing|"
+                                   r"(?:move|moving|moves|go|going|goes|proceed|proceeding)\s+on\s+to", lo, hi, free=True):
+                w.use(a, b)
         if f.agent is not None and not self.senses.of_robot.get(f.agent) and f.kind == "inspect" and not f.senses:
             f.bad_agent = f"{f.agent} has no camera or sensor to inspect with"
 
@@ -800,9 +821,11 @@ def _resolve_places(r: _Reader) -> None:
         # "Thermal first, then visual, for each point of interest": places said for the whole
         # sentence hold for its frames before them too
         named = [m for m in f.mentions if m.kind in ("explicit", "all")]
-        if f.scope and named and len(named) == len(f.mentions):
-            ps = tuple(dict.fromkeys(p for m in named for p in m.places))
-            scope.setdefault(f.sentence, (ps, any(m.distributive for m in named) and len(ps) > 1))
+        if f.scope and named and len(named) == len(f.mentions) and not f.event:
+            # several place pieces in one sentence ("POI 2 before POI 1, ..."): their union
+            before = scope.get(f.sentence, ((), False))
+            ps = tuple(dict.fromkeys(before[0] + tuple(p for m in named for p in m.places)))
+            scope[f.sentence] = (ps, (before[1] or any(m.distributive for m in named)) and len(ps) > 1)
     for i, f in enumerate(frames):
         explicit = [m for m in f.mentions if m.kind in ("explicit", "all")]
         refs = [m for m in f.mentions if m.kind == "ref"]
@@ -812,6 +835,8 @@ def _resolve_places(r: _Reader) -> None:
             places.extend(m.places)
             distributive = distributive or m.distributive
         for m in refs:
+            if explicit and m.said in ("it", "its", "them", "they", "there") and any(e.hi <= m.lo for e in explicit):
+                continue  # "Start with POI 2 and finish it": the place said just before in the same frame
             if re.search(r"\b(?:one|either|any|some)\s+of\s+" + re.escape(m.said) + r"\b", f.text.lower()):
                 # "only one of them, POI 1": the place said beside it picks which one; alone it is a question
                 if not explicit and (f.text, "which one? name the point of interest") not in r.reading.unread:
@@ -839,19 +864,32 @@ def _resolve_places(r: _Reader) -> None:
         if explicit or refs:
             f.places = tuple(dict.fromkeys(places))
             f.distributive = distributive and len(f.places) > 1
-            if f.scope:
-                scope[f.sentence] = (f.places, f.distributive)
+            if f.scope and not f.event:
+                before = scope.get(f.sentence, ((), False))
+                if not set(f.places) <= set(before[0]):
+                    ps = tuple(dict.fromkeys(before[0] + f.places)) if any(g.scope and g.sentence == f.sentence for g in frames[:i]) else f.places
+                    scope[f.sentence] = (ps, f.distributive and len(ps) > 1)
             if f.places:
-                last = (f.places, f.distributive)
+                prev = frames[i - 1] if i else None
+                if f.kind == "places" and prev is not None and prev.kind == "places" and prev.sentence == f.sentence and last is not None:
+                    last = (tuple(dict.fromkeys(last[0] + f.places)), last[1])  # "Do POI 1 before POI 2, both ways at each"
+                else:
+                    last = (f.places, f.distributive)
             continue
         if f.kind in ("places", "report", "senses"):
             continue  # a report with no place is one report on everything
-        # no place said: the sentence's scope, the next frame of the same clause, or the last places
+        # no place said: the next frame of the same clause (a shared object: "Photograph and
+        # thermally inspect the two POIs"), the sentence's scope, or the last places
+        nxt = next((g for g in frames[i + 1:] if g.group == f.group and g.sentence == f.sentence and g.mentions), None)
+        shared = [m for m in nxt.mentions if m.kind in ("explicit", "all")] if nxt is not None and not f.same else []
+        if shared:
+            f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
+            f.distributive = any(m.distributive for m in shared) and len(f.places) > 1
+            continue
         if f.sentence in scope:
             f.places, f.distributive = scope[f.sentence]
             taken.add(f.sentence)
             continue
-        nxt = next((g for g in frames[i + 1:] if g.group == f.group and g.sentence == f.sentence and g.mentions), None)
         if nxt is not None and not f.same:
             ex = [m for m in nxt.mentions if m.kind in ("explicit", "all")]
             if ex:
@@ -1078,7 +1116,9 @@ def emit(st: ParseState, reading: Reading) -> None:
         # both; second, Y of each": a "first" on the whole earlier step orders step by step; a
         # backward "each" only spreads the later work
         enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
-        later = fb.distributive and not (phase and not fa.distributive and enumerated and all(m.kind == "ref" for m in fb.mentions))
+        # "Once they have been, look at each of them": a plural "they" done is the whole set done
+        plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
+        later = fb.distributive and not (not fa.distributive and ((phase and enumerated) or plural_done) and all(m.kind == "ref" for m in fb.mentions))
         distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
         made = 0
         for x in ta:
@@ -1089,6 +1129,13 @@ def emit(st: ParseState, reading: Reading) -> None:
                 made += 1
         return made
 
+    # a place said alone (or a trip to an inspected place) in an ordering is all the work there:
+    # "POI 1 before POI 2", "Do poi_1 before poi_2", "finish it before moving on to POI 1"
+    for i in {x for rel in reading.relations for x in rel} | {i for i, f in enumerate(frames) if f.event}:
+        f = frames[i]
+        if f.kind in ("places", "navigate") and f.places and not of_frame.get(i) and not f.negative:
+            of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
+            f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
     for a, b in reading.relations:
         if not of_frame.get(a) or not of_frame.get(b):
             # an order said of work that is not asked for (or was taken out) would be lost
