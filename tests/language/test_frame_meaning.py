@@ -156,3 +156,32 @@ def test_a_postposed_ordinal_makes_its_frame_the_later_step() -> None:
 def test_an_elided_verb_phrase_after_a_plural_is_the_action_said_last_on_the_whole_set() -> None:
     text = "Both POIs must be inspected thermally. Once they have been, photograph each of them."
     assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Have spot_rgb photograph poi_1, then let the other robot inspect it thermally.", {V1: [], T1: [V1]}),
+    ("spot_rgb takes pictures of both POIs. The other robot should check them thermally.", {V1: [], V2: [], T1: [], T2: []}),
+])
+def test_the_other_robot_is_the_one_not_named_last(text: str, want: dict[str, list[str]]) -> None:
+    graph = build_mission(text, CROSS_TEAM).task_graph
+    assert {t["id"]: sorted(t["dependencies"]) for t in graph} == want
+    assert all(("thermal" in t["id"]) == (t["capabilities"] == ["thermal_qa"]) for t in graph)
+    with pytest.raises(PartialReading):
+        build_mission("Photograph poi_1. Then have the other robot inspect it thermally.", CROSS_TEAM)  # no robot named before
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Thermally inspect poi_2, and photograph it once spot_ir has finished there.", {T2: [], V2: [T2]}),
+    ("spot_ir inspects both POIs thermally and spot_rgb photographs POI 1, spot_rgb waiting until spot_ir is fully done.",
+     {T1: [], T2: [], V1: [T1, T2]}),
+])
+def test_a_robot_said_in_an_ordering_stands_for_its_own_work(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Inspect both POIs thermally and visually; poi_2 is out of scope for the photos.",
+    "Inspect both POIs thermally and visually. The photo of POI 2 can be skipped.",
+])
+def test_out_of_scope_and_can_be_skipped_are_negations(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: []}

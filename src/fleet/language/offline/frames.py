@@ -61,7 +61,8 @@ _REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|d
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")
 _NEGATION = (r"(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
              r"need|needs|require|requires|want|worry about))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
-             r"no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
+             r"(?:is|are)\s+(?:out of scope|outside (?:the|our)? ?scope|excluded|not part of (?:this|the (?:job|task|mission|plan))|off the (?:list|table))|"
+             r"can be (?:skipped|ignored|left out|dropped)|no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
 _SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|(?:end|ends|finish|finishes|finish off|close|wrap up|conclude)\s+(?:up\s+)?with|follow(?:s|ed)?\s+(?:(?:it|this|that|them)\s+)?(?:up\s+)?with|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
              r"followed by|only then|lastly|last of all|once (?:that's|that is|this is|it's|it is|they're|they are|those are|these are)\s+(?:done|finished|complete)|"
              r"when (?:that's|that is|this is|it's|it is|they're|they are)\s+(?:done|finished|complete)|(?:once|when) (?:done|finished|complete|completed|over))")
@@ -172,6 +173,7 @@ class _Reader:
         self._pre_neg: list[tuple[int, int]] = []
         self._no_start = False
         self._whole_marks: set[tuple[int, int]] = set()
+        self._last_agent: str | None = None  # the robot named last, for "the other robot"
 
     def _robot_names(self) -> list[tuple[str, str]]:
         """(pattern, robot id): ids as written ("spot_ir", "Spot-IR", "spot ir", "Spot A")."""
@@ -247,6 +249,8 @@ class _Reader:
         self._same(w, items)
         self._actions(w, items)
         first_frame = len(self.reading.frames)
+        agents = sorted((it for it in items if it.kind == "agent"), key=lambda it: it.lo)
+        self._last_agent = str(agents[-1].value) if agents else self._last_agent
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
         self._sense_scope(mine)
@@ -372,6 +376,14 @@ class _Reader:
             items.extend(_Item(a, b, "sense", s) for s in said)
             if len(robots) == 1:
                 items.append(_Item(a, b, "agent", robots[0]))
+        # "the other robot", "with the other Spot": the robot of the team that is not the one named last
+        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover)(?:\s*'s)?", free=True):
+            named = [it for it in items if it.kind == "agent" and it.lo < a]
+            ref = str(named[-1].value) if named else self._last_agent
+            others = [r.id for r in self.team.robots if r.id != ref]
+            if ref is not None and len(others) == 1:
+                w.use(a, b)
+                items.append(_Item(a, b, "agent", others[0]))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
@@ -876,8 +888,8 @@ def _resolve_places(r: _Reader) -> None:
                 else:
                     last = (f.places, f.distributive)
             continue
-        if f.kind in ("places", "report", "senses"):
-            continue  # a report with no place is one report on everything
+        if f.kind in ("places", "report", "senses") or _agent_event(r, i):
+            continue  # a report with no place is one report on everything; a robot's event all its work
         # no place said: the next frame of the same clause (a shared object: "Photograph and
         # thermally inspect the two POIs"), the sentence's scope, or the last places
         nxt = next((g for g in frames[i + 1:] if g.group == f.group and g.sentence == f.sentence and g.mentions), None)
@@ -919,10 +931,25 @@ def _resolve_places(r: _Reader) -> None:
             r.reading.unread.append((f.text, "what should be done there was not understood"))
 
 
+def _agent_event(r: _Reader, i: int) -> bool:
+    """Is frame i a robot said in an ordering with nothing it does ("until spot_ir is done")?"""
+    f = r.reading.frames[i]
+    return f.agent is not None and not f.senses and not f.action and not f.negative and f.kind in ("inspect", "places") \
+        and any(i in rel for rel in r.reading.relations)
+
+
 def _resolve_senses(r: _Reader) -> None:
     frames = r.reading.frames
     for i, f in enumerate(frames):
         if f.kind != "inspect":
+            continue
+        if _agent_event(r, i):
+            # "once spot_ir is done there", "with spot_rgb waiting until spot_ir is completely
+            # done": a robot said in an ordering stands for its own work (there, or all of it),
+            # work said elsewhere, so it makes no step of its own
+            f.senses, f.all_senses, f.action, f.stepless = list(r.senses.of_robot.get(f.agent or "", ())), False, True, True
+            f.any_ = not f.places
+            f.kind = "inspect"
             continue
         if f.all_senses and not f.senses:
             f.senses = list(r.senses.all)
