@@ -185,3 +185,43 @@ def test_a_robot_said_in_an_ordering_stands_for_its_own_work(text: str, want: di
 ])
 def test_out_of_scope_and_can_be_skipped_are_negations(text: str) -> None:
     assert read(text) == {T1: [], T2: [], V1: []}
+
+
+def resources(text: str) -> dict[str, int]:
+    return dict(build_mission(text, CROSS_TEAM).mission.resources)
+
+
+@pytest.mark.parametrize("text", [
+    "Inspect both POIs thermally and visually, with mutual exclusion at every POI.",
+    "Inspect both POIs thermally and visually. At a POI, a robot must wait until the other robot has left.",
+])
+def test_restrictions_said_as_exclusion_or_waiting_for_the_other_to_leave(text: str) -> None:
+    assert resources(text) == {"poi_1": 1, "poi_2": 1}
+
+
+@pytest.mark.parametrize("text", [
+    "Inspect both POIs thermally and visually; no need to keep the robots apart.",
+    "Inspect both POIs thermally and visually, without any limit on robots sharing a POI.",
+    "Thermal inspection of both POIs first (simultaneously is fine), then photos of both.",
+])
+def test_permissions_said_other_ways_add_no_resource(text: str) -> None:
+    assert resources(text) == {}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("plz photograph POI 1.", {V1: []}),
+    ("A photo of poi_1 is the only task needed.", {V1: []}),
+    ("Inspect POI 2 in every modality available.", {V2: [], T2: []}),
+    ("Run all possible inspections at POI 1 and none at POI 2.", {V1: [], T1: []}),
+    ("Each robot inspects POI 2 with its own camera.", {V2: [], T2: []}),
+    ("spot_ir: inspect poi_2. spot_rgb: same POI, visually.", {T2: [], V2: []}),
+    ("With the heat camera, thermally inspect POI 1.", {T1: []}),
+    ("Inspect both POIs thermally. No sequencing constraints.", {T1: [], T2: []}),
+])
+def test_words_of_a_known_meaning_class_said_another_way(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_bare_sense_with_an_order_is_never_taken_for_an_instrument() -> None:
+    text = "Thermally inspect both POIs and photograph both POIs, thermal first."
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}

@@ -90,7 +90,8 @@ _RESTRICT = (
     r"(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining)\s+(?:each|every|a|the|any|all)\s+" + _PLACE
     + r"\s+to\s+(?:only\s+|just\s+)?(?:one|a single|1)\b",
     r"(?:one|a single|single|1)\s+" + _ROBOT + r"\b",
-    r"one at a time|single[- ]occupancy|singly|single[- ]server|exclusive(?:ly)?|"
+    r"one at a time|single[- ]occupancy|singly|single[- ]server|exclusive(?:ly)?|mutual(?:ly)? exclus\w*|"
+    r"(?:has|have|must|should|needs? to|is to)?\s*wait(?:s)?\s+(?:until|till|for)\s+the other(?:\s+one|\s+robot)?\s+(?:has\s+|is\s+)?(?:left|leaves|gone|exits?|exited|moved on|done|out|finished)\b|"
     r"to (?:itself|themselves|himself|herself)|(?:a|each|one) robot per\b",
     _NEG + r"\b(?:\s+\S+){0,6}?\s+(?:two|2|both|multiple|several|more than one|any two)\s+(?:of the\s+|of them\b|of our\s+)?(?:" + _ROBOT + r")?",
     r"(?:the\s+|our\s+)?(?:two\s+|both\s+)?(?:" + _ROBOT + r"|they)\s+(?:are|is|must|should|may|can|will|shall|are to|have to)?\s*"
@@ -130,7 +131,9 @@ _PERMIT = (
     r"(?:it's|it is|that's|that is)\s+(?:fine|ok|okay|alright|all right|acceptable|allowed|no problem)\b",
     r"(?:two|both|multiple|several|more than one)\s+" + _ROBOT + r"\b(?=.*\b(?:fine|ok|okay|alright|acceptable|allowed|permitted|no problem)\b)",
     r"(?:both|the two|the|two|all|several|multiple)?\s*" + _ROBOT + r"\s+(?:may|can|could|are allowed to|are free to|are welcome to|are permitted to|may both|can both)\b",
-    r"(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\s+on\b",
+    r"(?:there is |there's |without (?:any )?)?no (?:limit|restriction|constraint|cap|rule)s?\s+on\b|without (?:any )?(?:limit|restriction|constraint|cap|rule)s?\s+on\b",
+    r"no need to (?:keep|hold) (?:them|the robots|the two|the spots|both) (?:apart|separate|separated|away from each other)|"
+    r"(?:they|the robots|the spots) (?:don't|do not|needn't|need not) (?:have to |need to )?(?:be kept|stay|keep) apart",
     r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b",
     r"(?:any number of|as many)\s+" + _ROBOT,
     r"(?:feel free to|you may|you can|it's ok to|it is ok to|it's fine to|it is fine to|go ahead and)\s+(?:have|let|put|send|keep)\b",
@@ -227,7 +230,7 @@ def _holds(body: str, verdict: str) -> bool:
     if verdict == "exclusive":
         if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\b", body):
             return False  # "There is no problem with both robots at one POI": a permission
-        turns = re.search(r"turns|wait for|wait their|side by side|crowd|to itself|to themselves|single[- ]server|exclusive|occupancy|"
+        turns = re.search(r"turns|wait for|wait their|wait(?:s)? (?:until|till) the other|mutual(?:ly)? exclus|side by side|crowd|to itself|to themselves|single[- ]server|exclusive|occupancy|"
                           r"one at a time|one after|one by one|fits|\bper\b|(?:one|single|1)-(?:robot|agent|unit|occupan|spot)|one-at-a-time|"
                           r"(?:room|space|capacity|place) for|\b(?:second|other|next|another) (?:robot|agent|unit|spot)\b|^(?:but )?(?:not|never) |"
                           r"^too \w+ (?:for|to)|^(?:cannot|can't|won't|doesn't|don't|do not|does not) (?:fit|hold|take|host|accommodate)|"
@@ -238,7 +241,8 @@ def _holds(body: str, verdict: str) -> bool:
         return bool(turns or ((has_place or has_time) and robots))
     if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b", body):
         return True
-    if re.match(r"(?:sharing|to share|doubling up|double up|overlapping|overlap|crowding|being together)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b", body):
+    if re.match(r"(?:sharing|to share|doubling up|double up|overlapping|overlap|crowding|being together)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b"
+                r"|without (?:any )?(?:limit|restriction|constraint|cap|rule)s?\b|no need to (?:keep|hold)\b|(?:they|the robots|the spots) (?:don't|do not|needn't|need not)\b", body):
         return True
     body = re.sub(r"\b(?:doesn't|does not|don't|do not|won't|will not) (?:matter|mind)\b", "", body)
     negated = re.search(r"\b(?:not|never|n't|cannot)\b", body) and not re.search(r"\bno (?:limit|restriction|constraint|cap|rule)", body)

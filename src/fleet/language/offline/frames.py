@@ -271,7 +271,8 @@ class _Reader:
                 f.kind, f.senses, f.action, f.scope = prev.kind, list(prev.senses), True, False
         if self.reading.frames[first_frame:]:
             # "Do both at every POI in parallel": what the schedule does anyway unless a rule says otherwise
-            for a, b, _m in w.find(r"(?:all\s+)?(?:in parallel|simultaneously|concurrently|at the same time|at once)", free=True):
+            for a, b, _m in w.find(r"(?:all\s+)?(?:in parallel|simultaneously|concurrently|at the same time|at once)"
+                                   r"(?:\s+(?:is|are|would be|will be)\s+(?:fine|ok|okay|allowed|acceptable|no problem))?", free=True):
                 w.use(a, b)
                 self.reading.parallel.append(w.source(a, b))
         w.use_framing()
@@ -292,6 +293,13 @@ class _Reader:
                   and f.kind == "inspect"]
         work = [f for f in mine if f not in scopes and f.kind == "inspect" and not f.senses and not f.all_senses and not f.negative
                 and (f.action or f.mentions)]
+        sensed = [f for f in mine if f not in scopes and f.kind == "inspect" and f.senses and not f.negative and (f.action or f.mentions)]
+        instrument = len(scopes) == 1 and re.match(r"(?:using|with|via|through|by means of|employing)\b", scopes[0].text.lower()) is not None \
+            and not scopes[0].first and not scopes[0].in_order
+        if instrument and not work and sensed and set(scopes[0].senses) <= {s for f in sensed for s in f.senses} and not scopes[0].missing:
+            # "Using the IR camera, thermally characterize both POIs": the instrument agrees with the work's own sense
+            scopes[0].kind = "senses"
+            return
         if len(scopes) != 1 or not work or any(g.group == scopes[0].group for g in work):
             return
         for f in work:
@@ -353,6 +361,14 @@ class _Reader:
             items.append(_Item(a, b, "all"))
         for a, b, _m in w.find(r"both(?=\s+(?:(?:a|an|the)\s+)?(?:" + _SENSE_ALT + r"))", free=True):
             w.use(a, b)
+        # "in every modality the team has", "with each available sensor": every sense
+        for a, b, _m in w.find(r"(?:in|with|using|by)?\s*(?:every|each|all|all the|any)\s+(?:available\s+)?(?:modality|modalities|senses?|sensing modes?)"
+                               r"(?:\s+(?:the team has|we have|you have|available|possible|there is|on hand))?", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "all"))
+        for a, b, _m in w.find(r"(?:all|every|each)\s+(?:the\s+)?(?:available|possible)(?=\s+(?:" + _ACTION_NOUNS + r")\b)", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "all"))
         # "both characterizations", "all kinds of inspection": every sense
         for a, b, _m in w.find(r"(?:both|all|the two|two|all the)(?:\s+(?:kinds|types|sorts) of)?(?=\s+(?:" + _ACTION_NOUNS + r")\b)", free=True):
             nxt = w.tokens[b] if b < len(w) else ""
@@ -452,6 +468,9 @@ class _Reader:
         for a, b, _m in w.find(r"respectively|in (?:the same|that) order respectively", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "respectively"))
+        for a, b, _m in w.find(r"(?:is|are)\s+(?:the\s+)?only\s+(?:thing|task|job|work|inspection|check)s?(?:\s+(?:needed|required|wanted|to do|we need|i need|asked for))?", free=True):
+            w.use(a, b)  # "Thermal characterization of poi_2 is the only thing needed"
+            items.append(_Item(a, b, "only"))
         for a, b, _m in w.find(r"(?:only|solely|exclusively)(?!\s+(?:then|after|when|once|before|until|till|if|as soon|following|prior))|alone", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "only"))

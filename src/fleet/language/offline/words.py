@@ -38,7 +38,7 @@ should must can could would will shall may might need needs needed want wants wa
 have has had having get gets got getting let lets let's make makes making sure ensure ensuring please kindly thanks thank
 just now here out there today right away ok okay go ahead some any one's their his her
 robot robots spot spots team unit units you're we're i'm they're today i'd we'd you'd i'll we'll you'll let's
-basically actually really simply mainly generally essentially honestly literally anyway anyhow well alright though however
+basically actually really simply mainly generally essentially honestly literally anyway anyhow well alright though however pls plz own
 maybe perhaps probably possibly ideally hopefully preferably quickly carefully safely properly gently efficiently
 promptly asap soon cheers hi hello hey guys folks team's robot's yourself ourselves try always
 you've we've i've they've appreciate love welcome grateful there's here's
@@ -61,6 +61,7 @@ FILLER_PHRASES = (
     r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after|(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+(?:looking|hoping|asking)\s+for|"
     # an order said not to matter adds none
     r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)|"
+    r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
     r"(?:the\s+)?(?:order|sequence) (?:doesn't|does not|won't|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
     r"(?:otherwise|apart from that|other than that|besides that|beyond that|aside from that|for the rest)(?=\s*,|\s+\w))"
 )
