@@ -225,3 +225,28 @@ def test_words_of_a_known_meaning_class_said_another_way(text: str, want: dict[s
 def test_a_bare_sense_with_an_order_is_never_taken_for_an_instrument() -> None:
     text = "Thermally inspect both POIs and photograph both POIs, thermal first."
     assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+def test_a_postposed_first_and_second_on_places_orders_them() -> None:
+    assert read("Photograph POI 2 first and POI 1 second.") == {V2: [], V1: [V2]}
+
+
+def test_work_of_a_sense_ordered_before_any_place_is_said_is_every_task_of_it() -> None:
+    text = "The photos have to wait until the thermal scans are done. Inspect both POIs thermally and visually."
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "spot_ir should scan both POIs thermally; spot_rgb only at POI 1.",
+    "spot_ir scans both POIs thermally and spot_rgb POI 1.",
+])
+def test_a_gapped_verb_gives_the_robot_the_work_said_before_in_its_own_sense(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Thermally inspect POI 1 and POI 2 one after the other.", {T1: [], T2: [T1]}),
+    ("Photograph both POIs one by one, POI 2 first.", {V2: [], V1: [V2]}),
+])
+def test_one_after_the_other_said_of_places_orders_them_in_turn(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

@@ -462,7 +462,8 @@ class _Reader:
             w.use(a, b)
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
-        for a, b, _m in w.find(r"in (?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence", free=True):
+        for a, b, _m in w.find(r"in (?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
+                               r"one after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "in_order"))
         for a, b, _m in w.find(r"respectively|in (?:the same|that) order respectively", free=True):
@@ -698,7 +699,8 @@ class _Reader:
                 frame.kind, frame.senses, frame.action, frame.scope = "inspect", list(said_before[-1].senses), True, False
                 places_only = False
             elided_then = False
-            if places_only and here and lab in ("then", "before", "after", "until") and self.reading.frames[here[-1][0]].kind != "places":
+            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and (
+                    lab in ("then", "before", "after", "until") or (lab == "and" and self.reading.frames[here[-1][0]].first)):
                 # "check the bedroom and then the living room": the verb is elided ("POI 2 before
                 # POI 1" relates two places, each all the work there)
                 prev = self.reading.frames[here[-1][0]]
@@ -741,6 +743,9 @@ class _Reader:
         mine = [it for it in items if lo <= it.lo < hi]
         before = [it for it in items if plo <= it.lo < phi]
         kinds = {it.kind for it in mine}
+        places_before = [it.hi for it in before if it.kind == "place"]
+        if kinds == {"place"} and places_before and any(it.kind == "first" and it.lo >= max(places_before) for it in before):
+            return True  # "POI 2 first and POI 1 second": the ordinal closes the frame before; the verb is elided
         if not kinds - {"place"}:
             return False
         first = min(mine, key=lambda it: it.lo)
@@ -940,6 +945,10 @@ def _resolve_places(r: _Reader) -> None:
             continue
         if last is not None:
             f.places, f.distributive = last
+        elif f.senses and f.kind == "inspect" and not f.negative and any(i in rel for rel in r.reading.relations):
+            # "The visual inspections must wait until both thermal inspections are done. Inspect
+            # both POIs ...": work of a sense said in an order before any place, every task of it
+            f.any_ = True
     for i, f in enumerate(frames):
         said = {p for g in frames[:i] if g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}
         if f.kind == "places" and f.sentence not in taken and said and not set(f.places) <= said \
@@ -983,6 +992,16 @@ def _resolve_senses(r: _Reader) -> None:
         if not f.senses and f.agent is not None and acting:
             # "Use spot_ir and spot_rgb to inspect both POIs": what the named robot senses
             f.senses = list(r.senses.of_robot.get(f.agent, ()))
+        alone = all(g is f for g in frames if g.sentence == f.sentence)  # a fragment: "...; Spot-IR only at POI 2."
+        gapped = next((g for g in reversed(frames[:i]) if (g.sentence == f.sentence or (alone and g.sentence == f.sentence - 1))
+                       and g.agent not in (None, f.agent) and g.kind == "inspect"
+                       and g.senses and not g.negative), None)
+        if f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places") and f.mentions and gapped is not None:
+            # "Spot-RGB should take pictures at both POIs; Spot-IR only at POI 2": the verb is
+            # gapped; the robot does that work, in its own sense when it cannot do the same
+            own = r.senses.of_robot.get(f.agent, ())
+            f.senses = [x for x in gapped.senses if x in own] or list(own)
+            f.kind, f.action, f.scope = "inspect", True, False
         elif f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places"):
             # "Send spot_ir home": a trip of one named robot; the plan could give it to another
             f.bad_agent = f"what {f.agent} should do there is not understood (a trip of one named robot cannot be planned)"
@@ -1214,6 +1233,14 @@ def emit(st: ParseState, reading: Reading) -> None:
             for p in dict.fromkeys(p for f in members for p in f.places):
                 if (first, p) in keep and (then, p) in keep:
                     edges.add(((first, p), (then, p)))
+        if len(order_said) == 1:
+            # "thermal checks of both POIs, one after the other(, POI 2 first)": its places in turn
+            places = list(dict.fromkeys(p for f in members for p in f.places))
+            firsts = [p for g in frames if g.first and g.sentence == members[0].sentence for p in g.places if p in places] if members else []
+            places = list(dict.fromkeys(firsts + places))
+            for p0, p1 in itertools.pairwise(places):
+                if (order_said[0], p0) in keep and (order_said[0], p1) in keep:
+                    edges.add(((order_said[0], p0), (order_said[0], p1)))
     # "the thermal one first": before every other task of the sentence (or of the instruction)
     for i, f in enumerate(frames):
         if not f.first or i not in of_frame:
