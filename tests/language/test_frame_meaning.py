@@ -250,3 +250,7 @@ def test_a_gapped_verb_gives_the_robot_the_work_said_before_in_its_own_sense(tex
 ])
 def test_one_after_the_other_said_of_places_orders_them_in_turn(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+def test_a_singular_it_for_one_place_does_not_pair_the_other_places_place_by_place() -> None:
+    assert read("Photograph POI 1. Then thermally scan it and POI 2.") == {V1: [], T1: [V1], T2: [V1]}

@@ -888,7 +888,8 @@ def _resolve_places(r: _Reader) -> None:
                 places.extend(placefind.pois(r.team))  # "Only the first POI needs a scan; both need pictures"
             elif last is not None:
                 places.extend(last[0])
-                distributive = distributive or m.distributive or (last[1] and m.distributive)
+                # a singular "it" for one place says nothing of how the others pair ("scan it and POI 1")
+                distributive = distributive or (m.distributive and len(last[0]) > 1)
             elif r.reading.capacity is not None and re.fullmatch(r"them|them all|each one|(?:all|both|each|the two) of (?:them|these|those)", m.said):
                 # "Every POI has room for one robot only. Characterize all of them.": the places of the rule
                 places.extend(placefind.pois(r.team))
