@@ -254,3 +254,13 @@ def test_one_after_the_other_said_of_places_orders_them_in_turn(text: str, want:
 
 def test_a_singular_it_for_one_place_does_not_pair_the_other_places_place_by_place() -> None:
     assert read("Photograph POI 1. Then thermally scan it and POI 2.") == {V1: [], T1: [V1], T2: [V1]}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("At POI 1, photograph first, then scan thermally. At POI 2, just a thermal scan.", {V1: [], T1: [V1], T2: []}),
+    ("Photograph POI 1, then scan it thermally. Scan POI 2 thermally. Then photograph POI 2.",
+     {V1: [], T1: [V1], T2: [], V2: [T1, T2]}),
+])
+def test_a_sentence_about_new_places_without_an_ordering_word_runs_beside_the_steps_before(
+        text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

@@ -137,6 +137,8 @@ class Reading:
     #: (sentence, text of the span, why)
     unread: list[tuple[str, str]] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    #: sentences that open with an ordering word ("Then ...", "Before that, ...")
+    headed: set[int] = field(default_factory=set)
 
 
 def applies(instruction: str, st: ParseState) -> bool:
@@ -206,11 +208,13 @@ class _Reader:
         if head and head[0][0] == 0:
             w.use(head[0][0], head[0][1])
             self.step += 1
+            self.reading.headed.add(k)
         # "Visually inspect both POIs. Before that, thermally inspect them.": before the sentence before
         earlier = w.find(r"(?:but\s+)?(?:before|prior to|ahead of)\s+(?:that|this|doing that|doing so|doing this|all that|any of that)|but first", 0, min(n, 5), free=True)
         before_prev = bool(earlier) and earlier[0][0] == 0 and k > 0
         if before_prev:
             w.use(earlier[0][0], earlier[0][1])
+            self.reading.headed.add(k)
         # "Leave POI 2 alone": a negation around its places
         for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan))", free=True):
             w.use(a, a + 1)
@@ -1202,6 +1206,7 @@ def emit(st: ParseState, reading: Reading) -> None:
         if f.kind in ("places", "navigate") and f.places and not of_frame.get(i) and not f.negative:
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
             f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
+    _parallel_sentences(reading, of_frame)
     for a, b in reading.relations:
         if not of_frame.get(a) or not of_frame.get(b):
             # an order said of work that is not asked for (or was taken out) would be lost
@@ -1282,6 +1287,28 @@ def emit(st: ParseState, reading: Reading) -> None:
         st.capacity_rule = reading.capacity
     if len(st.ops) == base and not reading.unread and frames:
         reading.unread.append((frames[-1].text, "no task is asked for"))
+
+
+def _parallel_sentences(reading: Reading, of_frame: dict[int, list[tuple[str, str]]]) -> None:
+    """"POI 1: photo, then heat scan. POI 2: heat scan only.": a sentence that opens with no
+    ordering word, after a sentence with steps of its own, about places none said before, is
+    work beside those steps, not after their last one; a later "Then ..." still follows it."""
+    frames = reading.frames
+    for k in sorted({f.sentence for f in frames}):
+        mine = [i for i, f in enumerate(frames) if f.sentence == k and of_frame.get(i)]
+        before = [i for i, f in enumerate(frames) if f.sentence == k - 1 and of_frame.get(i)]
+        if not mine or not before or k in reading.headed or any(i in rel for rel in reading.relations for i in mine):
+            continue
+        if len({frames[i].step for i in before}) < 2 or len({frames[i].step for i in mine}) != 1:
+            continue
+        said = {t[1] for j, f in enumerate(frames) if f.sentence < k for t in of_frame.get(j, [])}
+        if said & {t[1] for i in mine for t in of_frame[i]}:
+            continue
+        step = frames[mine[0]].step
+        for i in mine:
+            frames[i].stepless = True
+            reading.relations.extend((i, j) for j, g in enumerate(frames) if g.sentence > k and g.step > step and of_frame.get(j)
+                                     and not g.stepless)
 
 
 def _check_only(reading: Reading, frames: list[Frame], tasks: list[tuple[str, str]],
