@@ -3,6 +3,8 @@ and the guards that report a clause rather than read it wrong in silence."""
 
 from __future__ import annotations
 
+import itertools
+
 import pytest
 
 from fleet.language import PartialReading, build_mission
@@ -98,7 +100,7 @@ def test_an_enumerated_first_step_on_both_orders_a_later_each_as_a_whole() -> No
 def alternating_first(text: str) -> str:
     """The robot of the first leg of a strictly alternating advance."""
     graph = build_mission(text, LEAP_TEAM).task_graph
-    for prev, nxt in zip(graph, graph[1:], strict=False):
+    for prev, nxt in itertools.pairwise(graph):
         assert nxt["dependencies"] == [prev["id"]]
     return str(graph[0]["id"]).removeprefix("advance_").rsplit("_", 1)[0]
 
@@ -132,7 +134,7 @@ def test_who_goes_first_said_as_a_list_a_hold_or_any_verb_with_first(text: str, 
 def test_segments_alternation_and_no_preference_said_other_ways(text: str) -> None:
     graph = build_mission(text, LEAP_TEAM).task_graph
     assert len(graph) == 8
-    for prev, nxt in zip(graph, graph[1:], strict=False):
+    for prev, nxt in itertools.pairwise(graph):
         assert nxt["dependencies"] == [prev["id"]]
 
 

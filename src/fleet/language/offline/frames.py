@@ -243,9 +243,9 @@ class _Reader:
                                r"(?=\s+(?:for|at|on|to|with|in|of)\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "pro"))
-        for m in placefind.find(w, self.team, 0, n):
-            w.use(m.lo, m.hi)
-            items.append(_Item(m.lo, m.hi, "place", m))
+        for mention in placefind.find(w, self.team, 0, n):
+            w.use(mention.lo, mention.hi)
+            items.append(_Item(mention.lo, mention.hi, "place", mention))
         self._purpose(w, items)
         self._quantified(w, items)
         self._sense_words(w, items)
@@ -568,7 +568,6 @@ class _Reader:
             for c, d, _m2 in w.find(r"(?:on|for|about|per|of)?\s*(?:the\s+)?(?:findings|results|inspections?|observations|outcome)", b, min(b + 5, len(w)), free=True):
                 w.use(c, d)
         for a, b, _m in w.find(r"(?:happens?|comes?|goes?|is done|are done|be done|should be done|done|go)?\s*first|firstly|to begin with|to start with|"
-                
                                r"at first|beforehand", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "first"))
