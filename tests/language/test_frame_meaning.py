@@ -266,3 +266,17 @@ def test_a_singular_it_for_one_place_does_not_pair_the_other_places_place_by_pla
 def test_a_sentence_about_new_places_without_an_ordering_word_runs_beside_the_steps_before(
         text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+def test_an_exception_after_then_takes_out_of_its_own_step_only() -> None:
+    assert read("Photograph both POIs, then thermally scan POI 1 but not POI 2.") == {V1: [], V2: [], T1: [V1, V2]}
+    assert read("Photograph both POIs, but not POI 1.") == {V2: []}
+
+
+def test_everything_at_a_place_is_all_the_work_there() -> None:
+    text = "Finish everything at POI 2 before starting on POI 1. Both need a photo and a thermal scan."
+    assert read(text) == {V2: [], T2: [], V1: [T2, V2], T1: [T2, V2]}
+
+
+def test_places_for_the_sentence_that_no_work_takes_are_reported() -> None:
+    assert "Both POIs" in refused("Both POIs, thermal only, POI 2 first.")

@@ -451,6 +451,8 @@ class _Reader:
     def _quantified(self, w: Words, items: list[_Item]) -> None:
         """"every thermal task", "any visual characterization", "all thermal work": every task of
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
+        for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes)\s+)?everything|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
+            w.use(a, b)  # "Finish everything at POI 1": all the work there
         for a, b, _m in w.find(r"(?:start|starts|starting|begin|begins|beginning)\s+(?:with|at)(?=\s+\S)", free=True):
             w.use(a, b)  # "Start with POI 2", "begin with the thermal scans": that first
             items.append(_Item(a, b, "first"))
@@ -520,6 +522,8 @@ class _Reader:
     def _negation(self, w: Words, items: list[_Item]) -> None:
         body = w.joined()
         for a, b, m in w.find(_NEGATION, free=True):
+            if m.group(0) == "not" and a > 0 and w.tokens[a - 1] == "but":
+                continue  # "..., then scan POI 1 but not POI 2": an exception, read by the connective
             rest = w.tokens[b:]
             cut = next((k for k, t in enumerate(rest) if t in (";", ":")), len(rest))
             if any(t in ("until", "till") for t in rest[:cut]):
@@ -824,6 +828,7 @@ class _Reader:
             f.scope = True
             # "Do poi_1 before poi_2", "finish POI 2", "move on to POI 1": all the work at a place
             for a, b, _m in w.find(r"do|does|doing|handle|handles|handling|tackle|tackles|finish|finishes|finishing|complete|completes|completing|"
+                                   r"(?:start|starts|starting|begin|begins|beginning|work|working)\s+on|"
                                    r"(?:move|moving|moves|go|going|goes|proceed|proceeding)\s+on\s+to", lo, hi, free=True):
                 w.use(a, b)
         if f.agent is not None and not self.senses.of_robot.get(f.agent) and f.kind == "inspect" and not f.senses:
@@ -954,9 +959,10 @@ def _resolve_places(r: _Reader) -> None:
             # both POIs ...": work of a sense said in an order before any place, every task of it
             f.any_ = True
     for i, f in enumerate(frames):
-        said = {p for g in frames[:i] if g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}
-        if f.kind == "places" and f.sentence not in taken and said and not set(f.places) <= said \
-                and not any(g.kind in ("inspect", "navigate", "report") and not g.mentions for g in frames[i + 1:]):
+        said = {p for g in frames if g is not f and g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}
+        used = f.event or f.first or any(i in rel for rel in r.reading.relations)
+        if f.kind == "places" and f.sentence not in taken and said and not set(f.places) <= said and not used \
+                and not any(g.kind in ("inspect", "navigate", "report") and not g.mentions for g in frames[i + 1:] if g.sentence != f.sentence):
             # places said after the work of their sentence, with nothing to do there: no frame took
             # them, so what they are for was not understood (an apposition, "the POIs, both of
             # them", names no new place)
@@ -1120,8 +1126,9 @@ def emit(st: ParseState, reading: Reading) -> None:
         ss = set(f.senses) or {t[0] for t in tasks}
         ps = set(f.places) or {t[1] for t in tasks}
         if f.except_:
+            # "Photograph both POIs, then thermally scan POI 1 but not POI 2": out of its own step only
             for j in of_frame:
-                if j < i and frames[j].sentence == f.sentence:
+                if j < i and frames[j].sentence == f.sentence and frames[j].step == f.step:
                     of_frame[j] = [t for t in of_frame[j] if not (t[0] in ss and t[1] in ps)]
             still = {t for j in of_frame for t in of_frame[j] if not frames[j].negative}
             tasks = [t for t in tasks if t in still]
