@@ -280,3 +280,7 @@ def test_everything_at_a_place_is_all_the_work_there() -> None:
 
 def test_places_for_the_sentence_that_no_work_takes_are_reported() -> None:
     assert "Both POIs" in refused("Both POIs, thermal only, POI 2 first.")
+
+
+def test_keep_each_place_to_one_robot_restricts() -> None:
+    assert resources("Photograph both POIs, and keep every POI to a single robot.") == {"poi_1": 1, "poi_2": 1}

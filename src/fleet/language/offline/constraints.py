@@ -87,7 +87,7 @@ _LEAD_IN = (r"(?:(?:and|but|with|while|so|so that|such that|making sure|ensuring
 #: anchors of a restriction to one robot per place at a time
 _RESTRICT = (
     r"(?:only|just|at most|no more than|not more than|never more than|a maximum of|maximum of|max|up to|a limit of|limit of|a cap of)\s+(?:one|1|a single|single)\b",
-    r"(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining)\s+(?:each|every|a|the|any|all)\s+" + _PLACE
+    r"(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining|keep|keeping)\s+(?:each|every|a|the|any|all)\s+" + _PLACE
     + r"\s+to\s+(?:only\s+|just\s+)?(?:one|a single|1)\b",
     r"(?:one|a single|single|1)\s+" + _ROBOT + r"\b",
     r"one at a time|single[- ]occupancy|singly|single[- ]server|exclusive(?:ly)?|mutual(?:ly)? exclus\w*|"
@@ -236,6 +236,7 @@ def _holds(body: str, verdict: str) -> bool:
                           r"^too \w+ (?:for|to)|^(?:cannot|can't|won't|doesn't|don't|do not|does not) (?:fit|hold|take|host|accommodate)|"
                           r"^(?:at|in|on|to) (?:different|separate|distinct) |^(?:no|never a|not a single) \w+ .*(?:shared|occupied|visited|used|entered|worked)|"
                           r"^(?:it's|it is|that's|that is) (?:forbidden|prohibited|not allowed|not permitted|banned|unsafe|dangerous)|"
+                          r"^(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining|keep|keeping) \w+ \S+ to (?:only |just )?(?:one|a single|1)\b|"
                           r"^(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining) |^(?:a )?(?:limit|cap) of |"
                           r"^(?:leaves?|exits?|vacates?|clears?|frees? up) .*\bbefore\b|^(?:one|1|a single) \w+ (?:max|maximum|tops|at most)\b|^\w+ \S+ (?:\w+ ){0,3}(?:free|clear|empty|vacant|vacated|unoccupied)\b", body)
         return bool(turns or ((has_place or has_time) and robots))
