@@ -61,7 +61,8 @@ _REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|d
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")
 _NEGATION = (r"(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
              r"need|needs|require|requires|want|worry about))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
-             r"no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
+             r"(?:is|are)\s+(?:out of scope|outside (?:the|our)? ?scope|excluded|not part of (?:this|the (?:job|task|mission|plan))|off the (?:list|table))|"
+             r"can be (?:skipped|ignored|left out|dropped)|no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
 _SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that|(?:end|ends|finish|finishes|finish off|close|wrap up|conclude)\s+(?:up\s+)?with|follow(?:s|ed)?\s+(?:(?:it|this|that|them)\s+)?(?:up\s+)?with|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
              r"followed by|only then|lastly|last of all|once (?:that's|that is|this is|it's|it is|they're|they are|those are|these are)\s+(?:done|finished|complete)|"
              r"when (?:that's|that is|this is|it's|it is|they're|they are)\s+(?:done|finished|complete)|(?:once|when) (?:done|finished|complete|completed|over))")
@@ -88,7 +89,7 @@ _OBJECT_SKILLS = frozenset({"pick", "place", "open", "close", "clean", "fill", "
 
 #: items that only switch a frame's flag on: item kind -> Frame attribute
 _FLAG_OF_ITEM = {"all": "all_senses", "neg": "negative", "same": "same", "action": "action", "first": "first",
-                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only"}
+                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro"}
 
 
 @dataclass
@@ -119,6 +120,9 @@ class Frame:
     only: bool = False  # "only the first one", "thermal only": checked against the rest of the reading
     except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
     stepless: bool = False  # a copy made by "the same at POI 2": ordered by the relations it copied only
+    event: bool = False  # places said with an order of their own ("with POI 2 done last"): all the work there
+    pro: bool = False  # "do it for the first": the senses of the action said last, even a negated one
+    after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
 
 
 @dataclass
@@ -133,6 +137,8 @@ class Reading:
     #: (sentence, text of the span, why)
     unread: list[tuple[str, str]] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    #: sentences that open with an ordering word ("Then ...", "Before that, ...")
+    headed: set[int] = field(default_factory=set)
 
 
 def applies(instruction: str, st: ParseState) -> bool:
@@ -168,6 +174,8 @@ class _Reader:
         self._pre_marks: list[tuple[int, int, str]] = []
         self._pre_neg: list[tuple[int, int]] = []
         self._no_start = False
+        self._whole_marks: set[tuple[int, int]] = set()
+        self._last_agent: str | None = None  # the robot named last, for "the other robot"
 
     def _robot_names(self) -> list[tuple[str, str]]:
         """(pattern, robot id): ids as written ("spot_ir", "Spot-IR", "spot ir", "Spot A")."""
@@ -200,11 +208,13 @@ class _Reader:
         if head and head[0][0] == 0:
             w.use(head[0][0], head[0][1])
             self.step += 1
+            self.reading.headed.add(k)
         # "Visually inspect both POIs. Before that, thermally inspect them.": before the sentence before
         earlier = w.find(r"(?:but\s+)?(?:before|prior to|ahead of)\s+(?:that|this|doing that|doing so|doing this|all that|any of that)|but first", 0, min(n, 5), free=True)
         before_prev = bool(earlier) and earlier[0][0] == 0 and k > 0
         if before_prev:
             w.use(earlier[0][0], earlier[0][1])
+            self.reading.headed.add(k)
         # "Leave POI 2 alone": a negation around its places
         for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan))", free=True):
             w.use(a, a + 1)
@@ -216,17 +226,26 @@ class _Reader:
         self._no_start = False
         items.extend(_Item(a, b, "neg") for a, b in self._pre_neg)
         self._pre_neg = []
-        for a, b, _m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:that|this|it|they|those|these|both|all|all of that|everything)"
-                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?\s+(?:done|finished|complete|completed|over|ready)",
+        self._whole_marks = set()
+        for a, b, m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:all\s+(?:of\s+)?)?(?:that|this|it|they|those|these|both|all|everything)"
+                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?(?:\s+(?:all|both|each|fully|completely|entirely|totally))?"
+                               r"\s+(?:done|finished|complete|completed|over|ready)",
                                free=True):
             w.use(a, b)
             self._pre_marks.append((a, b, "then"))
+            if re.search(r"\b(?:all|both|everything|fully|completely|entirely|totally)\b", m.group(0)):
+                self._whole_marks.add((a, b))  # "once all of that is finished": after the whole step, not place by place
         self._correlatives(w, items)
         self._agents(w, items)
         self._instruments(w, items)
-        for m in placefind.find(w, self.team, 0, n):
-            w.use(m.lo, m.hi)
-            items.append(_Item(m.lo, m.hi, "place", m))
+        # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places
+        for a, b, _m in w.find(r"(?:(?:do|does|perform|repeat)\s+(?:it|that|this|so|one|them|those)|(?:take|get|grab|snap|shoot|make|run|capture|record|collect)\s+(?:one|some|them|those))"
+                               r"(?=\s+(?:for|at|on|to|with|in|of)\b)", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "pro"))
+        for mention in placefind.find(w, self.team, 0, n):
+            w.use(mention.lo, mention.hi)
+            items.append(_Item(mention.lo, mention.hi, "place", mention))
         self._purpose(w, items)
         self._quantified(w, items)
         self._sense_words(w, items)
@@ -234,6 +253,8 @@ class _Reader:
         self._same(w, items)
         self._actions(w, items)
         first_frame = len(self.reading.frames)
+        agents = sorted((it for it in items if it.kind == "agent"), key=lambda it: it.lo)
+        self._last_agent = str(agents[-1].value) if agents else self._last_agent
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
         self._sense_scope(mine)
@@ -247,13 +268,15 @@ class _Reader:
                 self.reading.relations.extend((i, j) for j in said_before
                                               if self.reading.frames[j].kind in ("inspect", "navigate") and not self.reading.frames[j].negative)
         prev = next((f for f in reversed(self.reading.frames[:first_frame]) if f.kind in ("inspect", "navigate") and not f.negative), None)
-        if mine and prev is not None and not self._intro and all(f.kind == "places" for f in mine):
+        related = any(a >= first_frame or b >= first_frame for a, b in self.reading.relations)
+        if mine and prev is not None and not self._intro and not related and all(f.kind == "places" for f in mine):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
             for f in mine:
                 f.kind, f.senses, f.action, f.scope = prev.kind, list(prev.senses), True, False
         if self.reading.frames[first_frame:]:
             # "Do both at every POI in parallel": what the schedule does anyway unless a rule says otherwise
-            for a, b, _m in w.find(r"(?:all\s+)?(?:in parallel|simultaneously|concurrently|at the same time|at once)", free=True):
+            for a, b, _m in w.find(r"(?:all\s+)?(?:in parallel|simultaneously|concurrently|at the same time|at once)"
+                                   r"(?:\s+(?:is|are|would be|will be)\s+(?:fine|ok|okay|allowed|acceptable|no problem))?", free=True):
                 w.use(a, b)
                 self.reading.parallel.append(w.source(a, b))
         w.use_framing()
@@ -274,6 +297,13 @@ class _Reader:
                   and f.kind == "inspect"]
         work = [f for f in mine if f not in scopes and f.kind == "inspect" and not f.senses and not f.all_senses and not f.negative
                 and (f.action or f.mentions)]
+        sensed = [f for f in mine if f not in scopes and f.kind == "inspect" and f.senses and not f.negative and (f.action or f.mentions)]
+        instrument = len(scopes) == 1 and re.match(r"(?:using|with|via|through|by means of|employing)\b", scopes[0].text.lower()) is not None \
+            and not scopes[0].first and not scopes[0].in_order
+        if instrument and not work and sensed and set(scopes[0].senses) <= {s for f in sensed for s in f.senses} and not scopes[0].missing:
+            # "Using the IR camera, thermally characterize both POIs": the instrument agrees with the work's own sense
+            scopes[0].kind = "senses"
+            return
         if len(scopes) != 1 or not work or any(g.group == scopes[0].group for g in work):
             return
         for f in work:
@@ -326,11 +356,23 @@ class _Reader:
     # readers of the whole sentence ----------------------------------------------------------------
     def _correlatives(self, w: Words, items: list[_Item]) -> None:
         """"both a thermal and a visual ...", "both ways", "both visually and thermally": no place."""
+        # "after both IR ones are done", "all the thermal inspections": every task of the sense
+        for a, b, _m in w.find(r"(?:both|all(?: of)?(?: the)?|the two)(?=\s+(?:" + _MOD + r")\s+(?:ones|(?:" + _ACTION_NOUNS + r")s|tasks|jobs|images|photos|scans|readings)\b)", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "any"))
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors)|(?:a\s+)?full|in full|fully|thoroughly|completely", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
         for a, b, _m in w.find(r"both(?=\s+(?:(?:a|an|the)\s+)?(?:" + _SENSE_ALT + r"))", free=True):
             w.use(a, b)
+        # "in every modality the team has", "with each available sensor": every sense
+        for a, b, _m in w.find(r"(?:in|with|using|by)?\s*(?:every|each|all|all the|any)\s+(?:available\s+)?(?:modality|modalities|senses?|sensing modes?)"
+                               r"(?:\s+(?:the team has|we have|you have|available|possible|there is|on hand))?", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "all"))
+        for a, b, _m in w.find(r"(?:all|every|each)\s+(?:the\s+)?(?:available|possible)(?=\s+(?:" + _ACTION_NOUNS + r")\b)", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "all"))
         # "both characterizations", "all kinds of inspection": every sense
         for a, b, _m in w.find(r"(?:both|all|the two|two|all the)(?:\s+(?:kinds|types|sorts) of)?(?=\s+(?:" + _ACTION_NOUNS + r")\b)", free=True):
             nxt = w.tokens[b] if b < len(w) else ""
@@ -354,6 +396,14 @@ class _Reader:
             items.extend(_Item(a, b, "sense", s) for s in said)
             if len(robots) == 1:
                 items.append(_Item(a, b, "agent", robots[0]))
+        # "the other robot", "with the other Spot": the robot of the team that is not the one named last
+        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover)(?:\s*'s)?", free=True):
+            named = [it for it in items if it.kind == "agent" and it.lo < a]
+            ref = str(named[-1].value) if named else self._last_agent
+            others = [r.id for r in self.team.robots if r.id != ref]
+            if ref is not None and len(others) == 1:
+                w.use(a, b)
+                items.append(_Item(a, b, "agent", others[0]))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
@@ -401,6 +451,11 @@ class _Reader:
     def _quantified(self, w: Words, items: list[_Item]) -> None:
         """"every thermal task", "any visual characterization", "all thermal work": every task of
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
+        for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes)\s+)?everything|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
+            w.use(a, b)  # "Finish everything at POI 1": all the work there
+        for a, b, _m in w.find(r"(?:start|starts|starting|begin|begins|beginning)\s+(?:with|at)(?=\s+\S)", free=True):
+            w.use(a, b)  # "Start with POI 2", "begin with the thermal scans": that first
+            items.append(_Item(a, b, "first"))
         for a, b, _m in w.find(r"(?:any|every|all(?: the)?|each)(?=\s+(?:of the\s+)?(?:" + _MOD + r"|" + _NOUNS_SENSED + r"))|any|"
                                r"the first(?=\s+(?:" + _MOD + r")\s+(?:" + _ACTION_NOUNS + r")\s+(?:\w+\s+)?(?:starts?|begins?|started|begun|starting|beginning)\b)", free=True):
             w.use(a, b)
@@ -413,12 +468,16 @@ class _Reader:
             w.use(a, b)
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
-        for a, b, _m in w.find(r"in (?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence", free=True):
+        for a, b, _m in w.find(r"in (?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
+                               r"one after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "in_order"))
         for a, b, _m in w.find(r"respectively|in (?:the same|that) order respectively", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "respectively"))
+        for a, b, _m in w.find(r"(?:is|are)\s+(?:the\s+)?only\s+(?:thing|task|job|work|inspection|check)s?(?:\s+(?:needed|required|wanted|to do|we need|i need|asked for))?", free=True):
+            w.use(a, b)  # "Thermal characterization of poi_2 is the only thing needed"
+            items.append(_Item(a, b, "only"))
         for a, b, _m in w.find(r"(?:only|solely|exclusively)(?!\s+(?:then|after|when|once|before|until|till|if|as soon|following|prior))|alone", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "only"))
@@ -463,6 +522,8 @@ class _Reader:
     def _negation(self, w: Words, items: list[_Item]) -> None:
         body = w.joined()
         for a, b, m in w.find(_NEGATION, free=True):
+            if m.group(0) == "not" and a > 0 and w.tokens[a - 1] == "but":
+                continue  # "..., then scan POI 1 but not POI 2": an exception, read by the connective
             rest = w.tokens[b:]
             cut = next((k for k, t in enumerate(rest) if t in (";", ":")), len(rest))
             if any(t in ("until", "till") for t in rest[:cut]):
@@ -500,6 +561,11 @@ class _Reader:
         for a, b, _m in w.find(_GENERIC_ACTION, free=True):
             w.use(a, b)
             items.append(_Item(a, b, "action"))
+        # "... are required for the report", "to be included in the final report": what the work is
+        # for, not a report to write
+        for a, b, _m in w.find(r"(?:for|in|into|towards?)\s+(?:the|a|an|our|my|your|its|their)\s+(?:\w+\s+)?(?:reports?|summary|write-up)", free=True):
+            if w.tokens[a - 1:a] != ["write"] and any(it.kind in ("sense", "wsense", "action") for it in items):
+                w.use(a, b)
         for a, b, _m in w.find(_REPORT, free=True):
             w.use(a, b)
             items.append(_Item(a, b, "report"))
@@ -533,7 +599,7 @@ class _Reader:
             (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
              r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
             (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|come before|comes before|go before|goes before)", "before"),
-            (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?wait\s+(?:until|till|for)|until|till", "until"),
+            (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)\s+(?:until|till|for)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
             (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),
             (r"and|plus|as well as|while|whilst|&|\+|along with|together with|and also|also|but", "and"),
@@ -568,6 +634,7 @@ class _Reader:
         here: list[tuple[int, str, tuple[int, int]]] = []  # (frame index, label before it, its mark)
         carry: tuple[str, tuple[int, int]] = (",", (0, 0))
         label_agent: str | None = None
+        whole = False  # an empty "once all of that is done" piece before the next frame
 
         def agent_only(f: Frame) -> bool:
             return f.agent is not None and not (f.senses or f.mentions or f.action or f.negative or f.same or f.all_senses) and f.kind == "inspect"
@@ -579,15 +646,22 @@ class _Reader:
             if frame is None:
                 if lab in ("then", "before", "after", "until", "once"):
                     later = any(any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups[gi + 1:])
-                    if here and not later and lab == "then":
+                    postposed = here and lab == "then" and sp[0] == self.reading.frames[here[-1][0]].hi and (
+                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later", w.joined(*sp))
+                    if here and (not later or postposed) and lab == "then":
                         # "... and the visual inspection afterwards": the piece before comes later
                         self.step += 1
                         self.reading.frames[here[-1][0]].step = self.step
+                        self.reading.frames[here[-1][0]].event = True
                         w.use(*sp)
-                    elif not here and later and lab in ("then", "once", "after"):
-                        # "Once finished, ...", "After that, ...": after the sentence before
+                    elif later and lab in ("then", "once", "after") and (
+                            not here or (lab != "then" and re.search(r"\b(?:done|finished|complete|completed|over|ready)$", w.joined(lo, hi)))):
+                        # "Once finished, ...", "After that, ...": after the sentence before; "X, and
+                        # once that is done, Y": a clause of nothing but "that is done" is the
+                        # subordinate one, so Y is the later step, not the earlier
                         self.step += 1
                         w.use(*sp)
+                        whole = whole or sp in self._whole_marks
                     else:
                         carry = (lab, sp)
                 continue
@@ -609,12 +683,14 @@ class _Reader:
                 # "Spot-IR: thermal survey of both POIs": the robot does what follows the colon
                 label_agent = frame.agent
                 continue
+            places_only = frame.kind == "places"
             if label_agent is not None and frame.agent is None:
                 frame.agent = label_agent
                 if frame.kind == "places":
                     # "Spot-IR: POI 1 and POI 2": the robot's own inspection at those places
                     frame.kind, frame.action, frame.scope = "inspect", True, False
-            if frame.kind == "places" and here and lab == "," and not frame.first:
+            ordered_next = gi + 1 < len(groups) and groups[gi + 1][0][2] in ("before", "after", "until", "then")
+            if frame.kind == "places" and here and lab == "," and not frame.first and not ordered_next:
                 # "Thermally and visually inspect POI 1, POI 2": a list of the places of the frame before
                 prev = self.reading.frames[here[-1][0]]
                 ends = [it.hi for it in items if it.kind == "place" and prev.lo <= it.lo < prev.hi]
@@ -623,10 +699,24 @@ class _Reader:
                     prev.hi, prev.text = frame.hi, w.source(prev.lo, frame.hi)
                     w.use(*sp)
                     continue
-            if frame.kind == "places" and here and lab in ("then", "before", "after", "until"):
-                # "check the bedroom and then the living room": the verb is elided
+            said_before = [g for g in self.reading.frames if g.kind == "inspect" and g.senses and not g.negative]
+            if places_only and said_before and all(m.kind == "ref" for m in frame.mentions) \
+                    and re.search(r"\b(?:has|have|had)(?: all| both)?(?: been)?$", frame.text.lower()):
+                # "Once they have been, ...": the verb phrase is elided, the action said last on them
+                frame.kind, frame.senses, frame.action, frame.scope = "inspect", list(said_before[-1].senses), True, False
+                places_only = False
+            elided_then = False
+            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and (
+                    lab in ("then", "before", "after", "until") or (lab == "and" and self.reading.frames[here[-1][0]].first)):
+                # "check the bedroom and then the living room": the verb is elided ("POI 2 before
+                # POI 1" relates two places, each all the work there)
                 prev = self.reading.frames[here[-1][0]]
                 frame.kind, frame.senses, frame.action, frame.scope = prev.kind, list(prev.senses), True, False
+                frame.agent = frame.agent or prev.agent
+                # the order is between the two places of this action only, not a step of the whole
+                # instruction ("spot_rgb: POI 1 and then POI 2. spot_ir: POI 2 and then POI 1.")
+                elided_then = lab == "then"
+                lab = "after_local" if elided_then else lab
             if lab == "except":
                 # "all POIs except POI 2": what follows is taken out of what was said before
                 frame.negative = True
@@ -639,8 +729,13 @@ class _Reader:
             if lab == "then":
                 self.step += 1
                 w.use(*sp)
+                frame.after_all = sp in self._whole_marks
+            frame.after_all, whole = frame.after_all or whole, False
             frame.step = self.step
             self.reading.frames.append(frame)
+            if elided_then:
+                self.reading.relations.append((here[-1][0], len(self.reading.frames) - 1))
+                w.use(*sp)
             here.append((len(self.reading.frames) - 1, lab, sp))
         self._relate(w, here)
 
@@ -655,6 +750,9 @@ class _Reader:
         mine = [it for it in items if lo <= it.lo < hi]
         before = [it for it in items if plo <= it.lo < phi]
         kinds = {it.kind for it in mine}
+        places_before = [it.hi for it in before if it.kind == "place"]
+        if kinds == {"place"} and places_before and any(it.kind == "first" and it.lo >= max(places_before) for it in before):
+            return True  # "POI 2 first and POI 1 second": the ordinal closes the frame before; the verb is elided
         if not kinds - {"place"}:
             return False
         first = min(mine, key=lambda it: it.lo)
@@ -720,12 +818,19 @@ class _Reader:
         f.senses = list(dict.fromkeys(f.senses))
         if f.kind == "navigate" and (f.action or f.senses or f.all_senses):
             f.kind = "inspect"  # "send the robots to characterize ...": the trip is part of it
+        if f.pro:
+            f.same = True
         if f.action or f.senses or f.all_senses or f.same or f.negative or f.agent or f.kind != "inspect":
             for a, b, _m in w.find(_LIGHT_VERBS, lo, hi, free=True):
                 w.use(a, b)
         elif f.mentions and not f.first:
             f.kind = "places"  # "At each point of interest, ...", "Both POIs: ...": places for the sentence
             f.scope = True
+            # "Do poi_1 before poi_2", "finish POI 2", "move on to POI 1": all the work at a place
+            for a, b, _m in w.find(r"do|does|doing|handle|handles|handling|tackle|tackles|finish|finishes|finishing|complete|completes|completing|"
+                                   r"(?:start|starts|starting|begin|begins|beginning|work|working)\s+on|"
+                                   r"(?:move|moving|moves|go|going|goes|proceed|proceeding)\s+on\s+to", lo, hi, free=True):
+                w.use(a, b)
         if f.agent is not None and not self.senses.of_robot.get(f.agent) and f.kind == "inspect" and not f.senses:
             f.bad_agent = f"{f.agent} has no camera or sensor to inspect with"
 
@@ -755,13 +860,16 @@ def _resolve_places(r: _Reader) -> None:
     frames = r.reading.frames
     last: tuple[tuple[str, ...], bool] | None = None  # the places said last, and whether distributively
     scope: dict[int, tuple[tuple[str, ...], bool]] = {}
+    taken: set[int] = set()  # sentences whose scope a frame took
     for f in frames:
         # "Thermal first, then visual, for each point of interest": places said for the whole
         # sentence hold for its frames before them too
         named = [m for m in f.mentions if m.kind in ("explicit", "all")]
-        if f.scope and named and len(named) == len(f.mentions):
-            ps = tuple(dict.fromkeys(p for m in named for p in m.places))
-            scope.setdefault(f.sentence, (ps, any(m.distributive for m in named) and len(ps) > 1))
+        if f.scope and named and len(named) == len(f.mentions) and not f.event:
+            # several place pieces in one sentence ("POI 2 before POI 1, ..."): their union
+            before = scope.get(f.sentence, ((), False))
+            ps = tuple(dict.fromkeys(before[0] + tuple(p for m in named for p in m.places)))
+            scope[f.sentence] = (ps, (before[1] or any(m.distributive for m in named)) and len(ps) > 1)
     for i, f in enumerate(frames):
         explicit = [m for m in f.mentions if m.kind in ("explicit", "all")]
         refs = [m for m in f.mentions if m.kind == "ref"]
@@ -771,6 +879,8 @@ def _resolve_places(r: _Reader) -> None:
             places.extend(m.places)
             distributive = distributive or m.distributive
         for m in refs:
+            if explicit and m.said in ("it", "its", "them", "they", "there") and any(e.hi <= m.lo for e in explicit):
+                continue  # "Start with POI 2 and finish it": the place said just before in the same frame
             if re.search(r"\b(?:one|either|any|some)\s+of\s+" + re.escape(m.said) + r"\b", f.text.lower()):
                 # "only one of them, POI 1": the place said beside it picks which one; alone it is a question
                 if not explicit and (f.text, "which one? name the point of interest") not in r.reading.unread:
@@ -782,12 +892,13 @@ def _resolve_places(r: _Reader) -> None:
                     places.append(last[0][-1] if m.said == "the latter" else last[0][0])
                 else:
                     r.reading.unread.append((m.said, "which place? several must be said before"))
-            elif m.said in ("both", "both of them", "them both") and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
+            elif re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
                 places.extend(placefind.pois(r.team))  # "Only the first POI needs a scan; both need pictures"
             elif last is not None:
                 places.extend(last[0])
-                distributive = distributive or m.distributive or (last[1] and m.distributive)
-            elif r.reading.capacity is not None and m.said in ("them", "all of them", "both of them", "each of them", "them all", "each one"):
+                # a singular "it" for one place says nothing of how the others pair ("scan it and POI 1")
+                distributive = distributive or (m.distributive and len(last[0]) > 1)
+            elif r.reading.capacity is not None and re.fullmatch(r"them|them all|each one|(?:all|both|each|the two) of (?:them|these|those)", m.said):
                 # "Every POI has room for one robot only. Characterize all of them.": the places of the rule
                 places.extend(placefind.pois(r.team))
                 distributive = distributive or m.distributive
@@ -798,18 +909,32 @@ def _resolve_places(r: _Reader) -> None:
         if explicit or refs:
             f.places = tuple(dict.fromkeys(places))
             f.distributive = distributive and len(f.places) > 1
-            if f.scope:
-                scope[f.sentence] = (f.places, f.distributive)
+            if f.scope and not f.event:
+                before = scope.get(f.sentence, ((), False))
+                if not set(f.places) <= set(before[0]):
+                    ps = tuple(dict.fromkeys(before[0] + f.places)) if any(g.scope and g.sentence == f.sentence for g in frames[:i]) else f.places
+                    scope[f.sentence] = (ps, f.distributive and len(ps) > 1)
             if f.places:
-                last = (f.places, f.distributive)
+                prev = frames[i - 1] if i else None
+                if f.kind == "places" and prev is not None and prev.kind == "places" and prev.sentence == f.sentence and last is not None:
+                    last = (tuple(dict.fromkeys(last[0] + f.places)), last[1])  # "Do POI 1 before POI 2, both ways at each"
+                else:
+                    last = (f.places, f.distributive)
             continue
-        if f.kind in ("places", "report", "senses"):
-            continue  # a report with no place is one report on everything
-        # no place said: the sentence's scope, the next frame of the same clause, or the last places
+        if f.kind in ("places", "report", "senses") or _agent_event(r, i):
+            continue  # a report with no place is one report on everything; a robot's event all its work
+        # no place said: the next frame of the same clause (a shared object: "Photograph and
+        # thermally inspect the two POIs"), the sentence's scope, or the last places
+        nxt = next((g for g in frames[i + 1:] if g.group == f.group and g.sentence == f.sentence and g.mentions), None)
+        shared = [m for m in nxt.mentions if m.kind in ("explicit", "all")] if nxt is not None and not f.same else []
+        if shared:
+            f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
+            f.distributive = any(m.distributive for m in shared) and len(f.places) > 1
+            continue
         if f.sentence in scope:
             f.places, f.distributive = scope[f.sentence]
+            taken.add(f.sentence)
             continue
-        nxt = next((g for g in frames[i + 1:] if g.group == f.group and g.sentence == f.sentence and g.mentions), None)
         if nxt is not None and not f.same:
             ex = [m for m in nxt.mentions if m.kind in ("explicit", "all")]
             if ex:
@@ -829,6 +954,26 @@ def _resolve_places(r: _Reader) -> None:
             continue
         if last is not None:
             f.places, f.distributive = last
+        elif f.senses and f.kind == "inspect" and not f.negative and any(i in rel for rel in r.reading.relations):
+            # "The visual inspections must wait until both thermal inspections are done. Inspect
+            # both POIs ...": work of a sense said in an order before any place, every task of it
+            f.any_ = True
+    for i, f in enumerate(frames):
+        said = {p for g in frames if g is not f and g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}
+        used = f.event or f.first or any(i in rel for rel in r.reading.relations)
+        if f.kind == "places" and f.sentence not in taken and said and not set(f.places) <= said and not used \
+                and not any(g.kind in ("inspect", "navigate", "report") and not g.mentions for g in frames[i + 1:] if g.sentence != f.sentence):
+            # places said after the work of their sentence, with nothing to do there: no frame took
+            # them, so what they are for was not understood (an apposition, "the POIs, both of
+            # them", names no new place)
+            r.reading.unread.append((f.text, "what should be done there was not understood"))
+
+
+def _agent_event(r: _Reader, i: int) -> bool:
+    """Is frame i a robot said in an ordering with nothing it does ("until spot_ir is done")?"""
+    f = r.reading.frames[i]
+    return f.agent is not None and not f.senses and not f.action and not f.negative and f.kind in ("inspect", "places") \
+        and any(i in rel for rel in r.reading.relations)
 
 
 def _resolve_senses(r: _Reader) -> None:
@@ -836,10 +981,18 @@ def _resolve_senses(r: _Reader) -> None:
     for i, f in enumerate(frames):
         if f.kind != "inspect":
             continue
+        if _agent_event(r, i):
+            # "once spot_ir is done there", "with spot_rgb waiting until spot_ir is completely
+            # done": a robot said in an ordering stands for its own work (there, or all of it),
+            # work said elsewhere, so it makes no step of its own
+            f.senses, f.all_senses, f.action, f.stepless = list(r.senses.of_robot.get(f.agent or "", ())), False, True, True
+            f.any_ = not f.places
+            f.kind = "inspect"
+            continue
         if f.all_senses and not f.senses:
             f.senses = list(r.senses.all)
         if not f.senses and f.same:
-            prev_group = next((g.group for g in reversed(frames[:i]) if g.kind == "inspect" and g.senses and not g.negative), None)
+            prev_group = next((g.group for g in reversed(frames[:i]) if g.kind == "inspect" and g.senses and (f.pro or not g.negative)), None)
             f.senses = list(dict.fromkeys(s for g in frames[:i] if g.group == prev_group for s in g.senses))
             if f.same and not f.mentions and not any(g.sentence == f.sentence and g.places for g in frames[:i]):
                 # "Then head to POI 2 and do the same" keeps the place of its own sentence
@@ -849,6 +1002,16 @@ def _resolve_senses(r: _Reader) -> None:
         if not f.senses and f.agent is not None and acting:
             # "Use spot_ir and spot_rgb to inspect both POIs": what the named robot senses
             f.senses = list(r.senses.of_robot.get(f.agent, ()))
+        alone = all(g is f for g in frames if g.sentence == f.sentence)  # a fragment: "...; Spot-IR only at POI 2."
+        gapped = next((g for g in reversed(frames[:i]) if (g.sentence == f.sentence or (alone and g.sentence == f.sentence - 1))
+                       and g.agent not in (None, f.agent) and g.kind == "inspect"
+                       and g.senses and not g.negative), None)
+        if f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places") and f.mentions and gapped is not None:
+            # "Spot-RGB should take pictures at both POIs; Spot-IR only at POI 2": the verb is
+            # gapped; the robot does that work, in its own sense when it cannot do the same
+            own = r.senses.of_robot.get(f.agent, ())
+            f.senses = [x for x in gapped.senses if x in own] or list(own)
+            f.kind, f.action, f.scope = "inspect", True, False
         elif f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places"):
             # "Send spot_ir home": a trip of one named robot; the plan could give it to another
             f.bad_agent = f"what {f.agent} should do there is not understood (a trip of one named robot cannot be planned)"
@@ -868,7 +1031,7 @@ def _copy_same(r: _Reader) -> None:
     for i, f in enumerate(frames):
         index[i] = [len(out)]
         out.append(f)
-        if not (f.same and f.kind == "inspect" and not f.negative and not f.senses and not f.all_senses and f.places):
+        if not (f.same and not f.pro and f.kind == "inspect" and not f.negative and not f.senses and not f.all_senses and f.places):
             continue
         work = [j for j in range(i) if frames[j].kind == "inspect" and not frames[j].negative and not frames[j].same and frames[j].places]
         if not work:
@@ -940,8 +1103,8 @@ def emit(st: ParseState, reading: Reading) -> None:
     for i, f in enumerate(frames):
         if f.kind == "inspect" and not f.negative:
             if f.any_ and not f.places:
-                mine = [t for t in tasks if t[0] in f.senses]
-            elif f.respectively and len(f.senses) == len(f.places) > 1:
+                continue  # every task of its senses: read once the negations took theirs out
+            if f.respectively and len(f.senses) == len(f.places) > 1:
                 mine = list(zip(f.senses, f.places, strict=True))  # the first sense at the first place ...
             else:
                 mine = [(s, p) for p in f.places for s in f.senses]
@@ -952,17 +1115,6 @@ def emit(st: ParseState, reading: Reading) -> None:
         elif f.kind == "navigate":
             of_frame[i] = [("navigate", p) for p in f.places]
             tasks.extend(t for t in of_frame[i] if t not in tasks)
-    # "any visual work" said before the work: every task of the sense, once all are known; when
-    # there is none, the work is asked for at the places of the sentence ("Prior to any thermal
-    # imaging, take photos of both POIs")
-    for i, f in enumerate(frames):
-        if f.kind == "inspect" and f.any_ and not f.places and not f.negative:
-            of_frame[i] = [t for t in tasks if t[0] in f.senses]
-            if not of_frame[i]:
-                here = tuple(dict.fromkeys(p for g in frames if g.sentence == f.sentence and g is not f for p in g.places))
-                of_frame[i] = [(s, p) for p in here for s in f.senses]
-                f.places = here
-                tasks.extend(t for t in of_frame[i] if t not in tasks)
     # negations take tasks out; an exception only out of the frames of its sentence before it
     for i, f in enumerate(frames):
         if not f.negative:
@@ -974,13 +1126,26 @@ def emit(st: ParseState, reading: Reading) -> None:
         ss = set(f.senses) or {t[0] for t in tasks}
         ps = set(f.places) or {t[1] for t in tasks}
         if f.except_:
+            # "Photograph both POIs, then thermally scan POI 1 but not POI 2": out of its own step only
             for j in of_frame:
-                if j < i and frames[j].sentence == f.sentence:
+                if j < i and frames[j].sentence == f.sentence and frames[j].step == f.step:
                     of_frame[j] = [t for t in of_frame[j] if not (t[0] in ss and t[1] in ps)]
             still = {t for j in of_frame for t in of_frame[j] if not frames[j].negative}
             tasks = [t for t in tasks if t in still]
             continue
         tasks = [t for t in tasks if not (t[0] in ss and t[1] in ps)]
+    # "any visual work" said before the work: every task of the sense, once all are known and negations
+    # took theirs out (a later "any visual work" brings back nothing excepted); when
+    # there is none, the work is asked for at the places of the sentence ("Prior to any thermal
+    # imaging, take photos of both POIs")
+    for i, f in enumerate(frames):
+        if f.kind == "inspect" and f.any_ and not f.places and not f.negative:
+            of_frame[i] = [t for t in tasks if t[0] in f.senses]
+            if not of_frame[i]:
+                here = tuple(dict.fromkeys(p for g in frames if g.sentence == f.sentence and g is not f for p in g.places))
+                of_frame[i] = [(s, p) for p in here for s in f.senses]
+                f.places = here
+                tasks.extend(t for t in of_frame[i] if t not in tasks)
     # a trip to a place that is inspected is part of the inspection
     inspected = {p for s, p in tasks if s != "navigate"}
     tasks = [t for t in tasks if not (t[0] == "navigate" and t[1] in inspected)]
@@ -1023,11 +1188,14 @@ def emit(st: ParseState, reading: Reading) -> None:
         first, then all the visual inspections."). Returns how many pairs it ordered."""
         fa, fb = frames[a], frames[b]
         ta, tb = of_frame.get(a, []), of_frame.get(b, [])
-        # "Thermal inspection of both POIs first, then a visual inspection of each": a "first" on
-        # the whole earlier step orders step by step; a backward "each" only spreads the later work
-        later = fb.distributive and not (phase and not fa.distributive and re.search(r"\bfirst\b", fa.text.lower())
-                                         and all(m.kind == "ref" for m in fb.mentions))
-        distributive = (fa.distributive or later) and not (fa.any_ or fb.any_)
+        # "Thermal inspection of both POIs first, then a visual inspection of each", "First, X of
+        # both; second, Y of each": a "first" on the whole earlier step orders step by step; a
+        # backward "each" only spreads the later work
+        enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
+        # "Once they have been, look at each of them": a plural "they" done is the whole set done
+        plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
+        later = fb.distributive and not (not fa.distributive and ((phase and enumerated) or plural_done) and all(m.kind == "ref" for m in fb.mentions))
+        distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
         made = 0
         for x in ta:
             for y in tb:
@@ -1037,6 +1205,14 @@ def emit(st: ParseState, reading: Reading) -> None:
                 made += 1
         return made
 
+    # a place said alone (or a trip to an inspected place) in an ordering is all the work there:
+    # "POI 1 before POI 2", "Do poi_1 before poi_2", "finish it before moving on to POI 1"
+    for i in {x for rel in reading.relations for x in rel} | {i for i, f in enumerate(frames) if f.event}:
+        f = frames[i]
+        if f.kind in ("places", "navigate") and f.places and not of_frame.get(i) and not f.negative:
+            of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
+            f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
+    _parallel_sentences(reading, of_frame)
     for a, b in reading.relations:
         if not of_frame.get(a) or not of_frame.get(b):
             # an order said of work that is not asked for (or was taken out) would be lost
@@ -1069,6 +1245,14 @@ def emit(st: ParseState, reading: Reading) -> None:
             for p in dict.fromkeys(p for f in members for p in f.places):
                 if (first, p) in keep and (then, p) in keep:
                     edges.add(((first, p), (then, p)))
+        if len(order_said) == 1:
+            # "thermal checks of both POIs, one after the other(, POI 2 first)": its places in turn
+            places = list(dict.fromkeys(p for f in members for p in f.places))
+            firsts = [p for g in frames if g.first and g.sentence == members[0].sentence for p in g.places if p in places] if members else []
+            places = list(dict.fromkeys(firsts + places))
+            for p0, p1 in itertools.pairwise(places):
+                if (order_said[0], p0) in keep and (order_said[0], p1) in keep:
+                    edges.add(((order_said[0], p0), (order_said[0], p1)))
     # "the thermal one first": before every other task of the sentence (or of the instruction)
     for i, f in enumerate(frames):
         if not f.first or i not in of_frame:
@@ -1109,6 +1293,28 @@ def emit(st: ParseState, reading: Reading) -> None:
         st.capacity_rule = reading.capacity
     if len(st.ops) == base and not reading.unread and frames:
         reading.unread.append((frames[-1].text, "no task is asked for"))
+
+
+def _parallel_sentences(reading: Reading, of_frame: dict[int, list[tuple[str, str]]]) -> None:
+    """"POI 1: photo, then heat scan. POI 2: heat scan only.": a sentence that opens with no
+    ordering word, after a sentence with steps of its own, about places none said before, is
+    work beside those steps, not after their last one; a later "Then ..." still follows it."""
+    frames = reading.frames
+    for k in sorted({f.sentence for f in frames}):
+        mine = [i for i, f in enumerate(frames) if f.sentence == k and of_frame.get(i)]
+        before = [i for i, f in enumerate(frames) if f.sentence == k - 1 and of_frame.get(i)]
+        if not mine or not before or k in reading.headed or any(i in rel for rel in reading.relations for i in mine):
+            continue
+        if len({frames[i].step for i in before}) < 2 or len({frames[i].step for i in mine}) != 1:
+            continue
+        said = {t[1] for j, f in enumerate(frames) if f.sentence < k for t in of_frame.get(j, [])}
+        if said & {t[1] for i in mine for t in of_frame[i]}:
+            continue
+        step = frames[mine[0]].step
+        for i in mine:
+            frames[i].stepless = True
+            reading.relations.extend((i, j) for j, g in enumerate(frames) if g.sentence > k and g.step > step and of_frame.get(j)
+                                     and not g.stepless)
 
 
 def _check_only(reading: Reading, frames: list[Frame], tasks: list[tuple[str, str]],
