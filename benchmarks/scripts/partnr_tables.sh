@@ -27,6 +27,8 @@ mkdir -p benchmarks/results/partnr benchmarks/results/trials
 T0=$SECONDS  # CPU seconds are those of the finished children: on a shared machine wall time grows with the load, CPU time does not
 run final         --episodes benchmarks/data/partnr_final/episodes.jsonl --methods $ALL
 run final-rough   --episodes benchmarks/data/partnr_final/episodes.jsonl --methods $ALL --scenario $ROUGH
+run final2        --episodes benchmarks/data/partnr_final2/episodes.jsonl --methods $ALL
+run final2-rough  --episodes benchmarks/data/partnr_final2/episodes.jsonl --methods $ALL --scenario $ROUGH
 run fresh3        --episodes benchmarks/data/partnr_fresh3/episodes.jsonl --methods $ALL
 run fresh3-rough  --episodes benchmarks/data/partnr_fresh3/episodes.jsonl --methods $ALL --scenario $ROUGH
 run gen300        --n 300 --agents 2 --methods $ALL

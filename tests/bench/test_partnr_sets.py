@@ -105,7 +105,8 @@ def test_automatic_dependencies_and_terminal_set() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["partnr_dev", "partnr_fresh", "partnr_fresh2", "partnr_fresh3", "partnr_final"])
+@pytest.mark.parametrize("name", ["partnr_dev", "partnr_fresh", "partnr_fresh2", "partnr_fresh3", "partnr_final",
+                                  "partnr_final2"])
 def test_annotated_sets_are_up_to_date(name: str) -> None:
     """episodes.jsonl and the oracle traces are exactly what `fleet bench build-set` makes of the annotations."""
     built = build_set(DATA / name / "annotations.yaml", default_instructions())
