@@ -47,6 +47,8 @@ TENURE_SPAN = 12
 RESTART_AFTER = 1000
 #: random moves from the best schedule at a restart
 KICK = 8
+#: rank equal makespans by their number of critical operations (plateau tie-break)
+LEX = True
 #: iterations between looks at a schedule found elsewhere (`fetch`)
 FETCH_EVERY = 50
 
@@ -107,6 +109,7 @@ class _Graph:
         self.jh: list[float] = []
         self.jt: list[float] = []
         self.cmax = 0.0
+        self.ncrit = 0  # operations on some critical path: the tie-break between equal makespans
 
     def copy(self) -> tuple[list[int], list[list[int]]]:
         return list(self.mach), [list(s) for s in self.seq]
@@ -175,7 +178,9 @@ class _Graph:
             return False
         q = [0.0] * n
         jt = [0.0] * n
-        cmax = 0.0
+        cmax = max(r[o] + p[o] for o in range(n)) if n else 0.0
+        low = cmax - 1e-9 * max(1.0, cmax)
+        ncrit = 0
         for o in reversed(order):
             t = 0.0
             for x in succs[o]:
@@ -189,10 +194,9 @@ class _Graph:
                 if v > t:
                     t = v
             q[o] = t
-            e = r[o] + p[o]
-            if e > cmax:
-                cmax = e
-        self.r, self.q, self.jh, self.jt, self.cmax = r, q, jh, jt, cmax
+            if r[o] + p[o] + t >= low:
+                ncrit += 1
+        self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit = r, q, jh, jt, cmax, ncrit
         return True
 
     def critical_path(self, rng: random.Random) -> list[int]:
@@ -339,9 +343,10 @@ class _Search:
                 g.move(v, *undo)
                 g.time()
 
-    def step(self, g: _Graph, it: int, best: float) -> bool:
+    def step(self, g: _Graph, it: int, best: float, best_n: int = 0) -> bool:
         """One tabu iteration; False when no move could be made."""
         rng, tabu = self.rng, self.tabu
+        eps = 1e-9 * max(1.0, best)
         path = g.critical_path(rng)
         moves: list[_Move] = []
         for block in _blocks(g, path):
@@ -359,12 +364,12 @@ class _Search:
             moves[:tie] = head
         for est, v, k, at, flips in moves:
             forbidden = tabu.get((v, -1 - k), 0) > it or any(tabu.get((b, a), 0) > it for a, b in flips)
-            if forbidden and est >= best:
+            if forbidden and est > best + eps:
                 continue
             m, i = g.move(v, k, at)
             # A tabu move is made only when it really beats the best schedule (aspiration): the
             # estimate covers the touched operations alone, so it must be checked exactly.
-            if g.time() and not (forbidden and g.cmax >= best):
+            if g.time() and not (forbidden and not _beats(g, best, best_n, eps)):
                 expiry = it + TENURE_MIN + rng.randrange(TENURE_SPAN)
                 for a, b in flips:
                     tabu[(a, b)] = expiry  # a preceded b: putting it back is tabu
@@ -374,6 +379,11 @@ class _Search:
             g.move(v, m, i)  # it closed a cycle: undo
         g.time()
         return False
+
+
+def _beats(g: _Graph, best: float, best_n: int, eps: float) -> bool:
+    """g's schedule is better than (best, best_n): shorter, or as short with fewer critical operations."""
+    return g.cmax < best - eps or (LEX and g.cmax <= best + eps and g.ncrit < best_n)
 
 
 def improve(
@@ -398,7 +408,7 @@ def improve(
     rng = random.Random(params.seed)
     search = _Search(shop, rng)
     start_span = g.cmax
-    best, best_sol = g.cmax, g.copy()
+    best, best_n, best_sol = g.cmax, g.ncrit, g.copy()
     it = stale = 0
     eps = 1e-9 * max(1.0, best)
     while best > bound + eps and time.perf_counter() < deadline and not (stop is not None and stop.is_set()):
@@ -408,14 +418,15 @@ def improve(
             if offer is not None and offer[0] < best - eps:
                 other = _graph(shop, offer[1])
                 if other is not None and other.cmax < best - eps:
-                    g, best, best_sol, stale = other, other.cmax, other.copy(), 0
+                    g, best, best_n, best_sol, stale = other, other.cmax, other.ncrit, other.copy(), 0
                     search.tabu.clear()
                     continue
-        if not search.step(g, it, best):
+        if not search.step(g, it, best, best_n):
             stale = RESTART_AFTER
-        elif g.cmax < best - eps:
-            best, best_sol, stale = g.cmax, g.copy(), 0
-            if on_improve is not None:
+        elif _beats(g, best, best_n, eps):
+            shorter = g.cmax < best - eps
+            best, best_n, best_sol, stale = g.cmax, g.ncrit, g.copy(), 0
+            if shorter and on_improve is not None:
                 on_improve(_assignments(g), best)
             continue
         stale += 1
