@@ -49,6 +49,8 @@ RESTART_AFTER = 1000
 KICK = 8
 #: rank equal makespans by their number of critical operations (plateau tie-break)
 LEX = True
+#: admissible moves re-timed per iteration when none improves; the best of them is made
+TRY = 3
 #: iterations between looks at a schedule found elsewhere (`fetch`)
 FETCH_EVERY = 50
 
@@ -198,6 +200,13 @@ class _Graph:
                 ncrit += 1
         self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit = r, q, jh, jt, cmax, ncrit
         return True
+
+    def timing(self) -> tuple[object, ...]:
+        """Heads, tails and makespan, to restore() after trying a move and undoing it."""
+        return self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit
+
+    def restore(self, timing: tuple[object, ...]) -> None:
+        self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit = timing  # type: ignore[assignment]
 
     def critical_path(self, rng: random.Random) -> list[int]:
         """A critical path from a first to a last operation, ties broken at random."""
@@ -362,6 +371,8 @@ class _Search:
             head = moves[:tie]
             rng.shuffle(head)
             moves[:tie] = head
+        before = g.timing()
+        tried: list[tuple[float, int, int, _Move, tuple[object, ...]]] = []  # re-timed, not improving
         for est, v, k, at, flips in moves:
             forbidden = tabu.get((v, -1 - k), 0) > it or any(tabu.get((b, a), 0) > it for a, b in flips)
             if forbidden and est > best + eps:
@@ -370,15 +381,29 @@ class _Search:
             # A tabu move is made only when it really beats the best schedule (aspiration): the
             # estimate covers the touched operations alone, so it must be checked exactly.
             if g.time() and not (forbidden and not _beats(g, best, best_n, eps)):
-                expiry = it + TENURE_MIN + rng.randrange(TENURE_SPAN)
-                for a, b in flips:
-                    tabu[(a, b)] = expiry  # a preceded b: putting it back is tabu
-                if k != m:
-                    tabu[(v, -1 - m)] = expiry
-                return True
-            g.move(v, m, i)  # it closed a cycle: undo
-        g.time()
-        return False
+                if TRY == 1 or _beats(g, before[4], before[5], eps):
+                    self._forbid(v, m, k, flips, it)
+                    return True
+                tried.append((g.cmax, g.ncrit, len(tried), (est, v, k, at, flips), g.timing()))
+            g.move(v, m, i)  # undo (it closed a cycle, or another may do better)
+            g.restore(before)
+            if len(tried) >= TRY:
+                break
+        if not tried:
+            return False
+        # None of the first TRY admissible moves improves: the best of them.
+        *_, (_, v, k, at, flips), timing = min(tried, key=lambda t: t[:3])
+        m, _ = g.move(v, k, at)
+        g.restore(timing)
+        self._forbid(v, m, k, flips, it)
+        return True
+
+    def _forbid(self, v: int, m: int, k: int, flips: tuple[tuple[int, int], ...], it: int) -> None:
+        expiry = it + TENURE_MIN + self.rng.randrange(TENURE_SPAN)
+        for a, b in flips:
+            self.tabu[(a, b)] = expiry  # a preceded b: putting it back is tabu
+        if k != m:
+            self.tabu[(v, -1 - m)] = expiry
 
 
 def _beats(g: _Graph, best: float, best_n: int, eps: float) -> bool:
