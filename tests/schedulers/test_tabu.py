@@ -3,6 +3,7 @@ and takes a better schedule offered from outside."""
 
 from __future__ import annotations
 
+import itertools
 import random
 import time
 
@@ -121,3 +122,51 @@ def test_a_release_time_shifts_the_critical_path_but_the_search_still_runs() -> 
     got = tabu.improve(m, params, shifted, time.perf_counter() + 0.3)
     assert got is not None and got[1] < Schedule.of(m.name, shifted).makespan
     assert min(a.start for a in got[0]) >= 50.0 and verify(m, Schedule.of(m.name, got[0])).ok
+
+
+def _critical_count(m: object, placed: list) -> tuple[float, int]:
+    """Makespan and number of operations on a longest path, from the schedule alone: tails by
+    recursion over job successors and the next operation on the same robot."""
+    by = {a.task: a for a in placed}
+    nxt: dict[str, str] = {}
+    for robot in {a.robot for a in placed}:
+        order = sorted((a for a in placed if a.robot == robot), key=lambda a: a.start)
+        nxt.update({a.task: b.task for a, b in itertools.pairwise(order)})
+    tail: dict[str, float] = {}
+
+    def q(t: str) -> float:
+        if t not in tail:
+            after = [*m.successors[t], *([nxt[t]] if t in nxt else [])]  # type: ignore[attr-defined]
+            tail[t] = max((by[s].end - by[s].start + q(s) for s in after), default=0.0)
+        return tail[t]
+    cmax = max(a.end for a in placed)
+    return cmax, sum(1 for a in placed if a.end + q(a.task) >= cmax - 1e-9)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_each_step_leaves_the_exact_timing_and_counts_the_critical_operations(seed: int) -> None:
+    # A step re-times several moves and undoes all but one, restoring saved heads and tails: they
+    # must be those of the graph it leaves, and ncrit the count on the schedule itself.
+    m, start = _start("Mk06")
+    shop = tabu.shop_of(m, PARAMS)
+    g = tabu._graph(shop, start)
+    assert g is not None
+    search = tabu._Search(shop, random.Random(seed))
+    for it in range(1, 150):
+        assert search.step(g, it, g.cmax, g.ncrit)
+        r, q, cmax, ncrit = list(g.r), list(g.q), g.cmax, g.ncrit
+        assert g.time() and (g.r, g.q, g.cmax, g.ncrit) == (r, q, cmax, ncrit)
+        if it % 30 == 0:
+            placed = tabu._assignments(g)
+            assert verify(m, Schedule.of(m.name, placed)).ok
+            assert _critical_count(m, placed) == (pytest.approx(cmax), ncrit)
+
+
+def test_beats_ranks_equal_makespans_by_critical_operations() -> None:
+    m, start = _start("Mk04")
+    g = tabu._graph(tabu.shop_of(m, PARAMS), start)
+    assert g is not None and g.ncrit >= 1
+    assert tabu._beats(g, g.cmax + 1, 0, 1e-9)  # shorter wins whatever the count
+    assert tabu._beats(g, g.cmax, g.ncrit + 1, 1e-9)
+    assert not tabu._beats(g, g.cmax, g.ncrit, 1e-9)
+    assert not tabu._beats(g, g.cmax - 1, 10**6, 1e-9)

@@ -47,8 +47,6 @@ TENURE_SPAN = 12
 RESTART_AFTER = 1000
 #: random moves from the best schedule at a restart
 KICK = 8
-#: rank equal makespans by their number of critical operations (plateau tie-break)
-LEX = True
 #: admissible moves re-timed per iteration when none improves; the best of them is made
 TRY = 3
 #: iterations between looks at a schedule found elsewhere (`fetch`)
@@ -408,7 +406,7 @@ class _Search:
 
 def _beats(g: _Graph, best: float, best_n: int, eps: float) -> bool:
     """g's schedule is better than (best, best_n): shorter, or as short with fewer critical operations."""
-    return g.cmax < best - eps or (LEX and g.cmax <= best + eps and g.ncrit < best_n)
+    return g.cmax < best - eps or (g.cmax <= best + eps and g.ncrit < best_n)
 
 
 def improve(
