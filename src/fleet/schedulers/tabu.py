@@ -84,6 +84,10 @@ def shop_of(mission: Mission, params: SolveParams) -> Shop:
     )
 
 
+#: heads, tails, precedence heads and tails, makespan, critical operations (_Graph.timing)
+_Timing = tuple[list[float], list[float], list[float], list[float], float, int]
+
+
 class _Graph:
     """One solution with its heads (r), tails (q, without the operation itself), machine
     neighbours (mp, ms), the ends of its precedence predecessors (jh), the longest precedence tail
@@ -199,12 +203,12 @@ class _Graph:
         self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit = r, q, jh, jt, cmax, ncrit
         return True
 
-    def timing(self) -> tuple[object, ...]:
+    def timing(self) -> _Timing:
         """Heads, tails and makespan, to restore() after trying a move and undoing it."""
         return self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit
 
-    def restore(self, timing: tuple[object, ...]) -> None:
-        self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit = timing  # type: ignore[assignment]
+    def restore(self, timing: _Timing) -> None:
+        self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit = timing
 
     def critical_path(self, rng: random.Random) -> list[int]:
         """A critical path from a first to a last operation, ties broken at random."""
@@ -370,7 +374,7 @@ class _Search:
             rng.shuffle(head)
             moves[:tie] = head
         before = g.timing()
-        tried: list[tuple[float, int, int, _Move, tuple[object, ...]]] = []  # re-timed, not improving
+        tried: list[tuple[float, int, int, _Move, _Timing]] = []  # re-timed, not improving
         for est, v, k, at, flips in moves:
             forbidden = tabu.get((v, -1 - k), 0) > it or any(tabu.get((b, a), 0) > it for a, b in flips)
             if forbidden and est > best + eps:
