@@ -47,6 +47,8 @@ TENURE_SPAN = 12
 RESTART_AFTER = 1000
 #: random moves from the best schedule at a restart
 KICK = 8
+#: admissible moves re-timed per iteration when none improves; the best of them is made
+TRY = 3
 #: iterations between looks at a schedule found elsewhere (`fetch`)
 FETCH_EVERY = 50
 
@@ -82,6 +84,10 @@ def shop_of(mission: Mission, params: SolveParams) -> Shop:
     )
 
 
+#: heads, tails, precedence heads and tails, makespan, critical operations (_Graph.timing)
+_Timing = tuple[list[float], list[float], list[float], list[float], float, int]
+
+
 class _Graph:
     """One solution with its heads (r), tails (q, without the operation itself), machine
     neighbours (mp, ms), the ends of its precedence predecessors (jh), the longest precedence tail
@@ -107,6 +113,7 @@ class _Graph:
         self.jh: list[float] = []
         self.jt: list[float] = []
         self.cmax = 0.0
+        self.ncrit = 0  # operations on some critical path: the tie-break between equal makespans
 
     def copy(self) -> tuple[list[int], list[list[int]]]:
         return list(self.mach), [list(s) for s in self.seq]
@@ -175,7 +182,9 @@ class _Graph:
             return False
         q = [0.0] * n
         jt = [0.0] * n
-        cmax = 0.0
+        cmax = max(r[o] + p[o] for o in range(n)) if n else 0.0
+        low = cmax - 1e-9 * max(1.0, cmax)
+        ncrit = 0
         for o in reversed(order):
             t = 0.0
             for x in succs[o]:
@@ -189,11 +198,17 @@ class _Graph:
                 if v > t:
                     t = v
             q[o] = t
-            e = r[o] + p[o]
-            if e > cmax:
-                cmax = e
-        self.r, self.q, self.jh, self.jt, self.cmax = r, q, jh, jt, cmax
+            if r[o] + p[o] + t >= low:
+                ncrit += 1
+        self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit = r, q, jh, jt, cmax, ncrit
         return True
+
+    def timing(self) -> _Timing:
+        """Heads, tails and makespan, to restore() after trying a move and undoing it."""
+        return self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit
+
+    def restore(self, timing: _Timing) -> None:
+        self.r, self.q, self.jh, self.jt, self.cmax, self.ncrit = timing
 
     def critical_path(self, rng: random.Random) -> list[int]:
         """A critical path from a first to a last operation, ties broken at random."""
@@ -339,9 +354,10 @@ class _Search:
                 g.move(v, *undo)
                 g.time()
 
-    def step(self, g: _Graph, it: int, best: float) -> bool:
+    def step(self, g: _Graph, it: int, best: float, best_n: int = 0) -> bool:
         """One tabu iteration; False when no move could be made."""
         rng, tabu = self.rng, self.tabu
+        eps = 1e-9 * max(1.0, best)
         path = g.critical_path(rng)
         moves: list[_Move] = []
         for block in _blocks(g, path):
@@ -357,23 +373,44 @@ class _Search:
             head = moves[:tie]
             rng.shuffle(head)
             moves[:tie] = head
+        before = g.timing()
+        tried: list[tuple[float, int, int, _Move, _Timing]] = []  # re-timed, not improving
         for est, v, k, at, flips in moves:
             forbidden = tabu.get((v, -1 - k), 0) > it or any(tabu.get((b, a), 0) > it for a, b in flips)
-            if forbidden and est >= best:
+            if forbidden and est > best + eps:
                 continue
             m, i = g.move(v, k, at)
             # A tabu move is made only when it really beats the best schedule (aspiration): the
             # estimate covers the touched operations alone, so it must be checked exactly.
-            if g.time() and not (forbidden and g.cmax >= best):
-                expiry = it + TENURE_MIN + rng.randrange(TENURE_SPAN)
-                for a, b in flips:
-                    tabu[(a, b)] = expiry  # a preceded b: putting it back is tabu
-                if k != m:
-                    tabu[(v, -1 - m)] = expiry
-                return True
-            g.move(v, m, i)  # it closed a cycle: undo
-        g.time()
-        return False
+            if g.time() and not (forbidden and not _beats(g, best, best_n, eps)):
+                if TRY == 1 or _beats(g, before[4], before[5], eps):
+                    self._forbid(v, m, k, flips, it)
+                    return True
+                tried.append((g.cmax, g.ncrit, len(tried), (est, v, k, at, flips), g.timing()))
+            g.move(v, m, i)  # undo (it closed a cycle, or another may do better)
+            g.restore(before)
+            if len(tried) >= TRY:
+                break
+        if not tried:
+            return False
+        # None of the first TRY admissible moves improves: the best of them.
+        *_, (_, v, k, at, flips), timing = min(tried, key=lambda t: t[:3])
+        m, _ = g.move(v, k, at)
+        g.restore(timing)
+        self._forbid(v, m, k, flips, it)
+        return True
+
+    def _forbid(self, v: int, m: int, k: int, flips: tuple[tuple[int, int], ...], it: int) -> None:
+        expiry = it + TENURE_MIN + self.rng.randrange(TENURE_SPAN)
+        for a, b in flips:
+            self.tabu[(a, b)] = expiry  # a preceded b: putting it back is tabu
+        if k != m:
+            self.tabu[(v, -1 - m)] = expiry
+
+
+def _beats(g: _Graph, best: float, best_n: int, eps: float) -> bool:
+    """g's schedule is better than (best, best_n): shorter, or as short with fewer critical operations."""
+    return g.cmax < best - eps or (g.cmax <= best + eps and g.ncrit < best_n)
 
 
 def improve(
@@ -398,7 +435,7 @@ def improve(
     rng = random.Random(params.seed)
     search = _Search(shop, rng)
     start_span = g.cmax
-    best, best_sol = g.cmax, g.copy()
+    best, best_n, best_sol = g.cmax, g.ncrit, g.copy()
     it = stale = 0
     eps = 1e-9 * max(1.0, best)
     while best > bound + eps and time.perf_counter() < deadline and not (stop is not None and stop.is_set()):
@@ -408,14 +445,15 @@ def improve(
             if offer is not None and offer[0] < best - eps:
                 other = _graph(shop, offer[1])
                 if other is not None and other.cmax < best - eps:
-                    g, best, best_sol, stale = other, other.cmax, other.copy(), 0
+                    g, best, best_n, best_sol, stale = other, other.cmax, other.ncrit, other.copy(), 0
                     search.tabu.clear()
                     continue
-        if not search.step(g, it, best):
+        if not search.step(g, it, best, best_n):
             stale = RESTART_AFTER
-        elif g.cmax < best - eps:
-            best, best_sol, stale = g.cmax, g.copy(), 0
-            if on_improve is not None:
+        elif _beats(g, best, best_n, eps):
+            shorter = g.cmax < best - eps
+            best, best_n, best_sol, stale = g.cmax, g.ncrit, g.copy(), 0
+            if shorter and on_improve is not None:
                 on_improve(_assignments(g), best)
             continue
         stale += 1
