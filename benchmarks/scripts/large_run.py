@@ -9,14 +9,11 @@ run replans on every trigger; the events go to a SQLite file as in `fleet run`.
 from __future__ import annotations
 
 import argparse
-import sys
 import tempfile
 import time
 from pathlib import Path
 
-
 from fleet.bench.missions import inspection as generate
-
 from fleet.execution import run_mission, scenario_from_dict
 
 

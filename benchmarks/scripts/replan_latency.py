@@ -15,12 +15,8 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import sys
-from pathlib import Path
-
 
 from fleet.bench.missions import inspection as generate
-
 from fleet.execution import run_mission, scenario_from_dict
 from fleet.schedulers import BACKENDS
 
