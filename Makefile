@@ -18,13 +18,13 @@ demo: $(STAMP)
 	$(BIN)/fleet demo
 
 test: $(STAMP)
-	$(BIN)/ruff check src tests
+	$(BIN)/ruff check src tests benchmarks
 	$(BIN)/mypy
 	$(BIN)/python -m pytest
 
 # The house rule is `ruff check` and mypy clean (pyproject.toml); formatting is not enforced.
 lint: $(STAMP)
-	$(BIN)/ruff check src tests
+	$(BIN)/ruff check src tests benchmarks
 
 typecheck: $(STAMP)
 	$(BIN)/mypy
