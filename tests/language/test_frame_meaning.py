@@ -284,3 +284,14 @@ def test_places_for_the_sentence_that_no_work_takes_are_reported() -> None:
 
 def test_keep_each_place_to_one_robot_restricts() -> None:
     assert resources("Photograph both POIs, and keep every POI to a single robot.") == {"poi_1": 1, "poi_2": 1}
+
+
+def test_one_pass_a_place_gets_counts_work_not_robots() -> None:
+    assert read("Every site gets one visual scan.") == {V1: [], V2: []}
+    assert resources("Every site gets one visual scan.") == {}
+    assert resources("Photograph both POIs; each POI gets one robot at a time.") == {"poi_1": 1, "poi_2": 1}
+
+
+def test_both_before_one_sense_alone_means_both_places() -> None:
+    text = "Scan POI 2 thermally. Then check both visually."
+    assert read(text) == {T2: [], V1: [T2], V2: [T2]}

@@ -6,10 +6,14 @@ from __future__ import annotations
 import itertools
 import re
 
+from fleet.language.offline.senses import SENSE_MODIFIERS
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import is_poi
+from fleet.language.offline.vocabulary import alternation, inspect_noun_forms
 from fleet.language.offline.words import Words
 
+#: "each POI gets one thermal pass" counts work, not robots: "one" followed by a sense or an inspection
+_NOT_WORK = r"(?!\s+(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + "|" + alternation(inspect_noun_forms()) + r")\b)"
 _PLACE_WORD = r"(point of interest|points of interest|poi|pois|point|points|location|locations|place|places|site|sites|room|rooms|target|targets|spot|spots)"
 _AT_ONCE = r"(?:\s+(?:at (?:a|one|any|the same|once|any one|any given) time|at once|simultaneously|concurrently))?"
 _LEAD = r"(?:(?:,|;|:)?\s*(?:and|but|with|while|so|making sure|ensuring|ensure|make sure|such that|provided|keeping|keep)?\s*(?:that\s+)?)"
@@ -101,7 +105,8 @@ _RESTRICT = (
     r"(?:take|taking|takes|in) turns|wait for (?:each other|one another)|wait their turn|rather than (?:work|working) side by side|"
     r"(?:never|not|don't|no|avoid|avoiding|without) crowd(?:ing)?|(?:no|avoid|avoiding|without|never)\s+(?:any\s+)?(?:overlap|overlapping|sharing|doubling up)\b",
     r"(?:a|each|every|any|the|one)\s+" + _PLACE + r"\s+(?:(?:can|may|should|must|will|could)\s+)?(?:only\s+)?(?:ever\s+)?"
-    r"(?:takes?|holds?|fits?|hosts?|serves?|allows?|admits?|accommodates?|have|has|be occupied by|is occupied by|gets?)\s+(?:only\s+|just\s+|at most\s+)?(?:one|a single|1)\b",
+    r"(?:takes?|holds?|fits?|hosts?|serves?|allows?|admits?|accommodates?|have|has|be occupied by|is occupied by|gets?)\s+(?:only\s+|just\s+|at most\s+)?(?:one|a single|1)\b"
+    + _NOT_WORK,
     r"only one (?:robot\s+)?fits",
     # "has room for one robot only", "treat each POI as a one-robot station", "single-robot zones"
     r"(?:room|space|capacity|place) for (?:only\s+|just\s+)?(?:one|a single|1)\b",

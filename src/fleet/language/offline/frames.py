@@ -363,7 +363,9 @@ class _Reader:
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors)|(?:a\s+)?full|in full|fully|thoroughly|completely", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
-        for a, b, _m in w.find(r"both(?=\s+(?:(?:a|an|the)\s+)?(?:" + _SENSE_ALT + r"))", free=True):
+        # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
+        sense = r"(?:(?:a|an|the)\s+)?(?:" + _SENSE_ALT + r")"
+        for a, b, _m in w.find(r"both(?=\s+" + sense + r"(?:\s+\S+){0,3}?\s+(?:and|&|plus|as well as|or)\s+" + sense + r")", free=True):
             w.use(a, b)
         # "in every modality the team has", "with each available sensor": every sense
         for a, b, _m in w.find(r"(?:in|with|using|by)?\s*(?:every|each|all|all the|any)\s+(?:available\s+)?(?:modality|modalities|senses?|sensing modes?)"
