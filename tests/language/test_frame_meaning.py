@@ -295,3 +295,8 @@ def test_one_pass_a_place_gets_counts_work_not_robots() -> None:
 def test_both_before_one_sense_alone_means_both_places() -> None:
     text = "Scan POI 2 thermally. Then check both visually."
     assert read(text) == {T2: [], V1: [T2], V2: [T2]}
+
+
+def test_after_every_scan_of_a_sense_waits_for_all_of_them_not_only_those_of_the_sentence() -> None:
+    text = "Thermally scan both POIs. At POI 2, take a photo, but only once every thermal scan is done."
+    assert read(text) == {T1: [], T2: [], V2: [T1, T2]}

@@ -357,7 +357,9 @@ class _Reader:
     def _correlatives(self, w: Words, items: list[_Item]) -> None:
         """"both a thermal and a visual ...", "both ways", "both visually and thermally": no place."""
         # "after both IR ones are done", "all the thermal inspections": every task of the sense
-        for a, b, _m in w.find(r"(?:both|all(?: of)?(?: the)?|the two)(?=\s+(?:" + _MOD + r")\s+(?:ones|(?:" + _ACTION_NOUNS + r")s|tasks|jobs|images|photos|scans|readings)\b)", free=True):
+        # "only after every IR scan is in": the singular after "every" says the same
+        for a, b, _m in w.find(r"(?:both|all(?: of)?(?: the)?|the two)(?=\s+(?:" + _MOD + r")\s+(?:ones|(?:" + _ACTION_NOUNS + r")s|tasks|jobs|images|photos|scans|readings)\b)"
+                               r"|every(?: single)?(?=\s+(?:" + _MOD + r")\s+(?:one|" + _ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "any"))
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors)|(?:a\s+)?full|in full|fully|thoroughly|completely", free=True):
@@ -933,6 +935,8 @@ def _resolve_places(r: _Reader) -> None:
             f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
             f.distributive = any(m.distributive for m in shared) and len(f.places) > 1
             continue
+        if f.any_ and any(i in rel for rel in r.reading.relations):
+            continue  # "POI 1 also: RGB, but only after every IR scan is in": every IR scan, not those of the sentence's places
         if f.sentence in scope:
             f.places, f.distributive = scope[f.sentence]
             taken.add(f.sentence)
