@@ -300,3 +300,7 @@ def test_both_before_one_sense_alone_means_both_places() -> None:
 def test_after_every_scan_of_a_sense_waits_for_all_of_them_not_only_those_of_the_sentence() -> None:
     text = "Thermally scan both POIs. At POI 2, take a photo, but only once every thermal scan is done."
     assert read(text) == {T1: [], T2: [], V2: [T1, T2]}
+
+
+def test_an_arrow_before_places_sends_the_work_there() -> None:
+    assert read("IR camera -> POI 1, photos -> POI 1 and POI 2") == {T1: [], V1: [], V2: []}

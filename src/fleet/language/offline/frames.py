@@ -1078,11 +1078,15 @@ def _copy_same(r: _Reader) -> None:
     r.reading.relations = [(-1 - a if a < 0 else index[a][0], -1 - b if b < 0 else index[b][0]) for a, b in relations]
 
 
+#: "thermal cam -> poi_2": an arrow before places sends the work there (before work it may be an order, left as said)
+_ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+)\b)", re.I)
+
+
 def read(st: ParseState, texts: list[str]) -> Reading:
     """The frames of the sentences of an instruction."""
     r = _Reader(st)
     for k, text in enumerate(texts):
-        r.sentence(k, text)
+        r.sentence(k, _ARROW_TO_PLACE.sub(" to ", text))
     _resolve_places(r)
     _copy_same(r)
     _resolve_senses(r)
