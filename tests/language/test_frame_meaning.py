@@ -304,3 +304,7 @@ def test_after_every_scan_of_a_sense_waits_for_all_of_them_not_only_those_of_the
 
 def test_an_arrow_before_places_sends_the_work_there() -> None:
     assert read("IR camera -> POI 1, photos -> POI 1 and POI 2") == {T1: [], V1: [], V2: []}
+
+
+def test_both_before_a_verb_is_the_robots_not_the_places() -> None:
+    assert read("Have spot_ir and spot_rgb both inspect POI 1.") == {T1: [], V1: []}

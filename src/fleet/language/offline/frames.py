@@ -245,6 +245,9 @@ class _Reader:
             items.append(_Item(a, b, "pro"))
         for mention in placefind.find(w, self.team, 0, n):
             w.use(mention.lo, mention.hi)
+            if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
+                    r"(?:" + _ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
+                continue  # "get the two robots to both characterise poi_2": the robots, not the places
             items.append(_Item(mention.lo, mention.hi, "place", mention))
         self._purpose(w, items)
         self._quantified(w, items)
