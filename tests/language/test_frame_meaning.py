@@ -284,3 +284,27 @@ def test_places_for_the_sentence_that_no_work_takes_are_reported() -> None:
 
 def test_keep_each_place_to_one_robot_restricts() -> None:
     assert resources("Photograph both POIs, and keep every POI to a single robot.") == {"poi_1": 1, "poi_2": 1}
+
+
+def test_one_pass_a_place_gets_counts_work_not_robots() -> None:
+    assert read("Every site gets one visual scan.") == {V1: [], V2: []}
+    assert resources("Every site gets one visual scan.") == {}
+    assert resources("Photograph both POIs; each POI gets one robot at a time.") == {"poi_1": 1, "poi_2": 1}
+
+
+def test_both_before_one_sense_alone_means_both_places() -> None:
+    text = "Scan POI 2 thermally. Then check both visually."
+    assert read(text) == {T2: [], V1: [T2], V2: [T2]}
+
+
+def test_after_every_scan_of_a_sense_waits_for_all_of_them_not_only_those_of_the_sentence() -> None:
+    text = "Thermally scan both POIs. At POI 2, take a photo, but only once every thermal scan is done."
+    assert read(text) == {T1: [], T2: [], V2: [T1, T2]}
+
+
+def test_an_arrow_before_places_sends_the_work_there() -> None:
+    assert read("IR camera -> POI 1, photos -> POI 1 and POI 2") == {T1: [], V1: [], V2: []}
+
+
+def test_both_before_a_verb_is_the_robots_not_the_places() -> None:
+    assert read("Have spot_ir and spot_rgb both inspect POI 1.") == {T1: [], V1: []}

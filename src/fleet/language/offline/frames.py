@@ -245,6 +245,9 @@ class _Reader:
             items.append(_Item(a, b, "pro"))
         for mention in placefind.find(w, self.team, 0, n):
             w.use(mention.lo, mention.hi)
+            if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
+                    r"(?:" + _ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
+                continue  # "get the two robots to both characterise poi_2": the robots, not the places
             items.append(_Item(mention.lo, mention.hi, "place", mention))
         self._purpose(w, items)
         self._quantified(w, items)
@@ -357,13 +360,17 @@ class _Reader:
     def _correlatives(self, w: Words, items: list[_Item]) -> None:
         """"both a thermal and a visual ...", "both ways", "both visually and thermally": no place."""
         # "after both IR ones are done", "all the thermal inspections": every task of the sense
-        for a, b, _m in w.find(r"(?:both|all(?: of)?(?: the)?|the two)(?=\s+(?:" + _MOD + r")\s+(?:ones|(?:" + _ACTION_NOUNS + r")s|tasks|jobs|images|photos|scans|readings)\b)", free=True):
+        # "only after every IR scan is in": the singular after "every" says the same
+        for a, b, _m in w.find(r"(?:both|all(?: of)?(?: the)?|the two)(?=\s+(?:" + _MOD + r")\s+(?:ones|(?:" + _ACTION_NOUNS + r")s|tasks|jobs|images|photos|scans|readings)\b)"
+                               r"|every(?: single)?(?=\s+(?:" + _MOD + r")\s+(?:one|" + _ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "any"))
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors)|(?:a\s+)?full|in full|fully|thoroughly|completely", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
-        for a, b, _m in w.find(r"both(?=\s+(?:(?:a|an|the)\s+)?(?:" + _SENSE_ALT + r"))", free=True):
+        # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
+        sense = r"(?:(?:a|an|the)\s+)?(?:" + _SENSE_ALT + r")"
+        for a, b, _m in w.find(r"both(?=\s+" + sense + r"(?:\s+\S+){0,3}?\s+(?:and|&|plus|as well as|or)\s+" + sense + r")", free=True):
             w.use(a, b)
         # "in every modality the team has", "with each available sensor": every sense
         for a, b, _m in w.find(r"(?:in|with|using|by)?\s*(?:every|each|all|all the|any)\s+(?:available\s+)?(?:modality|modalities|senses?|sensing modes?)"
@@ -931,6 +938,8 @@ def _resolve_places(r: _Reader) -> None:
             f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
             f.distributive = any(m.distributive for m in shared) and len(f.places) > 1
             continue
+        if f.any_ and any(i in rel for rel in r.reading.relations):
+            continue  # "POI 1 also: RGB, but only after every IR scan is in": every IR scan, not those of the sentence's places
         if f.sentence in scope:
             f.places, f.distributive = scope[f.sentence]
             taken.add(f.sentence)
@@ -1072,11 +1081,15 @@ def _copy_same(r: _Reader) -> None:
     r.reading.relations = [(-1 - a if a < 0 else index[a][0], -1 - b if b < 0 else index[b][0]) for a, b in relations]
 
 
+#: "thermal cam -> poi_2": an arrow before places sends the work there (before work it may be an order, left as said)
+_ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+)\b)", re.I)
+
+
 def read(st: ParseState, texts: list[str]) -> Reading:
     """The frames of the sentences of an instruction."""
     r = _Reader(st)
     for k, text in enumerate(texts):
-        r.sentence(k, text)
+        r.sentence(k, _ARROW_TO_PLACE.sub(" to ", text))
     _resolve_places(r)
     _copy_same(r)
     _resolve_senses(r)
