@@ -22,6 +22,7 @@ from fleet.model.schema import ScheduleSpec
 from fleet.schedulers import solve as run_solver
 from fleet.schedulers import solver_name
 from fleet.schedulers.sizes import check_document_size, check_file_size, check_fjsp_size, check_size, check_yaml_size
+from fleet.schedulers.tables import tables
 from fleet.verify import verify as check
 
 
@@ -123,7 +124,8 @@ def solve(
     assignments = sum(t.team_size for t in m.tasks)
     writing = OUTPUT_S + OUTPUT_S_PER_ASSIGNMENT * assignments + OUTPUT_S_PER_ROW * min(assignments, TABLE_ROWS)
     loaded = time.perf_counter() - started
-    first = FIRST_S_PER_PAIR * sum(len(m.eligible_robots(t.id)) for t in m.tasks)
+    # The list schedulers' tables, built now, are the ones greedy then reuses (cached per mission).
+    first = FIRST_S_PER_PAIR * sum(len(robots) for robots in tables(m).eligible.values())
     if loaded + first + writing >= time_limit and not quiet:
         err.print(f"note: loading took {loaded:.2f} s, a first schedule of {len(m.tasks)} tasks needs about "
                   f"{first:.2f} s and writing it about {writing:.2f} s: more than the {time_limit:g} s limit; the "
