@@ -120,6 +120,10 @@ class Objective:
     gamma: float = 1.0
     tau: float = 0.0
 
+    def pair_cost(self, fitness: float, travel: float) -> float:
+        """c_ij from the pair's fitness f_ij and its travel from the robot's start."""
+        return 1.0 / (1.0 + self.gamma * fitness) + self.tau * travel
+
 
 @dataclass(frozen=True)
 class Mission:
@@ -256,9 +260,8 @@ class Mission:
 
     def cost(self, robot_id: str, task_id: str) -> float:
         """c_ij of eq. 1: 1/(1 + gamma f_ij) + tau * travel from the robot's start."""
-        obj = self.objective
         travel = self.travel_time(robot_id, self.robot_index[robot_id].start, self.task_index[task_id].location)
-        return 1.0 / (1.0 + obj.gamma * self.fitness_score(robot_id, task_id)) + obj.tau * travel
+        return self.objective.pair_cost(self.fitness_score(robot_id, task_id), travel)
 
     # -- graph ---------------------------------------------------------------------------------
     @cached_property

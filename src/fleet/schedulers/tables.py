@@ -89,7 +89,7 @@ class Tables:
                 for r in robots:
                     f = fitness.get(r, {}).get(tid, UNIFORM_FITNESS) if m.fitness is not None else UNIFORM_FITNESS
                     travel = m.travel_time(r, start[r], loc) if o.tau else 0.0
-                    row[r] = 1.0 / (1.0 + o.gamma * f) + o.tau * travel
+                    row[r] = o.pair_cost(f, travel)
         return self._costs
 
     def travel(self, robot: str, origin: str | None, target: str | None) -> float:
