@@ -97,16 +97,21 @@ def test_the_suite_table_reads_runs_back_from_their_csv(tmp_path) -> None:  # ty
 
 
 def test_a_task_whose_object_an_offline_robot_holds_waits_for_that_robot() -> None:
-    # fresh3-cf-0 under the disturbance suite: agent_0 goes offline at 20 s carrying the toy bee;
-    # the human cannot take it from its hands, so the task waits for agent_0 (back at 80 s).
+    # fresh3-cf-0: agent_0 picks the toy bee by 6.5 s and places it at 19 s; offline from 10 s to
+    # 70 s it holds the bee, which the human cannot take from its hands: the task waits for it.
     from fleet.bench.episodes import load_suite
-    from fleet.execution.scenario import load_scenario
+    from fleet.execution.scenario import scenario_from_dict
 
     ep = next(e for e in load_suite("benchmarks/data/partnr_fresh3/episodes.jsonl") if e.episode_id == "fresh3-cf-0")
-    out = run_method("fleet", ep, fe=front_end(ep), scenario=load_scenario("benchmarks/data/scenarios/partnr_rough.yaml"))
+    plain = run_method("fleet", ep, fe=front_end(ep))
+    pick = next(c for c in plain.trace if c.skill == "pick" and c.args["object"] == "toy_bee_0")
+    place = next(c for c in plain.trace if c.skill == "place" and c.args["object"] == "toy_bee_0")
+    assert pick.agent == "agent_0" and pick.t_end < 10.0 < place.t_end
+    offline = scenario_from_dict({"disturbances": [{"at": 10, "kind": "robot_offline", "robot": "agent_0", "duration": 60}]})
+    out = run_method("fleet", ep, fe=front_end(ep), scenario=offline)
     assert out.success and not out.error
     bee = [c for c in out.trace if c.skill == "place" and c.args["object"] == "toy_bee_0"]
-    assert [c.agent for c in bee] == ["agent_0"] and bee[0].t_end > 80.0
+    assert [c.agent for c in bee] == ["agent_0"] and bee[0].t_end > 70.0
 
 
 def test_a_retried_task_goes_on_from_where_the_world_is() -> None:

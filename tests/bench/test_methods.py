@@ -39,12 +39,18 @@ def test_decentralized_tries_what_it_cannot_do_and_centralized_does_not() -> Non
 def test_three_agents_fleet_succeeds_where_the_baselines_do_not() -> None:
     ep, fe = _ep("heterogeneous", 4, n_agents=3)
     assert len(ep.agents) == 3
-    got = {m: run_method(m, ep, fe=fe) for m in ("fleet", "centralized", "fleet-base")}
+    got = {m: run_method(m, ep, fe=fe) for m in ("fleet", "decentralized")}
     assert got["fleet"].success and got["fleet"].percent_complete == 1.0
     # with full observability the decentralized agents turn the kettle off before it is on the bed
     full = run_baseline("decentralized", fe.mission, fe.actions, ep, partial_obs=False)  # type: ignore[arg-type]
     assert replay(ep, full.trace).percent_complete == 0.75
-    assert not got["centralized"].success and not got["fleet-base"].success
+    assert not got["decentralized"].success
+    # the cushion and the pitcher both go into the chest of drawers: the open-loop allocations of
+    # centralized and fleet-base put two agents at it at once, and one closes it on the other's
+    # placement; fleet holds an opened container as a resource
+    ep, fe = _ep("temporal", 12, n_agents=3)
+    got = {m: run_method(m, ep, fe=fe) for m in ("fleet", "centralized", "fleet-base")}
+    assert got["fleet"].success and not got["centralized"].success and not got["fleet-base"].success
 
 
 def test_fleet_respects_temporal_order() -> None:

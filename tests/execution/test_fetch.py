@@ -51,7 +51,11 @@ def test_a_move_whose_object_an_unordered_step_handles_keeps_its_whole_task() ->
 
 def test_the_fetch_share_follows_the_skill_times() -> None:
     calls = _move("x", "t")
-    assert split_seconds(calls, 2, 10.0, {"pick": 3.0, "place": 1.0}) == pytest.approx(7.5)
+    assert split_seconds(calls, 2, 10.0, {"pick": 3.0, "place": 1.0}) == pytest.approx((7.5, 10.0))
+    # the carry inside the duration is driven, so the calls share the rest ...
+    assert split_seconds(calls, 2, 10.0, {"pick": 3.0, "place": 1.0}, drive_s=6.0) == pytest.approx((3.0, 4.0))
+    # ... but never less than their fixed times
+    assert split_seconds(calls, 2, 10.0, {"pick": 3.0, "place": 1.0}, drive_s=9.0) == pytest.approx((3.0, 4.0))
 
 
 def _episode_with_chain() -> Any:
@@ -75,9 +79,9 @@ def test_the_planning_view_has_the_fetch_as_travel_and_the_carry_in_the_task() -
         obj = fe.actions[tid][0]["args"]["target"]
         src = hh.place_of(obj)
         for r in view.robots:
-            share = split_seconds(fe.actions[tid], 2, fe.mission.duration(tid, r.id), {})
             carry = ep.scene.distance(src, real.location) if src != real.location else 0.0
-            assert view.duration(tid, r.id) == pytest.approx(fe.mission.duration(tid, r.id) - share + carry, abs=1e-5)
+            share, work = split_seconds(fe.actions[tid], 2, fe.mission.duration(tid, r.id), {}, carry)
+            assert view.duration(tid, r.id) == pytest.approx(work - share + carry, abs=1e-5)
             start = r.start
             into = (ep.scene.distance(start, src) if start != src else 0.0) + share
             assert view.travel_time(r.id, start, t.location) == pytest.approx(into, abs=1e-5)

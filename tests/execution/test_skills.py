@@ -142,6 +142,10 @@ def test_configured_skill_times_split_the_task(tmp_path) -> None:
     s = run_mission(load_mission(D / "kitchen.yaml"), actions=actions, world=load_scene(D / "kitchen_scene.yaml"),
                     db=tmp_path / "r.db", solver="greedy", scenario=scen)
     _, events, _ = load_run(tmp_path / "r.db", s.run_id)
-    work = [e["data"] for e in events if e["kind"] == "skill_started" and e["task"] == "fetch_kettle"
-            and e["data"]["skill"] in ("pick", "place")]
-    assert [(w["skill"], w["args"]["seconds"]) for w in work] == [("pick", 5.0), ("place", 15.0)]  # 20 s in 1:3
+    started = [e["data"] for e in events if e["kind"] == "skill_started" and e["task"] == "fetch_kettle"]
+    work = [w for w in started if w["skill"] in ("pick", "place")]
+    carry = load_scene(D / "kitchen_scene.yaml").distance("table_1", "counter_0")  # robot speed 1 m/s
+    assert 0 < carry < 20
+    # the task's 20 s hold the carry from the table to the counter; pick and place share the rest 1:3
+    assert [(w["skill"], w["args"]["seconds"]) for w in work] == [("pick", pytest.approx((20 - carry) / 4)),
+                                                                  ("place", pytest.approx(3 * (20 - carry) / 4))]

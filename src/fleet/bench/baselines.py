@@ -76,7 +76,7 @@ from fleet.bench.replay import Call
 from fleet.errors import InputError
 from fleet.execution.household import HouseholdState, apply
 from fleet.execution.scenario import Scenario
-from fleet.execution.skills import SKILLS
+from fleet.execution.skills import SKILLS, work_seconds
 from fleet.model import Mission
 
 DECENTRALIZED_ATTEMPTS = 3  # a decentralized agent retries a task whose precondition failed, then gives up
@@ -154,6 +154,7 @@ class _Loop:
         self.result = BaselineResult([])
         self.tried: dict[str, set[str]] = {}
         self.used_disturbances: set[int] = set()
+        self.drive_s: dict[tuple[str, str], float] = {}  # (agent, task) -> seconds of the drives inside the task
 
     # -- durations -------------------------------------------------------------------------
     def _duration(self, agent: str, task: str, call: Mapping[str, Any]) -> float:
@@ -174,13 +175,18 @@ class _Loop:
             except (KeyError, InputError, TypeError, ValueError):
                 d = 0.0
         else:
-            work = [c["skill"] for c in self.actions.get(task, []) if c["skill"] != "navigate"]
+            calls = self.actions.get(task, [])
+            work = [c["skill"] for c in calls if c["skill"] != "navigate"]
             total_fixed = sum(SKILLS[s].time_s for s in work if s in SKILLS) or 1.0
             try:
                 task_s = self.mission.duration(task, agent)
             except (KeyError, InputError, ValueError):
                 task_s = total_fixed
-            d = task_s * (SKILLS[skill].time_s if skill in SKILLS else 0.0) / total_fixed
+            if (agent, task) not in self.drive_s:  # measured when the task's first call runs, as the agents do
+                targets = [str(c.get("args", {}).get("target")) for c in calls if c["skill"] == "navigate"]
+                self.drive_s[agent, task] = self.state.inner_drive_m(targets) / 1.0
+            pool = work_seconds(task_s, self.drive_s[agent, task], total_fixed)
+            d = pool * (SKILLS[skill].time_s if skill in SKILLS else 0.0) / total_fixed
             if skill == "wait" and "seconds" in args:
                 d = float(args["seconds"])
         if self.scenario.duration_noise and not call.get("_aside"):

@@ -11,6 +11,7 @@ the world) and rejected with the reason when invalid, and it must finish with a 
 from __future__ import annotations
 
 import copy
+import itertools
 import json
 import os
 from collections.abc import Mapping, Sequence
@@ -19,7 +20,16 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 from fleet.errors import InputError
 from fleet.execution.household import apply as household_apply
-from fleet.execution.skills import SKILLS, SkillCall, capable, check, nominal_duration, tool_definitions, validate_call
+from fleet.execution.skills import (
+    SKILLS,
+    SkillCall,
+    capable,
+    check,
+    nominal_duration,
+    tool_definitions,
+    validate_call,
+    work_seconds,
+)
 from fleet.model.mission import Robot, Task
 
 if TYPE_CHECKING:
@@ -57,19 +67,38 @@ class Agent(Protocol):
              actions: Sequence[Mapping[str, Any]] | None = None) -> AgentPlan: ...
 
 
-def fit_durations(calls: list[SkillCall], robot: Robot, world: World, duration: float) -> list[SkillCall]:
-    """Give every non-navigate call an explicit `seconds` so that together they take the task's
-    planned duration: the mission's duration is the contract, skill times only split it."""
+def fit_durations(calls: list[SkillCall], robot: Robot, world: World, duration: float, task: str) -> list[SkillCall]:
+    """Give every non-navigate call an explicit `seconds` so that the task, the drives between its
+    calls included (a move's carry), takes its planned duration: the mission's duration is the
+    contract, skill times only split what the drives leave (`work_seconds`)."""
     work = [i for i, c in enumerate(calls) if c.skill != "navigate"]
     if not work:
         return calls
     fixed = [max(nominal_duration(calls[i], robot, world), 0.0) for i in work]
     total = sum(fixed)
+    pool = work_seconds(duration, _inner_drive_s(calls, robot, world, task), total)
     out = list(calls)
     for i, f in zip(work, fixed, strict=True):
-        share = duration * (f / total if total > 0 else 1.0 / len(work))
+        share = pool * (f / total if total > 0 else 1.0 / len(work))
         out[i] = SkillCall(calls[i].skill, {**calls[i].args, "seconds": round(share, 6)})
     return out
+
+
+def _inner_drive_s(calls: list[SkillCall], robot: Robot, world: World, task: str) -> float:
+    """Seconds of the drives between a task's calls (a move's carry). Measured once, when the task
+    is first planned: later plans (after its fetch ran ahead, or a retry) start where it got to."""
+    metres = world.drive_m.get(task)
+    if metres is None:
+        targets = [str(c.args.get("target")) for c in calls if c.skill == "navigate"]
+        hh = world.household
+        if hh is not None:
+            metres = hh.inner_drive_m(targets)
+        else:
+            m = world.mission
+            known = [t for t in targets if t in m.location_ids]
+            metres = sum(m.distance(a, b) for a, b in itertools.pairwise(known))
+        world.drive_m[task] = metres
+    return metres / robot.speed
 
 
 class DeterministicAgent:
@@ -92,8 +121,8 @@ class DeterministicAgent:
         held = hh.holding.get(robot.id) if hh is not None else None
         if held is not None and any(c.skill == "pick" and c.args.get("object") == held for c in calls):
             # it fetched the object ahead (or before a cut-short start): the rest keeps its share
-            return AgentPlan(resume(fit_durations(calls, robot, world, duration), robot, world))
-        return AgentPlan(fit_durations(resume(calls, robot, world) if again else calls, robot, world, duration))
+            return AgentPlan(resume(fit_durations(calls, robot, world, duration, task.id), robot, world))
+        return AgentPlan(fit_durations(resume(calls, robot, world) if again else calls, robot, world, duration, task.id))
 
 
 def resume(calls: list[SkillCall], robot: Robot, world: World) -> list[SkillCall]:
@@ -234,7 +263,7 @@ class LLMAgent:
         if out.fallback and not accepted:
             out.calls = DeterministicAgent().plan(task, robot, world, duration, actions).calls
             return out
-        out.calls = fit_durations(_with_travel(task, accepted), robot, world, duration)
+        out.calls = fit_durations(_with_travel(task, accepted), robot, world, duration, task.id)
         return out
 
     def _accept(self, name: str, raw_args: str, allowed: frozenset[str], robot: Robot, trial: World,

@@ -28,7 +28,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
 from fleet.execution.household import HouseholdState
-from fleet.execution.skills import SKILLS
+from fleet.execution.skills import SKILLS, work_seconds
 from fleet.model.mission import FrozenDict, Mission
 
 PREFIX = "fetch:"
@@ -99,9 +99,11 @@ def _ancestors(mission: Mission, tid: str) -> set[str]:
     return seen
 
 
-def split_seconds(calls: Sequence[Mapping[str, Any]], k: int, duration: float, times: Mapping[str, float]) -> float:
-    """The share of a task's duration its first k calls take (the agents split the duration over
-    the non-drive calls by their fixed times: `fit_durations`)."""
+def split_seconds(calls: Sequence[Mapping[str, Any]], k: int, duration: float, times: Mapping[str, float],
+                  drive_s: float = 0.0) -> tuple[float, float]:
+    """(the seconds a task's first k calls take, the seconds all its non-drive calls take): the
+    agents split the duration, less the drives inside the task, over the non-drive calls by their
+    fixed times (`fit_durations`)."""
     def fixed(c: Mapping[str, Any]) -> float:
         args = c.get("args") or {}
         if "seconds" in args:
@@ -112,8 +114,9 @@ def split_seconds(calls: Sequence[Mapping[str, Any]], k: int, duration: float, t
     work = [(i, fixed(c)) for i, c in enumerate(calls) if c.get("skill") != "navigate"]
     total = sum(f for _, f in work)
     if total <= 0:
-        return 0.0
-    return duration * sum(f for i, f in work if i < k) / total
+        return 0.0, 0.0
+    pool = work_seconds(duration, drive_s, total)
+    return pool * sum(f for i, f in work if i < k) / total, pool
 
 
 def plan_view(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]], prefixes: Mapping[str, int],
@@ -144,14 +147,14 @@ def plan_view(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]
         held = obj in hh.placement and hh.placement[obj].relation == "held"
         own: dict[str, float] = dict(t.durations) or {r: float(t.duration or 0.0) for r in mission.eligible_robots(t.id)}
         durations = {r: float(d) for r, d in own.items() if t.id not in holders or r == holders[t.id]}
-        share = {r: split_seconds(calls, prefixes[t.id], d, times) for r, d in durations.items()}
         place = PREFIX + t.id
         assert t.location is not None
         src = hh.place_of(obj)  # a held object is where its holder waits
-        fetch[place] = (src, 0.0 if held else max(share.values(), default=0.0), t.location)
         carry = _leg(scene, mission, src, t.location) / speed
+        split = {r: split_seconds(calls, prefixes[t.id], d, times, carry) for r, d in durations.items()}
+        fetch[place] = (src, 0.0 if held else max((f for f, _ in split.values()), default=0.0), t.location)
         tasks.append(dataclasses.replace(t, location=place, duration=None, durations=FrozenDict(
-            {r: round(d - share[r] + carry, 6) for r, d in durations.items()})))
+            {r: round(work - f + carry, 6) for r, (f, work) in split.items()})))
 
     locations = dict(mission.locations)
     for p, (_, _, dest) in fetch.items():

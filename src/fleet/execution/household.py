@@ -13,7 +13,8 @@ PARTNR. A failed call changes nothing.
 from __future__ import annotations
 
 import copy
-from collections.abc import Iterable, Mapping
+import itertools
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -89,6 +90,14 @@ class HouseholdState:
         if entity in self.agent_at:
             return self.agent_at[entity]
         return entity  # a room or a piece of furniture is its own place
+
+    def inner_drive_m(self, targets: Sequence[str]) -> float:
+        """Metres of the drives inside a task whose calls drive to `targets` in turn: from each
+        target's place to the next one's (the first drive, into the task, is travel). Targets
+        that are no place of the scene add nothing."""
+        sc = self.scene
+        places = [p for p in map(self.place_of, targets) if p in sc.room_index or p in sc.furniture_index]
+        return sum(sc.distance(a, b) for a, b in itertools.pairwise(places))
 
     def room_of(self, entity: str) -> str:
         return self.scene.place_room(self.place_of(entity))

@@ -207,6 +207,14 @@ def nominal_duration(call: SkillCall, robot: Robot, world: World, times: Mapping
     return SKILLS[call.skill].time_s
 
 
+def work_seconds(duration: float, drive_s: float, fixed: float) -> float:
+    """Seconds a task's non-drive calls share. The mission's duration includes the drives inside
+    the task (a move's carry: the schedulers would not see it otherwise), and those drives take
+    their own travel time when run, so the calls get the rest; never less than their fixed times
+    (capped at the duration), when a drive turned out longer than the duration allowed for."""
+    return max(duration - drive_s, min(duration, fixed))
+
+
 def tool_definitions(names: frozenset[str] | None = None) -> list[dict[str, Any]]:
     """The skills as OpenAI tool definitions (function name = skill name)."""
     return [

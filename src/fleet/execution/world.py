@@ -214,6 +214,9 @@ class World:
     finished: bool = False
     last_seq: int = 0
     skill_times: Mapping[str, float] = field(default_factory=dict)  # fixed skill times overriding the defaults
+    # task -> metres driven between its calls (a move's carry), measured when it is first planned;
+    # a cache of what the agents measured, not part of the folded state
+    drive_m: dict[str, float] = field(default_factory=dict)
 
     @classmethod
     def initial(cls, mission: Mission, scene: Scene | None = None) -> World:
