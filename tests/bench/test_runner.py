@@ -56,8 +56,15 @@ def test_json_shape_through_the_cli(tmp_path, capsys) -> None:  # type: ignore[n
         for cat in m["by_category"].values():
             assert set(cat) == {"n", "success", "percent_complete"}
     assert len(data["episodes"]) == 8 * len(expect)
-    assert set(data["episodes"][0]) == {"episode_id", "method", "success", "percent_complete", "sim_time_s", "error"}
+    assert set(data["episodes"][0]) == {"episode_id", "method", "success", "percent_complete", "sim_time_s",
+                                        "bound_s", "error"}
     assert all(e["error"] is None for e in data["episodes"])
+    # the bound is the episode's, the same for every method, and no successful run is below it
+    bounds: dict[str, set[float]] = {}
+    for e in data["episodes"]:
+        bounds.setdefault(e["episode_id"], set()).add(e["bound_s"])
+        assert not e["success"] or e["sim_time_s"] >= e["bound_s"] - 1e-6
+    assert all(len(b) == 1 and min(b) > 0 for b in bounds.values())
     rows = list(csv.DictReader((tmp_path / "o" / "episodes.csv").open()))
     assert len(rows) == 8 * len(expect)
     assert (tmp_path / "o" / "success.png").read_bytes()[:4] == b"\x89PNG"
@@ -150,3 +157,20 @@ def test_run_bench_refuses_a_scenario_naming_robots_an_episode_lacks() -> None:
     scen = scenario_from_dict({"disturbances": [{"at": 5, "kind": "robot_offline", "robot": "agent_7"}]}, source="s.yaml")
     with pytest.raises(InputError, match=r"s\.yaml: disturbances\[0\]\.robot: unknown robot 'agent_7' \(episode '.*' has agent_0, agent_1\)"):
         run_bench(suite, ["fleet"], scenario=scen)
+
+
+def test_plain_tables_give_the_completion_bound_and_disturbed_ones_do_not(suite) -> None:  # type: ignore[no-untyped-def]
+    from fleet.bench.runner import suite_table
+    from fleet.execution.scenario import scenario_from_dict
+
+    plain = run_bench(suite[:6], ("fleet", "decentralized"))
+    rough = run_bench(suite[:6], ("fleet", "decentralized"), scenario=scenario_from_dict({"duration_noise": 0.3}))
+    common = plain.common()
+    assert common and not plain.below_bound()
+    bound = plain.bound(common)
+    assert 0 < bound <= min(plain.efficiency(m, common)["completion_s"] for m in plain.methods)
+    row = next(line for line in markdown_table(plain).splitlines() if line.startswith("| lower bound"))
+    assert row.split("|")[7].strip() == f"{bound:.1f}"  # the completion column
+    assert "lower bound" not in markdown_table(rough)  # noisy durations may beat it
+    row = next(line for line in suite_table(plain, rough).splitlines() if line.startswith("| lower bound"))
+    assert row.split("|")[6].strip() == f"{bound:.1f}"

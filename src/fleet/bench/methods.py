@@ -116,6 +116,7 @@ class Outcome:
     parse_issue: str = ""  # unparsed spans or a front-end error
     error: str = ""
     wall_s: float = 0.0
+    bound_s: float = 0.0  # the episode's completion bound (fleet.bench.bound), the same for every method
     trace: list[Call] = field(default_factory=list)
 
     def row(self) -> dict[str, Any]:
@@ -126,7 +127,8 @@ class Outcome:
                 "llm_calls": self.llm_calls, "calls": self.calls, "failed_calls": self.failed_calls,
                 "over_budget": self.over_budget, "llm_decisions": self.llm_decisions,
                 "decision_errors": self.decision_errors, "explored": self.explored,
-                "parse_issue": self.parse_issue, "error": self.error, "wall_s": round(self.wall_s, 3)}
+                "parse_issue": self.parse_issue, "error": self.error, "wall_s": round(self.wall_s, 3),
+                "bound_s": round(self.bound_s, 2)}
 
 
 def team_of(episode: Episode) -> Mission:

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from fleet.bench.bound import completion_bound
 from fleet.bench.episodes import Episode
 from fleet.bench.methods import METHODS, Outcome, check_available, front_end, run_method
 from fleet.bench.noise import NO_NOISE, Noise
@@ -40,11 +41,13 @@ class Job:
 
 def run_job(job: Job) -> list[Outcome]:
     fe = front_end(job.episode, job.frontend, job.llm, job.noise, job.seed)
+    bound = completion_bound(job.episode, fe.mission, fe.actions) if fe.mission is not None else 0.0
     outs = []
     for m in job.methods:
         o = run_method(m, job.episode, seed=job.seed, fe=fe, noise=job.noise, scenario=job.scenario,
                        frontend=job.frontend, llm=job.llm)  # with the LLM front-end, decentralized plans by LLM too
         o.trace = []  # not shipped between processes
+        o.bound_s = bound
         outs.append(o)
     return outs
 
@@ -55,6 +58,7 @@ class BenchResult:
     methods: tuple[str, ...]
     skipped: dict[str, str] = field(default_factory=dict)  # method -> why it did not run
     wall_s: float = 0.0
+    plain: bool = True  # no scenario and no front-end noise: the completion bound holds
 
     def by_category(self, method: str) -> dict[str, dict[str, float]]:
         rows: dict[str, dict[str, float]] = {}
@@ -106,6 +110,16 @@ class BenchResult:
         k = max(1, len(sel))
         return {"n": len(sel), "completion_s": sum(o.sim_time_s for o in sel) / k, "idle_s": sum(o.idle_s for o in sel) / k}
 
+    def bound(self, common: Sequence[tuple[str, int]]) -> float:
+        """The mean completion bound over the given runs: no method's mean on them can be lower."""
+        per_run = {(o.episode_id, o.seed): o.bound_s for o in self.outcomes}
+        return sum(per_run[k] for k in common) / max(1, len(common))
+
+    def below_bound(self) -> list[Outcome]:
+        """Successful runs that finished before the bound allows: the bound's assumption (every
+        task of the decomposition is run) failed for them. Meaningless under duration noise."""
+        return [o for o in self.outcomes if o.success and o.bound_s and o.sim_time_s < o.bound_s - 1e-6]
+
     def errors(self, method: str) -> dict[str, int]:
         """Method errors by kind: raised, timed out, cut at budget."""
         out = dict.fromkeys(ERROR_KINDS, 0)
@@ -122,7 +136,7 @@ class BenchResult:
                             "average": self.average(m)} for m in self.methods},
             "episodes": [{"episode_id": o.episode_id, "method": o.method, "success": o.success,
                           "percent_complete": o.percent_complete, "sim_time_s": o.sim_time_s,
-                          "error": o.error or None}
+                          "bound_s": o.bound_s, "error": o.error or None}
                          for o in self.outcomes],
         }
 
@@ -165,7 +179,8 @@ def run_bench(episodes: Sequence[Episode], methods: Sequence[str], *, seeds: Ite
             if progress:
                 progress(k + 1, len(jobs))
     outcomes = [o for r in results for o in r]
-    return BenchResult(outcomes, tuple(runnable), skipped, time.perf_counter() - t0)
+    return BenchResult(outcomes, tuple(runnable), skipped, time.perf_counter() - t0,
+                       plain=scenario is None and noise == NO_NOISE)
 
 
 # -- artifacts ----------------------------------------------------------------------------------
@@ -185,7 +200,7 @@ def read_result(path: Path) -> BenchResult:
                         failed_calls=int(r["failed_calls"]), over_budget=int(r.get("over_budget") or 0),
                         llm_decisions=int(r.get("llm_decisions") or 0), decision_errors=r.get("decision_errors", ""),
                         makespan=float(r["makespan"]), idle_s=float(r["idle_s"]), parse_issue=r["parse_issue"],
-                        error=r["error"], wall_s=float(r["wall_s"]))
+                        error=r["error"], wall_s=float(r["wall_s"]), bound_s=float(r.get("bound_s") or 0.0))
                 for r in rows]
     return BenchResult(outcomes, tuple(dict.fromkeys(o.method for o in outcomes)))
 
@@ -209,6 +224,8 @@ def suite_table(plain: BenchResult, disturbed: BenchResult | None = None) -> str
         lines.append(f"| {m} | **{plain.average(m)['success']:.2f}** | " + " | ".join(cells)
                      + (f" | {eff['completion_s']:.1f} | {eff['idle_s']:.1f}" if common else " | - | -")
                      + f" | {rough} | {errors} |")
+    if common:
+        lines.append(f"| lower bound (fleet.bench.bound) | | | | | {plain.bound(common):.1f} | | | |")
     return "\n".join(lines) + "\n"
 
 
@@ -238,6 +255,8 @@ def markdown_table(res: BenchResult) -> str:
                      f"{ex['llm_decisions']:.1f} | {ex['decision_errors']:.2f} |")
     for m, why in res.skipped.items():
         lines.append(f"| {m} | skipped: {why} |" + " |" * 11)
+    if common and res.plain:
+        lines.append(f"| lower bound (fleet.bench.bound) | | | | | | {res.bound(common):.1f} |" + " |" * 6)
     return "\n".join(lines) + "\n"
 
 
@@ -245,6 +264,15 @@ def unread_episodes(res: BenchResult) -> dict[str, str]:
     """Episodes whose instruction had a span the front-end did not read (they are still run) ->
     the spans."""
     return {o.episode_id: o.parse_issue for o in res.outcomes if o.parse_issue}
+
+
+def bound_note(res: BenchResult) -> str:
+    """Runs that finished below the completion bound (there should be none)."""
+    low = res.below_bound() if res.plain else []
+    if not low:
+        return ""
+    return (f"{len(low)} successful runs finished below the completion bound (a task of the decomposition was "
+            "not needed): " + ", ".join(f"{o.episode_id} {o.method}" for o in low[:10]) + "\n")
 
 
 def unread_note(res: BenchResult) -> str:
@@ -272,7 +300,7 @@ def write_artifacts(res: BenchResult, out: Path, command: str | None = None) -> 
         w = csv.DictWriter(f, fieldnames=list(rows[0]) if rows else ["episode_id"])
         w.writeheader()
         w.writerows(rows)
-    paths["md"].write_text(markdown_table(res) + "\n" + unread_note(res))
+    paths["md"].write_text(markdown_table(res) + "\n" + unread_note(res) + bound_note(res))
     _plot(res, paths["png"])
     return paths
 

@@ -91,7 +91,7 @@ def partnr_cmd(
     from fleet.bench.episodes import load_suite
     from fleet.bench.methods import METHODS
     from fleet.bench.noise import parse_noise
-    from fleet.bench.runner import check_scenario, markdown_table, run_bench, unread_note, write_artifacts
+    from fleet.bench.runner import bound_note, check_scenario, markdown_table, run_bench, unread_note, write_artifacts
     from fleet.cli.output import err
     from fleet.execution import load_scenario
 
@@ -136,7 +136,7 @@ def partnr_cmd(
         bc = res.by_category(m)
         cells = ", ".join(f"{c} {v['success']:.2f}/{v['percent_complete']:.2f}" for c, v in bc.items())
         out.print(f"{m}: success/percent complete {cells}", markup=False, highlight=False, soft_wrap=True)
-    out.print(unread_note(res), markup=False, highlight=False, soft_wrap=True)
+    out.print(unread_note(res) + bound_note(res), markup=False, highlight=False, soft_wrap=True)
     out.print(f"{len(res.outcomes)} runs in {res.wall_s:.1f} s; wrote {', '.join(str(p) for p in paths.values())}",
               markup=False, highlight=False, soft_wrap=True)
 
