@@ -1,8 +1,9 @@
-"""A skill's effect lands only if its preconditions still hold when it finishes.
+"""Two robots at one cabinet: a close never lands on another robot's placement.
 
-Robot a opens a cabinet and places a fork into it; meanwhile robot b closes the cabinet. The place
-must not be reported as done (the fork would still be in a's hand): every successful household
-skill in the log replays in order on the initial state.
+Robot a opens a cabinet and places a fork into it; meanwhile robot b wants to close the cabinet.
+The tasks share no resource, so only the coordinator's container windows
+(`fleet.execution.containers`) keep them apart: b's close waits until a's window ends. Every
+successful household skill in the log replays in order on the initial state.
 """
 
 from __future__ import annotations
@@ -46,16 +47,18 @@ ACTIONS = {
 }
 
 
-def test_a_place_into_a_cabinet_closed_meanwhile_fails_and_the_log_replays() -> None:
+def test_a_close_waits_for_a_placement_into_the_open_cabinet_and_the_log_replays() -> None:
     scene = scene_from_dict(SCENE)
     mission = mission_from_dict(MISSION)
-    # place takes 10 s: a opens the cabinet at ~5.5 s and places until ~15.5 s; b closes it at ~8.5 s
+    # place takes 10 s: a opens the cabinet at ~5.5 s and places until ~15.5 s; b would close it at ~8.5 s
     scenario = scenario_from_dict({"skill_times": {"place": 10, "pick": 1, "open": 1, "close": 1}, "max_attempts": 1})
     events: list[dict] = []
     run_mission(mission, world=scene, actions=ACTIONS, scenario=scenario, solver="greedy", on_event=events.append)
     finished = [e for e in events if e["kind"] == "skill_finished"]
     place = next(e for e in finished if e["data"]["skill"] == "place")
-    assert not place["data"]["ok"] and "closed" in place["data"]["reason"]
+    close = next(e for e in events if e["kind"] == "skill_started" and e["data"]["skill"] == "close")
+    assert place["data"]["ok"] and close["t"] >= place["t"]
+    assert all(e["data"]["ok"] for e in finished)
     # Every skill the log reports as done replays, in order, on the initial state.
     state = HouseholdState.initial(scene, {"a": "kitchen_0", "b": "kitchen_0"})
     for e in finished:

@@ -33,6 +33,7 @@ from typing import Any
 
 from fleet.errors import FleetError
 from fleet.execution.agent import Agent, AgentPlan, DeterministicAgent
+from fleet.execution.containers import DOOR_SKILLS, container_uses, without_containers
 from fleet.execution.events import EventHook, EventStream, LogMismatch
 from fleet.execution.fetch import fetch_prefixes, plan_view
 from fleet.execution.lanes import Motion, keep_right, length
@@ -101,14 +102,19 @@ class Coordinator:
         self.res_used: dict[str, int] = dict.fromkeys(self.mission.resources, 0)
         self.res_wait: dict[str, set[str]] = {}
         self.place_wait: set[str] = set()  # robots holding back from a taken single-server place
+        # containers are held by windows around their open ... close calls (fleet.execution.containers)
+        self.windows: dict[str, set[str]] = {}  # container -> robots between their open and the end of their close
+        self.closing: dict[str, set[str]] = {}  # container -> robots whose close has started
+        self.gated: dict[str, tuple[str, Execution]] = {}  # robot -> (container, execution) waiting at an open or close
+        self.wake: set[str] = set()  # containers whose gated robots may go on
         uses_at: dict[str, set[str | None]] = {}
         for t in self.mission.tasks:
-            for u in t.uses:
+            for u in self.uses(t.id):
                 uses_at.setdefault(u, set()).add(t.location)
         # A resource is a place's single server only if every task at the place uses it (a POI);
         # a container that tasks placing things there use (a drawer they fetch from) is not.
         self.place_of = {u: loc for u, locs in uses_at.items() if len(locs) == 1 and None not in locs
-                         for loc in locs if all(u in t.uses for t in self.mission.tasks if t.location == loc)}
+                         for loc in locs if all(u in self.uses(t.id) for t in self.mission.tasks if t.location == loc)}
         self.waiting_preds: dict[str, int] = {}
         self.triggers: list[tuple[str, str]] = []
         self.reported: dict[str, float] = {}  # task -> delay seconds reported while it ran
@@ -118,10 +124,17 @@ class Coordinator:
         self.stopped = False
         # moves that fetch ahead (fleet.execution.fetch); robots doing so; moves that must not any more
         hh = self.world.household
-        self.prefixes = fetch_prefixes(self.mission, self.actions, hh.scene.object_index) if hh is not None else {}
+        self.prefixes = fetch_prefixes(without_containers(self.mission, self.actions), self.actions,
+                                       hh.scene.object_index) if hh is not None else {}
         self.fetching: dict[str, Execution] = {}
         self.no_ahead: set[str] = set()
         self.fetched_from: dict[str, tuple[str, str]] = {}  # task -> where its object was (relation, target)
+
+    def uses(self, tid: str) -> tuple[str, ...]:
+        """The resources a task holds from start to end: its uses less the containers it opens or closes."""
+        t = self.world.mission.task(tid)
+        drop = container_uses(t.uses, self.actions.get(tid) or ())
+        return tuple(u for u in t.uses if u not in drop)
 
     # -- events -------------------------------------------------------------------------------
     def clock(self) -> float:
@@ -242,9 +255,12 @@ class Coordinator:
 
     def settle(self) -> None:
         """End of an instant: one replan for all triggers, then start whatever can start."""
-        while self.triggers or self.dirty:
+        while self.triggers or self.dirty or self.wake:
             if self.triggers:
                 self.replan()
+            woken, self.wake = self.wake, set()
+            for rid in sorted(r for r, (c, _) in self.gated.items() if c in woken):
+                self.next_call(self.gated.pop(rid)[1])
             for rid in sorted(self.dirty):
                 self.dirty.discard(rid)
                 self.advance(rid)
@@ -287,7 +303,10 @@ class Coordinator:
     def view(self, mission: Mission, places: Sequence[str] = ()) -> Mission:
         """The mission as the schedulers see it: moves that fetch ahead with their fetch as travel."""
         w = self.world
-        if not self.prefixes or w.household is None:
+        if w.household is None:
+            return mission
+        mission = without_containers(mission, self.actions)
+        if not self.prefixes:
             return mission
         live = {t: k for t, k in self.prefixes.items() if t not in self.no_ahead and t in mission.task_index}
         holders = {ex.task: r for r, ex in self.fetching.items()}
@@ -407,7 +426,7 @@ class Coordinator:
         for r in team:
             if not self.idle(r) or self.head(r) != tid or (start is not None and w.robots[r].location != start):
                 return
-        for u in task.uses:
+        for u in self.uses(tid):
             if self.res_used[u] >= w.mission.resources[u]:
                 self.res_wait.setdefault(u, set()).update(team)
                 return
@@ -523,7 +542,7 @@ class Coordinator:
         offline there does not hold it (its outage may never end)."""
         w = self.world
         loc = task.location
-        for u in task.uses:
+        for u in self.uses(task.id):
             if self.place_of.get(u) != loc:
                 continue
             there = 0
@@ -647,7 +666,7 @@ class Coordinator:
     def start_task(self, tid: str, team: tuple[str, ...]) -> None:
         w = self.world
         task = w.mission.task(tid)
-        for u in task.uses:
+        for u in self.uses(tid):
             self.res_used[u] += 1
         duration = w.mission.team_duration(tid, team)
         if self.replaying:
@@ -674,6 +693,8 @@ class Coordinator:
             self.complete(ex)
             return
         call = ex.calls[ex.index]
+        if w.household is not None and call.skill in DOOR_SKILLS and self.gate(ex, str(call.args.get("target"))):
+            return
         robot = w.mission.robot(ex.lead)
         outcome = check(call, robot, w)
         if not outcome:
@@ -756,9 +777,43 @@ class Coordinator:
             if self.robot_exec.get(r) == ex.task:
                 del self.robot_exec[r]
             self.dirty.add(r)
-        for u in self.world.mission.task(ex.task).uses:
+        for u in self.uses(ex.task):
             self.res_used[u] -= 1
             self.dirty.update(self.res_wait.pop(u, set()))
+        for r in ex.robots:
+            self.gated.pop(r, None)
+            for c, inside in self.windows.items():
+                if r in inside:
+                    self.leave(r, c)
+
+    def gate(self, ex: Execution, container: str) -> bool:
+        """True when the robot must wait before its open or close of `container` (it is woken
+        when that changes). An open joins the container's windows unless a close of it is running; a
+        close waits until every other robot in a window of it is at its own close."""
+        rid, call = ex.lead, ex.calls[ex.index]
+        inside = self.windows.setdefault(container, set())
+        closing = self.closing.setdefault(container, set())
+        if call.skill == "open":
+            if closing - {rid}:
+                self.gated[rid] = (container, ex)
+                return True
+            inside.add(rid)
+            return False
+        # Robots that wait at a gate (at their own close, or at another container: the windows can
+        # never wait in a cycle) are not waited for.
+        if inside - closing - set(self.gated) - {rid}:
+            self.gated[rid] = (container, ex)
+            return True
+        inside.add(rid)
+        closing.add(rid)
+        self.wake.add(container)  # robots gated at their close of it go on together
+        return False
+
+    def leave(self, rid: str, container: str) -> None:
+        """The robot's window of the container ends (its close finished, or its task ended)."""
+        self.windows.get(container, set()).discard(rid)
+        self.closing.get(container, set()).discard(rid)
+        self.wake.add(container)
 
     # -- what the robots report ------------------------------------------------------------
     def _sim_skill_end(self, payload: tuple[str, int]) -> None:
@@ -799,6 +854,8 @@ class Coordinator:
         if call.skill == "navigate" and report.kind == "done" and target in w.mission.location_ids:
             data["location"], data["to_xy"] = target, w.xy_of(target)
         self.emit("skill_finished", robot=rid, task=tid, data=data)
+        if call.skill == "close" and w.household is not None:
+            self.leave(rid, target)
         if not ok:
             self.fail(ex, f"{call.skill}: {reason}")
             return
