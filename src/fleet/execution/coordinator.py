@@ -27,7 +27,7 @@ import math
 import queue
 import threading
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -35,7 +35,7 @@ from fleet.errors import FleetError
 from fleet.execution.agent import Agent, AgentPlan, DeterministicAgent
 from fleet.execution.containers import DOOR_SKILLS, container_uses, without_containers
 from fleet.execution.events import EventHook, EventStream, LogMismatch
-from fleet.execution.fetch import fetch_prefixes, plan_view
+from fleet.execution.fetch import fetch_prefixes, fetch_waits, plan_view, sources
 from fleet.execution.lanes import Motion, keep_right, length
 from fleet.execution.replan import build_residual, choose, pinned_by_hands, route_ahead
 from fleet.execution.scenario import Disturbance, Scenario, scenario_from_dict
@@ -124,8 +124,9 @@ class Coordinator:
         self.stopped = False
         # moves that fetch ahead (fleet.execution.fetch); robots doing so; moves that must not any more
         hh = self.world.household
-        self.prefixes = fetch_prefixes(without_containers(self.mission, self.actions), self.actions,
-                                       hh.scene.object_index) if hh is not None else {}
+        plain = without_containers(self.mission, self.actions)
+        self.prefixes = fetch_prefixes(plain, self.actions, hh.scene.object_index) if hh is not None else {}
+        self.waits = fetch_waits(plain, self.actions, self.prefixes)  # move -> the earlier steps its fetch waits for
         self.fetching: dict[str, Execution] = {}
         self.no_ahead: set[str] = set()
         self.fetched_from: dict[str, tuple[str, str]] = {}  # task -> where its object was (relation, target)
@@ -314,7 +315,12 @@ class Coordinator:
             for t in live:
                 if obj and self.actions[t][0].get("args", {}).get("target") == obj:
                     holders.setdefault(t, rid)
-        return plan_view(mission, self.actions, live, w.household, w.skill_times, places, holders)
+        return plan_view(mission, self.actions, live, w.household, w.skill_times, places, holders, self.moved(live))
+
+    def moved(self, tasks: Iterable[str]) -> dict[str, str]:
+        """move -> where an earlier step not yet done will put its object (its fetch starts there)."""
+        done = [t for t, ts in self.world.tasks.items() if ts.state == "done"]
+        return sources(self.world.mission, self.actions, {t: self.waits.get(t, frozenset()) for t in tasks}, done)
 
     def planned(self) -> dict[str, tuple[tuple[str, ...], float, float]]:
         return {tid: ts.planned for tid, ts in self.world.tasks.items() if ts.planned is not None}
@@ -442,6 +448,8 @@ class Coordinator:
         k = self.prefixes.get(tid)
         if k is None or hh is None or tid in self.no_ahead or w.tasks[tid].state not in ("pending", "released"):
             return False
+        if any(w.tasks[a].state != "done" for a in self.waits.get(tid, ())):
+            return False  # an earlier step still handles its object: the robot waits where that leaves it
         obj = self.actions[tid][0].get("args", {}).get("target")
         if hh.holding.get(rid) is not None or not isinstance(obj, str) or hh.placement.get(obj) is None \
                 or hh.placement[obj].relation not in ("on", "floor"):
@@ -528,6 +536,10 @@ class Coordinator:
         calls = self.actions.get(tid) or ()
         if not calls or calls[0].get("skill") != "navigate":
             return task.location
+        if tid in self.prefixes and tid not in self.no_ahead:
+            ahead = self.moved([tid]).get(tid)
+            if ahead in w.mission.location_ids:
+                return ahead  # where an earlier step will put the object
         target = calls[0].get("args", {}).get("target")
         hh = w.household
         if hh is not None and isinstance(target, str) and target in hh.placement and hh.placement[target].relation == "held":
@@ -733,6 +745,9 @@ class Coordinator:
                 planned_s = w.tasks[s].planned
                 if planned_s is not None:
                     self.dirty.update(planned_s[0])
+        for r, q in w.queues.items():
+            if q and ex.task in self.waits.get(q[0], ()):
+                self.dirty.add(r)  # its next move may fetch now
         for r in ex.robots:
             if self.head(r) is None and self.could_help(r):
                 self.triggers.append(("task_done", ex.task))

@@ -14,11 +14,14 @@ a carried object as in its holder's room. The coordinator executes such a move t
 robot fetches ahead (`Coordinator.fetch_ahead`), and the task itself is the carry and placement.
 
 A move may fetch early when its calls are [navigate to the object, pick it, navigate to the
-destination, ...] (an object fetched ahead may have to go back: `Coordinator.put_back`), it uses no resource (the cabinet PARTNR moves fetch from
-is shared), and no task before it (transitively) names the object or anything its fetch opens:
-picking it early must not undo or pre-empt an earlier step; nor may a task in no order with it
-handle any object it handles (it is placed next to an object another step moves): the whole-task
-timing is then kept.
+destination, ...] (an object fetched ahead may have to go back: `Coordinator.put_back`) and it
+uses no resource (containers are held by windows, `fleet.execution.containers`); nor may a task in
+no order with it handle any object it handles (it is placed next to an object another step
+moves): the whole-task timing is then kept. Picking it early must not undo or pre-empt an earlier
+step, so the fetch waits for the tasks before it (transitively) that name its object
+(`fetch_waits`: the step that put it where it is, or one placed next to it), not for all its
+predecessors: the next step of an object starts as soon as the previous one has placed it, where
+that one put it (`sources`).
 """
 
 from __future__ import annotations
@@ -51,16 +54,44 @@ def fetch_prefixes(mission: Mission, actions: Mapping[str, Sequence[Mapping[str,
             continue
         if k != 2 or calls[1].get("skill") != "pick" or calls[1].get("args", {}).get("object") != obj:
             continue  # only a plain pick: an object fetched ahead may have to go back where it was
-        touched = _named(calls[:k])
         before = _ancestors(mission, t.id)
-        if any(named.get(a, set()) & touched for a in before):
-            continue
         # an object it handles that a task in no order with it also handles: their timing matters
         ordered = before | _descendants(mission, t.id) | {t.id}
         mine = named.get(t.id, set()) & objs
         if any(named[u] & mine for u in named if u not in ordered):
             continue
         out[t.id] = k
+    return out
+
+
+def fetch_waits(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]],
+                prefixes: Mapping[str, int]) -> dict[str, frozenset[str]]:
+    """task -> the tasks before it (transitively) that name what its fetch touches: the fetch
+    starts only once they are done."""
+    out: dict[str, frozenset[str]] = {}
+    for tid, k in prefixes.items():
+        touched = _named(actions[tid][:k])
+        out[tid] = frozenset(a for a in _ancestors(mission, tid) if _named(actions.get(a) or ()) & touched)
+    return out
+
+
+def sources(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]], waits: Mapping[str, Iterable[str]],
+            done: Iterable[str]) -> dict[str, str]:
+    """task -> where its object will be when its fetch starts, for the tasks whose fetch waits for
+    a step that moves the object and is not done yet: where the last such step places it."""
+    finished = set(done)
+    out: dict[str, str] = {}
+    for tid, before in waits.items():
+        obj = str(actions[tid][0]["args"]["target"])
+        movers = [a for a in before if a not in finished and any(
+            c.get("skill") == "place" and (c.get("args") or {}).get("object") == obj for c in actions[a])]
+        if not movers:
+            continue
+        last = next((a for a in movers if not (set(movers) - {a}) - _ancestors(mission, a)), None)
+        if last is None:
+            continue
+        place = [c for c in actions[last] if c.get("skill") == "place" and (c.get("args") or {}).get("object") == obj][-1]
+        out[tid] = str(place["args"]["target"])
     return out
 
 
@@ -121,10 +152,11 @@ def split_seconds(calls: Sequence[Mapping[str, Any]], k: int, duration: float, t
 
 def plan_view(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]], prefixes: Mapping[str, int],
               hh: HouseholdState | None, times: Mapping[str, float], places: Iterable[str] = (),
-              holders: Mapping[str, str] | None = None) -> Mission:
+              holders: Mapping[str, str] | None = None, moved: Mapping[str, str] | None = None) -> Mission:
     """The mission the schedulers see (module docstring). `places`: more locations the robots may
     be at (their current ones, for a replan); `holders`: task -> the robot that has fetched (or is
-    fetching) its object, the only robot it can go to. The mission itself when there is nothing to
+    fetching) its object, the only robot it can go to; `moved`: task -> where an earlier step will
+    have put its object (`sources`). The mission itself when there is nothing to
     change (no household, no such move, or robots of different speeds: travel tables are per team)."""
     live = [t for t in mission.tasks if t.id in prefixes]
     speeds = {r.speed for r in mission.robots}
@@ -144,12 +176,12 @@ def plan_view(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]
             continue
         calls = actions[t.id]
         obj = str(calls[0]["args"]["target"])
-        held = obj in hh.placement and hh.placement[obj].relation == "held"
+        held = obj in hh.placement and hh.placement[obj].relation == "held" and t.id not in (moved or {})
         own: dict[str, float] = dict(t.durations) or {r: float(t.duration or 0.0) for r in mission.eligible_robots(t.id)}
         durations = {r: float(d) for r, d in own.items() if t.id not in holders or r == holders[t.id]}
         place = PREFIX + t.id
         assert t.location is not None
-        src = hh.place_of(obj)  # a held object is where its holder waits
+        src = (moved or {}).get(t.id) or hh.place_of(obj)  # a held object is where its holder waits
         carry = _leg(scene, mission, src, t.location) / speed
         split = {r: split_seconds(calls, prefixes[t.id], d, times, carry) for r, d in durations.items()}
         fetch[place] = (src, 0.0 if held else max((f for f, _ in split.values()), default=0.0), t.location)
