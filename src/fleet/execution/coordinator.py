@@ -261,7 +261,11 @@ class Coordinator:
                 self.replan()
             woken, self.wake = self.wake, set()
             for rid in sorted(r for r, (c, _) in self.gated.items() if c in woken):
-                self.next_call(self.gated.pop(rid)[1])
+                ex = self.gated.pop(rid)[1]
+                if self.fetching.get(rid) is ex:
+                    self.next_fetch(rid)
+                else:
+                    self.next_call(ex)
             for rid in sorted(self.dirty):
                 self.dirty.discard(rid)
                 self.advance(rid)
@@ -451,9 +455,11 @@ class Coordinator:
         if any(w.tasks[a].state != "done" for a in self.waits.get(tid, ())):
             return False  # an earlier step still handles its object: the robot waits where that leaves it
         obj = self.actions[tid][0].get("args", {}).get("target")
+        opens = {c.get("args", {}).get("target") for c in self.actions[tid][1:k] if c.get("skill") == "open"}
         if hh.holding.get(rid) is not None or not isinstance(obj, str) or hh.placement.get(obj) is None \
-                or hh.placement[obj].relation not in ("on", "floor"):
-            return False  # hands full, or the object held or inside something (it could not go back)
+                or not (hh.placement[obj].relation in ("on", "floor")
+                        or (hh.placement[obj].relation == "within" and hh.placement[obj].target in opens)):
+            return False  # hands full, or the object held or inside something the fetch does not open (it could not go back)
         self.fetched_from[tid] = (hh.placement[obj].relation, hh.placement[obj].target)
         robot = w.mission.robot(rid)
         plan = self.agent.plan(w.mission.task(tid), robot, w, w.mission.duration(tid, rid), self.actions[tid])
@@ -480,7 +486,10 @@ class Coordinator:
         relation, target = self.fetched_from.pop(mine)
         self.no_ahead.add(mine)
         call = SkillCall("place", {"object": held, "relation": "on" if relation == "floor" else relation, "target": target})
-        self.fetching[rid] = Execution(mine, (rid,), [call])
+        calls = [call]
+        if relation == "within" and w.household is not None and target in w.household.is_open:
+            calls = [SkillCall("open", {"target": target}), call, SkillCall("close", {"target": target})]
+        self.fetching[rid] = Execution(mine, (rid,), calls)
         self.next_fetch(rid)
         return True
 
@@ -492,6 +501,8 @@ class Coordinator:
             self.dirty.add(rid)
             return
         call = ex.calls[ex.index]
+        if call.skill in DOOR_SKILLS and self.gate(ex, str(call.args.get("target"))):
+            return
         robot = w.mission.robot(rid)
         outcome = check(call, robot, w)
         if not outcome:
@@ -524,6 +535,7 @@ class Coordinator:
     def stop_fetch(self, rid: str) -> None:
         """A fetch ahead that failed: the move runs whole when it starts (and replans see it so)."""
         ex = self.fetching.pop(rid)
+        self.leave_all(rid)
         self.no_ahead.add(ex.task)
         self.dirty.add(rid)
         self.triggers.append(("skill_failure", ex.task))
@@ -796,10 +808,14 @@ class Coordinator:
             self.res_used[u] -= 1
             self.dirty.update(self.res_wait.pop(u, set()))
         for r in ex.robots:
-            self.gated.pop(r, None)
-            for c, inside in self.windows.items():
-                if r in inside:
-                    self.leave(r, c)
+            self.leave_all(r)
+
+    def leave_all(self, rid: str) -> None:
+        """The robot's work ended (done, failed, interrupted): it waits at no gate and holds no window."""
+        self.gated.pop(rid, None)
+        for c, inside in self.windows.items():
+            if rid in inside:
+                self.leave(rid, c)
 
     def gate(self, ex: Execution, container: str) -> bool:
         """True when the robot must wait before its open or close of `container` (it is woken
@@ -894,6 +910,8 @@ class Coordinator:
         if place is not None and ok:  # the robot is at the object's place now (a mission location)
             data["location"], data["to_xy"] = place, w.xy_of(place)
         self.emit("skill_finished", robot=rid, task=ex.task, data=data)
+        if call.skill == "close":
+            self.leave(rid, str(call.args.get("target")))
         if not ok:
             self.stop_fetch(rid)
             return
@@ -1002,6 +1020,7 @@ class Coordinator:
         if rid in self.fetching:
             self.robots.cancel(rid)
             del self.fetching[rid]
+            self.leave_all(rid)
         self.emit("robot_offline", robot=rid, data={"interrupted": interrupted, "position": w.robots[rid].position(self.clock()),
                                                    **data})
         self.triggers.append(("robot_offline", rid))

@@ -13,8 +13,8 @@ robot, after it); the carries and placements stay in order. The carry waits beca
 a carried object as in its holder's room. The coordinator executes such a move the same way: the
 robot fetches ahead (`Coordinator.fetch_ahead`), and the task itself is the carry and placement.
 
-A move may fetch early when its calls are [navigate to the object, pick it, navigate to the
-destination, ...] (an object fetched ahead may have to go back: `Coordinator.put_back`) and it
+A move may fetch early when its calls are [navigate to the object, pick it (opening and closing
+what it is in), navigate to the destination, ...] (an object fetched ahead may have to go back: `Coordinator.put_back`) and it
 uses no resource (containers are held by windows, `fleet.execution.containers`); nor may a task in
 no order with it handle any object it handles (it is placed next to an object another step
 moves): the whole-task timing is then kept. Picking it early must not undo or pre-empt an earlier
@@ -52,8 +52,8 @@ def fetch_prefixes(mission: Mission, actions: Mapping[str, Sequence[Mapping[str,
         k = next((i for i, c in enumerate(calls) if i > 0 and c.get("skill") == "navigate"), None)
         if k is None or calls[k].get("args", {}).get("target") != t.location:
             continue
-        if k != 2 or calls[1].get("skill") != "pick" or calls[1].get("args", {}).get("object") != obj:
-            continue  # only a plain pick: an object fetched ahead may have to go back where it was
+        if not _plain_fetch(calls[1:k], obj):
+            continue  # an object fetched ahead may have to go back where it was
         before = _ancestors(mission, t.id)
         # an object it handles that a task in no order with it also handles: their timing matters
         ordered = before | _descendants(mission, t.id) | {t.id}
@@ -64,15 +64,39 @@ def fetch_prefixes(mission: Mission, actions: Mapping[str, Sequence[Mapping[str,
     return out
 
 
+def _plain_fetch(calls: Sequence[Mapping[str, Any]], obj: Any) -> bool:
+    """The fetch is a pick of the object, or opening what it is in, the pick, and closing it again."""
+    skills = [c.get("skill") for c in calls]
+    args = [c.get("args") or {} for c in calls]
+    if skills == ["pick"]:
+        return args[0].get("object") == obj
+    return skills == ["open", "pick", "close"] and args[1].get("object") == obj and args[0].get("target") == args[2].get("target")
+
+
 def fetch_waits(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]],
                 prefixes: Mapping[str, int]) -> dict[str, frozenset[str]]:
-    """task -> the tasks before it (transitively) that name what its fetch touches: the fetch
-    starts only once they are done."""
+    """task -> the tasks before it (transitively) that name its object, or that leave a container
+    its fetch opens in another state (open it without closing it, or close it): the fetch starts
+    only once they are done. Steps that open and close the container again (they take something
+    out or put something in) are not waited for: the container windows keep them apart."""
     out: dict[str, frozenset[str]] = {}
     for tid, k in prefixes.items():
-        touched = _named(actions[tid][:k])
-        out[tid] = frozenset(a for a in _ancestors(mission, tid) if _named(actions.get(a) or ()) & touched)
+        calls = actions[tid]
+        obj = str(calls[0]["args"]["target"])
+        doors = {str(c["args"]["target"]) for c in calls[1:k] if c.get("skill") == "open"}
+        out[tid] = frozenset(a for a in _ancestors(mission, tid)
+                             if obj in _named(actions.get(a) or ()) or doors & _toggled(actions.get(a) or ()))
     return out
+
+
+def _toggled(calls: Sequence[Mapping[str, Any]]) -> set[str]:
+    """Containers whose opens and closes in these calls do not pair up (the state they leave differs)."""
+    count: dict[str, int] = {}
+    for c in calls:
+        if c.get("skill") in ("open", "close"):
+            t = str((c.get("args") or {}).get("target"))
+            count[t] = count.get(t, 0) + (1 if c.get("skill") == "open" else -1)
+    return {t for t, n in count.items() if n}
 
 
 def sources(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]], waits: Mapping[str, Iterable[str]],
