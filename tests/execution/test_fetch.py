@@ -2,19 +2,24 @@
 
 from __future__ import annotations
 
+from dataclasses import replace as dataclass_replace
+from pathlib import Path
 from typing import Any
 
 import pytest
 
+from fleet.bench.episodes import load_suite
 from fleet.bench.generate import generate_suite
 from fleet.bench.methods import front_end, run_method
 from fleet.bench.replay import replay
 from fleet.execution import run_mission
-from fleet.execution.fetch import PREFIX, fetch_prefixes, plan_view, split_seconds
+from fleet.execution.fetch import PREFIX, fetch_prefixes, fetch_waits, plan_view, sources, split_seconds
 from fleet.execution.household import HouseholdState
 from fleet.model import Mission, Robot, Task
 from fleet.schedulers import solve
 from fleet.verify import verify
+
+DEV = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "partnr_dev" / "episodes.jsonl"
 
 
 def _move(obj: str, dest: str, next_to: str | None = None) -> list[dict[str, Any]]:
@@ -29,17 +34,55 @@ def _chain() -> tuple[Mission, dict[str, list[dict[str, Any]]]]:
     robots = (Robot("r", frozenset({"pick", "place"}), 1.0, "k"), Robot("h", frozenset({"pick", "place"}), 1.0, "k"))
     tasks = (Task("a", duration=10.0, requires=frozenset({"pick", "place"}), location="t"),
              Task("b", duration=10.0, requires=frozenset({"pick", "place"}), location="t", after=("a",)),
-             Task("c", duration=10.0, requires=frozenset({"pick", "place"}), location="t", after=("b",)))
+             Task("c", duration=10.0, requires=frozenset({"pick", "place"}), location="s", after=("b",)))
     actions = {"a": _move("x", "t"), "b": _move("y", "t", next_to="x"), "c": _move("x", "s")}
     return Mission("chain", robots, tasks, locations={"k": (0.0, 0.0), "t": (5.0, 0.0), "s": (9.0, 0.0)}), actions
 
 
-def test_a_move_fetches_ahead_unless_an_earlier_step_handles_its_object() -> None:
+def test_a_move_fetches_ahead_once_the_earlier_steps_that_handle_its_object_are_done() -> None:
     m, actions = _chain()
     got = fetch_prefixes(m, actions, {"x", "y"})
-    assert got == {"a": 2, "b": 2}  # c moves x again, which a (before it) placed
+    assert got == {"a": 2, "b": 2, "c": 2}
+    # c moves x again: a placed it, and b put y next to it; b's fetch of y waits for nothing
+    assert fetch_waits(m, actions, got, {"x", "y"}) == {"a": frozenset(), "b": frozenset(), "c": frozenset({"a", "b"})}
+    # c's fetch starts where a puts x, until a is done
+    assert sources(m, actions, fetch_waits(m, actions, got, {"x", "y"}), done=()) == {"c": "t"}
+    assert sources(m, actions, fetch_waits(m, actions, got, {"x", "y"}), done=("a", "b")) == {}
     opened = {**actions, "b": [actions["b"][0], {"skill": "open", "args": {"target": "cab"}}, *actions["b"][1:]]}
-    assert "b" not in fetch_prefixes(m, opened, {"x", "y"})  # fetching from inside something: whole task
+    assert "b" not in fetch_prefixes(m, opened, {"x", "y"})  # it leaves the cabinet open: whole task
+    shut = {**actions, "b": [actions["b"][0], {"skill": "open", "args": {"target": "cab"}}, actions["b"][1],
+                             {"skill": "close", "args": {"target": "cab"}}, *actions["b"][2:]]}
+    assert fetch_prefixes(m, shut, {"x", "y"})["b"] == 4  # out of a closed cabinet: open, pick, close
+
+
+def test_a_fetch_waits_for_the_objects_placed_next_to_its_object_and_next_to_those() -> None:
+    # x, then y next to x, then z next to y (PARTNR may judge the three together); then x again
+    robots = (Robot("r", frozenset({"pick", "place"}), 1.0, "k"),)
+    req = frozenset({"pick", "place"})
+    tasks = (Task("a", duration=10.0, requires=req, location="t"),
+             Task("b", duration=10.0, requires=req, location="t", after=("a",)),
+             Task("d", duration=10.0, requires=req, location="t", after=("b",)),
+             Task("w", duration=10.0, requires=req, location="t"),
+             Task("c", duration=10.0, requires=req, location="s", after=("d", "w")))
+    m = Mission("cluster", robots, tasks, locations={"k": (0.0, 0.0), "t": (5.0, 0.0), "s": (9.0, 0.0)})
+    actions = {"a": _move("x", "t"), "b": _move("y", "t", next_to="x"), "d": _move("z", "t", next_to="y"),
+               "w": _move("v", "t"), "c": _move("x", "s")}
+    got = fetch_prefixes(m, actions, {"x", "y", "z", "v"})
+    assert fetch_waits(m, actions, got, {"x", "y", "z", "v"})["c"] == {"a", "b", "d"}  # not w: it moves v alone
+
+
+def test_a_fetch_waits_for_an_earlier_step_that_leaves_its_container_in_another_state() -> None:
+    m, actions = _chain()
+    cab = [{"skill": "open", "args": {"target": "cab"}}, {"skill": "pick", "args": {"object": "x"}},
+           {"skill": "close", "args": {"target": "cab"}}]
+    from_cab = {**actions, "c": [actions["c"][0], *cab, *actions["c"][2:]]}
+    lone = m.with_tasks([Task("b", duration=5.0, requires=frozenset({"pick"}), location="k"),
+                         dataclass_replace(m.tasks[2], after=("b",))])
+    for closes, waited in (([{"skill": "open", "args": {"target": "cab"}}, {"skill": "close", "args": {"target": "cab"}}], set()),
+                           ([{"skill": "close", "args": {"target": "cab"}}], {"b"})):
+        acts = {"b": [{"skill": "navigate", "args": {"target": "cab"}}, *closes], "c": from_cab["c"]}
+        got = fetch_prefixes(lone, acts, {"x"})
+        assert got == {"c": 4} and fetch_waits(lone, acts, got, {"x"})["c"] == waited
 
 
 def test_a_move_whose_object_an_unordered_step_handles_keeps_its_whole_task() -> None:
@@ -125,3 +168,48 @@ def test_a_robot_given_other_work_first_puts_an_object_it_fetched_ahead_back() -
                 assert picked["t"] <= back[0]["t"] and picked["robot"] == back[0]["robot"]
                 return
     raise AssertionError("no drop-out made a robot put an object back")
+
+
+def _episode_with_partial_wait() -> Any:
+    """An annotated episode with a move whose fetch waits for only some of the steps before it."""
+    from fleet.execution.containers import without_containers
+
+    for ep in load_suite(DEV):
+        fe = front_end(ep)
+        if fe.mission is None:
+            continue
+        plain = without_containers(fe.mission, fe.actions)
+        prefixes = fetch_prefixes(plain, fe.actions, ep.scene.object_index)
+        waits = fetch_waits(plain, fe.actions, prefixes, ep.scene.object_index)
+        if any(waits[t] and len(waits[t]) < len(_ancestors_of(plain, t)) for t in prefixes):
+            return ep, fe, waits
+    raise AssertionError("no annotated episode with a fetch that waits for part of its predecessors")
+
+
+def _ancestors_of(m: Mission, tid: str) -> set[str]:
+    out: set[str] = set()
+    stack = list(m.task(tid).after)
+    while stack:
+        p = stack.pop()
+        if p not in out:
+            out.add(p)
+            stack.extend(m.task(p).after)
+    return out
+
+
+def test_the_next_step_of_an_object_fetches_it_where_the_previous_step_put_it() -> None:
+    ep, fe, waits = _episode_with_partial_wait()
+    events: list[dict[str, Any]] = []
+    summary = run_mission(fe.mission, actions={k: [dict(c) for c in v] for k, v in fe.actions.items()},
+                          world=ep.scene, on_event=events.append)
+    assert summary.success
+    assert all(e["data"]["verified"] for e in events if e["kind"] in ("plan", "replan"))
+    done = {e["task"]: e["t"] for e in events if e["kind"] == "task_done"}
+    ahead = [e for e in events if e["kind"] == "skill_started" and e["data"].get("ahead") and e["data"]["skill"] == "pick"]
+    for e in ahead:  # never before a step that handles its object (or a container it opens) is done
+        assert all(done[a] <= e["t"] for a in waits[e["task"]])
+    # ... but before a predecessor that does not handle it is done
+    assert any(done[p] > e["t"] for e in ahead for p in fe.mission.task(e["task"]).after if p not in waits[e["task"]])
+    # PARTNR's evaluator (replay) accepts the run: the instruction's order holds
+    out = run_method("fleet", ep, fe=fe)
+    assert out.success and replay(ep, out.trace).success

@@ -126,7 +126,8 @@ class Coordinator:
         hh = self.world.household
         plain = without_containers(self.mission, self.actions)
         self.prefixes = fetch_prefixes(plain, self.actions, hh.scene.object_index) if hh is not None else {}
-        self.waits = fetch_waits(plain, self.actions, self.prefixes)  # move -> the earlier steps its fetch waits for
+        # move -> the earlier steps its fetch waits for
+        self.waits = fetch_waits(plain, self.actions, self.prefixes, hh.scene.object_index if hh is not None else ())
         self.fetching: dict[str, Execution] = {}
         self.no_ahead: set[str] = set()
         self.fetched_from: dict[str, tuple[str, str]] = {}  # task -> where its object was (relation, target)

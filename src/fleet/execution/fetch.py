@@ -18,9 +18,9 @@ what it is in), navigate to the destination, ...] (an object fetched ahead may h
 uses no resource (containers are held by windows, `fleet.execution.containers`); nor may a task in
 no order with it handle any object it handles (it is placed next to an object another step
 moves): the whole-task timing is then kept. Picking it early must not undo or pre-empt an earlier
-step, so the fetch waits for the tasks before it (transitively) that name its object
-(`fetch_waits`: the step that put it where it is, or one placed next to it), not for all its
-predecessors: the next step of an object starts as soon as the previous one has placed it, where
+step, so the fetch waits for the tasks before it (transitively) that name its object or one
+they place it next to (`fetch_waits`: the step that put it where it is, or one placed next to
+it), not for all its predecessors: the next step of an object starts as soon as the previous one has placed it, where
 that one put it (`sources`).
 """
 
@@ -74,18 +74,29 @@ def _plain_fetch(calls: Sequence[Mapping[str, Any]], obj: Any) -> bool:
 
 
 def fetch_waits(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]],
-                prefixes: Mapping[str, int]) -> dict[str, frozenset[str]]:
-    """task -> the tasks before it (transitively) that name its object, or that leave a container
-    its fetch opens in another state (open it without closing it, or close it): the fetch starts
-    only once they are done. Steps that open and close the container again (they take something
-    out or put something in) are not waited for: the container windows keep them apart."""
+                prefixes: Mapping[str, int], objects: Iterable[str]) -> dict[str, frozenset[str]]:
+    """task -> the tasks before it (transitively) that name its object or an object those steps
+    relate it to (placed next to each other: PARTNR may judge such a group together), or that
+    leave a container its fetch opens in another state (open it without closing it, or close it):
+    the fetch starts only once they are done. Steps that open and close the container again (they
+    take something out or put something in) are not waited for: the container windows keep them
+    apart. `objects`: the scene's object ids."""
+    objs = set(objects)
     out: dict[str, frozenset[str]] = {}
     for tid, k in prefixes.items():
         calls = actions[tid]
-        obj = str(calls[0]["args"]["target"])
         doors = {str(c["args"]["target"]) for c in calls[1:k] if c.get("skill") == "open"}
-        out[tid] = frozenset(a for a in _ancestors(mission, tid)
-                             if obj in _named(actions.get(a) or ()) or doors & _toggled(actions.get(a) or ()))
+        before = _ancestors(mission, tid)
+        names = {a: _named(actions.get(a) or ()) for a in before}
+        group = {str(calls[0]["args"]["target"])}
+        grew = True
+        while grew:  # the objects the earlier steps relate to it, transitively
+            grew = False
+            for n in names.values():
+                if n & group and not (n & objs) <= group:
+                    group |= n & objs
+                    grew = True
+        out[tid] = frozenset(a for a in before if names[a] & group or doors & _toggled(actions.get(a) or ()))
     return out
 
 
