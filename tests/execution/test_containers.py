@@ -60,9 +60,7 @@ def _windows(events: list[dict[str, Any]]) -> dict[str, tuple[float, float, floa
         if e["kind"] not in ("skill_started", "skill_finished") or e["data"].get("args", {}).get("target") != "cabinet_0":
             continue
         w = out.setdefault(e["robot"], [])
-        if e["data"]["skill"] == "open" and e["kind"] == "skill_started":
-            w.append(e["t"])
-        elif e["data"]["skill"] == "close":
+        if (e["data"]["skill"] == "open" and e["kind"] == "skill_started") or e["data"]["skill"] == "close":
             w.append(e["t"])
     return {r: (w[0], w[1], w[2]) for r, w in out.items()}
 
