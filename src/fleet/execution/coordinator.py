@@ -35,7 +35,7 @@ from fleet.errors import FleetError
 from fleet.execution.agent import Agent, AgentPlan, DeterministicAgent
 from fleet.execution.containers import DOOR_SKILLS, container_uses, without_containers
 from fleet.execution.events import EventHook, EventStream, LogMismatch
-from fleet.execution.fetch import fetch_prefixes, fetch_waits, plan_view, sources
+from fleet.execution.fetch import ancestors, fetch_prefixes, fetch_waits, plan_view, sources
 from fleet.execution.lanes import Motion, keep_right, length
 from fleet.execution.replan import build_residual, choose, pinned_by_hands, route_ahead
 from fleet.execution.scenario import Disturbance, Scenario, scenario_from_dict
@@ -323,9 +323,13 @@ class Coordinator:
         return plan_view(mission, self.actions, live, w.household, w.skill_times, places, holders, self.moved(live))
 
     def moved(self, tasks: Iterable[str]) -> dict[str, str]:
-        """move -> where an earlier step not yet done will put its object (its fetch starts there)."""
-        done = [t for t, ts in self.world.tasks.items() if ts.state == "done"]
-        return sources(self.world.mission, self.actions, {t: self.waits.get(t, frozenset()) for t in tasks}, done)
+        """task -> where an earlier step not yet done will put the object it goes to first (a move's
+        fetch starts there; another task, say switching the object on, is done there)."""
+        w = self.world
+        done = [t for t, ts in w.tasks.items() if ts.state == "done"]
+        before = {t: self.waits[t] if t in self.prefixes else ancestors(w.mission, t) for t in tasks
+                  if (self.actions.get(t) or [{}])[0].get("skill") == "navigate"}
+        return sources(w.mission, self.actions, before, done)
 
     def planned(self) -> dict[str, tuple[tuple[str, ...], float, float]]:
         return {tid: ts.planned for tid, ts in self.world.tasks.items() if ts.planned is not None}
@@ -549,10 +553,9 @@ class Coordinator:
         calls = self.actions.get(tid) or ()
         if not calls or calls[0].get("skill") != "navigate":
             return task.location
-        if tid in self.prefixes and tid not in self.no_ahead:
-            ahead = self.moved([tid]).get(tid)
-            if ahead in w.mission.location_ids:
-                return ahead  # where an earlier step will put the object
+        ahead = self.moved([tid]).get(tid)
+        if ahead in w.mission.location_ids:
+            return ahead  # where an earlier step will put the object
         target = calls[0].get("args", {}).get("target")
         hh = w.household
         if hh is not None and isinstance(target, str) and target in hh.placement and hh.placement[target].relation == "held":

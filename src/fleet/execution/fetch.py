@@ -54,7 +54,7 @@ def fetch_prefixes(mission: Mission, actions: Mapping[str, Sequence[Mapping[str,
             continue
         if not _plain_fetch(calls[1:k], obj):
             continue  # an object fetched ahead may have to go back where it was
-        before = _ancestors(mission, t.id)
+        before = ancestors(mission, t.id)
         # an object it handles that a task in no order with it also handles: their timing matters
         ordered = before | _descendants(mission, t.id) | {t.id}
         mine = named.get(t.id, set()) & objs
@@ -86,7 +86,7 @@ def fetch_waits(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, An
     for tid, k in prefixes.items():
         calls = actions[tid]
         doors = {str(c["args"]["target"]) for c in calls[1:k] if c.get("skill") == "open"}
-        before = _ancestors(mission, tid)
+        before = ancestors(mission, tid)
         names = {a: _named(actions.get(a) or ()) for a in before}
         group = {str(calls[0]["args"]["target"])}
         grew = True
@@ -112,17 +112,18 @@ def _toggled(calls: Sequence[Mapping[str, Any]]) -> set[str]:
 
 def sources(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]], waits: Mapping[str, Iterable[str]],
             done: Iterable[str]) -> dict[str, str]:
-    """task -> where its object will be when its fetch starts, for the tasks whose fetch waits for
-    a step that moves the object and is not done yet: where the last such step places it."""
+    """task -> where the object its first call drives to will be when it gets there, for the tasks
+    whose `waits` (earlier steps) move that object and are not all done: where the last of those
+    places it."""
     finished = set(done)
     out: dict[str, str] = {}
     for tid, before in waits.items():
         obj = str(actions[tid][0]["args"]["target"])
         movers = [a for a in before if a not in finished and any(
-            c.get("skill") == "place" and (c.get("args") or {}).get("object") == obj for c in actions[a])]
+            c.get("skill") == "place" and (c.get("args") or {}).get("object") == obj for c in actions.get(a) or ())]
         if not movers:
             continue
-        last = next((a for a in movers if not (set(movers) - {a}) - _ancestors(mission, a)), None)
+        last = next((a for a in movers if not (set(movers) - {a}) - ancestors(mission, a)), None)
         if last is None:
             continue
         place = [c for c in actions[last] if c.get("skill") == "place" and (c.get("args") or {}).get("object") == obj][-1]
@@ -154,7 +155,8 @@ def _descendants(mission: Mission, tid: str) -> set[str]:
     return seen
 
 
-def _ancestors(mission: Mission, tid: str) -> set[str]:
+def ancestors(mission: Mission, tid: str) -> set[str]:
+    """The tasks a task waits for, transitively."""
     seen: set[str] = set()
     stack = list(mission.task(tid).after)
     while stack:
