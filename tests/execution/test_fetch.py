@@ -213,3 +213,35 @@ def test_the_next_step_of_an_object_fetches_it_where_the_previous_step_put_it() 
     # PARTNR's evaluator (replay) accepts the run: the instruction's order holds
     out = run_method("fleet", ep, fe=fe)
     assert out.success and replay(ep, out.trace).success
+
+
+def test_a_robot_waits_where_an_earlier_step_will_put_the_object_it_works_on() -> None:
+    from fleet.model import mission_from_dict
+    from fleet.model.scene import scene_from_dict
+
+    scene = scene_from_dict({
+        "rooms": [{"id": "kitchen_0", "xy": [0, 0]}, {"id": "living_room_0", "xy": [8, 0]}, {"id": "bedroom_0", "xy": [4, 6]}],
+        "furniture": [{"id": "counter_0", "class": "counter", "room": "kitchen_0"},
+                      {"id": "shelves_0", "class": "shelves", "room": "living_room_0"}],
+        "objects": [{"id": "toaster_0", "class": "toaster", "on": "counter_0", "states": {"is_powered_on": False}}],
+    })
+    mission = mission_from_dict({
+        "name": "move-then-switch-on",
+        "robots": [{"id": "mover", "capabilities": ["navigate", "pick", "place"], "start": "kitchen_0"},
+                   {"id": "switcher", "capabilities": ["navigate", "power_on"], "start": "bedroom_0"}],
+        "locations": {"kitchen_0": [0, 0], "living_room_0": [8, 0], "bedroom_0": [4, 6], "counter_0": [0, 0], "shelves_0": [8, 0]},
+        "tasks": [{"id": "move", "duration": 20, "requires": ["pick", "place"], "location": "shelves_0"},
+                  {"id": "switch_on", "duration": 3, "requires": ["power_on"], "location": "shelves_0", "after": ["move"]}],
+    })
+    actions = {"move": _move("toaster_0", "shelves_0"),
+               "switch_on": [{"skill": "navigate", "args": {"target": "toaster_0"}}, {"skill": "power_on", "args": {"target": "toaster_0"}}]}
+    events: list[dict[str, Any]] = []
+    summary = run_mission(mission, world=scene, actions=actions, solver="greedy", on_event=events.append)
+    assert summary.success
+    assert all(e["data"]["verified"] for e in events if e["kind"] in ("plan", "replan"))
+    drives = [e["data"]["args"]["target"] for e in events if e["kind"] == "skill_started" and e["robot"] == "switcher"
+              and e["data"]["skill"] == "navigate"]
+    assert drives[0] == "shelves_0"  # where the toaster will be, not the counter it stands on now
+    done = {e["task"]: e["t"] for e in events if e["kind"] == "task_done"}
+    switched = next(e["t"] for e in events if e["kind"] == "skill_started" and e["data"]["skill"] == "power_on")
+    assert switched == done["move"]  # it was there already
