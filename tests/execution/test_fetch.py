@@ -245,3 +245,35 @@ def test_a_robot_waits_where_an_earlier_step_will_put_the_object_it_works_on() -
     done = {e["task"]: e["t"] for e in events if e["kind"] == "task_done"}
     switched = next(e["t"] for e in events if e["kind"] == "skill_started" and e["data"]["skill"] == "power_on")
     assert switched == done["move"]  # it was there already
+
+
+def test_a_put_back_that_fails_does_not_leave_the_object_in_hand() -> None:
+    from fleet.execution import Disturbance, Scenario
+
+    ep, fe, _ = _episode_with_chain()
+    acts = {k: [dict(c) for c in v] for k, v in fe.actions.items()}
+    for rob in (a.id for a in ep.agents):
+        for at in range(1, 30, 2):
+            gone = Disturbance(float(at), "robot_offline", robot=rob, duration=500.0)
+            events: list[dict[str, Any]] = []
+            run_mission(fe.mission, actions=acts, world=ep.scene, on_event=events.append,
+                        scenario=Scenario(name="gone", disturbances=(gone,)))
+            start = next((e for e in events if e["kind"] == "skill_started" and e["data"].get("ahead")
+                          and e["data"]["skill"] == "place"), None)
+            if start is None:
+                continue
+            # the same run, with the put-back's place failing once (a failure of the robot's next work skill)
+            fails = Disturbance(start["t"] - 1e-3, "skill_failure", robot=start["robot"])
+            events = []
+            summary = run_mission(fe.mission, actions=acts, world=ep.scene, on_event=events.append,
+                                  scenario=Scenario(name="gone", disturbances=(gone, fails)))
+            back = [e for e in events if e["kind"] == "skill_finished" and e["data"].get("ahead") and e["data"]["skill"] == "place"]
+            assert not back[0]["data"]["ok"]
+            # the object is put back on a later try, or the replan has the robot carry it on for its own move
+            obj = back[0]["data"]["args"]["object"]
+            assert any(e["data"]["ok"] for e in events if e["kind"] == "skill_finished" and e["data"]["skill"] == "place"
+                       and e["data"]["args"]["object"] == obj and e["t"] > back[0]["t"])
+            assert summary.success
+            assert all(e["data"]["verified"] for e in events if e["kind"] in ("plan", "replan"))
+            return
+    raise AssertionError("no drop-out made a robot put an object back")

@@ -131,6 +131,8 @@ class Coordinator:
         self.fetching: dict[str, Execution] = {}
         self.no_ahead: set[str] = set()
         self.fetched_from: dict[str, tuple[str, str]] = {}  # task -> where its object was (relation, target)
+        self.putting_back: dict[str, str] = {}  # robot -> the task whose object it is putting back
+        self.put_failures: dict[str, int] = {}  # task -> failed attempts to put its object back
 
     def uses(self, tid: str) -> tuple[str, ...]:
         """The resources a task holds from start to end: its uses less the containers it opens or closes."""
@@ -488,8 +490,9 @@ class Coordinator:
                      and self.actions[t][0].get("args", {}).get("target") == held), None)
         if mine is None or (self.actions.get(tid) or [{}])[0].get("args", {}).get("target") == held:
             return False
-        relation, target = self.fetched_from.pop(mine)
+        relation, target = self.fetched_from[mine]  # kept until the object is back: a failed put-back is retried
         self.no_ahead.add(mine)
+        self.putting_back[rid] = mine
         call = SkillCall("place", {"object": held, "relation": "on" if relation == "floor" else relation, "target": target})
         calls = [call]
         if relation == "within" and w.household is not None and target in w.household.is_open:
@@ -503,6 +506,8 @@ class Coordinator:
         ex = self.fetching[rid]
         if ex.index >= len(ex.calls):
             del self.fetching[rid]
+            if rid in self.putting_back:
+                self.fetched_from.pop(self.putting_back.pop(rid), None)
             self.dirty.add(rid)
             return
         call = ex.calls[ex.index]
@@ -541,6 +546,11 @@ class Coordinator:
         """A fetch ahead that failed: the move runs whole when it starts (and replans see it so)."""
         ex = self.fetching.pop(rid)
         self.leave_all(rid)
+        if rid in self.putting_back:
+            mine = self.putting_back.pop(rid)
+            self.put_failures[mine] = self.put_failures.get(mine, 0) + 1
+            if self.put_failures[mine] >= self.scenario.max_attempts:
+                self.fetched_from.pop(mine, None)  # given up: the robot keeps it
         self.no_ahead.add(ex.task)
         self.dirty.add(rid)
         self.triggers.append(("skill_failure", ex.task))
@@ -1024,6 +1034,7 @@ class Coordinator:
         if rid in self.fetching:
             self.robots.cancel(rid)
             del self.fetching[rid]
+            self.putting_back.pop(rid, None)  # it still holds the object: the put-back runs again when it is back
             self.leave_all(rid)
         self.emit("robot_offline", robot=rid, data={"interrupted": interrupted, "position": w.robots[rid].position(self.clock()),
                                                    **data})
