@@ -14,13 +14,13 @@ a carried object as in its holder's room. The coordinator executes such a move t
 robot fetches ahead (`Coordinator.fetch_ahead`), and the task itself is the carry and placement.
 
 A move may fetch early when its calls are [navigate to the object, pick it (opening and closing
-what it is in), navigate to the destination, ...] (an object fetched ahead may have to go back: `Coordinator.put_back`) and it
-uses no resource (containers are held by windows, `fleet.execution.containers`); nor may a task in
-no order with it handle any object it handles (it is placed next to an object another step
-moves): the whole-task timing is then kept. Picking it early must not undo or pre-empt an earlier
-step, so the fetch waits for the tasks before it (transitively) that name its object or one
-they place it next to (`fetch_waits`: the step that put it where it is, or one placed next to
-it), not for all its predecessors: the next step of an object starts as soon as the previous one has placed it, where
+what it is in), navigate to the destination, ...] (an object fetched ahead may have to go back:
+`Coordinator.put_back`) and it uses no resource (containers are held by windows,
+`fleet.execution.containers`); nor may a task in no order with it handle any object it handles
+(it is placed next to an object another step moves): the whole-task timing is then kept. Picking
+it early must not undo or pre-empt an earlier step, so the fetch waits for the tasks before it
+(transitively) that name its object or one they place it next to (`fetch_waits`), not for all its
+predecessors: the next step of an object starts as soon as the previous one has placed it, where
 that one put it (`sources`).
 """
 
