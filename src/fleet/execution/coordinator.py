@@ -27,14 +27,15 @@ import math
 import queue
 import threading
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from fleet.errors import FleetError
 from fleet.execution.agent import Agent, AgentPlan, DeterministicAgent
+from fleet.execution.containers import DOOR_SKILLS, container_uses, without_containers
 from fleet.execution.events import EventHook, EventStream, LogMismatch
-from fleet.execution.fetch import fetch_prefixes, plan_view
+from fleet.execution.fetch import ancestors, fetch_prefixes, fetch_waits, plan_view, sources
 from fleet.execution.lanes import Motion, keep_right, length
 from fleet.execution.replan import build_residual, choose, pinned_by_hands, route_ahead
 from fleet.execution.scenario import Disturbance, Scenario, scenario_from_dict
@@ -101,14 +102,19 @@ class Coordinator:
         self.res_used: dict[str, int] = dict.fromkeys(self.mission.resources, 0)
         self.res_wait: dict[str, set[str]] = {}
         self.place_wait: set[str] = set()  # robots holding back from a taken single-server place
+        # containers are held by windows around their open ... close calls (fleet.execution.containers)
+        self.windows: dict[str, set[str]] = {}  # container -> robots between their open and the end of their close
+        self.closing: dict[str, set[str]] = {}  # container -> robots whose close has started
+        self.gated: dict[str, tuple[str, Execution]] = {}  # robot -> (container, execution) waiting at an open or close
+        self.wake: set[str] = set()  # containers whose gated robots may go on
         uses_at: dict[str, set[str | None]] = {}
         for t in self.mission.tasks:
-            for u in t.uses:
+            for u in self.uses(t.id):
                 uses_at.setdefault(u, set()).add(t.location)
         # A resource is a place's single server only if every task at the place uses it (a POI);
         # a container that tasks placing things there use (a drawer they fetch from) is not.
         self.place_of = {u: loc for u, locs in uses_at.items() if len(locs) == 1 and None not in locs
-                         for loc in locs if all(u in t.uses for t in self.mission.tasks if t.location == loc)}
+                         for loc in locs if all(u in self.uses(t.id) for t in self.mission.tasks if t.location == loc)}
         self.waiting_preds: dict[str, int] = {}
         self.triggers: list[tuple[str, str]] = []
         self.reported: dict[str, float] = {}  # task -> delay seconds reported while it ran
@@ -118,10 +124,21 @@ class Coordinator:
         self.stopped = False
         # moves that fetch ahead (fleet.execution.fetch); robots doing so; moves that must not any more
         hh = self.world.household
-        self.prefixes = fetch_prefixes(self.mission, self.actions, hh.scene.object_index) if hh is not None else {}
+        plain = without_containers(self.mission, self.actions)
+        self.prefixes = fetch_prefixes(plain, self.actions, hh.scene.object_index) if hh is not None else {}
+        # move -> the earlier steps its fetch waits for
+        self.waits = fetch_waits(plain, self.actions, self.prefixes, hh.scene.object_index if hh is not None else ())
         self.fetching: dict[str, Execution] = {}
         self.no_ahead: set[str] = set()
         self.fetched_from: dict[str, tuple[str, str]] = {}  # task -> where its object was (relation, target)
+        self.putting_back: dict[str, str] = {}  # robot -> the task whose object it is putting back
+        self.put_failures: dict[str, int] = {}  # task -> failed attempts to put its object back
+
+    def uses(self, tid: str) -> tuple[str, ...]:
+        """The resources a task holds from start to end: its uses less the containers it opens or closes."""
+        t = self.world.mission.task(tid)
+        drop = container_uses(t.uses, self.actions.get(tid) or ())
+        return tuple(u for u in t.uses if u not in drop)
 
     # -- events -------------------------------------------------------------------------------
     def clock(self) -> float:
@@ -242,9 +259,16 @@ class Coordinator:
 
     def settle(self) -> None:
         """End of an instant: one replan for all triggers, then start whatever can start."""
-        while self.triggers or self.dirty:
+        while self.triggers or self.dirty or self.wake:
             if self.triggers:
                 self.replan()
+            woken, self.wake = self.wake, set()
+            for rid in sorted(r for r, (c, _) in self.gated.items() if c in woken):
+                ex = self.gated.pop(rid)[1]
+                if self.fetching.get(rid) is ex:
+                    self.next_fetch(rid)
+                else:
+                    self.next_call(ex)
             for rid in sorted(self.dirty):
                 self.dirty.discard(rid)
                 self.advance(rid)
@@ -287,7 +311,10 @@ class Coordinator:
     def view(self, mission: Mission, places: Sequence[str] = ()) -> Mission:
         """The mission as the schedulers see it: moves that fetch ahead with their fetch as travel."""
         w = self.world
-        if not self.prefixes or w.household is None:
+        if w.household is None:
+            return mission
+        mission = without_containers(mission, self.actions)
+        if not self.prefixes:
             return mission
         live = {t: k for t, k in self.prefixes.items() if t not in self.no_ahead and t in mission.task_index}
         holders = {ex.task: r for r, ex in self.fetching.items()}
@@ -295,7 +322,16 @@ class Coordinator:
             for t in live:
                 if obj and self.actions[t][0].get("args", {}).get("target") == obj:
                     holders.setdefault(t, rid)
-        return plan_view(mission, self.actions, live, w.household, w.skill_times, places, holders)
+        return plan_view(mission, self.actions, live, w.household, w.skill_times, places, holders, self.moved(live))
+
+    def moved(self, tasks: Iterable[str]) -> dict[str, str]:
+        """task -> where an earlier step not yet done will put the object it goes to first (a move's
+        fetch starts there; another task, say switching the object on, is done there)."""
+        w = self.world
+        done = [t for t, ts in w.tasks.items() if ts.state == "done"]
+        before = {t: self.waits[t] if t in self.prefixes else ancestors(w.mission, t) for t in tasks
+                  if (self.actions.get(t) or [{}])[0].get("skill") == "navigate"}
+        return sources(w.mission, self.actions, before, done)
 
     def planned(self) -> dict[str, tuple[tuple[str, ...], float, float]]:
         return {tid: ts.planned for tid, ts in self.world.tasks.items() if ts.planned is not None}
@@ -407,7 +443,7 @@ class Coordinator:
         for r in team:
             if not self.idle(r) or self.head(r) != tid or (start is not None and w.robots[r].location != start):
                 return
-        for u in task.uses:
+        for u in self.uses(tid):
             if self.res_used[u] >= w.mission.resources[u]:
                 self.res_wait.setdefault(u, set()).update(team)
                 return
@@ -423,10 +459,14 @@ class Coordinator:
         k = self.prefixes.get(tid)
         if k is None or hh is None or tid in self.no_ahead or w.tasks[tid].state not in ("pending", "released"):
             return False
+        if any(w.tasks[a].state != "done" for a in self.waits.get(tid, ())):
+            return False  # an earlier step still handles its object: the robot waits where that leaves it
         obj = self.actions[tid][0].get("args", {}).get("target")
+        opens = {c.get("args", {}).get("target") for c in self.actions[tid][1:k] if c.get("skill") == "open"}
         if hh.holding.get(rid) is not None or not isinstance(obj, str) or hh.placement.get(obj) is None \
-                or hh.placement[obj].relation not in ("on", "floor"):
-            return False  # hands full, or the object held or inside something (it could not go back)
+                or not (hh.placement[obj].relation in ("on", "floor")
+                        or (hh.placement[obj].relation == "within" and hh.placement[obj].target in opens)):
+            return False  # hands full, or the object held or inside something the fetch does not open (it could not go back)
         self.fetched_from[tid] = (hh.placement[obj].relation, hh.placement[obj].target)
         robot = w.mission.robot(rid)
         plan = self.agent.plan(w.mission.task(tid), robot, w, w.mission.duration(tid, rid), self.actions[tid])
@@ -450,10 +490,14 @@ class Coordinator:
                      and self.actions[t][0].get("args", {}).get("target") == held), None)
         if mine is None or (self.actions.get(tid) or [{}])[0].get("args", {}).get("target") == held:
             return False
-        relation, target = self.fetched_from.pop(mine)
+        relation, target = self.fetched_from[mine]  # kept until the object is back: a failed put-back is retried
         self.no_ahead.add(mine)
+        self.putting_back[rid] = mine
         call = SkillCall("place", {"object": held, "relation": "on" if relation == "floor" else relation, "target": target})
-        self.fetching[rid] = Execution(mine, (rid,), [call])
+        calls = [call]
+        if relation == "within" and w.household is not None and target in w.household.is_open:
+            calls = [SkillCall("open", {"target": target}), call, SkillCall("close", {"target": target})]
+        self.fetching[rid] = Execution(mine, (rid,), calls)
         self.next_fetch(rid)
         return True
 
@@ -462,9 +506,13 @@ class Coordinator:
         ex = self.fetching[rid]
         if ex.index >= len(ex.calls):
             del self.fetching[rid]
+            if rid in self.putting_back:
+                self.fetched_from.pop(self.putting_back.pop(rid), None)
             self.dirty.add(rid)
             return
         call = ex.calls[ex.index]
+        if call.skill in DOOR_SKILLS and self.gate(ex, str(call.args.get("target"))):
+            return
         robot = w.mission.robot(rid)
         outcome = check(call, robot, w)
         if not outcome:
@@ -497,6 +545,12 @@ class Coordinator:
     def stop_fetch(self, rid: str) -> None:
         """A fetch ahead that failed: the move runs whole when it starts (and replans see it so)."""
         ex = self.fetching.pop(rid)
+        self.leave_all(rid)
+        if rid in self.putting_back:
+            mine = self.putting_back.pop(rid)
+            self.put_failures[mine] = self.put_failures.get(mine, 0) + 1
+            if self.put_failures[mine] >= self.scenario.max_attempts:
+                self.fetched_from.pop(mine, None)  # given up: the robot keeps it
         self.no_ahead.add(ex.task)
         self.dirty.add(rid)
         self.triggers.append(("skill_failure", ex.task))
@@ -509,6 +563,9 @@ class Coordinator:
         calls = self.actions.get(tid) or ()
         if not calls or calls[0].get("skill") != "navigate":
             return task.location
+        ahead = self.moved([tid]).get(tid)
+        if ahead in w.mission.location_ids:
+            return ahead  # where an earlier step will put the object
         target = calls[0].get("args", {}).get("target")
         hh = w.household
         if hh is not None and isinstance(target, str) and target in hh.placement and hh.placement[target].relation == "held":
@@ -523,7 +580,7 @@ class Coordinator:
         offline there does not hold it (its outage may never end)."""
         w = self.world
         loc = task.location
-        for u in task.uses:
+        for u in self.uses(task.id):
             if self.place_of.get(u) != loc:
                 continue
             there = 0
@@ -647,7 +704,7 @@ class Coordinator:
     def start_task(self, tid: str, team: tuple[str, ...]) -> None:
         w = self.world
         task = w.mission.task(tid)
-        for u in task.uses:
+        for u in self.uses(tid):
             self.res_used[u] += 1
         duration = w.mission.team_duration(tid, team)
         if self.replaying:
@@ -674,6 +731,8 @@ class Coordinator:
             self.complete(ex)
             return
         call = ex.calls[ex.index]
+        if w.household is not None and call.skill in DOOR_SKILLS and self.gate(ex, str(call.args.get("target"))):
+            return
         robot = w.mission.robot(ex.lead)
         outcome = check(call, robot, w)
         if not outcome:
@@ -712,6 +771,9 @@ class Coordinator:
                 planned_s = w.tasks[s].planned
                 if planned_s is not None:
                     self.dirty.update(planned_s[0])
+        for r, q in w.queues.items():
+            if q and ex.task in self.waits.get(q[0], ()):
+                self.dirty.add(r)  # its next move may fetch now
         for r in ex.robots:
             if self.head(r) is None and self.could_help(r):
                 self.triggers.append(("task_done", ex.task))
@@ -756,9 +818,47 @@ class Coordinator:
             if self.robot_exec.get(r) == ex.task:
                 del self.robot_exec[r]
             self.dirty.add(r)
-        for u in self.world.mission.task(ex.task).uses:
+        for u in self.uses(ex.task):
             self.res_used[u] -= 1
             self.dirty.update(self.res_wait.pop(u, set()))
+        for r in ex.robots:
+            self.leave_all(r)
+
+    def leave_all(self, rid: str) -> None:
+        """The robot's work ended (done, failed, interrupted): it waits at no gate and holds no window."""
+        self.gated.pop(rid, None)
+        for c, inside in self.windows.items():
+            if rid in inside:
+                self.leave(rid, c)
+
+    def gate(self, ex: Execution, container: str) -> bool:
+        """True when the robot must wait before its open or close of `container` (it is woken
+        when that changes). An open joins the container's windows unless a close of it is running; a
+        close waits until every other robot in a window of it is at its own close."""
+        rid, call = ex.lead, ex.calls[ex.index]
+        inside = self.windows.setdefault(container, set())
+        closing = self.closing.setdefault(container, set())
+        if call.skill == "open":
+            if closing - {rid}:
+                self.gated[rid] = (container, ex)
+                return True
+            inside.add(rid)
+            return False
+        # Robots that wait at a gate (at their own close, or at another container: the windows can
+        # never wait in a cycle) are not waited for.
+        if inside - closing - set(self.gated) - {rid}:
+            self.gated[rid] = (container, ex)
+            return True
+        inside.add(rid)
+        closing.add(rid)
+        self.wake.add(container)  # robots gated at their close of it go on together
+        return False
+
+    def leave(self, rid: str, container: str) -> None:
+        """The robot's window of the container ends (its close finished, or its task ended)."""
+        self.windows.get(container, set()).discard(rid)
+        self.closing.get(container, set()).discard(rid)
+        self.wake.add(container)
 
     # -- what the robots report ------------------------------------------------------------
     def _sim_skill_end(self, payload: tuple[str, int]) -> None:
@@ -799,6 +899,8 @@ class Coordinator:
         if call.skill == "navigate" and report.kind == "done" and target in w.mission.location_ids:
             data["location"], data["to_xy"] = target, w.xy_of(target)
         self.emit("skill_finished", robot=rid, task=tid, data=data)
+        if call.skill == "close" and w.household is not None:
+            self.leave(rid, target)
         if not ok:
             self.fail(ex, f"{call.skill}: {reason}")
             return
@@ -822,6 +924,8 @@ class Coordinator:
         if place is not None and ok:  # the robot is at the object's place now (a mission location)
             data["location"], data["to_xy"] = place, w.xy_of(place)
         self.emit("skill_finished", robot=rid, task=ex.task, data=data)
+        if call.skill == "close":
+            self.leave(rid, str(call.args.get("target")))
         if not ok:
             self.stop_fetch(rid)
             return
@@ -930,6 +1034,8 @@ class Coordinator:
         if rid in self.fetching:
             self.robots.cancel(rid)
             del self.fetching[rid]
+            self.putting_back.pop(rid, None)  # it still holds the object: the put-back runs again when it is back
+            self.leave_all(rid)
         self.emit("robot_offline", robot=rid, data={"interrupted": interrupted, "position": w.robots[rid].position(self.clock()),
                                                    **data})
         self.triggers.append(("robot_offline", rid))

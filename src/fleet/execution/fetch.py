@@ -13,12 +13,15 @@ robot, after it); the carries and placements stay in order. The carry waits beca
 a carried object as in its holder's room. The coordinator executes such a move the same way: the
 robot fetches ahead (`Coordinator.fetch_ahead`), and the task itself is the carry and placement.
 
-A move may fetch early when its calls are [navigate to the object, pick it, navigate to the
-destination, ...] (an object fetched ahead may have to go back: `Coordinator.put_back`), it uses no resource (the cabinet PARTNR moves fetch from
-is shared), and no task before it (transitively) names the object or anything its fetch opens:
-picking it early must not undo or pre-empt an earlier step; nor may a task in no order with it
-handle any object it handles (it is placed next to an object another step moves): the whole-task
-timing is then kept.
+A move may fetch early when its calls are [navigate to the object, pick it (opening and closing
+what it is in), navigate to the destination, ...] (an object fetched ahead may have to go back:
+`Coordinator.put_back`) and it uses no resource (containers are held by windows,
+`fleet.execution.containers`); nor may a task in no order with it handle any object it handles
+(it is placed next to an object another step moves): the whole-task timing is then kept. Picking
+it early must not undo or pre-empt an earlier step, so the fetch waits for the tasks before it
+(transitively) that name its object or one they place it next to (`fetch_waits`), not for all its
+predecessors: the next step of an object starts as soon as the previous one has placed it, where
+that one put it (`sources`).
 """
 
 from __future__ import annotations
@@ -49,18 +52,82 @@ def fetch_prefixes(mission: Mission, actions: Mapping[str, Sequence[Mapping[str,
         k = next((i for i, c in enumerate(calls) if i > 0 and c.get("skill") == "navigate"), None)
         if k is None or calls[k].get("args", {}).get("target") != t.location:
             continue
-        if k != 2 or calls[1].get("skill") != "pick" or calls[1].get("args", {}).get("object") != obj:
-            continue  # only a plain pick: an object fetched ahead may have to go back where it was
-        touched = _named(calls[:k])
-        before = _ancestors(mission, t.id)
-        if any(named.get(a, set()) & touched for a in before):
-            continue
+        if not _plain_fetch(calls[1:k], obj):
+            continue  # an object fetched ahead may have to go back where it was
+        before = ancestors(mission, t.id)
         # an object it handles that a task in no order with it also handles: their timing matters
         ordered = before | _descendants(mission, t.id) | {t.id}
         mine = named.get(t.id, set()) & objs
         if any(named[u] & mine for u in named if u not in ordered):
             continue
         out[t.id] = k
+    return out
+
+
+def _plain_fetch(calls: Sequence[Mapping[str, Any]], obj: Any) -> bool:
+    """The fetch is a pick of the object, or opening what it is in, the pick, and closing it again."""
+    skills = [c.get("skill") for c in calls]
+    args = [c.get("args") or {} for c in calls]
+    if skills == ["pick"]:
+        return args[0].get("object") == obj
+    return skills == ["open", "pick", "close"] and args[1].get("object") == obj and args[0].get("target") == args[2].get("target")
+
+
+def fetch_waits(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]],
+                prefixes: Mapping[str, int], objects: Iterable[str]) -> dict[str, frozenset[str]]:
+    """task -> the tasks before it (transitively) that name its object or an object those steps
+    relate it to (placed next to each other: PARTNR may judge such a group together), or that
+    leave a container its fetch opens in another state (open it without closing it, or close it):
+    the fetch starts only once they are done. Steps that open and close the container again (they
+    take something out or put something in) are not waited for: the container windows keep them
+    apart. `objects`: the scene's object ids."""
+    objs = set(objects)
+    out: dict[str, frozenset[str]] = {}
+    for tid, k in prefixes.items():
+        calls = actions[tid]
+        doors = {str(c["args"]["target"]) for c in calls[1:k] if c.get("skill") == "open"}
+        before = ancestors(mission, tid)
+        names = {a: _named(actions.get(a) or ()) for a in before}
+        group = {str(calls[0]["args"]["target"])}
+        grew = True
+        while grew:  # the objects the earlier steps relate to it, transitively
+            grew = False
+            for n in names.values():
+                if n & group and not (n & objs) <= group:
+                    group |= n & objs
+                    grew = True
+        out[tid] = frozenset(a for a in before if names[a] & group or doors & _toggled(actions.get(a) or ()))
+    return out
+
+
+def _toggled(calls: Sequence[Mapping[str, Any]]) -> set[str]:
+    """Containers whose opens and closes in these calls do not pair up (the state they leave differs)."""
+    count: dict[str, int] = {}
+    for c in calls:
+        if c.get("skill") in ("open", "close"):
+            t = str((c.get("args") or {}).get("target"))
+            count[t] = count.get(t, 0) + (1 if c.get("skill") == "open" else -1)
+    return {t for t, n in count.items() if n}
+
+
+def sources(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]], waits: Mapping[str, Iterable[str]],
+            done: Iterable[str]) -> dict[str, str]:
+    """task -> where the object its first call drives to will be when it gets there, for the tasks
+    whose `waits` (earlier steps) move that object and are not all done: where the last of those
+    places it."""
+    finished = set(done)
+    out: dict[str, str] = {}
+    for tid, before in waits.items():
+        obj = str(actions[tid][0]["args"]["target"])
+        movers = [a for a in before if a not in finished and any(
+            c.get("skill") == "place" and (c.get("args") or {}).get("object") == obj for c in actions.get(a) or ())]
+        if not movers:
+            continue
+        last = next((a for a in movers if not (set(movers) - {a}) - ancestors(mission, a)), None)
+        if last is None:
+            continue
+        place = [c for c in actions[last] if c.get("skill") == "place" and (c.get("args") or {}).get("object") == obj][-1]
+        out[tid] = str(place["args"]["target"])
     return out
 
 
@@ -88,7 +155,8 @@ def _descendants(mission: Mission, tid: str) -> set[str]:
     return seen
 
 
-def _ancestors(mission: Mission, tid: str) -> set[str]:
+def ancestors(mission: Mission, tid: str) -> set[str]:
+    """The tasks a task waits for, transitively."""
     seen: set[str] = set()
     stack = list(mission.task(tid).after)
     while stack:
@@ -121,10 +189,11 @@ def split_seconds(calls: Sequence[Mapping[str, Any]], k: int, duration: float, t
 
 def plan_view(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]]], prefixes: Mapping[str, int],
               hh: HouseholdState | None, times: Mapping[str, float], places: Iterable[str] = (),
-              holders: Mapping[str, str] | None = None) -> Mission:
+              holders: Mapping[str, str] | None = None, moved: Mapping[str, str] | None = None) -> Mission:
     """The mission the schedulers see (module docstring). `places`: more locations the robots may
     be at (their current ones, for a replan); `holders`: task -> the robot that has fetched (or is
-    fetching) its object, the only robot it can go to. The mission itself when there is nothing to
+    fetching) its object, the only robot it can go to; `moved`: task -> where an earlier step will
+    have put its object (`sources`). The mission itself when there is nothing to
     change (no household, no such move, or robots of different speeds: travel tables are per team)."""
     live = [t for t in mission.tasks if t.id in prefixes]
     speeds = {r.speed for r in mission.robots}
@@ -144,12 +213,12 @@ def plan_view(mission: Mission, actions: Mapping[str, Sequence[Mapping[str, Any]
             continue
         calls = actions[t.id]
         obj = str(calls[0]["args"]["target"])
-        held = obj in hh.placement and hh.placement[obj].relation == "held"
+        held = obj in hh.placement and hh.placement[obj].relation == "held" and t.id not in (moved or {})
         own: dict[str, float] = dict(t.durations) or {r: float(t.duration or 0.0) for r in mission.eligible_robots(t.id)}
         durations = {r: float(d) for r, d in own.items() if t.id not in holders or r == holders[t.id]}
         place = PREFIX + t.id
         assert t.location is not None
-        src = hh.place_of(obj)  # a held object is where its holder waits
+        src = (moved or {}).get(t.id) or hh.place_of(obj)  # a held object is where its holder waits
         carry = _leg(scene, mission, src, t.location) / speed
         split = {r: split_seconds(calls, prefixes[t.id], d, times, carry) for r, d in durations.items()}
         fetch[place] = (src, 0.0 if held else max((f for f, _ in split.values()), default=0.0), t.location)
