@@ -64,3 +64,17 @@ def test_no_successful_run_of_any_method_finishes_below_the_bound() -> None:
                 checked += 1
                 assert out.sim_time_s >= bound - 1e-6, (g.episode.episode_id, m, out.sim_time_s, bound)
     assert checked >= 40
+
+
+def test_three_moves_for_two_agents_need_two_moves_of_one_agent() -> None:
+    four = _episode("partnr_final2", "final2-cf-14")
+    one = dataclasses.replace(four, instruction="Move the apple from the living room table to the kitchen table.")
+    three = dataclasses.replace(four, instruction="Move the apple, the candle holder and the spatula from the living "
+                                                  "room table to the kitchen table.")
+    single = completion_bound(one, front_end(one).mission, front_end(one).actions)  # type: ignore[arg-type]
+    fe = front_end(three)
+    assert fe.mission is not None and len(fe.mission.tasks) == 3
+    bound = completion_bound(three, fe.mission, fe.actions)
+    # shared out, three equal moves make 1.5 moves per agent; but one agent makes two of them
+    assert bound == pytest.approx(2 * single)
+    assert all(run_method(m, three, fe=fe).sim_time_s >= bound - 1e-6 for m in METHODS)

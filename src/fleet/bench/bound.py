@@ -12,7 +12,9 @@ drive, since door-graph distances obey the triangle inequality); and the agents 
   than the calls' fixed skill times), as the simulator and the baselines time them;
 - entry drive `e(t)`: the shortest drive into the task's first target from any agent's start or
   from the last target of any other task;
-- bound: `max(sum_t (min_a c(t, a) + e(t)) / agents, max_t (min_a c(t, a) + e(t)))`.
+- bound, with `p(t) = min_a c(t, a) + e(t)` sorted from the largest: the larger of the total
+  shared out, `sum_t p(t) / agents`, and, for every k >= 0, the k + 1 smallest of the k * agents
+  + 1 largest tasks (some agent gets k + 1 of them: with k = 0 the longest task alone).
 
 It ignores precedence, resources and the budget, so it is not tight; a method is judged against
 it only where it is close. It assumes every task is run, which holds for every method's successful
@@ -79,4 +81,6 @@ def completion_bound(episode: Episode, mission: Mission, actions: Mapping[str, S
         entry = metres(froms, first[t.id]) / speed
         per_task.append(best + entry)
     agents = max(len(episode.agents), 1)
-    return max(sum(per_task) / agents, max(per_task, default=0.0))
+    p = sorted(per_task, reverse=True)
+    pigeonhole = [sum(p[k * agents + 1 - (k + 1):k * agents + 1]) for k in range(len(p)) if k * agents + 1 <= len(p)]
+    return max([sum(p) / agents, *pigeonhole], default=0.0)
