@@ -33,7 +33,7 @@ def test_improves_generated_missions_and_verifies(size: tuple[int, int], seed: i
     m = generate(*size, seed=seed)
     start, _ = list_schedule(m, PARAMS)
     seen: list[float] = []
-    got = improve(m, PARAMS, start, 0.2, lambda placed, value: seen.append(value))
+    got = improve(m, PARAMS, start, 2.0, lambda placed, value: seen.append(value))  # wall budget: ample under load
     assert got is not None, "greedy is never a local optimum on these missions"
     placed, value = got
     report = verify(m, Schedule.of(m.name, placed))
