@@ -20,6 +20,7 @@ import itertools
 import re
 from dataclasses import dataclass, field, replace
 
+from fleet.language.offline import aliases
 from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, read_capacity
 from fleet.language.offline.senses import (
@@ -176,6 +177,7 @@ class _Reader:
         self._no_start = False
         self._whole_marks: set[tuple[int, int]] = set()
         self._last_agent: str | None = None  # the robot named last, for "the other robot"
+        self.aliases: dict[str, str] = {}  # names the instruction gave places ("poi_2 is the ice bucket")
 
     def _robot_names(self) -> list[tuple[str, str]]:
         """(pattern, robot id): ids as written ("spot_ir", "Spot-IR", "spot ir", "Spot A")."""
@@ -192,6 +194,7 @@ class _Reader:
         n = len(w)
         if n == 0:
             return
+        aliases.define(w, self.team, self.aliases)
         self._labels(w)
         counted = self._count_label(w)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
@@ -243,7 +246,7 @@ class _Reader:
                                r"(?=\s+(?:for|at|on|to|with|in|of)\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "pro"))
-        for mention in placefind.find(w, self.team, 0, n):
+        for mention in placefind.find(w, self.team, 0, n, self.aliases):
             w.use(mention.lo, mention.hi)
             if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
                     r"(?:" + _ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
@@ -323,6 +326,8 @@ class _Reader:
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
+                if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-"):
+                    continue  # "(12, 4)": coordinates, not a list number
                 w.use(a, b)
                 self._intro = self._intro or pattern.startswith("(?:there")
 
@@ -346,7 +351,7 @@ class _Reader:
             w.use(prev_stop + 1, before + 1)
         elif w.tokens[a] == "so" and not self._has_content(w, prev_stop + 1, before):
             # the reason of the rule; the places it names are still what "them" refers to later
-            keep = [(m.lo, m.hi) for m in placefind.find(w, self.team, prev_stop + 1, before)]
+            keep = [(m.lo, m.hi) for m in placefind.find(w, self.team, prev_stop + 1, before, self.aliases)]
             for i in range(prev_stop + 1, before + 1):
                 if not any(lo <= i < hi for lo, hi in keep):
                     w.use(i, i + 1)
@@ -893,10 +898,11 @@ def _resolve_places(r: _Reader) -> None:
                 if not explicit and (f.text, "which one? name the point of interest") not in r.reading.unread:
                     r.reading.unread.append((f.text, "which one? name the point of interest"))
                 continue
-            if m.said in ("the latter", "the former"):
-                # the last or the first of the places said last, when several were said
-                if last is not None and len(last[0]) > 1:
-                    places.append(last[0][-1] if m.said == "the latter" else last[0][0])
+            rank = placefind.rank_of(m.said)
+            if rank is not None:
+                # "the latter", "the first of those": by its rank among the places said last, when several were said
+                if last is not None and len(last[0]) > 1 and rank <= len(last[0]):
+                    places.append(last[0][rank - 1] if rank > 0 else last[0][-1])
                 else:
                     r.reading.unread.append((m.said, "which place? several must be said before"))
             elif re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
@@ -1085,11 +1091,15 @@ def _copy_same(r: _Reader) -> None:
 _ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+)\b)", re.I)
 
 
+#: "poi_1 = cone on the heat pad": a name given to a place
+_EQUALS = re.compile(r"\s*=\s*")
+
+
 def read(st: ParseState, texts: list[str]) -> Reading:
     """The frames of the sentences of an instruction."""
     r = _Reader(st)
     for k, text in enumerate(texts):
-        r.sentence(k, _ARROW_TO_PLACE.sub(" to ", text))
+        r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
     _resolve_places(r)
     _copy_same(r)
     _resolve_senses(r)

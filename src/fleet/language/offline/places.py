@@ -11,8 +11,10 @@ whole set.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 
+from fleet.language.offline.aliases import pattern as alias_pattern
 from fleet.language.offline.words import Words
 from fleet.model import Mission
 
@@ -58,12 +60,83 @@ def _only(said: str) -> bool:
     return bool(re.match(r"(?:only|just|solely|exclusively|nothing|none)\b", said) or re.search(r"\b(?:only|alone|by itself|on its own|nothing else)$", said))
 
 
+#: "(12, 4)", "(20, -6)": a place by its coordinates
+_COORDS = r"\(\s*(-\s*)?(\d+(?:\.\d+)?)\s*,\s*(-\s*)?(\d+(?:\.\d+)?)\s*\)"
+_NEAR = {"nearer": 1, "nearest": 1, "closer": 1, "closest": 1, "farther": -1, "farthest": -1, "further": -1, "furthest": -1}
+_NEAR_WORD = "|".join(_NEAR)
+
+
+def _at_coords(team: Mission, m: re.Match[str], g: int) -> str | None:
+    """The team's location at the coordinates of groups g..g+3 of a match (None: no place there)."""
+    x = float(m.group(g + 1)) * (-1 if m.group(g) else 1)
+    y = float(m.group(g + 3)) * (-1 if m.group(g + 2) else 1)
+    here = [loc for loc, (lx, ly) in team.locations.items() if abs(lx - x) < 1e-6 and abs(ly - y) < 1e-6]
+    return here[0] if len(here) == 1 else None
+
+
+def _by_distance(team: Mission, rank: int, ref: str | None) -> str | None:
+    """The POI nearest (rank 1) or farthest (rank -1) from a location (default: where the robots
+    start, when they all start at one place); None when that is not one place."""
+    if ref is None:
+        starts = {r.start for r in team.robots}
+        if len(starts) != 1 or None in starts:
+            return None
+        ref = next(iter(starts))
+    if ref not in team.locations:
+        return None
+    rx, ry = team.locations[ref]
+    dist = {p: ((team.locations[p][0] - rx) ** 2 + (team.locations[p][1] - ry) ** 2) ** 0.5
+            for p in pois(team) if p != ref and p in team.locations}
+    if len(dist) < 2:
+        return None
+    best = (min if rank == 1 else max)(dist.values())
+    found = [p for p, d in dist.items() if d == best]
+    return found[0] if len(found) == 1 else None
+
+
+def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int, int, Mention], None]) -> None:
+    """Places said by where they are: "the point at (12, 4)", "poi_1 at (12, 4)" (checked), "the
+    POI closest to home", "the nearer POI", "the farther one", "whichever of the two is farther
+    from home" (from where the robots start when no place is said)."""
+    noun = r"(?:the\s+)?(?:" + _NOUN + r"|one|location|place)"
+    ids = "|".join(re.escape(loc) for loc in sorted(team.location_ids, key=len, reverse=True)) or "(?!)"
+    for a, b, m in words.find(r"(?:(" + ids + r")|" + noun + r")?\s*(?:(?:located|positioned|situated)\s+)?(?:at|@)?\s*" + _COORDS, lo, hi, free=True):
+        loc = _at_coords(team, m, 2)
+        named = m.group(1)
+        if loc is None or (named and named != loc):
+            add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+        else:
+            add(a, b, Mention(a, b, (loc,), "explicit"))
+    ref = r"(?:\s+(?:to|from)\s+(?:the\s+)?(" + ids + r"|start|starting point|robots|base))?"
+    for a, b, m in words.find(r"(?:the|whichever)\s+(?:" + _NOUN + r"|one)\s+(?:that\s+is\s+|that's\s+|which\s+is\s+|is\s+)?(?:the\s+)?(" + _NEAR_WORD + r")" + ref
+                              + r"|(?:the\s+)?(" + _NEAR_WORD + r")\s+(?:" + _NOUN + r"|one)" + ref
+                              + r"|whichever(?:\s+of\s+(?:the\s+two|them|the\s+" + _NOUN_PL + r"|these|those))?\s+(?:is|lies|sits)\s+(" + _NEAR_WORD + r")" + ref,
+                              lo, hi, free=True):
+        word = m.group(1) or m.group(3) or m.group(5)
+        place = m.group(2) or m.group(4) or m.group(6)
+        place = place if place in team.location_ids else None
+        loc = _by_distance(team, _NEAR[word], place)
+        if loc is None:
+            add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+        else:
+            add(a, b, Mention(a, b, (loc,), "explicit"))
+
+
+def rank_of(said: str) -> int | None:
+    """The rank a reference picks among the places said last ("the latter" -1, "the first" 1), or None."""
+    if said in ("the latter", "the former"):
+        return -1 if said == "the latter" else 1
+    m = re.fullmatch(r"the (\w+)", said)
+    return _ORDINALS.get(m.group(1)) if m else None
+
+
 def _num(tok: str) -> int:
     return int(tok) if tok.isdigit() else _NUM_WORDS[tok]
 
 
-def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> list[Mention]:
-    """Place mentions among the unused words lo..hi-1, left to right."""
+def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliases: dict[str, str] | None = None) -> list[Mention]:
+    """Place mentions among the unused words lo..hi-1, left to right (`aliases`: names the
+    instruction gave places, `aliases.define`)."""
     hi = len(words) if hi is None else hi
     ps = pois(team)
     out: list[Mention] = []
@@ -76,6 +149,11 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
             taken[k] = True
         out.append(m)
 
+    _described(words, team, lo, hi, add)
+    named = alias_pattern(aliases or {})
+    if named is not None:
+        for a, b, m in words.find(named, lo, hi, free=True):
+            add(a, b, Mention(a, b, ((aliases or {})[re.sub(r"\s+", " ", m.group(1))],), "explicit"))
     pre = r"(?:(?:only|just|solely|exclusively|nothing but|nothing except|none but)\s+)?"
     ords = "|".join(_ORDINALS)
     post = r"(?:\s+(?:only|alone|by itself|on its own|and nothing else))?"
@@ -95,6 +173,9 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None) -> lis
             add(a, b, Mention(a, b, (loc,), "explicit", only=_only(m.group(0))))
         elif re.match(r"^(?:poi|point|target|site)", tok):
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+    # "the first of those", "the second of them": one of the places said last, by its rank
+    for a, b, m in words.find(r"(?:the\s+)?(" + ords + r")\s+(?:one\s+)?of\s+(?:those|these|them|the two|the pair|the " + _NOUN_PL + r")", lo, hi, free=True):
+        add(a, b, Mention(a, b, (), "ref", said="the " + m.group(1)))
     # "the first and the second point of interest", "the first and second POIs"
     for a, b, m in words.find(r"(?:the\s+)?((?:" + ords + r")(?:\s*(?:,|and|or|&)\s*(?:the\s+)?(?:" + ords + r"))+)\s+" + _NOUN + post, lo, hi, free=True):
         ks = [_ORDINALS[t] for t in re.findall(ords, m.group(1))]

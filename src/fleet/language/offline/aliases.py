@@ -1,0 +1,73 @@
+"""Names given to a team's places in the instruction: "poi_2 is the ice bucket", "poi_1 (the cone
+over the heat pad)", "the cone on the heat pad is POI 1". The definition is read and used up; later
+"the ice bucket", "the cone" or "the bucket" name that place (`places.find`)."""
+
+from __future__ import annotations
+
+import re
+
+from fleet.language.offline.senses import sense_of_word
+from fleet.language.offline.vocabulary import inspect_noun_forms, inspect_verb_forms
+from fleet.language.offline.words import CONSTRAINT_WORDS, FUNCTION_WORDS, Words
+from fleet.model import Mission
+
+_ARTICLE = r"(?:the|a|an|our|that)"
+#: prepositions that end the head of a noun phrase ("the cone | over the heat pad")
+_PREPOSITIONS = frozenset("over on in at by near under beside behind above below with of next inside".split())
+_NOT_NAMES = frozenset("point points interest poi pois location locations place places site sites target targets "
+                       "robot robots spot spots one ones same other thing things".split())
+_WORK = inspect_noun_forms() | inspect_verb_forms()
+
+
+def _name_words(tokens: list[str]) -> bool:
+    """Could these words name a thing at a place: a head with no action, sense, constraint or place
+    word ("the ice bucket"), and what it is by ("over the heat pad") any plain words?"""
+    cut = next((k for k, t in enumerate(tokens) if t in _PREPOSITIONS), len(tokens))
+    head = [t for t in tokens[:cut] if t not in ("the", "a", "an")]
+    return 0 < len(head) and len(tokens) <= 7 and all(
+        t.isalpha() and t not in CONSTRAINT_WORDS and t not in _NOT_NAMES and t not in _WORK and sense_of_word(t) is None
+        and t not in FUNCTION_WORDS for t in head) and all(t.isalpha() and t not in CONSTRAINT_WORDS for t in tokens[cut:])
+
+
+def keys(phrase: list[str]) -> list[str]:
+    """What the name may later be said as: all of it, its head ("cone" of "cone over the heat pad")
+    and the head's last word ("bucket" of "ice bucket")."""
+    phrase = [t for t in phrase if t not in ("the", "a", "an")]
+    cut = next((k for k, t in enumerate(phrase) if t in _PREPOSITIONS), len(phrase))
+    head = phrase[:cut]
+    return list(dict.fromkeys(x for x in (" ".join(phrase), " ".join(head), head[-1] if head else "") if x))
+
+
+def define(words: Words, team: Mission, aliases: dict[str, str]) -> None:
+    """Read the definitions of a sentence into `aliases` (name -> location), marking their words."""
+    ids = "|".join(re.escape(loc) for loc in sorted(team.location_ids, key=len, reverse=True))
+    if not ids:
+        return
+    stops = [i for i, t in enumerate(words.tokens) if t in (",", ";", ":")]
+    bounds = [-1, *stops, len(words)]
+    for c0, c1 in zip(bounds, bounds[1:], strict=False):
+        body = words.joined(c0 + 1, c1)
+        m = re.fullmatch(r"(?:and\s+)?(" + ids + r")\s+(?:is|=)\s+" + _ARTICLE + r"?\s*(.+)", body) or \
+            re.fullmatch(r"(?:and\s+)?" + _ARTICLE + r"\s+(.+?)\s+is\s+(" + ids + r")", body)
+        if m is None:
+            continue
+        loc, name = (m.group(1), m.group(2)) if m.group(1) in team.location_ids else (m.group(2), m.group(1))
+        if _name_words(name.split()):
+            for key in keys(name.split()):
+                aliases.setdefault(key, loc)
+            words.use(c0 + 1, c1 + (1 if c1 < len(words) and words.tokens[c1] == "," else 0))
+    # "poi_1 (the cone over the heat pad)": the parenthesis names the place before it
+    for a, b, m in words.find(r"(" + ids + r")\s+\(\s*(?:" + _ARTICLE + r"\s+)?([a-z ]+?)\s*\)", free=True):
+        name = m.group(2).split()
+        if _name_words(name):
+            for key in keys(name):
+                aliases.setdefault(key, m.group(1))
+            words.use(a + 1, b)
+
+
+def pattern(aliases: dict[str, str]) -> str | None:
+    """A regex of the names, longest first, after a determiner ("the ice bucket", "that cone")."""
+    if not aliases:
+        return None
+    names = "|".join(re.escape(k).replace(r"\ ", r"\s+") for k in sorted(aliases, key=len, reverse=True))
+    return r"(?:the|that|this|our)\s+(" + names + r")"
