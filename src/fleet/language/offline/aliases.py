@@ -11,11 +11,16 @@ from fleet.language.offline.vocabulary import inspect_noun_forms, inspect_verb_f
 from fleet.language.offline.words import CONSTRAINT_WORDS, FUNCTION_WORDS, Words
 from fleet.model import Mission
 
+
+def _split(text: str) -> list[str]:
+    return text.split()
+
+
 _ARTICLE = r"(?:the|a|an|our|that)"
 #: prepositions that end the head of a noun phrase ("the cone | over the heat pad")
-_PREPOSITIONS = frozenset("over on in at by near under beside behind above below with of next inside".split())
-_NOT_NAMES = frozenset("point points interest poi pois location locations place places site sites target targets "
-                       "robot robots spot spots one ones same other thing things".split())
+_PREPOSITIONS = frozenset(_split("over on in at by near under beside behind above below with of next inside"))
+_NOT_NAMES = frozenset(_split("point points interest poi pois location locations place places site sites "
+                              "target targets robot robots spot spots one ones same other thing things"))
 _WORK = inspect_noun_forms() | inspect_verb_forms()
 
 
@@ -24,7 +29,7 @@ def _name_words(tokens: list[str]) -> bool:
     word ("the ice bucket"), and what it is by ("over the heat pad") any plain words?"""
     cut = next((k for k, t in enumerate(tokens) if t in _PREPOSITIONS), len(tokens))
     head = [t for t in tokens[:cut] if t not in ("the", "a", "an")]
-    return 0 < len(head) and len(tokens) <= 7 and all(
+    return bool(head) and len(tokens) <= 7 and all(
         t.isalpha() and t not in CONSTRAINT_WORDS and t not in _NOT_NAMES and t not in _WORK and sense_of_word(t) is None
         and t not in FUNCTION_WORDS for t in head) and all(t.isalpha() and t not in CONSTRAINT_WORDS for t in tokens[cut:])
 
