@@ -4,6 +4,7 @@ over the heat pad)", "the cone on the heat pad is POI 1". The definition is read
 
 from __future__ import annotations
 
+import itertools
 import re
 
 from fleet.language.offline.senses import sense_of_word
@@ -50,7 +51,7 @@ def define(words: Words, team: Mission, aliases: dict[str, str]) -> None:
         return
     stops = [i for i, t in enumerate(words.tokens) if t in (",", ";", ":")]
     bounds = [-1, *stops, len(words)]
-    for c0, c1 in zip(bounds, bounds[1:], strict=False):
+    for c0, c1 in itertools.pairwise(bounds):
         body = words.joined(c0 + 1, c1)
         m = re.fullmatch(r"(?:and\s+)?(" + ids + r")\s+(?:is|=)\s+" + _ARTICLE + r"?\s*(.+)", body) or \
             re.fullmatch(r"(?:and\s+)?" + _ARTICLE + r"\s+(.+?)\s+is\s+(" + ids + r")", body)

@@ -79,10 +79,10 @@ def _by_distance(team: Mission, rank: int, ref: str | None) -> str | None:
     start, when they all start at one place); None when that is not one place."""
     if ref is None:
         starts = {r.start for r in team.robots}
-        if len(starts) != 1 or None in starts:
+        if len(starts) != 1:
             return None
         ref = next(iter(starts))
-    if ref not in team.locations:
+    if ref is None or ref not in team.locations:
         return None
     rx, ry = team.locations[ref]
     dist = {p: ((team.locations[p][0] - rx) ** 2 + (team.locations[p][1] - ry) ** 2) ** 0.5
