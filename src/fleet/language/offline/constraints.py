@@ -85,6 +85,16 @@ _PLACE = (r"(?:points? of interests?|pois?|points?|locations?|places?|sites?|tar
 _TIME = (r"(?:at (?:a|one|any|the same|any one|any given|a given) (?:time|moment|point)|at once|simultaneously|concurrently|"
          r"in parallel|together|at the same time|at any (?:given |one )?(?:time|moment|point)|ever|at a go)")
 _NEG = r"(?:no|never|not|don't|dont|do not|doesn't|mustn't|must not|shouldn't|should not|cannot|can't|may not|won't|avoid|without|at no point|neither|nor)"
+#: nouns of the rule itself: "no exclusivity needed", "no occupancy limits" permit sharing
+_RULE_NOUN = (r"(?:exclusivity|exclusive access|exclusive use|exclusion|mutual exclusion|occupancy (?:limits?|constraints?|restrictions?|rules?|caps?)|"
+              r"capacity (?:limits?|constraints?|restrictions?|rules?|caps?)|(?:one|single)[- ]robot (?:rules?|limits?|policy))")
+#: nouns of what the rule forbids: "no simultaneous occupancy", "co-location is okay" permits it
+_OVERLAP_NOUN = (r"(?:(?:simultaneous|concurrent|shared|joint|double|multiple|parallel|overlapping)\s+(?:occupancy|occupation|presence|use|access|visits?)|"
+                 r"co-?locations?|colocation|co-?occupancy|sharing|overlaps?|overlapping|doubling up|double occupancy|crowding|being together)")
+#: what a rule is for, said next to it: "otherwise they get in each other's way", "they won't collide"
+REASON = (r"(?:(?:otherwise|or else|or|because|since|as|so)\s+)?(?:they|the robots|the spots|robots)\s+(?:(?:will|would|could|might|may|can|'ll)\s+)?"
+          r"(?:(?:not|never|won't|wouldn't|can't|cannot|couldn't|don't)\s+)?(?:collide|crash|bump into each other|get in (?:each other|one another) 's way|"
+          r"get in the way|interfere(?: with each other)?|block each other|fit)|(?:won't|will not|wouldn't|can't|cannot)\s+(?:collide|interfere|crash)")
 #: words that open a constraint inside a sentence ("..., making sure no two robots ...")
 _LEAD_IN = (r"(?:(?:and|but|with|while|so|so that|such that|making sure|ensuring|ensure|make sure|keeping|keep it to|keep|"
             r"note|important|constraint|rule|please make sure|remember|provided|as long as|with the (?:additional )?(?:constraint|rule|condition) that)\s+)*")
@@ -131,6 +141,13 @@ _RESTRICT = (
     # "but not at the same POI simultaneously" (the robots said before)
     r"(?:but\s+)?(?:not|never)\s+(?:both\s+)?(?:at|on|in|to)\s+(?:the\s+)?same\s+" + _PLACE + r"\b(?=.*" + _TIME + r")",
     r"(?:two|both|multiple|several|more than one)\s+" + _ROBOT + r"\b(?=.*\b(?:forbidden|prohibited|banned|not allowed|not permitted|never allowed|not ok|not okay|not acceptable)\b)",
+    # the rule said by its nouns: "no simultaneous occupancy of a POI", "with exclusive access to the POI", "One-robot-per-POI rule applies"
+    r"(?:no|without|avoid|avoiding|never|prevent|preventing|forbid)\s+(?:any\s+)?" + _OVERLAP_NOUN + r"\b",
+    r"(?:with|under|keep|keeping|give|giving|grant|granting|enforce|enforcing|apply|applying|observe|observing)?\s*(?:an?\s+|the\s+)?"
+    r"(?:exclusive|sole|single-robot|one-robot)\s+(?:access|use|occupancy|occupation|presence)\b",
+    r"(?:one|single|1)-(?:robot|agent|unit)s?-(?:per|at|on|in)-[a-z_0-9-]+(?:\s+(?:rule|limit|policy|constraint|restriction))?(?:\s+(?:applies|holds|is in force|in force|in effect))?",
+    r"(?:don't|do not|never|no|avoid|without|not)\s+doubl(?:e|ing)\s+up\b",
+    r"(?:the\s+)?(?:other|second|another)\s+(?:robot|one|spot|unit)\s+(?:(?:has to|must|should|needs to|will|is to|shall)\s+)?(?:stay|stays|keep|keeps|remain|remains)\s+(?:away|out|clear)\b",
 )
 _PERMIT = (
     r"(?:it's|it is|that's|that is)\s+(?:fine|ok|okay|alright|all right|acceptable|allowed|no problem)\b",
@@ -146,6 +163,9 @@ _PERMIT = (
     r"(?:sharing|to share|doubling up on|double up on)\s+(?:a\s+|the\s+|one\s+|any\s+)?" + _PLACE + r"\s+(?:is|'s|would be|will be)\s+(?:fine|ok|okay|allowed|permitted|acceptable|no problem)\b",
     r"(?:overlapping|overlap|doubling up|crowding|being together)\s+(?:at|on|in)\s+(?:a\s+|the\s+|one\s+|any\s+)?" + _PLACE
     + r"\s+(?:is|'s|would be|will be)\s+(?:fine|ok|okay|allowed|permitted|acceptable|no problem)\b",
+    # "No exclusivity needed at the POIs", "no occupancy limits", "Co-location at a POI is okay"
+    r"(?:no|without(?:\s+any)?|there is no|there's no|don't need(?:\s+any)?|do not need(?:\s+any)?)\s+" + _RULE_NOUN + r"\b",
+    _OVERLAP_NOUN + r"(?:\s+(?:at|on|in|of)\s+(?:a\s+|the\s+|one\s+|any\s+)?" + _PLACE + r")?\s+(?:is|are|'s|would be|will be)\s+(?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b",
 )
 
 
@@ -235,6 +255,14 @@ def _holds(body: str, verdict: str) -> bool:
     if verdict == "exclusive":
         if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\b", body):
             return False  # "There is no problem with both robots at one POI": a permission
+        if re.match(r"(?:no|without(?: any)?|there is no|there's no|don't need(?: any)?|do not need(?: any)?) " + _RULE_NOUN + r"\b", body):
+            return False  # "no exclusivity needed": a permission
+        if re.search(r"\b" + _OVERLAP_NOUN + r"\b(?:\s+\S+){0,5}\s+(?:is|are|'s) (?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b", body):
+            return False
+        if re.match(r"(?:no|without|avoid|avoiding|never|prevent|preventing|forbid) (?:any )?" + _OVERLAP_NOUN + r"\b|(?:with |under |keep |keeping |give |giving |grant |granting |enforce |enforcing |apply |applying |observe |observing )?"
+                    r"(?:an? |the )?(?:exclusive|sole|single-robot|one-robot) (?:access|use|occupancy|occupation|presence)\b|(?:one|single|1)-(?:robot|agent|unit)s?-(?:per|at|on|in)-|"
+                    r"(?:don't|do not|never|no|avoid|without|not) doubl(?:e|ing) up\b|(?:the )?(?:other|second|another) (?:robot|one|spot|unit) .*\b(?:stay|stays|keep|keeps|remain|remains) (?:away|out|clear)\b", body):
+            return True
         turns = re.search(r"turns|wait for|wait their|wait(?:s)? (?:until|till) the other|mutual(?:ly)? exclus|side by side|crowd|to itself|to themselves|single[- ]server|exclusive|occupancy|"
                           r"one at a time|one after|one by one|fits|\bper\b|(?:one|single|1)-(?:robot|agent|unit|occupan|spot)|one-at-a-time|"
                           r"(?:room|space|capacity|place) for|\b(?:second|other|next|another) (?:robot|agent|unit|spot)\b|^(?:but )?(?:not|never) |"
@@ -246,6 +274,9 @@ def _holds(body: str, verdict: str) -> bool:
                           r"^(?:leaves?|exits?|vacates?|clears?|frees? up) .*\bbefore\b|^(?:one|1|a single) \w+ (?:max|maximum|tops|at most)\b|^\w+ \S+ (?:\w+ ){0,3}(?:free|clear|empty|vacant|vacated|unoccupied)\b", body)
         return bool(turns or ((has_place or has_time) and robots))
     if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b", body):
+        return True
+    if re.match(r"(?:no|without(?: any)?|there is no|there's no|don't need(?: any)?|do not need(?: any)?) " + _RULE_NOUN + r"\b|" + _OVERLAP_NOUN
+                + r"\b(?:\s+\S+){0,5}\s+(?:is|are|'s|would be|will be) (?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b", body):
         return True
     if re.match(r"(?:sharing|to share|doubling up|double up|overlapping|overlap|crowding|being together)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b"
                 r"|without (?:any )?(?:limit|restriction|constraint|cap|rule)s?\b|no need to (?:keep|hold)\b|(?:they|the robots|the spots) (?:don't|do not|needn't|need not)\b", body):

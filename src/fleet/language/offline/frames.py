@@ -22,7 +22,7 @@ from dataclasses import dataclass, field, replace
 
 from fleet.language.offline import aliases
 from fleet.language.offline import places as placefind
-from fleet.language.offline.constraints import AGREEMENT, read_capacity
+from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
 from fleet.language.offline.senses import (
     ADVERB,
     SENSE_MODIFIERS,
@@ -48,6 +48,7 @@ _LIGHT_VERBS = (
     r"want|wants|require|requires|required|have|has|had|send|sends|sent|let|give|gives|given|apply|applies|applied|put|complete|finish|"
     r"aim|aims|aimed|aiming|direct|directs|directed|directing|train|trains|trained|training|turn|turns|turned|bring|brings|deploy|deploys|"
     r"request|requests|requested|appreciate|love|welcome|employ|employs|employing|handle|handles|handled|handling|cover|covers|covering|"
+    r"arrange|arranges|arranged|organi[sz]e|organi[sz]es|organi[sz]ed|schedule|schedules|scheduled|set up|sets up|line up|answer|answers|answered|answering|ask|asks|asked|"
     r"take care of|takes care of|look after|looks after|(?:is|are) responsible for|(?:is|are) in charge of|deal with|deals with"
 )
 _ACTION_NOUNS = alternation(inspect_noun_forms())
@@ -73,7 +74,7 @@ _MOD = r"(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in
 _NOUNS_SENSED = r"(?:" + "|".join(re.escape(w) for t in SENSE_NOUNS.values() for w in t) + r")"
 _INSTRUMENT = (r"(?:cameras?|cams?|sensors?|imagers?|scanners?|thermometers?|pyrometers?|detectors?|devices?|instruments?|optics|lens(?:es)?|"
                r"payloads?|vlm|vision-language model|vision language model|vision model|model|spot|robot|drone|one|ones|unit|camera system|"
-               r"camera head|rig|modules?|eyes?)")
+               r"camera head|rig|modules?|eyes?|systems?|suites?|packages?)(?:\s+(?:they|it|each|each robot|the robots?)\s+(?:carry|carries|has|have|holds?|brings?|is fitted with))?")
 
 #: household words: an instruction with these is read by the household parser
 HOUSEHOLD = re.compile(r"\b(?:(?:bring|put|place|carry|relocate|arrange|transfer|store|deliver|stow|fetch|shift|clean|wash|wipe|dust|rinse|"
@@ -321,7 +322,8 @@ class _Reader:
         """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""
         self._intro = False
         for pattern in (r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|to do|todo|plan|"
-                        r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal)\s*:",
+                        r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
+                        r"objectives?|the objective|aim|deliverables?|request|scope)\s*:",
                         r"\(\s*\d+\s*\)|\d+\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):
@@ -342,6 +344,11 @@ class _Reader:
         """A time phrase or a reason said in a clause of its own next to a capacity statement
         ("At any time, at most one robot ...", "The POIs are small, so only one robot fits")."""
         bounds = [i for i, t in enumerate(w.tokens) if t in (",", ";", ":", "-", "–", "—")]
+        if b < len(w) and w.tokens[b] in (",", ";", "-", "–", "—"):
+            # "..., otherwise they get in each other's way", "..., they won't collide": the rule's reason
+            end = min([i for i in bounds if i > b] + [len(w)])
+            if not any(w.used[b + 1:end]) and re.fullmatch(REASON, w.joined(b + 1, end)):
+                w.use(b, end)
         before = max([i for i in bounds if i < a], default=-1)
         if before < 0:
             return
@@ -378,7 +385,11 @@ class _Reader:
         for a, b, _m in w.find(r"both(?=\s+" + sense + r"(?:\s+\S+){0,3}?\s+(?:and|&|plus|as well as|or)\s+" + sense + r")", free=True):
             w.use(a, b)
         # "in every modality the team has", "with each available sensor": every sense
-        for a, b, _m in w.find(r"(?:in|with|using|by)?\s*(?:every|each|all|all the|any)\s+(?:available\s+)?(?:modality|modalities|senses?|sensing modes?)"
+        # "dual-modality characterization", "a multimodal inspection": every sense
+        for a, b, _m in w.find(r"dual-modality|dual-modal|dual-mode|dual-sensor|multi-modal|multimodal|multi-modality|bimodal|bi-modal|cross-modal|two-sensor|multi-sensor", free=True):
+            w.use(a, b)
+            items.append(_Item(a, b, "all"))
+        for a, b, _m in w.find(r"(?:in|with|using|by|run|use)?\s*(?:every|each|all|all the|any)\s+(?:available\s+)?(?:sensing\s+|sensor\s+)?(?:modality|modalities|senses?|sensing modes?)"
                                r"(?:\s+(?:the team has|we have|you have|available|possible|there is|on hand))?", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
@@ -424,7 +435,7 @@ class _Reader:
 
     def _instruments(self, w: Words, items: list[_Item]) -> None:
         ins = (r"(?:(?:with|using|via|through|by|on|from|point|points|pointing|use|uses|aim|aims|aiming|direct|train|employ|employing|deploy|deploying)\s+)?"
-               r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|the two|their two|each robot\s*'s|both robots|the robots|the robot\s*'s)\s+)?"
+               r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|the two|their two|each robot\s*'s|both robots|the robots|the robot\s*'s|whatever|whichever)\s+)?"
                r"(?:((?:" + _MOD + r")(?:\s*(?:/|-|and|&|or)\s*(?:the\s+)?" + _MOD + r")*)\s+)?" + _INSTRUMENT
                + r"(?:\s+(?:only|alone))?")
         for a, b, m in w.find(ins, free=True):
@@ -434,7 +445,7 @@ class _Reader:
                 a += 1  # "a thermal inspection followed by a visual one": "followed by" is the connective
             last = text.split()[-1] if text.split() else ""
             head = text.split()[-2] if last in ("only", "alone") and len(text.split()) > 1 else last
-            quantified = re.search(r"\b(?:each|both|every|all|two)\b", text) is not None
+            quantified = re.search(r"\b(?:each|both|every|all|two|whatever|whichever)\b", text) is not None
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
             w.use(a, b)

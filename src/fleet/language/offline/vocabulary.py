@@ -57,7 +57,7 @@ INSPECT_VERBS = (
     "review", "map", "record", "profile", "appraise", "audit", "scrutinize", "probe", "sample", "screen", "test",
     "gauge", "quantify", "detect", "photograph", "film", "video", "videotape", "visualize", "catalogue", "catalog",
     "log", "sweep", "verify", "diagnose", "explore", "assay", "watch", "qa", "look at", "look over", "look into",
-    "go over", "check out", "check over", "inventory", "register", "read",
+    "go over", "check out", "check over", "inventory", "register", "read", "describe",
 )
 #: irregular forms of those verbs
 _IRREGULAR = ("saw", "seen", "see", "sees", "seeing", "read", "reread")
@@ -73,6 +73,7 @@ INSPECT_NOUNS = (
     "diagnosis", "diagnostic", "exploration", "assay", "look", "glance", "peek", "data", "info", "information",
     "signature", "description", "qa", "pic", "heatmap", "thermogram", "thermograph",
     "work", "task", "job", "one", "characterisation", "detection", "side", "part", "aspect", "half", "portion",
+    "coverage", "once-over", "look-see", "walkthrough", "walk-through", "question", "question answering", "result",
 )
 
 

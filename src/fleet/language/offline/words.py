@@ -59,16 +59,22 @@ FILLER_PHRASES = (
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
     r"(?:would|will|'d) be (?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
     r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after|(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+(?:looking|hoping|asking)\s+for|"
+    # framing of the request itself: "The goal is ...", "What I need from the team: ...", "... is what's needed", "Completion of ..."
+    r"(?:the|my|our)\s+(?:goal|objective|aim|task|job|mission|request|plan|idea|ask)\s+(?:here\s+|today\s+|for today\s+)?is(?:\s+to)?|"
+    r"what (?:i|we) (?:need|want|would like|'d like|require)(?:\s+(?:from|of)\s+(?:the team|you|the robots|you all|them))?(?:\s+is)?|"
+    r"(?:is|are)\s+(?:what's|what is)\s+(?:needed|wanted|required|asked for)|(?:is|are)\s+what\s+(?:i|we)\s+(?:need|want|require)|"
+    r"(?:the\s+)?(?:completion|execution|performance|delivery|carrying out) of|"
+    r"about what (?:it|they|the robots?) (?:sees?|finds?|observes?|notices?)(?:\s+there)?|"
     # an order said not to matter adds none
     r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)|"
-    r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
+    r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|(?:and\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
     r"(?:the\s+)?(?:order|sequence) (?:doesn't|does not|won't|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
     r"(?:otherwise|apart from that|other than that|besides that|beyond that|aside from that|for the rest)(?=\s*,|\s+\w))"
 )
 
 #: words a label before a colon is made of ("Safety rule:", "Important note:")
 _LABEL_WORDS = frozenset(_split("note notes important constraint constraints rule rules requirement requirements task tasks plan reminder "
-                                "ps nb job mission goal also please"))
+                                "ps nb job mission goal also please objective objectives aim deliverable deliverables request scope"))
 
 #: a conditional that adds nothing: "if you can", "if possible", "if that is faster", "where possible"
 _HEDGE = (r"(?:if|when|where|whenever|wherever) (?:possible|feasible|practical|practicable|convenient|needed|necessary|you can|you could|"
