@@ -33,7 +33,7 @@ _VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:
          r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
 _LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+)?(?:end|length)|"
          r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
-         r"(?:lanes?|corridors?|routes?|paths?|tracks?|course)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
+         r"(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
@@ -59,6 +59,8 @@ _ALTERNATE = (
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
     r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
+    r"(?:and\s+)?(?:a|each|one|every) (?:robot|spot) (?:only\s+)?(?:moves?|advances?|goes|bounds?|starts?)(?:\s+only)?\s+(?:once|after|when)\s+the other(?:\s+one|\s+robot)?\s+"
+    r"(?:has\s+)?(?:finished|completed|ended|is done with|done with|stopped)(?:\s+(?:its|their|his|her))?(?:\s+(?:last|previous|own))?(?:\s+(?:move|segment|leg|bound|step|hop|turn))?|"
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
     r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
     r"(?:then|and)\s+the other(?:\s+one)?\s+(?:moves?|advances?|goes|bounds?|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
@@ -68,7 +70,9 @@ _ALTERNATE = (
 _FILLER = (r"(?:please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
-           r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time)")
+           r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
+           r"down ?range|downrange|movements?|the two of them|(?:after that|after this|then)(?=\s+(?:you|they|the|both|spot|robot))|"
+           r"in (?:its|their|his|her) own lanes?|(?:its|their) own lanes?)")
 
 
 @dataclass
@@ -85,6 +89,10 @@ class Advance:
     said: bool = False  # an advance verb or a segment was read
     count: int | None = None  # "in four bounds per robot": how many legs each robot makes
     legs: int | None = None  # "eight bounds in total": how many legs all robots make together
+    independent: bool = False  # "no alternation", "without waiting for the other": said outright
+    fraction: float | None = None  # "half the lane", "by thirds" (with the count): the part of the lane
+    staying: list[str] = field(default_factory=list)  # robots said not to move ("spot_a stays where it is")
+    only: list[str] = field(default_factory=list)  # "Only spot_b: ...": the robots that advance
     unread: list[tuple[str, str]] = field(default_factory=list)
     #: the sentences that said it (the span to report when something is missing)
     sentences: list[str] = field(default_factory=list)
@@ -139,7 +147,14 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     """Read one sentence of an advance instruction into `spec`; False when it says nothing about
     the advance (it is then read as usual)."""
     w = Words.of(_normal(text))
-    cue = False
+    cue = _independence(spec, w)
+    cue = _who_moves(st, spec, w, robots) or cue
+    cue = _landmarks(st, spec, w) or cue
+    for a, b, m in w.find(r"in\s+" + _NUM + r"\s+(?:equal\s+|alternating\s+|alternate\s+|successive\s+)?" + _SEG + r"\s+(?:per|for each|each)\s+(?:robot|spot)|in\s+" + _NUM + r"\s+equal\s+" + _SEG, free=True):
+        spec.count = int(_num(m.group(1) or m.group(2)))  # "in four bounds per robot": the distance in four
+        spec.alternate = spec.alternate or "alternat" in m.group(0)
+        w.use(a, b)
+        cue = True
     for a, b, m in w.find(_ALTERNATE, free=True):
         w.use(a, b)
         spec.alternate = True
@@ -147,10 +162,6 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         said = next((g for g in m.groups() if g), None)  # "one advances 3 m while the other holds"
         if said is not None and spec.segment is None:
             spec.segment = _num(said)
-    for a, b, m in w.find(r"in\s+" + _NUM + r"\s+(?:equal\s+)?" + _SEG + r"\s+(?:per|for each|each)\s+(?:robot|spot)|in\s+" + _NUM + r"\s+equal\s+" + _SEG, free=True):
-        spec.count = int(_num(m.group(1) or m.group(2)))  # "in four bounds per robot": the distance in four
-        w.use(a, b)
-        cue = True
     # a count of legs: "each robot should make four 3 m bounds", "eight bounds in total, 3 m each"
     for a, b, m in w.find(_COUNT + r"\s+(?:" + _LEN + r"\s+)?" + _SEG + r"(?:\s+(?:in total|total|overall|altogether))?", free=True):
         n, said = int(_num(m.group(1))), w.source(a, b)
@@ -170,9 +181,9 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
     # "until the team has advanced 12 m"
     for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + _LEN
-                          + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|the\s+robots|both(?:\s+robots|\s+of\s+them)?|they|you|we|each(?:\s+robot)?|you've|they've|we've)"
-                          r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made)|"
-                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?)\s+" + _LEN, free=True):
+                          + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|the\s+robots|both(?:\s+robots|\s+of\s+them)?|they|you|we|each(?:\s+robot)?|you've|they've|we've|you're|they're|we're)"
+                          r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made|done)|"
+                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?)?\s*" + _LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?))?", free=True):
         _said_total(spec, _num(m.group(1) or m.group(2)), w.source(a, b))
         w.use(a, b)
         cue = True
@@ -188,7 +199,8 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # who goes first, said outright ("Start with Spot B", "let robot B lead", "The first bound is Spot A's")
     for pat, rid in robots:
         for a, b, _m in w.find(r"(?:start(?:ing)?\s+with|begin(?:ning)?\s+with|led by|open(?:ing)?\s+with|the first (?:" + _SEG + r"|turn|move|one|go) (?:is|goes to|belongs to|will be|should be)"
-                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading(?:\s+off)?|"
+                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:" + pat + r")\s*,?\s*(?:you've got|you have|you get|you take|you make|gets|has|takes|makes) the (?:first|opening|initial)(?:\s+(?:" + _SEG + r"|turn|move|go))?|"
+                              r"(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading(?:\s+off)?|"
                               r"(?:[a-z]+(?:s|ing)\s+|go\s+|move\s+)?first|starts|starting|start|begins|begin|go(?:es)? ahead first|"
                               r"(?:takes?|taking|makes?|making|does|doing) the (?:first|lead|opening|initial)(?:\s+(?:" + _SEG
                               + r"|turn|move|go))?|is first|leads off|opens|in front|up front)", free=True):
@@ -197,7 +209,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             w.use(a, b)
             cue = True
     # "either robot can start", "no preference on who starts": no robot is asked to go first
-    for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
+    for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
                           r"(?:there is\s+|with\s+)?no preference (?:on|about|for|as to|regarding) (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)|"
                           r"(?:it\s+)?(?:doesn't|does not) matter (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)", free=True):
         w.use(a, b)
@@ -263,7 +275,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for a, b, _m in w.find(r"(?:,\s*)?(?:and\s+)?(?:so on|so forth|etc|repeat(?:ing)?(?:\s+(?:it|that|this|the pattern|the cycle))?|keep going|carry on|continue|"
                            r"again|and again|over and over)(?:\s+(?:like that|like this|in the same way|the same way))?"
                            r"(?:\s+(?:until|till|to)\s+(?:the end|the far end|you reach the end|they reach the end|both (?:are|get|have got) (?:at|to) the end|done))?|"
-                           r"(?:until|till)\s+(?:you|they|both(?: robots)?|each(?: robot)?|the robots|both of them|we|you've|they've|we've|you have|they have)\s+(?:reach|reaches|get to|gets to|are at|is at|arrive at|"
+                           r"(?:until|till)\s+(?:you|they|both(?: robots)?|each(?: robot)?|the robots|both of them|we|you've|they've|we've|you have|they have)(?:\s+(?:both|all))?\s+(?:reach|reaches|get to|gets to|are at|is at|arrive at|"
                            r"hit|has covered|have covered|has advanced|have advanced|has moved|have moved|have gone|has gone|have travelled|have traveled|covered|advanced)"
                            r"|(?:until|till|to)\s+the\s+end", free=True):
         w.use(a, b)
@@ -277,7 +289,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         spec.lane = True
         w.use(a, b)
         cue = True
-    if any(re.fullmatch(r"bound(?:s|ed|ing)?|bounding", t) for t in w.tokens):
+    if any(re.fullmatch(r"bound(?:s|ed|ing)?|bounding", t) for t in w.tokens) and not spec.independent:
         spec.alternate = True  # a bound is one robot moving while the other covers it
     verbs = w.find(_VERB, free=True)
     for a, b, _m in verbs:
@@ -298,6 +310,81 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     return True
 
 
+#: "by thirds", "in halves": the lane in that many legs per robot; "half the lane": that part of it
+_PARTS = {"halves": 2, "thirds": 3, "quarters": 4, "fourths": 4, "fifths": 5, "sixths": 6}
+_FRACTIONS = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25, "one quarter": 0.25,
+              "two thirds": 2 / 3, "three quarters": 0.75}
+
+
+def _independence(spec: Advance, w: Words) -> bool:
+    """"no alternation", "independently (of each other)", "without waiting for the other", "they
+    don't need to wait for one another": each robot's legs a chain of their own, said outright."""
+    found = False
+    for a, b, _m in w.find(r"(?:with\s+)?(?:no|without(?:\s+any)?|not)\s+(?:alternat\w*|taking turns|turn-taking|leap-?frog\w*)|"
+                           r"independent(?:ly)?(?:\s+(?:of\s+(?:each other|one another|the other(?:\s+one)?)))?|(?:in\s+)?(?:an?\s+)?independent(?:\s+(?:advance|fashion|manner))?|"
+                           r"(?:without|with no)\s+(?:any\s+)?(?:waiting|coordination)(?:\s+(?:for|on|between|with)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?|them))?|"
+                           r"(?:they|the robots|the spots|robots|neither)?\s*(?:don't|do not|needn't|need not|never|doesn't|does not|won't)\s+(?:need to\s+|have to\s+)?"
+                           r"wait\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?)", free=True):
+        w.use(a, b)
+        spec.independent = True
+        found = True
+    return found
+
+
+def _who_moves(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
+    """"Only spot_b: ...", "just spot_a advances", "spot_a stays where it is", "spot_b doesn't move"."""
+    found = False
+    for pat, rid in robots:
+        for a, b, _m in w.find(r"(?:only|just|solely)\s+(?:" + pat + r")(?=\s*(?::|,|$|advances?|moves?|goes|should|will|bounds?))", free=True):
+            w.use(a, b)
+            spec.only.append(rid)
+            found = True
+        for a, b, _m in w.find(r"(?:while\s+|and\s+)?(?:" + pat + r")\s+(?:(?:stays?|remains?|waits?|holds?)\s+(?:where it is|put|in place|at (?:its|the) start|behind|still|back|home)|"
+                               r"(?:doesn't|does not|won't|will not|should not|shouldn't|must not|never)\s+(?:move|advance|go)|stays?|remains?)(?=\s*(?:,|;|$|\.))", free=True):
+            w.use(a, b)
+            spec.staying.append(rid)
+            found = True
+    return found
+
+
+def _landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
+    """Where the advance ends, said as a place: "the 6 m mark", "the 8 m line", "the a_4/b_4 line",
+    "half the lane", and the lane in parts: "by thirds"."""
+    found = False
+    for a, b, m in w.find(r"(?:(?:up\s+)?to|until|till|reach(?:es|ing)?|at)?\s*(?:they\s+reach\s+|you\s+reach\s+)?(?:the\s+)?" + _LEN
+                          + r"\s+(?:mark|line|marker|point|waypoint|post|flag|stake)", free=True):
+        _said_total(spec, _num(m.group(1)), w.source(a, b))
+        w.use(a, b)
+        found = True
+    ids = "|".join(re.escape(loc) for loc in sorted(st.team.location_ids, key=len, reverse=True))
+    if ids:
+        for a, b, m in w.find(r"(?:(?:up\s+)?to|until|till|reach(?:es|ing)?)?\s*(?:the\s+)?((?:" + ids + r")(?:\s*(?:/|and|&|-)\s*(?:" + ids + r"))*)"
+                              r"(?:\s+(?:line|mark|markers?|points?|waypoints?|level))?", free=True):
+            starts = [st.team.locations[r.start] for r in st.team.robots if r.start is not None and r.start in st.team.locations]
+            said = re.findall(ids, m.group(1))
+            reach = {round(min(((st.team.locations[x][0] - x0) ** 2 + (st.team.locations[x][1] - y0) ** 2) ** 0.5 for x0, y0 in starts), 6)
+                     for x in said if starts}
+            if len(reach) == 1 and min(reach) > 0:
+                _said_total(spec, next(iter(reach)), w.source(a, b))
+            else:
+                spec.unread.append((w.source(a, b), "how far is that from where the robots start?"))
+            w.use(a, b)
+            found = True
+    for a, b, m in w.find(r"(?:in|by)\s+(" + "|".join(_PARTS) + r")", free=True):
+        spec.count = _PARTS[m.group(1)]
+        spec.fraction = spec.fraction if spec.fraction is not None else 1.0
+        w.use(a, b)
+        found = True
+    for a, b, m in w.find(r"(?:for\s+|down\s+|along\s+|over\s+)?(" + "|".join(sorted(_FRACTIONS, key=len, reverse=True)) + r")\s+(?:of\s+)?(?:the\s+)?(?:way\s+(?:down\s+)?(?:the\s+)?)?"
+                          r"(?:lanes?|corridors?|routes?|paths?|tracks?|distance)", free=True):
+        if spec.fraction not in (None, 1.0):
+            spec.unread.append((w.source(a, b), "two parts of the lane were said"))
+        spec.fraction = _FRACTIONS[m.group(1)]
+        w.use(a, b)
+        found = True
+    return found
+
+
 def _said_total(spec: Advance, total: float, span: str) -> None:
     if spec.total is not None and spec.total != total:
         spec.unread.append((span, f"two distances were said ({spec.total:g} m and {total:g} m)"))
@@ -311,6 +398,30 @@ def emit(st: ParseState, spec: Advance) -> None:
         st.warnings.append(f"{why}: {span!r}")
     movers = [r for r in st.team.robots if "navigate" in _skills(r.capabilities)]
     span = spec.sentences[0] if spec.sentences else "the advance"
+    if spec.independent and spec.alternate:
+        st.unparsed.append(span)
+        st.warnings.append(f"alternation was both asked for and ruled out: {span!r}")
+        return
+    if spec.only or spec.staying:
+        # "Only spot_b: ...", "spot_a stays where it is": the others advance
+        movers = [r for r in movers if (not spec.only or r.id in spec.only) and r.id not in spec.staying]
+        if not movers or set(spec.only) & set(spec.staying):
+            st.unparsed.append(span)
+            st.warnings.append(f"which robots advance? {span!r}")
+            return
+        if spec.first is not None and spec.first not in {r.id for r in movers}:
+            st.unparsed.append(span)
+            st.warnings.append(f"{spec.first} is said to go first but not to advance: {span!r}")
+            return
+        spec.alternate = spec.alternate and len(movers) > 1
+    if spec.fraction is not None:
+        # "half the lane", "the full lane by thirds": the part of the lane, or the lane in that many legs
+        lane = spec.total if spec.total is not None else lane_length(st, movers, 1e-3)
+        if lane is None:
+            st.unparsed.append(span)
+            st.warnings.append(f"a part of the lane was said, but the team's locations span no lane: {span!r}")
+            return
+        spec.total = round(lane * spec.fraction, 6)
     if spec.legs is not None:
         if spec.legs % max(1, len(movers)):
             st.unparsed.append(span)
@@ -379,12 +490,20 @@ def lane_length(st: ParseState, movers: list[Robot], seg: float) -> float | None
     """The lane the team's locations span: for each robot the farthest location from its start
     (other robots' starts do not count), the shortest of those, in whole segments."""
     starts = {r.start for r in st.team.robots}
+    where = {r.start: st.team.locations[r.start] for r in st.team.robots if r.start is not None and r.start in st.team.locations}
+
+    def dist(a: tuple[float, float], b: tuple[float, float]) -> float:
+        return float(((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5)
+
     reach = []
     for r in movers:
         if r.start is None or r.start not in st.team.locations:
             return None
         x0, y0 = st.team.locations[r.start]
-        far = [((x - x0) ** 2 + (y - y0) ** 2) ** 0.5 for k, (x, y) in st.team.locations.items() if k not in starts]
+        ends = {k: xy for k, xy in st.team.locations.items() if k not in starts}
+        # a robot's own lane: the locations nearer its start than any other robot's ("a_4" is spot_a's, not "b_4")
+        own = {k: xy for k, xy in ends.items() if all(dist(xy, (x0, y0)) < dist(xy, o) for s0, o in where.items() if s0 != r.start)}
+        far = [dist(xy, (x0, y0)) for xy in (own or ends).values()]
         if not far:
             return None
         reach.append(max(far))
