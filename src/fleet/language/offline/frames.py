@@ -45,7 +45,7 @@ _LIGHT_VERBS = (
     r"run|runs|ran|running|perform|performs|performed|performing|carry out|carries out|carried out|carrying out|conduct|conducts|conducted|"
     r"collect|collects|collected|collecting|gather|gathers|gathered|gathering|grab|grabs|grabbed|snap|snaps|snapped|shoot|shoots|shot|"
     r"record|records|recorded|recording|make|makes|made|acquire|acquires|acquired|obtain|obtains|obtained|produce|need|needs|needed|"
-    r"want|wants|require|requires|required|have|has|had|send|sends|sent|let|give|gives|given|apply|applies|applied|put|complete|finish|"
+    r"want|wants|require|requires|required|have|has|had|send|sends|sent|let|give|gives|given|apply|applies|applied|put|complete|completes|completing|completed|finish|finishes|finishing|finished|"
     r"aim|aims|aimed|aiming|direct|directs|directed|directing|train|trains|trained|training|turn|turns|turned|bring|brings|deploy|deploys|"
     r"request|requests|requested|appreciate|love|welcome|employ|employs|employing|handle|handles|handled|handling|cover|covers|covering|"
     r"arrange|arranges|arranged|organi[sz]e|organi[sz]es|organi[sz]ed|schedule|schedules|scheduled|set up|sets up|line up|answer|answers|answered|answering|ask|asks|asked|"
@@ -420,13 +420,24 @@ class _Reader:
             if len(robots) == 1:
                 items.append(_Item(a, b, "agent", robots[0]))
         # "the other robot", "with the other Spot": the robot of the team that is not the one named last
-        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover)(?:\s*'s)?", free=True):
+        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover)(?:\s*'s)?|the other one(?=\s+(?:should|must|will|can|could|may|"
+                               r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?))", free=True):
             named = [it for it in items if it.kind == "agent" and it.lo < a]
             ref = str(named[-1].value) if named else self._last_agent
             others = [r.id for r in self.team.robots if r.id != ref]
             if ref is not None and len(others) == 1:
                 w.use(a, b)
                 items.append(_Item(a, b, "agent", others[0]))
+        # "the same robot should also check poi_1": the robot of the work said last, in its senses
+        said = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
+        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the same (?:robot|spot|unit|one)(?:\s*'s)?(?=\s+(?:should|must|will|can|could|may|"
+                               r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?|\w+s)\b)", free=True):
+            if said is None:
+                continue
+            w.use(a, b)
+            items.extend(_Item(a, b, "sense", sense) for sense in said.senses)
+            if said.agent is not None:
+                items.append(_Item(a, b, "agent", said.agent))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
@@ -702,8 +713,10 @@ class _Reader:
                     for f in self.reading.frames:
                         f.in_order = f.in_order or f.group == said_with
                 continue
-            if agent_only(frame) and gi + 1 < len(groups) and w.tokens[g[-1][1]:g[-1][1] + 1] == [":"]:
-                # "Spot-IR: thermal survey of both POIs": the robot does what follows the colon
+            if agent_only(frame) and gi + 1 < len(groups) and (w.tokens[g[-1][1]:g[-1][1] + 1] == [":"] or (
+                    gi == 0 and lo == 0 and w.tokens[g[-1][1]:g[-1][1] + 1] == [","])):
+                # "Spot-IR: thermal survey of both POIs": the robot does what follows the colon;
+                # "spot_ir, you take the same point": what follows the robot addressed
                 label_agent = frame.agent
                 continue
             places_only = frame.kind == "places"
@@ -712,6 +725,8 @@ class _Reader:
                 if frame.kind == "places":
                     # "Spot-IR: POI 1 and POI 2": the robot's own inspection at those places
                     frame.kind, frame.action, frame.scope = "inspect", True, False
+                    for a, b, _m in w.find(_LIGHT_VERBS, frame.lo, frame.hi, free=True):
+                        w.use(a, b)
             ordered_next = gi + 1 < len(groups) and groups[gi + 1][0][2] in ("before", "after", "until", "then")
             if frame.kind == "places" and here and lab == "," and not frame.first and not ordered_next:
                 # "Thermally and visually inspect POI 1, POI 2": a list of the places of the frame before
@@ -810,11 +825,25 @@ class _Reader:
             else:
                 continue
             w.use(*sp)
+            self._whole_place(w, prev, idx)
         if here and len(here) > 1 and here[0][1] in ("once", "after", "before", "until"):
             first, second = here[0][0], here[1][0]
             # "Once a POI has been photographed, take ...", "Prior to any thermal imaging, take ..."
             rel.append((first, second) if here[0][1] in ("once", "after") else (second, first))
             w.use(*here[0][2])
+            self._whole_place(w, first, second)
+
+    def _whole_place(self, w: Words, *related: int) -> None:
+        """"until all work at poi_1 is done", "before anything starts at poi_2", "nobody starts at
+        poi_2 until ...": in an ordering, a place with a word for all its work is all the work there."""
+        for i in related:
+            f = self.reading.frames[i]
+            if f.kind != "places" or not f.mentions:
+                continue
+            for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|"
+                                   r"(?:work|tasks?|jobs?)|(?:starts?|begins?|starting|beginning|happens?|goes on|takes place)(?:\s+(?:at|on|with))?|"
+                                   r"(?:is|are|has been|have been|gets?)?\s*(?:done|finished|complete|completed|over)", f.lo, f.hi, free=True):
+                w.use(a, b)
 
     # one frame ---------------------------------------------------------------------------------------
     def _frame(self, k: int, w: Words, lo: int, hi: int, mine: list[_Item]) -> Frame | None:

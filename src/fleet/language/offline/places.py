@@ -245,7 +245,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     for a, b, m in words.find(r"the latter|the former|each one|(?:each|both|all|the two|the pair|either)\s+of\s+(?:them|these|those|the two)|them all|them both|"
                               r"them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+other)|both|there|which|"
-                              r"(?:(?:that|this|the)\s+)?(?:very\s+)?same\s+(?:" + _NOUN + r"|one)|"
+                              r"(?:(?:that|this|the)\s+)?(?:very\s+)?same\s+(?:" + _NOUN + r"|one|spot|place|location)|"
                               r"(?:a|any|that|this|the same)\s+" + _NOUN, lo, hi, free=True):
         t = m.group(0)
         # a singular reference to places said together is bound place by place ("the visual
