@@ -429,15 +429,15 @@ class _Reader:
                 w.use(a, b)
                 items.append(_Item(a, b, "agent", others[0]))
         # "the same robot should also check poi_1": the robot of the work said last, in its senses
-        said = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
+        done = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
         for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the same (?:robot|spot|unit|one)(?:\s*'s)?(?=\s+(?:should|must|will|can|could|may|"
                                r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?|\w+s)\b)", free=True):
-            if said is None:
+            if done is None:
                 continue
             w.use(a, b)
-            items.extend(_Item(a, b, "sense", sense) for sense in said.senses)
-            if said.agent is not None:
-                items.append(_Item(a, b, "agent", said.agent))
+            items.extend(_Item(a, b, "sense", sense) for sense in done.senses)
+            if done.agent is not None:
+                items.append(_Item(a, b, "agent", done.agent))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(_Item(a, b, "all"))
