@@ -1,0 +1,286 @@
+"""Clauses of a sentence: pieces cut at punctuation and connectives, an "and" that joins or
+starts a frame, one frame per piece, and the relations ("before", "until", "once") the
+connectives between them say."""
+
+from __future__ import annotations
+
+import itertools
+import re
+
+from fleet.language.offline import places as placefind
+from fleet.language.offline.frames.lexicon import LIGHT_VERBS, SEQ_HEAD
+from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
+from fleet.language.offline.words import Words
+
+
+class ClauseReader(ReaderState):
+    """Cuts a sentence into pieces, reads a frame per piece and relates the pieces."""
+
+    def _clauses(self, k: int, w: Words, items: list[Item]) -> None:
+        """Split at punctuation and connectives, read a frame per piece, and relate the pieces. A
+        connective's words are marked used only when the relation it says was made."""
+        n = len(w)
+        marks: list[tuple[int, int, str]] = [(i, i + 1, ",") for i, t in enumerate(w.tokens)
+                                             if t in (",", ";", ":", "(", ")", "-", "–", "—") and not w.used[i]]
+        marks.extend(self._pre_marks)
+        connectives = (
+            (SEQ_HEAD, "then"),
+            (r"second|secondly|third|thirdly|last|lastly", "then"),
+            (r"(?:only\s+)?(?:before|prior to|ahead of)(?:\s+(?:you|we|they|starting|beginning|doing))?", "before"),
+            (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
+             r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
+            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|come before|comes before|go before|goes before)", "before"),
+            (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)\s+(?:until|till|for)|until|till", "until"),
+            (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
+            (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),
+            (r"and|plus|as well as|while|whilst|&|\+|along with|together with|and also|also|but", "and"),
+        )
+        for pattern, label in connectives:
+            for a, b, _m in w.find(pattern, 0, n, free=True):
+                if any(a < e and s < b for s, e, _l in marks):
+                    continue
+                marks.append((a, b, label))
+        marks.sort()
+        # pieces between marks: (lo, hi, label before, the mark's span)
+        pieces: list[tuple[int, int, str, tuple[int, int]]] = []
+        pos, label, span = 0, ",", (0, 0)
+        for a, b, lab in marks:
+            pieces.append((pos, a, label, span))
+            pos, label, span = b, lab, (a, b)
+        pieces.append((pos, n, label, span))
+        # an "and" that does not start a new frame ("POI 1 and POI 2", "thermal and visual") joins
+        groups: list[list[tuple[int, int, str, tuple[int, int]]]] = []
+        for piece in pieces:
+            lo, hi, lab, sp = piece
+            if lab == "and":
+                w.use(*sp)
+            if lab == "and" and groups and len(groups[-1]) == 1 and groups[-1][0][2] != "and" and self._senses_only(items, *groups[-1][0][:2]) \
+                    and not any(it.kind == "report" for it in items if lo <= it.lo < hi):
+                groups[-1].append(piece)  # "Thermally and visually characterize all of them": the senses of one frame
+                continue
+            if lab == "and" and groups and not self._starts_frame(w, items, lo, hi, groups[-1][0][0], groups[-1][-1][1]):
+                groups[-1].append(piece)
+                continue
+            groups.append([piece])
+        here: list[tuple[int, str, tuple[int, int]]] = []  # (frame index, label before it, its mark)
+        carry: tuple[str, tuple[int, int]] = (",", (0, 0))
+        label_agent: str | None = None
+        whole = False  # an empty "once all of that is done" piece before the next frame
+
+        def agent_only(f: Frame) -> bool:
+            return f.agent is not None and not (f.senses or f.mentions or f.action or f.negative or f.same or f.all_senses) and f.kind == "inspect"
+
+        for gi, g in enumerate(groups):
+            lo, hi, lab, sp = g[0][0], g[-1][1], g[0][2], g[0][3]
+            mine = [it for it in items if lo <= it.lo < hi]
+            frame = self._frame(k, w, lo, hi, mine)
+            if frame is None:
+                if lab in ("then", "before", "after", "until", "once"):
+                    later = any(any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups[gi + 1:])
+                    postposed = here and lab == "then" and sp[0] == self.reading.frames[here[-1][0]].hi and (
+                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later", w.joined(*sp))
+                    if here and (not later or postposed) and lab == "then":
+                        # "... and the visual inspection afterwards": the piece before comes later
+                        self.step += 1
+                        self.reading.frames[here[-1][0]].step = self.step
+                        self.reading.frames[here[-1][0]].event = True
+                        w.use(*sp)
+                    elif later and lab in ("then", "once", "after") and (
+                            not here or (lab != "then" and re.search(r"\b(?:done|finished|complete|completed|over|ready)$", w.joined(lo, hi)))):
+                        # "Once finished, ...", "After that, ...": after the sentence before; "X, and
+                        # once that is done, Y": a clause of nothing but "that is done" is the
+                        # subordinate one, so Y is the later step, not the earlier
+                        self.step += 1
+                        w.use(*sp)
+                        whole = whole or sp in self._whole_marks
+                    else:
+                        carry = (lab, sp)
+                continue
+            if carry[0] != ",":
+                (lab, sp), carry = carry, (",", (0, 0))
+            if frame.in_order and here and not (frame.senses or frame.mentions or frame.action):
+                # ", in that order" is said of the clause before: of its frames when it has several
+                # ("Thermally check POI 1 and visually check POI 2, in that order"), else of its senses
+                # or places ("visually and thermally")
+                said_with = self.reading.frames[here[-1][0]].group
+                chain = [idx for idx, _lab, _sp in here if self.reading.frames[idx].kind == "inspect"]
+                if len(chain) > 1:
+                    self.reading.relations.extend(itertools.pairwise(chain))
+                else:
+                    for f in self.reading.frames:
+                        f.in_order = f.in_order or f.group == said_with
+                continue
+            if agent_only(frame) and gi + 1 < len(groups) and (w.tokens[g[-1][1]:g[-1][1] + 1] == [":"] or (
+                    gi == 0 and lo == 0 and w.tokens[g[-1][1]:g[-1][1] + 1] == [","])):
+                # "Spot-IR: thermal survey of both POIs": the robot does what follows the colon;
+                # "spot_ir, you take the same point": what follows the robot addressed
+                label_agent = frame.agent
+                continue
+            places_only = frame.kind == "places"
+            if label_agent is not None and frame.agent is None:
+                frame.agent = label_agent
+                if frame.kind == "places":
+                    # "Spot-IR: POI 1 and POI 2": the robot's own inspection at those places
+                    frame.kind, frame.action, frame.scope = "inspect", True, False
+                    for a, b, _m in w.find(LIGHT_VERBS, frame.lo, frame.hi, free=True):
+                        w.use(a, b)
+            ordered_next = gi + 1 < len(groups) and groups[gi + 1][0][2] in ("before", "after", "until", "then")
+            if frame.kind == "places" and here and lab == "," and not frame.first and not ordered_next:
+                # "Thermally and visually inspect POI 1, POI 2": a list of the places of the frame before
+                prev = self.reading.frames[here[-1][0]]
+                ends = [it.hi for it in items if it.kind == "place" and prev.lo <= it.lo < prev.hi]
+                if ends and max(ends) == prev.hi and all(m.kind == "explicit" for m in frame.mentions):
+                    prev.mentions.extend(frame.mentions)
+                    prev.hi, prev.text = frame.hi, w.source(prev.lo, frame.hi)
+                    w.use(*sp)
+                    continue
+            said_before = [g for g in self.reading.frames if g.kind == "inspect" and g.senses and not g.negative]
+            if places_only and said_before and all(m.kind == "ref" for m in frame.mentions) \
+                    and re.search(r"\b(?:has|have|had)(?: all| both)?(?: been)?$", frame.text.lower()):
+                # "Once they have been, ...": the verb phrase is elided, the action said last on them
+                frame.kind, frame.senses, frame.action, frame.scope = "inspect", list(said_before[-1].senses), True, False
+                places_only = False
+            elided_then = False
+            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and (
+                    lab in ("then", "before", "after", "until") or (lab == "and" and self.reading.frames[here[-1][0]].first)):
+                # "check the bedroom and then the living room": the verb is elided ("POI 2 before
+                # POI 1" relates two places, each all the work there)
+                prev = self.reading.frames[here[-1][0]]
+                frame.kind, frame.senses, frame.action, frame.scope = prev.kind, list(prev.senses), True, False
+                frame.agent = frame.agent or prev.agent
+                # the order is between the two places of this action only, not a step of the whole
+                # instruction ("spot_rgb: POI 1 and then POI 2. spot_ir: POI 2 and then POI 1.")
+                elided_then = lab == "then"
+                lab = "after_local" if elided_then else lab
+            if lab == "except":
+                # "all POIs except POI 2": what follows is taken out of what was said before
+                frame.negative = True
+                frame.except_ = True
+                frame.kind = "inspect" if frame.kind == "places" else frame.kind
+                w.use(*sp)
+            if lab != "and" or not here:
+                self.group += 1
+            frame.group = self.group
+            if lab == "then":
+                self.step += 1
+                w.use(*sp)
+                frame.after_all = sp in self._whole_marks
+            frame.after_all, whole = frame.after_all or whole, False
+            frame.step = self.step
+            self.reading.frames.append(frame)
+            if elided_then:
+                self.reading.relations.append((here[-1][0], len(self.reading.frames) - 1))
+                w.use(*sp)
+            here.append((len(self.reading.frames) - 1, lab, sp))
+        self._relate(w, here)
+
+    @staticmethod
+    def _senses_only(items: list[Item], lo: int, hi: int) -> bool:
+        mine = [it for it in items if lo <= it.lo < hi]
+        return bool(mine) and all(it.kind in ("sense", "wsense", "missing") for it in mine)
+
+    def _starts_frame(self, w: Words, items: list[Item], lo: int, hi: int, plo: int, phi: int) -> bool:
+        """Does the piece after an "and" start a frame of its own (an action, a sense, an agent, a
+        report; a place with its own instrument only when the piece before has one too)?"""
+        mine = [it for it in items if lo <= it.lo < hi]
+        before = [it for it in items if plo <= it.lo < phi]
+        kinds = {it.kind for it in mine}
+        places_before = [it.hi for it in before if it.kind == "place"]
+        if kinds == {"place"} and places_before and any(it.kind == "first" and it.lo >= max(places_before) for it in before):
+            return True  # "POI 2 first and POI 1 second": the ordinal closes the frame before; the verb is elided
+        if not kinds - {"place"}:
+            return False
+        first = min(mine, key=lambda it: it.lo)
+        if first.kind == "place" and isinstance(first.value, placefind.Mention) and first.value.kind != "ref":
+            # "Examine POI 1 and POI 2 with the IR camera": one frame; "Image POI 1 with the
+            # thermal camera and POI 2 with the colour camera": two
+            return any(it.kind in ("sense", "all", "agent", "missing") for it in before) and bool(kinds & {"sense", "all", "agent", "missing"})
+        if kinds <= {"sense", "wsense", "missing"} and before and max(before, key=lambda it: it.hi).kind in ("sense", "wsense", "missing") \
+                and max(before, key=lambda it: it.hi).hi >= max((it.hi for it in before), default=0):
+            # "inspect POI 1 visually and thermally": senses after the senses that end the piece before
+            return False
+        if kinds <= {"sense", "wsense", "missing", "place"} and not any(it.kind in ("action", "nav", "report", "same", "neg") for it in before):
+            # "thermal and visual inspections", "visually and thermally characterize": one frame is fine too
+            return any(it.kind in ("sense", "wsense") for it in before)
+        return True
+
+    def _relate(self, w: Words, here: list[tuple[int, str, tuple[int, int]]]) -> None:
+        """Relations the connectives between the frames of a sentence say."""
+        rel = self.reading.relations
+        for pos, (idx, lab, sp) in enumerate(here):
+            if pos == 0:
+                continue
+            prev = here[pos - 1][0]
+            if lab == "before" and not self._no_start:
+                rel.append((prev, idx))
+            elif lab == "before" or lab in ("after", "until"):
+                rel.append((idx, prev))
+            elif lab == "once" and pos + 1 < len(here) and here[pos + 1][1] != "and":
+                rel.append((idx, here[pos + 1][0]))  # "..., and once both are done, visually inspect them"
+            elif lab == "once":
+                rel.append((idx, prev))
+            else:
+                continue
+            w.use(*sp)
+            self._whole_place(w, prev, idx)
+        if here and len(here) > 1 and here[0][1] in ("once", "after", "before", "until"):
+            first, second = here[0][0], here[1][0]
+            # "Once a POI has been photographed, take ...", "Prior to any thermal imaging, take ..."
+            rel.append((first, second) if here[0][1] in ("once", "after") else (second, first))
+            w.use(*here[0][2])
+            self._whole_place(w, first, second)
+
+    def _whole_place(self, w: Words, *related: int) -> None:
+        """"until all work at poi_1 is done", "before anything starts at poi_2", "nobody starts at
+        poi_2 until ...": in an ordering, a place with a word for all its work is all the work there."""
+        for i in related:
+            f = self.reading.frames[i]
+            if f.kind != "places" or not f.mentions:
+                continue
+            for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|"
+                                   r"(?:work|tasks?|jobs?)|(?:starts?|begins?|starting|beginning|happens?|goes on|takes place)(?:\s+(?:at|on|with))?|"
+                                   r"(?:is|are|has been|have been|gets?)?\s*(?:done|finished|complete|completed|over)", f.lo, f.hi, free=True):
+                w.use(a, b)
+
+    # one frame ---------------------------------------------------------------------------------------
+    def _frame(self, k: int, w: Words, lo: int, hi: int, mine: list[Item]) -> Frame | None:
+        if not mine:
+            return None
+        f = Frame(k, lo, hi, 0, text=w.source(lo, hi))
+        strong = any(it.kind == "sense" for it in mine)
+        for it in mine:
+            if it.kind in FLAG_OF_ITEM:
+                setattr(f, FLAG_OF_ITEM[it.kind], True)
+            elif it.kind == "sense" or (it.kind == "wsense" and not strong):
+                f.senses.append(str(it.value))
+            elif it.kind == "missing":
+                f.missing.append(str(it.value))
+            elif it.kind == "agent":
+                f.agent = str(it.value)
+            elif it.kind == "place":
+                f.mentions.append(it.value)  # type: ignore[arg-type]
+                f.only = f.only or it.value.only  # type: ignore[attr-defined]
+            elif it.kind == "nav":
+                f.kind = "navigate" if f.kind == "inspect" else f.kind
+            elif it.kind == "report":
+                f.kind = "report"
+        f.senses = list(dict.fromkeys(f.senses))
+        if f.kind == "navigate" and (f.action or f.senses or f.all_senses):
+            f.kind = "inspect"  # "send the robots to characterize ...": the trip is part of it
+        if f.pro:
+            f.same = True
+        if f.action or f.senses or f.all_senses or f.same or f.negative or f.agent or f.kind != "inspect":
+            for a, b, _m in w.find(LIGHT_VERBS, lo, hi, free=True):
+                w.use(a, b)
+        elif f.mentions and not f.first:
+            f.kind = "places"  # "At each point of interest, ...", "Both POIs: ...": places for the sentence
+            f.scope = True
+            # "Do poi_1 before poi_2", "finish POI 2", "move on to POI 1": all the work at a place
+            for a, b, _m in w.find(r"do|does|doing|handle|handles|handling|tackle|tackles|finish|finishes|finishing|complete|completes|completing|"
+                                   r"(?:start|starts|starting|begin|begins|beginning|work|working)\s+on|"
+                                   r"(?:move|moving|moves|go|going|goes|proceed|proceeding)\s+on\s+to", lo, hi, free=True):
+                w.use(a, b)
+        if f.agent is not None and not self.senses.of_robot.get(f.agent) and f.kind == "inspect" and not f.senses:
+            f.bad_agent = f"{f.agent} has no camera or sensor to inspect with"
+
+        return f

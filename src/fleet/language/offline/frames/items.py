@@ -1,0 +1,276 @@
+"""The item readers of the frame reader: senses and instruments, robots, quantifiers and
+correlatives, negations, "the same", actions, trips and reports, each read wherever it stands in
+a sentence."""
+
+from __future__ import annotations
+
+import re
+
+from fleet.language.offline.frames.lexicon import (
+    ACTION_NOUNS,
+    ACTION_VERBS,
+    GENERIC_ACTION,
+    INSTRUMENT,
+    MOD,
+    NAV_VERBS,
+    NEGATION,
+    NOUNS_SENSED,
+    REPORT,
+    SENSE_ALT,
+)
+from fleet.language.offline.frames.model import Item, ReaderState
+from fleet.language.offline.senses import SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS, sense_of_word
+from fleet.language.offline.words import Words
+
+
+class ItemReaders(ReaderState):
+    """Readers of a whole sentence: each finds its words, marks them used and adds items."""
+
+    def _correlatives(self, w: Words, items: list[Item]) -> None:
+        """"both a thermal and a visual ...", "both ways", "both visually and thermally": no place."""
+        # "after both IR ones are done", "all the thermal inspections": every task of the sense
+        # "only after every IR scan is in": the singular after "every" says the same
+        for a, b, _m in w.find(r"(?:both|all(?: of)?(?: the)?|the two)(?=\s+(?:" + MOD + r")\s+(?:ones|(?:" + ACTION_NOUNS + r")s|tasks|jobs|images|photos|scans|readings)\b)"
+                               r"|every(?: single)?(?=\s+(?:" + MOD + r")\s+(?:one|" + ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "any"))
+        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors)|(?:a\s+)?full|in full|fully|thoroughly|completely", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "all"))
+        # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
+        sense = r"(?:(?:a|an|the)\s+)?(?:" + SENSE_ALT + r")"
+        for a, b, _m in w.find(r"both(?=\s+" + sense + r"(?:\s+\S+){0,3}?\s+(?:and|&|plus|as well as|or)\s+" + sense + r")", free=True):
+            w.use(a, b)
+        # "in every modality the team has", "with each available sensor": every sense
+        # "dual-modality characterization", "a multimodal inspection": every sense
+        for a, b, _m in w.find(r"dual-modality|dual-modal|dual-mode|dual-sensor|multi-modal|multimodal|multi-modality|bimodal|bi-modal|cross-modal|two-sensor|multi-sensor", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "all"))
+        for a, b, _m in w.find(r"(?:in|with|using|by|run|use)?\s*(?:every|each|all|all the|any)\s+(?:available\s+)?(?:sensing\s+|sensor\s+)?(?:modality|modalities|senses?|sensing modes?)"
+                               r"(?:\s+(?:the team has|we have|you have|available|possible|there is|on hand))?", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "all"))
+        for a, b, _m in w.find(r"(?:all|every|each)\s+(?:the\s+)?(?:available|possible)(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "all"))
+        # "both characterizations", "all kinds of inspection": every sense
+        for a, b, _m in w.find(r"(?:both|all|the two|two|all the)(?:\s+(?:kinds|types|sorts) of)?(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
+            nxt = w.tokens[b] if b < len(w) else ""
+            if nxt.endswith("s") or w.tokens[b - 1] == "of":
+                w.use(a, b)
+                items.append(Item(a, b, "all"))
+
+    def _agents(self, w: Words, items: list[Item]) -> None:
+        for pat, rid in self.robot_names:
+            for a, b, _m in w.find(r"(?:have|get|let|ask|tell|use|send|with|by|using)?\s*(?:" + pat + r")(?:\s*'s)?", free=True):
+                w.use(a, b)
+                items.append(Item(a, b, "agent", rid))
+        # "the IR Spot", "the RGB one", "the thermal robot"
+        # ("a visual one" after "a thermal inspection" is an inspection: a robot is "the ... one")
+        mods = r"((?:" + MOD + r")(?:\s*(?:/|-|and)\s*" + MOD + r")*)"
+        for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone)|an?\s+" + mods
+                              + r"\s+(?:spot|robot|unit|drone))(?:\s*'s)?(?:\s+(?:camera|sensor|imager))?", free=True):
+            said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] for x in re.split(r"[\s/\-]+", m.group(1) or m.group(2)))]
+            robots = [r for r, ss in self.senses.of_robot.items() if set(said) & set(ss)]
+            w.use(a, b)
+            items.extend(Item(a, b, "sense", s) for s in said)
+            if len(robots) == 1:
+                items.append(Item(a, b, "agent", robots[0]))
+        # "the other robot", "with the other Spot": the robot of the team that is not the one named last
+        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover)(?:\s*'s)?|the other one(?=\s+(?:should|must|will|can|could|may|"
+                               r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?))", free=True):
+            named = [it for it in items if it.kind == "agent" and it.lo < a]
+            ref = str(named[-1].value) if named else self._last_agent
+            others = [r.id for r in self.team.robots if r.id != ref]
+            if ref is not None and len(others) == 1:
+                w.use(a, b)
+                items.append(Item(a, b, "agent", others[0]))
+        # "the same robot should also check poi_1": the robot of the work said last, in its senses
+        done = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
+        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the same (?:robot|spot|unit|one)(?:\s*'s)?(?=\s+(?:should|must|will|can|could|may|"
+                               r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?|\w+s)\b)", free=True):
+            if done is None:
+                continue
+            w.use(a, b)
+            items.extend(Item(a, b, "sense", sense) for sense in done.senses)
+            if done.agent is not None:
+                items.append(Item(a, b, "agent", done.agent))
+        for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "all"))
+        for a, b, _m in w.find(r"(?:on|of|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
+            w.use(a, b)  # "the IR camera on one Spot, the RGB camera on the other"
+
+    def _instruments(self, w: Words, items: list[Item]) -> None:
+        ins = (r"(?:(?:with|using|via|through|by|on|from|point|points|pointing|use|uses|aim|aims|aiming|direct|train|employ|employing|deploy|deploying)\s+)?"
+               r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|the two|their two|each robot\s*'s|both robots|the robots|the robot\s*'s|whatever|whichever)\s+)?"
+               r"(?:((?:" + MOD + r")(?:\s*(?:/|-|and|&|or)\s*(?:the\s+)?" + MOD + r")*)\s+)?" + INSTRUMENT
+               + r"(?:\s+(?:only|alone))?")
+        for a, b, m in w.find(ins, free=True):
+            text = m.group(0)
+            mods = m.group(1)
+            if a > 0 and w.tokens[a - 1] == "followed" and w.tokens[a] == "by":
+                a += 1  # "a thermal inspection followed by a visual one": "followed by" is the connective
+            last = text.split()[-1] if text.split() else ""
+            head = text.split()[-2] if last in ("only", "alone") and len(text.split()) > 1 else last
+            quantified = re.search(r"\b(?:each|both|every|all|two|whatever|whichever)\b", text) is not None
+            if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
+                continue
+            w.use(a, b)
+            if mods:
+                for word in re.split(r"[\s/&\-]+", mods):
+                    self._add_sense(items, a, b, word)
+            elif head == "vlm" or "vision" in text:
+                self._add_sense(items, a, b, "vlm")
+            elif quantified:
+                items.append(Item(a, b, "all"))
+            else:
+                items.append(Item(a, b, "action"))  # "with the camera": which one is not said
+        for a, b, m in w.find(r"in\s+(?:the\s+)?(" + MOD + r")(?:\s+(?:spectrum|light|band|range|mode))?", free=True):
+            w.use(a, b)
+            self._add_sense(items, a, b, m.group(1))
+
+    def _purpose(self, w: Words, items: list[Item]) -> None:
+        """What to look for says no more than that it is an inspection ("for hot spots", "for gas leaks")."""
+        for a, b, m in w.find(r"for\s+(?:any\s+|possible\s+|signs of\s+)?(" + MOD + r"\s+)?(?:leaks?|hot ?spots?|damage|anomal(?:y|ies)|defects?|"
+                              r"cracks?|faults?|problems?|issues?|corrosion|changes|intruders?|obstacles?|signatures?|readings?)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "action"))
+            if m.group(1):
+                self._add_sense(items, a, b, m.group(1))
+
+    def _quantified(self, w: Words, items: list[Item]) -> None:
+        """"every thermal task", "any visual characterization", "all thermal work": every task of
+        the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
+        for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes)\s+)?everything|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
+            w.use(a, b)  # "Finish everything at POI 1": all the work there
+        for a, b, _m in w.find(r"(?:start|starts|starting|begin|begins|beginning)\s+(?:with|at)(?=\s+\S)", free=True):
+            w.use(a, b)  # "Start with POI 2", "begin with the thermal scans": that first
+            items.append(Item(a, b, "first"))
+        for a, b, _m in w.find(r"(?:any|every|all(?: the)?|each)(?=\s+(?:of the\s+)?(?:" + MOD + r"|" + NOUNS_SENSED + r"))|any|"
+                               r"the first(?=\s+(?:" + MOD + r")\s+(?:" + ACTION_NOUNS + r")\s+(?:\w+\s+)?(?:starts?|begins?|started|begun|starting|beginning)\b)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "any"))
+        for a, b, _m in w.find(r"(?:must|have|should|would|will|need|were|are|have been)\s+all(?=\s+(?:be|have|get|been|done|finished|completed?)\b)|"
+                               r"(?:is|are) all (?:we|i|you) (?:need|want|require)|(?:is|are) all (?:that is|that's) (?:needed|required)", free=True):
+            w.use(a, b)  # "must all be done", "is all we need"
+        for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
+                               r"(?:done|finished|completed?|over|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?)", free=True):
+            w.use(a, b)
+        for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
+            w.use(a, b)
+        for a, b, _m in w.find(r"in (?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
+                               r"one after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "in_order"))
+        for a, b, _m in w.find(r"respectively|in (?:the same|that) order respectively", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "respectively"))
+        for a, b, _m in w.find(r"(?:is|are)\s+(?:the\s+)?only\s+(?:thing|task|job|work|inspection|check)s?(?:\s+(?:needed|required|wanted|to do|we need|i need|asked for))?", free=True):
+            w.use(a, b)  # "Thermal characterization of poi_2 is the only thing needed"
+            items.append(Item(a, b, "only"))
+        for a, b, _m in w.find(r"(?:only|solely|exclusively)(?!\s+(?:then|after|when|once|before|until|till|if|as soon|following|prior))|alone", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "only"))
+
+    def _sense_words(self, w: Words, items: list[Item]) -> None:
+        # a modifier before a noun names the sense ("a thermal picture" is thermal, not a photo)
+        compound = (r"((?:" + MOD + r")(?:\s*(?:,|/|&|\+|and|or|plus|-)\s*(?:an?\s+|the\s+)?" + MOD + r")*)\s+(?:heat\s+)?(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED
+                    + r"|signatures?|sensing|qa|imaging|maps?)")
+        for a, b, m in w.find(compound, free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "action"))
+            for word in re.split(r"[\s,/&+\-]+", m.group(1)):
+                self._add_sense(items, a, b, word)
+        for i, t in enumerate(w.tokens):
+            if w.used[i]:
+                continue
+            for table in (SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS):
+                if any(t in ws for ws in table.values()):
+                    w.use(i, i + 1)
+                    self._add_sense(items, i, i + 1, t, weak=table is not SENSE_MODIFIERS)
+                    if table is not SENSE_MODIFIERS:
+                        items.append(Item(i, i + 1, "action"))
+                    break
+            if "_" in t and not w.used[i]:
+                found = [s for s, c in self.senses.capability.items() if c.lower() == t]
+                if found:
+                    w.use(i, i + 1)
+                    items.extend(Item(i, i + 1, "sense", s) for s in found)
+                    items.append(Item(i, i + 1, "action"))
+
+    def _add_sense(self, items: list[Item], a: int, b: int, word: str, weak: bool = False) -> None:
+        """A sense word; `weak` for a noun or verb that implies a sense ("photograph", "film"), which
+        a sense said outright in the same frame overrides ("Film POI 1 thermally", "Snap thermal images")."""
+        sense = sense_of_word(word.strip())
+        if sense is None:
+            return
+        if sense not in self.senses.capability:
+            items.append(Item(a, b, "missing", sense))
+        else:
+            items.append(Item(a, b, "wsense" if weak else "sense", sense))
+
+    def _negation(self, w: Words, items: list[Item]) -> None:
+        body = w.joined()
+        for a, b, m in w.find(NEGATION, free=True):
+            if m.group(0) == "not" and a > 0 and w.tokens[a - 1] == "but":
+                continue  # "..., then scan POI 1 but not POI 2": an exception, read by the connective
+            rest = w.tokens[b:]
+            cut = next((k for k, t in enumerate(rest) if t in (";", ":")), len(rest))
+            if any(t in ("until", "till") for t in rest[:cut]):
+                # "Don't photograph POI 2 until it has been thermally inspected": only after it
+                w.use(a, b)
+                continue
+            if any(t in ("before",) for t in rest[:cut]) and m.group(0).split()[0] in ("don't", "do", "dont", "never", "not", "no"):
+                # "Do not photograph POI 2 before it has been thermally inspected": the other first
+                w.use(a, b)
+                self._no_start = True
+                continue
+            if m.group(0) in ("no", "not", "none", "nothing") and re.search(r"\b(?:may|can|should|must|is to|will)\s+(?:not\s+)?(?:start|begin|be started|take place)\b", body):
+                w.use(a, b)  # "no thermal work may start until ...": an ordering, read by the connective
+                items.append(Item(a, b, "any"))
+                self._no_start = True  # "No X may begin before Y is done": Y comes first
+                continue
+            w.use(a, b)
+            items.append(Item(a, b, "neg"))
+            for c, d, _m in w.find(r"(?:is|are|be)?\s*(?:needed|necessary|required|wanted|this time|for now|at all|bother)", b, min(b + 8, len(w)), free=True):
+                w.use(c, d)
+            for c, d, _m in w.find(r"(?:is|are|be)?\s*(?:needed|necessary|required|wanted)", max(0, a - 8), a, free=True):
+                w.use(c, d)
+
+    def _same(self, w: Words, items: list[Item]) -> None:
+        for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
+                               r"(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?|"
+                               r"(?:repeat|redo)(?:\s+(?:it|that|this|them|those|the same|this step|that step|the process|the procedure|the job|the whole thing))?"
+                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)", free=True):
+            if m.group(0).split()[0] in ("repeat", "redo") and len(m.group(0).split()) == 1:
+                continue  # "repeat" alone says nothing of where
+            w.use(a, b)
+            items.append(Item(a, b, "same"))
+
+    def _actions(self, w: Words, items: list[Item]) -> None:
+        for a, b, _m in w.find(GENERIC_ACTION, free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "action"))
+        # "... are required for the report", "to be included in the final report": what the work is
+        # for, not a report to write
+        for a, b, _m in w.find(r"(?:for|in|into|towards?)\s+(?:the|a|an|our|my|your|its|their)\s+(?:\w+\s+)?(?:reports?|summary|write-up)", free=True):
+            if w.tokens[a - 1:a] != ["write"] and any(it.kind in ("sense", "wsense", "action") for it in items):
+                w.use(a, b)
+        for a, b, _m in w.find(REPORT, free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "report"))
+            for c, d, _m2 in w.find(r"(?:on|for|about|per|of)?\s*(?:the\s+)?(?:findings|results|inspections?|observations|outcome)", b, min(b + 5, len(w)), free=True):
+                w.use(c, d)
+        for a, b, _m in w.find(r"(?:happens?|comes?|goes?|is done|are done|be done|should be done|done|go)?\s*first|firstly|to begin with|to start with|"
+                               r"at first|beforehand", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "first"))
+        for a, b, _m in w.find(ACTION_VERBS + "|" + ACTION_NOUNS, free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "action"))
+        for a, b, _m in w.find(r"(?:" + NAV_VERBS + r")(?:\s+(?:over|back|on|out))?(?:\s+(?:to|towards|toward|around|through|into|between))?", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "nav"))
+        for a, b, _m in w.find(r"(?:has been|have been|has|have|is|are|was|were|been|gets?|got)(?=\s+(?:\w+ed|\w+en|done|thermally|visually))", free=True):
+            w.use(a, b)

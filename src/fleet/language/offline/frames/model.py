@@ -1,0 +1,93 @@
+"""What the frame reader reads a sentence into: items (a word's meaning and its span), frames (one
+action with its senses, places, agent and flags) and the reading of a whole instruction."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from fleet.language.offline import places as placefind
+from fleet.language.offline.senses import Senses
+from fleet.language.offline.state import ParseState
+from fleet.model import Mission
+
+#: items that only switch a frame's flag on: item kind -> Frame attribute
+FLAG_OF_ITEM = {"all": "all_senses", "neg": "negative", "same": "same", "action": "action", "first": "first",
+                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro"}
+
+
+@dataclass
+class Frame:
+    sentence: int
+    lo: int
+    hi: int
+    group: int  # frames joined by "and" in one clause share a group
+    kind: str = "inspect"  # inspect | navigate | report | places (names places only)
+    senses: list[str] = field(default_factory=list)
+    all_senses: bool = False
+    same: bool = False
+    mentions: list[placefind.Mention] = field(default_factory=list)
+    places: tuple[str, ...] = ()
+    distributive: bool = False
+    negative: bool = False
+    agent: str | None = None
+    step: int = 0
+    any_: bool = False  # "any thermal work": every task of its senses
+    first: bool = False  # "the thermal one first"
+    action: bool = False
+    scope: bool = False  # "At each POI, ...": gives its places to the sentence
+    missing: list[str] = field(default_factory=list)  # senses said that no robot has
+    bad_agent: str = ""
+    text: str = ""  # the piece of the sentence it was read from
+    in_order: bool = False  # "visually and thermally, in that order": its senses one after another
+    respectively: bool = False  # "the IR and the RGB camera on POI 1 and POI 2 respectively": paired
+    only: bool = False  # "only the first one", "thermal only": checked against the rest of the reading
+    except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
+    stepless: bool = False  # a copy made by "the same at POI 2": ordered by the relations it copied only
+    event: bool = False  # places said with an order of their own ("with POI 2 done last"): all the work there
+    pro: bool = False  # "do it for the first": the senses of the action said last, even a negated one
+    after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
+
+
+@dataclass
+class Reading:
+    frames: list[Frame] = field(default_factory=list)
+    #: (frame before, frame after) by index
+    relations: list[tuple[int, int]] = field(default_factory=list)
+    capacity: str | None = None  # poi | location
+    permitted: bool = False
+    #: "in parallel", "at the same time" said of work (no order; at odds with a one-robot rule)
+    parallel: list[str] = field(default_factory=list)
+    #: (sentence, text of the span, why)
+    unread: list[tuple[str, str]] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    #: sentences that open with an ordering word ("Then ...", "Before that, ...")
+    headed: set[int] = field(default_factory=set)
+
+
+@dataclass
+@dataclass
+class Item:
+    lo: int
+    hi: int
+    kind: str  # sense | missing | all | agent | place | neg | same | action | nav | report | first | any
+    value: object = None
+
+
+class ReaderState:
+    """What the frame reader keeps while it reads the sentences of one instruction (set up by
+    `reader.Reader`; the item and clause readers are its parts)."""
+
+    st: ParseState
+    team: Mission
+    senses: Senses
+    reading: Reading
+    step: int
+    group: int
+    robot_names: list[tuple[str, str]]
+    aliases: dict[str, str]
+    _intro: bool
+    _pre_marks: list[tuple[int, int, str]]
+    _pre_neg: list[tuple[int, int]]
+    _no_start: bool
+    _whole_marks: set[tuple[int, int]]
+    _last_agent: str | None

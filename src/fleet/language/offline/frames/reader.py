@@ -1,0 +1,282 @@
+"""The frame reader: an instruction's sentences read one by one (capacity rules, fillers, labels,
+names given to places, then the items and clauses of each), then what the frames refer to."""
+
+from __future__ import annotations
+
+import re
+
+from fleet.language.offline import aliases
+from fleet.language.offline import places as placefind
+from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
+from fleet.language.offline.frames.clauses import ClauseReader
+from fleet.language.offline.frames.items import ItemReaders
+from fleet.language.offline.frames.lexicon import (
+    ACTION_NOUNS,
+    ACTION_VERBS,
+    ALL_SENSE_WORDS,
+    HOUSEHOLD,
+    OBJECT_SKILLS,
+    SEQ_HEAD,
+)
+from fleet.language.offline.frames.model import Frame, Item, Reading
+from fleet.language.offline.frames.references import copy_same, resolve_places, resolve_senses
+from fleet.language.offline.senses import Senses
+from fleet.language.offline.state import ParseState
+from fleet.language.offline.words import Words
+from fleet.language.skills import robot_skills
+
+
+def applies(instruction: str, st: ParseState) -> bool:
+    """Read by frames: no world, and no household action a robot of the team could do ("take a
+    photo" is an inspection for a team that cannot pick anything up)."""
+    if st.scene is not None:
+        return False
+    handles = {c for r in st.team.robots for c in robot_skills(r.capabilities)} & OBJECT_SKILLS
+    return not handles or not HOUSEHOLD.search(instruction.lower())
+
+
+class Reader(ItemReaders, ClauseReader):
+    """Reads the sentences of one instruction into frames, each reader marking the words it used."""
+
+    def __init__(self, st: ParseState) -> None:
+        self.st = st
+        self.team = st.team
+        self.senses = Senses.of(st.team)
+        self.reading = Reading()
+        self.step = 0
+        self.group = 0
+        self.robot_names = self._robot_names()
+        self._intro = False  # the sentence introduces places ("There are two POIs")
+        self._pre_marks: list[tuple[int, int, str]] = []
+        self._pre_neg: list[tuple[int, int]] = []
+        self._no_start = False
+        self._whole_marks: set[tuple[int, int]] = set()
+        self._last_agent: str | None = None  # the robot named last, for "the other robot"
+        self.aliases: dict[str, str] = {}  # names the instruction gave places ("poi_2 is the ice bucket")
+
+    def _robot_names(self) -> list[tuple[str, str]]:
+        """(pattern, robot id): ids as written ("spot_ir", "Spot-IR", "spot ir", "Spot A")."""
+        out = []
+        for r in self.team.robots:
+            parts = [p for p in re.split(r"[_\-\s]+", r.id.lower()) if p]
+            out.append((r"[-_ ]?".join(re.escape(p) for p in parts), r.id))
+            out.append((re.escape(r.id.lower()), r.id))
+        return sorted(out, key=lambda x: -len(x[0]))
+
+    # a sentence -------------------------------------------------------------------------------------
+    def sentence(self, k: int, text: str) -> None:
+        w = Words.of(text)
+        n = len(w)
+        if n == 0:
+            return
+        aliases.define(w, self.team, self.aliases)
+        self._labels(w)
+        counted = self._count_label(w)
+        if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
+            w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
+        for a, b, verdict, scope in read_capacity(w, 0, n):
+            w.use(a, b)
+            if verdict == "exclusive":
+                self.reading.capacity = "location" if scope == "location" or self.reading.capacity == "location" else "poi"
+            else:
+                self.reading.permitted = True
+            self._around_capacity(w, a, b)
+        w.use_fillers()
+        head = w.find(SEQ_HEAD, 0, min(n, 8), free=True)
+        if head and head[0][0] == 0:
+            w.use(head[0][0], head[0][1])
+            self.step += 1
+            self.reading.headed.add(k)
+        # "Visually inspect both POIs. Before that, thermally inspect them.": before the sentence before
+        earlier = w.find(r"(?:but\s+)?(?:before|prior to|ahead of)\s+(?:that|this|doing that|doing so|doing this|all that|any of that)|but first", 0, min(n, 5), free=True)
+        before_prev = bool(earlier) and earlier[0][0] == 0 and k > 0
+        if before_prev:
+            w.use(earlier[0][0], earlier[0][1])
+            self.reading.headed.add(k)
+        # "Leave POI 2 alone": a negation around its places
+        for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan))", free=True):
+            w.use(a, a + 1)
+            w.use(b - len(lm.group(2).split()), b)
+            self._pre_neg.append((a, a + 1))
+        items: list[Item] = []
+        # "..., and once that is finished, ...": an ordering the readers of "is finished" must leave whole
+        self._pre_marks = []
+        self._no_start = False
+        items.extend(Item(a, b, "neg") for a, b in self._pre_neg)
+        self._pre_neg = []
+        self._whole_marks = set()
+        for a, b, m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:all\s+(?:of\s+)?)?(?:that|this|it|they|those|these|both|all|everything)"
+                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?(?:\s+(?:all|both|each|fully|completely|entirely|totally))?"
+                               r"\s+(?:done|finished|complete|completed|over|ready)",
+                               free=True):
+            w.use(a, b)
+            self._pre_marks.append((a, b, "then"))
+            if re.search(r"\b(?:all|both|everything|fully|completely|entirely|totally)\b", m.group(0)):
+                self._whole_marks.add((a, b))  # "once all of that is finished": after the whole step, not place by place
+        self._correlatives(w, items)
+        self._agents(w, items)
+        self._instruments(w, items)
+        # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places
+        for a, b, _m in w.find(r"(?:(?:do|does|perform|repeat)\s+(?:it|that|this|so|one|them|those)|(?:take|get|grab|snap|shoot|make|run|capture|record|collect)\s+(?:one|some|them|those))"
+                               r"(?=\s+(?:for|at|on|to|with|in|of)\b)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "pro"))
+        for mention in placefind.find(w, self.team, 0, n, self.aliases):
+            w.use(mention.lo, mention.hi)
+            if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
+                    r"(?:" + ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
+                continue  # "get the two robots to both characterise poi_2": the robots, not the places
+            items.append(Item(mention.lo, mention.hi, "place", mention))
+        self._purpose(w, items)
+        self._quantified(w, items)
+        self._sense_words(w, items)
+        self._negation(w, items)
+        self._same(w, items)
+        self._actions(w, items)
+        first_frame = len(self.reading.frames)
+        agents = sorted((it for it in items if it.kind == "agent"), key=lambda it: it.lo)
+        self._last_agent = str(agents[-1].value) if agents else self._last_agent
+        self._clauses(k, w, items)
+        mine = self.reading.frames[first_frame:]
+        self._sense_scope(mine)
+        if counted is not None:
+            read_things = sum(len(f.senses) or 1 for f in mine if f.kind in ("inspect", "report", "navigate") and not f.negative)
+            if read_things != counted[1]:
+                self.reading.unread.append((counted[0], f"{counted[1]} things were said, {read_things} read"))
+        if before_prev:
+            said_before = [i for i, f in enumerate(self.reading.frames[:first_frame]) if f.sentence == k - 1]
+            for i in range(first_frame, len(self.reading.frames)):
+                self.reading.relations.extend((i, j) for j in said_before
+                                              if self.reading.frames[j].kind in ("inspect", "navigate") and not self.reading.frames[j].negative)
+        prev = next((f for f in reversed(self.reading.frames[:first_frame]) if f.kind in ("inspect", "navigate") and not f.negative), None)
+        related = any(a >= first_frame or b >= first_frame for a, b in self.reading.relations)
+        if mine and prev is not None and not self._intro and not related and all(f.kind == "places" for f in mine):
+            # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
+            for f in mine:
+                f.kind, f.senses, f.action, f.scope = prev.kind, list(prev.senses), True, False
+        if self.reading.frames[first_frame:]:
+            # "Do both at every POI in parallel": what the schedule does anyway unless a rule says otherwise
+            for a, b, _m in w.find(r"(?:all\s+)?(?:in parallel|simultaneously|concurrently|at the same time|at once)"
+                                   r"(?:\s+(?:is|are|would be|will be)\s+(?:fine|ok|okay|allowed|acceptable|no problem))?", free=True):
+                w.use(a, b)
+                self.reading.parallel.append(w.source(a, b))
+        w.use_framing()
+        for a, b in w.unread():
+            self.reading.unread.append((w.source(a, b), self._why(w, a, b)))
+        for f in self.reading.frames[first_frame:]:
+            for s in f.missing:
+                self.reading.unread.append((f.text, f"no robot of the team can do {_an(s)} {s} inspection"))
+            for mnt in f.mentions:
+                if mnt.kind == "unknown":
+                    have = ", ".join(placefind.pois(self.team)) or "none"
+                    self.reading.unread.append((mnt.said, f"the team has no such place (its points of interest: {have})"))
+
+    def _sense_scope(self, mine: list[Frame]) -> None:
+        """"Using the thermal imager, survey POI 1", "Inspect every POI apart from POI 2, visually and
+        thermally": a piece that names only senses gives them to the sentence's work that names none."""
+        scopes = [f for f in mine if (f.senses or f.all_senses) and not (f.mentions or f.action or f.negative or f.same or f.agent)
+                  and f.kind == "inspect"]
+        work = [f for f in mine if f not in scopes and f.kind == "inspect" and not f.senses and not f.all_senses and not f.negative
+                and (f.action or f.mentions)]
+        sensed = [f for f in mine if f not in scopes and f.kind == "inspect" and f.senses and not f.negative and (f.action or f.mentions)]
+        instrument = len(scopes) == 1 and re.match(r"(?:using|with|via|through|by means of|employing)\b", scopes[0].text.lower()) is not None \
+            and not scopes[0].first and not scopes[0].in_order
+        if instrument and not work and sensed and set(scopes[0].senses) <= {s for f in sensed for s in f.senses} and not scopes[0].missing:
+            # "Using the IR camera, thermally characterize both POIs": the instrument agrees with the work's own sense
+            scopes[0].kind = "senses"
+            return
+        if len(scopes) != 1 or not work or any(g.group == scopes[0].group for g in work):
+            return
+        for f in work:
+            f.senses, f.all_senses = list(scopes[0].senses), scopes[0].all_senses
+            f.missing = f.missing + scopes[0].missing
+        scopes[0].kind, scopes[0].missing = "senses", []
+
+    def _labels(self, w: Words) -> None:
+        """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""
+        self._intro = False
+        for pattern in (r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|to do|todo|plan|"
+                        r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
+                        r"objectives?|the objective|aim|deliverables?|request|scope)\s*:",
+                        r"\(\s*\d+\s*\)|\d+\s*\)",
+                        r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
+                        r"out there|over there|in the field|on site"):
+            for a, b, _m in w.find(pattern, free=True):
+                if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-"):
+                    continue  # "(12, 4)": coordinates, not a list number
+                w.use(a, b)
+                self._intro = self._intro or pattern.startswith("(?:there")
+
+    def _count_label(self, w: Words) -> tuple[str, int] | None:
+        """"Two things at each POI: ...": the number of things said, checked against what is read."""
+        for a, b, m in w.find(r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)", free=True):
+            w.use(a, b)
+            return w.source(a, b), {"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1))
+        return None
+
+    def _around_capacity(self, w: Words, a: int, b: int) -> None:
+        """A time phrase or a reason said in a clause of its own next to a capacity statement
+        ("At any time, at most one robot ...", "The POIs are small, so only one robot fits")."""
+        bounds = [i for i, t in enumerate(w.tokens) if t in (",", ";", ":", "-", "–", "—")]
+        if b < len(w) and w.tokens[b] in (",", ";", "-", "–", "—"):
+            # "..., otherwise they get in each other's way", "..., they won't collide": the rule's reason
+            end = min([i for i in bounds if i > b] + [len(w)])
+            if not any(w.used[b + 1:end]) and re.fullmatch(REASON, w.joined(b + 1, end)):
+                w.use(b, end)
+        before = max([i for i in bounds if i < a], default=-1)
+        if before < 0:
+            return
+        prev_stop = max([i for i in bounds if i < before], default=-1)
+        body = w.joined(prev_stop + 1, before)
+        if re.fullmatch(r"(?:and\s+)?at (?:any|all) (?:given |one )?(?:time|times|moment|point)|at all times|always", body):
+            w.use(prev_stop + 1, before + 1)
+        elif w.tokens[a] == "so" and not self._has_content(w, prev_stop + 1, before):
+            # the reason of the rule; the places it names are still what "them" refers to later
+            keep = [(m.lo, m.hi) for m in placefind.find(w, self.team, prev_stop + 1, before, self.aliases)]
+            for i in range(prev_stop + 1, before + 1):
+                if not any(lo <= i < hi for lo, hi in keep):
+                    w.use(i, i + 1)
+
+    def _has_content(self, w: Words, lo: int, hi: int) -> bool:
+        body = w.joined(lo, hi)
+        return bool(re.search(r"\b(?:" + ACTION_VERBS + "|" + ACTION_NOUNS + r")\b", body)) or any(
+            t in ALL_SENSE_WORDS for t in w.tokens[lo:hi])
+
+    def _why(self, w: Words, a: int, b: int) -> str:
+        toks = w.tokens[a:b]
+        ids = [t for t in toks if re.fullmatch(r"[a-z]+[_-][a-z0-9]+", t) or re.fullmatch(r"[a-z]+\d+", t)]
+        if ids:
+            robots = ", ".join(r.id for r in self.team.robots)
+            places = ", ".join(self.team.location_ids)
+            return f"the team has no robot or place {ids[0]!r} (robots: {robots}; places: {places})"
+        if any(t in ("only", "never", "no", "not", "single", "same", "together", "simultaneously") for t in toks):
+            return "a constraint was not understood"
+        if any(t in ("before", "after", "then", "first", "until", "once", "when", "while", "wait") for t in toks):
+            return "an ordering was not understood"
+        return "not understood"
+
+
+def _an(word: str) -> str:
+    return "an" if word[:1] in "aeiou" else "a"
+
+
+#: "thermal cam -> poi_2": an arrow before places sends the work there (before work it may be an order, left as said)
+_ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+)\b)", re.I)
+
+
+#: "poi_1 = cone on the heat pad": a name given to a place
+_EQUALS = re.compile(r"\s*=\s*")
+
+
+def read(st: ParseState, texts: list[str]) -> Reading:
+    """The frames of the sentences of an instruction."""
+    r = Reader(st)
+    for k, text in enumerate(texts):
+        r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
+    resolve_places(r)
+    copy_same(r)
+    resolve_senses(r)
+    for f in r.reading.frames:
+        if f.bad_agent:
+            r.reading.unread.append((f.text, f.bad_agent))
+    return r.reading

@@ -1,0 +1,231 @@
+"""What the frames of an instruction refer to, once all are read: their places (said, in scope,
+shared with the next frame, or said before), their senses ("the same", a robot's own, a gapped
+verb) and "the same at POI 2" copying the work said last."""
+
+from __future__ import annotations
+
+import itertools
+import re
+from dataclasses import replace
+
+from fleet.language.offline import places as placefind
+from fleet.language.offline.frames.model import Frame, ReaderState
+
+
+def resolve_places(r: ReaderState) -> None:
+    frames = r.reading.frames
+    last: tuple[tuple[str, ...], bool] | None = None  # the places said last, and whether distributively
+    scope: dict[int, tuple[tuple[str, ...], bool]] = {}
+    taken: set[int] = set()  # sentences whose scope a frame took
+    for f in frames:
+        # "Thermal first, then visual, for each point of interest": places said for the whole
+        # sentence hold for its frames before them too
+        named = [m for m in f.mentions if m.kind in ("explicit", "all")]
+        if f.scope and named and len(named) == len(f.mentions) and not f.event:
+            # several place pieces in one sentence ("POI 2 before POI 1, ..."): their union
+            before = scope.get(f.sentence, ((), False))
+            ps = tuple(dict.fromkeys(before[0] + tuple(p for m in named for p in m.places)))
+            scope[f.sentence] = (ps, (before[1] or any(m.distributive for m in named)) and len(ps) > 1)
+    for i, f in enumerate(frames):
+        explicit = [m for m in f.mentions if m.kind in ("explicit", "all")]
+        refs = [m for m in f.mentions if m.kind == "ref"]
+        places: list[str] = []
+        distributive = False
+        for m in explicit:
+            places.extend(m.places)
+            distributive = distributive or m.distributive
+        for m in refs:
+            if explicit and m.said in ("it", "its", "them", "they", "there") and any(e.hi <= m.lo for e in explicit):
+                continue  # "Start with POI 2 and finish it": the place said just before in the same frame
+            if re.search(r"\b(?:one|either|any|some)\s+of\s+" + re.escape(m.said) + r"\b", f.text.lower()):
+                # "only one of them, POI 1": the place said beside it picks which one; alone it is a question
+                if not explicit and (f.text, "which one? name the point of interest") not in r.reading.unread:
+                    r.reading.unread.append((f.text, "which one? name the point of interest"))
+                continue
+            rank = placefind.rank_of(m.said)
+            if rank is not None:
+                # "the latter", "the first of those": by its rank among the places said last, when several were said
+                if last is not None and len(last[0]) > 1 and rank <= len(last[0]):
+                    places.append(last[0][rank - 1] if rank > 0 else last[0][-1])
+                else:
+                    r.reading.unread.append((m.said, "which place? several must be said before"))
+            elif re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
+                places.extend(placefind.pois(r.team))  # "Only the first POI needs a scan; both need pictures"
+            elif last is not None:
+                places.extend(last[0])
+                # a singular "it" for one place says nothing of how the others pair ("scan it and POI 1")
+                distributive = distributive or (m.distributive and len(last[0]) > 1)
+            elif r.reading.capacity is not None and re.fullmatch(r"them|them all|each one|(?:all|both|each|the two) of (?:them|these|those)", m.said):
+                # "Every POI has room for one robot only. Characterize all of them.": the places of the rule
+                places.extend(placefind.pois(r.team))
+                distributive = distributive or m.distributive
+        others = [m for m in f.mentions if m.kind == "other"]
+        if others and last is not None:
+            places.extend(p for p in placefind.pois(r.team) if p not in last[0])
+            refs = refs + others
+        if explicit or refs:
+            f.places = tuple(dict.fromkeys(places))
+            f.distributive = distributive and len(f.places) > 1
+            if f.scope and not f.event:
+                before = scope.get(f.sentence, ((), False))
+                if not set(f.places) <= set(before[0]):
+                    ps = tuple(dict.fromkeys(before[0] + f.places)) if any(g.scope and g.sentence == f.sentence for g in frames[:i]) else f.places
+                    scope[f.sentence] = (ps, f.distributive and len(ps) > 1)
+            if f.places:
+                prev = frames[i - 1] if i else None
+                if f.kind == "places" and prev is not None and prev.kind == "places" and prev.sentence == f.sentence and last is not None:
+                    last = (tuple(dict.fromkeys(last[0] + f.places)), last[1])  # "Do POI 1 before POI 2, both ways at each"
+                else:
+                    last = (f.places, f.distributive)
+            continue
+        if f.kind in ("places", "report", "senses") or _agent_event(r, i):
+            continue  # a report with no place is one report on everything; a robot's event all its work
+        # no place said: the next frame of the same clause (a shared object: "Photograph and
+        # thermally inspect the two POIs"), the sentence's scope, or the last places
+        nxt = next((g for g in frames[i + 1:] if g.group == f.group and g.sentence == f.sentence and g.mentions), None)
+        shared = [m for m in nxt.mentions if m.kind in ("explicit", "all")] if nxt is not None and not f.same else []
+        if shared:
+            f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
+            f.distributive = any(m.distributive for m in shared) and len(f.places) > 1
+            continue
+        if f.any_ and any(i in rel for rel in r.reading.relations):
+            continue  # "POI 1 also: RGB, but only after every IR scan is in": every IR scan, not those of the sentence's places
+        if f.sentence in scope:
+            f.places, f.distributive = scope[f.sentence]
+            taken.add(f.sentence)
+            continue
+        if nxt is not None and not f.same:
+            ex = [m for m in nxt.mentions if m.kind in ("explicit", "all")]
+            if ex:
+                f.places = tuple(dict.fromkeys(p for m in ex for p in m.places))
+                f.distributive = any(m.distributive for m in ex) and len(f.places) > 1
+                continue
+            if last is not None:
+                f.places, f.distributive = last
+                continue
+        if f.any_:
+            continue  # every task of its senses, wherever they are
+        earlier = [g for g in frames[:i] if g.places and g.kind == "inspect" and not g.negative and set(g.senses) & set(f.senses)]
+        if f.senses and earlier and not f.same:
+            # "the visual inspection", "the thermal one": the tasks of that sense said before
+            f.places = tuple(dict.fromkeys(p for g in earlier for p in g.places))
+            f.distributive = any(g.distributive for g in earlier) and len(f.places) > 1
+            continue
+        if last is not None:
+            f.places, f.distributive = last
+        elif f.senses and f.kind == "inspect" and not f.negative and any(i in rel for rel in r.reading.relations):
+            # "The visual inspections must wait until both thermal inspections are done. Inspect
+            # both POIs ...": work of a sense said in an order before any place, every task of it
+            f.any_ = True
+    for i, f in enumerate(frames):
+        said = {p for g in frames if g is not f and g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}
+        used = f.event or f.first or any(i in rel for rel in r.reading.relations)
+        if f.kind == "places" and f.sentence not in taken and said and not set(f.places) <= said and not used \
+                and not any(g.kind in ("inspect", "navigate", "report") and not g.mentions for g in frames[i + 1:] if g.sentence != f.sentence):
+            # places said after the work of their sentence, with nothing to do there: no frame took
+            # them, so what they are for was not understood (an apposition, "the POIs, both of
+            # them", names no new place)
+            r.reading.unread.append((f.text, "what should be done there was not understood"))
+
+
+def _agent_event(r: ReaderState, i: int) -> bool:
+    """Is frame i a robot said in an ordering with nothing it does ("until spot_ir is done")?"""
+    f = r.reading.frames[i]
+    return f.agent is not None and not f.senses and not f.action and not f.negative and f.kind in ("inspect", "places") \
+        and any(i in rel for rel in r.reading.relations)
+
+
+def resolve_senses(r: ReaderState) -> None:
+    frames = r.reading.frames
+    for i, f in enumerate(frames):
+        if f.kind != "inspect":
+            continue
+        if _agent_event(r, i):
+            # "once spot_ir is done there", "with spot_rgb waiting until spot_ir is completely
+            # done": a robot said in an ordering stands for its own work (there, or all of it),
+            # work said elsewhere, so it makes no step of its own
+            f.senses, f.all_senses, f.action, f.stepless = list(r.senses.of_robot.get(f.agent or "", ())), False, True, True
+            f.any_ = not f.places
+            f.kind = "inspect"
+            continue
+        if f.all_senses and not f.senses:
+            f.senses = list(r.senses.all)
+        if not f.senses and f.same:
+            prev_group = next((g.group for g in reversed(frames[:i]) if g.kind == "inspect" and g.senses and (f.pro or not g.negative)), None)
+            f.senses = list(dict.fromkeys(s for g in frames[:i] if g.group == prev_group for s in g.senses))
+            if f.same and not f.mentions and not any(g.sentence == f.sentence and g.places for g in frames[:i]):
+                # "Then head to POI 2 and do the same" keeps the place of its own sentence
+                f.places = tuple(dict.fromkeys(p for g in frames[:i] if g.group == prev_group for p in g.places))
+        mates = [g for g in frames if g.group == f.group and g is not f]
+        acting = f.action or any(g.action for g in mates)
+        if not f.senses and f.agent is not None and acting:
+            # "Use spot_ir and spot_rgb to inspect both POIs": what the named robot senses
+            f.senses = list(r.senses.of_robot.get(f.agent, ()))
+        alone = all(g is f for g in frames if g.sentence == f.sentence)  # a fragment: "...; Spot-IR only at POI 2."
+        gapped = next((g for g in reversed(frames[:i]) if (g.sentence == f.sentence or (alone and g.sentence == f.sentence - 1))
+                       and g.agent not in (None, f.agent) and g.kind == "inspect"
+                       and g.senses and not g.negative), None)
+        if f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places") and f.mentions and gapped is not None:
+            # "Spot-RGB should take pictures at both POIs; Spot-IR only at POI 2": the verb is
+            # gapped; the robot does that work, in its own sense when it cannot do the same
+            own = r.senses.of_robot.get(f.agent, ())
+            f.senses = [x for x in gapped.senses if x in own] or list(own)
+            f.kind, f.action, f.scope = "inspect", True, False
+        elif f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places"):
+            # "Send spot_ir home": a trip of one named robot; the plan could give it to another
+            f.bad_agent = f"what {f.agent} should do there is not understood (a trip of one named robot cannot be planned)"
+        if f.agent is not None and f.senses:
+            lacking = [s for s in f.senses if s not in r.senses.of_robot.get(f.agent, ())]
+            if lacking:
+                f.bad_agent = f"{f.agent} cannot inspect {' or '.join(lacking)}ly"
+
+
+def copy_same(r: ReaderState) -> None:
+    """"Thermal reading at POI 1, then a visual check there; same at POI 2": "the same" at other
+    places repeats all the work said last at one place, with the order said among it."""
+    frames = r.reading.frames
+    out: list[Frame] = []
+    index: dict[int, list[int]] = {}
+    relations = list(r.reading.relations)
+    for i, f in enumerate(frames):
+        index[i] = [len(out)]
+        out.append(f)
+        if not (f.same and not f.pro and f.kind == "inspect" and not f.negative and not f.senses and not f.all_senses and f.places):
+            continue
+        work = [j for j in range(i) if frames[j].kind == "inspect" and not frames[j].negative and not frames[j].same and frames[j].places]
+        if not work:
+            continue
+        here = frames[work[-1]].places
+        sources: list[int] = []
+        for j in reversed(work):
+            if frames[j].places != here:
+                break
+            sources.insert(0, j)
+        if len(sources) < 2 or set(here) & set(f.places):
+            continue
+        stepless = f.step <= max(frames[j].step for j in sources)
+        groups: dict[int, int] = {}
+        copies: list[int] = []
+        for k, j in enumerate(sources):
+            src = frames[j]
+            if src.group not in groups:
+                r.group += 1
+                groups[src.group] = r.group
+            g = f if k == 0 else replace(f, mentions=list(f.mentions))
+            g.senses, g.all_senses, g.in_order, g.same = list(src.senses), src.all_senses, src.in_order, False
+            g.group, g.stepless = groups[src.group], stepless
+            if k:
+                out.append(g)
+            copies.append(len(out) - 1)
+        index[i] = copies
+        at = dict(zip(sources, copies, strict=True))
+        for a, b in r.reading.relations:
+            if a in at and b in at:
+                relations.append((-1 - at[a], -1 - at[b]))  # already in the new numbering
+        for a, b in itertools.combinations(sources, 2):
+            if frames[a].step < frames[b].step:
+                relations.append((-1 - at[a], -1 - at[b]))
+    if len(out) == len(frames):
+        return
+    r.reading.frames = out
+    r.reading.relations = [(-1 - a if a < 0 else index[a][0], -1 - b if b < 0 else index[b][0]) for a, b in relations]

@@ -1,0 +1,291 @@
+"""The reading of an instruction as operations: (sense, place) tasks, negations and exceptions
+taken out, the order from relations and steps (place by place when a side is distributive), and
+reports after the inspections of their place."""
+
+from __future__ import annotations
+
+import itertools
+import re
+
+from fleet.language.offline.frames.model import Frame, Reading
+from fleet.language.offline.senses import ADVERB, Senses, op_kind
+from fleet.language.offline.state import Op, ParseState
+from fleet.language.offline.text import pretty
+from fleet.language.skills import canonical
+
+
+def emit(st: ParseState, reading: Reading) -> None:
+    """The reading's tasks as operations, in an order every edge points forward in."""
+    frames = reading.frames
+    senses = Senses.of(st.team)
+    tasks: list[tuple[str, str]] = []  # (sense | "navigate", place)
+    of_frame: dict[int, list[tuple[str, str]]] = {}
+    for i, f in enumerate(frames):
+        if f.respectively and not len(f.senses) == len(f.places) > 1:
+            # "Use the IR camera and the RGB camera on POI 1 and POI 2 respectively": one frame per place
+            mates = [g for g in frames[:i + 1] if g.sentence == f.sentence and g.group == f.group and g.kind == "inspect"
+                     and not g.negative and g.places == f.places]
+            if len(mates) == len(f.places) > 1 and all(len(g.senses) == 1 for g in mates):
+                for g, p in zip(mates, f.places, strict=True):
+                    g.places, g.respectively = (p,), False
+    for i, f in enumerate(frames):
+        if f.kind == "inspect" and not f.negative:
+            if f.any_ and not f.places:
+                continue  # every task of its senses: read once the negations took theirs out
+            if f.respectively and len(f.senses) == len(f.places) > 1:
+                mine = list(zip(f.senses, f.places, strict=True))  # the first sense at the first place ...
+            else:
+                mine = [(s, p) for p in f.places for s in f.senses]
+                if f.respectively:
+                    reading.unread.append((f.text, "'respectively' pairs lists of the same length"))
+            of_frame[i] = mine
+            tasks.extend(t for t in mine if t not in tasks)
+        elif f.kind == "navigate":
+            of_frame[i] = [("navigate", p) for p in f.places]
+            tasks.extend(t for t in of_frame[i] if t not in tasks)
+    # negations take tasks out; an exception only out of the frames of its sentence before it
+    for i, f in enumerate(frames):
+        if not f.negative:
+            continue
+        if not (f.senses or f.all_senses or f.mentions or f.action or f.same):
+            # "but never at night": a negation of nothing the reader knows takes nothing out
+            reading.unread.append((f.text, "a constraint was not understood"))
+            continue
+        ss = set(f.senses) or {t[0] for t in tasks}
+        ps = set(f.places) or {t[1] for t in tasks}
+        if f.except_:
+            # "Photograph both POIs, then thermally scan POI 1 but not POI 2": out of its own step only
+            for j in of_frame:
+                if j < i and frames[j].sentence == f.sentence and frames[j].step == f.step:
+                    of_frame[j] = [t for t in of_frame[j] if not (t[0] in ss and t[1] in ps)]
+            still = {t for j in of_frame for t in of_frame[j] if not frames[j].negative}
+            tasks = [t for t in tasks if t in still]
+            continue
+        tasks = [t for t in tasks if not (t[0] in ss and t[1] in ps)]
+    # "any visual work" said before the work: every task of the sense, once all are known and negations
+    # took theirs out (a later "any visual work" brings back nothing excepted); when
+    # there is none, the work is asked for at the places of the sentence ("Prior to any thermal
+    # imaging, take photos of both POIs")
+    for i, f in enumerate(frames):
+        if f.kind == "inspect" and f.any_ and not f.places and not f.negative:
+            of_frame[i] = [t for t in tasks if t[0] in f.senses]
+            if not of_frame[i]:
+                here = tuple(dict.fromkeys(p for g in frames if g.sentence == f.sentence and g is not f for p in g.places))
+                of_frame[i] = [(s, p) for p in here for s in f.senses]
+                f.places = here
+                tasks.extend(t for t in of_frame[i] if t not in tasks)
+    # a trip to a place that is inspected is part of the inspection
+    inspected = {p for s, p in tasks if s != "navigate"}
+    tasks = [t for t in tasks if not (t[0] == "navigate" and t[1] in inspected)]
+    keep = set(tasks)
+    for i in of_frame:
+        of_frame[i] = [t for t in of_frame[i] if t in keep]
+    # an inspection whose sense was not said: said elsewhere for the same place, or the team's one sense
+    unsaid = [i for i, f in enumerate(frames) if f.kind == "inspect" and not f.senses and not f.negative and f.places and not f.any_
+              and not f.missing and not f.bad_agent]
+    for i in unsaid:
+        f = frames[i]
+        covered = all(any(t[1] == p and t[0] != "navigate" for t in tasks) for p in f.places)
+        if covered:
+            of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
+            continue
+        if len(senses.all) == 1:
+            new = [(senses.all[0], p) for p in f.places]
+            of_frame[i] = new
+            tasks.extend(t for t in new if t not in tasks)
+        else:
+            reading.unread.append((", ".join(pretty(p) for p in f.places),
+                                   "which inspection? say visually, thermally or both" if set(senses.all) >= {"visual", "thermal"} else
+                                   f"which inspection? the team can inspect {', '.join(senses.all) or 'nothing'}"))
+    for f in frames:
+        if f.missing or f.bad_agent or any(m.kind == "unknown" for m in f.mentions):
+            continue  # reported already
+        if f.kind in ("inspect", "navigate") and not f.negative and not f.places and not f.any_ and (f.senses or f.action or f.kind == "navigate"):
+            reading.unread.append((f.text, "where? no place was named (say the points of interest, e.g. 'both POIs')"))
+    _check_only(reading, frames, tasks, of_frame)
+    if reading.capacity is not None:
+        reading.unread.extend((p, "at odds with one robot at a place at a time") for p in reading.parallel)
+    keep = set(tasks)
+    # the order: relations and steps
+    edges: set[tuple[tuple[str, str], tuple[str, str]]] = set()
+
+    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None, phase: bool = False) -> int:
+        """Every task of frame a before every task of frame b (place by place when either side is
+        distributive); with `restated` (the tasks frames of b's step or later name), a task said
+        again later keeps its later place in the order ("Inspect both POIs. Do the thermal ones
+        first, then all the visual inspections."). Returns how many pairs it ordered."""
+        fa, fb = frames[a], frames[b]
+        ta, tb = of_frame.get(a, []), of_frame.get(b, [])
+        # "Thermal inspection of both POIs first, then a visual inspection of each", "First, X of
+        # both; second, Y of each": a "first" on the whole earlier step orders step by step; a
+        # backward "each" only spreads the later work
+        enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
+        # "Once they have been, look at each of them": a plural "they" done is the whole set done
+        plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
+        later = fb.distributive and not (not fa.distributive and ((phase and enumerated) or plural_done) and all(m.kind == "ref" for m in fb.mentions))
+        distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
+        made = 0
+        for x in ta:
+            for y in tb:
+                if x == y or (distributive and x[1] != y[1]) or (restated is not None and x in restated):
+                    continue
+                edges.add((x, y))
+                made += 1
+        return made
+
+    # a place said alone (or a trip to an inspected place) in an ordering is all the work there:
+    # "POI 1 before POI 2", "Do poi_1 before poi_2", "finish it before moving on to POI 1"
+    for i in {x for rel in reading.relations for x in rel} | {i for i, f in enumerate(frames) if f.event}:
+        f = frames[i]
+        if f.kind in ("places", "navigate") and f.places and not of_frame.get(i) and not f.negative:
+            of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
+            f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
+    _parallel_sentences(reading, of_frame)
+    for a, b in reading.relations:
+        if not of_frame.get(a) or not of_frame.get(b):
+            # an order said of work that is not asked for (or was taken out) would be lost
+            said = frames[a] if not of_frame.get(a) else frames[b]
+            reading.unread.append((said.text, "an ordering was said of work that is not asked for"))
+            continue
+        if not relate(a, b):
+            reading.unread.append((frames[b].text, "the ordering relates no two different tasks"))
+    task_frames = [i for i in of_frame if of_frame[i]]
+    # "afterwards" at the end of a piece, and "then": a new step
+    steps = {i: f.step for i, f in enumerate(frames)}
+    by_step: dict[int, list[int]] = {}
+    for i in task_frames:
+        if not frames[i].stepless:
+            by_step.setdefault(steps[i], []).append(i)
+    ordered = sorted(by_step)
+    for s0, s1 in itertools.pairwise(ordered):
+        later = frozenset(t for s in ordered if s >= s1 for j in by_step[s] for t in of_frame[j])
+        made = 0
+        for a in by_step[s0]:
+            for b in by_step[s1]:
+                made += relate(a, b, restated=later, phase=True)
+        if not made:
+            reading.unread.append((frames[by_step[s1][0]].text, "the ordering relates no two different tasks"))
+    # "visually and thermally, in that order": each sense after the one said before it, place by place
+    for grp in dict.fromkeys(f.group for f in frames if f.in_order):
+        members = [f for f in frames if f.group == grp and f.kind == "inspect" and not f.negative]
+        order_said = list(dict.fromkeys(sense for f in members for sense in f.senses))
+        for first, then in itertools.pairwise(order_said):
+            for p in dict.fromkeys(p for f in members for p in f.places):
+                if (first, p) in keep and (then, p) in keep:
+                    edges.add(((first, p), (then, p)))
+        if len(order_said) == 1:
+            # "thermal checks of both POIs, one after the other(, POI 2 first)": its places in turn
+            places = list(dict.fromkeys(p for f in members for p in f.places))
+            firsts = [p for g in frames if g.first and g.sentence == members[0].sentence for p in g.places if p in places] if members else []
+            places = list(dict.fromkeys(firsts + places))
+            for p0, p1 in itertools.pairwise(places):
+                if (order_said[0], p0) in keep and (order_said[0], p1) in keep:
+                    edges.add(((order_said[0], p0), (order_said[0], p1)))
+    # "the thermal one first": before every other task of the sentence (or of the instruction)
+    for i, f in enumerate(frames):
+        if not f.first or i not in of_frame:
+            continue
+        others = [j for j in task_frames if j != i and frames[j].sentence == f.sentence and set(of_frame[j]) - set(of_frame[i])]
+        others = others or [j for j in task_frames if j != i and set(of_frame[j]) - set(of_frame[i])]
+        for j in others:
+            relate(i, j)
+    edges = {(x, y) for x, y in edges if x in keep and y in keep}
+    # place by place, visual before thermal (then any other sense), as far as the order allows
+    place_rank = {p: k for k, p in enumerate(dict.fromkeys(p for _s, p in tasks))}
+    sense_rank = {"visual": 0, "thermal": 1, "navigate": 3}
+    tasks = sorted(tasks, key=lambda t: (place_rank[t[1]], sense_rank.get(t[0], 2)))
+    order = _topological(tasks, edges)
+    if order is None:
+        reading.unread.append(("the order", "the order asked for has a cycle"))
+        order = tasks
+        edges = set()
+    index = {t: k for k, t in enumerate(order)}
+    base = len(st.ops)
+    for s, p in order:
+        after = sorted(base + index[x] for x, y in edges if y == (s, p))
+        if s == "navigate":
+            st.ops.append(Op("navigate", target=p, group=st.group, desc=f"Go to {pretty(p)}", after=after))
+            continue
+        extra: dict[str, object] = {}
+        kind = op_kind(s)
+        if canonical(senses.capability[s]) != kind:
+            # a capability no skill synonym names ("flir_cam"): the task requires it by its own name
+            kind = "inspect"
+            extra["skills"] = (senses.capability[s],)
+            extra["prefix"] = s
+        word = ADVERB.get(s, s.capitalize() + " inspection of")
+        desc = f"{word} characterize {pretty(p)}" if s in ADVERB else f"{word} {pretty(p)}"
+        st.ops.append(Op(kind, target=p, group=st.group, desc=desc, after=after, extra=extra))
+    _reports(st, reading, base)
+    if reading.capacity is not None:
+        st.capacity_rule = reading.capacity
+    if len(st.ops) == base and not reading.unread and frames:
+        reading.unread.append((frames[-1].text, "no task is asked for"))
+
+
+def _parallel_sentences(reading: Reading, of_frame: dict[int, list[tuple[str, str]]]) -> None:
+    """"POI 1: photo, then heat scan. POI 2: heat scan only.": a sentence that opens with no
+    ordering word, after a sentence with steps of its own, about places none said before, is
+    work beside those steps, not after their last one; a later "Then ..." still follows it."""
+    frames = reading.frames
+    for k in sorted({f.sentence for f in frames}):
+        mine = [i for i, f in enumerate(frames) if f.sentence == k and of_frame.get(i)]
+        before = [i for i, f in enumerate(frames) if f.sentence == k - 1 and of_frame.get(i)]
+        if not mine or not before or k in reading.headed or any(i in rel for rel in reading.relations for i in mine):
+            continue
+        if len({frames[i].step for i in before}) < 2 or len({frames[i].step for i in mine}) != 1:
+            continue
+        said = {t[1] for j, f in enumerate(frames) if f.sentence < k for t in of_frame.get(j, [])}
+        if said & {t[1] for i in mine for t in of_frame[i]}:
+            continue
+        step = frames[mine[0]].step
+        for i in mine:
+            frames[i].stepless = True
+            reading.relations.extend((i, j) for j, g in enumerate(frames) if g.sentence > k and g.step > step and of_frame.get(j)
+                                     and not g.stepless)
+
+
+def _check_only(reading: Reading, frames: list[Frame], tasks: list[tuple[str, str]],
+                of_frame: dict[int, list[tuple[str, str]]]) -> None:
+    """"only" says a frame's tasks are all there is of its senses (at other places) or of its
+    places (in other senses): "visually inspect only the first one", "POI 2: thermal only". A
+    reading is taken when one of the two holds for what the rest of the instruction asks; when the
+    rest asks for more either way ("Inspect both POIs thermally and visually. Only POI 2 needs a
+    visual inspection."), the "only" is reported, never dropped."""
+    work = [t for t in tasks if t[0] != "navigate"]
+    for i, f in enumerate(frames):
+        if not f.only or f.negative or f.kind != "inspect" or not f.places:
+            continue
+        mine = set(of_frame.get(i, []))
+        ss = {s for s, _p in mine} or set(f.senses)
+        other_places = [t for t in work if t not in mine and t[0] in ss and t[1] not in f.places]
+        other_senses = [t for t in work if t not in mine and t[1] in f.places and t[0] not in ss]
+        if other_places and other_senses:
+            reading.unread.append((f.text, "'only' is contradicted by other tasks asked for: "
+                                   + ", ".join(f"{s} at {pretty(p)}" for s, p in other_places + other_senses)))
+
+
+def _reports(st: ParseState, reading: Reading, base: int) -> None:
+    inspected = [i for i in range(base, len(st.ops)) if st.ops[i].kind in ("inspect_visual", "inspect_thermal", "inspect")]
+    for f in reading.frames:
+        if f.kind != "report":
+            continue
+        if not f.places:
+            st.ops.append(Op("report", target=None, group=st.group, desc="Write the report", after=list(inspected)))
+            continue
+        for p in f.places:
+            mine = [i for i in inspected if st.ops[i].target == p]
+            st.ops.append(Op("report", target=p, group=st.group, desc=f"Write the report for {pretty(p)}", after=mine,
+                             extra={"own_deps": bool(mine)}))
+
+
+def _topological(tasks: list[tuple[str, str]], edges: set[tuple[tuple[str, str], tuple[str, str]]]) -> list[tuple[str, str]] | None:
+    left = list(tasks)
+    out: list[tuple[str, str]] = []
+    while left:
+        ready = [t for t in left if not any(y == t and x in left for x, y in edges)]
+        if not ready:
+            return None
+        out.append(ready[0])
+        left.remove(ready[0])
+    return out
