@@ -165,7 +165,7 @@ _PERMIT = (
     + r"\s+(?:is|'s|would be|will be)\s+(?:fine|ok|okay|allowed|permitted|acceptable|no problem)\b",
     # "No exclusivity needed at the POIs", "no occupancy limits", "Co-location at a POI is okay"
     r"(?:no|without(?:\s+any)?|there is no|there's no|don't need(?:\s+any)?|do not need(?:\s+any)?)\s+" + _RULE_NOUN + r"\b",
-    _OVERLAP_NOUN + r"(?:\s+(?:at|on|in|of)\s+(?:a\s+|the\s+|one\s+|any\s+)?" + _PLACE + r")?\s+(?:is|are|'s|would be|will be)\s+(?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b",
+    _OVERLAP_NOUN + r"(?:\s+(?:at|on|in|of|by|for|between|among)\b(?:\s+\S+){1,4}?)?\s+(?:is|are|'s|would be|will be)\s+(?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b",
 )
 
 

@@ -113,7 +113,8 @@ class ItemReaders(ReaderState):
                 a += 1  # "a thermal inspection followed by a visual one": "followed by" is the connective
             last = text.split()[-1] if text.split() else ""
             head = text.split()[-2] if last in ("only", "alone") and len(text.split()) > 1 else last
-            quantified = re.search(r"\b(?:each|both|every|all|two|whatever|whichever)\b", text) is not None
+            quantified = re.search(r"\b(?:each|both|every|all|two)\b", text) is not None or (
+                re.search(r"\b(?:whatever|whichever)\b", text) is not None and head not in ("one", "ones", "spot", "robot", "drone", "unit", "model"))
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
             w.use(a, b)

@@ -15,6 +15,8 @@ from fleet.language.offline.frames.model import Frame, ReaderState
 def resolve_places(r: ReaderState) -> None:
     frames = r.reading.frames
     last: tuple[tuple[str, ...], bool] | None = None  # the places said last, and whether distributively
+    # the places said together last ("poi_1 and poi_2") and the sentence, for "the latter", "the first of them"
+    several: tuple[tuple[str, ...], int] | None = None
     scope: dict[int, tuple[tuple[str, ...], bool]] = {}
     taken: set[int] = set()  # sentences whose scope a frame took
     for f in frames:
@@ -44,9 +46,12 @@ def resolve_places(r: ReaderState) -> None:
                 continue
             rank = placefind.rank_of(m.said)
             if rank is not None:
-                # "the latter", "the first of those": by its rank among the places said last, when several were said
-                if last is not None and len(last[0]) > 1 and rank <= len(last[0]):
-                    places.append(last[0][rank - 1] if rank > 0 else last[0][-1])
+                # "the latter", "the first of those": by its rank among the places said last together
+                # (a place said alone since, in another sentence, leaves it unclear which list is meant)
+                group = last[0] if last is not None and len(last[0]) > 1 else (
+                    several[0] if several is not None and several[1] == f.sentence else None)
+                if group is not None and rank <= len(group):
+                    places.append(group[rank - 1] if rank > 0 else group[-1])
                 else:
                     r.reading.unread.append((m.said, "which place? several must be said before"))
             elif re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
@@ -77,6 +82,7 @@ def resolve_places(r: ReaderState) -> None:
                     last = (tuple(dict.fromkeys(last[0] + f.places)), last[1])  # "Do POI 1 before POI 2, both ways at each"
                 else:
                     last = (f.places, f.distributive)
+                several = (last[0], f.sentence) if len(last[0]) > 1 else several
             continue
         if f.kind in ("places", "report", "senses") or _agent_event(r, i):
             continue  # a report with no place is one report on everything; a robot's event all its work

@@ -1,0 +1,166 @@
+"""Mechanisms of the frame and leap-frog readers by meaning: places said by where they are or by a
+name the instruction gives them, capacity rules said by their nouns, the framing of a request,
+orders said of all the work at a place, robots referred back to, and where an advance ends."""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import load_team
+from tests.language.houses import TEAMS
+
+CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
+LEAP_TEAM = load_team(TEAMS / "leapfrog.yaml")
+V1, T1, V2, T2 = "visual_poi_1", "thermal_poi_1", "visual_poi_2", "thermal_poi_2"
+
+
+def read(text: str) -> dict[str, list[str]]:
+    """task id -> sorted dependencies; nothing unread."""
+    return {t["id"]: sorted(t["dependencies"]) for t in build_mission(text, CROSS_TEAM).task_graph}
+
+
+def exclusive(text: str) -> bool:
+    m = build_mission(text, CROSS_TEAM).mission
+    return dict(m.resources) == {"poi_1": 1, "poi_2": 1} and all(t.uses == (t.location,) for t in m.tasks)
+
+
+def refused(text: str, team=CROSS_TEAM) -> list[str]:  # type: ignore[no-untyped-def]
+    with pytest.raises(PartialReading) as err:
+        build_mission(text, team)
+    return [u["text"] for u in err.value.unread]
+
+
+# places said by where they are -------------------------------------------------------------------
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph the location at (20, -6).", {V2: []}),
+    ("The POI at (12,4) gets a heat scan.", {T1: []}),
+    ("Thermally scan poi_2 at (20, -6).", {T2: []}),
+    ("Take a photo of the POI farthest from home.", {V2: []}),
+    ("Scan the closer point of interest thermally.", {T1: []}),
+    ("Thermal scans of both POIs, and a photo of whichever one is nearer to home.", {T1: [], T2: [], V1: []}),
+])
+def test_a_place_said_by_its_coordinates_or_its_distance(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Thermally scan poi_2 at (12, 4).",  # the coordinates are another place's
+    "Photograph the point at (5, 5).",  # no place there
+    "Photograph the POI nearest to poi_2.",  # one other POI: nothing to compare
+])
+def test_a_place_description_that_fits_no_one_place_is_refused(text: str) -> None:
+    assert refused(text)
+
+
+# names the instruction gives places ------------------------------------------------------------------
+@pytest.mark.parametrize(("text", "want"), [
+    ("poi_1 is the water tank. Take a thermal image of the water tank.", {T1: []}),
+    ("poi_2 (the red valve by the door) needs a photo; the valve also needs a thermal scan.", {V2: [], T2: []}),
+    ("The old boiler is poi_1. Photograph the boiler, then scan it thermally.", {V1: [], T1: [V1]}),
+    ("poi_1 = pump housing, poi_2 = gauge. Heat scan of the gauge.", {T2: []}),
+])
+def test_a_name_given_to_a_place_names_it_later(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_name_no_place_was_given_is_refused() -> None:
+    assert "pump" in " ".join(refused("poi_1 is the water tank. Photograph the pump."))
+
+
+def test_the_first_of_those_is_by_rank_among_the_places_said() -> None:
+    text = "We have poi_1 and poi_2: photograph the second of them and thermally scan the first of them."
+    assert read(text) == {V2: [], T1: []}
+    # a place said alone in between, in another sentence: which list is meant is not clear
+    assert refused("We have poi_1 and poi_2. Photograph the second of them. Thermally scan the first of them.")
+
+
+# capacity rules by their nouns -----------------------------------------------------------------------
+@pytest.mark.parametrize(("text", "excl"), [
+    ("Inspect both POIs visually and thermally; no concurrent occupancy of any POI.", True),
+    ("Photos and heat scans of both POIs, with exclusive use of a POI by the robot working there.", True),
+    ("Thermal and visual at both POIs. One-robot-per-site rule in force.", True),
+    ("Thermal and visual at both POIs; please don't double up on a POI.", True),
+    ("Thermal and visual at both POIs, one robot per POI at a time, or else they could collide.", True),
+    ("Inspect both POIs visually and thermally. No capacity limits at the POIs.", False),
+    ("Inspect both POIs visually and thermally; no exclusivity required.", False),
+    ("Inspect both POIs visually and thermally; co-location of the robots is fine.", False),
+])
+def test_capacity_rules_said_by_their_nouns(text: str, excl: bool) -> None:
+    assert read(text) == {V1: [], T1: [], V2: [], T2: []}
+    assert exclusive(text) is excl
+    if not excl:
+        assert not build_mission(text, CROSS_TEAM).mission.resources
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Our goal is to photograph both POIs.", {V1: [], V2: []}),
+    ("What we need from you: a heat scan of poi_2.", {T2: []}),
+    ("A thermal check of poi_1 is what's needed.", {T1: []}),
+    ("Objective: visual coverage of poi_2.", {V2: []}),
+    ("Inspect poi_1 with whatever sensors the robots carry.", {V1: [], T1: []}),
+    ("A multimodal inspection of poi_2, please.", {V2: [], T2: []}),
+])
+def test_the_framing_of_a_request_and_more_words_for_the_work(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+# orders of all the work at a place; robots referred back to ---------------------------------------
+@pytest.mark.parametrize("text", [
+    "Inspect both POIs thermally and visually; no robot starts at poi_1 until all the work at poi_2 is finished.",
+    "Inspect both POIs thermally and visually, with everything at poi_2 done before anything starts at poi_1.",
+    "Inspect both POIs thermally and visually, finishing poi_2 fully before starting poi_1.",
+])
+def test_an_order_said_of_all_the_work_at_a_place(text: str) -> None:
+    assert read(text) == {T2: [], V2: [], T1: [T2, V2], V1: [T2, V2]}
+
+
+def test_the_same_robot_and_the_other_one_are_robots_said_before() -> None:
+    assert read("Photograph poi_1. Then the same robot should check poi_2.") == {V1: [], V2: [V1]}
+    assert read("Send the IR robot to poi_1. The other one should look at that same place too.") == {T1: [], V1: []}
+    assert read("spot_ir, scan poi_2. spot_rgb, you take poi_1.") == {T2: [], V1: []}
+
+
+# where an advance ends -------------------------------------------------------------------------------
+def legs(text: str) -> list[dict[str, object]]:
+    return build_mission(text, LEAP_TEAM).task_graph
+
+
+def chained(graph: list[dict[str, object]]) -> bool:
+    return all(nxt["dependencies"] == [prev["id"]] for prev, nxt in itertools.pairwise(graph))
+
+
+@pytest.mark.parametrize(("text", "n"), [
+    ("Leapfrog 3 m at a time up to the 9 m mark, spot_a first.", 6),
+    ("Alternate in 2 m bounds until you're 4 m down the lane; spot_b leads.", 4),
+    ("Leapfrog to the a_4/b_4 line in 4 m bounds, spot_a first.", 6),
+    ("Leapfrog half the lane in 3 m bounds, spot_b first.", 4),
+    ("Cover the whole lane by quarters, taking turns, spot_a first.", 8),
+])
+def test_where_an_advance_ends_said_as_a_place_or_a_part_of_the_lane(text: str, n: int) -> None:
+    graph = legs(text)
+    assert len(graph) == n and chained(graph)
+    metres = {t["id"]: t for t in graph}
+    assert len(metres) == n
+
+
+def test_independence_said_outright_leaves_each_robot_its_own_chain() -> None:
+    graph = legs("Advance 6 m in 3 m segments, independently, without waiting for each other.")
+    deps = {t["id"]: t["dependencies"] for t in graph}
+    assert deps == {"advance_spot_a_1": [], "advance_spot_b_1": [], "advance_spot_a_2": ["advance_spot_a_1"],
+                    "advance_spot_b_2": ["advance_spot_b_1"]}
+
+
+def test_which_robots_advance() -> None:
+    graph = legs("Only spot_a: advance 6 m in 2 m steps. spot_b stays put.")
+    assert [t["id"] for t in graph] == ["advance_spot_a_1", "advance_spot_a_2", "advance_spot_a_3"] and chained(graph)
+
+
+@pytest.mark.parametrize("text", [
+    "Leapfrog 12 m in 3 m bounds, taking turns, with no alternation.",  # both said
+    "Only spot_a: leapfrog 6 m in 3 m bounds, spot_b first.",  # the first robot does not advance
+])
+def test_an_advance_said_two_ways_is_refused(text: str) -> None:
+    assert refused(text, LEAP_TEAM)
