@@ -147,6 +147,8 @@ _RESTRICT = (
     r"(?:exclusive|sole|single-robot|one-robot)\s+(?:access|use|occupancy|occupation|presence)\b",
     r"(?:one|single|1)-(?:robot|agent|unit)s?-(?:per|at|on|in)-[a-z_0-9-]+(?:\s+(?:rule|limit|policy|constraint|restriction))?(?:\s+(?:applies|holds|is in force|in force|in effect))?",
     r"(?:don't|do not|never|no|avoid|without|not)\s+doubl(?:e|ing)\s+up\b",
+    # "..., and not while the RGB robot is there": not at a place while another robot is
+    r"(?:not|never)\s+while\s+(?:the\s+|a\s+|another\s+)?(?:\S+\s+){0,2}?(?:robot|spot|one|unit)\s+is\s+(?:there|at it|present|working there|at (?:that|the same) (?:poi|point|place|location))",
     r"(?:the\s+)?(?:other|second|another)\s+(?:robot|one|spot|unit)\s+(?:(?:has to|must|should|needs to|will|is to|shall)\s+)?(?:stay|stays|keep|keeps|remain|remains)\s+(?:away|out|clear)\b",
 )
 _PERMIT = (

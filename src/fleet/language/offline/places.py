@@ -156,7 +156,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             add(a, b, Mention(a, b, ((aliases or {})[re.sub(r"\s+", " ", m.group(1))],), "explicit"))
     pre = r"(?:(?:only|just|solely|exclusively|nothing but|nothing except|none but)\s+)?"
     ords = "|".join(_ORDINALS)
-    post = r"(?:\s+(?:only|alone|by itself|on its own|and nothing else))?"
+    post = r"(?:\s+(?:only(?!\s+(?:after|before|when|once|if|until|till|then|as soon|following|prior))|alone|by itself|on its own|and nothing else))?"
     # "POI 1", "points of interest 1 and 2", "POIs 1, 2", "poi_2", "point of interest two"
     for a, b, m in words.find(pre + r"(?:the\s+)?" + _NOUN + r"\s*(?:#\s*|(?:number|no|nr|num)\s+)?(" + _NUMS + r")" + post, lo, hi, free=True):
         nums = [_num(t) for t in re.findall(_NUM, m.group(1))]

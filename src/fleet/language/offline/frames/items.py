@@ -68,7 +68,7 @@ class ItemReaders(ReaderState):
         # "the IR Spot", "the RGB one", "the thermal robot"
         # ("a visual one" after "a thermal inspection" is an inspection: a robot is "the ... one")
         mods = r"((?:" + MOD + r")(?:\s*(?:/|-|and)\s*" + MOD + r")*)"
-        for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone)|an?\s+" + mods
+        for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:only\s+|just\s+|solely\s+)?(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone)|an?\s+" + mods
                               + r"\s+(?:spot|robot|unit|drone))(?:\s*'s)?(?:\s+(?:camera|sensor|imager))?", free=True):
             said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] for x in re.split(r"[\s/\-]+", m.group(1) or m.group(2)))]
             robots = [r for r, ss in self.senses.of_robot.items() if set(said) & set(ss)]
@@ -81,6 +81,12 @@ class ItemReaders(ReaderState):
                                r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?))", free=True):
             named = [it for it in items if it.kind == "agent" and it.lo < a]
             ref = str(named[-1].value) if named else self._last_agent
+            if ref is None:
+                # "Thermally inspect both POIs, and have the other robot do the same visually": other
+                # than the one robot that can do the work said last
+                done = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
+                doers = [r for r, ss in self.senses.of_robot.items() if done is not None and set(done.senses) <= set(ss)]
+                ref = doers[0] if len(doers) == 1 else None
             others = [r.id for r in self.team.robots if r.id != ref]
             if ref is not None and len(others) == 1:
                 w.use(a, b)
@@ -113,7 +119,7 @@ class ItemReaders(ReaderState):
                 a += 1  # "a thermal inspection followed by a visual one": "followed by" is the connective
             last = text.split()[-1] if text.split() else ""
             head = text.split()[-2] if last in ("only", "alone") and len(text.split()) > 1 else last
-            quantified = re.search(r"\b(?:each|both|every|all|two)\b", text) is not None or (
+            quantified = re.search(r"\b(?:each|both|every|all|two)\b|\btheir\s+(?:own\s+)?\w+s\b", text) is not None or (
                 re.search(r"\b(?:whatever|whichever)\b", text) is not None and head not in ("one", "ones", "spot", "robot", "drone", "unit", "model"))
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue

@@ -11,6 +11,7 @@ from fleet.language.offline.vocabulary import alternation, inspect_noun_forms, i
 
 ACTION_VERBS = alternation(inspect_verb_forms())
 LIGHT_VERBS = (
+    r"take care of|takes care of|taking care of|took care of|look after|looks after|deal with|deals with|"
     r"bring back|brings back|come back with|comes back with|return with|returns with|report back with|take|takes|took|taking|taken|get|gets|got|getting|gotten|do|does|did|doing|done|use|uses|used|using|point|points|pointed|pointing|"
     r"run|runs|ran|running|perform|performs|performed|performing|carry out|carries out|carried out|carrying out|conduct|conducts|conducted|"
     r"collect|collects|collected|collecting|gather|gathers|gathered|gathering|grab|grabs|grabbed|snap|snaps|snapped|shoot|shoots|shot|"
@@ -23,6 +24,7 @@ LIGHT_VERBS = (
 )
 ACTION_NOUNS = alternation(inspect_noun_forms())
 GENERIC_ACTION = (
+    r"what(?:'s| is) (?:there|going on|happening)|"
     r"(?:know|find out|see|learn) what(?:'s| is) (?:going on|happening|there)|needs? (?:some )?attention|needs? checking|"
     r"check (?:on|up on)|look into|take care of|have a look|attend to|deal with"
 )
