@@ -168,8 +168,10 @@ def test_the_other_robot_is_the_one_not_named_last(text: str, want: dict[str, li
     graph = build_mission(text, CROSS_TEAM).task_graph
     assert {t["id"]: sorted(t["dependencies"]) for t in graph} == want
     assert all(("thermal" in t["id"]) == (t["capabilities"] == ["thermal_qa"]) for t in graph)
+    # no robot named before: the other than the one robot that can do the work said last
+    assert read("Photograph poi_1. Then have the other robot inspect it thermally.") == {V1: [], T1: [V1]}
     with pytest.raises(PartialReading):
-        build_mission("Photograph poi_1. Then have the other robot inspect it thermally.", CROSS_TEAM)  # no robot named before
+        build_mission("Go to poi_1. Then have the other robot inspect it thermally.", CROSS_TEAM)  # any robot can go
 
 
 @pytest.mark.parametrize(("text", "want"), [
