@@ -164,3 +164,34 @@ def test_which_robots_advance() -> None:
 ])
 def test_an_advance_said_two_ways_is_refused(text: str) -> None:
     assert refused(text, LEAP_TEAM)
+
+
+# orders said not to matter, robots as instruments, "the other robot" by the work -----------------
+@pytest.mark.parametrize(("text", "want"), [
+    ("spot_rgb should photograph both POIs in whatever order it prefers.", {V1: [], V2: []}),
+    ("No ordering between the points, but at poi_1 the heat scan comes before the photo. Inspect both POIs both ways.",
+     {T1: [], V1: [T1], T2: [], V2: []}),
+    ("Photograph poi_2 only after the heat scan of poi_1 is done. Also a heat scan of poi_2 and a photo of poi_1.",
+     {T1: [], V2: [T1], T2: [], V1: []}),
+    ("Using only the RGB robot, take pictures of poi_1 and poi_2.", {V1: [], V2: []}),
+    ("Heat scans of both POIs; the other robot should then do the same visually.", {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}),
+    ("Have the robots check poi_2 with their sensors.", {V2: [], T2: []}),
+    ("Scan poi_1 and ask the vision model what's there.", {V1: []}),
+    ("Both POIs need attention: spot_ir takes care of them thermally, spot_rgb takes care of them visually.",
+     {T1: [], T2: [], V1: [], V2: []}),
+])
+def test_more_ways_to_say_the_order_the_robot_and_the_work(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_robot_said_as_the_instrument_must_be_able_to_do_the_work() -> None:
+    assert refused("Using only the infrared Spot, photograph poi_1.")
+
+
+@pytest.mark.parametrize(("text", "excl"), [
+    ("spot_rgb: photograph both POIs. spot_ir: heat scan of poi_2, but not while the other robot is there.", True),
+    ("Both ways at both POIs; apart from that, no ordering and no occupancy limits.", False),
+])
+def test_a_rule_said_by_time_or_after_a_lead_in(text: str, excl: bool) -> None:
+    m = build_mission(text, CROSS_TEAM).mission
+    assert bool(m.resources) is excl

@@ -254,16 +254,17 @@ def _holds(body: str, verdict: str) -> bool:
     has_place = re.search(r"\b" + _PLACE + r"\b", body) is not None
     has_time = re.search(_TIME, body) is not None
     robots = re.search(r"\b(?:" + _ROBOT + r"|both|two|they|them|one|any number|as many)\b", body) is not None
+    core = re.sub(r"^(?:(?:and|but|so|while|with)\s+)+", "", body)  # the clause without its lead-in
     if verdict == "exclusive":
         if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\b", body):
             return False  # "There is no problem with both robots at one POI": a permission
-        if re.match(r"(?:no|without(?: any)?|there is no|there's no|don't need(?: any)?|do not need(?: any)?) " + _RULE_NOUN + r"\b", body):
+        if re.match(r"(?:no|without(?: any)?|there is no|there's no|don't need(?: any)?|do not need(?: any)?) " + _RULE_NOUN + r"\b", core):
             return False  # "no exclusivity needed": a permission
-        if re.search(r"\b" + _OVERLAP_NOUN + r"\b(?:\s+\S+){0,5}\s+(?:is|are|'s) (?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b", body):
+        if re.search(r"\b" + _OVERLAP_NOUN + r"\b(?:\s+\S+){0,5}\s+(?:is|are|'s) (?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b", core):
             return False
         if re.match(r"(?:no|without|avoid|avoiding|never|prevent|preventing|forbid) (?:any )?" + _OVERLAP_NOUN + r"\b|(?:with |under |keep |keeping |give |giving |grant |granting |enforce |enforcing |apply |applying |observe |observing )?"
                     r"(?:an? |the )?(?:exclusive|sole|single-robot|one-robot) (?:access|use|occupancy|occupation|presence)\b|(?:one|single|1)-(?:robot|agent|unit)s?-(?:per|at|on|in)-|"
-                    r"(?:don't|do not|never|no|avoid|without|not) doubl(?:e|ing) up\b|(?:the )?(?:other|second|another) (?:robot|one|spot|unit) .*\b(?:stay|stays|keep|keeps|remain|remains) (?:away|out|clear)\b", body):
+                    r"(?:don't|do not|never|no|avoid|without|not) doubl(?:e|ing) up\b|(?:the )?(?:other|second|another) (?:robot|one|spot|unit) .*\b(?:stay|stays|keep|keeps|remain|remains) (?:away|out|clear)\b", core):
             return True
         turns = re.search(r"turns|wait for|wait their|wait(?:s)? (?:until|till) the other|mutual(?:ly)? exclus|side by side|crowd|to itself|to themselves|single[- ]server|exclusive|occupancy|"
                           r"one at a time|one after|one by one|fits|\bper\b|(?:one|single|1)-(?:robot|agent|unit|occupan|spot)|one-at-a-time|"
@@ -278,7 +279,7 @@ def _holds(body: str, verdict: str) -> bool:
     if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b", body):
         return True
     if re.match(r"(?:no|without(?: any)?|there is no|there's no|don't need(?: any)?|do not need(?: any)?) " + _RULE_NOUN + r"\b|" + _OVERLAP_NOUN
-                + r"\b(?:\s+\S+){0,5}\s+(?:is|are|'s|would be|will be) (?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b", body):
+                + r"\b(?:\s+\S+){0,5}\s+(?:is|are|'s|would be|will be) (?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b", core):
         return True
     if re.match(r"(?:sharing|to share|doubling up|double up|overlapping|overlap|crowding|being together)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b"
                 r"|without (?:any )?(?:limit|restriction|constraint|cap|rule)s?\b|no need to (?:keep|hold)\b|(?:they|the robots|the spots) (?:don't|do not|needn't|need not)\b", body):

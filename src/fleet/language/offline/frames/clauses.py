@@ -65,6 +65,7 @@ class ClauseReader(ReaderState):
         here: list[tuple[int, str, tuple[int, int]]] = []  # (frame index, label before it, its mark)
         carry: tuple[str, tuple[int, int]] = (",", (0, 0))
         label_agent: str | None = None
+        subject_agent: str | None = None
         whole = False  # an empty "once all of that is done" piece before the next frame
 
         def agent_only(f: Frame) -> bool:
@@ -116,7 +117,13 @@ class ClauseReader(ReaderState):
                 # "spot_ir, you take the same point": what follows the robot addressed
                 label_agent = frame.agent
                 continue
+            if agent_only(frame) and gi + 1 < len(groups) and groups[gi + 1][0][2] == "then" and groups[gi + 1][0][3][0] == hi:
+                # "the other robot should then do the same": the robot is the subject of what follows "then"
+                subject_agent = frame.agent
+                continue
             places_only = frame.kind == "places"
+            if subject_agent is not None and frame.agent is None:
+                frame.agent, subject_agent = subject_agent, None
             if label_agent is not None and frame.agent is None:
                 frame.agent = label_agent
                 if frame.kind == "places":
@@ -235,7 +242,7 @@ class ClauseReader(ReaderState):
         poi_2 until ...": in an ordering, a place with a word for all its work is all the work there."""
         for i in related:
             f = self.reading.frames[i]
-            if f.kind != "places" or not f.mentions:
+            if not f.mentions or not (f.kind == "places" or (f.kind == "inspect" and f.action and not f.senses and not f.all_senses)):
                 continue
             for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|"
                                    r"(?:work|tasks?|jobs?)|(?:starts?|begins?|starting|beginning|happens?|goes on|takes place)(?:\s+(?:at|on|with))?|"

@@ -83,9 +83,11 @@ class ItemReaders(ReaderState):
             ref = str(named[-1].value) if named else self._last_agent
             if ref is None:
                 # "Thermally inspect both POIs, and have the other robot do the same visually": other
-                # than the one robot that can do the work said last
+                # than the one robot that can do the work said last (in this sentence, or before)
+                said_here = {str(it.value) for it in items if it.kind == "sense" and it.lo < a}
                 done = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
-                doers = [r for r, ss in self.senses.of_robot.items() if done is not None and set(done.senses) <= set(ss)]
+                wanted = said_here or (set(done.senses) if done is not None else set())
+                doers = [r for r, ss in self.senses.of_robot.items() if wanted and wanted <= set(ss)]
                 ref = doers[0] if len(doers) == 1 else None
             others = [r.id for r in self.team.robots if r.id != ref]
             if ref is not None and len(others) == 1:
@@ -259,6 +261,10 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(GENERIC_ACTION, free=True):
             w.use(a, b)
             items.append(Item(a, b, "action"))
+        for i in range(len(w) - 1):
+            if not w.used[i] and w.tokens[i] in ("what's", "whats") and w.tokens[i + 1] == "there":
+                w.use(i, i + 1)  # "ask the vision model what's there" ("there" is the place, read already)
+                items.append(Item(i, i + 1, "action"))
         # "... are required for the report", "to be included in the final report": what the work is
         # for, not a report to write
         for a, b, _m in w.find(r"(?:for|in|into|towards?)\s+(?:the|a|an|our|my|your|its|their)\s+(?:\w+\s+)?(?:reports?|summary|write-up)", free=True):

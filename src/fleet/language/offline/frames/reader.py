@@ -174,22 +174,27 @@ class Reader(ItemReaders, ClauseReader):
     def _sense_scope(self, mine: list[Frame]) -> None:
         """"Using the thermal imager, survey POI 1", "Inspect every POI apart from POI 2, visually and
         thermally": a piece that names only senses gives them to the sentence's work that names none."""
-        scopes = [f for f in mine if (f.senses or f.all_senses) and not (f.mentions or f.action or f.negative or f.same or f.agent)
-                  and f.kind == "inspect"]
+        fronted = r"(?:using|with|via|through|by means of|employing)\b"
+        # ("Using only the infrared Spot, check ...": a robot said as the instrument is the work's robot too)
+        scopes = [f for f in mine if (f.senses or f.all_senses) and not (f.mentions or f.action or f.negative or f.same)
+                  and (not f.agent or re.match(fronted, f.text.lower())) and f.kind == "inspect"]
         work = [f for f in mine if f not in scopes and f.kind == "inspect" and not f.senses and not f.all_senses and not f.negative
                 and (f.action or f.mentions)]
         sensed = [f for f in mine if f not in scopes and f.kind == "inspect" and f.senses and not f.negative and (f.action or f.mentions)]
-        instrument = len(scopes) == 1 and re.match(r"(?:using|with|via|through|by means of|employing)\b", scopes[0].text.lower()) is not None \
+        instrument = len(scopes) == 1 and re.match(fronted, scopes[0].text.lower()) is not None \
             and not scopes[0].first and not scopes[0].in_order
         if instrument and not work and sensed and set(scopes[0].senses) <= {s for f in sensed for s in f.senses} and not scopes[0].missing:
             # "Using the IR camera, thermally characterize both POIs": the instrument agrees with the work's own sense
             scopes[0].kind = "senses"
+            for f in sensed:
+                f.agent = f.agent or scopes[0].agent
             return
         if len(scopes) != 1 or not work or any(g.group == scopes[0].group for g in work):
             return
         for f in work:
             f.senses, f.all_senses = list(scopes[0].senses), scopes[0].all_senses
             f.missing = f.missing + scopes[0].missing
+            f.agent = f.agent or scopes[0].agent
         scopes[0].kind, scopes[0].missing = "senses", []
 
     def _labels(self, w: Words) -> None:
