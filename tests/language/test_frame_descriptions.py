@@ -60,7 +60,7 @@ def test_a_place_description_that_fits_no_one_place_is_refused(text: str) -> Non
     ("poi_1 is the water tank. Take a thermal image of the water tank.", {T1: []}),
     ("poi_2 (the red valve by the door) needs a photo; the valve also needs a thermal scan.", {V2: [], T2: []}),
     ("The old boiler is poi_1. Photograph the boiler, then scan it thermally.", {V1: [], T1: [V1]}),
-    ("poi_1 = pump housing, poi_2 = gauge. Heat scan of the gauge.", {T2: []}),
+    ("poi_1 = pump housing, poi_2 = pressure valve. Heat scan of the valve.", {T2: []}),
 ])
 def test_a_name_given_to_a_place_names_it_later(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -174,7 +174,6 @@ def test_an_advance_said_two_ways_is_refused(text: str) -> None:
     ("Photograph poi_2 only after the heat scan of poi_1 is done. Also a heat scan of poi_2 and a photo of poi_1.",
      {T1: [], V2: [T1], T2: [], V1: []}),
     ("Using only the RGB robot, take pictures of poi_1 and poi_2.", {V1: [], V2: []}),
-    ("Heat scans of both POIs; the other robot should then do the same visually.", {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}),
     ("Have the robots check poi_2 with their sensors.", {V2: [], T2: []}),
     ("Scan poi_1 and ask the vision model what's there.", {V1: []}),
     ("Both POIs need attention: spot_ir takes care of them thermally, spot_rgb takes care of them visually.",
@@ -195,3 +194,16 @@ def test_a_robot_said_as_the_instrument_must_be_able_to_do_the_work() -> None:
 def test_a_rule_said_by_time_or_after_a_lead_in(text: str, excl: bool) -> None:
     m = build_mission(text, CROSS_TEAM).mission
     assert bool(m.resources) is excl
+
+
+@pytest.mark.parametrize("text", [
+    "poi_1 is the priority. Inspect both POIs thermally.",  # a judgement, not a name
+    "poi_1 is the water tank. Photograph poi_2.",  # a name never used again
+])
+def test_a_place_name_that_may_mean_something_else_is_refused(text: str) -> None:
+    assert refused(text)
+
+
+def test_the_other_robot_as_the_subject_before_then() -> None:
+    assert read("Heat scans of both POIs; the other robot should then do the same visually.") == {
+        T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}

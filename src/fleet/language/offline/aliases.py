@@ -23,6 +23,9 @@ _PREPOSITIONS = frozenset(_split("over on in at by near under beside behind abov
 _NOT_NAMES = frozenset(_split("point points interest poi pois location locations place places site sites "
                               "target targets robot robots spot spots one ones same other thing things"))
 _WORK = inspect_noun_forms() | inspect_verb_forms()
+#: words that rank or judge a place rather than name it ("poi_1 is the priority")
+_JUDGING = frozenset(_split("priority priorities important urgent main key critical focus start end goal hottest coldest closest nearest "
+                            "farthest furthest biggest largest smallest best worst highest lowest"))
 
 
 def _name_words(tokens: list[str]) -> bool:
@@ -31,7 +34,7 @@ def _name_words(tokens: list[str]) -> bool:
     cut = next((k for k, t in enumerate(tokens) if t in _PREPOSITIONS), len(tokens))
     head = [t for t in tokens[:cut] if t not in ("the", "a", "an")]
     return bool(head) and len(tokens) <= 7 and all(
-        t.isalpha() and t not in CONSTRAINT_WORDS and t not in _NOT_NAMES and t not in _WORK and sense_of_word(t) is None
+        t.isalpha() and t not in CONSTRAINT_WORDS and t not in _NOT_NAMES and t not in _WORK and t not in _JUDGING and sense_of_word(t) is None
         and t not in FUNCTION_WORDS for t in head) and all(t.isalpha() and t not in CONSTRAINT_WORDS for t in tokens[cut:])
 
 
@@ -44,11 +47,14 @@ def keys(phrase: list[str]) -> list[str]:
     return list(dict.fromkeys(x for x in (" ".join(phrase), " ".join(head), head[-1] if head else "") if x))
 
 
-def define(words: Words, team: Mission, aliases: dict[str, str]) -> None:
-    """Read the definitions of a sentence into `aliases` (name -> location), marking their words."""
+def define(words: Words, team: Mission, aliases: dict[str, str]) -> list[tuple[str, list[str]]]:
+    """Read the definitions of a sentence into `aliases` (name -> location), marking their words;
+    returns the clauses that only give a name ("poi_2 is the ice bucket") with the name's keys, which
+    say nothing unless the name is used later."""
     ids = "|".join(re.escape(loc) for loc in sorted(team.location_ids, key=len, reverse=True))
     if not ids:
-        return
+        return []
+    out: list[tuple[str, list[str]]] = []
     stops = [i for i, t in enumerate(words.tokens) if t in (",", ";", ":")]
     bounds = [-1, *stops, len(words)]
     for c0, c1 in itertools.pairwise(bounds):
@@ -61,6 +67,7 @@ def define(words: Words, team: Mission, aliases: dict[str, str]) -> None:
         if _name_words(name.split()):
             for key in keys(name.split()):
                 aliases.setdefault(key, loc)
+            out.append((words.source(c0 + 1, c1), keys(name.split())))
             words.use(c0 + 1, c1 + (1 if c1 < len(words) and words.tokens[c1] == "," else 0))
     # "poi_1 (the cone over the heat pad)": the parenthesis names the place before it
     for a, b, m in words.find(r"(" + ids + r")\s+\(\s*(?:" + _ARTICLE + r"\s+)?([a-z ]+?)\s*\)", free=True):
@@ -69,6 +76,7 @@ def define(words: Words, team: Mission, aliases: dict[str, str]) -> None:
             for key in keys(name):
                 aliases.setdefault(key, m.group(1))
             words.use(a + 1, b)
+    return out
 
 
 def pattern(aliases: dict[str, str]) -> str | None:

@@ -153,7 +153,8 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     named = alias_pattern(aliases or {})
     if named is not None:
         for a, b, m in words.find(named, lo, hi, free=True):
-            add(a, b, Mention(a, b, ((aliases or {})[re.sub(r"\s+", " ", m.group(1))],), "explicit"))
+            name = re.sub(r"\s+", " ", m.group(1))
+            add(a, b, Mention(a, b, ((aliases or {})[name],), "explicit", said=name))
     pre = r"(?:(?:only|just|solely|exclusively|nothing but|nothing except|none but)\s+)?"
     ords = "|".join(_ORDINALS)
     post = r"(?:\s+(?:only(?!\s+(?:after|before|when|once|if|until|till|then|as soon|following|prior))|alone|by itself|on its own|and nothing else))?"

@@ -85,6 +85,7 @@ class ReaderState:
     group: int
     robot_names: list[tuple[str, str]]
     aliases: dict[str, str]
+    alias_defs: list[tuple[int, str, list[str]]]
     _intro: bool
     _pre_marks: list[tuple[int, int, str]]
     _pre_neg: list[tuple[int, int]]

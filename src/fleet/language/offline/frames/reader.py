@@ -52,7 +52,8 @@ class Reader(ItemReaders, ClauseReader):
         self._no_start = False
         self._whole_marks: set[tuple[int, int]] = set()
         self._last_agent: str | None = None  # the robot named last, for "the other robot"
-        self.aliases: dict[str, str] = {}  # names the instruction gave places ("poi_2 is the ice bucket")
+        self.aliases: dict[str, str] = {}
+        self.alias_defs: list[tuple[int, str, list[str]]] = []  # (sentence, "poi_2 is the ice bucket", the name's keys)  # names the instruction gave places ("poi_2 is the ice bucket")
 
     def _robot_names(self) -> list[tuple[str, str]]:
         """(pattern, robot id): ids as written ("spot_ir", "Spot-IR", "spot ir", "Spot A")."""
@@ -69,7 +70,7 @@ class Reader(ItemReaders, ClauseReader):
         n = len(w)
         if n == 0:
             return
-        aliases.define(w, self.team, self.aliases)
+        self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
         self._labels(w)
         counted = self._count_label(w)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
@@ -284,4 +285,11 @@ def read(st: ParseState, texts: list[str]) -> Reading:
     for f in r.reading.frames:
         if f.bad_agent:
             r.reading.unread.append((f.text, f.bad_agent))
+    named = {m.said for f in r.reading.frames for m in f.mentions if m.kind == "explicit"}
+    legends = {k for k, _text, keys in r.alias_defs if set(keys) & named}
+    for k, text, keys in r.alias_defs:
+        if not set(keys) & named and k not in legends:
+            # "poi_1 is the ice bucket" with no use of the name may have meant something else (a list
+            # of names of which one is used is a legend)
+            r.reading.unread.append((text, "a name given to a place that is not used again"))
     return r.reading
