@@ -107,7 +107,12 @@ def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
         else:
             add(a, b, Mention(a, b, (loc,), "explicit"))
-    ref = r"(?:\s+(?:to|from)\s+(?:the\s+)?(" + ids + r"|start|starting point|robots|base))?"
+    ref = (r"(?:\s+(?:to|from)\s+(?:the\s+)?(" + ids + r"|start|starting point|start point|robots|base|"
+           r"where (?:the robots|they|both robots|the team) (?:start|begin|are)|their start(?:ing point)?))?")
+    # "the far POI", "the near one" (with "the", never the preposition "near POI 1")
+    for a, b, m in words.find(r"the\s+(far|near)\s+(?:" + _NOUN + r"|one)(?!\s*(?:\d|#|no\b|number))", lo, hi, free=True):
+        loc = _by_distance(team, 1 if m.group(1) == "near" else -1, None)
+        add(a, b, Mention(a, b, (loc,), "explicit") if loc is not None else Mention(a, b, (), "unknown", said=words.source(a, b)))
     for a, b, m in words.find(r"(?:the|whichever)\s+(?:" + _NOUN + r"|one)\s+(?:that\s+is\s+|that's\s+|which\s+is\s+|is\s+)?(?:the\s+)?(" + _NEAR_WORD + r")" + ref
                               + r"|(?:the\s+)?(" + _NEAR_WORD + r")\s+(?:" + _NOUN + r"|one)" + ref
                               + r"|whichever(?:\s+of\s+(?:the\s+two|them|the\s+" + _NOUN_PL + r"|these|those))?\s+(?:is|lies|sits)\s+(" + _NEAR_WORD + r")" + ref,

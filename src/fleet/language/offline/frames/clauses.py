@@ -244,6 +244,9 @@ class ClauseReader(ReaderState):
             f = self.reading.frames[i]
             if not f.mentions or not (f.kind == "places" or (f.kind == "inspect" and f.action and not f.senses and not f.all_senses)):
                 continue
+            if f.kind == "inspect" and not f.negative and not f.agent:
+                # "before any work starts at poi_2": the work there, whatever it is
+                f.kind, f.action, f.any_ = "places", False, False
             for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|"
                                    r"(?:work|tasks?|jobs?)|(?:starts?|begins?|starting|beginning|happens?|goes on|takes place)(?:\s+(?:at|on|with))?|"
                                    r"(?:is|are|has been|have been|gets?)?\s*(?:done|finished|complete|completed|over)", f.lo, f.hi, free=True):

@@ -84,7 +84,7 @@ class ItemReaders(ReaderState):
             if ref is None:
                 # "Thermally inspect both POIs, and have the other robot do the same visually": other
                 # than the one robot that can do the work said last (in this sentence, or before)
-                said_here = {str(it.value) for it in items if it.kind == "sense" and it.lo < a}
+                said_here = {s for s in (sense_of_word(t) for t in w.tokens[:a]) if s is not None and s in self.senses.capability}
                 done = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
                 wanted = said_here or (set(done.senses) if done is not None else set())
                 doers = [r for r, ss in self.senses.of_robot.items() if wanted and wanted <= set(ss)]
@@ -121,8 +121,11 @@ class ItemReaders(ReaderState):
                 a += 1  # "a thermal inspection followed by a visual one": "followed by" is the connective
             last = text.split()[-1] if text.split() else ""
             head = text.split()[-2] if last in ("only", "alone") and len(text.split()) > 1 else last
+            # "with whatever sensor they carry": every robot's own; "whatever camera it has" says no more than "a camera"
             quantified = re.search(r"\b(?:each|both|every|all|two)\b|\btheir\s+(?:own\s+)?\w+s\b", text) is not None or (
-                re.search(r"\b(?:whatever|whichever)\b", text) is not None and head not in ("one", "ones", "spot", "robot", "drone", "unit", "model"))
+                re.search(r"\b(?:whatever|whichever)\b", text) is not None and re.search(r"\b(?:they|robots|each)\b", text) is not None)
+            if re.search(r"\b(?:whatever|whichever)\b", text) and not quantified:
+                continue
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
             w.use(a, b)
