@@ -244,7 +244,8 @@ class ClauseReader(ReaderState):
             f = self.reading.frames[i]
             if not f.mentions or not (f.kind == "places" or (f.kind == "inspect" and f.action and not f.senses and not f.all_senses)):
                 continue
-            if f.kind == "inspect" and not f.negative and not f.agent:
+            if f.kind == "inspect" and not f.negative and not f.agent and re.search(
+                    r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?)|anything|everything)\b", f.text.lower()):
                 # "before any work starts at poi_2": the work there, whatever it is
                 f.kind, f.action, f.any_ = "places", False, False
             for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|"
