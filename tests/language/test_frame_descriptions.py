@@ -207,3 +207,14 @@ def test_a_place_name_that_may_mean_something_else_is_refused(text: str) -> None
 def test_the_other_robot_as_the_subject_before_then() -> None:
     assert read("Heat scans of both POIs; the other robot should then do the same visually.") == {
         T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+def test_the_same_robot_is_refused_when_the_work_said_last_was_not_one_robots() -> None:
+    assert read("Inspect poi_1 thermally. The same robot should then check poi_2.") == {T1: [], T2: [T1]}
+    assert refused("Inspect poi_1 thermally and visually. The same robot should then check poi_2.")
+
+
+def test_a_place_by_distance_from_a_place_said_without_to() -> None:
+    assert read("Photograph the POI nearest home.") == {V1: []}
+    assert read("Photograph the far POI.") == {V2: []}
+    assert refused("Inspect poi_2 with whatever camera it has.")  # which camera is not said

@@ -107,7 +107,7 @@ def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
         else:
             add(a, b, Mention(a, b, (loc,), "explicit"))
-    ref = (r"(?:\s+(?:to|from)\s+(?:the\s+)?(" + ids + r"|start|starting point|start point|robots|base|"
+    ref = (r"(?:\s+(?:(?:to|from)\s+)?(?:the\s+)?(" + ids + r"|start|starting point|start point|robots|base|"
            r"where (?:the robots|they|both robots|the team) (?:start|begin|are)|their start(?:ing point)?))?")
     # "the far POI", "the near one" (with "the", never the preposition "near POI 1")
     for a, b, m in words.find(r"the\s+(far|near)\s+(?:" + _NOUN + r"|one)(?!\s*(?:\d|#|no\b|number))", lo, hi, free=True):

@@ -66,6 +66,7 @@ class ClauseReader(ReaderState):
         carry: tuple[str, tuple[int, int]] = (",", (0, 0))
         label_agent: str | None = None
         subject_agent: str | None = None
+        subject_senses: list[str] = []
         whole = False  # an empty "once all of that is done" piece before the next frame
 
         def agent_only(f: Frame) -> bool:
@@ -117,13 +118,16 @@ class ClauseReader(ReaderState):
                 # "spot_ir, you take the same point": what follows the robot addressed
                 label_agent = frame.agent
                 continue
-            if agent_only(frame) and gi + 1 < len(groups) and groups[gi + 1][0][2] == "then" and groups[gi + 1][0][3][0] == hi:
-                # "the other robot should then do the same": the robot is the subject of what follows "then"
-                subject_agent = frame.agent
+            subject = frame.agent is not None and frame.kind == "inspect" and not (frame.mentions or frame.action or frame.negative or frame.same)
+            if subject and gi + 1 < len(groups) and groups[gi + 1][0][2] == "then" and groups[gi + 1][0][3][0] == hi:
+                # "the other robot should then do the same", "the same robot should then check poi_2": the
+                # robot (and the senses it was said by) is the subject of what follows "then"
+                subject_agent, subject_senses = frame.agent, list(frame.senses)
                 continue
             places_only = frame.kind == "places"
             if subject_agent is not None and frame.agent is None:
                 frame.agent, subject_agent = subject_agent, None
+                frame.senses = frame.senses or subject_senses
             if label_agent is not None and frame.agent is None:
                 frame.agent = label_agent
                 if frame.kind == "places":

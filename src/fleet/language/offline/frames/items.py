@@ -97,12 +97,13 @@ class ItemReaders(ReaderState):
         done = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
         for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the same (?:robot|spot|unit|one)(?:\s*'s)?(?=\s+(?:should|must|will|can|could|may|"
                                r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?|\w+s)\b)", free=True):
-            if done is None:
-                continue
+            doers = [r for r, ss in self.senses.of_robot.items() if done is not None and set(done.senses) <= set(ss)]
+            agent = done.agent if done is not None and done.agent is not None else (doers[0] if len(doers) == 1 else None)
+            if done is None or agent is None:
+                continue  # which robot? the work said last was not one robot's
             w.use(a, b)
             items.extend(Item(a, b, "sense", sense) for sense in done.senses)
-            if done.agent is not None:
-                items.append(Item(a, b, "agent", done.agent))
+            items.append(Item(a, b, "agent", agent))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
