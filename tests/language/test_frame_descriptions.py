@@ -218,3 +218,16 @@ def test_a_place_by_distance_from_a_place_said_without_to() -> None:
     assert read("Photograph the POI nearest home.") == {V1: []}
     assert read("Photograph the far POI.") == {V2: []}
     assert refused("Inspect poi_2 with whatever camera it has.")  # which camera is not said
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Use both cameras (infrared and colour) on poi_2.", {V2: [], T2: []}),
+    ("The two inspections (a heat scan and a photo of poi_1).", {T1: [], V1: []}),
+    ("Thermally inspect both POIs. Photograph poi_2 only once both inspections are done.", {T1: [], T2: [], V2: [T1, T2]}),
+])
+def test_a_parenthesis_of_senses_a_count_of_the_job_and_the_work_said_before(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_count_of_the_job_that_differs_from_the_reading_is_reported() -> None:
+    assert refused("All three inspections (infrared and colour at poi_1).")

@@ -20,8 +20,17 @@ class ClauseReader(ReaderState):
         """Split at punctuation and connectives, read a frame per piece, and relate the pieces. A
         connective's words are marked used only when the relation it says was made."""
         n = len(w)
+        # "both sensors (IR and RGB) used on both POIs": a parenthesis of senses only cuts nothing
+        sensed = {k for it in items if it.kind in ("sense", "wsense", "missing") for k in range(it.lo, it.hi)}
+        inner: set[int] = set()
+        for i, t in enumerate(w.tokens):
+            j = next((k for k in range(i + 1, n) if w.tokens[k] == ")"), None) if t == "(" else None
+            if j is not None and j > i + 1 and all(k in sensed or w.tokens[k] in ("and", "+", "/", ",", "&", "or") for k in range(i + 1, j)):
+                inner |= {i, j} | {k for k in range(i + 1, j) if w.tokens[k] == ","}
+                w.use(i, i + 1)
+                w.use(j, j + 1)
         marks: list[tuple[int, int, str]] = [(i, i + 1, ",") for i, t in enumerate(w.tokens)
-                                             if t in (",", ";", ":", "(", ")", "-", "–", "—") and not w.used[i]]
+                                             if t in (",", ";", ":", "(", ")", "-", "–", "—") and not w.used[i] and i not in inner]
         marks.extend(self._pre_marks)
         connectives = (
             (SEQ_HEAD, "then"),

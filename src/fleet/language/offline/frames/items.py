@@ -59,6 +59,9 @@ class ItemReaders(ReaderState):
             if nxt.endswith("s") or w.tokens[b - 1] == "of":
                 w.use(a, b)
                 items.append(Item(a, b, "all"))
+                if w.joined(max(0, a - 2), a).split()[-1:] in (["after"], ["before"], ["until"], ["till"], ["once"], ["following"]) or \
+                        w.joined(max(0, a - 2), a) == "prior to":
+                    items.append(Item(a, b, "any"))  # "after the two inspections": the work said, not new work
 
     def _agents(self, w: Words, items: list[Item]) -> None:
         for pat, rid in self.robot_names:

@@ -62,6 +62,8 @@ class Reading:
     warnings: list[str] = field(default_factory=list)
     #: sentences that open with an ordering word ("Then ...", "Before that, ...")
     headed: set[int] = field(default_factory=set)
+    #: "All four inspections (...)": a count of the whole job, checked against the tasks read
+    counts: list[tuple[str, int]] = field(default_factory=list)
 
 
 @dataclass
