@@ -104,9 +104,9 @@ def emit(st: ParseState, reading: Reading) -> None:
             reading.unread.append((f.text, "where? no place was named (say the points of interest, e.g. 'both POIs')"))
     _check_only(reading, frames, tasks, of_frame)
     work = [t for t in tasks if t[0] != "navigate"]
-    for said, n in reading.counts:
+    for heading, n in reading.counts:
         if n != len(work):
-            reading.unread.append((said, f"{n} were said, {len(work)} read"))
+            reading.unread.append((heading, f"{n} were said, {len(work)} read"))
     if reading.capacity is not None:
         reading.unread.extend((p, "at odds with one robot at a place at a time") for p in reading.parallel)
     keep = set(tasks)
