@@ -231,3 +231,12 @@ def test_a_parenthesis_of_senses_a_count_of_the_job_and_the_work_said_before(tex
 
 def test_a_count_of_the_job_that_differs_from_the_reading_is_reported() -> None:
     assert refused("All three inspections (infrared and colour at poi_1).")
+
+
+def test_a_clause_asking_for_work_at_places_is_no_permission() -> None:
+    # "<robots> can <verb> ..." reads like "the robots may share a POI", but names work and places
+    assert read("Thermally scan poi_2. The RGB Spot can photograph both POIs after that.") == {T2: [], V1: [T2], V2: [T2]}
+    assert refused("Thermally scan poi_2. Both robots can inspect poi_1 at the same time.")
+    # a permission that names no place of its own is still one
+    assert not build_mission("Both robots can inspect at the same POI at the same time; check both POIs thermally.",
+                             CROSS_TEAM).mission.resources

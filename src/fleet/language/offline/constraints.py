@@ -9,7 +9,7 @@ import re
 from fleet.language.offline.senses import SENSE_MODIFIERS
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import is_poi
-from fleet.language.offline.vocabulary import alternation, inspect_noun_forms
+from fleet.language.offline.vocabulary import alternation, inspect_noun_forms, inspect_verb_forms
 from fleet.language.offline.words import Words
 
 #: "each POI gets one thermal pass" counts work, not robots: "one" followed by a sense or an inspection
@@ -249,6 +249,17 @@ def _rules_across_commas(words: Words, lo: int, hi: int, found: list[tuple[int, 
     return found
 
 
+#: words that ask for work of their own (inspection verbs and nouns, senses), beyond "work" in general
+_GENERIC_WORK = frozenset({"work", "works", "task", "tasks", "job", "jobs", "one", "ones", "side", "sides", "part", "parts", "aspect",
+                           "aspects", "half", "halves", "portion", "portions", "data", "info", "information", "view", "views"})
+_WORK_SAID = re.compile(r"\b(?:" + alternation((inspect_verb_forms() | inspect_noun_forms()) - _GENERIC_WORK) + "|"
+                        + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r")\b")
+
+
+_NAMED_PLACE = re.compile(r"\b(?:[a-z]+_\d+|(?:pois?|points? of interest|points?|sites?|targets?)\s*(?:\d+|one|two)|"
+                          r"(?:both|every|each|all|all the|all of the|the two)\s+(?:pois?|points?|sites?|targets?|locations?))\b")
+
+
 def _holds(body: str, verdict: str) -> bool:
     """Does a clause from an anchor on say a capacity rule (or a permission)?"""
     has_place = re.search(r"\b" + _PLACE + r"\b", body) is not None
@@ -278,6 +289,10 @@ def _holds(body: str, verdict: str) -> bool:
         return bool(turns or ((has_place or has_time) and robots))
     if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b", body):
         return True
+    if _WORK_SAID.search(core) and _NAMED_PLACE.search(core):
+        # "Both robots can inspect poi_1 at the same time", "the RGB Spot can photograph both POIs after
+        # that": work asked for at places said, not only leave to share one
+        return False
     if re.match(r"(?:no|without(?: any)?|there is no|there's no|don't need(?: any)?|do not need(?: any)?) " + _RULE_NOUN + r"\b|" + _OVERLAP_NOUN
                 + r"\b(?:\s+\S+){0,5}\s+(?:is|are|'s|would be|will be) (?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b", core):
         return True
