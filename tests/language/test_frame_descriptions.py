@@ -240,3 +240,16 @@ def test_a_clause_asking_for_work_at_places_is_no_permission() -> None:
     # a permission that names no place of its own is still one
     assert not build_mission("Both robots can inspect at the same POI at the same time; check both POIs thermally.",
                              CROSS_TEAM).mission.resources
+
+
+@pytest.mark.parametrize("text", [
+    "Only one robot at poi_2 at a time; inspect both POIs both ways.",  # a rule for one place of two worked at
+    "No exclusivity at poi_1, but only one robot at poi_2 at a time; inspect both POIs both ways.",
+])
+def test_a_rule_for_some_places_only_is_refused(text: str) -> None:
+    assert refused(text)
+
+
+def test_a_rule_naming_every_place_worked_at_holds() -> None:
+    m = build_mission("Photograph poi_2 and scan it thermally; never both robots at poi_2 together.", CROSS_TEAM).mission
+    assert dict(m.resources) == {"poi_2": 1}

@@ -53,6 +53,7 @@ class Reader(ItemReaders, ClauseReader):
         self._whole_marks: set[tuple[int, int]] = set()
         self._last_agent: str | None = None  # the robot named last, for "the other robot"
         self.aliases: dict[str, str] = {}
+        self.rule_places: list[tuple[str, set[str]]] = []  # a rule's text and the places it names
         self.alias_defs: list[tuple[int, str, list[str]]] = []  # (sentence, "poi_2 is the ice bucket", the name's keys)  # names the instruction gave places ("poi_2 is the ice bucket")
 
     def _robot_names(self) -> list[tuple[str, str]]:
@@ -83,6 +84,9 @@ class Reader(ItemReaders, ClauseReader):
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
         for a, b, verdict, scope in read_capacity(w, 0, n):
+            named = {p for m in placefind.find(w, self.team, a, b, self.aliases) if m.kind == "explicit" for p in m.places}
+            if named:
+                self.rule_places.append((w.source(a, b), named))
             w.use(a, b)
             if verdict == "exclusive":
                 self.reading.capacity = "location" if scope == "location" or self.reading.capacity == "location" else "poi"
@@ -292,6 +296,15 @@ def read(st: ParseState, texts: list[str]) -> Reading:
     for f in r.reading.frames:
         if f.bad_agent:
             r.reading.unread.append((f.text, f.bad_agent))
+    worked = {p for f in r.reading.frames if f.kind in ("inspect", "navigate") and not f.negative for p in f.places}
+    for text, said in r.rule_places:
+        if not worked <= said:
+            # "only one robot at poi_2 at a time" with work at poi_1 too: a rule (or leave) for some
+            # places only, which the one rule for every point of interest cannot carry
+            r.reading.unread.append((text, "a rule said of some places only: the rule holds for every point of interest "
+                                     "(say 'only one robot at a point of interest at a time')"))
+    if r.reading.capacity is not None and r.reading.permitted:
+        r.reading.unread.append(("the rule", "both a one-robot rule and leave to share a place were said"))
     named = {m.said for f in r.reading.frames for m in f.mentions if m.kind == "explicit"}
     legends = {k for k, _text, keys in r.alias_defs if set(keys) & named}
     for k, text, keys in r.alias_defs:
