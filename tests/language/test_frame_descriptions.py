@@ -253,3 +253,8 @@ def test_a_rule_for_some_places_only_is_refused(text: str) -> None:
 def test_a_rule_naming_every_place_worked_at_holds() -> None:
     m = build_mission("Photograph poi_2 and scan it thermally; never both robots at poi_2 together.", CROSS_TEAM).mission
     assert dict(m.resources) == {"poi_2": 1}
+
+
+def test_after_those_is_after_the_work_said_before() -> None:
+    assert read("Infrared shots of both POIs, and after those, colour shots of them.") == {
+        T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
