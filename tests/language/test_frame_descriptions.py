@@ -258,3 +258,12 @@ def test_a_rule_naming_every_place_worked_at_holds() -> None:
 def test_after_those_is_after_the_work_said_before() -> None:
     assert read("Infrared shots of both POIs, and after those, colour shots of them.") == {
         T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+def test_the_other_at_the_end_of_a_piece_is_the_other_place() -> None:
+    assert read("Thermal characterization of poi_2, visual characterization of the other.") == {T2: [], V1: []}
+    assert read("Heat scan of the POI that is farther from home, a photo of the other.") == {T2: [], V1: []}
+
+
+def test_each_number_of_a_list_starts_an_item() -> None:
+    assert read("1) heat scan poi_2 2) photograph poi_2 afterwards") == {T2: [], V2: [T2]}

@@ -209,6 +209,9 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     # "the other POI", "the remaining point of interest": the ones not said before
     for a, b, _m in words.find(r"(?:the\s+)?(?:other|remaining|rest of the)\s+(?:" + _NOUN + r"|one)", lo, hi, free=True):
         add(a, b, Mention(a, b, (), "other"))
+    # "..., visual characterization of the other": the noun said before is left out
+    for a, b, _m in words.find(r"(?:of|at|on|for|to)\s+the other(?=$|\s*[,;:)]|\s+(?:and|too|as well|visually|thermally|then)(?![\w']))", lo, hi, free=True):
+        add(a + 1, b, Mention(a + 1, b, (), "other"))
     # "these POIs", "those points": places said before
     for a, b, _m in words.find(r"(?:these|those|the same)\s+" + _NOUN_PL, lo, hi, free=True):
         add(a, b, Mention(a, b, (), "ref"))

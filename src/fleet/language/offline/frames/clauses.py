@@ -32,6 +32,7 @@ class ClauseReader(ReaderState):
         marks: list[tuple[int, int, str]] = [(i, i + 1, ",") for i, t in enumerate(w.tokens)
                                              if t in (",", ";", ":", "(", ")", "-", "–", "—") and not w.used[i] and i not in inner]
         marks.extend(self._pre_marks)
+        marks.extend((a, b, ",") for a, b in self._list_marks if a > 0 and not any(a < e and s < b for s, e, _l in marks))
         connectives = (
             (SEQ_HEAD, "then"),
             (r"second|secondly|third|thirdly|last|lastly", "then"),

@@ -92,6 +92,7 @@ class ReaderState:
     _intro: bool
     _pre_marks: list[tuple[int, int, str]]
     _pre_neg: list[tuple[int, int]]
+    _list_marks: list[tuple[int, int]]
     _no_start: bool
     _whole_marks: set[tuple[int, int]]
     _last_agent: str | None

@@ -49,6 +49,7 @@ class Reader(ItemReaders, ClauseReader):
         self._intro = False  # the sentence introduces places ("There are two POIs")
         self._pre_marks: list[tuple[int, int, str]] = []
         self._pre_neg: list[tuple[int, int]] = []
+        self._list_marks: list[tuple[int, int]] = []
         self._no_start = False
         self._whole_marks: set[tuple[int, int]] = set()
         self._last_agent: str | None = None  # the robot named last, for "the other robot"
@@ -212,6 +213,7 @@ class Reader(ItemReaders, ClauseReader):
     def _labels(self, w: Words) -> None:
         """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""
         self._intro = False
+        self._list_marks = []
         for pattern in (r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|to do|todo|plan|"
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*:",
@@ -223,6 +225,8 @@ class Reader(ItemReaders, ClauseReader):
                     continue  # "(12, 4)": coordinates, not a list number
                 w.use(a, b)
                 self._intro = self._intro or pattern.startswith("(?:there")
+                if pattern.startswith(r"\(\s*\d"):
+                    self._list_marks.append((a, b))  # "1) heat scan poi_2 2) photograph poi_2": each number starts an item
 
     def _count_label(self, w: Words) -> tuple[str, int] | None:
         """"Two things at each POI: ...": the number of things said, checked against what is read."""
