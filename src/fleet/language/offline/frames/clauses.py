@@ -78,6 +78,8 @@ class ClauseReader(ReaderState):
         subject_agent: str | None = None
         subject_senses: list[str] = []
         whole = False  # an empty "once all of that is done" piece before the next frame
+        local_then: list[int] = []  # the frames of the sentence before a "then" inside it
+        clause_start = 0  # where in `here` the clause after a "but" starts
 
         def agent_only(f: Frame) -> bool:
             return f.agent is not None and not (f.senses or f.mentions or f.action or f.negative or f.same or f.all_senses) and f.kind == "inspect"
@@ -182,10 +184,25 @@ class ClauseReader(ReaderState):
             if lab != "and" or not here:
                 self.group += 1
             frame.group = self.group
-            if lab == "then":
+            idx = len(self.reading.frames)
+            gap = w.tokens[self.reading.frames[here[-1][0]].hi:frame.lo + 1] if here else []
+            if {"but", "whereas", "while", "whilst"} & set(gap):
+                clause_start = len(here)  # "X at poi_1, but poi_2 needs A and then B": a clause of its own
+            tasked = [j for j, _lab, _sp in here[clause_start:] if self.reading.frames[j].kind in ("inspect", "navigate", "places")
+                      and not self.reading.frames[j].negative]
+            if lab == "then" and tasked and not any(self.reading.frames[j].first for j in tasked) and sp not in {(a, b) for a, b, _l in self._pre_marks} and not frame.negative:
+                # "poi_2 needs a thermal and then a visual inspection", "Visually inspect POI 1, then
+                # POI 2 thermally": a "then" inside a sentence orders the work of that sentence only,
+                # not what earlier sentences asked for
+                local_then = tasked
+                w.use(*sp)
+            elif lab == "then":
                 self.step += 1
                 w.use(*sp)
                 frame.after_all = sp in self._whole_marks
+                local_then = []
+            if local_then and lab in ("then", "and"):
+                self.reading.then_pairs.extend((j, idx) for j in local_then)
             frame.after_all, whole = frame.after_all or whole, False
             frame.step = self.step
             self.reading.frames.append(frame)

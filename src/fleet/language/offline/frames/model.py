@@ -53,6 +53,8 @@ class Reading:
     frames: list[Frame] = field(default_factory=list)
     #: (frame before, frame after) by index
     relations: list[tuple[int, int]] = field(default_factory=list)
+    #: (frame before, frame after) of a "then" inside a sentence: a step of that sentence only
+    then_pairs: list[tuple[int, int]] = field(default_factory=list)
     capacity: str | None = None  # poi | location
     permitted: bool = False
     #: "in parallel", "at the same time" said of work (no order; at odds with a one-robot rule)

@@ -111,6 +111,14 @@ def resolve_places(r: ReaderState) -> None:
                 continue
         if f.any_:
             continue  # every task of its senses, wherever they are
+        partners = [frames[a] for a, b in (*r.reading.then_pairs, *r.reading.relations) if b == i and a < i
+                    and frames[a].sentence == f.sentence and frames[a].places]
+        if partners and f.senses and not f.same:
+            # "POI 2 needs a visual and then a thermal scan": a place left out in an ordering of one
+            # sentence is the place of the work it is ordered after, not the same sense said elsewhere
+            f.places = tuple(dict.fromkeys(p for g in partners for p in g.places))
+            f.distributive = any(g.distributive for g in partners) and len(f.places) > 1
+            continue
         earlier = [g for g in frames[:i] if g.places and g.kind == "inspect" and not g.negative and set(g.senses) & set(f.senses)]
         if f.senses and earlier and not f.same:
             # "the visual inspection", "the thermal one": the tasks of that sense said before
@@ -225,7 +233,7 @@ def copy_same(r: ReaderState) -> None:
             copies.append(len(out) - 1)
         index[i] = copies
         at = dict(zip(sources, copies, strict=True))
-        for a, b in r.reading.relations:
+        for a, b in (*r.reading.relations, *r.reading.then_pairs):
             if a in at and b in at:
                 relations.append((-1 - at[a], -1 - at[b]))  # already in the new numbering
         for a, b in itertools.combinations(sources, 2):
@@ -235,3 +243,4 @@ def copy_same(r: ReaderState) -> None:
         return
     r.reading.frames = out
     r.reading.relations = [(-1 - a if a < 0 else index[a][0], -1 - b if b < 0 else index[b][0]) for a, b in relations]
+    r.reading.then_pairs = [(index[a][0], index[b][0]) for a, b in r.reading.then_pairs]

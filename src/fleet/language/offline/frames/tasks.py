@@ -169,6 +169,8 @@ def emit(st: ParseState, reading: Reading) -> None:
                 made += relate(a, b, restated=later, phase=True)
         if not made:
             reading.unread.append((frames[by_step[s1][0]].text, "the ordering relates no two different tasks"))
+    for a, b in reading.then_pairs:
+        relate(a, b, phase=True)
     # "visually and thermally, in that order": each sense after the one said before it, place by place
     for grp in dict.fromkeys(f.group for f in frames if f.in_order):
         members = [f for f in frames if f.group == grp and f.kind == "inspect" and not f.negative]
