@@ -328,6 +328,17 @@ def _independence(spec: Advance, w: Words) -> bool:
         w.use(a, b)
         spec.independent = True
         found = True
+    # "they can move simultaneously", "moving at the same time", "no need to alternate": each lane
+    # on its own, unless negated ("never move at the same time" is alternation)
+    for a, b, m in w.find(r"(?:(never|not|don't|do not|can't|cannot|mustn't|must not|shouldn't|should not|may not|won't|no two)\s+)?"
+                          r"(?:(?:they|both|both robots|both spots|the robots|the spots|the two)\s+)?(?:(?:can|may|could|are free to|are allowed to|should|will|get to)\s+)?"
+                          r"(?:(?:move|go|advance|run|travel|drive|proceed|moving|going|advancing)\s+)?"
+                          r"(?:simultaneously|in parallel|concurrently|at the same time|at once)|no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
+        if m.group(1):
+            continue
+        w.use(a, b)
+        spec.independent = True
+        found = True
     return found
 
 

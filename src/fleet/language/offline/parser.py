@@ -27,7 +27,13 @@ from fleet.model.scene import Scene
 _ORDERED = re.compile(r"^(?:" + "|".join(re.escape(w) for w in (*ORDER_AFTER, *ORDER_FIRST)) + r")\b")
 
 
+#: other nouns for a robot of the team, read as "robot(s)" ("never have both bots on the same POI")
+_ROBOT_NOUNS = {"bot": "robot", "bots": "robots", "rover": "robot", "rovers": "robots", "quadruped": "robot", "quadrupeds": "robots"}
+_ROBOT_NOUN = re.compile(r"\b(" + "|".join(_ROBOT_NOUNS) + r")\b", re.I)
+
+
 def _normal(text: str) -> str:
+    text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     return re.sub(r"\s+", " ", text.replace("?", ".")).strip()
 
 

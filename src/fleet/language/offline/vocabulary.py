@@ -74,6 +74,7 @@ INSPECT_NOUNS = (
     "signature", "description", "qa", "pic", "heatmap", "thermogram", "thermograph",
     "work", "task", "job", "one", "characterisation", "detection", "side", "part", "aspect", "half", "portion",
     "coverage", "once-over", "look-see", "walkthrough", "walk-through", "question", "question answering", "result",
+    "readout", "treatment", "confirmation", "collection", "acquisition", "rundown", "report-out",
 )
 
 

@@ -43,6 +43,7 @@ maybe perhaps probably possibly ideally hopefully preferably quickly carefully s
 promptly asap soon cheers hi hello hey guys folks team's robot's yourself ourselves try always
 you've we've i've they've appreciate love welcome grateful there's here's
 quick brief short detailed close closer careful good proper fresh new decent clear high-resolution high-res
+equipped fitted outfitted respective
 """))
 
 #: phrases that say nothing about the tasks: closers ("that's all", "nothing else": the list said is
@@ -66,7 +67,7 @@ FILLER_PHRASES = (
     r"(?:the\s+)?(?:completion|execution|performance|delivery|carrying out) of|"
     r"about what (?:it|they|the robots?) (?:sees?|finds?|observes?|notices?)(?:\s+there)?|"
     # an order said not to matter adds none
-    r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit))?|"
+    r"(?:in\s+)?(?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit))?|"
     r"(?:and\s+)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|(?:and\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
     r"(?:the\s+)?(?:order|sequence) (?:doesn't|does not|won't|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"

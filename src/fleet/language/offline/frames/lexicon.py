@@ -46,7 +46,7 @@ MOD = r"(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in 
 NOUNS_SENSED = r"(?:" + "|".join(re.escape(w) for t in SENSE_NOUNS.values() for w in t) + r")"
 INSTRUMENT = (r"(?:cameras?|cams?|sensors?|imagers?|scanners?|thermometers?|pyrometers?|detectors?|devices?|instruments?|optics|lens(?:es)?|"
                r"payloads?|vlm|vision-language model|vision language model|vision model|model|spot|robot|drone|one|ones|unit|camera system|"
-               r"camera head|rig|modules?|eyes?|systems?|suites?|packages?)(?:\s+(?:they|it|each|each robot|the robots?)\s+(?:carry|carries|has|have|holds?|brings?|is fitted with))?")
+               r"camera head|rig|modules?|eyes?|systems?|suites?|packages?|pipelines?|stacks?|setups?|kits?|tools?|gear|equipment|hardware|channels?|feeds?)(?:\s+(?:they|it|each|each robot|the robots?)\s+(?:carry|carries|has|have|holds?|brings?|is fitted with))?")
 
 #: household words: an instruction with these is read by the household parser
 HOUSEHOLD = re.compile(r"\b(?:(?:bring|put|place|carry|relocate|arrange|transfer|store|deliver|stow|fetch|shift|clean|wash|wipe|dust|rinse|"

@@ -216,7 +216,10 @@ class Reader(ItemReaders, ClauseReader):
         self._list_marks = []
         for pattern in (r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|to do|todo|plan|"
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
-                        r"objectives?|the objective|aim|deliverables?|request|scope)\s*:",
+                        r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
+                        # "Lab note, run 3:", "Trial 7:", "Field log:": a record's heading
+                        r"(?:(?:(?:lab|field|test|trial)\s+(?:notes?|log|entry|record)|lab|field)(?:\s*,?\s*(?:run|trial|test|attempt)\s+(?:no\s+)?\d+)?|"
+                        r"(?:run|trial|test|attempt)\s+(?:no\s+)?\d+)\s*:",
                         r"\(\s*\d+\s*\)|\d+\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):

@@ -55,8 +55,9 @@ def emit(st: ParseState, reading: Reading) -> None:
         ps = set(f.places) or {t[1] for t in tasks}
         if f.except_:
             # "Photograph both POIs, then thermally scan POI 1 but not POI 2": out of its own step only
+            earlier_step = {a for a, b in reading.then_pairs if b <= i}  # before a "then" of the sentence
             for j in of_frame:
-                if j < i and frames[j].sentence == f.sentence and frames[j].step == f.step:
+                if j < i and frames[j].sentence == f.sentence and frames[j].step == f.step and j not in earlier_step:
                     of_frame[j] = [t for t in of_frame[j] if not (t[0] in ss and t[1] in ps)]
             still = {t for j in of_frame for t in of_frame[j] if not frames[j].negative}
             tasks = [t for t in tasks if t in still]
@@ -193,6 +194,12 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue
         others = [j for j in task_frames if j != i and frames[j].sentence == f.sentence and set(of_frame[j]) - set(of_frame[i])]
         others = others or [j for j in task_frames if j != i and set(of_frame[j]) - set(of_frame[i])]
+        opening = next(g for g in frames if g.sentence == f.sentence)
+        if re.match(r"(?:at|for|on|in)\b", opening.text.lower()) and len(opening.places) == 1 and not opening.distributive and f.places == opening.places:
+            # "At POI 2, do thermal first": first among the work at that place, not before the rest
+            for j in others:
+                edges.update((x, y) for x in of_frame[i] for y in of_frame[j] if y[1] in f.places and x != y)
+            continue
         for j in others:
             relate(i, j)
     edges = {(x, y) for x, y in edges if x in keep and y in keep}
