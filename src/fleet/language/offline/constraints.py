@@ -89,7 +89,8 @@ _NEG = r"(?:no|never|not|don't|dont|do not|doesn't|mustn't|must not|shouldn't|sh
 _RULE_NOUN = (r"(?:exclusivity|exclusive access|exclusive use|exclusion|mutual exclusion|occupancy (?:limits?|constraints?|restrictions?|rules?|caps?)|"
               r"capacity (?:limits?|constraints?|restrictions?|rules?|caps?)|(?:one|single)[- ]robot (?:rules?|limits?|policy))")
 #: nouns of what the rule forbids: "no simultaneous occupancy", "co-location is okay" permits it
-_OVERLAP_NOUN = (r"(?:(?:simultaneous|concurrent|shared|joint|double|multiple|parallel|overlapping)\s+(?:occupancy|occupation|presence|use|access|visits?)|"
+_OVERLAP_NOUN = (r"(?:(?:simultaneous|concurrent|shared|joint|double|multiple|parallel|overlapping)\s+(?:occupancy|occupation|presence|use|access|visits?|"
+                 r"inspections?|work|scans?|checks?|operations?|stays?)|"
                  r"co-?locations?|colocation|co-?occupancy|sharing|overlaps?|overlapping|doubling up|double occupancy|crowding|being together)")
 #: what a rule is for, said next to it: "otherwise they get in each other's way", "they won't collide"
 REASON = (r"(?:(?:otherwise|or else|or|because|since|as|so)\s+)?(?:they|the robots|the spots|robots)\s+(?:(?:will|would|could|might|may|can|'ll)\s+)?"
@@ -100,6 +101,11 @@ _LEAD_IN = (r"(?:(?:and|but|with|while|so|so that|such that|making sure|ensuring
             r"note|important|constraint|rule|please make sure|remember|provided|as long as|with the (?:additional )?(?:constraint|rule|condition) that)\s+)*")
 #: anchors of a restriction to one robot per place at a time
 _RESTRICT = (
+    # "occupancy of a POI is limited to one robot", "the capacity of each POI is one robot"
+    r"(?:the\s+)?(?:occupancy|capacity)\s+(?:of|at|for|per)\s+(?:a|each|every|any|the|one)\s+(?:single\s+)?" + _PLACE
+    + r"\s+(?:is|are)\s+(?:(?:limited|restricted|capped|confined|set)\s+to\s+)?(?:only\s+|just\s+)?(?:one|a single|1)\b",
+    # "no POI sharing", "without location sharing"
+    r"(?:no|avoid|avoiding|without|never)\s+(?:any\s+)?" + _PLACE + r"\s+(?:sharing|overlap|co-?location|doubling up)\b",
     r"(?:only|just|at most|no more than|not more than|never more than|a maximum of|maximum of|max|up to|a limit of|limit of|a cap of)\s+(?:one|1|a single|single)\b",
     r"(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining|keep|keeping)\s+(?:each|every|a|the|any|all)\s+" + _PLACE
     + r"\s+to\s+(?:only\s+|just\s+)?(?:one|a single|1)\b",
@@ -152,6 +158,11 @@ _RESTRICT = (
     r"(?:the\s+)?(?:other|second|another)\s+(?:robot|one|spot|unit)\s+(?:(?:has to|must|should|needs to|will|is to|shall)\s+)?(?:stay|stays|keep|keeps|remain|remains)\s+(?:away|out|clear)\b",
 )
 _PERMIT = (
+    # "don't worry about the robots crowding each other", "the robots don't need to take turns"
+    r"(?:don't|do not|no need to|needn't|need not|never mind)\s+(?:worry(?:ing)?\s+about\s+)?(?:the\s+|both\s+)?(?:" + _ROBOT + r"\s+|them\s+)?"
+    r"(?:crowding|sharing|overlapping|meeting|bumping into|being together|doubling up|colliding)(?:\s+(?:each other|one another))?",
+    r"(?:the\s+|both\s+|the two\s+)?(?:" + _ROBOT + r"|they)\s+(?:don't|do not|needn't|need not)\s+(?:need to\s+|have to\s+)?"
+    r"(?:take turns|wait for (?:each other|one another)|keep apart|stay apart|alternate)",
     r"(?:it's|it is|that's|that is)\s+(?:fine|ok|okay|alright|all right|acceptable|allowed|no problem)\b",
     r"(?:two|both|multiple|several|more than one)\s+" + _ROBOT + r"\b(?=.*\b(?:fine|ok|okay|alright|acceptable|allowed|permitted|no problem)\b)",
     r"(?:both|the two|the|two|all|several|multiple)?\s*" + _ROBOT + r"\s+(?:may|can|could|are allowed to|are free to|are welcome to|are permitted to|may both|can both)\b",
@@ -277,6 +288,9 @@ def _holds(body: str, verdict: str) -> bool:
                     r"(?:an? |the )?(?:exclusive|sole|single-robot|one-robot) (?:access|use|occupancy|occupation|presence)\b|(?:one|single|1)-(?:robot|agent|unit)s?-(?:per|at|on|in)-|"
                     r"(?:don't|do not|never|no|avoid|without|not) doubl(?:e|ing) up\b|(?:the )?(?:other|second|another) (?:robot|one|spot|unit) .*\b(?:stay|stays|keep|keeps|remain|remains) (?:away|out|clear)\b", core):
             return True
+        if re.match(r"(?:the )?(?:occupancy|capacity) (?:of|at|for|per) |(?:no|avoid|avoiding|without|never) (?:any )?" + _PLACE
+                    + r" (?:sharing|overlap|co-?location|doubling up)\b", core):
+            return True
         turns = re.search(r"turns|wait for|wait their|wait(?:s)? (?:until|till) the other|mutual(?:ly)? exclus|side by side|crowd|to itself|to themselves|single[- ]server|exclusive|occupancy|"
                           r"one at a time|one after|one by one|fits|\bper\b|(?:one|single|1)-(?:robot|agent|unit|occupan|spot)|one-at-a-time|"
                           r"(?:room|space|capacity|place) for|\b(?:second|other|next|another) (?:robot|agent|unit|spot)\b|^(?:but )?(?:not|never) |"
@@ -295,6 +309,8 @@ def _holds(body: str, verdict: str) -> bool:
         return False
     if re.match(r"(?:no|without(?: any)?|there is no|there's no|don't need(?: any)?|do not need(?: any)?) " + _RULE_NOUN + r"\b|" + _OVERLAP_NOUN
                 + r"\b(?:\s+\S+){0,5}\s+(?:is|are|'s|would be|will be) (?:fine|ok|okay|alright|allowed|permitted|acceptable|no problem)\b", core):
+        return True
+    if re.match(r"(?:don't|do not|no need to|needn't|need not|never mind) (?:worry(?:ing)? about )?(?:\S+ ){0,2}(?:crowding|sharing|overlapping|meeting|bumping|being|doubling|colliding)\b", core):
         return True
     if re.match(r"(?:sharing|to share|doubling up|double up|overlapping|overlap|crowding|being together)\b|(?:there is |there's )?no (?:limit|restriction|constraint|cap|rule)s?\b"
                 r"|without (?:any )?(?:limit|restriction|constraint|cap|rule)s?\b|no need to (?:keep|hold)\b|(?:they|the robots|the spots) (?:don't|do not|needn't|need not)\b", body):
