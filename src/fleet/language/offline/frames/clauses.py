@@ -43,7 +43,7 @@ class ClauseReader(ReaderState):
             (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)\s+(?:until|till|for)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
             (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),
-            (r"and|plus|as well as|while|whilst|&|\+|along with|together with|and also|also|but", "and"),
+            (r"and|plus|as well as|while|whilst|whereas|&|\+|along with|together with|and also|also|but", "and"),
         )
         for pattern, label in connectives:
             for a, b, _m in w.find(pattern, 0, n, free=True):

@@ -1,0 +1,101 @@
+"""The scope of what a clause says: an order said inside a sentence, after a "but", or at one place
+holds there only; and words of the same meaning class read alike (robot nouns, inspection nouns,
+instruments, capacity nouns, permissions, lanes said to move at the same time)."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import build_mission
+from tests.language.test_frame_meaning import LEAP_TEAM, T1, T2, V1, V2, read, resources
+
+
+@pytest.mark.parametrize("text", [
+    "Scan POI 1 thermally, but POI 2 needs a photo and then a thermal scan.",
+    "POI 1 only needs the heat camera, whereas POI 2 needs an RGB picture and then an IR image.",
+])
+def test_a_then_after_but_orders_its_own_clause(text: str) -> None:
+    assert read(text) == {T1: [], V2: [], T2: [V2]}
+
+
+def test_a_then_inside_a_sentence_leaves_earlier_sentences_unordered() -> None:
+    assert read("Thermally inspect both POIs. Photograph POI 1, then photograph POI 2.") == {T1: [], T2: [], V1: [], V2: [V1]}
+
+
+def test_a_then_at_the_start_of_a_sentence_still_follows_the_sentence_before() -> None:
+    assert read("Thermally inspect both POIs. Then photograph both.") == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+def test_a_place_left_out_of_an_order_is_the_place_of_its_partner() -> None:
+    # not the thermal work asked for at POI 1 in the sentence before
+    assert read("Thermally scan POI 1. POI 2 needs a photo and then a thermal scan.") == {T1: [], V2: [], T2: [V2]}
+    assert read("Thermally and visually inspect both POIs. At POI 2 take the photo before the thermal one.") == {
+        V1: [], T1: [], V2: [], T2: [V2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Thermally and visually inspect both POIs. At POI 2 do the thermal scan first.",
+    "Photograph and heat-scan both POIs; at poi_2, the IR scan goes first.",
+])
+def test_first_at_one_place_is_first_there_only(text: str) -> None:
+    assert read(text) == {V1: [], T1: [], T2: [], V2: [T2]}
+
+
+def test_first_at_each_place_is_still_distributive() -> None:
+    assert read("At each POI, do the thermal scan first and the photo afterwards.") == {T1: [], V1: [T1], T2: [], V2: [T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Thermally inspect both POIs, and never have both bots at the same POI.",
+    "Thermally inspect both POIs; the two rovers may never share a POI.",
+    "Thermally inspect both POIs. Occupancy of each POI is restricted to one robot.",
+    "Thermally inspect both POIs; the capacity of a POI is a single robot.",
+    "Thermal scans of both POIs; no location sharing.",
+])
+def test_capacity_said_by_other_nouns(text: str) -> None:
+    assert resources(text) == {"poi_1": 1, "poi_2": 1}
+
+
+@pytest.mark.parametrize("text", [
+    "Thermally and visually inspect both POIs. Concurrent checks at the same POI are fine.",
+    "Thermally and visually inspect both POIs, and don't worry about the robots meeting at a POI.",
+    "Thermally and visually inspect both POIs; the spots don't need to wait for each other.",
+])
+def test_permission_said_by_other_words(text: str) -> None:
+    assert resources(text) == {}
+    assert read(text) == {V1: [], T1: [], V2: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Give me a thermal readout of both POIs.",
+    "POI 1 and POI 2 get the infrared treatment.",
+    "Collection of infrared data at both POIs.",
+    "Run the FLIR kit over both POIs.",
+    "Lab note, trial 2: thermal scan of both POIs.",
+    "Goal — a thermal scan of both POIs.",
+    "Thermally scan poi_2 and poi_1 (either order).",
+    "Get the IR-equipped robot to scan both POIs.",
+])
+def test_words_of_a_known_class(text: str) -> None:
+    assert read(text) == {T1: [], T2: []}
+
+
+def test_both_modes_is_every_sense() -> None:
+    assert read("Inspect both POIs in both modes.") == {V1: [], T1: [], V2: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Both robots advance 12 m in 4 m segments; they may move simultaneously.",
+    "Advance both Spots 12 m in 4 m legs, going at the same time, no need to alternate.",
+])
+def test_lanes_said_to_move_together_do_not_alternate(text: str) -> None:
+    graph = build_mission(text, LEAP_TEAM).task_graph
+    assert len(graph) == 6
+    # each robot's legs in a chain of its own: the first leg of each waits for nothing
+    assert sum(1 for t in graph if not t["dependencies"]) == 2
+
+
+def test_never_at_the_same_time_still_alternates() -> None:
+    graph = build_mission("Both robots advance 12 m in 4 m segments; they never move at the same time.", LEAP_TEAM).task_graph
+    assert sum(1 for t in graph if not t["dependencies"]) == 1
+
