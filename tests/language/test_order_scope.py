@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 
 from fleet.language import build_mission
-from tests.language.test_frame_meaning import LEAP_TEAM, T1, T2, V1, V2, read, resources
+from tests.language.test_frame_meaning import LEAP_TEAM, T1, T2, V1, V2, read, refused, resources
 
 
 @pytest.mark.parametrize("text", [
@@ -99,3 +99,18 @@ def test_never_at_the_same_time_still_alternates() -> None:
     graph = build_mission("Both robots advance 12 m in 4 m segments; they never move at the same time.", LEAP_TEAM).task_graph
     assert sum(1 for t in graph if not t["dependencies"]) == 1
 
+
+
+@pytest.mark.parametrize("verb", ["touching", "entering", "heading to"])
+def test_starting_on_a_place_said_by_other_verbs(verb: str) -> None:
+    text = f"Thermally and visually inspect POI 2 before {verb} POI 1, which needs both sensors too."
+    assert read(text) == {V2: [], T2: [], V1: [T2, V2], T1: [T2, V2]}
+
+
+def test_work_needed_at_a_place_with_nothing_read_there_is_refused() -> None:
+    assert "which needs both too" in refused("Thermally and visually inspect POI 2 before heading to POI 1, which needs both too.")
+
+
+def test_a_manner_said_as_a_compound() -> None:
+    graph = build_mission("Advance both robots down the lane leapfrog-style, 4 m per segment, spot_a first.", LEAP_TEAM).task_graph
+    assert sum(1 for t in graph if not t["dependencies"]) == 1

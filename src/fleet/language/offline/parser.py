@@ -34,6 +34,8 @@ _ROBOT_NOUN = re.compile(r"\b(" + "|".join(_ROBOT_NOUNS) + r")\b", re.I)
 
 def _normal(text: str) -> str:
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
+    # "leapfrog-style", "bounding-fashion": the manner said as a compound, read as "in leapfrog fashion"
+    text = re.sub(r"\b(?<!in )([A-Za-z]+)-(?:style|fashion)\b", r"in \1 fashion", text)
     return re.sub(r"\s+", " ", text.replace("?", ".")).strip()
 
 

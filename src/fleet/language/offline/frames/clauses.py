@@ -320,7 +320,10 @@ class ClauseReader(ReaderState):
             # "Do poi_1 before poi_2", "finish POI 2", "move on to POI 1": all the work at a place
             for a, b, _m in w.find(r"do|does|doing|handle|handles|handling|tackle|tackles|finish|finishes|finishing|complete|completes|completing|"
                                    r"(?:start|starts|starting|begin|begins|beginning|work|working)\s+on|"
-                                   r"(?:move|moving|moves|go|going|goes|proceed|proceeding)\s+on\s+to", lo, hi, free=True):
+                                   r"(?:move|moving|moves|go|going|goes|proceed|proceeding)\s+on\s+to|"
+                                   # "before touching the farther one", "before entering POI 2": starting the work there
+                                   r"touch|touches|touching|enter|enters|entering|approach|approaches|approaching|get\s+to|getting\s+to|"
+                                   r"(?:move|moving|moves|go|going|goes|head|heading|heads)\s+(?:over\s+)?to", lo, hi, free=True):
                 w.use(a, b)
         if f.agent is not None and not self.senses.of_robot.get(f.agent) and f.kind == "inspect" and not f.senses:
             f.bad_agent = f"{f.agent} has no camera or sensor to inspect with"

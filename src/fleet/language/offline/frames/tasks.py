@@ -103,6 +103,11 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue  # reported already
         if f.kind in ("inspect", "navigate") and not f.negative and not f.places and not f.any_ and (f.senses or f.action or f.kind == "navigate"):
             reading.unread.append((f.text, "where? no place was named (say the points of interest, e.g. 'both POIs')"))
+    worked = {p for s, p in tasks if s != "navigate"}
+    for f in frames:
+        if f.kind == "places" and set(f.places) - worked and re.search(r"\b(?:needs?|requires?|wants?|gets?)\b", f.text.lower()):
+            # "..., which needs both too": work asked for at a place where nothing the reader knows is asked
+            reading.unread.append((f.text, "what should be done there was not understood"))
     _check_only(reading, frames, tasks, of_frame)
     work = [t for t in tasks if t[0] != "navigate"]
     for heading, n in reading.counts:
