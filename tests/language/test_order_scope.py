@@ -114,3 +114,16 @@ def test_work_needed_at_a_place_with_nothing_read_there_is_refused() -> None:
 def test_a_manner_said_as_a_compound() -> None:
     graph = build_mission("Advance both robots down the lane leapfrog-style, 4 m per segment, spot_a first.", LEAP_TEAM).task_graph
     assert sum(1 for t in graph if not t["dependencies"]) == 1
+
+
+@pytest.mark.parametrize("text", [
+    "Thermal and visual work at both POIs; POI 2 first.",
+    "Both POIs, both cameras; the farther POI first.",
+    "Characterize both POIs visually and thermally, POI 2 first in its entirety.",
+])
+def test_a_place_first_comes_before_the_rest_not_before_itself(text: str) -> None:
+    assert read(text) == {V2: [], T2: [], V1: [T2, V2], T1: [T2, V2]}
+
+
+def test_waypoints_are_places() -> None:
+    assert read("Thermally scan the waypoints poi_1 and poi_2.") == {T1: [], T2: []}

@@ -19,8 +19,8 @@ from fleet.language.offline.words import Words
 from fleet.model import Mission
 
 #: nouns for the places inspections happen at
-_NOUN = r"(?:points? of interest|pois?|inspection points?|points?|targets?|sites?|inspection sites?)"
-_NOUN_PL = r"(?:points of interest|pois|inspection points|points|targets|sites|inspection sites|locations|places)"
+_NOUN = r"(?:points? of interest|pois?|inspection points?|points?|targets?|sites?|inspection sites?|waypoints?)"
+_NOUN_PL = r"(?:points of interest|pois|inspection points|points|targets|sites|inspection sites|locations|places|waypoints)"
 _NUM_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "last": -1, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4,
              "5th": 5}

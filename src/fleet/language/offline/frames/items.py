@@ -34,7 +34,7 @@ class ItemReaders(ReaderState):
                                r"|every(?: single)?(?=\s+(?:" + MOD + r")\s+(?:one|" + ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "any"))
-        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely", free=True):
+        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
         # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places

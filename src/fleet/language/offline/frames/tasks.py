@@ -119,7 +119,8 @@ def emit(st: ParseState, reading: Reading) -> None:
     # the order: relations and steps
     edges: set[tuple[tuple[str, str], tuple[str, str]]] = set()
 
-    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None, phase: bool = False) -> int:
+    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None, phase: bool = False,
+               own: bool = False) -> int:
         """Every task of frame a before every task of frame b (place by place when either side is
         distributive); with `restated` (the tasks frames of b's step or later name), a task said
         again later keeps its later place in the order ("Inspect both POIs. Do the thermal ones
@@ -137,7 +138,7 @@ def emit(st: ParseState, reading: Reading) -> None:
         made = 0
         for x in ta:
             for y in tb:
-                if x == y or (distributive and x[1] != y[1]) or (restated is not None and x in restated):
+                if x == y or (distributive and x[1] != y[1]) or (restated is not None and x in restated) or (own and y in ta):
                     continue
                 edges.add((x, y))
                 made += 1
@@ -206,7 +207,7 @@ def emit(st: ParseState, reading: Reading) -> None:
                 edges.update((x, y) for x in of_frame[i] for y in of_frame[j] if y[1] in f.places and x != y)
             continue
         for j in others:
-            relate(i, j)
+            relate(i, j, own=True)  # "POI 1 first": before the rest, never before its own tasks
     edges = {(x, y) for x, y in edges if x in keep and y in keep}
     # place by place, visual before thermal (then any other sense), as far as the order allows
     place_rank = {p: k for k, p in enumerate(dict.fromkeys(p for _s, p in tasks))}
