@@ -127,3 +127,18 @@ def test_a_place_first_comes_before_the_rest_not_before_itself(text: str) -> Non
 
 def test_waypoints_are_places() -> None:
     assert read("Thermally scan the waypoints poi_1 and poi_2.") == {T1: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Advance both robots 12 m, one 4 m leg at a time.",
+    "Bounding overwatch, 4 m bounds: spot_a bounds first while spot_b covers.",
+    "Trial 4: leapfrog down the 12 m lane in 4 m segments, spot_a first.",
+])
+def test_alternation_said_other_ways(text: str) -> None:
+    graph = build_mission(text, LEAP_TEAM).task_graph
+    assert len(graph) == 6
+    assert sum(1 for t in graph if not t["dependencies"]) == 1
+
+
+def test_a_heading_before_the_job_says_nothing() -> None:
+    assert read("Field log, attempt 2: thermal scan of both POIs.") == {T1: [], T2: []}

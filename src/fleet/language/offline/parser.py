@@ -20,7 +20,7 @@ from fleet.language.offline.lexicon import ORDER_AFTER, ORDER_FIRST
 from fleet.language.offline.object_states import dedupe_states
 from fleet.language.offline.ordering import sentence
 from fleet.language.offline.state import Op, ParseOutput, ParseState
-from fleet.language.offline.text import sentences
+from fleet.language.offline.text import HEADING, sentences
 from fleet.model import Mission
 from fleet.model.scene import Scene
 
@@ -33,6 +33,8 @@ _ROBOT_NOUN = re.compile(r"\b(" + "|".join(_ROBOT_NOUNS) + r")\b", re.I)
 
 
 def _normal(text: str) -> str:
+    # "Lab run 7:", "Lab note, run 3:", "Trial 2:": a record's heading says nothing of the job
+    text = re.sub(r"^\s*" + HEADING + r"\s*:\s*", "", text, flags=re.I)
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     # "leapfrog-style", "bounding-fashion": the manner said as a compound, read as "in leapfrog fashion"
     text = re.sub(r"\b(?<!in )([A-Za-z]+)-(?:style|fashion)\b", r"in \1 fashion", text)

@@ -101,3 +101,8 @@ def move_desc(obj: str, target: str, relation: str, ref: str | None) -> str:
     rel = {"on": "to", "within": "into", "floor": "to the floor of"}[relation]
     text = f"Move {obj} {rel} {target}"
     return text + (f" next to {ref}" if ref else "")
+
+
+#: a record's heading: "Lab run 7", "Lab note, run 3", "Trial 2", "Field log" (said before a colon)
+HEADING = (r"(?:(?:(?:lab|field|test|trial)\s+(?:notes?|log|entry|record)|lab|field)(?:\s*,?\s*(?:run|trial|test|attempt)\s+(?:no\.?\s*)?\d+)?|"
+           r"(?:run|trial|test|attempt)\s+(?:no\.?\s*)?\d+)")

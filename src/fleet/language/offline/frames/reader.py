@@ -22,6 +22,7 @@ from fleet.language.offline.frames.model import Frame, Item, Reading
 from fleet.language.offline.frames.references import copy_same, resolve_places, resolve_senses
 from fleet.language.offline.senses import Senses
 from fleet.language.offline.state import ParseState
+from fleet.language.offline.text import HEADING
 from fleet.language.offline.words import Words
 from fleet.language.skills import robot_skills
 
@@ -218,8 +219,7 @@ class Reader(ItemReaders, ClauseReader):
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
                         # "Lab note, run 3:", "Trial 7:", "Field log:": a record's heading
-                        r"(?:(?:(?:lab|field|test|trial)\s+(?:notes?|log|entry|record)|lab|field)(?:\s*,?\s*(?:run|trial|test|attempt)\s+(?:no\s+)?\d+)?|"
-                        r"(?:run|trial|test|attempt)\s+(?:no\s+)?\d+)\s*:",
+                        HEADING + r"\s*:",
                         r"\(\s*\d+\s*\)|\d+\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):
