@@ -142,3 +142,8 @@ def test_alternation_said_other_ways(text: str) -> None:
 
 def test_a_heading_before_the_job_says_nothing() -> None:
     assert read("Field log, attempt 2: thermal scan of both POIs.") == {T1: [], T2: []}
+
+
+def test_a_place_left_out_after_its_partner_in_an_order_is_the_partners_place() -> None:
+    text = "Scan POI 1 and POI 2 thermally and visually; at POI 1 thermal must come after visual."
+    assert read(text) == {V1: [], T1: [V1], V2: [], T2: []}

@@ -111,8 +111,9 @@ def resolve_places(r: ReaderState) -> None:
                 continue
         if f.any_:
             continue  # every task of its senses, wherever they are
-        partners = [frames[a] for a, b in (*r.reading.then_pairs, *r.reading.relations) if b == i and a < i
-                    and frames[a].sentence == f.sentence and frames[a].places]
+        partners = [frames[j] for pair in (*r.reading.then_pairs, *r.reading.relations) if i in pair
+                    for j in pair if j < i and frames[j].sentence == f.sentence and frames[j].places
+                    and any(m.kind == "explicit" for m in frames[j].mentions)]
         if partners and f.senses and not f.same:
             # "POI 2 needs a visual and then a thermal scan": a place left out in an ordering of one
             # sentence is the place of the work it is ordered after, not the same sense said elsewhere
