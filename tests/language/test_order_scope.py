@@ -147,3 +147,12 @@ def test_a_heading_before_the_job_says_nothing() -> None:
 def test_a_place_left_out_after_its_partner_in_an_order_is_the_partners_place() -> None:
     text = "Scan POI 1 and POI 2 thermally and visually; at POI 1 thermal must come after visual."
     assert read(text) == {V1: [], T1: [V1], V2: [], T2: []}
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("Have the RGB robot describe what is at poi_1.", {V1: []}),
+    ("Ask the thermal robot how hot POI 2 gets.", {T2: []}),
+    ("Ask the VLM robot what it observes at POI 1 and POI 2.", {V1: [], V2: []}),
+])
+def test_a_question_as_the_work(text: str, expected: dict[str, list[str]]) -> None:
+    assert read(text) == expected

@@ -66,6 +66,9 @@ FILLER_PHRASES = (
     r"(?:is|are)\s+(?:what's|what is)\s+(?:needed|wanted|required|asked for)|(?:is|are)\s+what\s+(?:i|we)\s+(?:need|want|require)|"
     r"(?:the\s+)?(?:completion|execution|performance|delivery|carrying out) of|"
     r"about what (?:it|they|the robots?) (?:sees?|finds?|observes?|notices?)(?:\s+there)?|"
+    # a question as the work: "describe what's at poi_1", "ask it what it sees at ...", "how hot poi_2 is"
+    r"what(?:'s| is)(?=\s+(?:at|on|in|there)\b)|what(?=\s+(?:it|they|the robots?|each robot)\s+(?:sees?|finds?|observes?|notices?|detects?)\b)|"
+    r"how(?=\s+(?:hot|warm|cold|cool)\b)|"
     # an order said not to matter adds none
     r"(?:in\s+)?(?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit))?|"
     r"(?:and\s+)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
