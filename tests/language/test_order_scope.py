@@ -51,6 +51,7 @@ def test_first_at_each_place_is_still_distributive() -> None:
     "Thermally inspect both POIs. Occupancy of each POI is restricted to one robot.",
     "Thermally inspect both POIs; the capacity of a POI is a single robot.",
     "Thermal scans of both POIs; no location sharing.",
+    "Thermally inspect both POIs, and the two must never be at a POI together.",
 ])
 def test_capacity_said_by_other_nouns(text: str) -> None:
     assert resources(text) == {"poi_1": 1, "poi_2": 1}

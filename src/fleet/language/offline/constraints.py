@@ -104,6 +104,8 @@ _RESTRICT = (
     # "occupancy of a POI is limited to one robot", "the capacity of each POI is one robot"
     r"(?:the\s+)?(?:occupancy|capacity)\s+(?:of|at|for|per)\s+(?:a|each|every|any|the|one)\s+(?:single\s+)?" + _PLACE
     + r"\s+(?:is|are)\s+(?:(?:limited|restricted|capped|confined|set)\s+to\s+)?(?:only\s+|just\s+)?(?:one|a single|1)\b",
+    # "the two should never be at a target together": the robots said by their number alone
+    r"(?:the two|the pair|both of them)\s+(?:(?:should|must|may|can|will|shall|are to|have to)\s+)?(?:not|never)\b(?=.*\b(?:together|same|share|sharing|simultaneous(?:ly)?|at once|concurrently)\b)",
     # "no POI sharing", "without location sharing"
     r"(?:no|avoid|avoiding|without|never)\s+(?:any\s+)?" + _PLACE + r"\s+(?:sharing|overlap|co-?location|doubling up)\b",
     r"(?:only|just|at most|no more than|not more than|never more than|a maximum of|maximum of|max|up to|a limit of|limit of|a cap of)\s+(?:one|1|a single|single)\b",
