@@ -157,3 +157,9 @@ def test_a_place_left_out_after_its_partner_in_an_order_is_the_partners_place() 
 ])
 def test_a_question_as_the_work(text: str, expected: dict[str, list[str]]) -> None:
     assert read(text) == expected
+
+
+def test_a_robot_said_first_is_its_own_work_first() -> None:
+    assert read("Thermal and visual checks at both POIs; spot_ir goes first at each POI.") == {T1: [], V1: [T1], T2: [], V2: [T2]}
+    # a robot whose work was not asked for does nothing first: refused, not added
+    assert "spot_rgb first at each POI" in refused("Thermal at both POIs; spot_rgb first at each POI.")

@@ -186,6 +186,11 @@ def resolve_senses(r: ReaderState) -> None:
             own = r.senses.of_robot.get(f.agent, ())
             f.senses = [x for x in gapped.senses if x in own] or list(own)
             f.kind, f.action, f.scope = "inspect", True, False
+        elif f.agent is not None and not (acting or f.senses or f.all_senses) and f.first and f.kind == "inspect" and set(
+                r.senses.of_robot.get(f.agent, ())) & {x for g in frames if g is not f and not g.negative for x in g.senses}:
+            # "spot_rgb first at each POI": the robot's own work asked for elsewhere, first
+            f.senses = [x for x in r.senses.of_robot.get(f.agent, ()) if any(x in g.senses for g in frames if g is not f and not g.negative)]
+            f.action = True
         elif f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places"):
             # "Send spot_ir home": a trip of one named robot; the plan could give it to another
             f.bad_agent = f"what {f.agent} should do there is not understood (a trip of one named robot cannot be planned)"
