@@ -163,3 +163,9 @@ def test_a_robot_said_first_is_its_own_work_first() -> None:
     assert read("Thermal and visual checks at both POIs; spot_ir goes first at each POI.") == {T1: [], V1: [T1], T2: [], V2: [T2]}
     # a robot whose work was not asked for does nothing first: refused, not added
     assert "spot_rgb first at each POI" in refused("Thermal at both POIs; spot_rgb first at each POI.")
+
+
+def test_no_other_work_closes_the_list() -> None:
+    assert read("Thermally inspect POI 1 before photographing POI 2. No further checks are required.") == {T1: [], V2: [T1]}
+    # with a place after it, it is not the closing phrase: refused rather than read as work there
+    assert refused("Thermally inspect POI 1. No further inspections are needed at POI 2.")

@@ -52,7 +52,8 @@ equipped fitted outfitted respective
 FILLER_PHRASES = (
     r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything)(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
     r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
-    r"no more than that|(?:and\s+)?(?:no|nothing) other (?:work|tasks?|jobs?)(?:\s+(?:is needed|needed|required))?|"
+    r"no more than that|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
+    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted))?(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
     r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|could you|can you|would you|"
     r"will you|would you mind|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
