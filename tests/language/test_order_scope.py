@@ -169,3 +169,8 @@ def test_no_other_work_closes_the_list() -> None:
     assert read("Thermally inspect POI 1 before photographing POI 2. No further checks are required.") == {T1: [], V2: [T1]}
     # with a place after it, it is not the closing phrase: refused rather than read as work there
     assert refused("Thermally inspect POI 1. No further inspections are needed at POI 2.")
+
+
+def test_last_at_one_place_is_last_there_only() -> None:
+    assert read("Thermal and visual at both POIs. At POI 1, thermal comes last.") == {V1: [], T1: [V1], V2: [], T2: []}
+    assert read("Thermal and visual at both POIs, thermal last.") == {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}

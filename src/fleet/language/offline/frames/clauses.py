@@ -93,7 +93,14 @@ class ClauseReader(ReaderState):
                     later = any(any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups[gi + 1:])
                     postposed = here and lab == "then" and sp[0] == self.reading.frames[here[-1][0]].hi and (
                         w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later", w.joined(*sp))
-                    if here and (not later or postposed) and lab == "then":
+                    opening = self.reading.frames[here[0][0]].text.lower() if here else ""
+                    ex = [m for m in self.reading.frames[here[0][0]].mentions if m.kind == "explicit"] if here else []
+                    if here and (not later or postposed) and lab == "then" and re.match(r"(?:at|for|on|in)\b", opening) \
+                            and len(ex) == 1 and len(ex[0].places) == 1 and not ex[0].distributive:
+                        # "At POI 1, thermal comes last": last among the work at that place
+                        self.reading.frames[here[-1][0]].last_here = True
+                        w.use(*sp)
+                    elif here and (not later or postposed) and lab == "then":
                         # "... and the visual inspection afterwards": the piece before comes later
                         self.step += 1
                         self.reading.frames[here[-1][0]].step = self.step

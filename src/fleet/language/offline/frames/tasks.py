@@ -208,6 +208,10 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue
         for j in others:
             relate(i, j, own=True)  # "POI 1 first": before the rest, never before its own tasks
+    for i, f in enumerate(frames):
+        if f.last_here and of_frame.get(i):
+            own = set(of_frame[i])
+            edges.update((x, y) for x in tasks if x[1] in f.places and x not in own and x[0] != "navigate" for y in of_frame[i])
     edges = {(x, y) for x, y in edges if x in keep and y in keep}
     # place by place, visual before thermal (then any other sense), as far as the order allows
     place_rank = {p: k for k, p in enumerate(dict.fromkeys(p for _s, p in tasks))}
