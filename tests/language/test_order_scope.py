@@ -174,3 +174,12 @@ def test_no_other_work_closes_the_list() -> None:
 def test_last_at_one_place_is_last_there_only() -> None:
     assert read("Thermal and visual at both POIs. At POI 1, thermal comes last.") == {V1: [], T1: [V1], V2: [], T2: []}
     assert read("Thermal and visual at both POIs, thermal last.") == {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}
+
+
+def test_places_alone_repeat_every_sense_of_the_sentence_before() -> None:
+    assert read("First POI: thermal before visual. Second POI: both.") == {T1: [], V1: [T1], V2: [], T2: []}
+    assert read("Photograph POI 1 and thermally scan it. POI 2 too.") == {V1: [], T1: [], V2: [], T2: []}
+
+
+def test_any_order_is_a_filler_only_in_its_own_parenthesis() -> None:
+    assert refused("First POI: thermal before visual. Second POI: both, any order.")
