@@ -183,3 +183,9 @@ def test_places_alone_repeat_every_sense_of_the_sentence_before() -> None:
 
 def test_any_order_is_a_filler_only_in_its_own_parenthesis() -> None:
     assert refused("First POI: thermal before visual. Second POI: both, any order.")
+
+
+def test_a_then_ends_at_a_comma_and_a_new_clause() -> None:
+    assert read("Inspect POI 1 thermally and then visually, and inspect POI 2 thermally.") == {T1: [], V1: [T1], T2: []}
+    # without the comma the object is shared: the photo is of POI 2
+    assert read("Thermally inspect POI 1, then photograph and thermally inspect POI 2.") == {T1: [], V2: [T1], T2: [T1]}

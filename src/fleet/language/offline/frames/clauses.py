@@ -208,6 +208,8 @@ class ClauseReader(ReaderState):
                 w.use(*sp)
                 frame.after_all = sp in self._whole_marks
                 local_then = []
+            if local_then and lab == "and" and here and self.reading.frames[here[-1][0]].closed:
+                local_then = []  # "..., and inspect POI 2 thermally": a clause of its own, after a comma
             if local_then and lab in ("then", "and"):
                 self.reading.then_pairs.extend((j, idx) for j in local_then)
             frame.after_all, whole = frame.after_all or whole, False
@@ -295,7 +297,7 @@ class ClauseReader(ReaderState):
     def _frame(self, k: int, w: Words, lo: int, hi: int, mine: list[Item]) -> Frame | None:
         if not mine:
             return None
-        f = Frame(k, lo, hi, 0, text=w.source(lo, hi))
+        f = Frame(k, lo, hi, 0, text=w.source(lo, hi), closed=w.tokens[hi:hi + 1] in ([","], [";"]))
         strong = any(it.kind == "sense" for it in mine)
         for it in mine:
             if it.kind in FLAG_OF_ITEM:

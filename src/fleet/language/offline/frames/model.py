@@ -44,6 +44,7 @@ class Frame:
     except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
     stepless: bool = False  # a copy made by "the same at POI 2": ordered by the relations it copied only
     event: bool = False  # places said with an order of their own ("with POI 2 done last"): all the work there
+    closed: bool = False  # a comma ends it ("thermally and then visually, and inspect POI 2"): no object shared with what follows
     last_here: bool = False  # "At POI 1, thermal comes last": after the other work at its place only
     pro: bool = False  # "do it for the first": the senses of the action said last, even a negated one
     after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place

@@ -89,6 +89,8 @@ def resolve_places(r: ReaderState) -> None:
         # no place said: the next frame of the same clause (a shared object: "Photograph and
         # thermally inspect the two POIs"), the sentence's scope, or the last places
         nxt = next((g for g in frames[i + 1:] if g.group == f.group and g.sentence == f.sentence and g.mentions), None)
+        if nxt is not None and f.closed and any(i in pair for pair in r.reading.then_pairs):
+            nxt = None  # "POI 1 thermally and then visually, and inspect POI 2 ...": the order's own place, not the next clause's
         shared = [m for m in nxt.mentions if m.kind in ("explicit", "all")] if nxt is not None and not f.same else []
         if shared:
             f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
