@@ -167,10 +167,10 @@ class Reader(ItemReaders, ClauseReader):
         if mine and prev is not None and not self._intro and not related and all(f.kind == "places" for f in mine):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
             # (every sense of that sentence's work: "POI 1: thermal before visual. POI 2: both.")
-            said = list(dict.fromkeys(x for g in self.reading.frames[:first_frame] if g.sentence == prev.sentence
-                                      and g.kind == prev.kind and not g.negative for x in g.senses)) or list(prev.senses)
+            prev_senses = list(dict.fromkeys(x for g in self.reading.frames[:first_frame] if g.sentence == prev.sentence
+                                             and g.kind == prev.kind and not g.negative for x in g.senses)) or list(prev.senses)
             for f in mine:
-                f.kind, f.senses, f.action, f.scope = prev.kind, list(said), True, False
+                f.kind, f.senses, f.action, f.scope = prev.kind, list(prev_senses), True, False
         if self.reading.frames[first_frame:]:
             # "Do both at every POI in parallel": what the schedule does anyway unless a rule says otherwise
             for a, b, _m in w.find(r"(?:all\s+)?(?:in parallel|simultaneously|concurrently|at the same time|at once)"
