@@ -20,14 +20,24 @@ from fleet.language.offline.lexicon import ORDER_AFTER, ORDER_FIRST
 from fleet.language.offline.object_states import dedupe_states
 from fleet.language.offline.ordering import sentence
 from fleet.language.offline.state import Op, ParseOutput, ParseState
-from fleet.language.offline.text import sentences
+from fleet.language.offline.text import HEADING, sentences
 from fleet.model import Mission
 from fleet.model.scene import Scene
 
 _ORDERED = re.compile(r"^(?:" + "|".join(re.escape(w) for w in (*ORDER_AFTER, *ORDER_FIRST)) + r")\b")
 
 
+#: other nouns for a robot of the team, read as "robot(s)" ("never have both bots on the same POI")
+_ROBOT_NOUNS = {"bot": "robot", "bots": "robots", "rover": "robot", "rovers": "robots", "quadruped": "robot", "quadrupeds": "robots"}
+_ROBOT_NOUN = re.compile(r"\b(" + "|".join(_ROBOT_NOUNS) + r")\b", re.I)
+
+
 def _normal(text: str) -> str:
+    # "Lab run 7:", "Lab note, run 3:", "Trial 2:": a record's heading says nothing of the job
+    text = re.sub(r"^\s*" + HEADING + r"\s*:\s*", "", text, flags=re.I)
+    text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
+    # "leapfrog-style", "bounding-fashion": the manner said as a compound, read as "in leapfrog fashion"
+    text = re.sub(r"\b(?<!in )([A-Za-z]+)-(?:style|fashion)\b", r"in \1 fashion", text)
     return re.sub(r"\s+", " ", text.replace("?", ".")).strip()
 
 

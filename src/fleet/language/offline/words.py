@@ -43,6 +43,7 @@ maybe perhaps probably possibly ideally hopefully preferably quickly carefully s
 promptly asap soon cheers hi hello hey guys folks team's robot's yourself ourselves try always
 you've we've i've they've appreciate love welcome grateful there's here's
 quick brief short detailed close closer careful good proper fresh new decent clear high-resolution high-res
+equipped fitted outfitted respective
 """))
 
 #: phrases that say nothing about the tasks: closers ("that's all", "nothing else": the list said is
@@ -51,7 +52,8 @@ quick brief short detailed close closer careful good proper fresh new decent cle
 FILLER_PHRASES = (
     r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything)(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
     r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
-    r"no more than that|(?:and\s+)?(?:no|nothing) other (?:work|tasks?|jobs?)(?:\s+(?:is needed|needed|required))?|"
+    r"no more than that|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
+    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted))?(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
     r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|could you|can you|would you|"
     r"will you|would you mind|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
@@ -65,7 +67,11 @@ FILLER_PHRASES = (
     r"(?:is|are)\s+(?:what's|what is)\s+(?:needed|wanted|required|asked for)|(?:is|are)\s+what\s+(?:i|we)\s+(?:need|want|require)|"
     r"(?:the\s+)?(?:completion|execution|performance|delivery|carrying out) of|"
     r"about what (?:it|they|the robots?) (?:sees?|finds?|observes?|notices?)(?:\s+there)?|"
+    # a question as the work: "describe what's at poi_1", "ask it what it sees at ...", "how hot poi_2 is"
+    r"what(?:'s| is)(?=\s+(?:at|on|in|there)\b)|what(?=\s+(?:it|they|the robots?|each robot)\s+(?:sees?|finds?|observes?|notices?|detects?)\b)|"
+    r"how(?=\s+(?:hot|warm|cold|cool)\b)|"
     # an order said not to matter adds none
+    r"\(\s*(?:in\s+)?(?:any|whatever|whichever|either) (?:order|sequence)\s*\)|"
     r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit))?|"
     r"(?:and\s+)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|(?:and\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"

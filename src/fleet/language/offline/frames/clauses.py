@@ -43,7 +43,7 @@ class ClauseReader(ReaderState):
             (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)\s+(?:until|till|for)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
             (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),
-            (r"and|plus|as well as|while|whilst|&|\+|along with|together with|and also|also|but", "and"),
+            (r"and|plus|as well as|while|whilst|whereas|&|\+|along with|together with|and also|also|but", "and"),
         )
         for pattern, label in connectives:
             for a, b, _m in w.find(pattern, 0, n, free=True):
@@ -78,6 +78,8 @@ class ClauseReader(ReaderState):
         subject_agent: str | None = None
         subject_senses: list[str] = []
         whole = False  # an empty "once all of that is done" piece before the next frame
+        local_then: list[int] = []  # the frames of the sentence before a "then" inside it
+        clause_start = 0  # where in `here` the clause after a "but" starts
 
         def agent_only(f: Frame) -> bool:
             return f.agent is not None and not (f.senses or f.mentions or f.action or f.negative or f.same or f.all_senses) and f.kind == "inspect"
@@ -91,7 +93,14 @@ class ClauseReader(ReaderState):
                     later = any(any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups[gi + 1:])
                     postposed = here and lab == "then" and sp[0] == self.reading.frames[here[-1][0]].hi and (
                         w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later", w.joined(*sp))
-                    if here and (not later or postposed) and lab == "then":
+                    opening = self.reading.frames[here[0][0]].text.lower() if here else ""
+                    ex = [m for m in self.reading.frames[here[0][0]].mentions if m.kind == "explicit"] if here else []
+                    if here and (not later or postposed) and lab == "then" and re.match(r"(?:at|for|on|in)\b", opening) \
+                            and len(ex) == 1 and len(ex[0].places) == 1 and not ex[0].distributive:
+                        # "At POI 1, thermal comes last": last among the work at that place
+                        self.reading.frames[here[-1][0]].last_here = True
+                        w.use(*sp)
+                    elif here and (not later or postposed) and lab == "then":
                         # "... and the visual inspection afterwards": the piece before comes later
                         self.step += 1
                         self.reading.frames[here[-1][0]].step = self.step
@@ -182,10 +191,27 @@ class ClauseReader(ReaderState):
             if lab != "and" or not here:
                 self.group += 1
             frame.group = self.group
-            if lab == "then":
+            idx = len(self.reading.frames)
+            gap = w.tokens[self.reading.frames[here[-1][0]].hi:frame.lo + 1] if here else []
+            if {"but", "whereas", "while", "whilst"} & set(gap):
+                clause_start = len(here)  # "X at poi_1, but poi_2 needs A and then B": a clause of its own
+            tasked = [j for j, _lab, _sp in here[clause_start:] if self.reading.frames[j].kind in ("inspect", "navigate", "places")
+                      and not self.reading.frames[j].negative]
+            if lab == "then" and tasked and not any(self.reading.frames[j].first for j in tasked) and sp not in {(a, b) for a, b, _l in self._pre_marks} and not frame.negative:
+                # "poi_2 needs a thermal and then a visual inspection", "Visually inspect POI 1, then
+                # POI 2 thermally": a "then" inside a sentence orders the work of that sentence only,
+                # not what earlier sentences asked for
+                local_then = tasked
+                w.use(*sp)
+            elif lab == "then":
                 self.step += 1
                 w.use(*sp)
                 frame.after_all = sp in self._whole_marks
+                local_then = []
+            if local_then and lab == "and" and here and self.reading.frames[here[-1][0]].closed:
+                local_then = []  # "..., and inspect POI 2 thermally": a clause of its own, after a comma
+            if local_then and lab in ("then", "and"):
+                self.reading.then_pairs.extend((j, idx) for j in local_then)
             frame.after_all, whole = frame.after_all or whole, False
             frame.step = self.step
             self.reading.frames.append(frame)
@@ -271,7 +297,7 @@ class ClauseReader(ReaderState):
     def _frame(self, k: int, w: Words, lo: int, hi: int, mine: list[Item]) -> Frame | None:
         if not mine:
             return None
-        f = Frame(k, lo, hi, 0, text=w.source(lo, hi))
+        f = Frame(k, lo, hi, 0, text=w.source(lo, hi), closed=w.tokens[hi:hi + 1] in ([","], [";"]))
         strong = any(it.kind == "sense" for it in mine)
         for it in mine:
             if it.kind in FLAG_OF_ITEM:
@@ -303,7 +329,10 @@ class ClauseReader(ReaderState):
             # "Do poi_1 before poi_2", "finish POI 2", "move on to POI 1": all the work at a place
             for a, b, _m in w.find(r"do|does|doing|handle|handles|handling|tackle|tackles|finish|finishes|finishing|complete|completes|completing|"
                                    r"(?:start|starts|starting|begin|begins|beginning|work|working)\s+on|"
-                                   r"(?:move|moving|moves|go|going|goes|proceed|proceeding)\s+on\s+to", lo, hi, free=True):
+                                   r"(?:move|moving|moves|go|going|goes|proceed|proceeding)\s+on\s+to|"
+                                   # "before touching the farther one", "before entering POI 2": starting the work there
+                                   r"touch|touches|touching|enter|enters|entering|approach|approaches|approaching|get\s+to|getting\s+to|"
+                                   r"(?:move|moving|moves|go|going|goes|head|heading|heads)\s+(?:over\s+)?to", lo, hi, free=True):
                 w.use(a, b)
         if f.agent is not None and not self.senses.of_robot.get(f.agent) and f.kind == "inspect" and not f.senses:
             f.bad_agent = f"{f.agent} has no camera or sensor to inspect with"

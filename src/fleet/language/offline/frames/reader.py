@@ -22,6 +22,7 @@ from fleet.language.offline.frames.model import Frame, Item, Reading
 from fleet.language.offline.frames.references import copy_same, resolve_places, resolve_senses
 from fleet.language.offline.senses import Senses
 from fleet.language.offline.state import ParseState
+from fleet.language.offline.text import HEADING
 from fleet.language.offline.words import Words
 from fleet.language.skills import robot_skills
 
@@ -165,8 +166,11 @@ class Reader(ItemReaders, ClauseReader):
         related = any(a >= first_frame or b >= first_frame for a, b in self.reading.relations)
         if mine and prev is not None and not self._intro and not related and all(f.kind == "places" for f in mine):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
+            # (every sense of that sentence's work: "POI 1: thermal before visual. POI 2: both.")
+            prev_senses = list(dict.fromkeys(x for g in self.reading.frames[:first_frame] if g.sentence == prev.sentence
+                                             and g.kind == prev.kind and not g.negative for x in g.senses)) or list(prev.senses)
             for f in mine:
-                f.kind, f.senses, f.action, f.scope = prev.kind, list(prev.senses), True, False
+                f.kind, f.senses, f.action, f.scope = prev.kind, list(prev_senses), True, False
         if self.reading.frames[first_frame:]:
             # "Do both at every POI in parallel": what the schedule does anyway unless a rule says otherwise
             for a, b, _m in w.find(r"(?:all\s+)?(?:in parallel|simultaneously|concurrently|at the same time|at once)"
@@ -216,7 +220,9 @@ class Reader(ItemReaders, ClauseReader):
         self._list_marks = []
         for pattern in (r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|to do|todo|plan|"
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
-                        r"objectives?|the objective|aim|deliverables?|request|scope)\s*:",
+                        r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
+                        # "Lab note, run 3:", "Trial 7:", "Field log:": a record's heading
+                        HEADING + r"\s*:",
                         r"\(\s*\d+\s*\)|\d+\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):

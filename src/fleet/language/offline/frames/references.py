@@ -89,6 +89,8 @@ def resolve_places(r: ReaderState) -> None:
         # no place said: the next frame of the same clause (a shared object: "Photograph and
         # thermally inspect the two POIs"), the sentence's scope, or the last places
         nxt = next((g for g in frames[i + 1:] if g.group == f.group and g.sentence == f.sentence and g.mentions), None)
+        if nxt is not None and f.closed and any(i in pair for pair in r.reading.then_pairs):
+            nxt = None  # "POI 1 thermally and then visually, and inspect POI 2 ...": the order's own place, not the next clause's
         shared = [m for m in nxt.mentions if m.kind in ("explicit", "all")] if nxt is not None and not f.same else []
         if shared:
             f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
@@ -111,6 +113,15 @@ def resolve_places(r: ReaderState) -> None:
                 continue
         if f.any_:
             continue  # every task of its senses, wherever they are
+        partners = [frames[j] for pair in (*r.reading.then_pairs, *r.reading.relations) if i in pair
+                    for j in pair if j < i and frames[j].sentence == f.sentence and frames[j].places
+                    and any(m.kind == "explicit" for m in frames[j].mentions)]
+        if partners and f.senses and not f.same:
+            # "POI 2 needs a visual and then a thermal scan": a place left out in an ordering of one
+            # sentence is the place of the work it is ordered after, not the same sense said elsewhere
+            f.places = tuple(dict.fromkeys(p for g in partners for p in g.places))
+            f.distributive = any(g.distributive for g in partners) and len(f.places) > 1
+            continue
         earlier = [g for g in frames[:i] if g.places and g.kind == "inspect" and not g.negative and set(g.senses) & set(f.senses)]
         if f.senses and earlier and not f.same:
             # "the visual inspection", "the thermal one": the tasks of that sense said before
@@ -177,6 +188,11 @@ def resolve_senses(r: ReaderState) -> None:
             own = r.senses.of_robot.get(f.agent, ())
             f.senses = [x for x in gapped.senses if x in own] or list(own)
             f.kind, f.action, f.scope = "inspect", True, False
+        elif f.agent is not None and not (acting or f.senses or f.all_senses) and f.first and f.kind == "inspect" and set(
+                r.senses.of_robot.get(f.agent, ())) & {x for g in frames if g is not f and not g.negative for x in g.senses}:
+            # "spot_rgb first at each POI": the robot's own work asked for elsewhere, first
+            f.senses = [x for x in r.senses.of_robot.get(f.agent, ()) if any(x in g.senses for g in frames if g is not f and not g.negative)]
+            f.action = True
         elif f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places"):
             # "Send spot_ir home": a trip of one named robot; the plan could give it to another
             f.bad_agent = f"what {f.agent} should do there is not understood (a trip of one named robot cannot be planned)"
@@ -225,7 +241,7 @@ def copy_same(r: ReaderState) -> None:
             copies.append(len(out) - 1)
         index[i] = copies
         at = dict(zip(sources, copies, strict=True))
-        for a, b in r.reading.relations:
+        for a, b in (*r.reading.relations, *r.reading.then_pairs):
             if a in at and b in at:
                 relations.append((-1 - at[a], -1 - at[b]))  # already in the new numbering
         for a, b in itertools.combinations(sources, 2):
@@ -235,3 +251,4 @@ def copy_same(r: ReaderState) -> None:
         return
     r.reading.frames = out
     r.reading.relations = [(-1 - a if a < 0 else index[a][0], -1 - b if b < 0 else index[b][0]) for a, b in relations]
+    r.reading.then_pairs = [(index[a][0], index[b][0]) for a, b in r.reading.then_pairs]

@@ -55,8 +55,9 @@ def emit(st: ParseState, reading: Reading) -> None:
         ps = set(f.places) or {t[1] for t in tasks}
         if f.except_:
             # "Photograph both POIs, then thermally scan POI 1 but not POI 2": out of its own step only
+            earlier_step = {a for a, b in reading.then_pairs if b <= i}  # before a "then" of the sentence
             for j in of_frame:
-                if j < i and frames[j].sentence == f.sentence and frames[j].step == f.step:
+                if j < i and frames[j].sentence == f.sentence and frames[j].step == f.step and j not in earlier_step:
                     of_frame[j] = [t for t in of_frame[j] if not (t[0] in ss and t[1] in ps)]
             still = {t for j in of_frame for t in of_frame[j] if not frames[j].negative}
             tasks = [t for t in tasks if t in still]
@@ -102,6 +103,11 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue  # reported already
         if f.kind in ("inspect", "navigate") and not f.negative and not f.places and not f.any_ and (f.senses or f.action or f.kind == "navigate"):
             reading.unread.append((f.text, "where? no place was named (say the points of interest, e.g. 'both POIs')"))
+    worked = {p for s, p in tasks if s != "navigate"}
+    for f in frames:
+        if f.kind == "places" and set(f.places) - worked and re.search(r"\b(?:needs?|requires?|wants?|gets?)\b", f.text.lower()):
+            # "..., which needs both too": work asked for at a place where nothing the reader knows is asked
+            reading.unread.append((f.text, "what should be done there was not understood"))
     _check_only(reading, frames, tasks, of_frame)
     work = [t for t in tasks if t[0] != "navigate"]
     for heading, n in reading.counts:
@@ -113,7 +119,8 @@ def emit(st: ParseState, reading: Reading) -> None:
     # the order: relations and steps
     edges: set[tuple[tuple[str, str], tuple[str, str]]] = set()
 
-    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None, phase: bool = False) -> int:
+    def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None, phase: bool = False,
+               own: bool = False) -> int:
         """Every task of frame a before every task of frame b (place by place when either side is
         distributive); with `restated` (the tasks frames of b's step or later name), a task said
         again later keeps its later place in the order ("Inspect both POIs. Do the thermal ones
@@ -131,7 +138,7 @@ def emit(st: ParseState, reading: Reading) -> None:
         made = 0
         for x in ta:
             for y in tb:
-                if x == y or (distributive and x[1] != y[1]) or (restated is not None and x in restated):
+                if x == y or (distributive and x[1] != y[1]) or (restated is not None and x in restated) or (own and y in ta):
                     continue
                 edges.add((x, y))
                 made += 1
@@ -169,6 +176,8 @@ def emit(st: ParseState, reading: Reading) -> None:
                 made += relate(a, b, restated=later, phase=True)
         if not made:
             reading.unread.append((frames[by_step[s1][0]].text, "the ordering relates no two different tasks"))
+    for a, b in reading.then_pairs:
+        relate(a, b, phase=True)
     # "visually and thermally, in that order": each sense after the one said before it, place by place
     for grp in dict.fromkeys(f.group for f in frames if f.in_order):
         members = [f for f in frames if f.group == grp and f.kind == "inspect" and not f.negative]
@@ -191,8 +200,18 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue
         others = [j for j in task_frames if j != i and frames[j].sentence == f.sentence and set(of_frame[j]) - set(of_frame[i])]
         others = others or [j for j in task_frames if j != i and set(of_frame[j]) - set(of_frame[i])]
+        opening = next(g for g in frames if g.sentence == f.sentence)
+        if re.match(r"(?:at|for|on|in)\b", opening.text.lower()) and len(opening.places) == 1 and not opening.distributive and f.places == opening.places:
+            # "At POI 2, do thermal first": first among the work at that place, not before the rest
+            for j in others:
+                edges.update((x, y) for x in of_frame[i] for y in of_frame[j] if y[1] in f.places and x != y)
+            continue
         for j in others:
-            relate(i, j)
+            relate(i, j, own=True)  # "POI 1 first": before the rest, never before its own tasks
+    for i, f in enumerate(frames):
+        if f.last_here and of_frame.get(i):
+            own = set(of_frame[i])
+            edges.update((x, y) for x in tasks if x[1] in f.places and x not in own and x[0] != "navigate" for y in of_frame[i])
     edges = {(x, y) for x, y in edges if x in keep and y in keep}
     # place by place, visual before thermal (then any other sense), as far as the order allows
     place_rank = {p: k for k, p in enumerate(dict.fromkeys(p for _s, p in tasks))}
