@@ -44,6 +44,11 @@ SENSE_VERBS: dict[str, tuple[str, ...]] = {
     "acoustic": ("listen", "listened"),
     "gas": ("sniff", "sniffed", "smell"),
 }
+#: instruments that name a sense on their own, when no sense word qualifies them ("with the camera",
+#: "a camera inspection", "the camera robot" are visual; "the thermal camera" is thermal)
+SENSE_INSTRUMENTS: dict[str, tuple[str, ...]] = {
+    "visual": ("camera", "cam", "cams"),
+}
 #: words of capability names and profiles that mean no sense (moving, holding, reporting)
 _NOT_SENSING = frozenset({"navigate", "wait", "pick", "place", "open", "close", "clean", "fill", "power_on", "power_off"})
 
@@ -97,6 +102,11 @@ def sense_of_word(word: str) -> str | None:
             if word in words:
                 return sense
     return None
+
+
+def sense_of_instrument(word: str) -> str | None:
+    """The sense a bare instrument noun names (None: it says no sense, like "sensor")."""
+    return next((sense for sense, words in SENSE_INSTRUMENTS.items() if word in words), None)
 
 
 def _words(text: str) -> set[str]:

@@ -21,7 +21,7 @@ class ClauseReader(ReaderState):
         connective's words are marked used only when the relation it says was made."""
         n = len(w)
         # "both sensors (IR and RGB) used on both POIs": a parenthesis of senses only cuts nothing
-        sensed = {k for it in items if it.kind in ("sense", "wsense", "missing") for k in range(it.lo, it.hi)}
+        sensed = {k for it in items if it.kind in ("sense", "wsense", "isense", "missing") for k in range(it.lo, it.hi)}
         inner: set[int] = set()
         for i, t in enumerate(w.tokens):
             j = next((k for k in range(i + 1, n) if w.tokens[k] == ")"), None) if t == "(" else None
@@ -222,9 +222,16 @@ class ClauseReader(ReaderState):
         self._relate(w, here)
 
     @staticmethod
+    def _coordinated(w: Words, it: Item, mine: list[Item]) -> bool:
+        """Is a conjunction between the instrument `it` and every sense said outright in its frame?"""
+        def between(lo: int, hi: int) -> bool:
+            return bool({"and", "&", "plus", "or", ","} & set(w.tokens[lo:hi]))
+        return all(between(s.hi, it.lo) if s.hi <= it.lo else between(it.hi, s.lo) for s in mine if s.kind == "sense")
+
+    @staticmethod
     def _senses_only(items: list[Item], lo: int, hi: int) -> bool:
         mine = [it for it in items if lo <= it.lo < hi]
-        return bool(mine) and all(it.kind in ("sense", "wsense", "missing") for it in mine)
+        return bool(mine) and all(it.kind in ("sense", "wsense", "isense", "missing") for it in mine)
 
     def _starts_frame(self, w: Words, items: list[Item], lo: int, hi: int, plo: int, phi: int) -> bool:
         """Does the piece after an "and" start a frame of its own (an action, a sense, an agent, a
@@ -242,13 +249,13 @@ class ClauseReader(ReaderState):
             # "Examine POI 1 and POI 2 with the IR camera": one frame; "Image POI 1 with the
             # thermal camera and POI 2 with the colour camera": two
             return any(it.kind in ("sense", "all", "agent", "missing") for it in before) and bool(kinds & {"sense", "all", "agent", "missing"})
-        if kinds <= {"sense", "wsense", "missing"} and before and max(before, key=lambda it: it.hi).kind in ("sense", "wsense", "missing") \
+        if kinds <= {"sense", "wsense", "isense", "missing"} and before and max(before, key=lambda it: it.hi).kind in ("sense", "wsense", "isense", "missing") \
                 and max(before, key=lambda it: it.hi).hi >= max((it.hi for it in before), default=0):
             # "inspect POI 1 visually and thermally": senses after the senses that end the piece before
             return False
-        if kinds <= {"sense", "wsense", "missing", "place"} and not any(it.kind in ("action", "nav", "report", "same", "neg") for it in before):
+        if kinds <= {"sense", "wsense", "isense", "missing", "place"} and not any(it.kind in ("action", "nav", "report", "same", "neg") for it in before):
             # "thermal and visual inspections", "visually and thermally characterize": one frame is fine too
-            return any(it.kind in ("sense", "wsense") for it in before)
+            return any(it.kind in ("sense", "wsense", "isense") for it in before)
         return True
 
     def _relate(self, w: Words, here: list[tuple[int, str, tuple[int, int]]]) -> None:
@@ -300,9 +307,16 @@ class ClauseReader(ReaderState):
         f = Frame(k, lo, hi, 0, text=w.source(lo, hi), closed=w.tokens[hi:hi + 1] in ([","], [";"]))
         strong = any(it.kind == "sense" for it in mine)
         for it in mine:
+            if it.kind == "tool" and strong and self._coordinated(w, it, mine):
+                # "thermally and with the sensor": work of its own, in a sense not said
+                self.reading.unread.append((w.source(it.lo, it.hi), "which sensor? say thermal or visual"))
             if it.kind in FLAG_OF_ITEM:
                 setattr(f, FLAG_OF_ITEM[it.kind], True)
             elif it.kind == "sense" or (it.kind == "wsense" and not strong):
+                f.senses.append(str(it.value))
+            elif it.kind == "isense" and (not strong or self._coordinated(w, it, mine)):
+                # "thermally, with the camera": the camera is the thermal one; "with the thermal and
+                # with the camera": work of its own
                 f.senses.append(str(it.value))
             elif it.kind == "missing":
                 f.missing.append(str(it.value))

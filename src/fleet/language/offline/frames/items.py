@@ -19,7 +19,14 @@ from fleet.language.offline.frames.lexicon import (
     SENSE_ALT,
 )
 from fleet.language.offline.frames.model import Item, ReaderState
-from fleet.language.offline.senses import SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS, sense_of_word
+from fleet.language.offline.senses import (
+    SENSE_INSTRUMENTS,
+    SENSE_MODIFIERS,
+    SENSE_NOUNS,
+    SENSE_VERBS,
+    sense_of_instrument,
+    sense_of_word,
+)
 from fleet.language.offline.words import Words
 
 
@@ -70,10 +77,13 @@ class ItemReaders(ReaderState):
                 items.append(Item(a, b, "agent", rid))
         # "the IR Spot", "the RGB one", "the thermal robot"
         # ("a visual one" after "a thermal inspection" is an inspection: a robot is "the ... one")
-        mods = r"((?:" + MOD + r")(?:\s*(?:/|-|and)\s*" + MOD + r")*)"
+        # "the camera robot": an instrument that names a sense on its own (senses.SENSE_INSTRUMENTS)
+        bare = "|".join(w for ws in SENSE_INSTRUMENTS.values() for w in ws)
+        mods = r"((?:" + MOD + r")(?:\s*(?:/|-|and)\s*" + MOD + r")*|" + bare + r")"
         for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:only\s+|just\s+|solely\s+)?(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone)|an?\s+" + mods
                               + r"\s+(?:spot|robot|unit|drone))(?:\s*'s)?(?:\s+(?:camera|sensor|imager))?", free=True):
-            said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] for x in re.split(r"[\s/\-]+", m.group(1) or m.group(2)))]
+            said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] or sense_of_instrument(x) == s
+                                                      for x in re.split(r"[\s/\-]+", m.group(1) or m.group(2)))]
             robots = [r for r, ss in self.senses.of_robot.items() if set(said) & set(ss)]
             w.use(a, b)
             items.extend(Item(a, b, "sense", s) for s in said)
@@ -133,15 +143,22 @@ class ItemReaders(ReaderState):
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
             w.use(a, b)
+            owned = re.search(r"'s\b|\b(?:its|their|his|her|own)\b", text) is not None or w.tokens[a - 1:a] in (["'s"], ["its"], ["their"], ["own"])
             if mods:
                 for word in re.split(r"[\s/&\-]+", mods):
                     self._add_sense(items, a, b, word)
             elif head == "vlm" or "vision" in text:
                 self._add_sense(items, a, b, "vlm")
+            elif not quantified and not owned and (bare := sense_of_instrument(head)) is not None and bare in self.senses.capability:
+                # "with the camera": a camera sees, unless the frame says its sense ("thermally, with the camera")
+                items.append(Item(a, b, "isense", bare))
             elif quantified:
                 items.append(Item(a, b, "all"))
+            elif owned:
+                items.append(Item(a, b, "action"))  # "Spot-IR's camera", "its own sensor": the robot's own sense
             else:
-                items.append(Item(a, b, "action"))  # "with the camera": which one is not said
+                # "with the sensor": which one is not said; never merged in silence (clauses._frame, tasks)
+                items.extend((Item(a, b, "action"), Item(a, b, "tool")))
         for a, b, m in w.find(r"in\s+(?:the\s+)?(" + MOD + r")(?:\s+(?:spectrum|light|band|range|mode))?", free=True):
             w.use(a, b)
             self._add_sense(items, a, b, m.group(1))
@@ -275,7 +292,7 @@ class ItemReaders(ReaderState):
         # "... are required for the report", "to be included in the final report": what the work is
         # for, not a report to write
         for a, b, _m in w.find(r"(?:for|in|into|towards?)\s+(?:the|a|an|our|my|your|its|their)\s+(?:\w+\s+)?(?:reports?|summary|write-up)", free=True):
-            if w.tokens[a - 1:a] != ["write"] and any(it.kind in ("sense", "wsense", "action") for it in items):
+            if w.tokens[a - 1:a] != ["write"] and any(it.kind in ("sense", "wsense", "isense", "action") for it in items):
                 w.use(a, b)
         for a, b, _m in w.find(REPORT, free=True):
             w.use(a, b)

@@ -12,7 +12,7 @@ from fleet.model import Mission
 
 #: items that only switch a frame's flag on: item kind -> Frame attribute
 FLAG_OF_ITEM = {"all": "all_senses", "neg": "negative", "same": "same", "action": "action", "first": "first",
-                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro"}
+                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro", "tool": "tool"}
 
 
 @dataclass
@@ -34,6 +34,7 @@ class Frame:
     any_: bool = False  # "any thermal work": every task of its senses
     first: bool = False  # "the thermal one first"
     action: bool = False
+    tool: bool = False  # an instrument of no sense of its own ("with the sensor"): its work is read or reported
     scope: bool = False  # "At each POI, ...": gives its places to the sentence
     missing: list[str] = field(default_factory=list)  # senses said that no robot has
     bad_agent: str = ""

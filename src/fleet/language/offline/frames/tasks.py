@@ -87,6 +87,11 @@ def emit(st: ParseState, reading: Reading) -> None:
     for i in unsaid:
         f = frames[i]
         covered = all(any(t[1] == p and t[0] != "navigate" for t in tasks) for p in f.places)
+        if covered and f.tool:
+            # "..., and a scanner inspection at POI 1": an instrument names work, not work said
+            # elsewhere; never merged into it in silence
+            reading.unread.append((f.text, "which sensor? say thermal or visual"))
+            continue
         if covered:
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
             continue
