@@ -97,6 +97,12 @@ class Reader(ItemReaders, ClauseReader):
             self._around_capacity(w, a, b)
         w.use_fillers()
         head = w.find(SEQ_HEAD, 0, min(n, 8), free=True)
+        if head and head[0][0] == 0 and w.tokens[0] in ("once", "when") and w.tokens[head[0][1]:head[0][1] + 1] in (["at"], ["on"], ["for"]) \
+                and "," in w.tokens[head[0][1]:head[0][1] + 8]:
+            # "Once it's done at poi_2, ...": the work at that place, not all the work said before;
+            # "once" is left to relate the place ("Once poi_2 is done, ...")
+            w.use(1, head[0][1])
+            head = []
         if head and head[0][0] == 0:
             w.use(head[0][0], head[0][1])
             self.step += 1

@@ -151,7 +151,8 @@ def emit(st: ParseState, reading: Reading) -> None:
 
     # a place said alone (or a trip to an inspected place) in an ordering is all the work there:
     # "POI 1 before POI 2", "Do poi_1 before poi_2", "finish it before moving on to POI 1"
-    for i in {x for rel in reading.relations for x in rel} | {i for i, f in enumerate(frames) if f.event}:
+    # ("Do POI 1 and then POI 2, each with IR and RGB": a "then" between places orders their work too)
+    for i in {x for rel in (*reading.relations, *reading.then_pairs) for x in rel} | {i for i, f in enumerate(frames) if f.event}:
         f = frames[i]
         if f.kind in ("places", "navigate") and f.places and not of_frame.get(i) and not f.negative:
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
