@@ -310,3 +310,37 @@ def test_an_arrow_before_places_sends_the_work_there() -> None:
 
 def test_both_before_a_verb_is_the_robots_not_the_places() -> None:
     assert read("Have spot_ir and spot_rgb both inspect POI 1.") == {T1: [], V1: []}
+
+
+@pytest.mark.parametrize(("text", "graph"), [
+    ("Have the heat robot and the camera robot both look at poi_1.", {V1: [], T1: []}),
+    ("Check POI 2 with the infrared and with the cam.", {V2: [], T2: []}),
+    ("Take an infrared image and a camera image of POI 2.", {V2: [], T2: []}),
+    # a sense said outright qualifies the camera: the camera is the thermal one
+    ("Thermally inspect POI 1 with the camera.", {T1: []}),
+    # a robot's own camera is that robot's sense
+    ("Inspect POI 1 with each robot's camera.", {V1: [], T1: []}),
+])
+def test_a_bare_camera_is_the_visual_sense_unless_its_frame_says_another(text: str, graph: dict[str, list[str]]) -> None:
+    assert read(text) == graph
+
+
+@pytest.mark.parametrize(("text", "span"), [
+    ("Scan POI 1 thermally and with the sensor.", "with the sensor"),
+    ("Take an IR reading and a scanner check at POI 2.", "a scanner check at POI 2"),
+])
+def test_an_instrument_of_no_sense_beside_a_sense_is_reported_not_merged(text: str, span: str) -> None:
+    assert span in refused(text)
+
+
+def test_once_it_is_done_at_a_place_waits_for_the_work_there_only() -> None:
+    text = "Photograph POI 1 and POI 2. When that is finished at POI 1, inspect POI 1 thermally."
+    assert read(text) == {V1: [], T1: [V1], V2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Do POI 2, then POI 1, thermally and visually.",
+    "Handle poi_2 and then poi_1, both with IR and RGB.",
+])
+def test_a_then_between_places_orders_all_the_work_there(text: str) -> None:
+    assert read(text) == {V2: [], T2: [], V1: [T2, V2], T1: [T2, V2]}
