@@ -344,3 +344,9 @@ def test_once_it_is_done_at_a_place_waits_for_the_work_there_only() -> None:
 ])
 def test_a_then_between_places_orders_all_the_work_there(text: str) -> None:
     assert read(text) == {V2: [], T2: [], V1: [T2, V2], T1: [T2, V2]}
+
+
+def test_cameras_in_the_plural_are_every_robots_not_the_visual_sense() -> None:
+    # "the cams" may be the thermal camera too: no sense of their own, so the work is refused
+    assert refused("Inspect both POIs with the cams.") == ["point of interest 1, point of interest 2"]
+    assert read("Check POI 1 with both cams.") == {V1: [], T1: []}

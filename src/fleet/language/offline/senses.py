@@ -45,9 +45,10 @@ SENSE_VERBS: dict[str, tuple[str, ...]] = {
     "gas": ("sniff", "sniffed", "smell"),
 }
 #: instruments that name a sense on their own, when no sense word qualifies them ("with the camera",
-#: "a camera inspection", "the camera robot" are visual; "the thermal camera" is thermal)
+#: "a camera inspection", "the camera robot" are visual; "the thermal camera" is thermal). Not the
+#: plural: "the cams" may be every robot's camera, thermal ones too.
 SENSE_INSTRUMENTS: dict[str, tuple[str, ...]] = {
-    "visual": ("camera", "cam", "cams"),
+    "visual": ("camera", "cam"),
 }
 #: words of capability names and profiles that mean no sense (moving, holding, reporting)
 _NOT_SENSING = frozenset({"navigate", "wait", "pick", "place", "open", "close", "clean", "fill", "power_on", "power_off"})
