@@ -39,20 +39,16 @@ def completion_bound(episode: Episode, mission: Mission, actions: Mapping[str, S
     scene = hh.scene
     # An object may have been moved by another task first (a move in steps): it is where it
     # starts or where any other task places it, and the bound takes the nearest of these.
-    placed: dict[str, set[str]] = {}
+    placed: dict[str, dict[str, set[str]]] = {}  # object -> task -> where the task places it
     for tid, calls in actions.items():
         for c in calls:
             args = c.get("args", {})
             if c.get("skill") == "place" and isinstance(args.get("object"), str) and isinstance(args.get("target"), str):
-                placed.setdefault(args["object"], set()).add(tid)
+                placed.setdefault(args["object"], {}).setdefault(tid, set()).add(args["target"])
 
     def places(target: Any, tid: str) -> frozenset[str]:
         t = str(target)
-        found = {hh.place_of(t)}
-        for other in placed.get(t, ()):
-            if other != tid:
-                found |= {str(c["args"]["target"]) for c in actions[other]
-                          if c.get("skill") == "place" and c.get("args", {}).get("object") == t}
+        found = {hh.place_of(t)}.union(*(at for other, at in placed.get(t, {}).items() if other != tid))
         return frozenset(p for p in found if p in scene.room_index or p in scene.furniture_index)
 
     def metres(a: frozenset[str], b: frozenset[str]) -> float:
@@ -75,8 +71,9 @@ def completion_bound(episode: Episode, mission: Mission, actions: Mapping[str, S
     for t in mission.tasks:
         calls = actions.get(t.id, ())
         fixed = sum(SKILLS[str(c["skill"])].time_s for c in calls if c.get("skill") != "navigate" and c.get("skill") in SKILLS)
-        best = min((inner[t.id] / r.speed + work_seconds(mission.duration(t.id, r.id), inner[t.id] / r.speed, fixed)
-                    for r in mission.robots if r.id in mission.eligible_robots(t.id)), default=0.0)
+        drive = {r.id: inner[t.id] / r.speed for r in mission.robots}
+        best = min((drive[r] + work_seconds(mission.duration(t.id, r), drive[r], fixed)
+                    for r in mission.eligible_robots(t.id)), default=0.0)
         froms = frozenset().union(*starts, *(last[s.id] for s in mission.tasks if s.id != t.id))
         entry = metres(froms, first[t.id]) / speed
         per_task.append(best + entry)
