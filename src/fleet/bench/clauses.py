@@ -304,11 +304,12 @@ def clause_another(d: Draft, group: int = 0) -> str:
     where = f" in the {d.room(f.room)}" if in_room else ""
     other = "other shelves" if f.cls == "shelves" else f"another {noun(f.cls)}"
     prep = "on" if rel == "on" else "in"
+    to = "to" if rel == "on" else "into"  # PARTNR's "to the chest of drawers" is on top of it
     src = f"{the_furn(f.cls)} in the {d.room(f.room)}"
     return d.pick([
-        ("another.move", f"move the {noun(o.cls)} from {src} to {other}{where}"),
+        ("another.move", f"move the {noun(o.cls)} from {src} {to} {other}{where}"),
         ("another.put", f"put the {noun(o.cls)} that is {prep} {src} {prep} {other}{where}"),
-        ("another.shift", f"shift the {noun(o.cls)} {prep} {src} over to {other}{where}"),
+        ("another.shift", f"shift the {noun(o.cls)} {prep} {src} over {to} {other}{where}"),
     ])
 
 

@@ -93,6 +93,8 @@ QUALIFIER_ROOMS: dict[str, str] = {"dining": "dining_room", "bedside": "bedroom"
                                    "tv": "living_room", "console": "living_room", "desk": "office"}
 #: furniture classes that hold things inside (place ... within).
 CONTAINERS = frozenset({"cabinet", "fridge", "chest_of_drawers", "wardrobe", "filing_cabinet", "washer_dryer", "oven"})
+#: containers whose top is the usual place: "to the chest of drawers" is on top, "into it" is within
+TOPPED_CONTAINERS = frozenset({"chest_of_drawers"})
 
 #: object phrases the world may not spell as its class (phrase -> class).
 OBJECT_ALIASES: dict[str, str] = {

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from fleet.language.offline.grounding import Place
-from fleet.language.offline.lexicon import CONTAINERS
+from fleet.language.offline.lexicon import CONTAINERS, TOPPED_CONTAINERS
 from fleet.language.offline.phrases import (
     already_at,
     holder,
@@ -116,6 +116,9 @@ def _read_items(st: ParseState, rest: str, orig: str) -> tuple[list[dict[str, An
     """The coordinated items of a move clause, each with its objects and its role phrases
     (`from_np`, `to_np`, `to_prep`, `next_np`, `each_other`) -> (items with objects, items that
     only give places); None when the clause is framing or names unknown objects (reported)."""
+    # "on the table in the dining room the vase on ...": a room never takes a noun phrase right
+    # after it, so a missing comma is restored there
+    rest = re.sub(r"\b(" + ROOM_RE + r")\s+(?=(?:the|a|an|my)\s)", r"\1, ", rest)
     chunks = re.split(r"(,\s*(?:and\s+|as well as\s+)?|\s+and\s+|\s+as well as\s+|\s+along with\s+)", rest)
     pieces: list[str] = []
     bare_and: list[bool] = []  # the piece follows a plain "and" (no comma)
@@ -548,7 +551,9 @@ def emit_moves(st: ParseState, objs: list[str], dest: Place, prep: str, ref: str
                 target = surface
         elif dest.kind == "furniture" and st.scene is not None:
             cls = st.scene.furniture_index[dest.id].cls
-            relation = "within" if (cls in CONTAINERS or prep in ("in", "into", "inside", "within", "inside of")) and cls not in ("table", "counter", "couch", "bed", "chair", "shelves", "bench", "stool") else "on"
+            inward = prep in ("in", "into", "inside", "within", "inside of")
+            relation = "within" if ((cls in CONTAINERS and cls not in TOPPED_CONTAINERS) or inward) \
+                and cls not in ("table", "counter", "couch", "bed", "chair", "shelves", "bench", "stool") else "on"
             if prep in ("on", "onto", "on top of"):
                 relation = "on"  # "on the chest of drawers": on top, though it also holds things inside
         # a refinement of a move in the same group: same object, and either the same place or a

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from fleet.language.offline import frames, leapfrog
+from fleet.language.offline import frames, leapfrog, mentions
 from fleet.language.offline.constraints import apply_capacity
 from fleet.language.offline.lexicon import ORDER_AFTER, ORDER_FIRST
 from fleet.language.offline.object_states import dedupe_states
@@ -77,6 +77,9 @@ def parse(instruction: str, team: Mission, scene: Scene | None = None) -> ParseO
     if st.pending:
         st.unparsed.append(st.pending_clause)
         st.warnings.append(f"no destination for: {st.pending_clause!r}")
+    for phrase in mentions.unhandled(st, instruction):
+        st.unparsed.append(phrase)
+        st.warnings.append(f"no step handles {phrase!r}")
     dedupe_states(st)
     apply_capacity(st)
     return st.output()

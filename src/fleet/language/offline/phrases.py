@@ -173,7 +173,9 @@ def place(st: ParseState, np: str, *, exclude: set[str] | None = None, near_obje
         if not rooms:
             return None
         if another and len(rooms) > 1:
-            rooms = [r for r in rooms if r not in (exclude or set())] or rooms
+            # "to another bedroom": not the room the source, or the objects, are in now
+            now_in = {st.world.room_of(x) or x for x in (exclude or set())} | {st.world.room_of(o) for o in near_objects or ()}
+            rooms = [r for r in rooms if r not in now_in] or rooms
         elif len(rooms) > 1 and near_objects and st.scene is not None:
             # "take the book to the bedroom" in a house with two bedrooms, the book in one of
             # them: the other one (a move into the room it is already in would change nothing)

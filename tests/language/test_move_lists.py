@@ -1,0 +1,69 @@
+"""Move lists in a house of two bedrooms: which room "another" means, what "to the chest of
+drawers" puts the object on, a list that lost a comma, and objects no step handles."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import build_mission
+from fleet.language.offline import mentions
+from fleet.language.offline.state import Op, ParseState
+from fleet.model import load_team
+from fleet.model.scene import load_scene
+from tests.language.houses import DATA, TEAMS
+
+TEAM = load_team(TEAMS / "household.yaml")
+WORLD = load_scene(DATA / "two_bedrooms.yaml")
+
+
+def _places(text: str) -> dict[str, tuple[str, str]]:
+    p = build_mission(text, TEAM, WORLD)
+    return {t: (a["args"]["target"], a["args"]["relation"]) for t, acts in p.actions.items() for a in acts
+            if a["skill"] == "place"}
+
+
+def test_another_room_is_not_the_room_the_object_is_in() -> None:
+    # the bee is in bedroom_0 (on its chest of drawers); "another bedroom" is bedroom_1, where
+    # the only piece of furniture is its chest of drawers
+    assert _places("Take the toy bee from the chest of drawers to another bedroom.")["move_toy_bee_0"] == ("chest_of_drawers_1", "on")
+    assert _places("Carry the vase to a different bedroom.")["move_vase_0"] == ("chest_of_drawers_1", "on")
+    assert _places("Carry the vase to the bedroom.")["move_vase_0"][0] == "chest_of_drawers_1"  # it is in the other one
+
+
+def test_to_a_chest_of_drawers_is_on_top_and_into_it_is_within() -> None:
+    assert _places("Move the vase to the chest of drawers in the other bedroom.")["move_vase_0"] == ("chest_of_drawers_1", "on")
+    assert _places("Move the vase into the chest of drawers in the other bedroom.")["move_vase_0"] == ("chest_of_drawers_1", "within")
+    # a cabinet holds things inside: "to the cabinet" is within it
+    assert _places("Bring the vase to the cabinet.")["move_vase_0"] == ("cabinet_0", "within")
+
+
+def test_a_list_that_lost_a_comma_after_a_room_keeps_every_item() -> None:
+    got = _places("The bowl should be on the table in the bedroom the teapot on the table in the bedroom, "
+                  "and the candle on the chest of drawers.")
+    assert set(got) == {"move_bowl_0", "move_teapot_0", "move_candle_0"}
+    assert got["move_teapot_0"][0] == "table_0"
+
+
+def test_an_object_no_step_handles_is_reported() -> None:
+    # a reader that lost the teapot: only the bowl's move came out of the sentence
+    st = ParseState.new(TEAM, WORLD)
+    st.ops.append(Op("move", obj="bowl_0", target="table_0"))
+    assert mentions.unhandled(st, "Put the bowl and the teapot on the bedroom table.") == ["teapot"]
+    # a warning that names it (a no-op, a framing sentence) already says what became of it
+    st.warnings.append("no-op: the teapot is already there")
+    assert mentions.unhandled(st, "Put the bowl and the teapot on the bedroom table.") == []
+    # a span reported whole is not reported again
+    st.warnings.clear()
+    st.unparsed.append("juggle the teapot")
+    assert mentions.unhandled(st, "Put the bowl on the table and juggle the teapot.") == []
+
+
+@pytest.mark.parametrize("text", [
+    "Bring the bowl to the table where the teapot is.",
+    "Put the candle on the table that has the vase.",
+    "Move the bowl to the bedroom table next to the vase and the candle.",
+    "Move the bowl to the bedroom. I'll wipe the table with the candle out of the way.",
+])
+def test_objects_that_describe_a_place_or_the_users_own_work_are_not_reported(text: str) -> None:
+    p = build_mission(text, TEAM, WORLD)
+    assert p.unparsed == ()
