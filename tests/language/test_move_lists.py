@@ -1,5 +1,6 @@
 """Move lists in a house of two bedrooms: which room "another" means, what "to the chest of
-drawers" puts the object on, a list that lost a comma, and objects no step handles."""
+drawers" puts the object on, lists and sentences that lost a comma or a full stop, the room a
+next-to reference is in, sentences that say where things are, and objects no step handles."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import pytest
 from fleet.language import build_mission
 from fleet.language.offline import mentions
 from fleet.language.offline.state import Op, ParseState
+from fleet.language.refusal import PartialReading
 from fleet.model import load_team
 from fleet.model.scene import load_scene
 from tests.language.houses import DATA, TEAMS
@@ -67,3 +69,27 @@ def test_an_object_no_step_handles_is_reported() -> None:
 def test_objects_that_describe_a_place_or_the_users_own_work_are_not_reported(text: str) -> None:
     p = build_mission(text, TEAM, WORLD)
     assert p.unparsed == ()
+
+
+def test_a_sentence_that_lost_its_full_stop_before_a_capitalised_verb_is_two() -> None:
+    p = build_mission("Move the bowl and the teapot to the bedroom table Place them next to each other.", TEAM, WORLD)
+    nexts = {t: a["args"].get("next_to") for t, acts in p.actions.items() for a in acts if a["skill"] == "place"}
+    assert p.unparsed == () and set(nexts) == {"move_bowl_0", "move_teapot_0"} and "bowl_0" in nexts.values()
+
+
+def test_a_next_to_reference_is_taken_in_the_room_the_object_goes_to() -> None:
+    # the hat is on the bedroom chair; the floor of the dining room is next to the dining chair
+    p = build_mission("Place the hat on the floor in the dining room next to the chair.", TEAM, WORLD)
+    assert p.actions["move_hat_0"][-1]["args"]["next_to"] == "chair_1"
+    # a reference that names its room keeps it
+    p = build_mission("Move the hat to the dining room, next to the chair in the bedroom.", TEAM, WORLD, allow_partial=True)
+    assert all(a["args"].get("next_to") != "chair_1" for a in p.actions.get("move_hat_0", []))
+
+
+def test_a_sentence_that_says_where_things_are_gives_them_their_objects() -> None:
+    p = build_mission("Oops, the toy food got left on the hallway shelves. Can we move all of them to the cabinet?", TEAM, WORLD)
+    assert p.unparsed == () and set(p.actions) == {"move_toy_food_0", "move_toy_food_1"}
+    assert any(w.startswith("says where things are") for w in p.warnings)
+    # not where the world has them: no description of the world, so it is not passed over
+    with pytest.raises(PartialReading):
+        build_mission("The toy food is on the bed. Move all of them to the cabinet.", TEAM, WORLD)

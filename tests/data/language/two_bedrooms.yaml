@@ -11,9 +11,15 @@ furniture:
   - {id: chest_of_drawers_1, class: chest_of_drawers, room: bedroom_1, openable: true, is_open: false}
   - {id: table_1, class: table, room: dining_room_0}
   - {id: cabinet_0, class: cabinet, room: dining_room_0, openable: true, is_open: false}
+  - {id: chair_0, class: chair, room: bedroom_0}
+  - {id: chair_1, class: chair, room: dining_room_0}
+  - {id: shelves_0, class: shelves, room: hallway_0}
 objects:
   - {id: toy_bee_0, class: toy_bee, "on": chest_of_drawers_0}
   - {id: vase_0, class: vase, "on": table_0}
   - {id: candle_0, class: candle, "on": table_0}
   - {id: bowl_0, class: bowl, "on": table_1}
   - {id: teapot_0, class: teapot, "on": table_1}
+  - {id: hat_0, class: hat, "on": chair_0}
+  - {id: toy_food_0, class: toy_food, "on": shelves_0}
+  - {id: toy_food_1, class: toy_food, "on": shelves_0}

@@ -273,11 +273,40 @@ def _verbless(st: ParseState, low: str, orig: str, first: str) -> None:
     if m and wished and (objects(st, wished, None) or objects(st, re.split(r"\s*(?:,|\band\b)\s*", wished)[0], None)):
         # "I want the kettle in a chest of drawers": a wish for where an object ends up
         return move(st, m.group(1), orig, clause_verb="put")
+    if _where_things_are(st, low, orig):
+        return
     if FRAMING.match(low) or re.match(r"^(?:i|we)\s+(?:want|need|would like)\b", low) or not names_anything(st, low):
         # "Guests are coming": no verb we know and nothing of the world or the team named
         st.warnings.append(f"framing sentence, no task: {orig!r}")
         return
     st.unparsed.append(orig)
+
+
+_WHERE_THINGS_ARE = re.compile(
+    r"^(?:(?:oops|so|well|hey|okay|ok|note|fyi|by the way|look)\s*[,!:]?\s+)?(?P<np>.+?)\s+"
+    r"(?:got|was|were|has been|have been|is|are|ended up|sits|sit|lies|lie)\s+(?:all\s+)?"
+    r"(?:put|placed|left|moved|dropped|set|stored|kept|sitting|lying|standing|scattered|piled)?\s*"
+    r"(?P<prep>on top of|on|in|inside|at)\s+(?P<place>.+)$")
+
+
+def _where_things_are(st: ParseState, low: str, orig: str) -> bool:
+    """"Oops, the toy food got put on the shelf in the laundry room": where things are, as the
+    world has them, is no task; it gives a later "them" its objects."""
+    m = _WHERE_THINGS_ARE.match(low)
+    if not m or st.scene is None:
+        return False
+    objs = objects(st, m.group("np"), None)
+    where = place(st, m.group("place"))
+    if not objs or where is None:
+        return False
+    here = [o for o in objs if where.id in (st.world.where.get(o), st.world.room_of(o))]
+    if len(here) != len(objs):
+        return False  # not where the world has them: a goal or a mistake, not a description
+    kind = st.scene.object_index[here[0]].cls
+    st.last_objects = [o.id for o in st.scene.objects if o.cls == kind and where.id in (st.world.where.get(o.id), st.world.room_of(o.id))] \
+        if len({st.scene.object_index[o].cls for o in here}) == 1 else here
+    st.warnings.append(f"says where things are, no task: {orig!r}")
+    return True
 
 
 def _dispatch(st: ParseState, verb: str, first: str, low: str, orig: str) -> None:

@@ -306,7 +306,7 @@ def _place_item(st: ParseState, mc: _Clause, it: dict[str, Any]) -> None:
     dest = _destination(st, mc, it, objs, src_place)
     ref = None
     if it.get("next_np"):
-        ref = reference(st, it["next_np"])
+        ref = reference(st, it["next_np"], room=st.world.room_of(dest.id))
         if ref is None:
             raise _abort(st, mc.orig, f"unknown reference {it['next_np']!r}")
         dest = _next_to_destination(st, mc, it, objs, dest, ref)

@@ -295,7 +295,9 @@ def holder(st: ParseState, np: str, dest: Place) -> Place | None:
     return None
 
 
-def reference(st: ParseState, np: str, near: list[str] | None = None) -> str | None:
+def reference(st: ParseState, np: str, near: list[str] | None = None, room: str | None = None) -> str | None:
+    """The object or furniture a next-to phrase names; `room`: where the object goes, so a piece
+    of furniture is taken there when the phrase names no room of its own (next to is near)."""
     first = np.split(" and ")[0]
     objs = objects(st, first, None)
     if objs:
@@ -311,10 +313,11 @@ def reference(st: ParseState, np: str, near: list[str] | None = None) -> str | N
     if p is None or p.kind != "furniture":
         return None
     moved = {op.obj for op in st.ops if op.kind == "move"}
-    if near and near[0] in moved and st.scene is not None and not re.search(r"\b(?:in|of|inside)\b", first) \
+    if near and near[0] in moved and room is None:
+        room = st.world.room_of(near[0])  # "move it to the entryway and put it next to the shelves"
+    if room is not None and st.scene is not None and not re.search(r"\b(?:in|of|inside)\b", first) \
             and not re.match(r"^(?:" + ROOM_RE + r")\b", first.removeprefix("the ")):
-        # "move it to the entryway and put it next to the shelves": the shelves in that room
-        room = st.world.room_of(near[0])
+        # the shelves in that room
         cls = st.scene.furniture_index[p.id].cls
         here = [f.id for f in st.scene.furniture if f.cls == cls and f.room == room]
         if here and p.id not in here:
