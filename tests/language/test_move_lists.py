@@ -93,3 +93,29 @@ def test_a_sentence_that_says_where_things_are_gives_them_their_objects() -> Non
     # not where the world has them: no description of the world, so it is not passed over
     with pytest.raises(PartialReading):
         build_mission("The toy food is on the bed. Move all of them to the cabinet.", TEAM, WORLD)
+
+
+def test_make_sure_to_starts_a_clause_of_its_own() -> None:
+    p = build_mission("Move the bowl and the teapot to the bedroom table and make sure to place them next to each other.", TEAM, WORLD)
+    nexts = [a["args"].get("next_to") for acts in p.actions.values() for a in acts if a["skill"] == "place"]
+    assert p.unparsed == () and any(nexts)
+
+
+def test_an_exclamation_is_framing() -> None:
+    p = build_mission("What a day! Move the bowl to the bedroom table.", TEAM, WORLD)
+    assert p.unparsed == () and set(p.actions) == {"move_bowl_0"}
+
+
+def test_the_things_on_a_place_are_what_is_there_now() -> None:
+    p = build_mission("Move the items on the dining table to the bedroom table.", TEAM, WORLD)
+    assert set(p.actions) == {"move_bowl_0", "move_teapot_0"}
+    # "on it" with nothing to refer to is no summary of the job: it is reported
+    with pytest.raises(PartialReading, match="on it"):
+        build_mission("Move the items on it to the bedroom table.", TEAM, WORLD)
+
+
+def test_clearing_a_place_is_framing_only_when_a_move_spells_it_out() -> None:
+    p = build_mission("We should clear off the dining table before lunch. Move the things on it to the bedroom table.", TEAM, WORLD)
+    assert p.unparsed == () and set(p.actions) == {"move_bowl_0", "move_teapot_0"}
+    with pytest.raises(PartialReading, match="clear off the dining table"):
+        build_mission("We should clear off the dining table before lunch. Move the hat to the bedroom.", TEAM, WORLD)

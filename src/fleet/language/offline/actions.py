@@ -125,7 +125,9 @@ def names_anything(st: ParseState, low: str) -> bool:
     words = re.findall(r"[a-z][a-z'-]*", low)
     if any(w in VERB_FORMS for w in words):
         return True
-    statement = bool(words) and (words[0] in ("i", "we", "you", "it", "it's", "they", "this", "that", "there", "there's", "guests", "everyone", "someone")
+    # a statement, or an exclamation ("What a day!", "Phew")
+    statement = bool(words) and (words[0] in ("i", "we", "you", "it", "it's", "they", "this", "that", "there", "there's", "guests", "everyone", "someone",
+                                              "what", "how", "wow", "oh", "ugh", "phew", "thanks", "thank")
                                  or any(w in FINITE for w in words[1:3]))
     if not statement:
         return True  # "empty it", "juggle three torches": an imperative with a verb we do not know
@@ -273,7 +275,7 @@ def _verbless(st: ParseState, low: str, orig: str, first: str) -> None:
     if m and wished and (objects(st, wished, None) or objects(st, re.split(r"\s*(?:,|\band\b)\s*", wished)[0], None)):
         # "I want the kettle in a chest of drawers": a wish for where an object ends up
         return move(st, m.group(1), orig, clause_verb="put")
-    if _where_things_are(st, low, orig):
+    if _where_things_are(st, low, orig) or _clear_place(st, low, orig):
         return
     if FRAMING.match(low) or re.match(r"^(?:i|we)\s+(?:want|need|would like)\b", low) or not names_anything(st, low):
         # "Guests are coming": no verb we know and nothing of the world or the team named
@@ -306,6 +308,24 @@ def _where_things_are(st: ParseState, low: str, orig: str) -> bool:
     st.last_objects = [o.id for o in st.scene.objects if o.cls == kind and where.id in (st.world.where.get(o.id), st.world.room_of(o.id))] \
         if len({st.scene.object_index[o].cls for o in here}) == 1 else here
     st.warnings.append(f"says where things are, no task: {orig!r}")
+    return True
+
+
+_CLEAR = re.compile(r"^(?:(?:we|you|i) (?:should|need to|must|have to|want to|will|'ll|could)\s+|let's\s+|let us\s+)?"
+                    r"(?:clear|empty|declutter)(?: off| up| out)?\s+(?P<place>(?:the|my|our) .+?)"
+                    r"(?:\s+(?:to|for|so|before|because|since)\b.*)?$")
+
+
+def _clear_place(st: ParseState, low: str, orig: str) -> bool:
+    """"We should clear off the kitchen table to get ready": the job in a word, which the
+    following moves spell out ("Move the items on it to ..."); "it" is that place now."""
+    m = _CLEAR.match(low)
+    where = place(st, m.group("place")) if m else None
+    if where is None or where.kind != "furniture":
+        return False
+    st.last_place = where
+    st.cleared.append((where.id, orig))
+    st.warnings.append(f"framing sentence, no task: {orig!r}")
     return True
 
 

@@ -160,7 +160,8 @@ def _read_items(st: ParseState, rest: str, orig: str) -> tuple[list[dict[str, An
             items.append({"np": "", "objs": None, "pps": pps})
     for it in items:
         _roles(it)
-    if problems and all(re.fullmatch(r"(?:these|some|the|my|all|all the|all of the|those)?\s*(?:objects|things|items|stuff|belongings)(?: around)?", p) for p in problems) and not any(it.get("objs") for it in items):
+    sourced = any(prep in ("from", "out of") for it in items for prep, _np in it["pps"]) or bool(re.search(r"\b(?:on|in) (?:it|them|there)\b", rest))
+    if problems and not sourced and all(re.fullmatch(r"(?:these|some|the|my|all|all the|all of the|those)?\s*(?:objects|things|items|stuff|belongings)(?: around)?", p) for p in problems) and not any(it.get("objs") for it in items):
         st.warnings.append(f"framing sentence, no task: {orig!r}")
         return None
     if problems:
@@ -218,6 +219,9 @@ def _head_objects(st: ParseState, head: str, pps: list[tuple[str, str]]) -> list
     found = objects(st, head, None)
     generic = re.fullmatch(r"(?:all\s+)?(?:of\s+)?(?:these|those|the|all|my|some|everything|the rest of the)?\s*(?:objects|things|items|stuff|belongings|everything)(?: around)?|everything", head)
     src_np = next((np for prep, np in pps if prep in ("from", "out of")), None)
+    if src_np is None and pps and pps[0][0] in ("on", "in", "inside", "on top of", "at") \
+            and any(prep in ("to", "onto", "into") for prep, _np in pps[1:]):
+        src_np = pps[0][1]  # "move the items on the kitchen table to ...": where they are now
     if generic and src_np and st.scene is not None and not any(op.kind == "move" for op in st.ops):
         # "move these objects from the kitchen counter to ...": what is on that counter
         src = place(st, src_np)

@@ -77,6 +77,9 @@ def parse(instruction: str, team: Mission, scene: Scene | None = None) -> ParseO
     if st.pending:
         st.unparsed.append(st.pending_clause)
         st.warnings.append(f"no destination for: {st.pending_clause!r}")
+    for place_id, said in st.cleared:
+        if not any(op.kind == "move" and op.source == place_id for op in st.ops):
+            st.unparsed.append(said)  # no move spells out what clearing it means
     for phrase in mentions.unhandled(st, instruction):
         st.unparsed.append(phrase)
         st.warnings.append(f"no step handles {phrase!r}")

@@ -86,6 +86,9 @@ class ParseState:
     clause_text: str = ""
     #: objects whose earlier moves this sentence restates in its own order
     restated: list[str] = field(default_factory=list)
+    #: places a framing sentence says to clear ("We should clear off the kitchen table"), with
+    #: that sentence: a later move must take things from there, or the sentence is unread
+    cleared: list[tuple[str, str]] = field(default_factory=list)
 
     @classmethod
     def new(cls, team: Mission, scene: Scene | None) -> ParseState:

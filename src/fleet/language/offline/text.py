@@ -26,7 +26,7 @@ BARRIER = re.compile(
     r"(?:,|;)?\s*\b(?:and then|after all (?:this|that)|after that|afterwards|afterward|then|finally|lastly|subsequently|(?<!the )next(?!\s+to))\b,?\s*"
 )
 REPORT_NOUN = r"(?:make|do|write up|draw up|put together|prepare|produce|create|send|give|deliver|generate|file|submit|provide)\s+(?:an?\s+|the\s+|one\s+)?(?:\w+\s+)?(?:reports?|summary|summaries|write-ups?)\b"
-VERB_SPLIT = re.compile(r"(?:\s+(?=placing\b|arranging\b|setting\b)|,?\s*as well as\s+|,\s*(?:and\s+)?(?:also\s+)?|\s+and\s+(?:also\s+)?|\s+also\s+)(?=(?:(?:help me|please|could you|can you|let's|lets)\s+)?(?:" + VERB_ALT + r")\b|" + REPORT_NOUN
+VERB_SPLIT = re.compile(r"(?:\s+(?=placing\b|arranging\b|setting\b)|,?\s*as well as\s+|,\s*(?:and\s+)?(?:also\s+)?|\s+and\s+(?:also\s+)?|\s+also\s+)(?=(?:(?:help me|please|could you|can you|let's|lets|make sure to|make sure you|be sure to|remember to|don't forget to|do not forget to)\s+)?(?:" + VERB_ALT + r")\b|" + REPORT_NOUN
                          + r"|give (?:it|them|\w+ \w+) an? (?:\w+ )?(?:clean|wash|wipe|scrub|rinse)\b|(?:put|pour|add) (?:some )?water\b)")
 SPEAKER = re.compile(
     r"^(?:so that i can|so i can|so that we can|so we can|i'll|i will|i can|i'm going to|i am going to|we'll|we will|we can|you can|and|"
