@@ -11,7 +11,7 @@ from fleet.language.offline.state import ParseState
 #: cushions") or as a tool, not as something to handle
 _DESCRIBES = re.compile(r"\b(?:with|has|have|holds?|holding|contains?|containing|where)\s+(?:the |a |an |my |some )?(?:[a-z]+ ){0,2}$"
                         # the second of two references: "next to the lamp and the cellphone"
-                        r"|\b(?:next to|near|beside|close to|by)\s+(?:[a-z]+ ){1,4}(?:and|or) (?:the |a |an |my )?(?:[a-z]+ ){0,2}$")
+                        r"|\b(?:next to|near|beside|close to|by)\s+(?:[a-z-]+ ){1,4}(?:and|or) (?:the |a |an |my )?(?:[a-z-]+ ){0,2}$")
 #: a sentence of the user's own doing ("I'll wipe the table with the sponge")
 _OWN = re.compile(r"(?:^|[.!;]\s*)(?:i|we)(?:'ll|'m|'d| will| am| can| shall| should| would| need to)?\s[^.!;]*$")
 
