@@ -119,3 +119,8 @@ def test_clearing_a_place_is_framing_only_when_a_move_spells_it_out() -> None:
     assert p.unparsed == () and set(p.actions) == {"move_bowl_0", "move_teapot_0"}
     with pytest.raises(PartialReading, match="clear off the dining table"):
         build_mission("We should clear off the dining table before lunch. Move the hat to the bedroom.", TEAM, WORLD)
+
+
+def test_deciding_where_to_put_an_object_is_framing_that_gives_it_its_object() -> None:
+    p = build_mission("Let's figure out where to display the vase. First, put it on the dining table.", TEAM, WORLD)
+    assert p.unparsed == () and p.actions["move_vase_0"][-1]["args"]["target"] == "table_1"

@@ -275,7 +275,7 @@ def _verbless(st: ParseState, low: str, orig: str, first: str) -> None:
     if m and wished and (objects(st, wished, None) or objects(st, re.split(r"\s*(?:,|\band\b)\s*", wished)[0], None)):
         # "I want the kettle in a chest of drawers": a wish for where an object ends up
         return move(st, m.group(1), orig, clause_verb="put")
-    if _where_things_are(st, low, orig) or _clear_place(st, low, orig):
+    if _where_things_are(st, low, orig) or _clear_place(st, low, orig) or _where_to_put(st, low, orig):
         return
     if FRAMING.match(low) or re.match(r"^(?:i|we)\s+(?:want|need|would like)\b", low) or not names_anything(st, low):
         # "Guests are coming": no verb we know and nothing of the world or the team named
@@ -325,6 +325,22 @@ def _clear_place(st: ParseState, low: str, orig: str) -> bool:
         return False
     st.last_place = where
     st.cleared.append((where.id, orig))
+    st.warnings.append(f"framing sentence, no task: {orig!r}")
+    return True
+
+
+_WHERE_TO_PUT = re.compile(r"^(?:(?:we|i) (?:need to|want to|should|have to|must)\s+)?(?:figure out|decide|work out|find out|think about|choose|pick)\s+"
+                          r"(?:where|on which \w+|which \w+)\s+to\s+(?:put|place|display|keep|store|set|show)\s+(?P<np>.+)$")
+
+
+def _where_to_put(st: ParseState, low: str, orig: str) -> bool:
+    """"Let's figure out where to display my plant": the job is said by the sentences after it;
+    this one gives their "it" its object."""
+    m = _WHERE_TO_PUT.match(low)
+    objs = objects(st, m.group("np"), None) if m else None
+    if not objs:
+        return False
+    st.last_objects = list(objs)
     st.warnings.append(f"framing sentence, no task: {orig!r}")
     return True
 
