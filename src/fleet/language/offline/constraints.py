@@ -6,6 +6,7 @@ from __future__ import annotations
 import itertools
 import re
 
+from fleet.language.offline.exclusivity import apart, read_exclusivity
 from fleet.language.offline.senses import SENSE_MODIFIERS
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import is_poi
@@ -195,16 +196,17 @@ _ALONG = re.compile(r"^(?:a|an|the|each|every|any|one|two|both|at|per|on|in|to|o
 _LEAD_WORD = re.compile(r"^(?:with|while|whilst|so|keeping|keep|making|ensuring|ensure|but|and|such|provided|as|without|never|giving|give|granting|grant|letting)$")
 
 
-def read_capacity(words: Words, lo: int, hi: int) -> list[tuple[int, int, str, str]]:
+def read_capacity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...] = ()) -> list[tuple[int, int, str, str]]:
     """Capacity statements among words lo..hi-1 -> (start, end, "exclusive" | "permitted",
-    "poi" | "location"); each covers its clause from its first anchor (and the lead-in and the
-    robot and place words before it) to the end of the clause."""
+    "poi" | "location"): clauses wholly of the exclusivity frame (`exclusivity`), then anchored
+    statements, each covering its clause from its first anchor (and the lead-in and the robot and
+    place words before it) to the end of the clause."""
     stops = [i for i in range(lo, hi) if words.tokens[i] in (",", ";", ":", "(", ")", "-", "–", "—")]
     bounds = [lo - 1, *stops, hi]
-    found: list[tuple[int, int, str, str]] = []
+    found = [(a, b, verdict, _scope(words.joined(a, b))) for a, b, verdict in read_exclusivity(words, lo, hi, robot_names)]
     for c0, c1 in itertools.pairwise(bounds):
         start, end = c0 + 1, c1
-        if start >= end:
+        if start >= end or any(a < end and start < b for a, b, _v, _s in found):
             continue
         best: tuple[int, str] | None = None
         for verdict, anchors in (("exclusive", _RESTRICT), ("permitted", _PERMIT)):
@@ -221,16 +223,22 @@ def read_capacity(words: Words, lo: int, hi: int) -> list[tuple[int, int, str, s
         if a > start and not _LEAD_WORD.match(words.tokens[a]) and all(
                 not words.used[i] and (_ALONG.match(words.tokens[i]) or _LEAD_WORD.match(words.tokens[i])) for i in range(start, a)):
             a = start
-        body = words.joined(a, end)
-        scope = "location" if re.search(r"\b(?:rooms?|locations?|places?)\b", body) else "poi"
-        found.append((a, end, verdict, scope))
+        found.append((a, end, verdict, _scope(words.joined(a, end))))
+    found.sort()
     for k, (a, end, verdict, scope) in enumerate(found):
         # "Each POI: one robot max": the places the rule is about, said before its colon
         if a > lo and words.tokens[a - 1] == ":":
             c = max([i for i in stops if i < a - 1], default=lo - 1) + 1
             if re.fullmatch(r"(?:at\s+|for\s+|on\s+)?(?:each|every|any|all|a|per|the)?\s*(?:single\s+)?" + _PLACE_WORD, words.joined(c, a - 1)):
                 found[k] = (c, end, verdict, scope)
+            elif verdict == "exclusive" and apart(words.joined(c, a - 1), robot_names) and not any(words.used[c:a]):
+                found[k] = (c, end, verdict, scope)  # "The robots should stay apart: never at the same POI at once"
     return _rules_across_commas(words, lo, hi, _agreements(words, lo, hi, found))
+
+
+def _scope(body: str) -> str:
+    """The places a rule is about: every location when it says rooms or locations, else the POIs."""
+    return "location" if re.search(r"\b(?:rooms?|locations?|places?)\b", body) else "poi"
 
 
 #: a clause that only agrees with the permission said before it ("that's fine", "no problem")

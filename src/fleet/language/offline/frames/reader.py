@@ -85,8 +85,10 @@ class Reader(ItemReaders, ClauseReader):
             self.reading.counts.append((w.source(a, b), said))
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
-        for a, b, verdict, scope in read_capacity(w, 0, n):
-            named = {p for m in placefind.find(w, self.team, a, b, self.aliases) if m.kind == "explicit" for p in m.places}
+        for a, b, verdict, scope in read_capacity(w, 0, n, tuple(pat for pat, _rid in self.robot_names)):
+            # "waits until the first one has left": an ordinal "one" in a rule is a robot, not a place
+            named = {p for m in placefind.find(w, self.team, a, b, self.aliases) if m.kind == "explicit"
+                     and not re.fullmatch(r"the (?:first|second|other|next|earlier|later)(?: one)?", w.joined(m.lo, m.hi)) for p in m.places}
             if named:
                 self.rule_places.append((w.source(a, b), named))
             w.use(a, b)

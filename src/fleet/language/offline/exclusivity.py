@@ -1,0 +1,201 @@
+"""The exclusivity frame: a clause about several robots at one place at one time, read by its
+concept and its polarity rather than by its sentence shape.
+
+A clause names either the co-presence the rule is about (robots sharing a place, overlapping,
+co-located, working side by side, "concurrent occupancy", "double occupancy") or the rule itself
+(exclusive access, single occupancy, taking turns, waiting for each other or until the other has
+left, staying apart, a restriction on sharing), as a verb or a noun, wherever it stands. Its
+polarity says what is meant: co-presence forbidden ("don't overlap robots at a POI", "avoidance of
+double occupancy", "none of the POIs shared by two robots", "concurrent occupancy: not allowed")
+is the one-robot rule; co-presence allowed ("they may share a POI", "sharing allowed") and the rule
+negated or not required ("no need for the robots to wait for each other", "no restriction on
+sharing") are leave to share.
+
+A clause is read only when every word of it is a word of the frame (the concept, its polarity,
+robots, places, times, and words that carry nothing here); anything else leaves the clause to the
+other readers, so a clause with work or an unknown word in it is never swallowed.
+"""
+
+from __future__ import annotations
+
+import re
+
+from fleet.language.offline.words import Words
+
+
+def _split(text: str) -> list[str]:
+    return text.split()
+
+
+#: polarity phrases that hold a negation word but do not negate ("no problem", "doesn't matter")
+_PERMIT_UNITS = (r"no (?:problem|issue|harm|objection|worries)|not (?:a|an) (?:problem|issue)|nothing wrong|"
+                 r"(?:don't|do not|doesn't|does not) (?:mind|matter)|(?:is|are) fine|(?:is|are) ok(?:ay)?")
+#: prohibitions: "not allowed", "forbidden", "off limits"
+_FORBID_UNITS = (r"not (?:allowed|permitted|ok|okay|acceptable|an option|possible)|unacceptable|forbidden|prohibited|banned|"
+                 r"disallowed|off limits|(?:isn't|aren't|is not|are not) (?:allowed|permitted|ok|okay|acceptable)")
+#: "no need for", "needn't", "not required": what follows is not asked for
+_NOT_REQUIRED = (r"no need (?:for|to)|(?:there is|there's) no need (?:for|to)|needn't|need not|(?:don't|do not|doesn't|does not) (?:need|have) to|"
+                 r"(?:is|are)?\s*(?:not|no longer) (?:required|necessary|needed|mandatory)|unnecessary|optional")
+
+#: the rule itself, said as a noun or a verb ("exclusive access", "the other waits", "stay apart")
+_RULE = (
+    r"exclusiv(?:e|ely|ity)|mutual(?:ly)? exclus\w+|single[- ]occupancy|one[- ]at[- ]a[- ]time|one at a time|one by one|singly",
+    r"(?:take|takes|taking|took|in|by) turns|turn[- ]taking",
+    r"wait(?:s|ing)? (?:for )?(?:each other|one another|(?:its|their) turn)",
+    r"wait(?:s|ing)? (?:until|till|for) (?:the other|the first|the previous|the earlier|the one before|it)(?: one| robot)?"
+    r"(?: (?:has|is|to))? (?:left|leaves|leave|gone|finished|done|moved on|out|clear|departed|exited|vacated)(?: it| (?:the|that) (?:poi|point|place|spot))?",
+    r"(?:the|a|any) (?:other|second|next|later)(?: one| robot)? (?:(?:has to|must|should|will|needs to|is to|shall) )?wait(?:s)?(?: (?:its|their) turn)?",
+    r"to (?:itself|themselves)",
+    r"(?:restrictions?|limits?|limitations?|constraints?|caps?|rules?|bans?|prohibitions?) (?:on|against|about)",
+)
+#: "stay apart", "keep them separate": apart in space, which says the one-robot rule only when a
+#: clause glosses it ("should stay apart: never at the same POI at the same time")
+_APART = r"apart(?! from)|separate|separated|away from each other|clear of each other|out of each other's way"
+#: co-presence that needs no place said: the words name occupying a place ("double occupancy")
+_PRESENCE = (r"(?:simultaneous|concurrent|joint|shared|multiple|parallel|overlapping|double|two-robot) (?:occupancy|occupation|presence|visits?|stays?|access|use)|"
+             r"co-?locations?|colocations?|co-?located|colocated|co-?locating|co-?presence|co-?occupancy|co-?occupation|double[- ]occupancy|side[- ]by[- ]side")
+#: co-presence said by a verb or noun of its own ("share", "overlap", "double up")
+_SHARE = r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|crowd(?:s|ed|ing)?|doubl(?:e|es|ed|ing) up"
+#: "two robots at one POI": co-presence said by the number of robots at one place (the place word
+#: is left to be read as a place)
+_TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots|agents|units|bots|machines|spots|of them)"
+               r"(?: (?:may|can|could|are|be|being|is|ever))? (?:at|in|on|inside) (?:the same|one|a single|one and the same)")
+#: co-presence said only by time or sameness: read only with robots and a place said
+_AT_ONCE = r"at the same time|simultaneously|concurrently|at once|in parallel|at one and the same time"
+_TOGETHER = r"together|same"
+
+_TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point)|at all times|ever|always|at any point in time|"
+         r"at any stage|during (?:the|their) (?:inspections?|work|visits?)")
+_PLACE = (r"(?:(?:the|a|an|each|every|any|all|both|that|this|either|any single|any one|a given|the two|any of the|all of the|all the)\s+)?"
+          r"(?:(?:single|given|inspection)\s+)?(?:points? of interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
+          r"(?:\s+(?:\d+|one|two))?|[a-z]+_\d+|there|it")
+_ROBOT = (r"(?:(?:the|our|both|the two|two|all|several|multiple|any two|both of the|both our|one|a|any|each|every|whichever|whatever)\s+)?"
+          r"(?:robots?|agents?|units?|bots?|machines?|spots?)|each other|one another|both of them|the two|the pair|they|them|both|two")
+_NEG = (r"no|not|never|don't|dont|do not|doesn't|does not|mustn't|must not|shouldn't|should not|cannot|can't|may not|won't|will not|"
+        r"avoid|avoids|avoiding|avoidance of|prevent|preventing|prevention of|without|none of|none|neither|nor|at no (?:time|point)|forbid|refrain from")
+_PERMIT = (r"may|can|could|allowed|allow|allows|permitted|permit|permits|acceptable|fine|ok|okay|alright|all right|free to|welcome to|"
+           r"(?:is|are|'s) (?:fine|ok|okay|alright|allowed|permitted|acceptable)")
+#: words that carry nothing in a clause of this frame: articles, prepositions, auxiliaries, lead-ins,
+#: and the robots' coming and going ("whichever robot reaches a POI second waits ...")
+_ALONG = frozenset(_split("""
+a an the of at on in to by for with from into is are be been being was were 's it's that's this that these those its their
+and or but so also please just strictly simply really at all there here if when whenever while once as long
+whichever whoever reaches reach arrives arrive gets get comes come enters enter first second later other another next
+each every all any same one let lets letting have having make making sure ensure ensuring keep keeping put allowing
+should must shall will would need needs needed required necessary do does work works working operate operating stand
+standing stay staying present note rule safety important constraint ever access use visit visits occupy occupies occupied occupying
+occupancy occupation presence
+"""))
+
+
+def _tag(s: str, pattern: str, tag: str) -> str:
+    return re.sub(r"\s+", " ", re.sub(r"(?<![\w'-])(?:" + pattern + r")(?![\w'-])", f" {tag} ", s))
+
+
+def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
+    """The clause with the frame's words replaced by their tags (RULE, PRESENCE, SHARE, TOGETHER,
+    NEG, PERM, NOTREQ, PLACE, ROBOT, TIME); the other words are left as they are."""
+    s = " " + text + " "
+    s = _tag(s, _PERMIT_UNITS, "PERM")
+    s = _tag(s, _FORBID_UNITS, "NEG")
+    s = _tag(s, _NOT_REQUIRED, "NOTREQ")
+    for name in robot_names:
+        s = _tag(s, name, "ROBOT")
+    for rx in _RULE:
+        s = _tag(s, rx, "RULE")
+    s = _tag(s, _APART, "APART")
+    s = _tag(s, _PRESENCE, "PRESENCE")
+    s = _tag(s, _AT_ONCE, "TOGETHER")
+    s = _tag(s, _TWO_AT_ONE, "SHARE")
+    s = _tag(s, _TIME, "TIME")
+    s = _tag(s, _PLACE, "PLACE")
+    s = _tag(s, _ROBOT, "ROBOT")
+    # "keep the robots from sharing", "stop them from overlapping": a negation of what follows
+    s = _tag(s, r"(?:keep|keeps|keeping|kept|stop|stops|stopping|prevent|prevents|preventing|discourage|bar) (?:ROBOT )?from", "NEG ROBOT")
+    s = _tag(s, _SHARE, "SHARE")
+    s = _tag(s, _TOGETHER, "TOGETHER")
+    s = _tag(s, _NEG, "NEG")
+    s = _tag(s, _PERMIT, "PERM")
+    return s.split()
+
+
+def _concept(text: str, robot_names: tuple[str, ...]) -> bool:
+    """Does the clause name the rule or co-presence?"""
+    return bool({"RULE", "PRESENCE", "SHARE", "TOGETHER"} & set(_tags(text, robot_names)))
+
+
+def apart(text: str, robot_names: tuple[str, ...] = ()) -> bool:
+    """Is the clause wholly "the robots stay apart" (read only with the gloss said next to it)?"""
+    tags = _tags(text, robot_names)
+    return "APART" in tags and all(t in _ALONG or t in ("APART", "ROBOT", "PLACE", "TIME") for t in tags)
+
+
+def _runs_on(text: str, robot_names: tuple[str, ...]) -> bool:
+    """Is the clause a polarity or a condition that a clause of the frame next to it runs on to
+    ("...: not allowed", "if one robot is there, ...")? A list of places is not."""
+    if re.fullmatch(r"(?:ok|okay|alright|all right|right|yes|agreed)", text):
+        return False  # "Keep the robots from doubling up, ok?": a tag question, not leave
+    tags = _tags(text, robot_names)
+    return bool({"NEG", "PERM", "NOTREQ", "if", "when", "whenever", "while", "once"} & set(tags))
+
+
+def clause_verdict(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
+    """"exclusive" (one robot per place at a time), "permitted" (robots may share a place), or
+    None when the clause is not wholly a statement of this frame."""
+    tags = _tags(text, robot_names)
+    if any(t not in _ALONG and not t.isupper() and t not in ",;:-–—" for t in tags):
+        return None  # a word of something else: the clause is left to the other readers
+    n = {t: tags.count(t) for t in ("RULE", "PRESENCE", "SHARE", "TOGETHER", "NEG", "PERM", "NOTREQ", "PLACE", "ROBOT")}
+    if n["RULE"]:
+        if n["PRESENCE"] and not re.search(r"RULE (?:PLACE )?(?:ROBOT )?(?:PRESENCE|SHARE)", " ".join(tags)):
+            return None  # the rule and co-presence side by side, not "a restriction on sharing": unclear
+        first = tags.index("RULE")
+        if "NEG" in tags[first:]:
+            return None  # a negation after the rule is not of the rule ("take turns, never ...")
+        neg = n["NEG"] + n["NOTREQ"]
+        if neg == 1:
+            return "permitted"  # "no need to wait for each other", "no restriction on sharing"
+        if neg == 0 and not n["PERM"]:
+            return "exclusive"  # "exclusive access", "the other waits", "stay apart"
+        return None
+    if n["NOTREQ"] or n["NEG"] > 1:
+        return None
+    strong = n["PRESENCE"] or n["SHARE"]
+    if not strong and not (n["TOGETHER"] and n["PLACE"] and n["ROBOT"]):
+        return None
+    if n["NEG"] == 1:
+        # co-presence forbidden: the one-robot rule, when it is said of a place (sharing or
+        # overlap alone may be of time or of data)
+        return "exclusive" if n["PLACE"] or n["PRESENCE"] else None
+    return "permitted" if n["PERM"] else None
+
+
+def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...] = ()) -> list[tuple[int, int, str]]:
+    """Clauses of words lo..hi-1 that are wholly statements of the exclusivity frame -> (start, end,
+    verdict). A clause may run on over one stop to its polarity or its condition ("Concurrent
+    occupancy of a POI: not allowed", "if one robot is there, the other waits")."""
+    stops = [i for i in range(lo, hi) if words.tokens[i] in (",", ";", ":", "(", ")", "-", "–", "—")]
+    clauses = [(a + 1, b) for a, b in zip([lo - 1, *stops], [*stops, hi], strict=True) if a + 1 < b]
+    out: list[tuple[int, int, str]] = []
+    k = 0
+    while k < len(clauses):
+        a, b = clauses[k]
+        if any(words.used[a:b]):
+            k += 1
+            continue
+        alone = clause_verdict(words.joined(a, b), robot_names)
+        if k + 1 < len(clauses) and words.tokens[b] != "(" and not any(words.used[b:clauses[k + 1][1]]):
+            a2, b2 = clauses[k + 1]
+            # one of the two says no co-presence or rule of its own: its polarity or condition
+            first, second = words.joined(a, b), words.joined(a2, b2)
+            joined = clause_verdict(words.joined(a, b2), robot_names) if (
+                (_concept(first, robot_names) and not _concept(second, robot_names) and _runs_on(second, robot_names))
+                or (_concept(second, robot_names) and not _concept(first, robot_names) and _runs_on(first, robot_names))) else None
+            if joined is not None:
+                out.append((a, b2, joined))
+                k += 2
+                continue
+        if alone is not None:
+            out.append((a, b, alone))
+        k += 1
+    return out

@@ -1,0 +1,92 @@
+"""The exclusivity frame: co-presence of robots at a place (sharing, overlap, co-location, side by
+side) or the rule against it (exclusive access, waiting, taking turns), as a verb or a noun, read
+with its polarity: forbidden is the one-robot rule, allowed or not required is leave to share."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.language.offline.exclusivity import clause_verdict
+from fleet.model import load_team
+from tests.language.houses import TEAMS
+
+CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
+WORK = "Inspect POI 1 and POI 2 thermally and visually. "
+
+
+def _exclusive(text: str) -> bool:
+    p = build_mission(WORK + text, CROSS_TEAM)
+    assert len(p.mission.tasks) == 4
+    return dict(p.mission.resources) == {"poi_1": 1, "poi_2": 1}
+
+
+@pytest.mark.parametrize("text", [
+    # co-presence forbidden, as a noun
+    "Joint occupancy of any point of interest is prohibited.",
+    "Overlapping presence at a POI: forbidden.",
+    "We want no co-location of the robots at a POI.",
+    "Prevention of double occupancy at each POI, please.",
+    # co-presence forbidden, as a verb
+    "The two robots mustn't share a point of interest.",
+    "Never let the Spots overlap at a POI.",
+    "Don't have the robots standing side by side at a point.",
+    "None of the points may be shared by the robots at once.",
+    "Stop the robots from sharing a POI.",
+    # the rule itself, said by what the robots do
+    "If a robot is already at a POI, the other one has to wait.",
+    "The robot that arrives second waits till the first has left the POI.",
+    "Exclusive use of a POI for each robot, please.",
+    "The robots take turns at the points of interest.",
+    # "apart" with a gloss of what it means
+    "Spot-IR and Spot-RGB are to stay apart: no two robots at one POI at a time.",
+])
+def test_co_presence_forbidden_is_the_one_robot_rule(text: str) -> None:
+    assert _exclusive(text)
+
+
+@pytest.mark.parametrize("text", [
+    # co-presence allowed, as a noun and as a verb
+    "Concurrent presence of the robots at a point is fine.",
+    "Co-location at the POIs: permitted.",
+    "They are allowed to share a point of interest.",
+    "The robots can overlap at a POI.",
+    "Sharing is ok.",
+    "It's no problem if they share a POI.",
+    # the rule negated or not required
+    "The robots needn't wait for each other.",
+    "There's no need for the robots to take turns at a POI.",
+    "No limit on sharing the points of interest.",
+    "Exclusive access is not required.",
+])
+def test_co_presence_allowed_or_the_rule_not_required_is_leave_to_share(text: str) -> None:
+    assert not _exclusive(text)
+    assert not build_mission(WORK + text, CROSS_TEAM).mission.resources
+
+
+@pytest.mark.parametrize("text", [
+    "The robots should share the load.",  # a word of something else
+    "Keep the robots apart.",  # apart by how much?
+    "Keep the robots from doubling up, ok?",  # a tag question is not leave
+])
+def test_an_unclear_statement_of_the_frame_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize(("clause", "verdict"), [
+    ("two robots may not occupy the same poi at once", "exclusive"),
+    ("two robots at one poi is fine", "permitted"),
+    ("they can share it", "permitted"),
+    ("the robots should stay apart , never at the same poi", "exclusive"),  # read by "never at the same poi"
+    ("the robots take turns , never at the same poi", None),  # the negation is not of the rule
+    ("the robots must not work at the same time", None),  # no place: not a rule of one robot per place
+    ("no overlap", None),  # of time, of data, of places?
+    ("the robots may take turns", None),  # leave to do what the rule asks
+    ("inspect poi 1 and poi 2 at the same time", None),  # work: left to the other readers
+    ("the robots share a poi", None),  # a statement of fact, neither asked nor allowed
+    ("it is not a problem if they overlap at a poi", "permitted"),
+    ("it is not fine if they overlap at a poi", "exclusive"),
+])
+def test_a_clause_is_read_by_concept_and_polarity(clause: str, verdict: str | None) -> None:
+    assert clause_verdict(clause) == verdict
