@@ -80,8 +80,8 @@ class ItemReaders(ReaderState):
         # "the camera robot": an instrument that names a sense on its own (senses.SENSE_INSTRUMENTS)
         bare = "|".join(w for ws in SENSE_INSTRUMENTS.values() for w in ws)
         mods = r"((?:" + MOD + r")(?:\s*(?:/|-|and)\s*" + MOD + r")*|" + bare + r")"
-        for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:only\s+|just\s+|solely\s+)?(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone)|an?\s+" + mods
-                              + r"\s+(?:spot|robot|unit|drone))(?:\s*'s)?(?:\s+(?:camera|sensor|imager))?", free=True):
+        for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:only\s+|just\s+|solely\s+)?(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone|dog|bot)|an?\s+" + mods
+                              + r"\s+(?:spot|robot|unit|drone|dog|bot))(?:\s*'s)?(?:\s+(?:camera|sensor|imager))?", free=True):
             said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] or sense_of_instrument(x) == s
                                                       for x in re.split(r"[\s/\-]+", m.group(1) or m.group(2)))]
             robots = [r for r, ss in self.senses.of_robot.items() if set(said) & set(ss)]
@@ -90,7 +90,7 @@ class ItemReaders(ReaderState):
             if len(robots) == 1:
                 items.append(Item(a, b, "agent", robots[0]))
         # "the other robot", "with the other Spot": the robot of the team that is not the one named last
-        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover)(?:\s*'s)?|the other one(?=\s+(?:should|must|will|can|could|may|"
+        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover|dog|bot)(?:\s*'s)?|the other one(?=\s+(?:should|must|will|can|could|may|"
                                r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?))", free=True):
             named = [it for it in items if it.kind == "agent" and it.lo < a]
             ref = str(named[-1].value) if named else self._last_agent
@@ -117,7 +117,7 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             items.extend(Item(a, b, "sense", sense) for sense in done.senses)
             items.append(Item(a, b, "agent", agent))
-        for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+        for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
         for a, b, _m in w.find(r"(?:on|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
