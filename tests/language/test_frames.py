@@ -82,6 +82,9 @@ def exclusive(text: str) -> bool:
     # framing that says nothing about the work
     ("Requesting a photo of POI 1 and of POI 2 alike.", {V1: [], V2: []}),
     ("Photograph both POIs, then a thermal scan of each.", {V1: [], V2: [], T1: [V1], T2: [V2]}),
+    # "either" or "any" on the later side of an ordering is any place, after all the earlier work
+    ("Inspect both POIs with both sensors. The IR robot has to finish both points before the RGB robot visits any POI.",
+     {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}),
 ])
 def test_frames(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want

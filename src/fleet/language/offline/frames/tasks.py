@@ -138,7 +138,12 @@ def emit(st: ParseState, reading: Reading) -> None:
         enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
         # "Once they have been, look at each of them": a plural "they" done is the whole set done
         plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
-        later = fb.distributive and not (not fa.distributive and ((phase and enumerated) or plural_done) and all(m.kind == "ref" for m in fb.mentions))
+        # "Before the RGB robot looks at either POI, the IR one must have finished both": "either" or
+        # "any" on the later side is any of the places, after the whole earlier work
+        any_place = not fa.distributive and re.search(r"\b(?:either|any)\s+(?:of\s+(?:the|them)\s*)?(?:pois?|points?|sites?|targets?|locations?|places?|one|of them)\b",
+                                                      fb.text.lower()) is not None
+        later = fb.distributive and not any_place and not (
+            not fa.distributive and ((phase and enumerated) or plural_done) and all(m.kind == "ref" for m in fb.mentions))
         distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
         made = 0
         for x in ta:
