@@ -40,6 +40,13 @@ def _exclusive(text: str) -> bool:
     "The robots take turns at the points of interest.",
     # "apart" with a gloss of what it means
     "Spot-IR and Spot-RGB are to stay apart: no two robots at one POI at a time.",
+    # one robot said with a limiting word, as a noun phrase; robots named by their sensor; other verbs of crowding
+    "Occupancy of each point by a single robot only.",
+    "The thermal camera and the colour camera may never be at one POI together.",
+    "Please don't bunch the dogs up at a point of interest.",
+    # a reason said with the rule, in its clause or next to it
+    "Since the POIs are cramped, at most one robot at a POI at a time.",
+    "To be safe, never two robots at the same point at once.",
 ])
 def test_co_presence_forbidden_is_the_one_robot_rule(text: str) -> None:
     assert _exclusive(text)
@@ -58,6 +65,10 @@ def test_co_presence_forbidden_is_the_one_robot_rule(text: str) -> None:
     "There's no need for the robots to take turns at a POI.",
     "No limit on sharing the points of interest.",
     "Exclusive access is not required.",
+    # the rule denied by its noun, robots called dogs, and room to spare as the reason
+    "No occupancy limits.",
+    "Both dogs at one point at the same time is acceptable.",
+    "The POIs are roomy, so the robots can be there together.",
 ])
 def test_co_presence_allowed_or_the_rule_not_required_is_leave_to_share(text: str) -> None:
     assert not _exclusive(text)
@@ -68,6 +79,8 @@ def test_co_presence_allowed_or_the_rule_not_required_is_leave_to_share(text: st
     "The robots should share the load.",  # a word of something else
     "Keep the robots apart.",  # apart by how much?
     "Keep the robots from doubling up, ok?",  # a tag question is not leave
+    "The POIs are tiny, so the robots may share them.",  # the reason contradicts the leave
+    "There is lots of space at each POI, only one robot at a POI at a time.",  # and here the rule
 ])
 def test_an_unclear_statement_of_the_frame_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):

@@ -6,7 +6,7 @@ from __future__ import annotations
 import itertools
 import re
 
-from fleet.language.offline.exclusivity import apart, read_exclusivity
+from fleet.language.offline.exclusivity import apart, read_exclusivity, reason
 from fleet.language.offline.senses import SENSE_MODIFIERS
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import is_poi
@@ -80,7 +80,7 @@ def apply_capacity(st: ParseState) -> None:
 
 
 # -- the frame reader's capacity statements: restriction or explicit permission -------------------
-_ROBOT = r"(?:robots?|agents?|spots?|units?|machines?|drones?)"
+_ROBOT = r"(?:robots?|agents?|spots?|units?|machines?|drones?|dogs?|bots?)"
 _PLACE = (r"(?:points? of interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?|it|there|"
           r"[a-z]+_\d+)")
 _TIME = (r"(?:at (?:a|one|any|the same|any one|any given|a given) (?:time|moment|point)|at once|simultaneously|concurrently|"
@@ -233,7 +233,37 @@ def read_capacity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...] =
                 found[k] = (c, end, verdict, scope)
             elif verdict == "exclusive" and apart(words.joined(c, a - 1), robot_names) and not any(words.used[c:a]):
                 found[k] = (c, end, verdict, scope)  # "The robots should stay apart: never at the same POI at once"
-    return _rules_across_commas(words, lo, hi, _agreements(words, lo, hi, found))
+    return _with_reasons(words, lo, hi, _rules_across_commas(words, lo, hi, _agreements(words, lo, hi, found)), robot_names)
+
+
+def _with_reasons(words: Words, lo: int, hi: int, found: list[tuple[int, int, str, str]],
+                  robot_names: tuple[str, ...]) -> list[tuple[int, int, str, str]]:
+    """`found`, each with the reason said before it in its clause or in a clause of its own next to
+    it ("for space reasons a POI can take only one robot", "there is plenty of room at each point,
+    they can work side by side"), when the reason goes with its verdict."""
+    stops = [i for i in range(lo, hi) if words.tokens[i] in (",", ";", ":", "-", "–", "—")]
+    out = []
+    for a, end, verdict, scope in found:
+        c = max([i for i in stops if i < a], default=lo - 1) + 1
+        if c < a and reason(_unused(words, c, a), robot_names) == verdict:
+            a = c  # the reason in the rule's clause, before it
+        before = max([i for i in stops if i < a], default=None)
+        if before is not None and a == before + 1:
+            c = max([i for i in stops if i < before], default=lo - 1) + 1
+            if c < before and not any(x[0] < before and c < x[1] for x in found) and reason(_unused(words, c, before), robot_names) == verdict:
+                a = c
+        after = min([i for i in stops if i >= end], default=None)
+        if after is not None and after == end:
+            e = min([i for i in stops if i > after], default=hi)
+            if after + 1 < e and not any(x[0] < e and after + 1 < x[1] for x in found) and reason(_unused(words, after + 1, e), robot_names) == verdict:
+                end = e
+        out.append((a, end, verdict, scope))
+    return out
+
+
+def _unused(words: Words, lo: int, hi: int) -> str:
+    """The words lo..hi-1 that no reader used ("there is" of "there is plenty of room" is an intro's)."""
+    return " ".join(t for t, used in zip(words.tokens[lo:hi], words.used[lo:hi], strict=True) if not used)
 
 
 def _scope(body: str) -> str:

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import re
 
+from fleet.language.offline.senses import SENSE_MODIFIERS
 from fleet.language.offline.words import Words
 
 
@@ -48,6 +49,21 @@ _RULE = (
     r"to (?:itself|themselves)",
     r"(?:restrictions?|limits?|limitations?|constraints?|caps?|rules?|bans?|prohibitions?) (?:on|against|about)",
 )
+#: the rule denied by its noun: "no constraints", "no occupancy rule", "without any limits" ("no
+#: other constraints" is not this: it closes a list of rules)
+_NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place))?"
+            r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?)")
+#: one robot said with a limiting word: "only one robot", "a single robot at a time", "one robot max"
+_ONE = (r"(?:(?:only|just|at most|no more than|not more than|a maximum of|max(?:imum)?(?: of)?|never more than) (?:one|a single|1|a lone)|"
+        r"(?:one|a single|1|a lone)(?= (?:robots?|agents?|units?|spots?|dogs?|bots?)(?: (?:only|alone|at a time|max|maximum|at most|tops))))"
+        r" (?:robots?|agents?|units?|spots?|dogs?|bots?)(?: (?:only|alone|max|maximum|at most|tops))?")
+#: why a rule is said: a tight place or safety goes with the one-robot rule, room to spare with leave
+#: to share ("for space reasons", "the points are tight", "there is plenty of room at each point")
+_TIGHT = (r"for (?:space|safety|practical|physical|capacity|collision) reasons|for reasons of (?:space|safety)|for safety(?: reasons)?|to be safe|"
+          r"to avoid (?:collisions?|crashes|interference|bumping)|(?:there is |there's )?(?:not enough|too little|limited|little|no) (?:room|space)|"
+          r"(?:is|are) (?:so |very |quite |too |pretty |rather |really )?(?:small|tight|narrow|cramped|confined|tiny)")
+_ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|ample|a lot of|loads of) (?:room|space)|"
+          r"(?:is|are) (?:so |very |quite |pretty |rather |really )?(?:big|large|spacious|roomy|wide|big enough|large enough|wide enough)")
 #: "stay apart", "keep them separate": apart in space, which says the one-robot rule only when a
 #: clause glosses it ("should stay apart: never at the same POI at the same time")
 _APART = r"apart(?! from)|separate|separated|away from each other|clear of each other|out of each other's way"
@@ -55,22 +71,27 @@ _APART = r"apart(?! from)|separate|separated|away from each other|clear of each 
 _PRESENCE = (r"(?:simultaneous|concurrent|joint|shared|multiple|parallel|overlapping|double|two-robot) (?:occupancy|occupation|presence|visits?|stays?|access|use)|"
              r"co-?locations?|colocations?|co-?located|colocated|co-?locating|co-?presence|co-?occupancy|co-?occupation|double[- ]occupancy|side[- ]by[- ]side")
 #: co-presence said by a verb or noun of its own ("share", "overlap", "double up")
-_SHARE = r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|crowd(?:s|ed|ing)?|doubl(?:e|es|ed|ing) up"
+_SHARE = (r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|crowd(?:s|ed|ing)?|doubl(?:e|es|ed|ing) up|stack(?:s|ed|ing)?|"
+          r"bunch(?:es|ed|ing)? up|cluster(?:s|ed|ing)?|pil(?:e|es|ed|ing) up|cram(?:s|med|ming)?|squeez(?:e|es|ed|ing)")
 #: "two robots at one POI": co-presence said by the number of robots at one place (the place word
 #: is left to be read as a place)
-_TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots|agents|units|bots|machines|spots|of them)"
+_TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots|agents|units|bots|machines|spots|dogs|drones|of them)"
                r"(?: (?:may|can|could|are|be|being|is|ever))? (?:at|in|on|inside) (?:the same|one|a single|one and the same)")
 #: co-presence said only by time or sameness: read only with robots and a place said
 _AT_ONCE = r"at the same time|simultaneously|concurrently|at once|in parallel|at one and the same time"
 _TOGETHER = r"together|same"
 
-_TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point)|at all times|ever|always|at any point in time|"
+_TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point(?! of interest))|at all times|ever|always|at any point in time|"
          r"at any stage|during (?:the|their) (?:inspections?|work|visits?)")
 _PLACE = (r"(?:(?:the|a|an|each|every|any|all|both|that|this|either|any single|any one|a given|the two|any of the|all of the|all the)\s+)?"
           r"(?:(?:single|given|inspection)\s+)?(?:points? of interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
           r"(?:\s+(?:\d+|one|two))?|[a-z]+_\d+|there|it")
-_ROBOT = (r"(?:(?:the|our|both|the two|two|all|several|multiple|any two|both of the|both our|one|a|any|each|every|whichever|whatever)\s+)?"
-          r"(?:robots?|agents?|units?|bots?|machines?|spots?)|each other|one another|both of them|the two|the pair|they|them|both|two")
+#: a robot named by its sense or instrument: "the IR cam", "the RGB dog", "the thermal one"
+_SENSED_ROBOT = (r"(?:(?:the|a|an|our|its)\s+)?(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r")"
+                 r"(?:[-\s/]+(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r"))*"
+                 r"[-\s]+(?:cams?|cameras?|robots?|spots?|dogs?|ones|one|units?|bots?|sensors?)")
+_ROBOT = (r"(?:(?:the|our|both|the two|two|2|all|several|multiple|any two|both of the|both our|one|a|any|each|every|whichever|whatever)\s+)?"
+          r"(?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?)|each other|one another|both of them|the two|the pair|they|them|both|two")
 _NEG = (r"no|not|never|don't|dont|do not|doesn't|does not|mustn't|must not|shouldn't|should not|cannot|can't|may not|won't|will not|"
         r"avoid|avoids|avoiding|avoidance of|prevent|preventing|prevention of|without|none of|none|neither|nor|at no (?:time|point)|forbid|refrain from")
 _PERMIT = (r"may|can|could|allowed|allow|allows|permitted|permit|permits|acceptable|fine|ok|okay|alright|all right|free to|welcome to|"
@@ -101,8 +122,13 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _NOT_REQUIRED, "NOTREQ")
     for name in robot_names:
         s = _tag(s, name, "ROBOT")
+    s = _tag(s, _TIGHT, "TIGHT")
+    s = _tag(s, _ROOMY, "ROOMY")
+    s = _tag(s, _NO_RULE, "NEG RULE")
+    s = _tag(s, _ONE, "ONE")
     for rx in _RULE:
         s = _tag(s, rx, "RULE")
+    s = _tag(s, _SENSED_ROBOT, "ROBOT")
     s = _tag(s, _APART, "APART")
     s = _tag(s, _PRESENCE, "PRESENCE")
     s = _tag(s, _AT_ONCE, "TOGETHER")
@@ -112,6 +138,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _ROBOT, "ROBOT")
     # "keep the robots from sharing", "stop them from overlapping": a negation of what follows
     s = _tag(s, r"(?:keep|keeps|keeping|kept|stop|stops|stopping|prevent|prevents|preventing|discourage|bar) (?:ROBOT )?from", "NEG ROBOT")
+    s = _tag(s, r"(?:bunch(?:es|ed|ing)?|pil(?:e|es|ed|ing)|doubl(?:e|es|ed|ing)) ROBOT up", "SHARE ROBOT")  # "bunch the dogs up"
     s = _tag(s, _SHARE, "SHARE")
     s = _tag(s, _TOGETHER, "TOGETHER")
     s = _tag(s, _NEG, "NEG")
@@ -121,7 +148,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
 
 def _concept(text: str, robot_names: tuple[str, ...]) -> bool:
     """Does the clause name the rule or co-presence?"""
-    return bool({"RULE", "PRESENCE", "SHARE", "TOGETHER"} & set(_tags(text, robot_names)))
+    return bool({"RULE", "ONE", "PRESENCE", "SHARE", "TOGETHER"} & set(_tags(text, robot_names)))
 
 
 def apart(text: str, robot_names: tuple[str, ...] = ()) -> bool:
@@ -145,18 +172,27 @@ def clause_verdict(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
     tags = _tags(text, robot_names)
     if any(t not in _ALONG and not t.isupper() and t not in ",;:-–—" for t in tags):
         return None  # a word of something else: the clause is left to the other readers
-    n = {t: tags.count(t) for t in ("RULE", "PRESENCE", "SHARE", "TOGETHER", "NEG", "PERM", "NOTREQ", "PLACE", "ROBOT")}
+    verdict = _polarity(tags)
+    if ("TIGHT" in tags and verdict != "exclusive") or ("ROOMY" in tags and verdict != "permitted"):
+        return None  # "the POIs are tight, they can share": the reason contradicts the rule
+    return verdict
+
+
+def _polarity(tags: list[str]) -> str | None:
+    n = {t: tags.count(t) for t in ("RULE", "ONE", "PRESENCE", "SHARE", "TOGETHER", "NEG", "PERM", "NOTREQ", "PLACE", "ROBOT")}
+    if n["ONE"]:
+        # "only one robot may be at a POI at a time", "the occupation of a point by one robot only"
+        return "exclusive" if not (n["NEG"] or n["NOTREQ"] or n["SHARE"] or n["PRESENCE"]) else None
     if n["RULE"]:
         if n["PRESENCE"] and not re.search(r"RULE (?:PLACE )?(?:ROBOT )?(?:PRESENCE|SHARE)", " ".join(tags)):
             return None  # the rule and co-presence side by side, not "a restriction on sharing": unclear
-        first = tags.index("RULE")
-        if "NEG" in tags[first:]:
+        if "NEG" in tags[tags.index("RULE"):]:
             return None  # a negation after the rule is not of the rule ("take turns, never ...")
         neg = n["NEG"] + n["NOTREQ"]
         if neg == 1:
             return "permitted"  # "no need to wait for each other", "no restriction on sharing"
         if neg == 0 and not n["PERM"]:
-            return "exclusive"  # "exclusive access", "the other waits", "stay apart"
+            return "exclusive"  # "exclusive access", "the other waits"
         return None
     if n["NOTREQ"] or n["NEG"] > 1:
         return None
@@ -168,6 +204,17 @@ def clause_verdict(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
         # overlap alone may be of time or of data)
         return "exclusive" if n["PLACE"] or n["PRESENCE"] else None
     return "permitted" if n["PERM"] else None
+
+
+def reason(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
+    """The verdict a clause that only gives a reason goes with ("the points are tight" the
+    one-robot rule, "there is plenty of room" leave to share), or None."""
+    tags = _tags(text, robot_names)
+    if any(t not in _ALONG and t not in ("TIGHT", "ROOMY", "PLACE", "ROBOT", "TIME", "because", "since", "as", "given") for t in tags):
+        return None
+    kinds = {"TIGHT": "exclusive", "ROOMY": "permitted"}
+    said = {kinds[t] for t in tags if t in kinds}
+    return said.pop() if len(said) == 1 else None
 
 
 def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...] = ()) -> list[tuple[int, int, str]]:

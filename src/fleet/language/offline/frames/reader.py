@@ -8,6 +8,7 @@ import re
 from fleet.language.offline import aliases
 from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
+from fleet.language.offline.exclusivity import reason
 from fleet.language.offline.frames.clauses import ClauseReader
 from fleet.language.offline.frames.items import ItemReaders
 from fleet.language.offline.frames.lexicon import (
@@ -96,7 +97,7 @@ class Reader(ItemReaders, ClauseReader):
                 self.reading.capacity = "location" if scope == "location" or self.reading.capacity == "location" else "poi"
             else:
                 self.reading.permitted = True
-            self._around_capacity(w, a, b)
+            self._around_capacity(w, a, b, verdict)
         w.use_fillers()
         head = w.find(SEQ_HEAD, 0, min(n, 8), free=True)
         if head and head[0][0] == 0 and w.tokens[0] in ("once", "when") and w.tokens[head[0][1]:head[0][1] + 1] in (["at"], ["on"], ["for"]) \
@@ -249,7 +250,7 @@ class Reader(ItemReaders, ClauseReader):
             return w.source(a, b), {"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1))
         return None
 
-    def _around_capacity(self, w: Words, a: int, b: int) -> None:
+    def _around_capacity(self, w: Words, a: int, b: int, verdict: str) -> None:
         """A time phrase or a reason said in a clause of its own next to a capacity statement
         ("At any time, at most one robot ...", "The POIs are small, so only one robot fits")."""
         bounds = [i for i, t in enumerate(w.tokens) if t in (",", ";", ":", "-", "–", "—")]
@@ -265,7 +266,7 @@ class Reader(ItemReaders, ClauseReader):
         body = w.joined(prev_stop + 1, before)
         if re.fullmatch(r"(?:and\s+)?at (?:any|all) (?:given |one )?(?:time|times|moment|point)|at all times|always", body):
             w.use(prev_stop + 1, before + 1)
-        elif w.tokens[a] == "so" and not self._has_content(w, prev_stop + 1, before):
+        elif w.tokens[a] == "so" and not self._has_content(w, prev_stop + 1, before) and reason(body) in (None, verdict):
             # the reason of the rule; the places it names are still what "them" refers to later
             keep = [(m.lo, m.hi) for m in placefind.find(w, self.team, prev_stop + 1, before, self.aliases)]
             for i in range(prev_stop + 1, before + 1):
