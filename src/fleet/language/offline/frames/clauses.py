@@ -29,6 +29,15 @@ class ClauseReader(ReaderState):
                 inner |= {i, j} | {k for k in range(i + 1, j) if w.tokens[k] == ","}
                 w.use(i, i + 1)
                 w.use(j, j + 1)
+        # "using both of our modalities, infrared and RGB, inspect ...": senses in apposition to every
+        # sense cut nothing either
+        every = {it.hi for it in items if it.kind == "all"}
+        for i, t in enumerate(w.tokens):
+            j = next((k for k in range(i + 1, n) if w.tokens[k] in (",", ";", ":")), None) if t == "," and i in every else None
+            if j is not None and w.tokens[j] == "," and j > i + 1 and all(k in sensed or w.tokens[k] in ("and", "+", "/", "&") for k in range(i + 1, j)):
+                inner |= {i, j}
+                w.use(i, i + 1)
+                w.use(j, j + 1)
         marks: list[tuple[int, int, str]] = [(i, i + 1, ",") for i, t in enumerate(w.tokens)
                                              if t in (",", ";", ":", "(", ")", "-", "–", "—") and not w.used[i] and i not in inner]
         marks.extend(self._pre_marks)
