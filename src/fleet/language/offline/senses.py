@@ -19,11 +19,14 @@ from fleet.model import Mission
 SENSE_MODIFIERS: dict[str, tuple[str, ...]] = {
     "thermal": ("thermal", "thermally", "infrared", "infra-red", "ir", "heat", "temperature", "temperatures",
                 "thermographic", "thermographically", "thermography", "thermic", "thermo", "flir", "lwir", "hot",
-                "heat-sensing", "heat-seeking", "radiometric", "radiometrically", "pyrometric", "bolometric", "thermographical"),
+                "heat-sensing", "heat-seeking", "radiometric", "radiometrically", "pyrometric", "bolometric", "thermographical",
+                "warmth", "thermal-imaging", "heat-imaging", "mwir", "swir"),
     "visual": ("visual", "visually", "visuals", "rgb", "color", "colour", "optical", "optically", "vlm", "vision",
                "vision-language", "visible", "visible-light", "visible-spectrum", "normal", "regular", "ordinary", "camera-based", "daylight",
                "photographic", "photographically", "colored", "coloured", "full-colour", "full-color", "true-colour", "true-color",
-               "optic", "vision-based", "sight", "eyesight", "eye", "pictorially"),
+               "optic", "vision-based", "sight", "eyesight", "eye", "pictorially",
+               # what a scene looks like, and looking at it with eyes or a vision model
+               "appearance", "eyes-on", "eyeball", "vqa", "vision-language-model", "camera-eye"),
     "acoustic": ("acoustic", "acoustically", "audio", "sound", "sounds", "noise", "microphone", "ultrasonic"),
     "gas": ("gas", "gases", "chemical", "chemically", "methane", "smell", "odour", "odor", "air-quality"),
     "depth": ("lidar", "depth", "3d", "laser"),
@@ -32,18 +35,21 @@ SENSE_MODIFIERS: dict[str, tuple[str, ...]] = {
 #: nouns that name a reading of one sense on their own ("a photo" is visual)
 SENSE_NOUNS: dict[str, tuple[str, ...]] = {
     "visual": ("photo", "photos", "photograph", "photographs", "picture", "pictures", "snapshot", "snapshots",
-               "visuals", "video", "videos", "footage", "film", "photography", "pic", "pics"),
+               "visuals", "video", "videos", "footage", "film", "photography", "pic", "pics", "appearance", "appearances"),
     "thermal": ("thermogram", "thermograms", "thermograph", "thermographs", "thermography", "temperature", "temperatures",
-                "heatmap", "heatmaps", "heat-map", "heat-maps"),
+                "heatmap", "heatmaps", "heat-map", "heat-maps", "warmth"),
     "acoustic": ("recording", "recordings"),
 }
 #: verbs that name an inspection of one sense ("photograph POI 1")
 SENSE_VERBS: dict[str, tuple[str, ...]] = {
     "visual": ("photograph", "photographs", "photographed", "photographing", "film", "films", "filmed", "filming", "snap", "snapped",
-               "video", "videos", "videoed", "videotape", "videotaped"),
+               "video", "videos", "videoed", "videotape", "videotaped", "eyeball", "eyeballs", "eyeballed", "eyeballing"),
     "acoustic": ("listen", "listened"),
     "gas": ("sniff", "sniffed", "smell"),
 }
+#: words that say which part of a reading is wanted and no more ("the surface temperature", "the
+#: outer appearance"): read with the sense word they stand before
+SENSE_QUALIFIERS = ("surface", "skin", "external", "exterior", "outer", "outside", "overall", "general")
 #: instruments that name a sense on their own, when no sense word qualifies them ("with the camera",
 #: "a camera inspection", "the camera robot" are visual; "the thermal camera" is thermal). Not the
 #: plural: "the cams" may be every robot's camera, thermal ones too.
@@ -103,6 +109,15 @@ def sense_of_word(word: str) -> str | None:
             if word in words:
                 return sense
     return None
+
+
+def modifier_words(text: str) -> list[str]:
+    """The words of coordinated modifiers ("IR/RGB", "thermal and visual", "heat-sensing"), a
+    hyphenated sense word kept whole ("eyes-on", "visible-light") and any other split at its hyphen."""
+    out: list[str] = []
+    for word in re.split(r"[\s,/&+]+", text):
+        out.extend([word] if sense_of_word(word) is not None else word.split("-"))
+    return [w for w in out if w]
 
 
 def sense_of_instrument(word: str) -> str | None:

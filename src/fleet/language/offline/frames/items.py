@@ -23,7 +23,9 @@ from fleet.language.offline.senses import (
     SENSE_INSTRUMENTS,
     SENSE_MODIFIERS,
     SENSE_NOUNS,
+    SENSE_QUALIFIERS,
     SENSE_VERBS,
+    modifier_words,
     sense_of_instrument,
     sense_of_word,
 )
@@ -41,7 +43,8 @@ class ItemReaders(ReaderState):
                                r"|every(?: single)?(?=\s+(?:" + MOD + r")\s+(?:one|" + ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "any"))
-        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
+        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two)(?: of)?(?: the| our| its| their| your| the team 's| the robots ')? (?:sensing |sensor |imaging )?"
+                               r"(?:modalities|modality|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
         # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
@@ -50,7 +53,8 @@ class ItemReaders(ReaderState):
             w.use(a, b)
         # "in every modality the team has", "with each available sensor": every sense
         # "dual-modality characterization", "a multimodal inspection": every sense
-        for a, b, _m in w.find(r"dual-modality|dual-modal|dual-mode|dual-sensor|multi-modal|multimodal|multi-modality|bimodal|bi-modal|cross-modal|two-sensor|multi-sensor", free=True):
+        for a, b, _m in w.find(r"dual-modality|dual-modal|dual-mode|dual-sensor|multi-modal|multimodal|multi-modality|bimodal|bi-modal|cross-modal|two-sensor|multi-sensor|"
+                               r"dual(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
         for a, b, _m in w.find(r"(?:in|with|using|by|run|use)?\s*(?:every|each|all|all the|any)\s+(?:available\s+)?(?:sensing\s+|sensor\s+)?(?:modality|modalities|senses?|sensing modes?)"
@@ -83,7 +87,7 @@ class ItemReaders(ReaderState):
         for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:only\s+|just\s+|solely\s+)?(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone|dog|bot)|an?\s+" + mods
                               + r"\s+(?:spot|robot|unit|drone|dog|bot))(?:\s*'s)?(?:\s+(?:camera|sensor|imager))?", free=True):
             said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] or sense_of_instrument(x) == s
-                                                      for x in re.split(r"[\s/\-]+", m.group(1) or m.group(2)))]
+                                                      for x in modifier_words(m.group(1) or m.group(2)))]
             robots = [r for r, ss in self.senses.of_robot.items() if set(said) & set(ss)]
             w.use(a, b)
             items.extend(Item(a, b, "sense", s) for s in said)
@@ -145,7 +149,7 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             owned = re.search(r"'s\b|\b(?:its|their|his|her|own)\b", text) is not None or w.tokens[a - 1:a] in (["'s"], ["its"], ["their"], ["own"])
             if mods:
-                for word in re.split(r"[\s/&\-]+", mods):
+                for word in modifier_words(mods):
                     self._add_sense(items, a, b, word)
             elif head == "vlm" or "vision" in text:
                 self._add_sense(items, a, b, "vlm")
@@ -207,13 +211,16 @@ class ItemReaders(ReaderState):
             items.append(Item(a, b, "only"))
 
     def _sense_words(self, w: Words, items: list[Item]) -> None:
+        # "the surface temperature": the part of the reading said goes with the sense word
+        for a, b, _m in w.find(r"(?:" + "|".join(SENSE_QUALIFIERS) + r")(?=\s+(?:" + SENSE_ALT + r")\b)", free=True):
+            w.use(a, b)
         # a modifier before a noun names the sense ("a thermal picture" is thermal, not a photo)
         compound = (r"((?:" + MOD + r")(?:\s*(?:,|/|&|\+|and|or|plus|-)\s*(?:an?\s+|the\s+)?" + MOD + r")*)\s+(?:heat\s+)?(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED
                     + r"|signatures?|sensing|qa|imaging|maps?)")
         for a, b, m in w.find(compound, free=True):
             w.use(a, b)
             items.append(Item(a, b, "action"))
-            for word in re.split(r"[\s,/&+\-]+", m.group(1)):
+            for word in modifier_words(m.group(1)):
                 self._add_sense(items, a, b, word)
         for i, t in enumerate(w.tokens):
             if w.used[i]:

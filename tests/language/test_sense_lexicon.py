@@ -1,0 +1,50 @@
+"""Sense words by concept: heat (temperature, warmth, IR) and appearance (looks, eyes, a vision
+model), as modifiers, nouns and verbs; the part of a reading said ("the skin temperature"); a
+"dual" inspection; senses in apposition to every sense; hyphenated sense words kept whole."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.language.offline.senses import modifier_words
+from fleet.model import load_team
+from tests.language.houses import TEAMS
+
+CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
+V1, T1, V2, T2 = "visual_poi_1", "thermal_poi_1", "visual_poi_2", "thermal_poi_2"
+
+
+def tasks(text: str) -> set[str]:
+    return {t["id"] for t in build_mission(text, CROSS_TEAM).task_graph}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Record the appearance of POI 1 and the warmth of POI 2.", {V1, T2}),
+    ("Temperature and appearance for both POIs.", {T1, T2, V1, V2}),
+    ("An eyes-on check of POI 2, please.", {V2}),
+    ("Eyeball POI 1 for me.", {V1}),
+    ("Send the VQA camera to POI 2.", {V2}),
+    ("Take the skin temperature of POI 1 with the infrared camera.", {T1}),
+    ("Record the outer appearance of POI 2.", {V2}),
+    ("A dual check of POI 1 (thermal plus visual).", {T1, V1}),
+    ("Using both of the team's modalities, thermal and colour, inspect POI 2.", {T2, V2}),
+    ("With both modality, examine POI 1.", {T1, V1}),
+])
+def test_sense_words_by_concept(text: str, want: set[str]) -> None:
+    assert tasks(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Inspect the surface of POI 1.",  # a surface with no sense said: which sensor?
+    "Dual POI 1 and POI 2.",  # "dual" names no work of its own
+])
+def test_a_qualifier_without_its_sense_word_is_not_read(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, CROSS_TEAM)
+
+
+def test_hyphenated_sense_words_stay_whole() -> None:
+    assert modifier_words("eyes-on") == ["eyes-on"]
+    assert modifier_words("IR/visible-light".lower()) == ["ir", "visible-light"]
+    assert modifier_words("thermal-rgb") == ["thermal", "rgb"]
