@@ -241,6 +241,12 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     for a, b, _m in words.find(r"everywhere|everything(?!\s+(?:at|for|on|in)\s)|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
         if ps:
             add(a, b, Mention(a, b, tuple(ps), "all"))
+    # "no thermal work is needed anywhere": under a negation, "anywhere" is every POI (said
+    # positively it may be any one of them, which is left unread)
+    for a, b, _m in words.find(r"anywhere|at any (?:of the )?(?:pois|points(?: of interest)?|places|locations|sites)", lo, hi, free=True):
+        if ps and any(t in ("no", "not", "never", "nothing", "none", "don't", "dont", "doesn't", "isn't", "aren't", "without", "neither", "nor")
+                      for t in words.tokens[lo:a]):
+            add(a, b, Mention(a, b, tuple(ps), "all"))
     # named locations of the team ("the kitchen", "home", "a_4", "living room")
     for loc in sorted(team.location_ids, key=len, reverse=True):
         phrase = re.escape(loc.replace("_", " "))
