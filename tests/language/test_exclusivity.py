@@ -47,6 +47,8 @@ def _exclusive(text: str) -> bool:
     # a reason said with the rule, in its clause or next to it
     "Since the POIs are cramped, at most one robot at a POI at a time.",
     "To be safe, never two robots at the same point at once.",
+    # a place said to hold several robots, denied
+    "No point of interest should ever have both robots on it.",
 ])
 def test_co_presence_forbidden_is_the_one_robot_rule(text: str) -> None:
     assert _exclusive(text)
@@ -69,6 +71,8 @@ def test_co_presence_forbidden_is_the_one_robot_rule(text: str) -> None:
     "No occupancy limits.",
     "Both dogs at one point at the same time is acceptable.",
     "The POIs are roomy, so the robots can be there together.",
+    "Whether the dogs coincide at a point doesnt matter.",
+    "A POI can hold two robots.",
 ])
 def test_co_presence_allowed_or_the_rule_not_required_is_leave_to_share(text: str) -> None:
     assert not _exclusive(text)

@@ -30,6 +30,9 @@ def tasks(text: str) -> set[str]:
     ("A dual check of POI 1 (thermal plus visual).", {T1, V1}),
     ("Using both of the team's modalities, thermal and colour, inspect POI 2.", {T2, V2}),
     ("With both modality, examine POI 1.", {T1, V1}),
+    # quantifiers: "exactly" before a number, "anywhere" under a negation
+    ("POI 2 gets precisely one thermal scan.", {T2}),
+    ("Photograph both POIs; thermal imaging is not wanted anywhere.", {V1, V2}),
 ])
 def test_sense_words_by_concept(text: str, want: set[str]) -> None:
     assert tasks(text) == want
@@ -38,6 +41,7 @@ def test_sense_words_by_concept(text: str, want: set[str]) -> None:
 @pytest.mark.parametrize("text", [
     "Inspect the surface of POI 1.",  # a surface with no sense said: which sensor?
     "Dual POI 1 and POI 2.",  # "dual" names no work of its own
+    "Take thermal images anywhere.",  # any one place, or all of them?
 ])
 def test_a_qualifier_without_its_sense_word_is_not_read(text: str) -> None:
     with pytest.raises(PartialReading):

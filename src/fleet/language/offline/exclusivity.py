@@ -30,7 +30,7 @@ def _split(text: str) -> list[str]:
 
 #: polarity phrases that hold a negation word but do not negate ("no problem", "doesn't matter")
 _PERMIT_UNITS = (r"no (?:problem|issue|harm|objection|worries)|not (?:a|an) (?:problem|issue)|nothing wrong|"
-                 r"(?:don't|do not|doesn't|does not) (?:mind|matter)|(?:is|are) fine|(?:is|are) ok(?:ay)?")
+                 r"(?:don't|dont|do not|doesn't|doesnt|does not) (?:mind|matter)|(?:is|are) fine|(?:is|are) ok(?:ay)?")
 #: prohibitions: "not allowed", "forbidden", "off limits"
 _FORBID_UNITS = (r"not (?:allowed|permitted|ok|okay|acceptable|an option|possible)|unacceptable|forbidden|prohibited|banned|"
                  r"disallowed|off limits|(?:isn't|aren't|is not|are not) (?:allowed|permitted|ok|okay|acceptable)")
@@ -75,6 +75,9 @@ _SHARE = (r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|cr
           r"bunch(?:es|ed|ing)? up|cluster(?:s|ed|ing)?|pil(?:e|es|ed|ing) up|cram(?:s|med|ming)?|squeez(?:e|es|ed|ing)")
 #: "two robots at one POI": co-presence said by the number of robots at one place (the place word
 #: is left to be read as a place)
+#: "no POI ever has both robots on it": a place said to hold several robots
+_HOLDS_TWO = (r"(?:has|have|had|holds?|hosts?|sees?|gets?|takes?|fits?|accommodates?|houses?) (?:both|two|2|multiple|several|more than one|any two)"
+              r"(?: of the| of our)? (?:robots|agents|units|bots|machines|spots|dogs|drones|of them)")
 _TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots|agents|units|bots|machines|spots|dogs|drones|of them)"
                r"(?: (?:may|can|could|are|be|being|is|ever))? (?:at|in|on|inside) (?:the same|one|a single|one and the same)")
 #: co-presence said only by time or sameness: read only with robots and a place said
@@ -100,7 +103,8 @@ _PERMIT = (r"may|can|could|allowed|allow|allows|permitted|permit|permits|accepta
 #: and the robots' coming and going ("whichever robot reaches a POI second waits ...")
 _ALONG = frozenset(_split("""
 a an the of at on in to by for with from into is are be been being was were 's it's that's this that these those its their
-and or but so also please just strictly simply really at all there here if when whenever while once as long
+and or but so also please just strictly simply really at all there here if when whenever while once as long whether
+me us to me for me by me with me
 whichever whoever reaches reach arrives arrive gets get comes come enters enter first second later other another next
 each every all any same one let lets letting have having make making sure ensure ensuring keep keeping put allowing
 should must shall will would need needs needed required necessary do does work works working operate operating stand
@@ -133,6 +137,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _PRESENCE, "PRESENCE")
     s = _tag(s, _AT_ONCE, "TOGETHER")
     s = _tag(s, _TWO_AT_ONE, "SHARE")
+    s = _tag(s, _HOLDS_TWO, "SHARE ROBOT")
     s = _tag(s, _TIME, "TIME")
     s = _tag(s, _PLACE, "PLACE")
     s = _tag(s, _ROBOT, "ROBOT")
