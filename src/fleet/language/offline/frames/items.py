@@ -210,6 +210,48 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             items.append(Item(a, b, "only"))
 
+    def _sense_questions(self, w: Words, items: list[Item]) -> None:
+        """A question as the work: "how hot POI 2 is", "how hot things are at both places" (thermal, by
+        "hot"), "what POI 1 looks like", "how they look" (visual), with "tell us", "let us know" or
+        "find out" before it; the places between are left to the place reader ("they" among them)."""
+        n = len(w)
+        for i in range(n):
+            if w.tokens[i] not in ("how", "what"):
+                continue
+            stop = next((k for k in range(i + 1, min(n, i + 9)) if w.tokens[k] in ",;:()"), min(n, i + 9))
+            if re.search(r"\b(?:report|reports|reporting|summari[sz]e|summari[sz]es|write|writes|document|documents)\b", w.joined(max(0, i - 4), i)):
+                continue  # "report how the POIs look": a report, or the look? left unread
+            if w.tokens[i] == "how" and i + 1 < n and w.tokens[i + 1] in ("hot", "warm", "cold", "cool"):
+                verb = next((k for k in range(i + 2, stop) if w.tokens[k] in ("is", "are", "gets", "get", "runs", "run")), None)
+                if verb is None:
+                    continue
+                w.use(i, i + 2)
+                w.use(verb, verb + 1)
+                items.append(Item(i, i + 2, "action"))
+                self._add_sense(items, i, i + 2, "thermal")
+                for k in range(i + 2, verb):
+                    if w.tokens[k] in ("and", "&", "+"):
+                        w.use(k, k + 1)  # "how hot POI 1 and POI 2 are": one question of both places
+                if w.tokens[i + 2] in ("things", "everything", "stuff") and not w.used[i + 2]:
+                    w.use(i + 2, i + 3)  # "how hot things are at both places": the places say where
+            else:
+                look = next((k for k in range(i + 1, stop) if w.tokens[k] in ("look", "looks", "appear", "appears")), None)
+                if look is None or any(w.used[i:look + 1]) or (w.tokens[i] == "what" and w.tokens[look + 1:look + 2] != ["like"]):
+                    continue
+                end = look + 2 if w.tokens[look + 1:look + 2] == ["like"] else look + 1
+                w.use(i, i + 1)
+                w.use(look, end)
+                for k in range(i + 1, look):
+                    if w.tokens[k] in ("and", "&", "+"):
+                        w.use(k, k + 1)  # "what POI 1 and POI 2 look like": one question of both places
+                items.append(Item(look, end, "action"))
+                self._add_sense(items, look, end, "visual")
+            lead = [(a, b) for a, b, _m in w.find(r"(?:tell|tells|show|shows)\s+(?:us|me|the team)|let\s+(?:us|me)\s+know|find out|finds out", max(0, i - 4), i, free=True)
+                    if b == i or all(w.used[b:i])]
+            for a, b in lead[-1:]:
+                w.use(a, b)
+                items.append(Item(a, b, "action"))
+
     def _sense_words(self, w: Words, items: list[Item]) -> None:
         # "the surface temperature": the part of the reading said goes with the sense word
         for a, b, _m in w.find(r"(?:" + "|".join(SENSE_QUALIFIERS) + r")(?=\s+(?:" + SENSE_ALT + r")\b)", free=True):

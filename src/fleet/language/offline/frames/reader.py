@@ -144,6 +144,7 @@ class Reader(ItemReaders, ClauseReader):
                                r"(?=\s+(?:for|at|on|to|with|in|of)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "pro"))
+        self._sense_questions(w, items)
         for mention in placefind.find(w, self.team, 0, n, self.aliases):
             w.use(mention.lo, mention.hi)
             if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
