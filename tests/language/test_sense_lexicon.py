@@ -23,6 +23,7 @@ def tasks(text: str) -> set[str]:
     ("Record the appearance of POI 1 and the warmth of POI 2.", {V1, T2}),
     ("Temperature and appearance for both POIs.", {T1, T2, V1, V2}),
     ("An eyes-on check of POI 2, please.", {V2}),
+    ("A heat check and a camera-based check of POI 1.", {T1, V1}),
     ("Eyeball POI 1 for me.", {V1}),
     ("Send the VQA camera to POI 2.", {V2}),
     ("Take the skin temperature of POI 1 with the infrared camera.", {T1}),
