@@ -217,7 +217,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         add(a, b, Mention(a, b, (), "ref"))
     # "each of the two POIs", "both points of interest", "all (of the) POIs", "every point", "the two points"
     count = r"(?:" + "|".join(_NUM_WORDS) + r"|\d+)"
-    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
+    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:the\s+)?(?:whole|entire|full|complete)\s+(?:set|list|lot)\s+of\s+(?:the\s+)?" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
             + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + _NOUN_PL
             + r"|" + count + r"\s+" + _NOUN_PL)
     for a, b, m in words.find(r"(?:at|for|on|of|in|to)?\s*(?:" + coll + r")", lo, hi, free=True):

@@ -245,10 +245,13 @@ class Reader(ItemReaders, ClauseReader):
                     self._list_marks.append((a, b))  # "1) heat scan poi_2 2) photograph poi_2": each number starts an item
 
     def _count_label(self, w: Words) -> tuple[str, int] | None:
-        """"Two things at each POI: ...": the number of things said, checked against what is read."""
-        for a, b, m in w.find(r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)", free=True):
+        """"Two things at each POI: ...", "just one thing: ...": the number of things said, checked
+        against what is read."""
+        for a, b, m in w.find(r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)|"
+                              r"(?:just\s+|only\s+)?(one|a single|1)\s+(?:thing|task|job|item|check)(?=\s*:)", free=True):
             w.use(a, b)
-            return w.source(a, b), {"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1))
+            said = m.group(1) or m.group(2)
+            return w.source(a, b), {"two": 2, "three": 3, "four": 4, "one": 1, "a single": 1}.get(said) or int(said)
         return None
 
     def _around_capacity(self, w: Words, a: int, b: int, verdict: str) -> None:
