@@ -50,7 +50,7 @@ equipped fitted outfitted respective
 #: the whole job, which the reading already is), hedges and polite frames ("if you can", "go ahead
 #: and", "don't forget to"), read before the negation reader so "nothing" is not a negation
 FILLER_PHRASES = (
-    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything)(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
+    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything|the (?:whole|entire|full) (?:job|task|list|thing|request))(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
     r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
     r"no more than that|(?:exactly|precisely)(?=\s+(?:one|two|three|four|1|2|3|4|a single|this|that|these|those|the same)\b)|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
     r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted))?(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
@@ -75,7 +75,7 @@ FILLER_PHRASES = (
     r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit))?|"
     r"(?:and\s+)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|(?:and\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
-    r"(?:the\s+)?(?:order|sequence) (?:doesn't|does not|won't|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
+    r"(?:the\s+)?(?:order|sequence) (?:doesn't|doesnt|does not|won't|wont|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
     r"(?:otherwise|apart from that|other than that|besides that|beyond that|aside from that|for the rest)(?=\s*,|\s+\w))"
 )
 
