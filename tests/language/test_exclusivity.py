@@ -73,6 +73,7 @@ def test_co_presence_forbidden_is_the_one_robot_rule(text: str) -> None:
     "The POIs are roomy, so the robots can be there together.",
     "Whether the dogs coincide at a point doesnt matter.",
     "A POI can hold two robots.",
+    "Robots can share POIs, the order doesnt matter.",
 ])
 def test_co_presence_allowed_or_the_rule_not_required_is_leave_to_share(text: str) -> None:
     assert not _exclusive(text)

@@ -36,6 +36,8 @@ def tasks(text: str) -> set[str]:
     ("Photograph both POIs; thermal imaging is not wanted anywhere.", {V1, V2}),
     ("Only one task: a photo of POI 2.", {V2}),
     ("A thermal scan of the complete set of POIs.", {T1, T2}),
+    ("Photograph the points of interest (there are two of them).", {V1, V2}),
+    ("Photograph POI 1, and that's the entire job.", {V1}),
     # a question as the work: how hot (thermal), what it looks like (visual), of the places between
     ("Let us know how warm POI 1 is.", {T1}),
     ("Show me what POI 1 and POI 2 look like, and have the IR robot check them too.", {V1, V2, T1, T2}),
@@ -53,6 +55,7 @@ def test_sense_words_by_concept(text: str, want: set[str]) -> None:
     "Tell us how POI 1 is doing.",  # a question of no sense
     "Report how POI 1 looks.",  # a report of it, or a look at it?
     "Just one thing: a photo and a thermal scan of POI 2.",  # one thing said, two read
+    "Photograph the POIs (there are three).",  # the team has two
 ])
 def test_a_qualifier_without_its_sense_word_is_not_read(text: str) -> None:
     with pytest.raises(PartialReading):

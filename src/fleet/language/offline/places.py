@@ -236,6 +236,11 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             add(aa, b, Mention(aa, b, (), "unknown", said=words.source(aa, b)))
             continue
         distributive = bool(re.match(r"(?:each|every|any|either)\b", text_q))
+        # "the whole set of POIs (there are two)": a count said aside, kept with the places when the
+        # team has that many (else it is left unread)
+        aside = re.match(r"\(\s*there\s+(?:are|'re)\s+(" + _NUM + r")(?:\s+of\s+them)?\s*\)", words.joined(b, min(hi, b + 7)))
+        if aside and _num(aside.group(1)) == len(ps):
+            b += len(aside.group(0).split())
         add(aa, b, Mention(aa, b, tuple(ps), "all", distributive=distributive))
     # "everywhere", "at every location": every POI
     for a, b, _m in words.find(r"everywhere|everything(?!\s+(?:at|for|on|in)\s)|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
