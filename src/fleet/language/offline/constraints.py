@@ -6,6 +6,7 @@ from __future__ import annotations
 import itertools
 import re
 
+from fleet.language.offline.exclusivity import apart, read_exclusivity, reason
 from fleet.language.offline.senses import SENSE_MODIFIERS
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import is_poi
@@ -79,7 +80,7 @@ def apply_capacity(st: ParseState) -> None:
 
 
 # -- the frame reader's capacity statements: restriction or explicit permission -------------------
-_ROBOT = r"(?:robots?|agents?|spots?|units?|machines?|drones?)"
+_ROBOT = r"(?:robots?|agents?|spots?|units?|machines?|drones?|dogs?|bots?)"
 _PLACE = (r"(?:points? of interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?|it|there|"
           r"[a-z]+_\d+)")
 _TIME = (r"(?:at (?:a|one|any|the same|any one|any given|a given) (?:time|moment|point)|at once|simultaneously|concurrently|"
@@ -195,16 +196,17 @@ _ALONG = re.compile(r"^(?:a|an|the|each|every|any|one|two|both|at|per|on|in|to|o
 _LEAD_WORD = re.compile(r"^(?:with|while|whilst|so|keeping|keep|making|ensuring|ensure|but|and|such|provided|as|without|never|giving|give|granting|grant|letting)$")
 
 
-def read_capacity(words: Words, lo: int, hi: int) -> list[tuple[int, int, str, str]]:
+def read_capacity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...] = ()) -> list[tuple[int, int, str, str]]:
     """Capacity statements among words lo..hi-1 -> (start, end, "exclusive" | "permitted",
-    "poi" | "location"); each covers its clause from its first anchor (and the lead-in and the
-    robot and place words before it) to the end of the clause."""
+    "poi" | "location"): clauses wholly of the exclusivity frame (`exclusivity`), then anchored
+    statements, each covering its clause from its first anchor (and the lead-in and the robot and
+    place words before it) to the end of the clause."""
     stops = [i for i in range(lo, hi) if words.tokens[i] in (",", ";", ":", "(", ")", "-", "–", "—")]
     bounds = [lo - 1, *stops, hi]
-    found: list[tuple[int, int, str, str]] = []
+    found = [(a, b, verdict, _scope(words.joined(a, b))) for a, b, verdict in read_exclusivity(words, lo, hi, robot_names)]
     for c0, c1 in itertools.pairwise(bounds):
         start, end = c0 + 1, c1
-        if start >= end:
+        if start >= end or any(a < end and start < b for a, b, _v, _s in found):
             continue
         best: tuple[int, str] | None = None
         for verdict, anchors in (("exclusive", _RESTRICT), ("permitted", _PERMIT)):
@@ -221,16 +223,52 @@ def read_capacity(words: Words, lo: int, hi: int) -> list[tuple[int, int, str, s
         if a > start and not _LEAD_WORD.match(words.tokens[a]) and all(
                 not words.used[i] and (_ALONG.match(words.tokens[i]) or _LEAD_WORD.match(words.tokens[i])) for i in range(start, a)):
             a = start
-        body = words.joined(a, end)
-        scope = "location" if re.search(r"\b(?:rooms?|locations?|places?)\b", body) else "poi"
-        found.append((a, end, verdict, scope))
+        found.append((a, end, verdict, _scope(words.joined(a, end))))
+    found.sort()
     for k, (a, end, verdict, scope) in enumerate(found):
         # "Each POI: one robot max": the places the rule is about, said before its colon
         if a > lo and words.tokens[a - 1] == ":":
             c = max([i for i in stops if i < a - 1], default=lo - 1) + 1
             if re.fullmatch(r"(?:at\s+|for\s+|on\s+)?(?:each|every|any|all|a|per|the)?\s*(?:single\s+)?" + _PLACE_WORD, words.joined(c, a - 1)):
                 found[k] = (c, end, verdict, scope)
-    return _rules_across_commas(words, lo, hi, _agreements(words, lo, hi, found))
+            elif verdict == "exclusive" and apart(words.joined(c, a - 1), robot_names) and not any(words.used[c:a]):
+                found[k] = (c, end, verdict, scope)  # "The robots should stay apart: never at the same POI at once"
+    return _with_reasons(words, lo, hi, _rules_across_commas(words, lo, hi, _agreements(words, lo, hi, found)), robot_names)
+
+
+def _with_reasons(words: Words, lo: int, hi: int, found: list[tuple[int, int, str, str]],
+                  robot_names: tuple[str, ...]) -> list[tuple[int, int, str, str]]:
+    """`found`, each with the reason said before it in its clause or in a clause of its own next to
+    it ("for space reasons a POI can take only one robot", "there is plenty of room at each point,
+    they can work side by side"), when the reason goes with its verdict."""
+    stops = [i for i in range(lo, hi) if words.tokens[i] in (",", ";", ":", "-", "–", "—")]
+    out = []
+    for a, end, verdict, scope in found:
+        c = max([i for i in stops if i < a], default=lo - 1) + 1
+        if c < a and reason(_unused(words, c, a), robot_names) == verdict:
+            a = c  # the reason in the rule's clause, before it
+        before = max([i for i in stops if i < a], default=None)
+        if before is not None and a == before + 1:
+            c = max([i for i in stops if i < before], default=lo - 1) + 1
+            if c < before and not any(x[0] < before and c < x[1] for x in found) and reason(_unused(words, c, before), robot_names) == verdict:
+                a = c
+        after = min([i for i in stops if i >= end], default=None)
+        if after is not None and after == end:
+            e = min([i for i in stops if i > after], default=hi)
+            if after + 1 < e and not any(x[0] < e and after + 1 < x[1] for x in found) and reason(_unused(words, after + 1, e), robot_names) == verdict:
+                end = e
+        out.append((a, end, verdict, scope))
+    return out
+
+
+def _unused(words: Words, lo: int, hi: int) -> str:
+    """The words lo..hi-1 that no reader used ("there is" of "there is plenty of room" is an intro's)."""
+    return " ".join(t for t, used in zip(words.tokens[lo:hi], words.used[lo:hi], strict=True) if not used)
+
+
+def _scope(body: str) -> str:
+    """The places a rule is about: every location when it says rooms or locations, else the POIs."""
+    return "location" if re.search(r"\b(?:rooms?|locations?|places?)\b", body) else "poi"
 
 
 #: a clause that only agrees with the permission said before it ("that's fine", "no problem")

@@ -217,7 +217,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         add(a, b, Mention(a, b, (), "ref"))
     # "each of the two POIs", "both points of interest", "all (of the) POIs", "every point", "the two points"
     count = r"(?:" + "|".join(_NUM_WORDS) + r"|\d+)"
-    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
+    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:the\s+)?(?:whole|entire|full|complete)\s+(?:set|list|lot)\s+of\s+(?:the\s+)?" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
             + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + _NOUN_PL
             + r"|" + count + r"\s+" + _NOUN_PL)
     for a, b, m in words.find(r"(?:at|for|on|of|in|to)?\s*(?:" + coll + r")", lo, hi, free=True):
@@ -236,10 +236,21 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             add(aa, b, Mention(aa, b, (), "unknown", said=words.source(aa, b)))
             continue
         distributive = bool(re.match(r"(?:each|every|any|either)\b", text_q))
+        # "the whole set of POIs (there are two)": a count said aside, kept with the places when the
+        # team has that many (else it is left unread)
+        aside = re.match(r"\(\s*there\s+(?:are|'re)\s+(" + _NUM + r")(?:\s+of\s+them)?\s*\)", words.joined(b, min(hi, b + 7)))
+        if aside and _num(aside.group(1)) == len(ps):
+            b += len(aside.group(0).split())
         add(aa, b, Mention(aa, b, tuple(ps), "all", distributive=distributive))
     # "everywhere", "at every location": every POI
     for a, b, _m in words.find(r"everywhere|everything(?!\s+(?:at|for|on|in)\s)|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
         if ps:
+            add(a, b, Mention(a, b, tuple(ps), "all"))
+    # "no thermal work is needed anywhere": under a negation, "anywhere" is every POI (said
+    # positively it may be any one of them, which is left unread)
+    for a, b, _m in words.find(r"anywhere|at any (?:of the )?(?:pois|points(?: of interest)?|places|locations|sites)", lo, hi, free=True):
+        if ps and any(t in ("no", "not", "never", "nothing", "none", "don't", "dont", "doesn't", "isn't", "aren't", "without", "neither", "nor")
+                      for t in words.tokens[lo:a]):
             add(a, b, Mention(a, b, tuple(ps), "all"))
     # named locations of the team ("the kitchen", "home", "a_4", "living room")
     for loc in sorted(team.location_ids, key=len, reverse=True):

@@ -37,7 +37,7 @@ i we you me us our my your it's its it is are was were be been being am do does 
 should must can could would will shall may might need needs needed want wants wanted like 'd 'll
 have has had having get gets got getting let lets let's make makes making sure ensure ensuring please kindly thanks thank
 just now here out there today right away ok okay go ahead some any one's their his her
-robot robots spot spots team unit units you're we're i'm they're today i'd we'd you'd i'll we'll you'll let's
+robot robots spot spots dog dogs bot bots team unit units you're we're i'm they're today i'd we'd you'd i'll we'll you'll let's
 basically actually really simply mainly generally essentially honestly literally anyway anyhow well alright though however pls plz own
 maybe perhaps probably possibly ideally hopefully preferably quickly carefully safely properly gently efficiently
 promptly asap soon cheers hi hello hey guys folks team's robot's yourself ourselves try always
@@ -50,9 +50,9 @@ equipped fitted outfitted respective
 #: the whole job, which the reading already is), hedges and polite frames ("if you can", "go ahead
 #: and", "don't forget to"), read before the negation reader so "nothing" is not a negation
 FILLER_PHRASES = (
-    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything)(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
+    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything|the (?:whole|entire|full) (?:job|task|list|thing|request))(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
     r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
-    r"no more than that|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
+    r"no more than that|(?:exactly|precisely)(?=\s+(?:one|two|three|four|1|2|3|4|a single|this|that|these|those|the same)\b)|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
     r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted))?(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
     r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|could you|can you|would you|"
     r"will you|would you mind|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
@@ -75,7 +75,7 @@ FILLER_PHRASES = (
     r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit))?|"
     r"(?:and\s+)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|(?:and\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
-    r"(?:the\s+)?(?:order|sequence) (?:doesn't|does not|won't|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
+    r"(?:the\s+)?(?:order|sequence) (?:doesn't|doesnt|does not|won't|wont|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
     r"(?:otherwise|apart from that|other than that|besides that|beyond that|aside from that|for the rest)(?=\s*,|\s+\w))"
 )
 

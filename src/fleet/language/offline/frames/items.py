@@ -23,7 +23,9 @@ from fleet.language.offline.senses import (
     SENSE_INSTRUMENTS,
     SENSE_MODIFIERS,
     SENSE_NOUNS,
+    SENSE_QUALIFIERS,
     SENSE_VERBS,
+    modifier_words,
     sense_of_instrument,
     sense_of_word,
 )
@@ -41,7 +43,8 @@ class ItemReaders(ReaderState):
                                r"|every(?: single)?(?=\s+(?:" + MOD + r")\s+(?:one|" + ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "any"))
-        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
+        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two)(?: of)?(?: the| our| its| their| your| the team 's| the robots ')? (?:sensing |sensor |imaging )?"
+                               r"(?:modalities|modality|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
         # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
@@ -50,7 +53,8 @@ class ItemReaders(ReaderState):
             w.use(a, b)
         # "in every modality the team has", "with each available sensor": every sense
         # "dual-modality characterization", "a multimodal inspection": every sense
-        for a, b, _m in w.find(r"dual-modality|dual-modal|dual-mode|dual-sensor|multi-modal|multimodal|multi-modality|bimodal|bi-modal|cross-modal|two-sensor|multi-sensor", free=True):
+        for a, b, _m in w.find(r"dual-modality|dual-modal|dual-mode|dual-sensor|multi-modal|multimodal|multi-modality|bimodal|bi-modal|cross-modal|two-sensor|multi-sensor|"
+                               r"dual(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
         for a, b, _m in w.find(r"(?:in|with|using|by|run|use)?\s*(?:every|each|all|all the|any)\s+(?:available\s+)?(?:sensing\s+|sensor\s+)?(?:modality|modalities|senses?|sensing modes?)"
@@ -80,17 +84,17 @@ class ItemReaders(ReaderState):
         # "the camera robot": an instrument that names a sense on its own (senses.SENSE_INSTRUMENTS)
         bare = "|".join(w for ws in SENSE_INSTRUMENTS.values() for w in ws)
         mods = r"((?:" + MOD + r")(?:\s*(?:/|-|and)\s*" + MOD + r")*|" + bare + r")"
-        for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:only\s+|just\s+|solely\s+)?(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone)|an?\s+" + mods
-                              + r"\s+(?:spot|robot|unit|drone))(?:\s*'s)?(?:\s+(?:camera|sensor|imager))?", free=True):
+        for a, b, m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:only\s+|just\s+|solely\s+)?(?:the\s+" + mods + r"\s+(?:spot|robot|one|unit|drone|dog|bot)|an?\s+" + mods
+                              + r"\s+(?:spot|robot|unit|drone|dog|bot))(?:\s*'s)?(?:\s+(?:camera|sensor|imager))?", free=True):
             said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] or sense_of_instrument(x) == s
-                                                      for x in re.split(r"[\s/\-]+", m.group(1) or m.group(2)))]
+                                                      for x in modifier_words(m.group(1) or m.group(2)))]
             robots = [r for r, ss in self.senses.of_robot.items() if set(said) & set(ss)]
             w.use(a, b)
             items.extend(Item(a, b, "sense", s) for s in said)
             if len(robots) == 1:
                 items.append(Item(a, b, "agent", robots[0]))
         # "the other robot", "with the other Spot": the robot of the team that is not the one named last
-        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover)(?:\s*'s)?|the other one(?=\s+(?:should|must|will|can|could|may|"
+        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover|dog|bot)(?:\s*'s)?|the other one(?=\s+(?:should|must|will|can|could|may|"
                                r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?))", free=True):
             named = [it for it in items if it.kind == "agent" and it.lo < a]
             ref = str(named[-1].value) if named else self._last_agent
@@ -117,7 +121,7 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             items.extend(Item(a, b, "sense", sense) for sense in done.senses)
             items.append(Item(a, b, "agent", agent))
-        for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units)|(?:each|every|either) (?:robot|spot)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+        for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
         for a, b, _m in w.find(r"(?:on|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
@@ -145,7 +149,7 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             owned = re.search(r"'s\b|\b(?:its|their|his|her|own)\b", text) is not None or w.tokens[a - 1:a] in (["'s"], ["its"], ["their"], ["own"])
             if mods:
-                for word in re.split(r"[\s/&\-]+", mods):
+                for word in modifier_words(mods):
                     self._add_sense(items, a, b, word)
             elif head == "vlm" or "vision" in text:
                 self._add_sense(items, a, b, "vlm")
@@ -206,14 +210,59 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             items.append(Item(a, b, "only"))
 
+    def _sense_questions(self, w: Words, items: list[Item]) -> None:
+        """A question as the work: "how hot POI 2 is", "how hot things are at both places" (thermal, by
+        "hot"), "what POI 1 looks like", "how they look" (visual), with "tell us", "let us know" or
+        "find out" before it; the places between are left to the place reader ("they" among them)."""
+        n = len(w)
+        for i in range(n):
+            if w.tokens[i] not in ("how", "what"):
+                continue
+            stop = next((k for k in range(i + 1, min(n, i + 9)) if w.tokens[k] in ",;:()"), min(n, i + 9))
+            if re.search(r"\b(?:report|reports|reporting|summari[sz]e|summari[sz]es|write|writes|document|documents)\b", w.joined(max(0, i - 4), i)):
+                continue  # "report how the POIs look": a report, or the look? left unread
+            if w.tokens[i] == "how" and i + 1 < n and w.tokens[i + 1] in ("hot", "warm", "cold", "cool"):
+                verb = next((k for k in range(i + 2, stop) if w.tokens[k] in ("is", "are", "gets", "get", "runs", "run")), None)
+                if verb is None:
+                    continue
+                w.use(i, i + 2)
+                w.use(verb, verb + 1)
+                items.append(Item(i, i + 2, "action"))
+                self._add_sense(items, i, i + 2, "thermal")
+                for k in range(i + 2, verb):
+                    if w.tokens[k] in ("and", "&", "+"):
+                        w.use(k, k + 1)  # "how hot POI 1 and POI 2 are": one question of both places
+                if w.tokens[i + 2] in ("things", "everything", "stuff") and not w.used[i + 2]:
+                    w.use(i + 2, i + 3)  # "how hot things are at both places": the places say where
+            else:
+                look = next((k for k in range(i + 1, stop) if w.tokens[k] in ("look", "looks", "appear", "appears")), None)
+                if look is None or any(w.used[i:look + 1]) or (w.tokens[i] == "what" and w.tokens[look + 1:look + 2] != ["like"]):
+                    continue
+                end = look + 2 if w.tokens[look + 1:look + 2] == ["like"] else look + 1
+                w.use(i, i + 1)
+                w.use(look, end)
+                for k in range(i + 1, look):
+                    if w.tokens[k] in ("and", "&", "+"):
+                        w.use(k, k + 1)  # "what POI 1 and POI 2 look like": one question of both places
+                items.append(Item(look, end, "action"))
+                self._add_sense(items, look, end, "visual")
+            lead = [(a, b) for a, b, _m in w.find(r"(?:tell|tells|show|shows)\s+(?:us|me|the team)|let\s+(?:us|me)\s+know|find out|finds out", max(0, i - 4), i, free=True)
+                    if b == i or all(w.used[b:i])]
+            for a, b in lead[-1:]:
+                w.use(a, b)
+                items.append(Item(a, b, "action"))
+
     def _sense_words(self, w: Words, items: list[Item]) -> None:
+        # "the surface temperature": the part of the reading said goes with the sense word
+        for a, b, _m in w.find(r"(?:" + "|".join(SENSE_QUALIFIERS) + r")(?=\s+(?:" + SENSE_ALT + r")\b)", free=True):
+            w.use(a, b)
         # a modifier before a noun names the sense ("a thermal picture" is thermal, not a photo)
         compound = (r"((?:" + MOD + r")(?:\s*(?:,|/|&|\+|and|or|plus|-)\s*(?:an?\s+|the\s+)?" + MOD + r")*)\s+(?:heat\s+)?(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED
                     + r"|signatures?|sensing|qa|imaging|maps?)")
         for a, b, m in w.find(compound, free=True):
             w.use(a, b)
             items.append(Item(a, b, "action"))
-            for word in re.split(r"[\s,/&+\-]+", m.group(1)):
+            for word in modifier_words(m.group(1)):
                 self._add_sense(items, a, b, word)
         for i, t in enumerate(w.tokens):
             if w.used[i]:

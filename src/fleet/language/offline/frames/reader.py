@@ -8,6 +8,7 @@ import re
 from fleet.language.offline import aliases
 from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
+from fleet.language.offline.exclusivity import reason
 from fleet.language.offline.frames.clauses import ClauseReader
 from fleet.language.offline.frames.items import ItemReaders
 from fleet.language.offline.frames.lexicon import (
@@ -85,8 +86,10 @@ class Reader(ItemReaders, ClauseReader):
             self.reading.counts.append((w.source(a, b), said))
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
-        for a, b, verdict, scope in read_capacity(w, 0, n):
-            named = {p for m in placefind.find(w, self.team, a, b, self.aliases) if m.kind == "explicit" for p in m.places}
+        for a, b, verdict, scope in read_capacity(w, 0, n, tuple(pat for pat, _rid in self.robot_names)):
+            # "waits until the first one has left": an ordinal "one" in a rule is a robot, not a place
+            named = {p for m in placefind.find(w, self.team, a, b, self.aliases) if m.kind == "explicit"
+                     and not re.fullmatch(r"the (?:first|second|other|next|earlier|later)(?: one)?", w.joined(m.lo, m.hi)) for p in m.places}
             if named:
                 self.rule_places.append((w.source(a, b), named))
             w.use(a, b)
@@ -94,7 +97,7 @@ class Reader(ItemReaders, ClauseReader):
                 self.reading.capacity = "location" if scope == "location" or self.reading.capacity == "location" else "poi"
             else:
                 self.reading.permitted = True
-            self._around_capacity(w, a, b)
+            self._around_capacity(w, a, b, verdict)
         w.use_fillers()
         head = w.find(SEQ_HEAD, 0, min(n, 8), free=True)
         if head and head[0][0] == 0 and w.tokens[0] in ("once", "when") and w.tokens[head[0][1]:head[0][1] + 1] in (["at"], ["on"], ["for"]) \
@@ -141,6 +144,7 @@ class Reader(ItemReaders, ClauseReader):
                                r"(?=\s+(?:for|at|on|to|with|in|of)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "pro"))
+        self._sense_questions(w, items)
         for mention in placefind.find(w, self.team, 0, n, self.aliases):
             w.use(mention.lo, mention.hi)
             if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
@@ -241,13 +245,16 @@ class Reader(ItemReaders, ClauseReader):
                     self._list_marks.append((a, b))  # "1) heat scan poi_2 2) photograph poi_2": each number starts an item
 
     def _count_label(self, w: Words) -> tuple[str, int] | None:
-        """"Two things at each POI: ...": the number of things said, checked against what is read."""
-        for a, b, m in w.find(r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)", free=True):
+        """"Two things at each POI: ...", "just one thing: ...": the number of things said, checked
+        against what is read."""
+        for a, b, m in w.find(r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)|"
+                              r"(?:just\s+|only\s+)?(one|a single|1)\s+(?:thing|task|job|item|check)(?=\s*:)", free=True):
             w.use(a, b)
-            return w.source(a, b), {"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1))
+            said = m.group(1) or m.group(2)
+            return w.source(a, b), {"two": 2, "three": 3, "four": 4, "one": 1, "a single": 1}.get(said) or int(said)
         return None
 
-    def _around_capacity(self, w: Words, a: int, b: int) -> None:
+    def _around_capacity(self, w: Words, a: int, b: int, verdict: str) -> None:
         """A time phrase or a reason said in a clause of its own next to a capacity statement
         ("At any time, at most one robot ...", "The POIs are small, so only one robot fits")."""
         bounds = [i for i, t in enumerate(w.tokens) if t in (",", ";", ":", "-", "–", "—")]
@@ -263,7 +270,7 @@ class Reader(ItemReaders, ClauseReader):
         body = w.joined(prev_stop + 1, before)
         if re.fullmatch(r"(?:and\s+)?at (?:any|all) (?:given |one )?(?:time|times|moment|point)|at all times|always", body):
             w.use(prev_stop + 1, before + 1)
-        elif w.tokens[a] == "so" and not self._has_content(w, prev_stop + 1, before):
+        elif w.tokens[a] == "so" and not self._has_content(w, prev_stop + 1, before) and reason(body) in (None, verdict):
             # the reason of the rule; the places it names are still what "them" refers to later
             keep = [(m.lo, m.hi) for m in placefind.find(w, self.team, prev_stop + 1, before, self.aliases)]
             for i in range(prev_stop + 1, before + 1):
