@@ -1,0 +1,107 @@
+"""The words of an advance: numbers and lengths, the nouns of a segment, advance verbs, the
+lane, alternation and the filler an advance sentence may hold."""
+
+from __future__ import annotations
+
+import re
+
+NUM_WORDS = {"half a dozen": 6, "a dozen": 12, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
+              "eleven": 11, "twelve": 12, "fifteen": 15, "sixteen": 16, "eighteen": 18, "twenty": 20, "thirty": 30}
+NUM = r"(\d+(?:\.\d+)?|" + "|".join(NUM_WORDS) + r")"
+#: a count of legs ("four bounds"); "one" is left out: "one moves 2 m" is a robot
+COUNT = r"(\d+|" + "|".join(k for k in NUM_WORDS if k != "one") + r")"
+UNIT = r"(?:m|meters?|metres?)"
+LEN = NUM + r"\s+" + UNIT
+SEG = (r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?|moves?|advances?|strides?|"
+        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?)")
+VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:push|hop|step|creep|inch)(?:es|s|ed|ped|ping|ing)?\s+(?:forward|ahead|on|onwards?)|"
+         r"mov(?:e|es|ed|ing)\s+(?:forward|ahead|onwards?|down|along|up)|go(?:es)?\s+(?:forward|ahead|down|along)|head(?:s)?\s+(?:down|forward)|"
+         r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*|"
+         r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
+         r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
+LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+)?(?:end|length)|"
+         r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
+         r"(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
+         r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
+         r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
+         r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
+ALTERNATE = (
+    # "one 4 m segment at a time", "while Spot A covers" (the other robot by its name)
+    r"one\s+(?:" + LEN + r"\s+)?" + SEG + r"\s+at a time|"
+    r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch)"
+    r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
+    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style|maneuver|manoeuvre|pattern|formation|movement))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
+    r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
+    r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
+    r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
+    r"(?:holding|holds|waiting|waits|covering|covers|watching|watches|staying|stays|standing|stands|resting|rests)(?:\s+(?:still|put|overwatch|guard))?|"
+    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*)"
+    r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
+    r"(?:\s+(?:robots|spots))?(?:\s+(?:each|every|per|after each|after every|at each|at every)\s+(?:time|turn|" + SEG + r"))?|trading off|keep alternating(?: like that)?|"
+    r"one (?:robot )?(?:always )?(?:holds?|holding|keeps?|keeping|covers?|covering|provides?|providing|watch(?:es|ing)?|stays?|staying|stands?|standing|waits?|waiting)"
+    r"(?:\s+(?:overwatch|guard|watch|cover|still|position|in place|put|back|behind|stationary))?\s+(?:while|as|when)\s+the other(?:\s+one)?\s+(?:moves?|advances?|bounds?|goes)"
+    r"(?:\s+" + LEN + r")?(?:\s+(?:forward|ahead|on))?|"
+    r"(?:one|each) (?:robot )?(?:moving|moves?|advances?|advancing|bounds?|bounding|goes|going)(?:\s+" + LEN + r")?\s+(?:while|as)\s+the other(?:\s+one)?\s+"
+    r"(?:holds?|holding|covers?|covering|waits?|waiting|stays?|staying|stands?|standing|remains?|keeps?)(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:and\s+)?never (?:move\s+|moving\s+|go\s+|going\s+)?(?:together|at once|simultaneously)|"
+    r"while (?:one|the one|one robot|one spot) (?:moves?|advances?|bounds?|goes)\s*,?\s*the other(?:\s+one)?\s+"
+    r"(?:holds?|waits?|covers?|stays?|stands?|remains?|watches)(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:while|as|whilst)\s+the other(?:\s+one|\s+robot|\s+spot)?\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch)"
+    r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
+    r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
+    r"(?:and\s+)?(?:a|each|one|every) (?:robot|spot) (?:only\s+)?(?:moves?|advances?|goes|bounds?|starts?)(?:\s+only)?\s+(?:once|after|when)\s+the other(?:\s+one|\s+robot)?\s+"
+    r"(?:has\s+)?(?:finished|completed|ended|is done with|done with|stopped)(?:\s+(?:its|their|his|her))?(?:\s+(?:last|previous|own))?(?:\s+(?:move|segment|leg|bound|step|hop|turn))?|"
+    r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
+    r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
+    r"(?:then|and)\s+the other(?:\s+one)?\s+(?:moves?|advances?|goes|bounds?|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
+    r"(?:\s+(?:it|them|the first(?:\s+one)?))?(?:\s+by)?(?:\s+" + LEN + r")?|stops)"
+    r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?"
+)
+FILLER = (r"(?:the two of them|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+           r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
+           r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
+           r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
+           r"down ?range|downrange|movements?|the two of them|(?:after that|after this|then)(?=\s+(?:you|they|the|both|spot|robot))|"
+           r"in (?:its|their|his|her) own lanes?|(?:its|their) own lanes?)")
+
+
+#: "by thirds", "in halves": the lane in that many legs per robot; "half the lane": that part of it
+PARTS = {"halves": 2, "thirds": 3, "quarters": 4, "fourths": 4, "fifths": 5, "sixths": 6}
+FRACTIONS = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25, "one quarter": 0.25,
+              "two thirds": 2 / 3, "three quarters": 0.75}
+
+
+def num(text: str) -> float:
+    return float(text) if re.match(r"\d", text) else float(NUM_WORDS[text])
+
+
+def _centimetres(m: re.Match[str]) -> str:
+    return f"{float(m.group(1)) / 100:g} m"
+
+
+def normal(text: str) -> str:
+    # centimetres as metres: "300 cm per bound" is 3 m
+    text = re.sub(r"\b(\d+(?:\.\d+)?)\s*-?\s*(?:cm|centimet(?:er|re)s?)\b", _centimetres, text, flags=re.I)
+    text = re.sub(r"(\d)(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
+    return re.sub(r"\b(\d+|" + "|".join(NUM_WORDS) + r")\s*-\s*(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
+
+
+def segment_patterns() -> tuple[str, ...]:
+    return (
+        LEN + r"\s+(?:each|every|per|a)\s+turn",
+        r"(?:in\s+)?(?:" + SEG + r")\s+of\s+" + LEN,
+        r"(?:in\s+)?" + LEN + r"\s+(?:long\s+)?" + SEG,
+        LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
+        LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
+        r"every\s+" + LEN,
+        r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + LEN,
+        r"(?:each|every)\s+" + SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + LEN + r"(?:\s+long)?",
+        r"(?:the\s+)?" + SEG + r"\s+(?:are|is|will be|should be|must be)\s+" + LEN + r"(?:\s+(?:long|each|apiece))?",
+        r"(?:the\s+)?(?:segment|step|leg|bound|hop)\s+(?:length|size)\s*(?:of|is|=|:)?\s*" + LEN,
+        LEN + r"\s+(?:segment|step|leg|bound|hop)\s+(?:length|size)",
+        r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?|hops?)\s+" + LEN,
+        LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
+        r"(?:alternating|switching|swapping|trading off|changing)(?:\s+(?:the\s+)?(?:robots?|spots?|the lead|leader|roles))?\s+every\s+" + LEN,
+    )
