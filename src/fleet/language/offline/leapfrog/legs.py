@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from fleet.language.offline.leapfrog.robots import first_of
 from fleet.language.offline.leapfrog.spec import Advance
 from fleet.language.offline.state import Op, ParseState
 from fleet.model import Robot
@@ -30,6 +31,24 @@ def emit(st: ParseState, spec: Advance) -> None:
             st.warnings.append(f"{spec.first} is said to go first but not to advance: {span!r}")
             return
         spec.alternate = spec.alternate and len(movers) > 1
+    starter, doubt = first_of(spec, [r.id for r in movers])
+    if doubt is not None:
+        st.unparsed.append(span)
+        st.warnings.append(f"{doubt}: {span!r}")
+        return
+    if spec.segment_fraction is not None:
+        # "each bound a quarter of the lane": that part of the whole lane, whatever part is advanced
+        lane = lane_length(st, movers, 1e-3)
+        if lane is None:
+            st.unparsed.append(span)
+            st.warnings.append(f"a segment was said as a part of the lane, but the team's locations span no lane: {span!r}")
+            return
+        seg = round(lane * spec.segment_fraction, 6)
+        if spec.segment is not None and abs(spec.segment - seg) > 1e-6:
+            st.unparsed.append(span)
+            st.warnings.append(f"two segment lengths were said ({spec.segment:g} m and {seg:g} m): {span!r}")
+            return
+        spec.segment = seg
     if spec.fraction is not None:
         # "half the lane", "the full lane by thirds": the part of the lane, or the lane in that many legs
         lane = spec.total if spec.total is not None else lane_length(st, movers, 1e-3)
@@ -67,6 +86,11 @@ def emit(st: ParseState, spec: Advance) -> None:
             st.unparsed.append(span)
             st.warnings.append(f"how far to advance? say 'advance 12 m' (the team's locations span no lane): {span!r}")
             return
+    lane = lane_length(st, movers, 1e-3) if spec.to_end and spec.fraction is None else None
+    if lane is not None and abs(lane - total) > 1e-2:
+        st.unparsed.append(span)
+        st.warnings.append(f"the whole lane ({lane:g} m) and {total:g} m were both said: {span!r}")
+        return
     seg = spec.segment
     if seg <= 0 or total <= 0:
         st.unparsed.append(span)
@@ -76,8 +100,8 @@ def emit(st: ParseState, spec: Advance) -> None:
     if not movers:
         st.warnings.append("no robot can navigate; the advance has no eligible robot")
         movers = list(st.team.robots)
-    if spec.first is not None:
-        movers = sorted(movers, key=lambda r: r.id != spec.first)
+    if starter is not None:
+        movers = sorted(movers, key=lambda r: r.id != starter)
     n = max(1, round(total / seg))
     if abs(n * seg - total) > 1e-6:
         st.warnings.append(f"{total:g} m is not a whole number of {seg:g} m segments; using {n}")

@@ -6,20 +6,32 @@ from __future__ import annotations
 import re
 
 NUM_WORDS = {"half a dozen": 6, "a dozen": 12, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
-              "eleven": 11, "twelve": 12, "fifteen": 15, "sixteen": 16, "eighteen": 18, "twenty": 20, "thirty": 30}
-NUM = r"(\d+(?:\.\d+)?|" + "|".join(NUM_WORDS) + r")"
+              "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
+             "nineteen": 19, "twenty": 20, "twenty-four": 24, "thirty": 30}
+NUM = r"(\d+(?:\.\d+)?|" + "|".join(sorted(NUM_WORDS, key=len, reverse=True)) + r")"
 #: a count of legs ("four bounds"); "one" is left out: "one moves 2 m" is a robot
-COUNT = r"(\d+|" + "|".join(k for k in NUM_WORDS if k != "one") + r")"
-UNIT = r"(?:m|meters?|metres?)"
+COUNT = r"(\d+|" + "|".join(sorted((k for k in NUM_WORDS if k != "one"), key=len, reverse=True)) + r")"
+UNIT = r"(?:m|meters?|metres?|mtrs?)"
 LEN = NUM + r"\s+" + UNIT
 SEG = (r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?|moves?|advances?|strides?|"
-        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?)")
+        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?|leaps?|shifts?|relocations?|displacements?)")
+#: what a segment may be called besides its noun: "2 m leapfrog segments", "three equal bounds", "3 m alternating hops"
+SEG_MOD = (r"(?:(?:equal|even|equal-length|equally sized|same-length|alternating|alternate|successive|consecutive|separate|individual|"
+           r"leap-?frog|overwatch|bounding|forward)\s+)*")
+#: a count said of each robot ("four bounds each", "per robot") or of the whole advance ("in total", "between them")
+PER_ROBOT = (r"(?:each|apiece|a piece|per (?:robot|spot|unit|agent|side|lane)|for each(?:\s+(?:robot|spot|one|of them))?|(?:by|from|of) each(?:\s+(?:robot|spot|one|of them))?|"
+             r"each (?:robot|spot)|a robot|a spot)")
+IN_ALL = r"(?:in total|total|overall|altogether|in all|combined|all told|between them|between the two(?: of them)?|between both(?: robots| spots)?|for the team|for the pair)"
 VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:push|hop|step|creep|inch)(?:es|s|ed|ped|ping|ing)?\s+(?:forward|ahead|on|onwards?)|"
          r"mov(?:e|es|ed|ing)\s+(?:forward|ahead|onwards?|down|along|up)|go(?:es)?\s+(?:forward|ahead|down|along)|head(?:s)?\s+(?:down|forward)|"
          r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*|"
          r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
          r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
 LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+)?(?:end|length)|"
+        r"(?:down|along|over|for|across)?\s*(?:the\s+|their\s+|its\s+)?(?:(?:full|whole|entire)\s+)?(?:lane|corridor|route|path|track|course)\s+length|"
+        r"(?:until|till|to)\s+(?:you\s+|they\s+|both\s+|we\s+)?(?:finish|finishing|complete|completing)\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)|"
+        r"(?:until|till)\s+(?:the\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+(?:is|are)\s+(?:finished|done|covered|complete|completed)|"
+        r"(?:up\s+)?to\s+the\s+finish(?:\s+line)?|"
          r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
          r"(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
@@ -30,7 +42,7 @@ ALTERNATE = (
     r"one\s+(?:" + LEN + r"\s+)?" + SEG + r"\s+at a time|"
     r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch)"
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
-    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns|turn and turn about|turn about|"
+    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
     r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style|maneuver|manoeuvre|pattern|formation|movement))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
@@ -57,9 +69,22 @@ ALTERNATE = (
     r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
     r"(?:then|and)\s+the other(?:\s+one)?\s+(?:moves?|advances?|goes|bounds?|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
     r"(?:\s+(?:it|them|the first(?:\s+one)?))?(?:\s+by)?(?:\s+" + LEN + r")?|stops)"
-    r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?"
+    r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?|"
+    # "wait for the other to bound 3 m", "each waits until the other has finished its leg"
+    r"(?:and\s+)?(?:then\s+)?(?:(?:each|every|a|one)\s+(?:robot\s+|spot\s+)?)?(?:(?:should|must|has to|have to|needs? to|will)\s+)?(?:then\s+)?wait(?:s|ing)?\s+(?:for|on|until)\s+"
+    r"the other(?:\s+(?:one|robot|spot))?(?:\s*'s\s+(?:" + SEG + r"|turn))?"
+    r"(?:\s+to\s+(?:(?:bound|move|advance|go|hop|step|leap|jump|catch up|pass|overtake)(?:\s+(?:forward|ahead|on|up|past))?(?:\s+" + LEN + r")?|"
+    r"(?:finish|complete|end|stop|arrive|land|settle)(?:\s+(?:its|their)\s+(?:own\s+)?(?:" + SEG + r"|turn))?)|"
+    r"\s+(?:has\s+|to\s+have\s+)?(?:finished|done|completed|moved|stopped|arrived|landed|bounded|advanced)(?:\s+(?:its|their)\s+(?:own\s+)?(?:" + SEG + r"|turn))?)?"
+    r"(?:\s+(?:first|too|as well|in turn|in its turn))?|"
+    # "answers each bound with a 3 m bound of its own", "matches every move of the other"
+    r"(?:then\s+)?(?:answers?|answering|responds?|responding|replies|replying|matches|matching|mirrors?|mirroring|echoes|echoing|counters?|countering)\s+(?:to\s+)?"
+    r"(?:each|every)\s+(?:one\s+)?(?:of\s+(?:the other(?:\s+one)?\s*'s|its|their)\s+)?(?:" + SEG + r"|turn)(?:\s+of\s+the other(?:\s+one)?)?"
+    r"(?:\s+(?:with|by)\s+(?:a|an|one|its own)(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?(?:\s+of\s+its\s+own)?)?|"
+    # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
+    r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:the two of them|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+FILLER = (r"(?:the two of them|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
@@ -85,23 +110,31 @@ def normal(text: str) -> str:
     # centimetres as metres: "300 cm per bound" is 3 m
     text = re.sub(r"\b(\d+(?:\.\d+)?)\s*-?\s*(?:cm|centimet(?:er|re)s?)\b", _centimetres, text, flags=re.I)
     text = re.sub(r"(\d)(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
-    return re.sub(r"\b(\d+|" + "|".join(NUM_WORDS) + r")\s*-\s*(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
+    text = re.sub(r"\b(\d+|" + "|".join(NUM_WORDS) + r")\s*-\s*(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
+    # the other robot by what it is to this one: "wait for its partner", "its teammate's bound"
+    return re.sub(r"\b(?:its|their|his|her|the)\s+(?:partner|teammate|team-mate|buddy|mate|companion|twin|counterpart|peer|sibling|wingman|colleague)\b",
+                  "the other", text, flags=re.I)
 
 
 def segment_patterns() -> tuple[str, ...]:
     return (
         LEN + r"\s+(?:each|every|per|a)\s+turn",
         r"(?:in\s+)?(?:" + SEG + r")\s+of\s+" + LEN,
-        r"(?:in\s+)?" + LEN + r"\s+(?:long\s+)?" + SEG,
+        r"(?:in\s+|using\s+|with\s+|by\s+)?(?:" + LEN + r"\s+(?:long\s+)?|" + LEN + r"-long\s+)" + SEG_MOD + SEG,
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
         LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
         r"every\s+" + LEN,
+        r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,
+        LEN + r"\s+(?:every|each)\s+(?:time|go)",
         r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + LEN,
         r"(?:each|every)\s+" + SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + LEN + r"(?:\s+long)?",
         r"(?:the\s+)?" + SEG + r"\s+(?:are|is|will be|should be|must be)\s+" + LEN + r"(?:\s+(?:long|each|apiece))?",
         r"(?:the\s+)?(?:segment|step|leg|bound|hop)\s+(?:length|size)\s*(?:of|is|=|:)?\s*" + LEN,
         LEN + r"\s+(?:segment|step|leg|bound|hop)\s+(?:length|size)",
-        r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+)?(?:advances?|moves?|goes|bounds?|steps?|hops?)\s+" + LEN,
+        r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+|spot\s+)?(?:(?:should|must|will|can|has to|is to|then)\s+)?"
+        r"(?:advances?|moves?|goes|go|bounds?|steps?|hops?|leaps?|jumps?)\s+(?:forward\s+|ahead\s+|on\s+)?" + LEN
+        # "each Spot goes 6 m down its lane" is how far it goes
+        + r"(?!\s+(?:down|along|up|into|in total|total|overall|to|toward|towards|in all)\b)",
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
         r"(?:alternating|switching|swapping|trading off|changing)(?:\s+(?:the\s+)?(?:robots?|spots?|the lead|leader|roles))?\s+every\s+" + LEN,
     )

@@ -10,17 +10,21 @@ from fleet.language.offline.leapfrog.lexicon import (
     COUNT,
     FILLER,
     FRACTIONS,
+    IN_ALL,
     LANE,
     LEN,
     NUM,
     PARTS,
+    PER_ROBOT,
     SEG,
+    SEG_MOD,
+    UNIT,
     VERB,
     normal,
     num,
     segment_patterns,
 )
-from fleet.language.offline.leapfrog.robots import robot_patterns, who_moves
+from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot_patterns, who_moves
 from fleet.language.offline.leapfrog.spec import Advance, said_total
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.words import Words
@@ -44,39 +48,36 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     w = Words.of(normal(text))
     cue = _independence(spec, w)
     cue = who_moves(st, spec, w, robots) or cue
+    cue = _segment_of_lane(spec, w) or cue
     cue = _landmarks(st, spec, w) or cue
-    for a, b, m in w.find(r"in\s+" + NUM + r"\s+(?:equal\s+|alternating\s+|alternate\s+|successive\s+)?" + SEG + r"\s+(?:per|for each|each)\s+(?:robot|spot)|in\s+" + NUM + r"\s+equal\s+" + SEG, free=True):
-        spec.count = int(num(m.group(1) or m.group(2)))  # "in four bounds per robot": the distance in four
-        spec.alternate = spec.alternate or "alternat" in m.group(0)
+    cue = _counts(spec, w) or cue
+    # a length with a segment noun and its manner ("2 m leapfrog segments", "3 m alternating hops"),
+    # before the manner is read as alternation on its own
+    for a, b, m in w.find(r"(?:in\s+|using\s+|with\s+|by\s+)?" + LEN + r"\s+((?:(?:equal|even|successive|consecutive|separate|individual|leap-?frog|overwatch|bounding|alternating|alternate)\s+)+)" + SEG, free=True):
+        _segment(spec, num(m.group(1)), w.source(a, b))
+        spec.alternate = spec.alternate or bool(re.search(r"leap|overwatch|bounding|alternat", m.group(2)))
         w.use(a, b)
         cue = True
     for a, b, m in w.find(ALTERNATE, free=True):
         w.use(a, b)
         spec.alternate = True
         cue = True
+        if re.match(r"(?:then\s+)?(?:answer|respond|repl|match|mirror|echo|counter)", m.group(0).strip()):
+            # "spot_a then answers each bound with one of its own": the robot that answers goes second
+            for pat, rid in robots:
+                subject = [x for x in w.find(r"(?:and\s+|then\s+)?(?:" + pat + r")(?:\s+then)?", max(0, a - 6), a, free=True) if x[1] == a]
+                if subject:
+                    w.use(subject[-1][0], a)
+                    if rid not in spec.second:
+                        spec.second.append(rid)
         said = next((g for g in m.groups() if g), None)  # "one advances 3 m while the other holds"
-        if said is not None and spec.segment is None:
-            spec.segment = num(said)
-    # a count of legs: "each robot should make four 3 m bounds", "eight bounds in total, 3 m each"
-    for a, b, m in w.find(COUNT + r"\s+(?:" + LEN + r"\s+)?" + SEG + r"(?:\s+(?:in total|total|overall|altogether))?", free=True):
-        n, said = int(num(m.group(1))), w.source(a, b)
-        if m.group(2):
-            seg = num(m.group(2))
-            if spec.segment is not None and spec.segment != seg:
-                spec.unread.append((said, f"two segment lengths were said ({spec.segment:g} m and {seg:g} m)"))
-            spec.segment = seg
-        if re.search(r"\b(?:in total|total|overall|altogether)\b", w.text.lower()):
-            spec.legs = n
-        elif re.search(r"\b(?:each|every|per)\s+(?:robot|spot)\b|\bapiece\b", w.text.lower()):
-            spec.count = n
-        else:
-            spec.unread.append((said, "how many legs: per robot or in total?"))
-        w.use(a, b)
-        cue = True
+        if said is not None:
+            _segment(spec, num(said), w.source(a, b))
     # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
     # "until the team has advanced 12 m"
     for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + LEN
-                          + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|the\s+robots|both(?:\s+robots|\s+of\s+them)?|they|you|we|each(?:\s+robot)?|you've|they've|we've|you're|they're|we're)"
+                          + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|(?:both|all|the two|the)\s+(?:robots|spots|units|of them)|both|the two|they|you|we|"
+                          r"each(?:\s+(?:robot|spot|one|of them))?|you've|they've|we've|you're|they're|we're)"
                           r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made|done)|"
                           r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?)?\s*" + LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?))?", free=True):
         said_total(spec, num(m.group(1) or m.group(2)), w.source(a, b))
@@ -84,50 +85,11 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         cue = True
     for pattern in segment_patterns():
         for a, b, m in w.find(pattern, free=True):
-            seg = num(next(g for g in m.groups() if g))
-            if spec.segment is not None and spec.segment != seg:
-                # two segment lengths: never let the later one win in silence
-                spec.unread.append((w.source(a, b), f"two segment lengths were said ({spec.segment:g} m and {seg:g} m)"))
-            spec.segment = seg
+            _segment(spec, num(next(g for g in m.groups() if g)), w.source(a, b))
             w.use(a, b)
             cue = True
-    # who goes first, said outright ("Start with Spot B", "let robot B lead", "The first bound is Spot A's")
-    for pat, rid in robots:
-        for a, b, _m in w.find(r"(?:start(?:ing)?\s+with|begin(?:ning)?\s+with|led by|open(?:ing)?\s+with|the first (?:" + SEG + r"|turn|move|one|go) (?:is|goes to|belongs to|will be|should be)"
-                              r")\s+(?:" + pat + r")(?:\s*'s)?|(?:" + pat + r")\s*,?\s*(?:you've got|you have|you get|you take|you make|gets|has|takes|makes) the (?:first|opening|initial)(?:\s+(?:" + SEG + r"|turn|move|go))?|"
-                              r"(?:let\s+|have\s+)?(?:" + pat + r")\s+(?:(?:should|will|must|can|shall|is to|has to|gets to)\s+)?(?:leads?(?:\s+off)?|leading(?:\s+off)?|"
-                              r"(?:[a-z]+(?:s|ing)\s+|go\s+|move\s+)?first|starts|starting|start|begins|begin|go(?:es)? ahead first|"
-                              r"(?:takes?|taking|makes?|making|does|doing) the (?:first|lead|opening|initial)(?:\s+(?:" + SEG
-                              + r"|turn|move|go))?|is first|leads off|opens|in front|up front)", free=True):
-            if not spec.first_said:
-                spec.first, spec.first_said = rid, True
-            w.use(a, b)
-            cue = True
-    # "either robot can start", "no preference on who starts": no robot is asked to go first
-    for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
-                          r"(?:there is\s+|with\s+)?no preference (?:on|about|for|as to|regarding) (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)|"
-                          r"(?:it\s+)?(?:doesn't|does not) matter (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)", free=True):
-        w.use(a, b)
-        cue = True
-    # the robot said to go second: "with spot_b moving first and spot_a following"
-    for pat, rid in robots:
-        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")\s+(?:following|follows|goes second|moves second|going second|moving second|second)", free=True):
-            others = [r.id for r in st.team.robots if r.id != rid]
-            if spec.first == rid or len(others) != 1:
-                spec.unread.append((w.source(a, b), "which robot goes first?"))
-            elif spec.first is None:
-                spec.first = others[0]
-            w.use(a, b)
-            cue = True
-    # "B first", "A leads": a robot by the capital letter its id ends in (a lower-case "a" is an article)
-    letters = {r.id.lower().split("_")[-1]: r.id for r in st.team.robots if len(re.split(r"[_\-\s]+", r.id)) == 2
-               and len(re.split(r"[_\-\s]+", r.id)[-1]) == 1}
-    for a, b, m in w.find(r"([a-z])\s+(?:goes first|moves first|first|leads|leading|starts|begins)", free=True):
-        said = w.text[w.spans[a][0]:w.spans[a][1]]
-        if m.group(1) in letters and said.isupper() and not spec.first_said:
-            spec.first, spec.first_said = letters[m.group(1)], True
-            w.use(a, b)
-            cue = True
+    cue = read_first(st, spec, w, robots) or cue
+    letters = id_letters(st)
     # "spot_b holds while spot_a makes the first move": one robot holding while the other moves
     for pat, _rid in robots:
         for a, b, _m in w.find(r"(?:" + pat + r")\s+(?:holds?|waits?|stays?|covers?|stands?(?:\s+still)?|remains?(?:\s+still)?|keeps? watch)(?:\s+(?:position|overwatch|still|put))?\s+(?:while|as|whilst)", free=True):
@@ -137,8 +99,8 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
     movers = []
     for pat, rid in robots:
-        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
-                              + r")?(?:\s+and holds)?)?", free=True):
+        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:" + _MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
+                              + r")?|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?)?(?:\s+and holds)?", free=True):
             movers.append((a, b, m, rid))
     # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
     for letter, rid in letters.items():
@@ -148,22 +110,33 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             if w.text[w.spans[k][0]:w.spans[k][1]].isupper():
                 movers.append((a, b, m, rid))
     movers.sort(key=lambda x: x[0])
+    # one robot said once, however many of its patterns found it
+    movers = [x for k, x in enumerate(movers) if all((y[0], y[1]) != (x[0], x[1]) for y in movers[:k])]
     # "spot_b, then spot_a, then spot_b, and so on": a bare name that a "then" name follows is the first of the list
     listed = {k for k in range(len(movers) - 1) if re.match(r"(?:and\s+)?then\b", movers[k + 1][2].group(0).strip())
               and all(t in (",", "and") for t in w.tokens[movers[k][1]:movers[k + 1][0]])}
     for k, (a, b, m, rid) in enumerate(movers):
         w.use(a, b)
-        if m.group(1) and spec.segment is not None and num(m.group(1)) != spec.segment:
-            spec.unread.append((w.source(a, b), f"two segment lengths were said ({spec.segment:g} m and {num(m.group(1)):g} m)"))
-        if m.group(1) and spec.segment is None:
-            spec.segment = num(m.group(1))
-        if k in listed or m.group(0).strip() != m.group(0).strip().split()[0] or re.search(r"advances?|moves?|goes|bounds?|hops?|steps?", m.group(0)):
-            if spec.first is None:
-                spec.first = rid
-            elif spec.first != rid or spec.movers_said:
-                spec.alternate = spec.alternate or spec.first != rid or any(r != rid for r in spec.movers_said)
-            spec.movers_said.append(rid)
-            cue = True
+        length = next((g for g in m.groups() if g), None)
+        if length is not None:
+            _segment(spec, num(length), w.source(a, b))
+        moving = k in listed or bool(re.search(r"\b(?:" + _MOVES + r"|takes?|makes?|does|do)\b", m.group(0)))
+        # "then spot_b" moves after what was said before; "spot_a and spot_b" (no verb) are only named together
+        joined = k > 0 and movers[k - 1][1] == a and not re.search(r"\b(?:" + _MOVES + r")\b", movers[k - 1][2].group(0))
+        if not moving and re.match(r"(?:then|and)\b", m.group(0).strip()) and not (joined and m.group(0).strip().startswith("and")):
+            moving = True
+        if not moving:
+            spec.named.append(rid)
+            continue
+        if spec.first is None and not spec.first_said and any(r != rid for r in spec.named):
+            # "spot_a ..., and spot_b moves 3 m": a robot said before the first one moving, doing what is not read
+            spec.unread.append((w.source(movers[0][0], b), "which robot goes first?"))
+        if spec.first is None:
+            spec.first = rid
+        elif spec.first != rid or spec.movers_said:
+            spec.alternate = spec.alternate or spec.first != rid or any(r != rid for r in spec.movers_said)
+        spec.movers_said.append(rid)
+        cue = True
     for a, b, _m in w.find(r"and holds?|(?:and\s+)?stops?|past (?:it|them|the other(?: one)?|each other|one another)", free=True):
         w.use(a, b)
     # the repetition the legs already are: "and so on", "swap and repeat", "until both are at the end"
@@ -174,6 +147,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
                            r"hit|has covered|have covered|has advanced|have advanced|has moved|have moved|have gone|has gone|have travelled|have traveled|covered|advanced)"
                            r"|(?:until|till|to)\s+the\s+end", free=True):
         w.use(a, b)
+        spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|done)\b", w.joined(a, b)))
         cue = True
     for a, b, m in w.find(r"(?:(?:down|along|up|over|across|through|for|by)\s+)?(?:a total of\s+|the\s+(?:full\s+|whole\s+|entire\s+)?|another\s+)?" + LEN
                           + r"(?:\s+(?:in total|total|overall|forward|ahead|long))?(?:\s+(?:lane|corridor|route|path|track))?", free=True):
@@ -181,8 +155,9 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         w.use(a, b)
         cue = True
     for a, b, _m in w.find(LANE, free=True):
-        spec.lane = True
         w.use(a, b)
+        # "to the end", "the full lane": the whole lane ("down the lane" is only where)
+        spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|full|whole|entire|length|finish\w*|complet\w*|far)\b", w.joined(a, b)))
         cue = True
     if any(re.fullmatch(r"bound(?:s|ed|ing)?|bounding", t) for t in w.tokens) and not spec.independent:
         spec.alternate = True  # a bound is one robot moving while the other covers it
@@ -190,12 +165,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for a, b, _m in verbs:
         w.use(a, b)
     if verbs:
-        spec.said = True
         cue = True
     if not cue:
         return False
     spec.sentences.append(text.strip().rstrip(".!?;"))
-    spec.said = spec.said or spec.segment is not None
     for a, b, _m in w.find(FILLER, free=True):
         w.use(a, b)
     w.use_fillers()
@@ -206,6 +179,74 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
 
 
 
+#: a robot's move: "spot_a advances 3 m", "B hops"
+_MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
+
+
+def _segment(spec: Advance, seg: float, span: str) -> None:
+    if spec.segment is not None and spec.segment != seg:
+        # two segment lengths: never let the later one win in silence
+        spec.unread.append((span, f"two segment lengths were said ({spec.segment:g} m and {seg:g} m)"))
+    spec.segment = seg
+
+
+def _counts(spec: Advance, w: Words) -> bool:
+    """How many legs: "in four bounds per robot", "four bounds each", "three equal bounds per robot",
+    "split the lane into three segments" (each robot's lane in three), "eight hops in total",
+    "each robot makes two 6 m bounds"; a count said neither per robot nor in all is reported."""
+    found = False
+    # the lane divided: "split the lane into three (equal) segments", "in three equal bounds"
+    for a, b, m in w.find(r"(?:split(?:ting)?|divid(?:e|ing)|break(?:ing)?|cut(?:ting)?|chop(?:ping)?)\s+(?:up\s+)?(?:the\s+|each\s+|their\s+|its\s+)?(?:" + LEN
+                          + r"\s+)?(?:(?:lanes?|corridors?|routes?|paths?|tracks?|course|distance|advance|run)\s+)?(?:up\s+)?into\s+" + COUNT + r"\s+" + SEG_MOD + SEG
+                          + r"(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r"))?|in\s+" + NUM + r"\s+(?:equal|even|equal-length|equally sized)\s+" + SEG, free=True):
+        if m.group(1):
+            said_total(spec, num(m.group(1)), w.source(a, b))
+        n = int(num(m.group(2) or m.group(4)))
+        if m.group(3) and re.fullmatch(IN_ALL, m.group(3)):
+            spec.legs = n
+        else:
+            spec.count = n
+        w.use(a, b)
+        found = True
+    for a, b, m in w.find(r"(?:in\s+)?" + COUNT + r"\s+" + SEG_MOD + r"(?:" + LEN + r"\s+)?" + SEG_MOD + SEG + r"(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r")(?!\s+(?:of\s+|being\s+|is\s+)?"
+                          + NUM + r"\s+" + UNIT + r"))?", free=True):
+        n, said = int(num(m.group(1))), w.source(a, b)
+        if m.group(2):
+            _segment(spec, num(m.group(2)), said)
+        spec.alternate = spec.alternate or bool(re.search(r"\balternat|\bleap-?frog|\boverwatch", m.group(0)))
+        text = w.text.lower()
+        # the qualifier with the count, or else said of the sentence ("each robot should make four bounds")
+        per = bool(re.fullmatch(PER_ROBOT, m.group(3) or "")) or (m.group(3) is None and bool(
+            re.search(r"\b(?:each|every|per)\s+(?:robot|spot|one|of them)\b|\bapiece\b|^(?:each|both)\s+(?:should|must|will|makes?|does|do|takes?)\b", text)))
+        whole = bool(re.fullmatch(IN_ALL, m.group(3) or "")) or (m.group(3) is None and bool(re.search(r"\b" + IN_ALL + r"\b", text)))
+        if per == whole:
+            spec.unread.append((said, "how many legs: per robot or in total?"))
+        elif whole:
+            spec.legs = n
+        else:
+            spec.count = n
+        w.use(a, b)
+        found = True
+    return found
+
+
+def _segment_of_lane(spec: Advance, w: Words) -> bool:
+    """A segment said as a part of the lane: "each bound being a quarter of the lane", "bounds of a
+    third of the lane", "a quarter of the lane per hop"."""
+    found = False
+    part = r"(" + "|".join(sorted(FRACTIONS, key=len, reverse=True)) + r")"
+    lane = r"(?:of\s+)?(?:the\s+|its\s+|their\s+|each\s+)?(?:(?:full|whole|entire)\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)(?:\s+length)?"
+    for a, b, m in w.find(r"(?:(?:each|every|per|a|one|the)\s+)?" + SEG + r"\s+(?:being|is|are|of|=|:|will be|should be|must be|equal to|equals|covering|covers|spanning|spans|worth)?\s*"
+                          + part + r"\s+" + lane + r"(?:\s+(?:each|apiece|long))?|" + part + r"\s+" + lane + r"\s+(?:per|each|a|every|at a)\s+(?:" + SEG + r"|time|turn|go|move)", free=True):
+        fraction = FRACTIONS[m.group(1) or m.group(2)]
+        if spec.segment_fraction is not None and spec.segment_fraction != fraction:
+            spec.unread.append((w.source(a, b), "two segment lengths were said"))
+        spec.segment_fraction = fraction
+        w.use(a, b)
+        found = True
+    return found
+
+
 def _independence(spec: Advance, w: Words) -> bool:
     """"no alternation", "independently (of each other)", "without waiting for the other", "they
     don't need to wait for one another": each robot's legs a chain of their own, said outright."""
@@ -214,7 +255,10 @@ def _independence(spec: Advance, w: Words) -> bool:
                            r"independent(?:ly)?(?:\s+(?:of\s+(?:each other|one another|the other(?:\s+one)?)))?|(?:in\s+)?(?:an?\s+)?independent(?:\s+(?:advance|fashion|manner))?|"
                            r"(?:without|with no)\s+(?:any\s+)?(?:waiting|coordination)(?:\s+(?:for|on|between|with)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?|them))?|"
                            r"(?:they|the robots|the spots|robots|neither)?\s*(?:don't|do not|needn't|need not|never|doesn't|does not|won't)\s+(?:need to\s+|have to\s+)?"
-                           r"wait\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?)", free=True):
+                           r"wait\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?)|"
+                           # "each at its own pace", "separately", "not in turns"
+                           r"(?:each\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:at|in|on)\s+(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
+                           r"separately|individually|uncoordinated|unsynchroni[sz]ed|(?:not|never)\s+(?:in|by)\s+turns?|(?:with\s+)?no\s+turns|without\s+turns", free=True):
         w.use(a, b)
         spec.independent = True
         found = True

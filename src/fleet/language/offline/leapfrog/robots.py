@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import re
 
+from fleet.language.offline.leapfrog.lexicon import SEG
 from fleet.language.offline.leapfrog.spec import Advance
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.words import Words
@@ -57,3 +58,101 @@ def who_moves(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, s
             spec.staying.append(rid)
             found = True
     return found
+
+
+def id_letters(st: ParseState) -> dict[str, str]:
+    """The capital letter a robot id ends in ("spot_b": "b"), for "B first", "A moves 3 m"."""
+    return {r.id.lower().split("_")[-1]: r.id for r in st.team.robots if len(re.split(r"[_\-\s]+", r.id)) == 2
+            and len(re.split(r"[_\-\s]+", r.id)[-1]) == 1}
+
+
+_MODAL = r"(?:should|will|must|can|shall|is to|has to|gets to|ought to|needs to|is going to|would|may)"
+_NOT = (r"(?:should not|shouldn't|must not|mustn't|does not|doesn't|do not|don't|won't|will not|may not|cannot|can't|is not|isn't|"
+        r"shall not|is not to|isn't to|ought not to|never|not)")
+#: the role of the robot that starts: "the first mover", "the lead", "the one to start"
+_ROLE = (r"(?:the\s+|a\s+)?(?:first(?:\s+(?:mover|one|robot|spot|unit|to (?:go|move|start|bound|advance|leave)))?|lead(?:er)?|starter|opener|"
+         r"one (?:to start|to go first|to move first|to lead|to begin|to kick off|who starts|that starts|who goes first|that goes first|who leads|"
+         r"that leads|starting|going first|moving first|leading))")
+#: what the robot that starts does: "leads off", "moves first", "takes the first bound", "is the first mover"
+_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:[a-z]+(?:s|ing)\s+|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+off)?|starting(?:\s+off)?|"
+           r"begins?|beginning|go(?:es)? ahead first|kicks? (?:off|things off)|opens?(?:\s+up)?|in front|up front|in the lead|on point|takes? point|"
+           r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
+           r"(?:is|as|being|be|will be|should be)\s+" + _ROLE)
+#: what the robot that does not start is not: "start", "go first", "be the one to start", "take the first bound"
+_STARTS_NOT = (r"(?:be\s+)?" + _ROLE + r"|start|begin|lead(?:\s+off)?|kick off|open|go first|move first|bound first|advance first|"
+               r"(?:take|make|do|get|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?")
+#: a robot said moving after it: "first is spot_a" is who starts, "first, spot_a advances 3 m" is a list of moves
+_NOT_MOVING = r"(?!\s*(?:'s\s+)?(?:advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|then)\b)"
+
+
+def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
+    """Which robot starts, said outright: "Start with Spot B", "let robot B lead off", "The first
+    bound is Spot A's", "first mover spot_b", "spot_b should not be the one to start" (the other
+    one), "the robot in the left lane goes first", "spot_a going second", "B first"; and "either
+    robot can start" (none)."""
+    found = False
+    seg = SEG
+    starts, starts_not = _STARTS.replace("SEG", seg), _STARTS_NOT.replace("SEG", seg)
+    named = [(pat, rid, False) for pat, rid in robots] + [(letter, rid, True) for letter, rid in id_letters(st).items()]
+    for pat, rid, letter in named:
+        p = r"(?:" + pat + r")"
+        for a, b, _m in w.find(r"(?:let\s+|have\s+)?" + p + r"\s*,?\s*" + _NOT + r"\s+(?:" + starts_not + r")|"
+                               r"(?:don't|do not|never|not)\s+(?:(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)? off|lead(?:ing)? off)\s+with\s+" + p + r"|(?:let|have)\s+" + p + r"\s+(?:" + starts_not + r"))|"
+                               r"(?:the\s+)?first(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|go))?\s+(?:is not|isn't|should not be|shouldn't be|must not be|won't be)\s+" + p + r"(?:\s*'s)?",
+                               free=True):
+            if letter and not _capital(w, a, b, pat):
+                continue
+            if rid not in spec.not_first:
+                spec.not_first.append(rid)
+            w.use(a, b)
+            found = True
+        for a, b, _m in w.find(r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+with\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
+                               r"(?:the\s+)?first(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
+                               r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|:|=|-|,)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
+                               r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
+                               r"(?:let\s+|have\s+|with\s+)?" + p + r"\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE, free=True):
+            if letter and not _capital(w, a, b, pat):
+                continue
+            if spec.first_said and spec.first != rid:
+                spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {rid})"))
+            spec.first, spec.first_said = rid, True
+            w.use(a, b)
+            found = True
+    # "either robot can start", "no preference on who starts": no robot is asked to go first
+    for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
+                          r"(?:there is\s+|with\s+)?no preference (?:on|about|for|as to|regarding) (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)|"
+                          r"(?:it\s+)?(?:doesn't|does not) matter (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)", free=True):
+        w.use(a, b)
+        found = True
+    # the robot said to go second: "with spot_b moving first and spot_a following"
+    for pat, rid, letter in named:
+        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")\s+(?:following|follows|goes second|moves second|going second|moving second|second|is second|goes next|moves next)", free=True):
+            if letter and not _capital(w, a, b, pat):
+                continue
+            if rid not in spec.second:
+                spec.second.append(rid)
+            w.use(a, b)
+            found = True
+    return found
+
+
+def _capital(w: Words, a: int, b: int, letter: str) -> bool:
+    """Is the robot's letter in tokens a..b-1 written as a capital ("B first"; "a first move" is an article)?"""
+    return any(w.tokens[k] == letter and w.source(k, k + 1).isupper() for k in range(a, b))
+
+
+def first_of(spec: Advance, robots: list[str]) -> tuple[str | None, str | None]:
+    """The robot that starts, from what was said of it (`robots`: the robots that advance), and why
+    none can be chosen when what was said does not settle it."""
+    first = spec.first
+    ruled_out = set(spec.not_first) | set(spec.second)
+    if first is not None and first in ruled_out:
+        return None, f"{first} is said to go first and not to"
+    if ruled_out and (first is None or not spec.first_said):
+        left = [r for r in robots if r not in ruled_out]
+        if len(left) != 1:
+            return None, "which robot goes first?"
+        if first is not None and first != left[0]:
+            return None, f"{first} is said to go first and not to"
+        first = left[0]
+    return first, None

@@ -1,0 +1,113 @@
+"""The advance reader (`fleet.language.offline.leapfrog`) on wordings of each part of the frame:
+how far, how long a segment or how many, who starts, and alternation or independence."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import load_team
+
+TEAM = load_team(Path(__file__).resolve().parents[2] / "examples" / "teams" / "leapfrog.yaml")
+
+
+def _reading(text: str) -> tuple[list[tuple[str, float]], bool]:
+    """The legs in task order as (robot, x of the leg's end), and whether they form one chain."""
+    p = build_mission(text, TEAM)
+    assert p.unparsed == ()
+    legs = [(t["id"].removeprefix("advance_").rsplit("_", 1)[0], p.mission.locations[t["location"]][0]) for t in p.task_graph]
+    chained = all(nxt["dependencies"] == [prev["id"]] for prev, nxt in zip(p.task_graph, p.task_graph[1:], strict=False))
+    return legs, chained
+
+
+def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, float]]:
+    other = "spot_b" if first == "spot_a" else "spot_a"
+    return [(r, k * seg) for k in range(1, per_robot + 1) for r in (first, other)]
+
+
+@pytest.mark.parametrize(("text", "seg", "per_robot"), [
+    # a count with its qualifier, per robot or in all
+    ("Leapfrog the corridor, three hops apiece.", 4, 3),
+    ("Take turns down the lane, two bounds for each robot.", 6, 2),
+    ("Leapfrog along the lane in six bounds between them.", 4, 3),
+    ("Bound to the end of the lane, eight hops in all.", 3, 4),
+    ("Cover 8 m in alternating hops, two hops per robot.", 4, 2),
+    # the lane divided, each robot's lane in that many legs
+    ("Break the corridor up into four equal legs and leapfrog.", 3, 4),
+    ("Divide the lane into eight hops in total and take turns.", 3, 4),
+    # a segment as a part of the lane
+    ("Leapfrog to the far end, every hop a third of the lane.", 4, 3),
+    ("Take turns to the end with bounds of half the lane each.", 6, 2),
+    ("Go over half the lane by turns, a quarter of the lane per hop.", 3, 2),
+    # a length with its manner, and other nouns of a leg
+    ("Cover 6 m using 3 m overwatch bounds.", 3, 2),
+    ("Go 8 m in 2 m alternating leaps.", 2, 4),
+    # the distance said of the robots, of the lane, or by the lane's end
+    ("Leapfrog in 3 m hops until the two Spots are 9 m along the lane.", 3, 3),
+    ("Leapfrog the whole lane length in 6 m bounds.", 6, 2),
+    ("Robots go forward 4 m every time by turn until finish the lane.", 4, 3),
+    ("Under overwatch, 2 m a go, to the finish line.", 2, 6),
+    ("Each robot should hop 4 m and wait for its teammate to hop 4 m, and so on, to the end.", 4, 3),
+])
+def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: int) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert sorted(legs) == sorted(_alternating("spot_a", seg, per_robot))
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    ("Leapfrog 12 m in 4 m bounds; first mover: robot B.", "spot_b"),
+    ("Leapfrog 12 m in 4 m bounds, first up is Spot A.", "spot_a"),
+    ("Leapfrog 12 m in 4 m bounds with spot_b as the lead.", "spot_b"),
+    ("Leapfrog 12 m in 4 m bounds; spot_a is to be the one who goes first.", "spot_a"),
+    ("Leapfrog 12 m in 4 m bounds. Spot B kicks things off.", "spot_b"),
+    # negated: the other robot starts
+    ("Leapfrog 12 m in 4 m bounds, spot_a must not go first.", "spot_b"),
+    ("Leapfrog 12 m in 4 m bounds. Don't let Spot B start.", "spot_a"),
+    ("Leapfrog 12 m in 4 m bounds, never starting with spot_a.", "spot_b"),
+    ("Leapfrog 12 m in 4 m bounds; spot_b shouldn't be the one to lead.", "spot_a"),
+    # described by its lane
+    ("Leapfrog 12 m in 4 m bounds. The right-lane robot shouldn't start.", "spot_a"),
+    ("Leapfrog 12 m in 4 m bounds, the robot in the right lane goes first.", "spot_b"),
+    # who starts said by the order of the moves, and the robot that answers
+    ("spot_b takes a 4 m bound, and spot_a answers every bound with one of its own, to the 12 m mark.", "spot_b"),
+    ("Spot A takes a 4 m bound; then Spot B takes a 4 m bound, and so on to the end.", "spot_a"),
+])
+def test_who_starts(text: str, first: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(first, 4, 3)
+
+
+@pytest.mark.parametrize("text", [
+    "Send both Spots to the end in 4 m legs, each at its own pace.",
+    "Advance 12 m in 4 m segments, separately.",
+    "Go down the lane 4 m at a time, not in turns.",
+])
+def test_independence_said_outright(text: str) -> None:
+    legs, chained = _reading(text)
+    assert not chained
+    assert sorted(legs) == sorted(_alternating("spot_a", 4, 3))
+
+
+@pytest.mark.parametrize("text", [
+    # how many legs: neither per robot nor in all, or both
+    "Leapfrog the lane in six bounds.",
+    "Leapfrog the lane, three bounds each, six in total.",
+    # the whole lane (12 m) and another distance
+    "Advance to the end in 3 m bounds, 6 m in total.",
+    # who starts, said twice or both ways
+    "Leapfrog 12 m in 3 m bounds, spot_a first. Start with spot_b.",
+    "Leapfrog 12 m in 3 m bounds; spot_a first, but spot_a should not be the one to start.",
+    # a robot said before the first move read, doing what is not read
+    "Spot A, 3 m; then Spot B moves 3 m, and so on to the end.",
+    # two segment lengths
+    "Leapfrog 12 m in 3 m bounds, every bound a third of the lane.",
+    # alternation and independence both
+    "Leapfrog 12 m in 3 m bounds, each at its own pace.",
+])
+def test_what_does_not_settle_the_advance_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, TEAM)
