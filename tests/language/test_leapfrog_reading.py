@@ -50,6 +50,19 @@ def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, floa
     ("Robots go forward 4 m every time by turn until finish the lane.", 4, 3),
     ("Under overwatch, 2 m a go, to the finish line.", 2, 6),
     ("Each robot should hop 4 m and wait for its teammate to hop 4 m, and so on, to the end.", 4, 3),
+    # how far as a bare length, a label, or the middle of the lane
+    ("Alternate 4 m hops up to 12 m.", 4, 3),
+    ("Take turns, 4 m at a time, and stop at 8 m.", 4, 2),
+    ("Distance: 12 m. Hop: 4 m. Leapfrog.", 4, 3),
+    ("Leapfrog halfway down the lane in 2 m hops.", 2, 3),
+    ("The robots advance until the middle of lane, every hop 3 m, one robot and then the other robot.", 3, 2),
+    # a count and the length of each leg, and the whole way in one leg each
+    ("Each Spot makes 3 hops of 4 m, taking turns.", 4, 3),
+    ("I'd like each robot to do three 4 m hops, alternating between them.", 4, 3),
+    ("Get to the end of the lane in one push each, one after the other.", 12, 1),
+    # robot dogs, and the other robot said without its article
+    ("Both robot dogs leapfrog 12 m, 4 m a go.", 4, 3),
+    ("one hops 4 m, other hops 4 m, until 12 m", 4, 3),
 ])
 def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: int) -> None:
     legs, chained = _reading(text)
@@ -71,6 +84,9 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     # described by its lane
     ("Leapfrog 12 m in 4 m bounds. The right-lane robot shouldn't start.", "spot_a"),
     ("Leapfrog 12 m in 4 m bounds, the robot in the right lane goes first.", "spot_b"),
+    ("Leapfrog 12 m, 4 m a go, the left dog first.", "spot_a"),
+    # the letter of its id in the spelling alphabet
+    ("Spot Bravo leads; leapfrog 12 m in 4 m hops.", "spot_b"),
     # who starts said by the order of the moves, and the robot that answers
     ("spot_b takes a 4 m bound, and spot_a answers every bound with one of its own, to the 12 m mark.", "spot_b"),
     ("Spot A takes a 4 m bound; then Spot B takes a 4 m bound, and so on to the end.", "spot_a"),
@@ -82,6 +98,18 @@ def test_who_starts(text: str, first: str) -> None:
 
 
 @pytest.mark.parametrize("text", [
+    "Leapfrog 12 m in 4 m hops, whichever robot goes first.",
+    "Leapfrog 12 m in 4 m hops; who starts is not important.",
+    "Leapfrog 12 m in 4 m hops, no preference who starts.",
+])
+def test_no_robot_asked_to_start(text: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(legs[0][0], 4, 3)
+
+
+@pytest.mark.parametrize("text", [
+    "Both robots to the end in 4 m hops, same time.",
     "Send both Spots to the end in 4 m legs, each at its own pace.",
     "Advance 12 m in 4 m segments, separately.",
     "Go down the lane 4 m at a time, not in turns.",

@@ -37,6 +37,8 @@ LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|ti
          r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
+#: a robot's move: "spot_a advances 3 m", "B hops", "the other leaps"
+MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
 ALTERNATE = (
     # "one 4 m segment at a time", "while Spot A covers" (the other robot by its name)
     r"one\s+(?:" + LEN + r"\s+)?" + SEG + r"\s+at a time|"
@@ -67,7 +69,9 @@ ALTERNATE = (
     r"(?:has\s+)?(?:finished|completed|ended|is done with|done with|stopped)(?:\s+(?:its|their|his|her))?(?:\s+(?:last|previous|own))?(?:\s+(?:move|segment|leg|bound|step|hop|turn))?|"
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
     r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
-    r"(?:then|and)\s+the other(?:\s+one)?\s+(?:moves?|advances?|goes|bounds?|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
+    # "one robot and then the other robot"
+    r"one(?:\s+(?:robot|spot))?\s+(?:and\s+)?then\s+the other(?:\s+(?:one|robot|spot))?(?=\s*(?:,|;|$))|"
+    r"(?:then|and|,)\s+the other(?:\s+one)?\s+(?:" + MOVES + r"|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
     r"(?:\s+(?:it|them|the first(?:\s+one)?))?(?:\s+by)?(?:\s+" + LEN + r")?|stops)"
     r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?|"
     # "wait for the other to bound 3 m", "each waits until the other has finished its leg"
@@ -111,6 +115,12 @@ def normal(text: str) -> str:
     text = re.sub(r"\b(\d+(?:\.\d+)?)\s*-?\s*(?:cm|centimet(?:er|re)s?)\b", _centimetres, text, flags=re.I)
     text = re.sub(r"(\d)(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
     text = re.sub(r"\b(\d+|" + "|".join(NUM_WORDS) + r")\s*-\s*(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
+    # a robot dog is a robot ("both dogs", "the left dog")
+    text = re.sub(r"\b(?:robot\s+)?dogs\b", "robots", text, flags=re.I)
+    text = re.sub(r"\b(?:robot\s+)?dog\b", "robot", text, flags=re.I)
+    # the other robot without its article: "one moves 3 m, other moves 3 m"
+    text = re.sub(r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bthen\s))other\b(?=\s+(?:one|robot|spot|moves?|goes|advances?|bounds?|hops?|steps?|holds?|waits?)\b)",
+                  "the other", text, flags=re.I)
     # the other robot by what it is to this one: "wait for its partner", "its teammate's bound"
     return re.sub(r"\b(?:its|their|his|her|the)\s+(?:partner|teammate|team-mate|buddy|mate|companion|twin|counterpart|peer|sibling|wingman|colleague)\b",
                   "the other", text, flags=re.I)
@@ -124,6 +134,7 @@ def segment_patterns() -> tuple[str, ...]:
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
         LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
         r"every\s+" + LEN,
+        r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
         r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,
         LEN + r"\s+(?:every|each)\s+(?:time|go)",
         r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + LEN,

@@ -13,6 +13,7 @@ from fleet.language.offline.leapfrog.lexicon import (
     IN_ALL,
     LANE,
     LEN,
+    MOVES,
     NUM,
     PARTS,
     PER_ROBOT,
@@ -79,8 +80,14 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
                           + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|(?:both|all|the two|the)\s+(?:robots|spots|units|of them)|both|the two|they|you|we|"
                           r"each(?:\s+(?:robot|spot|one|of them))?|you've|they've|we've|you're|they're|we're)"
                           r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made|done)|"
-                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?)?\s*" + LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?))?", free=True):
+                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?|at|to)?\s*" + LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?))?", free=True):
         said_total(spec, num(m.group(1) or m.group(2)), w.source(a, b))
+        w.use(a, b)
+        cue = True
+    # how far as a bare length: "until 12 m", "up to 8 m", "stop at 8 m", "Distance: 12 m"
+    for a, b, m in w.find(r"(?:until|till|up\s+to|as\s+far\s+as|and\s+stop\s+at|stopping\s+at|stop\s+at|(?:total\s+)?(?:distance|range)\s*(?::|=|-))\s*(?:the\s+)?" + LEN
+                          + r"(?!\s+(?:mark|line|marker|point|waypoint|post|flag|stake)\b)", free=True):
+        said_total(spec, num(m.group(1)), w.source(a, b))
         w.use(a, b)
         cue = True
     for pattern in segment_patterns():
@@ -99,7 +106,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
     movers = []
     for pat, rid in robots:
-        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:" + _MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
+        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
                               + r")?|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?)?(?:\s+and holds)?", free=True):
             movers.append((a, b, m, rid))
     # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
@@ -120,9 +127,9 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         length = next((g for g in m.groups() if g), None)
         if length is not None:
             _segment(spec, num(length), w.source(a, b))
-        moving = k in listed or bool(re.search(r"\b(?:" + _MOVES + r"|takes?|makes?|does|do)\b", m.group(0)))
+        moving = k in listed or bool(re.search(r"\b(?:" + MOVES + r"|takes?|makes?|does|do)\b", m.group(0)))
         # "then spot_b" moves after what was said before; "spot_a and spot_b" (no verb) are only named together
-        joined = k > 0 and movers[k - 1][1] == a and not re.search(r"\b(?:" + _MOVES + r")\b", movers[k - 1][2].group(0))
+        joined = k > 0 and movers[k - 1][1] == a and not re.search(r"\b(?:" + MOVES + r")\b", movers[k - 1][2].group(0))
         if not moving and re.match(r"(?:then|and)\b", m.group(0).strip()) and not (joined and m.group(0).strip().startswith("and")):
             moving = True
         if not moving:
@@ -179,10 +186,6 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
 
 
 
-#: a robot's move: "spot_a advances 3 m", "B hops"
-_MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
-
-
 def _segment(spec: Advance, seg: float, span: str) -> None:
     if spec.segment is not None and spec.segment != seg:
         # two segment lengths: never let the later one win in silence
@@ -208,23 +211,29 @@ def _counts(spec: Advance, w: Words) -> bool:
             spec.count = n
         w.use(a, b)
         found = True
-    for a, b, m in w.find(r"(?:in\s+)?" + COUNT + r"\s+" + SEG_MOD + r"(?:" + LEN + r"\s+)?" + SEG_MOD + SEG + r"(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r")(?!\s+(?:of\s+|being\s+|is\s+)?"
-                          + NUM + r"\s+" + UNIT + r"))?", free=True):
+    for a, b, m in w.find(r"(?:in\s+)?" + COUNT + r"\s+" + SEG_MOD + r"(?:" + LEN + r"\s+)?" + SEG_MOD + SEG + r"(?:\s+(?:of|at|of length|each of)\s+" + LEN + r"(?:\s+each)?)?"
+                          r"(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r")(?!\s+(?:of\s+|being\s+|is\s+)?" + NUM + r"\s+" + UNIT + r"))?", free=True):
         n, said = int(num(m.group(1))), w.source(a, b)
-        if m.group(2):
-            _segment(spec, num(m.group(2)), said)
+        for length in (m.group(2), m.group(3)):
+            if length:
+                _segment(spec, num(length), said)
         spec.alternate = spec.alternate or bool(re.search(r"\balternat|\bleap-?frog|\boverwatch", m.group(0)))
         text = w.text.lower()
         # the qualifier with the count, or else said of the sentence ("each robot should make four bounds")
-        per = bool(re.fullmatch(PER_ROBOT, m.group(3) or "")) or (m.group(3) is None and bool(
+        per = bool(re.fullmatch(PER_ROBOT, m.group(4) or "")) or (m.group(4) is None and bool(
             re.search(r"\b(?:each|every|per)\s+(?:robot|spot|one|of them)\b|\bapiece\b|^(?:each|both)\s+(?:should|must|will|makes?|does|do|takes?)\b", text)))
-        whole = bool(re.fullmatch(IN_ALL, m.group(3) or "")) or (m.group(3) is None and bool(re.search(r"\b" + IN_ALL + r"\b", text)))
+        # said of the sentence, "between them" is where it stands, not a total ("alternating between them")
+        whole = bool(re.fullmatch(IN_ALL, m.group(4) or "")) or (m.group(4) is None and bool(re.search(r"\b(?:in total|total|overall|altogether|in all|all told|combined)\b", text)))
         if per == whole:
             spec.unread.append((said, "how many legs: per robot or in total?"))
         elif whole:
             spec.legs = n
         else:
             spec.count = n
+        w.use(a, b)
+        found = True
+    for a, b, _m in w.find(r"(?:in|with)\s+(?:one|a single|a)\s+(?:go|push|run|stretch|move|bound|hop|leg|dash|sprint)\s+(?:each|apiece|per robot|for each(?:\s+robot)?)", free=True):
+        spec.count = 1
         w.use(a, b)
         found = True
     return found
@@ -267,7 +276,7 @@ def _independence(spec: Advance, w: Words) -> bool:
     for a, b, m in w.find(r"(?:(never|not|don't|do not|can't|cannot|mustn't|must not|shouldn't|should not|may not|won't|no two)\s+)?"
                           r"(?:(?:they|both|both robots|both spots|the robots|the spots|the two)\s+)?(?:(?:can|may|could|are free to|are allowed to|should|will|get to)\s+)?"
                           r"(?:(?:move|go|advance|run|travel|drive|proceed|moving|going|advancing)\s+)?"
-                          r"(?:simultaneously|in parallel|concurrently|at the same time|at once)|no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
+                          r"(?:simultaneously|in parallel|concurrently|(?:at\s+)?the same time|same time|at once)|no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
         if m.group(1):
             continue
         w.use(a, b)
@@ -310,6 +319,15 @@ def _landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
         if spec.fraction not in (None, 1.0):
             spec.unread.append((w.source(a, b), "two parts of the lane were said"))
         spec.fraction = FRACTIONS[m.group(1)]
+        w.use(a, b)
+        found = True
+    # "until the middle of the lane", "halfway down the lane", "to the midpoint": half of it
+    for a, b, _m in w.find(r"(?:(?:up\s+)?to|until|till|as far as|reach(?:es|ing)?)?\s*(?:the\s+)?(?:middle|midpoint|mid-point|halfway point|half-way point|centre|center|half-way mark|halfway mark)"
+                           r"(?:\s+of\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course))?|"
+                           r"(?:half-?way|half way)(?:\s+(?:down|along|up|through|across|into))?(?:\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course))?", free=True):
+        if spec.fraction not in (None, 1.0, 0.5):
+            spec.unread.append((w.source(a, b), "two parts of the lane were said"))
+        spec.fraction = 0.5
         w.use(a, b)
         found = True
     return found

@@ -20,8 +20,15 @@ def robot_patterns(st: ParseState) -> list[tuple[str, str]]:
         if len(parts) == 2 and len(parts[1]) <= 2:
             # "spot_a" is also "robot A", "unit A", "Spot A"
             out.append((r"(?:robot|unit|spot|agent|rover|dog)[-_ ]?" + re.escape(parts[1]), r.id))
+        if len(parts) == 2 and parts[1] in _SPELLING:
+            # ... and its letter in the spelling alphabet: "Spot Alpha", "Bravo"
+            out.append((r"(?:(?:robot|unit|spot|agent|rover|dog)[-_ ]?)?" + _SPELLING[parts[1]], r.id))
     out.extend(_profile_patterns(st))
     return sorted(out, key=lambda x: -len(x[0]))
+
+
+#: the letters as radio operators spell them
+_SPELLING = {"a": "alpha", "b": "bravo", "c": "charlie", "d": "delta", "e": "echo", "f": "foxtrot", "g": "golf", "h": "hotel"}
 
 
 def _profile_patterns(st: ParseState) -> list[tuple[str, str]]:
@@ -66,6 +73,7 @@ def id_letters(st: ParseState) -> dict[str, str]:
             and len(re.split(r"[_\-\s]+", r.id)[-1]) == 1}
 
 
+_WHO_STARTS = r"(?:starts?|begins?|goes first|go first|leads|moves first|move first|is first|comes first)"
 _MODAL = r"(?:should|will|must|can|shall|is to|has to|gets to|ought to|needs to|is going to|would|may)"
 _NOT = (r"(?:should not|shouldn't|must not|mustn't|does not|doesn't|do not|don't|won't|will not|may not|cannot|can't|is not|isn't|"
         r"shall not|is not to|isn't to|ought not to|never|not)")
@@ -120,8 +128,12 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
             found = True
     # "either robot can start", "no preference on who starts": no robot is asked to go first
     for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
-                          r"(?:there is\s+|with\s+)?no preference (?:on|about|for|as to|regarding) (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)|"
-                          r"(?:it\s+)?(?:doesn't|does not) matter (?:who|which (?:robot|one|spot)) (?:starts|goes first|leads|begins|moves first)", free=True):
+                          r"(?:there is\s+|with\s+)?no preference(?:\s+(?:on|about|for|as to|regarding))? (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
+                          r"(?:it\s+)?(?:doesn't|does not|won't|will not) matter (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
+                          # "who begins is not important", "whichever robot goes first", "who starts is up to you"
+                          r"(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"\s+(?:is not|isn't|is un|doesn't|does not)\s*(?:important|matter|relevant|a concern)|"
+                          r"(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"\s+is (?:up to you|your call|open|free)|"
+                          r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)", free=True):
         w.use(a, b)
         found = True
     # the robot said to go second: "with spot_b moving first and spot_a following"
