@@ -63,6 +63,12 @@ def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, floa
     # robot dogs, and the other robot said without its article
     ("Both robot dogs leapfrog 12 m, 4 m a go.", 4, 3),
     ("one hops 4 m, other hops 4 m, until 12 m", 4, 3),
+    # an advance of a length is how far; a leapfrog word read by any reader still alternates
+    ("Carry out a leapfrog advance of 8 m with 4 m hops.", 4, 2),
+    ("Split the corridor into three leapfrog legs per robot.", 4, 3),
+    ("The Spots take turns hopping 4 m until both reach the 12 m line.", 4, 3),
+    # a count of moves
+    ("Leapfrog 12 m, each robot hopping three times.", 4, 3),
 ])
 def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: int) -> None:
     legs, chained = _reading(text)
@@ -85,6 +91,11 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     ("Leapfrog 12 m in 4 m bounds. The right-lane robot shouldn't start.", "spot_a"),
     ("Leapfrog 12 m in 4 m bounds, the robot in the right lane goes first.", "spot_b"),
     ("Leapfrog 12 m, 4 m a go, the left dog first.", "spot_a"),
+    ("Leapfrog the lane in 4 m hops, beginning from spot_b.", "spot_b"),
+    ("Do a leapfrog of 12 m where every hop is 4 m, but don't start with spot_b.", "spot_a"),
+    # a robot and its length, in turn
+    ("Alternate: spot_b 4 m, spot_a 4 m, and so on to the end.", "spot_b"),
+    ("spot_b hops 4 m, then spot_a hops 4 m, and they keep alternating until both are at 12 m.", "spot_b"),
     # the letter of its id in the spelling alphabet
     ("Spot Bravo leads; leapfrog 12 m in 4 m hops.", "spot_b"),
     # who starts said by the order of the moves, and the robot that answers
@@ -124,6 +135,7 @@ def test_independence_said_outright(text: str) -> None:
     # how many legs: neither per robot nor in all, or both
     "Leapfrog the lane in six bounds.",
     "Leapfrog the lane, three bounds each, six in total.",
+    "Leapfrog the lane, the robots hopping four times.",
     # the whole lane (12 m) and another distance
     "Advance to the end in 3 m bounds, 6 m in total.",
     # who starts, said twice or both ways

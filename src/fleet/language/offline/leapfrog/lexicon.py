@@ -40,6 +40,8 @@ LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|ti
 #: a robot's move: "spot_a advances 3 m", "B hops", "the other leaps"
 MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
 ALTERNATE = (
+    # "take turns advancing 3 m": the length is each turn's
+    r"(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping)(?:\s+(?:forward|ahead|on))?(?:\s+" + LEN + r")?|"
     # "one 4 m segment at a time", "while Spot A covers" (the other robot by its name)
     r"one\s+(?:" + LEN + r"\s+)?" + SEG + r"\s+at a time|"
     r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch)"
@@ -53,6 +55,8 @@ ALTERNATE = (
     r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*)"
     r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
     r"(?:\s+(?:robots|spots))?(?:\s+(?:each|every|per|after each|after every|at each|at every)\s+(?:time|turn|" + SEG + r"))?|trading off|keep alternating(?: like that)?|"
+    r"(?:and\s+)?(?:they\s+)?(?:keep|keeps|kept|go on|goes on|carry on|carries on)\s+(?:on\s+)?(?:swapping|switching|alternating|trading|taking turns|leapfrogging|rotating|exchanging)(?:\s+(?:roles|places|positions|like that))?|"
+
     r"one (?:robot )?(?:always )?(?:holds?|holding|keeps?|keeping|covers?|covering|provides?|providing|watch(?:es|ing)?|stays?|staying|stands?|standing|waits?|waiting)"
     r"(?:\s+(?:overwatch|guard|watch|cover|still|position|in place|put|back|behind|stationary))?\s+(?:while|as|when)\s+the other(?:\s+one)?\s+(?:moves?|advances?|bounds?|goes)"
     r"(?:\s+" + LEN + r")?(?:\s+(?:forward|ahead|on))?|"
@@ -88,7 +92,7 @@ ALTERNATE = (
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
     r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:the two of them|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+FILLER = (r"(?:the two of them|where|whereby|in which|but|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"

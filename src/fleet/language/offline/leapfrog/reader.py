@@ -37,6 +37,8 @@ def is_advance(instruction: str) -> bool:
     segment = any(w.find(p) for p in segment_patterns())
     verb, lane, alternate = bool(w.find(VERB)), bool(w.find(LANE) or w.find(LEN)), bool(w.find(ALTERNATE))
     named = bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|overwatch|alternat\w*"))
+    if w.find(r"alternat\w*|leap-?frog\w*|overwatch") and w.find(LEN):
+        return True  # "Alternate: spot_a 3 m, spot_b 3 m, and so on"
     if w.find(r"(?:advances|moves|goes|bounds|hops|steps)\s+" + LEN) and ((verb and (lane or alternate)) or len(w.find(LEN)) > 1):
         return True  # "spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane"
     return segment or (verb and (lane or alternate) and named) or (verb and lane and alternate)
@@ -52,6 +54,13 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     cue = _segment_of_lane(spec, w) or cue
     cue = _landmarks(st, spec, w) or cue
     cue = _counts(spec, w) or cue
+    # "a leapfrog advance of twelve meters": how far, not a segment
+    for a, b, m in w.find(r"(?:an?|the|one|total|whole|full|single)\s+(?:leap-?frog\s+|bounding\s+|overwatch\s+|alternating\s+)?(?:advance|movement|run|traverse|trip|journey|push|maneuver|manoeuvre)\s+"
+                          r"(?:of|over|covering)\s+" + LEN, free=True):
+        said_total(spec, num(m.group(1)), w.source(a, b))
+        spec.alternate = spec.alternate or bool(re.search(r"\b(?:leap-?frog|bounding|overwatch|alternating)\b", w.joined(a, b)))
+        w.use(a, b)
+        cue = True
     # a length with a segment noun and its manner ("2 m leapfrog segments", "3 m alternating hops"),
     # before the manner is read as alternation on its own
     for a, b, m in w.find(r"(?:in\s+|using\s+|with\s+|by\s+)?" + LEN + r"\s+((?:(?:equal|even|successive|consecutive|separate|individual|leap-?frog|overwatch|bounding|alternating|alternate)\s+)+)" + SEG, free=True):
@@ -80,7 +89,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
                           + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|(?:both|all|the two|the)\s+(?:robots|spots|units|of them)|both|the two|they|you|we|"
                           r"each(?:\s+(?:robot|spot|one|of them))?|you've|they've|we've|you're|they're|we're)"
                           r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made|done)|"
-                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?|at|to)?\s*" + LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?))?", free=True):
+                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?|at|to)?\s*" + LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?)|\s+(?:along|down|in|forward|out))?", free=True):
         said_total(spec, num(m.group(1) or m.group(2)), w.source(a, b))
         w.use(a, b)
         cue = True
@@ -107,7 +116,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     movers = []
     for pat, rid in robots:
         for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
-                              + r")?|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?)?(?:\s+and holds)?", free=True):
+                              + r")?|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?|\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?(?:\s+and holds)?", free=True):
             movers.append((a, b, m, rid))
     # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
     for letter, rid in letters.items():
@@ -127,7 +136,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         length = next((g for g in m.groups() if g), None)
         if length is not None:
             _segment(spec, num(length), w.source(a, b))
-        moving = k in listed or bool(re.search(r"\b(?:" + MOVES + r"|takes?|makes?|does|do)\b", m.group(0)))
+        moving = k in listed or length is not None or bool(re.search(r"\b(?:" + MOVES + r"|takes?|makes?|does|do)\b", m.group(0)))
         # "then spot_b" moves after what was said before; "spot_a and spot_b" (no verb) are only named together
         joined = k > 0 and movers[k - 1][1] == a and not re.search(r"\b(?:" + MOVES + r")\b", movers[k - 1][2].group(0))
         if not moving and re.match(r"(?:then|and)\b", m.group(0).strip()) and not (joined and m.group(0).strip().startswith("and")):
@@ -166,8 +175,9 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         # "to the end", "the full lane": the whole lane ("down the lane" is only where)
         spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|full|whole|entire|length|finish\w*|complet\w*|far)\b", w.joined(a, b)))
         cue = True
-    if any(re.fullmatch(r"bound(?:s|ed|ing)?|bounding", t) for t in w.tokens) and not spec.independent:
-        spec.alternate = True  # a bound is one robot moving while the other covers it
+    if any(re.fullmatch(r"bound(?:s|ed|ing)?|leap-?frog\w*|overwatch\w*|alternat\w*", t) for t in w.tokens) and not spec.independent:
+        # a bound is one robot moving while the other covers it, whichever reader read the word
+        spec.alternate = True
     verbs = w.find(VERB, free=True)
     for a, b, _m in verbs:
         w.use(a, b)
@@ -232,6 +242,20 @@ def _counts(spec: Advance, w: Words) -> bool:
             spec.count = n
         w.use(a, b)
         found = True
+    for a, b, m in w.find(r"(?:" + MOVES + r"|bounding|hopping|moving|advancing|leaping|jumping|stepping|going|move|advance|bound|hop|leap|jump|step|go)(?:\s+(?:forward|ahead|on))?\s+"
+                          r"(once(?!\s+(?:the|it|they|its|both|each|all|that|this|spot|robot|a|an|we|you)\b)|twice|thrice|" + COUNT + r"\s+times)(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r"))?", free=True):
+        n = {"once": 1, "twice": 2, "thrice": 3}.get(m.group(1)) or int(num(m.group(2)))
+        text = w.text.lower()
+        per = bool(re.fullmatch(PER_ROBOT, m.group(3) or "")) or (m.group(3) is None and bool(re.search(r"\b(?:each|every|per)\s+(?:robot|spot|one|of them)\b|\bapiece\b", text)))
+        whole = bool(re.fullmatch(IN_ALL, m.group(3) or "")) or (m.group(3) is None and bool(re.search(r"\b(?:in total|total|overall|altogether|in all|all told|combined)\b", text)))
+        if per == whole:
+            spec.unread.append((w.source(a, b), "how many legs: per robot or in total?"))
+        elif whole:
+            spec.legs = n
+        else:
+            spec.count = n
+        w.use(a, b)
+        found = True
     for a, b, _m in w.find(r"(?:in|with)\s+(?:one|a single|a)\s+(?:go|push|run|stretch|move|bound|hop|leg|dash|sprint)\s+(?:each|apiece|per robot|for each(?:\s+robot)?)", free=True):
         spec.count = 1
         w.use(a, b)
@@ -290,7 +314,8 @@ def _landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
     """Where the advance ends, said as a place: "the 6 m mark", "the 8 m line", "the a_4/b_4 line",
     "half the lane", and the lane in parts: "by thirds"."""
     found = False
-    for a, b, m in w.find(r"(?:(?:up\s+)?to|until|till|reach(?:es|ing)?|at)?\s*(?:they\s+reach\s+|you\s+reach\s+)?(?:the\s+)?" + LEN
+    for a, b, m in w.find(r"(?:(?:up\s+)?to|until|till|reach(?:es|ing)?|at)?\s*(?:(?:they|you|we|both|both robots|both spots|the robots|the spots|the two|each|each robot)\s+"
+                          r"(?:(?:have|has)\s+)?(?:reach(?:es|ed)?|get to|gets to|got to|arrive at|arrives at|arrived at|are at|is at|hit|hits)\s+)?(?:the\s+)?" + LEN
                           + r"\s+(?:mark|line|marker|point|waypoint|post|flag|stake)", free=True):
         said_total(spec, num(m.group(1)), w.source(a, b))
         w.use(a, b)

@@ -114,7 +114,7 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                 spec.not_first.append(rid)
             w.use(a, b)
             found = True
-        for a, b, _m in w.find(r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+with\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
+        for a, b, _m in w.find(r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
                                r"(?:the\s+)?first(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
                                r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|:|=|-|,)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
                                r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
