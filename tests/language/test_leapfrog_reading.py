@@ -96,6 +96,16 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     # a robot and its length, in turn
     ("Alternate: spot_b 4 m, spot_a 4 m, and so on to the end.", "spot_b"),
     ("spot_b hops 4 m, then spot_a hops 4 m, and they keep alternating until both are at 12 m.", "spot_b"),
+    # one robot before or after the other, a label, a role
+    ("Leapfrog 12 m; every hop four metres; robot B should go before robot A.", "spot_b"),
+    ("Leapfrog 12 m in 4 m hops. spot_a goes after spot_b.", "spot_b"),
+    ("Leapfrog 12 m in 4 m hops and spot_b moves after spot_a every time.", "spot_a"),
+    ("Leapfrog along the lane. Hops: 4 m. Lead: spot_b.", "spot_b"),
+    ("Leapfrog 12 m in 4 m hops; the opening hop is for spot_b.", "spot_b"),
+    ("Cover 12 m by leapfrogging in 4 m hops, the right robot moving off first.", "spot_b"),
+    ("Leapfrog, 4 m hops, 12 m total, robot B to lead.", "spot_b"),
+    ("Leapfrog 12 m in 4 m hops. Spot B initiates.", "spot_b"),
+    ("Walk both Spots up their lanes 4 m at a stretch, alternating, with B opening.", "spot_b"),
     # the letter of its id in the spelling alphabet
     ("Spot Bravo leads; leapfrog 12 m in 4 m hops.", "spot_b"),
     # who starts said by the order of the moves, and the robot that answers
@@ -106,6 +116,12 @@ def test_who_starts(text: str, first: str) -> None:
     legs, chained = _reading(text)
     assert chained
     assert legs == _alternating(first, 4, 3)
+
+
+def test_negated_simultaneity_is_alternation() -> None:
+    legs, chained = _reading("Both robots go to 12 m in 4 m increments; they must not move at the same time; spot_b goes ahead first.")
+    assert chained
+    assert legs == _alternating("spot_b", 4, 3)
 
 
 @pytest.mark.parametrize("text", [
@@ -121,6 +137,7 @@ def test_no_robot_asked_to_start(text: str) -> None:
 
 @pytest.mark.parametrize("text", [
     "Both robots to the end in 4 m hops, same time.",
+    "Take the robots to the 12 m mark with 4 m bounds; no alternation needed.",
     "Send both Spots to the end in 4 m legs, each at its own pace.",
     "Advance 12 m in 4 m segments, separately.",
     "Go down the lane 4 m at a time, not in turns.",
@@ -143,6 +160,8 @@ def test_independence_said_outright(text: str) -> None:
     "Leapfrog 12 m in 3 m bounds; spot_a first, but spot_a should not be the one to start.",
     # a robot said before the first move read, doing what is not read
     "Spot A, 3 m; then Spot B moves 3 m, and so on to the end.",
+    # a robot named alone with nothing read of what it does
+    "Leapfrog 12 m in 3 m bounds. Pointman: spot_b.",
     # two segment lengths
     "Leapfrog 12 m in 3 m bounds, every bound a third of the lane.",
     # alternation and independence both

@@ -15,6 +15,7 @@ def emit(st: ParseState, spec: Advance) -> None:
         st.warnings.append(f"{why}: {span!r}")
     movers = [r for r in st.team.robots if "navigate" in _skills(r.capabilities)]
     span = spec.sentences[0] if spec.sentences else "the advance"
+    spec.alternate = spec.alternate or (spec.implied and not spec.independent)
     if spec.independent and spec.alternate:
         st.unparsed.append(span)
         st.warnings.append(f"alternation was both asked for and ruled out: {span!r}")

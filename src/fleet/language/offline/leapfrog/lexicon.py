@@ -141,6 +141,7 @@ def segment_patterns() -> tuple[str, ...]:
         r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
         r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,
         LEN + r"\s+(?:every|each)\s+(?:time|go)",
+        LEN + r"\s+(?:at a|in a|per|a)\s+(?:stretch|push|go|spurt|shot)",
         r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + LEN,
         r"(?:each|every)\s+" + SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + LEN + r"(?:\s+long)?",
         r"(?:the\s+)?" + SEG + r"\s+(?:are|is|will be|should be|must be)\s+" + LEN + r"(?:\s+(?:long|each|apiece))?",

@@ -126,6 +126,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             if w.text[w.spans[k][0]:w.spans[k][1]].isupper():
                 movers.append((a, b, m, rid))
     movers.sort(key=lambda x: x[0])
+    bare: list[tuple[int, int, str]] = []  # robots named with nothing read of what they do
     # one robot said once, however many of its patterns found it
     movers = [x for k, x in enumerate(movers) if all((y[0], y[1]) != (x[0], x[1]) for y in movers[:k])]
     # "spot_b, then spot_a, then spot_b, and so on": a bare name that a "then" name follows is the first of the list
@@ -134,6 +135,12 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for k, (a, b, m, rid) in enumerate(movers):
         w.use(a, b)
         length = next((g for g in m.groups() if g), None)
+        if length is not None and not re.search(r"\b(?:" + MOVES + r"|takes?|makes?|does|do)\b", m.group(0)) and b < len(w.tokens) and w.tokens[b] not in (",", ";", "then"):
+            # "spot_a 3 m, spot_b 3 m" is a list of moves; "the right Spot 12 m in 3 m bounds" is how far it goes
+            said_total(spec, num(length), w.source(a, b))
+            length = None
+            spec.named.append(rid)
+            continue
         if length is not None:
             _segment(spec, num(length), w.source(a, b))
         moving = k in listed or length is not None or bool(re.search(r"\b(?:" + MOVES + r"|takes?|makes?|does|do)\b", m.group(0)))
@@ -143,6 +150,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             moving = True
         if not moving:
             spec.named.append(rid)
+            bare.append((a, b, rid))
             continue
         if spec.first is None and not spec.first_said and any(r != rid for r in spec.named):
             # "spot_a ..., and spot_b moves 3 m": a robot said before the first one moving, doing what is not read
@@ -153,6 +161,12 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             spec.alternate = spec.alternate or spec.first != rid or any(r != rid for r in spec.movers_said)
         spec.movers_said.append(rid)
         cue = True
+    # a sentence that names every robot may name them bare ("Spot Alpha, Spot Bravo: ..."); a robot
+    # named alone with nothing read of it ("Lead: spot_b") is reported, not dropped
+    said = {rid for pat, rid in robots if w.find(r"(?:" + pat + r")")}
+    if bare and not said >= {r.id for r in st.team.robots}:
+        for a, b, rid in bare:
+            spec.unread.append((w.source(a, b), f"what is said of {rid} is not understood"))
     for a, b, _m in w.find(r"and holds?|(?:and\s+)?stops?|past (?:it|them|the other(?: one)?|each other|one another)", free=True):
         w.use(a, b)
     # the repetition the legs already are: "and so on", "swap and repeat", "until both are at the end"
@@ -175,9 +189,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         # "to the end", "the full lane": the whole lane ("down the lane" is only where)
         spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|full|whole|entire|length|finish\w*|complet\w*|far)\b", w.joined(a, b)))
         cue = True
-    if any(re.fullmatch(r"bound(?:s|ed|ing)?|leap-?frog\w*|overwatch\w*|alternat\w*", t) for t in w.tokens) and not spec.independent:
-        # a bound is one robot moving while the other covers it, whichever reader read the word
-        spec.alternate = True
+    if any(re.fullmatch(r"bound(?:s|ed|ing)?|leap-?frog\w*|overwatch\w*|alternat\w*", t) for t in w.tokens):
+        # a bound is one robot moving while the other covers it, whichever reader read the word,
+        # unless independence is said outright ("2 m bounds; no alternation needed")
+        spec.implied = True
     verbs = w.find(VERB, free=True)
     for a, b, _m in verbs:
         w.use(a, b)
@@ -301,11 +316,12 @@ def _independence(spec: Advance, w: Words) -> bool:
                           r"(?:(?:they|both|both robots|both spots|the robots|the spots|the two)\s+)?(?:(?:can|may|could|are free to|are allowed to|should|will|get to)\s+)?"
                           r"(?:(?:move|go|advance|run|travel|drive|proceed|moving|going|advancing)\s+)?"
                           r"(?:simultaneously|in parallel|concurrently|(?:at\s+)?the same time|same time|at once)|no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
-        if m.group(1):
-            continue
         w.use(a, b)
-        spec.independent = True
         found = True
+        if m.group(1):
+            spec.alternate = True  # "they must not move at the same time": one at a time
+            continue
+        spec.independent = True
     return found
 
 

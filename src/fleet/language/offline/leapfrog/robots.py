@@ -74,7 +74,7 @@ def id_letters(st: ParseState) -> dict[str, str]:
 
 
 _WHO_STARTS = r"(?:starts?|begins?|goes first|go first|leads|moves first|move first|is first|comes first)"
-_MODAL = r"(?:should|will|must|can|shall|is to|has to|gets to|ought to|needs to|is going to|would|may)"
+_MODAL = r"(?:should|will|must|can|shall|is to|has to|gets to|ought to|needs to|is going to|would|may|to)"
 _NOT = (r"(?:should not|shouldn't|must not|mustn't|does not|doesn't|do not|don't|won't|will not|may not|cannot|can't|is not|isn't|"
         r"shall not|is not to|isn't to|ought not to|never|not)")
 #: the role of the robot that starts: "the first mover", "the lead", "the one to start"
@@ -82,8 +82,8 @@ _ROLE = (r"(?:the\s+|a\s+)?(?:first(?:\s+(?:mover|one|robot|spot|unit|to (?:go|m
          r"one (?:to start|to go first|to move first|to lead|to begin|to kick off|who starts|that starts|who goes first|that goes first|who leads|"
          r"that leads|starting|going first|moving first|leading))")
 #: what the robot that starts does: "leads off", "moves first", "takes the first bound", "is the first mover"
-_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:[a-z]+(?:s|ing)\s+|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+off)?|starting(?:\s+off)?|"
-           r"begins?|beginning|go(?:es)? ahead first|kicks? (?:off|things off)|opens?(?:\s+up)?|in front|up front|in the lead|on point|takes? point|"
+_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+off)?|starting(?:\s+off)?|"
+           r"begins?|beginning|initiates?|initiating|go(?:es)? ahead first|kicks? (?:off|things off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
            r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
            r"(?:is|as|being|be|will be|should be)\s+" + _ROLE)
 #: what the robot that does not start is not: "start", "go first", "be the one to start", "take the first bound"
@@ -115,8 +115,10 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
             w.use(a, b)
             found = True
         for a, b, _m in w.find(r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
-                               r"(?:the\s+)?first(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
-                               r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|:|=|-|,)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
+                               r"(?:the\s+)?(?:first|opening|initial)(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
+                               r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|is for|is by|for|by|:|=|-|,)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
+                               # "Lead: spot_b", "the starter is Spot A", "Leader = B"
+                               r"(?:the\s+)?(?:lead(?:er)?|starter|opener|starting|opening|leading)(?:\s+(?:robot|spot|unit|mover|one))?\s*(?::|=|-|is|will be|should be)\s*" + p + _NOT_MOVING + r"|"
                                r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
                                r"(?:let\s+|have\s+|with\s+)?" + p + r"\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE, free=True):
             if letter and not _capital(w, a, b, pat):
@@ -126,6 +128,21 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
             spec.first, spec.first_said = rid, True
             w.use(a, b)
             found = True
+    # one robot before or after the other: "robot B should go before robot A", "spot_b goes after spot_a"
+    for pat, rid, letter in named:
+        for pat2, rid2, letter2 in named:
+            if rid2 == rid:
+                continue
+            for a, b, m in w.find(r"(?:" + pat + r")\s+(?:" + _MODAL + r"\s+)?(?:(?:goes|go|moves?|bounds?|hops?|steps?|advances?|starts?|leaves?|is|comes?)\s+)?(?:(?:each time|every time|always)\s+)?"
+                                  r"(before|ahead of|in front of|after|behind)\s+(?:" + pat2 + r")(?:\s+(?:each time|every time|always|does))?", free=True):
+                if (letter and not _capital(w, a, a + 2, pat)) or (letter2 and not _capital(w, b - 2, b, pat2)):
+                    continue
+                lead = rid if m.group(1) in ("before", "ahead of", "in front of") else rid2
+                if spec.first_said and spec.first != lead:
+                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {lead})"))
+                spec.first, spec.first_said = lead, True
+                w.use(a, b)
+                found = True
     # "either robot can start", "no preference on who starts": no robot is asked to go first
     for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
                           r"(?:there is\s+|with\s+)?no preference(?:\s+(?:on|about|for|as to|regarding))? (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"

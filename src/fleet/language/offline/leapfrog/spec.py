@@ -12,6 +12,7 @@ class Advance:
     segment: float | None = None
     total: float | None = None
     alternate: bool = False
+    implied: bool = False  # a word of the manner ("bounds", "leapfrog") read by a reader of something else
     first: str | None = None
     first_said: bool = False  # said outright, not taken from who was named moving first
     movers_said: list[str] = field(default_factory=list)
