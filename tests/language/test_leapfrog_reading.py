@@ -106,6 +106,9 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     ("Leapfrog, 4 m hops, 12 m total, robot B to lead.", "spot_b"),
     ("Leapfrog 12 m in 4 m hops. Spot B initiates.", "spot_b"),
     ("Walk both Spots up their lanes 4 m at a stretch, alternating, with B opening.", "spot_b"),
+    # a misspelt robot id or word of the advance, one edit from it
+    ("sopt a first, leapfrog in 4m segmnets, up to 12m", "spot_a"),
+    ("Leapfrog 12 m in 4 m bounds, spto_b first.", "spot_b"),
     # the letter of its id in the spelling alphabet
     ("Spot Bravo leads; leapfrog 12 m in 4 m hops.", "spot_b"),
     # who starts said by the order of the moves, and the robot that answers
@@ -160,6 +163,8 @@ def test_independence_said_outright(text: str) -> None:
     "Leapfrog 12 m in 3 m bounds; spot_a first, but spot_a should not be the one to start.",
     # a robot said before the first move read, doing what is not read
     "Spot A, 3 m; then Spot B moves 3 m, and so on to the end.",
+    # a word two edits from the robot's id is not taken for it
+    "Leapfrog 12 m in 3 m bounds, stop b first.",
     # a robot named alone with nothing read of what it does
     "Leapfrog 12 m in 3 m bounds. Pointman: spot_b.",
     # two segment lengths

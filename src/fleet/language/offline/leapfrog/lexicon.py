@@ -106,6 +106,11 @@ FRACTIONS = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "
               "two thirds": 2 / 3, "three quarters": 0.75}
 
 
+#: the words of an advance a misspelling is corrected to (typos.correct_word), besides the team's
+#: robot ids and profiles
+TYPO_WORDS = frozenset(["spot", "spots", "robot", "robots", "leapfrog", "leapfrogging", "alternate", "alternating", "alternately", "alternation", "segment", "segments", "bound", "bounds", "bounding", "increment", "increments", "metre", "metres", "meter", "meters", "first", "second", "lane", "lanes", "corridor", "overwatch", "advance", "advances", "advancing", "forward", "start", "starts", "starting", "lead", "leads", "leading", "turns", "each", "other", "until", "total", "steps", "hops", "legs", "stride", "strides", "distance", "length"])
+
+
 def num(text: str) -> float:
     return float(text) if re.match(r"\d", text) else float(NUM_WORDS[text])
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import re
 
 from fleet.language.offline.leapfrog.legs import emit
@@ -25,9 +26,10 @@ from fleet.language.offline.leapfrog.lexicon import (
     num,
     segment_patterns,
 )
-from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot_patterns, who_moves
+from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot_patterns, typo_vocabulary, who_moves
 from fleet.language.offline.leapfrog.spec import Advance, said_total
 from fleet.language.offline.state import ParseState
+from fleet.language.offline.typos import correct_word
 from fleet.language.offline.words import Words
 
 
@@ -375,9 +377,38 @@ def _landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
 
 
 
+def _respelled(text: str, words: set[str], vocabulary: frozenset[str]) -> tuple[str, list[str]]:
+    """`text` with each of `words` that is one edit from a word of `vocabulary` replaced by it."""
+    notes: list[str] = []
+
+    def fix(m: re.Match[str]) -> str:
+        new = correct_word(m.group(0).lower(), vocabulary) if m.group(0).lower() in words else None
+        if new is None:
+            return m.group(0)
+        notes.append(f"read {m.group(0)!r} as {new!r}")
+        return new
+
+    return re.sub(r"[A-Za-z]+", fix, text), notes
+
+
 def read(st: ParseState, instruction: str, sentences: list[str]) -> list[str]:
     """Read the advance of an instruction; returns the sentences that said nothing about it."""
     spec = Advance()
-    rest = [s for s in sentences if not read_sentence(st, spec, s, robot_patterns(st))]
+    robots = robot_patterns(st)
+    rest = []
+    for s in sentences:
+        before = copy.deepcopy(spec)
+        if not read_sentence(st, spec, s, robots):
+            rest.append(s)
+            continue
+        if len(spec.unread) > len(before.unread):
+            # a misspelt word of an unread span ("sopt b first"): read the sentence again with the
+            # word it is one edit from, and keep that reading when it reads more
+            unread = {x for span, _why in spec.unread[len(before.unread):] for x in re.findall(r"[a-z]+", span.lower())}
+            fixed, notes = _respelled(s, unread, typo_vocabulary(st))
+            trial = copy.deepcopy(before)
+            if notes and read_sentence(st, trial, fixed, robots) and len(trial.unread) < len(spec.unread):
+                spec = trial
+                st.warnings.extend(notes)
     emit(st, spec)
     return rest

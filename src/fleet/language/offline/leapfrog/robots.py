@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import re
 
-from fleet.language.offline.leapfrog.lexicon import SEG
+from fleet.language.offline.leapfrog.lexicon import SEG, TYPO_WORDS
 from fleet.language.offline.leapfrog.spec import Advance
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.words import Words
@@ -65,6 +65,16 @@ def who_moves(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, s
             spec.staying.append(rid)
             found = True
     return found
+
+
+def typo_vocabulary(st: ParseState) -> frozenset[str]:
+    """The words a misspelt word of an advance may be: the advance's own words, the robot ids' parts
+    and the robots' profile words."""
+    words = set(TYPO_WORDS)
+    for r in st.team.robots:
+        words |= {p for p in re.split(r"[_\-\s]+", r.id.lower()) if p.isalpha()}
+        words |= set(re.findall(r"[a-z]{3,}", (r.profile or "").lower()))
+    return frozenset(words)
 
 
 def id_letters(st: ParseState) -> dict[str, str]:
