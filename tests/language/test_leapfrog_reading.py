@@ -106,6 +106,9 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     ("Leapfrog, 4 m hops, 12 m total, robot B to lead.", "spot_b"),
     ("Leapfrog 12 m in 4 m hops. Spot B initiates.", "spot_b"),
     ("Walk both Spots up their lanes 4 m at a stretch, alternating, with B opening.", "spot_b"),
+    # a heading, a reason
+    ("Job #14. Leapfrog 12 m in 4 m hops, spot_b first.", "spot_b"),
+    ("Take turns, 4 m at a time, to 12 m. The one in the left lane should move first because it has a clear view.", "spot_a"),
     # a misspelt robot id or word of the advance, one edit from it
     ("sopt a first, leapfrog in 4m segmnets, up to 12m", "spot_a"),
     ("Leapfrog 12 m in 4 m bounds, spto_b first.", "spot_b"),
@@ -163,6 +166,9 @@ def test_independence_said_outright(text: str) -> None:
     "Leapfrog 12 m in 3 m bounds; spot_a first, but spot_a should not be the one to start.",
     # a robot said before the first move read, doing what is not read
     "Spot A, 3 m; then Spot B moves 3 m, and so on to the end.",
+    # a reason that holds a robot, a number or a constraint word is not passed over
+    "Leapfrog 12 m in 4 m hops, spot_b first since spot_a is slower.",
+    "Leapfrog 12 m in 4 m hops, because the lane is only 8 m long.",
     # a word two edits from the robot's id is not taken for it
     "Leapfrog 12 m in 3 m bounds, stop b first.",
     # a robot named alone with nothing read of what it does

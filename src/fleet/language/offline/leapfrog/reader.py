@@ -30,7 +30,7 @@ from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot
 from fleet.language.offline.leapfrog.spec import Advance, said_total
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.typos import correct_word
-from fleet.language.offline.words import Words
+from fleet.language.offline.words import CONSTRAINT_WORDS, Words
 
 
 def is_advance(instruction: str) -> bool:
@@ -203,6 +203,11 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     if not cue:
         return False
     spec.sentences.append(text.strip().rstrip(".!?;"))
+    # a reason given for the advance ("because it has the better view") asks for nothing, unless it
+    # holds a word that could (a number, a robot, a constraint word)
+    for a, b, _m in w.find(r"(?:because|since|given that|seeing that|as it|as they)\s+[^,;:()]+", free=True):
+        if not any(t in CONSTRAINT_WORDS or t[:1].isdigit() for t in w.tokens[a:b]) and not any(w.find(r"(?:" + pat + r")", a, b) for pat, _rid in robots):
+            w.use(a, b)
     for a, b, _m in w.find(FILLER, free=True):
         w.use(a, b)
     w.use_fillers()
@@ -377,6 +382,10 @@ def _landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
 
 
 
+#: a record's label said as a sentence of its own: "Ticket LF-07", "Job #12", "Work order 3"
+_HEADING = r"(?:ticket|job|task|work order|order|request|ref|reference|mission|op|operation|run|trial|test|drill|exercise)\s*(?:no\.?|#|:)?\s*[a-z]*[-_]?\d+[a-z0-9-]*"
+
+
 def _respelled(text: str, words: set[str], vocabulary: frozenset[str]) -> tuple[str, list[str]]:
     """`text` with each of `words` that is one edit from a word of `vocabulary` replaced by it."""
     notes: list[str] = []
@@ -397,6 +406,9 @@ def read(st: ParseState, instruction: str, sentences: list[str]) -> list[str]:
     robots = robot_patterns(st)
     rest = []
     for s in sentences:
+        if re.fullmatch(_HEADING, s.strip(), flags=re.I):
+            st.warnings.append(f"a heading says nothing of the advance: {s!r}")
+            continue
         before = copy.deepcopy(spec)
         if not read_sentence(st, spec, s, robots):
             rest.append(s)
