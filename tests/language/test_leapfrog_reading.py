@@ -67,6 +67,9 @@ def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, floa
     ("Carry out a leapfrog advance of 8 m with 4 m hops.", 4, 2),
     ("Split the corridor into three leapfrog legs per robot.", 4, 3),
     ("The Spots take turns hopping 4 m until both reach the 12 m line.", 4, 3),
+    # a segment said by where the robots stop
+    ("Leapfrog 8 m, stopping every 4 m.", 4, 2),
+    ("Leapfrog 8 m, with 4 m between halts.", 4, 2),
     # a count of moves
     ("Leapfrog 12 m, each robot hopping three times.", 4, 3),
 ])
@@ -106,6 +109,16 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     ("Leapfrog, 4 m hops, 12 m total, robot B to lead.", "spot_b"),
     ("Leapfrog 12 m in 4 m hops. Spot B initiates.", "spot_b"),
     ("Walk both Spots up their lanes 4 m at a stretch, alternating, with B opening.", "spot_b"),
+    # the order of the moves as a list of names or capitals, the team addressed
+    ("Leapfrog 12 m in 4 m hops, alternating robots: spot_b, spot_a, spot_b, spot_a.", "spot_b"),
+    ("Leapfrog 12 m in 4 m hops, in the order spot_b then spot_a.", "spot_b"),
+    ("Leapfrog: 12 m, 4 m hops, order B-A-B-A.", "spot_b"),
+    ("Hop both Spots, each hop 4 m, the lane's whole length, B then A.", "spot_b"),
+    ("Spots A and B: alternate 4 m hops to the 12 m mark, B first.", "spot_b"),
+    ("Move forward 12 m, four metres per hop, robots alternating, with spot_b going ahead of spot_a.", "spot_b"),
+    ("Leapfrog 12 m in 4 m hops without spot_a going first.", "spot_b"),
+    ("Leapfrog the entire lane, 4 m hops, and whoever is on the right goes first.", "spot_b"),
+    ("Leapfrog 12 m in four-metre hops, spot_b up first.", "spot_b"),
     # a heading, a reason
     ("Job #14. Leapfrog 12 m in 4 m hops, spot_b first.", "spot_b"),
     ("Take turns, 4 m at a time, to 12 m. The one in the left lane should move first because it has a clear view.", "spot_a"),
@@ -159,6 +172,9 @@ def test_independence_said_outright(text: str) -> None:
     "Leapfrog the lane in six bounds.",
     "Leapfrog the lane, three bounds each, six in total.",
     "Leapfrog the lane, the robots hopping four times.",
+    # how far: each robot's, or all of theirs together?
+    "Leapfrog 24 m in total between the two robots, 3 m bounds.",
+    "Together the robots cover 24 m, leapfrogging in 3 m bounds.",
     # the whole lane (12 m) and another distance
     "Advance to the end in 3 m bounds, 6 m in total.",
     # who starts, said twice or both ways

@@ -27,7 +27,7 @@ VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:p
          r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*|"
          r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
          r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
-LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+)?(?:end|length)|"
+LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+|full\s+|whole\s+|entire\s+)?(?:end|length)|"
         r"(?:down|along|over|for|across)?\s*(?:the\s+|their\s+|its\s+)?(?:(?:full|whole|entire)\s+)?(?:lane|corridor|route|path|track|course)\s+length|"
         r"(?:until|till|to)\s+(?:you\s+|they\s+|both\s+|we\s+)?(?:finish|finishing|complete|completing)\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)|"
         r"(?:until|till)\s+(?:the\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+(?:is|are)\s+(?:finished|done|covered|complete|completed)|"
@@ -92,7 +92,7 @@ ALTERNATE = (
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
     r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:the two of them|where|whereby|in which|but|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+FILLER = (r"(?:the two of them|where|whereby|in which|but|(?:in\s+)?(?:the\s+|this\s+)?(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
@@ -124,6 +124,8 @@ def normal(text: str) -> str:
     text = re.sub(r"\b(\d+(?:\.\d+)?)\s*-?\s*(?:cm|centimet(?:er|re)s?)\b", _centimetres, text, flags=re.I)
     text = re.sub(r"(\d)(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
     text = re.sub(r"\b(\d+|" + "|".join(NUM_WORDS) + r")\s*-\s*(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
+    # "order B-A-B-A": the capitals a list of moves
+    text = re.sub(r"\b[A-Z](?:\s*(?:-|–|>|→|/)\s*[A-Z]\b)+", lambda m: ", ".join(re.findall(r"[A-Z]", m.group(0))), text)
     # a robot dog is a robot ("both dogs", "the left dog")
     text = re.sub(r"\b(?:robot\s+)?dogs\b", "robots", text, flags=re.I)
     text = re.sub(r"\b(?:robot\s+)?dog\b", "robot", text, flags=re.I)
@@ -133,6 +135,12 @@ def normal(text: str) -> str:
     # the other robot by what it is to this one: "wait for its partner", "its teammate's bound"
     return re.sub(r"\b(?:its|their|his|her|the)\s+(?:partner|teammate|team-mate|buddy|mate|companion|twin|counterpart|peer|sibling|wingman|colleague)\b",
                   "the other", text, flags=re.I)
+
+
+#: a segment said by where the robots stop: "stopping every 3 m", "with 3 m between stops" (read
+#: before "stops" is read as one robot stopping for the other)
+STOPS = (r"(?:stopp(?:ing)?|stops?|paus(?:e|es|ing)|halt(?:s|ing)?|hold(?:s|ing)?)\s+(?:after\s+)?(?:every|each)\s+" + LEN + r"|"
+         r"(?:with\s+)?" + LEN + r"\s+between\s+(?:stops|halts|pauses|holds|waypoints|positions)")
 
 
 def segment_patterns() -> tuple[str, ...]:

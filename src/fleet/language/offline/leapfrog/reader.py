@@ -20,6 +20,7 @@ from fleet.language.offline.leapfrog.lexicon import (
     PER_ROBOT,
     SEG,
     SEG_MOD,
+    STOPS,
     UNIT,
     VERB,
     normal,
@@ -70,6 +71,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         spec.alternate = spec.alternate or bool(re.search(r"leap|overwatch|bounding|alternat", m.group(2)))
         w.use(a, b)
         cue = True
+    for a, b, m in w.find(STOPS, free=True):
+        _segment(spec, num(m.group(1) or m.group(2)), w.source(a, b))
+        w.use(a, b)
+        cue = True
     for a, b, m in w.find(ALTERNATE, free=True):
         w.use(a, b)
         spec.alternate = True
@@ -108,6 +113,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             cue = True
     cue = read_first(st, spec, w, robots) or cue
     letters = id_letters(st)
+    if len(letters) == 2:
+        x, y = sorted(letters)
+        for a, b, _m in w.find(r"(?:the\s+)?(?:robots|spots|units)\s+(?:" + x + r"\s+(?:and|&)\s+" + y + "|" + y + r"\s+(?:and|&)\s+" + x + r")", free=True):
+            w.use(a, b)
     # "spot_b holds while spot_a makes the first move": one robot holding while the other moves
     for pat, _rid in robots:
         for a, b, _m in w.find(r"(?:" + pat + r")\s+(?:holds?|waits?|stays?|covers?|stands?(?:\s+still)?|remains?(?:\s+still)?|keeps? watch)(?:\s+(?:position|overwatch|still|put))?\s+(?:while|as|whilst)", free=True):
@@ -123,9 +132,12 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
     for letter, rid in letters.items():
         for a, b, m in w.find(r"(?:then|and)?\s*" + letter + r"(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + LEN
-                              + r")?(?:\s+and holds)?|\s+again)", free=True):
+                              + r")?(?:\s+and holds)?|\s+again)?", free=True):
             k = next(i for i in range(a, b) if w.tokens[i] == letter)
-            if w.text[w.spans[k][0]:w.spans[k][1]].isupper():
+            # a bare capital is a robot only in a list of moves ("B then A", "B, A, B, A"), not an article
+            listing = b > k + 1 or re.match(r"(?:then|and)\b", m.group(0).strip()) or (b < len(w.tokens) and w.tokens[b] in (",", "then")) \
+                or (k > 0 and w.tokens[k - 1] in (",", ":", "then"))
+            if w.text[w.spans[k][0]:w.spans[k][1]].isupper() and listing:
                 movers.append((a, b, m, rid))
     movers.sort(key=lambda x: x[0])
     bare: list[tuple[int, int, str]] = []  # robots named with nothing read of what they do
@@ -134,6 +146,12 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # "spot_b, then spot_a, then spot_b, and so on": a bare name that a "then" name follows is the first of the list
     listed = {k for k in range(len(movers) - 1) if re.match(r"(?:and\s+)?then\b", movers[k + 1][2].group(0).strip())
               and all(t in (",", "and") for t in w.tokens[movers[k][1]:movers[k + 1][0]])}
+    # "spot_b, spot_a, spot_b, spot_a": names listed by commas, of different robots in turn, are the
+    # order of the moves (not when they address the robots before a colon: "Spot A, Spot B: ...")
+    for k in range(len(movers) - 1):
+        (_a0, b0, _m0, r0), (a1, b1, _m1, r1) = movers[k], movers[k + 1]
+        if r0 != r1 and w.tokens[b0:a1] == [","] and not (b1 < len(w.tokens) and w.tokens[b1] == ":"):
+            listed |= {k, k + 1}
     for k, (a, b, m, rid) in enumerate(movers):
         w.use(a, b)
         length = next((g for g in m.groups() if g), None)
@@ -186,6 +204,11 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         said_total(spec, num(m.group(1)), w.source(a, b))
         w.use(a, b)
         cue = True
+    # "24 m in total between the two robots", "together they cover 24 m": each robot's or all of theirs?
+    if spec.total is not None:
+        for a, b, _m in w.find(r"(?:in total\s+)?between (?:them|the two(?:\s+of them)?|both)(?:\s+(?:robots|spots))?|together|combined|jointly|collectively", free=True):
+            spec.unread.append((w.source(a, b), "how far: each robot, or all of them together?"))
+            w.use(a, b)
     for a, b, _m in w.find(LANE, free=True):
         w.use(a, b)
         # "to the end", "the full lane": the whole lane ("down the lane" is only where)

@@ -47,6 +47,7 @@ def _profile_patterns(st: ParseState) -> list[tuple[str, str]]:
             head = r"(?:robot|spot|one|unit|quadruped|rover|dog)"
             out.append((r"(?:the\s+)?" + said + r"(?:\s+" + head + r")?", r.id))
             out.append((r"(?:the\s+)?" + head + r"\s+(?:in|on|of)\s+the\s+" + said, r.id))
+            out.append((r"(?:whoever|whichever(?:\s+" + head + r")?)\s+is\s+(?:in|on)\s+the\s+" + said, r.id))
     return out
 
 
@@ -92,7 +93,7 @@ _ROLE = (r"(?:the\s+|a\s+)?(?:first(?:\s+(?:mover|one|robot|spot|unit|to (?:go|m
          r"one (?:to start|to go first|to move first|to lead|to begin|to kick off|who starts|that starts|who goes first|that goes first|who leads|"
          r"that leads|starting|going first|moving first|leading))")
 #: what the robot that starts does: "leads off", "moves first", "takes the first bound", "is the first mover"
-_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+off)?|starting(?:\s+off)?|"
+_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+off)?|starting(?:\s+off)?|"
            r"begins?|beginning|initiates?|initiating|go(?:es)? ahead first|kicks? (?:off|things off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
            r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
            r"(?:is|as|being|be|will be|should be)\s+" + _ROLE)
@@ -115,6 +116,7 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
     for pat, rid, letter in named:
         p = r"(?:" + pat + r")"
         for a, b, _m in w.find(r"(?:let\s+|have\s+)?" + p + r"\s*,?\s*" + _NOT + r"\s+(?:" + starts_not + r")|"
+                               r"without\s+" + p + r"\s+(?:going|moving|bounding|starting|leading)(?:\s+first)?|"
                                r"(?:don't|do not|never|not)\s+(?:(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)? off|lead(?:ing)? off)\s+with\s+" + p + r"|(?:let|have)\s+" + p + r"\s+(?:" + starts_not + r"))|"
                                r"(?:the\s+)?first(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|go))?\s+(?:is not|isn't|should not be|shouldn't be|must not be|won't be)\s+" + p + r"(?:\s*'s)?",
                                free=True):
@@ -143,7 +145,7 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
         for pat2, rid2, letter2 in named:
             if rid2 == rid:
                 continue
-            for a, b, m in w.find(r"(?:" + pat + r")\s+(?:" + _MODAL + r"\s+)?(?:(?:goes|go|moves?|bounds?|hops?|steps?|advances?|starts?|leaves?|is|comes?)\s+)?(?:(?:each time|every time|always)\s+)?"
+            for a, b, m in w.find(r"(?:" + pat + r")\s+(?:" + _MODAL + r"\s+)?(?:(?:goes|go|going|moves?|moving|bounds?|bounding|hops?|hopping|steps?|stepping|advances?|advancing|starts?|starting|leaves?|leaving|is|comes?|coming)\s+)?(?:(?:each time|every time|always)\s+)?"
                                   r"(before|ahead of|in front of|after|behind)\s+(?:" + pat2 + r")(?:\s+(?:each time|every time|always|does))?", free=True):
                 if (letter and not _capital(w, a, a + 2, pat)) or (letter2 and not _capital(w, b - 2, b, pat2)):
                     continue
