@@ -67,6 +67,9 @@ def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, floa
     ("Carry out a leapfrog advance of 8 m with 4 m hops.", 4, 2),
     ("Split the corridor into three leapfrog legs per robot.", 4, 3),
     ("The Spots take turns hopping 4 m until both reach the 12 m line.", 4, 3),
+    ("The robots should alternate advancing by 4 meters until they've gone the length of the lane.", 4, 3),
+    ("Alternate the Spots in 4 m bounds over the first 8 m of the lane.", 4, 2),
+    ("Each robot leapfrogs the other in 4 m hops to 12 m.", 4, 3),
     # a segment said by where the robots stop
     ("Leapfrog 8 m, stopping every 4 m.", 4, 2),
     ("Leapfrog 8 m, with 4 m between halts.", 4, 2),
@@ -119,6 +122,13 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     ("Leapfrog 12 m in 4 m hops without spot_a going first.", "spot_b"),
     ("Leapfrog the entire lane, 4 m hops, and whoever is on the right goes first.", "spot_b"),
     ("Leapfrog 12 m in four-metre hops, spot_b up first.", "spot_b"),
+    # what a robot does first is read before "first" is taken as a role of the robot after it
+    ("Advance in overwatch: 4 m bounds, 12 m, spot_b moves first, spot_a overwatches.", "spot_b"),
+    ("Cover 12 m with 4 m bounds. Spot B moves first while Spot A provides overwatch.", "spot_b"),
+    # the bounds numbered
+    ("Leapfrog 12 m. Hop 1: spot_b. Hop 2: spot_a. Keep alternating, 4 m each.", "spot_b"),
+    ("Leapfrog 12 m in 4 m hops; the first hop goes to spot_b.", "spot_b"),
+    ("Have them leapfrog in 4-meter bounds till the end; Spot B starts it off.", "spot_b"),
     # a heading, a reason
     ("Job #14. Leapfrog 12 m in 4 m hops, spot_b first.", "spot_b"),
     ("Take turns, 4 m at a time, to 12 m. The one in the left lane should move first because it has a clear view.", "spot_a"),

@@ -40,14 +40,15 @@ LANE = (r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|ti
 #: a robot's move: "spot_a advances 3 m", "B hops", "the other leaps"
 MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
 ALTERNATE = (
-    # "take turns advancing 3 m": the length is each turn's
-    r"(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping)(?:\s+(?:forward|ahead|on))?(?:\s+" + LEN + r")?|"
+    # "take turns advancing 3 m", "alternate advancing by 4 m": the length is each turn's
+    r"(?:(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?|alternat(?:e|es|ing))\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping)(?:\s+(?:forward|ahead|on))?(?:\s+by)?(?:\s+" + LEN + r")?|"
     # "one 4 m segment at a time", "while Spot A covers" (the other robot by its name)
     r"one\s+(?:" + LEN + r"\s+)?" + SEG + r"\s+at a time|"
-    r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch)"
+    r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch|overwatches|"
+    r"(?:provides?|gives?|keeps?|maintains?|holds?)\s+(?:overwatch|cover))"
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
-    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:each other|one another|fashion|style|maneuver|manoeuvre|pattern|formation|movement))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
+    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:over\s+|past\s+)?(?:each other|one another|the other(?:\s+one|\s+robot|\s+spot)?|fashion|style|maneuver|manoeuvre|pattern|formation|movement))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
     r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
@@ -90,7 +91,7 @@ ALTERNATE = (
     r"(?:each|every)\s+(?:one\s+)?(?:of\s+(?:the other(?:\s+one)?\s*'s|its|their)\s+)?(?:" + SEG + r"|turn)(?:\s+of\s+the other(?:\s+one)?)?"
     r"(?:\s+(?:with|by)\s+(?:a|an|one|its own)(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?(?:\s+of\s+its\s+own)?)?|"
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
-    r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
+    r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:es|ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
 FILLER = (r"(?:the two of them|where|whereby|in which|but|(?:in\s+)?(?:the\s+|this\s+)?(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"

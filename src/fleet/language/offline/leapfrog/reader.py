@@ -100,6 +100,11 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         said_total(spec, num(m.group(1) or m.group(2)), w.source(a, b))
         w.use(a, b)
         cue = True
+    # "over the first 9 m of the lane": how far, from where the robots start
+    for a, b, m in w.find(r"(?:over|for|along|down|across|through)\s+the\s+first\s+" + LEN + r"(?:\s+of\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?))?", free=True):
+        said_total(spec, num(m.group(1)), w.source(a, b))
+        w.use(a, b)
+        cue = True
     # how far as a bare length: "until 12 m", "up to 8 m", "stop at 8 m", "Distance: 12 m"
     for a, b, m in w.find(r"(?:until|till|up\s+to|as\s+far\s+as|and\s+stop\s+at|stopping\s+at|stop\s+at|(?:total\s+)?(?:distance|range)\s*(?::|=|-))\s*(?:the\s+)?" + LEN
                           + r"(?!\s+(?:mark|line|marker|point|waypoint|post|flag|stake)\b)", free=True):
@@ -194,7 +199,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
                            r"again|and again|over and over)(?:\s+(?:like that|like this|in the same way|the same way))?"
                            r"(?:\s+(?:until|till|to)\s+(?:the end|the far end|you reach the end|they reach the end|both (?:are|get|have got) (?:at|to) the end|done))?|"
                            r"(?:until|till)\s+(?:you|they|both(?: robots)?|each(?: robot)?|the robots|both of them|we|you've|they've|we've|you have|they have)(?:\s+(?:both|all))?\s+(?:reach|reaches|get to|gets to|are at|is at|arrive at|"
-                           r"hit|has covered|have covered|has advanced|have advanced|has moved|have moved|have gone|has gone|have travelled|have traveled|covered|advanced)"
+                           r"hit|has covered|have covered|has advanced|have advanced|has moved|have moved|have gone|has gone|have travelled|have traveled|covered|advanced|gone|done|travell?ed|reached|got to)"
                            r"|(?:until|till|to)\s+the\s+end", free=True):
         w.use(a, b)
         spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|done)\b", w.joined(a, b)))

@@ -93,8 +93,8 @@ _ROLE = (r"(?:the\s+|a\s+)?(?:first(?:\s+(?:mover|one|robot|spot|unit|to (?:go|m
          r"one (?:to start|to go first|to move first|to lead|to begin|to kick off|who starts|that starts|who goes first|that goes first|who leads|"
          r"that leads|starting|going first|moving first|leading))")
 #: what the robot that starts does: "leads off", "moves first", "takes the first bound", "is the first mover"
-_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+off)?|starting(?:\s+off)?|"
-           r"begins?|beginning|initiates?|initiating|go(?:es)? ahead first|kicks? (?:off|things off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
+_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+(?:it\s+|things\s+)?off)?|starting(?:\s+(?:it\s+|things\s+)?off)?|"
+           r"begins?|beginning|initiates?|initiating|go(?:es)? ahead first|kick(?:s|ing)? (?:off|things off|it off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
            r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
            r"(?:is|as|being|be|will be|should be)\s+" + _ROLE)
 #: what the robot that does not start is not: "start", "go first", "be the one to start", "take the first bound"
@@ -126,18 +126,36 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                 spec.not_first.append(rid)
             w.use(a, b)
             found = True
-        for a, b, _m in w.find(r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
-                               r"(?:the\s+)?(?:first|opening|initial)(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
-                               r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|is for|is by|for|by|:|=|-|,)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
-                               # "Lead: spot_b", "the starter is Spot A", "Leader = B"
-                               r"(?:the\s+)?(?:lead(?:er)?|starter|opener|starting|opening|leading)(?:\s+(?:robot|spot|unit|mover|one))?\s*(?::|=|-|is|will be|should be)\s*" + p + _NOT_MOVING + r"|"
-                               r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
-                               r"(?:let\s+|have\s+|with\s+)?" + p + r"\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE, free=True):
+    # what the robot does first ("spot_b moves first"), before "first" is read as a role ("first: spot_a")
+    said_as = (lambda p: r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
+               r"(?:let\s+|have\s+|with\s+)?" + p + r"\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
+               lambda p: r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
+               r"(?:the\s+)?(?:first|opening|initial)(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
+               r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|is for|is by|for|by|:|=)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
+               # "Lead: spot_b", "the starter is Spot A", "Leader = B"
+               r"(?:the\s+)?(?:lead(?:er)?|starter|opener|starting|opening|leading)(?:\s+(?:robot|spot|unit|mover|one))?\s*(?::|=|-|is|will be|should be)\s*" + p + _NOT_MOVING)
+    for form in said_as:
+        for pat, rid, letter in named:
+            for a, b, _m in w.find(form(r"(?:" + pat + r")"), free=True):
+                if letter and not _capital(w, a, b, pat):
+                    continue
+                if spec.first_said and spec.first != rid:
+                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {rid})"))
+                spec.first, spec.first_said = rid, True
+                w.use(a, b)
+                found = True
+    # the bounds numbered: "Bound 1: spot_a", "the second hop goes to spot_b"
+    for pat, rid, letter in named:
+        for a, b, m in w.find(r"(?:the\s+)?(?:(?:" + seg + r"|turn|move)\s+(?:no\.?\s*|number\s+|#\s*)?(1|one|2|two)|(first|second)\s+(?:" + seg + r"|turn|move))"
+                              r"\s*(?::|=|-|goes to|is for|is by|is|by|for|belongs to)\s*(?:" + pat + r")(?:\s*'s)?" + _NOT_MOVING, free=True):
             if letter and not _capital(w, a, b, pat):
                 continue
-            if spec.first_said and spec.first != rid:
-                spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {rid})"))
-            spec.first, spec.first_said = rid, True
+            if (m.group(1) or m.group(2)) in ("1", "one", "first"):
+                if spec.first_said and spec.first != rid:
+                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {rid})"))
+                spec.first, spec.first_said = rid, True
+            elif rid not in spec.second:
+                spec.second.append(rid)
             w.use(a, b)
             found = True
     # one robot before or after the other: "robot B should go before robot A", "spot_b goes after spot_a"
