@@ -70,6 +70,11 @@ def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, floa
     ("The robots should alternate advancing by 4 meters until they've gone the length of the lane.", 4, 3),
     ("Alternate the Spots in 4 m bounds over the first 8 m of the lane.", 4, 2),
     ("Each robot leapfrogs the other in 4 m hops to 12 m.", 4, 3),
+    # one after the other, said as a manner
+    ("Advance 12 m in 4 m steps, in sequence.", 4, 3),
+    ("Advance 12 m in 4 m steps, one by one.", 4, 3),
+    ("Advance 12 m in 4 m steps, never both moving.", 4, 3),
+    ("Move 12 m in 4 m steps, each robot moving only when the other has stopped.", 4, 3),
     # a segment said by where the robots stop
     ("Leapfrog 8 m, stopping every 4 m.", 4, 2),
     ("Leapfrog 8 m, with 4 m between halts.", 4, 2),
@@ -125,6 +130,9 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     # what a robot does first is read before "first" is taken as a role of the robot after it
     ("Advance in overwatch: 4 m bounds, 12 m, spot_b moves first, spot_a overwatches.", "spot_b"),
     ("Cover 12 m with 4 m bounds. Spot B moves first while Spot A provides overwatch.", "spot_b"),
+    # the robot said holding does not move first
+    ("spot_a covers, spot_b moves 4 m, then they swap, to 12 m.", "spot_b"),
+    ("Spot B holds, Spot A moves 4 m; swap; to the 12 m mark.", "spot_a"),
     # the bounds numbered
     ("Leapfrog 12 m. Hop 1: spot_b. Hop 2: spot_a. Keep alternating, 4 m each.", "spot_b"),
     ("Leapfrog 12 m in 4 m hops; the first hop goes to spot_b.", "spot_b"),
@@ -195,6 +203,8 @@ def test_independence_said_outright(text: str) -> None:
     # a reason that holds a robot, a number or a constraint word is not passed over
     "Leapfrog 12 m in 4 m hops, spot_b first since spot_a is slower.",
     "Leapfrog 12 m in 4 m hops, because the lane is only 8 m long.",
+    # "in order" says no order of the robots
+    "Advance 12 m in 3 m steps, in order.",
     # a word two edits from the robot's id is not taken for it
     "Leapfrog 12 m in 3 m bounds, stop b first.",
     # a robot named alone with nothing read of what it does

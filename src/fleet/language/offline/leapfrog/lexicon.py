@@ -42,6 +42,9 @@ MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives
 ALTERNATE = (
     # "take turns advancing 3 m", "alternate advancing by 4 m": the length is each turn's
     r"(?:(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?|alternat(?:e|es|ing))\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping)(?:\s+(?:forward|ahead|on))?(?:\s+by)?(?:\s+" + LEN + r")?|"
+    # "in sequence", "one by one", "never both moving"
+    r"(?:in\s+sequence|sequentially|one by one|in series|serially|one after another|in succession|successively)|"
+    r"(?:but\s+)?never both(?:\s+(?:moving|at once|at the same time|together|in motion))?|"
     # "one 4 m segment at a time", "while Spot A covers" (the other robot by its name)
     r"one\s+(?:" + LEN + r"\s+)?" + SEG + r"\s+at a time|"
     r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch|overwatches|"
@@ -70,7 +73,7 @@ ALTERNATE = (
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
     r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
-    r"(?:and\s+)?(?:a|each|one|every) (?:robot|spot) (?:only\s+)?(?:moves?|advances?|goes|bounds?|starts?)(?:\s+only)?\s+(?:once|after|when)\s+the other(?:\s+one|\s+robot)?\s+"
+    r"(?:and\s+)?(?:a|each|one|every) (?:robot|spot) (?:only\s+)?(?:moves?|advances?|goes|bounds?|starts?|moving|advancing|going|bounding|starting)(?:\s+only)?\s+(?:once|after|when)\s+the other(?:\s+one|\s+robot)?\s+"
     r"(?:has\s+)?(?:finished|completed|ended|is done with|done with|stopped)(?:\s+(?:its|their|his|her))?(?:\s+(?:last|previous|own))?(?:\s+(?:move|segment|leg|bound|step|hop|turn))?|"
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
     r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
@@ -93,7 +96,7 @@ ALTERNATE = (
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
     r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:es|ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:the two of them|where|whereby|in which|but|(?:in\s+)?(?:the\s+|this\s+)?(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+FILLER = (r"(?:the two of them|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"

@@ -122,11 +122,17 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         x, y = sorted(letters)
         for a, b, _m in w.find(r"(?:the\s+)?(?:robots|spots|units)\s+(?:" + x + r"\s+(?:and|&)\s+" + y + "|" + y + r"\s+(?:and|&)\s+" + x + r")", free=True):
             w.use(a, b)
-    # "spot_b holds while spot_a makes the first move": one robot holding while the other moves
-    for pat, _rid in robots:
-        for a, b, _m in w.find(r"(?:" + pat + r")\s+(?:holds?|waits?|stays?|covers?|stands?(?:\s+still)?|remains?(?:\s+still)?|keeps? watch)(?:\s+(?:position|overwatch|still|put))?\s+(?:while|as|whilst)", free=True):
+    # "spot_b holds while spot_a makes the first move", "spot_a covers, spot_b moves 4 m": the robot
+    # said holding is the one that does not move first
+    for pat, rid in robots:
+        for a, b, m in w.find(r"(?:" + pat + r")\s+(?:holds?|waits?|stays?|covers?|stands?(?:\s+still)?|remains?(?:\s+still)?|keeps? watch|watches|overwatches|"
+                              r"(?:provides?|gives?|keeps?|maintains?|holds?)\s+(?:overwatch|cover))(?:\s+(?:position|overwatch|still|put))?(\s+(?:while|as|whilst))?", free=True):
+            if not m.group(1) and b < len(w.tokens) and w.tokens[b] not in (",", ";", "and", "then"):
+                continue  # "spot_a covers 3 m" is a move
             w.use(a, b)
             spec.alternate = True
+            if rid not in spec.second:
+                spec.second.append(rid)
             cue = True
     # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
     movers = []
