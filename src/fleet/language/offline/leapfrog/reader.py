@@ -163,6 +163,8 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         (_a0, b0, _m0, r0), (a1, b1, _m1, r1) = movers[k], movers[k + 1]
         if r0 != r1 and w.tokens[b0:a1] == [","] and not (b1 < len(w.tokens) and w.tokens[b1] == ":"):
             listed |= {k, k + 1}
+            if k == 0 and movers[0][0] > 0 and w.tokens[movers[0][0] - 1] in ("order", "sequence"):
+                w.use(movers[0][0] - 1, movers[0][0])  # "order B, A, B, A": the word that names the list
     for k, (a, b, m, rid) in enumerate(movers):
         w.use(a, b)
         length = next((g for g in m.groups() if g), None)
