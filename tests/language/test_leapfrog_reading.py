@@ -75,6 +75,8 @@ def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, floa
     ("Advance 12 m in 4 m steps, one by one.", 4, 3),
     ("Advance 12 m in 4 m steps, never both moving.", 4, 3),
     ("Move 12 m in 4 m steps, each robot moving only when the other has stopped.", 4, 3),
+    ("Hop in 4 m hops. Only one robot moves at any one time. Stop at 8 m.", 4, 2),
+    ("Overwatch drill, 4 m legs; while one robot is moving the other must be stationary. Go to the end.", 4, 3),
     # a segment said by where the robots stop
     ("Leapfrog 8 m, stopping every 4 m.", 4, 2),
     ("Leapfrog 8 m, with 4 m between halts.", 4, 2),
@@ -133,6 +135,11 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     # the robot said holding does not move first
     ("spot_a covers, spot_b moves 4 m, then they swap, to 12 m.", "spot_b"),
     ("Spot B holds, Spot A moves 4 m; swap; to the 12 m mark.", "spot_a"),
+    # the robots addressed, the odd and even bounds
+    ("Take it in turns to advance 4 m, until you're both at 12 m. spot_b, you go first.", "spot_b"),
+    ("spot_b, you start; spot_a, you follow. 4 m bounds to the end.", "spot_b"),
+    ("Leapfrog to the end: spot_b does the odd hops, spot_a the even ones, 4 m each.", "spot_b"),
+    ("Two Spots, one lane each, 12 m long. Each hop is 4 m. They alternate, right one first.", "spot_b"),
     # the bounds numbered
     ("Leapfrog 12 m. Hop 1: spot_b. Hop 2: spot_a. Keep alternating, 4 m each.", "spot_b"),
     ("Leapfrog 12 m in 4 m hops; the first hop goes to spot_b.", "spot_b"),

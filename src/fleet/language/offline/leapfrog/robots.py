@@ -128,7 +128,7 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
             found = True
     # what the robot does first ("spot_b moves first"), before "first" is read as a role ("first: spot_a")
     said_as = (lambda p: r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
-               r"(?:let\s+|have\s+|with\s+)?" + p + r"\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
+               r"(?:let\s+|have\s+|with\s+)?" + p + r"(?:\s*,\s*you)?\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
                lambda p: r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
                r"(?:the\s+)?(?:first|opening|initial)(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
                r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|is for|is by|for|by|:|=)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
@@ -144,6 +144,20 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                 spec.first, spec.first_said = rid, True
                 w.use(a, b)
                 found = True
+    # "spot_a does the odd bounds, spot_b the even ones": the odd ones are the first robot's
+    for pat, rid, letter in named:
+        for a, b, m in w.find(r"(?:" + pat + r")\s+(?:(?:does|takes|makes|gets|has|is|moves on|goes on)\s+)?(?:the\s+|all\s+)?(odd|even)(?:-numbered)?\s+(?:ones|" + seg + r"|turns|moves|legs)", free=True):
+            if letter and not _capital(w, a, b, pat):
+                continue
+            if m.group(1) == "odd":
+                if spec.first_said and spec.first != rid:
+                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {rid})"))
+                spec.first, spec.first_said = rid, True
+            elif rid not in spec.second:
+                spec.second.append(rid)
+            spec.alternate = True
+            w.use(a, b)
+            found = True
     # the bounds numbered: "Bound 1: spot_a", "the second hop goes to spot_b"
     for pat, rid, letter in named:
         for a, b, m in w.find(r"(?:the\s+)?(?:(?:" + seg + r"|turn|move)\s+(?:no\.?\s*|number\s+|#\s*)?(1|one|2|two)|(first|second)\s+(?:" + seg + r"|turn|move))"
@@ -185,7 +199,7 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
         found = True
     # the robot said to go second: "with spot_b moving first and spot_a following"
     for pat, rid, letter in named:
-        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")\s+(?:following|follows|goes second|moves second|going second|moving second|second|is second|goes next|moves next)", free=True):
+        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")(?:\s*,\s*you)?\s+(?:(?:" + _MODAL + r")\s+)?(?:following|follows|follow|goes second|go second|moves second|going second|moving second|second|is second|goes next|moves next)", free=True):
             if letter and not _capital(w, a, b, pat):
                 continue
             if rid not in spec.second:
