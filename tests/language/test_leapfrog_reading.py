@@ -140,6 +140,13 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     ("spot_b, you start; spot_a, you follow. 4 m bounds to the end.", "spot_b"),
     ("Leapfrog to the end: spot_b does the odd hops, spot_a the even ones, 4 m each.", "spot_b"),
     ("Two Spots, one lane each, 12 m long. Each hop is 4 m. They alternate, right one first.", "spot_b"),
+    # waiting for the other to go first, moving only after it
+    ("The Spots leapfrog 12 m; 4 m bounds; spot_a must wait for spot_b to move first.", "spot_b"),
+    ("Leapfrog 12 m in 4 m bounds. spot_a only moves after spot_b has moved.", "spot_b"),
+    ("Over the 12 m lane, leapfrog with 4 m bounds; spot_b shall commence.", "spot_b"),
+    ("Complete a 12 m leapfrog with 4 m legs, letting spot_b lead.", "spot_b"),
+    ("Spot B, you're first. Leapfrog 12 m in 4 m bounds.", "spot_b"),
+    ("Leapfrog 12 m with 4 m legs, spot_b at the front.", "spot_b"),
     # the bounds numbered
     ("Leapfrog 12 m. Hop 1: spot_b. Hop 2: spot_a. Keep alternating, 4 m each.", "spot_b"),
     ("Leapfrog 12 m in 4 m hops; the first hop goes to spot_b.", "spot_b"),
@@ -172,6 +179,8 @@ def test_negated_simultaneity_is_alternation() -> None:
     "Leapfrog 12 m in 4 m hops, whichever robot goes first.",
     "Leapfrog 12 m in 4 m hops; who starts is not important.",
     "Leapfrog 12 m in 4 m hops, no preference who starts.",
+    "Leapfrog 12 m in 4 m hops; you pick who starts.",
+    "Leapfrog 12 m in 4 m hops; start whichever robot you like.",
 ])
 def test_no_robot_asked_to_start(text: str) -> None:
     legs, chained = _reading(text)

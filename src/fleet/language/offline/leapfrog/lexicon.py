@@ -101,7 +101,7 @@ ALTERNATE = (
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
     r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:es|ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:the two of them|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+FILLER = (r"(?:the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"

@@ -84,7 +84,7 @@ def id_letters(st: ParseState) -> dict[str, str]:
             and len(re.split(r"[_\-\s]+", r.id)[-1]) == 1}
 
 
-_WHO_STARTS = r"(?:starts?|begins?|goes first|go first|leads|moves first|move first|is first|comes first)"
+_WHO_STARTS = r"(?:starts?|begins?|commences?|goes first|go first|leads|moves first|move first|is first|comes first)"
 _MODAL = r"(?:should|will|must|can|shall|is to|has to|gets to|ought to|needs to|is going to|would|may|to)"
 _NOT = (r"(?:should not|shouldn't|must not|mustn't|does not|doesn't|do not|don't|won't|will not|may not|cannot|can't|is not|isn't|"
         r"shall not|is not to|isn't to|ought not to|never|not)")
@@ -94,7 +94,7 @@ _ROLE = (r"(?:the\s+|a\s+)?(?:first(?:\s+(?:mover|one|robot|spot|unit|to (?:go|m
          r"that leads|starting|going first|moving first|leading))")
 #: what the robot that starts does: "leads off", "moves first", "takes the first bound", "is the first mover"
 _STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+(?:it\s+|things\s+)?off)?|starting(?:\s+(?:it\s+|things\s+)?off)?|"
-           r"begins?|beginning|initiates?|initiating|go(?:es)? ahead first|kick(?:s|ing)? (?:off|things off|it off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
+           r"begins?|beginning|commences?|commencing|initiates?|initiating|at the front|at the head|go(?:es)? ahead first|kick(?:s|ing)? (?:off|things off|it off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
            r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
            r"(?:is|as|being|be|will be|should be)\s+" + _ROLE)
 #: what the robot that does not start is not: "start", "go first", "be the one to start", "take the first bound"
@@ -126,9 +126,26 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                 spec.not_first.append(rid)
             w.use(a, b)
             found = True
+    # one robot before or after the other: "robot B should go before robot A", "spot_b goes after spot_a"
+    for pat, rid, letter in named:
+        for pat2, rid2, letter2 in named:
+            if rid2 == rid:
+                continue
+            # ... and "spot_b must wait for spot_a to move first", "spot_b only moves after spot_a has moved"
+            for a, b, m in w.find(r"(?:" + pat + r")\s+(?:only\s+)?(?:" + _MODAL + r"\s+)?(?:only\s+)?(?:(?:goes|go|going|moves?|moving|bounds?|bounding|hops?|hopping|steps?|stepping|advances?|advancing|starts?|starting|leaves?|leaving|is|comes?|coming)\s+)?(?:(?:each time|every time|always|only)\s+)?"
+                                  r"(before|ahead of|in front of|after|behind|waits?\s+for|waiting\s+for|wait\s+for)\s+(?:" + pat2 + r")"
+                                  r"(?:\s+(?:has\s+|to\s+)?(?:moved|gone|bounded|advanced|started|move|go|bound|advance|start|hop|hopped))?(?:\s+(?:first|each time|every time|always|does))?", free=True):
+                if (letter and not _capital(w, a, a + 2, pat)) or (letter2 and not _capital(w, b - 2, b, pat2)):
+                    continue
+                lead = rid if m.group(1) in ("before", "ahead of", "in front of") else rid2
+                if spec.first_said and spec.first != lead:
+                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {lead})"))
+                spec.first, spec.first_said = lead, True
+                w.use(a, b)
+                found = True
     # what the robot does first ("spot_b moves first"), before "first" is read as a role ("first: spot_a")
     said_as = (lambda p: r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
-               r"(?:let\s+|have\s+|with\s+)?" + p + r"(?:\s*,\s*you)?\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
+               r"(?:let\s+|letting\s+|have\s+|having\s+|with\s+)?" + p + r"(?:\s*,\s*(?:you're|you are|you))?\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
                lambda p: r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
                r"(?:the\s+)?(?:first|opening|initial)(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
                r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|is for|is by|for|by|:|=)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
@@ -172,23 +189,10 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                 spec.second.append(rid)
             w.use(a, b)
             found = True
-    # one robot before or after the other: "robot B should go before robot A", "spot_b goes after spot_a"
-    for pat, rid, letter in named:
-        for pat2, rid2, letter2 in named:
-            if rid2 == rid:
-                continue
-            for a, b, m in w.find(r"(?:" + pat + r")\s+(?:" + _MODAL + r"\s+)?(?:(?:goes|go|going|moves?|moving|bounds?|bounding|hops?|hopping|steps?|stepping|advances?|advancing|starts?|starting|leaves?|leaving|is|comes?|coming)\s+)?(?:(?:each time|every time|always)\s+)?"
-                                  r"(before|ahead of|in front of|after|behind)\s+(?:" + pat2 + r")(?:\s+(?:each time|every time|always|does))?", free=True):
-                if (letter and not _capital(w, a, a + 2, pat)) or (letter2 and not _capital(w, b - 2, b, pat2)):
-                    continue
-                lead = rid if m.group(1) in ("before", "ahead of", "in front of") else rid2
-                if spec.first_said and spec.first != lead:
-                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {lead})"))
-                spec.first, spec.first_said = lead, True
-                w.use(a, b)
-                found = True
     # "either robot can start", "no preference on who starts": no robot is asked to go first
     for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
+                          r"(?:you|we|they)\s+(?:can\s+|may\s+)?(?:pick|choose|decide|select)\s+(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"|"
+                          r"(?:start|begin)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
                           r"(?:there is\s+|with\s+)?no preference(?:\s+(?:on|about|for|as to|regarding))? (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
                           r"(?:it\s+)?(?:doesn't|does not|won't|will not) matter (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
                           # "who begins is not important", "whichever robot goes first", "who starts is up to you"
