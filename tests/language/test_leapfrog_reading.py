@@ -100,6 +100,11 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     ("Leapfrog 12 m in 4 m bounds. Don't let Spot B start.", "spot_a"),
     ("Leapfrog 12 m in 4 m bounds, never starting with spot_a.", "spot_b"),
     ("Leapfrog 12 m in 4 m bounds; spot_b shouldn't be the one to lead.", "spot_a"),
+    ("Leapfrog 12 m in 4 m bounds, and spot_b should never lead.", "spot_a"),
+    ("Leapfrog 12 m in 4 m bounds; spot_a is not allowed to go first.", "spot_b"),
+    ("Leapfrog 12 m in 4 m bounds; spot_b first, not spot_a.", "spot_b"),
+    ("Leapfrog 12 m in 4 m bounds; not spot_b but spot_a first.", "spot_a"),
+    ("Leapfrog 12 m in 4 m bounds; spot_a last.", "spot_b"),
     # described by its lane
     ("Leapfrog 12 m in 4 m bounds. The right-lane robot shouldn't start.", "spot_a"),
     ("Leapfrog 12 m in 4 m bounds, the robot in the right lane goes first.", "spot_b"),
@@ -214,6 +219,9 @@ def test_independence_said_outright(text: str) -> None:
     # who starts, said twice or both ways
     "Leapfrog 12 m in 3 m bounds, spot_a first. Start with spot_b.",
     "Leapfrog 12 m in 3 m bounds; spot_a first, but spot_a should not be the one to start.",
+    "Leapfrog 12 m in 3 m bounds; spot_a first, not spot_a.",
+    # leave to start is no order to
+    "Leapfrog 12 m in 3 m bounds; spot_b is allowed to go first.",
     # a robot said before the first move read, doing what is not read
     "Spot A, 3 m; then Spot B moves 3 m, and so on to the end.",
     # a reason that holds a robot, a number or a constraint word is not passed over

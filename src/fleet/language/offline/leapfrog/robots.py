@@ -115,7 +115,9 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
     named = [(pat, rid, False) for pat, rid in robots] + [(letter, rid, True) for letter, rid in id_letters(st).items()]
     for pat, rid, letter in named:
         p = r"(?:" + pat + r")"
-        for a, b, _m in w.find(r"(?:let\s+|have\s+)?" + p + r"\s*,?\s*" + _NOT + r"\s+(?:" + starts_not + r")|"
+        for a, b, _m in w.find(r"(?:let\s+|have\s+)?" + p + r"\s*,?\s*(?:(?:should|must|will|can|may|shall|is)\s+)?" + _NOT + r"\s+(?:(?:allowed|permitted|supposed|meant)\s+to\s+)?(?:" + starts_not + r")|"
+                               # "spot_b first, not spot_a", "not spot_a but spot_b"
+                               r"(?<=,\s)not\s+" + p + r"(?=\s*(?:,|;|$))|^not\s+" + p + r"(?=\s+but\b)|(?<=\s)not\s+" + p + r"(?=\s+but\b)|"
                                r"without\s+" + p + r"\s+(?:going|moving|bounding|starting|leading)(?:\s+first)?|"
                                r"(?:don't|do not|never|not)\s+(?:(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)? off|lead(?:ing)? off)\s+with\s+" + p + r"|(?:let|have)\s+" + p + r"\s+(?:" + starts_not + r"))|"
                                r"(?:the\s+)?first(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|go))?\s+(?:is not|isn't|should not be|shouldn't be|must not be|won't be)\s+" + p + r"(?:\s*'s)?",
@@ -203,7 +205,7 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
         found = True
     # the robot said to go second: "with spot_b moving first and spot_a following"
     for pat, rid, letter in named:
-        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")(?:\s*,\s*you)?\s+(?:(?:" + _MODAL + r")\s+)?(?:following|follows|follow|goes second|go second|moves second|going second|moving second|second|is second|goes next|moves next)", free=True):
+        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")(?:\s*,\s*you)?\s+(?:(?:" + _MODAL + r")\s+)?(?:following|follows|follow|goes second|go second|moves second|going second|moving second|second|is second|goes next|moves next|last|goes last|moves last|is last)", free=True):
             if letter and not _capital(w, a, b, pat):
                 continue
             if rid not in spec.second:
