@@ -152,6 +152,9 @@ def test_distance_and_segments_said_many_ways(text: str, seg: float, per_robot: 
     ("Complete a 12 m leapfrog with 4 m legs, letting spot_b lead.", "spot_b"),
     ("Spot B, you're first. Leapfrog 12 m in 4 m bounds.", "spot_b"),
     ("Leapfrog 12 m with 4 m legs, spot_b at the front.", "spot_b"),
+    ("Make the two Spots leap-frog along the lane: bound length 4 m, first bound by the right-hand robot.", "spot_b"),
+    ("Hey team, let's leapfrog to the end of the lane. Keep hops at 4 m and let the right Spot go first, thanks!", "spot_b"),
+    ("Spot A and Spot B should alternate; bound size 4 m; finish at the 12 m point; Spot B starts.", "spot_b"),
     # the bounds numbered
     ("Leapfrog 12 m. Hop 1: spot_b. Hop 2: spot_a. Keep alternating, 4 m each.", "spot_b"),
     ("Leapfrog 12 m in 4 m hops; the first hop goes to spot_b.", "spot_b"),

@@ -135,6 +135,8 @@ def normal(text: str) -> str:
     text = re.sub(r"\b(\d+|" + "|".join(NUM_WORDS) + r")\s*-\s*(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
     # "order B-A-B-A": the capitals a list of moves
     text = re.sub(r"\b[A-Z](?:\s*(?:-|–|>|→|/)\s*[A-Z]\b)+", lambda m: ", ".join(re.findall(r"[A-Z]", m.group(0))), text)
+    # "the right-hand robot" is the right one
+    text = re.sub(r"\b(left|right)-hand(?:ed)?\b", r"\1", text, flags=re.I)
     # a robot dog is a robot ("both dogs", "the left dog")
     text = re.sub(r"\b(?:robot\s+)?dogs\b", "robots", text, flags=re.I)
     text = re.sub(r"\b(?:robot\s+)?dog\b", "robot", text, flags=re.I)
@@ -160,6 +162,7 @@ def segment_patterns() -> tuple[str, ...]:
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
         LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
         r"every\s+" + LEN,
+        r"(?:keep(?:ing)?|set(?:ting)?|fix(?:ing)?|hold(?:ing)?)\s+(?:the\s+)?" + SEG + r"\s+(?:at|to)\s+" + LEN,
         r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
         r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,
         LEN + r"\s+(?:every|each)\s+(?:time|go)",
