@@ -1,0 +1,181 @@
+"""The words of an advance: numbers and lengths, the nouns of a segment, advance verbs, the
+lane, alternation and the filler an advance sentence may hold."""
+
+from __future__ import annotations
+
+import re
+
+NUM_WORDS = {"half a dozen": 6, "a dozen": 12, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
+              "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
+             "nineteen": 19, "twenty": 20, "twenty-four": 24, "thirty": 30}
+NUM = r"(\d+(?:\.\d+)?|" + "|".join(sorted(NUM_WORDS, key=len, reverse=True)) + r")"
+#: a count of legs ("four bounds"); "one" is left out: "one moves 2 m" is a robot
+COUNT = r"(\d+|" + "|".join(sorted((k for k in NUM_WORDS if k != "one"), key=len, reverse=True)) + r")"
+UNIT = r"(?:m|meters?|metres?|mtrs?)"
+LEN = NUM + r"\s+" + UNIT
+SEG = (r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?|moves?|advances?|strides?|"
+        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?|leaps?|shifts?|relocations?|displacements?)")
+#: what a segment may be called besides its noun: "2 m leapfrog segments", "three equal bounds", "3 m alternating hops"
+SEG_MOD = (r"(?:(?:equal|even|equal-length|equally sized|same-length|alternating|alternate|successive|consecutive|separate|individual|"
+           r"leap-?frog|overwatch|bounding|forward)\s+)*")
+#: a count said of each robot ("four bounds each", "per robot") or of the whole advance ("in total", "between them")
+PER_ROBOT = (r"(?:each|apiece|a piece|per (?:robot|spot|unit|agent|side|lane)|for each(?:\s+(?:robot|spot|one|of them))?|(?:by|from|of) each(?:\s+(?:robot|spot|one|of them))?|"
+             r"each (?:robot|spot)|a robot|a spot)")
+IN_ALL = r"(?:in total|total|overall|altogether|in all|combined|all told|between them|between the two(?: of them)?|between both(?: robots| spots)?|for the team|for the pair)"
+VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:push|hop|step|creep|inch)(?:es|s|ed|ped|ping|ing)?\s+(?:forward|ahead|on|onwards?)|"
+         r"mov(?:e|es|ed|ing)\s+(?:forward|ahead|onwards?|down|along|up)|go(?:es)?\s+(?:forward|ahead|down|along)|head(?:s)?\s+(?:down|forward)|"
+         r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*|"
+         r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
+         r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
+LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lanes|"
+        r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+|full\s+|whole\s+|entire\s+)?(?:end|length)|"
+        r"(?:down|along|over|for|across)?\s*(?:the\s+|their\s+|its\s+)?(?:(?:full|whole|entire)\s+)?(?:lane|corridor|route|path|track|course)\s+length|"
+        r"(?:until|till|to)\s+(?:you\s+|they\s+|both\s+|we\s+)?(?:finish|finishing|complete|completing)\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)|"
+        r"(?:until|till)\s+(?:the\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+(?:is|are)\s+(?:finished|done|covered|complete|completed)|"
+        r"(?:up\s+)?to\s+the\s+finish(?:\s+line)?|"
+         r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
+         r"(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
+         r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
+         r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
+         r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
+#: a robot's move: "spot_a advances 3 m", "B hops", "the other leaps"
+MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
+ALTERNATE = (
+    # "take turns advancing 3 m", "alternate advancing by 4 m": the length is each turn's
+    r"(?:(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?(?:\s+to)?|alternat(?:e|es|ing))\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping|advance|move|bound|hop|go|step|leap|jump)(?:\s+(?:forward|ahead|on))?(?:\s+by)?(?:\s+" + LEN + r")?|"
+    # "in sequence", "one by one", "never both moving"
+    r"(?:in\s+sequence|sequentially|one by one|in series|serially|one after another|in succession|successively)|"
+    r"(?:but\s+)?never both(?:\s+(?:moving|at once|at the same time|together|in motion))?|"
+    # "one 4 m segment at a time", "while Spot A covers" (the other robot by its name)
+    r"one\s+(?:" + LEN + r"\s+)?" + SEG + r"\s+at a time|"
+    r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch|overwatches|"
+    r"(?:provides?|gives?|keeps?|maintains?|holds?)\s+(?:overwatch|cover))"
+    r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
+    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:over\s+|past\s+)?(?:each other|one another|the other(?:\s+one|\s+robot|\s+spot)?|fashion|style|maneuver|manoeuvre|pattern|formation|movement|drill|exercise|routine|operation|procedure))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
+    r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
+    r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
+    r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
+    r"(?:holding|holds|waiting|waits|covering|covers|watching|watches|staying|stays|standing|stands|resting|rests)(?:\s+(?:still|put|overwatch|guard))?|"
+    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*)"
+    r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
+    r"(?:\s+(?:robots|spots))?(?:\s+(?:each|every|per|after each|after every|at each|at every)\s+(?:time|turn|" + SEG + r"))?|trading off|keep alternating(?: like that)?|"
+    r"(?:and\s+)?(?:they\s+)?(?:keep|keeps|kept|go on|goes on|carry on|carries on)\s+(?:on\s+)?(?:swapping|switching|alternating|trading|taking turns|leapfrogging|rotating|exchanging)(?:\s+(?:roles|places|positions|like that))?|"
+
+    r"one (?:robot )?(?:always )?(?:holds?|holding|keeps?|keeping|covers?|covering|provides?|providing|watch(?:es|ing)?|stays?|staying|stands?|standing|waits?|waiting)"
+    r"(?:\s+(?:overwatch|guard|watch|cover|still|position|in place|put|back|behind|stationary))?\s+(?:while|as|when)\s+the other(?:\s+one)?\s+(?:moves?|advances?|bounds?|goes)"
+    r"(?:\s+" + LEN + r")?(?:\s+(?:forward|ahead|on))?|"
+    r"(?:one|each) (?:robot )?(?:moving|moves?|advances?|advancing|bounds?|bounding|goes|going)(?:\s+" + LEN + r")?\s+(?:while|as)\s+the other(?:\s+one)?\s+"
+    r"(?:holds?|holding|covers?|covering|waits?|waiting|stays?|staying|stands?|standing|remains?|keeps?)(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:and\s+)?never (?:move\s+|moving\s+|go\s+|going\s+)?(?:together|at once|simultaneously)|"
+    r"while (?:one|the one|one robot|one spot|a robot) (?:is\s+)?(?:moves?|advances?|bounds?|goes|moving|advancing|bounding|going)\s*,?\s*the other(?:\s+one|\s+robot)?\s+"
+    r"(?:(?:must|should|has to|will|is to)\s+)?(?:(?:be|is|stays?|remains?)\s+)?"
+    r"(?:holds?|holding|waits?|waiting|covers?|covering|stays?|stands?|remains?|watches|watching|stationary|still|static|stopped|halted|in place)"
+    r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    # "only one robot moves at any one time"
+    r"(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion|may move|can move)\s+)?at any (?:one |given )?time|"
+    r"(?:while|as|whilst)\s+the other(?:\s+one|\s+robot|\s+spot)?\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch)"
+    r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
+    r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
+    r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
+    r"(?:and\s+)?(?:a|each|one|every) (?:robot|spot) (?:only\s+)?(?:moves?|advances?|goes|bounds?|starts?|moving|advancing|going|bounding|starting)(?:\s+only)?\s+(?:once|after|when)\s+the other(?:\s+one|\s+robot)?\s+"
+    r"(?:has\s+)?(?:finished|completed|ended|is done with|done with|stopped)(?:\s+(?:its|their|his|her))?(?:\s+(?:last|previous|own))?(?:\s+(?:move|segment|leg|bound|step|hop|turn))?|"
+    r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
+    r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
+    # "one robot and then the other robot"
+    r"one(?:\s+(?:robot|spot))?\s+(?:and\s+)?then\s+the other(?:\s+(?:one|robot|spot))?(?=\s*(?:,|;|$))|"
+    r"(?:then|and|,)\s+the other(?:\s+one)?\s+(?:" + MOVES + r"|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
+    r"(?:\s+(?:it|them|the first(?:\s+one)?))?(?:\s+by)?(?:\s+" + LEN + r")?|stops)"
+    r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?|"
+    # "wait for the other to bound 3 m", "each waits until the other has finished its leg"
+    r"(?:and\s+)?(?:then\s+)?(?:(?:each|every|a|one)\s+(?:robot\s+|spot\s+)?)?(?:(?:should|must|has to|have to|needs? to|will)\s+)?(?:then\s+)?wait(?:s|ing)?\s+(?:for|on|until)\s+"
+    r"the other(?:\s+(?:one|robot|spot))?(?:\s*'s\s+(?:" + SEG + r"|turn))?"
+    r"(?:\s+to\s+(?:(?:bound|move|advance|go|hop|step|leap|jump|catch up|pass|overtake)(?:\s+(?:forward|ahead|on|up|past))?(?:\s+" + LEN + r")?|"
+    r"(?:finish|complete|end|stop|arrive|land|settle)(?:\s+(?:its|their)\s+(?:own\s+)?(?:" + SEG + r"|turn))?)|"
+    r"\s+(?:has\s+|to\s+have\s+)?(?:finished|done|completed|moved|stopped|arrived|landed|bounded|advanced)(?:\s+(?:its|their)\s+(?:own\s+)?(?:" + SEG + r"|turn))?)?"
+    r"(?:\s+(?:first|too|as well|in turn|in its turn))?|"
+    # "answers each bound with a 3 m bound of its own", "matches every move of the other"
+    r"(?:then\s+)?(?:answers?|answering|responds?|responding|replies|replying|matches|matching|mirrors?|mirroring|echoes|echoing|counters?|countering)\s+(?:to\s+)?"
+    r"(?:each|every)\s+(?:one\s+)?(?:of\s+(?:the other(?:\s+one)?\s*'s|its|their)\s+)?(?:" + SEG + r"|turn)(?:\s+of\s+the other(?:\s+one)?)?"
+    r"(?:\s+(?:with|by)\s+(?:a|an|one|its own)(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?(?:\s+of\s+its\s+own)?)?|"
+    # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
+    r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:es|ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
+)
+FILLER = (r"(?:the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+           r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
+           r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
+           r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
+           r"down ?range|downrange|movements?|the two of them|(?:after that|after this|then)(?=\s+(?:you|they|the|both|spot|robot))|"
+           r"in (?:its|their|his|her) own lanes?|(?:its|their) own lanes?)")
+
+
+#: "by thirds", "in halves": the lane in that many legs per robot; "half the lane": that part of it
+PARTS = {"halves": 2, "thirds": 3, "quarters": 4, "fourths": 4, "fifths": 5, "sixths": 6}
+FRACTIONS = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25, "one quarter": 0.25,
+              "two thirds": 2 / 3, "three quarters": 0.75}
+
+
+#: the words of an advance a misspelling is corrected to (typos.correct_word), besides the team's
+#: robot ids and profiles
+TYPO_WORDS = frozenset(["spot", "spots", "robot", "robots", "leapfrog", "leapfrogging", "alternate", "alternating", "alternately", "alternation", "segment", "segments", "bound", "bounds", "bounding", "increment", "increments", "metre", "metres", "meter", "meters", "first", "second", "lane", "lanes", "corridor", "overwatch", "advance", "advances", "advancing", "forward", "start", "starts", "starting", "lead", "leads", "leading", "turns", "each", "other", "until", "total", "steps", "hops", "legs", "stride", "strides", "distance", "length"])
+
+
+def num(text: str) -> float:
+    return float(text) if re.match(r"\d", text) else float(NUM_WORDS[text])
+
+
+def _centimetres(m: re.Match[str]) -> str:
+    return f"{float(m.group(1)) / 100:g} m"
+
+
+def normal(text: str) -> str:
+    # centimetres as metres: "300 cm per bound" is 3 m
+    text = re.sub(r"\b(\d+(?:\.\d+)?)\s*-?\s*(?:cm|centimet(?:er|re)s?)\b", _centimetres, text, flags=re.I)
+    text = re.sub(r"(\d)(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
+    text = re.sub(r"\b(\d+|" + "|".join(NUM_WORDS) + r")\s*-\s*(m|meters?|metres?)\b", r"\1 \2", text, flags=re.I)
+    # "order B-A-B-A": the capitals a list of moves
+    text = re.sub(r"\b[A-Z](?:\s*(?:-|–|>|→|/)\s*[A-Z]\b)+", lambda m: ", ".join(re.findall(r"[A-Z]", m.group(0))), text)
+    # "the right-hand robot" is the right one
+    text = re.sub(r"\b(left|right)-hand(?:ed)?\b", r"\1", text, flags=re.I)
+    # a robot dog is a robot ("both dogs", "the left dog")
+    text = re.sub(r"\b(?:robot\s+)?dogs\b", "robots", text, flags=re.I)
+    text = re.sub(r"\b(?:robot\s+)?dog\b", "robot", text, flags=re.I)
+    # the other robot without its article: "one moves 3 m, other moves 3 m"
+    text = re.sub(r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bthen\s))other\b(?=\s+(?:one|robot|spot|moves?|goes|advances?|bounds?|hops?|steps?|holds?|waits?)\b)",
+                  "the other", text, flags=re.I)
+    # the other robot by what it is to this one: "wait for its partner", "its teammate's bound"
+    return re.sub(r"\b(?:its|their|his|her|the)\s+(?:partner|teammate|team-mate|buddy|mate|companion|twin|counterpart|peer|sibling|wingman|colleague)\b",
+                  "the other", text, flags=re.I)
+
+
+#: a segment said by where the robots stop: "stopping every 3 m", "with 3 m between stops" (read
+#: before "stops" is read as one robot stopping for the other)
+STOPS = (r"(?:stopp(?:ing)?|stops?|paus(?:e|es|ing)|halt(?:s|ing)?|hold(?:s|ing)?)\s+(?:after\s+)?(?:every|each)\s+" + LEN + r"|"
+         r"(?:with\s+)?" + LEN + r"\s+between\s+(?:stops|halts|pauses|holds|waypoints|positions)")
+
+
+def segment_patterns() -> tuple[str, ...]:
+    return (
+        LEN + r"\s+(?:each|every|per|a)\s+turn",
+        r"(?:in\s+)?(?:" + SEG + r")\s+of\s+" + LEN,
+        r"(?:in\s+|using\s+|with\s+|by\s+)?(?:" + LEN + r"\s+(?:long\s+)?|" + LEN + r"-long\s+)" + SEG_MOD + SEG,
+        LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
+        LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
+        r"every\s+" + LEN,
+        r"(?:keep(?:ing)?|set(?:ting)?|fix(?:ing)?|hold(?:ing)?)\s+(?:the\s+)?" + SEG + r"\s+(?:at|to)\s+" + LEN,
+        r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
+        r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,
+        LEN + r"\s+(?:every|each)\s+(?:time|go)",
+        LEN + r"\s+(?:at a|in a|per|a)\s+(?:stretch|push|go|spurt|shot)",
+        r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + LEN,
+        r"(?:each|every)\s+" + SEG + r"\s+(?:(?:is|being|of|will be|should be)\s+)?" + LEN + r"(?:\s+long)?",
+        r"(?:the\s+)?" + SEG + r"\s+(?:are|is|will be|should be|must be)\s+" + LEN + r"(?:\s+(?:long|each|apiece))?",
+        r"(?:the\s+)?(?:segment|step|leg|bound|hop)\s+(?:length|size)\s*(?:of|is|=|:)?\s*" + LEN,
+        LEN + r"\s+(?:segment|step|leg|bound|hop)\s+(?:length|size)",
+        r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+|spot\s+)?(?:(?:should|must|will|can|has to|is to|then)\s+)?"
+        r"(?:advances?|moves?|goes|go|bounds?|steps?|hops?|leaps?|jumps?)\s+(?:forward\s+|ahead\s+|on\s+)?" + LEN
+        # "each Spot goes 6 m down its lane" is how far it goes
+        + r"(?!\s+(?:down|along|up|into|in total|total|overall|to|toward|towards|in all)\b)",
+        LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
+        r"(?:alternating|switching|swapping|trading off|changing)(?:\s+(?:the\s+)?(?:robots?|spots?|the lead|leader|roles))?\s+every\s+" + LEN,
+    )

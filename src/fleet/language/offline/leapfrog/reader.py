@@ -1,0 +1,322 @@
+"""The sentences of an advance instruction, read into an `Advance`."""
+
+from __future__ import annotations
+
+import copy
+import re
+
+from fleet.language.offline.leapfrog.amounts import counts, landmarks, segment, segment_of_lane
+from fleet.language.offline.leapfrog.legs import emit
+from fleet.language.offline.leapfrog.lexicon import (
+    ALTERNATE,
+    FILLER,
+    LANE,
+    LEN,
+    MOVES,
+    SEG,
+    STOPS,
+    VERB,
+    normal,
+    num,
+    segment_patterns,
+)
+from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot_patterns, typo_vocabulary, who_moves
+from fleet.language.offline.leapfrog.spec import Advance, said_total
+from fleet.language.offline.state import ParseState
+from fleet.language.offline.typos import correct_word
+from fleet.language.offline.words import CONSTRAINT_WORDS, Words
+
+
+def is_advance(instruction: str) -> bool:
+    """Does the instruction ask for an advance (a segment length, or an advance verb with a lane)?"""
+    w = Words.of(normal(instruction))
+    segment = any(w.find(p) for p in segment_patterns())
+    verb, lane, alternate = bool(w.find(VERB)), bool(w.find(LANE) or w.find(LEN)), bool(w.find(ALTERNATE))
+    named = bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|overwatch|alternat\w*"))
+    if w.find(r"alternat\w*|leap-?frog\w*|overwatch") and w.find(LEN):
+        return True  # "Alternate: spot_a 3 m, spot_b 3 m, and so on"
+    if w.find(r"(?:advances|moves|goes|bounds|hops|steps)\s+" + LEN) and ((verb and (lane or alternate)) or len(w.find(LEN)) > 1):
+        return True  # "spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane"
+    return segment or (verb and (lane or alternate) and named) or (verb and lane and alternate)
+
+
+
+def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[str, str]]) -> bool:
+    """Read one sentence of an advance instruction into `spec`; False when it says nothing about
+    the advance (it is then read as usual)."""
+    w = Words.of(normal(text))
+    cue = _independence(spec, w)
+    cue = who_moves(st, spec, w, robots) or cue
+    cue = segment_of_lane(spec, w) or cue
+    cue = landmarks(st, spec, w) or cue
+    cue = counts(spec, w) or cue
+    # "a leapfrog advance of twelve meters": how far, not a segment
+    for a, b, m in w.find(r"(?:an?|the|one|total|whole|full|single)\s+(?:leap-?frog\s+|bounding\s+|overwatch\s+|alternating\s+)?(?:advance|movement|run|traverse|trip|journey|push|maneuver|manoeuvre)\s+"
+                          r"(?:of|over|covering)\s+" + LEN, free=True):
+        said_total(spec, num(m.group(1)), w.source(a, b))
+        spec.alternate = spec.alternate or bool(re.search(r"\b(?:leap-?frog|bounding|overwatch|alternating)\b", w.joined(a, b)))
+        w.use(a, b)
+        cue = True
+    # a length with a segment noun and its manner ("2 m leapfrog segments", "3 m alternating hops"),
+    # before the manner is read as alternation on its own
+    for a, b, m in w.find(r"(?:in\s+|using\s+|with\s+|by\s+)?" + LEN + r"\s+((?:(?:equal|even|successive|consecutive|separate|individual|leap-?frog|overwatch|bounding|alternating|alternate)\s+)+)" + SEG, free=True):
+        segment(spec, num(m.group(1)), w.source(a, b))
+        spec.alternate = spec.alternate or bool(re.search(r"leap|overwatch|bounding|alternat", m.group(2)))
+        w.use(a, b)
+        cue = True
+    for a, b, m in w.find(STOPS, free=True):
+        segment(spec, num(m.group(1) or m.group(2)), w.source(a, b))
+        w.use(a, b)
+        cue = True
+    for a, b, m in w.find(ALTERNATE, free=True):
+        w.use(a, b)
+        spec.alternate = True
+        cue = True
+        if re.match(r"(?:then\s+)?(?:answer|respond|repl|match|mirror|echo|counter)", m.group(0).strip()):
+            # "spot_a then answers each bound with one of its own": the robot that answers goes second
+            for pat, rid in robots:
+                subject = [x for x in w.find(r"(?:and\s+|then\s+)?(?:" + pat + r")(?:\s+then)?", max(0, a - 6), a, free=True) if x[1] == a]
+                if subject:
+                    w.use(subject[-1][0], a)
+                    if rid not in spec.second:
+                        spec.second.append(rid)
+        said = next((g for g in m.groups() if g), None)  # "one advances 3 m while the other holds"
+        if said is not None:
+            segment(spec, num(said), w.source(a, b))
+    # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
+    # "until the team has advanced 12 m"
+    for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + LEN
+                          + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|(?:both|all|the two|the)\s+(?:robots|spots|units|of them)|both|the two|they|you|we|"
+                          r"each(?:\s+(?:robot|spot|one|of them))?|you've|they've|we've|you're|they're|we're)"
+                          r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made|done)|"
+                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?|at|to)?\s*" + LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?)|\s+(?:along|down|in|forward|out))?", free=True):
+        said_total(spec, num(m.group(1) or m.group(2)), w.source(a, b))
+        w.use(a, b)
+        cue = True
+    # "over the first 9 m of the lane": how far, from where the robots start
+    for a, b, m in w.find(r"(?:over|for|along|down|across|through)\s+the\s+first\s+" + LEN + r"(?:\s+of\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?))?", free=True):
+        said_total(spec, num(m.group(1)), w.source(a, b))
+        w.use(a, b)
+        cue = True
+    # how far as a bare length: "until 12 m", "up to 8 m", "stop at 8 m", "Distance: 12 m"
+    for a, b, m in w.find(r"(?:until|till|up\s+to|as\s+far\s+as|and\s+stop\s+at|stopping\s+at|stop\s+at|(?:total\s+)?(?:distance|range)\s*(?::|=|-))\s*(?:the\s+)?" + LEN
+                          + r"(?!\s+(?:mark|line|marker|point|waypoint|post|flag|stake)\b)", free=True):
+        said_total(spec, num(m.group(1)), w.source(a, b))
+        w.use(a, b)
+        cue = True
+    for pattern in segment_patterns():
+        for a, b, m in w.find(pattern, free=True):
+            segment(spec, num(next(g for g in m.groups() if g)), w.source(a, b))
+            w.use(a, b)
+            cue = True
+    cue = read_first(st, spec, w, robots) or cue
+    letters = id_letters(st)
+    if len(letters) == 2:
+        x, y = sorted(letters)
+        for a, b, _m in w.find(r"(?:the\s+)?(?:robots|spots|units)\s+(?:" + x + r"\s+(?:and|&)\s+" + y + "|" + y + r"\s+(?:and|&)\s+" + x + r")", free=True):
+            w.use(a, b)
+    # "spot_b holds while spot_a makes the first move", "spot_a covers, spot_b moves 4 m": the robot
+    # said holding is the one that does not move first
+    for pat, rid in robots:
+        for a, b, m in w.find(r"(?:" + pat + r")\s+(?:holds?|waits?|stays?|covers?|stands?(?:\s+still)?|remains?(?:\s+still)?|keeps? watch|watches|overwatches|"
+                              r"(?:provides?|gives?|keeps?|maintains?|holds?)\s+(?:overwatch|cover))(?:\s+(?:position|overwatch|still|put))?(\s+(?:while|as|whilst))?", free=True):
+            if not m.group(1) and b < len(w.tokens) and w.tokens[b] not in (",", ";", "and", "then"):
+                continue  # "spot_a covers 3 m" is a move
+            w.use(a, b)
+            spec.alternate = True
+            if rid not in spec.second:
+                spec.second.append(rid)
+            cue = True
+    # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
+    movers = []
+    for pat, rid in robots:
+        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
+                              + r")?|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?|\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?(?:\s+and holds)?", free=True):
+            movers.append((a, b, m, rid))
+    # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
+    for letter, rid in letters.items():
+        for a, b, m in w.find(r"(?:then|and)?\s*" + letter + r"(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + LEN
+                              + r")?(?:\s+and holds)?|\s+again)?", free=True):
+            k = next(i for i in range(a, b) if w.tokens[i] == letter)
+            # a bare capital is a robot only in a list of moves ("B then A", "B, A, B, A"), not an article
+            listing = b > k + 1 or re.match(r"(?:then|and)\b", m.group(0).strip()) or (b < len(w.tokens) and w.tokens[b] in (",", "then")) \
+                or (k > 0 and w.tokens[k - 1] in (",", ":", "then"))
+            if w.text[w.spans[k][0]:w.spans[k][1]].isupper() and listing:
+                movers.append((a, b, m, rid))
+    movers.sort(key=lambda x: x[0])
+    bare: list[tuple[int, int, str]] = []  # robots named with nothing read of what they do
+    # one robot said once, however many of its patterns found it
+    movers = [x for k, x in enumerate(movers) if all((y[0], y[1]) != (x[0], x[1]) for y in movers[:k])]
+    # "spot_b, then spot_a, then spot_b, and so on": a bare name that a "then" name follows is the first of the list
+    listed = {k for k in range(len(movers) - 1) if re.match(r"(?:and\s+)?then\b", movers[k + 1][2].group(0).strip())
+              and all(t in (",", "and") for t in w.tokens[movers[k][1]:movers[k + 1][0]])}
+    # "spot_b, spot_a, spot_b, spot_a": names listed by commas, of different robots in turn, are the
+    # order of the moves (not when they address the robots before a colon: "Spot A, Spot B: ...")
+    for k in range(len(movers) - 1):
+        (_a0, b0, _m0, r0), (a1, b1, _m1, r1) = movers[k], movers[k + 1]
+        if r0 != r1 and w.tokens[b0:a1] == [","] and not (b1 < len(w.tokens) and w.tokens[b1] == ":"):
+            listed |= {k, k + 1}
+            if k == 0 and movers[0][0] > 0 and w.tokens[movers[0][0] - 1] in ("order", "sequence"):
+                w.use(movers[0][0] - 1, movers[0][0])  # "order B, A, B, A": the word that names the list
+    for k, (a, b, m, rid) in enumerate(movers):
+        w.use(a, b)
+        length = next((g for g in m.groups() if g), None)
+        if length is not None and not re.search(r"\b(?:" + MOVES + r"|takes?|makes?|does|do)\b", m.group(0)) and b < len(w.tokens) and w.tokens[b] not in (",", ";", "then"):
+            # "spot_a 3 m, spot_b 3 m" is a list of moves; "the right Spot 12 m in 3 m bounds" is how far it goes
+            said_total(spec, num(length), w.source(a, b))
+            length = None
+            spec.named.append(rid)
+            continue
+        if length is not None:
+            segment(spec, num(length), w.source(a, b))
+        moving = k in listed or length is not None or bool(re.search(r"\b(?:" + MOVES + r"|takes?|makes?|does|do)\b", m.group(0)))
+        # "then spot_b" moves after what was said before; "spot_a and spot_b" (no verb) are only named together
+        joined = k > 0 and movers[k - 1][1] == a and not re.search(r"\b(?:" + MOVES + r")\b", movers[k - 1][2].group(0))
+        if not moving and re.match(r"(?:then|and)\b", m.group(0).strip()) and not (joined and m.group(0).strip().startswith("and")):
+            moving = True
+        if not moving:
+            spec.named.append(rid)
+            bare.append((a, b, rid))
+            continue
+        if spec.first is None and not spec.first_said and any(r != rid for r in spec.named):
+            # "spot_a ..., and spot_b moves 3 m": a robot said before the first one moving, doing what is not read
+            spec.unread.append((w.source(movers[0][0], b), "which robot goes first?"))
+        if spec.first is None:
+            spec.first = rid
+        elif spec.first != rid or spec.movers_said:
+            spec.alternate = spec.alternate or spec.first != rid or any(r != rid for r in spec.movers_said)
+        spec.movers_said.append(rid)
+        cue = True
+    # a sentence that names every robot may name them bare ("Spot Alpha, Spot Bravo: ..."); a robot
+    # named alone with nothing read of it ("Lead: spot_b") is reported, not dropped
+    said = {rid for pat, rid in robots if w.find(r"(?:" + pat + r")")}
+    if bare and not said >= {r.id for r in st.team.robots}:
+        for a, b, rid in bare:
+            spec.unread.append((w.source(a, b), f"what is said of {rid} is not understood"))
+    for a, b, _m in w.find(r"and holds?|(?:and\s+)?stops?|past (?:it|them|the other(?: one)?|each other|one another)", free=True):
+        w.use(a, b)
+    # the repetition the legs already are: "and so on", "swap and repeat", "until both are at the end"
+    for a, b, _m in w.find(r"(?:,\s*)?(?:and\s+)?(?:so on|so forth|etc|repeat(?:ing)?(?:\s+(?:it|that|this|the pattern|the cycle))?|keep going|carry on|continue|"
+                           r"again|and again|over and over)(?:\s+(?:like that|like this|in the same way|the same way))?"
+                           r"(?:\s+(?:until|till|to)\s+(?:the end|the far end|you reach the end|they reach the end|both (?:are|get|have got) (?:at|to) the end|done))?|"
+                           r"(?:until|till)\s+(?:you|they|both(?: robots)?|each(?: robot)?|the robots|both of them|we|you've|they've|we've|you have|they have)(?:\s+(?:both|all))?\s+(?:reach|reaches|get to|gets to|are at|is at|arrive at|"
+                           r"hit|has covered|have covered|has advanced|have advanced|has moved|have moved|have gone|has gone|have travelled|have traveled|covered|advanced|gone|done|travell?ed|reached|got to)"
+                           r"|(?:until|till|to)\s+the\s+end", free=True):
+        w.use(a, b)
+        spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|done)\b", w.joined(a, b)))
+        cue = True
+    for a, b, m in w.find(r"(?:(?:down|along|up|over|across|through|for|by)\s+)?(?:a total of\s+|the\s+(?:full\s+|whole\s+|entire\s+)?|another\s+)?" + LEN
+                          + r"(?:\s+(?:in total|total|overall|forward|ahead|long))?(?:\s+(?:lane|corridor|route|path|track))?", free=True):
+        said_total(spec, num(m.group(1)), w.source(a, b))
+        w.use(a, b)
+        cue = True
+    # "24 m in total between the two robots", "together they cover 24 m": each robot's or all of theirs?
+    if spec.total is not None:
+        for a, b, _m in w.find(r"(?:in total\s+)?between (?:them|the two(?:\s+of them)?|both)(?:\s+(?:robots|spots))?|together|combined|jointly|collectively", free=True):
+            spec.unread.append((w.source(a, b), "how far: each robot, or all of them together?"))
+            w.use(a, b)
+    for a, b, _m in w.find(LANE, free=True):
+        w.use(a, b)
+        # "to the end", "the full lane": the whole lane ("down the lane" is only where)
+        spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|full|whole|entire|length|finish\w*|complet\w*|far)\b", w.joined(a, b)))
+        cue = True
+    if any(re.fullmatch(r"bound(?:s|ed|ing)?|leap-?frog\w*|overwatch\w*|alternat\w*", t) for t in w.tokens):
+        # a bound is one robot moving while the other covers it, whichever reader read the word,
+        # unless independence is said outright ("2 m bounds; no alternation needed")
+        spec.implied = True
+    verbs = w.find(VERB, free=True)
+    for a, b, _m in verbs:
+        w.use(a, b)
+    if verbs:
+        cue = True
+    if not cue:
+        return False
+    spec.sentences.append(text.strip().rstrip(".!?;"))
+    # a reason given for the advance ("because it has the better view") asks for nothing, unless it
+    # holds a word that could (a number, a robot, a constraint word)
+    for a, b, _m in w.find(r"(?:because|since|given that|seeing that|as it|as they)\s+[^,;:()]+", free=True):
+        if not any(t in CONSTRAINT_WORDS or t[:1].isdigit() for t in w.tokens[a:b]) and not any(w.find(r"(?:" + pat + r")", a, b) for pat, _rid in robots):
+            w.use(a, b)
+    for a, b, _m in w.find(FILLER, free=True):
+        w.use(a, b)
+    w.use_fillers()
+    w.use_framing()
+    for a, b in w.unread():
+        spec.unread.append((w.source(a, b), "not understood in an advance"))
+    return True
+
+
+
+def _independence(spec: Advance, w: Words) -> bool:
+    """"no alternation", "independently (of each other)", "without waiting for the other", "they
+    don't need to wait for one another": each robot's legs a chain of their own, said outright."""
+    found = False
+    for a, b, _m in w.find(r"(?:with\s+)?(?:no|without(?:\s+any)?|not)\s+(?:alternat\w*|taking turns|turn-taking|leap-?frog\w*)|"
+                           r"independent(?:ly)?(?:\s+(?:of\s+(?:each other|one another|the other(?:\s+one)?)))?|(?:in\s+)?(?:an?\s+)?independent(?:\s+(?:advance|fashion|manner))?|"
+                           r"(?:without|with no)\s+(?:any\s+)?(?:waiting|coordination)(?:\s+(?:for|on|between|with)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?|them))?|"
+                           r"(?:they|the robots|the spots|robots|neither)?\s*(?:don't|do not|needn't|need not|never|doesn't|does not|won't)\s+(?:need to\s+|have to\s+)?"
+                           r"wait\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?)|"
+                           # "each at its own pace", "separately", "not in turns"
+                           r"(?:each\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:at|in|on)\s+(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
+                           r"separately|individually|uncoordinated|unsynchroni[sz]ed|(?:not|never)\s+(?:in|by)\s+turns?|(?:with\s+)?no\s+turns|without\s+turns", free=True):
+        w.use(a, b)
+        spec.independent = True
+        found = True
+    # "they can move simultaneously", "moving at the same time", "no need to alternate": each lane
+    # on its own, unless negated ("never move at the same time" is alternation)
+    for a, b, m in w.find(r"(?:(never|not|don't|do not|can't|cannot|mustn't|must not|shouldn't|should not|may not|won't|no two)\s+)?"
+                          r"(?:(?:they|both|both robots|both spots|the robots|the spots|the two)\s+)?(?:(?:can|may|could|are free to|are allowed to|should|will|get to)\s+)?"
+                          r"(?:(?:move|go|advance|run|travel|drive|proceed|moving|going|advancing)\s+)?"
+                          r"(?:simultaneously|in parallel|concurrently|(?:at\s+)?the same time|same time|at once)|no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
+        w.use(a, b)
+        found = True
+        if m.group(1):
+            spec.alternate = True  # "they must not move at the same time": one at a time
+            continue
+        spec.independent = True
+    return found
+
+
+
+#: a record's label said as a sentence of its own: "Ticket LF-07", "Job #12", "Work order 3"
+_HEADING = r"(?:ticket|job|task|work order|order|request|ref|reference|mission|op|operation|run|trial|test|drill|exercise)\s*(?:no\.?|#|:)?\s*[a-z]*[-_]?\d+[a-z0-9-]*"
+
+
+def _respelled(text: str, words: set[str], vocabulary: frozenset[str]) -> tuple[str, list[str]]:
+    """`text` with each of `words` that is one edit from a word of `vocabulary` replaced by it."""
+    notes: list[str] = []
+
+    def fix(m: re.Match[str]) -> str:
+        new = correct_word(m.group(0).lower(), vocabulary) if m.group(0).lower() in words else None
+        if new is None:
+            return m.group(0)
+        notes.append(f"read {m.group(0)!r} as {new!r}")
+        return new
+
+    return re.sub(r"[A-Za-z]+", fix, text), notes
+
+
+def read(st: ParseState, instruction: str, sentences: list[str]) -> list[str]:
+    """Read the advance of an instruction; returns the sentences that said nothing about it."""
+    spec = Advance()
+    robots = robot_patterns(st)
+    rest = []
+    for s in sentences:
+        if re.fullmatch(_HEADING, s.strip(), flags=re.I):
+            st.warnings.append(f"a heading says nothing of the advance: {s!r}")
+            continue
+        before = copy.deepcopy(spec)
+        if not read_sentence(st, spec, s, robots):
+            rest.append(s)
+            continue
+        if len(spec.unread) > len(before.unread):
+            # a misspelt word of an unread span ("sopt b first"): read the sentence again with the
+            # word it is one edit from, and keep that reading when it reads more
+            unread = {x for span, _why in spec.unread[len(before.unread):] for x in re.findall(r"[a-z]+", span.lower())}
+            fixed, notes = _respelled(s, unread, typo_vocabulary(st))
+            trial = copy.deepcopy(before)
+            if notes and read_sentence(st, trial, fixed, robots) and len(trial.unread) < len(spec.unread):
+                spec = trial
+                st.warnings.extend(notes)
+    emit(st, spec)
+    return rest

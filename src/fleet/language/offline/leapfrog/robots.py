@@ -1,0 +1,237 @@
+"""The robots of an advance: robot ids as people write them, robots named by their profiles, and
+which robots advance."""
+
+from __future__ import annotations
+
+import re
+
+from fleet.language.offline.leapfrog.lexicon import SEG, TYPO_WORDS
+from fleet.language.offline.leapfrog.spec import Advance
+from fleet.language.offline.state import ParseState
+from fleet.language.offline.words import Words
+
+
+def robot_patterns(st: ParseState) -> list[tuple[str, str]]:
+    """(pattern, robot id) for robot ids as people write them ("spot_a", "Spot A", "spot-a")."""
+    out = []
+    for r in st.team.robots:
+        parts = [p for p in re.split(r"[_\-\s]+", r.id.lower()) if p]
+        out.append((r"[-_ ]?".join(re.escape(p) for p in parts), r.id))
+        if len(parts) == 2 and len(parts[1]) <= 2:
+            # "spot_a" is also "robot A", "unit A", "Spot A"
+            out.append((r"(?:robot|unit|spot|agent|rover|dog)[-_ ]?" + re.escape(parts[1]), r.id))
+        if len(parts) == 2 and parts[1] in _SPELLING:
+            # ... and its letter in the spelling alphabet: "Spot Alpha", "Bravo"
+            out.append((r"(?:(?:robot|unit|spot|agent|rover|dog)[-_ ]?)?" + _SPELLING[parts[1]], r.id))
+    out.extend(_profile_patterns(st))
+    return sorted(out, key=lambda x: -len(x[0]))
+
+
+#: the letters as radio operators spell them
+_SPELLING = {"a": "alpha", "b": "bravo", "c": "charlie", "d": "delta", "e": "echo", "f": "foxtrot", "g": "golf", "h": "hotel"}
+
+
+def _profile_patterns(st: ParseState) -> list[tuple[str, str]]:
+    """(pattern, robot id) for a robot named by what only its profile says: "the left-lane robot",
+    "the Spot in the right lane" (profiles "Spot quadruped, left lane" and "..., right lane")."""
+    words = {r.id: re.findall(r"[a-z]{3,}", (r.profile or "").lower()) for r in st.team.robots}
+    out = []
+    for r in st.team.robots:
+        mine = words[r.id]
+        others = set().union(*(set(ws) for rid, ws in words.items() if rid != r.id)) if len(words) > 1 else set()
+        for k, word in enumerate(mine):
+            if word in others or any(word in ws for rid, ws in words.items() if rid != r.id):
+                continue
+            noun = mine[k + 1] if k + 1 < len(mine) and mine[k + 1] in others else None  # "left lane": the word it qualifies
+            said = re.escape(word) + (r"(?:[-\s]+" + re.escape(noun) + r")?" if noun else "")
+            head = r"(?:robot|spot|one|unit|quadruped|rover|dog)"
+            out.append((r"(?:the\s+)?" + said + r"(?:\s+" + head + r")?", r.id))
+            out.append((r"(?:the\s+)?" + head + r"\s+(?:in|on|of)\s+the\s+" + said, r.id))
+            out.append((r"(?:whoever|whichever(?:\s+" + head + r")?)\s+is\s+(?:in|on)\s+the\s+" + said, r.id))
+    return out
+
+
+
+def who_moves(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
+    """"Only spot_b: ...", "just spot_a advances", "spot_a stays where it is", "spot_b doesn't move"."""
+    found = False
+    for pat, rid in robots:
+        for a, b, _m in w.find(r"(?:only|just|solely)\s+(?:" + pat + r")(?=\s*(?::|,|$|advances?|moves?|goes|should|will|bounds?))", free=True):
+            w.use(a, b)
+            spec.only.append(rid)
+            found = True
+        for a, b, _m in w.find(r"(?:while\s+|and\s+)?(?:" + pat + r")\s+(?:(?:stays?|remains?|waits?|holds?)\s+(?:where it is|put|in place|at (?:its|the) start|behind|still|back|home)|"
+                               r"(?:doesn't|does not|won't|will not|should not|shouldn't|must not|never)\s+(?:move|advance|go)|stays?|remains?)(?=\s*(?:,|;|$|\.))", free=True):
+            w.use(a, b)
+            spec.staying.append(rid)
+            found = True
+    return found
+
+
+def typo_vocabulary(st: ParseState) -> frozenset[str]:
+    """The words a misspelt word of an advance may be: the advance's own words, the robot ids' parts
+    and the robots' profile words."""
+    words = set(TYPO_WORDS)
+    for r in st.team.robots:
+        words |= {p for p in re.split(r"[_\-\s]+", r.id.lower()) if p.isalpha()}
+        words |= set(re.findall(r"[a-z]{3,}", (r.profile or "").lower()))
+    return frozenset(words)
+
+
+def id_letters(st: ParseState) -> dict[str, str]:
+    """The capital letter a robot id ends in ("spot_b": "b"), for "B first", "A moves 3 m"."""
+    return {r.id.lower().split("_")[-1]: r.id for r in st.team.robots if len(re.split(r"[_\-\s]+", r.id)) == 2
+            and len(re.split(r"[_\-\s]+", r.id)[-1]) == 1}
+
+
+_WHO_STARTS = r"(?:starts?|begins?|commences?|goes first|go first|leads|moves first|move first|is first|comes first)"
+_MODAL = r"(?:should|will|must|can|shall|is to|has to|gets to|ought to|needs to|is going to|would|may|to)"
+_NOT = (r"(?:should not|shouldn't|must not|mustn't|does not|doesn't|do not|don't|won't|will not|may not|cannot|can't|is not|isn't|"
+        r"shall not|is not to|isn't to|ought not to|never|not)")
+#: the role of the robot that starts: "the first mover", "the lead", "the one to start"
+_ROLE = (r"(?:the\s+|a\s+)?(?:first(?:\s+(?:mover|one|robot|spot|unit|to (?:go|move|start|bound|advance|leave)))?|lead(?:er)?|starter|opener|"
+         r"one (?:to start|to go first|to move first|to lead|to begin|to kick off|who starts|that starts|who goes first|that goes first|who leads|"
+         r"that leads|starting|going first|moving first|leading))")
+#: what the robot that starts does: "leads off", "moves first", "takes the first bound", "is the first mover"
+_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+(?:it\s+|things\s+)?off)?|starting(?:\s+(?:it\s+|things\s+)?off)?|"
+           r"begins?|beginning|commences?|commencing|initiates?|initiating|at the front|at the head|go(?:es)? ahead first|kick(?:s|ing)? (?:off|things off|it off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
+           r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
+           r"(?:is|as|being|be|will be|should be)\s+" + _ROLE)
+#: what the robot that does not start is not: "start", "go first", "be the one to start", "take the first bound"
+_STARTS_NOT = (r"(?:be\s+)?" + _ROLE + r"|start|begin|lead(?:\s+off)?|kick off|open|go first|move first|bound first|advance first|"
+               r"(?:take|make|do|get|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?")
+#: a robot said moving after it: "first is spot_a" is who starts, "first, spot_a advances 3 m" is a list of moves
+_NOT_MOVING = r"(?!\s*(?:'s\s+)?(?:advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|then)\b)"
+
+
+def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
+    """Which robot starts, said outright: "Start with Spot B", "let robot B lead off", "The first
+    bound is Spot A's", "first mover spot_b", "spot_b should not be the one to start" (the other
+    one), "the robot in the left lane goes first", "spot_a going second", "B first"; and "either
+    robot can start" (none)."""
+    found = False
+    seg = SEG
+    starts, starts_not = _STARTS.replace("SEG", seg), _STARTS_NOT.replace("SEG", seg)
+    named = [(pat, rid, False) for pat, rid in robots] + [(letter, rid, True) for letter, rid in id_letters(st).items()]
+    for pat, rid, letter in named:
+        p = r"(?:" + pat + r")"
+        for a, b, _m in w.find(r"(?:let\s+|have\s+)?" + p + r"\s*,?\s*(?:(?:should|must|will|can|may|shall|is)\s+)?" + _NOT + r"\s+(?:(?:allowed|permitted|supposed|meant)\s+to\s+)?(?:" + starts_not + r")|"
+                               # "spot_b first, not spot_a", "not spot_a but spot_b"
+                               r"(?<=,\s)not\s+" + p + r"(?=\s*(?:,|;|$))|^not\s+" + p + r"(?=\s+but\b)|(?<=\s)not\s+" + p + r"(?=\s+but\b)|"
+                               r"without\s+" + p + r"\s+(?:going|moving|bounding|starting|leading)(?:\s+first)?|"
+                               r"(?:don't|do not|never|not)\s+(?:(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)? off|lead(?:ing)? off)\s+with\s+" + p + r"|(?:let|have)\s+" + p + r"\s+(?:" + starts_not + r"))|"
+                               r"(?:the\s+)?first(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|go))?\s+(?:is not|isn't|should not be|shouldn't be|must not be|won't be)\s+" + p + r"(?:\s*'s)?",
+                               free=True):
+            if letter and not _capital(w, a, b, pat):
+                continue
+            if rid not in spec.not_first:
+                spec.not_first.append(rid)
+            w.use(a, b)
+            found = True
+    # one robot before or after the other: "robot B should go before robot A", "spot_b goes after spot_a"
+    for pat, rid, letter in named:
+        for pat2, rid2, letter2 in named:
+            if rid2 == rid:
+                continue
+            # ... and "spot_b must wait for spot_a to move first", "spot_b only moves after spot_a has moved"
+            for a, b, m in w.find(r"(?:" + pat + r")\s+(?:only\s+)?(?:" + _MODAL + r"\s+)?(?:only\s+)?(?:(?:goes|go|going|moves?|moving|bounds?|bounding|hops?|hopping|steps?|stepping|advances?|advancing|starts?|starting|leaves?|leaving|is|comes?|coming)\s+)?(?:(?:each time|every time|always|only)\s+)?"
+                                  r"(before|ahead of|in front of|after|behind|waits?\s+for|waiting\s+for|wait\s+for)\s+(?:" + pat2 + r")"
+                                  r"(?:\s+(?:has\s+|to\s+)?(?:moved|gone|bounded|advanced|started|move|go|bound|advance|start|hop|hopped))?(?:\s+(?:first|each time|every time|always|does))?", free=True):
+                if (letter and not _capital(w, a, a + 2, pat)) or (letter2 and not _capital(w, b - 2, b, pat2)):
+                    continue
+                lead = rid if m.group(1) in ("before", "ahead of", "in front of") else rid2
+                if spec.first_said and spec.first != lead:
+                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {lead})"))
+                spec.first, spec.first_said = lead, True
+                w.use(a, b)
+                found = True
+    # what the robot does first ("spot_b moves first"), before "first" is read as a role ("first: spot_a")
+    said_as = (lambda p: r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
+               r"(?:let\s+|letting\s+|have\s+|having\s+|with\s+)?" + p + r"(?:\s*,\s*(?:you're|you are|you))?\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
+               lambda p: r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
+               r"(?:the\s+)?(?:first|opening|initial)(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
+               r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|is for|is by|for|by|:|=)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
+               # "Lead: spot_b", "the starter is Spot A", "Leader = B"
+               r"(?:the\s+)?(?:lead(?:er)?|starter|opener|starting|opening|leading)(?:\s+(?:robot|spot|unit|mover|one))?\s*(?::|=|-|is|will be|should be)\s*" + p + _NOT_MOVING)
+    for form in said_as:
+        for pat, rid, letter in named:
+            for a, b, _m in w.find(form(r"(?:" + pat + r")"), free=True):
+                if letter and not _capital(w, a, b, pat):
+                    continue
+                if spec.first_said and spec.first != rid:
+                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {rid})"))
+                spec.first, spec.first_said = rid, True
+                w.use(a, b)
+                found = True
+    # "spot_a does the odd bounds, spot_b the even ones": the odd ones are the first robot's
+    for pat, rid, letter in named:
+        for a, b, m in w.find(r"(?:" + pat + r")\s+(?:(?:does|takes|makes|gets|has|is|moves on|goes on)\s+)?(?:the\s+|all\s+)?(odd|even)(?:-numbered)?\s+(?:ones|" + seg + r"|turns|moves|legs)", free=True):
+            if letter and not _capital(w, a, b, pat):
+                continue
+            if m.group(1) == "odd":
+                if spec.first_said and spec.first != rid:
+                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {rid})"))
+                spec.first, spec.first_said = rid, True
+            elif rid not in spec.second:
+                spec.second.append(rid)
+            spec.alternate = True
+            w.use(a, b)
+            found = True
+    # the bounds numbered: "Bound 1: spot_a", "the second hop goes to spot_b"
+    for pat, rid, letter in named:
+        for a, b, m in w.find(r"(?:the\s+)?(?:(?:" + seg + r"|turn|move)\s+(?:no\.?\s*|number\s+|#\s*)?(1|one|2|two)|(first|second)\s+(?:" + seg + r"|turn|move))"
+                              r"\s*(?::|=|-|goes to|is for|is by|is|by|for|belongs to)\s*(?:" + pat + r")(?:\s*'s)?" + _NOT_MOVING, free=True):
+            if letter and not _capital(w, a, b, pat):
+                continue
+            if (m.group(1) or m.group(2)) in ("1", "one", "first"):
+                if spec.first_said and spec.first != rid:
+                    spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {rid})"))
+                spec.first, spec.first_said = rid, True
+            elif rid not in spec.second:
+                spec.second.append(rid)
+            w.use(a, b)
+            found = True
+    # "either robot can start", "no preference on who starts": no robot is asked to go first
+    for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
+                          r"(?:you|we|they)\s+(?:can\s+|may\s+)?(?:pick|choose|decide|select)\s+(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"|"
+                          r"(?:start|begin)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
+                          r"(?:there is\s+|with\s+)?no preference(?:\s+(?:on|about|for|as to|regarding))? (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
+                          r"(?:it\s+)?(?:doesn't|does not|won't|will not) matter (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
+                          # "who begins is not important", "whichever robot goes first", "who starts is up to you"
+                          r"(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"\s+(?:is not|isn't|is un|doesn't|does not)\s*(?:important|matter|relevant|a concern)|"
+                          r"(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"\s+is (?:up to you|your call|open|free)|"
+                          r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)", free=True):
+        w.use(a, b)
+        found = True
+    # the robot said to go second: "with spot_b moving first and spot_a following"
+    for pat, rid, letter in named:
+        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")(?:\s*,\s*you)?\s+(?:(?:" + _MODAL + r")\s+)?(?:following|follows|follow|goes second|go second|moves second|going second|moving second|second|is second|goes next|moves next|last|goes last|moves last|is last)", free=True):
+            if letter and not _capital(w, a, b, pat):
+                continue
+            if rid not in spec.second:
+                spec.second.append(rid)
+            w.use(a, b)
+            found = True
+    return found
+
+
+def _capital(w: Words, a: int, b: int, letter: str) -> bool:
+    """Is the robot's letter in tokens a..b-1 written as a capital ("B first"; "a first move" is an article)?"""
+    return any(w.tokens[k] == letter and w.source(k, k + 1).isupper() for k in range(a, b))
+
+
+def first_of(spec: Advance, robots: list[str]) -> tuple[str | None, str | None]:
+    """The robot that starts, from what was said of it (`robots`: the robots that advance), and why
+    none can be chosen when what was said does not settle it."""
+    first = spec.first
+    ruled_out = set(spec.not_first) | set(spec.second)
+    if first is not None and first in ruled_out:
+        return None, f"{first} is said to go first and not to"
+    if ruled_out and (first is None or not spec.first_said):
+        left = [r for r in robots if r not in ruled_out]
+        if len(left) != 1:
+            return None, "which robot goes first?"
+        if first is not None and first != left[0]:
+            return None, f"{first} is said to go first and not to"
+        first = left[0]
+    return first, None
