@@ -10,6 +10,7 @@ from dataclasses import replace
 
 from fleet.language.offline import places as placefind
 from fleet.language.offline.frames.model import Frame, ReaderState
+from fleet.language.offline.text import pretty
 
 
 def resolve_places(r: ReaderState) -> None:
@@ -28,6 +29,12 @@ def resolve_places(r: ReaderState) -> None:
             before = scope.get(f.sentence, ((), False))
             ps = tuple(dict.fromkeys(before[0] + tuple(p for m in named for p in m.places)))
             scope[f.sentence] = (ps, (before[1] or any(m.distributive for m in named)) and len(ps) > 1)
+    for i, f in enumerate(frames):
+        opening = _opening_places(f)
+        if opening is not None and (i == 0 or frames[i - 1].sentence != f.sentence) and f.sentence not in scope:
+            # "At each POI the IR goes before the RGB": a place phrase that opens the sentence
+            # without a comma is still said of the whole sentence, not of its first piece only
+            scope[f.sentence] = opening
     for i, f in enumerate(frames):
         explicit = [m for m in f.mentions if m.kind in ("explicit", "all")]
         refs = [m for m in f.mentions if m.kind == "ref"]
@@ -134,6 +141,7 @@ def resolve_places(r: ReaderState) -> None:
             # "The visual inspections must wait until both thermal inspections are done. Inspect
             # both POIs ...": work of a sense said in an order before any place, every task of it
             f.any_ = True
+    _definite_beyond_said(r, scope)
     for i, f in enumerate(frames):
         said = {p for g in frames if g is not f and g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}
         used = f.event or f.first or any(i in rel for rel in r.reading.relations)
@@ -143,6 +151,41 @@ def resolve_places(r: ReaderState) -> None:
             # them, so what they are for was not understood (an apposition, "the POIs, both of
             # them", names no new place)
             r.reading.unread.append((f.text, "what should be done there was not understood"))
+
+
+def _definite_beyond_said(r: ReaderState, scope: dict[int, tuple[tuple[str, ...], bool]]) -> None:
+    """"Photograph POI 1. ... At each POI the heat scan goes before the photo": "the photo" is the
+    photo said before; a scope wider than where it was said leaves unclear whether more is asked."""
+    frames = r.reading.frames
+    for i, f in enumerate(frames):
+        if f.kind != "inspect" or f.negative or not f.senses or f.sentence not in scope or f.places != scope[f.sentence][0]:
+            continue
+        own = [m for m in f.mentions if m.kind in ("explicit", "all")]
+        text = f.text.lower()
+        if own and own[0] is (_opening_mention(f)):
+            text = re.sub(r"^(?:at|for|on)\s+\S+(?:\s+\S+)*?(?=\s+(?:the|that|those|these)\b)", "", text).strip()
+        elif own:
+            continue
+        if not re.match(r"(?:the|that|those|these)\b", text):
+            continue
+        said = {p for g in frames[:i] if g.kind == "inspect" and not g.negative and set(g.senses) & set(f.senses) for p in g.places}
+        beyond = [p for p in f.places if p not in said]
+        if said and beyond:
+            r.reading.unread.append((f.text, f"which {' and '.join(f.senses)} work? it was asked for at "
+                                     + ", ".join(pretty(p) for p in sorted(said)) + " only"))
+
+
+def _opening_mention(f: Frame) -> placefind.Mention | None:
+    named = [m for m in f.mentions if m.kind in ("explicit", "all")]
+    if not named or named[0].lo != f.lo + 1 or not re.match(r"(?:at|for|on)\s", f.text.lower()):
+        return None
+    return named[0]
+
+
+def _opening_places(f: Frame) -> tuple[tuple[str, ...], bool] | None:
+    """The places of "At each POI ..." / "For POI 2 ..." when the frame opens with them."""
+    m = _opening_mention(f)
+    return None if m is None else (m.places, m.distributive and len(m.places) > 1)
 
 
 def _agent_event(r: ReaderState, i: int) -> bool:
