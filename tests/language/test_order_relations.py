@@ -55,3 +55,34 @@ def closed(graph: dict[str, list[str]]) -> dict[str, set[str]]:
                 deps |= more
                 changed = True
     return out
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph POI 1 and thermally scan POI 2; the scan of POI 2 must be finished before anything happens at POI 1.",
+     {T2: [], V1: [T2]}),
+    ("Take a heat image of POI 1 and photograph POI 2. Nothing may start at POI 2 until all the work at POI 1 is done.",
+     {T1: [], V2: [T1]}),
+])
+def test_anything_at_a_place_in_an_order_is_the_work_asked_for_there(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Do everything at POI 2 with both cameras, then everything at POI 1.",
+    "Get everything done at POI 2 using both sensors before starting anything at POI 1.",
+])
+def test_everything_ordered_against_everything_is_the_same_work_at_the_other_place(text: str) -> None:
+    assert closed(read(text)) == {V2: set(), T2: set(), V1: {V2, T2}, T1: {V2, T2}}
+
+
+@pytest.mark.parametrize("text", [
+    "Thermally scan POI 1 before anything happens at POI 2.",
+    "Thermally scan POI 1, then everything at POI 2.",
+])
+def test_anything_at_a_place_with_no_work_said_there_is_refused(text: str) -> None:
+    assert refused(text)
+
+
+def test_a_verb_of_doing_after_and_opens_a_frame_of_its_own() -> None:
+    assert read("Photograph POI 1 and do everything at POI 2 with both cameras.") == {V1: [], V2: [], T2: []}
+    assert read("Photograph POI 1 and run POI 2 with both cameras.") == {V1: [], V2: [], T2: []}

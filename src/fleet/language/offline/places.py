@@ -238,7 +238,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         distributive = bool(re.match(r"(?:each|every|any|either)\b", text_q))
         add(aa, b, Mention(aa, b, tuple(ps), "all", distributive=distributive))
     # "everywhere", "at every location": every POI
-    for a, b, _m in words.find(r"everywhere|everything(?!\s+(?:at|for|on|in)\s)|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
+    for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in)\s)|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
         if ps:
             add(a, b, Mention(a, b, tuple(ps), "all"))
     # named locations of the team ("the kitchen", "home", "a_4", "living room")

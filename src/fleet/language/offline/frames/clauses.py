@@ -12,6 +12,13 @@ from fleet.language.offline.frames.lexicon import LIGHT_VERBS, SEQ_HEAD
 from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
 from fleet.language.offline.words import Words
 
+#: words for all the work at a place ("before anything starts at poi_2", "until all work at poi_1 is done")
+WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?)|anything|everything)\b")
+
+
+#: verbs of doing that open a clause of their own after "and" ("... and do POI 2 with both cameras")
+_DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
+
 
 class ClauseReader(ReaderState):
     """Cuts a sentence into pieces, reads a frame per piece and relates the pieces."""
@@ -171,7 +178,7 @@ class ClauseReader(ReaderState):
                 frame.kind, frame.senses, frame.action, frame.scope = "inspect", list(said_before[-1].senses), True, False
                 places_only = False
             elided_then = False
-            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and (
+            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) and (
                     lab in ("then", "before", "after", "until") or (lab == "and" and self.reading.frames[here[-1][0]].first)):
                 # "check the bedroom and then the living room": the verb is elided ("POI 2 before
                 # POI 1" relates two places, each all the work there)
@@ -218,6 +225,8 @@ class ClauseReader(ReaderState):
             if elided_then:
                 self.reading.relations.append((here[-1][0], len(self.reading.frames) - 1))
                 w.use(*sp)
+            if frame.kind == "places" and local_then and lab == "then":
+                self._whole_place(w, idx)  # "..., and only then start on anything at POI 1"
             here.append((len(self.reading.frames) - 1, lab, sp))
         self._relate(w, here)
 
@@ -245,6 +254,8 @@ class ClauseReader(ReaderState):
         if not kinds - {"place"}:
             return False
         first = min(mine, key=lambda it: it.lo)
+        if w.tokens[lo] in _DOING and kinds & {"sense", "wsense", "isense", "all", "missing"}:
+            return True  # "Photograph POI 1 and do everything at POI 2 with both cameras": a verb of its own
         if first.kind == "place" and isinstance(first.value, placefind.Mention) and first.value.kind != "ref":
             # "Examine POI 1 and POI 2 with the IR camera": one frame; "Image POI 1 with the
             # thermal camera and POI 2 with the colour camera": two
@@ -291,8 +302,7 @@ class ClauseReader(ReaderState):
             f = self.reading.frames[i]
             if not f.mentions or not (f.kind == "places" or (f.kind == "inspect" and f.action and not f.senses and not f.all_senses)):
                 continue
-            if f.kind == "inspect" and not f.negative and not f.agent and re.search(
-                    r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?)|anything|everything)\b", f.text.lower()):
+            if f.kind == "inspect" and not f.negative and not f.agent and WHOLE_WORK.search(f.text.lower()):
                 # "before any work starts at poi_2": the work there, whatever it is
                 f.kind, f.action, f.any_ = "places", False, False
             for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|"

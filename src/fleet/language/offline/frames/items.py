@@ -175,7 +175,7 @@ class ItemReaders(ReaderState):
     def _quantified(self, w: Words, items: list[Item]) -> None:
         """"every thermal task", "any visual characterization", "all thermal work": every task of
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
-        for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes)\s+)?everything|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
+        for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes|get|gets)\s+)?everything(?:\s+(?:done|finished|completed?))?|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
             w.use(a, b)  # "Finish everything at POI 1": all the work there
         for a, b, _m in w.find(r"(?:start|starts|starting|begin|begins|beginning)\s+(?:with|at)(?=\s+\S)", free=True):
             w.use(a, b)  # "Start with POI 2", "begin with the thermal scans": that first

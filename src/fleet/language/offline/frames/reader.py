@@ -19,7 +19,7 @@ from fleet.language.offline.frames.lexicon import (
     SEQ_HEAD,
 )
 from fleet.language.offline.frames.model import Frame, Item, Reading
-from fleet.language.offline.frames.references import copy_same, resolve_places, resolve_senses
+from fleet.language.offline.frames.references import copy_same, parallel_whole_work, resolve_places, resolve_senses
 from fleet.language.offline.senses import Senses
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import HEADING
@@ -309,6 +309,7 @@ def read(st: ParseState, texts: list[str]) -> Reading:
     resolve_places(r)
     copy_same(r)
     resolve_senses(r)
+    parallel_whole_work(r)
     for f in r.reading.frames:
         if f.bad_agent:
             r.reading.unread.append((f.text, f.bad_agent))

@@ -9,6 +9,7 @@ import re
 from dataclasses import replace
 
 from fleet.language.offline import places as placefind
+from fleet.language.offline.frames.clauses import WHOLE_WORK
 from fleet.language.offline.frames.model import Frame, ReaderState
 from fleet.language.offline.text import pretty
 
@@ -144,13 +145,29 @@ def resolve_places(r: ReaderState) -> None:
     _definite_beyond_said(r, scope)
     for i, f in enumerate(frames):
         said = {p for g in frames if g is not f and g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}
-        used = f.event or f.first or any(i in rel for rel in r.reading.relations)
+        used = f.event or f.first or any(i in rel for rel in (*r.reading.relations, *r.reading.then_pairs))
         if f.kind == "places" and f.sentence not in taken and said and not set(f.places) <= said and not used \
                 and not any(g.kind in ("inspect", "navigate", "report") and not g.mentions for g in frames[i + 1:] if g.sentence != f.sentence):
             # places said after the work of their sentence, with nothing to do there: no frame took
             # them, so what they are for was not understood (an apposition, "the POIs, both of
             # them", names no new place)
             r.reading.unread.append((f.text, "what should be done there was not understood"))
+
+
+def parallel_whole_work(r: ReaderState) -> None:
+    """"Finish everything at poi_1 (IR and RGB) before starting anything at poi_2": all the work at
+    a place where nothing else is asked is, by the parallel "everything" it is ordered against, the
+    same work there (without that parallel the place's work is not said, and is reported)."""
+    frames = r.reading.frames
+    for i, f in enumerate(frames):
+        if f.kind != "places" or f.negative or not f.places or not WHOLE_WORK.search(f.text.lower()):
+            continue
+        if any(g is not f and g.kind == "inspect" and not g.negative and set(g.places) & set(f.places) for g in frames):
+            continue
+        partners = [frames[j] for pair in (*r.reading.relations, *r.reading.then_pairs) if i in pair for j in pair if j != i]
+        said = [g for g in partners if g.kind == "inspect" and not g.negative and g.senses and WHOLE_WORK.search(g.text.lower())]
+        if len(said) == 1:
+            f.kind, f.senses, f.action, f.scope = "inspect", list(said[0].senses), True, False
 
 
 def _definite_beyond_said(r: ReaderState, scope: dict[int, tuple[tuple[str, ...], bool]]) -> None:

@@ -158,7 +158,8 @@ def emit(st: ParseState, reading: Reading) -> None:
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
             f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
             nothing = (f.text, "what should be done there was not understood")
-            if f.kind == "places" and nothing not in reading.unread and {p for p in f.places if not any(t[1] == p for t in of_frame[i])}:
+            related = any(i in rel for rel in reading.relations)  # reported with the relation below
+            if f.kind == "places" and not related and all(u[0] != f.text for u in reading.unread) and {p for p in f.places if not any(t[1] == p for t in of_frame[i])}:
                 # "Do POI 1 and then POI 2 with IR and RGB": an order of a place where nothing is asked
                 reading.unread.append(nothing)
     _parallel_sentences(reading, of_frame)
