@@ -74,7 +74,10 @@ FILLER_PHRASES = (
     r"\(\s*(?:in\s+)?(?:any|whatever|whichever|either) (?:order|sequence)\s*\)|"
     r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit))?|"
     r"(?:and\s+)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
-    r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|(?:and\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
+    r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
+    # "with no other ordering": no order beyond those said, which is all the reading has
+    r"(?:with\s+|and\s+)?no (?:other|further|additional|extra|more) (?:ordering|order|sequencing|sequence|timing|precedence)(?:\s+(?:constraints?|requirements?|rules?|restrictions?))?"
+    r"(?=\s*(?:,|;|:|\)|$|and\b|but\b))|(?:and\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
     r"(?:the\s+)?(?:order|sequence) (?:doesn't|does not|won't|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
     r"(?:otherwise|apart from that|other than that|besides that|beyond that|aside from that|for the rest)(?=\s*,|\s+\w))"
 )
