@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.language.test_frame_meaning import T1, T2, V1, V2, read, refused
+from tests.language.test_frame_meaning import T1, T2, V1, V2, read, refused, resources
 
 
 @pytest.mark.parametrize(("text", "want"), [
@@ -86,3 +86,60 @@ def test_anything_at_a_place_with_no_work_said_there_is_refused(text: str) -> No
 def test_a_verb_of_doing_after_and_opens_a_frame_of_its_own() -> None:
     assert read("Photograph POI 1 and do everything at POI 2 with both cameras.") == {V1: [], V2: [], T2: []}
     assert read("Photograph POI 1 and run POI 2 with both cameras.") == {V1: [], V2: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph both POIs; for safety reasons only one robot may be at a POI at a time.",
+    "Photograph both POIs. To be on the safe side, never two robots at one POI.",
+    "Photograph both POIs; because of the tight space a POI holds one robot at a time.",
+])
+def test_a_reason_said_before_a_rule_belongs_to_it(text: str) -> None:
+    assert resources(text) == {"poi_1": 1, "poi_2": 1}
+
+
+def test_a_reason_is_no_rule_of_its_own() -> None:
+    assert refused("Photograph both POIs for safety reasons.")
+
+
+@pytest.mark.parametrize("text", [
+    "Heat-scan POI 2 before photographing POI 1. Heat-scan POI 1 and photograph POI 2 too, with no further ordering.",
+    "Heat-scan POI 2 before photographing POI 1. Heat-scan POI 1 and photograph POI 2 too; no other sequencing constraints.",
+])
+def test_no_other_ordering_adds_none(text: str) -> None:
+    assert read(text) == {T2: [], V1: [T2], T1: [], V2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph and heat-scan both POIs, either order.",
+    "Photograph and heat-scan both POIs; whatever order works.",
+    "Photograph and heat-scan both POIs (order: any).",
+])
+def test_an_order_said_to_be_free_adds_none(text: str) -> None:
+    assert read(text) == {V1: [], T1: [], V2: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph POI 1 before heat-scanning it. POI 2: both, either order.",
+    "Photograph POI 1, then heat-scan POI 2; any order is fine.",
+])
+def test_a_free_order_beside_an_order_said_is_refused(text: str) -> None:
+    assert any("order" in span for span in refused(text))
+
+
+@pytest.mark.parametrize("text", [
+    "Thermally scan both POIs; leave POI 1 alone until POI 2 is totally finished.",
+    "Thermally scan both POIs; POI 1 may start only once POI 2 is entirely done.",
+    "Thermally scan both POIs, finishing POI 2 fully before POI 1.",
+])
+def test_how_finished_says_no_sense(text: str) -> None:
+    # "totally", "entirely", "fully" say how done the work is, never that every sense is wanted
+    assert read(text) == {T2: [], T1: [T2]}
+
+
+def test_a_manner_of_the_work_itself_is_still_every_sense() -> None:
+    assert read("Inspect POI 2 thoroughly.") == {V2: [], T2: []}
+
+
+def test_a_place_said_done_is_all_the_work_there_not_the_work_before_it() -> None:
+    text = "Take a heat scan and a photo of each POI. The photo of POI 2 has to wait until POI 1 is done."
+    assert read(text) == {T1: [], V1: [], T2: [], V2: [T1, V1]}

@@ -16,6 +16,10 @@ from fleet.language.offline.words import Words
 WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?)|anything|everything)\b")
 
 
+#: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
+_DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
+
+
 #: verbs of doing that open a clause of their own after "and" ("... and do POI 2 with both cameras")
 _DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
 
@@ -178,7 +182,8 @@ class ClauseReader(ReaderState):
                 frame.kind, frame.senses, frame.action, frame.scope = "inspect", list(said_before[-1].senses), True, False
                 places_only = False
             elided_then = False
-            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) and (
+            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) \
+                    and not _DONE.search(frame.text.lower()) and (
                     lab in ("then", "before", "after", "until") or (lab == "and" and self.reading.frames[here[-1][0]].first)):
                 # "check the bedroom and then the living room": the verb is elided ("POI 2 before
                 # POI 1" relates two places, each all the work there)

@@ -29,6 +29,10 @@ from fleet.language.offline.senses import (
 )
 from fleet.language.offline.words import Words
 
+#: words of being done, and the intensifiers that say how done ("totally finished", "finish it completely")
+_COMPLETION = r"done|finished|finish|finishes|finishing|complete|completed|completes|completing|over|wrapped up|through"
+_INTENSIFIER = r"fully|completely|entirely|totally|wholly|thoroughly|100 ?%|all the way|one hundred percent"
+
 
 class ItemReaders(ReaderState):
     """Readers of a whole sentence: each finds its words, marks them used and adds items."""
@@ -41,6 +45,14 @@ class ItemReaders(ReaderState):
                                r"|every(?: single)?(?=\s+(?:" + MOD + r")\s+(?:one|" + ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "any"))
+        # "until POI 2 is totally finished", "finish POI 1 completely": how finished, not every sense
+        for a, b, _m in w.find(r"(?:" + _INTENSIFIER + r")(?=\s+(?:" + _COMPLETION + r")\b)", free=True):
+            w.use(a, b)
+        for a, b, _m in w.find(_INTENSIFIER, free=True):
+            back = list(reversed(w.tokens[max(0, a - 4):a]))
+            cut = next((k for k, t in enumerate(back) if t in (",", ";", ":", "and", "then")), len(back))
+            if any(re.fullmatch(_COMPLETION, t) for t in back[:cut]):
+                w.use(a, b)  # "finishing POI 2 fully"
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two) (?:the )?(?:modalities|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))

@@ -96,6 +96,9 @@ class Reader(ItemReaders, ClauseReader):
                 self.reading.permitted = True
             self._around_capacity(w, a, b)
         w.use_fillers()
+        for a, b, _m in w.find(_ANY_ORDER, free=True):
+            w.use(a, b)
+            self.reading.any_order.append(w.source(a, b))
         head = w.find(SEQ_HEAD, 0, min(n, 8), free=True)
         if head and head[0][0] == 0 and w.tokens[0] in ("once", "when") and w.tokens[head[0][1]:head[0][1] + 1] in (["at"], ["on"], ["for"]) \
                 and "," in w.tokens[head[0][1]:head[0][1] + 8]:
@@ -117,6 +120,8 @@ class Reader(ItemReaders, ClauseReader):
         for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan))", free=True):
             w.use(a, a + 1)
             w.use(b - len(lm.group(2).split()), b)
+            if lm.group(2) in ("alone", "untouched") and w.tokens[b:b + 1] in (["until"], ["till"], ["before"]):
+                continue  # "leave POI 1 alone until POI 2 is done": not yet, an ordering the connective reads
             self._pre_neg.append((a, a + 1))
         items: list[Item] = []
         # "..., and once that is finished, ...": an ordering the readers of "is finished" must leave whole
@@ -257,11 +262,13 @@ class Reader(ItemReaders, ClauseReader):
             if not any(w.used[b + 1:end]) and re.fullmatch(REASON, w.joined(b + 1, end)):
                 w.use(b, end)
         before = max([i for i in bounds if i < a], default=-1)
+        if re.fullmatch(_FRONTED_REASON, w.joined(before + 1, a)):
+            w.use(before + 1, a)  # "for space reasons a POI can take only one robot": the rule's reason
         if before < 0:
             return
         prev_stop = max([i for i in bounds if i < before], default=-1)
         body = w.joined(prev_stop + 1, before)
-        if re.fullmatch(r"(?:and\s+)?at (?:any|all) (?:given |one )?(?:time|times|moment|point)|at all times|always", body):
+        if re.fullmatch(r"(?:and\s+)?at (?:any|all) (?:given |one )?(?:time|times|moment|point)|at all times|always|" + _FRONTED_REASON, body):
             w.use(prev_stop + 1, before + 1)
         elif w.tokens[a] == "so" and not self._has_content(w, prev_stop + 1, before):
             # the reason of the rule; the places it names are still what "them" refers to later
@@ -287,6 +294,16 @@ class Reader(ItemReaders, ClauseReader):
         if any(t in ("before", "after", "then", "first", "until", "once", "when", "while", "wait") for t in toks):
             return "an ordering was not understood"
         return "not understood"
+
+
+#: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
+_ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*any|(?:is\s+)?(?:free|open|flexible|optional))|"
+              r"no (?:particular|specific|set|fixed|required) (?:order|sequence))(?:\s+(?:is|are|would be|will do|works)(?:\s+(?:fine|ok|okay|good|acceptable|allowed))?)?")
+
+
+#: a reason said before a rule in its own clause ("for space reasons", "to be safe", "because of the tight space")
+_FRONTED_REASON = (r"(?:(?:and|but|so)\s+)?(?:for (?:\w+\s+)?(?:reasons?|safety)|for safety's sake|to (?:be safe|stay safe|be on the safe side|avoid (?:any\s+)?"
+                   r"(?:collisions?|crashes|interference))|(?:because of|due to|owing to|given) (?:the\s+)?(?:\w+\s+)?(?:space|safety|room|collisions?|reasons?))")
 
 
 def _an(word: str) -> str:
@@ -320,6 +337,11 @@ def read(st: ParseState, texts: list[str]) -> Reading:
             # places only, which the one rule for every point of interest cannot carry
             r.reading.unread.append((text, "a rule said of some places only: the rule holds for every point of interest "
                                      "(say 'only one robot at a point of interest at a time')"))
+    frames = r.reading.frames
+    if r.reading.any_order and (r.reading.relations or r.reading.then_pairs or len({f.step for f in frames}) > 1
+                                or any(f.first or f.in_order or f.last_here or f.event for f in frames)):
+        # "Second POI: both, any order" after an order said: which work the freedom is for is not clear
+        r.reading.unread.extend((text, "an order was asked for too: which work may go in any order?") for text in r.reading.any_order)
     if r.reading.capacity is not None and r.reading.permitted:
         r.reading.unread.append(("the rule", "both a one-robot rule and leave to share a place were said"))
     named = {m.said for f in r.reading.frames for m in f.mentions if m.kind == "explicit"}
