@@ -255,11 +255,11 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
                               r"them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+other)|both|there|which|"
                               r"(?:(?:that|this|the)\s+)?(?:very\s+)?same\s+(?:" + _NOUN + r"|one|spot|place|location)|"
-                              r"(?:a|any|that|this|the same)\s+" + _NOUN, lo, hi, free=True):
+                              r"(?:a|any|that|this|the same)\s+" + _NOUN + r"|(?:that|this)\s+one(?!\s+(?:robot|spot|unit|drone)\b)", lo, hi, free=True):
         t = m.group(0)
         # a singular reference to places said together is bound place by place ("the visual
         # inspection waits until the thermal inspection of that POI is done")
-        singular = t in ("it", "its", "each", "each one", "which") or t.startswith(("each of", "either of")) or re.match(r"(?:a|any|that|this|the same)\s", t) is not None \
+        singular = t in ("it", "its", "each", "each one", "which", "that one", "this one") or t.startswith(("each of", "either of")) or re.match(r"(?:a|any|that|this|the same)\s", t) is not None \
             or "same" in t
         add(a, b, Mention(a, b, (), "ref", distributive=singular, said=t))
     # a plural noun alone ("the POIs", "points of interest") is every POI
