@@ -143,3 +143,33 @@ def test_a_manner_of_the_work_itself_is_still_every_sense() -> None:
 def test_a_place_said_done_is_all_the_work_there_not_the_work_before_it() -> None:
     text = "Take a heat scan and a photo of each POI. The photo of POI 2 has to wait until POI 1 is done."
     assert read(text) == {T1: [], V1: [], T2: [], V2: [T1, V1]}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph POI 2 and POI 1. Do not begin the latter until the former is totally done.",
+    "Photograph POI 2 and POI 1; the latter may only start once the former is finished.",
+])
+def test_the_former_and_the_latter_in_one_sentence_share_their_list(text: str) -> None:
+    assert read(text) == {V2: [], V1: [V2]}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Spot-RGB should photograph both POIs. Spot-IR should too.", {V1: [], V2: [], T1: [], T2: []}),
+    ("spot_ir inspects POI 2, and so does spot_rgb.", {T2: [], V2: []}),
+    ("Have Spot-IR characterise POI 1. Spot-RGB as well.", {T1: [], V1: []}),
+])
+def test_a_robot_with_its_verb_left_out_does_the_same_work_in_its_own_sense(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Heat-scan each POI. Photograph it too, but only after that one has been heat-scanned.",
+    "Heat-scan each POI. After that one is scanned, photograph it.",
+    "Heat-scan both POIs; photograph each of them once that point has been scanned.",
+])
+def test_that_one_is_bound_place_by_place(text: str) -> None:
+    assert read(text) == {T1: [], V1: [T1], T2: [], V2: [T2]}
+
+
+def test_after_that_alone_is_still_the_sentence_before() -> None:
+    assert read("Heat-scan both POIs. After that, photograph them.") == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}

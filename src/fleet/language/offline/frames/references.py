@@ -60,6 +60,8 @@ def resolve_places(r: ReaderState) -> None:
                     several[0] if several is not None and several[1] == f.sentence else None)
                 if group is not None and rank <= len(group):
                     places.append(group[rank - 1] if rank > 0 else group[-1])
+                    # "Don't start on the latter until the former is done": the other rank refers to the same list
+                    several = (group, f.sentence)
                 else:
                     r.reading.unread.append((m.said, "which place? several must be said before"))
             elif re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
@@ -205,6 +207,11 @@ def _opening_places(f: Frame) -> tuple[tuple[str, ...], bool] | None:
     return None if m is None else (m.places, m.distributive and len(m.places) > 1)
 
 
+#: a verb phrase left out after a robot: "Spot-RGB should too", "spot_rgb as well", "and so should spot_rgb"
+_SO_DOES = re.compile(r"^(?:and\s+|but\s+)?(?:so\s+(?:should|must|will|does|can|shall)\s+\S+|\S+(?:\s+\S+)?\s+(?:(?:should|must|will|does|can|shall|has to|needs to|is to)\s+)?"
+                      r"(?:(?:do|does)\s+(?:so|it|that|the same)\s+)?(?:too|as well|also))$")
+
+
 def _agent_event(r: ReaderState, i: int) -> bool:
     """Is frame i a robot said in an ordering with nothing it does ("until spot_ir is done")?"""
     f = r.reading.frames[i]
@@ -242,7 +249,12 @@ def resolve_senses(r: ReaderState) -> None:
         gapped = next((g for g in reversed(frames[:i]) if (g.sentence == f.sentence or (alone and g.sentence == f.sentence - 1))
                        and g.agent not in (None, f.agent) and g.kind == "inspect"
                        and g.senses and not g.negative), None)
-        if f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places") and f.mentions and gapped is not None:
+        elliptic = not f.mentions and _SO_DOES.search(f.text.lower()) is not None
+        if f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places") and (f.mentions or elliptic) \
+                and gapped is not None:
+            if elliptic:
+                # "Spot-IR should characterise both POIs. Spot-RGB should too.": the same work at the same places
+                f.places, f.distributive = gapped.places, gapped.distributive
             # "Spot-RGB should take pictures at both POIs; Spot-IR only at POI 2": the verb is
             # gapped; the robot does that work, in its own sense when it cannot do the same
             own = r.senses.of_robot.get(f.agent, ())
