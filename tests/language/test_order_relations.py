@@ -173,3 +173,22 @@ def test_that_one_is_bound_place_by_place(text: str) -> None:
 
 def test_after_that_alone_is_still_the_sentence_before() -> None:
     assert read("Heat-scan both POIs. After that, photograph them.") == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph both POIs first and heat-scan them after.",
+    "Photographs of both POIs first, heat scans of both after.",
+    "The photos of both POIs must be all done before any heat scan; heat-scan both POIs after.",
+])
+def test_after_at_the_end_of_its_piece_is_afterwards(text: str) -> None:
+    assert read(text) == {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}
+
+
+@pytest.mark.parametrize("text", [
+    "At both POIs, first the photo, then the heat scan.",
+    "For both points of interest, photo first, heat scan second.",
+    "Photograph and heat-scan both POIs. At each POI the photo goes first, the heat scan after.",
+    "Both cameras at both POIs. At each POI the photo goes first, then the heat scan.",
+])
+def test_an_order_said_at_both_places_is_said_at_each(text: str) -> None:
+    assert read(text) == {V1: [], T1: [V1], V2: [], T2: [V2]}

@@ -60,7 +60,9 @@ class ClauseReader(ReaderState):
             for a, b, _m in w.find(pattern, 0, n, free=True):
                 if any(a < e and s < b for s, e, _l in marks):
                     continue
-                marks.append((a, b, label))
+                # "..., thermal at both POIs after": "after" at the end of its piece is "afterwards"
+                trailing = label == "after" and w.tokens[b:b + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
+                marks.append((a, b, "then" if trailing else label))
         marks.sort()
         # pieces between marks: (lo, hi, label before, the mark's span)
         pieces: list[tuple[int, int, str, tuple[int, int]]] = []
@@ -103,7 +105,8 @@ class ClauseReader(ReaderState):
                 if lab in ("then", "before", "after", "until", "once"):
                     later = any(any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups[gi + 1:])
                     postposed = here and lab == "then" and sp[0] == self.reading.frames[here[-1][0]].hi and (
-                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later", w.joined(*sp))
+                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later|"
+                                                                       r"(?:(?:should|must|will|can|may|has to|have to)\s+)?(?:(?:comes?|goes?|follows?)\s+)?after", w.joined(*sp))
                     opening = self.reading.frames[here[0][0]].text.lower() if here else ""
                     ex = [m for m in self.reading.frames[here[0][0]].mentions if m.kind == "explicit"] if here else []
                     if here and (not later or postposed) and lab == "then" and re.match(r"(?:at|for|on|in)\b", opening) \

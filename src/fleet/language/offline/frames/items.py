@@ -46,7 +46,7 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             items.append(Item(a, b, "any"))
         # "until POI 2 is totally finished", "finish POI 1 completely": how finished, not every sense
-        for a, b, _m in w.find(r"(?:" + _INTENSIFIER + r")(?=\s+(?:" + _COMPLETION + r")\b)", free=True):
+        for a, b, _m in w.find(r"(?:" + _INTENSIFIER + r"|all)(?=\s+(?:" + _COMPLETION + r")\b)", free=True):
             w.use(a, b)
         for a, b, _m in w.find(_INTENSIFIER, free=True):
             back = list(reversed(w.tokens[max(0, a - 4):a]))

@@ -29,7 +29,9 @@ def resolve_places(r: ReaderState) -> None:
             # several place pieces in one sentence ("POI 2 before POI 1, ..."): their union
             before = scope.get(f.sentence, ((), False))
             ps = tuple(dict.fromkeys(before[0] + tuple(p for m in named for p in m.places)))
-            scope[f.sentence] = (ps, (before[1] or any(m.distributive for m in named)) and len(ps) > 1)
+            # "At both points, first the photo, then the heat scan": what is said at the places is said at each
+            fronted = re.match(r"(?:at|for|on)\s", f.text.lower()) is not None and f.closed
+            scope[f.sentence] = (ps, (before[1] or fronted or any(m.distributive for m in named)) and len(ps) > 1)
     for i, f in enumerate(frames):
         opening = _opening_places(f)
         if opening is not None and (i == 0 or frames[i - 1].sentence != f.sentence) and f.sentence not in scope:

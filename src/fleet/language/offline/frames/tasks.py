@@ -138,7 +138,8 @@ def emit(st: ParseState, reading: Reading) -> None:
         enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
         # "Once they have been, look at each of them": a plural "they" done is the whole set done
         plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
-        later = fb.distributive and not (not fa.distributive and ((phase and enumerated) or plural_done) and all(m.kind == "ref" for m in fb.mentions))
+        later = fb.distributive and not (not fa.distributive and ((phase and enumerated) or plural_done) and bool(fb.mentions)
+                                         and all(m.kind == "ref" for m in fb.mentions))
         distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
         made = 0
         for x in ta:
