@@ -30,12 +30,16 @@ _ORDERED = re.compile(r"^(?:" + "|".join(re.escape(w) for w in (*ORDER_AFTER, *O
 #: other nouns for a robot of the team, read as "robot(s)" ("never have both bots on the same POI")
 _ROBOT_NOUNS = {"bot": "robot", "bots": "robots", "rover": "robot", "rovers": "robots", "quadruped": "robot", "quadrupeds": "robots"}
 _ROBOT_NOUN = re.compile(r"\b(" + "|".join(_ROBOT_NOUNS) + r")\b", re.I)
+#: a Spot is a robot dog ("the IR dog", "never two dogs on one POI"); not in a world, where a dog may be a toy or a bowl's
+_DOG = re.compile(r"\b(?:robot\s+|robo-?)?dog(s?)\b", re.I)
 
 
-def _normal(text: str) -> str:
+def _normal(text: str, world: bool = True) -> str:
     # "Lab run 7:", "Lab note, run 3:", "Trial 2:": a record's heading says nothing of the job
     text = re.sub(r"^\s*" + HEADING + r"\s*:\s*", "", text, flags=re.I)
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
+    if not world:
+        text = _DOG.sub(lambda m: "robot" + m.group(1), text)
     # "leapfrog-style", "bounding-fashion": the manner said as a compound, read as "in leapfrog fashion"
     text = re.sub(r"\b(?<!in )([A-Za-z]+)-(?:style|fashion)\b", r"in \1 fashion", text)
     return re.sub(r"\s+", " ", text.replace("?", ".")).strip()
@@ -43,7 +47,7 @@ def _normal(text: str) -> str:
 
 def parse(instruction: str, team: Mission, scene: Scene | None = None) -> ParseOutput:
     st = ParseState.new(team, scene)
-    texts = sentences(_normal(instruction))
+    texts = sentences(_normal(instruction, world=scene is not None))
     if leapfrog.is_advance(instruction):
         texts = leapfrog.read(st, instruction, texts)
     if frames.applies(instruction, st):
