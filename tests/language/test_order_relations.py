@@ -192,3 +192,9 @@ def test_after_at_the_end_of_its_piece_is_afterwards(text: str) -> None:
 ])
 def test_an_order_said_at_both_places_is_said_at_each(text: str) -> None:
     assert read(text) == {V1: [], T1: [V1], V2: [], T2: [V2]}
+
+
+def test_a_robot_dog_is_a_robot_without_a_world() -> None:
+    assert read("Have the IR dog heat-scan both POIs, then the camera dog photographs them.") == {
+        T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+    assert resources("Photograph both POIs; never two robot dogs on one POI.") == {"poi_1": 1, "poi_2": 1}
