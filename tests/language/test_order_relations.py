@@ -198,3 +198,11 @@ def test_a_robot_dog_is_a_robot_without_a_world() -> None:
     assert read("Have the IR dog heat-scan both POIs, then the camera dog photographs them.") == {
         T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
     assert resources("Photograph both POIs; never two robot dogs on one POI.") == {"poi_1": 1, "poi_2": 1}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph and heat-scan both POIs. Before the camera robot photographs either POI, the IR robot must have scanned both.",
+    "Photograph and heat-scan both POIs; the heat scans of both must be done before a photo is taken at any POI.",
+])
+def test_work_at_either_or_any_place_waits_for_the_whole_set(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}

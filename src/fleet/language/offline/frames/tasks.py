@@ -13,6 +13,9 @@ from fleet.language.offline.state import Op, ParseState
 from fleet.language.offline.text import pretty
 from fleet.language.skills import canonical
 
+#: a place said by "either" or "any" ("looks at either POI", "at any point")
+_ANY_PLACE = re.compile(r"\b(?:either|any)\s+(?:of\s+(?:the\s+)?(?:two\s+)?)?(?:pois?|points?|places?|locations?|sites?|targets?|one|of them)\b")
+
 
 def emit(st: ParseState, reading: Reading) -> None:
     """The reading's tasks as operations, in an order every edge points forward in."""
@@ -140,6 +143,9 @@ def emit(st: ParseState, reading: Reading) -> None:
         plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
         later = fb.distributive and not (not fa.distributive and ((phase and enumerated) or plural_done) and bool(fb.mentions)
                                          and all(m.kind == "ref" for m in fb.mentions))
+        # "Before the RGB robot looks at either POI, the IR robot must have finished both": the later
+        # work at any of its places waits for the whole set
+        later = later and not (not fa.distributive and _ANY_PLACE.search(fb.text.lower()) is not None)
         distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
         made = 0
         for x in ta:
