@@ -77,7 +77,10 @@ FILLER_PHRASES = (
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
     # "with no other ordering": no order beyond those said, which is all the reading has
     r"(?:with\s+|and\s+)?no (?:other|further|additional|extra|more) (?:ordering|order|sequencing|sequence|timing|precedence)(?:\s+(?:constraints?|requirements?|rules?|restrictions?))?"
-    r"(?=\s*(?:,|;|:|\)|$|and\b|but\b))|(?:and\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
+    r"(?=\s*(?:,|;|:|\)|$|and\b|but\b))|(?:and\s+|otherwise\s+|beyond that\s+|apart from that\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
+    # "the rest can happen whenever": no order beyond those said
+    r"(?:and\s+|but\s+)?the rest (?:can|may|could) (?:happen|go|be done|come|run) (?:whenever|in any order|at any time|any time|as (?:it|they) (?:likes?|wants?|pleases?))|"
+    r"(?:otherwise|beyond that|apart from that|besides that|other than that)\s*,?\s*no (?:constraints?|rules?|restrictions?|requirements?)(?=\s*(?:,|;|\.|\)|$))|"
     r"(?:the\s+)?(?:order|sequence) (?:doesn't|does not|won't|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
     r"(?:otherwise|apart from that|other than that|besides that|beyond that|aside from that|for the rest)(?=\s*,|\s+\w))"
 )
