@@ -206,3 +206,32 @@ def test_a_robot_dog_is_a_robot_without_a_world() -> None:
 ])
 def test_work_at_either_or_any_place_waits_for_the_whole_set(text: str) -> None:
     assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+def test_anyone_starting_on_a_place_is_all_the_work_there() -> None:
+    assert closed(read("Photograph and heat-scan POI 2 fully before anybody starts on POI 1.")) == {
+        V2: set(), T2: set(), V1: {V2, T2}, T1: {V2, T2}}
+    assert read("Photograph POI 1 and heat-scan POI 2; nobody starts at POI 1 until POI 2 is done.") == {T2: [], V1: [T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "All four inspections. Heat-scan POI 1 before photographing it; beyond that, no constraints.",
+    "Please do all four checks. Heat-scan POI 1 before photographing it; the rest may happen in any order.",
+])
+def test_a_sentence_of_only_the_count_of_the_whole_job_asks_for_it(text: str) -> None:
+    assert read(text) == {T1: [], V1: [T1], V2: [], T2: []}
+
+
+def test_a_count_that_is_not_the_whole_job_is_refused() -> None:
+    assert refused("All three checks. Photograph POI 1.")
+
+
+def test_strictly_one_task_after_the_other_chains_what_was_said() -> None:
+    text = "POI 2: photo, then heat scan. Then POI 1: photo, then heat scan. Strictly in that order, one task after the other."
+    assert closed(read(text)) == {V2: set(), T2: {V2}, V1: {V2, T2}, T1: {V2, T2, V1}}
+
+
+def test_verbs_sharing_an_object_are_all_ordered_by_the_connective_after_them() -> None:
+    assert read("Photograph and heat-scan POI 2 before photographing POI 1.") == {V2: [], T2: [], V1: [T2, V2]}
+    # with an object of its own, only the last clause is ordered
+    assert read("Photograph POI 1 and heat-scan POI 2 after photographing POI 2.") == {V1: [], V2: [], T2: [V2]}

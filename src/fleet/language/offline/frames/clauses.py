@@ -13,7 +13,7 @@ from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, Reade
 from fleet.language.offline.words import Words
 
 #: words for all the work at a place ("before anything starts at poi_2", "until all work at poi_1 is done")
-WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?)|anything|everything)\b")
+WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?)|anything|everything|anyone|anybody|nobody|no one)\b")
 
 
 #: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
@@ -284,10 +284,16 @@ class ClauseReader(ReaderState):
             if pos == 0:
                 continue
             prev = here[pos - 1][0]
+            # "Photograph and heat-scan POI 2 before ...": the verbs that share the object said before
+            # ("Photograph POI 1 and heat-scan POI 2 after ..." orders its last clause only)
+            group = self.reading.frames[prev].group
+            mates = [j for j, _lab, _sp in here[:pos] if self.reading.frames[j].group == group and self.reading.frames[j].kind == "inspect"
+                     and not self.reading.frames[j].negative and not self.reading.frames[j].mentions] if lab in ("before", "after", "until") else []
+            earlier = [j for j in mates if j != prev] + [prev]
             if lab == "before" and not self._no_start:
-                rel.append((prev, idx))
+                rel.extend((j, idx) for j in earlier)
             elif lab == "before" or lab in ("after", "until"):
-                rel.append((idx, prev))
+                rel.extend((idx, j) for j in earlier)
             elif lab == "once" and pos + 1 < len(here) and here[pos + 1][1] != "and":
                 rel.append((idx, here[pos + 1][0]))  # "..., and once both are done, visually inspect them"
             elif lab == "once":
@@ -313,7 +319,7 @@ class ClauseReader(ReaderState):
             if f.kind == "inspect" and not f.negative and not f.agent and WHOLE_WORK.search(f.text.lower()):
                 # "before any work starts at poi_2": the work there, whatever it is
                 f.kind, f.action, f.any_ = "places", False, False
-            for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|"
+            for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|anyone|anybody|any robot|either robot|"
                                    r"(?:work|tasks?|jobs?)|(?:starts?|begins?|starting|beginning|happens?|goes on|takes place)(?:\s+(?:at|on|with))?|"
                                    r"(?:is|are|has been|have been|gets?)?\s*(?:done|finished|complete|completed|over)", f.lo, f.hi, free=True):
                 w.use(a, b)

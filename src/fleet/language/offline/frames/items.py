@@ -204,8 +204,8 @@ class ItemReaders(ReaderState):
             w.use(a, b)
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
-        for a, b, _m in w.find(r"in (?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
-                               r"one after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
+        for a, b, _m in w.find(r"(?:strictly\s+|exactly\s+)?in (?:exactly\s+)?(?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
+                               r"(?:strictly\s+|exactly\s+)?one (?:task |job |check |thing |inspection )?after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
             w.use(a, b)
             items.append(Item(a, b, "in_order"))
         for a, b, _m in w.find(r"respectively|in (?:the same|that) order respectively", free=True):

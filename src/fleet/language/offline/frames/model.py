@@ -69,6 +69,8 @@ class Reading:
     headed: set[int] = field(default_factory=set)
     #: "All four inspections (...)": a count of the whole job, checked against the tasks read
     counts: list[tuple[str, int]] = field(default_factory=list)
+    #: "All four tasks.": a sentence of only a count, every sense at every point of interest when they are that many
+    whole_job: list[tuple[str, int]] = field(default_factory=list)
     #: "any order", "either order is fine": no order, checked against the orders read
     any_order: list[str] = field(default_factory=list)
 

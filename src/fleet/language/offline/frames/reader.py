@@ -78,11 +78,13 @@ class Reader(ItemReaders, ClauseReader):
         counted = self._count_label(w)
         for a, b, m in w.find(r"(?:all|the|these|those)\s+(two|three|four|five|six|2|3|4|5|6)\s+(?:inspections|tasks|jobs|checks|scans|readings|"
                               r"characteri[sz]ations|measurements)", free=True):
-            if not (all(w.used[:a]) or w.tokens[b:b + 1] in (["("], [":"])):
+            alone = b == n and re.fullmatch(r"(?:(?:please\s+)?(?:do|perform|run|complete|carry out))?", w.joined(0, a)) is not None
+            if not (all(w.used[:a]) or w.tokens[b:b + 1] in (["("], [":"]) or alone):
                 continue  # a heading of the job, not "after the two inspections"
-            w.use(a, b)
+            w.use(0 if alone else a, b)
             said = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6}.get(m.group(1)) or int(m.group(1))
-            self.reading.counts.append((w.source(a, b), said))
+            # "All four tasks.", "Do all four checks.": a sentence of the count alone asks for the whole job
+            (self.reading.whole_job if alone else self.reading.counts).append((w.source(a, b), said))
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
         for a, b, verdict, scope in read_capacity(w, 0, n):

@@ -158,6 +158,10 @@ def resolve_places(r: ReaderState) -> None:
             r.reading.unread.append((f.text, "what should be done there was not understood"))
 
 
+#: all the work at a place said by how much of it is done ("Do POI 1 completely (IR and RGB)")
+_WHOLLY = re.compile(r"\b(?:completely|fully|entirely|in full|in its entirety)\b")
+
+
 def parallel_whole_work(r: ReaderState) -> None:
     """"Finish everything at poi_1 (IR and RGB) before starting anything at poi_2": all the work at
     a place where nothing else is asked is, by the parallel "everything" it is ordered against, the
@@ -169,9 +173,13 @@ def parallel_whole_work(r: ReaderState) -> None:
         if any(g is not f and g.kind == "inspect" and not g.negative and set(g.places) & set(f.places) for g in frames):
             continue
         partners = [frames[j] for pair in (*r.reading.relations, *r.reading.then_pairs) if i in pair for j in pair if j != i]
-        said = [g for g in partners if g.kind == "inspect" and not g.negative and g.senses and WHOLE_WORK.search(g.text.lower())]
+        said = [g for g in partners if g.kind == "inspect" and not g.negative and g.senses
+                and (WHOLE_WORK.search(g.text.lower()) or _WHOLLY.search(g.text.lower()))]
         if len(said) == 1:
-            f.kind, f.senses, f.action, f.scope = "inspect", list(said[0].senses), True, False
+            # every sense asked for at the partner's places ("Photograph and heat-scan POI 2 fully before ...")
+            there = set(said[0].places)
+            senses = [x for g in frames if g.kind == "inspect" and not g.negative and set(g.places) & there for x in g.senses]
+            f.kind, f.senses, f.action, f.scope = "inspect", list(dict.fromkeys(senses)), True, False
 
 
 def _definite_beyond_said(r: ReaderState, scope: dict[int, tuple[tuple[str, ...], bool]]) -> None:

@@ -8,6 +8,7 @@ import itertools
 import re
 
 from fleet.language.offline.frames.model import Frame, Reading
+from fleet.language.offline.places import pois
 from fleet.language.offline.senses import ADVERB, Senses, op_kind
 from fleet.language.offline.state import Op, ParseState
 from fleet.language.offline.text import pretty
@@ -78,6 +79,12 @@ def emit(st: ParseState, reading: Reading) -> None:
                 of_frame[i] = [(s, p) for p in here for s in f.senses]
                 f.places = here
                 tasks.extend(t for t in of_frame[i] if t not in tasks)
+    for heading, n in reading.whole_job:
+        job = [(s, p) for p in pois(st.team) for s in senses.all]
+        if n == len(job) and {t for t in tasks if t[0] != "navigate"} <= set(job):
+            tasks.extend(t for t in job if t not in tasks)
+        else:
+            reading.unread.append((heading, f"{n} were said; the team has {len(job)} inspections to do"))
     # a trip to a place that is inspected is part of the inspection
     inspected = {p for s, p in tasks if s != "navigate"}
     tasks = [t for t in tasks if not (t[0] == "navigate" and t[1] in inspected)]
