@@ -235,3 +235,11 @@ def test_verbs_sharing_an_object_are_all_ordered_by_the_connective_after_them() 
     assert read("Photograph and heat-scan POI 2 before photographing POI 1.") == {V2: [], T2: [], V1: [T2, V2]}
     # with an object of its own, only the last clause is ordered
     assert read("Photograph POI 1 and heat-scan POI 2 after photographing POI 2.") == {V1: [], V2: [], T2: [V2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Heat-scan both POIs, and afterwards, only when both heat scans are done, photograph them.",
+    "Heat-scan both POIs, then, once both thermal scans are finished, photograph both.",
+])
+def test_a_subordinate_clause_after_then_relates_to_the_clause_after_it(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}

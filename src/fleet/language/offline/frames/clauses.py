@@ -131,7 +131,9 @@ class ClauseReader(ReaderState):
                     else:
                         carry = (lab, sp)
                 continue
-            if carry[0] != ",":
+            if carry[0] == "then" and lab in ("once", "after", "before", "until") and gi + 1 < len(groups):
+                pass  # "and afterwards, only when X is done, Y": X relates to Y, and Y is the later step
+            elif carry[0] != ",":
                 (lab, sp), carry = carry, (",", (0, 0))
             if frame.in_order and here and not (frame.senses or frame.mentions or frame.action):
                 # ", in that order" is said of the clause before: of its frames when it has several
