@@ -34,9 +34,16 @@ _ROBOT_NOUN = re.compile(r"\b(" + "|".join(_ROBOT_NOUNS) + r")\b", re.I)
 _DOG = re.compile(r"\b(?:robot\s+|robo-?)?dog(s?)\b", re.I)
 
 
+#: punctuation said as a word (dictated text): "comma", "period", "full stop" (not "a period of", "the waiting period")
+_SPOKEN_COMMA = re.compile(r"\s+comma\b\s*", re.I)
+_SPOKEN_STOP = re.compile(r"(?<!\ba)(?<!\bthe)(?<!\bthis)(?<!\bthat)(?<!\beach)(?<!\btime)(?<!\bwaiting)(?<!\bany)"
+                          r"\s+(?:period|full stop|new sentence)\b(?!\s+of\b)\s*", re.I)
+
+
 def _normal(text: str, world: bool = True) -> str:
     # "Lab run 7:", "Lab note, run 3:", "Trial 2:": a record's heading says nothing of the job
     text = re.sub(r"^\s*" + HEADING + r"\s*:\s*", "", text, flags=re.I)
+    text = _SPOKEN_STOP.sub(". ", _SPOKEN_COMMA.sub(", ", text))
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     if not world:
         text = _DOG.sub(lambda m: "robot" + m.group(1), text)
