@@ -243,3 +243,10 @@ def test_verbs_sharing_an_object_are_all_ordered_by_the_connective_after_them() 
 ])
 def test_a_subordinate_clause_after_then_relates_to_the_clause_after_it(text: str) -> None:
     assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+def test_punctuation_said_as_a_word_is_punctuation() -> None:
+    assert read("photograph both POIs comma then heat-scan them full stop only one robot at a POI at a time") == {
+        V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}
+    # "a period of" is no full stop: nothing the reader knows, so refused
+    assert refused("Photograph both POIs for a period of two minutes.")
