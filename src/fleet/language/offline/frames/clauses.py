@@ -12,6 +12,17 @@ from fleet.language.offline.frames.lexicon import LIGHT_VERBS, SEQ_HEAD
 from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
 from fleet.language.offline.words import Words
 
+#: words for all the work at a place ("before anything starts at poi_2", "until all work at poi_1 is done")
+WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?)|anything|everything|anyone|anybody|nobody|no one)\b")
+
+
+#: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
+_DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
+
+
+#: verbs of doing that open a clause of their own after "and" ("... and do POI 2 with both cameras")
+_DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
+
 
 class ClauseReader(ReaderState):
     """Cuts a sentence into pieces, reads a frame per piece and relates the pieces."""
@@ -58,7 +69,9 @@ class ClauseReader(ReaderState):
             for a, b, _m in w.find(pattern, 0, n, free=True):
                 if any(a < e and s < b for s, e, _l in marks):
                     continue
-                marks.append((a, b, label))
+                # "..., thermal at both POIs after": "after" at the end of its piece is "afterwards"
+                trailing = label == "after" and w.tokens[b:b + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
+                marks.append((a, b, "then" if trailing else label))
         marks.sort()
         # pieces between marks: (lo, hi, label before, the mark's span)
         pieces: list[tuple[int, int, str, tuple[int, int]]] = []
@@ -101,7 +114,8 @@ class ClauseReader(ReaderState):
                 if lab in ("then", "before", "after", "until", "once"):
                     later = any(any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups[gi + 1:])
                     postposed = here and lab == "then" and sp[0] == self.reading.frames[here[-1][0]].hi and (
-                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later", w.joined(*sp))
+                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later|"
+                                                                       r"(?:(?:should|must|will|can|may|has to|have to)\s+)?(?:(?:comes?|goes?|follows?)\s+)?after", w.joined(*sp))
                     opening = self.reading.frames[here[0][0]].text.lower() if here else ""
                     ex = [m for m in self.reading.frames[here[0][0]].mentions if m.kind == "explicit"] if here else []
                     if here and (not later or postposed) and lab == "then" and re.match(r"(?:at|for|on|in)\b", opening) \
@@ -126,7 +140,9 @@ class ClauseReader(ReaderState):
                     else:
                         carry = (lab, sp)
                 continue
-            if carry[0] != ",":
+            if carry[0] == "then" and lab in ("once", "after", "before", "until") and gi + 1 < len(groups):
+                pass  # "and afterwards, only when X is done, Y": X relates to Y, and Y is the later step
+            elif carry[0] != ",":
                 (lab, sp), carry = carry, (",", (0, 0))
             if frame.in_order and here and not (frame.senses or frame.mentions or frame.action):
                 # ", in that order" is said of the clause before: of its frames when it has several
@@ -180,7 +196,8 @@ class ClauseReader(ReaderState):
                 frame.kind, frame.senses, frame.action, frame.scope = "inspect", list(said_before[-1].senses), True, False
                 places_only = False
             elided_then = False
-            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and (
+            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) \
+                    and not _DONE.search(frame.text.lower()) and (
                     lab in ("then", "before", "after", "until") or (lab == "and" and self.reading.frames[here[-1][0]].first)):
                 # "check the bedroom and then the living room": the verb is elided ("POI 2 before
                 # POI 1" relates two places, each all the work there)
@@ -227,6 +244,8 @@ class ClauseReader(ReaderState):
             if elided_then:
                 self.reading.relations.append((here[-1][0], len(self.reading.frames) - 1))
                 w.use(*sp)
+            if frame.kind == "places" and local_then and lab == "then":
+                self._whole_place(w, idx)  # "..., and only then start on anything at POI 1"
             here.append((len(self.reading.frames) - 1, lab, sp))
         self._relate(w, here)
 
@@ -254,6 +273,8 @@ class ClauseReader(ReaderState):
         if not kinds - {"place"}:
             return False
         first = min(mine, key=lambda it: it.lo)
+        if w.tokens[lo] in _DOING and kinds & {"sense", "wsense", "isense", "all", "missing"}:
+            return True  # "Photograph POI 1 and do everything at POI 2 with both cameras": a verb of its own
         if first.kind == "place" and isinstance(first.value, placefind.Mention) and first.value.kind != "ref":
             # "Examine POI 1 and POI 2 with the IR camera": one frame; "Image POI 1 with the
             # thermal camera and POI 2 with the colour camera": two
@@ -274,10 +295,16 @@ class ClauseReader(ReaderState):
             if pos == 0:
                 continue
             prev = here[pos - 1][0]
+            # "Photograph and heat-scan POI 2 before ...": the verbs that share the object said before
+            # ("Photograph POI 1 and heat-scan POI 2 after ..." orders its last clause only)
+            group = self.reading.frames[prev].group
+            mates = [j for j, _lab, _sp in here[:pos] if self.reading.frames[j].group == group and self.reading.frames[j].kind == "inspect"
+                     and not self.reading.frames[j].negative and not self.reading.frames[j].mentions] if lab in ("before", "after", "until") else []
+            earlier = [j for j in mates if j != prev] + [prev]
             if lab == "before" and not self._no_start:
-                rel.append((prev, idx))
+                rel.extend((j, idx) for j in earlier)
             elif lab == "before" or lab in ("after", "until"):
-                rel.append((idx, prev))
+                rel.extend((idx, j) for j in earlier)
             elif lab == "once" and pos + 1 < len(here) and here[pos + 1][1] != "and":
                 rel.append((idx, here[pos + 1][0]))  # "..., and once both are done, visually inspect them"
             elif lab == "once":
@@ -300,11 +327,10 @@ class ClauseReader(ReaderState):
             f = self.reading.frames[i]
             if not f.mentions or not (f.kind == "places" or (f.kind == "inspect" and f.action and not f.senses and not f.all_senses)):
                 continue
-            if f.kind == "inspect" and not f.negative and not f.agent and re.search(
-                    r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?)|anything|everything)\b", f.text.lower()):
+            if f.kind == "inspect" and not f.negative and not f.agent and WHOLE_WORK.search(f.text.lower()):
                 # "before any work starts at poi_2": the work there, whatever it is
                 f.kind, f.action, f.any_ = "places", False, False
-            for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|"
+            for a, b, _m in w.find(r"all(?:\s+of)?(?:\s+the)?(?:\s+(?:work|tasks?|jobs?))?|anything|everything|nobody|no one|no robot|neither robot|anyone|anybody|any robot|either robot|"
                                    r"(?:work|tasks?|jobs?)|(?:starts?|begins?|starting|beginning|happens?|goes on|takes place)(?:\s+(?:at|on|with))?|"
                                    r"(?:is|are|has been|have been|gets?)?\s*(?:done|finished|complete|completed|over)", f.lo, f.hi, free=True):
                 w.use(a, b)

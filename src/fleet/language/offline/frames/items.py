@@ -31,6 +31,10 @@ from fleet.language.offline.senses import (
 )
 from fleet.language.offline.words import Words
 
+#: words of being done, and the intensifiers that say how done ("totally finished", "finish it completely")
+_COMPLETION = r"done|finished|finish|finishes|finishing|complete|completed|completes|completing|over|wrapped up|through"
+_INTENSIFIER = r"fully|completely|entirely|totally|wholly|thoroughly|100 ?%|all the way|one hundred percent"
+
 
 class ItemReaders(ReaderState):
     """Readers of a whole sentence: each finds its words, marks them used and adds items."""
@@ -43,6 +47,14 @@ class ItemReaders(ReaderState):
                                r"|every(?: single)?(?=\s+(?:" + MOD + r")\s+(?:one|" + ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "any"))
+        # "until POI 2 is totally finished", "finish POI 1 completely": how finished, not every sense
+        for a, b, _m in w.find(r"(?:" + _INTENSIFIER + r"|all)(?=\s+(?:" + _COMPLETION + r")\b)", free=True):
+            w.use(a, b)
+        for a, b, _m in w.find(_INTENSIFIER, free=True):
+            back = list(reversed(w.tokens[max(0, a - 4):a]))
+            cut = next((k for k, t in enumerate(back) if t in (",", ";", ":", "and", "then")), len(back))
+            if any(re.fullmatch(_COMPLETION, t) for t in back[:cut]):
+                w.use(a, b)  # "finishing POI 2 fully"
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two)(?: of)?(?: the| our| its| their| your| the team 's| the robots ')? (?:sensing |sensor |imaging )?"
                                r"(?:modalities|modality|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
             w.use(a, b)
@@ -179,7 +191,7 @@ class ItemReaders(ReaderState):
     def _quantified(self, w: Words, items: list[Item]) -> None:
         """"every thermal task", "any visual characterization", "all thermal work": every task of
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
-        for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes)\s+)?everything|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
+        for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes|get|gets)\s+)?everything(?:\s+(?:done|finished|completed?))?|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
             w.use(a, b)  # "Finish everything at POI 1": all the work there
         for a, b, _m in w.find(r"(?:start|starts|starting|begin|begins|beginning)\s+(?:with|at)(?=\s+\S)", free=True):
             w.use(a, b)  # "Start with POI 2", "begin with the thermal scans": that first
@@ -196,8 +208,8 @@ class ItemReaders(ReaderState):
             w.use(a, b)
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
-        for a, b, _m in w.find(r"in (?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
-                               r"one after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
+        for a, b, _m in w.find(r"(?:strictly\s+|exactly\s+)?in (?:exactly\s+)?(?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
+                               r"(?:strictly\s+|exactly\s+)?one (?:task |job |check |thing |inspection )?after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
             w.use(a, b)
             items.append(Item(a, b, "in_order"))
         for a, b, _m in w.find(r"respectively|in (?:the same|that) order respectively", free=True):

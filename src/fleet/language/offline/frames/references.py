@@ -9,7 +9,9 @@ import re
 from dataclasses import replace
 
 from fleet.language.offline import places as placefind
+from fleet.language.offline.frames.clauses import WHOLE_WORK
 from fleet.language.offline.frames.model import Frame, ReaderState
+from fleet.language.offline.text import pretty
 
 
 def resolve_places(r: ReaderState) -> None:
@@ -27,7 +29,15 @@ def resolve_places(r: ReaderState) -> None:
             # several place pieces in one sentence ("POI 2 before POI 1, ..."): their union
             before = scope.get(f.sentence, ((), False))
             ps = tuple(dict.fromkeys(before[0] + tuple(p for m in named for p in m.places)))
-            scope[f.sentence] = (ps, (before[1] or any(m.distributive for m in named)) and len(ps) > 1)
+            # "At both points, first the photo, then the heat scan": what is said at the places is said at each
+            fronted = re.match(r"(?:at|for|on)\s", f.text.lower()) is not None and f.closed
+            scope[f.sentence] = (ps, (before[1] or fronted or any(m.distributive for m in named)) and len(ps) > 1)
+    for i, f in enumerate(frames):
+        opening = _opening_places(f)
+        if opening is not None and (i == 0 or frames[i - 1].sentence != f.sentence) and f.sentence not in scope:
+            # "At each POI the IR goes before the RGB": a place phrase that opens the sentence
+            # without a comma is still said of the whole sentence, not of its first piece only
+            scope[f.sentence] = opening
     for i, f in enumerate(frames):
         explicit = [m for m in f.mentions if m.kind in ("explicit", "all")]
         refs = [m for m in f.mentions if m.kind == "ref"]
@@ -52,6 +62,8 @@ def resolve_places(r: ReaderState) -> None:
                     several[0] if several is not None and several[1] == f.sentence else None)
                 if group is not None and rank <= len(group):
                     places.append(group[rank - 1] if rank > 0 else group[-1])
+                    # "Don't start on the latter until the former is done": the other rank refers to the same list
+                    several = (group, f.sentence)
                 else:
                     r.reading.unread.append((m.said, "which place? several must be said before"))
             elif re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
@@ -134,15 +146,80 @@ def resolve_places(r: ReaderState) -> None:
             # "The visual inspections must wait until both thermal inspections are done. Inspect
             # both POIs ...": work of a sense said in an order before any place, every task of it
             f.any_ = True
+    _definite_beyond_said(r, scope)
     for i, f in enumerate(frames):
         said = {p for g in frames if g is not f and g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}
-        used = f.event or f.first or any(i in rel for rel in r.reading.relations)
+        used = f.event or f.first or any(i in rel for rel in (*r.reading.relations, *r.reading.then_pairs))
         if f.kind == "places" and f.sentence not in taken and said and not set(f.places) <= said and not used \
                 and not any(g.kind in ("inspect", "navigate", "report") and not g.mentions for g in frames[i + 1:] if g.sentence != f.sentence):
             # places said after the work of their sentence, with nothing to do there: no frame took
             # them, so what they are for was not understood (an apposition, "the POIs, both of
             # them", names no new place)
             r.reading.unread.append((f.text, "what should be done there was not understood"))
+
+
+#: all the work at a place said by how much of it is done ("Do POI 1 completely (IR and RGB)")
+_WHOLLY = re.compile(r"\b(?:completely|fully|entirely|in full|in its entirety)\b")
+
+
+def parallel_whole_work(r: ReaderState) -> None:
+    """"Finish everything at poi_1 (IR and RGB) before starting anything at poi_2": all the work at
+    a place where nothing else is asked is, by the parallel "everything" it is ordered against, the
+    same work there (without that parallel the place's work is not said, and is reported)."""
+    frames = r.reading.frames
+    for i, f in enumerate(frames):
+        if f.kind != "places" or f.negative or not f.places or not WHOLE_WORK.search(f.text.lower()):
+            continue
+        if any(g is not f and g.kind == "inspect" and not g.negative and set(g.places) & set(f.places) for g in frames):
+            continue
+        partners = [frames[j] for pair in (*r.reading.relations, *r.reading.then_pairs) if i in pair for j in pair if j != i]
+        said = [g for g in partners if g.kind == "inspect" and not g.negative and g.senses
+                and (WHOLE_WORK.search(g.text.lower()) or _WHOLLY.search(g.text.lower()))]
+        if len(said) == 1:
+            # every sense asked for at the partner's places ("Photograph and heat-scan POI 2 fully before ...")
+            there = set(said[0].places)
+            senses = [x for g in frames if g.kind == "inspect" and not g.negative and set(g.places) & there for x in g.senses]
+            f.kind, f.senses, f.action, f.scope = "inspect", list(dict.fromkeys(senses)), True, False
+
+
+def _definite_beyond_said(r: ReaderState, scope: dict[int, tuple[tuple[str, ...], bool]]) -> None:
+    """"Photograph POI 1. ... At each POI the heat scan goes before the photo": "the photo" is the
+    photo said before; a scope wider than where it was said leaves unclear whether more is asked."""
+    frames = r.reading.frames
+    for i, f in enumerate(frames):
+        if f.kind != "inspect" or f.negative or not f.senses or f.sentence not in scope or f.places != scope[f.sentence][0]:
+            continue
+        own = [m for m in f.mentions if m.kind in ("explicit", "all")]
+        text = f.text.lower()
+        if own and own[0] is (_opening_mention(f)):
+            text = re.sub(r"^(?:at|for|on)\s+\S+(?:\s+\S+)*?(?=\s+(?:the|that|those|these)\b)", "", text).strip()
+        elif own:
+            continue
+        if not re.match(r"(?:the|that|those|these)\b", text):
+            continue
+        said = {p for g in frames[:i] if g.kind == "inspect" and not g.negative and set(g.senses) & set(f.senses) for p in g.places}
+        beyond = [p for p in f.places if p not in said]
+        if said and beyond:
+            r.reading.unread.append((f.text, f"which {' and '.join(f.senses)} work? it was asked for at "
+                                     + ", ".join(pretty(p) for p in sorted(said)) + " only"))
+
+
+def _opening_mention(f: Frame) -> placefind.Mention | None:
+    named = [m for m in f.mentions if m.kind in ("explicit", "all")]
+    if not named or named[0].lo != f.lo + 1 or not re.match(r"(?:at|for|on)\s", f.text.lower()):
+        return None
+    return named[0]
+
+
+def _opening_places(f: Frame) -> tuple[tuple[str, ...], bool] | None:
+    """The places of "At each POI ..." / "For POI 2 ..." when the frame opens with them."""
+    m = _opening_mention(f)
+    return None if m is None else (m.places, m.distributive and len(m.places) > 1)
+
+
+#: a verb phrase left out after a robot: "Spot-RGB should too", "spot_rgb as well", "and so should spot_rgb"
+_SO_DOES = re.compile(r"^(?:and\s+|but\s+)?(?:so\s+(?:should|must|will|does|can|shall)\s+\S+|\S+(?:\s+\S+)?\s+(?:(?:should|must|will|does|can|shall|has to|needs to|is to)\s+)?"
+                      r"(?:(?:do|does)\s+(?:so|it|that|the same)\s+)?(?:too|as well|also))$")
 
 
 def _agent_event(r: ReaderState, i: int) -> bool:
@@ -182,7 +259,12 @@ def resolve_senses(r: ReaderState) -> None:
         gapped = next((g for g in reversed(frames[:i]) if (g.sentence == f.sentence or (alone and g.sentence == f.sentence - 1))
                        and g.agent not in (None, f.agent) and g.kind == "inspect"
                        and g.senses and not g.negative), None)
-        if f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places") and f.mentions and gapped is not None:
+        elliptic = not f.mentions and _SO_DOES.search(f.text.lower()) is not None
+        if f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places") and (f.mentions or elliptic) \
+                and gapped is not None:
+            if elliptic:
+                # "Spot-IR should characterise both POIs. Spot-RGB should too.": the same work at the same places
+                f.places, f.distributive = gapped.places, gapped.distributive
             # "Spot-RGB should take pictures at both POIs; Spot-IR only at POI 2": the verb is
             # gapped; the robot does that work, in its own sense when it cannot do the same
             own = r.senses.of_robot.get(f.agent, ())

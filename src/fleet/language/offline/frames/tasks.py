@@ -8,10 +8,14 @@ import itertools
 import re
 
 from fleet.language.offline.frames.model import Frame, Reading
+from fleet.language.offline.places import pois
 from fleet.language.offline.senses import ADVERB, Senses, op_kind
 from fleet.language.offline.state import Op, ParseState
 from fleet.language.offline.text import pretty
 from fleet.language.skills import canonical
+
+#: a place said by "either" or "any" ("looks at either POI", "at any point")
+_ANY_PLACE = re.compile(r"\b(?:either|any)\s+(?:of\s+(?:the\s+)?(?:two\s+)?)?(?:pois?|points?|places?|locations?|sites?|targets?|one|of them)\b")
 
 
 def emit(st: ParseState, reading: Reading) -> None:
@@ -75,6 +79,12 @@ def emit(st: ParseState, reading: Reading) -> None:
                 of_frame[i] = [(s, p) for p in here for s in f.senses]
                 f.places = here
                 tasks.extend(t for t in of_frame[i] if t not in tasks)
+    for heading, n in reading.whole_job:
+        job = [(s, p) for p in pois(st.team) for s in senses.all]
+        if n == len(job) and {t for t in tasks if t[0] != "navigate"} <= set(job):
+            tasks.extend(t for t in job if t not in tasks)
+        else:
+            reading.unread.append((heading, f"{n} were said; the team has {len(job)} inspections to do"))
     # a trip to a place that is inspected is part of the inspection
     inspected = {p for s, p in tasks if s != "navigate"}
     tasks = [t for t in tasks if not (t[0] == "navigate" and t[1] in inspected)]
@@ -138,12 +148,11 @@ def emit(st: ParseState, reading: Reading) -> None:
         enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
         # "Once they have been, look at each of them": a plural "they" done is the whole set done
         plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
-        # "Before the RGB robot looks at either POI, the IR one must have finished both": "either" or
-        # "any" on the later side is any of the places, after the whole earlier work
-        any_place = not fa.distributive and re.search(r"\b(?:either|any)\s+(?:of\s+(?:the|them)\s*)?(?:pois?|points?|sites?|targets?|locations?|places?|one|of them)\b",
-                                                      fb.text.lower()) is not None
-        later = fb.distributive and not any_place and not (
-            not fa.distributive and ((phase and enumerated) or plural_done) and all(m.kind == "ref" for m in fb.mentions))
+        later = fb.distributive and not (not fa.distributive and ((phase and enumerated) or plural_done) and bool(fb.mentions)
+                                         and all(m.kind == "ref" for m in fb.mentions))
+        # "Before the RGB robot looks at either POI, the IR robot must have finished both": the later
+        # work at any of its places waits for the whole set
+        later = later and not (not fa.distributive and _ANY_PLACE.search(fb.text.lower()) is not None)
         distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
         made = 0
         for x in ta:
@@ -162,6 +171,11 @@ def emit(st: ParseState, reading: Reading) -> None:
         if f.kind in ("places", "navigate") and f.places and not of_frame.get(i) and not f.negative:
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
             f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
+            nothing = (f.text, "what should be done there was not understood")
+            related = any(i in rel for rel in reading.relations)  # reported with the relation below
+            if f.kind == "places" and not related and all(u[0] != f.text for u in reading.unread) and {p for p in f.places if not any(t[1] == p for t in of_frame[i])}:
+                # "Do POI 1 and then POI 2 with IR and RGB": an order of a place where nothing is asked
+                reading.unread.append(nothing)
     _parallel_sentences(reading, of_frame)
     for a, b in reading.relations:
         if not of_frame.get(a) or not of_frame.get(b):
