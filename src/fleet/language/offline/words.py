@@ -38,7 +38,7 @@ should must can could would will shall may might need needs needed want wants wa
 have has had having get gets got getting let lets let's make makes making sure ensure ensuring please kindly thanks thank
 just now here out there today right away ok okay go ahead some any one's their his her
 robot robots spot spots dog dogs bot bots team unit units you're we're i'm they're today i'd we'd you'd i'll we'll you'll let's
-basically actually really simply mainly generally essentially honestly literally anyway anyhow well alright though however pls plz own
+basically actually really simply mainly generally essentially honestly literally anyway anyhow well alright though however pls plz own u ur thx thnx ty
 maybe perhaps probably possibly ideally hopefully preferably quickly carefully safely properly gently efficiently
 promptly asap soon cheers hi hello hey guys folks team's robot's yourself ourselves try always
 you've we've i've they've appreciate love welcome grateful there's here's
