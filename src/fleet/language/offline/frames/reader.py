@@ -21,6 +21,7 @@ from fleet.language.offline.frames.lexicon import (
 )
 from fleet.language.offline.frames.model import Frame, Item, Reading
 from fleet.language.offline.frames.references import copy_same, resolve_places, resolve_senses
+from fleet.language.offline.frames.remarks import use_remarks
 from fleet.language.offline.senses import Senses
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import HEADING
@@ -75,6 +76,7 @@ class Reader(ItemReaders, ClauseReader):
         if n == 0:
             return
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
+        use_remarks(w)
         self._labels(w)
         counted = self._count_label(w)
         for a, b, m in w.find(r"(?:all|the|these|those)\s+(two|three|four|five|six|2|3|4|5|6)\s+(?:inspections|tasks|jobs|checks|scans|readings|"

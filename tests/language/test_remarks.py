@@ -1,0 +1,55 @@
+"""Remarks that carry no work (the weather, a battery, the urgency, a ticket, a priority) are left
+out of the reading; a clause that names anything the domain gives meaning to is still read or
+reported."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import load_team
+from tests.language.houses import TEAMS
+
+CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
+
+
+def tasks(text: str) -> dict[str, list[str]]:
+    return {t["id"]: sorted(t["dependencies"]) for t in build_mission(text, CROSS_TEAM).task_graph}
+
+
+def refused(text: str) -> list[str]:
+    with pytest.raises(PartialReading) as err:
+        build_mission(text, CROSS_TEAM)
+    return [u["text"] for u in err.value.unread]
+
+
+@pytest.mark.parametrize("text", [
+    "Take a heat image of poi_1 and of poi_2. Skies are clear, battery is full, take your time.",
+    "Case 88-B: heat images of both points. Ground looks wet; there is no hurry.",
+    "Heat images of both points, please. Priority: routine. Ref 2291.",
+    "thx, heat images of both points. Comms good, wind calm.",
+])
+def test_a_remark_of_its_own_clause_is_no_work(text: str) -> None:
+    assert tasks(text) == {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+def test_a_remark_beside_a_rule_leaves_the_rule() -> None:
+    text = "No hurry, but two robots may never share a point. Heat and colour images of poi_2."
+    mission = build_mission(text, CROSS_TEAM)
+    assert dict(mission.mission.resources) == {"poi_2": 1}, "the one-robot rule was dropped"
+
+
+@pytest.mark.parametrize(("text", "span"), [
+    # a place said with the remark: the remark is no longer a clause of its own
+    ("Heat images of both points, no hurry at poi_2.", "hurry"),
+    # an unknown noun could be a place: never a remark
+    ("Heat images of both points. The red crate is fine.", "red crate is fine"),
+    ("Heat images of both points. Wind low near poi_1.", "Wind low"),
+])
+def test_a_clause_with_more_than_a_remark_is_reported(text: str, span: str) -> None:
+    assert any(span in s for s in refused(text))
+
+
+def test_chat_spellings_are_courtesy() -> None:
+    assert tasks("could u get heat images of both points pls") == {"thermal_poi_1": [], "thermal_poi_2": []}
+    assert tasks("u must not photograph poi_1 or poi_2; heat images of both points") == {"thermal_poi_1": [], "thermal_poi_2": []}
