@@ -10,6 +10,7 @@ from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
 from fleet.language.offline.exclusivity import reason
 from fleet.language.offline.frames.clauses import ClauseReader
+from fleet.language.offline.frames.counts import every_task, read_counts, read_label
 from fleet.language.offline.frames.items import ItemReaders
 from fleet.language.offline.frames.lexicon import (
     ACTION_NOUNS,
@@ -78,14 +79,9 @@ class Reader(ItemReaders, ClauseReader):
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
         use_remarks(w)
         self._labels(w)
-        counted = self._count_label(w)
-        for a, b, m in w.find(r"(?:all|the|these|those)\s+(two|three|four|five|six|2|3|4|5|6)\s+(?:inspections|tasks|jobs|checks|scans|readings|"
-                              r"characteri[sz]ations|measurements)", free=True):
-            if not (all(w.used[:a]) or w.tokens[b:b + 1] in (["("], [":"])):
-                continue  # a heading of the job, not "after the two inspections"
-            w.use(a, b)
-            said = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6}.get(m.group(1)) or int(m.group(1))
-            self.reading.counts.append((w.source(a, b), said))
+        counted = read_label(w)
+        whole = read_counts(w)
+        self.reading.counts.extend((c.said, c.n) for c in whole)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
         for a, b, verdict, scope in read_capacity(w, 0, n, tuple(pat for pat, _rid in self.robot_names)):
@@ -167,8 +163,14 @@ class Reader(ItemReaders, ClauseReader):
         self._sense_scope(mine)
         if counted is not None:
             read_things = sum(len(f.senses) or 1 for f in mine if f.kind in ("inspect", "report", "navigate") and not f.negative)
-            if read_things != counted[1]:
-                self.reading.unread.append((counted[0], f"{counted[1]} things were said, {read_things} read"))
+            if read_things != counted.n:
+                self.reading.unread.append((counted.said, f"{counted.n} things were said, {read_things} read"))
+        if not any(f.kind in ("inspect", "navigate", "report") for f in mine):
+            # "All four tasks.": a count with no work of its own is every sense at every place, or nothing
+            every = next((e for c in whole if (e := every_task(self.team, self.senses, c, k, self.step, self.group)) is not None), None)
+            if every is not None:
+                self.group += 1
+                self.reading.frames.append(every)
         if before_prev:
             said_before = [i for i, f in enumerate(self.reading.frames[:first_frame]) if f.sentence == k - 1]
             for i in range(first_frame, len(self.reading.frames)):
@@ -239,22 +241,12 @@ class Reader(ItemReaders, ClauseReader):
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
-                if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-"):
-                    continue  # "(12, 4)": coordinates, not a list number
+                if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-", "poi", "point", "site", "target", "location", "no"):
+                    continue  # "(12, 4)": coordinates, "(... at POI 2)": a place's number, not a list number
                 w.use(a, b)
                 self._intro = self._intro or pattern.startswith("(?:there")
                 if pattern.startswith(r"\(\s*\d"):
                     self._list_marks.append((a, b))  # "1) heat scan poi_2 2) photograph poi_2": each number starts an item
-
-    def _count_label(self, w: Words) -> tuple[str, int] | None:
-        """"Two things at each POI: ...", "just one thing: ...": the number of things said, checked
-        against what is read."""
-        for a, b, m in w.find(r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)|"
-                              r"(?:just\s+|only\s+)?(one|a single|1)\s+(?:thing|task|job|item|check)(?=\s*:)", free=True):
-            w.use(a, b)
-            said = m.group(1) or m.group(2)
-            return w.source(a, b), {"two": 2, "three": 3, "four": 4, "one": 1, "a single": 1}.get(said) or int(said)
-        return None
 
     def _around_capacity(self, w: Words, a: int, b: int, verdict: str) -> None:
         """A time phrase or a reason said in a clause of its own next to a capacity statement

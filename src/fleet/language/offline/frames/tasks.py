@@ -7,6 +7,7 @@ from __future__ import annotations
 import itertools
 import re
 
+from fleet.language.offline.frames.counts import check as count_check
 from fleet.language.offline.frames.model import Frame, Reading
 from fleet.language.offline.senses import ADVERB, Senses, op_kind
 from fleet.language.offline.state import Op, ParseState
@@ -115,9 +116,7 @@ def emit(st: ParseState, reading: Reading) -> None:
             reading.unread.append((f.text, "what should be done there was not understood"))
     _check_only(reading, frames, tasks, of_frame)
     work = [t for t in tasks if t[0] != "navigate"]
-    for heading, n in reading.counts:
-        if n != len(work):
-            reading.unread.append((heading, f"{n} were said, {len(work)} read"))
+    reading.unread.extend(count_check(reading.counts, len(work)))
     if reading.capacity is not None:
         reading.unread.extend((p, "at odds with one robot at a place at a time") for p in reading.parallel)
     keep = set(tasks)

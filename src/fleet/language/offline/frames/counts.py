@@ -1,0 +1,102 @@
+"""Counts of the whole job: "All four inspections (...)", "Two things at each POI:", "(2 POIs x 2
+sensors)", "... -- those two only". A count is checked against the work read and refused when it
+disagrees; a count said with no work of its own ("All four tasks.", "Do all four checks.") is every
+sense of the team at every point of interest, when that is exactly the number said."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from fleet.language.offline import places as placefind
+from fleet.language.offline.frames.model import Frame
+from fleet.language.offline.senses import Senses
+from fleet.language.offline.words import Words
+from fleet.model import Mission
+
+_NUMBERS = {"one": 1, "a single": 1, "single": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}
+_N = r"(one|two|three|four|five|six|[1-6])"
+_WORK = (r"(?:inspections|tasks|jobs|checks|scans|readings|characteri[sz]ations|measurements|captures|observations|"
+         r"pieces of work|work items|things|items)")
+#: "all four inspections", "the four tasks", "these four checks"
+_HEADING = r"(?:all|the|these|those)\s+" + _N + r"\s+" + _WORK
+#: "two things at each POI:", "just one thing:", "a single task:" (the number of things then said)
+_LABEL = (r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)|"
+          r"(?:just\s+|only\s+)?(one|a single|1)\s+(?:thing|task|job|item|check)(?=\s*:)")
+#: "2 POIs x 2 sensors", "two points by two modalities": places times senses
+_PLACES = r"(?:pois?|points?(?: of interest)?|places|sites|locations|targets)"
+_SENSES = r"(?:sensors?|modalities|senses|cameras|cams|modes)"
+_PRODUCT = _N + r"\s*" + _PLACES + r"\s*(?:x|×|\*|times|by)\s*" + _N + r"\s*" + _SENSES
+#: "those two only", "only these two", "just those two", "these two and nothing else": the work said before, counted
+_THOSE = (r"(?:(?:only|just)\s+)?(?:those|these|the)\s+" + _N + r"(?:\s+(?:only|alone)|\s+and nothing (?:else|more))?")
+
+#: "Do all four checks", "we need all four tasks": the job said as a whole
+_DO = frozenset(["do", "perform", "run", "complete", "finish", "carry", "out", "get", "we", "need", "i", "want", "please", "so", "then", "just"])
+
+
+@dataclass
+class Count:
+    said: str  # the words that count
+    n: int
+    whole: bool  # "all four ...": the whole job, which may stand for every sense at every place
+
+
+def _number(word: str) -> int:
+    return _NUMBERS.get(word) or int(word)
+
+
+def read_counts(w: Words) -> list[Count]:
+    """The counts a sentence says, their words marked used (checked later against the work read)."""
+    n = len(w)
+    out: list[Count] = []
+    for a, b, m in w.find(_HEADING, free=True):
+        opens = w.tokens[b:b + 1] in (["("], [":"])
+        lead = all(w.used[i] or w.tokens[i] in _DO for i in range(a))
+        if not (lead or opens):
+            continue  # a heading of the job, not "after the two inspections"
+        w.use(0 if lead else a, b)
+        if w.tokens[b:b + 1] == ["("]:
+            close = next((i for i in range(b + 1, n) if w.tokens[i] == ")"), None)
+            if close is not None:
+                # "All four inspections (IR and RGB at POI 1 and POI 2)": the parenthesis is its list
+                w.use(b, b + 1)
+                w.use(close, close + 1)
+        out.append(Count(w.source(a, b), _number(m.group(1)), w.tokens[a] == "all"))
+    for a, b, m in w.find(_PRODUCT, free=True):
+        lo, hi = a, b
+        if a > 0 and w.tokens[a - 1] == "(" and w.tokens[b:b + 1] == [")"]:
+            lo, hi = a - 1, b + 1
+        w.use(lo, hi)
+        out.append(Count(w.source(a, b), _number(m.group(1)) * _number(m.group(2)), True))
+    for a, b, m in w.find(_THOSE, free=True):
+        # said after the work, as a clause of its own: "..., those two only"
+        if (a > 0 and w.tokens[a - 1] in (",", ";", ":", "-", "–", "—") and (b == n or w.tokens[b] in (",", ";"))) or (a == 0 and b == n):
+            w.use(a, b)
+            out.append(Count(w.source(a, b), _number(m.group(1)), False))
+    return out
+
+
+def read_label(w: Words) -> Count | None:
+    """"Two things at each POI: ...", "just one thing: ...": the number of things the sentence then
+    says, checked against what it reads."""
+    for a, b, m in w.find(_LABEL, free=True):
+        w.use(a, b)
+        return Count(w.source(a, b), _number(m.group(1) or m.group(2)), False)
+    return None
+
+
+def every_task(team: Mission, senses: Senses, count: Count, sentence: int, step: int, group: int) -> Frame | None:
+    """"All four tasks." with no work in its sentence: every sense at every point of interest, when
+    the team's senses times its points of interest are the number said (else nothing: the count is
+    checked against the work read and refused)."""
+    pois = placefind.pois(team)
+    if not count.whole or not pois or count.n != len(senses.all) * len(pois):
+        return None
+    every = placefind.Mention(0, 0, tuple(pois), "all", distributive=True)
+    return Frame(sentence=sentence, lo=0, hi=0, group=group, kind="inspect", all_senses=True, mentions=[every],
+                 action=True, step=step, text=count.said)
+
+
+def check(counts: list[tuple[str, int]], work: int) -> list[tuple[str, str]]:
+    """The counts that disagree with the number of tasks read."""
+    return [(said, f"{n} were said, {work} read") for said, n in counts if n != work]
+

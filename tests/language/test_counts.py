@@ -1,0 +1,64 @@
+"""Counts of the whole job ("all four checks", "(2 POIs x 2 sensors)", "those two only"): checked
+against the work read and refused when they disagree; said with no work of their own, every sense
+at every point of interest when that is the number said."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import load_team
+from tests.language.houses import TEAMS
+
+CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
+V1, T1, V2, T2 = "visual_poi_1", "thermal_poi_1", "visual_poi_2", "thermal_poi_2"
+EVERY = {V1: [], T1: [], V2: [], T2: []}
+
+
+def tasks(text: str) -> dict[str, list[str]]:
+    return {t["id"]: sorted(t["dependencies"]) for t in build_mission(text, CROSS_TEAM).task_graph}
+
+
+def refused(text: str) -> list[str]:
+    with pytest.raises(PartialReading) as err:
+        build_mission(text, CROSS_TEAM)
+    return [u["text"] for u in err.value.unread]
+
+
+@pytest.mark.parametrize("text", [
+    "Please run all 4 scans.",
+    "We need all four measurements today.",
+    "The four checks (two points by two modalities).",
+    "Everything: 2 points x 2 cameras.",
+])
+def test_a_count_alone_is_every_sense_at_every_place(text: str) -> None:
+    assert tasks(text) == EVERY
+
+
+def test_a_count_alone_keeps_the_order_said_after_it() -> None:
+    assert tasks("Run all four scans. Photograph poi_2 only after its heat image.") == {V1: [], T1: [], T2: [], V2: [T2]}
+
+
+def test_a_parenthesis_after_the_count_is_its_list() -> None:
+    assert tasks("The four measurements (heat and colour at poi_1 and at poi_2).") == EVERY
+    assert tasks("These two checks (a heat image of POI 2 and a photo of POI 2).") == {T2: [], V2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "All three scans.",  # two senses at two places are four, not three
+    "Please run all 4 scans (heat images of POI 1 and POI 2).",
+    "The four checks (two points by two modalities). Skip the photo of POI 2.",
+    "Heat image of poi_1, photo of poi_2 -- those three only.",
+    "Everything: 3 points x 2 cameras.",
+])
+def test_a_count_that_disagrees_is_refused(text: str) -> None:
+    assert refused(text)
+
+
+def test_those_two_only_counts_the_work_said_before() -> None:
+    assert tasks("Heat image of poi_1, photo of poi_2 -- just those two.") == {T1: [], V2: []}
+    assert tasks("Heat image of poi_1 and photo of poi_2; only these two.") == {T1: [], V2: []}
+
+
+def test_a_number_of_a_place_in_a_parenthesis_is_no_list_number() -> None:
+    assert tasks("Heat images (at POI 1 and at POI 2)") == {T1: [], T2: []}
