@@ -252,6 +252,11 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         if ps and any(t in ("no", "not", "never", "nothing", "none", "don't", "dont", "doesn't", "isn't", "aren't", "without", "neither", "nor")
                       for t in words.tokens[lo:a]):
             add(a, b, Mention(a, b, tuple(ps), "all"))
+    # "Neither POI needs a photo", "no point of interest gets a thermal pass": a negated singular
+    # is every POI (the negation word is left to the reader of negation)
+    for a, b, _m in words.find(r"(?:neither|no)\s+(?:single\s+)?(?:poi|point of interest|point|place|site|target|location)(?!\s*(?:\d|[a-z]\b))", lo, hi, free=True):
+        if ps:
+            add(a + 1, b, Mention(a + 1, b, tuple(ps), "all"))
     # named locations of the team ("the kitchen", "home", "a_4", "living room")
     for loc in sorted(team.location_ids, key=len, reverse=True):
         phrase = re.escape(loc.replace("_", " "))
