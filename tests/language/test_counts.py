@@ -62,3 +62,28 @@ def test_those_two_only_counts_the_work_said_before() -> None:
 
 def test_a_number_of_a_place_in_a_parenthesis_is_no_list_number() -> None:
     assert tasks("Heat images (at POI 1 and at POI 2)") == {T1: [], T2: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Take heat images of just one point, poi_2, please.", {T2: []}),
+    ("Photograph exactly two places (poi_1 and poi_2).", {V1: [], V2: []}),
+])
+def test_a_count_of_places_with_their_names_reads_as_those_places(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want
+
+
+def test_a_count_of_places_that_disagrees_with_their_names_is_refused() -> None:
+    assert refused("Take heat images of just one point, poi_1 and poi_2.")
+    assert refused("Photograph two places (poi_2).")
+
+
+@pytest.mark.parametrize("text", [
+    "Neither point needs a heat image; photograph both.",
+    "No point of interest gets a thermal pass. Photos of both, please.",
+])
+def test_a_negated_singular_place_is_every_place_left_out(text: str) -> None:
+    assert tasks(text) == {V1: [], V2: []}
+
+
+def test_a_negated_singular_place_against_work_said_there_is_refused() -> None:
+    assert refused("Photograph both points. Neither point needs a photo.")

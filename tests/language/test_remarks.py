@@ -53,3 +53,11 @@ def test_a_clause_with_more_than_a_remark_is_reported(text: str, span: str) -> N
 def test_chat_spellings_are_courtesy() -> None:
     assert tasks("could u get heat images of both points pls") == {"thermal_poi_1": [], "thermal_poi_2": []}
     assert tasks("u must not photograph poi_1 or poi_2; heat images of both points") == {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+@pytest.mark.parametrize("text", [
+    "Our task this afternoon is: heat images of both points.",
+    "Now, the plan: heat images of both points.",
+])
+def test_a_heading_that_announces_the_job_says_nothing(text: str) -> None:
+    assert tasks(text) == {"thermal_poi_1": [], "thermal_poi_2": []}

@@ -13,7 +13,7 @@ from fleet.language.offline.senses import Senses
 from fleet.language.offline.words import Words
 from fleet.model import Mission
 
-_NUMBERS = {"one": 1, "a single": 1, "single": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}
+_NUMBERS = {"both": 2, "one": 1, "a single": 1, "single": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}
 _N = r"(one|two|three|four|five|six|[1-6])"
 _WORK = (r"(?:inspections|tasks|jobs|checks|scans|readings|characteri[sz]ations|measurements|captures|observations|"
          r"pieces of work|work items|things|items)")
@@ -31,6 +31,11 @@ _THOSE = (r"(?:(?:only|just)\s+)?(?:those|these|the)\s+" + _N + r"(?:\s+(?:only|
 
 #: "Do all four checks", "we need all four tasks": the job said as a whole
 _DO = frozenset(["do", "perform", "run", "complete", "finish", "carry", "out", "get", "we", "need", "i", "want", "please", "so", "then", "just"])
+
+
+#: "a single point of interest, poi_1, ...", "two POIs (poi_1 and poi_2)": a count of places named beside it
+_PLACE_COUNT = (r"(?:(?:just|only|exactly)\s+)?(a single|one|two|both|1|2)\s+(?:points? of interest|pois?|places?|points?|sites?|targets?|locations?)"
+                r"(?=\s*[,(:])")
 
 
 @dataclass
@@ -72,6 +77,29 @@ def read_counts(w: Words) -> list[Count]:
         if (a > 0 and w.tokens[a - 1] in (",", ";", ":", "-", "–", "—") and (b == n or w.tokens[b] in (",", ";"))) or (a == 0 and b == n):
             w.use(a, b)
             out.append(Count(w.source(a, b), _number(m.group(1)), False))
+    return out
+
+
+def read_place_count(w: Words, team: Mission, aliases: dict[str, str]) -> list[tuple[str, str]]:
+    """"Inspect a single point of interest, poi_1, with both sensors": a count of places with the
+    places named beside it reads as those places, when they are as many as said; when they are not,
+    the disagreement is returned to be reported."""
+    n = len(w)
+    out: list[tuple[str, str]] = []
+    for a, b, m in w.find(_PLACE_COUNT, free=True):
+        close = {",": ",", "(": ")", ":": ","}[w.tokens[b]]
+        end = next((i for i in range(b + 1, n) if w.tokens[i] in (close, ";", ")")), n)
+        named = [mn for mn in placefind.find(w, team, b + 1, end, aliases)]
+        gaps = set(range(b + 1, end)) - {i for mn in named for i in range(mn.lo, mn.hi)}
+        if not named or any(mn.kind != "explicit" for mn in named) or any(w.tokens[i] not in ("and", ",", "&") for i in gaps):
+            continue
+        said, have = _number(m.group(1)), len({p for mn in named for p in mn.places})
+        if have != said:
+            out.append((w.source(a, end), f"{said} said, {have} named"))
+            continue
+        w.use(a, b + 1)  # the count and its bound; the names are read as places
+        if end < n and w.tokens[end] in (close, ")"):
+            w.use(end, end + 1)
     return out
 
 

@@ -10,7 +10,7 @@ from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
 from fleet.language.offline.exclusivity import reason
 from fleet.language.offline.frames.clauses import ClauseReader
-from fleet.language.offline.frames.counts import every_task, read_counts, read_label
+from fleet.language.offline.frames.counts import every_task, read_counts, read_label, read_place_count
 from fleet.language.offline.frames.items import ItemReaders
 from fleet.language.offline.frames.lexicon import (
     ACTION_NOUNS,
@@ -81,6 +81,7 @@ class Reader(ItemReaders, ClauseReader):
         self._labels(w)
         counted = read_label(w)
         whole = read_counts(w)
+        self.reading.unread.extend(read_place_count(w, self.team, self.aliases))
         self.reading.counts.extend((c.said, c.n) for c in whole)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it

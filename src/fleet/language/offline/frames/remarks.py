@@ -24,6 +24,10 @@ _URGENCY = (r"(?:there's\s+|there is\s+)?no\s+(?:rush|hurry|pressure|time pressu
 _RECORD = r"(?:ticket|ref|reference|work order|case|request)\s*(?:no\s*|#\s*)?(?:#\s*)?[a-z]*-?\d+[a-z0-9-]*"
 #: "Priority: low", "priority normal": how the job ranks among others, nothing the schedule can use
 _PRIORITY = r"priority\s*:?\s*(?:low|normal|medium|routine|standard)"
+#: "For today the work is:", "Our job this morning is:", "The plan for today:": a heading that announces the job
+_WHEN = r"(?:for today|today|this morning|this afternoon|tonight|now|for now|for this run|for this trial)"
+_ANNOUNCE = (r"(?:" + _WHEN + r"\s*,?\s*)?(?:the|our|your|my)\s+(?:work|job|task|tasks|plan|mission|request|assignment|list)"
+             r"(?:\s+" + _WHEN + r")?(?:\s+(?:is|are|will be|looks like|consists of))?\s*:")
 #: "Notes: battery ok, sky clear": a heading of remarks only
 _NOTES = r"(?:notes?|remarks?|conditions|status|comments?)\s*:"
 
@@ -47,6 +51,9 @@ def use_remarks(w: Words) -> None:
         w.use(lo, hi)
         if hi < n and w.tokens[hi] in ",;":
             w.use(hi, hi + 1)
+    for a, b, _m in w.find(_ANNOUNCE, free=True):
+        if a == 0:
+            w.use(a, b)
     # "Notes: battery ok, sky clear": the heading of a run of remarks to the sentence's end
     for a, b, _m in w.find(_NOTES, free=True):
         if b < n and all(w.used[b:]):
