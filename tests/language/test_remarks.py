@@ -61,3 +61,12 @@ def test_chat_spellings_are_courtesy() -> None:
 ])
 def test_a_heading_that_announces_the_job_says_nothing(text: str) -> None:
     assert tasks(text) == {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+def test_a_remark_in_an_advance_carries_no_work() -> None:
+    leap = load_team(TEAMS / "leapfrog.yaml")
+    plain = build_mission("Leapfrog the two robots to 8 m, 4 m per bound.", leap).task_graph
+    assert build_mission("Leapfrog the two robots to 8 m, 4 m per bound. Skies are clear, no hurry.", leap).task_graph == plain
+    assert build_mission("Leapfrog the two robots to 8 m, 4 m per bound, ground is dry, no hurry.", leap).task_graph == plain
+    with pytest.raises(PartialReading):
+        build_mission("Leapfrog the two robots to 8 m, 4 m per bound. Terrain is fine past 6 m.", leap)

@@ -22,7 +22,7 @@ from fleet.language.offline.frames.lexicon import (
 )
 from fleet.language.offline.frames.model import Frame, Item, Reading
 from fleet.language.offline.frames.references import copy_same, resolve_places, resolve_senses
-from fleet.language.offline.frames.remarks import use_remarks
+from fleet.language.offline.remarks import use_remarks
 from fleet.language.offline.senses import Senses
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import HEADING

@@ -22,6 +22,7 @@ from fleet.language.offline.leapfrog.lexicon import (
 )
 from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot_patterns, typo_vocabulary, who_moves
 from fleet.language.offline.leapfrog.spec import Advance, said_total
+from fleet.language.offline.remarks import use_remarks
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.typos import correct_word
 from fleet.language.offline.words import CONSTRAINT_WORDS, Words
@@ -45,6 +46,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     """Read one sentence of an advance instruction into `spec`; False when it says nothing about
     the advance (it is then read as usual)."""
     w = Words.of(normal(text))
+    use_remarks(w)
     cue = _independence(spec, w)
     cue = who_moves(st, spec, w, robots) or cue
     cue = segment_of_lane(spec, w) or cue
