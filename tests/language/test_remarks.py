@@ -70,3 +70,18 @@ def test_a_remark_in_an_advance_carries_no_work() -> None:
     assert build_mission("Leapfrog the two robots to 8 m, 4 m per bound, ground is dry, no hurry.", leap).task_graph == plain
     with pytest.raises(PartialReading):
         build_mission("Leapfrog the two robots to 8 m, 4 m per bound. Terrain is fine past 6 m.", leap)
+
+
+@pytest.mark.parametrize("text", [
+    "Supervisor here. Heat images of both points.",
+    "This is base control speaking; heat images of both points.",
+    "As the field engineer, I need heat images of both points.",
+])
+def test_who_speaks_says_nothing_of_the_job(text: str) -> None:
+    assert tasks(text) == {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+def test_what_a_speaker_says_is_still_read() -> None:
+    text = "Our safety officer said: a POI holds one robot at a time. Heat and colour images of poi_1."
+    assert dict(build_mission(text, CROSS_TEAM).mission.resources) == {"poi_1": 1}
+    assert any("Operator" in s for s in refused("Heat images of both points. Operator here at POI 2."))

@@ -28,10 +28,16 @@ _PRIORITY = r"priority\s*:?\s*(?:low|normal|medium|routine|standard)"
 _WHEN = r"(?:for today|today|this morning|this afternoon|tonight|now|for now|for this run|for this trial)"
 _ANNOUNCE = (r"(?:" + _WHEN + r"\s*,?\s*)?(?:the|our|your|my)\s+(?:work|job|task|tasks|plan|mission|request|assignment|list)"
              r"(?:\s+" + _WHEN + r")?(?:\s+(?:is|are|will be|looks like|consists of))?\s*:")
+#: who speaks: "Manager here", "This is the site lead speaking", "Safety officer says:", "As the operator, ..."
+_ROLE = (r"(?:the\s+|your\s+|our\s+|a\s+|an\s+)?(?:safety\s+|site\s+|team\s+|field\s+|project\s+|mission\s+)?"
+         r"(?:(?:base|ground|mission|ops)\s+)?(?:manager|supervisor|operator|pilot|lead|engineer|scientist|officer|control|base|ops|dispatch|"
+         r"researcher|coordinator|chief|boss)")
+_SPEAKER = r"(?:this is\s+)?" + _ROLE + r"\s+(?:here|speaking)"
+_SAYS = r"(?:(?:the\s+)?" + _ROLE + r"\s+(?:says|said|reminds us|asks|wants us to know)(?:\s+that)?\s*:?|as\s+" + _ROLE + r"\s*,)"
 #: "Notes: battery ok, sky clear": a heading of remarks only
 _NOTES = r"(?:notes?|remarks?|conditions|status|comments?)\s*:"
 
-_REMARK = re.compile(r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD)) + r")")
+_REMARK = re.compile(r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _SPEAKER)) + r")")
 _BOUNDS = frozenset(",;:()-–—")
 
 
@@ -51,6 +57,9 @@ def use_remarks(w: Words) -> None:
         w.use(lo, hi)
         if hi < n and w.tokens[hi] in ",;":
             w.use(hi, hi + 1)
+    for a, b, _m in w.find(_SAYS, free=True):
+        if a == 0 and b < n:
+            w.use(a, b)  # the attribution; what is said is read
     for a, b, _m in w.find(_ANNOUNCE, free=True):
         if a == 0:
             w.use(a, b)
