@@ -33,8 +33,9 @@ def _name_words(tokens: list[str]) -> bool:
     word ("the ice bucket"), and what it is by ("over the heat pad") any plain words?"""
     cut = next((k for k, t in enumerate(tokens) if t in _PREPOSITIONS), len(tokens))
     head = [t for t in tokens[:cut] if t not in ("the", "a", "an")]
+    # (a single letter or a roman numeral, "poi_1 (b) ...", "poi_1 (ii) ...", is a list's label, not a name)
     return bool(head) and len(tokens) <= 7 and all(
-        t.isalpha() and t not in CONSTRAINT_WORDS and t not in _NOT_NAMES and t not in _WORK and t not in _JUDGING and sense_of_word(t) is None
+        t.isalpha() and len(t) > 1 and not re.fullmatch(r"[ivx]+", t) and t not in CONSTRAINT_WORDS and t not in _NOT_NAMES and t not in _WORK and t not in _JUDGING and sense_of_word(t) is None
         and t not in FUNCTION_WORDS for t in head) and all(t.isalpha() and t not in CONSTRAINT_WORDS for t in tokens[cut:])
 
 
