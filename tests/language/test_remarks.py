@@ -85,3 +85,12 @@ def test_what_a_speaker_says_is_still_read() -> None:
     text = "Our safety officer said: a POI holds one robot at a time. Heat and colour images of poi_1."
     assert dict(build_mission(text, CROSS_TEAM).mission.resources) == {"poi_1": 1}
     assert any("Operator" in s for s in refused("Heat images of both points. Operator here at POI 2."))
+
+
+@pytest.mark.parametrize("text", [
+    "Two items: (a) heat image of poi_1, (b) photo of poi_2.",
+    "(a) heat image of poi_1 (b) photograph poi_2",
+    "(i) heat image of poi_1 (ii) photo of poi_2",
+])
+def test_a_letter_in_parentheses_is_a_list_label(text: str) -> None:
+    assert tasks(text) == {"thermal_poi_1": [], "visual_poi_2": []}

@@ -238,7 +238,7 @@ class Reader(ItemReaders, ClauseReader):
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
                         # "Lab note, run 3:", "Trial 7:", "Field log:": a record's heading
                         HEADING + r"\s*:",
-                        r"\(\s*\d+\s*\)|\d+\s*\)",
+                        r"\(\s*(?:\d+|[a-h]|ii|iii|iv)\s*\)|\d+\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
@@ -246,7 +246,7 @@ class Reader(ItemReaders, ClauseReader):
                     continue  # "(12, 4)": coordinates, "(... at POI 2)": a place's number, not a list number
                 w.use(a, b)
                 self._intro = self._intro or pattern.startswith("(?:there")
-                if pattern.startswith(r"\(\s*\d"):
+                if pattern.startswith(r"\(\s*(?:\d"):
                     self._list_marks.append((a, b))  # "1) heat scan poi_2 2) photograph poi_2": each number starts an item
 
     def _around_capacity(self, w: Words, a: int, b: int, verdict: str) -> None:
