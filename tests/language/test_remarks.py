@@ -1,0 +1,96 @@
+"""Remarks that carry no work (the weather, a battery, the urgency, a ticket, a priority) are left
+out of the reading; a clause that names anything the domain gives meaning to is still read or
+reported."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import load_team
+from tests.language.houses import TEAMS
+
+CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
+
+
+def tasks(text: str) -> dict[str, list[str]]:
+    return {t["id"]: sorted(t["dependencies"]) for t in build_mission(text, CROSS_TEAM).task_graph}
+
+
+def refused(text: str) -> list[str]:
+    with pytest.raises(PartialReading) as err:
+        build_mission(text, CROSS_TEAM)
+    return [u["text"] for u in err.value.unread]
+
+
+@pytest.mark.parametrize("text", [
+    "Take a heat image of poi_1 and of poi_2. Skies are clear, battery is full, take your time.",
+    "Case 88-B: heat images of both points. Ground looks wet; there is no hurry.",
+    "Heat images of both points, please. Priority: routine. Ref 2291.",
+    "thx, heat images of both points. Comms good, wind calm.",
+])
+def test_a_remark_of_its_own_clause_is_no_work(text: str) -> None:
+    assert tasks(text) == {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+def test_a_remark_beside_a_rule_leaves_the_rule() -> None:
+    text = "No hurry, but two robots may never share a point. Heat and colour images of poi_2."
+    mission = build_mission(text, CROSS_TEAM)
+    assert dict(mission.mission.resources) == {"poi_2": 1}, "the one-robot rule was dropped"
+
+
+@pytest.mark.parametrize(("text", "span"), [
+    # a place said with the remark: the remark is no longer a clause of its own
+    ("Heat images of both points, no hurry at poi_2.", "hurry"),
+    # an unknown noun could be a place: never a remark
+    ("Heat images of both points. The red crate is fine.", "red crate is fine"),
+    ("Heat images of both points. Wind low near poi_1.", "Wind low"),
+])
+def test_a_clause_with_more_than_a_remark_is_reported(text: str, span: str) -> None:
+    assert any(span in s for s in refused(text))
+
+
+def test_chat_spellings_are_courtesy() -> None:
+    assert tasks("could u get heat images of both points pls") == {"thermal_poi_1": [], "thermal_poi_2": []}
+    assert tasks("u must not photograph poi_1 or poi_2; heat images of both points") == {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+@pytest.mark.parametrize("text", [
+    "Our task this afternoon is: heat images of both points.",
+    "Now, the plan: heat images of both points.",
+])
+def test_a_heading_that_announces_the_job_says_nothing(text: str) -> None:
+    assert tasks(text) == {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+def test_a_remark_in_an_advance_carries_no_work() -> None:
+    leap = load_team(TEAMS / "leapfrog.yaml")
+    plain = build_mission("Leapfrog the two robots to 8 m, 4 m per bound.", leap).task_graph
+    assert build_mission("Leapfrog the two robots to 8 m, 4 m per bound. Skies are clear, no hurry.", leap).task_graph == plain
+    assert build_mission("Leapfrog the two robots to 8 m, 4 m per bound, ground is dry, no hurry.", leap).task_graph == plain
+    with pytest.raises(PartialReading):
+        build_mission("Leapfrog the two robots to 8 m, 4 m per bound. Terrain is fine past 6 m.", leap)
+
+
+@pytest.mark.parametrize("text", [
+    "Supervisor here. Heat images of both points.",
+    "This is base control speaking; heat images of both points.",
+    "As the field engineer, I need heat images of both points.",
+])
+def test_who_speaks_says_nothing_of_the_job(text: str) -> None:
+    assert tasks(text) == {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+def test_what_a_speaker_says_is_still_read() -> None:
+    text = "Our safety officer said: a POI holds one robot at a time. Heat and colour images of poi_1."
+    assert dict(build_mission(text, CROSS_TEAM).mission.resources) == {"poi_1": 1}
+    assert any("Operator" in s for s in refused("Heat images of both points. Operator here at POI 2."))
+
+
+@pytest.mark.parametrize("text", [
+    "Two items: (a) heat image of poi_1, (b) photo of poi_2.",
+    "(a) heat image of poi_1 (b) photograph poi_2",
+    "(i) heat image of poi_1 (ii) photo of poi_2",
+])
+def test_a_letter_in_parentheses_is_a_list_label(text: str) -> None:
+    assert tasks(text) == {"thermal_poi_1": [], "visual_poi_2": []}
