@@ -108,3 +108,26 @@ def test_an_unclear_statement_of_the_frame_is_refused(text: str) -> None:
 ])
 def test_a_clause_is_read_by_concept_and_polarity(clause: str, verdict: str | None) -> None:
     assert clause_verdict(clause) == verdict
+
+
+@pytest.mark.parametrize("text", [
+    "The two robots must not run at the same time.",  # a rule of time: no place, no co-presence
+    "The dogs should never work simultaneously.",
+    "The robots may take turns at each POI.",  # leave to do what the rule asks
+    "They can alternate at the points of interest.",
+    "They might not take turns.",  # a possibility, or a ban on the rule: unclear
+    "The robots could wait for each other.",
+])
+def test_a_time_alone_or_leave_to_keep_the_rule_is_not_read_as_a_rule(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    "The two robots must not be together at the same time.",  # co-presence said: the rule
+    "A point can only be handled by one robot at a time.",  # one robot with a time: the rule
+    "The robots must take turns at each POI.",  # the rule asked for
+    "Two robots may not share a POI.",  # "may not" of co-presence: forbidden
+])
+def test_the_rule_with_a_place_co_presence_or_one_robot_is_still_read(text: str) -> None:
+    assert _exclusive(text)

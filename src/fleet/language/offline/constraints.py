@@ -196,6 +196,12 @@ _ALONG = re.compile(r"^(?:a|an|the|each|every|any|one|two|both|at|per|on|in|to|o
 _LEAD_WORD = re.compile(r"^(?:with|while|whilst|so|keeping|keep|making|ensuring|ensure|but|and|such|provided|as|without|never|giving|give|granting|grant|letting)$")
 
 
+#: leave to do what the rule asks, or its possibility ("they may take turns", "the robots can wait
+#: for each other", "they may not take turns"): neither the rule nor leave to share, so it is left unread
+_LEAVE_TO_RULE = re.compile(r"\b(?:(?:may|can|could|might)(?:\s+not)?|cannot|can't|are allowed to|are free to|are welcome to|are permitted to|is fine to|is ok to)\s+(?:also\s+|just\s+|both\s+)?"
+                            r"(?:take turns|wait (?:for )?(?:each other|one another|their turn)|alternate|go one at a time|go one after the other|go one by one|go singly)\b")
+
+
 def read_capacity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...] = ()) -> list[tuple[int, int, str, str]]:
     """Capacity statements among words lo..hi-1 -> (start, end, "exclusive" | "permitted",
     "poi" | "location"): clauses wholly of the exclusivity frame (`exclusivity`), then anchored
@@ -218,6 +224,8 @@ def read_capacity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...] =
         if best is None:
             continue
         a, verdict = best
+        if verdict == "exclusive" and _LEAVE_TO_RULE.search(words.joined(start, end)):
+            continue  # "the robots may take turns": leave to do what the rule asks, not the rule
         # the words before the anchor belong to the statement only when they all could
         # ("a robot has to have a point of interest to itself"), never a task's own places
         if a > start and not _LEAD_WORD.match(words.tokens[a]) and all(
@@ -340,6 +348,11 @@ def _holds(body: str, verdict: str) -> bool:
                           r"^(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining|keep|keeping) \w+ \S+ to (?:only |just )?(?:one|a single|1)\b|"
                           r"^(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining) |^(?:a )?(?:limit|cap) of |"
                           r"^(?:leaves?|exits?|vacates?|clears?|frees? up) .*\bbefore\b|^(?:one|1|a single) \w+ (?:max|maximum|tops|at most)\b|^\w+ \S+ (?:\w+ ){0,3}(?:free|clear|empty|vacant|vacated|unoccupied)\b", body)
+        # the robots denied a time alone ("the robots must not work at the same time") is a rule of
+        # time, not of one robot per place: it is one only with a place, co-presence or one robot said
+        if not has_place and re.search(r"\b(?:not|never|cannot|can't|mustn't|shouldn't|won't|don't|doesn't)\b", body) and not re.search(
+                r"\b(?:together|same(?! (?:time|moment))|share|sharing|overlap\w*|meet|side by side|crowd\w*|each other|one another|one|single|1)\b", body):
+            return bool(turns)
         return bool(turns or ((has_place or has_time) and robots))
     if re.match(r"(?:there is |there's |it's |it is |that's )?(?:no (?:problem|issue|harm|objection)|nothing wrong|not a problem)\s+(?:with|in|if)\b", body):
         return True

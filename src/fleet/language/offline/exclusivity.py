@@ -124,6 +124,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _PERMIT_UNITS, "PERM")
     s = _tag(s, _FORBID_UNITS, "NEG")
     s = _tag(s, _NOT_REQUIRED, "NOTREQ")
+    # "may not": a prohibition or only a possibility; with the rule ("they may not take turns") unclear
+    s = _tag(s, r"(?:may|might) not", "MAYNOT")
     for name in robot_names:
         s = _tag(s, name, "ROBOT")
     s = _tag(s, _TIGHT, "TIGHT")
@@ -193,12 +195,16 @@ def _polarity(tags: list[str]) -> str | None:
             return None  # the rule and co-presence side by side, not "a restriction on sharing": unclear
         if "NEG" in tags[tags.index("RULE"):]:
             return None  # a negation after the rule is not of the rule ("take turns, never ...")
+        if "MAYNOT" in tags:
+            return None
         neg = n["NEG"] + n["NOTREQ"]
         if neg == 1:
             return "permitted"  # "no need to wait for each other", "no restriction on sharing"
         if neg == 0 and not n["PERM"]:
             return "exclusive"  # "exclusive access", "the other waits"
         return None
+    tags = ["NEG" if t == "MAYNOT" else t for t in tags]  # "two robots may not share a POI": forbidden
+    n["NEG"] = tags.count("NEG")
     if n["NOTREQ"] or n["NEG"] > 1:
         return None
     strong = n["PRESENCE"] or n["SHARE"]
