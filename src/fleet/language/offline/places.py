@@ -179,6 +179,20 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             add(a, b, Mention(a, b, (loc,), "explicit", only=_only(m.group(0))))
         elif re.match(r"^(?:poi|point|target|site)", tok):
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+    # "a single POI, poi_1", "one point of interest (POI 2)": a count of one said beside the one
+    # place it names; beside several ("one POI, poi_1 and poi_2") it is left unread
+    sing = r"(?:points? of interest|poi|inspection point|point|target|site|inspection site|waypoint|location|place)"
+    for a, b, _m in words.find(r"(?:(?:only|just|exactly)\s+)?(?:one|a single|a lone|1)\s+" + sing + r"(?=\s*[,:(])", lo, hi, free=True):
+        single = next((m for m in out if m.lo == b + 1 and m.kind == "explicit" and len(m.places) == 1), None)
+        after = words.tokens[single.hi:single.hi + 2] if single is not None else []
+        if single is not None and not (after[:1] in (["and"], ["or"], ["&"]) or (after[:1] == [","] and any(
+                m.lo == single.hi + 1 for m in out))):
+            add(a, b, Mention(a, b, single.places, "explicit", only=_only(words.joined(a, b))))
+    # "neither POI needs a visual check", "no point gets a thermal scan": every POI, under the
+    # negation said before it (the negation word is left to the work's reader)
+    for a, b, _m in words.find(r"(?:neither|no)\s+(?:single\s+)?" + sing + r"(?!\s*(?:\d|_|one\b|two\b))", lo, hi, free=True):
+        if ps and words.tokens[a + 1] != "single":
+            add(a + 1, b, Mention(a + 1, b, tuple(ps), "all", distributive=True))
     # "the first of those", "the second of them": one of the places said last, by its rank
     for a, b, m in words.find(r"(?:the\s+)?(" + ords + r")\s+(?:one\s+)?of\s+(?:those|these|them|the two|the pair|the " + _NOUN_PL + r")", lo, hi, free=True):
         add(a, b, Mention(a, b, (), "ref", said="the " + m.group(1)))
