@@ -66,3 +66,11 @@ def test_hyphenated_sense_words_stay_whole() -> None:
     assert modifier_words("eyes-on") == ["eyes-on"]
     assert modifier_words("IR/visible-light".lower()) == ["ir", "visible-light"]
     assert modifier_words("thermal-rgb") == ["thermal", "rgb"]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("could u take the IR camera to POI 2", {T2}),
+    ("pls send ur colour cam to POI 1 and ur heat cam to POI 1 too", {V1, T1}),
+])
+def test_chat_spellings_of_you_carry_nothing(text: str, want: set[str]) -> None:
+    assert tasks(text) == want

@@ -44,6 +44,7 @@ promptly asap soon cheers hi hello hey guys folks team's robot's yourself oursel
 you've we've i've they've appreciate love welcome grateful there's here's
 quick brief short detailed close closer careful good proper fresh new decent clear high-resolution high-res
 equipped fitted outfitted respective
+u ur
 """))
 
 #: phrases that say nothing about the tasks: closers ("that's all", "nothing else": the list said is
