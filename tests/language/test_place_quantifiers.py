@@ -38,3 +38,12 @@ def test_a_count_of_one_beside_two_places_is_refused() -> None:
 ])
 def test_a_negated_place_is_every_place_under_the_negation(text: str) -> None:
     assert _tasks(text) == {("thermal_qa", "poi_1"), ("thermal_qa", "poi_2")}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("(a) heat scan poi_2 (b) photograph poi_1", {("thermal_qa", "poi_2"), ("visual_qa", "poi_1")}),
+    ("Tasks: a) photograph poi_1, b) photograph poi_2, c) heat scan poi_2.",
+     {("visual_qa", "poi_1"), ("visual_qa", "poi_2"), ("thermal_qa", "poi_2")}),
+])
+def test_letters_label_the_items_of_a_list_and_never_name_a_place(text: str, want: set[tuple[str, str]]) -> None:
+    assert _tasks(text) == want

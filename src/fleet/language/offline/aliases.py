@@ -30,11 +30,12 @@ _JUDGING = frozenset(_split("priority priorities important urgent main key criti
 
 def _name_words(tokens: list[str]) -> bool:
     """Could these words name a thing at a place: a head with no action, sense, constraint or place
-    word ("the ice bucket"), and what it is by ("over the heat pad") any plain words?"""
+    word ("the ice bucket"), and what it is by ("over the heat pad") any plain words? A lone letter
+    is a list's label ("poi_2 (b) photograph poi_1"), not a name."""
     cut = next((k for k, t in enumerate(tokens) if t in _PREPOSITIONS), len(tokens))
     head = [t for t in tokens[:cut] if t not in ("the", "a", "an")]
     return bool(head) and len(tokens) <= 7 and all(
-        t.isalpha() and t not in CONSTRAINT_WORDS and t not in _NOT_NAMES and t not in _WORK and t not in _JUDGING and sense_of_word(t) is None
+        t.isalpha() and len(t) > 1 and t not in CONSTRAINT_WORDS and t not in _NOT_NAMES and t not in _WORK and t not in _JUDGING and sense_of_word(t) is None
         and t not in FUNCTION_WORDS for t in head) and all(t.isalpha() and t not in CONSTRAINT_WORDS for t in tokens[cut:])
 
 

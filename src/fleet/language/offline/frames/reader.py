@@ -233,12 +233,14 @@ class Reader(ItemReaders, ClauseReader):
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
                         # "Lab note, run 3:", "Trial 7:", "Field log:": a record's heading
                         HEADING + r"\s*:",
-                        r"\(\s*\d+\s*\)|\d+\s*\)",
+                        r"\(\s*\d+\s*\)|\d+\s*\)|\(\s*[a-h]\s*\)|[a-h]\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         r"out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
                 if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-"):
                     continue  # "(12, 4)": coordinates, not a list number
+                if re.fullmatch(r"[a-h]", w.tokens[a]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "."):
+                    continue  # "b)" is a list letter only where an item starts ("..., b) photos of POI 2")
                 w.use(a, b)
                 self._intro = self._intro or pattern.startswith("(?:there")
                 if pattern.startswith(r"\(\s*\d"):
