@@ -131,3 +131,22 @@ def test_a_time_alone_or_leave_to_keep_the_rule_is_not_read_as_a_rule(text: str)
 ])
 def test_the_rule_with_a_place_co_presence_or_one_robot_is_still_read(text: str) -> None:
     assert _exclusive(text)
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # indifference is leave to share; "is a problem" forbids
+    ("If the dogs coincide at a point, that is irrelevant.", False),
+    ("It makes no difference whether they overlap at a POI.", False),
+    ("We don't care if the robots share a point of interest.", False),
+    ("Two robots on one POI at once would be a problem.", True),
+    ("Overlapping at a POI is an issue.", True),
+    # co-presence said as "next to each other", allowed and forbidden
+    ("With plenty of space at each POI, the robots may stand next to each other.", False),
+    ("Never have the dogs working alongside each other at a POI.", True),
+    # an intensifier of a denied rule carries nothing
+    ("No restrictions whatsoever.", False),
+])
+def test_indifference_and_problem_polarities(text: str, exclusive: bool) -> None:
+    assert _exclusive(text) is exclusive
+    if not exclusive:
+        assert not build_mission(WORK + text, CROSS_TEAM).mission.resources

@@ -28,12 +28,17 @@ def _split(text: str) -> list[str]:
     return text.split()
 
 
-#: polarity phrases that hold a negation word but do not negate ("no problem", "doesn't matter")
+#: polarity phrases that hold a negation word but do not negate ("no problem", "doesn't matter"),
+#: and indifference ("is irrelevant", "makes no difference", "I don't care if")
 _PERMIT_UNITS = (r"no (?:problem|issue|harm|objection|worries)|not (?:a|an) (?:problem|issue)|nothing wrong|"
-                 r"(?:don't|dont|do not|doesn't|doesnt|does not) (?:mind|matter)|(?:is|are) fine|(?:is|are) ok(?:ay)?")
-#: prohibitions: "not allowed", "forbidden", "off limits"
+                 r"(?:don't|dont|do not|doesn't|doesnt|does not) (?:mind|matter)|(?:is|are) fine|(?:is|are) ok(?:ay)?|"
+                 r"(?:is|are) (?:irrelevant|immaterial|unimportant|not important|of no (?:concern|importance))|"
+                 r"(?:it )?(?:makes?|make) no difference|(?:it )?(?:doesn't|does not|won't|will not) make (?:a|any) difference|"
+                 r"(?:i|we|i'm|we're)? ?(?:don't|do not|dont|am not|are not|'m not|'re not) (?:care|bothered|fussed)(?: about)?")
+#: prohibitions: "not allowed", "forbidden", "off limits", "is a problem"
 _FORBID_UNITS = (r"not (?:allowed|permitted|ok|okay|acceptable|an option|possible)|unacceptable|forbidden|prohibited|banned|"
-                 r"disallowed|off limits|(?:isn't|aren't|is not|are not) (?:allowed|permitted|ok|okay|acceptable)")
+                 r"disallowed|off limits|(?:isn't|aren't|is not|are not) (?:allowed|permitted|ok|okay|acceptable)|"
+                 r"(?:is|are|would be|will be) (?:a|an) (?:problem|issue|no-go)|(?:is|are) a no go")
 #: "no need for", "needn't", "not required": what follows is not asked for
 _NOT_REQUIRED = (r"no need (?:for|to)|(?:there is|there's) no need (?:for|to)|needn't|need not|(?:don't|do not|doesn't|does not) (?:need|have) to|"
                  r"(?:is|are)?\s*(?:not|no longer) (?:required|necessary|needed|mandatory)|unnecessary|optional")
@@ -69,7 +74,8 @@ _ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|
 _APART = r"apart(?! from)|separate|separated|away from each other|clear of each other|out of each other's way"
 #: co-presence that needs no place said: the words name occupying a place ("double occupancy")
 _PRESENCE = (r"(?:simultaneous|concurrent|joint|shared|multiple|parallel|overlapping|double|two-robot) (?:occupancy|occupation|presence|visits?|stays?|access|use)|"
-             r"co-?locations?|colocations?|co-?located|colocated|co-?locating|co-?presence|co-?occupancy|co-?occupation|double[- ]occupancy|side[- ]by[- ]side")
+             r"co-?locations?|colocations?|co-?located|colocated|co-?locating|co-?presence|co-?occupancy|co-?occupation|double[- ]occupancy|side[- ]by[- ]side|"
+             r"(?:next to|beside|alongside) (?:each other|one another)|shoulder to shoulder")
 #: co-presence said by a verb or noun of its own ("share", "overlap", "double up")
 _SHARE = (r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|crowd(?:s|ed|ing)?|doubl(?:e|es|ed|ing) up|stack(?:s|ed|ing)?|"
           r"bunch(?:es|ed|ing)? up|cluster(?:s|ed|ing)?|pil(?:e|es|ed|ing) up|cram(?:s|med|ming)?|squeez(?:e|es|ed|ing)")
@@ -102,7 +108,7 @@ _PERMIT = (r"may|can|could|allowed|allow|allows|permitted|permit|permits|accepta
 #: words that carry nothing in a clause of this frame: articles, prepositions, auxiliaries, lead-ins,
 #: and the robots' coming and going ("whichever robot reaches a POI second waits ...")
 _ALONG = frozenset(_split("""
-a an the of at on in to by for with from into is are be been being was were 's it's that's this that these those its their
+a an the of at on in to by for with from into is are be been being was were 's it's that's this that these those its their whatsoever
 and or but so also please just strictly simply really at all there here if when whenever while once as long whether
 me us to me for me by me with me
 whichever whoever reaches reach arrives arrive gets get comes come enters enter first second later other another next
