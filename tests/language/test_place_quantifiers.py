@@ -1,5 +1,6 @@
 """Places said by a quantifier: a count of one beside the place it names ("a single POI, poi_2"),
-and a negated place ("neither POI", "no point of interest") that is every POI under the negation."""
+and a negated place ("neither POI", "no point of interest") that is every POI under the negation;
+and the words around a list of work that carry nothing: letter labels and a lead-in."""
 
 from __future__ import annotations
 
@@ -47,3 +48,11 @@ def test_a_negated_place_is_every_place_under_the_negation(text: str) -> None:
 ])
 def test_letters_label_the_items_of_a_list_and_never_name_a_place(text: str, want: set[tuple[str, str]]) -> None:
     assert _tasks(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "For today the job is: photos of poi_1 and a heat scan of poi_2.",
+    "Today's tasks are — photos of poi_1, a heat scan of poi_2.",
+])
+def test_a_lead_in_to_the_list_carries_nothing(text: str) -> None:
+    assert _tasks(text) == {("visual_qa", "poi_1"), ("thermal_qa", "poi_2")}

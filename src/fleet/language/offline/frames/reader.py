@@ -235,6 +235,8 @@ class Reader(ItemReaders, ClauseReader):
                         HEADING + r"\s*:",
                         r"\(\s*\d+\s*\)|\d+\s*\)|\(\s*[a-h]\s*\)|[a-h]\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
+                        # "For today the work is:", "Today's tasks are -": a lead-in to the list after it
+                        r"(?:(?:for\s+)?today\s+)?(?:the|our|today\s*'s|your)\s+(?:work|job|jobs|tasks?|plan)(?:\s+for\s+today)?\s+(?:is|are|will be)\s*(?::|[—–])",
                         r"out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
                 if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-"):
