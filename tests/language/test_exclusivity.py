@@ -108,3 +108,45 @@ def test_an_unclear_statement_of_the_frame_is_refused(text: str) -> None:
 ])
 def test_a_clause_is_read_by_concept_and_polarity(clause: str, verdict: str | None) -> None:
     assert clause_verdict(clause) == verdict
+
+
+@pytest.mark.parametrize("text", [
+    "The two robots must not run at the same time.",  # a rule of time: no place, no co-presence
+    "The dogs should never work simultaneously.",
+    "The robots may take turns at each POI.",  # leave to do what the rule asks
+    "They can alternate at the points of interest.",
+    "They might not take turns.",  # a possibility, or a ban on the rule: unclear
+    "The robots could wait for each other.",
+])
+def test_a_time_alone_or_leave_to_keep_the_rule_is_not_read_as_a_rule(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    "The two robots must not be together at the same time.",  # co-presence said: the rule
+    "A point can only be handled by one robot at a time.",  # one robot with a time: the rule
+    "The robots must take turns at each POI.",  # the rule asked for
+    "Two robots may not share a POI.",  # "may not" of co-presence: forbidden
+])
+def test_the_rule_with_a_place_co_presence_or_one_robot_is_still_read(text: str) -> None:
+    assert _exclusive(text)
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # indifference is leave to share; "is a problem" forbids
+    ("If the dogs coincide at a point, that is irrelevant.", False),
+    ("It makes no difference whether they overlap at a POI.", False),
+    ("We don't care if the robots share a point of interest.", False),
+    ("Two robots on one POI at once would be a problem.", True),
+    ("Overlapping at a POI is an issue.", True),
+    # co-presence said as "next to each other", allowed and forbidden
+    ("With plenty of space at each POI, the robots may stand next to each other.", False),
+    ("Never have the dogs working alongside each other at a POI.", True),
+    # an intensifier of a denied rule carries nothing
+    ("No restrictions whatsoever.", False),
+])
+def test_indifference_and_problem_polarities(text: str, exclusive: bool) -> None:
+    assert _exclusive(text) is exclusive
+    if not exclusive:
+        assert not build_mission(WORK + text, CROSS_TEAM).mission.resources

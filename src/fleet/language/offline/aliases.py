@@ -30,7 +30,8 @@ _JUDGING = frozenset(_split("priority priorities important urgent main key criti
 
 def _name_words(tokens: list[str]) -> bool:
     """Could these words name a thing at a place: a head with no action, sense, constraint or place
-    word ("the ice bucket"), and what it is by ("over the heat pad") any plain words?"""
+    word ("the ice bucket"), and what it is by ("over the heat pad") any plain words? A lone letter
+    is a list's label ("poi_2 (b) photograph poi_1"), not a name."""
     cut = next((k for k, t in enumerate(tokens) if t in _PREPOSITIONS), len(tokens))
     head = [t for t in tokens[:cut] if t not in ("the", "a", "an")]
     # (a single letter or a roman numeral, "poi_1 (b) ...", "poi_1 (ii) ...", is a list's label, not a name)

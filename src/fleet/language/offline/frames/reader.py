@@ -243,12 +243,16 @@ class Reader(ItemReaders, ClauseReader):
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
                         # "Lab note, run 3:", "Trial 7:", "Field log:": a record's heading
                         HEADING + r"\s*:",
-                        r"\(\s*(?:\d+|[a-h]|ii|iii|iv)\s*\)|\d+\s*\)",
+                        r"\(\s*(?:\d+|[a-h]|ii|iii|iv)\s*\)|\d+\s*\)|[a-h]\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
+                        # "For today the work is:", "Today's tasks are -": a lead-in to the list after it
+                        r"(?:(?:for\s+)?today\s+)?(?:the|our|today\s*'s|your)\s+(?:work|job|jobs|tasks?|plan)(?:\s+for\s+today)?\s+(?:is|are|will be)\s*(?::|[—–])",
                         r"out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
                 if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-", "poi", "point", "site", "target", "location", "no"):
                     continue  # "(12, 4)": coordinates, "(... at POI 2)": a place's number, not a list number
+                if re.fullmatch(r"[a-h]", w.tokens[a]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "."):
+                    continue  # "b)" is a list letter only where an item starts ("..., b) photos of POI 2")
                 w.use(a, b)
                 self._intro = self._intro or pattern.startswith("(?:there")
                 if pattern.startswith(r"\(\s*(?:\d"):
