@@ -250,3 +250,19 @@ def test_punctuation_said_as_a_word_is_punctuation() -> None:
         V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}
     # "a period of" is no full stop: nothing the reader knows, so refused
     assert refused("Photograph both POIs for a period of two minutes.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Heat-scan both POIs. When the two heat scans are finished photograph POI 1.",
+     {T1: [], T2: [], V1: [T1, T2]}),
+    ("Scan POI 1 and POI 2 thermally, and once both thermal scans have been completed the camera robot shoots POI 2.",
+     {T1: [], T2: [], V2: [T1, T2]}),
+    ("Photograph POI 2. After the photo is done take a thermal image of POI 2.",
+     {V2: [], T2: [V2]}),
+])
+def test_a_leading_once_clause_ends_at_its_completion_word_without_a_comma(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_negated_main_clause_after_a_once_clause_is_not_read_as_work() -> None:
+    assert refused("Heat-scan both POIs. When the two heat scans are done never photograph POI 1.")

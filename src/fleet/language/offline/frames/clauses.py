@@ -19,6 +19,9 @@ WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?
 #: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
 _DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
 
+#: words after a completion word that still belong to its clause ("once it is done at POI 1")
+_CLAUSE_TAILS = frozenset(["at", "on", "in", "for", "with", "by", "from", "there", "here", "everywhere", "first", "too", "as", "both", "already", "and", "or"])
+
 
 #: verbs of doing that open a clause of their own after "and" ("... and do POI 2 with both cameras")
 _DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
@@ -72,6 +75,7 @@ class ClauseReader(ReaderState):
                 # "..., thermal at both POIs after": "after" at the end of its piece is "afterwards"
                 trailing = label == "after" and w.tokens[b:b + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
                 marks.append((a, b, "then" if trailing else label))
+        marks.extend(self._done_ends(w, marks))
         marks.sort()
         # pieces between marks: (lo, hi, label before, the mark's span)
         pieces: list[tuple[int, int, str, tuple[int, int]]] = []
@@ -248,6 +252,21 @@ class ClauseReader(ReaderState):
                 self._whole_place(w, idx)  # "..., and only then start on anything at POI 1"
             here.append((len(self.reading.frames) - 1, lab, sp))
         self._relate(w, here)
+
+    @staticmethod
+    def _done_ends(w: Words, marks: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:
+        """"when both IR checks are finished the RGB robot checks POI 2": a leading "once"/"after"
+        clause ends at its word of completion even with no comma after it."""
+        out: list[tuple[int, int, str]] = []
+        for a, b, lab in marks:
+            if lab not in ("once", "after") or (a > 0 and w.tokens[a - 1] not in (",", ";", ":", "and", ".")):
+                continue
+            end = min((s for s, _e, _l in marks if s >= b), default=len(w))
+            done = w.find(_DONE.pattern, b, end)
+            # "... is finished at POI 1, ...": a phrase after the completion word is still its clause's
+            if done and done[0][1] < end and w.tokens[done[0][1]] not in _CLAUSE_TAILS:
+                out.append((done[0][1], done[0][1], ","))
+        return out
 
     @staticmethod
     def _coordinated(w: Words, it: Item, mine: list[Item]) -> bool:
