@@ -266,3 +266,25 @@ def test_a_leading_once_clause_ends_at_its_completion_word_without_a_comma(text:
 
 def test_a_negated_main_clause_after_a_once_clause_is_not_read_as_work() -> None:
     assert refused("Heat-scan both POIs. When the two heat scans are done never photograph POI 1.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Heat-scan POI 2, photograph POI 2, heat-scan POI 1. Do them in this order.",
+     {T2: [], V2: [T2], T1: [V2]}),
+    ("Photograph POI 1; thermally scan POI 2. Please do them in that order.",
+     {V1: [], T2: [V1]}),
+    ("Photograph POI 2 and POI 1. Do them in that order.",
+     {V2: [], V1: [V2]}),
+    ("Photograph POI 1. Heat-scan POI 1. Do them in this order.",
+     {V1: [], T1: [V1]}),
+])
+def test_do_them_in_this_order_orders_the_work_said_before(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Heat-scan POI 2 with IR. Do them all in this order.",
+    "Photograph POI 1. Do them in this order.",
+])
+def test_an_order_of_fewer_than_two_tasks_said_before_is_refused(text: str) -> None:
+    assert refused(text)

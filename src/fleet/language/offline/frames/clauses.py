@@ -19,6 +19,9 @@ WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?
 #: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
 _DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
 
+#: references to all the work said before ("do them in this order")
+_THE_WORK_SAID = frozenset(["them", "them all", "all of them", "each of them", "all of these", "all of those"])
+
 #: words after a completion word that still belong to its clause ("once it is done at POI 1")
 _CLAUSE_TAILS = frozenset(["at", "on", "in", "for", "with", "by", "from", "there", "here", "everywhere", "first", "too", "as", "both", "already", "and", "or"])
 
@@ -148,6 +151,18 @@ class ClauseReader(ReaderState):
                 pass  # "and afterwards, only when X is done, Y": X relates to Y, and Y is the later step
             elif carry[0] != ",":
                 (lab, sp), carry = carry, (",", (0, 0))
+            if frame.in_order and not here and len(groups) == 1 and not (frame.senses or frame.all_senses or frame.negative) and frame.mentions \
+                    and all(m.kind == "ref" and m.said in _THE_WORK_SAID for m in frame.mentions):
+                # "Do them in exactly this order." as a sentence of its own: the work said before, in
+                # the order it was said; it adds no work
+                chain = [idx for idx, f in enumerate(self.reading.frames) if f.sentence < k and f.kind == "inspect" and not f.negative]
+                if len(chain) > 1:
+                    self.reading.relations.extend(itertools.pairwise(chain))
+                    continue
+                said = self.reading.frames[chain[0]] if chain else None
+                if said is None or (len(said.senses) < 2 and sum(len(m.places) for m in said.mentions) < 2 and not said.all_senses):
+                    self.reading.unread.append((frame.text, "an order was said of less than two tasks said before"))
+                    continue
             if frame.in_order and here and not (frame.senses or frame.mentions or frame.action):
                 # ", in that order" is said of the clause before: of its frames when it has several
                 # ("Thermally check POI 1 and visually check POI 2, in that order"), else of its senses

@@ -146,9 +146,10 @@ class Reader(ItemReaders, ClauseReader):
         self._correlatives(w, items)
         self._agents(w, items)
         self._instruments(w, items)
-        # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places
+        # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places;
+        # "do them in this order" is not one: it orders the work said, it adds none
         for a, b, _m in w.find(r"(?:(?:do|does|perform|repeat)\s+(?:it|that|this|so|one|them|those)|(?:take|get|grab|snap|shoot|make|run|capture|record|collect)\s+(?:one|some|them|those))"
-                               r"(?=\s+(?:for|at|on|to|with|in|of)\b)", free=True):
+                               r"(?=\s+(?:for|at|on|to|with|in|of)\b)(?!\s+in\s+(?:\w+\s+){0,2}(?:order|sequence|turn)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "pro"))
         self._sense_questions(w, items)
