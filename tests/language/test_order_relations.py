@@ -288,3 +288,15 @@ def test_do_them_in_this_order_orders_the_work_said_before(text: str, want: dict
 ])
 def test_an_order_of_fewer_than_two_tasks_said_before_is_refused(text: str) -> None:
     assert refused(text)
+
+
+@pytest.mark.parametrize("text", [
+    "Heat-scan POI 2, then photograph POI 1, and heat-scan POI 1. Do them in exactly this order.",
+    "Heat-scan POI 2, photograph POI 1, heat-scan POI 1, precisely in that order.",
+])
+def test_an_order_said_exactly_is_the_order_said(text: str) -> None:
+    assert closed(read(text)) == {T2: set(), V1: {T2}, T1: {T2, V1}}
+
+
+def test_exactly_before_a_count_is_still_a_count() -> None:
+    assert read("Take exactly one photo of POI 1.") == {V1: []}

@@ -208,7 +208,7 @@ class ItemReaders(ReaderState):
             w.use(a, b)
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
-        for a, b, _m in w.find(r"(?:strictly\s+|exactly\s+)?in (?:exactly\s+)?(?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
+        for a, b, _m in w.find(r"(?:strictly\s+|exactly\s+|precisely\s+)?in (?:exactly\s+|precisely\s+)?(?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
                                r"(?:strictly\s+|exactly\s+)?one (?:task |job |check |thing |inspection )?after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
             w.use(a, b)
             items.append(Item(a, b, "in_order"))
