@@ -19,6 +19,12 @@ WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?
 #: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
 _DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
 
+#: references to all the work said before ("do them in this order")
+_THE_WORK_SAID = frozenset(["them", "them all", "all of them", "each of them", "all of these", "all of those"])
+
+#: words after a completion word that still belong to its clause ("once it is done at POI 1")
+_CLAUSE_TAILS = frozenset(["at", "on", "in", "for", "with", "by", "from", "there", "here", "everywhere", "first", "too", "as", "both", "already", "and", "or"])
+
 
 #: verbs of doing that open a clause of their own after "and" ("... and do POI 2 with both cameras")
 _DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
@@ -72,6 +78,7 @@ class ClauseReader(ReaderState):
                 # "..., thermal at both POIs after": "after" at the end of its piece is "afterwards"
                 trailing = label == "after" and w.tokens[b:b + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
                 marks.append((a, b, "then" if trailing else label))
+        marks.extend(self._done_ends(w, marks))
         marks.sort()
         # pieces between marks: (lo, hi, label before, the mark's span)
         pieces: list[tuple[int, int, str, tuple[int, int]]] = []
@@ -144,6 +151,18 @@ class ClauseReader(ReaderState):
                 pass  # "and afterwards, only when X is done, Y": X relates to Y, and Y is the later step
             elif carry[0] != ",":
                 (lab, sp), carry = carry, (",", (0, 0))
+            if frame.in_order and not here and len(groups) == 1 and not (frame.senses or frame.all_senses or frame.negative) and frame.mentions \
+                    and all(m.kind == "ref" and m.said in _THE_WORK_SAID for m in frame.mentions):
+                # "Do them in exactly this order." as a sentence of its own: the work said before, in
+                # the order it was said; it adds no work
+                chain = [idx for idx, f in enumerate(self.reading.frames) if f.sentence < k and f.kind == "inspect" and not f.negative]
+                if len(chain) > 1:
+                    self.reading.relations.extend(itertools.pairwise(chain))
+                    continue
+                said = self.reading.frames[chain[0]] if chain else None
+                if said is None or (len(said.senses) < 2 and sum(len(m.places) for m in said.mentions) < 2 and not said.all_senses):
+                    self.reading.unread.append((frame.text, "an order was said of less than two tasks said before"))
+                    continue
             if frame.in_order and here and not (frame.senses or frame.mentions or frame.action):
                 # ", in that order" is said of the clause before: of its frames when it has several
                 # ("Thermally check POI 1 and visually check POI 2, in that order"), else of its senses
@@ -248,6 +267,21 @@ class ClauseReader(ReaderState):
                 self._whole_place(w, idx)  # "..., and only then start on anything at POI 1"
             here.append((len(self.reading.frames) - 1, lab, sp))
         self._relate(w, here)
+
+    @staticmethod
+    def _done_ends(w: Words, marks: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:
+        """"when both IR checks are finished the RGB robot checks POI 2": a leading "once"/"after"
+        clause ends at its word of completion even with no comma after it."""
+        out: list[tuple[int, int, str]] = []
+        for a, b, lab in marks:
+            if lab not in ("once", "after") or (a > 0 and w.tokens[a - 1] not in (",", ";", ":", "and", ".")):
+                continue
+            end = min((s for s, _e, _l in marks if s >= b), default=len(w))
+            done = w.find(_DONE.pattern, b, end)
+            # "... is finished at POI 1, ...": a phrase after the completion word is still its clause's
+            if done and done[0][1] < end and w.tokens[done[0][1]] not in _CLAUSE_TAILS:
+                out.append((done[0][1], done[0][1], ","))
+        return out
 
     @staticmethod
     def _coordinated(w: Words, it: Item, mine: list[Item]) -> bool:
