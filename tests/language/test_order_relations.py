@@ -300,3 +300,14 @@ def test_an_order_said_exactly_is_the_order_said(text: str) -> None:
 
 def test_exactly_before_a_count_is_still_a_count() -> None:
     assert read("Take exactly one photo of POI 1.") == {V1: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # each robot has one sense here, so "each robot's" order pairs a sense with itself
+    ("Thermal and visual at both POIs. Each robot should do the farther POI before the nearer one.",
+     {T2: [], T1: [T2], V2: [], V1: [V2]}),
+    ("Inspect both POIs with IR and RGB; every robot visits POI 1 before POI 2.",
+     {T1: [], T2: [T1], V1: [], V2: [V1]}),
+])
+def test_an_order_said_for_each_robot_holds_within_each_robots_own_work(text: str, want: dict[str, list[str]]) -> None:
+    assert closed(read(text)) == closed(want)

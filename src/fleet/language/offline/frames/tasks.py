@@ -15,6 +15,7 @@ from fleet.language.offline.text import pretty
 from fleet.language.skills import canonical
 
 #: a place said by "either" or "any" ("looks at either POI", "at any point")
+_PER_ROBOT = re.compile(r"\b(?:each|every)\s+(?:one\s+of\s+the\s+|of\s+the\s+)?(?:robots?|spots?|dogs?|bots?|rovers?)\b")
 _ANY_PLACE = re.compile(r"\b(?:either|any)\s+(?:of\s+(?:the\s+)?(?:two\s+)?)?(?:pois?|points?|places?|locations?|sites?|targets?|one|of them)\b")
 
 
@@ -146,10 +147,14 @@ def emit(st: ParseState, reading: Reading) -> None:
         # work at any of its places waits for the whole set
         later = later and not (not fa.distributive and _ANY_PLACE.search(fb.text.lower()) is not None)
         distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
+        # "Each robot should do the farther POI before the nearer one": within each robot's own work
+        per_robot = any(_PER_ROBOT.search(f.text.lower()) for f in (fa, fb))
         made = 0
         for x in ta:
             for y in tb:
                 if x == y or (distributive and x[1] != y[1]) or (restated is not None and x in restated) or (own and y in ta):
+                    continue
+                if per_robot and not any(x[0] in mine and y[0] in mine for mine in senses.of_robot.values()):
                     continue
                 edges.add((x, y))
                 made += 1
