@@ -6,23 +6,10 @@ from __future__ import annotations
 
 import pytest
 
-from fleet.language import PartialReading, build_mission
-from fleet.model import load_team
-from tests.language.houses import TEAMS
+from tests.language.test_frame_meaning import T1, T2, V1, V2, refused
+from tests.language.test_frame_meaning import read as tasks
 
-CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
-V1, T1, V2, T2 = "visual_poi_1", "thermal_poi_1", "visual_poi_2", "thermal_poi_2"
 EVERY = {V1: [], T1: [], V2: [], T2: []}
-
-
-def tasks(text: str) -> dict[str, list[str]]:
-    return {t["id"]: sorted(t["dependencies"]) for t in build_mission(text, CROSS_TEAM).task_graph}
-
-
-def refused(text: str) -> list[str]:
-    with pytest.raises(PartialReading) as err:
-        build_mission(text, CROSS_TEAM)
-    return [u["text"] for u in err.value.unread]
 
 
 @pytest.mark.parametrize("text", [

@@ -7,20 +7,8 @@ from __future__ import annotations
 import pytest
 
 from fleet.language import PartialReading, build_mission
-from fleet.model import load_team
-from tests.language.houses import TEAMS
-
-CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
-
-
-def tasks(text: str) -> dict[str, list[str]]:
-    return {t["id"]: sorted(t["dependencies"]) for t in build_mission(text, CROSS_TEAM).task_graph}
-
-
-def refused(text: str) -> list[str]:
-    with pytest.raises(PartialReading) as err:
-        build_mission(text, CROSS_TEAM)
-    return [u["text"] for u in err.value.unread]
+from tests.language.test_frame_meaning import CROSS_TEAM, LEAP_TEAM, refused
+from tests.language.test_frame_meaning import read as tasks
 
 
 @pytest.mark.parametrize("text", [
@@ -64,12 +52,11 @@ def test_a_heading_that_announces_the_job_says_nothing(text: str) -> None:
 
 
 def test_a_remark_in_an_advance_carries_no_work() -> None:
-    leap = load_team(TEAMS / "leapfrog.yaml")
-    plain = build_mission("Leapfrog the two robots to 8 m, 4 m per bound.", leap).task_graph
-    assert build_mission("Leapfrog the two robots to 8 m, 4 m per bound. Skies are clear, no hurry.", leap).task_graph == plain
-    assert build_mission("Leapfrog the two robots to 8 m, 4 m per bound, ground is dry, no hurry.", leap).task_graph == plain
+    plain = build_mission("Leapfrog the two robots to 8 m, 4 m per bound.", LEAP_TEAM).task_graph
+    assert build_mission("Leapfrog the two robots to 8 m, 4 m per bound. Skies are clear, no hurry.", LEAP_TEAM).task_graph == plain
+    assert build_mission("Leapfrog the two robots to 8 m, 4 m per bound, ground is dry, no hurry.", LEAP_TEAM).task_graph == plain
     with pytest.raises(PartialReading):
-        build_mission("Leapfrog the two robots to 8 m, 4 m per bound. Terrain is fine past 6 m.", leap)
+        build_mission("Leapfrog the two robots to 8 m, 4 m per bound. Terrain is fine past 6 m.", LEAP_TEAM)
 
 
 @pytest.mark.parametrize("text", [
