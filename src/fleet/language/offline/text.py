@@ -39,12 +39,15 @@ FINITE = frozenset({"is", "are", "was", "were", "will", "would", "have", "has", 
 
 
 
+#: "... to the kitchen counter Place them next to each other": a capitalised imperative right after
+#: a lower-case word starts a sentence whose full stop was left out
+_LOST_STOP = re.compile(r"(?<=[a-z]) (?=(?:" + "|".join(v.capitalize() for v in VERBS) + r") )")
+
+
 def sentences(text: str) -> list[str]:
     # "POI no. 2", "No. 1": the abbreviation's point ends no sentence
     text = re.sub(r"\b(no|nr|num|nos)\.\s*(?=\d)", r"\1 ", text, flags=re.I)
-    # "... to the kitchen counter Place them next to each other": a capitalised imperative right
-    # after a lower-case word starts a sentence whose full stop was left out
-    text = re.sub(r"(?<=[a-z]) (?=(?:" + "|".join(v.capitalize() for v in VERBS) + r") )", ". ", text)
+    text = _LOST_STOP.sub(". ", text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out = []
     for p in parts:
