@@ -18,6 +18,11 @@ locations:
   home: [0, 0]
   poi_1: [12, 4]
   poi_2: [20, -6]
+# what stands at each point of interest in the paper's trial; instructions may name a POI by it
+# ("the cone", "the ice bucket", "the cold one")
+descriptions:
+  poi_1: "a heat pad under a traffic cone"
+  poi_2: "a bucket of ice"
 resources:
   poi_1: 1   # single-server: one robot at a point of interest at a time
   poi_2: 1

@@ -17,3 +17,8 @@ locations:
   home: [0, 0]
   poi_1: [12, 4]
   poi_2: [20, -6]
+# what stands at each point of interest in the paper's trial; instructions may name a POI by it
+# ("the cone", "the ice bucket", "the cold one")
+descriptions:
+  poi_1: "a heat pad under a traffic cone"
+  poi_2: "a bucket of ice"

@@ -94,3 +94,11 @@ def test_prompts_carry_every_example_and_the_instruction_between_markers() -> No
             assert json.dumps(s) in ftext
     # the reason is written before the score (grading, then the grade)
     assert ftext.index('"reason"') < ftext.index('"score"')
+
+
+def test_the_decomposition_prompt_says_what_stands_at_a_described_place() -> None:
+    text = decomposition_prompt(team="r (navigate)", locations=["home", "shed"], capabilities=["navigate"],
+                                instruction="Go to the red door", descriptions={"shed": "a shed\nwith a red door"})
+    assert "Locations: home, shed (a shed with a red door)\n" in text
+    assert "Locations: home, shed\n" in decomposition_prompt(team="r (navigate)", locations=["home", "shed"],
+                                                             capabilities=["navigate"], instruction="Go")

@@ -72,6 +72,9 @@ def test_round_trip_keeps_every_feature(tmp_path: Path) -> None:
     assert back.task("stow_plates").after == ("wash_plate_1", "wash_plate_2", "open_cabinet")
     assert back.robot("drone").speed == 2.5 and back.robot("drone").start == "hallway"
     assert back.resources == {"sink": 1}
+    pois = load_mission(EXAMPLES / "cross_modal_pois.yaml")
+    assert mission_from_dict(json.loads(dump_mission(pois, "json"))).descriptions == {
+        "poi_1": "a heat pad under a traffic cone", "poi_2": "a bucket of ice"}
     travel = Mission("t", (Robot("r", start="a"),), (Task("x", durations=FrozenDict({"r": 2.0}), location="b"),),
                      travel=FrozenDict({"a": FrozenDict({"b": 4.5})}))
     path = tmp_path / "travel.yaml"
@@ -187,7 +190,7 @@ def test_schema_properties_match_the_file_format(capsys: pytest.CaptureFixture[s
     assert schema == mission_json_schema()
     assert schema["title"] == "fleet-mission/1"
     assert set(schema["properties"]) == {
-        "format", "name", "robots", "locations", "travel", "resources", "tasks", "fitness", "objective"
+        "format", "name", "robots", "locations", "travel", "resources", "descriptions", "tasks", "fitness", "objective"
     }
     assert schema["required"] == ["robots"]
     defs = schema["$defs"]

@@ -9,6 +9,7 @@ valid reply for it (tests/language/test_fewshot.py).
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping
 from functools import cache
 from importlib import resources
 from typing import Any
@@ -44,12 +45,17 @@ def _answer(answer: dict[str, Any], key: str) -> str:
     return f'{{"{key}": [\n  {rows}\n]}}'
 
 
-def decomposition_prompt(*, team: str, locations: list[str], capabilities: list[str], instruction: str) -> str:
+def decomposition_prompt(*, team: str, locations: list[str], capabilities: list[str], instruction: str,
+                         descriptions: Mapping[str, str] | None = None) -> str:
+    """The prompt; a location the team describes is listed with what stands there, "poi_2 (a bucket of
+    ice)", so an instruction may name it that way."""
+    said = descriptions or {}
+    places = ", ".join(f"{loc} ({' '.join(said[loc].split())})" if loc in said else loc for loc in locations)
     shots = "\n\n".join(
         f"Example {k}\nTeam: {team_line(ex['team'])}\nLocations: {', '.join(ex['locations'])}\n"
         f"Instruction: {ex['instruction']}\nAnswer:\n{_answer(ex['answer'], 'tasks')}"
         for k, ex in enumerate(examples()["decomposition"], 1))
-    return _read("decomposition.txt").format(examples=shots, team=team, locations=", ".join(locations),
+    return _read("decomposition.txt").format(examples=shots, team=team, locations=places,
                                              capabilities=", ".join(capabilities), instruction=instruction)
 
 

@@ -96,7 +96,8 @@ def build_with_llm(instruction: str, team: Mission, world: Scene | None, config:
     caps = sorted({c for r in team.robots for c in r.capabilities})
     resources = sorted(set(team.resources) | set(locs))
     robots = [{"id": r.id, "capabilities": sorted(r.capabilities), "profile": r.profile} for r in team.robots]
-    text = decomposition_prompt(team=team_line(robots), locations=locs, capabilities=caps, instruction=instruction)
+    text = decomposition_prompt(team=team_line(robots), locations=locs, capabilities=caps, instruction=instruction,
+                                descriptions=team.descriptions)
     built: dict[str, Any] = {}
 
     def check_graph(g: TaskGraph) -> list[str]:

@@ -70,8 +70,11 @@ def mission_from_graph(
             after=tuple(t["dependencies"]),
             uses=tuple(t["resources"]),
         ))
-    base = team.replace(name=name, tasks=(), locations=FrozenDict(locs) if team.travel is None else team.locations,
-                        travel=travel, resources=FrozenDict(resources), fitness=None)
+    locations = FrozenDict(locs) if team.travel is None else team.locations
+    # a world's door layout may leave out team places; their descriptions go with them
+    kept = set(locations) | {p for origin, row in (travel or {}).items() for p in (origin, *row)}
+    base = team.replace(name=name, tasks=(), locations=locations, travel=travel, resources=FrozenDict(resources), fitness=None,
+                        descriptions=FrozenDict({k: v for k, v in team.descriptions.items() if k in kept}))
     m = base.replace(tasks=tuple(tasks))
     if fitness is not None:
         m = m.replace(fitness=FrozenDict({r: FrozenDict(row) for r, row in fitness.items()}))

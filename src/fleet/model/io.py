@@ -301,6 +301,7 @@ def mission_from_spec(spec: MissionSpec, source: str | None = None) -> Mission:
         locations=FrozenDict({k: (float(v[0]), float(v[1])) for k, v in spec.locations.items()}),
         travel=None if spec.travel is None else FrozenDict({k: FrozenDict(v) for k, v in spec.travel.items()}),
         resources=FrozenDict({k: 1 if v is None else v for k, v in spec.resources.items()}),
+        descriptions=FrozenDict(spec.descriptions),
         fitness=None if spec.fitness is None else FrozenDict({k: FrozenDict(v) for k, v in spec.fitness.items()}),
         objective=Objective(o.alpha, o.beta, o.lambda_, o.gamma, o.tau),
         source=source,
@@ -337,6 +338,8 @@ def mission_to_dict(m: Mission) -> dict[str, Any]:
         out["travel"] = {k: dict(v) for k, v in m.travel.items()}
     if m.resources:
         out["resources"] = dict(m.resources)
+    if m.descriptions:
+        out["descriptions"] = {k: printable(v) for k, v in m.descriptions.items()}
     out["tasks"] = []
     for t in m.tasks:
         td: dict[str, Any] = {"id": t.id}

@@ -133,6 +133,8 @@ class Mission:
     locations: FrozenDict[str, tuple[float, float]] = field(default_factory=FrozenDict)
     travel: FrozenDict[str, FrozenDict[str, float]] | None = None  # explicit seconds, from -> to
     resources: FrozenDict[str, int] = field(default_factory=FrozenDict)
+    #: location id -> what stands there ("a bucket of ice"), free text for the language front-ends
+    descriptions: FrozenDict[str, str] = field(default_factory=FrozenDict)
     fitness: FrozenDict[str, FrozenDict[str, float]] | None = None
     objective: Objective = field(default_factory=Objective)
     source: str | None = field(default=None, compare=False)  # file it came from, for messages
@@ -145,6 +147,7 @@ class Mission:
                 _set(self, name, tuple(getattr(self, name)))
         _set(self, "locations", _freeze_mapping(self.locations))
         _set(self, "resources", _freeze_mapping(self.resources))
+        _set(self, "descriptions", _freeze_mapping(self.descriptions))
         _set(self, "travel", _freeze_mapping(self.travel, inner=True))
         _set(self, "fitness", _freeze_mapping(self.fitness, inner=True))
         if isinstance(self.locations, FrozenDict) and any(isinstance(v, list) for v in self.locations.values()):

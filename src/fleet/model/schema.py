@@ -82,6 +82,8 @@ class MissionSpec(_Strict):
     resources: dict[str, AtLeastOne | None] = Field(
         default_factory=dict, description="id -> units usable at once; null means the default, 1"
     )
+    descriptions: dict[str, str] = Field(
+        default_factory=dict, description="location id -> what stands there (free text the language front-ends read)")
     tasks: list[TaskSpec] = Field(default_factory=list)
     fitness: dict[str, dict[str, Score]] | None = None
     objective: ObjectiveSpec = Field(default_factory=ObjectiveSpec)

@@ -87,6 +87,12 @@ def validate_mission(m: Mission) -> None:
     robot_ids = set(m.robot_ids)
     task_ids = set(m.task_ids)
 
+    for lid, text in m.descriptions.items():
+        if lid not in locations:
+            _fail(m, f"descriptions[{lid}]", f"unknown location {lid!r}")
+        if not isinstance(text, str) or not text.strip():
+            _fail(m, f"descriptions[{lid}]", f"must be a non-empty text, got {text!r}")
+
     for r in m.robots:
         if not _finite(r.speed) or r.speed <= 0:
             _fail(m, f"robots[{r.id}].speed", f"must be a positive number, got {r.speed!r}")
