@@ -14,6 +14,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from fleet.language.offline import descriptions
 from fleet.language.offline.aliases import pattern as alias_pattern
 from fleet.language.offline.words import Words
 from fleet.model import Mission
@@ -41,6 +42,10 @@ class Mention:
     only: bool = False
     #: what an unknown mention named
     said: str = ""
+    #: named by what stands there ("the cone", `descriptions`)
+    described: bool = False
+    #: why an unknown mention names no place, when it is not that the team has no such place
+    why: str = ""
 
 
 def pois(team: Mission) -> list[str]:
@@ -160,6 +165,15 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         for a, b, m in words.find(named, lo, hi, free=True):
             name = re.sub(r"\s+", " ", m.group(1))
             add(a, b, Mention(a, b, ((aliases or {})[name],), "explicit", said=name))
+    lex = descriptions.Lexicon.of(team, aliases)
+    for ph in descriptions.phrases(words, lo, hi, lex):
+        if ph.why:
+            add(ph.lo, ph.hi, Mention(ph.lo, ph.hi, (), "unknown", said=words.source(ph.lo, ph.hi), described=True, why=ph.why))
+            continue
+        place = next(iter(ph.places))
+        # a name the instruction gave the place is used when its words name it
+        name = next((k for k, v in (aliases or {}).items() if v == place and set(k.split()) & set(words.tokens[ph.lo:ph.hi])), "")
+        add(ph.lo, ph.hi, Mention(ph.lo, ph.hi, (place,), "explicit", said=name or words.source(ph.lo, ph.hi), described=True))
     pre = r"(?:(?:only|just|solely|exclusively|nothing but|nothing except|none but)\s+)?"
     ords = "|".join(_ORDINALS)
     post = r"(?:\s+(?:only(?!\s+(?:after|before|when|once|if|until|till|then|as soon|following|prior))|alone|by itself|on its own|and nothing else))?"
@@ -296,4 +310,37 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     for a, b, _m in words.find(_NOUN_PL, lo, hi, free=True):
         if ps:
             add(a, b, Mention(a, b, tuple(ps), "all"))
-    return sorted(out, key=lambda x: x.lo)
+    return _appositives(words, sorted(out, key=lambda x: x.lo))
+
+
+def _appositives(words: Words, found: list[Mention]) -> list[Mention]:
+    """A place named by what stands there and by its id, side by side: "the bucket of ice (POI 2)",
+    "POI 1 (the cone)", "the warm one (heat pad under the cone)", "the cone at POI 1" are one
+    mention when they agree and refused when they do not ("the bucket (POI 1)")."""
+    out: list[Mention] = []
+    k = 0
+    toks = words.tokens
+    while k < len(found):
+        m = found[k]
+        nxt = found[k + 1] if k + 1 < len(found) else None
+        paren = nxt is not None and toks[m.hi:m.hi + 1] == ["("] and nxt.lo == m.hi + 1 and toks[nxt.hi:nxt.hi + 1] == [")"]
+        at = nxt is not None and m.described and toks[m.hi:m.hi + 1] == ["at"] and nxt.lo == m.hi + 1 and not nxt.described
+        if nxt is None or not (m.described or nxt.described) or not (paren or at) or m.kind not in ("explicit", "unknown") \
+                or nxt.kind not in ("explicit", "unknown"):
+            out.append(m)
+            k += 1
+            continue
+        hi = nxt.hi + (1 if paren else 0)
+        said = words.source(m.lo, hi)
+        if m.kind == "unknown" or nxt.kind == "unknown":
+            why = m.why or nxt.why
+            out.append(Mention(m.lo, hi, (), "unknown", said=said, described=True, why=why))
+        elif set(m.places) != set(nxt.places):
+            out.append(Mention(m.lo, hi, (), "unknown", said=said, described=True,
+                               why=f"the two names are of different places ({', '.join(m.places)}; {', '.join(nxt.places)})"))
+        else:
+            named = m if not m.described else nxt
+            out.append(Mention(m.lo, hi, m.places, "explicit", distributive=named.distributive, only=m.only or nxt.only,
+                               said=m.said if m.described else nxt.said, described=True))
+        k += 2
+    return out

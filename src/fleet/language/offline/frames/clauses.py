@@ -399,6 +399,12 @@ class ClauseReader(ReaderState):
             elif it.kind == "report":
                 f.kind = "report"
         f.senses = list(dict.fromkeys(f.senses))
+        if any(it.kind == "all" and it.value == "instrument" for it in mine):
+            # "photograph them with both cameras": every camera's sense, the verb's own is one of them;
+            # "visually, with both cameras" says one sense and two instruments
+            f.instruments = True
+            if not strong:
+                f.senses = []
         if f.kind == "navigate" and (f.action or f.senses or f.all_senses):
             f.kind = "inspect"  # "send the robots to characterize ...": the trip is part of it
         if f.pro:

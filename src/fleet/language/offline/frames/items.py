@@ -36,6 +36,10 @@ _COMPLETION = r"done|finished|finish|finishes|finishing|complete|completed|compl
 _INTENSIFIER = r"fully|completely|entirely|totally|wholly|thoroughly|100 ?%|all the way|one hundred percent"
 
 
+
+#: what names an instrument's sense before it: a sense word, or what it takes ("the photo cam", "a video camera")
+_MOD_OR_SHOT = r"(?:" + MOD + r"|photo|picture|video)"
+
 class ItemReaders(ReaderState):
     """Readers of a whole sentence: each finds its words, marks them used and adds items."""
 
@@ -58,11 +62,19 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two)(?: of)?(?: the| our| its| their| your| the team 's| the robots ')? (?:sensing |sensor |imaging )?"
                                r"(?:modalities|modality|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
             w.use(a, b)
-            items.append(Item(a, b, "all"))
+            # "with both sensors" names every instrument, as "with both cameras" does
+            items.append(Item(a, b, "all", "instrument" if w.tokens[b - 1] in ("sensors", "modalities", "senses") else None))
         # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
-        sense = r"(?:(?:a|an|the)\s+)?(?:" + SENSE_ALT + r")"
+        sense = r"(?:(?:a|an|the)\s+)?(?:" + SENSE_ALT + r"|looks)"
         for a, b, _m in w.find(r"both(?=\s+" + sense + r"(?:\s+\S+){0,3}?\s+(?:and|&|plus|as well as|or)\s+" + sense + r")", free=True):
             w.use(a, b)
+        # "heat and looks", "its looks": the noun "looks" is how a place looks (the verb, "looks at", is an action)
+        if "visual" in self.senses.capability:
+            for a, b, _m in w.find(r"looks(?!\s+(?:at|like|into|over|around|for|as)\b)", free=True):
+                if w.tokens[a - 1:a] not in (["and"], ["&"], ["+"], ["its"], ["their"], ["both"]):
+                    continue
+                w.use(a, b)
+                items.append(Item(a, b, "sense", "visual"))
         # "in every modality the team has", "with each available sensor": every sense
         # "dual-modality characterization", "a multimodal inspection": every sense
         for a, b, _m in w.find(r"dual-modality|dual-modal|dual-mode|dual-sensor|multi-modal|multimodal|multi-modality|bimodal|bi-modal|cross-modal|two-sensor|multi-sensor|"
@@ -142,7 +154,7 @@ class ItemReaders(ReaderState):
     def _instruments(self, w: Words, items: list[Item]) -> None:
         ins = (r"(?:(?:with|using|via|through|by|on|from|point|points|pointing|use|uses|aim|aims|aiming|direct|train|employ|employing|deploy|deploying)\s+)?"
                r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|the two|their two|each robot\s*'s|both robots|the robots|the robot\s*'s|whatever|whichever)\s+)?"
-               r"(?:((?:" + MOD + r")(?:\s*(?:/|-|and|&|or)\s*(?:the\s+)?" + MOD + r")*)\s+)?" + INSTRUMENT
+               r"(?:((?:" + _MOD_OR_SHOT + r")(?:\s*(?:/|-|and|&|or)\s*(?:the\s+)?" + _MOD_OR_SHOT + r")*)\s+)?" + INSTRUMENT
                + r"(?:\s+(?:only|alone))?")
         for a, b, m in w.find(ins, free=True):
             text = m.group(0)
@@ -158,6 +170,8 @@ class ItemReaders(ReaderState):
                 continue
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
+            if not mods and head in ("one", "ones") and w.tokens[a] not in ("with", "using", "via", "through", "by", "use", "employ", "employing"):
+                continue  # "first at each one", "on each one": the places said, one by one (places.find)
             w.use(a, b)
             owned = re.search(r"'s\b|\b(?:its|their|his|her|own)\b", text) is not None or w.tokens[a - 1:a] in (["'s"], ["its"], ["their"], ["own"])
             if mods:
@@ -169,7 +183,7 @@ class ItemReaders(ReaderState):
                 # "with the camera": a camera sees, unless the frame says its sense ("thermally, with the camera")
                 items.append(Item(a, b, "isense", bare))
             elif quantified:
-                items.append(Item(a, b, "all"))
+                items.append(Item(a, b, "all", "instrument"))
             elif owned:
                 items.append(Item(a, b, "action"))  # "Spot-IR's camera", "its own sensor": the robot's own sense
             else:

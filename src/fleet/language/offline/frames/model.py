@@ -49,6 +49,7 @@ class Frame:
     last_here: bool = False  # "At POI 1, thermal comes last": after the other work at its place only
     pro: bool = False  # "do it for the first": the senses of the action said last, even a negated one
     after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
+    instruments: bool = False  # "with both cameras": every instrument, so every sense (checked against the senses said)
 
 
 @dataclass

@@ -141,6 +141,10 @@ class Reader(ItemReaders, ClauseReader):
             if re.search(r"\b(?:all|both|everything|fully|completely|entirely|totally)\b", m.group(0)):
                 self._whole_marks.add((a, b))  # "once all of that is finished": after the whole step, not place by place
         self._correlatives(w, items)
+        for mention in placefind.find(w, self.team, 0, n, self.aliases):
+            if mention.described:  # "the hot spot" is a place, not the thermal Spot
+                w.use(mention.lo, mention.hi)
+                items.append(Item(mention.lo, mention.hi, "place", mention))
         self._agents(w, items)
         self._instruments(w, items)
         # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places;
@@ -168,6 +172,11 @@ class Reader(ItemReaders, ClauseReader):
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
         self._sense_scope(mine)
+        for f in mine:
+            said = {s for g in mine if g.group == f.group for s in g.senses}
+            if f.instruments and f.senses and said == set(f.senses) and said < set(self.senses.all):
+                # "visually inspect POI 1 with both sensors": one sense, every instrument
+                self.reading.unread.append((f.text, "one sense was said with every instrument: say which"))
         if counted is not None:
             read_things = sum(len(f.senses) or 1 for f in mine if f.kind in ("inspect", "report", "navigate") and not f.negative)
             if read_things != counted.n:
@@ -205,7 +214,9 @@ class Reader(ItemReaders, ClauseReader):
             for s in f.missing:
                 self.reading.unread.append((f.text, f"no robot of the team can do {_an(s)} {s} inspection"))
             for mnt in f.mentions:
-                if mnt.kind == "unknown":
+                if mnt.kind == "unknown" and mnt.why:
+                    self.reading.unread.append((mnt.said, mnt.why))
+                elif mnt.kind == "unknown":
                     have = ", ".join(placefind.pois(self.team)) or "none"
                     self.reading.unread.append((mnt.said, f"the team has no such place (its points of interest: {have})"))
 
