@@ -170,6 +170,8 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
         if found and strong and not any(words.used[i:end]):
             if end < hi and toks[end] in PLACE_NOUNS and not words.used[end]:
                 end += 1  # "the cone spot", "the ice-bucket point"
+            elif end + 1 < hi and toks[end] in _JOINS and toks[end + 1] in ("it", "them") and not any(words.used[end:end + 2]):
+                end += 2  # "the cone with the heat pad under it"
             out.append(_phrase(words, i, end, found))
             i = end
             continue

@@ -99,6 +99,52 @@ def _by_distance(team: Mission, rank: int, ref: str | None) -> str | None:
     return found[0] if len(found) == 1 else None
 
 
+#: "about 12.6 m", "~21 metres", "the 21-metre": a distance said of a place
+_APPROX = r"(?:(?:about|around|roughly|approximately|approx|some|nearly|almost|circa|just over|just under|a little over|a bit over)\s+)?"
+_METRES = r"\d+(?:\.\d+)?\s*-?\s*(?:m|metres?|meters?|mtrs?)"
+#: how far off a said distance may be from the place's own (a said distance is rounded)
+DISTANCE_TOLERANCE = 0.15
+
+
+def _starts(team: Mission) -> str | None:
+    """The one location every robot starts at (None: they start apart, or nowhere said)."""
+    starts = {r.start for r in team.robots}
+    return next(iter(starts)) if len(starts) == 1 else None
+
+
+def _at_distance(team: Mission, metres: float, ref: str | None) -> str | None:
+    """The POI whose straight-line distance from `ref` (default: where the robots start) is the one
+    said, within DISTANCE_TOLERANCE; None when no POI or several are that far."""
+    ref = ref or _starts(team)
+    if ref is None or ref not in team.locations or metres <= 0:
+        return None
+    near = [p for p in pois(team) if p != ref and p in team.locations
+            and abs(team.distance(ref, p) - metres) <= DISTANCE_TOLERANCE * metres]
+    return near[0] if len(near) == 1 else None
+
+
+def _by_metres(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int, int, Mention], None]) -> None:
+    """Places said by how far they are: "the one 12.6 m out", "the ~21 m one", "the POI about 13
+    metres away", "the point that's roughly 21 m from home" (from where the robots start unless a
+    place is said)."""
+    ids = "|".join(re.escape(loc) for loc in sorted(team.location_ids, key=len, reverse=True)) or "(?!)"
+    noun = r"(?:" + _NOUN + r"|one|location|place|spot)"
+    away = r"(?:\s+(?:out|away|off|from\s+(?:the\s+)?(" + ids + r"|start|starting point|base|where (?:the robots|they) start)))?"
+    pattern = (r"(?:the|a)\s+" + noun + r"\s+(?:(?:that's|that is|which is|that lies|that sits|lying|sitting|located|situated)\s+)?" + _APPROX + _METRES + away
+               + r"|(?:the|a)\s+" + _APPROX + _METRES + r"(?:\s+(?:out|away))?\s+" + noun + r"(?!\s*(?:\d|#))")
+    for a, b, m in words.find(pattern, lo, hi, free=True):
+        # (the number is read from the text: "12.6m" and "21-metre" are one word each)
+        metres = float(re.findall(r"(\d+(?:\.\d+)?)\s*-?\s*(?:m|metres?|meters?|mtrs?)\b", m.group(0))[-1])
+        said = m.group(1)
+        loc = _at_distance(team, metres, said if said in team.location_ids else None)
+        if loc is None:
+            where = said if said in team.location_ids else "where the robots start"
+            add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b), described=True,
+                              why=f"no one point of interest is about {metres:g} m from {where}"))
+        else:
+            add(a, b, Mention(a, b, (loc,), "explicit", said=words.source(a, b), described=True))
+
+
 def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int, int, Mention], None]) -> None:
     """Places said by where they are: "the point at (12, 4)", "poi_1 at (12, 4)" (checked), "the
     POI closest to home", "the nearer POI", "the farther one", "whichever of the two is farther
@@ -160,6 +206,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         out.append(m)
 
     _described(words, team, lo, hi, add)
+    _by_metres(words, team, lo, hi, add)
     named = alias_pattern(aliases or {})
     if named is not None:
         for a, b, m in words.find(named, lo, hi, free=True):

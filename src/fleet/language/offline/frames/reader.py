@@ -140,11 +140,11 @@ class Reader(ItemReaders, ClauseReader):
             self._pre_marks.append((a, b, "then"))
             if re.search(r"\b(?:all|both|everything|fully|completely|entirely|totally)\b", m.group(0)):
                 self._whole_marks.add((a, b))  # "once all of that is finished": after the whole step, not place by place
-        self._correlatives(w, items)
         for mention in placefind.find(w, self.team, 0, n, self.aliases):
-            if mention.described:  # "the hot spot" is a place, not the thermal Spot
+            if mention.described:  # "the hot spot" is a place, not the thermal Spot; "full of ice" is no "full"
                 w.use(mention.lo, mention.hi)
                 items.append(Item(mention.lo, mention.hi, "place", mention))
+        self._correlatives(w, items)
         self._agents(w, items)
         self._instruments(w, items)
         # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places;

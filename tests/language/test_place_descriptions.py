@@ -1,0 +1,135 @@
+"""Places named by what stands at them (the team's `descriptions`), by how far they are from where
+the robots start, and instruments said of every sense ("with both cameras"), "at each one"."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import FrozenDict, Mission, load_team
+from tests.language.houses import TEAMS
+
+CROSS = load_team(TEAMS / "cross_modal.yaml")  # poi_1: a heat pad under a traffic cone; poi_2: a bucket of ice
+V1, T1, V2, T2 = "visual_poi_1", "thermal_poi_1", "visual_poi_2", "thermal_poi_2"
+
+
+def read(text: str, team: Mission = CROSS) -> dict[str, list[str]]:
+    """task id -> sorted dependencies; nothing unread."""
+    return {t["id"]: sorted(t["dependencies"]) for t in build_mission(text, team).task_graph}
+
+
+def refused(text: str, team: Mission = CROSS) -> list[tuple[str, str]]:
+    with pytest.raises(PartialReading) as err:
+        build_mission(text, team)
+    return [(u["text"], u["why"]) for u in err.value.unread]
+
+
+def described(**said: str) -> Mission:
+    return CROSS.replace(descriptions=FrozenDict(said))
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Take a thermal reading of the traffic cone.", {T1: []}),
+    ("Scan the pad thermally and photograph the ice.", {T1: [], V2: []}),
+    ("Photograph the buckets.", {V2: []}),
+    ("Both sensors at the cone/heat-pad point.", {V1: [], T1: []}),
+    ("Visually check the cone point, then thermally check the ice-bucket location.", {V1: [], T2: [V1]}),
+    ("Give the bucket full of ice a heat scan.", {T2: []}),
+    ("Inspect the cone with the heat pad under it visually.", {V1: []}),
+    ("Thermally survey the one with the ice in it.", {T2: []}),
+    ("Heat pad spot: IR only. Bucket: RGB only.", {T1: [], V2: []}),
+    ("Skip the bucket; check the cone with both sensors.", {V1: [], T1: []}),
+    ("Do not take a photo of the cone; just scan it thermally.", {T1: []}),
+])
+def test_a_place_is_named_by_the_words_of_what_stands_there(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Inspect the heated one thermally and the frozen one visually.", {T1: [], V2: []}),
+    ("Look at the cold spot with the RGB camera.", {V2: []}),
+    ("The warmer POI needs a photo, and the colder one needs a heat scan.", {V1: [], T2: []}),
+    ("Photograph the hot target after the icy one has been scanned thermally.", {T2: [], V1: [T2]}),
+])
+def test_a_place_is_named_by_how_warm_what_stands_there_is(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Thermal scan of the ice bucket (poi_2).", {T2: []}),
+    ("Visual check of POI 1 (the cone).", {V1: []}),
+    ("The warm one (the cone on the heat pad) gets a thermal check.", {T1: []}),
+    ("Scan the cone at POI 1 thermally.", {T1: []}),
+])
+def test_an_appositive_that_agrees_is_one_place(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "span"), [
+    ("Thermally scan the bucket (POI 1).", "the bucket (POI 1)"),
+    ("Photograph POI 2 (the traffic cone).", "POI 2 (the traffic cone)"),
+    ("Scan the cone at POI 2.", "the cone at POI 2"),
+    ("Photograph the icy cone.", "the icy cone"),
+])
+def test_a_description_that_contradicts_or_fits_no_one_place_is_refused(text: str, span: str) -> None:
+    assert span in [t for t, _why in refused(text)]
+
+
+def test_a_word_two_places_share_and_a_warmth_no_description_says_are_refused() -> None:
+    doors = described(poi_1="a red door", poi_2="a blue door")
+    assert read("Photograph the red door.", doors) == {V1: []}
+    assert ("the door", "it fits several places the team describes") in refused("Photograph the door.", doors)
+    assert "the hot one" in [t for t, _w in refused("Photograph the hot one.", doors)]
+    both_warm = described(poi_1="a space heater", poi_2="a stove")
+    assert "the warm one" in [t for t, _w in refused("Photograph the warm one.", both_warm)]
+
+
+def test_without_descriptions_the_objects_are_not_read() -> None:
+    bare = CROSS.replace(descriptions=FrozenDict())
+    assert any("cone" in t for t, _w in refused("Photograph the cone.", bare))
+    assert any("cold" in t for t, _w in refused("Photograph the cold one.", bare))
+
+
+# distance from where the robots start --------------------------------------------------------------
+@pytest.mark.parametrize(("text", "want"), [
+    ("Scan the POI some 20 metres away thermally.", {T2: []}),
+    ("Photograph the one 12 m out.", {V1: []}),
+    ("Photograph the ~21 m one and thermally scan the 12.6m one.", {V2: [], T1: []}),
+    ("Thermal scan of the point about 12.8 m from poi_2.", {T1: []}),
+    ("Photograph the 13-metre POI.", {V1: []}),
+    ("Photograph the far POI (the one 21 m away).", {V2: []}),
+])
+def test_a_place_is_named_by_its_distance(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_distance_that_fits_no_one_place_or_robots_that_start_apart_are_refused() -> None:
+    assert "the POI about 16 m away" in [t for t, _w in refused("Photograph the POI about 16 m away.")]
+    assert any("21 m" in t for t, _w in refused("Photograph the near POI (the 21 m one)."))
+    apart = CROSS.replace(robots=(CROSS.robots[0], CROSS.robot("spot_rgb").__class__(
+        "spot_rgb", CROSS.robot("spot_rgb").capabilities, 1.0, "poi_1", "RGB camera")))
+    assert "the POI 13 m away" in [t for t, _w in refused("Photograph the POI 13 m away.", apart)]
+
+
+# instruments of every sense, places one by one ----------------------------------------------------------
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph POI 2 with both cameras.", {V2: [], T2: []}),
+    ("Take pictures of POI 1 using both sensors.", {V1: [], T1: []}),
+    ("Thermally and visually check POI 2 with both cameras.", {V2: [], T2: []}),
+    ("Use the photo cam and the heat cam on POI 1.", {V1: [], T1: []}),
+    ("Check POI 2 for heat and looks.", {V2: [], T2: []}),
+])
+def test_every_instrument_is_every_sense(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_one_sense_said_with_every_instrument_is_refused() -> None:
+    assert refused("Visually check POI 1 with both sensors.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Thermal and visual at both POIs, the photo first at each one.", {V1: [], T1: [V1], V2: [], T2: [V2]}),
+    ("Both sensors on POI 1 and POI 2, with the heat camera going first on each one.", {T1: [], V1: [T1], T2: [], V2: [T2]}),
+])
+def test_first_at_each_one_orders_the_work_place_by_place(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
