@@ -133,3 +133,25 @@ def test_one_sense_said_with_every_instrument_is_refused() -> None:
 ])
 def test_first_at_each_one_orders_the_work_place_by_place(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+# what the instruction says stands at a place -----------------------------------------------------------
+@pytest.mark.parametrize(("text", "want"), [
+    ("The first spot is next to the boiler and the second spot is beside the fridge. Photograph the boiler, "
+     "then take a heat reading at the fridge.", {V1: [], T2: [V1]}),
+    ("POI 2 sits right by the loading dock. Scan the loading dock thermally.", {T2: []}),
+    ("The one near the gate, which is POI 1, needs a photo. Skip the gate spot thermally.", {V1: []}),
+    ("POI 1 is beside the radiator. Thermally inspect the warm one.", {T1: []}),
+    ("The cone at POI 1 stands on a heat pad. Photograph it.", {V1: []}),
+    ("Thermally inspect POI 1. POI 2 is near the exit.", {T1: []}),  # a statement is no work
+])
+def test_a_statement_of_what_stands_at_a_place_names_it(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "span"), [
+    ("POI 2 rests on the heat pad. Photograph it.", "POI 2 rests on the heat pad"),
+    ("The one with the ice, which is POI 1, needs a photo.", "The one with the ice, which is POI 1"),
+])
+def test_a_statement_at_odds_with_the_team_descriptions_is_refused(text: str, span: str) -> None:
+    assert span in [t for t, _why in refused(text)]

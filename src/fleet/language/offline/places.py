@@ -360,6 +360,10 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     return _appositives(words, sorted(out, key=lambda x: x.lo))
 
 
+#: what joins a place to another name of it after a comma ("the cone, i.e. POI 1")
+_WHICH = frozenset({"i.e", "ie", "which is", "that is", "which 's", "that 's", "aka", "namely", "a.k.a"})
+
+
 def _appositives(words: Words, found: list[Mention]) -> list[Mention]:
     """A place named by what stands there and by its id, side by side: "the bucket of ice (POI 2)",
     "POI 1 (the cone)", "the warm one (heat pad under the cone)", "the cone at POI 1" are one
@@ -370,9 +374,15 @@ def _appositives(words: Words, found: list[Mention]) -> list[Mention]:
     while k < len(found):
         m = found[k]
         nxt = found[k + 1] if k + 1 < len(found) else None
+        skip = 0
+        if nxt is not None and nxt.kind == "ref" and nxt.said == "which" and k + 2 < len(found) and toks[m.hi:m.hi + 1] == [","] \
+                and nxt.lo == m.hi + 1 and toks[nxt.hi:nxt.hi + 1] in (["is"], ["'s"]) and found[k + 2].lo == nxt.hi + 1:
+            nxt, skip = found[k + 2], 1  # "the cone, which is POI 1": "which" is the cone itself
         paren = nxt is not None and toks[m.hi:m.hi + 1] == ["("] and nxt.lo == m.hi + 1 and toks[nxt.hi:nxt.hi + 1] == [")"]
         at = nxt is not None and m.described and toks[m.hi:m.hi + 1] == ["at"] and nxt.lo == m.hi + 1 and not nxt.described
-        if nxt is None or not (m.described or nxt.described) or not (paren or at) or m.kind not in ("explicit", "unknown") \
+        # "the one with the ice, i.e. POI 2", "the cone, which is POI 1"
+        which = nxt is not None and toks[m.hi:m.hi + 1] == [","] and " ".join(toks[m.hi + 1:nxt.lo]) in _WHICH
+        if nxt is None or not (m.described or nxt.described) or not (paren or at or which) or m.kind not in ("explicit", "unknown") \
                 or nxt.kind not in ("explicit", "unknown"):
             out.append(m)
             k += 1
@@ -389,5 +399,5 @@ def _appositives(words: Words, found: list[Mention]) -> list[Mention]:
             named = m if not m.described else nxt
             out.append(Mention(m.lo, hi, m.places, "explicit", distributive=named.distributive, only=m.only or nxt.only,
                                said=m.said if m.described else nxt.said, described=True))
-        k += 2
+        k += 2 + skip
     return out

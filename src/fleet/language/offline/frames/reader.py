@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import re
 
-from fleet.language.offline import aliases
+from fleet.language.offline import aliases, place_facts
 from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
 from fleet.language.offline.exclusivity import reason
@@ -77,8 +77,12 @@ class Reader(ItemReaders, ClauseReader):
         if n == 0:
             return
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
+        stated, odd = place_facts.read(w, self.team, self.aliases)
+        self.reading.unread.extend(odd)
         use_remarks(w)
         self._labels(w)
+        # "POI 2 is by the freezer": the place of a statement is no work of the action said before
+        self._intro = self._intro or stated > 0
         counted = read_label(w)
         whole = read_counts(w)
         self.reading.unread.extend(read_place_count(w, self.team, self.aliases))
