@@ -40,6 +40,8 @@ def described(**said: str) -> Mission:
     ("Heat pad spot: IR only. Bucket: RGB only.", {T1: [], V2: []}),
     ("Skip the bucket; check the cone with both sensors.", {V1: [], T1: []}),
     ("Do not take a photo of the cone; just scan it thermally.", {T1: []}),
+    ("Check the heat of the pad.", {T1: []}),  # a sense word names a place only before a word of it
+    ("Scan POI 2 for a hot spot.", {T2: []}),  # a hot spot to look for is no place
 ])
 def test_a_place_is_named_by_the_words_of_what_stands_there(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want

@@ -34,6 +34,9 @@ _JOINS = _split("of with under over on beneath below above atop in inside beside
 #: what a place noun is said to have ("the one with the ice", "the spot w/ the cone")
 _HAVING = _split("with containing holding having")
 _DETERMINERS = _split("the a an that this our your")
+#: "the hot one", never "a hot spot" (a thermal anomaly to look for)
+_DEFINITE = _split("the that this")
+_ONE_PLACE = _split("spot point location place site target poi area zone station one side")
 #: words of a description that never name it ("point", "robot")
 _GENERIC = PLACE_NOUNS | _split("interest thing things object objects robot robots")
 
@@ -115,9 +118,12 @@ def _run(words: Words, i: int, hi: int, lex: Lexicon) -> tuple[int, list[set[str
         got = lex.word(t)
         if got is None and t in WARMTH and lex.warmth.get(WARMTH[t]) is not None:
             got = set(lex.warmth[WARMTH[t]])
+        named = lex.word(t) is not None and lex.strong(t)
+        if got is not None and not named and (j + 1 >= hi or lex.word(toks[j + 1]) is None):
+            break  # a sense or warmth word only modifies the word after it ("the heat pad", not "the heat of the pad")
         if got is not None:
             found.append(got)
-            strong = strong or (lex.word(t) is not None and lex.strong(t))
+            strong = strong or named
             j += 1
             continue
         if found and t in ("/", "-") and j + 1 < hi and lex.word(toks[j + 1]) is not None:
@@ -158,7 +164,8 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
                 out.append(_phrase(words, i, end, found))
                 i = end
                 continue
-        if det and j + 1 < hi and toks[j] in WARMTH and toks[j + 1] in PLACE_NOUNS | {"poi"} and not any(words.used[i:j + 2]):
+        if toks[i] in _DEFINITE and j + 1 < hi and toks[j] in WARMTH and toks[j + 1] in _ONE_PLACE and not any(words.used[i:j + 2]) \
+                and toks[i - 1:i] != ["for"]:
             # "the hot one", "the cold spot", "the warmer POI"
             end = j + 2
             end += 2 if toks[end:end + 2] == ["of", "interest"] and toks[j + 1] == "point" else 0
