@@ -100,6 +100,9 @@ def test_without_descriptions_the_objects_are_not_read() -> None:
     ("Thermal scan of the point about 12.8 m from poi_2.", {T1: []}),
     ("Photograph the 13-metre POI.", {V1: []}),
     ("Photograph the far POI (the one 21 m away).", {V2: []}),
+    ("Photograph the one at about 21 m.", {V2: []}),
+    ("Thermally inspect the near POI (12.6 m away).", {T1: []}),
+    ("Scope: near POI, thermal only.", {T1: []}),
 ])
 def test_a_place_is_named_by_its_distance(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -108,6 +111,7 @@ def test_a_place_is_named_by_its_distance(text: str, want: dict[str, list[str]])
 def test_a_distance_that_fits_no_one_place_or_robots_that_start_apart_are_refused() -> None:
     assert "the POI about 16 m away" in [t for t, _w in refused("Photograph the POI about 16 m away.")]
     assert any("21 m" in t for t, _w in refused("Photograph the near POI (the 21 m one)."))
+    assert "POI 1 (21 m out)" in [t for t, _w in refused("Photograph POI 1 (21 m out).")]
     apart = CROSS.replace(robots=(CROSS.robots[0], CROSS.robot("spot_rgb").__class__(
         "spot_rgb", CROSS.robot("spot_rgb").capabilities, 1.0, "poi_1", "RGB camera")))
     assert "the POI 13 m away" in [t for t, _w in refused("Photograph the POI 13 m away.", apart)]

@@ -130,8 +130,10 @@ def _by_metres(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
     ids = "|".join(re.escape(loc) for loc in sorted(team.location_ids, key=len, reverse=True)) or "(?!)"
     noun = r"(?:" + _NOUN + r"|one|location|place|spot)"
     away = r"(?:\s+(?:out|away|off|from\s+(?:the\s+)?(" + ids + r"|start|starting point|base|where (?:the robots|they) start)))?"
-    pattern = (r"(?:the|a)\s+" + noun + r"\s+(?:(?:that's|that is|which is|that lies|that sits|lying|sitting|located|situated)\s+)?" + _APPROX + _METRES + away
-               + r"|(?:the|a)\s+" + _APPROX + _METRES + r"(?:\s+(?:out|away))?\s+" + noun + r"(?!\s*(?:\d|#))")
+    pattern = (r"(?:the|a)\s+" + noun + r"\s+(?:(?:that's|that is|which is|that lies|that sits|lying|sitting|located|situated)\s+)?(?:at\s+)?" + _APPROX + _METRES + away
+               + r"|(?:the|a)\s+" + _APPROX + _METRES + r"(?:\s+(?:out|away))?\s+" + noun + r"(?!\s*(?:\d|#))"
+               # "poi_1 (12.6 m away)": the distance said beside a place (`_appositives` checks they agree)
+               + r"|(?<=\(\s)" + _APPROX + _METRES + away + r"(?=\s*\))")
     for a, b, m in words.find(pattern, lo, hi, free=True):
         # (the number is read from the text: "12.6m" and "21-metre" are one word each)
         metres = float(re.findall(r"(\d+(?:\.\d+)?)\s*-?\s*(?:m|metres?|meters?|mtrs?)\b", m.group(0))[-1])
@@ -160,8 +162,10 @@ def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
             add(a, b, Mention(a, b, (loc,), "explicit"))
     ref = (r"(?:\s+(?:(?:to|from)\s+)?(?:the\s+)?(" + ids + r"|start|starting point|start point|robots|base|"
            r"where (?:the robots|they|both robots|the team) (?:start|begin|are)|their start(?:ing point)?))?")
-    # "the far POI", "the near one" (with "the", never the preposition "near POI 1")
-    for a, b, m in words.find(r"the\s+(far|near)\s+(?:" + _NOUN + r"|one)(?!\s*(?:\d|#|no\b|number))", lo, hi, free=True):
+    # "the far POI", "the near one", a heading's "near POI" (never the preposition "near POI 1")
+    for a, b, m in words.find(r"(?:the\s+)?(far|near)\s+(?:" + _NOUN + r"|one)(?!\s*(?:\d|#|no\b|number))", lo, hi, free=True):
+        if words.tokens[a] != "the" and words.tokens[a - 1:a] not in ([], [","], [":"], [";"], ["("], ["then"], ["and"], ["-"]):
+            continue  # "near POIs" after a verb is the preposition; "Scope: near POI, then far POI" names one
         loc = _by_distance(team, 1 if m.group(1) == "near" else -1, None)
         add(a, b, Mention(a, b, (loc,), "explicit") if loc is not None else Mention(a, b, (), "unknown", said=words.source(a, b)))
     for a, b, m in words.find(r"(?:the|whichever)\s+(?:" + _NOUN + r"|one)\s+(?:that\s+is\s+|that's\s+|which\s+is\s+|is\s+)?(?:the\s+)?(" + _NEAR_WORD + r")" + ref
