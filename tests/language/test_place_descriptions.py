@@ -52,6 +52,8 @@ def test_a_place_is_named_by_the_words_of_what_stands_there(text: str, want: dic
     ("Look at the cold spot with the RGB camera.", {V2: []}),
     ("The warmer POI needs a photo, and the colder one needs a heat scan.", {V1: [], T2: []}),
     ("Photograph the hot target after the icy one has been scanned thermally.", {T2: [], V1: [T2]}),
+    ("Photograph the warmer of the two and scan the chilly one thermally.", {V1: [], T2: []}),
+    ("Photograph the colder of the two POIs.", {V2: []}),
 ])
 def test_a_place_is_named_by_how_warm_what_stands_there_is(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -103,6 +105,7 @@ def test_without_descriptions_the_objects_are_not_read() -> None:
     ("Photograph the one at about 21 m.", {V2: []}),
     ("Thermally inspect the near POI (12.6 m away).", {T1: []}),
     ("Scope: near POI, thermal only.", {T1: []}),
+    ("Photograph the one roughly twenty metres out and the twelve-metre one.", {V2: [], V1: []}),
 ])
 def test_a_place_is_named_by_its_distance(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -161,3 +164,22 @@ def test_a_statement_of_what_stands_at_a_place_names_it(text: str, want: dict[st
 ])
 def test_a_statement_at_odds_with_the_team_descriptions_is_refused(text: str, span: str) -> None:
     assert span in [t for t, _why in refused(text)]
+
+
+def test_both_of_your_robots_is_every_robot_and_either_of_them_is_not() -> None:
+    assert read("I'd like both of your robots to look at POI 2.") == {V2: [], T2: []}
+    assert refused("Either of the robots may check POI 2.")
+
+
+@pytest.mark.parametrize("text", [
+    "Give POI 1 a photo and POI 2 a heat scan.",
+    "The cone needs a picture and the bucket an infrared scan.",
+])
+def test_a_gapped_verb_with_work_of_two_senses_is_refused_not_read_as_one(text: str) -> None:
+    assert any("own verb" in why for _t, why in refused(text))
+
+
+def test_a_sense_said_outright_still_overrides_the_verb_of_its_own_frame() -> None:
+    assert read("Film POI 1 and POI 2 thermally.") == {T1: [], T2: []}
+    assert read("Take a photo of POI 1 and a thermal scan of POI 2.") == {V1: [], T2: []}
+    assert read("The cone needs a photograph, and the bucket a thermal scan.") == {V1: [], T2: []}

@@ -24,8 +24,8 @@ def _split(text: str) -> frozenset[str]:
 #: description words of warm and of cold things, and the adjectives that pick a place by them
 _WARM_THINGS = _split("heat heated heater heating warm warmer hot radiator stove oven boiler fire flame kettle")
 _COLD_THINGS = _split("ice icy iced cold cool cooler freezer frozen fridge refrigerator snow chilled chiller")
-WARMTH = {**dict.fromkeys(_split("hot hotter hottest warm warmer warmest heated"), "warm"),
-          **dict.fromkeys(_split("cold colder coldest cool cooler coolest icy frozen chilled iced"), "cold")}
+WARMTH = {**dict.fromkeys(_split("hot hotter hottest warm warmer warmest heated toasty"), "warm"),
+          **dict.fromkeys(_split("cold colder coldest cool cooler coolest icy frozen chilled iced chilly freezing"), "cold")}
 #: nouns a phrase of description words may end in ("the cone spot", "the ice-bucket point")
 PLACE_NOUNS = _split("spot spots point points location locations place places site sites target targets poi pois area areas "
                      "zone zones station stations position one side corner")
@@ -164,11 +164,12 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
                 out.append(_phrase(words, i, end, found))
                 i = end
                 continue
-        if toks[i] in _DEFINITE and j + 1 < hi and toks[j] in WARMTH and toks[j + 1] in _ONE_PLACE and not any(words.used[i:j + 2]) \
+        two = re.match(r"of (?:the two (?:pois|points|spots|places|sites|targets|ones)|the two|them|both|the pair)(?: of interest)?\b", words.joined(j + 1, hi))
+        if toks[i] in _DEFINITE and j + 1 < hi and toks[j] in WARMTH and (toks[j + 1] in _ONE_PLACE or two) and not any(words.used[i:j + 2]) \
                 and toks[i - 1:i] != ["for"]:
-            # "the hot one", "the cold spot", "the warmer POI"
-            end = j + 2
-            end += 2 if toks[end:end + 2] == ["of", "interest"] and toks[j + 1] == "point" else 0
+            # "the hot one", "the cold spot", "the warmer POI", "the colder of the two"
+            end = j + 1 + (len(two.group(0).split()) if two and toks[j + 1] not in _ONE_PLACE else 1)
+            end += 2 if toks[end:end + 2] == ["of", "interest"] and toks[end - 1] == "point" else 0
             places = lex.warmth.get(WARMTH[toks[j]], set())
             out.append(Phrase(i, end, set(places), "" if len(places) == 1 else _why(words, i, end, len(places) > 1)))
             i = end

@@ -101,7 +101,13 @@ def _by_distance(team: Mission, rank: int, ref: str | None) -> str | None:
 
 #: "about 12.6 m", "~21 metres", "the 21-metre": a distance said of a place
 _APPROX = r"(?:(?:about|around|roughly|approximately|approx|some|nearly|almost|circa|just over|just under|a little over|a bit over)\s+)?"
-_METRES = r"\d+(?:\.\d+)?\s*-?\s*(?:m|metres?|meters?|mtrs?)"
+_TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fifty": 50}
+_UNITS = {**{k: v for k, v in _NUM_WORDS.items()}, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15,
+          "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19}
+#: a number of metres in figures or words ("12.6 m", "21-metre", "twenty-one metres")
+_AMOUNT = (r"(?:\d+(?:\.\d+)?|(?:" + "|".join(_TENS) + r")(?:[- ](?:" + "|".join(list(_NUM_WORDS)[:9]) + r"))?|"
+           + "|".join(sorted(_UNITS, key=len, reverse=True)) + r")")
+_METRES = _AMOUNT + r"\s*-?\s*(?:m|metres?|meters?|mtrs?)"
 #: how far off a said distance may be from the place's own (a said distance is rounded)
 DISTANCE_TOLERANCE = 0.15
 
@@ -123,6 +129,14 @@ def _at_distance(team: Mission, metres: float, ref: str | None) -> str | None:
     return near[0] if len(near) == 1 else None
 
 
+def _metres(said: str) -> float:
+    """"12.6" -> 12.6, "twenty-one" -> 21."""
+    if said[0].isdigit():
+        return float(said)
+    parts = re.split(r"[- ]", said)
+    return float(sum(_TENS.get(p, _UNITS.get(p, 0)) for p in parts))
+
+
 def _by_metres(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int, int, Mention], None]) -> None:
     """Places said by how far they are: "the one 12.6 m out", "the ~21 m one", "the POI about 13
     metres away", "the point that's roughly 21 m from home" (from where the robots start unless a
@@ -136,7 +150,7 @@ def _by_metres(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
                + r"|(?<=\(\s)" + _APPROX + _METRES + away + r"(?=\s*\))")
     for a, b, m in words.find(pattern, lo, hi, free=True):
         # (the number is read from the text: "12.6m" and "21-metre" are one word each)
-        metres = float(re.findall(r"(\d+(?:\.\d+)?)\s*-?\s*(?:m|metres?|meters?|mtrs?)\b", m.group(0))[-1])
+        metres = _metres(re.findall(r"(" + _AMOUNT + r")\s*-?\s*(?:m|metres?|meters?|mtrs?)\b", m.group(0))[-1])
         said = m.group(1)
         loc = _at_distance(team, metres, said if said in team.location_ids else None)
         if loc is None:

@@ -369,6 +369,22 @@ class ClauseReader(ReaderState):
                                    r"(?:is|are|has been|have been|gets?)?\s*(?:done|finished|complete|completed|over)", f.lo, f.hi, free=True):
                 w.use(a, b)
 
+    @staticmethod
+    def _gapped_senses(w: Words, mine: list[Item]) -> bool:
+        """A place, then work of one sense implied by its noun ("a photo"), then "and" and another
+        place with a sense said outright ("POI 2 a heat scan")."""
+        places = [it for it in mine if it.kind == "place"]
+        for weak in (it for it in mine if it.kind == "wsense"):
+            if not any(p.hi <= weak.lo for p in places):
+                continue
+            for t in range(weak.hi, len(w)):
+                if w.tokens[t] not in ("and", ",", ";", "while", "but"):
+                    continue
+                later = [p for p in places if p.lo > t]
+                if later and any(it.kind == "sense" and it.value != weak.value and it.lo > later[0].lo for it in mine):
+                    return True
+        return False
+
     # one frame ---------------------------------------------------------------------------------------
     def _frame(self, k: int, w: Words, lo: int, hi: int, mine: list[Item]) -> Frame | None:
         if not mine:
@@ -399,6 +415,10 @@ class ClauseReader(ReaderState):
             elif it.kind == "report":
                 f.kind = "report"
         f.senses = list(dict.fromkeys(f.senses))
+        if strong and self._gapped_senses(w, mine):
+            # "Give POI 1 a photo and POI 2 a heat scan": two works with the verb said once; the
+            # outright sense must not override the other place's photo in silence
+            self.reading.unread.append((f.text, "each place has work of its own sense: say each with its own verb"))
         if any(it.kind == "all" and it.value == "instrument" for it in mine):
             # "photograph them with both cameras": every camera's sense, the verb's own is one of them;
             # "visually, with both cameras" says one sense and two instruments

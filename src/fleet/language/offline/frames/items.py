@@ -145,7 +145,8 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             items.extend(Item(a, b, "sense", sense) for sense in done.senses)
             items.append(Item(a, b, "agent", agent))
-        for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+        for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each)\s+of\s+(?:the|your|our|my|these|those|the two)\s+(?:robots|spots|units|dogs|bots)|"
+                               r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
         for a, b, _m in w.find(r"(?:on|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
