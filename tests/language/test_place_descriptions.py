@@ -183,3 +183,16 @@ def test_a_sense_said_outright_still_overrides_the_verb_of_its_own_frame() -> No
     assert read("Film POI 1 and POI 2 thermally.") == {T1: [], T2: []}
     assert read("Take a photo of POI 1 and a thermal scan of POI 2.") == {V1: [], T2: []}
     assert read("The cone needs a photograph, and the bucket a thermal scan.") == {V1: [], T2: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph POI 2. POI 1 needs both.", {V2: [], V1: [], T1: []}),
+    ("The bucket only needs a photo; the cone needs both.", {V2: [], V1: [], T1: []}),
+    ("The cold one gets both, the warm one just a heat scan.", {V2: [], T2: [], T1: []}),
+])
+def test_both_after_a_place_that_needs_it_is_both_kinds_of_work(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_both_after_a_robot_is_not_both_kinds_of_work() -> None:
+    assert refused("Photograph POI 1 and POI 2. Spot-IR gets both.")

@@ -158,6 +158,7 @@ class Reader(ItemReaders, ClauseReader):
             w.use(a, b)
             items.append(Item(a, b, "pro"))
         self._sense_questions(w, items)
+        self._both_kinds(w, items)
         for mention in placefind.find(w, self.team, 0, n, self.aliases):
             w.use(mention.lo, mention.hi)
             if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
@@ -223,6 +224,19 @@ class Reader(ItemReaders, ClauseReader):
                 elif mnt.kind == "unknown":
                     have = ", ".join(placefind.pois(self.team)) or "none"
                     self.reading.unread.append((mnt.said, f"the team has no such place (its points of interest: {have})"))
+
+    def _both_kinds(self, w: Words, items: list[Item]) -> None:
+        """"POI 1 needs both", "the cone gets both": after a place, "both" with no noun is both
+        kinds of work (every sense), not both places ("Spot-IR gets both" is left to the places)."""
+        for a, b, _m in w.find(r"(?:needs?|gets?|requires?|wants?|deserves?|should get|must get)\s+both(?=\s*(?:$|[,;:)]|\s+(?:too|as well|please|and|but|then)\b))",
+                               free=True):
+            start = max([i for i in range(a) if w.tokens[i] in (",", ";", ":", "(")], default=-1) + 1
+            said = [m for m in placefind.find(w, self.team, start, a, self.aliases) if m.kind in ("explicit", "all")] + [
+                it for it in items if it.kind == "place" and start <= it.lo < a]
+            if not said or any(it.kind == "agent" and start <= it.lo < a for it in items):
+                continue
+            w.use(b - 1, b)
+            items.append(Item(b - 1, b, "all"))
 
     def _sense_scope(self, mine: list[Frame]) -> None:
         """"Using the thermal imager, survey POI 1", "Inspect every POI apart from POI 2, visually and
