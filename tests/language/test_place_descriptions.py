@@ -196,3 +196,11 @@ def test_both_after_a_place_that_needs_it_is_both_kinds_of_work(text: str, want:
 
 def test_both_after_a_robot_is_not_both_kinds_of_work() -> None:
     assert refused("Photograph POI 1 and POI 2. Spot-IR gets both.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph POI 1 and nowhere else.", {V1: []}),
+    ("Send the thermal robot to the one 21 m away, but nowhere else.", {T2: []}),
+])
+def test_nowhere_else_says_only_there(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

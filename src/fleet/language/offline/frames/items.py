@@ -233,7 +233,8 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:is|are)\s+(?:the\s+)?only\s+(?:thing|task|job|work|inspection|check)s?(?:\s+(?:needed|required|wanted|to do|we need|i need|asked for))?", free=True):
             w.use(a, b)  # "Thermal characterization of poi_2 is the only thing needed"
             items.append(Item(a, b, "only"))
-        for a, b, _m in w.find(r"(?:only|solely|exclusively)(?!\s+(?:then|after|when|once|before|until|till|if|as soon|following|prior))|alone", free=True):
+        for a, b, _m in w.find(r"(?:only|solely|exclusively)(?!\s+(?:then|after|when|once|before|until|till|if|as soon|following|prior))|alone|"
+                               r"(?:and\s+|but\s+)?(?:nowhere|no ?where|no place) else", free=True):
             w.use(a, b)
             items.append(Item(a, b, "only"))
 
