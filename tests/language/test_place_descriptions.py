@@ -204,3 +204,15 @@ def test_both_after_a_robot_is_not_both_kinds_of_work() -> None:
 ])
 def test_nowhere_else_says_only_there(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph POI 1. The ice bucket is at POI 2.", {V1: []}),  # a statement is no work
+    ("Thermally scan POI 2. The cone is at POI 1 and needs a photo.", {T2: [], V1: []}),
+])
+def test_a_described_thing_said_to_stand_at_its_place_is_a_statement(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_described_thing_said_to_stand_at_another_place_is_refused() -> None:
+    assert "The cone is at POI 2" in [t for t, _w in refused("Photograph POI 1. The cone is at POI 2.")]

@@ -8,6 +8,7 @@ contradicts them ("POI 2 sits on the heat pad") is refused.
 
 from __future__ import annotations
 
+import itertools
 import re
 
 from fleet.language.offline import aliases as names
@@ -36,11 +37,20 @@ def read(words: Words, team: Mission, aliases: dict[str, str]) -> tuple[int, lis
     descriptions. The place a statement is about stays to be read ("POI 2 is by the freezer")."""
     n = len(words)
     ps = placefind.pois(team)
-    lex = descriptions.Lexicon.of(team)
     bad: list[tuple[str, str]] = []
     count = 0
-    subjects = [(m.lo, m.hi, m.places[0]) for m in placefind.find(words, team, 0, n, aliases)
-                if m.kind == "explicit" and len(m.places) == 1]
+    lex = descriptions.Lexicon.of(team)
+    found = placefind.find(words, team, 0, n, aliases)
+    subjects = [(m.lo, m.hi, m.places[0]) for m in found if m.kind == "explicit" and len(m.places) == 1]
+    for m, other in itertools.pairwise(found):
+        # "the cone is at POI 1", "the ice bucket sits in poi_2": a thing the team describes, said to stand at a place
+        said = re.fullmatch(_BE + r"(?:\s+(?:right\s+)?(?:at|in|by|on))?", words.joined(m.hi, other.lo))
+        if said is None or not (m.described or other.described) or m.kind != "explicit" or other.kind != "explicit":
+            continue
+        if set(m.places) != set(other.places):
+            bad.append((words.source(m.lo, other.hi), f"the two names are of different places ({', '.join(m.places)}; {', '.join(other.places)})"))
+        words.use(m.hi, other.lo)
+        count += 1
     for a, b, m in words.find(_RANKED, free=True):
         k = _ORDINALS[m.group(1)]
         if ps and (k == -1 or k <= len(ps)):
