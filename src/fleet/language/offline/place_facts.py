@@ -42,14 +42,14 @@ def read(words: Words, team: Mission, aliases: dict[str, str]) -> tuple[int, lis
     lex = descriptions.Lexicon.of(team)
     found = placefind.find(words, team, 0, n, aliases)
     subjects = [(m.lo, m.hi, m.places[0]) for m in found if m.kind == "explicit" and len(m.places) == 1]
-    for m, other in itertools.pairwise(found):
+    for one, other in itertools.pairwise(found):
         # "the cone is at POI 1", "the ice bucket sits in poi_2": a thing the team describes, said to stand at a place
-        said = re.fullmatch(_BE + r"(?:\s+(?:right\s+)?(?:at|in|by|on))?", words.joined(m.hi, other.lo))
-        if said is None or not (m.described or other.described) or m.kind != "explicit" or other.kind != "explicit":
+        stands = re.fullmatch(_BE + r"(?:\s+(?:right\s+)?(?:at|in|by|on))?", words.joined(one.hi, other.lo))
+        if stands is None or not (one.described or other.described) or one.kind != "explicit" or other.kind != "explicit":
             continue
-        if set(m.places) != set(other.places):
-            bad.append((words.source(m.lo, other.hi), f"the two names are of different places ({', '.join(m.places)}; {', '.join(other.places)})"))
-        words.use(m.hi, other.lo)
+        if set(one.places) != set(other.places):
+            bad.append((words.source(one.lo, other.hi), f"the two names are of different places ({', '.join(one.places)}; {', '.join(other.places)})"))
+        words.use(one.hi, other.lo)
         count += 1
     for a, b, m in words.find(_RANKED, free=True):
         k = _ORDINALS[m.group(1)]
