@@ -216,3 +216,10 @@ def test_a_described_thing_said_to_stand_at_its_place_is_a_statement(text: str, 
 
 def test_a_described_thing_said_to_stand_at_another_place_is_refused() -> None:
     assert "The cone is at POI 2" in [t for t, _w in refused("Photograph POI 1. The cone is at POI 2.")]
+
+
+def test_a_place_said_by_where_it_is_from_another_is_refused_and_from_itself_is_one() -> None:
+    assert "the cone next to the bucket" in [t for t, _w in refused("Photograph the cone next to the bucket.")]
+    assert "POI 1 beside POI 2" in [t for t, _w in refused("Photograph POI 1 beside POI 2.")]
+    assert read("Photograph the cone next to the heat pad.") == {V1: []}
+    assert read("Photograph POI 1, next POI 2.") == {V1: [], V2: [V1]}  # "next" alone is an order

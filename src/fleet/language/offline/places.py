@@ -378,6 +378,8 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     return _appositives(words, sorted(out, key=lambda x: x.lo))
 
 
+#: where a thing is from another ("the cone next to the bucket")
+_BESIDE = frozenset({"next to", "beside", "near", "behind", "in front of", "opposite", "close to", "right next to", "nearby"})
 #: what joins a place to another name of it after a comma ("the cone, i.e. POI 1")
 _WHICH = frozenset({"i.e", "ie", "which is", "that is", "which 's", "that 's", "aka", "namely", "a.k.a"})
 
@@ -400,7 +402,16 @@ def _appositives(words: Words, found: list[Mention]) -> list[Mention]:
         at = nxt is not None and m.described and toks[m.hi:m.hi + 1] == ["at"] and nxt.lo == m.hi + 1 and not nxt.described
         # "the one with the ice, i.e. POI 2", "the cone, which is POI 1"
         which = nxt is not None and toks[m.hi:m.hi + 1] == [","] and " ".join(toks[m.hi + 1:nxt.lo]) in _WHICH
-        if nxt is None or not (m.described or nxt.described) or not (paren or at or which) or m.kind not in ("explicit", "unknown") \
+        # "the cone next to the heat pad": one place; "POI 1 next to POI 2", "the cone beside the bucket" is
+        # where one place is from another, which no task says
+        beside = nxt is not None and " ".join(toks[m.hi:nxt.lo]) in _BESIDE and m.kind == nxt.kind == "explicit"
+        if beside and set(m.places) != set(nxt.places):
+            assert nxt is not None
+            out.append(Mention(m.lo, nxt.hi, (), "unknown", said=words.source(m.lo, nxt.hi), described=True,
+                               why="a place said by where it is from another place is not understood"))
+            k += 2 + skip
+            continue
+        if nxt is None or not (m.described or nxt.described) or not (paren or at or which or beside) or m.kind not in ("explicit", "unknown") \
                 or nxt.kind not in ("explicit", "unknown"):
             out.append(m)
             k += 1
