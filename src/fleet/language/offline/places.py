@@ -405,8 +405,7 @@ def _appositives(words: Words, found: list[Mention]) -> list[Mention]:
         # "the cone next to the heat pad": one place; "POI 1 next to POI 2", "the cone beside the bucket" is
         # where one place is from another, which no task says
         beside = nxt is not None and " ".join(toks[m.hi:nxt.lo]) in _BESIDE and m.kind == nxt.kind == "explicit"
-        if beside and set(m.places) != set(nxt.places):
-            assert nxt is not None
+        if nxt is not None and beside and set(m.places) != set(nxt.places):
             out.append(Mention(m.lo, nxt.hi, (), "unknown", said=words.source(m.lo, nxt.hi), described=True,
                                why="a place said by where it is from another place is not understood"))
             k += 2 + skip
