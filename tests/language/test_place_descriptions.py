@@ -139,6 +139,8 @@ def test_one_sense_said_with_every_instrument_is_refused() -> None:
 @pytest.mark.parametrize(("text", "want"), [
     ("Thermal and visual at both POIs, the photo first at each one.", {V1: [], T1: [V1], V2: [], T2: [V2]}),
     ("Both sensors on POI 1 and POI 2, with the heat camera going first on each one.", {T1: [], V1: [T1], T2: [], V2: [T2]}),
+    ("Both sensors at both POIs, IR first at each one of them.", {T1: [], V1: [T1], T2: [], V2: [T2]}),
+    ("Both sensors at both POIs, with the RGB going first at every one.", {V1: [], T1: [V1], V2: [], T2: [V2]}),
 ])
 def test_first_at_each_one_orders_the_work_place_by_place(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
