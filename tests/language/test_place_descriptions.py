@@ -225,3 +225,17 @@ def test_a_place_said_by_where_it_is_from_another_is_refused_and_from_itself_is_
     assert "POI 1 beside POI 2" in [t for t, _w in refused("Photograph POI 1 beside POI 2.")]
     assert read("Photograph the cone next to the heat pad.") == {V1: []}
     assert read("Photograph POI 1, next POI 2.") == {V1: [], V2: [V1]}  # "next" alone is an order
+
+
+@pytest.mark.parametrize("text", [
+    "poi_1 is the ice bucket. Photograph the ice bucket.",
+    "poi_2 (the traffic cone) needs a photo.",
+    "poi_1 = bucket of ice, poi_2 = cone. Photograph the cone.",
+])
+def test_a_name_the_instruction_gives_against_the_team_descriptions_is_refused(text: str) -> None:
+    assert any("describes its places otherwise" in why for _t, why in refused(text))
+
+
+def test_a_name_the_instruction_gives_that_agrees_or_is_new_is_read() -> None:
+    assert read("poi_2 is the ice bucket. Photograph the ice bucket.") == {V2: []}
+    assert read("poi_1 is the water tank. Photograph the water tank.") == {V1: []}

@@ -196,3 +196,14 @@ def _why(words: Words, lo: int, hi: int, several: bool) -> str:
     if several:
         return "it fits several places the team describes"
     return "it fits no one place the team describes"
+
+
+def contradiction(team: Mission, name: str, loc: str) -> str | None:
+    """Why a name the instruction gives `loc` contradicts what the team file says stands there
+    ("poi_1 is the ice bucket" when the bucket of ice is at poi_2), or None."""
+    lex = Lexicon.of(team)
+    known = [w for w in _content(name) if w in lex.places]
+    if not known or loc in set.intersection(*(lex.places[w] for w in known)):
+        return None
+    said = "; ".join(f"{p}: {t!r}" for p, t in team.descriptions.items())
+    return f"the team describes its places otherwise ({said})"

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import re
 
-from fleet.language.offline import aliases, place_facts
+from fleet.language.offline import aliases, descriptions, place_facts
 from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
 from fleet.language.offline.exclusivity import reason
@@ -76,7 +76,14 @@ class Reader(ItemReaders, ClauseReader):
         n = len(w)
         if n == 0:
             return
+        had = set(self.aliases)
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
+        told: set[str] = set()
+        for name in sorted(set(self.aliases) - had, key=len, reverse=True):
+            odd = descriptions.contradiction(self.team, name, self.aliases[name])
+            if odd is not None and self.aliases[name] not in told:  # "poi_1 is the ice bucket": the team's bucket of ice is at poi_2
+                told.add(self.aliases[name])
+                self.reading.unread.append((name, odd))
         stated, odd = place_facts.read(w, self.team, self.aliases)
         self.reading.unread.extend(odd)
         use_remarks(w)
