@@ -80,10 +80,10 @@ class Reader(ItemReaders, ClauseReader):
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
         told: set[str] = set()
         for name in sorted(set(self.aliases) - had, key=len, reverse=True):
-            odd = descriptions.contradiction(self.team, name, self.aliases[name])
-            if odd is not None and self.aliases[name] not in told:  # "poi_1 is the ice bucket": the team's bucket of ice is at poi_2
+            why = descriptions.contradiction(self.team, name, self.aliases[name])
+            if why is not None and self.aliases[name] not in told:  # "poi_1 is the ice bucket": the team's bucket of ice is at poi_2
                 told.add(self.aliases[name])
-                self.reading.unread.append((name, odd))
+                self.reading.unread.append((name, why))
         stated, odd = place_facts.read(w, self.team, self.aliases)
         self.reading.unread.extend(odd)
         use_remarks(w)
