@@ -360,7 +360,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     # ... unless the verb is passive: "after it has been thermally characterized", "once they have been"
     passive = r"\s+(?:(?:has|have|had)\s+been|(?:is|are|was|were|gets?|got)\s+(?:\w+ly\s+)?(?:\w+ed|done|taken|seen|shot|finished|complete))\b"
     subject = r"(?:(?=" + passive + r")|(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b))"
-    for a, b, m in words.find(r"the latter|the former|(?:each|every) (?:single )?one(?:\s+of\s+(?:them|these|those|the two))?|(?:each|both|all|the two|the pair|either)\s+of\s+(?:them|these|those|the two)|them all|them both|"
+    for a, b, m in words.find(r"the latter|the former|(?:each|every) (?:single )?one(?:\s+of\s+(?:them|these|those)(?!\s+(?:" + _NOUN_PL + r"))\b)?|(?:each|both|all|the two|the pair|either)\s+of\s+(?:them|these|those|the two)|them all|them both|"
                               r"them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+other)|both|there|which|"
                               r"(?:(?:that|this|the)\s+)?(?:very\s+)?same\s+(?:" + _NOUN + r"|one|spot|place|location)|"
