@@ -100,6 +100,7 @@ def test_without_descriptions_the_objects_are_not_read() -> None:
     ("Photograph the one 12 m out.", {V1: []}),
     ("Photograph the ~21 m one and thermally scan the 12.6m one.", {V2: [], T1: []}),
     ("Thermal scan of the point about 12.8 m from poi_2.", {T1: []}),
+    ("Photograph the POI 13 m from POI 2.", {V1: []}),
     ("Photograph the 13-metre POI.", {V1: []}),
     ("Photograph the far POI (the one 21 m away).", {V2: []}),
     ("Photograph the one at about 21 m.", {V2: []}),

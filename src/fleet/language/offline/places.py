@@ -143,7 +143,8 @@ def _by_metres(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
     place is said)."""
     ids = "|".join(re.escape(loc) for loc in sorted(team.location_ids, key=len, reverse=True)) or "(?!)"
     noun = r"(?:" + _NOUN + r"|one|location|place|spot)"
-    away = r"(?:\s+(?:out|away|off|from\s+(?:the\s+)?(" + ids + r"|start|starting point|base|where (?:the robots|they) start)))?"
+    away = (r"(?:\s+(?:out|away|off|from\s+(?:the\s+)?(" + ids + r"|(?:poi|point of interest)\s*#?\s*\d+|start|starting point|base|"
+            r"where (?:the robots|they) start)))?")
     pattern = (r"(?:the|a)\s+" + noun + r"\s+(?:(?:that's|that is|which is|that lies|that sits|lying|sitting|located|situated)\s+)?(?:at\s+)?" + _APPROX + _METRES + away
                + r"|(?:the|a)\s+" + _APPROX + _METRES + r"(?:\s+(?:out|away))?\s+" + noun + r"(?!\s*(?:\d|#))"
                # "poi_1 (12.6 m away)": the distance said beside a place (`_appositives` checks they agree)
@@ -152,6 +153,11 @@ def _by_metres(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
         # (the number is read from the text: "12.6m" and "21-metre" are one word each)
         metres = _metres(re.findall(r"(" + _AMOUNT + r")\s*-?\s*(?:m|metres?|meters?|mtrs?)\b", m.group(0))[-1])
         said = m.group(1)
+        if said and said not in team.location_ids and re.match(r"(?:poi|point of interest)\s*#?\s*\d", said):
+            said = _poi_number(team, int(re.sub(r"\D", "", said)))  # "from POI 1"
+            if said is None:
+                add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+                continue
         loc = _at_distance(team, metres, said if said in team.location_ids else None)
         if loc is None:
             where = said if said in team.location_ids else "where the robots start"
