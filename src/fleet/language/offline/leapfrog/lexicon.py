@@ -35,7 +35,7 @@ LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lan
         r"(?:up\s+)?to\s+the\s+finish(?:\s+line)?|"
          r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
          r"(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
-         r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
+         r"(?:the (?:full\s+|whole\s+|entire\s+)?|(?:full|whole|entire)\s+)length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 #: a robot's move: "spot_a advances 3 m", "B hops", "the other leaps"
@@ -117,7 +117,8 @@ FRACTIONS = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "
 
 #: the words of an advance a misspelling is corrected to (typos.correct_word), besides the team's
 #: robot ids and profiles
-TYPO_WORDS = frozenset(["spot", "spots", "robot", "robots", "leapfrog", "leapfrogging", "alternate", "alternating", "alternately", "alternation", "segment", "segments", "bound", "bounds", "bounding", "increment", "increments", "metre", "metres", "meter", "meters", "first", "second", "lane", "lanes", "corridor", "overwatch", "advance", "advances", "advancing", "forward", "start", "starts", "starting", "lead", "leads", "leading", "turns", "each", "other", "until", "total", "steps", "hops", "legs", "stride", "strides", "distance", "length"])
+TYPO_WORDS = frozenset(["spot", "spots", "robot", "robots", "leapfrog", "leapfrogging", "alternate", "alternating", "alternately", "alternation", "segment", "segments", "bound", "bounds", "bounding", "increment", "increments", "metre", "metres", "meter", "meters", "first", "second", "lane", "lanes", "corridor", "overwatch", "advance", "advances", "advancing", "forward", "start", "starts", "starting", "lead", "leads", "leading", "turns", "each", "other", "until", "total", "steps", "hops", "legs", "stride", "strides", "distance", "length",
+                        "needed", "needs", "wait", "coordinate"])
 
 
 def num(text: str) -> float:
@@ -143,6 +144,13 @@ def normal(text: str) -> str:
     # the other robot without its article: "one moves 3 m, other moves 3 m"
     text = re.sub(r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bthen\s))other\b(?=\s+(?:one|robot|spot|moves?|goes|advances?|bounds?|hops?|steps?|holds?|waits?)\b)",
                   "the other", text, flags=re.I)
+    # the manner and its words as people also write them: "leap frog", "one after other"
+    text = re.sub(r"\bleap\s+frog", "leapfrog", text, flags=re.I)
+    text = re.sub(r"\b(one|each) after other\b", r"\1 after the other", text, flags=re.I)
+    # a contraction written without its apostrophe: "theyre", "dont", "neednt"
+    text = re.sub(r"\b(they|you|we)(re|ve)\b", r"\1'\2", text, flags=re.I)
+    text = re.sub(r"\b(do|does|did|is|are|should|must|need|would|could|have|has)nt\b", r"\1n't", text, flags=re.I)
+    text = re.sub(r"\b(there|that)s\b", r"\1's", text, flags=re.I)
     # the other robot by what it is to this one: "wait for its partner", "its teammate's bound"
     return re.sub(r"\b(?:its|their|his|her|the)\s+(?:partner|teammate|team-mate|buddy|mate|companion|twin|counterpart|peer|sibling|wingman|colleague)\b",
                   "the other", text, flags=re.I)

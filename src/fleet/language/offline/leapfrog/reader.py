@@ -20,6 +20,7 @@ from fleet.language.offline.leapfrog.lexicon import (
     num,
     segment_patterns,
 )
+from fleet.language.offline.leapfrog.manner import SETTING, independence, labelled
 from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot_patterns, typo_vocabulary, who_moves
 from fleet.language.offline.leapfrog.spec import Advance, said_total
 from fleet.language.offline.remarks import use_remarks
@@ -34,7 +35,7 @@ def is_advance(instruction: str) -> bool:
     segment = any(w.find(p) for p in segment_patterns())
     verb, lane, alternate = bool(w.find(VERB)), bool(w.find(LANE) or w.find(LEN)), bool(w.find(ALTERNATE))
     named = bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|overwatch|alternat\w*"))
-    if w.find(r"alternat\w*|leap-?frog\w*|overwatch") and w.find(LEN):
+    if (w.find(r"alternat\w*|leap-?frog\w*|overwatch") or w.find(SETTING)) and w.find(LEN):
         return True  # "Alternate: spot_a 3 m, spot_b 3 m, and so on"
     if w.find(r"(?:advances|moves|goes|bounds|hops|steps)\s+" + LEN) and ((verb and (lane or alternate)) or len(w.find(LEN)) > 1):
         return True  # "spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane"
@@ -47,7 +48,8 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     the advance (it is then read as usual)."""
     w = Words.of(normal(text))
     use_remarks(w)
-    cue = _independence(spec, w)
+    cue = labelled(spec, w)
+    cue = independence(spec, w) or cue
     cue = who_moves(st, spec, w, robots) or cue
     cue = segment_of_lane(spec, w) or cue
     cue = landmarks(st, spec, w) or cue
@@ -201,8 +203,9 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for a, b, _m in w.find(r"(?:,\s*)?(?:and\s+)?(?:so on|so forth|etc|repeat(?:ing)?(?:\s+(?:it|that|this|the pattern|the cycle))?|keep going|carry on|continue|"
                            r"again|and again|over and over)(?:\s+(?:like that|like this|in the same way|the same way))?"
                            r"(?:\s+(?:until|till|to)\s+(?:the end|the far end|you reach the end|they reach the end|both (?:are|get|have got) (?:at|to) the end|done))?|"
-                           r"(?:until|till)\s+(?:you|they|both(?: robots)?|each(?: robot)?|the robots|both of them|we|you've|they've|we've|you have|they have)(?:\s+(?:both|all))?\s+(?:reach|reaches|get to|gets to|are at|is at|arrive at|"
-                           r"hit|has covered|have covered|has advanced|have advanced|has moved|have moved|have gone|has gone|have travelled|have traveled|covered|advanced|gone|done|travell?ed|reached|got to)"
+                           r"(?:until|till)\s+(?:you|they|both(?: robots| spots)?|each(?: robot| spot)?|the robots|the spots|both of them|we|you've|they've|we've|you're|they're|we're)(?:\s+(?:both|all|each))?"
+                           r"\s+(?:(?:(?:have|has|had)\s+(?:both\s+|all\s+)?)?(?:reached|got to|gotten to|arrived at|covered|advanced|moved|gone|travell?ed|done|hit|finished)|"
+                           r"reach|reaches|get to|gets to|are at|is at|arrive at|arrives at|hit|hits|at|done)"
                            r"|(?:until|till|to)\s+the\s+end", free=True):
         w.use(a, b)
         spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|done)\b", w.joined(a, b)))
@@ -249,37 +252,6 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
 
 
 
-def _independence(spec: Advance, w: Words) -> bool:
-    """"no alternation", "independently (of each other)", "without waiting for the other", "they
-    don't need to wait for one another": each robot's legs a chain of their own, said outright."""
-    found = False
-    for a, b, _m in w.find(r"(?:with\s+)?(?:no|without(?:\s+any)?|not)\s+(?:alternat\w*|taking turns|turn-taking|leap-?frog\w*)|"
-                           r"independent(?:ly)?(?:\s+(?:of\s+(?:each other|one another|the other(?:\s+one)?)))?|(?:in\s+)?(?:an?\s+)?independent(?:\s+(?:advance|fashion|manner))?|"
-                           r"(?:without|with no)\s+(?:any\s+)?(?:waiting|coordination)(?:\s+(?:for|on|between|with)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?|them))?|"
-                           r"(?:they|the robots|the spots|robots|neither)?\s*(?:don't|do not|needn't|need not|never|doesn't|does not|won't)\s+(?:need to\s+|have to\s+)?"
-                           r"wait\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?)|"
-                           # "each at its own pace", "separately", "not in turns"
-                           r"(?:each\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:at|in|on)\s+(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
-                           r"separately|individually|uncoordinated|unsynchroni[sz]ed|(?:not|never)\s+(?:in|by)\s+turns?|(?:with\s+)?no\s+turns|without\s+turns", free=True):
-        w.use(a, b)
-        spec.independent = True
-        found = True
-    # "they can move simultaneously", "moving at the same time", "no need to alternate": each lane
-    # on its own, unless negated ("never move at the same time" is alternation)
-    for a, b, m in w.find(r"(?:(never|not|don't|do not|can't|cannot|mustn't|must not|shouldn't|should not|may not|won't|no two)\s+)?"
-                          r"(?:(?:they|both|both robots|both spots|the robots|the spots|the two)\s+)?(?:(?:can|may|could|are free to|are allowed to|should|will|get to)\s+)?"
-                          r"(?:(?:move|go|advance|run|travel|drive|proceed|moving|going|advancing)\s+)?"
-                          r"(?:simultaneously|in parallel|concurrently|(?:at\s+)?the same time|same time|at once)|no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
-        w.use(a, b)
-        found = True
-        if m.group(1):
-            spec.alternate = True  # "they must not move at the same time": one at a time
-            continue
-        spec.independent = True
-    return found
-
-
-
 #: a record's label said as a sentence of its own: "Ticket LF-07", "Job #12", "Work order 3"
 _HEADING = r"(?:ticket|job|task|work order|order|request|ref|reference|mission|op|operation|run|trial|test|drill|exercise)\s*(?:no\.?|#|:)?\s*[a-z]*[-_]?\d+[a-z0-9-]*"
 
@@ -298,12 +270,24 @@ def _respelled(text: str, words: set[str], vocabulary: frozenset[str]) -> tuple[
     return re.sub(r"[A-Za-z]+", fix, text), notes
 
 
+def _enumerators(sentences: list[str]) -> set[int]:
+    """The sentences that only number the steps of a list ("1. Spot B moves 4 m. 2. Spot A moves
+    4 m."): bare numbers 1, 2, 3 ... in turn, each before a sentence of its own."""
+    bare = [k for k, s in enumerate(sentences) if re.fullmatch(r"\(?\d{1,2}[.)]?", s.strip())]
+    numbers = [int(re.sub(r"\D", "", sentences[k])) for k in bare]
+    steps = all(k + 1 < len(sentences) and k + 1 not in bare for k in bare)
+    return set(bare) if len(bare) > 1 and numbers == list(range(1, len(bare) + 1)) and steps else set()
+
+
 def read(st: ParseState, instruction: str, sentences: list[str]) -> list[str]:
     """Read the advance of an instruction; returns the sentences that said nothing about it."""
     spec = Advance()
     robots = robot_patterns(st)
     rest = []
-    for s in sentences:
+    marks = _enumerators(sentences)
+    for k, s in enumerate(sentences):
+        if k in marks:
+            continue
         if re.fullmatch(_HEADING, s.strip(), flags=re.I):
             st.warnings.append(f"a heading says nothing of the advance: {s!r}")
             continue

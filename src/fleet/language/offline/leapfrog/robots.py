@@ -104,6 +104,32 @@ _STARTS_NOT = (r"(?:be\s+)?" + _ROLE + r"|start|begin|lead(?:\s+off)?|kick off|o
 _NOT_MOVING = r"(?!\s*(?:'s\s+)?(?:advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|then)\b)"
 
 
+#: who starts, as a question: "who starts", "which one goes first", "whichever robot leads", "the starting robot"
+_WHO = (r"(?:who|which(?:\s+(?:one|robot|spot|unit))?|whichever(?:\s+(?:one|robot|spot|unit))?)(?:\s+of (?:them|the two|the robots))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?")
+_GOES_FIRST = (r"(?:(?:" + _MODAL + r"|gets to)\s+)?(?:starts?|begins?|commences?|leads?(?:\s+off)?|kicks? off|goes first|go first|goes ahead first|moves first|move first|"
+               r"is first|be first|comes first|starting|going first|moving first|(?:takes?|makes?|gets?) the first (?:SEG|turn|move|go))")
+_STARTER = (r"(?:the\s+)?(?:(?:starting|lead|leading|first|opening|initial)\s+(?:robot|spot|unit|mover|one)|starter|leader|first mover|first move|first turn|"
+            r"start(?:ing)? order|order of (?:start|starting|the robots)|first (?:SEG))")
+_WHICH = r"(?:" + _WHO + r"\s+" + _GOES_FIRST + r"|" + _STARTER + r")"
+#: what leaves it open, said before it: "I don't care", "nobody minds", "it doesn't matter", "no preference on", "you pick"
+_OPEN_BEFORE = (r"(?:(?:i|we|you|they)\s+)?(?:really\s+|honestly\s+)?(?:don't|do not|doesn't|does not|won't|wouldn't)\s+(?:really\s+|much\s+)?(?:care|mind)(?:\s+(?:about|on|as to))?|"
+                r"(?:nobody|no one|no-one)\s+(?:really\s+)?(?:cares|minds)(?:\s+(?:about|on))?|(?:it\s+)?(?:doesn't|does not|won't|will not|wouldn't)\s+(?:really\s+)?matter|"
+                r"(?:it\s+)?makes no difference|no matter|regardless of|"
+                r"(?:there is\s+|there's\s+|with\s+|(?:i|we)\s+have\s+)?no\s+(?:preference|constraint|requirement|rule|restriction)s?(?:\s+(?:on|about|for|as to|regarding|over|of))?|"
+                r"(?:you|we|they)\s+(?:can\s+|may\s+|could\s+)?(?:pick|choose|decide|select)|(?:i'm|i am|we're|we are)\s+(?:not (?:fussed|bothered|picky)|easy|indifferent|flexible)(?:\s+(?:about|on|as to))?|"
+                r"(?:it's\s+|it is\s+)?(?:up to you|your call|your choice)")
+#: ... or after it: "whichever robot starts is fine", "starting robot unconstrained", "who goes first: either"
+_OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*|\s+(?:is|can be|may be|will be|is left)\s+|\s+)(?:(?:totally|entirely|completely|really|quite)\s+)?"
+               r"(?:fine|ok|okay|alright|all right|free|open|flexible|up to you|your call|your choice|unconstrained|unspecified|not specified|not fixed|arbitrary|"
+               r"not important|unimportant|irrelevant|not relevant|of no importance|not a concern|no concern|(?:doesn't|does not|won't) matter|"
+               r"either way|any|either|either one|any robot|whichever|no preference|you choose|your pick)(?=\s*(?:,|;|\.|\)|$))")
+_OPEN_START = (r"(?:" + _OPEN_BEFORE + r")\s+" + _WHICH + r"|" + _WHICH + _OPEN_AFTER + r"|"
+               r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them|of the two))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+"
+               r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off)|"
+               r"(?:start|begin)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
+               r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)|either (?:way|one) is fine")
+
+
 def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
     """Which robot starts, said outright: "Start with Spot B", "let robot B lead off", "The first
     bound is Spot A's", "first mover spot_b", "spot_b should not be the one to start" (the other
@@ -191,16 +217,8 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                 spec.second.append(rid)
             w.use(a, b)
             found = True
-    # "either robot can start", "no preference on who starts": no robot is asked to go first
-    for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
-                          r"(?:you|we|they)\s+(?:can\s+|may\s+)?(?:pick|choose|decide|select)\s+(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"|"
-                          r"(?:start|begin)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
-                          r"(?:there is\s+|with\s+)?no preference(?:\s+(?:on|about|for|as to|regarding))? (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
-                          r"(?:it\s+)?(?:doesn't|does not|won't|will not) matter (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
-                          # "who begins is not important", "whichever robot goes first", "who starts is up to you"
-                          r"(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"\s+(?:is not|isn't|is un|doesn't|does not)\s*(?:important|matter|relevant|a concern)|"
-                          r"(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"\s+is (?:up to you|your call|open|free)|"
-                          r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)", free=True):
+    # "either robot can start", "I don't care who starts", "starting robot: any": no robot is asked to go first
+    for a, b, _m in w.find(_OPEN_START.replace("SEG", seg), free=True):
         w.use(a, b)
         found = True
     # the robot said to go second: "with spot_b moving first and spot_a following"

@@ -1,0 +1,81 @@
+"""How the robots move relative to each other, besides the words of alternation (lexicon.ALTERNATE):
+independence said outright, and either said as a labelled setting ("alternation: yes")."""
+
+from __future__ import annotations
+
+from fleet.language.offline.leapfrog.spec import Advance
+from fleet.language.offline.words import Words
+
+#: the manner as a label: "alternation", "turn taking", "leapfrog", "take turns"
+_MANNER = (r"(?:alternat(?:ion|e|ing|es)|turn[- ]?taking|tak(?:e|ing) turns|turns|leap[- ]?frog(?:ging)?|overwatch|bounding overwatch|"
+           r"(?:sequential|one at a time|in turns)(?:\s+(?:moves|movement|motion))?)")
+_YES = r"(?:yes|y|true|on|required|needed|necessary|mandatory|please|yes please|always)"
+_NO = r"(?:no|n|false|off|none|not needed|not required|not necessary|unnecessary|never)"
+#: "alternation: yes", "turn-taking = no" (a word of its own: "=" is no word); "no alternation
+#: needed" is independence (`independence`), not a setting
+SETTING = (r"(?<!\bno )(?<!\bnot )(?<!\bwithout )(?:(?:with\s+)?(?:the\s+)?)" + _MANNER + r"(?:(?:\s*(?::|-|\?)\s*|\s+is\s+)(?:(" + _YES + r")|" + _NO + r")|\s+(?:(yes)|no))"
+           r"(?=\s*(?:,|;|\.|/|\(|$))")
+
+
+#: a need denied: "they don't need to", "there's no need for either to", "no reason for them to", "neither has to"
+_NEED_NOT = (r"(?:(?:there is|there's|with)\s+)?no\s+(?:need|reason|requirement|call|necessity)\s+(?:for\s+(?:either(?:\s+(?:one|robot|spot|of them))?|them|the robots|the spots|"
+             r"the two|both|any of them|one|each(?:\s+(?:one|robot|spot))?)\s+)?to|"
+             r"(?:(?:they|the robots|the spots|the two|robots|both|nobody|no robot|none of them|each(?:\s+(?:one|robot|spot))?)\s+)?"
+             r"(?:don't|do not|doesn't|does not|needn't|need not|never|won't|will not|shouldn't|should not)\s+(?:need to|have to|has to|needs to)?|"
+             r"neither(?:\s+(?:one|robot|spot|of them))?(?:\s+(?:needs to|need to|has to|have to|must|should|will|is required to))?")
+#: what the robots need not do for each other: wait, coordinate, alternate
+_WAIT = (r"(?:wait(?:\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+(?:one|robot|spot))?|them|it))?|"
+         r"coordinate(?:\s+(?:with\s+(?:each other|one another|the other(?:\s+(?:one|robot|spot))?)|their moves))?|synchroni[sz]e|sync(?:\s+up)?|alternate|take turns)")
+
+
+def labelled(spec: Advance, w: Words) -> bool:
+    """The manner said as a setting of a checklist: "alternation: yes", "turn taking = no",
+    "leapfrog - yes"; "yes" asks for alternation, "no" rules it out."""
+    found = False
+    for a, b, m in w.find(SETTING, free=True):
+        if m.group(1) or m.group(2):
+            spec.alternate = True
+        else:
+            spec.independent = True
+        w.use(a, b)
+        found = True
+    return found
+
+
+def independence(spec: Advance, w: Words) -> bool:
+    """"no alternation", "independently (of each other)", "without waiting for the other", "they
+    don't need to wait for one another": each robot's legs a chain of their own, said outright."""
+    found = False
+    for a, b, _m in w.find(r"(?:with\s+)?(?:no|without(?:\s+any)?|not)\s+(?:alternat\w*|taking turns|turn[- ]taking|leap-?frog\w*|coordination|coordinating|synchroni[sz]\w*|waiting)"
+                           r"(?:\s+(?:needed|required|necessary|between them|for (?:each other|one another|the other(?:\s+one|\s+robot)?)))?|"
+                           r"independent(?:ly)?(?:\s+(?:of\s+(?:each other|one another|the other(?:\s+one)?)))?|(?:in\s+)?(?:an?\s+)?independent(?:\s+(?:advance|fashion|manner))?|"
+                           r"(?:without|with no)\s+(?:any\s+)?(?:waiting|coordination)(?:\s+(?:for|on|between|with)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?|them))?|"
+                           # "they don't need to coordinate", "no reason for either to wait on the other", "neither needs to wait"
+                           r"(?:" + _NEED_NOT + r")\s+" + _WAIT + r"|"
+                           # "each at its own pace", "any pace", "separately", "not in turns"
+                           r"(?:each\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:(?:at|in|on)\s+)?(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
+                           r"(?:at\s+|in\s+)?(?:any|whatever)\s+(?:pace|speed|rhythm|tempo)(?:\s+(?:they|it)\s+(?:like|likes|want|wants))?|"
+                           r"(?:they|the robots|the spots|both|the two)\s+(?:can|may|are free to)\s+(?:just|simply)\s+(?:go|move|advance|drive|walk)(?=\s*(?:,|;|\.|$))|"
+                           r"separately|individually|uncoordinated|unsynchroni[sz]ed|(?:not|never)\s+(?:in|by)\s+turns?|(?:with\s+)?no\s+turns|without\s+turns", free=True):
+        w.use(a, b)
+        spec.independent = True
+        found = True
+    # "they can move simultaneously", "moving at the same time", "no need to alternate": each lane
+    # on its own, unless negated ("never move at the same time" is alternation)
+    for a, b, m in w.find(r"(?:(never|not|don't|do not|can't|cannot|mustn't|must not|shouldn't|should not|may not|won't|no two)\s+)?"
+                          r"(?:(?:they|both|both robots|both spots|the robots|the spots|the two)\s+)?(?:(?:can|may|could|are free to|are allowed to|should|will|get to)\s+)?"
+                          r"(?:(?:move|go|advance|run|travel|drive|proceed|moving|going|advancing)\s+(?:together|in lockstep|side by side)|"
+                          r"(?:(?:move|go|advance|run|travel|drive|proceed|moving|going|advancing)\s+)?(?:simultaneously|in parallel|concurrently|(?:at\s+)?the same time|same time|at once))|no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
+        w.use(a, b)
+        found = True
+        if m.group(1):
+            spec.alternate = True  # "they must not move at the same time": one at a time
+            continue
+        spec.independent = True
+    # "they must wait for each other": one at a time, or both moving and regrouping at each stop?
+    for a, b, _m in w.find(r"(?:(?:they|the robots|the spots|the two|both)\s+)?(?:(?:must|should|will|have to|need to|are to|ought to)\s+)?(?:always\s+)?"
+                           r"wait\s+(?:for|on)\s+(?:each other|one another)", free=True):
+        spec.unread.append((w.source(a, b), "waiting for each other: one at a time, or together from stop to stop?"))
+        w.use(a, b)
+        found = True
+    return found

@@ -1,0 +1,90 @@
+"""The advance reader on how the robots move relative to each other and who starts: who starts
+left open in many wordings, the manner as a checklist setting, independence said through a need
+denied, and the wordings of the repetition and of a numbered list of moves."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from tests.language.test_leapfrog_reading import TEAM, _alternating, _reading
+
+
+@pytest.mark.parametrize("text", [
+    "Bound 12 m in 4 m hops; we really don't care who goes first.",
+    "Bound 12 m in 4 m hops. Nobody minds which robot leads.",
+    "Bound 12 m in 4 m hops; it won't matter which of them starts.",
+    "Bound 12 m in 4 m hops, whichever one begins is okay.",
+    "Bound 12 m in 4 m hops. Lead robot: any.",
+    "Bound 12 m in 4 m hops; the first mover is unspecified.",
+    "Bound 12 m in 4 m hops; no constraint on who moves first.",
+    "Bound 12 m in 4 m hops, either one is allowed to kick off.",
+    "Bound 12 m in 4 m hops; I'm not fussed about which one goes first.",
+])
+def test_who_starts_left_open(text: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(legs[0][0], 4, 3)
+
+
+@pytest.mark.parametrize("text", [
+    # caring, or its mattering, is no leave to start with either
+    "Bound 12 m in 4 m hops; we do care who goes first.",
+    "Bound 12 m in 4 m hops; it matters which of them starts.",
+    "Bound 12 m in 4 m hops; who goes first is important.",
+    # the manner said both ways
+    "Leapfrog 12 m in 4 m hops. Taking turns: no.",
+    # waiting for each other: one at a time, or regrouping at each stop?
+    "Go 12 m in 4 m legs; the robots should wait for one another.",
+    # a number that is not a step of a list
+    "Leapfrog 12 m in 4 m hops. 3",
+])
+def test_what_is_not_settled_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, TEAM)
+
+
+@pytest.mark.parametrize(("text", "chained"), [
+    ("Distance: 12 m. Step: 4 m. Alternation: yes.", True),
+    ("Distance: 12 m / hop: 4 m / turn-taking = yes / first mover: spot_a", True),
+    ("Whole lane, 4 m bounds? No. Ok: 4 m segments to the end, leapfrog: no.", None),
+    ("- distance: full length\n- hop: 4 m\n- take turns: no", False),
+    ("Lane: whole length (12 m). Segment: 4 m. Alternate: off.", False),
+])
+def test_manner_as_a_setting(text: str, chained: bool | None) -> None:
+    if chained is None:
+        with pytest.raises(PartialReading):
+            build_mission(text, TEAM)
+        return
+    legs, linked = _reading(text)
+    assert linked == chained
+    assert sorted(legs) == sorted(_alternating("spot_a", 4, 3))
+
+
+@pytest.mark.parametrize("text", [
+    "Advance 12 m in 4 m steps; the robots don't have to coordinate.",
+    "Advance 12 m in 4 m steps; there is no reason for them to wait for each other.",
+    "Advance 12 m in 4 m steps. Neither robot has to wait on the other.",
+    "Advance 12 m in 4 m steps, at whatever pace they like.",
+    "Advance 12 m in 4 m steps; no coordination required.",
+    "Advance 12 m in 4 m steps, no alternation neded, the spots can simply move.",
+    "Advance 12 m in 4 m steps; they may go together.",
+])
+def test_independence_said_as_a_need_denied(text: str) -> None:
+    legs, chained = _reading(text)
+    assert not chained
+    assert sorted(legs) == sorted(_alternating("spot_a", 4, 3))
+
+
+@pytest.mark.parametrize("text", [
+    "Advance 12 m in 4 m steps; they must never move together.",
+    "Advance 12 m in 4 m steps, each after other.",
+    "Leap frog down the corridor, 4 m per hop.",
+    "spot_a hops 4 m, then spot_b hops 4 m, and so on till theyve both hit the end of the lane.",
+    "Leapfrog in 4 m hops until both spots have reached the end.",
+    "1. spot_a moves 4 m.\n2. spot_b moves 4 m.\n3. Keep alternating until they're at the end.",
+])
+def test_alternation_said_other_ways(text: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating("spot_a", 4, 3)
