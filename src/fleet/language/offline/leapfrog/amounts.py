@@ -87,18 +87,59 @@ def counts(spec: Advance, w: Words) -> bool:
     return found
 
 
+def divided(spec: Advance, w: Words) -> bool:
+    """How far, said before the legs it is made of: "advance 9 m each in 3 m moves", "a 6 m advance
+    in 2 m segments", "each Spot advances 8 m in two 4 m legs" (the first length is not a leg's)."""
+    found = False
+    legs_of = r"(?=\s+(?:in|using|with|by|as)\s+(?:" + NUM + r"\s+" + UNIT + r"|" + COUNT + r"\s+" + SEG_MOD + r"(?:" + LEN + r"\s+)?" + SEG_MOD + SEG + r")\b)"
+    for a, b, m in w.find(r"(?:(?:the|a|an|their|its)\s+)?(?:(?:full|whole|entire)\s+)?" + LEN + r"(?:\s+(?:each|apiece|per robot|for each(?:\s+robot)?))?(?:\s+(?:leap-?frog\s+|bounding\s+|alternating\s+)?(?:advance|run|traverse|trip|push|movement))?"
+                          r"(?:\s+(?:forward|ahead|down|along|up)(?:\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?))?)?" + legs_of, free=True):
+        said_total(spec, num(m.group(1)), w.source(a, b))
+        w.use(a, b)
+        found = True
+    return found
+
+
+def stops(spec: Advance, w: Words) -> bool:
+    """The legs said by where the robots stop on the way: "pausing at the 3, 6 and 9 m marks",
+    "halting at 4 m and 8 m": evenly spaced from the start, each stop a leg's end."""
+    found = False
+    one = NUM + r"(?:\s+" + UNIT + r")?"
+    for a, b, _m in w.find(r"(?:(?:stopp(?:ing)?|stops?|paus(?:e|es|ing)|halt(?:s|ing)?|hold(?:s|ing)?|wait(?:s|ing)?|(?:taking|take|takes) a (?:break|breather|rest))\s+)"
+                          r"(?:at|on)\s+(?:the\s+)?" + one + r"(?:\s*,\s*" + one + r")*(?:\s*,?\s+(?:and|&)\s+|\s*,\s*)" + LEN
+                          + r"(?:\s+(?:marks?|lines?|markers?|points?|waypoints?|posts?|flags?))?", free=True):
+        said = [num(x) for x in re.findall(NUM, w.joined(a, b))]
+        seg = said[0]
+        if seg <= 0 or any(abs(x - seg * (k + 1)) > 1e-6 for k, x in enumerate(said)):
+            spec.unread.append((w.source(a, b), "the stops are not evenly spaced from the start"))
+        else:
+            segment(spec, seg, w.source(a, b))
+            spec.last_stop = said[-1]
+        w.use(a, b)
+        found = True
+    return found
+
+
+def segment_fraction(spec: Advance, fraction: float, span: str) -> None:
+    if spec.segment_fraction is not None and spec.segment_fraction != fraction:
+        spec.unread.append((span, "two segment lengths were said"))
+    spec.segment_fraction = fraction
+
+
 def segment_of_lane(spec: Advance, w: Words) -> bool:
     """A segment said as a part of the lane: "each bound being a quarter of the lane", "bounds of a
     third of the lane", "a quarter of the lane per hop"."""
     found = False
     part = r"(" + "|".join(sorted(FRACTIONS, key=len, reverse=True)) + r")"
     lane = r"(?:of\s+)?(?:the\s+|its\s+|their\s+|each\s+)?(?:(?:full|whole|entire)\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)(?:\s+length)?"
+    # "in half-lane bounds", "third-of-the-lane hops"
+    for a, b, m in w.find(r"(?:in\s+|with\s+|using\s+)?((?:half|third|quarter)(?:-lane|-of-the-lane|\s+lane))\s+" + SEG_MOD + SEG, free=True):
+        segment_fraction(spec, {"half": 0.5, "third": 1 / 3, "quarter": 0.25}[re.split(r"[-\s]", m.group(1))[0]], w.source(a, b))
+        w.use(a, b)
+        found = True
     for a, b, m in w.find(r"(?:(?:each|every|per|a|one|the)\s+)?" + SEG + r"\s+(?:being|is|are|of|=|:|will be|should be|must be|equal to|equals|covering|covers|spanning|spans|worth)?\s*"
                           + part + r"\s+" + lane + r"(?:\s+(?:each|apiece|long))?|" + part + r"\s+" + lane + r"\s+(?:per|each|a|every|at a)\s+(?:" + SEG + r"|time|turn|go|move)", free=True):
-        fraction = FRACTIONS[m.group(1) or m.group(2)]
-        if spec.segment_fraction is not None and spec.segment_fraction != fraction:
-            spec.unread.append((w.source(a, b), "two segment lengths were said"))
-        spec.segment_fraction = fraction
+        segment_fraction(spec, FRACTIONS[m.group(1) or m.group(2)], w.source(a, b))
         w.use(a, b)
         found = True
     return found

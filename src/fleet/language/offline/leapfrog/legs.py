@@ -80,6 +80,11 @@ def emit(st: ParseState, spec: Advance) -> None:
         st.unparsed.append(span)
         st.warnings.append(f"how long is each segment? say 'in 3 m segments': {span!r}")
         return
+    if spec.last_stop is not None and spec.total is None and not spec.to_end:
+        # "pausing at the 3, 6 and 9 m marks" says where they stop on the way, not where they end
+        st.unparsed.append(span)
+        st.warnings.append(f"how far: the last stop ({spec.last_stop:g} m) or the end of the lane? {span!r}")
+        return
     total = spec.total
     if total is None:
         total = lane_length(st, movers, spec.segment)
@@ -91,6 +96,10 @@ def emit(st: ParseState, spec: Advance) -> None:
     if lane is not None and abs(lane - total) > 1e-2:
         st.unparsed.append(span)
         st.warnings.append(f"the whole lane ({lane:g} m) and {total:g} m were both said: {span!r}")
+        return
+    if spec.last_stop is not None and spec.last_stop > total + 1e-6:
+        st.unparsed.append(span)
+        st.warnings.append(f"a stop at {spec.last_stop:g} m is past the end of the advance ({total:g} m): {span!r}")
         return
     seg = spec.segment
     if seg <= 0 or total <= 0:

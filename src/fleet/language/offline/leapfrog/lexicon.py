@@ -14,7 +14,7 @@ COUNT = r"(\d+|" + "|".join(sorted((k for k in NUM_WORDS if k != "one"), key=len
 UNIT = r"(?:m|meters?|metres?|mtrs?)"
 LEN = NUM + r"\s+" + UNIT
 SEG = (r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?|moves?|advances?|strides?|"
-        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?|leaps?|shifts?|relocations?|displacements?)")
+        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?|leaps?|leapfrogs|shifts?|relocations?|displacements?)")
 #: what a segment may be called besides its noun: "2 m leapfrog segments", "three equal bounds", "3 m alternating hops"
 SEG_MOD = (r"(?:(?:equal|even|equal-length|equally sized|same-length|alternating|alternate|successive|consecutive|separate|individual|"
            r"leap-?frog|overwatch|bounding|forward)\s+)*")
@@ -57,8 +57,8 @@ ALTERNATE = (
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
     r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
     r"(?:holding|holds|waiting|waits|covering|covers|watching|watches|staying|stays|standing|stands|resting|rests)(?:\s+(?:still|put|overwatch|guard))?|"
-    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*)"
-    r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
+    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*|chang(?:e|es|ed|ing)(?=\s+(?:the\s+)?(?:turns?|lead|leader|roles|places)\b))"
+    r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point|turns?)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
     r"(?:\s+(?:robots|spots))?(?:\s+(?:each|every|per|after each|after every|at each|at every)\s+(?:time|turn|" + SEG + r"))?|trading off|keep alternating(?: like that)?|"
     r"(?:and\s+)?(?:they\s+)?(?:keep|keeps|kept|go on|goes on|carry on|carries on)\s+(?:on\s+)?(?:swapping|switching|alternating|trading|taking turns|leapfrogging|rotating|exchanging)(?:\s+(?:roles|places|positions|like that))?|"
 
@@ -101,7 +101,7 @@ ALTERNATE = (
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
     r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:es|ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+FILLER = (r"(?:(?:they|them|the robots|the spots|the two)\s+both|(?:i think\s+)?it(?:\s+would|'d)\s+be\s+(?:best|better|good|great|nice|ideal)\s+if|the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
@@ -144,6 +144,8 @@ def normal(text: str) -> str:
     # the other robot without its article: "one moves 3 m, other moves 3 m"
     text = re.sub(r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bthen\s))other\b(?=\s+(?:one|robot|spot|moves?|goes|advances?|bounds?|hops?|steps?|holds?|waits?)\b)",
                   "the other", text, flags=re.I)
+    # the lane by other names: "down the hallway", "along the aisle"
+    text = re.sub(r"\b(?:hallway|hall|aisle|walkway|passageway|passage|gangway)(s?)\b", r"corridor\1", text, flags=re.I)
     # the manner and its words as people also write them: "leap frog", "one after other"
     text = re.sub(r"\bleap\s+frog", "leapfrog", text, flags=re.I)
     text = re.sub(r"\b(one|each) after other\b", r"\1 after the other", text, flags=re.I)

@@ -14,14 +14,14 @@ _NO = r"(?:no|n|false|off|none|not needed|not required|not necessary|unnecessary
 #: "alternation: yes", "turn-taking = no" (a word of its own: "=" is no word); "no alternation
 #: needed" is independence (`independence`), not a setting
 SETTING = (r"(?<!\bno )(?<!\bnot )(?<!\bwithout )(?:(?:with\s+)?(?:the\s+)?)" + _MANNER + r"(?:(?:\s*(?::|-|\?)\s*|\s+is\s+)(?:(" + _YES + r")|" + _NO + r")|\s+(?:(yes)|no))"
-           r"(?=\s*(?:,|;|\.|/|\(|$))")
+           r"(?=\s*(?:,|;|\.|/|\(|-|$))")
 
 
 #: a need denied: "they don't need to", "there's no need for either to", "no reason for them to", "neither has to"
 _NEED_NOT = (r"(?:(?:there is|there's|with)\s+)?no\s+(?:need|reason|requirement|call|necessity)\s+(?:for\s+(?:either(?:\s+(?:one|robot|spot|of them))?|them|the robots|the spots|"
              r"the two|both|any of them|one|each(?:\s+(?:one|robot|spot))?)\s+)?to|"
              r"(?:(?:they|the robots|the spots|the two|robots|both|nobody|no robot|none of them|each(?:\s+(?:one|robot|spot))?)\s+)?"
-             r"(?:don't|do not|doesn't|does not|needn't|need not|never|won't|will not|shouldn't|should not)\s+(?:need to|have to|has to|needs to)?|"
+             r"(?:don't|do not|doesn't|does not|needn't|need not|never|won't|will not|shouldn't|should not)(?:\s+(?:need to|have to|has to|needs to))?|"
              r"neither(?:\s+(?:one|robot|spot|of them))?(?:\s+(?:needs to|need to|has to|have to|must|should|will|is required to))?")
 #: what the robots need not do for each other: wait, coordinate, alternate
 _WAIT = (r"(?:wait(?:\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+(?:one|robot|spot))?|them|it))?|"

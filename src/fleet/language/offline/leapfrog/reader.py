@@ -5,7 +5,7 @@ from __future__ import annotations
 import copy
 import re
 
-from fleet.language.offline.leapfrog.amounts import counts, landmarks, segment, segment_of_lane
+from fleet.language.offline.leapfrog.amounts import counts, divided, landmarks, segment, segment_of_lane, stops
 from fleet.language.offline.leapfrog.legs import emit
 from fleet.language.offline.leapfrog.lexicon import (
     ALTERNATE,
@@ -52,6 +52,8 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     cue = independence(spec, w) or cue
     cue = who_moves(st, spec, w, robots) or cue
     cue = segment_of_lane(spec, w) or cue
+    cue = stops(spec, w) or cue
+    cue = divided(spec, w) or cue
     cue = landmarks(st, spec, w) or cue
     cue = counts(spec, w) or cue
     # "a leapfrog advance of twelve meters": how far, not a segment
@@ -63,9 +65,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         cue = True
     # a length with a segment noun and its manner ("2 m leapfrog segments", "3 m alternating hops"),
     # before the manner is read as alternation on its own
-    for a, b, m in w.find(r"(?:in\s+|using\s+|with\s+|by\s+)?" + LEN + r"\s+((?:(?:equal|even|successive|consecutive|separate|individual|leap-?frog|overwatch|bounding|alternating|alternate)\s+)+)" + SEG, free=True):
+    for a, b, m in w.find(r"(?:in\s+|using\s+|with\s+|by\s+)?" + LEN + r"\s+(?:((?:(?:equal|even|successive|consecutive|separate|individual|leap-?frog|overwatch|bounding|alternating|alternate)\s+)+)" + SEG
+                          + r"|(leapfrogs))", free=True):
         segment(spec, num(m.group(1)), w.source(a, b))
-        spec.alternate = spec.alternate or bool(re.search(r"leap|overwatch|bounding|alternat", m.group(2)))
+        spec.alternate = spec.alternate or bool(re.search(r"leap|overwatch|bounding|alternat", m.group(2) or m.group(3)))
         w.use(a, b)
         cue = True
     for a, b, m in w.find(STOPS, free=True):
@@ -244,6 +247,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             w.use(a, b)
     for a, b, _m in w.find(FILLER, free=True):
         w.use(a, b)
+    # a hedge on a length read ("about 3 metres per turn"): the length is still the one said
+    for k, t in enumerate(w.tokens[:-1]):
+        if t in ("about", "around", "roughly", "approximately", "approx", "circa", "some") and w.used[k + 1] and w.tokens[k + 1][:1].isdigit():
+            w.use(k, k + 1)
     w.use_fillers()
     w.use_framing()
     for a, b in w.unread():

@@ -27,6 +27,7 @@ class Advance:
     fraction: float | None = None  # "half the lane", "by thirds" (with the count): the part of the lane
     staying: list[str] = field(default_factory=list)  # robots said not to move ("spot_a stays where it is")
     only: list[str] = field(default_factory=list)  # "Only spot_b: ...": the robots that advance
+    last_stop: float | None = None  # "pausing at the 3, 6 and 9 m marks": the last stop said on the way
     unread: list[tuple[str, str]] = field(default_factory=list)
     #: the sentences that said it (the span to report when something is missing)
     sentences: list[str] = field(default_factory=list)
