@@ -21,6 +21,7 @@ from fleet.language.offline.leapfrog.lexicon import (
     segment_patterns,
 )
 from fleet.language.offline.leapfrog.manner import SETTING, independence, labelled
+from fleet.language.offline.leapfrog.reasons import reasons
 from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot_patterns, typo_vocabulary, who_moves
 from fleet.language.offline.leapfrog.spec import Advance, said_total
 from fleet.language.offline.remarks import use_remarks
@@ -245,6 +246,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for a, b, _m in w.find(r"(?:because|since|given that|seeing that|as it|as they)\s+[^,;:()]+", free=True):
         if not any(t in CONSTRAINT_WORDS or t[:1].isdigit() for t in w.tokens[a:b]) and not any(w.find(r"(?:" + pat + r")", a, b) for pat, _rid in robots):
             w.use(a, b)
+    reasons(spec, w, robots)
     for a, b, _m in w.find(FILLER, free=True):
         w.use(a, b)
     # a hedge on a length read ("about 3 metres per turn"): the length is still the one said
