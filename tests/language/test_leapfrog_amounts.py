@@ -49,3 +49,9 @@ def test_stops_on_the_way_with_independence() -> None:
 def test_amounts_that_do_not_settle_the_advance_are_refused(text: str) -> None:
     with pytest.raises(PartialReading):
         build_mission(text, TEAM)
+
+
+def test_unit_said_once_for_distance_and_legs() -> None:
+    legs, chained = _reading("Twelve metres in hops of four, leapfrogging.")
+    assert chained
+    assert legs == _alternating("spot_a", 4, 3)

@@ -88,3 +88,47 @@ def test_alternation_said_other_ways(text: str) -> None:
     legs, chained = _reading(text)
     assert chained
     assert legs == _alternating("spot_a", 4, 3)
+
+
+@pytest.mark.parametrize("text", [
+    "Hop 12 m in 4 m legs; only one of the two is in motion at any given instant.",
+    "Hop 12 m in 4 m legs, in an alternating rhythm.",
+    "Hop 12 m in 4 m legs; every robot waits for the other to finish before it moves.",
+    "A one-at-a-time advance of 12 m, 4 m per leg.",
+    "Hop to the end, 4 m legs: one goes, then the other.",
+    "It is fine for any robot to kick off; hop 12 m in 4 m legs, taking turns.",
+])
+def test_alternation_and_open_start_in_more_wordings(text: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(legs[0][0], 4, 3)
+
+
+@pytest.mark.parametrize("text", [
+    "Hop 12 m in 4 m legs; turn-taking is not required.",
+    "Hop 12 m in 4 m legs; leapfrogging is unnecessary.",
+    "Hop 12 m in 4 m legs, with no need for alternation.",
+    "Hop 12 m in 4 m legs, moving abreast.",
+])
+def test_alternation_denied_after_its_noun(text: str) -> None:
+    legs, chained = _reading(text)
+    assert not chained
+    assert sorted(legs) == sorted(_alternating("spot_a", 4, 3))
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    # robots addressed, a comma after the name
+    ("spot_b, hop 4 m. Then spot_a, 4 m. Keep alternating till you are both at 12 m.", "spot_b"),
+    ("spot_a, go 4 m; spot_b, go 4 m; and so on to the end.", "spot_a"),
+    # how far as a coordinate along the lane
+    ("spot_b leads. Alternate 4 m hops all the way to x = 12.", "spot_b"),
+])
+def test_addressed_moves_and_coordinates(text: str, first: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(first, 4, 3)
+
+
+def test_coordinate_behind_the_start_is_refused() -> None:
+    with pytest.raises(PartialReading):
+        build_mission("Leapfrog in 4 m hops until x = -8.", TEAM)

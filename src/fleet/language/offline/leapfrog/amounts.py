@@ -169,6 +169,17 @@ def landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
                 spec.unread.append((w.source(a, b), "how far is that from where the robots start?"))
             w.use(a, b)
             found = True
+    # "all the way to x = 12": a coordinate along the lane, from where the robots start
+    for a, b, m in w.find(r"(?:(?:all|the whole) the way\s+|all the way\s+)?(?:(?:up\s+)?to|until|till|as far as|reach(?:es|ing)?)\s+(?:the\s+)?(?:position\s+|coordinate\s+)?x\s+" + NUM
+                          + r"(?:\s+" + UNIT + r")?", free=True):
+        x0s = {st.team.locations[r.start][0] for r in st.team.robots if r.start is not None and r.start in st.team.locations}
+        along = any(xy[0] not in x0s for xy in st.team.locations.values())
+        if len(x0s) == 1 and along and num(m.group(1)) > min(x0s):
+            said_total(spec, num(m.group(1)) - min(x0s), w.source(a, b))
+        else:
+            spec.unread.append((w.source(a, b), "how far is that from where the robots start?"))
+        w.use(a, b)
+        found = True
     for a, b, m in w.find(r"(?:in|by)\s+(" + "|".join(PARTS) + r")", free=True):
         spec.count = PARTS[m.group(1)]
         spec.fraction = spec.fraction if spec.fraction is not None else 1.0

@@ -51,7 +51,7 @@ ALTERNATE = (
     r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch|overwatches|"
     r"(?:provides?|gives?|keeps?|maintains?|holds?)\s+(?:overwatch|cover))"
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
-    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
+    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+(?:pattern|fashion|manner|style|sequence|mode|rhythm))?(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
     r"(?:in\s+)?leap-?frog\w*(?:\s+(?:over\s+|past\s+)?(?:each other|one another|the other(?:\s+one|\s+robot|\s+spot)?|fashion|style|maneuver|manoeuvre|pattern|formation|movement|drill|exercise|routine|operation|procedure))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
@@ -73,7 +73,8 @@ ALTERNATE = (
     r"(?:holds?|holding|waits?|waiting|covers?|covering|stays?|stands?|remains?|watches|watching|stationary|still|static|stopped|halted|in place)"
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     # "only one robot moves at any one time"
-    r"(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion|may move|can move)\s+)?at any (?:one |given )?time|"
+    r"(?:only\s+)?one (?:robot |spot |of them |of the two )?(?:(?:moving|moves|advancing|going|bounding|in motion|may move|can move|is moving|should move|is in motion)\s+)?"
+    r"at any (?:one |given )?(?:time|moment|point|instant)|"
     r"(?:while|as|whilst)\s+the other(?:\s+one|\s+robot|\s+spot)?\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch)"
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
@@ -83,7 +84,8 @@ ALTERNATE = (
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
     r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
     # "one robot and then the other robot"
-    r"one(?:\s+(?:robot|spot))?\s+(?:and\s+)?then\s+the other(?:\s+(?:one|robot|spot))?(?=\s*(?:,|;|$))|"
+    # "one robot and then the other robot", "one moves, then the other (does)"
+    r"one(?:\s+(?:robot|spot))?(?:\s+(?:" + MOVES + r"|go|move))?\s*,?\s+(?:and\s+)?then\s+the other(?:\s+(?:one|robot|spot))?(?:\s+(?:does|" + MOVES + r"))?(?=\s*(?:,|;|$))|"
     r"(?:then|and|,)\s+the other(?:\s+one)?\s+(?:" + MOVES + r"|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
     r"(?:\s+(?:it|them|the first(?:\s+one)?))?(?:\s+by)?(?:\s+" + LEN + r")?|stops)"
     r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?|"
@@ -93,7 +95,7 @@ ALTERNATE = (
     r"(?:\s+to\s+(?:(?:bound|move|advance|go|hop|step|leap|jump|catch up|pass|overtake)(?:\s+(?:forward|ahead|on|up|past))?(?:\s+" + LEN + r")?|"
     r"(?:finish|complete|end|stop|arrive|land|settle)(?:\s+(?:its|their)\s+(?:own\s+)?(?:" + SEG + r"|turn))?)|"
     r"\s+(?:has\s+|to\s+have\s+)?(?:finished|done|completed|moved|stopped|arrived|landed|bounded|advanced)(?:\s+(?:its|their)\s+(?:own\s+)?(?:" + SEG + r"|turn))?)?"
-    r"(?:\s+(?:first|too|as well|in turn|in its turn))?|"
+    r"(?:\s+(?:first|too|as well|in turn|in its turn|before (?:moving|going|advancing|starting|setting off|it moves|it goes|its own (?:" + SEG + r"|turn))))?|"
     # "answers each bound with a 3 m bound of its own", "matches every move of the other"
     r"(?:then\s+)?(?:answers?|answering|responds?|responding|replies|replying|matches|matching|mirrors?|mirroring|echoes|echoing|counters?|countering)\s+(?:to\s+)?"
     r"(?:each|every)\s+(?:one\s+)?(?:of\s+(?:the other(?:\s+one)?\s*'s|its|their)\s+)?(?:" + SEG + r"|turn)(?:\s+of\s+the other(?:\s+one)?)?"
@@ -147,6 +149,7 @@ def normal(text: str) -> str:
     # the lane by other names: "down the hallway", "along the aisle"
     text = re.sub(r"\b(?:hallway|hall|aisle|walkway|passageway|passage|gangway)(s?)\b", r"corridor\1", text, flags=re.I)
     # the manner and its words as people also write them: "leap frog", "one after other"
+    text = re.sub(r"\bone-at-a-time\b", "one at a time", text, flags=re.I)
     text = re.sub(r"\bleap\s+frog", "leapfrog", text, flags=re.I)
     text = re.sub(r"\b(one|each) after other\b", r"\1 after the other", text, flags=re.I)
     # a contraction written without its apostrophe: "theyre", "dont", "neednt"
@@ -168,6 +171,8 @@ def segment_patterns() -> tuple[str, ...]:
     return (
         LEN + r"\s+(?:each|every|per|a)\s+turn",
         r"(?:in\s+)?(?:" + SEG + r")\s+of\s+" + LEN,
+        # "twelve metres in steps of three": the unit said once, for the distance
+        r"(?:in\s+)?(?:" + SEG + r")\s+of\s+" + NUM + r"(?=\s*(?:,|;|$))",
         r"(?:in\s+|using\s+|with\s+|by\s+)?(?:" + LEN + r"\s+(?:long\s+)?|" + LEN + r"-long\s+)" + SEG_MOD + SEG,
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
         LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",

@@ -56,6 +56,10 @@ def independence(spec: Advance, w: Words) -> bool:
                            r"(?:each\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:(?:at|in|on)\s+)?(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
                            r"(?:at\s+|in\s+)?(?:any|whatever)\s+(?:pace|speed|rhythm|tempo)(?:\s+(?:they|it)\s+(?:like|likes|want|wants))?|"
                            r"(?:they|the robots|the spots|both|the two)\s+(?:can|may|are free to)\s+(?:just|simply)\s+(?:go|move|advance|drive|walk)(?=\s*(?:,|;|\.|$))|"
+                           # "taking turns isn't needed", "alternation is optional", "no need for turns"
+                           r"(?:alternat\w*|taking turns|turn[- ]taking|leap-?frog\w*|coordination|waiting)\s+(?:is\s+|are\s+)?(?:(?:not|n't|isn't|aren't)\s+(?:needed|required|necessary|wanted|mandatory|important)|unnecessary|optional|not a requirement)|"
+                           r"(?:(?:there is|there's|with)\s+)?no\s+(?:need|requirement|call)\s+for\s+(?:turns|turn[- ]taking|alternat\w*|taking turns|waiting|coordination|leap-?frog\w*)|"
+                           r"(?:(?:move|go|advance|moving|going|advancing)\s+)?abreast|"
                            r"separately|individually|uncoordinated|unsynchroni[sz]ed|(?:not|never)\s+(?:in|by)\s+turns?|(?:with\s+)?no\s+turns|without\s+turns", free=True):
         w.use(a, b)
         spec.independent = True

@@ -38,7 +38,7 @@ def is_advance(instruction: str) -> bool:
     named = bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|overwatch|alternat\w*"))
     if (w.find(r"alternat\w*|leap-?frog\w*|overwatch") or w.find(SETTING)) and w.find(LEN):
         return True  # "Alternate: spot_a 3 m, spot_b 3 m, and so on"
-    if w.find(r"(?:advances|moves|goes|bounds|hops|steps)\s+" + LEN) and ((verb and (lane or alternate)) or len(w.find(LEN)) > 1):
+    if w.find(r"(?:advances?|moves?|go(?:es)?|bounds?|hops?|steps?)(?:\s+(?:forward|ahead|on|up))?\s+" + LEN) and ((verb and (lane or alternate)) or len(w.find(LEN)) > 1):
         return True  # "spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane"
     return segment or (verb and (lane or alternate) and named) or (verb and lane and alternate)
 
@@ -58,10 +58,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     cue = landmarks(st, spec, w) or cue
     cue = counts(spec, w) or cue
     # "a leapfrog advance of twelve meters": how far, not a segment
-    for a, b, m in w.find(r"(?:an?|the|one|total|whole|full|single)\s+(?:leap-?frog\s+|bounding\s+|overwatch\s+|alternating\s+)?(?:advance|movement|run|traverse|trip|journey|push|maneuver|manoeuvre)\s+"
+    for a, b, m in w.find(r"(?:an?|the|one|total|whole|full|single)\s+(?:leap-?frog\s+|bounding\s+|overwatch\s+|alternating\s+|one at a time\s+|turn-by-turn\s+|staggered\s+)?(?:advance|movement|run|traverse|trip|journey|push|maneuver|manoeuvre)\s+"
                           r"(?:of|over|covering)\s+" + LEN, free=True):
         said_total(spec, num(m.group(1)), w.source(a, b))
-        spec.alternate = spec.alternate or bool(re.search(r"\b(?:leap-?frog|bounding|overwatch|alternating)\b", w.joined(a, b)))
+        spec.alternate = spec.alternate or bool(re.search(r"\b(?:leap-?frog|bounding|overwatch|alternating|one at a time|turn-by-turn|staggered)\b", w.joined(a, b)))
         w.use(a, b)
         cue = True
     # a length with a segment noun and its manner ("2 m leapfrog segments", "3 m alternating hops"),
@@ -138,8 +138,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
     movers = []
     for pat, rid in robots:
+        # ... or addressed: "spot_a, move up 4 m. Then spot_b, 4 m."
         for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
-                              + r")?|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?|\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?(?:\s+and holds)?", free=True):
+                              + r")?|\s*,\s*(?:move|go|advance|hop|bound|step)(?:\s+(?:forward|ahead|on|up))?\s+" + LEN
+                              + r"|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?|(?:\s*,)?\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?(?:\s+and holds)?", free=True):
             movers.append((a, b, m, rid))
     # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
     for letter, rid in letters.items():

@@ -127,7 +127,10 @@ _OPEN_START = (r"(?:" + _OPEN_BEFORE + r")\s+" + _WHICH + r"|" + _WHICH + _OPEN_
                r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them|of the two))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+"
                r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off)|"
                r"(?:start|begin)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
-               r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)|either (?:way|one) is fine")
+               r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)|either (?:way|one) is fine|"
+               # "it's fine if either one starts", "it's OK for either robot to go first"
+               r"(?:it's|it is|that's|that is)\s+(?:fine|ok|okay|alright|all right)\s+(?:if|for)\s+(?:either|any|whichever)(?:\s+(?:one|robot|spot|of them))?\s+(?:to\s+)?"
+               r"(?:starts?|begin|begins|leads?|goes first|go first|moves first|move first|kicks? off)")
 
 
 def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
