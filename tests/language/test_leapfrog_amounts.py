@@ -55,3 +55,18 @@ def test_unit_said_once_for_distance_and_legs() -> None:
     legs, chained = _reading("Twelve metres in hops of four, leapfrogging.")
     assert chained
     assert legs == _alternating("spot_a", 4, 3)
+
+
+@pytest.mark.parametrize(("text", "seg", "per_robot"), [
+    # how far said of each robot, and from its start
+    ("Take turns in 2 m legs, 8 m for each robot.", 2, 4),
+    ("Take turns in 2 m legs; a total of 8 m per spot.", 2, 4),
+    ("Take turns in 2 m legs until each is 8 m past its starting point.", 2, 4),
+    # the far end of the lane said with its owner, a marker reached as far as
+    ("Hop down the corridor to their far end in turns, 4 m a hop.", 4, 3),
+    ("Hop in 2 m legs by turns as far as the 8 m post.", 2, 4),
+])
+def test_how_far_said_of_each_robot(text: str, seg: float, per_robot: int) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating("spot_a", seg, per_robot)

@@ -149,7 +149,7 @@ def landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
     """Where the advance ends, said as a place: "the 6 m mark", "the 8 m line", "the a_4/b_4 line",
     "half the lane", and the lane in parts: "by thirds"."""
     found = False
-    for a, b, m in w.find(r"(?:(?:up\s+)?to|until|till|reach(?:es|ing)?|(?:finish(?:ing)?|end(?:ing)?|stop(?:ping)?|halt(?:ing)?)\s+at|at)?\s*(?:(?:they|you|we|both|both robots|both spots|the robots|the spots|the two|each|each robot)\s+"
+    for a, b, m in w.find(r"(?:(?:up\s+)?to|until|till|as far as|reach(?:es|ing)?|(?:finish(?:ing)?|end(?:ing)?|stop(?:ping)?|halt(?:ing)?)\s+at|at)?\s*(?:(?:they|you|we|both|both robots|both spots|the robots|the spots|the two|each|each robot)\s+"
                           r"(?:(?:have|has)\s+)?(?:reach(?:es|ed)?|get to|gets to|got to|arrive at|arrives at|arrived at|are at|is at|hit|hits)\s+)?(?:the\s+)?" + LEN
                           + r"\s+(?:mark|line|marker|point|waypoint|post|flag|stake)", free=True):
         said_total(spec, num(m.group(1)), w.source(a, b))

@@ -36,7 +36,7 @@ LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lan
          r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
          r"(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"(?:the (?:full\s+|whole\s+|entire\s+)?|(?:full|whole|entire)\s+)length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
-         r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
+         r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*(?:the|its|their) (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 #: a robot's move: "spot_a advances 3 m", "B hops", "the other leaps"
 MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
@@ -175,7 +175,7 @@ def segment_patterns() -> tuple[str, ...]:
         r"(?:in\s+)?(?:" + SEG + r")\s+of\s+" + NUM + r"(?=\s*(?:,|;|$))",
         r"(?:in\s+|using\s+|with\s+|by\s+)?(?:" + LEN + r"\s+(?:long\s+)?|" + LEN + r"-long\s+)" + SEG_MOD + SEG,
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
-        LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
+        LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
         r"every\s+" + LEN,
         r"(?:keep(?:ing)?|set(?:ting)?|fix(?:ing)?|hold(?:ing)?)\s+(?:the\s+)?" + SEG + r"\s+(?:at|to)\s+" + LEN,
         r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,

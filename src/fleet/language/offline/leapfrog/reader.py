@@ -44,6 +44,10 @@ def is_advance(instruction: str) -> bool:
 
 
 
+#: how far said of each robot: "9 m per robot", "a total of 9 m for each spot"
+_PER_ROBOT = r"\s+(?:per|for each|for every|by each)\s+(?:robot|spot|unit)"
+
+
 def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[str, str]]) -> bool:
     """Read one sentence of an advance instruction into `spec`; False when it says nothing about
     the advance (it is then read as usual)."""
@@ -93,12 +97,15 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             segment(spec, num(said), w.source(a, b))
     # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
     # "until the team has advanced 12 m"
-    for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + LEN
+    for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + LEN + r"(?:" + _PER_ROBOT + r")?"
                           + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|(?:both|all|the two|the)\s+(?:robots|spots|units|of them)|both|the two|they|you|we|"
                           r"each(?:\s+(?:robot|spot|one|of them))?|you've|they've|we've|you're|they're|we're)"
                           r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made|done)|"
-                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?|at|to)?\s*" + LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?)|\s+(?:along|down|in|forward|out))?", free=True):
-        said_total(spec, num(m.group(1) or m.group(2)), w.source(a, b))
+                          r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?|at|to)?\s*" + LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?)|\s+(?:along|down|in|forward|out)|"
+                          r"\s+(?:from|past|beyond)\s+(?:its|their|the)\s+(?:start(?:ing)?(?:\s+(?:point|line|position|spot))?|origin))?"
+                          # how far each robot goes: "9 m per robot", "total advance 9 m for each spot"
+                          r"|" + LEN + _PER_ROBOT, free=True):
+        said_total(spec, num(next(g for g in m.groups() if g)), w.source(a, b))
         w.use(a, b)
         cue = True
     # "over the first 9 m of the lane": how far, from where the robots start

@@ -126,7 +126,7 @@ _OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*|\s+(?:is|can be|may be|will be|is left)\s+|\
 _OPEN_START = (r"(?:" + _OPEN_BEFORE + r")\s+" + _WHICH + r"|" + _WHICH + _OPEN_AFTER + r"|"
                r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them|of the two))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+"
                r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off)|"
-               r"(?:start|begin)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
+               r"(?:start(?:ing)?|begin(?:ning)?)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot|of them))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
                r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)|either (?:way|one) is fine|"
                # "it's fine if either one starts", "it's OK for either robot to go first"
                r"(?:it's|it is|that's|that is)\s+(?:fine|ok|okay|alright|all right)\s+(?:if|for)\s+(?:either|any|whichever)(?:\s+(?:one|robot|spot|of them))?\s+(?:to\s+)?"
