@@ -24,8 +24,21 @@ _NEED_NOT = (r"(?:(?:there is|there's|with)\s+)?no\s+(?:need|reason|requirement|
              r"(?:don't|do not|doesn't|does not|needn't|need not|never|won't|will not|shouldn't|should not)(?:\s+(?:need to|have to|has to|needs to))?|"
              r"neither(?:\s+(?:one|robot|spot|of them))?(?:\s+(?:needs to|need to|has to|have to|must|should|will|is required to))?")
 #: what the robots need not do for each other: wait, coordinate, alternate
-_WAIT = (r"(?:wait(?:\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+(?:one|robot|spot))?|them|it))?|"
-         r"coordinate(?:\s+(?:with\s+(?:each other|one another|the other(?:\s+(?:one|robot|spot))?)|their moves))?|synchroni[sz]e|sync(?:\s+up)?|alternate|take turns)")
+_WAIT = (r"(?:waits?(?:\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+(?:one|robot|spot))?|them|it))?|"
+         r"coordinates?(?:\s+(?:with\s+(?:each other|one another|the other(?:\s+(?:one|robot|spot))?)|their moves))?|synchroni[sz]e|sync(?:\s+up)?|alternate|take turns)")
+
+
+#: a movement at the same time, denied, its subject, its leave, its verb: "they're not allowed to move simultaneously"
+_NOT = (r"(?:never|not|don't|do not|can't|cannot|mustn't|must not|shouldn't|should not|may not|won't|will not|aren't|are not|'re not|no two(?:\s+(?:robots|spots))?|"
+        r"at no (?:point|time|stage)(?:\s+(?:should|may|can|will|must|are|do))?)")
+_SUBJ = r"(?:they|they're|both(?:\s+(?:robots|spots|of them))?|the robots|the spots|the two(?:\s+(?:robots|spots))?|robots)"
+_MAY = r"(?:can|may|could|are free to|free to|are allowed to|allowed to|are permitted to|permitted to|should|will|get to|must|have to|need to|ought to|to)"
+_GO = r"(?:move|go|advance|run|travel|drive|proceed|walk|moving|going|advancing|running|be moving|be in motion|be advancing)"
+_OBJ = r"(?:both(?:\s+(?:robots|spots|of them))?|them(?:\s+both)?|the robots|the spots|the two)"
+_SIM = r"(?:simultaneously|in parallel|concurrently|(?:at\s+)?the same time|same time|at once)"
+#: the manner as a noun or gerund put aside: "don't bother alternating", "skip the turn-taking"
+_PUT_ASIDE = (r"(?:don't|do not|no need to)\s+bother(?:\s+with)?|skip(?:ping)?|forget(?:\s+about)?|drop(?:ping)?|never mind|dispense with|do away with|leave out|ignore")
+_MANNER_NOUN = r"(?:the\s+)?(?:alternating|alternation|taking turns|turn[- ]taking|leap-?frogging|leap-?frog|waiting(?:\s+for each other)?|coordinating|coordination)"
 
 
 def labelled(spec: Advance, w: Words) -> bool:
@@ -60,19 +73,25 @@ def independence(spec: Advance, w: Words) -> bool:
                            r"(?:alternat\w*|taking turns|turn[- ]taking|leap-?frog\w*|coordination|waiting)\s+(?:is\s+|are\s+)?(?:(?:not|n't|isn't|aren't)\s+(?:needed|required|necessary|wanted|mandatory|important)|unnecessary|optional|not a requirement)|"
                            r"(?:(?:there is|there's|with)\s+)?no\s+(?:need|requirement|call)\s+for\s+(?:turns|turn[- ]taking|alternat\w*|taking turns|waiting|coordination|leap-?frog\w*)|"
                            r"(?:(?:move|go|advance|moving|going|advancing)\s+)?abreast|"
+                           # ... never after a negation: "don't forget about taking turns" asks for them
+                           r"(?<!n't )(?<!not )(?<!never )(?:" + _PUT_ASIDE + r")\s+" + _MANNER_NOUN + r"|"
                            r"separately|individually|uncoordinated|unsynchroni[sz]ed|(?:not|never)\s+(?:in|by)\s+turns?|(?:with\s+)?no\s+turns|without\s+turns", free=True):
         w.use(a, b)
         spec.independent = True
         found = True
-    # "they can move simultaneously", "moving at the same time", "no need to alternate": each lane
-    # on its own, unless negated ("never move at the same time" is alternation)
-    for a, b, m in w.find(r"(?:(never|not|don't|do not|can't|cannot|mustn't|must not|shouldn't|should not|may not|won't|no two)\s+)?"
-                          r"(?:(?:they|both|both robots|both spots|the robots|the spots|the two)\s+)?(?:(?:can|may|could|are free to|are allowed to|should|will|get to)\s+)?"
-                          r"(?:(?:move|go|advance|run|travel|drive|proceed|moving|going|advancing)\s+(?:together|in lockstep|side by side)|"
-                          r"(?:(?:move|go|advance|run|travel|drive|proceed|moving|going|advancing)\s+)?(?:simultaneously|in parallel|concurrently|(?:at\s+)?the same time|same time|at once))|no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
+    # "they can move simultaneously", "it's fine for both to move at once", "simultaneous movement is
+    # fine": each lane on its own, unless negated ("never move both at once", "they're not allowed to
+    # move simultaneously", "no simultaneous movement" are alternation)
+    for a, b, m in w.find(r"(?:(" + _NOT + r")\s+)?(?:(?:it's|it is|that's)\s+(?:fine|ok|okay|alright|all right)\s+for\s+)?(?:" + _SUBJ + r"\s+)?(?:(" + _NOT + r")\s+)?"
+                          r"(?:" + _MAY + r"\s+)?(?:(" + _NOT + r")\s+)?(?:(?:both|all)\s+)?(?:" + _GO + r"\s+)?(?:" + _OBJ + r"\s+)?(?:" + _SIM + r")|"
+                          r"(?:(" + _NOT + r")\s+)?(?:" + _SUBJ + r"\s+)?(?:(" + _NOT + r")\s+)?(?:" + _MAY + r"\s+)?(?:(" + _NOT + r")\s+)?(?:(?:both|all)\s+)?"
+                          + _GO + r"\s+(?:" + _OBJ + r"\s+)?(?:together|in lockstep|side by side|whenever(?:\s+(?:they|it)\s+(?:like|likes|want|wants|please|pleases))?(?=\s*(?:,|;|\.|$))|freely)|"
+                          r"(?:(no|without(?:\s+any)?|never any|not any)\s+)?(?:simultaneous|concurrent|parallel)\s+(?:movement|motion|moves|moving|advance|advancing|bounds)"
+                          r"(?:\s+(?:is|are)\s+(?:fine|ok|okay|allowed|permitted|acceptable))?|"
+                          r"no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
         w.use(a, b)
         found = True
-        if m.group(1):
+        if any(m.groups()):
             spec.alternate = True  # "they must not move at the same time": one at a time
             continue
         spec.independent = True
