@@ -70,3 +70,13 @@ def test_how_far_said_of_each_robot(text: str, seg: float, per_robot: int) -> No
     legs, chained = _reading(text)
     assert chained
     assert legs == _alternating("spot_a", seg, per_robot)
+
+
+@pytest.mark.parametrize(("text", "seg", "per_robot"), [
+    ("Take turns over the first half of the corridor, 2 m a leg.", 2, 3),
+    ("Take turns along two-thirds of the lane in 2 m legs.", 2, 4),
+])
+def test_part_of_the_lane_in_other_words(text: str, seg: float, per_robot: int) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating("spot_a", seg, per_robot)

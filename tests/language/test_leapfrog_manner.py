@@ -132,3 +132,17 @@ def test_addressed_moves_and_coordinates(text: str, first: str) -> None:
 def test_coordinate_behind_the_start_is_refused() -> None:
     with pytest.raises(PartialReading):
         build_mission("Leapfrog in 4 m hops until x = -8.", TEAM)
+
+
+@pytest.mark.parametrize(("text", "chained"), [
+    # moving at once as a setting: its "yes" rules alternation out
+    ("Concurrent movement: yes. Hop: 4 m. Distance: 12 m.", False),
+    ("Same time - no / hop: 4 m / distance: 12 m", True),
+    # how far as a length label, not a leg's length
+    ("Leapfrog. Lane length: 12 m. Stride length: 4 m.", True),
+    ("Mode: leapfrog | length: 12 m | hop: 4 m", True),
+])
+def test_settings_of_a_form(text: str, chained: bool) -> None:
+    legs, linked = _reading(text)
+    assert linked == chained
+    assert sorted(legs) == sorted(_alternating("spot_a", 4, 3))

@@ -185,7 +185,7 @@ def landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
         spec.fraction = spec.fraction if spec.fraction is not None else 1.0
         w.use(a, b)
         found = True
-    for a, b, m in w.find(r"(?:for\s+|down\s+|along\s+|over\s+)?(" + "|".join(sorted(FRACTIONS, key=len, reverse=True)) + r")\s+(?:of\s+)?(?:the\s+)?(?:way\s+(?:down\s+)?(?:the\s+)?)?"
+    for a, b, m in w.find(r"(?:for\s+|down\s+|along\s+|over\s+)?(?:the\s+first\s+)?(" + "|".join(sorted(FRACTIONS, key=len, reverse=True)) + r")\s+(?:of\s+)?(?:the\s+)?(?:way\s+(?:down\s+)?(?:the\s+)?)?"
                           r"(?:lanes?|corridors?|routes?|paths?|tracks?|distance)", free=True):
         if spec.fraction not in (None, 1.0):
             spec.unread.append((w.source(a, b), "two parts of the lane were said"))

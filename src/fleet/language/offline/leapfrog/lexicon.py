@@ -155,6 +155,7 @@ def normal(text: str) -> str:
     text = re.sub(r"\b(?:hallway|hall|aisle|walkway|passageway|passage|gangway)(s?)\b", r"corridor\1", text, flags=re.I)
     # the manner and its words as people also write them: "leap frog", "one after other"
     text = re.sub(r"\bone-at-a-time\b", "one at a time", text, flags=re.I)
+    text = re.sub(r"\b(two|three)-(thirds|quarters)\b", r"\1 \2", text, flags=re.I)
     text = re.sub(r"\bleap\s+frog", "leapfrog", text, flags=re.I)
     text = re.sub(r"\b(one|each) after other\b", r"\1 after the other", text, flags=re.I)
     # a contraction written without its apostrophe: "theyre", "dont", "neednt"

@@ -41,6 +41,11 @@ _PUT_ASIDE = (r"(?:don't|do not|no need to)\s+bother(?:\s+with)?|skip(?:ping)?|f
 _MANNER_NOUN = r"(?:the\s+)?(?:alternating|alternation|taking turns|turn[- ]taking|leap-?frogging|leap-?frog|waiting(?:\s+for each other)?|coordinating|coordination)"
 
 
+#: moving at once as a label, the other way round: "simultaneous: yes" rules alternation out
+TOGETHER = (r"(?<!\bno )(?<!\bnot )(?<!\bwithout )(?:simultaneous|simultaneity|concurrent|parallel|at the same time|same time)(?:\s+(?:moves|movement|motion|moving))?"
+            r"(?:(?:\s*(?::|-|\?)\s*|\s+is\s+)(?:(" + _YES + r")|" + _NO + r")|\s+(?:(yes)|no))(?=\s*(?:,|;|\.|/|\(|-|$))")
+
+
 def labelled(spec: Advance, w: Words) -> bool:
     """The manner said as a setting of a checklist: "alternation: yes", "turn taking = no",
     "leapfrog - yes"; "yes" asks for alternation, "no" rules it out."""
@@ -50,6 +55,13 @@ def labelled(spec: Advance, w: Words) -> bool:
             spec.alternate = True
         else:
             spec.independent = True
+        w.use(a, b)
+        found = True
+    for a, b, m in w.find(TOGETHER, free=True):
+        if m.group(1) or m.group(2):
+            spec.independent = True
+        else:
+            spec.alternate = True
         w.use(a, b)
         found = True
     return found

@@ -20,7 +20,7 @@ from fleet.language.offline.leapfrog.lexicon import (
     num,
     segment_patterns,
 )
-from fleet.language.offline.leapfrog.manner import SETTING, independence, labelled
+from fleet.language.offline.leapfrog.manner import SETTING, TOGETHER, independence, labelled
 from fleet.language.offline.leapfrog.reasons import reasons
 from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot_patterns, typo_vocabulary, who_moves
 from fleet.language.offline.leapfrog.spec import Advance, said_total
@@ -36,7 +36,7 @@ def is_advance(instruction: str) -> bool:
     segment = any(w.find(p) for p in segment_patterns())
     verb, lane, alternate = bool(w.find(VERB)), bool(w.find(LANE) or w.find(LEN)), bool(w.find(ALTERNATE))
     named = bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|overwatch|alternat\w*"))
-    if (w.find(r"alternat\w*|leap-?frog\w*|overwatch") or w.find(SETTING)) and w.find(LEN):
+    if (w.find(r"alternat\w*|leap-?frog\w*|overwatch") or w.find(SETTING) or w.find(TOGETHER)) and w.find(LEN):
         return True  # "Alternate: spot_a 3 m, spot_b 3 m, and so on"
     if w.find(r"(?:advances?|moves?|go(?:es)?|bounds?|hops?|steps?)(?:\s+(?:forward|ahead|on|up))?\s+" + LEN) and ((verb and (lane or alternate)) or len(w.find(LEN)) > 1):
         return True  # "spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane"
@@ -114,7 +114,9 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         w.use(a, b)
         cue = True
     # how far as a bare length: "until 12 m", "up to 8 m", "stop at 8 m", "Distance: 12 m"
-    for a, b, m in w.find(r"(?:until|till|up\s+to|as\s+far\s+as|and\s+stop\s+at|stopping\s+at|stop\s+at|(?:total\s+)?(?:distance|range)\s*(?::|=|-))\s*(?:the\s+)?" + LEN
+    for a, b, m in w.find(r"(?:until|till|up\s+to|as\s+far\s+as|and\s+stop\s+at|stopping\s+at|stop\s+at|(?:total\s+)?(?:distance|range)\s*(?::|=|-)|"
+                          # "length: 12 m", "lane length - 12 m" (not a segment's length)
+                          r"(?<!segment )(?<!step )(?<!leg )(?<!bound )(?<!hop )(?<!stride )(?<!increment )(?<!jump )(?<!leap )(?<!move )(?<!stage )(?<!section )(?<!interval )(?:(?:total|lane|overall|advance)\s+)?length\s*(?::|-))\s*(?:the\s+)?" + LEN
                           + r"(?!\s+(?:mark|line|marker|point|waypoint|post|flag|stake)\b)", free=True):
         said_total(spec, num(m.group(1)), w.source(a, b))
         w.use(a, b)
