@@ -146,3 +146,27 @@ def test_settings_of_a_form(text: str, chained: bool) -> None:
     legs, linked = _reading(text)
     assert linked == chained
     assert sorted(legs) == sorted(_alternating("spot_a", 4, 3))
+
+
+@pytest.mark.parametrize("text", [
+    # a clause that leaves out what it asks for
+    "Hop 12 m in 4 m legs; they needn't alternate, but they must.",
+    "Hop 12 m in 4 m legs; they can go simultaneously, though they might not.",
+    # the manner left unsettled
+    "Hop 12 m in 4 m legs; turn-taking: perhaps.",
+    "Hop 12 m in 4 m legs; simultaneous movement - undecided.",
+])
+def test_unsettled_manner_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    "The robots should play leapfrog down the lane, 4 m a hop.",
+    "Do the leapfrog routine over 12 m, 4 m per hop.",
+    "Run the leapfrog demonstration: 4 m hops to the far end.",
+])
+def test_the_trial_named_as_a_thing(text: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating("spot_a", 4, 3)

@@ -57,6 +57,12 @@ def labelled(spec: Advance, w: Words) -> bool:
             spec.independent = True
         w.use(a, b)
         found = True
+    # "alternation: maybe", "turn taking: tbd": not settled
+    for a, b, _m in w.find(r"(?:" + _MANNER + r"|simultaneous|concurrent|parallel)(?:\s+(?:moves|movement|motion|moving))?(?:\s*(?::|-|\?)\s*|\s+is\s+|\s+)"
+                           r"(?:maybe|perhaps|possibly|probably|tbd|tbc|unsure|not sure|unknown|undecided|up to you|your call)(?=\s*(?:,|;|\.|/|\(|-|$))", free=True):
+        spec.unread.append((w.source(a, b), "alternate or not?"))
+        w.use(a, b)
+        found = True
     for a, b, m in w.find(TOGETHER, free=True):
         if m.group(1) or m.group(2):
             spec.independent = True

@@ -258,6 +258,11 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         if not any(t in CONSTRAINT_WORDS or t[:1].isdigit() for t in w.tokens[a:b]) and not any(w.find(r"(?:" + pat + r")", a, b) for pat, _rid in robots):
             w.use(a, b)
     reasons(spec, w, robots)
+    # "they don't need to take turns, but they should": a clause that leaves out what it asks
+    for a, b, _m in w.find(r"(?:but|though|although|yet|and)\s+(?:they|it|both|the robots|the spots|the two|each|one)\s+(?:really\s+)?"
+                           r"(?:should|must|will|may|could|might|do|does|can|have to|has to|ought to|need to|needs to)(?:\s+(?:not|anyway|still|though|too|as well))?(?=\s*(?:,|;|\.|$))", free=True):
+        spec.unread.append((w.source(a, b), "what is left out of this clause is not understood"))
+        w.use(a, b)
     for a, b, _m in w.find(FILLER, free=True):
         w.use(a, b)
     # a hedge on a length read ("about 3 metres per turn"): the length is still the one said
