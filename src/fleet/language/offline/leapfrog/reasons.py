@@ -21,7 +21,7 @@ _OPENS = re.compile(r"(?:as|(?:and\s+)?that way|this way)\b")
 #: a clause that follows a reason, by its first words: "..., so they have to take turns"
 _FOLLOWS = re.compile(r"(?:so(?! that\b| as\b)|which is why|that's why|that is why|hence|therefore|thus)\b")
 #: what restates alternation: one robot moving at a time, the other still
-_RESTATES = re.compile(r"\bone (?:\w+ ){0,3}at a (?:time|go)\b|\bonly one (?:\w+ ){0,3}(?:moving|moves|in motion)\b|\bstationary\b|\bstands? still\b|"
+_RESTATES = re.compile(r"\bone (?:\w+ ){0,4}at a (?:time|go)\b|\bonly one (?:\w+ ){0,3}(?:moving|moves|in motion)\b|\bstationary\b|\bstands? still\b|"
                        r"\bkeeps? watch\b|\boverwatch\b|\banchor\b|\bthe moving one\b|\bwhile the other(?: one| robot)? (?:moves|is moving|advances|goes)\b")
 _NEGATION = frozenset({"not", "no", "never", "neither", "nor", "without", "cannot", "none", "nothing"})
 _BOUNDS = frozenset(",;:()")
