@@ -170,3 +170,15 @@ def test_the_trial_named_as_a_thing(text: str) -> None:
     legs, chained = _reading(text)
     assert chained
     assert legs == _alternating("spot_a", 4, 3)
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    # the side a robot is on, started from or not
+    ("Hop 12 m in 4 m legs by turns; begin on the left.", "spot_a"),
+    ("Hop 12 m in 4 m legs by turns, left side first.", "spot_a"),
+    ("Hop 12 m in 4 m legs by turns; do not start from the left lane.", "spot_b"),
+])
+def test_who_starts_by_the_side(text: str, first: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(first, 4, 3)

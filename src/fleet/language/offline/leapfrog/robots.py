@@ -44,7 +44,7 @@ def _profile_patterns(st: ParseState) -> list[tuple[str, str]]:
                 continue
             noun = mine[k + 1] if k + 1 < len(mine) and mine[k + 1] in others else None  # "left lane": the word it qualifies
             said = re.escape(word) + (r"(?:[-\s]+" + re.escape(noun) + r")?" if noun else "")
-            head = r"(?:robot|spot|one|unit|quadruped|rover|dog)"
+            head = r"(?:robot|spot|one|unit|quadruped|rover|dog|side)"
             out.append((r"(?:the\s+)?" + said + r"(?:\s+" + head + r")?", r.id))
             out.append((r"(?:the\s+)?" + head + r"\s+(?:in|on|of)\s+the\s+" + said, r.id))
             out.append((r"(?:whoever|whichever(?:\s+" + head + r")?)\s+is\s+(?:in|on)\s+the\s+" + said, r.id))
@@ -148,7 +148,7 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                                # "spot_b first, not spot_a", "not spot_a but spot_b"
                                r"(?<=,\s)not\s+" + p + r"(?=\s*(?:,|;|$))|^not\s+" + p + r"(?=\s+but\b)|(?<=\s)not\s+" + p + r"(?=\s+but\b)|"
                                r"without\s+" + p + r"\s+(?:going|moving|bounding|starting|leading)(?:\s+first)?|"
-                               r"(?:don't|do not|never|not)\s+(?:(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)? off|lead(?:ing)? off)\s+with\s+" + p + r"|(?:let|have)\s+" + p + r"\s+(?:" + starts_not + r"))|"
+                               r"(?:don't|do not|never|not)\s+(?:(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)? off|lead(?:ing)? off)\s+(?:with|from|on|in)\s+" + p + r"|(?:let|have)\s+" + p + r"\s+(?:" + starts_not + r"))|"
                                r"(?:the\s+)?first(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|go))?\s+(?:is not|isn't|should not be|shouldn't be|must not be|won't be)\s+" + p + r"(?:\s*'s)?",
                                free=True):
             if letter and not _capital(w, a, b, pat):
@@ -177,7 +177,7 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
     # what the robot does first ("spot_b moves first"), before "first" is read as a role ("first: spot_a")
     said_as = (lambda p: r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
                r"(?:let\s+|letting\s+|have\s+|having\s+|with\s+)?" + p + r"(?:\s*,\s*(?:you're|you are|you))?\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
-               lambda p: r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
+               lambda p: r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from|on|in)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
                r"(?:the\s+)?(?:first|opening|initial)(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
                r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|is for|is by|for|by|:|=)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
                # "Lead: spot_b", "the starter is Spot A", "Leader = B"
