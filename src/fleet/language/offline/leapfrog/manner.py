@@ -107,6 +107,8 @@ def independence(spec: Advance, w: Words) -> bool:
                           r"(?:(no|without(?:\s+any)?|never any|not any)\s+)?(?:simultaneous|concurrent|parallel)\s+(?:movement|motion|moves|moving|advance|advancing|bounds)"
                           r"(?:\s+(?:is|are)\s+(?:fine|ok|okay|allowed|permitted|acceptable))?|"
                           r"no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
+        if "one" in w.tokens[max(0, a - 3):a]:
+            continue  # "only one robot bounds at once" is alternation (lexicon.ALTERNATE)
         w.use(a, b)
         found = True
         if any(m.groups()):

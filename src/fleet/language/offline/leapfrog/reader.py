@@ -38,6 +38,8 @@ def is_advance(instruction: str) -> bool:
     named = bool(w.find(r"leap-?frog\w*|bound\w*|advanc\w*|overwatch|alternat\w*"))
     if (w.find(r"alternat\w*|leap-?frog\w*|overwatch") or w.find(SETTING) or w.find(TOGETHER)) and w.find(LEN):
         return True  # "Alternate: spot_a 3 m, spot_b 3 m, and so on"
+    if w.find(r"(?:and\s+)?then\s+the other") and w.find(LEN) and verb:
+        return True  # "move one robot 3 m, then the other 3 m, and repeat"
     if w.find(r"(?:advances?|moves?|go(?:es)?|bounds?|hops?|steps?)(?:\s+(?:forward|ahead|on|up))?\s+" + LEN) and ((verb and (lane or alternate)) or len(w.find(LEN)) > 1):
         return True  # "spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane"
     return segment or (verb and (lane or alternate) and named) or (verb and lane and alternate)
@@ -53,6 +55,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     the advance (it is then read as usual)."""
     w = Words.of(normal(text))
     use_remarks(w)
+    moved_before = bool(spec.movers_said)
     cue = labelled(spec, w)
     cue = independence(spec, w) or cue
     cue = who_moves(st, spec, w, robots) or cue
@@ -95,6 +98,15 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         said = next((g for g in m.groups() if g), None)  # "one advances 3 m while the other holds"
         if said is not None:
             segment(spec, num(said), w.source(a, b))
+    # "move one robot 3 m, then the other 3 m": the legs of the two in turn, each said
+    for a, b, m in w.find(r"(?:move|advance|send|bound|hop|walk|drive|step)\s+one(?:\s+(?:robot|spot|of them))?(?:\s+(?:forward|ahead|up|on))?\s+" + LEN
+                          + r"\s*,?\s+(?:and\s+)?then\s+the other(?:\s+(?:one|robot|spot))?(?:\s+(?:forward|ahead|up|on))?(?:\s+" + LEN + r")?", free=True):
+        for length in (m.group(1), m.group(2)):
+            if length:
+                segment(spec, num(length), w.source(a, b))
+        spec.alternate = True
+        w.use(a, b)
+        cue = True
     # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
     # "until the team has advanced 12 m"
     for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + LEN + r"(?:" + _PER_ROBOT + r")?"
@@ -127,6 +139,18 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             w.use(a, b)
             cue = True
     cue = read_first(st, spec, w, robots) or cue
+    waited: list[tuple[int, int, str]] = []
+    # "then wait for Spot B to bound 3 m": the robot waited for moves next (after
+    # "spot_a must wait for spot_b to move first", which says who starts)
+    for pat, rid in robots:
+        for a, b, m in w.find(r"(?:and\s+)?(?:then\s+)?wait(?:s|ing)?\s+(?:for|on|until)\s+(?:" + pat + r")\s+(?:to\s+)?(?:bound|move|advance|go|hop|step|leap|has moved|has gone|moves|goes)"
+                              r"(?:\s+(?:forward|ahead|up|on))?(?:\s+" + LEN + r")?", free=True):
+            if m.group(1):
+                segment(spec, num(m.group(1)), w.source(a, b))
+            spec.alternate = True
+            waited.append((a, b, rid))
+            w.use(a, b)
+            cue = True
     letters = id_letters(st)
     if len(letters) == 2:
         x, y = sorted(letters)
@@ -148,14 +172,14 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     movers = []
     for pat, rid in robots:
         # ... or addressed: "spot_a, move up 4 m. Then spot_b, 4 m."
-        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
+        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:(?:\s+(?:should|must|will|can|is to|has to|needs to|shall))?\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
                               + r")?|\s*,\s*(?:move|go|advance|hop|bound|step)(?:\s+(?:forward|ahead|on|up))?\s+" + LEN
                               + r"|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?|(?:\s*,)?\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?(?:\s+and holds)?", free=True):
             movers.append((a, b, m, rid))
     # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
     for letter, rid in letters.items():
         for a, b, m in w.find(r"(?:then|and)?\s*" + letter + r"(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + LEN
-                              + r")?(?:\s+and holds)?|\s+again)?", free=True):
+                              + r")?(?:\s+and holds)?|\s+again|\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?", free=True):
             k = next(i for i in range(a, b) if w.tokens[i] == letter)
             # a bare capital is a robot only in a list of moves ("B then A", "B, A, B, A"), not an article
             listing = b > k + 1 or re.match(r"(?:then|and)\b", m.group(0).strip()) or (b < len(w.tokens) and w.tokens[b] in (",", "then")) \
@@ -200,12 +224,21 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         if spec.first is None and not spec.first_said and any(r != rid for r in spec.named):
             # "spot_a ..., and spot_b moves 3 m": a robot said before the first one moving, doing what is not read
             spec.unread.append((w.source(movers[0][0], b), "which robot goes first?"))
+        if not spec.movers_said and a > 0 and w.tokens[a - 1] in ("first", "firstly") and not w.used[a - 1]:
+            # "First Spot A moves 3 m, then Spot B ...": the robot that moves first in the list, said so
+            if spec.first_said and spec.first != rid:
+                spec.unread.append((w.source(a - 1, b), f"two robots are said to go first ({spec.first} and {rid})"))
+            w.use(a - 1, a)
         if spec.first is None:
             spec.first = rid
         elif spec.first != rid or spec.movers_said:
             spec.alternate = spec.alternate or spec.first != rid or any(r != rid for r in spec.movers_said)
         spec.movers_said.append(rid)
         cue = True
+    for a, b, rid in waited:
+        # "wait for spot_b to move 3 m" said before any other robot is said moving: who waits, and who starts?
+        if not spec.first_said and not moved_before and not any(x[0] < a and x[3] != rid for x in movers):
+            spec.unread.append((w.source(a, b), "which robot goes first?"))
     # a sentence that names every robot may name them bare ("Spot Alpha, Spot Bravo: ..."); a robot
     # named alone with nothing read of it ("Lead: spot_b") is reported, not dropped
     said = {rid for pat, rid in robots if w.find(r"(?:" + pat + r")")}
@@ -215,7 +248,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for a, b, _m in w.find(r"and holds?|(?:and\s+)?stops?|past (?:it|them|the other(?: one)?|each other|one another)", free=True):
         w.use(a, b)
     # the repetition the legs already are: "and so on", "swap and repeat", "until both are at the end"
-    for a, b, _m in w.find(r"(?:,\s*)?(?:and\s+)?(?:so on|so forth|etc|repeat(?:ing)?(?:\s+(?:it|that|this|the pattern|the cycle))?|keep going|carry on|continue|"
+    for a, b, _m in w.find(r"(?:,\s*)?(?:and\s+)?(?:so on|so forth|etc|(?:they\s+)?(?:keep|keeps|kept|keeping)\s+doing\s+(?:that|this|it|so)|repeat(?:ing)?(?:\s+(?:it|that|this|the pattern|the cycle))?|keep going|carry on|continue|"
                            r"again|and again|over and over)(?:\s+(?:like that|like this|in the same way|the same way))?"
                            r"(?:\s+(?:until|till|to)\s+(?:the end|the far end|you reach the end|they reach the end|both (?:are|get|have got) (?:at|to) the end|done))?|"
                            r"(?:until|till)\s+(?:you|they|both(?: robots| spots)?|each(?: robot| spot)?|the robots|the spots|both of them|we|you've|they've|we've|you're|they're|we're)(?:\s+(?:both|all|each))?"
@@ -238,7 +271,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for a, b, _m in w.find(LANE, free=True):
         w.use(a, b)
         # "to the end", "the full lane": the whole lane ("down the lane" is only where)
-        spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|full|whole|entire|length|finish\w*|complet\w*|far)\b", w.joined(a, b)))
+        spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|ends|full|whole|entire|length|finish\w*|complet\w*|far|over|runs out)\b", w.joined(a, b)))
         cue = True
     if any(re.fullmatch(r"bound(?:s|ed|ing)?|leap-?frog\w*|overwatch\w*|alternat\w*", t) for t in w.tokens):
         # a bound is one robot moving while the other covers it, whichever reader read the word,

@@ -1,0 +1,47 @@
+"""The advance reader on the moves of the robots said one by one: with a modal ("Spot B must
+advance 4 m"), a leading "first", the two said as "one" and "the other", a robot waited for, a
+list by capital letters with their lengths, and the end of the lane said as a clause."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from tests.language.test_leapfrog_reading import TEAM, _alternating, _reading
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    ("spot_b has to hop 4 m, then spot_a hops 4 m, until the corridor ends.", "spot_b"),
+    ("Firstly spot_b moves 4 m, then spot_a moves 4 m, and they keep doing so to the end.", "spot_b"),
+    ("Spot A shall step 4 m, then wait for Spot B to step 4 m, repeating till the lane is over.", "spot_a"),
+    ("We'll alternate: B 4 m, A 4 m, B 4 m, A 4 m, until 12 m.", "spot_b"),
+])
+def test_moves_said_one_by_one(text: str, first: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(first, 4, 3)
+
+
+@pytest.mark.parametrize("text", [
+    "Advance one robot 4 m and then the other 4 m; repeat to 12 m.",
+    "Send one spot forward 4 m, then the other, and repeat until the end of the lane.",
+    "Legs of 4 m to the end; only one spot hops at once.",
+    "Is it possible to have them take turns, 4 m at a time, to the far end?",
+])
+def test_one_and_the_other_in_turn(text: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(legs[0][0], 4, 3)
+
+
+@pytest.mark.parametrize("text", [
+    # one robot said first, another moving first in the list
+    "spot_a first. First spot_b moves 4 m, then spot_a moves 4 m, to the end.",
+    # a robot waited for before any is said moving: which one starts?
+    "Wait for spot_b to hop 4 m, then spot_a hops 4 m, to the end.",
+    # the two legs said with different lengths
+    "Move one robot 4 m, then the other 3 m, and repeat to 12 m.",
+])
+def test_moves_that_contradict_are_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, TEAM)
