@@ -45,3 +45,26 @@ def test_one_and_the_other_in_turn(text: str) -> None:
 def test_moves_that_contradict_are_refused(text: str) -> None:
     with pytest.raises(PartialReading):
         build_mission(text, TEAM)
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    # base forms of the verb, the noun and its length without a verb or colon
+    ("Robot B go 4 meter, then robot A go 4 meter, like this until 12 meter.", "spot_b"),
+    ("Robots make leapfrog 12 meter, stride 4 meter, robot A make first.", "spot_a"),
+    ("Robots move by turn, every leg 4 meter, total 12 meter, start robot B.", "spot_b"),
+    ("Each robot walk 4 meter and wait other robot, repeat until 12 meter.", None),
+    ("Make the leapfrog with legs of 4 meter until the corridor finish.", None),
+    # both robots said as the subject: a move of both, not one after the other
+    ("Robot A and robot B advance 12 m in 4 m hops, taking turns.", None),
+    ("Spot A and Spot B walk 4 m at a time, by turns, to the end.", None),
+])
+def test_simple_grammar_and_coordinated_subjects(text: str, first: str | None) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(first or legs[0][0], 4, 3)
+
+
+def test_a_leg_of_each_robot_after_a_coordinated_subject_is_independent() -> None:
+    legs, chained = _reading("Spot A and Spot B: no alternation, both walk 12 m with 4 m strides.")
+    assert not chained
+    assert sorted(legs) == sorted(_alternating("spot_a", 4, 3))

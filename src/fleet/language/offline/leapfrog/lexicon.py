@@ -31,7 +31,7 @@ LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lan
         r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+|full\s+|whole\s+|entire\s+)?(?:end|length)|"
         r"(?:down|along|over|for|across)?\s*(?:the\s+|their\s+|its\s+)?(?:(?:full|whole|entire)\s+)?(?:lane|corridor|route|path|track|course)\s+length|"
         r"(?:until|till|to)\s+(?:you\s+|they\s+|both\s+|we\s+)?(?:finish|finishing|complete|completing)\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)|"
-        r"(?:until|till)\s+(?:the\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+(?:(?:is|are)\s+(?:finished|done|covered|complete|completed|over)|ends|runs out)|"
+        r"(?:until|till)\s+(?:the\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+(?:(?:is|are)\s+(?:finished|done|covered|complete|completed|over)|ends?|runs out|finish(?:es)?)|"
         r"(?:up\s+)?to\s+the\s+finish(?:\s+line)?|"
          r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
          r"(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
@@ -39,7 +39,7 @@ LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lan
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*(?:the|its|their) (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 #: a robot's move: "spot_a advances 3 m", "B hops", "the other leaps"
-MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
+MOVES = r"advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
 ALTERNATE = (
     # "take turns advancing 3 m", "alternate advancing by 4 m": the length is each turn's
     r"(?:(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?(?:\s+to)?|alternat(?:e|es|ing))\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping|advance|move|bound|hop|go|step|leap|jump)(?:\s+(?:forward|ahead|on))?(?:\s+by)?(?:\s+" + LEN + r")?|"
@@ -163,6 +163,8 @@ def normal(text: str) -> str:
     text = re.sub(r"\b(they|you|we)(re|ve)\b", r"\1'\2", text, flags=re.I)
     text = re.sub(r"\b(do|does|did|is|are|should|must|need|would|could|have|has)nt\b", r"\1n't", text, flags=re.I)
     text = re.sub(r"\b(there|that)s\b", r"\1's", text, flags=re.I)
+    # "wait other robot": the preposition and article left out
+    text = re.sub(r"\b(wait(?:s|ing)?)\s+(?:the\s+)?other\b", r"\1 for the other", text, flags=re.I)
     # the other robot by what it is to this one: "wait for its partner", "its teammate's bound"
     return re.sub(r"\b(?:its|their|his|her|the)\s+(?:partner|teammate|team-mate|buddy|mate|companion|twin|counterpart|peer|sibling|wingman|colleague)\b",
                   "the other", text, flags=re.I)
@@ -187,6 +189,8 @@ def segment_patterns() -> tuple[str, ...]:
         r"(?:keep(?:ing)?|set(?:ting)?|fix(?:ing)?|hold(?:ing)?)\s+(?:the\s+)?" + SEG + r"\s+(?:at|to)\s+" + LEN,
         r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
         r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,
+        # "step 3 meter", "legs 2 m": the noun and its length, a clause of their own (not the verb: "to step 4 m")
+        r"(?<!\bto )(?<!\bshall )(?<!\bwill )(?<!\bmust )(?<!\bshould )(?<!\bcan )(?:(?:each|every|per|one|a)\s+)?(?:segment|step|leg|stride|increment|stage)s?\s+(?:of\s+)?" + LEN + r"(?=\s*(?:,|;|$))",
         LEN + r"\s+(?:every|each)\s+(?:time|go)",
         LEN + r"\s+(?:at a|in a|per|a)\s+(?:stretch|push|go|spurt|shot)",
         r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + LEN,
@@ -195,7 +199,7 @@ def segment_patterns() -> tuple[str, ...]:
         r"(?:the\s+)?(?:segment|step|leg|bound|hop)\s+(?:length|size)\s*(?:of|is|=|:)?\s*" + LEN,
         LEN + r"\s+(?:segment|step|leg|bound|hop)\s+(?:length|size)",
         r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+|spot\s+)?(?:(?:should|must|will|can|has to|is to|then)\s+)?"
-        r"(?:advances?|moves?|goes|go|bounds?|steps?|hops?|leaps?|jumps?)\s+(?:forward\s+|ahead\s+|on\s+)?" + LEN
+        r"(?:advances?|moves?|goes|go|bounds?|steps?|hops?|leaps?|jumps?|walks?|drives?)\s+(?:forward\s+|ahead\s+|on\s+)?" + LEN
         # "each Spot goes 6 m down its lane" is how far it goes
         + r"(?!\s+(?:down|along|up|into|in total|total|overall|to|toward|towards|in all)\b)",
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,

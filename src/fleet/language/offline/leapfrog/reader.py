@@ -13,6 +13,7 @@ from fleet.language.offline.leapfrog.lexicon import (
     LANE,
     LEN,
     MOVES,
+    NUM_WORDS,
     SEG,
     STOPS,
     VERB,
@@ -171,10 +172,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # robots named moving one after the other, in the order said: "spot_a advances 3 m and holds, then spot_b ..."
     movers = []
     for pat, rid in robots:
-        # ... or addressed: "spot_a, move up 4 m. Then spot_b, 4 m."
-        for a, b, m in w.find(r"(?:then|and)?\s*(?:" + pat + r")(?:(?:\s+(?:should|must|will|can|is to|has to|needs to|shall))?\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
+        # ... or addressed: "spot_a, move up 4 m. Then spot_b, 4 m." (a bare "Spot A, 3 m" first says no move)
+        for a, b, m in w.find(r"(?:then|and)\s+(?:" + pat + r")\s*,\s*" + LEN + r"(?=\s*(?:,|;|$|then\b))|(?:then|and)?\s*(?:" + pat + r")(?:(?:\s+(?:should|must|will|can|is to|has to|needs to|shall))?\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
                               + r")?|\s*,\s*(?:move|go|advance|hop|bound|step)(?:\s+(?:forward|ahead|on|up))?\s+" + LEN
-                              + r"|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?|(?:\s*,)?\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?(?:\s+and holds)?", free=True):
+                              + r"|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?|\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?(?:\s+and holds)?", free=True):
             movers.append((a, b, m, rid))
     # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
     for letter, rid in letters.items():
@@ -190,6 +191,8 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     bare: list[tuple[int, int, str]] = []  # robots named with nothing read of what they do
     # one robot said once, however many of its patterns found it
     movers = [x for k, x in enumerate(movers) if all((y[0], y[1]) != (x[0], x[1]) for y in movers[:k])]
+    # ... and by its letter inside its name ("B move 3 m" in "and Spot B move 3 m")
+    movers = [x for x in movers if not any(y[3] == x[3] and y[0] <= x[0] and x[1] <= y[1] and (y[0], y[1]) != (x[0], x[1]) for y in movers)]
     # "spot_b, then spot_a, then spot_b, and so on": a bare name that a "then" name follows is the first of the list
     listed = {k for k in range(len(movers) - 1) if re.match(r"(?:and\s+)?then\b", movers[k + 1][2].group(0).strip())
               and all(t in (",", "and") for t in w.tokens[movers[k][1]:movers[k + 1][0]])}
@@ -202,8 +205,15 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             if k == 0 and movers[0][0] > 0 and w.tokens[movers[0][0] - 1] in ("order", "sequence"):
                 w.use(movers[0][0] - 1, movers[0][0])  # "order B, A, B, A": the word that names the list
     for k, (a, b, m, rid) in enumerate(movers):
-        w.use(a, b)
         length = next((g for g in m.groups() if g), None)
+        if k > 0 and movers[k - 1][1] == a and re.match(r"and\b(?!\s+then\b)", m.group(0).strip()) and k - 1 not in listed \
+                and bare and bare[-1][2] == movers[k - 1][3]:
+            # "Robot A and robot B go forward 10 m": both robots move; the length is how far both go,
+            # or a leg "at a time", read after
+            w.use(a, next((i for i in range(a, b) if w.tokens[i][:1].isdigit() or w.tokens[i] in NUM_WORDS), b))
+            spec.named.append(rid)
+            continue
+        w.use(a, b)
         if length is not None and not re.search(r"\b(?:" + MOVES + r"|takes?|makes?|does|do)\b", m.group(0)) and b < len(w.tokens) and w.tokens[b] not in (",", ";", "then"):
             # "spot_a 3 m, spot_b 3 m" is a list of moves; "the right Spot 12 m in 3 m bounds" is how far it goes
             said_total(spec, num(length), w.source(a, b))
@@ -301,6 +311,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # a hedge on a length read ("about 3 metres per turn"): the length is still the one said
     for k, t in enumerate(w.tokens[:-1]):
         if t in ("about", "around", "roughly", "approximately", "approx", "circa", "some") and w.used[k + 1] and w.tokens[k + 1][:1].isdigit():
+            w.use(k, k + 1)
+    # "both" left over ("both go 12 m"): both robots advance anyway ("never both" is read as alternation)
+    for k, t in enumerate(w.tokens):
+        if t == "both" and not w.used[k] and not (k > 0 and w.tokens[k - 1] in CONSTRAINT_WORDS):
             w.use(k, k + 1)
     w.use_fillers()
     w.use_framing()
