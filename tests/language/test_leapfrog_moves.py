@@ -68,3 +68,38 @@ def test_a_leg_of_each_robot_after_a_coordinated_subject_is_independent() -> Non
     legs, chained = _reading("Spot A and Spot B: no alternation, both walk 12 m with 4 m strides.")
     assert not chained
     assert sorted(legs) == sorted(_alternating("spot_a", 4, 3))
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    # one robot moving after the other said has stopped, fronted or not
+    ("Hop to 12 m in 4 m legs; once spot_a has stopped, spot_b hops.", "spot_a"),
+    ("Hop to 12 m in 4 m legs; spot_b only moves once spot_a has finished.", "spot_a"),
+    ("Hop to 12 m in 4 m legs; after spot_b hops, spot_a follows.", "spot_b"),
+    # a hedge after a length
+    ("Leapfrog 12 m, 4 m or thereabouts per hop, spot_b first.", "spot_b"),
+])
+def test_who_starts_by_what_the_other_waits_for(text: str, first: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(first, 4, 3)
+
+
+def test_moving_once_a_robot_has_stopped_is_no_count() -> None:
+    with pytest.raises(PartialReading):
+        build_mission("Hop to 12 m in 4 m legs; A moves once B has stopped, B moves once A has stopped.", TEAM)
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    # who starts, said with no word of alternation, orders the legs
+    ("Walk 12 m in 4 m legs; spot_b goes first.", "spot_b"),
+    ("Walk 12 m in 4 m legs; spot_a moves after spot_b.", "spot_b"),
+])
+def test_who_starts_orders_the_legs(text: str, first: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(first, 4, 3)
+
+
+def test_who_starts_with_independence_is_refused() -> None:
+    with pytest.raises(PartialReading):
+        build_mission("Walk 12 m in 4 m legs; spot_b first, no alternation.", TEAM)

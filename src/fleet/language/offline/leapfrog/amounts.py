@@ -76,7 +76,7 @@ def counts(spec: Advance, w: Words) -> bool:
         w.use(a, b)
         found = True
     for a, b, m in w.find(r"(?:" + MOVES + r"|bounding|hopping|moving|advancing|leaping|jumping|stepping|going|move|advance|bound|hop|leap|jump|step|go)(?:\s+(?:forward|ahead|on))?\s+"
-                          r"(once(?!\s+(?:the|it|they|its|both|each|all|that|this|spot|robot|a|an|we|you)\b)|twice|thrice|" + COUNT + r"\s+times)(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r"))?", free=True):
+                          r"(once(?!\s+(?:the|it|they|its|both|each|all|that|this|spot\w*|robot\w*|unit\w*|a|an|we|you|he|she|[a-z])\b)|twice|thrice|" + COUNT + r"\s+times)(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r"))?", free=True):
         legs(spec, {"once": 1, "twice": 2, "thrice": 3}.get(m.group(1)) or int(num(m.group(2))), m.group(3), w, w.source(a, b))
         w.use(a, b)
         found = True

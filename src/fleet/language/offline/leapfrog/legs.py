@@ -15,7 +15,14 @@ def emit(st: ParseState, spec: Advance) -> None:
         st.warnings.append(f"{why}: {span!r}")
     movers = [r for r in st.team.robots if "navigate" in _skills(r.capabilities)]
     span = spec.sentences[0] if spec.sentences else "the advance"
-    spec.alternate = spec.alternate or (spec.implied and not spec.independent)
+    # a robot said to go first, or after the other ("spot_b only moves once spot_a has stopped"),
+    # orders the robots' legs: they take turns
+    ordered = spec.first_said or bool(spec.not_first) or bool(spec.second)
+    spec.alternate = spec.alternate or ((spec.implied or ordered) and not spec.independent)
+    if spec.independent and ordered:
+        st.unparsed.append(span)
+        st.warnings.append(f"a robot is said to go first, but not to take turns: {span!r}")
+        return
     if spec.independent and spec.alternate:
         st.unparsed.append(span)
         st.warnings.append(f"alternation was both asked for and ruled out: {span!r}")

@@ -163,6 +163,8 @@ def normal(text: str) -> str:
     text = re.sub(r"\b(they|you|we)(re|ve)\b", r"\1'\2", text, flags=re.I)
     text = re.sub(r"\b(do|does|did|is|are|should|must|need|would|could|have|has)nt\b", r"\1n't", text, flags=re.I)
     text = re.sub(r"\b(there|that)s\b", r"\1's", text, flags=re.I)
+    # a hedge after a length: "3 m or so" is 3 m
+    text = re.sub(r"(\b\d+(?:\.\d+)?\s*(?:m|meters?|metres?)\b)\s+or\s+(?:so|thereabouts)\b", r"\1", text, flags=re.I)
     # "wait other robot": the preposition and article left out
     text = re.sub(r"\b(wait(?:s|ing)?)\s+(?:the\s+)?other\b", r"\1 for the other", text, flags=re.I)
     # the other robot by what it is to this one: "wait for its partner", "its teammate's bound"

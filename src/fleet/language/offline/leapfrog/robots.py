@@ -164,11 +164,16 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                 continue
             # ... and "spot_b must wait for spot_a to move first", "spot_b only moves after spot_a has moved"
             for a, b, m in w.find(r"(?:" + pat + r")\s+(?:only\s+)?(?:" + _MODAL + r"\s+)?(?:only\s+)?(?:(?:goes|go|going|moves?|moving|bounds?|bounding|hops?|hopping|steps?|stepping|advances?|advancing|starts?|starting|leaves?|leaving|is|comes?|coming)\s+)?(?:(?:each time|every time|always|only)\s+)?"
-                                  r"(before|ahead of|in front of|after|behind|waits?\s+for|waiting\s+for|wait\s+for)\s+(?:" + pat2 + r")"
-                                  r"(?:\s+(?:has\s+|to\s+)?(?:moved|gone|bounded|advanced|started|move|go|bound|advance|start|hop|hopped))?(?:\s+(?:first|each time|every time|always|does))?", free=True):
+                                  r"(before|ahead of|in front of|after|behind|waits?\s+for|waiting\s+for|wait\s+for|(?:once|when|as soon as)(?=\s+(?:" + pat2 + r")\s+(?:has|have)\b))\s+(?:" + pat2 + r")"
+                                  r"(?:\s+(?:has\s+|to\s+)?(?:moved|gone|bounded|advanced|started|stopped|finished|arrived|move|go|bound|advance|start|hop|hopped))?(?:\s+(?:first|each time|every time|always|does))?|"
+                                  # "after spot_b moves, spot_a moves": the one said after "after" leads
+                                  r"(?:only\s+)?(after|once|when)\s+(?:" + pat2 + r")\s+(?:has\s+)?(?:moved|moves|gone|goes|bounded|bounds|advanced|advances|hopped|hops|stopped|stops|finished)"
+                                  r"(?:\s+(?:its|a)\s+(?:" + SEG + r"|turn|move))?\s*,\s*(?:" + pat + r")\s+(?:" + _MODAL + r"\s+)?(?:moves?|goes|go|advances?|bounds?|hops?|steps?|follows?)", free=True):
                 if (letter and not _capital(w, a, a + 2, pat)) or (letter2 and not _capital(w, b - 2, b, pat2)):
                     continue
                 lead = rid if m.group(1) in ("before", "ahead of", "in front of") else rid2
+                if m.group(2) and (letter or letter2):
+                    continue  # a capital letter in a fronted clause is left to the letters' own readers
                 if spec.first_said and spec.first != lead:
                     spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {lead})"))
                 spec.first, spec.first_said = lead, True
