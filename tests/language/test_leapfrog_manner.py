@@ -182,3 +182,13 @@ def test_who_starts_by_the_side(text: str, first: str) -> None:
     legs, chained = _reading(text)
     assert chained
     assert legs == _alternating(first, 4, 3)
+
+
+@pytest.mark.parametrize("text", [
+    "As agreed, hop 12 m in 4 m legs, each leg made only while the other spot is at rest.",
+    "Hop 12 m in 4 m legs by turns, starting with whichever robot is available.",
+])
+def test_framing_and_conditions_of_each_leg(text: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(legs[0][0], 4, 3)

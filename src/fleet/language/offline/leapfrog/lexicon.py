@@ -85,6 +85,9 @@ ALTERNATE = (
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
     r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
     # "one robot and then the other robot"
+    # "each bound made only while the other robot is stationary"
+    r"(?:(?:with\s+)?(?:each|every)\s+" + SEG + r"\s+(?:made|done|taken|happening)\s+)?only\s+(?:while|when|as long as)\s+the other(?:\s+(?:one|robot|spot))?\s+(?:is\s+)?"
+    r"(?:stationary|still|holding|stopped|halted|at rest|waiting|standing still)|"
     # "at no point should both be moving", "one robot must always be still"
     r"(?:at no (?:point|time|stage|moment)|not at any (?:point|time|moment))\s+(?:(?:should|may|can|will|must|are|do|shall)\s+)?(?:both|the two|they both)(?:\s+(?:robots|spots))?\s+"
     r"(?:be\s+)?(?:moving|in motion|move|advancing|advance|going|go)(?:\s+(?:together|at once|simultaneously|at the same time))?|"
@@ -109,7 +112,7 @@ ALTERNATE = (
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
     r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:es|ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:(?:would|will|could)\s+it\s+be\s+possible\s+to|is\s+it\s+possible\s+to|they'll|they will|you'll|we'll|(?:a\s+|quick\s+)?(?:reminder|recap|refresher)\s+(?:of|on|about)(?:\s+the)?(?=\s*$)|(?:they|them|the robots|the spots|the two)\s+both|(?:i think\s+)?it(?:\s+would|'d)\s+be\s+(?:best|better|good|great|nice|ideal)\s+if|the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+FILLER = (r"(?:for the record|just so you know|fyi|as discussed|as agreed|as planned|as usual|(?:would|will|could)\s+it\s+be\s+possible\s+to|is\s+it\s+possible\s+to|they'll|they will|you'll|we'll|(?:a\s+|quick\s+)?(?:reminder|recap|refresher)\s+(?:of|on|about)(?:\s+the)?(?=\s*$)|(?:they|them|the robots|the spots|the two)\s+both|(?:i think\s+)?it(?:\s+would|'d)\s+be\s+(?:best|better|good|great|nice|ideal)\s+if|the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"

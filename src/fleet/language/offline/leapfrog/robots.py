@@ -123,7 +123,9 @@ _OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*|\s+(?:is|can be|may be|will be|is left)\s+|\
                r"(?:fine|ok|okay|alright|all right|free|open|flexible|up to you|your call|your choice|unconstrained|unspecified|not specified|not fixed|arbitrary|"
                r"not important|unimportant|irrelevant|not relevant|of no importance|not a concern|no concern|(?:doesn't|does not|won't) matter|"
                r"either way|any|either|either one|any robot|whichever|no preference|you choose|your pick)(?=\s*(?:,|;|\.|\)|$))")
-_OPEN_START = (r"(?:" + _OPEN_BEFORE + r")\s+" + _WHICH + r"|" + _WHICH + _OPEN_AFTER + r"|"
+_OPEN_START = (# "begin with whichever is ready": the one the run finds ready, no robot asked for
+               r"(?:start(?:ing)?|begin(?:ning)?)\s+with\s+whichever(?:\s+(?:one|robot|spot))?\s+is\s+(?:ready|free|available)(?:\s+first)?|"
+               r"(?:" + _OPEN_BEFORE + r")\s+" + _WHICH + r"|" + _WHICH + _OPEN_AFTER + r"|"
                r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them|of the two))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+"
                r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off)|"
                r"(?:start(?:ing)?|begin(?:ning)?)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot|of them))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
