@@ -26,6 +26,9 @@ from tests.language.test_leapfrog_reading import TEAM, _alternating, _reading
     ("Walk 12 m in 4 m legs, without any parallel movement.", True),
     ("Walk 12 m in 4 m legs; at no time may the two be in motion together.", True),
     ("Walk 12 m in 4 m legs; one spot should stay always still.", True),
+    # ... or denied after it
+    ("Walk 12 m in 4 m legs; moving concurrently is prohibited.", True),
+    ("Walk 12 m in 4 m legs; parallel motion isn't permitted.", True),
 ])
 def test_moving_at_the_same_time(text: str, chained: bool) -> None:
     legs, linked = _reading(text)

@@ -35,6 +35,9 @@ _SUBJ = r"(?:they|they're|both(?:\s+(?:robots|spots|of them))?|the robots|the sp
 _MAY = r"(?:can|may|could|are free to|free to|are allowed to|allowed to|are permitted to|permitted to|should|will|get to|must|have to|need to|ought to|to)"
 _GO = r"(?:move|go|advance|run|travel|drive|proceed|walk|moving|going|advancing|running|be moving|be in motion|be advancing)"
 _OBJ = r"(?:both(?:\s+(?:robots|spots|of them))?|them(?:\s+both)?|the robots|the spots|the two)"
+#: ... denied after it: "moving at the same time is forbidden", "simultaneous movement is not allowed"
+_BANNED = (r"(?:is|are)\s+(?:not allowed|not permitted|forbidden|prohibited|banned|not ok|not okay|not acceptable|unacceptable|out|a no-go|not an option)|"
+           r"(?:isn't|aren't)\s+(?:allowed|permitted|ok|okay|acceptable|an option)")
 _SIM = r"(?:simultaneously|in parallel|concurrently|(?:at\s+)?the same time|same time|at once)"
 #: the manner as a noun or gerund put aside: "don't bother alternating", "skip the turn-taking"
 _PUT_ASIDE = (r"(?:don't|do not|no need to)\s+bother(?:\s+with)?|skip(?:ping)?|forget(?:\s+about)?|drop(?:ping)?|never mind|dispense with|do away with|leave out|ignore")
@@ -101,11 +104,11 @@ def independence(spec: Advance, w: Words) -> bool:
     # fine": each lane on its own, unless negated ("never move both at once", "they're not allowed to
     # move simultaneously", "no simultaneous movement" are alternation)
     for a, b, m in w.find(r"(?:(" + _NOT + r")\s+)?(?:(?:it's|it is|that's)\s+(?:fine|ok|okay|alright|all right)\s+for\s+)?(?:" + _SUBJ + r"\s+)?(?:(" + _NOT + r")\s+)?"
-                          r"(?:" + _MAY + r"\s+)?(?:(" + _NOT + r")\s+)?(?:(?:both|all)\s+)?(?:" + _GO + r"\s+)?(?:" + _OBJ + r"\s+)?(?:" + _SIM + r")|"
+                          r"(?:" + _MAY + r"\s+)?(?:(" + _NOT + r")\s+)?(?:(?:both|all)\s+)?(?:" + _GO + r"\s+)?(?:" + _OBJ + r"\s+)?(?:" + _SIM + r")(?:\s+(" + _BANNED + r"))?|"
                           r"(?:(" + _NOT + r")\s+)?(?:" + _SUBJ + r"\s+)?(?:(" + _NOT + r")\s+)?(?:" + _MAY + r"\s+)?(?:(" + _NOT + r")\s+)?(?:(?:both|all)\s+)?"
                           + _GO + r"\s+(?:" + _OBJ + r"\s+)?(?:together|in lockstep|side by side|whenever(?:\s+(?:they|it)\s+(?:like|likes|want|wants|please|pleases))?(?=\s*(?:,|;|\.|$))|freely)|"
                           r"(?:(no|without(?:\s+any)?|never any|not any)\s+)?(?:simultaneous|concurrent|parallel)\s+(?:movement|motion|moves|moving|advance|advancing|bounds)"
-                          r"(?:\s+(?:is|are)\s+(?:fine|ok|okay|allowed|permitted|acceptable))?|"
+                          r"(?:\s+(?:is|are)\s+(?:fine|ok|okay|allowed|permitted|acceptable)|\s+(" + _BANNED + r"))?|"
                           r"no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):
         if "one" in w.tokens[max(0, a - 3):a]:
             continue  # "only one robot bounds at once" is alternation (lexicon.ALTERNATE)
