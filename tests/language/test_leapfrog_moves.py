@@ -103,3 +103,15 @@ def test_who_starts_orders_the_legs(text: str, first: str) -> None:
 def test_who_starts_with_independence_is_refused() -> None:
     with pytest.raises(PartialReading):
         build_mission("Walk 12 m in 4 m legs; spot_b first, no alternation.", TEAM)
+
+
+def test_one_leg_of_a_repeated_cycle() -> None:
+    legs, chained = _reading("The right-lane robot hops one 4 m leg and stops, then the left-lane robot hops one 4 m leg, and so on to 12 m.")
+    assert chained
+    assert legs == _alternating("spot_b", 4, 3)
+
+
+def test_one_leg_not_repeated_is_refused() -> None:
+    # without the repetition, "one" could be how many legs each robot makes
+    with pytest.raises(PartialReading):
+        build_mission("The right-lane robot hops one 4 m leg, then the left-lane robot hops one 4 m leg.", TEAM)

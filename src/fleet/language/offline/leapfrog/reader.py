@@ -257,6 +257,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             spec.unread.append((w.source(a, b), f"what is said of {rid} is not understood"))
     for a, b, _m in w.find(r"and holds?|(?:and\s+)?stops?|past (?:it|them|the other(?: one)?|each other|one another)", free=True):
         w.use(a, b)
+    repeated = False
     # the repetition the legs already are: "and so on", "swap and repeat", "until both are at the end"
     for a, b, _m in w.find(r"(?:,\s*)?(?:and\s+)?(?:so on|so forth|etc|(?:they\s+)?(?:keep|keeps|kept|keeping)\s+doing\s+(?:that|this|it|so)|repeat(?:ing)?(?:\s+(?:it|that|this|the pattern|the cycle))?|keep going|carry on|continue|"
                            r"again|and again|over and over)(?:\s+(?:like that|like this|in the same way|the same way))?"
@@ -266,6 +267,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
                            r"reach|reaches|get to|gets to|are at|is at|arrive at|arrives at|hit|hits|at|done)"
                            r"|(?:until|till|to)\s+the\s+end", free=True):
         w.use(a, b)
+        repeated = True
         spec.to_end = spec.to_end or bool(re.search(r"\b(?:end|done)\b", w.joined(a, b)))
         cue = True
     for a, b, m in w.find(r"(?:(?:down|along|up|over|across|through|for|by)\s+)?(?:a total of\s+|the\s+(?:full\s+|whole\s+|entire\s+)?|another\s+)?" + LEN
@@ -311,6 +313,11 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # a hedge on a length read ("about 3 metres per turn"): the length is still the one said
     for k, t in enumerate(w.tokens[:-1]):
         if t in ("about", "around", "roughly", "approximately", "approx", "circa", "some") and w.used[k + 1] and w.tokens[k + 1][:1].isdigit():
+            w.use(k, k + 1)
+    # "moves one 3 m segment and stops, then ..., and so on": one leg of the cycle said repeated (without
+    # the repetition "one" could be how many legs, and is left to be reported)
+    for k, t in enumerate(w.tokens[:-3]):
+        if repeated and t in ("one", "a") and not w.used[k] and w.used[k + 1] and w.tokens[k + 1][:1].isdigit() and re.fullmatch(SEG, w.tokens[k + 3]):
             w.use(k, k + 1)
     # "both" left over ("both go 12 m"): both robots advance anyway ("never both" is read as alternation)
     for k, t in enumerate(w.tokens):
