@@ -192,3 +192,9 @@ def test_framing_and_conditions_of_each_leg(text: str) -> None:
     legs, chained = _reading(text)
     assert chained
     assert legs == _alternating(legs[0][0], 4, 3)
+
+
+def test_a_heading_of_settings() -> None:
+    legs, chained = _reading("Drill parameters: distance 12 m; hop: 4 m; turn taking: yes.")
+    assert chained
+    assert legs == _alternating("spot_a", 4, 3)
