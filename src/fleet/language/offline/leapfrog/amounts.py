@@ -76,7 +76,7 @@ def counts(spec: Advance, w: Words) -> bool:
         w.use(a, b)
         found = True
     for a, b, m in w.find(r"(?:" + MOVES + r"|bounding|hopping|moving|advancing|leaping|jumping|stepping|going|move|advance|bound|hop|leap|jump|step|go)(?:\s+(?:forward|ahead|on))?\s+"
-                          r"(once(?!\s+(?:the|it|they|its|both|each|all|that|this|spot|robot|a|an|we|you)\b)|twice|thrice|" + COUNT + r"\s+times)(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r"))?", free=True):
+                          r"(once(?!\s+(?:the|it|they|its|both|each|all|that|this|spot\w*|robot\w*|unit\w*|a|an|we|you|he|she|[a-z])\b)|twice|thrice|" + COUNT + r"\s+times)(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r"))?", free=True):
         legs(spec, {"once": 1, "twice": 2, "thrice": 3}.get(m.group(1)) or int(num(m.group(2))), m.group(3), w, w.source(a, b))
         w.use(a, b)
         found = True
@@ -87,18 +87,59 @@ def counts(spec: Advance, w: Words) -> bool:
     return found
 
 
+def divided(spec: Advance, w: Words) -> bool:
+    """How far, said before the legs it is made of: "advance 9 m each in 3 m moves", "a 6 m advance
+    in 2 m segments", "each Spot advances 8 m in two 4 m legs" (the first length is not a leg's)."""
+    found = False
+    legs_of = r"(?=\s+(?:in|using|with|by|as)\s+(?:" + NUM + r"\s+" + UNIT + r"|" + COUNT + r"\s+" + SEG_MOD + r"(?:" + LEN + r"\s+)?" + SEG_MOD + SEG + r")\b)"
+    for a, b, m in w.find(r"(?:(?:the|a|an|their|its)\s+)?(?:(?:full|whole|entire)\s+)?" + LEN + r"(?:\s+(?:each|apiece|per robot|for each(?:\s+robot)?))?(?:\s+(?:leap-?frog\s+|bounding\s+|alternating\s+)?(?:advance|run|traverse|trip|push|movement))?"
+                          r"(?:\s+(?:forward|ahead|down|along|up)(?:\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?))?)?" + legs_of, free=True):
+        said_total(spec, num(m.group(1)), w.source(a, b))
+        w.use(a, b)
+        found = True
+    return found
+
+
+def stops(spec: Advance, w: Words) -> bool:
+    """The legs said by where the robots stop on the way: "pausing at the 3, 6 and 9 m marks",
+    "halting at 4 m and 8 m": evenly spaced from the start, each stop a leg's end."""
+    found = False
+    one = NUM + r"(?:\s+" + UNIT + r")?"
+    for a, b, _m in w.find(r"(?:(?:stopp(?:ing)?|stops?|paus(?:e|es|ing)|halt(?:s|ing)?|hold(?:s|ing)?|wait(?:s|ing)?|(?:taking|take|takes) a (?:break|breather|rest))\s+)"
+                          r"(?:at|on)\s+(?:the\s+)?" + one + r"(?:\s*,\s*" + one + r")*(?:\s*,?\s+(?:and|&)\s+|\s*,\s*)" + LEN
+                          + r"(?:\s+(?:marks?|lines?|markers?|points?|waypoints?|posts?|flags?))?", free=True):
+        said = [num(x) for x in re.findall(NUM, w.joined(a, b))]
+        seg = said[0]
+        if seg <= 0 or any(abs(x - seg * (k + 1)) > 1e-6 for k, x in enumerate(said)):
+            spec.unread.append((w.source(a, b), "the stops are not evenly spaced from the start"))
+        else:
+            segment(spec, seg, w.source(a, b))
+            spec.last_stop = said[-1]
+        w.use(a, b)
+        found = True
+    return found
+
+
+def segment_fraction(spec: Advance, fraction: float, span: str) -> None:
+    if spec.segment_fraction is not None and spec.segment_fraction != fraction:
+        spec.unread.append((span, "two segment lengths were said"))
+    spec.segment_fraction = fraction
+
+
 def segment_of_lane(spec: Advance, w: Words) -> bool:
     """A segment said as a part of the lane: "each bound being a quarter of the lane", "bounds of a
     third of the lane", "a quarter of the lane per hop"."""
     found = False
     part = r"(" + "|".join(sorted(FRACTIONS, key=len, reverse=True)) + r")"
     lane = r"(?:of\s+)?(?:the\s+|its\s+|their\s+|each\s+)?(?:(?:full|whole|entire)\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)(?:\s+length)?"
+    # "in half-lane bounds", "third-of-the-lane hops"
+    for a, b, m in w.find(r"(?:in\s+|with\s+|using\s+)?((?:half|third|quarter)(?:-lane|-of-the-lane|\s+lane))\s+" + SEG_MOD + SEG, free=True):
+        segment_fraction(spec, {"half": 0.5, "third": 1 / 3, "quarter": 0.25}[re.split(r"[-\s]", m.group(1))[0]], w.source(a, b))
+        w.use(a, b)
+        found = True
     for a, b, m in w.find(r"(?:(?:each|every|per|a|one|the)\s+)?" + SEG + r"\s+(?:being|is|are|of|=|:|will be|should be|must be|equal to|equals|covering|covers|spanning|spans|worth)?\s*"
                           + part + r"\s+" + lane + r"(?:\s+(?:each|apiece|long))?|" + part + r"\s+" + lane + r"\s+(?:per|each|a|every|at a)\s+(?:" + SEG + r"|time|turn|go|move)", free=True):
-        fraction = FRACTIONS[m.group(1) or m.group(2)]
-        if spec.segment_fraction is not None and spec.segment_fraction != fraction:
-            spec.unread.append((w.source(a, b), "two segment lengths were said"))
-        spec.segment_fraction = fraction
+        segment_fraction(spec, FRACTIONS[m.group(1) or m.group(2)], w.source(a, b))
         w.use(a, b)
         found = True
     return found
@@ -108,7 +149,7 @@ def landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
     """Where the advance ends, said as a place: "the 6 m mark", "the 8 m line", "the a_4/b_4 line",
     "half the lane", and the lane in parts: "by thirds"."""
     found = False
-    for a, b, m in w.find(r"(?:(?:up\s+)?to|until|till|reach(?:es|ing)?|(?:finish(?:ing)?|end(?:ing)?|stop(?:ping)?|halt(?:ing)?)\s+at|at)?\s*(?:(?:they|you|we|both|both robots|both spots|the robots|the spots|the two|each|each robot)\s+"
+    for a, b, m in w.find(r"(?:(?:up\s+)?to|until|till|as far as|reach(?:es|ing)?|(?:finish(?:ing)?|end(?:ing)?|stop(?:ping)?|halt(?:ing)?)\s+at|at)?\s*(?:(?:they|you|we|both|both robots|both spots|the robots|the spots|the two|each|each robot)\s+"
                           r"(?:(?:have|has)\s+)?(?:reach(?:es|ed)?|get to|gets to|got to|arrive at|arrives at|arrived at|are at|is at|hit|hits)\s+)?(?:the\s+)?" + LEN
                           + r"\s+(?:mark|line|marker|point|waypoint|post|flag|stake)", free=True):
         said_total(spec, num(m.group(1)), w.source(a, b))
@@ -128,12 +169,23 @@ def landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
                 spec.unread.append((w.source(a, b), "how far is that from where the robots start?"))
             w.use(a, b)
             found = True
+    # "all the way to x = 12": a coordinate along the lane, from where the robots start
+    for a, b, m in w.find(r"(?:(?:all|the whole) the way\s+|all the way\s+)?(?:(?:up\s+)?to|until|till|as far as|reach(?:es|ing)?)\s+(?:the\s+)?(?:position\s+|coordinate\s+)?x\s+" + NUM
+                          + r"(?:\s+" + UNIT + r")?", free=True):
+        x0s = {st.team.locations[r.start][0] for r in st.team.robots if r.start is not None and r.start in st.team.locations}
+        along = any(xy[0] not in x0s for xy in st.team.locations.values())
+        if len(x0s) == 1 and along and num(m.group(1)) > min(x0s):
+            said_total(spec, num(m.group(1)) - min(x0s), w.source(a, b))
+        else:
+            spec.unread.append((w.source(a, b), "how far is that from where the robots start?"))
+        w.use(a, b)
+        found = True
     for a, b, m in w.find(r"(?:in|by)\s+(" + "|".join(PARTS) + r")", free=True):
         spec.count = PARTS[m.group(1)]
         spec.fraction = spec.fraction if spec.fraction is not None else 1.0
         w.use(a, b)
         found = True
-    for a, b, m in w.find(r"(?:for\s+|down\s+|along\s+|over\s+)?(" + "|".join(sorted(FRACTIONS, key=len, reverse=True)) + r")\s+(?:of\s+)?(?:the\s+)?(?:way\s+(?:down\s+)?(?:the\s+)?)?"
+    for a, b, m in w.find(r"(?:for\s+|down\s+|along\s+|over\s+)?(?:the\s+first\s+)?(" + "|".join(sorted(FRACTIONS, key=len, reverse=True)) + r")\s+(?:of\s+)?(?:the\s+)?(?:way\s+(?:down\s+)?(?:the\s+)?)?"
                           r"(?:lanes?|corridors?|routes?|paths?|tracks?|distance)", free=True):
         if spec.fraction not in (None, 1.0):
             spec.unread.append((w.source(a, b), "two parts of the lane were said"))

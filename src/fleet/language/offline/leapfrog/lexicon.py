@@ -14,7 +14,7 @@ COUNT = r"(\d+|" + "|".join(sorted((k for k in NUM_WORDS if k != "one"), key=len
 UNIT = r"(?:m|meters?|metres?|mtrs?)"
 LEN = NUM + r"\s+" + UNIT
 SEG = (r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?|moves?|advances?|strides?|"
-        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?|leaps?|shifts?|relocations?|displacements?)")
+        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?|leaps?|leapfrogs|shifts?|relocations?|displacements?)")
 #: what a segment may be called besides its noun: "2 m leapfrog segments", "three equal bounds", "3 m alternating hops"
 SEG_MOD = (r"(?:(?:equal|even|equal-length|equally sized|same-length|alternating|alternate|successive|consecutive|separate|individual|"
            r"leap-?frog|overwatch|bounding|forward)\s+)*")
@@ -31,15 +31,15 @@ LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lan
         r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+|full\s+|whole\s+|entire\s+)?(?:end|length)|"
         r"(?:down|along|over|for|across)?\s*(?:the\s+|their\s+|its\s+)?(?:(?:full|whole|entire)\s+)?(?:lane|corridor|route|path|track|course)\s+length|"
         r"(?:until|till|to)\s+(?:you\s+|they\s+|both\s+|we\s+)?(?:finish|finishing|complete|completing)\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)|"
-        r"(?:until|till)\s+(?:the\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+(?:is|are)\s+(?:finished|done|covered|complete|completed)|"
+        r"(?:until|till)\s+(?:the\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+(?:(?:is|are)\s+(?:finished|done|covered|complete|completed|over)|ends?|runs out|finish(?:es)?)|"
         r"(?:up\s+)?to\s+the\s+finish(?:\s+line)?|"
          r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
          r"(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
-         r"the (?:full\s+|whole\s+)?length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
-         r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*the (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
+         r"(?:the (?:full\s+|whole\s+|entire\s+)?|(?:full|whole|entire)\s+)length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
+         r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*(?:the|its|their) (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 #: a robot's move: "spot_a advances 3 m", "B hops", "the other leaps"
-MOVES = r"advances?|moves?|goes|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
+MOVES = r"advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
 ALTERNATE = (
     # "take turns advancing 3 m", "alternate advancing by 4 m": the length is each turn's
     r"(?:(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?(?:\s+to)?|alternat(?:e|es|ing))\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping|advance|move|bound|hop|go|step|leap|jump)(?:\s+(?:forward|ahead|on))?(?:\s+by)?(?:\s+" + LEN + r")?|"
@@ -51,14 +51,15 @@ ALTERNATE = (
     r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch|overwatches|"
     r"(?:provides?|gives?|keeps?|maintains?|holds?)\s+(?:overwatch|cover))"
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
-    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
-    r"(?:in\s+)?leap-?frog\w*(?:\s+(?:over\s+|past\s+)?(?:each other|one another|the other(?:\s+one|\s+robot|\s+spot)?|fashion|style|maneuver|manoeuvre|pattern|formation|movement|drill|exercise|routine|operation|procedure))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
+    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+(?:pattern|fashion|manner|style|sequence|mode|rhythm))?(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
+    r"(?:(?:in|play|playing|plays|do|doing|does)\s+)?leap-?frog\w*(?:\s+(?:over\s+|past\s+)?(?:each other|one another|the other(?:\s+one|\s+robot|\s+spot)?|fashion|style|maneuver|manoeuvre|pattern|formation|movement|drill|exercise|routine|"
+    r"operation|procedure|thing|demo|demonstration|trial|test|game|sequence|bit|mode|method|technique|approach|scheme|plan))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
     r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
     r"(?:holding|holds|waiting|waits|covering|covers|watching|watches|staying|stays|standing|stands|resting|rests)(?:\s+(?:still|put|overwatch|guard))?|"
-    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*)"
-    r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
+    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*|chang(?:e|es|ed|ing)(?=\s+(?:the\s+)?(?:turns?|lead|leader|roles|places)\b))"
+    r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point|turns?)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
     r"(?:\s+(?:robots|spots))?(?:\s+(?:each|every|per|after each|after every|at each|at every)\s+(?:time|turn|" + SEG + r"))?|trading off|keep alternating(?: like that)?|"
     r"(?:and\s+)?(?:they\s+)?(?:keep|keeps|kept|go on|goes on|carry on|carries on)\s+(?:on\s+)?(?:swapping|switching|alternating|trading|taking turns|leapfrogging|rotating|exchanging)(?:\s+(?:roles|places|positions|like that))?|"
 
@@ -73,7 +74,8 @@ ALTERNATE = (
     r"(?:holds?|holding|waits?|waiting|covers?|covering|stays?|stands?|remains?|watches|watching|stationary|still|static|stopped|halted|in place)"
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     # "only one robot moves at any one time"
-    r"(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion|may move|can move)\s+)?at any (?:one |given )?time|"
+    r"(?:only\s+)?one (?:robot |spot |of them |of the two )?(?:(?:moving|moves|advancing|advances|going|goes|bounding|bounds|hopping|hops|stepping|steps|in motion|may move|can move|"
+    r"is moving|should move|is in motion)\s+)?(?:at any (?:one |given )?(?:time|moment|point|instant)|at once)|"
     r"(?:while|as|whilst)\s+the other(?:\s+one|\s+robot|\s+spot)?\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch)"
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
@@ -83,7 +85,16 @@ ALTERNATE = (
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
     r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
     # "one robot and then the other robot"
-    r"one(?:\s+(?:robot|spot))?\s+(?:and\s+)?then\s+the other(?:\s+(?:one|robot|spot))?(?=\s*(?:,|;|$))|"
+    # "each bound made only while the other robot is stationary"
+    r"(?:(?:with\s+)?(?:each|every)\s+" + SEG + r"\s+(?:made|done|taken|happening)\s+)?only\s+(?:while|when|as long as)\s+the other(?:\s+(?:one|robot|spot))?\s+(?:is\s+)?"
+    r"(?:stationary|still|holding|stopped|halted|at rest|waiting|standing still)|"
+    # "at no point should both be moving", "one robot must always be still"
+    r"(?:at no (?:point|time|stage|moment)|not at any (?:point|time|moment))\s+(?:(?:should|may|can|will|must|are|do|shall)\s+)?(?:both|the two|they both)(?:\s+(?:robots|spots))?\s+"
+    r"(?:be\s+)?(?:moving|in motion|move|advancing|advance|going|go)(?:\s+(?:together|at once|simultaneously|at the same time))?|"
+    r"one (?:of them |robot |spot )?(?:(?:must|should|has to|will|needs to|is to)\s+)?(?:always\s+(?:be|stays?|remains?|is)|(?:be|stays?|remains?|is)\s+always)\s+"
+    r"(?:stationary|still|in place|static|halted|stopped|at rest|holding)|"
+    # "one robot and then the other robot", "one moves, then the other (does)"
+    r"one(?:\s+(?:robot|spot))?(?:\s+(?:" + MOVES + r"|go|move))?\s*,?\s+(?:and\s+)?then\s+the other(?:\s+(?:one|robot|spot))?(?:\s+(?:does|" + MOVES + r"))?(?=\s*(?:,|;|$))|"
     r"(?:then|and|,)\s+the other(?:\s+one)?\s+(?:" + MOVES + r"|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
     r"(?:\s+(?:it|them|the first(?:\s+one)?))?(?:\s+by)?(?:\s+" + LEN + r")?|stops)"
     r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?|"
@@ -93,7 +104,7 @@ ALTERNATE = (
     r"(?:\s+to\s+(?:(?:bound|move|advance|go|hop|step|leap|jump|catch up|pass|overtake)(?:\s+(?:forward|ahead|on|up|past))?(?:\s+" + LEN + r")?|"
     r"(?:finish|complete|end|stop|arrive|land|settle)(?:\s+(?:its|their)\s+(?:own\s+)?(?:" + SEG + r"|turn))?)|"
     r"\s+(?:has\s+|to\s+have\s+)?(?:finished|done|completed|moved|stopped|arrived|landed|bounded|advanced)(?:\s+(?:its|their)\s+(?:own\s+)?(?:" + SEG + r"|turn))?)?"
-    r"(?:\s+(?:first|too|as well|in turn|in its turn))?|"
+    r"(?:\s+(?:first|too|as well|in turn|in its turn|before (?:moving|going|advancing|starting|setting off|it moves|it goes|its own (?:" + SEG + r"|turn))))?|"
     # "answers each bound with a 3 m bound of its own", "matches every move of the other"
     r"(?:then\s+)?(?:answers?|answering|responds?|responding|replies|replying|matches|matching|mirrors?|mirroring|echoes|echoing|counters?|countering)\s+(?:to\s+)?"
     r"(?:each|every)\s+(?:one\s+)?(?:of\s+(?:the other(?:\s+one)?\s*'s|its|their)\s+)?(?:" + SEG + r"|turn)(?:\s+of\s+the other(?:\s+one)?)?"
@@ -101,7 +112,7 @@ ALTERNATE = (
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
     r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:es|ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+FILLER = (r"(?:(?:demo|demonstration|trial|test|run|drill|exercise|procedure|mission|advance)\s+(?:steps|settings|parameters|params|config|configuration|details|spec|instructions|plan)(?=\s*:)|for the record|just so you know|fyi|as discussed|as agreed|as planned|as usual|(?:would|will|could)\s+it\s+be\s+possible\s+to|is\s+it\s+possible\s+to|they'll|they will|you'll|we'll|(?:a\s+|quick\s+)?(?:reminder|recap|refresher)\s+(?:of|on|about)(?:\s+the)?(?=\s*$)|(?:they|them|the robots|the spots|the two)\s+both|(?:i think\s+)?it(?:\s+would|'d)\s+be\s+(?:best|better|good|great|nice|ideal)\s+if|the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
@@ -117,7 +128,8 @@ FRACTIONS = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "
 
 #: the words of an advance a misspelling is corrected to (typos.correct_word), besides the team's
 #: robot ids and profiles
-TYPO_WORDS = frozenset(["spot", "spots", "robot", "robots", "leapfrog", "leapfrogging", "alternate", "alternating", "alternately", "alternation", "segment", "segments", "bound", "bounds", "bounding", "increment", "increments", "metre", "metres", "meter", "meters", "first", "second", "lane", "lanes", "corridor", "overwatch", "advance", "advances", "advancing", "forward", "start", "starts", "starting", "lead", "leads", "leading", "turns", "each", "other", "until", "total", "steps", "hops", "legs", "stride", "strides", "distance", "length"])
+TYPO_WORDS = frozenset(["spot", "spots", "robot", "robots", "leapfrog", "leapfrogging", "alternate", "alternating", "alternately", "alternation", "segment", "segments", "bound", "bounds", "bounding", "increment", "increments", "metre", "metres", "meter", "meters", "first", "second", "lane", "lanes", "corridor", "overwatch", "advance", "advances", "advancing", "forward", "start", "starts", "starting", "lead", "leads", "leading", "turns", "each", "other", "until", "total", "steps", "hops", "legs", "stride", "strides", "distance", "length",
+                        "needed", "needs", "wait", "coordinate"])
 
 
 def num(text: str) -> float:
@@ -143,6 +155,21 @@ def normal(text: str) -> str:
     # the other robot without its article: "one moves 3 m, other moves 3 m"
     text = re.sub(r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bthen\s))other\b(?=\s+(?:one|robot|spot|moves?|goes|advances?|bounds?|hops?|steps?|holds?|waits?)\b)",
                   "the other", text, flags=re.I)
+    # the lane by other names: "down the hallway", "along the aisle"
+    text = re.sub(r"\b(?:hallway|hall|aisle|walkway|passageway|passage|gangway)(s?)\b", r"corridor\1", text, flags=re.I)
+    # the manner and its words as people also write them: "leap frog", "one after other"
+    text = re.sub(r"\bone-at-a-time\b", "one at a time", text, flags=re.I)
+    text = re.sub(r"\b(two|three)-(thirds|quarters)\b", r"\1 \2", text, flags=re.I)
+    text = re.sub(r"\bleap\s+frog", "leapfrog", text, flags=re.I)
+    text = re.sub(r"\b(one|each) after other\b", r"\1 after the other", text, flags=re.I)
+    # a contraction written without its apostrophe: "theyre", "dont", "neednt"
+    text = re.sub(r"\b(they|you|we)(re|ve)\b", r"\1'\2", text, flags=re.I)
+    text = re.sub(r"\b(do|does|did|is|are|should|must|need|would|could|have|has)nt\b", r"\1n't", text, flags=re.I)
+    text = re.sub(r"\b(there|that)s\b", r"\1's", text, flags=re.I)
+    # a hedge after a length: "3 m or so" is 3 m
+    text = re.sub(r"(\b\d+(?:\.\d+)?\s*(?:m|meters?|metres?)\b)\s+or\s+(?:so|thereabouts)\b", r"\1", text, flags=re.I)
+    # "wait other robot": the preposition and article left out
+    text = re.sub(r"\b(wait(?:s|ing)?)\s+(?:the\s+)?other\b", r"\1 for the other", text, flags=re.I)
     # the other robot by what it is to this one: "wait for its partner", "its teammate's bound"
     return re.sub(r"\b(?:its|their|his|her|the)\s+(?:partner|teammate|team-mate|buddy|mate|companion|twin|counterpart|peer|sibling|wingman|colleague)\b",
                   "the other", text, flags=re.I)
@@ -158,13 +185,17 @@ def segment_patterns() -> tuple[str, ...]:
     return (
         LEN + r"\s+(?:each|every|per|a)\s+turn",
         r"(?:in\s+)?(?:" + SEG + r")\s+of\s+" + LEN,
+        # "twelve metres in steps of three": the unit said once, for the distance
+        r"(?:in\s+)?(?:" + SEG + r")\s+of\s+" + NUM + r"(?=\s*(?:,|;|$))",
         r"(?:in\s+|using\s+|with\s+|by\s+)?(?:" + LEN + r"\s+(?:long\s+)?|" + LEN + r"-long\s+)" + SEG_MOD + SEG,
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
-        LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|robot|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
+        LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
         r"every\s+" + LEN,
         r"(?:keep(?:ing)?|set(?:ting)?|fix(?:ing)?|hold(?:ing)?)\s+(?:the\s+)?" + SEG + r"\s+(?:at|to)\s+" + LEN,
         r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
         r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,
+        # "step 3 meter", "legs 2 m": the noun and its length, a clause of their own (not the verb: "to step 4 m")
+        r"(?<!\bto )(?<!\bshall )(?<!\bwill )(?<!\bmust )(?<!\bshould )(?<!\bcan )(?:(?:each|every|per|one|a)\s+)?(?:segment|step|leg|stride|increment|stage)s?\s+(?:of\s+)?" + LEN + r"(?=\s*(?:,|;|$))",
         LEN + r"\s+(?:every|each)\s+(?:time|go)",
         LEN + r"\s+(?:at a|in a|per|a)\s+(?:stretch|push|go|spurt|shot)",
         r"(?:bound|hop|leap|jump|step)(?:s|ed|ing)?\s+(?:forward\s+|ahead\s+|on\s+)?by\s+" + LEN,
@@ -173,7 +204,7 @@ def segment_patterns() -> tuple[str, ...]:
         r"(?:the\s+)?(?:segment|step|leg|bound|hop)\s+(?:length|size)\s*(?:of|is|=|:)?\s*" + LEN,
         LEN + r"\s+(?:segment|step|leg|bound|hop)\s+(?:length|size)",
         r"(?:one|each|it|the other(?:\s+one)?)\s+(?:robot\s+|spot\s+)?(?:(?:should|must|will|can|has to|is to|then)\s+)?"
-        r"(?:advances?|moves?|goes|go|bounds?|steps?|hops?|leaps?|jumps?)\s+(?:forward\s+|ahead\s+|on\s+)?" + LEN
+        r"(?:advances?|moves?|goes|go|bounds?|steps?|hops?|leaps?|jumps?|walks?|drives?)\s+(?:forward\s+|ahead\s+|on\s+)?" + LEN
         # "each Spot goes 6 m down its lane" is how far it goes
         + r"(?!\s+(?:down|along|up|into|in total|total|overall|to|toward|towards|in all)\b)",
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,

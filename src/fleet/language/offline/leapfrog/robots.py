@@ -44,7 +44,7 @@ def _profile_patterns(st: ParseState) -> list[tuple[str, str]]:
                 continue
             noun = mine[k + 1] if k + 1 < len(mine) and mine[k + 1] in others else None  # "left lane": the word it qualifies
             said = re.escape(word) + (r"(?:[-\s]+" + re.escape(noun) + r")?" if noun else "")
-            head = r"(?:robot|spot|one|unit|quadruped|rover|dog)"
+            head = r"(?:robot|spot|one|unit|quadruped|rover|dog|side)"
             out.append((r"(?:the\s+)?" + said + r"(?:\s+" + head + r")?", r.id))
             out.append((r"(?:the\s+)?" + head + r"\s+(?:in|on|of)\s+the\s+" + said, r.id))
             out.append((r"(?:whoever|whichever(?:\s+" + head + r")?)\s+is\s+(?:in|on)\s+the\s+" + said, r.id))
@@ -93,7 +93,7 @@ _ROLE = (r"(?:the\s+|a\s+)?(?:first(?:\s+(?:mover|one|robot|spot|unit|to (?:go|m
          r"one (?:to start|to go first|to move first|to lead|to begin|to kick off|who starts|that starts|who goes first|that goes first|who leads|"
          r"that leads|starting|going first|moving first|leading))")
 #: what the robot that starts does: "leads off", "moves first", "takes the first bound", "is the first mover"
-_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+(?:it\s+|things\s+)?off)?|starting(?:\s+(?:it\s+|things\s+)?off)?|"
+_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|make\s+|start\s+|begin\s+|advance\s+|step\s+|walk\s+|hop\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+(?:it\s+|things\s+)?off)?|starting(?:\s+(?:it\s+|things\s+)?off)?|"
            r"begins?|beginning|commences?|commencing|initiates?|initiating|at the front|at the head|go(?:es)? ahead first|kick(?:s|ing)? (?:off|things off|it off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
            r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
            r"(?:is|as|being|be|will be|should be)\s+" + _ROLE)
@@ -102,6 +102,37 @@ _STARTS_NOT = (r"(?:be\s+)?" + _ROLE + r"|start|begin|lead(?:\s+off)?|kick off|o
                r"(?:take|make|do|get|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?")
 #: a robot said moving after it: "first is spot_a" is who starts, "first, spot_a advances 3 m" is a list of moves
 _NOT_MOVING = r"(?!\s*(?:'s\s+)?(?:advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|then)\b)"
+
+
+#: who starts, as a question: "who starts", "which one goes first", "whichever robot leads", "the starting robot"
+_WHO = (r"(?:who|which(?:\s+(?:one|robot|spot|unit))?|whichever(?:\s+(?:one|robot|spot|unit))?)(?:\s+of (?:them|the two|the robots))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?")
+_GOES_FIRST = (r"(?:(?:" + _MODAL + r"|gets to)\s+)?(?:starts?|begins?|commences?|leads?(?:\s+off)?|kicks? off|goes first|go first|goes ahead first|moves first|move first|"
+               r"is first|be first|comes first|starting|going first|moving first|(?:takes?|makes?|gets?) the first (?:SEG|turn|move|go))")
+_STARTER = (r"(?:the\s+)?(?:(?:starting|lead|leading|first|opening|initial)\s+(?:robot|spot|unit|mover|one)|starter|leader|first mover|first move|first turn|"
+            r"start(?:ing)? order|order of (?:start|starting|the robots)|first (?:SEG))")
+_WHICH = r"(?:" + _WHO + r"\s+" + _GOES_FIRST + r"|" + _STARTER + r")"
+#: what leaves it open, said before it: "I don't care", "nobody minds", "it doesn't matter", "no preference on", "you pick"
+_OPEN_BEFORE = (r"(?:(?:i|we|you|they)\s+)?(?:really\s+|honestly\s+)?(?:don't|do not|doesn't|does not|won't|wouldn't)\s+(?:really\s+|much\s+)?(?:care|mind)(?:\s+(?:about|on|as to))?|"
+                r"(?:nobody|no one|no-one)\s+(?:really\s+)?(?:cares|minds)(?:\s+(?:about|on))?|(?:it\s+)?(?:doesn't|does not|won't|will not|wouldn't)\s+(?:really\s+)?matter|"
+                r"(?:it\s+)?makes no difference|no matter|regardless of|"
+                r"(?:there is\s+|there's\s+|with\s+|(?:i|we)\s+have\s+)?no\s+(?:preference|constraint|requirement|rule|restriction)s?(?:\s+(?:on|about|for|as to|regarding|over|of))?|"
+                r"(?:you|we|they)\s+(?:can\s+|may\s+|could\s+)?(?:pick|choose|decide|select)|(?:i'm|i am|we're|we are)\s+(?:not (?:fussed|bothered|picky)|easy|indifferent|flexible)(?:\s+(?:about|on|as to))?|"
+                r"(?:it's\s+|it is\s+)?(?:up to you|your call|your choice)")
+#: ... or after it: "whichever robot starts is fine", "starting robot unconstrained", "who goes first: either"
+_OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*|\s+(?:is|can be|may be|will be|is left)\s+|\s+)(?:(?:totally|entirely|completely|really|quite)\s+)?"
+               r"(?:fine|ok|okay|alright|all right|free|open|flexible|up to you|your call|your choice|unconstrained|unspecified|not specified|not fixed|arbitrary|"
+               r"not important|unimportant|irrelevant|not relevant|of no importance|not a concern|no concern|(?:doesn't|does not|won't) matter|"
+               r"either way|any|either|either one|any robot|whichever|no preference|you choose|your pick)(?=\s*(?:,|;|\.|\)|$))")
+_OPEN_START = (# "begin with whichever is ready": the one the run finds ready, no robot asked for
+               r"(?:start(?:ing)?|begin(?:ning)?)\s+with\s+whichever(?:\s+(?:one|robot|spot))?\s+is\s+(?:ready|free|available)(?:\s+first)?|"
+               r"(?:" + _OPEN_BEFORE + r")\s+" + _WHICH + r"|" + _WHICH + _OPEN_AFTER + r"|"
+               r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them|of the two))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+"
+               r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off)|"
+               r"(?:start(?:ing)?|begin(?:ning)?)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot|of them))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
+               r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)|either (?:way|one) is fine|"
+               # "it's fine if either one starts", "it's OK for either robot to go first"
+               r"(?:it's|it is|that's|that is)\s+(?:fine|ok|okay|alright|all right)\s+(?:if|for)\s+(?:either|any|whichever)(?:\s+(?:one|robot|spot|of them))?\s+(?:to\s+)?"
+               r"(?:starts?|begin|begins|leads?|goes first|go first|moves first|move first|kicks? off)")
 
 
 def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
@@ -119,7 +150,7 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                                # "spot_b first, not spot_a", "not spot_a but spot_b"
                                r"(?<=,\s)not\s+" + p + r"(?=\s*(?:,|;|$))|^not\s+" + p + r"(?=\s+but\b)|(?<=\s)not\s+" + p + r"(?=\s+but\b)|"
                                r"without\s+" + p + r"\s+(?:going|moving|bounding|starting|leading)(?:\s+first)?|"
-                               r"(?:don't|do not|never|not)\s+(?:(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)? off|lead(?:ing)? off)\s+with\s+" + p + r"|(?:let|have)\s+" + p + r"\s+(?:" + starts_not + r"))|"
+                               r"(?:don't|do not|never|not)\s+(?:(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)? off|lead(?:ing)? off)\s+(?:with|from|on|in)\s+" + p + r"|(?:let|have)\s+" + p + r"\s+(?:" + starts_not + r"))|"
                                r"(?:the\s+)?first(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|go))?\s+(?:is not|isn't|should not be|shouldn't be|must not be|won't be)\s+" + p + r"(?:\s*'s)?",
                                free=True):
             if letter and not _capital(w, a, b, pat):
@@ -135,11 +166,16 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                 continue
             # ... and "spot_b must wait for spot_a to move first", "spot_b only moves after spot_a has moved"
             for a, b, m in w.find(r"(?:" + pat + r")\s+(?:only\s+)?(?:" + _MODAL + r"\s+)?(?:only\s+)?(?:(?:goes|go|going|moves?|moving|bounds?|bounding|hops?|hopping|steps?|stepping|advances?|advancing|starts?|starting|leaves?|leaving|is|comes?|coming)\s+)?(?:(?:each time|every time|always|only)\s+)?"
-                                  r"(before|ahead of|in front of|after|behind|waits?\s+for|waiting\s+for|wait\s+for)\s+(?:" + pat2 + r")"
-                                  r"(?:\s+(?:has\s+|to\s+)?(?:moved|gone|bounded|advanced|started|move|go|bound|advance|start|hop|hopped))?(?:\s+(?:first|each time|every time|always|does))?", free=True):
+                                  r"(before|ahead of|in front of|after|behind|waits?\s+for|waiting\s+for|wait\s+for|(?:once|when|as soon as)(?=\s+(?:" + pat2 + r")\s+(?:has|have)\b))\s+(?:" + pat2 + r")"
+                                  r"(?:\s+(?:has\s+|to\s+)?(?:moved|gone|bounded|advanced|started|stopped|finished|arrived|move|go|bound|advance|start|hop|hopped))?(?:\s+(?:first|each time|every time|always|does))?|"
+                                  # "after spot_b moves, spot_a moves": the one said after "after" leads
+                                  r"(?:only\s+)?(after|once|when)\s+(?:" + pat2 + r")\s+(?:has\s+)?(?:moved|moves|gone|goes|bounded|bounds|advanced|advances|hopped|hops|stopped|stops|finished)"
+                                  r"(?:\s+(?:its|a)\s+(?:" + SEG + r"|turn|move))?\s*,\s*(?:" + pat + r")\s+(?:" + _MODAL + r"\s+)?(?:moves?|goes|go|advances?|bounds?|hops?|steps?|follows?)", free=True):
                 if (letter and not _capital(w, a, a + 2, pat)) or (letter2 and not _capital(w, b - 2, b, pat2)):
                     continue
                 lead = rid if m.group(1) in ("before", "ahead of", "in front of") else rid2
+                if m.group(2) and (letter or letter2):
+                    continue  # a capital letter in a fronted clause is left to the letters' own readers
                 if spec.first_said and spec.first != lead:
                     spec.unread.append((w.source(a, b), f"two robots are said to go first ({spec.first} and {lead})"))
                 spec.first, spec.first_said = lead, True
@@ -148,7 +184,9 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
     # what the robot does first ("spot_b moves first"), before "first" is read as a role ("first: spot_a")
     said_as = (lambda p: r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
                r"(?:let\s+|letting\s+|have\s+|having\s+|with\s+)?" + p + r"(?:\s*,\s*(?:you're|you are|you))?\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
-               lambda p: r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
+               lambda p: r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from|on|in)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
+               # "start robot A", "first go robot B": the preposition or the order of words left out
+               r"(?:start|begin|first go|first move|first goes|first moves)\s+" + p + r"(?=\s*(?:,|;|$))|"
                r"(?:the\s+)?(?:first|opening|initial)(?:\s+(?:" + seg + r"|turn|move|mover|one|robot|spot|unit|go|up|off))?(?:\s+to\s+(?:go|move|start|bound|advance|leave))?"
                r"\s*(?:(?:is|goes to|belongs to|will be|should be|must be|shall be|being|is for|is by|for|by|:|=)\s*)?" + p + r"(?:\s*'s)?" + _NOT_MOVING + r"|"
                # "Lead: spot_b", "the starter is Spot A", "Leader = B"
@@ -191,16 +229,8 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                 spec.second.append(rid)
             w.use(a, b)
             found = True
-    # "either robot can start", "no preference on who starts": no robot is asked to go first
-    for a, b, _m in w.find(r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+(?:can|may|could|is free to)\s+(?:start|begin|lead|go first|move first)|"
-                          r"(?:you|we|they)\s+(?:can\s+|may\s+)?(?:pick|choose|decide|select)\s+(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"|"
-                          r"(?:start|begin)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
-                          r"(?:there is\s+|with\s+)?no preference(?:\s+(?:on|about|for|as to|regarding))? (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
-                          r"(?:it\s+)?(?:doesn't|does not|won't|will not) matter (?:who|which (?:robot|one|spot)) " + _WHO_STARTS + r"|"
-                          # "who begins is not important", "whichever robot goes first", "who starts is up to you"
-                          r"(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"\s+(?:is not|isn't|is un|doesn't|does not)\s*(?:important|matter|relevant|a concern)|"
-                          r"(?:who|which (?:robot|one|spot))\s+" + _WHO_STARTS + r"\s+is (?:up to you|your call|open|free)|"
-                          r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)", free=True):
+    # "either robot can start", "I don't care who starts", "starting robot: any": no robot is asked to go first
+    for a, b, _m in w.find(_OPEN_START.replace("SEG", seg), free=True):
         w.use(a, b)
         found = True
     # the robot said to go second: "with spot_b moving first and spot_a following"
