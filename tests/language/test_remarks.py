@@ -81,3 +81,74 @@ def test_what_a_speaker_says_is_still_read() -> None:
 ])
 def test_a_letter_in_parentheses_is_a_list_label(text: str) -> None:
     assert tasks(text) == {"thermal_poi_1": [], "visual_poi_2": []}
+
+
+HEAT_BOTH = {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+def remarks(text: str) -> list[str]:
+    """The remarks a reading reports (the reading must be accepted)."""
+    return [w for w in build_mission(text, CROSS_TEAM).warnings if w.startswith("a remark")]
+
+
+@pytest.mark.parametrize("question", [
+    "Do they usually get this hot?",
+    "By the way, how far away is the charging dock?",
+    "What's the top speed of these things?",
+    "And how long will it all take, roughly?",
+    "Is the floor in there slippery?",
+    "could you let me know later how warm it was in the hall?",
+    "May I take pictures from behind the rope?",
+    "Are the logs kept anywhere we can look at them?",
+])
+def test_a_question_for_information_is_a_remark_not_work(question: str) -> None:
+    text = "Take heat images of both points. " + question
+    assert tasks(text) == HEAT_BOTH
+    assert len(remarks(text)) == 1
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a request put as a question stays a request
+    ("Could the infrared robot look at poi_2?", {"thermal_poi_2": []}),
+    ("Can you get heat images of both points?", HEAT_BOTH),
+])
+def test_a_request_put_as_a_question_is_read_as_the_request(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want
+    assert remarks(text) == []
+
+
+@pytest.mark.parametrize(("text", "span"), [
+    # a question that holds an order, a rule, a place by number or asking for work is never dropped
+    ("Take heat images of both points. Is the first one done before the other?", "before"),
+    ("Take heat images of both points. Are they allowed to stand together?", "together"),
+    ("Take heat images of both points. How long do they take to walk to poi_2?", "How long"),
+])
+def test_a_question_that_could_change_the_work_is_reported(text: str, span: str) -> None:
+    assert any(span in s for s in refused(text))
+
+
+@pytest.mark.parametrize("text", [
+    "Technician from the workshop downstairs here, heat images of both points please.",
+    "Hello, I'm a student from the robotics club; heat images of both points.",
+    "We are making a short film about the project, so heat images of both points.",
+    "We're evaluating your scheduler, heat images of both points.",
+    "For our newsletter: heat images of both points.",
+    "Dear team, heat images of both points. Many thanks again!",
+    "Heat images of both points. Kind regards, Ana Lima",
+    "Run sheet for this test: heat images of both points.",
+])
+def test_who_speaks_and_why_is_a_remark(text: str) -> None:
+    assert tasks(text) == HEAT_BOTH
+    assert remarks(text)
+
+
+def test_what_someone_was_told_is_still_read() -> None:
+    text = "Heat and colour images of poi_1. My colleague told me the robots must never share a point."
+    assert dict(build_mission(text, CROSS_TEAM).mission.resources) == {"poi_1": 1}
+    assert any("told" in r for r in remarks(text))
+    # what was said can still be unread: it is reported, not hidden behind the attribution
+    assert any("purple" in s for s in refused("Heat images of both points. I heard the purple one is slow."))
+
+
+def test_background_that_names_work_or_places_is_not_a_remark() -> None:
+    assert any("writing" in s for s in refused("I'm writing a report on POI 2. Heat images of both points."))

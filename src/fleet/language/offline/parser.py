@@ -60,6 +60,7 @@ def parse(instruction: str, team: Mission, scene: Scene | None = None) -> ParseO
     if frames.applies(instruction, st):
         reading = frames.read(st, texts)
         frames.emit(st, reading)
+        st.warnings.extend(f"a remark, no task: {span!r}" for span in reading.remarks)
         for span, why in reading.unread:
             st.unparsed.append(span)
             st.warnings.append(f"{why}: {span!r}")

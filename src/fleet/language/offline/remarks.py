@@ -2,14 +2,23 @@
 urgency, a ticket number or a priority ("Weather fine, wind low, no rush", "Ticket #4471",
 "Priority: low"). A clause is a remark only when every word of it is one of these: a topic the
 domain gives no meaning (never a place, robot, sense, work, order, time or rule word) and its state.
-Anything else in the clause (an unknown noun could be a place) leaves it to be reported."""
+Anything else in the clause (an unknown noun could be a place) leaves it to be reported.
+
+The user's own words around the request are remarks too, kept in the reading's remarks (so nothing
+is hidden) rather than refused: a question that asks for information rather than work ("is it
+normal that they make that noise?", "how long do they take?"), who speaks and why ("Reporter from
+the local paper here", "I'm writing a piece on the trial", "for my video"), a salutation or a
+sign-off, and the reason given with a rule or an order ("because the bucket sits on a ledge").
+Each is a remark only when it holds nothing the domain reads: no place said by number or
+quantifier, no order or rule word, no asking for work (`_carries_work`)."""
 
 from __future__ import annotations
 
 import itertools
 import re
 
-from fleet.language.offline.words import Words
+from fleet.language.offline.vocabulary import alternation, inspect_verb_forms
+from fleet.language.offline.words import CONSTRAINT_WORDS, Words
 
 _TOPIC = (r"(?:the\s+)?(?:weather|wind|winds|sky|skies|ground|terrain|floor|battery|batteries|battery level|charge|"
           r"visibility|lighting|conditions|forecast|comms|radio|signal|wifi|network|morale|coffee)")
@@ -41,8 +50,9 @@ _REMARK = re.compile(r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _SPEAKER)
 _BOUNDS = frozenset(",;:()-–—")
 
 
-def use_remarks(w: Words) -> None:
-    """Mark the clauses of a sentence that are remarks, when no reader used any of their words."""
+def use_remarks(w: Words) -> list[str]:
+    """Mark the clauses of a sentence that are remarks, when no reader used any of their words;
+    return the user's own words among them (`use_own_words`), which the reading reports."""
     n = len(w)
     for a, b, _m in w.find(_PRIORITY, free=True):
         if (a == 0 or w.tokens[a - 1] in _BOUNDS) and (b == n or w.tokens[b] in _BOUNDS):
@@ -67,3 +77,158 @@ def use_remarks(w: Words) -> None:
     for a, b, _m in w.find(_NOTES, free=True):
         if b < n and all(w.used[b:]):
             w.use(a, b)
+    return use_own_words(w)
+
+
+# -- the user's own words: questions, who speaks and why, greetings, reasons ----------------------
+
+#: a place said so that work could be at it: by id or number ("poi_2", "POI 2", "point #1") or by a
+#: quantifier ("both POIs", "each spot")
+_PLACE_SAID = re.compile(r"\b(?:[a-z]+_\d+|[a-z]+\d+|\d+(?:\.\d+)?|(?:both|each|every|all|either|neither)\s+(?:of\s+)?(?:the\s+|these\s+|those\s+)?"
+                         r"(?:pois?|points?|spots?|sites?|targets?|locations?|places?)|one|two)\b")
+#: asking for work: need, want, obligation, possibility of work ("is a photo possible?")
+_ASKING = re.compile(r"\b(?:need|needs|needed|want|wants|wanted|required|require|requires|necessary|possible|able|must|should|please|"
+                     r"have to|has to|had to|got to|make sure|ensure|let's|lets)\b")
+#: work declined ("isn't needed", "no thermal", "skip it")
+_DECLINED = re.compile(r"\b(?:no|without|skip|skipping|except|omit|omitting|instead)\b|(?:not|n't|no longer)\s+(?:be\s+)?(?:needed|required|necessary|wanted)|"
+                       r"(?:don't|do not|doesn't|does not|won't|will not)\s+(?:need|want|require|bother)")
+#: going somewhere is work ("how long do they take to walk the lane?")
+_GOING = re.compile(r"\b(?:go|goes|going|went|gone|move|moves|moving|moved|visit|visits|visiting|head|heads|heading|walk|walks|walking|"
+                    r"advance|advances|advancing|drive|drives|driving|travel|travels|leap-?frog\w*|hop|hops|bound|bounds|return|returns|"
+                    r"approach|approaches|navigate|navigates|come|comes|coming|proceed|proceeds)\b")
+_INSPECTING = re.compile(r"\b(?:" + alternation(inspect_verb_forms()) + r")\b")
+#: past runs are not an order ("last time", "last week's run")
+_PAST = r"(?:last|previous|the other) (?:time|week|weekend|month|run|trial|session|year|visit|attempt)(?:\s*'s)?|yesterday(?:\s*'s)?"
+#: the constraint words a remark may hold: a time clause of a question ("... when they stand up")
+#: and the negations of a consequence ("so the heat doesn't spoil the reading")
+_QUESTION_FREE = frozenset({"when", "while"})
+_REASON_FREE = frozenset({"when", "while", "not", "never", "don't", "dont", "doesn't", "didn't", "won't", "can't", "cannot", "nothing",
+                          "none", "mustn't", "shouldn't", "wouldn't", "isn't", "aren't", "hasn't", "haven't"})
+
+
+def _carries_work(text: str, free: frozenset[str]) -> bool:
+    """Could the words say work, a place for it, an order or a rule? (then they are never a remark)"""
+    text = re.sub(r"\b(?:" + _PAST + r"|next door)\b", " ", text)
+    toks = text.split()
+    return (any(t in CONSTRAINT_WORDS and t not in free for t in toks) or _PLACE_SAID.search(text) is not None
+            or _ASKING.search(text) is not None or _GOING.search(text) is not None)
+
+
+#: a question that opens a clause: a wh-word with its verb, or a verb before its subject
+_LEAD = r"(?:(?:and|also|oh|so|but|btw|by the way|one more thing|quick question|just curious|out of curiosity|oh and|and also|ps)\s*,?\s*)*(?:roughly\s+|approximately\s+|just\s+)?"
+_SUBJECT = (r"(?:it|they|that|this|there|these|those|he|she|someone|somebody|anyone|anybody|you|i|we|the\s+\S+|these\s+\S+|those\s+\S+|"
+            r"your\s+\S+|our\s+\S+|its\s+\S+|their\s+\S+)")
+_WH = (r"(?:what|what's|whats|where|where's|why|who|who's|how)\s+(?:is|are|was|were|do|does|did|will|would|can|could|should|has|have|'s|kind|sort|type|time)\b|"
+       r"(?:what's|whats|where's|who's|how's)\b|how\s+(?:long|far|much|many|big|loud|fast|often|heavy|old|tall|wide|noisy|accurate|precise|reliable|safe|quiet)\b")
+_YES_NO = r"(?:is|are|was|were|isn't|aren't|has|have|does|did)\s+" + _SUBJECT + r"|do\s+(?:they|you|we|i|someone|anyone)\b"
+#: "can I stand behind the line?", "could someone tell me ...?": a question of the speaker, or for telling
+_ASK_SPEAKER = (r"(?:can|could|may|might|should|shall|will|would)\s+(?:i|we)\b|"
+                r"(?:can|could|will|would)\s+(?:you|someone|somebody|anyone|anybody)\s+(?:\S+\s+)?(?:tell|let me know|let us know|explain|confirm)\b")
+_QUESTION = re.compile(_LEAD + r"(?:" + _WH + "|" + _YES_NO + "|" + _ASK_SPEAKER + r")")
+#: "how long do they normally take", "how does the leapfrog thing work", "tell me afterwards": what it asks
+#: about, or when to answer, is no work of its own
+_ASKED_ABOUT = re.compile(r"(?:tell|let)\s+(?:me|us)(?:\s+know)?\s+(?:afterwards|afterward|later|at the end|after the run)\b|"
+                          r"how\s+long\s+(?:do|does|will|would|did|should)\s+(?:\S+\s+){1,3}?(?:normally\s+|usually\s+|typically\s+|roughly\s+)?take\b|"
+                          r"how\s+(?:does|do|will|would)\s+(?:the\s+)?(?:\S+\s+){1,3}?(?:work|operate|function)\b")
+
+
+def _question(w: Words, lo: int, n: int) -> int | None:
+    """The end of an information question opening at lo (it runs to the end of its sentence), or None."""
+    m = _QUESTION.match(w.joined(lo, n))
+    if m is None or any(w.used[lo:n]):
+        return None
+    body = w.joined(lo, n)
+    speaker = re.match(_LEAD + r"(?:can|could|may|might|should|shall|will|would)\s+(?:i|we)\b", body) is not None
+    about = _ASKED_ABOUT.search(body)
+    rest = body[:about.start()] + " " + body[about.end():] if about else body
+    # "... somewhere we can look at them": the speaker looking is no work of the robots; "the logs",
+    # "these scans": after a determiner the word is a noun, what the question is about
+    rest = re.sub(r"\b(?:(?:i|we)\s+(?:(?:can|could|may|might|will|would)\s+)?|(?:the|these|those|my|our|your|its|their|any|some)\s+)(?:"
+                  + _INSPECTING.pattern + ")", " ", rest)
+    if _carries_work(rest, _QUESTION_FREE) or (not speaker and _INSPECTING.search(rest)):
+        return None
+    return n
+
+
+#: who speaks and what they do: "Reporter from the local paper here", "I'm writing a piece on the trial"
+_WHO = (r"(?:reporter|journalist|writer|student|students|visitor|visitors|roboticist|roboticists|researcher|researchers|engineer|engineers|"
+        r"scientist|scientists|photographer|filmmaker|blogger|teacher|intern|interns|technician|tech|volunteer|guest|parent|"
+        r"manager|supervisor|operator|lead|officer|user|newbie|beginner|colleague|colleagues|neighbour|neighbor)")
+_FROM = r"(?:\s+(?:from|at|of|with|in)\s+(?:the|a|an|our|your|this)?\s*(?:\S+\s+){0,3}?\S+)?"
+_IDENTITY = (r"(?:(?:hi|hello|hey)\s*,?\s*)?(?:i'm|i am|we're|we are|this is)\s+(?:the|a|an|your|one of the|just a|just the)\s+(?:\S+\s+)?" + _WHO + _FROM + "|"
+             r"(?:(?:the|a|an|your)\s+)?(?:\S+\s+)?" + _WHO + _FROM + r"\s+here|"
+             r"(?:i'm|i am|we're|we are)\s+(?:new|new here|new to this(?: system| tool| site)?|a beginner|not an expert)")
+_WORK_OF_MINE = (r"(?:piece|article|story|report|lab report|video|film|documentary|paper|thesis|project|school project|blog post|post|feature|"
+                 r"study|review|assignment|class|course|talk|presentation|demo|newsletter|podcast|vlog|channel|record|records)")
+_DOING = (r"(?:i'm|i am|we're|we are|i was|we were)\s+(?:currently\s+|just\s+|now\s+)?(?:writing|filming|making|doing|working on|preparing|putting together|"
+          r"recording|planning)\s+(?:a|an|the|my|our|some)\s+(?:\S+\s+){0,2}?" + _WORK_OF_MINE + r"(?:\s+(?:on|about|for|of)\s+(?:the|this|your|our|a)?\s*(?:\S+\s+){0,2}?\S+)?")
+#: "We're benchmarking your VLM against our own", "we're evaluating your planner": why they ask
+_STUDYING = (r"(?:i'm|i am|we're|we are)\s+(?:currently\s+|just\s+|here\s+)?(?:(?:trying|hoping|looking|here)\s+to\s+)?(?:benchmarking|evaluating|testing|comparing|"
+             r"assessing|studying|trialling|trialing|reviewing|benchmark|evaluate|test|compare|assess|study)\s+"
+             r"(?:your|the|our)\s+(?:\S+\s+){0,2}?(?:planner|system|software|robots|team|scheduler|stack|pipeline|setup|vlm|model|approach|method)"
+             r"(?:\s+(?:against|with|to|versus|vs)\s+(?:our|my|the|a)\s+(?:own|\S+(?:\s+\S+)?))?|"
+             r"(?:i'm|i am|we're|we are)\s+(?:trying|hoping|looking|here)\s+to\s+(?:compare|see|understand|learn|find out)\s+(?:what|how)\s+(?:\S+\s+){1,6}?"
+             r"(?:with|and|against|to|versus|vs)\s+(?:what|how)\s+(?:\S+\s+){1,6}?(?:sees?|does|do|shows?|measures?|finds?|records?)")
+#: what someone else said, before what they said (which is read): "my neighbour says", "I was told"
+_TOLD = (r"(?:(?:my|our|the|a)\s+(?:\S+\s+)?(?:neighbour|neighbor|kid|son|daughter|wife|husband|partner|friend|colleague|colleagues|boss|teacher|"
+         r"organisers|organizers|organiser|organizer|press office|staff|guide|host|hosts|team lead|professor|advisor|supervisor|manager)\s+"
+         r"(?:says|said|told me|tells me|told us|tells us|mentioned|reckons|thinks|claims)|"
+         r"(?:i|we)\s+(?:was|were|have been|'ve been|am|are)\s+told|i'm told|(?:i|we)\s+(?:read|heard|hear|have heard|'ve heard)|i've heard|i've read)(?:\s+that)?")
+#: why the speaker asks, said of the request itself: "which is kind of why I'm asking", "for my video"
+_WHY_ASKING = (r"(?:which|that|this)\s*(?:'s|is)\s+(?:kind of\s+|sort of\s+|partly\s+|exactly\s+|precisely\s+|really\s+|also\s+)?why\s+(?:i|we)\s*(?:'m|am|are|'re)?\s*"
+               r"(?:asking|ask|requesting|writing|here)|"
+               r"for\s+(?:my|our|a|the)\s+(?:\S+\s+)?" + _WORK_OF_MINE)
+#: greetings and sign-offs: "Dear robotics team,", "thank you so much!!", "Best regards, Henrik"
+_GREETING = r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening)(?:\s+(?:\S+\s+){0,2}?(?:team|all|everyone|folks|colleagues|guys|there|friends|sir|madam))?"
+_THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
+           r"(?:best|kind|warm)\s+regards|regards|best wishes|cheers|all the best|sincerely|yours(?:\s+sincerely|\s+truly)?|have a (?:good|nice|great) (?:day|one)")
+#: a heading before a colon: "Pre-task checklist for today's robot run:", "Demo steps:"
+_HEADING = (r"(?:(?:pre-task|today 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
+            r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|brief|briefing|details|overview|outline|setup|set-up|request)"
+            r"(?:\s+(?:for|of)\s+(?:(?:today 's|the|this|our|my|a)\s+)?(?:\S+\s+){0,2}?(?:run|trial|test|demo|session|mission|job|day|procedure))?\s*:")
+
+
+def _clause_starts(w: Words) -> list[int]:
+    n = len(w)
+    return [0] + [i + 1 for i, t in enumerate(w.tokens) if t in _BOUNDS and i + 1 < n]
+
+
+def use_own_words(w: Words) -> list[str]:
+    """Mark the user's own words around the request (`use_remarks`' second half) and return them."""
+    n = len(w)
+    out: list[tuple[int, int]] = []
+    ends = [i for i, t in enumerate(w.tokens) if t in _BOUNDS] + [n]
+    for lo in _clause_starts(w):
+        if w.used[lo]:
+            continue
+        end = _question(w, lo, n)
+        if end is not None:
+            out.append((lo, end))
+            w.use(lo, end)
+            break
+        hi = min(e for e in ends if e > lo)
+        clause = w.joined(lo, hi)
+        for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True)):
+            if re.fullmatch(pattern, clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
+                out.append((lo, hi))
+                w.use(lo, hi)
+                break
+        else:
+            # "the organisers told me today's goal is ...", "I was told they may not share": the words
+            # said are read; "For my video I need ...": what it is for
+            for pattern in (_TOLD, _WHY_ASKING):
+                m = w.find(pattern, lo, hi, free=True)
+                if m and m[0][0] == lo and m[0][1] < hi:
+                    out.append((lo, m[0][1]))
+                    w.use(lo, m[0][1])
+                    break
+    for a, b, _m in w.find(_HEADING, free=True):
+        if a == 0 and not _carries_work(w.joined(a, b), frozenset()):
+            out.append((a, b))
+            w.use(a, b)
+    # "Best regards, Henrik": a name after the sign-off that ends the message
+    for k, (a, b) in enumerate(out):
+        if b < n and w.tokens[b] == "," and re.fullmatch(_THANKS, w.joined(a, b)) and n - b - 1 in (1, 2):
+            out[k] = (a, n)
+            w.use(a, n)
+    return [w.source(a, b) for a, b in sorted(out)]

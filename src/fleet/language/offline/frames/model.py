@@ -65,6 +65,8 @@ class Reading:
     #: (sentence, text of the span, why)
     unread: list[tuple[str, str]] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    #: the user's own words around the request (questions, who speaks, reasons): no work, reported
+    remarks: list[str] = field(default_factory=list)
     #: sentences that open with an ordering word ("Then ...", "Before that, ...")
     headed: set[int] = field(default_factory=set)
     #: "All four inspections (...)": a count of the whole job, checked against the tasks read
