@@ -150,3 +150,52 @@ def test_indifference_and_problem_polarities(text: str, exclusive: bool) -> None
     assert _exclusive(text) is exclusive
     if not exclusive:
         assert not build_mission(WORK + text, CROSS_TEAM).mission.resources
+
+
+@pytest.mark.parametrize("text", [
+    # the rule said by a compound or as a capacity of one ("a resource of capacity one")
+    "Treat every POI as a unit-capacity resource.",
+    "Each point of interest is a single-server station, please respect that.",
+    # harm that co-presence would do is the rule, said as its reason ("if ... together, they'd ...")
+    "If both dogs stood at a point together they would bump into each other.",
+    "The robots would get in each other's way if they shared a POI.",
+    "The area around each POI is only wide enough for one robot.",
+    # the rule agreed with or kept after it is said, and said after an attribution
+    "Only one robot per POI at a time, that's fine by me, please stick to that rule.",
+    "I heard the robots must not share a point, please keep to that.",
+    # a spot said as where the robots are is a place
+    "They must never be at the same spot at once.",
+    # a reason in parentheses after the rule
+    "One robot per POI at a time (cramped quarters).",
+])
+def test_the_rule_said_by_capacity_harm_or_agreement(text: str) -> None:
+    assert _exclusive(text)
+
+
+@pytest.mark.parametrize("text", [
+    # the rule lifted, or said of another run
+    "Yesterday's single-robot rule no longer applies.",
+    "The one-robot-per-POI restriction was dropped for this run.",
+    "There is no rule about sharing this time.",
+    "Skip the single-server constraint, i.e. let the dogs share a point.",
+    # leave to share with a reason of speed or room ("the zones are large")
+    "The robots may be at one POI simultaneously, it'll save time.",
+    "Sharing a point is absolutely fine, the zones are large.",
+    "Let the robots share a POI.",
+    # harm denied of co-presence
+    "The robots won't collide if they share a POI.",
+])
+def test_the_rule_lifted_or_leave_with_its_reason(text: str) -> None:
+    assert not build_mission(WORK + text, CROSS_TEAM).mission.resources
+
+
+@pytest.mark.parametrize("text", [
+    # a reason at odds with the verdict is reported, not read
+    "Sharing a point is fine, the zones are cramped.",
+    "Only one robot per POI, it'll save time.",
+    # "one of the POIs" is a quantifier over places, not one robot
+    "Only one of the POIs is urgent.",
+])
+def test_a_reason_at_odds_or_a_quantifier_over_places_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + text, CROSS_TEAM)

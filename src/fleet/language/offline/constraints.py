@@ -109,7 +109,9 @@ _RESTRICT = (
     r"(?:the two|the pair|both of them)\s+(?:(?:should|must|may|can|will|shall|are to|have to)\s+)?(?:not|never)\b(?=.*\b(?:together|same|share|sharing|simultaneous(?:ly)?|at once|concurrently)\b)",
     # "no POI sharing", "without location sharing"
     r"(?:no|avoid|avoiding|without|never)\s+(?:any\s+)?" + _PLACE + r"\s+(?:sharing|overlap|co-?location|doubling up)\b",
-    r"(?:only|just|at most|no more than|not more than|never more than|a maximum of|maximum of|max|up to|a limit of|limit of|a cap of)\s+(?:one|1|a single|single)\b",
+    # ("only one of the POIs matters": one of the places, not one robot)
+    r"(?:only|just|at most|no more than|not more than|never more than|a maximum of|maximum of|max|up to|a limit of|limit of|a cap of)\s+(?:one|1|a single|single)\b"
+    r"(?!\s+of\s+(?:the|these|those|our|its|their|your)\s+(?!robots?\b|agents?\b|units?\b|dogs?\b|bots?\b|machines?\b|spots?\b|two\b)\S+)",
     r"(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining|keep|keeping)\s+(?:each|every|a|the|any|all)\s+" + _PLACE
     + r"\s+to\s+(?:only\s+|just\s+)?(?:one|a single|1)\b",
     r"(?:one|a single|single|1)\s+" + _ROBOT + r"\b",
@@ -260,6 +262,10 @@ def _with_reasons(words: Words, lo: int, hi: int, found: list[tuple[int, int, st
             c = max([i for i in stops if i < before], default=lo - 1) + 1
             if c < before and not any(x[0] < before and c < x[1] for x in found) and reason(_unused(words, c, before), robot_names) == verdict:
                 a = c
+        if end < hi and words.tokens[end] == "(" and ")" in words.tokens[end:hi]:
+            close = words.tokens.index(")", end)
+            if not any(x[0] < close and end < x[1] for x in found) and reason(_unused(words, end + 1, close), robot_names) == verdict:
+                end = close + 1  # "one robot at a time (tight space)": the reason in parentheses
         after = min([i for i in stops if i >= end], default=None)
         if after is not None and after == end:
             e = min([i for i in stops if i > after], default=hi)
@@ -279,6 +285,12 @@ def _scope(body: str) -> str:
     return "location" if re.search(r"\b(?:rooms?|locations?|places?)\b", body) else "poi"
 
 
+#: a clause that keeps the rule said before it: "please enforce that here too", "please keep that rule",
+#: "which is fine by me" (after a rule the agreement is with the rule)
+KEEP_RULE = (r"(?:and\s+)?(?:please\s+)?(?:enforce|keep|apply|respect|observe|follow|honou?r|keep to|stick to|stick with|maintain)\s+(?:that|this|it|the same|that rule|this rule|"
+             r"the rule|that constraint|this constraint|the constraint|that restriction|the restriction)(?:\s+(?:rule|constraint|restriction|limit))?(?:\s+(?:here|today|again))?"
+             r"(?:\s+(?:too|as well|also|please))?(?:\s+please)?|"
+             r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|understood|no problem|not a problem)(?:\s+(?:with me|by me|for me|with us|by us))?")
 #: a clause that only agrees with the permission said before it ("that's fine", "no problem")
 AGREEMENT = (r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|allowed|acceptable|no problem|not a problem)"
              r"(?:\s+(?:too|as well|with me|by me))?|no problem|no worries")
@@ -294,6 +306,10 @@ def _agreements(words: Words, lo: int, hi: int, found: list[tuple[int, int, str,
         if found and found[-1][2] == "permitted" and found[-1][1] <= c0 and not any(words.used[c0 + 1:c1]) and re.fullmatch(
                 AGREEMENT, words.joined(c0 + 1, c1)):
             found.append((c0 + 1, c1, "permitted", found[-1][3]))
+        # "they may never share a point, which is fine by me, please keep that rule": agreeing with the rule
+        elif found and found[-1][2] == "exclusive" and found[-1][1] <= c0 and not any(words.used[c0 + 1:c1]) and re.fullmatch(
+                KEEP_RULE, words.joined(c0 + 1, c1)):
+            found.append((c0 + 1, c1, "exclusive", found[-1][3]))
     return found
 
 

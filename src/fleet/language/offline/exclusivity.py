@@ -45,7 +45,7 @@ _NOT_REQUIRED = (r"no need (?:for|to)|(?:there is|there's) no need (?:for|to)|ne
 
 #: the rule itself, said as a noun or a verb ("exclusive access", "the other waits", "stay apart")
 _RULE = (
-    r"exclusiv(?:e|ely|ity)|mutual(?:ly)? exclus\w+|single[- ]occupancy|one[- ]at[- ]a[- ]time|one at a time|one by one|singly",
+    r"exclusiv(?:e|ely|ity)|mutual(?:ly)?[- ]exclus\w+|single[- ]occupancy|one[- ]at[- ]a[- ]time|one at a time|one by one|singly",
     r"(?:take|takes|taking|took|in|by) turns|turn[- ]taking",
     r"wait(?:s|ing)? (?:for )?(?:each other|one another|(?:its|their) turn)",
     r"wait(?:s|ing)? (?:until|till|for) (?:the other|the first|the previous|the earlier|the one before|it)(?: one| robot)?"
@@ -54,10 +54,20 @@ _RULE = (
     r"to (?:itself|themselves)",
     r"(?:restrictions?|limits?|limitations?|constraints?|caps?|rules?|bans?|prohibitions?) (?:on|against|about)",
 )
+#: the rule said by a compound or a capacity: "one-robot-per-POI", "capacity-1 resources", "a single-server resource"
+_RULE_WORD = (r"(?:one|single|1)-(?:robot|agent|unit|spot|dog)s?-(?:per|at|on|in)-[a-z_0-9-]+(?: (?:rule|limit|policy|constraint|restriction))?|"
+              r"(?:the |a |an )?(?:(?:one|single)-(?:robot|server|occupant|occupancy)|single (?:server|occupant)|capacity[- ](?:1|one)|unit[- ]capacity)"
+              r"(?: (?:rule|limit|policy|constraint|restriction|resources?|servers?))?|(?:the |a |an )?(?:one|single) (?:robot|server) (?:rule|limit|policy|constraint|restriction)|"
+              r"capacity (?:of )?(?:one|1)")
+#: the rule no longer in force: "has been lifted", "was dropped", "no longer applies"
+_LIFTED = (r"(?:has been|have been|was|were|is|are|got|'s been|been)?\s*(?:lifted|dropped|removed|waived|suspended|cancell?ed|relaxed|scrapped|abolished|revoked|off)|"
+           r"(?:no longer|doesn't|does not|won't|will not|don't|do not) (?:applies|apply|hold|holds|stand|stands|matter)|(?:is |are )?(?:no longer|not) (?:in force|in effect|valid|active)")
+#: a past run says nothing of this one: "last week's restriction"
+_PAST = r"(?:last|previous|the other|earlier) (?:time|week|weekend|month|run|trial|session|year|visit|attempt)(?: 's)?|yesterday(?: 's)?|previously|before today"
 #: the rule denied by its noun: "no constraints", "no occupancy rule", "without any limits" ("no
 #: other constraints" is not this: it closes a list of rules)
 _NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place))?"
-            r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?)")
+            r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?)|without the (?:\S+ )?(?:constraint|limit|restriction|rule|cap)")
 #: one robot said with a limiting word: "only one robot", "a single robot at a time", "one robot max"
 _ONE = (r"(?:(?:only|just|at most|no more than|not more than|a maximum of|max(?:imum)?(?: of)?|never more than) (?:one|a single|1|a lone)|"
         r"(?:one|a single|1|a lone)(?= (?:robots?|agents?|units?|spots?|dogs?|bots?)(?: (?:only|alone|at a time|max|maximum|at most|tops))))"
@@ -65,10 +75,19 @@ _ONE = (r"(?:(?:only|just|at most|no more than|not more than|a maximum of|max(?:
 #: why a rule is said: a tight place or safety goes with the one-robot rule, room to spare with leave
 #: to share ("for space reasons", "the points are tight", "there is plenty of room at each point")
 _TIGHT = (r"for (?:space|safety|practical|physical|capacity|collision) reasons|for reasons of (?:space|safety)|for safety(?: reasons)?|to be safe|"
+          r"for (?:collision|crash) (?:avoidance|prevention|safety)|(?:tight|narrow|cramped|confined|limited|small) (?:space|spaces|spot|fit|quarters|areas?|room)|"
           r"to avoid (?:collisions?|crashes|interference|bumping)|(?:there is |there's )?(?:not enough|too little|limited|little|no) (?:room|space)|"
           r"(?:is|are) (?:so |very |quite |too |pretty |rather |really )?(?:small|tight|narrow|cramped|confined|tiny)")
 _ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|ample|a lot of|loads of) (?:room|space)|"
+          # sharing for speed: "it'll save time", "if it's faster"
+          r"(?:it|that|this|it'll|that'll|which)?\s*(?:will |would |'ll |'d |can |could )?(?:save|saves|saving) (?:us )?(?:some |a lot of |lots of |a bit of )?time|"
+          r"(?:if )?(?:it's|it is|that's|that is|it'd be|it would be|it will be|it'll be) (?:faster|quicker)|"
           r"(?:is|are) (?:so |very |quite |pretty |rather |really )?(?:big|large|spacious|roomy|wide|big enough|large enough|wide enough)")
+#: harm that co-presence would do: said with it ("they would block each other's view if they were at a
+#: point together", "if they both go in at once they'll collide") it is the one-robot rule
+_HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:collide|crash|bump into each other|bump into one another|get in (?:each other|one another) 's way|"
+         r"get in the way|interfere(?: with each other)?|knock (?:each other|it|things) (?:over|off)|"
+         r"block(?:s|ed)? (?:each other|one another)(?: 's)?(?: (?:view|views|sight|line of sight|cameras?|sensors?|path))?)")
 #: "stay apart", "keep them separate": apart in space, which says the one-robot rule only when a
 #: clause glosses it ("should stay apart: never at the same POI at the same time")
 _APART = r"apart(?! from)|separate|separated|away from each other|clear of each other|out of each other's way"
@@ -85,7 +104,7 @@ _SHARE = (r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|cr
 _HOLDS_TWO = (r"(?:has|have|had|holds?|hosts?|sees?|gets?|takes?|fits?|accommodates?|houses?) (?:both|two|2|multiple|several|more than one|any two)"
               r"(?: of the| of our)? (?:robots|agents|units|bots|machines|spots|dogs|drones|of them)")
 _TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots|agents|units|bots|machines|spots|dogs|drones|of them)"
-               r"(?: (?:may|can|could|are|be|being|is|ever))? (?:at|in|on|inside) (?:the same|one|a single|one and the same)")
+               r"(?: (?:may|can|could|are|be|being|is|ever|to be))? (?:at|in|on|inside) (?:the same|one|a single|one and the same)")
 #: co-presence said only by time or sameness: read only with robots and a place said
 _AT_ONCE = r"at the same time|simultaneously|concurrently|at once|in parallel|at one and the same time"
 _TOGETHER = r"together|same"
@@ -93,14 +112,14 @@ _TOGETHER = r"together|same"
 _TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point(?! of interest))|at all times|ever|always|at any point in time|"
          r"at any stage|during (?:the|their) (?:inspections?|work|visits?)")
 _PLACE = (r"(?:(?:the|a|an|each|every|any|all|both|that|this|either|any single|any one|a given|the two|any of the|all of the|all the)\s+)?"
-          r"(?:(?:single|given|inspection)\s+)?(?:points? of interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
+          r"(?:(?:single|given|inspection)\s+)?(?:(?:(?:point-of-interest|poi|inspection)\s+)?(?:areas?|zones?|cells?)|points? of interests?|point-of-interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
           r"(?:\s+(?:\d+|one|two))?|[a-z]+_\d+|there|it")
 #: a robot named by its sense or instrument: "the IR cam", "the RGB dog", "the thermal one"
 _SENSED_ROBOT = (r"(?:(?:the|a|an|our|its)\s+)?(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r")"
                  r"(?:[-\s/]+(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r"))*"
                  r"[-\s]+(?:cams?|cameras?|robots?|spots?|dogs?|ones|one|units?|bots?|sensors?)")
 _ROBOT = (r"(?:(?:the|our|both|the two|two|2|all|several|multiple|any two|both of the|both our|one|a|any|each|every|whichever|whatever)\s+)?"
-          r"(?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?)|each other|one another|both of them|the two|the pair|they|them|both|two")
+          r"(?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?)|each other|one another|both of them|the two|the pair|they're|they'll|they'd|they|them|both|two")
 _NEG = (r"no|not|never|don't|dont|do not|doesn't|does not|mustn't|must not|shouldn't|should not|cannot|can't|may not|won't|will not|"
         r"avoid|avoids|avoiding|avoidance of|prevent|preventing|prevention of|without|none of|none|neither|nor|at no (?:time|point)|forbid|refrain from")
 _PERMIT = (r"may|can|could|allowed|allow|allows|permitted|permit|permits|acceptable|fine|ok|okay|alright|all right|free to|welcome to|"
@@ -115,7 +134,9 @@ whichever whoever reaches reach arrives arrive gets get comes come enters enter 
 each every all any same one let lets letting have having make making sure ensure ensuring keep keeping put allowing
 should must shall will would need needs needed required necessary do does work works working operate operating stand
 standing stay staying present note rule safety important constraint ever access use visit visits occupy occupies occupied occupying
-occupancy occupation presence
+occupancy occupation presence about today now totally absolutely perfectly completely entirely fully quite
+modeled modelled treated considered regarded seen defined represented resource resources server servers go goes going in space room around near by
+i.e ie e.g namely meaning stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
 """))
 
 
@@ -134,6 +155,15 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:may|might) not", "MAYNOT")
     for name in robot_names:
         s = _tag(s, name, "ROBOT")
+    s = _tag(s, _PAST + r"|(?:for )?(?:this|that) (?:time|run|trial|session|mission|test)|for (?:now|today|the day)|today|tonight", "")
+    s = _tag(s, r"in (?:our|my|the|their) (?:lab|model|setup|set-up|simulation|formulation|system|planner|world)", "")
+    s = _tag(s, _RULE_WORD, "RULE")
+    s = _tag(s, _LIFTED, "NOTREQ")
+    # "skip the single-server constraint", "drop the rule": the rule not asked for
+    s = _tag(s, r"(?:skip|drop|ignore|lift|waive|remove|relax|disable|forget(?: about)?|turn off|switch off)(?= (?:the |that |this |any )?RULE)", "NOTREQ")
+    s = _tag(s, _HARM, "HARM")
+    s = _tag(s, r"(?:(?:only\s+)?(?:big|large|wide|roomy|spacious) enough|(?:only\s+)?(?:room|space) enough) for (?:only |just )?(?:one|a single|1)(?: of (?:them|the robots|the two))?"
+           r"(?: (?:robot|dog|spot|unit))?", "ONE")
     s = _tag(s, _TIGHT, "TIGHT")
     s = _tag(s, _ROOMY, "ROOMY")
     s = _tag(s, _NO_RULE, "NEG RULE")
@@ -147,6 +177,9 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _TWO_AT_ONE, "SHARE")
     s = _tag(s, _HOLDS_TWO, "SHARE ROBOT")
     s = _tag(s, _TIME, "TIME")
+    # "at the same spot", "at a given spot": a spot said as where a robot is is a place, not a Spot
+    s = _tag(s, r"(?:at|on|in|to) (?:the )?same spots?", "at TOGETHER PLACE")
+    s = _tag(s, r"(?:at|on|in|to) (?:a|each|any|one|a given|any given|every|that|this|the) spots?", "at PLACE")
     s = _tag(s, _PLACE, "PLACE")
     s = _tag(s, _ROBOT, "ROBOT")
     # "keep the robots from sharing", "stop them from overlapping": a negation of what follows
@@ -156,10 +189,11 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _TOGETHER, "TOGETHER")
     s = _tag(s, _NEG, "NEG")
     s = _tag(s, _PERMIT, "PERM")
+    s = _tag(s, r"let|lets|letting", "LET")  # leave to share ("let the robots share"), not to take turns
     return s.split()
 
 
-def _concept(text: str, robot_names: tuple[str, ...]) -> bool:
+def concept(text: str, robot_names: tuple[str, ...]) -> bool:
     """Does the clause name the rule or co-presence?"""
     return bool({"RULE", "ONE", "PRESENCE", "SHARE", "TOGETHER"} & set(_tags(text, robot_names)))
 
@@ -186,7 +220,9 @@ def clause_verdict(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
     if any(t not in _ALONG and not t.isupper() and t not in ",;:-–—" for t in tags):
         return None  # a word of something else: the clause is left to the other readers
     verdict = _polarity(tags)
-    if ("TIGHT" in tags and verdict != "exclusive") or ("ROOMY" in tags and verdict != "permitted"):
+    harmless = "HARM" in tags and "NEG" in tags and verdict == "permitted"  # "they won't collide if they share"
+    if ("TIGHT" in tags and verdict != "exclusive") or ("ROOMY" in tags and verdict != "permitted") or (
+            "HARM" in tags and verdict != "exclusive" and not harmless):
         return None  # "the POIs are tight, they can share": the reason contradicts the rule
     return verdict
 
@@ -214,22 +250,31 @@ def _polarity(tags: list[str]) -> str | None:
     if n["NOTREQ"] or n["NEG"] > 1:
         return None
     strong = n["PRESENCE"] or n["SHARE"]
+    if "HARM" in tags:
+        # "they would block each other's view if they were at a point together": co-presence said
+        # to do harm is the one-robot rule; harm denied of sharing is leave to share
+        if not (strong or (n["TOGETHER"] and n["ROBOT"])) or n["NOTREQ"]:
+            return None
+        if n["NEG"] == 1 and strong and not n["PERM"]:
+            return "permitted"  # "the robots won't collide if they share a POI": no harm in sharing
+        return "exclusive" if not (n["NEG"] or n["PERM"] or "LET" in tags) else None
     if not strong and not (n["TOGETHER"] and n["PLACE"] and n["ROBOT"]):
         return None
     if n["NEG"] == 1:
         # co-presence forbidden: the one-robot rule, when it is said of a place (sharing or
         # overlap alone may be of time or of data)
         return "exclusive" if n["PLACE"] or n["PRESENCE"] else None
-    return "permitted" if n["PERM"] else None
+    return "permitted" if n["PERM"] or "LET" in tags else None
 
 
 def reason(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
     """The verdict a clause that only gives a reason goes with ("the points are tight" the
     one-robot rule, "there is plenty of room" leave to share), or None."""
     tags = _tags(text, robot_names)
-    if any(t not in _ALONG and t not in ("TIGHT", "ROOMY", "PLACE", "ROBOT", "TIME", "because", "since", "as", "given") for t in tags):
+    if any(t not in _ALONG and t not in ("TIGHT", "ROOMY", "HARM", "PLACE", "ROBOT", "TIME", "because", "since", "as", "given",
+                                                    "otherwise", "or", "else") for t in tags):
         return None
-    kinds = {"TIGHT": "exclusive", "ROOMY": "permitted"}
+    kinds = {"TIGHT": "exclusive", "HARM": "exclusive", "ROOMY": "permitted"}
     said = {kinds[t] for t in tags if t in kinds}
     return said.pop() if len(said) == 1 else None
 
@@ -244,7 +289,9 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
     k = 0
     while k < len(clauses):
         a, b = clauses[k]
-        if any(words.used[a:b]):
+        while a < b and words.used[a]:
+            a += 1  # "I was told they may not share a POI": the clause after its attribution
+        if a == b or any(words.used[a:b]):
             k += 1
             continue
         alone = clause_verdict(words.joined(a, b), robot_names)
@@ -253,8 +300,8 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
             # one of the two says no co-presence or rule of its own: its polarity or condition
             first, second = words.joined(a, b), words.joined(a2, b2)
             joined = clause_verdict(words.joined(a, b2), robot_names) if (
-                (_concept(first, robot_names) and not _concept(second, robot_names) and _runs_on(second, robot_names))
-                or (_concept(second, robot_names) and not _concept(first, robot_names) and _runs_on(first, robot_names))) else None
+                (concept(first, robot_names) and not concept(second, robot_names) and _runs_on(second, robot_names))
+                or (concept(second, robot_names) and not concept(first, robot_names) and _runs_on(first, robot_names))) else None
             if joined is not None:
                 out.append((a, b2, joined))
                 k += 2
