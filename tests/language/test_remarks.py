@@ -152,3 +152,49 @@ def test_what_someone_was_told_is_still_read() -> None:
 
 def test_background_that_names_work_or_places_is_not_a_remark() -> None:
     assert any("writing" in s for s in refused("I'm writing a report on POI 2. Heat images of both points."))
+
+
+@pytest.mark.parametrize("text", [
+    "Heat images of both points, one robot per POI at a time, because the floor there is slippery and they might slide into each other.",
+    "Photograph poi_1 and then take a heat image of it, so the other robot's warmth doesn't spoil the picture.",
+    "Heat image of poi_1 before its photo, otherwise the comparison means nothing.",
+])
+def test_a_reason_given_with_a_rule_or_an_order_is_a_remark(text: str) -> None:
+    build_mission(text, CROSS_TEAM)  # accepted
+    assert any(r.startswith(("a remark, no task: 'because", "a remark, no task: 'so", "a remark, no task: \"so", "a remark, no task: 'otherwise"))
+               for r in remarks(text))
+
+
+@pytest.mark.parametrize(("text", "span"), [
+    # a reason that asks for work, names a place, an order, or what a robot cannot do is never a remark
+    ("Heat images of both points, one robot at a time, so the infrared robot does the near one.", "does"),
+    ("Photograph poi_1 and then take a heat image of it, because poi_2 is done already.", "because"),
+    ("Heat images of both points, one robot at a time, because the thermal camera is broken.", "broken"),
+    ("Photograph poi_1 and then heat-image it, since the colour robot goes second.", "second"),
+    # a reason without a rule or an order to go with
+    ("Heat images of both points, because the owner likes them.", "owner"),
+])
+def test_a_reason_that_could_change_the_work_is_never_a_remark(text: str, span: str) -> None:
+    try:
+        said = remarks(text)
+    except PartialReading:
+        return  # reported
+    assert not any(span in r for r in said)
+
+
+@pytest.mark.parametrize("text", [
+    # framing of the request and talk about the request itself
+    "Hello, I'm a visitor from the museum, my guide said I can submit a request here, so what we'd like to see is heat images of both points.",
+    "We'd like a rerun of your demo: heat images of both points.",
+    "Okay so the idea for our newsletter: heat images of both points.",
+    "Hi folks, a quick question: heat images of both points.",
+    "Heat images of both points. Colour images are out of scope, we'll do those next week.",
+    "Heat images of both points, which is exactly why we're here.",
+])
+def test_framing_of_the_request_is_a_remark(text: str) -> None:
+    assert tasks(text) == HEAT_BOTH
+    assert remarks(text)
+
+
+def test_a_reason_that_names_a_robot_is_never_a_remark() -> None:
+    assert any("since" in s for s in refused("Leapfrog 12 m in 4 m hops, spot_b first since spot_a is heavier.", LEAP_TEAM))

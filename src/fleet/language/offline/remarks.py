@@ -17,6 +17,7 @@ from __future__ import annotations
 import itertools
 import re
 
+from fleet.language.offline.exclusivity import concept, reason
 from fleet.language.offline.vocabulary import alternation, inspect_verb_forms
 from fleet.language.offline.words import CONSTRAINT_WORDS, Words
 
@@ -50,9 +51,9 @@ _REMARK = re.compile(r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _SPEAKER)
 _BOUNDS = frozenset(",;:()-–—")
 
 
-def use_remarks(w: Words) -> list[str]:
+def use_remarks(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
     """Mark the clauses of a sentence that are remarks, when no reader used any of their words;
-    return the user's own words among them (`use_own_words`), which the reading reports."""
+    return the user's own words among them (`use_own_words`, `use_reasons`), which the reading reports."""
     n = len(w)
     for a, b, _m in w.find(_PRIORITY, free=True):
         if (a == 0 or w.tokens[a - 1] in _BOUNDS) and (b == n or w.tokens[b] in _BOUNDS):
@@ -73,19 +74,23 @@ def use_remarks(w: Words) -> list[str]:
     for a, b, _m in w.find(_ANNOUNCE, free=True):
         if a == 0:
             w.use(a, b)
+    # "TICKET #4471 Request: ...": a record number before the label of the next line (lines are joined)
+    for a, b, _m in w.find(_RECORD, free=True):
+        if a == 0 and b + 1 < n and w.tokens[b + 1] == ":" and w.tokens[b].isalpha():
+            w.use(a, b)
     # "Notes: battery ok, sky clear": the heading of a run of remarks to the sentence's end
     for a, b, _m in w.find(_NOTES, free=True):
         if b < n and all(w.used[b:]):
             w.use(a, b)
-    return use_own_words(w)
+    return use_own_words(w) + use_reasons(w, robot_names)
 
 
 # -- the user's own words: questions, who speaks and why, greetings, reasons ----------------------
 
-#: a place said so that work could be at it: by id or number ("poi_2", "POI 2", "point #1") or by a
-#: quantifier ("both POIs", "each spot")
-_PLACE_SAID = re.compile(r"\b(?:[a-z]+_\d+|[a-z]+\d+|\d+(?:\.\d+)?|(?:both|each|every|all|either|neither)\s+(?:of\s+)?(?:the\s+|these\s+|those\s+)?"
-                         r"(?:pois?|points?|spots?|sites?|targets?|locations?|places?)|one|two)\b")
+#: a place or robot said so that work could be at it: by id or number ("poi_2", "POI 2", "point #1",
+#: "spot_a", "Spot-IR") or by a quantifier ("both POIs", "each spot")
+_PLACE_SAID = re.compile(r"\b(?:[a-z]+[_-][a-z0-9]{1,3}|[a-z]+\d+|\d+(?:\.\d+)?|(?:both|each|every|all|either|neither)\s+(?:of\s+)?(?:the\s+|these\s+|those\s+)?"
+                         r"(?:pois?|points?|spots?|sites?|targets?|locations?|places?))\b")
 #: asking for work: need, want, obligation, possibility of work ("is a photo possible?")
 _ASKING = re.compile(r"\b(?:need|needs|needed|want|wants|wanted|required|require|requires|necessary|possible|able|must|should|please|"
                      r"have to|has to|had to|got to|make sure|ensure|let's|lets)\b")
@@ -93,7 +98,7 @@ _ASKING = re.compile(r"\b(?:need|needs|needed|want|wants|wanted|required|require
 _DECLINED = re.compile(r"\b(?:no|without|skip|skipping|except|omit|omitting|instead)\b|(?:not|n't|no longer)\s+(?:be\s+)?(?:needed|required|necessary|wanted)|"
                        r"(?:don't|do not|doesn't|does not|won't|will not)\s+(?:need|want|require|bother)")
 #: going somewhere is work ("how long do they take to walk the lane?")
-_GOING = re.compile(r"\b(?:go|goes|going|went|gone|move|moves|moving|moved|visit|visits|visiting|head|heads|heading|walk|walks|walking|"
+_GOING = re.compile(r"\b(?:second|third|start|starts|begin|begins|precede|precedes|follow|follows|turn|turns|go|goes|going|went|gone|move|moves|moving|moved|visit|visits|visiting|head|heads|heading|walk|walks|walking|"
                     r"advance|advances|advancing|drive|drives|driving|travel|travels|leap-?frog\w*|hop|hops|bound|bounds|return|returns|"
                     r"approach|approaches|navigate|navigates|come|comes|coming|proceed|proceeds)\b")
 _INSPECTING = re.compile(r"\b(?:" + alternation(inspect_verb_forms()) + r")\b")
@@ -175,17 +180,39 @@ _TOLD = (r"(?:(?:my|our|the|a)\s+(?:\S+\s+)?(?:neighbour|neighbor|kid|son|daught
          r"(?:says|said|told me|tells me|told us|tells us|mentioned|reckons|thinks|claims)|"
          r"(?:i|we)\s+(?:was|were|have been|'ve been|am|are)\s+told|i'm told|(?:i|we)\s+(?:read|heard|hear|have heard|'ve heard)|i've heard|i've read)(?:\s+that)?")
 #: why the speaker asks, said of the request itself: "which is kind of why I'm asking", "for my video"
-_WHY_ASKING = (r"(?:which|that|this)\s*(?:'s|is)\s+(?:kind of\s+|sort of\s+|partly\s+|exactly\s+|precisely\s+|really\s+|also\s+)?why\s+(?:i|we)\s*(?:'m|am|are|'re)?\s*"
-               r"(?:asking|ask|requesting|writing|here)|"
-               r"for\s+(?:my|our|a|the)\s+(?:\S+\s+)?" + _WORK_OF_MINE)
+_WHY = (r"(?:which|that|this)\s*(?:'s|is)\s+(?:kind of\s+|sort of\s+|partly\s+|exactly\s+|precisely\s+|really\s+|also\s+)?why\s+(?:i|we)\s*(?:'m|am|are|'re)?\s*"
+        r"(?:asking|ask|requesting|writing|here)")
+_WHY_ASKING = _WHY + r"|for\s+(?:my|our|a|the)\s+(?:\S+\s+)?" + _WORK_OF_MINE
+#: work left to another day: "we'll do it next sprint"
+_LATER = (r"(?:but\s+|and\s+)?(?:we'll|we will|i'll|i will|we can|let's)\s+(?:do|handle|cover|look at|get to|deal with)\s+(?:it|that|this|them|those|the rest)\s+"
+          r"(?:in\s+)?(?:the\s+)?(?:next|another|a later|some other|a future)\s+(?:sprint|week|time|day|run|month|session|trial|round)")
+#: talk about the request itself: "the press office said I could send a request directly"
+_META = (r"(?:and\s+)?(?:i|we)\s+(?:could|can|may|should|might)\s+(?:send|make|submit|file|put in|post)\s+(?:a|this|the|my|our)\s+(?:request|ticket|job)s?"
+         r"(?:\s+(?:directly|here|to you|this way|straight to you))?|sorry if this (?:isn't|is not) the right (?:format|place|way)")
 #: greetings and sign-offs: "Dear robotics team,", "thank you so much!!", "Best regards, Henrik"
 _GREETING = r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening)(?:\s+(?:\S+\s+){0,2}?(?:team|all|everyone|folks|colleagues|guys|there|friends|sir|madam))?"
 _THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
            r"(?:best|kind|warm)\s+regards|regards|best wishes|cheers|all the best|sincerely|yours(?:\s+sincerely|\s+truly)?|have a (?:good|nice|great) (?:day|one)")
-#: a heading before a colon: "Pre-task checklist for today's robot run:", "Demo steps:"
-_HEADING = (r"(?:(?:pre-task|today 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
+#: a heading before a colon: "Pre-task checklist for today's robot run:", "Demo steps:", "Quick one:",
+#: "The way I picture it:", "The story of the run as I'd like it:", "the plan for my project:"
+_HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|question|request|thing)\s*:|"
+            r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:the|my|our) (?:story|way|picture|idea|version|plan)(?: (?:of|for) (?:the|this|today 's|my|our) (?:run|trial|day|demo|project|"
+            + _WORK_OF_MINE + r"))?(?:(?: as)? (?:i|we) (?:picture|see|imagine|want|'d like|would like|envision|envisage)(?: it)?)?\s*:|"
+            r"(?:(?:pre-task|today 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
             r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|brief|briefing|details|overview|outline|setup|set-up|request)"
             r"(?:\s+(?:for|of)\s+(?:(?:today 's|the|this|our|my|a)\s+)?(?:\S+\s+){0,2}?(?:run|trial|test|demo|session|mission|job|day|procedure))?\s*:")
+
+
+#: the request framed as what the speaker wants to see: "what I'd love to see is", "today's goal is",
+#: "Our group would like a repeat of your cross-modal run:"
+_I_WANT = r"(?:\s+(?:just|only|really))?(?:\s+(?:want|wants|need|hope|hopes)|\s*'d (?:like|love)|\s+would (?:like|love))"
+_FRAMING = (r"what (?:i|we)" + _I_WANT + r" to (?:see|get|have)(?: done)?(?: (?:today|here))?(?: is)?|"
+            r"(?:today|tonight|this morning|this afternoon) 's (?:goal|task|job|plan|mission|aim|objective|request)(?: is| will be)(?: to)?|"
+            r"(?:the|my|our) (?:main |top |biggest )?priority (?:is|will be)|"
+            r"(?:(?:our|my|the) \S+|we|i)" + _I_WANT + r"\s+(?:a repeat of|a rerun of|a re-run of|to repeat|to reproduce|"
+            r"to redo|to rerun|to replicate)\s+(?:your|the|that|this)\s+(?:\S+\s+){0,2}?(?:run|experiment|trial|demo|test|mission|study)(?: with a twist)?(?=\s*:|$)")
+#: who speaks or why, before the request they join with "and" or "so": "we're evaluating your planner and would like ..."
+_OWN_LEAD = _IDENTITY + "|" + _DOING + "|" + _STUDYING
 
 
 def _clause_starts(w: Words) -> list[int]:
@@ -208,7 +235,8 @@ def use_own_words(w: Words) -> list[str]:
             break
         hi = min(e for e in ends if e > lo)
         clause = w.joined(lo, hi)
-        for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True)):
+        for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True),
+                               (_LATER, False), (_META, True), (_FRAMING, True)):
             if re.fullmatch(pattern, clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
                 out.append((lo, hi))
                 w.use(lo, hi)
@@ -216,14 +244,24 @@ def use_own_words(w: Words) -> list[str]:
         else:
             # "the organisers told me today's goal is ...", "I was told they may not share": the words
             # said are read; "For my video I need ...": what it is for
-            for pattern in (_TOLD, _WHY_ASKING):
-                m = w.find(pattern, lo, hi, free=True)
-                if m and m[0][0] == lo and m[0][1] < hi:
+            for pattern in (_TOLD, _WHY_ASKING, _FRAMING, _OWN_LEAD):
+                m = w.find(r"(?:(?:and|but|so|ok so|okay so)\s+)?(?:" + pattern + ")", lo, hi, free=True)
+                if m and m[0][0] == lo and m[0][1] < hi and (pattern != _OWN_LEAD or w.tokens[m[0][1]] in ("and", "so", "but")):
                     out.append((lo, m[0][1]))
                     w.use(lo, m[0][1])
+                    if re.fullmatch(_META, w.joined(m[0][1], hi)):  # "the press office said I could send a request directly"
+                        out.append((m[0][1], hi))
+                        w.use(m[0][1], hi)
                     break
+
+    # "..., which is kind of why I'm asking": said of the request, wherever the clause ends
+    for a, b, _m in w.find(_WHY, free=True):
+        if b == n or w.tokens[b] in _BOUNDS:
+            out.append((a, b))
+            w.use(a, b)
     for a, b, _m in w.find(_HEADING, free=True):
-        if a == 0 and not _carries_work(w.joined(a, b), frozenset()):
+        # at the start, or after a greeting ("Hi all, just a quick one: ...")
+        if (a == 0 or (w.tokens[a - 1] in _BOUNDS and all(u or t in _BOUNDS for t, u in zip(w.tokens[:a], w.used[:a], strict=True)))) and not _carries_work(w.joined(a, b), frozenset()):
             out.append((a, b))
             w.use(a, b)
     # "Best regards, Henrik": a name after the sign-off that ends the message
@@ -232,3 +270,50 @@ def use_own_words(w: Words) -> list[str]:
             out[k] = (a, n)
             w.use(a, n)
     return [w.source(a, b) for a, b in sorted(out)]
+
+
+#: what opens a reason or a consequence said with a rule or an order
+_BECAUSE = frozenset({"because", "since", "cause", "cos", "so", "otherwise"})
+#: a reason that says what a robot cannot do may mean less work: never a remark
+_UNABLE = re.compile(r"\b(?:broken|unavailable|offline|dead|flat|missing|faulty|fails|failed|failing|down|disabled)\b|"
+                     r"(?:not|n't)\s+(?:working|available|functioning|charged)|out of (?:order|service|battery)")
+#: a verb of doing work in a consequence ("so the IR robot does the near one") makes it a request
+_DOES_WORK = re.compile(r"\b(?:do|does|did|doing|handle|handles|handling|cover|covers|covering|take|takes|taking|get|gets|getting|grab|grabs|"
+                        r"snap|snaps|shoot|shoots|run|runs|perform|performs|use|uses|using|visit|visits)\b")
+_NOUN_SAID = re.compile(r"\b(?:the|these|those|my|our|your|its|their|any|some|a|an)\s+(?:" + _INSPECTING.pattern + ")")
+
+
+def _with_rule_or_order(w: Words, lo: int, hi: int, robot_names: tuple[str, ...]) -> bool:
+    """Does the clause lo..hi-1 say a rule or an order (what a reason after it explains)?"""
+    text = w.joined(lo, hi)
+    return any(t in CONSTRAINT_WORDS for t in w.tokens[lo:hi]) or concept(text, robot_names) or re.search(r"\b(?:at a time|at once|per)\b", text) is not None
+
+
+def use_reasons(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
+    """Mark the reasons said after a rule or an order ("one robot at a time, because the bucket sits
+    on a narrow ledge", "(..., otherwise the IR number means nothing)", "IR first, so the other dog's
+    heat doesn't spoil the reading") and return them. A reason runs from its opening word to the end
+    of its clause, and is one only when it holds no work, place, robot, order or rule word. A reason of room
+    or harm the exclusivity frame reads itself (`reason`), checking it goes with the rule."""
+    n = len(w)
+    out: list[tuple[int, int]] = []
+    bounds = [i for i, t in enumerate(w.tokens) if t in _BOUNDS]
+    for i, t in enumerate(w.tokens):
+        if t not in _BECAUSE or w.used[i] or i == 0:
+            continue
+        end = next((j for j in range(i + 1, n) if w.tokens[j] in ",;:()"), n)
+        start = max([b for b in bounds if b < i], default=-1) + 1
+        if start == i and start > 0:  # "..., because ...": the clause before the comma
+            start = max([b for b in bounds if b < i - 1], default=-1) + 1
+        body = w.joined(i, end)
+        if end == i + 1 or any(w.used[i:end]) or not _with_rule_or_order(w, start, i, robot_names) or any(
+                re.search(r"\b(?:" + name + r")\b", body) for name in robot_names):
+            continue
+        if _carries_work(body, _REASON_FREE) or _DECLINED.search(body) or _UNABLE.search(body) or _DOES_WORK.search(body) \
+                or _INSPECTING.search(_NOUN_SAID.sub(" ", body)):
+            continue  # "so the VLM can describe it": work asked for, not a reason
+        if reason(body, robot_names) is not None:
+            continue  # "..., because the points are tight": read with the rule it must agree with
+        out.append((i, end))
+        w.use(i, end)
+    return [w.source(a, b) for a, b in out]

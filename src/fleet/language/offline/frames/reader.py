@@ -77,7 +77,7 @@ class Reader(ItemReaders, ClauseReader):
         if n == 0:
             return
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
-        self.reading.remarks.extend(use_remarks(w))
+        self.reading.remarks.extend(use_remarks(w, tuple(pat for pat, _rid in self.robot_names)))
         self._labels(w)
         counted = read_label(w)
         whole = read_counts(w)
