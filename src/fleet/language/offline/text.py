@@ -47,8 +47,8 @@ _LOST_STOP = re.compile(r"(?<=[a-z]) (?=(?:" + "|".join(v.capitalize() for v in 
 def sentences(text: str) -> list[str]:
     # "POI no. 2", "No. 1": the abbreviation's point ends no sentence
     text = re.sub(r"\b(no|nr|num|nos)\.\s*(?=\d)", r"\1 ", text, flags=re.I)
-    # "i.e. let them share", "e.g. the cone": a gloss's points end no sentence
-    text = re.sub(r"\b(i\.e|e\.g|viz)\.(?=\s)", r"\1", text, flags=re.I)
+    # "i.e. let them share", "e.g. the cone", "Dr. Okafor": an abbreviation's point ends no sentence
+    text = re.sub(r"\b(i\.e|e\.g|viz|dr|mr|mrs|ms|prof)\.(?=\s)", r"\1", text, flags=re.I)
     text = _LOST_STOP.sub(". ", text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out = []
