@@ -199,3 +199,20 @@ def test_the_rule_lifted_or_leave_with_its_reason(text: str) -> None:
 def test_a_reason_at_odds_or_a_quantifier_over_places_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):
         build_mission(WORK + text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    # the reason in a sentence of its own after the rule, and the speaker's own place as the reason
+    "Never two robots at one POI. The reason is that the points are narrow.",
+    "Our workshop is cramped, so please just ever send one of the robots to a point at a time.",
+    # insistence and "there's a rule that" lead into the rule
+    "From a practical standpoint we must insist that no two robots are ever inside the same zone.",
+    "There is a rule that the robots can't both be at the same spot at once.",
+])
+def test_the_rule_with_its_reason_or_lead_in(text: str) -> None:
+    assert _exclusive(text)
+
+
+def test_a_reason_sentence_at_odds_with_the_rule_is_refused() -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + "Never two robots at one POI. The reason is that the points are roomy.", CROSS_TEAM)

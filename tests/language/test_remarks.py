@@ -198,3 +198,13 @@ def test_framing_of_the_request_is_a_remark(text: str) -> None:
 
 def test_a_reason_that_names_a_robot_is_never_a_remark() -> None:
     assert any("since" in s for s in refused("Leapfrog 12 m in 4 m hops, spot_b first since spot_a is heavier.", LEAP_TEAM))
+
+
+@pytest.mark.parametrize("text", [
+    "For Friday's demo we need heat images of both points, if that's okay.",
+    "Heat images of both points, if you don't mind. Many thanks, Prof. Ng",
+    "We would also ask for heat images of both points.",
+])
+def test_when_the_run_is_and_courtesy_are_remarks(text: str) -> None:
+    assert tasks(text) == HEAT_BOTH
+    assert remarks(text)

@@ -69,9 +69,12 @@ _PAST = r"(?:last|previous|the other|earlier) (?:time|week|weekend|month|run|tri
 _NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place))?"
             r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?)|without the (?:\S+ )?(?:constraint|limit|restriction|rule|cap)")
 #: one robot said with a limiting word: "only one robot", "a single robot at a time", "one robot max"
-_ONE = (r"(?:(?:only|just|at most|no more than|not more than|a maximum of|max(?:imum)?(?: of)?|never more than) (?:one|a single|1|a lone)|"
-        r"(?:one|a single|1|a lone)(?= (?:robots?|agents?|units?|spots?|dogs?|bots?)(?: (?:only|alone|at a time|max|maximum|at most|tops))))"
-        r" (?:robots?|agents?|units?|spots?|dogs?|bots?)(?: (?:only|alone|max|maximum|at most|tops))?")
+_ROBOT_NOUN = r"(?:robots?|agents?|units?|spots?|dogs?|bots?)"
+#: ("one of them" may be one of the places: "Only one of them, POI 1, needs a thermal check")
+_LIMIT = (r"(?:only|just|at most|no more than|not more than|a maximum of|max(?:imum)?(?: of)?|never more than)(?: ever)?"
+          r"(?: (?:have|let|send|put|allow))? (?:one|a single|1|a lone)")
+_ONE = (_LIMIT + r"(?: of (?:the|our|your) (?:two )?" + _ROBOT_NOUN + r"| " + _ROBOT_NOUN + r"(?: (?:only|alone|max|maximum|at most|tops))?)|"
+        r"(?:one|a single|1|a lone) " + _ROBOT_NOUN + r" (?:only|alone|max|maximum|at most|tops)|(?:one|a single|1|a lone) " + _ROBOT_NOUN + r"(?= at a time)")
 #: why a rule is said: a tight place or safety goes with the one-robot rule, room to spare with leave
 #: to share ("for space reasons", "the points are tight", "there is plenty of room at each point")
 _TIGHT = (r"for (?:space|safety|practical|physical|capacity|collision) reasons|for reasons of (?:space|safety)|for safety(?: reasons)?|to be safe|"
@@ -85,7 +88,8 @@ _ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|
           r"(?:is|are) (?:so |very |quite |pretty |rather |really )?(?:big|large|spacious|roomy|wide|big enough|large enough|wide enough)")
 #: harm that co-presence would do: said with it ("they would block each other's view if they were at a
 #: point together", "if they both go in at once they'll collide") it is the one-robot rule
-_HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:collide|crash|bump into each other|bump into one another|get in (?:each other|one another) 's way|"
+_HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at risk of)\s+)?(?:collid(?:e|es|ed|ing)|crash(?:es|ed|ing)?|bump(?:s|ed|ing)? into (?:each other|one another)|"
+         r"get in (?:each other|one another) 's way|"
          r"get in the way|interfere(?: with each other)?|knock (?:each other|it|things) (?:over|off)|"
          r"block(?:s|ed)? (?:each other|one another)(?: 's)?(?: (?:view|views|sight|line of sight|cameras?|sensors?|path))?)")
 #: "stay apart", "keep them separate": apart in space, which says the one-robot rule only when a
@@ -112,7 +116,7 @@ _TOGETHER = r"together|same"
 _TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point(?! of interest))|at all times|ever|always|at any point in time|"
          r"at any stage|during (?:the|their) (?:inspections?|work|visits?)")
 _PLACE = (r"(?:(?:the|a|an|each|every|any|all|both|that|this|either|any single|any one|a given|the two|any of the|all of the|all the)\s+)?"
-          r"(?:(?:single|given|inspection)\s+)?(?:(?:(?:point-of-interest|poi|inspection)\s+)?(?:areas?|zones?|cells?)|points? of interests?|point-of-interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
+          r"(?:(?:single|given|inspection)\s+)?(?:(?:(?:point-of-interest|poi|inspection|taped-off|marked|fenced|fenced-off|painted)\s+)?(?:areas?|zones?|cells?|squares?|boxes?|bays?|circles?)|points? of interests?|point-of-interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
           r"(?:\s+(?:\d+|one|two))?|[a-z]+_\d+|there|it")
 #: a robot named by its sense or instrument: "the IR cam", "the RGB dog", "the thermal one"
 _SENSED_ROBOT = (r"(?:(?:the|a|an|our|its)\s+)?(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r")"
@@ -136,7 +140,7 @@ should must shall will would need needs needed required necessary do does work w
 standing stay staying present note rule safety important constraint ever access use visit visits occupy occupies occupied occupying
 occupancy occupation presence about today now totally absolutely perfectly completely entirely fully quite
 modeled modelled treated considered regarded seen defined represented resource resources server servers go goes going in space room around near by
-i.e ie e.g namely meaning stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
+yes SITE i.e ie e.g namely meaning stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
 """))
 
 
@@ -155,6 +159,11 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:may|might) not", "MAYNOT")
     for name in robot_names:
         s = _tag(s, name, "ROBOT")
+    s = _tag(s, r"(?:the|one|our|my) reason (?:for (?:this|that|it|the rule) )?is(?: that)?|(?:this|that) is because|(?:which is|that's) because", "because")
+    # the speaker's place and insistence: "my garage is tiny", "I have to insist that", "there's a rule that"
+    s = _tag(s, r"(?:my|our|the) (?:garage|workshop|shed|lab|hall|room|space|yard|basement|house|flat|apartment|office|site|venue|test area|arena)", "SITE")
+    s = _tag(s, r"(?:i|we) (?:have to |must |need to |'d like to |would like to |really )?insist(?: on it)?(?: that)?|(?:(?:there's|there is|we have) (?:a|the) |the |a )rule (?:is )?that", "")
+    s = _tag(s, r"from a (?:safety|practical) (?:standpoint|point of view|perspective)", "TIGHT")
     s = _tag(s, _PAST + r"|(?:for )?(?:this|that) (?:time|run|trial|session|mission|test)|for (?:now|today|the day)|today|tonight", "")
     s = _tag(s, r"in (?:our|my|the|their) (?:lab|model|setup|set-up|simulation|formulation|system|planner|world)", "")
     s = _tag(s, _RULE_WORD, "RULE")

@@ -113,7 +113,8 @@ _REASON_FREE = frozenset({"when", "while", "not", "never", "don't", "dont", "doe
 
 def _carries_work(text: str, free: frozenset[str]) -> bool:
     """Could the words say work, a place for it, an order or a rule? (then they are never a remark)"""
-    text = re.sub(r"\b(?:" + _PAST + r"|next door)\b", " ", text)
+    # ("the leapfrog demo" names a demo; "for the first time" is no order)
+    text = re.sub(r"\b(?:" + _PAST + r"|next door|for the first time|leap-?frog (?:demo|thing|trial|procedure|test|experiment))\b", " ", text)
     toks = text.split()
     return (any(t in CONSTRAINT_WORDS and t not in free for t in toks) or _PLACE_SAID.search(text) is not None
             or _ASKING.search(text) is not None or _GOING.search(text) is not None)
@@ -162,11 +163,11 @@ _WHO = (r"(?:reporter|journalist|writer|student|students|visitor|visitors|roboti
 _FROM = r"(?:\s+(?:from|at|of|with|in)\s+(?:the|a|an|our|your|this)?\s*(?:\S+\s+){0,3}?\S+)?"
 _IDENTITY = (r"(?:(?:hi|hello|hey)\s*,?\s*)?(?:i'm|i am|we're|we are|this is)\s+(?:the|a|an|your|one of the|just a|just the)\s+(?:\S+\s+)?" + _WHO + _FROM + "|"
              r"(?:(?:the|a|an|your)\s+)?(?:\S+\s+)?" + _WHO + _FROM + r"\s+here|"
-             r"(?:i'm|i am|we're|we are)\s+(?:new|new here|new to this(?: system| tool| site)?|a beginner|not an expert)")
+             r"(?:i'm|i am|we're|we are)\s+(?:new to this(?: system| tool| site)?|new here|new|a beginner|not an expert)")
 _WORK_OF_MINE = (r"(?:piece|article|story|report|lab report|video|film|documentary|paper|thesis|project|school project|blog post|post|feature|"
                  r"study|review|assignment|class|course|talk|presentation|demo|newsletter|podcast|vlog|channel|record|records)")
 _DOING = (r"(?:i'm|i am|we're|we are|i was|we were)\s+(?:currently\s+|just\s+|now\s+)?(?:writing|filming|making|doing|working on|preparing|putting together|"
-          r"recording|planning)\s+(?:a|an|the|my|our|some)\s+(?:\S+\s+){0,2}?" + _WORK_OF_MINE + r"(?:\s+(?:on|about|for|of)\s+(?:the|this|your|our|a)?\s*(?:\S+\s+){0,2}?\S+)?")
+          r"recording|planning|trying out|testing out|checking out|trying)\s+(?:a|an|the|my|our|some|your)\s+(?:\S+\s+){0,2}?" + _WORK_OF_MINE + r"(?:\s+(?:on|about|for|of)\s+(?:the|this|your|our|a)?\s*(?:\S+\s+){0,2}?\S+)?")
 #: "We're benchmarking your VLM against our own", "we're evaluating your planner": why they ask
 _STUDYING = (r"(?:i'm|i am|we're|we are)\s+(?:currently\s+|just\s+|here\s+)?(?:(?:trying|hoping|looking|here)\s+to\s+)?(?:benchmarking|evaluating|testing|comparing|"
              r"assessing|studying|trialling|trialing|reviewing|benchmark|evaluate|test|compare|assess|study)\s+"
@@ -188,14 +189,18 @@ _LATER = (r"(?:but\s+|and\s+)?(?:we'll|we will|i'll|i will|we can|let's)\s+(?:do
           r"(?:in\s+)?(?:the\s+)?(?:next|another|a later|some other|a future)\s+(?:sprint|week|time|day|run|month|session|trial|round)")
 #: talk about the request itself: "the press office said I could send a request directly"
 _META = (r"(?:and\s+)?(?:i|we)\s+(?:could|can|may|should|might)\s+(?:send|make|submit|file|put in|post)\s+(?:a|this|the|my|our)\s+(?:request|ticket|job)s?"
-         r"(?:\s+(?:directly|here|to you|this way|straight to you))?|sorry if this (?:isn't|is not) the right (?:format|place|way)")
+         r"(?:\s+(?:directly|here|to you|this way|straight to you))?|(?:so\s+)?sorry if this (?:isn't|is not) the right (?:format|place|way)|"
+         r"is it (?:ok|okay|alright|fine) to (?:just )?ask (?:for it|like this|this way)(?: like this)?|"
+         # courtesy said as a condition: "if it's not too much trouble", "if you don't mind"
+         r"if (?:it's|it is|that's|that is) not too much (?:trouble|bother|to ask)|if you (?:don't|do not) mind|if (?:that's|that is) (?:ok|okay|alright|all right)")
 #: greetings and sign-offs: "Dear robotics team,", "thank you so much!!", "Best regards, Henrik"
 _GREETING = r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening)(?:\s+(?:\S+\s+){0,2}?(?:team|all|everyone|folks|colleagues|guys|there|friends|sir|madam))?"
 _THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
            r"(?:best|kind|warm)\s+regards|regards|best wishes|cheers|all the best|sincerely|yours(?:\s+sincerely|\s+truly)?|have a (?:good|nice|great) (?:day|one)")
 #: a heading before a colon: "Pre-task checklist for today's robot run:", "Demo steps:", "Quick one:",
 #: "The way I picture it:", "The story of the run as I'd like it:", "the plan for my project:"
-_HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|question|request|thing)\s*:|"
+_HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|question|request|thing|ask)\s*:|"
+            r"(?:a |one )?(?:note|word|reminder)(?: for (?:the )?(?:\S+ ){0,2}?\S+)?(?: on| about)? why (?:we have|there's|there is|we use|we need) (?:this|that|the|a) (?:constraint|rule|restriction)\s*:|"
             r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:the|my|our) (?:story|way|picture|idea|version|plan)(?: (?:of|for) (?:the|this|today 's|my|our) (?:run|trial|day|demo|project|"
             + _WORK_OF_MINE + r"))?(?:(?: as)? (?:i|we) (?:picture|see|imagine|want|'d like|would like|envision|envisage)(?: it)?)?\s*:|"
             r"(?:(?:pre-task|today 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
@@ -205,14 +210,21 @@ _HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+
 
 #: the request framed as what the speaker wants to see: "what I'd love to see is", "today's goal is",
 #: "Our group would like a repeat of your cross-modal run:"
-_I_WANT = r"(?:\s+(?:just|only|really))?(?:\s+(?:want|wants|need|hope|hopes)|\s*'d (?:like|love)|\s+would (?:like|love))"
-_FRAMING = (r"what (?:i|we)" + _I_WANT + r" to (?:see|get|have)(?: done)?(?: (?:today|here))?(?: is)?|"
+_I_WANT = r"(?:\s+(?:just|only|really))?(?:\s+(?:want|wants|need|hope|hopes)|\s*'d (?:like|love|want)|\s+would (?:like|love|want))"
+_FRAMING = (r"what (?:i|we)" + _I_WANT + r"(?: to (?:see|get|have))?(?: done)?(?: (?:today|here))?(?: is)?|"
             r"(?:today|tonight|this morning|this afternoon) 's (?:goal|task|job|plan|mission|aim|objective|request)(?: is| will be)(?: to)?|"
-            r"(?:the|my|our) (?:main |top |biggest )?priority (?:is|will be)|"
+            r"(?:the|my|our) (?:main |top |biggest )?priority (?:is|will be)|(?:we|i) (?:also |would also |'d also |would |'d )?(?:ask|like to ask|request) (?:for|that)|"
             r"(?:(?:our|my|the) \S+|we|i)" + _I_WANT + r"\s+(?:a repeat of|a rerun of|a re-run of|to repeat|to reproduce|"
             r"to redo|to rerun|to replicate)\s+(?:your|the|that|this)\s+(?:\S+\s+){0,2}?(?:run|experiment|trial|demo|test|mission|study)(?: with a twist)?(?=\s*:|$)")
+#: when the run is, said before the request: "For tomorrow's session", "For Thursday,"
+_DAY = r"(?:today|tomorrow|tonight|monday|tuesday|wednesday|thursday|friday|saturday|sunday|this afternoon|this morning)"
+_WHEN_RUN = r"(?:for|on)\s+" + _DAY + r"(?:\s*'s\s+(?:session|run|trial|demo|test|visit|job|mission))?"
 #: who speaks or why, before the request they join with "and" or "so": "we're evaluating your planner and would like ..."
 _OWN_LEAD = _IDENTITY + "|" + _DOING + "|" + _STUDYING
+
+
+#: what may open a clause of the user's own words: "and", "so", "I think"
+_SO = r"(?:(?:and|but|so|ok so|okay so|i think|i guess|i believe|honestly)\s+)?"
 
 
 def _clause_starts(w: Words) -> list[int]:
@@ -236,16 +248,16 @@ def use_own_words(w: Words) -> list[str]:
         hi = min(e for e in ends if e > lo)
         clause = w.joined(lo, hi)
         for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True),
-                               (_LATER, False), (_META, True), (_FRAMING, True)):
-            if re.fullmatch(pattern, clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
+                               (_LATER, False), (_META, True), (_FRAMING, False), (_WHEN_RUN, True)):
+            if re.fullmatch(_SO + r"(?:" + pattern + ")", clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
                 out.append((lo, hi))
                 w.use(lo, hi)
                 break
         else:
             # "the organisers told me today's goal is ...", "I was told they may not share": the words
             # said are read; "For my video I need ...": what it is for
-            for pattern in (_TOLD, _WHY_ASKING, _FRAMING, _OWN_LEAD):
-                m = w.find(r"(?:(?:and|but|so|ok so|okay so)\s+)?(?:" + pattern + ")", lo, hi, free=True)
+            for pattern in (_TOLD, _WHY_ASKING, _FRAMING, _OWN_LEAD, _WHEN_RUN):
+                m = w.find(_SO + r"(?:" + pattern + ")", lo, hi, free=True)
                 if m and m[0][0] == lo and m[0][1] < hi and (pattern != _OWN_LEAD or w.tokens[m[0][1]] in ("and", "so", "but")):
                     out.append((lo, m[0][1]))
                     w.use(lo, m[0][1])
@@ -254,7 +266,11 @@ def use_own_words(w: Words) -> list[str]:
                         w.use(m[0][1], hi)
                     break
 
-    # "..., which is kind of why I'm asking": said of the request, wherever the clause ends
+    # "..., which is kind of why I'm asking", "..., if it's not too much trouble, ...": said of the request
+    for a, b, _m in w.find(_META, free=True):
+        if (a == 0 or w.tokens[a - 1] in _BOUNDS) and (b == n or w.tokens[b] in _BOUNDS):
+            out.append((a, b))
+            w.use(a, b)
     for a, b, _m in w.find(_WHY, free=True):
         if b == n or w.tokens[b] in _BOUNDS:
             out.append((a, b))

@@ -3,6 +3,7 @@ names given to places, then the items and clauses of each), then what the frames
 
 from __future__ import annotations
 
+import itertools
 import re
 
 from fleet.language.offline import aliases
@@ -97,6 +98,7 @@ class Reader(ItemReaders, ClauseReader):
             else:
                 self.reading.permitted = True
             self._around_capacity(w, a, b, verdict)
+        self._reasons_of_the_rule(w)
         w.use_fillers()
         for a, b, _m in w.find(_ANY_ORDER, free=True):
             w.use(a, b)
@@ -283,6 +285,18 @@ class Reader(ItemReaders, ClauseReader):
             for i in range(prev_stop + 1, before + 1):
                 if not any(lo <= i < hi for lo, hi in keep):
                     w.use(i, i + 1)
+
+    def _reasons_of_the_rule(self, w: Words) -> None:
+        """"Only one robot per POI. The reason is that the POIs are small.": a clause of room or harm
+        that goes with the rule (or leave) read so far is its reason; at odds with it, it is left unread."""
+        verdict = "exclusive" if self.reading.capacity else "permitted" if self.reading.permitted else None
+        if verdict is None:
+            return
+        bounds = [-1] + [i for i, t in enumerate(w.tokens) if t in (",", ";", ":", "(", ")", "-", "–", "—")] + [len(w)]
+        for lo, hi in itertools.pairwise(bounds):
+            if lo + 1 < hi and not any(w.used[lo + 1:hi]) and reason(w.joined(lo + 1, hi), tuple(p for p, _r in self.robot_names)) == verdict:
+                w.use(lo + 1, hi)
+                self.reading.remarks.append(w.source(lo + 1, hi))
 
     def _has_content(self, w: Words, lo: int, hi: int) -> bool:
         body = w.joined(lo, hi)
