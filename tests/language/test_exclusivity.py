@@ -216,3 +216,9 @@ def test_the_rule_with_its_reason_or_lead_in(text: str) -> None:
 def test_a_reason_sentence_at_odds_with_the_rule_is_refused() -> None:
     with pytest.raises(PartialReading):
         build_mission(WORK + "Never two robots at one POI. The reason is that the points are roomy.", CROSS_TEAM)
+
+
+def test_co_presence_as_habit_is_a_reason_for_leave_only() -> None:
+    assert not build_mission(WORK + "Sharing is allowed, in my lab they work side by side all the time.", CROSS_TEAM).mission.resources
+    with pytest.raises(PartialReading):
+        build_mission(WORK + "Never two robots at one POI, in my lab they work side by side all the time.", CROSS_TEAM)

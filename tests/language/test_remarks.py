@@ -208,3 +208,8 @@ def test_a_reason_that_names_a_robot_is_never_a_remark() -> None:
 def test_when_the_run_is_and_courtesy_are_remarks(text: str) -> None:
     assert tasks(text) == HEAT_BOTH
     assert remarks(text)
+
+
+def test_conditions_said_together_are_remarks() -> None:
+    assert tasks("Heat images of both points. The ground is wet and the wind is strong, so no special precautions are needed.") == HEAT_BOTH
+    assert any("ice" in s for s in refused("Heat images of both points. The ground is wet and the ice is thin."))

@@ -113,7 +113,7 @@ _TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| 
 _AT_ONCE = r"at the same time|simultaneously|concurrently|at once|in parallel|at one and the same time"
 _TOGETHER = r"together|same"
 
-_TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point(?! of interest))|at all times|ever|always|at any point in time|"
+_TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point(?! of interest))|at all times|all the time|ever|always|at any point in time|"
          r"at any stage|during (?:the|their) (?:inspections?|work|visits?)")
 _PLACE = (r"(?:(?:the|a|an|each|every|any|all|both|that|this|either|any single|any one|a given|the two|any of the|all of the|all the)\s+)?"
           r"(?:(?:single|given|inspection)\s+)?(?:(?:(?:point-of-interest|poi|inspection|taped-off|marked|fenced|fenced-off|painted)\s+)?(?:areas?|zones?|cells?|squares?|boxes?|bays?|circles?)|points? of interests?|point-of-interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
@@ -280,11 +280,14 @@ def reason(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
     """The verdict a clause that only gives a reason goes with ("the points are tight" the
     one-robot rule, "there is plenty of room" leave to share), or None."""
     tags = _tags(text, robot_names)
-    if any(t not in _ALONG and t not in ("TIGHT", "ROOMY", "HARM", "PLACE", "ROBOT", "TIME", "because", "since", "as", "given",
+    if any(t not in _ALONG and t not in ("TIGHT", "ROOMY", "HARM", "PLACE", "ROBOT", "TIME", "PRESENCE", "SHARE", "because", "since", "as", "given",
+                                         "run", "runs", "always", "usually", "often", "normally",
                                                     "otherwise", "or", "else") for t in tags):
         return None
     kinds = {"TIGHT": "exclusive", "HARM": "exclusive", "ROOMY": "permitted"}
     said = {kinds[t] for t in tags if t in kinds}
+    if not said and {"PRESENCE", "SHARE"} & set(tags) and "NEG" not in tags:
+        said = {"permitted"}  # "in our lab they run shoulder to shoulder all the time": co-presence as habit, a reason for leave
     return said.pop() if len(said) == 1 else None
 
 

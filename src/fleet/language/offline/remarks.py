@@ -47,7 +47,12 @@ _SAYS = r"(?:(?:the\s+)?" + _ROLE + r"\s+(?:says|said|reminds us|asks|wants us t
 #: "Notes: battery ok, sky clear": a heading of remarks only
 _NOTES = r"(?:notes?|remarks?|conditions|status|comments?)\s*:"
 
-_REMARK = re.compile(r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _SPEAKER)) + r")")
+#: "so no extra precautions are needed": what the conditions mean for the run (no work either way)
+_CAREFREE = (r"(?:so\s+)?no (?:extra|special|additional|particular) (?:precautions?|care|measures|preparations?)(?: (?:are|is))?(?: (?:needed|required|necessary))?"
+             r"(?: (?:today|this time))?")
+_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _SPEAKER, _CAREFREE)) + r")"
+#: a remark, or conditions said together ("the weather is fine and the floor is dry")
+_REMARK = re.compile(r"(?:" + _CONDITION + r")(?:\s+and\s+(?:" + _CONDITION + r"))+|" + _ONE_REMARK)
 _BOUNDS = frozenset(",;:()-–—")
 
 
