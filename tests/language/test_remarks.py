@@ -213,3 +213,9 @@ def test_when_the_run_is_and_courtesy_are_remarks(text: str) -> None:
 def test_conditions_said_together_are_remarks() -> None:
     assert tasks("Heat images of both points. The ground is wet and the wind is strong, so no special precautions are needed.") == HEAT_BOTH
     assert any("ice" in s for s in refused("Heat images of both points. The ground is wet and the ice is thin."))
+
+
+def test_a_lead_may_follow_another() -> None:
+    text = "I'm making a film about the lab, and my boss said tonight's job is heat images of both points."
+    assert tasks(text) == HEAT_BOTH
+    assert len(remarks(text)) == 3

@@ -261,15 +261,21 @@ def use_own_words(w: Words) -> list[str]:
         else:
             # "the organisers told me today's goal is ...", "I was told they may not share": the words
             # said are read; "For my video I need ...": what it is for
-            for pattern in (_TOLD, _WHY_ASKING, _FRAMING, _OWN_LEAD, _WHEN_RUN):
-                m = w.find(_SO + r"(?:" + pattern + ")", lo, hi, free=True)
-                if m and m[0][0] == lo and m[0][1] < hi and (pattern != _OWN_LEAD or w.tokens[m[0][1]] in ("and", "so", "but")):
-                    out.append((lo, m[0][1]))
-                    w.use(lo, m[0][1])
-                    if re.fullmatch(_META, w.joined(m[0][1], hi)):  # "the press office said I could send a request directly"
-                        out.append((m[0][1], hi))
-                        w.use(m[0][1], hi)
-                    break
+            # a lead may follow another ("the organisers told me today's goal is ...")
+            start, led = lo, True
+            while led:
+                led = False
+                for pattern in (_TOLD, _WHY_ASKING, _FRAMING, _OWN_LEAD, _WHEN_RUN):
+                    m = w.find(_SO + r"(?:" + pattern + ")", start, hi, free=True)
+                    if m and m[0][0] == start and m[0][1] < hi and (pattern != _OWN_LEAD or w.tokens[m[0][1]] in ("and", "so", "but")):
+                        out.append((start, m[0][1]))
+                        w.use(start, m[0][1])
+                        start, led = m[0][1], True
+                        if re.fullmatch(_META, w.joined(start, hi)):  # "the press office said I could send a request directly"
+                            out.append((start, hi))
+                            w.use(start, hi)
+                            led = False
+                        break
 
     # "..., which is kind of why I'm asking", "..., if it's not too much trouble, ...": said of the request
     for a, b, _m in w.find(_META, free=True):
