@@ -2,14 +2,24 @@
 urgency, a ticket number or a priority ("Weather fine, wind low, no rush", "Ticket #4471",
 "Priority: low"). A clause is a remark only when every word of it is one of these: a topic the
 domain gives no meaning (never a place, robot, sense, work, order, time or rule word) and its state.
-Anything else in the clause (an unknown noun could be a place) leaves it to be reported."""
+Anything else in the clause (an unknown noun could be a place) leaves it to be reported.
+
+The user's own words around the request are remarks too, kept in the reading's remarks (so nothing
+is hidden) rather than refused: a question that asks for information rather than work ("is it
+normal that they make that noise?", "how long do they take?"), who speaks and why ("Reporter from
+the local paper here", "I'm writing a piece on the trial", "for my video"), a salutation or a
+sign-off, and the reason given with a rule or an order ("because the bucket sits on a ledge").
+Each is a remark only when it holds nothing the domain reads: no place said by number or
+quantifier, no order or rule word, no asking for work (`_carries_work`)."""
 
 from __future__ import annotations
 
 import itertools
 import re
 
-from fleet.language.offline.words import Words
+from fleet.language.offline.exclusivity import concept, reason
+from fleet.language.offline.vocabulary import alternation, inspect_verb_forms
+from fleet.language.offline.words import CONSTRAINT_WORDS, Words
 
 _TOPIC = (r"(?:the\s+)?(?:weather|wind|winds|sky|skies|ground|terrain|floor|battery|batteries|battery level|charge|"
           r"visibility|lighting|conditions|forecast|comms|radio|signal|wifi|network|morale|coffee)")
@@ -37,12 +47,18 @@ _SAYS = r"(?:(?:the\s+)?" + _ROLE + r"\s+(?:says|said|reminds us|asks|wants us t
 #: "Notes: battery ok, sky clear": a heading of remarks only
 _NOTES = r"(?:notes?|remarks?|conditions|status|comments?)\s*:"
 
-_REMARK = re.compile(r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _SPEAKER)) + r")")
+#: "so no extra precautions are needed": what the conditions mean for the run (no work either way)
+_CAREFREE = (r"(?:so\s+)?no (?:extra|special|additional|particular) (?:precautions?|care|measures|preparations?)(?: (?:are|is))?(?: (?:needed|required|necessary))?"
+             r"(?: (?:today|this time))?")
+_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _SPEAKER, _CAREFREE)) + r")"
+#: a remark, or conditions said together ("the weather is fine and the floor is dry")
+_REMARK = re.compile(r"(?:" + _CONDITION + r")(?:\s+and\s+(?:" + _CONDITION + r"))+|" + _ONE_REMARK)
 _BOUNDS = frozenset(",;:()-–—")
 
 
-def use_remarks(w: Words) -> None:
-    """Mark the clauses of a sentence that are remarks, when no reader used any of their words."""
+def use_remarks(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
+    """Mark the clauses of a sentence that are remarks, when no reader used any of their words;
+    return the user's own words among them (`use_own_words`, `use_reasons`), which the reading reports."""
     n = len(w)
     for a, b, _m in w.find(_PRIORITY, free=True):
         if (a == 0 or w.tokens[a - 1] in _BOUNDS) and (b == n or w.tokens[b] in _BOUNDS):
@@ -63,7 +79,268 @@ def use_remarks(w: Words) -> None:
     for a, b, _m in w.find(_ANNOUNCE, free=True):
         if a == 0:
             w.use(a, b)
+    # "TICKET #4471 Request: ...": a record number before the label of the next line (lines are joined)
+    for a, b, _m in w.find(_RECORD, free=True):
+        if a == 0 and b + 1 < n and w.tokens[b + 1] == ":" and w.tokens[b].isalpha():
+            w.use(a, b)
     # "Notes: battery ok, sky clear": the heading of a run of remarks to the sentence's end
     for a, b, _m in w.find(_NOTES, free=True):
         if b < n and all(w.used[b:]):
             w.use(a, b)
+    return use_own_words(w) + use_reasons(w, robot_names)
+
+
+# -- the user's own words: questions, who speaks and why, greetings, reasons ----------------------
+
+#: a place or robot said so that work could be at it: by id or number ("poi_2", "POI 2", "point #1",
+#: "spot_a", "Spot-IR") or by a quantifier ("both POIs", "each spot")
+_PLACE_SAID = re.compile(r"\b(?:[a-z]+[_-][a-z0-9]{1,3}|[a-z]+\d+|\d+(?:\.\d+)?|(?:both|each|every|all|either|neither)\s+(?:of\s+)?(?:the\s+|these\s+|those\s+)?"
+                         r"(?:pois?|points?|spots?|sites?|targets?|locations?|places?))\b")
+#: asking for work: need, want, obligation, possibility of work ("is a photo possible?")
+_ASKING = re.compile(r"\b(?:need|needs|needed|want|wants|wanted|required|require|requires|necessary|possible|able|must|should|please|"
+                     r"have to|has to|had to|got to|make sure|ensure|let's|lets)\b")
+#: work declined ("isn't needed", "no thermal", "skip it")
+_DECLINED = re.compile(r"\b(?:no|without|skip|skipping|except|omit|omitting|instead)\b|(?:not|n't|no longer)\s+(?:be\s+)?(?:needed|required|necessary|wanted)|"
+                       r"(?:don't|do not|doesn't|does not|won't|will not)\s+(?:need|want|require|bother)")
+#: going somewhere is work ("how long do they take to walk the lane?")
+_GOING = re.compile(r"\b(?:second|third|start|starts|begin|begins|precede|precedes|follow|follows|turn|turns|go|goes|going|went|gone|move|moves|moving|moved|visit|visits|visiting|head|heads|heading|walk|walks|walking|"
+                    r"advance|advances|advancing|drive|drives|driving|travel|travels|leap-?frog\w*|hop|hops|bound|bounds|return|returns|"
+                    r"approach|approaches|navigate|navigates|come|comes|coming|proceed|proceeds)\b")
+_INSPECTING = re.compile(r"\b(?:" + alternation(inspect_verb_forms()) + r")\b")
+#: past runs are not an order ("last time", "last week's run")
+_PAST = r"(?:last|previous|the other) (?:time|week|weekend|month|run|trial|session|year|visit|attempt)(?:\s*'s)?|yesterday(?:\s*'s)?"
+#: the constraint words a remark may hold: a time clause of a question ("... when they stand up")
+#: and the negations of a consequence ("so the heat doesn't spoil the reading")
+_QUESTION_FREE = frozenset({"when", "while"})
+_REASON_FREE = frozenset({"when", "while", "not", "never", "don't", "dont", "doesn't", "didn't", "won't", "can't", "cannot", "nothing",
+                          "none", "mustn't", "shouldn't", "wouldn't", "isn't", "aren't", "hasn't", "haven't"})
+
+
+def _carries_work(text: str, free: frozenset[str]) -> bool:
+    """Could the words say work, a place for it, an order or a rule? (then they are never a remark)"""
+    # ("the leapfrog demo" names a demo; "for the first time" is no order)
+    text = re.sub(r"\b(?:" + _PAST + r"|next door|for the first time|leap-?frog (?:demo|thing|trial|procedure|test|experiment))\b", " ", text)
+    toks = text.split()
+    return (any(t in CONSTRAINT_WORDS and t not in free for t in toks) or _PLACE_SAID.search(text) is not None
+            or _ASKING.search(text) is not None or _GOING.search(text) is not None)
+
+
+#: a question that opens a clause: a wh-word with its verb, or a verb before its subject
+_LEAD = r"(?:(?:and|also|oh|so|but|btw|by the way|one more thing|quick question|just curious|out of curiosity|oh and|and also|ps)\s*,?\s*)*(?:roughly\s+|approximately\s+|just\s+)?"
+_SUBJECT = (r"(?:it|they|that|this|there|these|those|he|she|someone|somebody|anyone|anybody|you|i|we|the\s+\S+|these\s+\S+|those\s+\S+|"
+            r"your\s+\S+|our\s+\S+|its\s+\S+|their\s+\S+)")
+_WH = (r"(?:what|what's|whats|where|where's|why|who|who's|how)\s+(?:is|are|was|were|do|does|did|will|would|can|could|should|has|have|'s|kind|sort|type|time)\b|"
+       r"(?:what's|whats|where's|who's|how's)\b|how\s+(?:long|far|much|many|big|loud|fast|often|heavy|old|tall|wide|noisy|accurate|precise|reliable|safe|quiet)\b")
+_YES_NO = r"(?:is|are|was|were|isn't|aren't|has|have|does|did)\s+" + _SUBJECT + r"|do\s+(?:they|you|we|i|someone|anyone)\b"
+#: "can I stand behind the line?", "could someone tell me ...?": a question of the speaker, or for telling
+_ASK_SPEAKER = (r"(?:can|could|may|might|should|shall|will|would)\s+(?:i|we)\b|"
+                r"(?:can|could|will|would)\s+(?:you|someone|somebody|anyone|anybody)\s+(?:\S+\s+)?(?:tell|let me know|let us know|explain|confirm)\b")
+_QUESTION = re.compile(_LEAD + r"(?:" + _WH + "|" + _YES_NO + "|" + _ASK_SPEAKER + r")")
+#: "how long do they normally take", "how does the leapfrog thing work", "tell me afterwards": what it asks
+#: about, or when to answer, is no work of its own
+_ASKED_ABOUT = re.compile(r"(?:tell|let)\s+(?:me|us)(?:\s+know)?\s+(?:afterwards|afterward|later|at the end|after the run)\b|"
+                          r"how\s+long\s+(?:do|does|will|would|did|should)\s+(?:\S+\s+){1,3}?(?:normally\s+|usually\s+|typically\s+|roughly\s+)?take\b|"
+                          r"how\s+(?:does|do|will|would)\s+(?:the\s+)?(?:\S+\s+){1,3}?(?:work|operate|function)\b")
+
+
+def _question(w: Words, lo: int, n: int) -> int | None:
+    """The end of an information question opening at lo (it runs to the end of its sentence), or None."""
+    m = _QUESTION.match(w.joined(lo, n))
+    if m is None or any(w.used[lo:n]):
+        return None
+    body = w.joined(lo, n)
+    speaker = re.match(_LEAD + r"(?:can|could|may|might|should|shall|will|would)\s+(?:i|we)\b", body) is not None
+    about = _ASKED_ABOUT.search(body)
+    rest = body[:about.start()] + " " + body[about.end():] if about else body
+    # "... somewhere we can look at them": the speaker looking is no work of the robots; "the logs",
+    # "these scans": after a determiner the word is a noun, what the question is about
+    rest = re.sub(r"\b(?:(?:i|we)\s+(?:(?:can|could|may|might|will|would)\s+)?|(?:the|these|those|my|our|your|its|their|any|some)\s+)(?:"
+                  + _INSPECTING.pattern + ")", " ", rest)
+    if _carries_work(rest, _QUESTION_FREE) or (not speaker and _INSPECTING.search(rest)):
+        return None
+    return n
+
+
+#: who speaks and what they do: "Reporter from the local paper here", "I'm writing a piece on the trial"
+_WHO = (r"(?:reporter|journalist|writer|student|students|visitor|visitors|roboticist|roboticists|researcher|researchers|engineer|engineers|"
+        r"scientist|scientists|photographer|filmmaker|blogger|teacher|intern|interns|technician|tech|volunteer|guest|parent|"
+        r"manager|supervisor|operator|lead|officer|user|newbie|beginner|colleague|colleagues|neighbour|neighbor)")
+_FROM = r"(?:\s+(?:from|at|of|with|in)\s+(?:the|a|an|our|your|this)?\s*(?:\S+\s+){0,3}?\S+)?"
+_IDENTITY = (r"(?:(?:hi|hello|hey)\s*,?\s*)?(?:i'm|i am|we're|we are|this is)\s+(?:the|a|an|your|one of the|just a|just the)\s+(?:\S+\s+)?" + _WHO + _FROM + "|"
+             r"(?:(?:the|a|an|your)\s+)?(?:\S+\s+)?" + _WHO + _FROM + r"\s+here|"
+             r"(?:i'm|i am|we're|we are)\s+(?:new to this(?: system| tool| site)?|new here|new|a beginner|not an expert)")
+_WORK_OF_MINE = (r"(?:piece|article|story|report|lab report|video|film|documentary|paper|thesis|project|school project|blog post|post|feature|"
+                 r"study|review|assignment|class|course|talk|presentation|demo|newsletter|podcast|vlog|channel|record|records)")
+_DOING = (r"(?:i'm|i am|we're|we are|i was|we were)\s+(?:currently\s+|just\s+|now\s+)?(?:writing|filming|making|doing|working on|preparing|putting together|"
+          r"recording|planning|trying out|testing out|checking out|trying)\s+(?:a|an|the|my|our|some|your)\s+(?:\S+\s+){0,2}?" + _WORK_OF_MINE + r"(?:\s+(?:on|about|for|of)\s+(?:the|this|your|our|a)?\s*(?:\S+\s+){0,2}?\S+)?")
+#: "We're benchmarking your VLM against our own", "we're evaluating your planner": why they ask
+_STUDYING = (r"(?:i'm|i am|we're|we are)\s+(?:currently\s+|just\s+|here\s+)?(?:(?:trying|hoping|looking|here)\s+to\s+)?(?:benchmarking|evaluating|testing|comparing|"
+             r"assessing|studying|trialling|trialing|reviewing|benchmark|evaluate|test|compare|assess|study)\s+"
+             r"(?:your|the|our)\s+(?:\S+\s+){0,2}?(?:planner|system|software|robots|team|scheduler|stack|pipeline|setup|vlm|model|approach|method)"
+             r"(?:\s+(?:against|with|to|versus|vs)\s+(?:our|my|the|a)\s+(?:own|\S+(?:\s+\S+)?))?|"
+             r"(?:i'm|i am|we're|we are)\s+(?:trying|hoping|looking|here)\s+to\s+(?:compare|see|understand|learn|find out)\s+(?:what|how)\s+(?:\S+\s+){1,6}?"
+             r"(?:with|and|against|to|versus|vs)\s+(?:what|how)\s+(?:\S+\s+){1,6}?(?:sees?|does|do|shows?|measures?|finds?|records?)")
+#: what someone else said, before what they said (which is read): "my neighbour says", "I was told"
+_TOLD = (r"(?:(?:my|our|the|a)\s+(?:\S+\s+)?(?:neighbour|neighbor|kid|son|daughter|wife|husband|partner|friend|colleague|colleagues|boss|teacher|"
+         r"organisers|organizers|organiser|organizer|press office|staff|guide|host|hosts|team lead|professor|advisor|supervisor|manager)\s+"
+         r"(?:says|said|told me|tells me|told us|tells us|mentioned|reckons|thinks|claims)|"
+         r"(?:i|we)\s+(?:was|were|have been|'ve been|am|are)\s+told|i'm told|(?:i|we)\s+(?:read|heard|hear|have heard|'ve heard)|i've heard|i've read)(?:\s+that)?")
+#: why the speaker asks, said of the request itself: "which is kind of why I'm asking", "for my video"
+_WHY = (r"(?:which|that|this)\s*(?:'s|is)\s+(?:kind of\s+|sort of\s+|partly\s+|exactly\s+|precisely\s+|really\s+|also\s+)?why\s+(?:i|we)\s*(?:'m|am|are|'re)?\s*"
+        r"(?:asking|ask|requesting|writing|here)")
+_WHY_ASKING = _WHY + r"|for\s+(?:my|our|a|the)\s+(?:\S+\s+)?" + _WORK_OF_MINE
+#: work left to another day: "we'll do it next sprint"
+_LATER = (r"(?:but\s+|and\s+)?(?:we'll|we will|i'll|i will|we can|let's)\s+(?:do|handle|cover|look at|get to|deal with)\s+(?:it|that|this|them|those|the rest)\s+"
+          r"(?:in\s+)?(?:the\s+)?(?:next|another|a later|some other|a future)\s+(?:sprint|week|time|day|run|month|session|trial|round)")
+#: talk about the request itself: "the press office said I could send a request directly"
+_META = (r"(?:and\s+)?(?:i|we)\s+(?:could|can|may|should|might)\s+(?:send|make|submit|file|put in|post)\s+(?:a|this|the|my|our)\s+(?:request|ticket|job)s?"
+         r"(?:\s+(?:directly|here|to you|this way|straight to you))?|(?:so\s+)?sorry if this (?:isn't|is not) the right (?:format|place|way)|"
+         r"is it (?:ok|okay|alright|fine) to (?:just )?ask (?:for it|like this|this way)(?: like this)?|"
+         # courtesy said as a condition: "if it's not too much trouble", "if you don't mind"
+         r"if (?:it's|it is|that's|that is) not too much (?:trouble|bother|to ask)|if you (?:don't|do not) mind|if (?:that's|that is) (?:ok|okay|alright|all right)")
+#: greetings and sign-offs: "Dear robotics team,", "thank you so much!!", "Best regards, Henrik"
+_GREETING = r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening)(?:\s+(?:\S+\s+){0,2}?(?:team|all|everyone|folks|colleagues|guys|there|friends|sir|madam))?"
+_THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
+           r"(?:best|kind|warm)\s+regards|regards|best wishes|cheers|all the best|sincerely|yours(?:\s+sincerely|\s+truly)?|have a (?:good|nice|great) (?:day|one)")
+#: a heading before a colon: "Pre-task checklist for today's robot run:", "Demo steps:", "Quick one:",
+#: "The way I picture it:", "The story of the run as I'd like it:", "the plan for my project:"
+_HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|question|request|thing|ask)\s*:|"
+            r"(?:a |one )?(?:note|word|reminder)(?: for (?:the )?(?:\S+ ){0,2}?\S+)?(?: on| about)? why (?:we have|there's|there is|we use|we need) (?:this|that|the|a) (?:constraint|rule|restriction)\s*:|"
+            r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:the|my|our) (?:story|way|picture|idea|version|plan)(?: (?:of|for) (?:the|this|today 's|my|our) (?:run|trial|day|demo|project|"
+            + _WORK_OF_MINE + r"))?(?:(?: as)? (?:i|we) (?:picture|see|imagine|want|'d like|would like|envision|envisage)(?: it)?)?\s*:|"
+            r"(?:(?:pre-task|today 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
+            r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|brief|briefing|details|overview|outline|setup|set-up|request)"
+            r"(?:\s+(?:for|of)\s+(?:(?:today 's|the|this|our|my|a)\s+)?(?:\S+\s+){0,2}?(?:run|trial|test|demo|session|mission|job|day|procedure))?\s*:")
+
+
+#: the request framed as what the speaker wants to see: "what I'd love to see is", "today's goal is",
+#: "Our group would like a repeat of your cross-modal run:"
+_I_WANT = r"(?:\s+(?:just|only|really))?(?:\s+(?:want|wants|need|hope|hopes)|\s*'d (?:like|love|want)|\s+would (?:like|love|want))"
+_FRAMING = (r"what (?:i|we)" + _I_WANT + r"(?: to (?:see|get|have))?(?: done)?(?: (?:today|here))?(?: is)?|"
+            r"(?:today|tonight|this morning|this afternoon) 's (?:goal|task|job|plan|mission|aim|objective|request)(?: is| will be)(?: to)?|"
+            r"(?:the|my|our) (?:main |top |biggest )?priority (?:is|will be)|(?:we|i) (?:also |would also |'d also |would |'d )?(?:ask|like to ask|request) (?:for|that)|"
+            r"(?:(?:our|my|the) \S+|we|i)" + _I_WANT + r"\s+(?:a repeat of|a rerun of|a re-run of|to repeat|to reproduce|"
+            r"to redo|to rerun|to replicate)\s+(?:your|the|that|this)\s+(?:\S+\s+){0,2}?(?:run|experiment|trial|demo|test|mission|study)(?: with a twist)?(?=\s*:|$)")
+#: when the run is, said before the request: "For tomorrow's session", "For Thursday,"
+_DAY = r"(?:today|tomorrow|tonight|monday|tuesday|wednesday|thursday|friday|saturday|sunday|this afternoon|this morning)"
+_WHEN_RUN = r"(?:for|on)\s+" + _DAY + r"(?:\s*'s\s+(?:session|run|trial|demo|test|visit|job|mission))?"
+#: who speaks or why, before the request they join with "and" or "so": "we're evaluating your planner and would like ..."
+_OWN_LEAD = _IDENTITY + "|" + _DOING + "|" + _STUDYING
+
+
+#: what may open a clause of the user's own words: "and", "so", "I think"
+_SO = r"(?:(?:and|but|so|ok so|okay so|i think|i guess|i believe|honestly)\s+)?"
+
+
+def _clause_starts(w: Words) -> list[int]:
+    n = len(w)
+    return [0] + [i + 1 for i, t in enumerate(w.tokens) if t in _BOUNDS and i + 1 < n]
+
+
+def use_own_words(w: Words) -> list[str]:
+    """Mark the user's own words around the request (`use_remarks`' second half) and return them."""
+    n = len(w)
+    out: list[tuple[int, int]] = []
+    ends = [i for i, t in enumerate(w.tokens) if t in _BOUNDS] + [n]
+    for lo in _clause_starts(w):
+        if w.used[lo]:
+            continue
+        end = _question(w, lo, n)
+        if end is not None:
+            out.append((lo, end))
+            w.use(lo, end)
+            break
+        hi = min(e for e in ends if e > lo)
+        clause = w.joined(lo, hi)
+        for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True),
+                               (_LATER, False), (_META, True), (_FRAMING, False), (_WHEN_RUN, True)):
+            if re.fullmatch(_SO + r"(?:" + pattern + ")", clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
+                out.append((lo, hi))
+                w.use(lo, hi)
+                break
+        else:
+            # "the organisers told me today's goal is ...", "I was told they may not share": the words
+            # said are read; "For my video I need ...": what it is for
+            # a lead may follow another ("the organisers told me today's goal is ...")
+            start, led = lo, True
+            while led:
+                led = False
+                for pattern in (_TOLD, _WHY_ASKING, _FRAMING, _OWN_LEAD, _WHEN_RUN):
+                    m = w.find(_SO + r"(?:" + pattern + ")", start, hi, free=True)
+                    if m and m[0][0] == start and m[0][1] < hi and (pattern != _OWN_LEAD or w.tokens[m[0][1]] in ("and", "so", "but")):
+                        out.append((start, m[0][1]))
+                        w.use(start, m[0][1])
+                        start, led = m[0][1], True
+                        if re.fullmatch(_META, w.joined(start, hi)):  # "the press office said I could send a request directly"
+                            out.append((start, hi))
+                            w.use(start, hi)
+                            led = False
+                        break
+
+    # "..., which is kind of why I'm asking", "..., if it's not too much trouble, ...": said of the request
+    for a, b, _m in w.find(_META, free=True):
+        if (a == 0 or w.tokens[a - 1] in _BOUNDS) and (b == n or w.tokens[b] in _BOUNDS):
+            out.append((a, b))
+            w.use(a, b)
+    for a, b, _m in w.find(_WHY, free=True):
+        if b == n or w.tokens[b] in _BOUNDS:
+            out.append((a, b))
+            w.use(a, b)
+    for a, b, _m in w.find(_HEADING, free=True):
+        # at the start, or after a greeting ("Hi all, just a quick one: ...")
+        if (a == 0 or (w.tokens[a - 1] in _BOUNDS and all(u or t in _BOUNDS for t, u in zip(w.tokens[:a], w.used[:a], strict=True)))) and not _carries_work(w.joined(a, b), frozenset()):
+            out.append((a, b))
+            w.use(a, b)
+    # "Best regards, Henrik": a name after the sign-off that ends the message
+    for k, (a, b) in enumerate(out):
+        if b < n and w.tokens[b] == "," and re.fullmatch(_THANKS, w.joined(a, b)) and n - b - 1 in (1, 2):
+            out[k] = (a, n)
+            w.use(a, n)
+    return [w.source(a, b) for a, b in sorted(out)]
+
+
+#: what opens a reason or a consequence said with a rule or an order
+_BECAUSE = frozenset({"because", "since", "cause", "cos", "so", "otherwise"})
+#: a reason that says what a robot cannot do may mean less work: never a remark
+_UNABLE = re.compile(r"\b(?:broken|unavailable|offline|dead|flat|missing|faulty|fails|failed|failing|down|disabled)\b|"
+                     r"(?:not|n't)\s+(?:working|available|functioning|charged)|out of (?:order|service|battery)")
+#: a verb of doing work in a consequence ("so the IR robot does the near one") makes it a request
+_DOES_WORK = re.compile(r"\b(?:do|does|did|doing|handle|handles|handling|cover|covers|covering|take|takes|taking|get|gets|getting|grab|grabs|"
+                        r"snap|snaps|shoot|shoots|run|runs|perform|performs|use|uses|using|visit|visits)\b")
+_NOUN_SAID = re.compile(r"\b(?:the|these|those|my|our|your|its|their|any|some|a|an)\s+(?:" + _INSPECTING.pattern + ")")
+
+
+def _with_rule_or_order(w: Words, lo: int, hi: int, robot_names: tuple[str, ...]) -> bool:
+    """Does the clause lo..hi-1 say a rule or an order (what a reason after it explains)?"""
+    text = w.joined(lo, hi)
+    return any(t in CONSTRAINT_WORDS for t in w.tokens[lo:hi]) or concept(text, robot_names) or re.search(r"\b(?:at a time|at once|per)\b", text) is not None
+
+
+def use_reasons(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
+    """Mark the reasons said after a rule or an order ("one robot at a time, because the bucket sits
+    on a narrow ledge", "(..., otherwise the IR number means nothing)", "IR first, so the other dog's
+    heat doesn't spoil the reading") and return them. A reason runs from its opening word to the end
+    of its clause, and is one only when it holds no work, place, robot, order or rule word. A reason of room
+    or harm the exclusivity frame reads itself (`reason`), checking it goes with the rule."""
+    n = len(w)
+    out: list[tuple[int, int]] = []
+    bounds = [i for i, t in enumerate(w.tokens) if t in _BOUNDS]
+    for i, t in enumerate(w.tokens):
+        if t not in _BECAUSE or w.used[i] or i == 0:
+            continue
+        end = next((j for j in range(i + 1, n) if w.tokens[j] in ",;:()"), n)
+        start = max([b for b in bounds if b < i], default=-1) + 1
+        if start == i and start > 0:  # "..., because ...": the clause before the comma
+            start = max([b for b in bounds if b < i - 1], default=-1) + 1
+        body = w.joined(i, end)
+        if end == i + 1 or any(w.used[i:end]) or not _with_rule_or_order(w, start, i, robot_names) or any(
+                re.search(r"\b(?:" + name + r")\b", body) for name in robot_names):
+            continue
+        if _carries_work(body, _REASON_FREE) or _DECLINED.search(body) or _UNABLE.search(body) or _DOES_WORK.search(body) \
+                or _INSPECTING.search(_NOUN_SAID.sub(" ", body)):
+            continue  # "so the VLM can describe it": work asked for, not a reason
+        if reason(body, robot_names) is not None:
+            continue  # "..., because the points are tight": read with the rule it must agree with
+        out.append((i, end))
+        w.use(i, end)
+    return [w.source(a, b) for a, b in out]
