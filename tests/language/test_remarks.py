@@ -212,7 +212,8 @@ def test_when_the_run_is_and_courtesy_are_remarks(text: str) -> None:
 
 def test_conditions_said_together_are_remarks() -> None:
     assert tasks("Heat images of both points. The ground is wet and the wind is strong, so no special precautions are needed.") == HEAT_BOTH
-    assert any("ice" in s for s in refused("Heat images of both points. The ground is wet and the ice is thin."))
+    # the team's bucket of ice makes "the ice" a place; what is said of it is still no remark
+    assert any("thin" in s for s in refused("Heat images of both points. The ground is wet and the ice is thin."))
 
 
 def test_a_lead_may_follow_another() -> None:
