@@ -45,15 +45,29 @@ _LOST_STOP = re.compile(r"(?<=[a-z]) (?=(?:" + "|".join(v.capitalize() for v in 
 
 
 def sentences(text: str) -> list[str]:
+    return [p for p, _semi in _pieces(text)]
+
+
+def after_semicolon(text: str) -> set[int]:
+    """The indices (in `sentences(text)`) of the sentences a semicolon joins to the one before:
+    "Heat-scan POI 2; photograph POI 1; ..., in that order" says its order of all of them."""
+    return {k for k, (_p, semi) in enumerate(_pieces(text)) if semi and k > 0}
+
+
+def _pieces(text: str) -> list[tuple[str, bool]]:
+    """The sentences, each with whether a semicolon ended the one before it."""
     # "POI no. 2", "No. 1": the abbreviation's point ends no sentence
     text = re.sub(r"\b(no|nr|num|nos)\.\s*(?=\d)", r"\1 ", text, flags=re.I)
     text = _LOST_STOP.sub(". ", text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
-    out = []
+    out: list[tuple[str, bool]] = []
+    semi = False
     for p in parts:
+        ends_semi = p.rstrip().endswith(";")
         p = p.strip().rstrip(".!?;").strip()
         if p:
-            out.append(p)
+            out.append((p, semi))
+            semi = ends_semi
     return out
 
 
