@@ -20,7 +20,7 @@ from fleet.language.offline.lexicon import ORDER_AFTER, ORDER_FIRST
 from fleet.language.offline.object_states import dedupe_states
 from fleet.language.offline.ordering import sentence
 from fleet.language.offline.state import Op, ParseOutput, ParseState
-from fleet.language.offline.text import HEADING, sentences
+from fleet.language.offline.text import HEADING, after_semicolon, sentences
 from fleet.model import Mission
 from fleet.model.scene import Scene
 
@@ -54,11 +54,15 @@ def _normal(text: str, world: bool = True) -> str:
 
 def parse(instruction: str, team: Mission, scene: Scene | None = None) -> ParseOutput:
     st = ParseState.new(team, scene)
-    texts = sentences(_normal(instruction, world=scene is not None))
+    normal = _normal(instruction, world=scene is not None)
+    texts = sentences(normal)
+    joined = after_semicolon(normal)
     if leapfrog.is_advance(instruction):
+        split = list(texts)
         texts = leapfrog.read(st, instruction, texts)
+        joined = joined if texts == split else set()
     if frames.applies(instruction, st):
-        reading = frames.read(st, texts)
+        reading = frames.read(st, texts, joined)
         frames.emit(st, reading)
         for span, why in reading.unread:
             st.unparsed.append(span)

@@ -169,7 +169,21 @@ class ClauseReader(ReaderState):
                 # or places ("visually and thermally")
                 said_with = self.reading.frames[here[-1][0]].group
                 chain = [idx for idx, _lab, _sp in here if self.reading.frames[idx].kind == "inspect"]
-                if len(chain) > 1:
+                said = self.reading.frames[here[-1][0]]
+                one_task = len(chain) == 1 and len(said.senses) < 2 and not said.all_senses and not said.negative \
+                    and len(said.mentions) == 1 and said.mentions[0].kind == "explicit" and len(said.mentions[0].places) == 1
+                run = k
+                while run in self.joined:
+                    run -= 1
+                if one_task and run < k:
+                    # "Heat-scan POI 2; photograph POI 1; heat-scan POI 1, in that order": the pieces a
+                    # semicolon joins are the sentence the order is said of
+                    chain = [idx for idx, f in enumerate(self.reading.frames) if run <= f.sentence < k and f.kind == "inspect"
+                             and not f.negative] + chain
+                    self.reading.relations.extend(itertools.pairwise(chain))
+                elif one_task:
+                    self.reading.unread.append((w.source(frame.lo, frame.hi), "an order was said of one task: which tasks does it order?"))
+                elif len(chain) > 1:
                     self.reading.relations.extend(itertools.pairwise(chain))
                 else:
                     for f in self.reading.frames:
@@ -287,7 +301,7 @@ class ClauseReader(ReaderState):
     def _coordinated(w: Words, it: Item, mine: list[Item]) -> bool:
         """Is a conjunction between the instrument `it` and every sense said outright in its frame?"""
         def between(lo: int, hi: int) -> bool:
-            return bool({"and", "&", "plus", "or", ","} & set(w.tokens[lo:hi]))
+            return bool({"and", "&", "+", "plus", "or", ",", "/"} & set(w.tokens[lo:hi]))
         return all(between(s.hi, it.lo) if s.hi <= it.lo else between(it.hi, s.lo) for s in mine if s.kind == "sense")
 
     @staticmethod
@@ -381,7 +395,8 @@ class ClauseReader(ReaderState):
                 self.reading.unread.append((w.source(it.lo, it.hi), "which sensor? say thermal or visual"))
             if it.kind in FLAG_OF_ITEM:
                 setattr(f, FLAG_OF_ITEM[it.kind], True)
-            elif it.kind == "sense" or (it.kind == "wsense" and not strong):
+            elif it.kind == "sense" or (it.kind == "wsense" and (not strong or self._coordinated(w, it, mine))):
+                # "Film POI 1 thermally": the sense said outright overrides the verb's; "heat + photo": both
                 f.senses.append(str(it.value))
             elif it.kind == "isense" and (not strong or self._coordinated(w, it, mine)):
                 # "thermally, with the camera": the camera is the thermal one; "with the thermal and
@@ -389,6 +404,8 @@ class ClauseReader(ReaderState):
                 f.senses.append(str(it.value))
             elif it.kind == "missing":
                 f.missing.append(str(it.value))
+            elif it.kind == "count":
+                f.count = int(str(it.value))
             elif it.kind == "agent":
                 f.agent = str(it.value)
             elif it.kind == "place":

@@ -36,6 +36,16 @@ _COMPLETION = r"done|finished|finish|finishes|finishing|complete|completed|compl
 _INTENSIFIER = r"fully|completely|entirely|totally|wholly|thoroughly|100 ?%|all the way|one hundred percent"
 
 
+#: a robot kept out of the job: "leave/keep <robot> at home", "<robot> stays home", "don't send <robot>"
+#: ("without <robot>" is left unread: it is said inside the clause of the work)
+_BENCH_BEFORE = r"(?:leave|leaving|keep|keeping|don't send|do not send|don't use|do not use|don't bring|do not bring|don't deploy|do not deploy)"
+_BENCH_TAIL = (r"(?:at\s+home|home|behind|back|at\s+(?:the\s+)?(?:base|dock|station)|docked|parked|in\s+reserve|on\s+standby|idle|out(?:\s+of\s+(?:it|this|the\s+(?:job|plan|mission|run)))?)"
+               r"(?:\s+(?:today|this time|for (?:now|today|this one)))?")
+_BENCH_AFTER = (r"(?:(?:should|can|will|may|must|is to|gets to)\s+)?(?:stays?|staying|remains?|remaining|sits?|sitting|is staying|is sitting|rests?|resting)\s+"
+                r"(?:(?:this one|this|it|today's run)\s+)?" + _BENCH_TAIL + r"|(?:is|stays|remains)\s+(?:benched|off|out|off duty|not (?:needed|coming|used|required))"
+                r"(?:\s+(?:today|this time|for (?:now|today|this one)))?")
+
+
 class ItemReaders(ReaderState):
     """Readers of a whole sentence: each finds its words, marks them used and adds items."""
 
@@ -82,6 +92,9 @@ class ItemReaders(ReaderState):
             if nxt.endswith("s") or w.tokens[b - 1] == "of":
                 w.use(a, b)
                 items.append(Item(a, b, "all"))
+                if w.tokens[b - 1] == "two":
+                    # "two photos of POI 1": a number of tasks, checked against the tasks the frame reads
+                    items.append(Item(a, b, "count", 2))
                 if w.joined(max(0, a - 2), a).split()[-1:] in (["after"], ["before"], ["until"], ["till"], ["once"], ["following"]) or \
                         w.joined(max(0, a - 2), a) == "prior to":
                     items.append(Item(a, b, "any"))  # "after the two inspections": the work said, not new work
@@ -139,6 +152,33 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:on|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
             w.use(a, b)  # "the IR camera on one Spot, the RGB camera on the other"
 
+    def _benched(self, w: Words, items: list[Item]) -> None:
+        """"Leave the RGB unit at home", "Spot-IR stays home today", "the IR dog sits this one out",
+        "don't send Spot-RGB": a robot kept out of the job is no work in its senses (when no other
+        robot of the team has them); its "home" is not a place to work at."""
+        for it in [it for it in items if it.kind == "agent"]:
+            rid = str(it.value)
+            before = [(a, b) for a, b, _m in w.find(_BENCH_BEFORE, max(0, it.lo - 4), it.lo, free=True) if b == it.lo]
+            if not before and w.tokens[it.lo] in ("use", "send"):
+                # "don't use Spot-RGB": the robot's reader took the verb
+                before = [(a, b) for a, b, _m in w.find(r"don't|do not", max(0, it.lo - 2), it.lo, free=True) if b == it.lo]
+            after = [(a, b) for a, b, _m in w.find(_BENCH_AFTER, it.hi, len(w), free=True) if a == it.hi]
+            tail = [(a, b) for a, b, _m in w.find(_BENCH_TAIL, it.hi, len(w), free=True) if a == it.hi] if before else []
+            if not (after or (before and (tail or w.tokens[before[0][0]] in ("don't", "do")))):
+                continue
+            spans = before + after + tail
+            for a, b in spans:
+                w.use(a, b)
+            lo = min(a for a, _b in spans)
+            own = set(self.senses.of_robot.get(rid, ()))
+            shared = {s for r, ss in self.senses.of_robot.items() if r != rid for s in ss}
+            if not own or own & shared:
+                self.reading.unread.append((w.source(lo, max(b for _a, b in spans)), f"{rid} kept out, but its work can be done by another robot: "
+                                            "say which inspections to leave out"))
+            items.append(Item(lo, lo + 1, "neg"))
+            items.extend(Item(it.lo, it.hi, "sense", sense) for sense in sorted(own - shared) if not any(
+                x.kind == "sense" and x.value == sense and x.lo == it.lo for x in items))
+
     def _instruments(self, w: Words, items: list[Item]) -> None:
         ins = (r"(?:(?:with|using|via|through|by|on|from|point|points|pointing|use|uses|aim|aims|aiming|direct|train|employ|employing|deploy|deploying)\s+)?"
                r"(?:(?:the|a|an|its|their|his|her|each|both|every|all|all the|both the|each of the|the two|their two|each robot\s*'s|both robots|the robots|the robot\s*'s|whatever|whichever)\s+)?"
@@ -158,6 +198,8 @@ class ItemReaders(ReaderState):
                 continue
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
+            if not mods and head in ("one", "ones") and w.tokens[a - 1:a] in (["at"], ["to"], ["for"], ["in"], ["of"], ["across"]):
+                continue  # "going first at each one": the places, left to the place reader
             w.use(a, b)
             owned = re.search(r"'s\b|\b(?:its|their|his|her|own)\b", text) is not None or w.tokens[a - 1:a] in (["'s"], ["its"], ["their"], ["own"])
             if mods:

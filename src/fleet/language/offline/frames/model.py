@@ -41,6 +41,7 @@ class Frame:
     text: str = ""  # the piece of the sentence it was read from
     in_order: bool = False  # "visually and thermally, in that order": its senses one after another
     respectively: bool = False  # "the IR and the RGB camera on POI 1 and POI 2 respectively": paired
+    count: int = 0  # "two photos of POI 1": the number of tasks said (per place when its places are distributive)
     only: bool = False  # "only the first one", "thermal only": checked against the rest of the reading
     except_: bool = False  # "every POI except POI 1": takes out of the frames of its sentence before it
     stepless: bool = False  # a copy made by "the same at POI 2": ordered by the relations it copied only
@@ -103,3 +104,4 @@ class ReaderState:
     _no_start: bool
     _whole_marks: set[tuple[int, int]]
     _last_agent: str | None
+    joined: set[int]

@@ -57,6 +57,7 @@ class Reader(ItemReaders, ClauseReader):
         self._no_start = False
         self._whole_marks: set[tuple[int, int]] = set()
         self._last_agent: str | None = None  # the robot named last, for "the other robot"
+        self.joined: set[int] = set()  # sentences a semicolon joins to the one before
         self.aliases: dict[str, str] = {}
         self.rule_places: list[tuple[str, set[str]]] = []  # a rule's text and the places it names
         self.alias_defs: list[tuple[int, str, list[str]]] = []  # (sentence, "poi_2 is the ice bucket", the name's keys)  # names the instruction gave places ("poi_2 is the ice bucket")
@@ -142,6 +143,7 @@ class Reader(ItemReaders, ClauseReader):
                 self._whole_marks.add((a, b))  # "once all of that is finished": after the whole step, not place by place
         self._correlatives(w, items)
         self._agents(w, items)
+        self._benched(w, items)
         self._instruments(w, items)
         # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places;
         # "do them in this order" is not one: it orders the work said, it adds none
@@ -219,8 +221,10 @@ class Reader(ItemReaders, ClauseReader):
         work = [f for f in mine if f not in scopes and f.kind == "inspect" and not f.senses and not f.all_senses and not f.negative
                 and (f.action or f.mentions)]
         sensed = [f for f in mine if f not in scopes and f.kind == "inspect" and f.senses and not f.negative and (f.action or f.mentions)]
+        related = {i for rel in (*self.reading.relations, *self.reading.then_pairs) for i in rel}
+        # ("..., with the RGB before the IR at each one": a sense in an ordering is work, not an instrument)
         instrument = len(scopes) == 1 and re.match(fronted, scopes[0].text.lower()) is not None \
-            and not scopes[0].first and not scopes[0].in_order
+            and not scopes[0].first and not scopes[0].in_order and not any(self.reading.frames[i] is scopes[0] for i in related)
         if instrument and not work and sensed and set(scopes[0].senses) <= {s for f in sensed for s in f.senses} and not scopes[0].missing:
             # "Using the IR camera, thermally characterize both POIs": the instrument agrees with the work's own sense
             scopes[0].kind = "senses"
@@ -325,9 +329,11 @@ _ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|
 _EQUALS = re.compile(r"\s*=\s*")
 
 
-def read(st: ParseState, texts: list[str]) -> Reading:
-    """The frames of the sentences of an instruction."""
+def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Reading:
+    """The frames of the sentences of an instruction (`joined`: the sentences a semicolon joins to
+    the one before)."""
     r = Reader(st)
+    r.joined = joined or set()
     for k, text in enumerate(texts):
         r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
     resolve_places(r)

@@ -16,6 +16,8 @@ from fleet.language.skills import canonical
 
 #: a place said by "either" or "any" ("looks at either POI", "at any point")
 _PER_ROBOT = re.compile(r"\b(?:each|every)\s+(?:one\s+of\s+the\s+|of\s+the\s+)?(?:robots?|spots?|dogs?|bots?|rovers?)\b")
+#: "both of its scans", "all their checks": the work of an instrument or robot as a whole set ("its" is the robot's, not a place's)
+_WHOLE_SET = re.compile(r"\b(?:both|all|the two)\s+(?:of\s+)?(?:its|their)\b")
 _ANY_PLACE = re.compile(r"\b(?:either|any)\s+(?:of\s+(?:the\s+)?(?:two\s+)?)?(?:pois?|points?|places?|locations?|sites?|targets?|one|of them)\b")
 
 
@@ -67,7 +69,13 @@ def emit(st: ParseState, reading: Reading) -> None:
             still = {t for j in of_frame for t in of_frame[j] if not frames[j].negative}
             tasks = [t for t in tasks if t in still]
             continue
-        tasks = [t for t in tasks if not (t[0] in ss and t[1] in ps)]
+        out = {t for t in tasks if t[0] in ss and t[1] in ps}
+        for j, mine in of_frame.items():
+            if mine and set(mine) <= out and frames[j].mentions and all(m.kind == "explicit" for m in frames[j].mentions):
+                # "Neither POI needs a photo; photograph POI 1": work asked for by name and ruled out
+                # is a contradiction to report, never work dropped in silence
+                reading.unread.append((frames[j].text, f"asked for, and ruled out by {f.text!r}"))
+        tasks = [t for t in tasks if t not in out]
     # "any visual work" said before the work: every task of the sense, once all are known and negations
     # took theirs out (a later "any visual work" brings back nothing excepted); when
     # there is none, the work is asked for at the places of the sentence ("Prior to any thermal
@@ -119,6 +127,7 @@ def emit(st: ParseState, reading: Reading) -> None:
             # "..., which needs both too": work asked for at a place where nothing the reader knows is asked
             reading.unread.append((f.text, "what should be done there was not understood"))
     _check_only(reading, frames, tasks, of_frame)
+    _check_counts(reading, frames, of_frame)
     work = [t for t in tasks if t[0] != "navigate"]
     reading.unread.extend(count_check(reading.counts, len(work)))
     if reading.capacity is not None:
@@ -134,6 +143,8 @@ def emit(st: ParseState, reading: Reading) -> None:
         again later keeps its later place in the order ("Inspect both POIs. Do the thermal ones
         first, then all the visual inspections."). Returns how many pairs it ordered."""
         fa, fb = frames[a], frames[b]
+        # "The thermal imager must have completed both of its scans before ...": the set, not place by place
+        fa_dist = fa.distributive and not _WHOLE_SET.search(fa.text.lower())
         ta, tb = of_frame.get(a, []), of_frame.get(b, [])
         # "Thermal inspection of both POIs first, then a visual inspection of each", "First, X of
         # both; second, Y of each": a "first" on the whole earlier step orders step by step; a
@@ -141,12 +152,12 @@ def emit(st: ParseState, reading: Reading) -> None:
         enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
         # "Once they have been, look at each of them": a plural "they" done is the whole set done
         plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
-        later = fb.distributive and not (not fa.distributive and ((phase and enumerated) or plural_done) and bool(fb.mentions)
+        later = fb.distributive and not (not fa_dist and ((phase and enumerated) or plural_done) and bool(fb.mentions)
                                          and all(m.kind == "ref" for m in fb.mentions))
         # "Before the RGB robot looks at either POI, the IR robot must have finished both": the later
         # work at any of its places waits for the whole set
-        later = later and not (not fa.distributive and _ANY_PLACE.search(fb.text.lower()) is not None)
-        distributive = (fa.distributive or later) and not (fa.any_ or fb.any_ or fb.after_all)
+        later = later and not (not fa_dist and _ANY_PLACE.search(fb.text.lower()) is not None)
+        distributive = (fa_dist or later) and not (fa.any_ or fb.any_ or fb.after_all)
         # "Each robot should do the farther POI before the nearer one": within each robot's own work
         per_robot = any(_PER_ROBOT.search(f.text.lower()) for f in (fa, fb))
         made = 0
@@ -166,7 +177,9 @@ def emit(st: ParseState, reading: Reading) -> None:
     for i in {x for rel in (*reading.relations, *reading.then_pairs) for x in rel} | {i for i, f in enumerate(frames) if f.event}:
         f = frames[i]
         if f.kind in ("places", "navigate") and f.places and not of_frame.get(i) and not f.negative:
-            of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
+            # "Spot-RGB should visit POI 2 first and then POI 1": a robot's trips order its own work only
+            its = senses.of_robot.get(f.agent, ()) if f.agent else ()
+            of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate" and (not its or t[0] in its)]
             f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
             nothing = (f.text, "what should be done there was not understood")
             related = any(i in rel for rel in reading.relations)  # reported with the relation below
@@ -308,6 +321,19 @@ def _check_only(reading: Reading, frames: list[Frame], tasks: list[tuple[str, st
         if other_places and other_senses:
             reading.unread.append((f.text, "'only' is contradicted by other tasks asked for: "
                                    + ", ".join(f"{s} at {pretty(p)}" for s, p in other_places + other_senses)))
+
+
+def _check_counts(reading: Reading, frames: list[Frame], of_frame: dict[int, list[tuple[str, str]]]) -> None:
+    """"Take two photos of POI 1": a task is one sense at one place, so a number of tasks said of
+    a frame is checked against what it reads ("two photos of the POIs", "two inspections of POI 1"
+    are read), never dropped."""
+    for i, f in enumerate(frames):
+        if not f.count or f.negative or i not in of_frame:
+            continue
+        mine = of_frame[i]
+        have = len(mine) // max(1, len(f.places)) if f.distributive else len(mine)
+        if have != f.count:
+            reading.unread.append((f.text, f"{f.count} said, {have} read: one task is one sense at one place"))
 
 
 def _reports(st: ParseState, reading: Reading, base: int) -> None:

@@ -1,0 +1,60 @@
+"""Orders said of several pieces: a semicolon-joined run "in that order", a robot's own trips, a
+whole set before work at either place, and a first at each place."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.language.test_frame_meaning import T1, T2, V1, V2, read, refused
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph POI 2; heat-scan POI 1; photograph POI 1, in this order.", {V2: [], T1: [V2], V1: [T1]}),
+    ("Thermally inspect POI 1; visually inspect POI 2, in that order.", {T1: [], V2: [T1]}),
+    ("Heat-scan POI 1; then photograph POI 2; heat-scan POI 2, in exactly that order.", {T1: [], V2: [T1], T2: [V2]}),
+])
+def test_in_that_order_after_semicolons_chains_the_pieces(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph POI 2. Heat-scan POI 1, in that order.",
+    "Heat-scan POI 1, in that order.",
+])
+def test_in_that_order_said_of_one_task_is_refused(text: str) -> None:
+    assert refused(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Thermal and visual at both POIs. Spot-RGB should visit POI 2 first and then POI 1.",
+     {T1: [], T2: [], V2: [], V1: [V2]}),
+    ("Inspect both POIs with both robots. Spot-IR should head to POI 2 first and then to POI 1.",
+     {V1: [], T2: [], V2: [], T1: [T2]}),
+])
+def test_a_robots_own_trips_order_its_own_work_only(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "The IR camera checks both POIs and so does the RGB camera. The IR camera must have finished both of its scans before the RGB camera starts on either.",
+    "The thermal imager covers both POIs and the colour camera covers both POIs. The thermal imager has to complete both its scans before the colour camera starts on either POI.",
+])
+def test_both_of_its_scans_before_either_is_the_whole_set(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+def test_a_singular_it_still_goes_place_by_place() -> None:
+    assert read("Thermally inspect each POI and photograph each POI. Once its thermal scan is done, photograph it.") == \
+        {T1: [], T2: [], V1: [T1], V2: [T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Could the robots use their IR and RGB cameras on both POIs, with the thermal camera going first at each one?",
+    "Use both cameras on both POIs, the thermal one first at each one.",
+])
+def test_first_at_each_one_is_place_by_place(text: str) -> None:
+    assert read(text) == {T1: [], V1: [T1], T2: [], V2: [T2]}
+
+
+def test_a_sense_in_an_ordering_is_work_not_an_instrument() -> None:
+    assert read("Take IR and RGB at every POI, with the RGB before the IR at each one.") == {V1: [], T1: [V1], V2: [], T2: [V2]}
