@@ -58,3 +58,30 @@ def test_first_at_each_one_is_place_by_place(text: str) -> None:
 
 def test_a_sense_in_an_ordering_is_work_not_an_instrument() -> None:
     assert read("Take IR and RGB at every POI, with the RGB before the IR at each one.") == {V1: [], T1: [V1], V2: [], T2: [V2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph each POI, but only upon completion of the heat scan at that POI.",
+    "Heat-scan both POIs. The photo of each POI may start only on completion of the heat scan there.",
+])
+def test_upon_completion_of_is_after(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: [T1], V2: [T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Heat-scan both POIs, and photograph both once the entire thermal survey is complete.",
+    "Heat-scan POI 1 and POI 2; photograph both after the whole infrared pass is finished.",
+    "Heat-scan POI 1 and POI 2; when these checks are done, photograph them.",
+    "Heat-scan both POIs first, then, once both of those scans are over, photograph them.",
+    "Heat scans of both POIs first; photos of both only on completion of that survey.",
+])
+def test_the_whole_of_the_work_said_before_orders_the_set(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Both sensors at both POIs, with the heat scan at each POI preceding the photo there.", {T1: [], V1: [T1], T2: [], V2: [T2]}),
+    ("Both sensors at both POIs, with POI 2 fully wrapped up before POI 1 starts.", {T2: [], V2: [], T1: [T2, V2], V1: [T2, V2]}),
+])
+def test_preceding_and_wrapped_up_order_the_work(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

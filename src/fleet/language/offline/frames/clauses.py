@@ -22,6 +22,10 @@ _DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+
 #: references to all the work said before ("do them in this order")
 _THE_WORK_SAID = frozenset(["them", "them all", "all of them", "each of them", "all of these", "all of those"])
 
+#: work referred back to by a demonstrative ("both of those looks", "these checks")
+_THOSE_WORK = re.compile(r"\b(?:(?:those|these)\s+(?:two\s+)?(?:looks|checks|inspections|surveys|scans|jobs|tasks|ones|passes|rounds|sweeps)|"
+                         r"(?:that|this)\s+(?:look|check|inspection|survey|scan|job|task|pass|round|sweep|work))\b")
+
 #: words after a completion word that still belong to its clause ("once it is done at POI 1")
 _CLAUSE_TAILS = frozenset(["at", "on", "in", "for", "with", "by", "from", "there", "here", "everywhere", "first", "too", "as", "both", "already", "and", "or"])
 
@@ -65,7 +69,7 @@ class ClauseReader(ReaderState):
             (r"(?:only\s+)?(?:before|prior to|ahead of)(?:\s+(?:you|we|they|starting|beginning|doing))?", "before"),
             (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
              r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
-            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|come before|comes before|go before|goes before)", "before"),
+            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|preceding|come before|comes before|coming before|go before|goes before|going before)", "before"),
             (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)\s+(?:until|till|for)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
             (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),
@@ -202,6 +206,14 @@ class ClauseReader(ReaderState):
                 subject_agent, subject_senses = frame.agent, list(frame.senses)
                 continue
             places_only = frame.kind == "places"
+            # (the frame an "after" relates this one to is not what it refers to: "X only on completion of that survey")
+            partner = here[-1][0] if here and lab in ("after", "before", "until") else -1
+            said_last = next((g for j, g in reversed(list(enumerate(self.reading.frames))) if g.kind == "inspect" and g.senses and not g.negative
+                              and g.sentence >= k - 1 and j != partner), None)
+            if frame.kind == "inspect" and not (frame.senses or frame.all_senses or frame.negative) and said_last is not None \
+                    and _THOSE_WORK.search(frame.text.lower()):
+                # "..., and once both of those looks are finished, ...": the work said before, in its senses
+                frame.senses = list(said_last.senses)
             if subject_agent is not None and frame.agent is None:
                 frame.agent, subject_agent = subject_agent, None
                 frame.senses = frame.senses or subject_senses

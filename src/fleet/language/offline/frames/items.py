@@ -57,6 +57,13 @@ class ItemReaders(ReaderState):
                                r"|every(?: single)?(?=\s+(?:" + MOD + r")\s+(?:one|" + ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "any"))
+        # "once the entire infrared survey is complete": every task of the sense, as one whole
+        for a, b, _m in w.find(r"(?:the\s+)?(?:entire|whole)(?=\s+(?:" + MOD + r")\s+(?:" + ACTION_NOUNS + r"|work|jobs?|tasks?|pass|passes|round|sweep|side|part)\b)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "any"))
+        # "the entire POI 2 job", "the whole job at POI 1": all of that work, which the job's words say already
+        for a, b, _m in w.find(r"(?:entire|whole)(?=\s+(?:\S+\s+){0,3}?(?:job|jobs|work|visit|task list|mission)\b)", free=True):
+            w.use(a, b)
         # "until POI 2 is totally finished", "finish POI 1 completely": how finished, not every sense
         for a, b, _m in w.find(r"(?:" + _INTENSIFIER + r"|all)(?=\s+(?:" + _COMPLETION + r")\b)", free=True):
             w.use(a, b)
@@ -246,7 +253,7 @@ class ItemReaders(ReaderState):
                                r"(?:is|are) all (?:we|i|you) (?:need|want|require)|(?:is|are) all (?:that is|that's) (?:needed|required)", free=True):
             w.use(a, b)  # "must all be done", "is all we need"
         for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
-                               r"(?:done|finished|completed?|over|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?)", free=True):
+                               r"(?:done|finished|completed?|over|wrapped up|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?)", free=True):
             w.use(a, b)
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)

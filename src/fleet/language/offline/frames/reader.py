@@ -98,6 +98,11 @@ class Reader(ItemReaders, ClauseReader):
             else:
                 self.reading.permitted = True
             self._around_capacity(w, a, b, verdict)
+        # "begin only upon completion of the thermal inspection": a connective, read before the
+        # fillers take "the completion of" ("I need the completion of a heat reading")
+        completion = [(a, b, "after") for a, b, _m in w.find(r"(?:only\s+)?(?:(?:up)?on|after|following) (?:the\s+)?(?:completion|conclusion|end) of", free=True)]
+        for a, b, _lab in completion:
+            w.use(a, b)
         w.use_fillers()
         for a, b, _m in w.find(_ANY_ORDER, free=True):
             w.use(a, b)
@@ -128,7 +133,7 @@ class Reader(ItemReaders, ClauseReader):
             self._pre_neg.append((a, a + 1))
         items: list[Item] = []
         # "..., and once that is finished, ...": an ordering the readers of "is finished" must leave whole
-        self._pre_marks = []
+        self._pre_marks = list(completion)
         self._no_start = False
         items.extend(Item(a, b, "neg") for a, b in self._pre_neg)
         self._pre_neg = []
