@@ -85,3 +85,30 @@ def test_the_whole_of_the_work_said_before_orders_the_set(text: str) -> None:
 ])
 def test_preceding_and_wrapped_up_order_the_work(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Heat-scan both POIs and photograph both; the only ordering constraint is that the photo of POI 1 comes before the heat scan of POI 1.",
+     {V1: [], T1: [V1], T2: [], V2: []}),
+    ("Heat scans and photos at both POIs, in any order; no sequencing is needed.", {T1: [], V1: [], T2: [], V2: []}),
+    ("There's nothing special about the ordering: photograph and heat-scan POI 1 and POI 2.", {T1: [], V1: [], T2: [], V2: []}),
+])
+def test_an_order_said_to_be_the_only_one_or_none(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_no_sequencing_beside_an_order_said_is_refused() -> None:
+    assert refused("Heat-scan POI 1 before photographing it; no sequencing needed.")
+
+
+@pytest.mark.parametrize("text", [
+    "At POI 1 the heat scan goes first and the photo afterwards; same thing at POI 2.",
+    "At POI 1, heat scan then photo. Same deal for POI 2.",
+    "At POI 1, thermal then visual. The same two checks for POI 2.",
+])
+def test_the_same_at_another_place_carries_the_order(text: str) -> None:
+    assert read(text) == {T1: [], V1: [T1], T2: [], V2: [T2]}
+
+
+def test_the_same_number_of_checks_that_disagrees_is_refused() -> None:
+    assert refused("At POI 1, heat scan then photo. The same three checks for POI 2.")

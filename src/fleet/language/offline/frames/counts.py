@@ -107,6 +107,8 @@ def read_label(w: Words) -> Count | None:
     """"Two things at each POI: ...", "just one thing: ...": the number of things the sentence then
     says, checked against what it reads."""
     for a, b, m in w.find(_LABEL, free=True):
+        if w.tokens[a - 1:a] == ["same"]:
+            continue  # "the same two checks for POI 2": the number of the work copied (items._same)
         w.use(a, b)
         return Count(w.source(a, b), _number(m.group(1) or m.group(2)), False)
     return None

@@ -96,6 +96,8 @@ class ItemReaders(ReaderState):
         # "both characterizations", "all kinds of inspection": every sense
         for a, b, _m in w.find(r"(?:both|all|the two|two|all the)(?:\s+(?:kinds|types|sorts) of)?(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
             nxt = w.tokens[b] if b < len(w) else ""
+            if w.tokens[a - 1:a] == ["same"]:
+                continue  # "the same two checks for POI 2": a copy of the work said (`_same`), not every sense
             if nxt.endswith("s") or w.tokens[b - 1] == "of":
                 w.use(a, b)
                 items.append(Item(a, b, "all"))
@@ -385,11 +387,17 @@ class ItemReaders(ReaderState):
         for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
                                r"(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?|"
                                r"(?:repeat|redo)(?:\s+(?:it|that|this|them|those|the same|this step|that step|the process|the procedure|the job|the whole thing))?"
-                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)", free=True):
+                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)|same (?:thing|again|deal|story|drill|routine)(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?", free=True):
             if m.group(0).split()[0] in ("repeat", "redo") and len(m.group(0).split()) == 1:
                 continue  # "repeat" alone says nothing of where
             w.use(a, b)
             items.append(Item(a, b, "same"))
+            if w.tokens[b - 1] == "same":
+                # "the same two checks for POI 2": how many tasks the copy has, checked once it is made
+                for c, d, mm in w.find(r"(two|three|four|2|3|4)\s+(?:checks|inspections|tasks|things|jobs|steps|readings|scans|looks)(?:\s+(?:for|at|on|with|to))?", b, min(len(w), b + 4), free=True):
+                    if c == b:
+                        w.use(c, d)
+                        items.append(Item(c, d, "count", {"two": 2, "three": 3, "four": 4}.get(mm.group(1)) or int(mm.group(1))))
 
     def _actions(self, w: Words, items: list[Item]) -> None:
         for a, b, _m in w.find(GENERIC_ACTION, free=True):

@@ -103,6 +103,9 @@ class Reader(ItemReaders, ClauseReader):
         completion = [(a, b, "after") for a, b, _m in w.find(r"(?:only\s+)?(?:(?:up)?on|after|following) (?:the\s+)?(?:completion|conclusion|end) of", free=True)]
         for a, b, _lab in completion:
             w.use(a, b)
+        for a, b, _m in w.find(r"(?:and\s+)?(?:the\s+)?only\s+(?:sequencing|ordering|order|timing|precedence)\s+(?:requirement|constraint|rule|condition)\s+"
+                               r"(?:is|here is|we have is)(?:\s+that)?", free=True):
+            w.use(a, b)  # "the only sequencing requirement is that X comes before Y": the order that follows, no other
         w.use_fillers()
         for a, b, _m in w.find(_ANY_ORDER, free=True):
             w.use(a, b)
@@ -313,7 +316,10 @@ class Reader(ItemReaders, ClauseReader):
 
 
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
-_ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*any|(?:is\s+)?(?:free|open|flexible|optional))|"
+_ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|"
+              # "no sequencing needed", "nothing fancy about sequencing"
+              r"no (?:sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:needed|required|necessary|wanted)|"
+              r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*any|(?:is\s+)?(?:free|open|flexible|optional))|"
               r"no (?:particular|specific|set|fixed|required) (?:order|sequence))(?:\s+(?:is|are|would be|will do|works)(?:\s+(?:fine|ok|okay|good|acceptable|allowed))?)?")
 
 
@@ -334,6 +340,22 @@ _ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|
 _EQUALS = re.compile(r"\s*=\s*")
 
 
+def _first_as_relations(reading: Reading) -> None:
+    """"At POI 2 the visual goes first and the thermal afterwards; same thing at POI 1": a "first"
+    among the work of a sentence at one place is said as relations, so that "the same" at another
+    place, which copies relations, carries it too."""
+    frames = reading.frames
+    for i, f in enumerate(frames):
+        if not f.first or f.negative or f.kind != "inspect" or len(f.places) != 1:
+            continue
+        later = [g for g in frames[i + 1:] if g.same and not g.negative and g.sentence > f.sentence]
+        mates = [j for j, g in enumerate(frames) if j != i and g.sentence == f.sentence and g.kind == "inspect" and not g.negative
+                 and g.places == f.places and set(g.senses) - set(f.senses)]
+        if later and mates:
+            reading.relations.extend((i, j) for j in mates)
+            f.first = False
+
+
 def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Reading:
     """The frames of the sentences of an instruction (`joined`: the sentences a semicolon joins to
     the one before)."""
@@ -342,6 +364,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     for k, text in enumerate(texts):
         r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
     resolve_places(r)
+    _first_as_relations(r.reading)
     copy_same(r)
     resolve_senses(r)
     parallel_whole_work(r)

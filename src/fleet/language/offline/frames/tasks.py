@@ -327,10 +327,14 @@ def _check_counts(reading: Reading, frames: list[Frame], of_frame: dict[int, lis
     """"Take two photos of POI 1": a task is one sense at one place, so a number of tasks said of
     a frame is checked against what it reads ("two photos of the POIs", "two inspections of POI 1"
     are read), never dropped."""
+    # (the copies "the same two checks for POI 2" made share their span: counted together)
+    said: dict[tuple[int, int, int], list[int]] = {}
     for i, f in enumerate(frames):
-        if not f.count or f.negative or i not in of_frame:
-            continue
-        mine = of_frame[i]
+        if f.count and not f.negative and i in of_frame:
+            said.setdefault((f.sentence, f.lo, f.hi), []).append(i)
+    for ids in said.values():
+        f = frames[ids[0]]
+        mine = [t for i in ids for t in of_frame[i]]
         have = len(mine) // max(1, len(f.places)) if f.distributive else len(mine)
         if have != f.count:
             reading.unread.append((f.text, f"{f.count} said, {have} read: one task is one sense at one place"))
