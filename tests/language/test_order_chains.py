@@ -112,3 +112,20 @@ def test_the_same_at_another_place_carries_the_order(text: str) -> None:
 
 def test_the_same_number_of_checks_that_disagrees_is_refused() -> None:
     assert refused("At POI 1, heat scan then photo. The same three checks for POI 2.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Tasks:\n1) heat scan of POI 1\n2) photo of POI 1 (after 1)\n3) photo of POI 2 (after 2)", {T1: [], V1: [T1], V2: [V1]}),
+    ("1) photo of POI 1 2) heat scan of POI 1 (before 1) 3) photo of POI 2 (after step 2)", {T1: [], V1: [T1], V2: [T1]}),
+    ("1) heat scan of POI 2\n2) photo of POI 2 (after 1)\nno photo of POI 1.", {T2: [], V2: [T2]}),
+])
+def test_numbered_items_said_after_one_another_by_number(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "1) photo of POI 1 2) heat scan of POI 1 (after 3)",
+    "1) photo of POI 1 2) heat scan of POI 1 (after 2)",
+])
+def test_a_step_number_with_no_such_item_is_refused(text: str) -> None:
+    assert refused(text)

@@ -76,3 +76,20 @@ def test_a_robot_kept_out_of_the_job_is_no_work_in_its_senses_and_no_trip(text: 
 ])
 def test_a_robot_kept_out_whose_work_is_asked_for_is_refused(text: str) -> None:
     assert refused(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("POI 1: heat scan and photo. POI 2: skip.", {T1: [], V1: []}),
+    ("The near point: a photo. The far point - nothing.", {V1: []}),
+    ("Photograph both POIs. POI 2: nothing.", {V1: []}),
+])
+def test_a_label_with_nothing_or_skip_after_it_is_no_work_there(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("I don't care about pictures of POI 1; I need the temperature of both POIs.", {T1: [], T2: []}),
+    ("Heat-scan both POIs and photograph both. We do not care for a photo of POI 2.", {T1: [], T2: [], V1: []}),
+])
+def test_not_caring_about_work_takes_it_out(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

@@ -206,6 +206,10 @@ class ClauseReader(ReaderState):
                 subject_agent, subject_senses = frame.agent, list(frame.senses)
                 continue
             places_only = frame.kind == "places"
+            if here and frame.negative and not (frame.senses or frame.all_senses or frame.mentions or frame.action or frame.same or frame.agent) \
+                    and self.reading.frames[here[-1][0]].kind == "places" and w.tokens[frame.lo - 1:frame.lo] in ([":"], ["-"], ["–"], ["—"]):
+                # "Point of interest #2: skip", "the further point: nothing": no work at the place of the label
+                frame.mentions = list(self.reading.frames[here[-1][0]].mentions)
             # (the frame an "after" relates this one to is not what it refers to: "X only on completion of that survey")
             partner = here[-1][0] if here and lab in ("after", "before", "until") else -1
             said_last = next((g for j, g in reversed(list(enumerate(self.reading.frames))) if g.kind == "inspect" and g.senses and not g.negative

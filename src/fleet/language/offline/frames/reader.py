@@ -79,6 +79,7 @@ class Reader(ItemReaders, ClauseReader):
             return
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
         use_remarks(w)
+        step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
         self._labels(w)
         counted = read_label(w)
         whole = read_counts(w)
@@ -136,7 +137,8 @@ class Reader(ItemReaders, ClauseReader):
             self._pre_neg.append((a, a + 1))
         items: list[Item] = []
         # "..., and once that is finished, ...": an ordering the readers of "is finished" must leave whole
-        self._pre_marks = list(completion)
+        # (a step reference ends its item's clause, as the parenthesis it took did: "... (after 2) no thermal at POI 1")
+        self._pre_marks = list(completion) + [(b, b, ",") for _a, b, _lab, _n in step_refs]
         self._no_start = False
         items.extend(Item(a, b, "neg") for a, b in self._pre_neg)
         self._pre_neg = []
@@ -177,6 +179,7 @@ class Reader(ItemReaders, ClauseReader):
         self._last_agent = str(agents[-1].value) if agents else self._last_agent
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
+        self._relate_steps(w, first_frame, step_refs)
         self._sense_scope(mine)
         if counted is not None:
             read_things = sum(len(f.senses) or 1 for f in mine if f.kind in ("inspect", "report", "navigate") and not f.negative)
@@ -218,6 +221,37 @@ class Reader(ItemReaders, ClauseReader):
                 if mnt.kind == "unknown":
                     have = ", ".join(placefind.pois(self.team)) or "none"
                     self.reading.unread.append((mnt.said, f"the team has no such place (its points of interest: {have})"))
+
+    def _step_refs(self, w: Words) -> list[tuple[int, int, str, int]]:
+        """"2) visual @ POI 2 (after 1)", "3) photo of POI 1, after step 2": an item of a numbered
+        list said after (or before) another by its number: (lo, hi, "after" | "before", number)."""
+        out = []
+        for a, b, m in w.find(r"\(\s*(after|following|before)\s+(?:(?:step|item|task|no|number)\s+|#\s*)?(\d)(?:\s+(?:is\s+)?(?:done|finished|complete))?\s*\)|"
+                              r"(after|following|before)\s+(?:step|item|task|number|#)\s*(\d)", free=True):
+            if not re.search(r"(?:^|\s)\d\s*\)", w.joined(0, a)):
+                continue  # no numbered list before it
+            w.use(a, b)
+            lab = m.group(1) or m.group(3)
+            out.append((a, b, "before" if lab == "before" else "after", int(m.group(2) or m.group(4))))
+        return out
+
+    def _relate_steps(self, w: Words, first_frame: int, refs: list[tuple[int, int, str, int]]) -> None:
+        """The relations `_step_refs` read, between the work of the numbered items."""
+        marks = sorted(self._list_marks)
+        number = {a: next((int(t) for t in w.tokens[a:b] if t.isdigit()), -1) for a, b in marks}
+
+        def work(lo: int, hi: int) -> list[int]:
+            return [i for i in range(first_frame, len(self.reading.frames)) if lo <= self.reading.frames[i].lo < hi
+                    and self.reading.frames[i].kind == "inspect" and not self.reading.frames[i].negative]
+
+        spans = {number[a]: (a, marks[j + 1][0] if j + 1 < len(marks) else len(w)) for j, (a, _b) in enumerate(marks)}
+        for a, b, lab, n in refs:
+            own = next((num for num, (lo, hi) in spans.items() if lo <= a < hi), None)
+            mine, theirs = (work(*spans[own]) if own is not None else []), (work(*spans[n]) if n in spans else [])
+            if not mine or not theirs or own == n:
+                self.reading.unread.append((w.source(a, b), "which step? no numbered item of work has that number"))
+                continue
+            self.reading.relations.extend((x, y) if lab == "after" else (y, x) for x in theirs for y in mine)
 
     def _sense_scope(self, mine: list[Frame]) -> None:
         """"Using the thermal imager, survey POI 1", "Inspect every POI apart from POI 2, visually and
