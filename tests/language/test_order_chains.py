@@ -129,3 +129,24 @@ def test_numbered_items_said_after_one_another_by_number(text: str, want: dict[s
 ])
 def test_a_step_number_with_no_such_item_is_refused(text: str) -> None:
     assert refused(text)
+
+
+@pytest.mark.parametrize("text", [
+    "The RGB robot goes out and photographs both POIs, and once it's done with both, the IR robot heads out and heat-scans both POIs.",
+    "The RGB robot photographs POI 1 and POI 2, and when it is finished with them, the IR robot takes heat readings at both.",
+])
+def test_stages_told_by_robot_follow_one_another(text: str) -> None:
+    assert read(text) == {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph both POIs and heat-scan POI 2. The heat scan of POI 1 should be the very last thing.",
+    "Photograph POI 1 and POI 2, heat-scan POI 2, and heat-scan POI 1 last of all.",
+    "Photograph both POIs and heat-scan POI 2; the heat scan of POI 1 is the last step.",
+])
+def test_the_last_thing_comes_after_all_the_work_before(text: str) -> None:
+    assert read(text) == {V1: [], V2: [], T2: [], T1: [T2, V1, V2]}
+
+
+def test_both_checks_read_at_one_place_are_refused() -> None:
+    assert refused("The heat scan of POI 1 comes last: both visual checks and the heat scan at POI 2 first, then POI 1.")

@@ -65,7 +65,8 @@ class ClauseReader(ReaderState):
         marks.extend((a, b, ",") for a, b in self._list_marks if a > 0 and not any(a < e and s < b for s, e, _l in marks))
         connectives = (
             (SEQ_HEAD, "then"),
-            (r"second|secondly|third|thirdly|last|lastly", "then"),
+            # "... should be the very last thing": last of all the work said
+            (r"second|secondly|third|thirdly|(?:the\s+)?(?:very\s+)?last(?:\s+(?:thing|step|task|job|one)(?:\s+(?:of all|to do|to be done|on the list))?|\s+of all)?|lastly", "then"),
             (r"(?:only\s+)?(?:before|prior to|ahead of)(?:\s+(?:you|we|they|starting|beginning|doing))?", "before"),
             (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
              r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
@@ -125,7 +126,7 @@ class ClauseReader(ReaderState):
                 if lab in ("then", "before", "after", "until", "once"):
                     later = any(any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups[gi + 1:])
                     postposed = here and lab == "then" and sp[0] == self.reading.frames[here[-1][0]].hi and (
-                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later|"
+                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"], [":"])) and re.fullmatch(r"second|secondly|third|next|(?:the\s+)?(?:very\s+)?last(?:\s+\w+(?:\s+\w+)?)?|afterwards?|later|"
                                                                        r"(?:(?:should|must|will|can|may|has to|have to)\s+)?(?:(?:comes?|goes?|follows?)\s+)?after", w.joined(*sp))
                     opening = self.reading.frames[here[0][0]].text.lower() if here else ""
                     ex = [m for m in self.reading.frames[here[0][0]].mentions if m.kind == "explicit"] if here else []

@@ -57,6 +57,8 @@ class ItemReaders(ReaderState):
                                r"|every(?: single)?(?=\s+(?:" + MOD + r")\s+(?:one|" + ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "any"))
+            if w.joined(a, b) in ("both", "the two"):
+                items.append(Item(a, b, "count", 2))  # "both visual checks": two of them, checked against the places read
         # "once the entire infrared survey is complete": every task of the sense, as one whole
         for a, b, _m in w.find(r"(?:the\s+)?(?:entire|whole)(?=\s+(?:" + MOD + r")\s+(?:" + ACTION_NOUNS + r"|work|jobs?|tasks?|pass|passes|round|sweep|side|part)\b)", free=True):
             w.use(a, b)
