@@ -150,3 +150,11 @@ def test_the_last_thing_comes_after_all_the_work_before(text: str) -> None:
 
 def test_both_checks_read_at_one_place_are_refused() -> None:
     assert refused("The heat scan of POI 1 comes last: both visual checks and the heat scan at POI 2 first, then POI 1.")
+
+
+@pytest.mark.parametrize("text", [
+    "both robots -> POI 1 first (heat + photo), then both -> POI 2 (heat + photo)",
+    "both robots -> the first POI first (photo and heat scan), then both -> the second POI (photo and heat scan)",
+])
+def test_arrows_to_places_are_steps_with_the_work_in_parentheses(text: str) -> None:
+    assert read(text) == {V1: [], T1: [], V2: [T1, V1], T2: [T1, V1]}

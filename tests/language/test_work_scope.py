@@ -93,3 +93,15 @@ def test_a_label_with_nothing_or_skip_after_it_is_no_work_there(text: str, want:
 ])
 def test_not_caring_about_work_takes_it_out(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Just one reading in total: a heat reading at POI 2.", {T2: []}),
+    ("Two readings altogether: a photo of POI 1 and a heat scan of POI 2.", {V1: [], T2: []}),
+])
+def test_a_count_label_of_readings_is_checked_and_read(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_count_label_that_disagrees_is_refused() -> None:
+    assert refused("Two readings in total: a photo of POI 1.")

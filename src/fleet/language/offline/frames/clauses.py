@@ -331,7 +331,10 @@ class ClauseReader(ReaderState):
         report; a place with its own instrument only when the piece before has one too)?"""
         mine = [it for it in items if lo <= it.lo < hi]
         before = [it for it in items if plo <= it.lo < phi]
-        kinds = {it.kind for it in mine}
+        # "(heat + photo)": a sense noun is its own action, not a verb that opens a frame
+        # ("heat scan" is a noun too; "thermally scan" is a verb)
+        nouns = {(it.lo, it.hi) for it in mine if it.kind == "wsense" or (it.kind == "sense" and it.hi - it.lo > 1 and not w.tokens[it.lo].endswith("ly"))}
+        kinds = {it.kind for it in mine if not (it.kind == "action" and (it.lo, it.hi) in nouns)}
         places_before = [it.hi for it in before if it.kind == "place"]
         if kinds == {"place"} and places_before and any(it.kind == "first" and it.lo >= max(places_before) for it in before):
             return True  # "POI 2 first and POI 1 second": the ordinal closes the frame before; the verb is elided

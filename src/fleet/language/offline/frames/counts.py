@@ -20,8 +20,10 @@ _WORK = (r"(?:inspections|tasks|jobs|checks|scans|readings|characteri[sz]ations|
 #: "all four inspections", "the four tasks", "these four checks"
 _HEADING = r"(?:all|the|these|those)\s+" + _N + r"\s+" + _WORK
 #: "two things at each POI:", "just one thing:", "a single task:" (the number of things then said)
-_LABEL = (r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks)(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)|"
-          r"(?:just\s+|only\s+)?(one|a single|1)\s+(?:thing|task|job|item|check)(?=\s*:)")
+_LABEL = (r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks|readings|inspections|scans|measurements|photos|pictures|images|looks)"
+          r"(?:\s+(?:in total|total|altogether|overall|in all))?(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)|"
+          r"(?:just\s+|only\s+|exactly\s+)?(one|a single|1)\s+(?:thing|task|job|item|check|reading|inspection|scan|measurement|photo|picture|image|look)"
+          r"(?:\s+(?:in total|total|altogether|overall|in all))?(?=\s*:)")
 #: "2 POIs x 2 sensors", "two points by two modalities": places times senses
 _PLACES = r"(?:pois?|points?(?: of interest)?|places|sites|locations|targets)"
 _SENSES = r"(?:sensors?|modalities|senses|cameras|cams|modes)"

@@ -169,6 +169,9 @@ class Reader(ItemReaders, ClauseReader):
             if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
                     r"(?:" + ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
                 continue  # "get the two robots to both characterise poi_2": the robots, not the places
+            if mention.kind == "ref" and mention.said in ("both", "all") and mention.lo > 0 and w.tokens[mention.lo - 1] in ("then", ",", "and") \
+                    and w.tokens[mention.hi:mention.hi + 1] == ["to"]:
+                continue  # "then both -> the far POI": the robots go, the place is said after the arrow
             items.append(Item(mention.lo, mention.hi, "place", mention))
         self._purpose(w, items)
         self._quantified(w, items)
@@ -369,7 +372,8 @@ def _an(word: str) -> str:
 
 
 #: "thermal cam -> poi_2": an arrow before places sends the work there (before work it may be an order, left as said)
-_ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+)\b)", re.I)
+_ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+|"
+                             r"the\s+(?:\w+\s+)?(?:pois?|points?(?: of interest)?|locations?|sites?|targets?|spots?))\b)", re.I)
 
 
 #: "poi_1 = cone on the heat pad": a name given to a place
