@@ -158,3 +158,17 @@ def test_both_checks_read_at_one_place_are_refused() -> None:
 ])
 def test_arrows_to_places_are_steps_with_the_work_in_parentheses(text: str) -> None:
     assert read(text) == {V1: [], T1: [], V2: [T1, V1], T2: [T1, V1]}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Heat-scan and photograph both POIs. Photograph POI 2 only after the heat scan of POI 1 is done; otherwise there is no ordering.",
+     {V1: [], T1: [], V2: [T1], T2: []}),
+    ("There are no ordering constraints between the inspections at all: heat scans and photos of both POIs.",
+     {V1: [], T1: [], V2: [], T2: []}),
+])
+def test_there_is_no_ordering_beyond_or_at_all(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_there_is_no_ordering_beside_an_order_said_is_refused() -> None:
+    assert refused("Photograph POI 1 before heat-scanning it. There are no ordering constraints between the tasks.")

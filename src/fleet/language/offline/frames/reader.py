@@ -80,6 +80,7 @@ class Reader(ItemReaders, ClauseReader):
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
         use_remarks(w)
         step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
+        self._no_order(w)  # before the labels take "there are"
         self._labels(w)
         counted = read_label(w)
         whole = read_counts(w)
@@ -226,6 +227,16 @@ class Reader(ItemReaders, ClauseReader):
                 if mnt.kind == "unknown":
                     have = ", ".join(placefind.pois(self.team)) or "none"
                     self.reading.unread.append((mnt.said, f"the team has no such place (its points of interest: {have})"))
+
+    def _no_order(self, w: Words) -> None:
+        """"apart from that there is no ordering": no order but those said; "there are no ordering
+        constraints between the tasks at all": a free order, checked against the orders read."""
+        for a, b, m in w.find(r"(?:(?:and\s+)?(apart from that|otherwise|beyond that|other than that|besides that)\s*,?\s*)?there\s+(?:is|are|'s)\s+no\s+(?:other\s+|further\s+)?"
+                              r"(?:ordering|order|sequencing|sequence)(?:\s+(?:constraints?|requirements?|rules?))?"
+                              r"(?:\s+(?:between|among)\s+(?:the\s+)?(?:tasks|inspections|jobs|pois|points of interest))?(?:\s+at all)?", free=True):
+            w.use(a, b)
+            if not m.group(1):
+                self.reading.any_order.append(w.source(a, b))
 
     def _step_refs(self, w: Words) -> list[tuple[int, int, str, int]]:
         """"2) visual @ POI 2 (after 1)", "3) photo of POI 1, after step 2": an item of a numbered
