@@ -172,3 +172,15 @@ def test_there_is_no_ordering_beyond_or_at_all(text: str, want: dict[str, list[s
 
 def test_there_is_no_ordering_beside_an_order_said_is_refused() -> None:
     assert refused("Photograph POI 1 before heat-scanning it. There are no ordering constraints between the tasks.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Sequence: POI 2 (photo, then heat scan), then POI 1 (photo, then heat scan).", {V2: [], T2: [V2], V1: [T2], T1: [V1]}),
+    ("POI 1 (heat scan then photo), then POI 2 (heat scan).", {T1: [], V1: [T1], T2: [V1]}),
+])
+def test_places_in_turn_each_with_its_work_in_parentheses(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_parenthesis_after_a_place_that_is_no_work_is_not_a_step() -> None:
+    assert refused("Photograph POI 1 (the cone), then POI 2 (the bucket).")

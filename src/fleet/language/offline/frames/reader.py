@@ -391,6 +391,31 @@ _ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|
 _EQUALS = re.compile(r"\s*=\s*")
 
 
+#: "POI 1 (thermal, then visual), then POI 2 (...)": places in turn, each with its work in parentheses
+_PLACE_STEP = r"((?:the\s+)?(?:\w+\s+)?(?:poi|point(?: of interest)?|site|target|location)(?:[\s_#-]*\d+)?)\s*\(([^()]*)\)"
+_PLACE_STEPS = re.compile(r"(?:([^():]+):\s*)?" + _PLACE_STEP + r"(?:\s*,?\s*(?:and\s+)?then\s+" + _PLACE_STEP + r")+", re.I)
+
+
+def _place_steps(texts: list[str], joined: set[int]) -> tuple[list[str], set[int]]:
+    """"Sequence: POI 1 (thermal, then visual), then POI 2 (thermal, then visual)": each place with
+    its parenthesis is a step of its own, read as "POI 1: thermal, then visual. Then POI 2: ..."."""
+    out: list[str] = []
+    out_joined: set[int] = set()
+    for k, text in enumerate(texts):
+        if k in joined:
+            out_joined.add(len(out))
+        m = _PLACE_STEPS.fullmatch(text.strip())
+        if m is None:
+            out.append(text)
+            continue
+        if m.group(1) and not re.fullmatch(r"(?:the\s+)?(?:sequence|order|plan|procedure|steps|route)", m.group(1).strip(), re.I):
+            out.append(text)  # a lead-in that may say more than "Sequence:": read as written
+            continue
+        steps = re.findall(_PLACE_STEP, text.strip()[m.start(2) if m.group(1) else 0:], re.I)
+        out.extend(f"{'Then ' if n else ''}{place.strip()}: {work.strip()}" for n, (place, work) in enumerate(steps))
+    return out, out_joined
+
+
 def _first_as_relations(reading: Reading) -> None:
     """"At POI 2 the visual goes first and the thermal afterwards; same thing at POI 1": a "first"
     among the work of a sentence at one place is said as relations, so that "the same" at another
@@ -411,7 +436,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     """The frames of the sentences of an instruction (`joined`: the sentences a semicolon joins to
     the one before)."""
     r = Reader(st)
-    r.joined = joined or set()
+    texts, r.joined = _place_steps(texts, joined or set())
     for k, text in enumerate(texts):
         r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
     resolve_places(r)
