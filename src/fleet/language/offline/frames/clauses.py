@@ -22,6 +22,10 @@ _DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+
 #: references to all the work said before ("do them in this order")
 _THE_WORK_SAID = frozenset(["them", "them all", "all of them", "each of them", "all of these", "all of those"])
 
+#: work referred back to by a demonstrative ("both of those looks", "these checks")
+_THOSE_WORK = re.compile(r"\b(?:(?:those|these)\s+(?:two\s+)?(?:looks|checks|inspections|surveys|scans|jobs|tasks|ones|passes|rounds|sweeps)|"
+                         r"(?:that|this)\s+(?:look|check|inspection|survey|scan|job|task|pass|round|sweep|work))\b")
+
 #: words after a completion word that still belong to its clause ("once it is done at POI 1")
 _CLAUSE_TAILS = frozenset(["at", "on", "in", "for", "with", "by", "from", "there", "here", "everywhere", "first", "too", "as", "both", "already", "and", "or"])
 
@@ -61,11 +65,12 @@ class ClauseReader(ReaderState):
         marks.extend((a, b, ",") for a, b in self._list_marks if a > 0 and not any(a < e and s < b for s, e, _l in marks))
         connectives = (
             (SEQ_HEAD, "then"),
-            (r"second|secondly|third|thirdly|last|lastly", "then"),
+            # "... should be the very last thing": last of all the work said
+            (r"second|secondly|third|thirdly|(?:the\s+)?(?:very\s+)?last(?:\s+(?:thing|step|task|job|one)(?:\s+(?:of all|to do|to be done|on the list))?|\s+of all)?|lastly", "then"),
             (r"(?:only\s+)?(?:before|prior to|ahead of)(?:\s+(?:you|we|they|starting|beginning|doing))?", "before"),
             (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
              r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
-            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|come before|comes before|go before|goes before)", "before"),
+            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|preceding|come before|comes before|coming before|go before|goes before|going before)", "before"),
             (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)\s+(?:until|till|for)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
             (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),
@@ -121,7 +126,7 @@ class ClauseReader(ReaderState):
                 if lab in ("then", "before", "after", "until", "once"):
                     later = any(any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups[gi + 1:])
                     postposed = here and lab == "then" and sp[0] == self.reading.frames[here[-1][0]].hi and (
-                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"])) and re.fullmatch(r"second|secondly|third|next|last|afterwards?|later|"
+                        w.tokens[sp[1]:sp[1] + 1] in ([], [","], [";"], [":"])) and re.fullmatch(r"second|secondly|third|next|(?:the\s+)?(?:very\s+)?last(?:\s+\w+(?:\s+\w+)?)?|afterwards?|later|"
                                                                        r"(?:(?:should|must|will|can|may|has to|have to)\s+)?(?:(?:comes?|goes?|follows?)\s+)?after", w.joined(*sp))
                     opening = self.reading.frames[here[0][0]].text.lower() if here else ""
                     ex = [m for m in self.reading.frames[here[0][0]].mentions if m.kind == "explicit"] if here else []
@@ -169,7 +174,21 @@ class ClauseReader(ReaderState):
                 # or places ("visually and thermally")
                 said_with = self.reading.frames[here[-1][0]].group
                 chain = [idx for idx, _lab, _sp in here if self.reading.frames[idx].kind == "inspect"]
-                if len(chain) > 1:
+                said = self.reading.frames[here[-1][0]]
+                one_task = len(chain) == 1 and len(said.senses) < 2 and not said.all_senses and not said.negative \
+                    and len(said.mentions) == 1 and said.mentions[0].kind == "explicit" and len(said.mentions[0].places) == 1
+                run = k
+                while run in self.joined:
+                    run -= 1
+                if one_task and run < k:
+                    # "Heat-scan POI 2; photograph POI 1; heat-scan POI 1, in that order": the pieces a
+                    # semicolon joins are the sentence the order is said of
+                    chain = [idx for idx, f in enumerate(self.reading.frames) if run <= f.sentence < k and f.kind == "inspect"
+                             and not f.negative] + chain
+                    self.reading.relations.extend(itertools.pairwise(chain))
+                elif one_task:
+                    self.reading.unread.append((w.source(frame.lo, frame.hi), "an order was said of one task: which tasks does it order?"))
+                elif len(chain) > 1:
                     self.reading.relations.extend(itertools.pairwise(chain))
                 else:
                     for f in self.reading.frames:
@@ -188,6 +207,18 @@ class ClauseReader(ReaderState):
                 subject_agent, subject_senses = frame.agent, list(frame.senses)
                 continue
             places_only = frame.kind == "places"
+            if here and frame.negative and not (frame.senses or frame.all_senses or frame.mentions or frame.action or frame.same or frame.agent) \
+                    and self.reading.frames[here[-1][0]].kind == "places" and w.tokens[frame.lo - 1:frame.lo] in ([":"], ["-"], ["–"], ["—"]):
+                # "Point of interest #2: skip", "the further point: nothing": no work at the place of the label
+                frame.mentions = list(self.reading.frames[here[-1][0]].mentions)
+            # (the frame an "after" relates this one to is not what it refers to: "X only on completion of that survey")
+            partner = here[-1][0] if here and lab in ("after", "before", "until") else -1
+            said_last = next((g for j, g in reversed(list(enumerate(self.reading.frames))) if g.kind == "inspect" and g.senses and not g.negative
+                              and g.sentence >= k - 1 and j != partner), None)
+            if frame.kind == "inspect" and not (frame.senses or frame.all_senses or frame.negative) and said_last is not None \
+                    and _THOSE_WORK.search(frame.text.lower()):
+                # "..., and once both of those looks are finished, ...": the work said before, in its senses
+                frame.senses = list(said_last.senses)
             if subject_agent is not None and frame.agent is None:
                 frame.agent, subject_agent = subject_agent, None
                 frame.senses = frame.senses or subject_senses
@@ -287,7 +318,7 @@ class ClauseReader(ReaderState):
     def _coordinated(w: Words, it: Item, mine: list[Item]) -> bool:
         """Is a conjunction between the instrument `it` and every sense said outright in its frame?"""
         def between(lo: int, hi: int) -> bool:
-            return bool({"and", "&", "plus", "or", ","} & set(w.tokens[lo:hi]))
+            return bool({"and", "&", "+", "plus", "or", ",", "/"} & set(w.tokens[lo:hi]))
         return all(between(s.hi, it.lo) if s.hi <= it.lo else between(it.hi, s.lo) for s in mine if s.kind == "sense")
 
     @staticmethod
@@ -300,7 +331,10 @@ class ClauseReader(ReaderState):
         report; a place with its own instrument only when the piece before has one too)?"""
         mine = [it for it in items if lo <= it.lo < hi]
         before = [it for it in items if plo <= it.lo < phi]
-        kinds = {it.kind for it in mine}
+        # "(heat + photo)": a sense noun is its own action, not a verb that opens a frame
+        # ("heat scan" is a noun too; "thermally scan" is a verb)
+        nouns = {(it.lo, it.hi) for it in mine if it.kind == "wsense" or (it.kind == "sense" and it.hi - it.lo > 1 and not w.tokens[it.lo].endswith("ly"))}
+        kinds = {it.kind for it in mine if not (it.kind == "action" and (it.lo, it.hi) in nouns)}
         places_before = [it.hi for it in before if it.kind == "place"]
         if kinds == {"place"} and places_before and any(it.kind == "first" and it.lo >= max(places_before) for it in before):
             return True  # "POI 2 first and POI 1 second": the ordinal closes the frame before; the verb is elided
@@ -397,7 +431,8 @@ class ClauseReader(ReaderState):
                 self.reading.unread.append((w.source(it.lo, it.hi), "which sensor? say thermal or visual"))
             if it.kind in FLAG_OF_ITEM:
                 setattr(f, FLAG_OF_ITEM[it.kind], True)
-            elif it.kind == "sense" or (it.kind == "wsense" and not strong):
+            elif it.kind == "sense" or (it.kind == "wsense" and (not strong or self._coordinated(w, it, mine))):
+                # "Film POI 1 thermally": the sense said outright overrides the verb's; "heat + photo": both
                 f.senses.append(str(it.value))
             elif it.kind == "isense" and (not strong or self._coordinated(w, it, mine)):
                 # "thermally, with the camera": the camera is the thermal one; "with the thermal and
@@ -405,6 +440,8 @@ class ClauseReader(ReaderState):
                 f.senses.append(str(it.value))
             elif it.kind == "missing":
                 f.missing.append(str(it.value))
+            elif it.kind == "count":
+                f.count = int(str(it.value))
             elif it.kind == "agent":
                 f.agent = str(it.value)
             elif it.kind == "place":

@@ -35,10 +35,18 @@ from fleet.language.offline.words import Words
 _COMPLETION = r"done|finished|finish|finishes|finishing|complete|completed|completes|completing|over|wrapped up|through"
 _INTENSIFIER = r"fully|completely|entirely|totally|wholly|thoroughly|100 ?%|all the way|one hundred percent"
 
-
-
 #: what names an instrument's sense before it: a sense word, or what it takes ("the photo cam", "a video camera")
 _MOD_OR_SHOT = r"(?:" + MOD + r"|photo|picture|video)"
+
+#: a robot kept out of the job: "leave/keep <robot> at home", "<robot> stays home", "don't send <robot>"
+#: ("without <robot>" is left unread: it is said inside the clause of the work)
+_BENCH_BEFORE = r"(?:leave|leaving|keep|keeping|don't send|do not send|don't use|do not use|don't bring|do not bring|don't deploy|do not deploy)"
+_BENCH_TAIL = (r"(?:at\s+home|home|behind|back|at\s+(?:the\s+)?(?:base|dock|station)|docked|parked|in\s+reserve|on\s+standby|idle|out(?:\s+of\s+(?:it|this|the\s+(?:job|plan|mission|run)))?)"
+               r"(?:\s+(?:today|this time|for (?:now|today|this one)))?")
+_BENCH_AFTER = (r"(?:(?:should|can|will|may|must|is to|gets to)\s+)?(?:stays?|staying|remains?|remaining|sits?|sitting|is staying|is sitting|rests?|resting)\s+"
+                r"(?:(?:this one|this|it|today's run)\s+)?" + _BENCH_TAIL + r"|(?:is|stays|remains)\s+(?:benched|off|out|off duty|not (?:needed|coming|used|required))"
+                r"(?:\s+(?:today|this time|for (?:now|today|this one)))?")
+
 
 class ItemReaders(ReaderState):
     """Readers of a whole sentence: each finds its words, marks them used and adds items."""
@@ -51,6 +59,15 @@ class ItemReaders(ReaderState):
                                r"|every(?: single)?(?=\s+(?:" + MOD + r")\s+(?:one|" + ACTION_NOUNS + r"|task|job|image|photo|scan|reading)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "any"))
+            if w.joined(a, b) in ("both", "the two"):
+                items.append(Item(a, b, "count", 2))  # "both visual checks": two of them, checked against the places read
+        # "once the entire infrared survey is complete": every task of the sense, as one whole
+        for a, b, _m in w.find(r"(?:the\s+)?(?:entire|whole)(?=\s+(?:" + MOD + r")\s+(?:" + ACTION_NOUNS + r"|work|jobs?|tasks?|pass|passes|round|sweep|side|part)\b)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "any"))
+        # "the entire POI 2 job", "the whole job at POI 1": all of that work, which the job's words say already
+        for a, b, _m in w.find(r"(?:entire|whole)(?=\s+(?:\S+\s+){0,3}?(?:job|jobs|work|visit|task list|mission)\b)", free=True):
+            w.use(a, b)
         # "until POI 2 is totally finished", "finish POI 1 completely": how finished, not every sense
         for a, b, _m in w.find(r"(?:" + _INTENSIFIER + r"|all)(?=\s+(?:" + _COMPLETION + r")\b)", free=True):
             w.use(a, b)
@@ -91,9 +108,14 @@ class ItemReaders(ReaderState):
         # "both characterizations", "all kinds of inspection": every sense
         for a, b, _m in w.find(r"(?:both|all|the two|two|all the)(?:\s+(?:kinds|types|sorts) of)?(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
             nxt = w.tokens[b] if b < len(w) else ""
+            if w.tokens[a - 1:a] == ["same"]:
+                continue  # "the same two checks for POI 2": a copy of the work said (`_same`), not every sense
             if nxt.endswith("s") or w.tokens[b - 1] == "of":
                 w.use(a, b)
                 items.append(Item(a, b, "all"))
+                if w.tokens[b - 1] == "two":
+                    # "two photos of POI 1": a number of tasks, checked against the tasks the frame reads
+                    items.append(Item(a, b, "count", 2))
                 if w.joined(max(0, a - 2), a).split()[-1:] in (["after"], ["before"], ["until"], ["till"], ["once"], ["following"]) or \
                         w.joined(max(0, a - 2), a) == "prior to":
                     items.append(Item(a, b, "any"))  # "after the two inspections": the work said, not new work
@@ -151,6 +173,33 @@ class ItemReaders(ReaderState):
             items.append(Item(a, b, "all"))
         for a, b, _m in w.find(r"(?:on|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
             w.use(a, b)  # "the IR camera on one Spot, the RGB camera on the other"
+
+    def _benched(self, w: Words, items: list[Item]) -> None:
+        """"Leave the RGB unit at home", "Spot-IR stays home today", "the IR dog sits this one out",
+        "don't send Spot-RGB": a robot kept out of the job is no work in its senses (when no other
+        robot of the team has them); its "home" is not a place to work at."""
+        for it in [it for it in items if it.kind == "agent"]:
+            rid = str(it.value)
+            before = [(a, b) for a, b, _m in w.find(_BENCH_BEFORE, max(0, it.lo - 4), it.lo, free=True) if b == it.lo]
+            if not before and w.tokens[it.lo] in ("use", "send"):
+                # "don't use Spot-RGB": the robot's reader took the verb
+                before = [(a, b) for a, b, _m in w.find(r"don't|do not", max(0, it.lo - 2), it.lo, free=True) if b == it.lo]
+            after = [(a, b) for a, b, _m in w.find(_BENCH_AFTER, it.hi, len(w), free=True) if a == it.hi]
+            tail = [(a, b) for a, b, _m in w.find(_BENCH_TAIL, it.hi, len(w), free=True) if a == it.hi] if before else []
+            if not (after or (before and (tail or w.tokens[before[0][0]] in ("don't", "do")))):
+                continue
+            spans = before + after + tail
+            for a, b in spans:
+                w.use(a, b)
+            lo = min(a for a, _b in spans)
+            own = set(self.senses.of_robot.get(rid, ()))
+            shared = {s for r, ss in self.senses.of_robot.items() if r != rid for s in ss}
+            if not own or own & shared:
+                self.reading.unread.append((w.source(lo, max(b for _a, b in spans)), f"{rid} kept out, but its work can be done by another robot: "
+                                            "say which inspections to leave out"))
+            items.append(Item(lo, lo + 1, "neg"))
+            items.extend(Item(it.lo, it.hi, "sense", sense) for sense in sorted(own - shared) if not any(
+                x.kind == "sense" and x.value == sense and x.lo == it.lo for x in items))
 
     def _instruments(self, w: Words, items: list[Item]) -> None:
         ins = (r"(?:(?:with|using|via|through|by|on|from|point|points|pointing|use|uses|aim|aims|aiming|direct|train|employ|employing|deploy|deploying)\s+)?"
@@ -219,7 +268,7 @@ class ItemReaders(ReaderState):
                                r"(?:is|are) all (?:we|i|you) (?:need|want|require)|(?:is|are) all (?:that is|that's) (?:needed|required)", free=True):
             w.use(a, b)  # "must all be done", "is all we need"
         for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
-                               r"(?:done|finished|completed?|over|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?)", free=True):
+                               r"(?:done|finished|completed?|over|wrapped up|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?)", free=True):
             w.use(a, b)
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
@@ -352,11 +401,17 @@ class ItemReaders(ReaderState):
         for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
                                r"(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?|"
                                r"(?:repeat|redo)(?:\s+(?:it|that|this|them|those|the same|this step|that step|the process|the procedure|the job|the whole thing))?"
-                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)", free=True):
+                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)|same (?:thing|again|deal|story|drill|routine)(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?", free=True):
             if m.group(0).split()[0] in ("repeat", "redo") and len(m.group(0).split()) == 1:
                 continue  # "repeat" alone says nothing of where
             w.use(a, b)
             items.append(Item(a, b, "same"))
+            if w.tokens[b - 1] == "same":
+                # "the same two checks for POI 2": how many tasks the copy has, checked once it is made
+                for c, d, mm in w.find(r"(two|three|four|2|3|4)\s+(?:checks|inspections|tasks|things|jobs|steps|readings|scans|looks)(?:\s+(?:for|at|on|with|to))?", b, min(len(w), b + 4), free=True):
+                    if c == b:
+                        w.use(c, d)
+                        items.append(Item(c, d, "count", {"two": 2, "three": 3, "four": 4}.get(mm.group(1)) or int(mm.group(1))))
 
     def _actions(self, w: Words, items: list[Item]) -> None:
         for a, b, _m in w.find(GENERIC_ACTION, free=True):

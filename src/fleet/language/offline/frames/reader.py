@@ -58,6 +58,7 @@ class Reader(ItemReaders, ClauseReader):
         self._no_start = False
         self._whole_marks: set[tuple[int, int]] = set()
         self._last_agent: str | None = None  # the robot named last, for "the other robot"
+        self.joined: set[int] = set()  # sentences a semicolon joins to the one before
         self.aliases: dict[str, str] = {}
         self.rule_places: list[tuple[str, set[str]]] = []  # a rule's text and the places it names
         self.alias_defs: list[tuple[int, str, list[str]]] = []  # (sentence, "poi_2 is the ice bucket", the name's keys)  # names the instruction gave places ("poi_2 is the ice bucket")
@@ -88,6 +89,8 @@ class Reader(ItemReaders, ClauseReader):
         stated, odd = place_facts.read(w, self.team, self.aliases)
         self.reading.unread.extend(odd)
         self.reading.remarks.extend(use_remarks(w, tuple(pat for pat, _rid in self.robot_names)))
+        step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
+        self._no_order(w)  # before the labels take "there are"
         self._labels(w)
         # "POI 2 is by the freezer": the place of a statement is no work of the action said before
         self._intro = self._intro or stated > 0
@@ -110,6 +113,14 @@ class Reader(ItemReaders, ClauseReader):
                 self.reading.permitted = True
             self._around_capacity(w, a, b, verdict)
         self._reasons_of_the_rule(w)
+        # "begin only upon completion of the thermal inspection": a connective, read before the
+        # fillers take "the completion of" ("I need the completion of a heat reading")
+        completion = [(a, b, "after") for a, b, _m in w.find(r"(?:only\s+)?(?:(?:up)?on|after|following) (?:the\s+)?(?:completion|conclusion|end) of", free=True)]
+        for a, b, _lab in completion:
+            w.use(a, b)
+        for a, b, _m in w.find(r"(?:and\s+)?(?:the\s+)?only\s+(?:sequencing|ordering|order|timing|precedence)\s+(?:requirement|constraint|rule|condition)\s+"
+                               r"(?:is|here is|we have is)(?:\s+that)?", free=True):
+            w.use(a, b)  # "the only sequencing requirement is that X comes before Y": the order that follows, no other
         w.use_fillers()
         for a, b, _m in w.find(_ANY_ORDER, free=True):
             w.use(a, b)
@@ -140,14 +151,17 @@ class Reader(ItemReaders, ClauseReader):
             self._pre_neg.append((a, a + 1))
         items: list[Item] = []
         # "..., and once that is finished, ...": an ordering the readers of "is finished" must leave whole
-        self._pre_marks = []
+        # (a step reference ends its item's clause, as the parenthesis it took did: "... (after 2) no thermal at POI 1")
+        self._pre_marks = list(completion) + [(b, b, ",") for _a, b, _lab, _n in step_refs]
         self._no_start = False
         items.extend(Item(a, b, "neg") for a, b in self._pre_neg)
         self._pre_neg = []
         self._whole_marks = set()
         for a, b, m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:all\s+(?:of\s+)?)?(?:that|this|it|they|those|these|both|all|everything)"
                                r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?(?:\s+(?:all|both|each|fully|completely|entirely|totally))?"
-                               r"\s+(?:done|finished|complete|completed|over|ready)",
+                               r"\s+(?:done|finished|complete|completed|over|ready)"
+                               # "once it's done with both": the work said, at its places
+                               r"(?:\s+(?:with|at)\s+(?:both(?:\s+of\s+them)?|them(?:\s+both|\s+all)?|all(?:\s+of\s+them)?|it|that|those|these|everything))?",
                                free=True):
             w.use(a, b)
             self._pre_marks.append((a, b, "then"))
@@ -159,6 +173,7 @@ class Reader(ItemReaders, ClauseReader):
                 items.append(Item(mention.lo, mention.hi, "place", mention))
         self._correlatives(w, items)
         self._agents(w, items)
+        self._benched(w, items)
         self._instruments(w, items)
         # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places;
         # "do them in this order" is not one: it orders the work said, it adds none
@@ -173,6 +188,9 @@ class Reader(ItemReaders, ClauseReader):
             if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
                     r"(?:" + ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
                 continue  # "get the two robots to both characterise poi_2": the robots, not the places
+            if mention.kind == "ref" and mention.said in ("both", "all") and mention.lo > 0 and w.tokens[mention.lo - 1] in ("then", ",", "and") \
+                    and w.tokens[mention.hi:mention.hi + 1] == ["to"]:
+                continue  # "then both -> the far POI": the robots go, the place is said after the arrow
             items.append(Item(mention.lo, mention.hi, "place", mention))
         self._purpose(w, items)
         self._quantified(w, items)
@@ -185,6 +203,7 @@ class Reader(ItemReaders, ClauseReader):
         self._last_agent = str(agents[-1].value) if agents else self._last_agent
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
+        self._relate_steps(w, first_frame, step_refs)
         self._sense_scope(mine)
         for f in mine:
             said = {s for g in mine if g.group == f.group for s in g.senses}
@@ -247,6 +266,47 @@ class Reader(ItemReaders, ClauseReader):
             w.use(b - 1, b)
             items.append(Item(b - 1, b, "all"))
 
+    def _no_order(self, w: Words) -> None:
+        """"apart from that there is no ordering": no order but those said; "there are no ordering
+        constraints between the tasks at all": a free order, checked against the orders read."""
+        for a, b, m in w.find(r"(?:(?:and\s+)?(apart from that|otherwise|beyond that|other than that|besides that)\s*,?\s*)?there\s+(?:is|are|'s)\s+no\s+(?:other\s+|further\s+)?"
+                              r"(?:ordering|order|sequencing|sequence)(?:\s+(?:constraints?|requirements?|rules?))?"
+                              r"(?:\s+(?:between|among)\s+(?:the\s+)?(?:tasks|inspections|jobs|pois|points of interest))?(?:\s+at all)?", free=True):
+            w.use(a, b)
+            if not m.group(1):
+                self.reading.any_order.append(w.source(a, b))
+
+    def _step_refs(self, w: Words) -> list[tuple[int, int, str, int]]:
+        """"2) visual @ POI 2 (after 1)", "3) photo of POI 1, after step 2": an item of a numbered
+        list said after (or before) another by its number: (lo, hi, "after" | "before", number)."""
+        out = []
+        for a, b, m in w.find(r"\(\s*(after|following|before)\s+(?:(?:step|item|task|no|number)\s+|#\s*)?(\d)(?:\s+(?:is\s+)?(?:done|finished|complete))?\s*\)|"
+                              r"(after|following|before)\s+(?:step|item|task|number|#)\s*(\d)", free=True):
+            if not re.search(r"(?:^|\s)\d\s*\)", w.joined(0, a)):
+                continue  # no numbered list before it
+            w.use(a, b)
+            lab = m.group(1) or m.group(3)
+            out.append((a, b, "before" if lab == "before" else "after", int(m.group(2) or m.group(4))))
+        return out
+
+    def _relate_steps(self, w: Words, first_frame: int, refs: list[tuple[int, int, str, int]]) -> None:
+        """The relations `_step_refs` read, between the work of the numbered items."""
+        marks = sorted(self._list_marks)
+        number = {a: next((int(t) for t in w.tokens[a:b] if t.isdigit()), -1) for a, b in marks}
+
+        def work(lo: int, hi: int) -> list[int]:
+            return [i for i in range(first_frame, len(self.reading.frames)) if lo <= self.reading.frames[i].lo < hi
+                    and self.reading.frames[i].kind == "inspect" and not self.reading.frames[i].negative]
+
+        spans = {number[a]: (a, marks[j + 1][0] if j + 1 < len(marks) else len(w)) for j, (a, _b) in enumerate(marks)}
+        for a, b, lab, n in refs:
+            own = next((num for num, (lo, hi) in spans.items() if lo <= a < hi), None)
+            mine, theirs = (work(*spans[own]) if own is not None else []), (work(*spans[n]) if n in spans else [])
+            if not mine or not theirs or own == n:
+                self.reading.unread.append((w.source(a, b), "which step? no numbered item of work has that number"))
+                continue
+            self.reading.relations.extend((x, y) if lab == "after" else (y, x) for x in theirs for y in mine)
+
     def _sense_scope(self, mine: list[Frame]) -> None:
         """"Using the thermal imager, survey POI 1", "Inspect every POI apart from POI 2, visually and
         thermally": a piece that names only senses gives them to the sentence's work that names none."""
@@ -257,8 +317,10 @@ class Reader(ItemReaders, ClauseReader):
         work = [f for f in mine if f not in scopes and f.kind == "inspect" and not f.senses and not f.all_senses and not f.negative
                 and (f.action or f.mentions)]
         sensed = [f for f in mine if f not in scopes and f.kind == "inspect" and f.senses and not f.negative and (f.action or f.mentions)]
+        related = {i for rel in (*self.reading.relations, *self.reading.then_pairs) for i in rel}
+        # ("..., with the RGB before the IR at each one": a sense in an ordering is work, not an instrument)
         instrument = len(scopes) == 1 and re.match(fronted, scopes[0].text.lower()) is not None \
-            and not scopes[0].first and not scopes[0].in_order
+            and not scopes[0].first and not scopes[0].in_order and not any(self.reading.frames[i] is scopes[0] for i in related)
         if instrument and not work and sensed and set(scopes[0].senses) <= {s for f in sensed for s in f.senses} and not scopes[0].missing:
             # "Using the IR camera, thermally characterize both POIs": the instrument agrees with the work's own sense
             scopes[0].kind = "senses"
@@ -354,7 +416,10 @@ class Reader(ItemReaders, ClauseReader):
 
 
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
-_ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*any|(?:is\s+)?(?:free|open|flexible|optional))|"
+_ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|"
+              # "no sequencing needed", "nothing fancy about sequencing"
+              r"no (?:sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:needed|required|necessary|wanted)|"
+              r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*any|(?:is\s+)?(?:free|open|flexible|optional))|"
               r"no (?:particular|specific|set|fixed|required) (?:order|sequence))(?:\s+(?:is|are|would be|will do|works)(?:\s+(?:fine|ok|okay|good|acceptable|allowed))?)?")
 
 
@@ -368,19 +433,64 @@ def _an(word: str) -> str:
 
 
 #: "thermal cam -> poi_2": an arrow before places sends the work there (before work it may be an order, left as said)
-_ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+)\b)", re.I)
+_ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+|"
+                             r"the\s+(?:\w+\s+)?(?:pois?|points?(?: of interest)?|locations?|sites?|targets?|spots?))\b)", re.I)
 
 
 #: "poi_1 = cone on the heat pad": a name given to a place
 _EQUALS = re.compile(r"\s*=\s*")
 
 
-def read(st: ParseState, texts: list[str]) -> Reading:
-    """The frames of the sentences of an instruction."""
+#: "POI 1 (thermal, then visual), then POI 2 (...)": places in turn, each with its work in parentheses
+_PLACE_STEP = r"((?:the\s+)?(?:\w+\s+)?(?:poi|point(?: of interest)?|site|target|location)(?:[\s_#-]*\d+)?)\s*\(([^()]*)\)"
+_PLACE_STEPS = re.compile(r"(?:([^():]+):\s*)?" + _PLACE_STEP + r"(?:\s*,?\s*(?:and\s+)?then\s+" + _PLACE_STEP + r")+", re.I)
+
+
+def _place_steps(texts: list[str], joined: set[int]) -> tuple[list[str], set[int]]:
+    """"Sequence: POI 1 (thermal, then visual), then POI 2 (thermal, then visual)": each place with
+    its parenthesis is a step of its own, read as "POI 1: thermal, then visual. Then POI 2: ..."."""
+    out: list[str] = []
+    out_joined: set[int] = set()
+    for k, text in enumerate(texts):
+        if k in joined:
+            out_joined.add(len(out))
+        m = _PLACE_STEPS.fullmatch(text.strip())
+        if m is None:
+            out.append(text)
+            continue
+        if m.group(1) and not re.fullmatch(r"(?:the\s+)?(?:sequence|order|plan|procedure|steps|route)", m.group(1).strip(), re.I):
+            out.append(text)  # a lead-in that may say more than "Sequence:": read as written
+            continue
+        steps = re.findall(_PLACE_STEP, text.strip()[m.start(2) if m.group(1) else 0:], re.I)
+        out.extend(f"{'Then ' if n else ''}{place.strip()}: {work.strip()}" for n, (place, work) in enumerate(steps))
+    return out, out_joined
+
+
+def _first_as_relations(reading: Reading) -> None:
+    """"At POI 2 the visual goes first and the thermal afterwards; same thing at POI 1": a "first"
+    among the work of a sentence at one place is said as relations, so that "the same" at another
+    place, which copies relations, carries it too."""
+    frames = reading.frames
+    for i, f in enumerate(frames):
+        if not f.first or f.negative or f.kind != "inspect" or len(f.places) != 1:
+            continue
+        later = [g for g in frames[i + 1:] if g.same and not g.negative and g.sentence > f.sentence]
+        mates = [j for j, g in enumerate(frames) if j != i and g.sentence == f.sentence and g.kind == "inspect" and not g.negative
+                 and g.places == f.places and set(g.senses) - set(f.senses)]
+        if later and mates:
+            reading.relations.extend((i, j) for j in mates)
+            f.first = False
+
+
+def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Reading:
+    """The frames of the sentences of an instruction (`joined`: the sentences a semicolon joins to
+    the one before)."""
     r = Reader(st)
+    texts, r.joined = _place_steps(texts, joined or set())
     for k, text in enumerate(texts):
         r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
     resolve_places(r)
+    _first_as_relations(r.reading)
     copy_same(r)
     resolve_senses(r)
     parallel_whole_work(r)
