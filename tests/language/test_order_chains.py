@@ -183,4 +183,6 @@ def test_places_in_turn_each_with_its_work_in_parentheses(text: str, want: dict[
 
 
 def test_a_parenthesis_after_a_place_that_is_no_work_is_not_a_step() -> None:
-    assert refused("Photograph POI 1 (the cone), then POI 2 (the bucket).")
+    # the team describes a cone at POI 1 and a bucket at POI 2: the parentheses only agree
+    assert read("Photograph POI 1 (the cone), then POI 2 (the bucket).") == {V1: [], V2: [V1]}
+    assert refused("Photograph POI 1 (the ladder), then POI 2 (the shed).")

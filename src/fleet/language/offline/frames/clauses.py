@@ -322,6 +322,15 @@ class ClauseReader(ReaderState):
         return all(between(s.hi, it.lo) if s.hi <= it.lo else between(it.hi, s.lo) for s in mine if s.kind == "sense")
 
     @staticmethod
+    def _listed_with_senses(w: Words, it: Item, mine: list[Item]) -> bool:
+        """Is the sense noun `it` a conjunct next to every sense said outright ("heat + photo",
+        "photo and heat scan")? Not when other words stand between ("Film POI 1 and POI 2 thermally")."""
+        def listed(lo: int, hi: int) -> bool:
+            between = set(w.tokens[lo:hi])
+            return bool(between) and between <= {"and", "&", "+", "plus", ",", "/", "a", "an", "the"} and bool(between - {"a", "an", "the"})
+        return all(listed(s.hi, it.lo) if s.hi <= it.lo else listed(it.hi, s.lo) for s in mine if s.kind == "sense")
+
+    @staticmethod
     def _senses_only(items: list[Item], lo: int, hi: int) -> bool:
         mine = [it for it in items if lo <= it.lo < hi]
         return bool(mine) and all(it.kind in ("sense", "wsense", "isense", "missing") for it in mine)
@@ -431,7 +440,7 @@ class ClauseReader(ReaderState):
                 self.reading.unread.append((w.source(it.lo, it.hi), "which sensor? say thermal or visual"))
             if it.kind in FLAG_OF_ITEM:
                 setattr(f, FLAG_OF_ITEM[it.kind], True)
-            elif it.kind == "sense" or (it.kind == "wsense" and (not strong or self._coordinated(w, it, mine))):
+            elif it.kind == "sense" or (it.kind == "wsense" and (not strong or self._listed_with_senses(w, it, mine))):
                 # "Film POI 1 thermally": the sense said outright overrides the verb's; "heat + photo": both
                 f.senses.append(str(it.value))
             elif it.kind == "isense" and (not strong or self._coordinated(w, it, mine)):
