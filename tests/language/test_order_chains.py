@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pytest
 
+from fleet.language.offline.text import sentences
 from tests.language.test_frame_meaning import T1, T2, V1, V2, read, refused
 
 
@@ -186,3 +187,46 @@ def test_a_parenthesis_after_a_place_that_is_no_work_is_not_a_step() -> None:
     # the team describes a cone at POI 1 and a bucket at POI 2: the parentheses only agree
     assert read("Photograph POI 1 (the cone), then POI 2 (the bucket).") == {V1: [], V2: [V1]}
     assert refused("Photograph POI 1 (the ladder), then POI 2 (the shed).")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # each clause has its own fronted place and its own order: said of that place alone
+    ("Both sensors at both POIs. At POI 1 the photo comes first, at POI 2 the heat scan comes first.", {V1: [], T1: [V1], T2: [], V2: [T2]}),
+    ("Both sensors at both POIs. At POI 2 thermal goes first, and at POI 1 visual goes first.", {T2: [], V2: [T2], V1: [], T1: [V1]}),
+    ("Both sensors at both POIs. For POI 1 visual before thermal, for POI 2 thermal before visual.", {V1: [], T1: [V1], T2: [], V2: [T2]}),
+])
+def test_comma_joined_clauses_with_their_own_place_order_each_place(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_later_place_after_an_order_is_not_ordered_after_it() -> None:
+    # the order is said at POI 1; the photo at POI 2 is a clause of its own
+    assert read("At POI 1 do the heat scan first and then the photo, at POI 2 just a photo.") == {T1: [], V1: [T1], V2: []}
+    # without a fronted place the "then" still orders the whole sentence
+    assert read("Do the heat scan at POI 1 first, then photograph POI 1 and POI 2.") == {T1: [], V1: [T1], V2: [T1]}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Heat-scan POI 2 and after POI 1.", {T2: [], T1: [T2]}),
+    ("Thermal at POI 1 and after at POI 2.", {T1: [], T2: [T1]}),
+    ("Photograph the far POI and after the near one.", {V2: [], V1: [V2]}),
+])
+def test_and_after_with_only_a_place_behind_it_is_afterwards(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_and_after_a_clause_keeps_its_clause() -> None:
+    # "after POI 1 is done" is a clause of its own, not "afterwards POI 1"
+    assert sentences("Scan POI 2 and after POI 1 is done, photograph it.") == ["Scan POI 2 and after POI 1 is done, photograph it"]
+    assert sentences("Scan POI 2 and after that POI 1.") == ["Scan POI 2 and after that POI 1"]
+    assert read("Photograph POI 2 after POI 1.") == {V1: [], V2: [V1]}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "the same robot" is the robot said earlier in the same sentence, by name or by its sense
+    ("Spot-IR scans POI 2. Spot-RGB photographs POI 1, and after that the same robot photographs POI 2.", {T2: [], V1: [], V2: [V1]}),
+    ("Scan POI 2 thermally. Photograph POI 1, and after that the same robot checks POI 2.", {T2: [], V1: [], V2: [V1]}),
+    ("Photograph POI 2. Heat-scan POI 1, and then the same robot checks POI 2.", {V2: [], T1: [], T2: [T1]}),
+])
+def test_the_same_robot_is_the_robot_of_its_own_sentence(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

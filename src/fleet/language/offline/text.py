@@ -61,6 +61,8 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     # "i.e. let them share", "e.g. the cone", "Dr. Okafor": an abbreviation's point ends no sentence
     text = re.sub(r"\b(i\.e|e\.g|viz|dr|mr|mrs|ms|prof)\.(?=\s)", r"\1", text, flags=re.I)
     text = _LOST_STOP.sub(". ", text)
+    text = _split_place_orders(text)
+    text = _AND_AFTER.sub("and afterwards", text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out: list[tuple[str, bool]] = []
     semi = False
@@ -71,6 +73,30 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
             out.append((p, semi))
             semi = ends_semi
     return out
+
+
+#: "At POI 1 the visual is first, at POI 2 the thermal is first", "At POI 1 heat then photo, at POI 2
+#: only the photo": clauses, each with its own fronted place, joined by a comma after an order;
+#: each is said of its place alone, as two sentences are
+_FRONTED = r"(?:at|for|on|in)\s"
+_ORDER_WORD = re.compile(r"\b(?:first|before|after|then|afterwards|second|last|precedes?|follows?)\b", re.I)
+_PLACE_ORDER_JOIN = re.compile(r",\s+(?:and\s+|but\s+|while\s+|whereas\s+)?(?=" + _FRONTED + r")", re.I)
+
+
+#: "scan POI 2 and after POI 1": "and after" with only a short name behind it, no clause, is "and
+#: afterwards" ("and after POI 1 is done, ..." keeps its clause)
+_AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had|gets?|got|been|done|finished|complete|completed|"
+                        r"that|this|which|it|they|them|you|we)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
+
+
+def _split_place_orders(text: str) -> str:
+    out = []
+    for sentence in re.split(r"(?<=[.!?;])\s+", text):
+        pieces = _PLACE_ORDER_JOIN.split(sentence)
+        if len(pieces) > 1 and re.match(_FRONTED, sentence, re.I) and _ORDER_WORD.search(pieces[0]):
+            sentence = ". ".join(p.rstrip(" ,") for p in pieces)
+        out.append(sentence)
+    return " ".join(out)
 
 
 def strip_prefix(s: str, words: tuple[str, ...]) -> tuple[str, str | None]:

@@ -160,12 +160,22 @@ class ItemReaders(ReaderState):
         done = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
         for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the same (?:robot|spot|unit|one)(?:\s*'s)?(?=\s+(?:should|must|will|can|could|may|"
                                r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?|\w+s)\b)", free=True):
-            doers = [r for r, ss in self.senses.of_robot.items() if done is not None and set(done.senses) <= set(ss)]
-            agent = done.agent if done is not None and done.agent is not None else (doers[0] if len(doers) == 1 else None)
-            if done is None or agent is None:
-                continue  # which robot? the work said last was not one robot's
+            here = [it for it in items if it.kind == "agent" and it.hi <= a]
+            spoken = {x for x in (sense_of_word(t) for t in w.tokens[:a]) if x is not None and x in self.senses.capability}
+            owners = [r for r, ss in self.senses.of_robot.items() if spoken and spoken <= set(ss)]
+            agent: str | None = str(here[-1].value) if here else (owners[0] if len(owners) == 1 else None)
+            if agent is not None:
+                # "RGB camera robot look at point 1, and after that the same robot ...": the robot said
+                # earlier in this sentence (by name or by its sense), whose frame is not made yet
+                senses = [x for x in self.senses.of_robot.get(agent, ()) if x in spoken] or list(self.senses.of_robot.get(agent, ()))
+            else:
+                doers = [r for r, ss in self.senses.of_robot.items() if done is not None and set(done.senses) <= set(ss)]
+                agent = done.agent if done is not None and done.agent is not None else (doers[0] if len(doers) == 1 else None)
+                if done is None or agent is None:
+                    continue  # which robot? the work said last was not one robot's
+                senses = list(done.senses)
             w.use(a, b)
-            items.extend(Item(a, b, "sense", sense) for sense in done.senses)
+            items.extend(Item(a, b, "sense", sense) for sense in senses)
             items.append(Item(a, b, "agent", agent))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each)\s+of\s+(?:the|your|our|my|these|those|the two)\s+(?:robots|spots|units|dogs|bots)|"
                                r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
