@@ -74,3 +74,21 @@ def test_a_negated_singular_place_is_every_place_left_out(text: str) -> None:
 
 def test_a_negated_singular_place_against_work_said_there_is_refused() -> None:
     assert refused("Photograph both points. Neither point needs a photo.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a number word after a POI's figure counts the work that follows, it names no second POI
+    ("Thermal at POI 1, one photo at POI 2.", {T1: [], V2: []}),
+    ("Both sensors at POI 1, one photo at POI 2.", {V1: [], T1: [], V2: []}),
+    ("Photograph POI 2, one heat scan of POI 1 too.", {V2: [], T1: []}),
+])
+def test_a_number_word_after_a_poi_figure_is_no_poi(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph POIs 1 and 2.", {V1: [], V2: []}),
+    ("Heat-scan points of interest one and two.", {T1: [], T2: []}),
+])
+def test_lists_of_poi_numbers_still_read(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want

@@ -250,9 +250,14 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     post = r"(?:\s+(?:only(?!\s+(?:after|before|when|once|if|until|till|then|as soon|following|prior))|alone|by itself|on its own|and nothing else))?"
     # "POI 1", "points of interest 1 and 2", "POIs 1, 2", "poi_2", "point of interest two"
     for a, b, m in words.find(pre + r"(?:the\s+)?" + _NOUN + r"\s*(?:#\s*|(?:number|no|nr|num)\s+)?(" + _NUMS + r")" + post, lo, hi, free=True):
-        nums = [_num(t) for t in re.findall(_NUM, m.group(1))]
+        said = re.findall(_NUM, m.group(1))
+        if said[0].isdigit() and any(not t.isdigit() for t in said[1:]):
+            # "Thermal at POI 1, one photo at POI 2": a number word after a figure counts what follows
+            b = next(i for i in range(a, b) if words.tokens[i] == said[0]) + 1
+            said = said[:1]
+        nums = [_num(t) for t in said]
         locs = [_poi_number(team, n) for n in nums]
-        only = _only(m.group(0))
+        only = _only(words.joined(a, b))
         if all(locs):
             add(a, b, Mention(a, b, tuple(loc for loc in locs if loc), "explicit", only=only))
         else:
