@@ -230,3 +230,17 @@ def test_and_after_a_clause_keeps_its_clause() -> None:
 ])
 def test_the_same_robot_is_the_robot_of_its_own_sentence(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # the label's sense is the work its places order; another label's work at those places is not ordered
+    ("Thermal: POI 1 and then POI 2. Visual: POI 2.", {T1: [], T2: [T1], V2: []}),
+    ("Heat camera - POI 2, then POI 1. Photos - POI 1.", {T2: [], T1: [T2], V1: []}),
+    ("Spot IR: POI 1 first, after that POI 2. Spot RGB: POI 1 only.", {T1: [], T2: [T1], V1: []}),
+])
+def test_a_labels_place_order_orders_the_labels_work_only(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_place_order_with_no_label_orders_all_the_work_there() -> None:
+    assert read("Do POI 1 and then POI 2, each with IR and RGB.") == {V1: [], T1: [], V2: [T1, V1], T2: [T1, V1]}
