@@ -179,11 +179,12 @@ def emit(st: ParseState, reading: Reading) -> None:
         if f.kind in ("places", "navigate") and f.places and not of_frame.get(i) and not f.negative:
             # "Spot-RGB should visit POI 2 first and then POI 1": a robot's trips order its own work only
             its = senses.of_robot.get(f.agent, ()) if f.agent else ()
-            if not its:
-                # "Thermal: POI 1, then POI 2.", "IR Spot: POI 1 and then POI 2.": the senses said before
-                # the places with no place of their own (a label) are the work the places order
-                its = tuple(dict.fromkeys(x for g in frames if g.sentence == f.sentence and g.kind == "inspect" and not g.mentions
-                                          and not g.negative and g.lo < f.lo for x in g.senses))
+            label = [g for g in frames if g.sentence == f.sentence and g.kind == "inspect" and not g.negative and g.lo < f.lo]
+            if not its and label and not any(g.mentions for g in label):
+                # "Thermal: POI 1, then POI 2.", "IR Spot: POI 1 and then POI 2.": senses said before the
+                # places with no place in the sentence of their own (a label) are the work the places order
+                # ("Photograph and thermally inspect the two POIs, with POI 1 done last" says its places)
+                its = tuple(dict.fromkeys(x for g in label for x in g.senses))
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate" and (not its or t[0] in its)]
             f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
             nothing = (f.text, "what should be done there was not understood")
