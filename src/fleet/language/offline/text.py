@@ -61,16 +61,15 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     # "i.e. let them share", "e.g. the cone", "Dr. Okafor": an abbreviation's point ends no sentence
     text = re.sub(r"\b(i\.e|e\.g|viz|dr|mr|mrs|ms|prof)\.(?=\s)", r"\1", text, flags=re.I)
     text = _LOST_STOP.sub(". ", text)
-    text = _split_place_orders(text)
     text = _AND_AFTER.sub("and afterwards", text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out: list[tuple[str, bool]] = []
     semi = False
-    for p in parts:
-        ends_semi = p.rstrip().endswith(";")
-        p = p.strip().rstrip(".!?;").strip()
-        if p:
-            out.append((p, semi))
+    for part in parts:
+        ends_semi = part.rstrip().endswith(";")
+        clauses = [p for p in _place_order_clauses(part.strip().rstrip(".!?;").strip()) if p]
+        out.extend((p, semi and k == 0) for k, p in enumerate(clauses))
+        if clauses:
             semi = ends_semi
     return out
 
@@ -89,14 +88,11 @@ _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had
                         r"that|this|which|it|they|them|you|we)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
 
 
-def _split_place_orders(text: str) -> str:
-    out = []
-    for sentence in re.split(r"(?<=[.!?;])\s+", text):
-        pieces = _PLACE_ORDER_JOIN.split(sentence)
-        if len(pieces) > 1 and re.match(_FRONTED, sentence, re.I) and _ORDER_WORD.search(pieces[0]):
-            sentence = ". ".join(p.rstrip(" ,") for p in pieces)
-        out.append(sentence)
-    return " ".join(out)
+def _place_order_clauses(sentence: str) -> list[str]:
+    pieces = _PLACE_ORDER_JOIN.split(sentence)
+    if len(pieces) > 1 and re.match(_FRONTED, sentence, re.I) and _ORDER_WORD.search(pieces[0]):
+        return [p.rstrip(" ,") for p in pieces]
+    return [sentence]
 
 
 def strip_prefix(s: str, words: tuple[str, ...]) -> tuple[str, str | None]:

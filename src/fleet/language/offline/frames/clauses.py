@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import itertools
 import re
+from collections.abc import Callable
 
 from fleet.language.offline import places as placefind
 from fleet.language.offline.frames.lexicon import LIGHT_VERBS, SEQ_HEAD
@@ -317,18 +318,19 @@ class ClauseReader(ReaderState):
     @staticmethod
     def _coordinated(w: Words, it: Item, mine: list[Item]) -> bool:
         """Is a conjunction between the instrument `it` and every sense said outright in its frame?"""
-        def between(lo: int, hi: int) -> bool:
-            return bool({"and", "&", "+", "plus", "or", ",", "/"} & set(w.tokens[lo:hi]))
-        return all(between(s.hi, it.lo) if s.hi <= it.lo else between(it.hi, s.lo) for s in mine if s.kind == "sense")
+        return ClauseReader._beside_senses(w, it, mine, lambda between: bool({"and", "&", "+", "plus", "or", ",", "/"} & between))
 
     @staticmethod
     def _listed_with_senses(w: Words, it: Item, mine: list[Item]) -> bool:
         """Is the sense noun `it` a conjunct next to every sense said outright ("heat + photo",
         "photo and heat scan")? Not when other words stand between ("Film POI 1 and POI 2 thermally")."""
-        def listed(lo: int, hi: int) -> bool:
-            between = set(w.tokens[lo:hi])
-            return bool(between) and between <= {"and", "&", "+", "plus", ",", "/", "a", "an", "the"} and bool(between - {"a", "an", "the"})
-        return all(listed(s.hi, it.lo) if s.hi <= it.lo else listed(it.hi, s.lo) for s in mine if s.kind == "sense")
+        return ClauseReader._beside_senses(w, it, mine, lambda between: bool(between) and between <= {"and", "&", "+", "plus", ",", "/", "a", "an", "the"}
+                                           and bool(between - {"a", "an", "the"}))
+
+    @staticmethod
+    def _beside_senses(w: Words, it: Item, mine: list[Item], joins: Callable[[set[str]], bool]) -> bool:
+        """Do the words between `it` and each sense said outright in its frame pass `joins`?"""
+        return all(joins(set(w.tokens[s.hi:it.lo] if s.hi <= it.lo else w.tokens[it.hi:s.lo])) for s in mine if s.kind == "sense")
 
     @staticmethod
     def _senses_only(items: list[Item], lo: int, hi: int) -> bool:

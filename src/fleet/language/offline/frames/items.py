@@ -147,7 +147,7 @@ class ItemReaders(ReaderState):
             if ref is None:
                 # "Thermally inspect both POIs, and have the other robot do the same visually": other
                 # than the one robot that can do the work said last (in this sentence, or before)
-                said_here = {s for s in (sense_of_word(t) for t in w.tokens[:a]) if s is not None and s in self.senses.capability}
+                said_here = self._senses_said(w, a)
                 done = next((f for f in reversed(self.reading.frames) if f.kind == "inspect" and f.senses and not f.negative), None)
                 wanted = said_here or (set(done.senses) if done is not None else set())
                 doers = [r for r, ss in self.senses.of_robot.items() if wanted and wanted <= set(ss)]
@@ -161,7 +161,7 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the same (?:robot|spot|unit|one)(?:\s*'s)?(?=\s+(?:should|must|will|can|could|may|"
                                r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?|\w+s)\b)", free=True):
             here = [it for it in items if it.kind == "agent" and it.hi <= a]
-            spoken = {x for x in (sense_of_word(t) for t in w.tokens[:a]) if x is not None and x in self.senses.capability}
+            spoken = self._senses_said(w, a)
             owners = [r for r, ss in self.senses.of_robot.items() if spoken and spoken <= set(ss)]
             agent: str | None = str(here[-1].value) if here else (owners[0] if len(owners) == 1 else None)
             if agent is not None:
@@ -367,6 +367,10 @@ class ItemReaders(ReaderState):
                     w.use(i, i + 1)
                     items.extend(Item(i, i + 1, "sense", s) for s in found)
                     items.append(Item(i, i + 1, "action"))
+
+    def _senses_said(self, w: Words, a: int) -> set[str]:
+        """The team's senses a word before token `a` of the sentence names."""
+        return {x for x in (sense_of_word(t) for t in w.tokens[:a]) if x is not None and x in self.senses.capability}
 
     def _add_sense(self, items: list[Item], a: int, b: int, word: str, weak: bool = False) -> None:
         """A sense word; `weak` for a noun or verb that implies a sense ("photograph", "film"), which
