@@ -58,6 +58,8 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     """The sentences, each with whether a semicolon ended the one before it."""
     # "POI no. 2", "No. 1": the abbreviation's point ends no sentence
     text = re.sub(r"\b(no|nr|num|nos)\.\s*(?=\d)", r"\1 ", text, flags=re.I)
+    # "occupancy: max. one robot", "approx. 3 m": a bound's abbreviation before its number ends no sentence
+    text = re.sub(r"\b(max|min|approx|ca)\.\s*(?=\d|one\b|a single\b)", r"\1 ", text, flags=re.I)
     # "i.e. let them share", "e.g. the cone", "Dr. Okafor": an abbreviation's point ends no sentence
     text = re.sub(r"\b(i\.e|e\.g|viz|dr|mr|mrs|ms|prof)\.(?=\s)", r"\1", text, flags=re.I)
     text = _LOST_STOP.sub(". ", text)
