@@ -24,7 +24,7 @@ _CAPACITY: tuple[tuple[re.Pattern[str], str], ...] = tuple((re.compile(_LEAD + r
     (r"\b(?:there (?:can|should|must|may|will) (?:only )?be |allow(?:ing)? |with |have )?(?:only|at most|just|no more than|a maximum of|max(?:imum)?)\s+(?:one|1|a single)\s+(?:robot|agent|spot|unit|machine)s?\s+"
      r"(?:(?:may|can|should|must|is allowed to|are allowed to|at a time) )?(?:be |work |operate |stand )?(?:allowed )?(?:at|per|in|on|inside) (?:a|each|any|the|one|every|any one|a given|any given|an?)\s+(?:single\s+)?"
      + _PLACE_WORD + _AT_ONCE + r"\b", "poi_or_loc"),
-    (r"\b(?:(?:only|at most|just|max(?:imum)?)\s+)?(?:one|a single|1)\s+(?:robot|agent|spot)\s+(?:at a time\s+)?(?:per|at each|at a|at any|on each|in each|for each)\s+" + _PLACE_WORD + _AT_ONCE + r"\b", "poi_or_loc"),
+    (r"\b(?:(?:only|at most|just|max(?:imum)?|cap|capped at|limit|limited to)\s+)?(?:one|a single|1)\s+(?:robot|agent|spot)\s+(?:at a time\s+)?(?:per|at each|at a|at any|on each|in each|for each)\s+" + _PLACE_WORD + _AT_ONCE + r"\b", "poi_or_loc"),
     (r"\b(?:never|no|do not (?:put|send|have|let|allow)|don't (?:put|send|have|let|allow)|avoid(?: having)?|without)\s+(?:letting\s+|allowing\s+|having\s+|putting\s+|sending\s+)?(?:two|2|both|multiple|more than one)\s+(?:robots?|agents?|spots?)\s+"
      r"(?:(?:may|can|should|must|will|are allowed to|are|is|ever|to) )?(?:(?:be|go|work|operate|stand) (?:at|on|in|to|inside)|at|on|in|inside|occupy|share|visit|use)\s+(?:the same|one|a single|any single|a|one and the same)\s+" + _PLACE_WORD + _AT_ONCE + r"\b", "poi_or_loc"),
     (r"\b(?:the\s+)?(?:robots?|agents?|spots?) (?:must|should|may|can|will) (?:not|never) (?:share|occupy|be at) (?:a|the same|one)\s+" + _PLACE_WORD + _AT_ONCE + r"\b", "poi_or_loc"),
@@ -80,7 +80,7 @@ def apply_capacity(st: ParseState) -> None:
 
 
 # -- the frame reader's capacity statements: restriction or explicit permission -------------------
-_ROBOT = r"(?:robots?|agents?|spots?|units?|machines?|drones?|dogs?|bots?)"
+_ROBOT = r"(?:robots?|agents?|spots?|units?|machines?|drones?|dogs?|bots?|assets?|platforms?|vehicles?)"
 _PLACE = (r"(?:points? of interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?|it|there|"
           r"[a-z]+_\d+)")
 _TIME = (r"(?:at (?:a|one|any|the same|any one|any given|a given) (?:time|moment|point)|at once|simultaneously|concurrently|"

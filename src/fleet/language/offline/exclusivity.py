@@ -53,6 +53,9 @@ _RULE = (
     r"(?:the|a|any) (?:other|second|next|later)(?: one| robot)? (?:(?:has to|must|should|will|needs to|is to|shall) )?wait(?:s)?(?: (?:its|their) turn)?",
     r"to (?:itself|themselves)",
     r"(?:restrictions?|limits?|limitations?|constraints?|caps?|rules?|bans?|prohibitions?) (?:on|against|about)",
+    # the rule as engineers say it: a lock or mutex per place, serialised access, deconfliction
+    r"mutex(?:es)?|mutual exclusion|(?:poi|place|location|site) locks?|(?:a |an |one )?locks?(?= (?:per|on|for|at) )|lock(?:ed|ing)?(?= (?:the|a|each|every|that|this) )|locking|"
+    r"seriali[sz](?:e|es|ed|ing|ation)(?: (?:of )?(?:the )?(?:access|use|visits?|occupancy))?|serial (?:access|use)|deconflict(?:ion|ed|ing|s)?|excl\.?(?= per )",
 )
 #: the rule said by a compound or a capacity: "one-robot-per-POI", "capacity-1 resources", "a single-server resource"
 _RULE_WORD = (r"(?:one|single|1)-(?:robot|agent|unit|spot|dog)s?-(?:per|at|on|in)-[a-z_0-9-]+(?: (?:rule|limit|policy|constraint|restriction))?|"
@@ -66,26 +69,32 @@ _LIFTED = (r"(?:has been|have been|was|were|is|are|got|'s been|been)?\s*(?:lifte
 _PAST = r"(?:last|previous|the other|earlier) (?:time|week|weekend|month|run|trial|session|year|visit|attempt)(?: 's)?|yesterday(?: 's)?|previously|before today"
 #: the rule denied by its noun: "no constraints", "no occupancy rule", "without any limits" ("no
 #: other constraints" is not this: it closes a list of rules)
-_NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place))?"
+_NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place|point|site)){0,2}"
             r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?)|without the (?:\S+ )?(?:constraint|limit|restriction|rule|cap)")
 #: one robot said with a limiting word: "only one robot", "a single robot at a time", "one robot max"
-_ROBOT_NOUN = r"(?:robots?|agents?|units?|spots?|dogs?|bots?)"
+_ROBOT_NOUN = r"(?:robots?|agents?|units?|spots?|dogs?|bots?|assets?|platforms?|vehicles?|machines?)"
 #: ("one of them" may be one of the places: "Only one of them, POI 1, needs a thermal check")
 _LIMIT = (r"(?:only|just|at most|no more than|not more than|a maximum of|max(?:imum)?(?: of)?|never more than)(?: ever)?"
           r"(?: (?:have|let|send|put|allow))? (?:one|a single|1|a lone)")
 _ONE = (_LIMIT + r"(?: of (?:the|our|your) (?:two )?" + _ROBOT_NOUN + r"| " + _ROBOT_NOUN + r"(?: (?:only|alone|max|maximum|at most|tops))?)|"
-        r"(?:one|a single|1|a lone) " + _ROBOT_NOUN + r" (?:only|alone|max|maximum|at most|tops)|(?:one|a single|1|a lone) " + _ROBOT_NOUN + r"(?= at a time)")
+        r"(?:one|a single|1|a lone) " + _ROBOT_NOUN + r" (?:only|alone|max|maximum|at most|tops)|(?:one|a single|1|a lone) " + _ROBOT_NOUN + r"(?= at a time| per )")
+#: one robot said as a capacity number: "occupancy max 1", "cap 1 robot per POI", "capacity: one"
+_CAP_ONE = (r"(?:(?:max(?:imum)?|max\.) )?(?:occupancy|capacity|cap|limit)(?: (?:limit|cap|max(?:imum)?|max\.))?(?: (?:is|of|at|=|:|set to|limited to|capped at))? (?:max(?:imum)? |max\. )?(?:1|one)"
+            r"(?: " + _ROBOT_NOUN + r")?|capped at (?:1|one)(?: " + _ROBOT_NOUN + r")?|max(?:imum)? (?:1|one) " + _ROBOT_NOUN + r"|(?:1|one) " + _ROBOT_NOUN + r" max(?:imum)?")
 #: why a rule is said: a tight place or safety goes with the one-robot rule, room to spare with leave
 #: to share ("for space reasons", "the points are tight", "there is plenty of room at each point")
 _TIGHT = (r"for (?:space|safety|practical|physical|capacity|collision) reasons|for reasons of (?:space|safety)|for safety(?: reasons)?|to be safe|"
           r"for (?:collision|crash) (?:avoidance|prevention|safety)|(?:tight|narrow|cramped|confined|limited|small) (?:space|spaces|spot|fit|quarters|areas?|room)|"
           r"to avoid (?:collisions?|crashes|interference|bumping)|(?:there is |there's )?(?:not enough|too little|limited|little|no) (?:room|space)|"
-          r"(?:is|are) (?:so |very |quite |too |pretty |rather |really )?(?:small|tight|narrow|cramped|confined|tiny)")
+          r"(?:is|are|'s|it's|that's|they're|'re) (?:so |very |quite |too |pretty |rather |really |a bit |a little |kind of )?(?:small|tight|narrow|cramped|confined|tiny)")
 _ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|ample|a lot of|loads of) (?:room|space)|"
           # sharing for speed: "it'll save time", "if it's faster"
           r"(?:it|that|this|it'll|that'll|which)?\s*(?:will |would |'ll |'d |can |could )?(?:save|saves|saving) (?:us )?(?:some |a lot of |lots of |a bit of )?time|"
           r"(?:if )?(?:it's|it is|that's|that is|it'd be|it would be|it will be|it'll be) (?:faster|quicker)|"
-          r"(?:is|are) (?:so |very |quite |pretty |rather |really )?(?:big|large|spacious|roomy|wide|big enough|large enough|wide enough)")
+          r"(?:is|are|'s|it's|they're|'re) (?:so |very |quite |pretty |rather |really )?(?:big|large|spacious|roomy|wide|big enough|large enough|wide enough)|"
+          r"(?:it's|it is|this is|that's|that is) (?:a |an )?(?:(?:very|really|pretty|quite) )?(?:big|large|huge|spacious|roomy|wide|open) (?:room|space|area|hall|site|floor|place)|"
+          # harm denied: "as there is no interference between the sensors"
+          r"(?:there is |there's |there will be |there'd be |with )?no (?:risk of )?(?:interference|collisions?|crashes|clashes)(?: (?:between|among) (?:the )?(?:sensors|cameras|robots|two|them))?")
 #: harm that co-presence would do: said with it ("they would block each other's view if they were at a
 #: point together", "if they both go in at once they'll collide") it is the one-robot rule
 _HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at risk of)\s+)?(?:collid(?:e|es|ed|ing)|crash(?:es|ed|ing)?|bump(?:s|ed|ing)? into (?:each other|one another)|"
@@ -96,7 +105,7 @@ _HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at ris
 #: clause glosses it ("should stay apart: never at the same POI at the same time")
 _APART = r"apart(?! from)|separate|separated|away from each other|clear of each other|out of each other's way"
 #: co-presence that needs no place said: the words name occupying a place ("double occupancy")
-_PRESENCE = (r"(?:simultaneous|concurrent|joint|shared|multiple|parallel|overlapping|double|two-robot) (?:occupancy|occupation|presence|visits?|stays?|access|use)|"
+_PRESENCE = (r"concurrency|simultaneity|(?:simultaneous|concurrent|joint|shared|multiple|parallel|overlapping|double|two-robot) (?:occupancy|occupation|presence|visits?|stays?|access|use)|"
              r"co-?locations?|colocations?|co-?located|colocated|co-?locating|co-?presence|co-?occupancy|co-?occupation|double[- ]occupancy|side[- ]by[- ]side|"
              r"(?:next to|beside|alongside) (?:each other|one another)|shoulder to shoulder")
 #: co-presence said by a verb or noun of its own ("share", "overlap", "double up")
@@ -106,24 +115,26 @@ _SHARE = (r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|cr
 #: is left to be read as a place)
 #: "no POI ever has both robots on it": a place said to hold several robots
 _HOLDS_TWO = (r"(?:has|have|had|holds?|hosts?|sees?|gets?|takes?|fits?|accommodates?|houses?) (?:both|two|2|multiple|several|more than one|any two)"
-              r"(?: of the| of our)? (?:robots|agents|units|bots|machines|spots|dogs|drones|of them)")
-_TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots|agents|units|bots|machines|spots|dogs|drones|of them)"
-               r"(?: (?:may|can|could|are|be|being|is|ever|to be))? (?:at|in|on|inside) (?:the same|one|a single|one and the same)")
+              r"(?: of the| of our)? (?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?|assets?|of them)|"
+              # "the area cannot accommodate two": a room's capacity, the robots understood
+              r"(?:fit|fits|accommodate|accommodates|hold|holds|host|hosts|take|takes) (?:two|2|more than one|both)(?= *$| at | simultaneously| together| ,)")
+_TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?|assets?|of them)"
+               r"(?: (?:may|can|could|are|be|being|is|ever|to be))? (?:at|in|on|inside) (?:the same|same|one|a single|one and the same)")
 #: co-presence said only by time or sameness: read only with robots and a place said
-_AT_ONCE = r"at the same time|simultaneously|concurrently|at once|in parallel|at one and the same time"
+_AT_ONCE = r"(?:at|in) (?:the )?same time|simultaneously|concurrently|at once|in parallel|at one and the same time|simultaneous|concurrent"
 _TOGETHER = r"together|same"
 
 _TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point(?! of interest))|at all times|all the time|ever|always|at any point in time|"
          r"at any stage|during (?:the|their) (?:inspections?|work|visits?)")
 _PLACE = (r"(?:(?:the|a|an|each|every|any|all|both|that|this|either|any single|any one|a given|the two|any of the|all of the|all the)\s+)?"
-          r"(?:(?:single|given|inspection)\s+)?(?:(?:(?:point-of-interest|poi|inspection|taped-off|marked|fenced|fenced-off|painted)\s+)?(?:areas?|zones?|cells?|squares?|boxes?|bays?|circles?)|points? of interests?|point-of-interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
-          r"(?:\s+(?:\d+|one|two))?|[a-z]+_\d+|there|it")
+          r"(?:(?:single|given|inspection)\s+)?(?:(?:(?:point-of-interest|poi|inspection|taped-off|marked|fenced|fenced-off|painted|floor|work|working|standing)\s+)?(?:areas?|zones?|cells?|squares?|boxes?|bays?|circles?)|points? of interests?|point-of-interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
+          r"(?:\s+(?:\d+|one|two))?|per-(?:pois?|points?|places?|locations?|sites?)|[a-z]+_\d+|there|it")
 #: a robot named by its sense or instrument: "the IR cam", "the RGB dog", "the thermal one"
 _SENSED_ROBOT = (r"(?:(?:the|a|an|our|its)\s+)?(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r")"
                  r"(?:[-\s/]+(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r"))*"
                  r"[-\s]+(?:cams?|cameras?|robots?|spots?|dogs?|ones|one|units?|bots?|sensors?)")
 _ROBOT = (r"(?:(?:the|our|both|the two|two|2|all|several|multiple|any two|both of the|both our|one|a|any|each|every|whichever|whatever)\s+)?"
-          r"(?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?)|each other|one another|both of them|the two|the pair|they're|they'll|they'd|they|them|both|two")
+          r"(?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?|assets?|platforms?|vehicles?)|each other|one another|both of them|the two|the pair|they're|they'll|they'd|they|them|both|two")
 _NEG = (r"no|not|never|don't|dont|do not|doesn't|does not|mustn't|must not|shouldn't|should not|cannot|can't|may not|won't|will not|"
         r"avoid|avoids|avoiding|avoidance of|prevent|preventing|prevention of|without|none of|none|neither|nor|at no (?:time|point)|forbid|refrain from")
 _PERMIT = (r"may|can|could|allowed|allow|allows|permitted|permit|permits|acceptable|fine|ok|okay|alright|all right|free to|welcome to|"
@@ -140,8 +151,13 @@ should must shall will would need needs needed required necessary do does work w
 standing stay staying present note rule safety important constraint ever access use visit visits occupy occupies occupied occupying
 occupancy occupation presence about today now totally absolutely perfectly completely entirely fully quite
 modeled modelled treated considered regarded seen defined represented resource resources server servers go goes going in space room around near by
+accommodate accommodates accommodated fit fits host hosts usual standard customary normal including even
 yes SITE i.e ie e.g namely meaning stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
 """))
+
+
+#: the words a leave said of co-presence alone may hold besides it ("being together is totally fine")
+_BARE = frozenset(_split("is are be being also so just totally perfectly absolutely quite and ,"))
 
 
 def _tag(s: str, pattern: str, tag: str) -> str:
@@ -166,6 +182,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"from a (?:safety|practical) (?:standpoint|point of view|perspective)", "TIGHT")
     s = _tag(s, _PAST + r"|(?:for )?(?:this|that) (?:time|run|trial|session|mission|test)|for (?:now|today|the day)|today|tonight", "")
     s = _tag(s, r"in (?:our|my|the|their) (?:lab|model|setup|set-up|simulation|formulation|system|planner|world)", "")
+    s = re.sub(r"(?<![\w'-])(?:poi|point|place|location|site)-(occupancy|capacity)\b", r"PLACE \1", s)  # "the point-occupancy limit"
     s = _tag(s, _RULE_WORD, "RULE")
     s = _tag(s, _LIFTED, "NOTREQ")
     # "skip the single-server constraint", "drop the rule": the rule not asked for
@@ -176,6 +193,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _TIGHT, "TIGHT")
     s = _tag(s, _ROOMY, "ROOMY")
     s = _tag(s, _NO_RULE, "NEG RULE")
+    s = _tag(s, _CAP_ONE, "ONE")
     s = _tag(s, _ONE, "ONE")
     for rx in _RULE:
         s = _tag(s, rx, "RULE")
@@ -184,6 +202,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _PRESENCE, "PRESENCE")
     s = _tag(s, _AT_ONCE, "TOGETHER")
     s = _tag(s, _TWO_AT_ONE, "SHARE")
+    s = _tag(s, r"occup(?:y|ies|ied|ying)(?= (?:the )?same )", "SHARE")  # "never occupying the same POI": co-presence by its verb
     s = _tag(s, _HOLDS_TWO, "SHARE ROBOT")
     s = _tag(s, _TIME, "TIME")
     # "at the same spot", "at a given spot": a spot said as where a robot is is a place, not a Spot
@@ -267,6 +286,9 @@ def _polarity(tags: list[str]) -> str | None:
         if n["NEG"] == 1 and strong and not n["PERM"]:
             return "permitted"  # "the robots won't collide if they share a POI": no harm in sharing
         return "exclusive" if not (n["NEG"] or n["PERM"] or "LET" in tags) else None
+    if not strong and n["TOGETHER"] and n["PERM"] and not n["NEG"] and {t for t in tags if t.isupper()} <= {"TOGETHER", "PERM", "ROBOT"} \
+            and {t for t in tags if not t.isupper()} <= _BARE:
+        return "permitted"  # "together is fine", "both dogs together is ok": leave said of co-presence alone (not "they can work in parallel")
     if not strong and not (n["TOGETHER"] and n["PLACE"] and n["ROBOT"]):
         return None
     if n["NEG"] == 1:
@@ -303,7 +325,16 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
         a, b = clauses[k]
         while a < b and words.used[a]:
             a += 1  # "I was told they may not share a POI": the clause after its attribution
-        if a == b or any(words.used[a:b]):
+        if a == b:
+            k += 1
+            continue
+        if any(words.used[a:b]):
+            # "Both dogs on site together is fine": a word another reader took ("on site") carries
+            # nothing of the frame; the clause is read from the words left
+            rest = " ".join(t for t, used in zip(words.tokens[a:b], words.used[a:b], strict=True) if not used)
+            verdict = clause_verdict(rest, robot_names) if rest else None
+            if verdict is not None:
+                out.append((a, b, verdict))
             k += 1
             continue
         alone = clause_verdict(words.joined(a, b), robot_names)
@@ -313,12 +344,26 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
             first, second = words.joined(a, b), words.joined(a2, b2)
             joined = clause_verdict(words.joined(a, b2), robot_names) if (
                 (concept(first, robot_names) and not concept(second, robot_names) and _runs_on(second, robot_names))
-                or (concept(second, robot_names) and not concept(first, robot_names) and _runs_on(first, robot_names))) else None
+                or (concept(second, robot_names) and not concept(first, robot_names) and _runs_on(first, robot_names))
+                # "they can work in parallel, including at the same POI": the place said after the leave
+                or (alone is None and words.tokens[a2] in ("including", "even"))) else None
             if joined is not None:
                 out.append((a, b2, joined))
                 k += 2
                 continue
         if alone is not None:
             out.append((a, b, alone))
+        else:
+            # "Order doesn't matter and they can share": a clause of the frame after a conjunction,
+            # the words before it left to the other readers (not when they say the frame themselves:
+            # "taking turns so they're never together"; nor a place: "POI 1 and POI 2 with no two robots ...")
+            for j in range(a + 1, b - 1):
+                if words.tokens[j] not in ("and", "but", "so", "also") or concept(words.joined(a, j), robot_names):
+                    continue
+                rest = words.joined(j + 1, b)
+                first = _tags(rest, robot_names)[0]
+                if first.isupper() and first != "PLACE" and (verdict := clause_verdict(rest, robot_names)) is not None:
+                    out.append((j, b, verdict))
+                    break
         k += 1
     return out

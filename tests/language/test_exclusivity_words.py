@@ -1,0 +1,96 @@
+"""The one-robot-per-place rule in engineers', operators' and plain words: a lock or mutex per
+place, serialised access, deconfliction, concurrency; a capacity said as a number; other nouns for
+the robots; a place too small for two or big enough for both; and leave to share said of
+co-presence alone or after a conjunction. Each with its negated and its permission form."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import load_team
+from tests.language.houses import TEAMS
+
+CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
+WORK = "Inspect POI 1 and POI 2 thermally and visually. "
+
+
+def _resources(text: str) -> dict[str, int]:
+    p = build_mission(WORK + text, CROSS_TEAM)
+    assert len(p.mission.tasks) == 4
+    assert p.unparsed == ()
+    return dict(p.mission.resources)
+
+
+EXCLUSIVE = {"poi_1": 1, "poi_2": 1}
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # the rule as engineers say it, and the same words negated
+    ("A mutex on every point of interest.", True),
+    ("Put a lock on each POI.", True),
+    ("Serialise the visits to each POI.", True),
+    ("No concurrency at the points of interest.", True),
+    ("Deconflict the robots at each POI.", True),
+    ("No mutex needed.", False),
+    ("Locking is not required.", False),
+    ("No deconfliction.", False),
+    ("Concurrency at a POI is fine.", False),
+])
+def test_the_rule_in_engineers_words(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # a capacity of one said as a number, the robots by other nouns
+    ("Max occupancy 1 per POI.", True),
+    ("POI capacity is one robot.", True),
+    ("Each point: cap of one unit.", True),
+    ("One platform per site at a time.", True),
+    ("Occupancy: max. 1 robot per POI.", True),  # the abbreviation's point ends no sentence
+    ("No occupancy cap.", False),
+])
+def test_a_capacity_said_as_a_number(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # a place too small for two, or big enough, as the reason or as the rule itself
+    ("It's kind of cramped in there, one robot per POI.", True),
+    ("The work area around each POI is tiny and can't fit two.", True),
+    ("That's a spacious hall, they can be at a POI together.", False),
+    ("Both units may occupy the same POI, as there's no risk of collisions.", False),
+    # the number before a singular noun and the place without its article
+    ("Two robot in same POI in same time is not allowed.", True),
+    ("The POI can host two robot in same time, no problem.", False),
+    ("They must not occupy the same POI simultaneously.", True),
+])
+def test_room_and_plain_grammar(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # leave said of co-presence alone, and leave or the rule after a conjunction or a comma
+    ("Being together is fine.", False),
+    ("Any order is fine and the robots may share a POI.", False),
+    ("Any order, but the robots must never share a POI.", True),
+    ("The robots may work at the same time, even at the same POI.", False),
+])
+def test_leave_said_alone_or_after_a_conjunction(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+def test_a_clause_after_the_work_is_not_read_as_the_rule_with_its_places() -> None:
+    p = build_mission("Thermally inspect POI 1 and POI 2 with no two robots sharing a POI at once.", CROSS_TEAM)
+    assert len(p.mission.tasks) == 2 and dict(p.mission.resources) == EXCLUSIVE
+
+
+@pytest.mark.parametrize("text", [
+    "Occupancy max 2 per POI.",  # a capacity other than one is not this rule
+    "Together is not fine.",  # forbidden co-presence with no place or robot said: unclear
+    "It's a big room, but only one robot per POI.",  # the reason contradicts the rule
+    "Both POIs lock.",  # a lock said of nothing the robots do
+])
+def test_what_the_frame_cannot_settle_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + text, CROSS_TEAM)
