@@ -137,7 +137,9 @@ def segment_of_lane(spec: Advance, w: Words) -> bool:
         segment_fraction(spec, {"half": 0.5, "third": 1 / 3, "quarter": 0.25}[re.split(r"[-\s]", m.group(1))[0]], w.source(a, b))
         w.use(a, b)
         found = True
-    for a, b, m in w.find(r"(?:(?:each|every|per|a|one|the)\s+)?" + SEG + r"\s+(?:being|is|are|of|=|:|will be|should be|must be|equal to|equals|covering|covers|spanning|spans|worth)?\s*"
+    # (a bare noun needs its link: "advance half the lane" is how far, not a segment)
+    link = r"(?:being|is|are|of|=|:|will be|should be|must be|equal to|equals|covering|covers|spanning|spans|worth)"
+    for a, b, m in w.find(r"(?:(?:(?:each|every|per|a|one|the)\s+)" + SEG + r"\s+(?:" + link + r"\s+)?|" + SEG + r"\s+" + link + r"\s+)"
                           + part + r"\s+" + lane + r"(?:\s+(?:each|apiece|long))?|" + part + r"\s+" + lane + r"\s+(?:per|each|a|every|at a)\s+(?:" + SEG + r"|time|turn|go|move)", free=True):
         segment_fraction(spec, FRACTIONS[m.group(1) or m.group(2)], w.source(a, b))
         w.use(a, b)
@@ -186,7 +188,8 @@ def landmarks(st: ParseState, spec: Advance, w: Words) -> bool:
         w.use(a, b)
         found = True
     for a, b, m in w.find(r"(?:for\s+|down\s+|along\s+|over\s+)?(?:the\s+first\s+)?(" + "|".join(sorted(FRACTIONS, key=len, reverse=True)) + r")\s+(?:of\s+)?(?:the\s+)?(?:way\s+(?:down\s+)?(?:the\s+)?)?"
-                          r"(?:lanes?|corridors?|routes?|paths?|tracks?|distance)", free=True):
+                          # "half the lane's length", "a third of the length of the corridor"
+                          r"(?:(?:length|extent)\s+of\s+(?:the\s+|their\s+|its\s+)?)?(?:lanes?|corridors?|routes?|paths?|tracks?|distance)(?:\s*'s\s+(?:length|extent)|\s+length)?", free=True):
         if spec.fraction not in (None, 1.0):
             spec.unread.append((w.source(a, b), "two parts of the lane were said"))
         spec.fraction = FRACTIONS[m.group(1)]

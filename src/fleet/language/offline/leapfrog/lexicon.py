@@ -33,8 +33,8 @@ LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lan
         r"(?:until|till|to)\s+(?:you\s+|they\s+|both\s+|we\s+)?(?:finish|finishing|complete|completing)\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)|"
         r"(?:until|till)\s+(?:the\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+(?:(?:is|are)\s+(?:finished|done|covered|complete|completed|over)|ends?|runs out|finish(?:es)?)|"
         r"(?:up\s+)?to\s+the\s+finish(?:\s+line)?|"
-         r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of the\s+|end of the\s+)?"
-         r"(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
+         r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of (?:the\s+)?|end of (?:the\s+)?)?"
+         r"(?:(?:parallel|separate|respective|own|individual|adjacent|side-by-side)\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"(?:the (?:full\s+|whole\s+|entire\s+)?|(?:full|whole|entire)\s+)length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*(?:the|its|their) (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
@@ -42,7 +42,7 @@ LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lan
 MOVES = r"advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
 ALTERNATE = (
     # "take turns advancing 3 m", "alternate advancing by 4 m": the length is each turn's
-    r"(?:(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?(?:\s+to)?|alternat(?:e|es|ing))\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping|advance|move|bound|hop|go|step|leap|jump)(?:\s+(?:forward|ahead|on))?(?:\s+by)?(?:\s+" + LEN + r")?|"
+    r"(?!alternating\s+(?:advance|move|bound|hop|step|leap|jump)\s+\d)(?:(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?(?:\s+to)?|alternat(?:e|es|ing))\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping|advance|move|bound|hop|go|step|leap|jump)(?:\s+(?:forward|ahead|on))?(?:\s+by)?(?:\s+" + LEN + r")?|"
     # "in sequence", "one by one", "never both moving"
     r"(?:in\s+sequence|sequentially|one by one|in series|serially|one after another|in succession|successively)|"
     r"(?:but\s+)?never both(?:\s+(?:moving|at once|at the same time|together|in motion))?|"
@@ -81,7 +81,7 @@ ALTERNATE = (
     r"(?:with\s+)?(?:each|one) (?:robot )?(?:always\s+)?(?:covering|covers|overwatching|watching|guards|guarding|protects|protecting) (?:while\s+|for\s+)?the other(?:\s+(?:one|moves|advances))?|(?:one|each) after the other|"
     r"(?:each|every) robot waiting for the other to finish its (?:segment|leg|bound|move|step) before moving|"
     r"(?:and\s+)?(?:a|each|one|every) (?:robot|spot) (?:only\s+)?(?:moves?|advances?|goes|bounds?|starts?|moving|advancing|going|bounding|starting)(?:\s+only)?\s+(?:once|after|when)\s+the other(?:\s+one|\s+robot)?\s+"
-    r"(?:has\s+)?(?:finished|completed|ended|is done with|done with|stopped)(?:\s+(?:its|their|his|her))?(?:\s+(?:last|previous|own))?(?:\s+(?:move|segment|leg|bound|step|hop|turn))?|"
+    r"(?:has\s+)?(?:finished|completed|ended|is done with|done with|stopped)(?:\s+(?:its|their|his|her))?(?:\s+(?:last|previous|own|current))?(?:\s+(?:" + SEG + r"|turn))?|"
     r"each waits for the other(?:\s*'s)? (?:segment|leg|bound|move|step) to finish|(?:they\s+)?never move at the same time|"
     r"(?:so that\s+|with\s+)?one (?:of them\s+|robot\s+|spot\s+)?(?:is\s+|stays\s+|remains\s+)?always (?:stationary|still|holding|in place|static|halted|stopped|at rest)|"
     # "one robot and then the other robot"
@@ -97,7 +97,7 @@ ALTERNATE = (
     r"one(?:\s+(?:robot|spot))?(?:\s+(?:" + MOVES + r"|go|move))?\s*,?\s+(?:and\s+)?then\s+the other(?:\s+(?:one|robot|spot))?(?:\s+(?:does|" + MOVES + r"))?(?=\s*(?:,|;|$))|"
     r"(?:then|and|,)\s+the other(?:\s+one)?\s+(?:" + MOVES + r"|pass(?:es)?|overtakes?|leapfrogs?|(?:leaps|jumps|moves|goes) past)"
     r"(?:\s+(?:it|them|the first(?:\s+one)?))?(?:\s+by)?(?:\s+" + LEN + r")?|stops)"
-    r"(?:\s+(?:between|among|for)\s+(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents))?|"
+    r"(?:\s+(?:between|among|for)\s+(?:(?:the\s+)?(?:two\s+|both\s+)?(?:robots|spots|agents)|them(?:\s+both)?|the two(?:\s+of them)?|both of them))?|"
     # "wait for the other to bound 3 m", "each waits until the other has finished its leg"
     r"(?:and\s+)?(?:then\s+)?(?:(?:each|every|a|one)\s+(?:robot\s+|spot\s+)?)?(?:(?:should|must|has to|have to|needs? to|will)\s+)?(?:then\s+)?wait(?:s|ing)?\s+(?:for|on|until)\s+"
     r"the other(?:\s+(?:one|robot|spot))?(?:\s*'s\s+(?:" + SEG + r"|turn))?"
@@ -112,12 +112,14 @@ ALTERNATE = (
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
     r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:es|ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:(?:demo|demonstration|trial|test|run|drill|exercise|procedure|mission|advance)\s+(?:steps|settings|parameters|params|config|configuration|details|spec|instructions|plan)(?=\s*:)|for the record|just so you know|fyi|as discussed|as agreed|as planned|as usual|(?:would|will|could)\s+it\s+be\s+possible\s+to|is\s+it\s+possible\s+to|they'll|they will|you'll|we'll|(?:a\s+|quick\s+)?(?:reminder|recap|refresher)\s+(?:of|on|about)(?:\s+the)?(?=\s*$)|(?:they|them|the robots|the spots|the two)\s+both|(?:i think\s+)?it(?:\s+would|'d)\s+be\s+(?:best|better|good|great|nice|ideal)\s+if|the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+FILLER = (r"(?:(?:(?:i|we|she|he|they)\s+)?(?:'d|would|just|really)?\s*(?:like|love|want|wants|wanted)\s+to\s+(?:see|watch|film|observe)(?=\s+(?:the|them|it|how|both|a|an|this|robots?|spots?)\b)|"
+          r"(?:demo|demonstration|trial|test|run|drill|exercise|procedure|mission|advance)\s+(?:steps|settings|parameters|params|config|configuration|details|spec|instructions|plan)(?=\s*:)|for the record|just so you know|fyi|as discussed|as agreed|as planned|as usual|(?:would|will|could)\s+it\s+be\s+possible\s+to|is\s+it\s+possible\s+to|they'll|they will|you'll|we'll|(?:a\s+|quick\s+)?(?:reminder|recap|refresher)\s+(?:of|on|about)(?:\s+the)?(?=\s*$)|(?:they|them|the robots|the spots|the two)\s+both|(?:i think\s+)?it(?:\s+would|'d)\s+be\s+(?:best|better|good|great|nice|ideal)\s+if|the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
            r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
            r"down ?range|downrange|movements?|the two of them|(?:after that|after this|then)(?=\s+(?:you|they|the|both|spot|robot))|"
-           r"in (?:its|their|his|her) own lanes?|(?:its|their) own lanes?)")
+           r"in (?:its|their|his|her) own lanes?|(?:its|their) own lanes?|or anything(?:\s+(?:like that|else))?|"
+           r"(?:it's|that's|which is|it is|that is)\s+(?:fine|ok|okay|alright|all right)(?=\s*(?:,|;|$)))")
 
 
 #: "by thirds", "in halves": the lane in that many legs per robot; "half the lane": that part of it
@@ -155,6 +157,8 @@ def normal(text: str) -> str:
     # the other robot without its article: "one moves 3 m, other moves 3 m"
     text = re.sub(r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bthen\s))other\b(?=\s+(?:one|robot|spot|moves?|goes|advances?|bounds?|hops?|steps?|holds?|waits?)\b)",
                   "the other", text, flags=re.I)
+    # "alt advance", "alt. bounds": the abbreviation of alternating before what alternates
+    text = re.sub(r"\balt\.?(?=\s+(?:advanc\w*|mov\w*|bound\w*|legs?|hops?|steps?|segs?|segments?|leap\w*|increments?)\b)", "alternating", text, flags=re.I)
     # the lane by other names: "down the hallway", "along the aisle"
     text = re.sub(r"\b(?:hallway|hall|aisle|walkway|passageway|passage|gangway)(s?)\b", r"corridor\1", text, flags=re.I)
     # the manner and its words as people also write them: "leap frog", "one after other"
@@ -209,4 +213,6 @@ def segment_patterns() -> tuple[str, ...]:
         + r"(?!\s+(?:down|along|up|into|in total|total|overall|to|toward|towards|in all)\b)",
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
         r"(?:alternating|switching|swapping|trading off|changing)(?:\s+(?:the\s+)?(?:robots?|spots?|the lead|leader|roles))?\s+every\s+" + LEN,
+        # "the right one goes first 2 m, then the left one 2 m": the first robot's leg ("goes first" is left to say who starts)
+        r"(?<=\bfirst )" + LEN + r"(?=\s*,?\s*(?:and\s+)?then\b)",
     )

@@ -3,6 +3,7 @@ independence said outright, and either said as a labelled setting ("alternation:
 
 from __future__ import annotations
 
+from fleet.language.offline.leapfrog.lexicon import SEG
 from fleet.language.offline.leapfrog.spec import Advance
 from fleet.language.offline.words import Words
 
@@ -81,13 +82,16 @@ def independence(spec: Advance, w: Words) -> bool:
     don't need to wait for one another": each robot's legs a chain of their own, said outright."""
     found = False
     for a, b, _m in w.find(r"(?:with\s+)?(?:no|without(?:\s+any)?|not)\s+(?:alternat\w*|taking turns|turn[- ]taking|leap-?frog\w*|coordination|coordinating|synchroni[sz]\w*|waiting)"
-                           r"(?:\s+(?:needed|required|necessary|between them|for (?:each other|one another|the other(?:\s+one|\s+robot)?)))?|"
+                           r"(?:\s+(?:(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|expected)|between them|for (?:each other|one another|the other(?:\s+one|\s+robot)?)))?|"
+                           # "each robot simply completes its own segments in sequence": each chain its own
+                           r"(?:each|every|either)(?:\s+(?:robot|spot|one|of them))?\s+(?:simply\s+|just\s+|only\s+)?(?:completes?|does|runs?|makes?|takes?|works? through|goes through|moves? through|follows?|covers?)\s+"
+                           r"(?:its|their|his|her)\s+own\s+(?:" + SEG + r")(?:\s+(?:in sequence|in order|one after another|one after the other|sequentially|in turn))?|"
                            r"independent(?:ly)?(?:\s+(?:of\s+(?:each other|one another|the other(?:\s+one)?)))?|(?:in\s+)?(?:an?\s+)?independent(?:\s+(?:advance|fashion|manner))?|"
                            r"(?:without|with no)\s+(?:any\s+)?(?:waiting|coordination)(?:\s+(?:for|on|between|with)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?|them))?|"
                            # "they don't need to coordinate", "no reason for either to wait on the other", "neither needs to wait"
                            r"(?:" + _NEED_NOT + r")\s+" + _WAIT + r"|"
                            # "each at its own pace", "any pace", "separately", "not in turns"
-                           r"(?:each\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:(?:at|in|on)\s+)?(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
+                           r"(?:each(?:\s+(?:one|robot|spot|of them))?\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:(?:at|in|on)\s+)?(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
                            r"(?:at\s+|in\s+)?(?:any|whatever)\s+(?:pace|speed|rhythm|tempo)(?:\s+(?:they|it)\s+(?:like|likes|want|wants))?|"
                            r"(?:they|the robots|the spots|both|the two)\s+(?:can|may|are free to)\s+(?:just|simply)\s+(?:go|move|advance|drive|walk)(?=\s*(?:,|;|\.|$))|"
                            # "taking turns isn't needed", "alternation is optional", "no need for turns"

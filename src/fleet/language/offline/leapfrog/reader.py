@@ -47,6 +47,8 @@ def is_advance(instruction: str) -> bool:
 
 
 
+#: sizes a segment may be said with besides its length
+_SIZE = frozenset({"big", "large", "long", "small", "short", "little", "tiny", "huge", "giant", "medium", "moderate"})
 #: how far said of each robot: "9 m per robot", "a total of 9 m for each spot"
 _PER_ROBOT = r"\s+(?:per|for each|for every|by each)\s+(?:robot|spot|unit)"
 
@@ -78,6 +80,12 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
                           + r"|(leapfrogs))", free=True):
         segment(spec, num(m.group(1)), w.source(a, b))
         spec.alternate = spec.alternate or bool(re.search(r"leap|overwatch|bounding|alternat", m.group(2) or m.group(3)))
+        w.use(a, b)
+        cue = True
+    # "leapfrog 2 m, up to 8 m": the leg, with how far said next to it (a bare "leapfrog 8 m" is how far)
+    for a, b, m in w.find(r"leap-?frog(?:ging)?\s+" + LEN + r"(?=\s*,?\s*(?:up to|until|till|to|over|for)\s+" + LEN + r")", free=True):
+        segment(spec, num(m.group(1)), w.source(a, b))
+        spec.alternate = True
         w.use(a, b)
         cue = True
     for a, b, m in w.find(STOPS, free=True):
@@ -313,6 +321,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # a hedge on a length read ("about 3 metres per turn"): the length is still the one said
     for k, t in enumerate(w.tokens[:-1]):
         if t in ("about", "around", "roughly", "approximately", "approx", "circa", "some") and w.used[k + 1] and w.tokens[k + 1][:1].isdigit():
+            w.use(k, k + 1)
+    # a size said of a segment read ("big steps, like 6 m each time"): the length is the one said
+    for k, t in enumerate(w.tokens[:-1]):
+        if t in _SIZE and not w.used[k] and w.used[k + 1] and re.fullmatch(SEG, w.tokens[k + 1]) and spec.segment is not None:
             w.use(k, k + 1)
     # "moves one 3 m segment and stops, then ..., and so on": one leg of the cycle said repeated (without
     # the repetition "one" could be how many legs, and is left to be reported)

@@ -119,7 +119,7 @@ _OPEN_BEFORE = (r"(?:(?:i|we|you|they)\s+)?(?:really\s+|honestly\s+)?(?:don't|do
                 r"(?:you|we|they)\s+(?:can\s+|may\s+|could\s+)?(?:pick|choose|decide|select)|(?:i'm|i am|we're|we are)\s+(?:not (?:fussed|bothered|picky)|easy|indifferent|flexible)(?:\s+(?:about|on|as to))?|"
                 r"(?:it's\s+|it is\s+)?(?:up to you|your call|your choice)")
 #: ... or after it: "whichever robot starts is fine", "starting robot unconstrained", "who goes first: either"
-_OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*|\s+(?:is|can be|may be|will be|is left)\s+|\s+)(?:(?:totally|entirely|completely|really|quite)\s+)?"
+_OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*|(?:\s+,)?\s+(?:is|can be|may be|will be|is left)\s+|\s+)(?:(?:totally|entirely|completely|really|quite)\s+)?"
                r"(?:fine|ok|okay|alright|all right|free|open|flexible|up to you|your call|your choice|unconstrained|unspecified|not specified|not fixed|arbitrary|"
                r"not important|unimportant|irrelevant|not relevant|of no importance|not a concern|no concern|(?:doesn't|does not|won't) matter|"
                r"either way|any|either|either one|any robot|whichever|no preference|you choose|your pick)(?=\s*(?:,|;|\.|\)|$))")
@@ -233,6 +233,14 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
     for a, b, _m in w.find(_OPEN_START.replace("SEG", seg), free=True):
         w.use(a, b)
         found = True
+    # "Who goes first, is irrelevant": the question before a comma, its indifference a clause a
+    # reader of remarks already took
+    which = _WHICH.replace("SEG", seg)
+    for a, b, _m in w.find(which, free=True):
+        end = next((i for i in range(b + 1, len(w.tokens)) if w.tokens[i] in (",", ";")), len(w.tokens))
+        if w.tokens[b:b + 1] == [","] and all(w.used[b + 1:end]) and re.fullmatch(_OPEN_AFTER, " " + w.joined(b + 1, end)):
+            w.use(a, b + 1)
+            found = True
     # the robot said to go second: "with spot_b moving first and spot_a following"
     for pat, rid, letter in named:
         for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")(?:\s*,\s*you)?\s+(?:(?:" + _MODAL + r")\s+)?(?:following|follows|follow|goes second|go second|moves second|going second|moving second|second|is second|goes next|moves next|last|goes last|moves last|is last)", free=True):

@@ -1,0 +1,76 @@
+"""Advance wordings the readers of `fleet.language.offline.leapfrog` take beside their core forms:
+lanes with a modifier, the other robot's last leg by any segment noun, alternation between them,
+the abbreviation "alt", independence of each robot's own legs, a part of the lane's length, the
+first robot's leg said after "first", "leapfrog 2 m, up to 8 m", and what carries nothing here
+(a size said with a length, "or anything", "it's fine", "I'd like to watch")."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import load_team
+
+TEAM = load_team(Path(__file__).resolve().parents[2] / "examples" / "teams" / "leapfrog.yaml")
+
+
+def _reading(text: str) -> tuple[list[tuple[str, float]], bool]:
+    """The legs in task order as (robot, x of the leg's end), and whether they form one chain."""
+    p = build_mission(text, TEAM)
+    assert p.unparsed == ()
+    legs = [(t["id"].removeprefix("advance_").rsplit("_", 1)[0], p.mission.locations[t["location"]][0]) for t in p.task_graph]
+    chained = all(nxt["dependencies"] == [prev["id"]] for prev, nxt in zip(p.task_graph, p.task_graph[1:], strict=False))
+    return legs, chained
+
+
+def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, float]]:
+    other = "spot_b" if first == "spot_a" else "spot_a"
+    return [(r, k * seg) for k in range(1, per_robot + 1) for r in (first, other)]
+
+
+@pytest.mark.parametrize(("text", "first", "seg", "per_robot"), [
+    ("Advance 9 m down your respective lanes in 3 m bounds, taking turns, spot_a first.", "spot_a", 3, 3),
+    ("Leapfrog 8 m in 4 m stages, spot_b first; a robot moves only after the other has finished its current stage.", "spot_b", 4, 2),
+    ("Move 6 m in 2 m hops, alternating between the two of them, spot_b leading.", "spot_b", 2, 3),
+    ("alt advance 8 m in 4 m hops, spot_a first", "spot_a", 4, 2),
+    ("Bound over half the corridor's length in 3 m hops, alternating, spot_b first.", "spot_b", 3, 2),
+    ("Small hops, about 2 meters each time, alternating, up to 6 m, spot_a first.", "spot_a", 2, 3),
+    ("I'd love to watch them leapfrog 8 m in 4 m bounds, spot_b first.", "spot_b", 4, 2),
+    # the first robot's leg said after "first", the other's after "then"
+    ("Spot A goes first 3 m, then spot B 3 m, and so on to 9 m.", "spot_a", 3, 3),
+    ("spot_b first, leapfrog 3 m, up to 9 m", "spot_b", 3, 3),
+])
+def test_alternation_said_many_ways(text: str, first: str, seg: float, per_robot: int) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(first, seg, per_robot)
+
+
+def test_who_goes_first_said_not_to_matter_across_a_comma() -> None:
+    legs, chained = _reading("Leapfrog 8 m in 4 m hops. Who goes first, is irrelevant.")
+    assert chained and legs == _alternating(legs[0][0], 4, 2)
+
+
+@pytest.mark.parametrize("text", [
+    "Each of them at its own pace, 3 m hops, 9 m.",
+    "Advance 9 m in 3 m legs; every robot just covers its own legs in order.",
+    "Advance 9 m in 3 m legs. No turn-taking is needed.",
+    "They needn't wait for each other or anything; 3 m steps to 9 m.",
+    "They may move at once, that's fine; 3 m steps for 9 m.",
+])
+def test_independence_and_what_carries_nothing(text: str) -> None:
+    legs, chained = _reading(text)
+    assert not chained
+    assert sorted(legs) == sorted(_alternating("spot_a", 3, 3))
+
+
+@pytest.mark.parametrize("text", [
+    "Leapfrog 8 m.",  # the leg or how far?
+    "Leapfrog the lane in big steps.",  # a size with no length
+    "Advance 9 m in 3 m legs, taking turns; each robot completes its own legs in sequence.",  # alternation and independence
+])
+def test_what_does_not_settle_the_advance_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, TEAM)
