@@ -94,3 +94,17 @@ def test_a_clause_after_the_work_is_not_read_as_the_rule_with_its_places() -> No
 def test_what_the_frame_cannot_settle_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):
         build_mission(WORK + text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # the frame's own noun as the label of the rule or the leave after its colon
+    ("Capacity: one robot per POI.", True),
+    ("POI sharing: not allowed.", True),
+    ("Co-location: fine.", False),
+    # the condition and the wait till the first has left, with "before going there"
+    ("If one robot is already at a POI, the other has to wait until it has left before going there.", True),
+    # a rule denied by its compound noun, in the speaker's hall
+    ("There is no single-occupancy restriction in this hall, so the robots may work at the same POI concurrently.", False),
+])
+def test_a_labelled_rule_a_condition_and_a_denied_compound(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})

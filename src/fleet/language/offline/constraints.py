@@ -241,6 +241,8 @@ def read_capacity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...] =
             c = max([i for i in stops if i < a - 1], default=lo - 1) + 1
             if re.fullmatch(r"(?:at\s+|for\s+|on\s+)?(?:each|every|any|all|a|per|the)?\s*(?:single\s+)?" + _PLACE_WORD, words.joined(c, a - 1)):
                 found[k] = (c, end, verdict, scope)
+            elif re.fullmatch(_RULE_LABEL, words.joined(c, a - 1)) and not any(words.used[c:a]):
+                found[k] = (c, end, verdict, scope)  # "Occupancy: max one robot per POI", "Co-location: permitted"
             elif verdict == "exclusive" and apart(words.joined(c, a - 1), robot_names) and not any(words.used[c:a]):
                 found[k] = (c, end, verdict, scope)  # "The robots should stay apart: never at the same POI at once"
     return _with_reasons(words, lo, hi, _rules_across_commas(words, lo, hi, _agreements(words, lo, hi, found)), robot_names)
@@ -283,6 +285,11 @@ def _unused(words: Words, lo: int, hi: int) -> str:
 def _scope(body: str) -> str:
     """The places a rule is about: every location when it says rooms or locations, else the POIs."""
     return "location" if re.search(r"\b(?:rooms?|locations?|places?)\b", body) else "poi"
+
+
+#: the frame's own nouns as the label of a rule or a leave said after its colon
+_RULE_LABEL = (r"(?:(?:poi|point|place|location|site)\s+)?(?:occupancy|capacity|exclusivity|concurrency|sharing|co-?location|co-?presence|access|deconfliction|"
+               r"(?:occupancy\s+|capacity\s+|sharing\s+)?(?:rule|constraint|limit|restriction)s?)")
 
 
 #: a clause that keeps the rule said before it: "please enforce that here too", "please keep that rule",

@@ -49,7 +49,8 @@ _RULE = (
     r"(?:take|takes|taking|took|in|by) turns|turn[- ]taking",
     r"wait(?:s|ing)? (?:for )?(?:each other|one another|(?:its|their) turn)",
     r"wait(?:s|ing)? (?:until|till|for) (?:the other|the first|the previous|the earlier|the one before|it)(?: one| robot)?"
-    r"(?: (?:has|is|to))? (?:left|leaves|leave|gone|finished|done|moved on|out|clear|departed|exited|vacated)(?: it| (?:the|that) (?:poi|point|place|spot))?",
+    r"(?: (?:has|is|to))? (?:left|leaves|leave|gone|finished|done|moved on|out|clear|departed|exited|vacated)(?: it| (?:the|that) (?:poi|point|place|spot))?"
+    r"(?: before (?:going|moving|heading|getting|stepping) (?:there|in|in there|inside|to it))?",
     r"(?:the|a|any) (?:other|second|next|later)(?: one| robot)? (?:(?:has to|must|should|will|needs to|is to|shall) )?wait(?:s)?(?: (?:its|their) turn)?",
     r"to (?:itself|themselves)",
     r"(?:restrictions?|limits?|limitations?|constraints?|caps?|rules?|bans?|prohibitions?) (?:on|against|about)",
@@ -69,7 +70,8 @@ _LIFTED = (r"(?:has been|have been|was|were|is|are|got|'s been|been)?\s*(?:lifte
 _PAST = r"(?:last|previous|the other|earlier) (?:time|week|weekend|month|run|trial|session|year|visit|attempt)(?: 's)?|yesterday(?: 's)?|previously|before today"
 #: the rule denied by its noun: "no constraints", "no occupancy rule", "without any limits" ("no
 #: other constraints" is not this: it closes a list of rules)
-_NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place|point|site)){0,2}"
+_NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place|point|site|single-occupancy|single occupancy|"
+            r"one-robot|single-robot|exclusive|mutex|locking)){0,2}"
             r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?)|without the (?:\S+ )?(?:constraint|limit|restriction|rule|cap)")
 #: one robot said with a limiting word: "only one robot", "a single robot at a time", "one robot max"
 _ROBOT_NOUN = r"(?:robots?|agents?|units?|spots?|dogs?|bots?|assets?|platforms?|vehicles?|machines?)"
@@ -151,7 +153,7 @@ should must shall will would need needs needed required necessary do does work w
 standing stay staying present note rule safety important constraint ever access use visit visits occupy occupies occupied occupying
 occupancy occupation presence about today now totally absolutely perfectly completely entirely fully quite
 modeled modelled treated considered regarded seen defined represented resource resources server servers go goes going in space room around near by
-accommodate accommodates accommodated fit fits host hosts usual standard customary normal including even
+has already accommodate accommodates accommodated fit fits host hosts usual standard customary normal including even
 yes SITE i.e ie e.g namely meaning stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
 """))
 
@@ -177,7 +179,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
         s = _tag(s, name, "ROBOT")
     s = _tag(s, r"(?:the|one|our|my) reason (?:for (?:this|that|it|the rule) )?is(?: that)?|(?:this|that) is because|(?:which is|that's) because", "because")
     # the speaker's place and insistence: "my garage is tiny", "I have to insist that", "there's a rule that"
-    s = _tag(s, r"(?:my|our|the) (?:garage|workshop|shed|lab|hall|room|space|yard|basement|house|flat|apartment|office|site|venue|test area|arena)", "SITE")
+    s = _tag(s, r"(?:my|our|the|this|that) (?:garage|workshop|shed|lab|hall|room|space|yard|basement|house|flat|apartment|office|site|venue|test area|arena)", "SITE")
     s = _tag(s, r"(?:i|we) (?:have to |must |need to |'d like to |would like to |really )?insist(?: on it)?(?: that)?|(?:(?:there's|there is|we have) (?:a|the) |the |a )rule (?:is )?that", "")
     s = _tag(s, r"from a (?:safety|practical) (?:standpoint|point of view|perspective)", "TIGHT")
     s = _tag(s, _PAST + r"|(?:for )?(?:this|that) (?:time|run|trial|session|mission|test)|for (?:now|today|the day)|today|tonight", "")
