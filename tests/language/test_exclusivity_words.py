@@ -108,3 +108,29 @@ def test_what_the_frame_cannot_settle_is_refused(text: str) -> None:
 ])
 def test_a_labelled_rule_a_condition_and_a_denied_compound(text: str, exclusive: bool) -> None:
     assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # room for two as leave, denied as the rule; the capacity's label before its number
+    ("The POIs are big enough for both robots.", False),
+    ("There isn't room for two robots at a POI.", True),
+    ("Occupancy limit: one robot.", True),
+    ("One robot per POI, max.", True),
+    ("Never have more than a single robot at any POI.", True),
+    # apart said of the places is the rule, and not needed is leave
+    ("The robots must keep out of each other's way at the POIs.", True),
+    ("No need to keep the robots apart at the POIs.", False),
+    # entering only once the other has left
+    ("A robot may only enter a POI once the other has left it.", True),
+])
+def test_room_for_two_a_labelled_capacity_and_apart_at_a_place(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+@pytest.mark.parametrize("text", [
+    "There's room for both at each POI, but one robot per POI.",  # room for two and the rule at once
+    "Keep the robots out of each other's way.",  # apart with no place: by how much?
+])
+def test_room_and_the_rule_together_or_apart_alone_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + text, CROSS_TEAM)

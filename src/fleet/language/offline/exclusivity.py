@@ -52,6 +52,9 @@ _RULE = (
     r"(?: (?:has|is|to))? (?:left|leaves|leave|gone|finished|done|moved on|out|clear|departed|exited|vacated)(?: it| (?:the|that) (?:poi|point|place|spot))?"
     r"(?: before (?:going|moving|heading|getting|stepping) (?:there|in|in there|inside|to it))?",
     r"(?:the|a|any) (?:other|second|next|later)(?: one| robot)? (?:(?:has to|must|should|will|needs to|is to|shall) )?wait(?:s)?(?: (?:its|their) turn)?",
+    # "a robot may only enter a POI once the other has left it"
+    r"(?:once|after|when|until|till) (?:the other|the first|the previous|the earlier|the one before)(?: one| robot)? (?:has |is |'s )?"
+    r"(?:left|gone|finished|done|moved on|out|departed|exited|vacated|clear)(?: it| there| (?:the|that) (?:poi|point|place|spot|site))?",
     r"to (?:itself|themselves)",
     r"(?:restrictions?|limits?|limitations?|constraints?|caps?|rules?|bans?|prohibitions?) (?:on|against|about)",
     # the rule as engineers say it: a lock or mutex per place, serialised access, deconfliction
@@ -76,13 +79,15 @@ _NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: 
 #: one robot said with a limiting word: "only one robot", "a single robot at a time", "one robot max"
 _ROBOT_NOUN = r"(?:robots?|agents?|units?|spots?|dogs?|bots?|assets?|platforms?|vehicles?|machines?)"
 #: ("one of them" may be one of the places: "Only one of them, POI 1, needs a thermal check")
-_LIMIT = (r"(?:only|just|at most|no more than|not more than|a maximum of|max(?:imum)?(?: of)?|never more than)(?: ever)?"
+_LIMIT = (r"(?:only|just|at most|no more than|not more than|a maximum of|max(?:imum)?(?: of)?|never more than|"
+          r"(?:never|don't|do not|not)(?: ever)? (?:have|let|send|put|allow|place|keep) more than)(?: ever)?"
           r"(?: (?:have|let|send|put|allow))? (?:one|a single|1|a lone)")
 _ONE = (_LIMIT + r"(?: of (?:the|our|your) (?:two )?" + _ROBOT_NOUN + r"| " + _ROBOT_NOUN + r"(?: (?:only|alone|max|maximum|at most|tops))?)|"
         r"(?:one|a single|1|a lone) " + _ROBOT_NOUN + r" (?:only|alone|max|maximum|at most|tops)|(?:one|a single|1|a lone) " + _ROBOT_NOUN + r"(?= at a time| per )")
 #: one robot said as a capacity number: "occupancy max 1", "cap 1 robot per POI", "capacity: one"
 _CAP_ONE = (r"(?:(?:max(?:imum)?|max\.) )?(?:occupancy|capacity|cap|limit)(?: (?:limit|cap|max(?:imum)?|max\.))?(?: (?:is|of|at|=|:|set to|limited to|capped at))? (?:max(?:imum)? |max\. )?(?:1|one)"
             r"(?: " + _ROBOT_NOUN + r")?|capped at (?:1|one)(?: " + _ROBOT_NOUN + r")?|max(?:imum)? (?:1|one) " + _ROBOT_NOUN + r"|(?:1|one) " + _ROBOT_NOUN + r" max(?:imum)?")
+_CAP_LABEL = r"(?:max(?:imum)? )?(?:(?:poi|point|place|site|location) )?(?:occupancy|capacity)(?: (?:limit|cap|max(?:imum)?))?|(?:occupancy |capacity )?(?:limit|cap)"
 #: why a rule is said: a tight place or safety goes with the one-robot rule, room to spare with leave
 #: to share ("for space reasons", "the points are tight", "there is plenty of room at each point")
 _TIGHT = (r"for (?:space|safety|practical|physical|capacity|collision) reasons|for reasons of (?:space|safety)|for safety(?: reasons)?|to be safe|"
@@ -105,7 +110,7 @@ _HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at ris
          r"block(?:s|ed)? (?:each other|one another)(?: 's)?(?: (?:view|views|sight|line of sight|cameras?|sensors?|path))?)")
 #: "stay apart", "keep them separate": apart in space, which says the one-robot rule only when a
 #: clause glosses it ("should stay apart: never at the same POI at the same time")
-_APART = r"apart(?! from)|separate|separated|away from each other|clear of each other|out of each other's way"
+_APART = r"apart(?! from)|separate|separated|away from each other|clear of each other|out of (?:each other|one another) ?'s way"
 #: co-presence that needs no place said: the words name occupying a place ("double occupancy")
 _PRESENCE = (r"concurrency|simultaneity|(?:simultaneous|concurrent|joint|shared|multiple|parallel|overlapping|double|two-robot) (?:occupancy|occupation|presence|visits?|stays?|access|use)|"
              r"co-?locations?|colocations?|co-?located|colocated|co-?locating|co-?presence|co-?occupancy|co-?occupation|double[- ]occupancy|side[- ]by[- ]side|"
@@ -137,7 +142,7 @@ _SENSED_ROBOT = (r"(?:(?:the|a|an|our|its)\s+)?(?:" + "|".join(re.escape(w) for 
                  r"[-\s]+(?:cams?|cameras?|robots?|spots?|dogs?|ones|one|units?|bots?|sensors?)")
 _ROBOT = (r"(?:(?:the|our|both|the two|two|2|all|several|multiple|any two|both of the|both our|one|a|any|each|every|whichever|whatever)\s+)?"
           r"(?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?|assets?|platforms?|vehicles?)|each other|one another|both of them|the two|the pair|they're|they'll|they'd|they|them|both|two")
-_NEG = (r"no|not|never|don't|dont|do not|doesn't|does not|mustn't|must not|shouldn't|should not|cannot|can't|may not|won't|will not|"
+_NEG = (r"no|not|never|don't|dont|do not|doesn't|does not|isn't|aren't|wasn't|weren't|mustn't|must not|shouldn't|should not|cannot|can't|may not|won't|will not|"
         r"avoid|avoids|avoiding|avoidance of|prevent|preventing|prevention of|without|none of|none|neither|nor|at no (?:time|point)|forbid|refrain from")
 _PERMIT = (r"may|can|could|allowed|allow|allows|permitted|permit|permits|acceptable|fine|ok|okay|alright|all right|free to|welcome to|"
            r"(?:is|are|'s) (?:fine|ok|okay|alright|allowed|permitted|acceptable)")
@@ -147,7 +152,7 @@ _ALONG = frozenset(_split("""
 a an the of at on in to by for with from into is are be been being was were 's it's that's this that these those its their whatsoever
 and or but so also please just strictly simply really at all there here if when whenever while once as long whether
 me us to me for me by me with me
-whichever whoever reaches reach arrives arrive gets get comes come enters enter first second later other another next
+max maximum tops whichever whoever reaches reach arrives arrive gets get comes come enters enter first second later other another next
 each every all any same one let lets letting have having make making sure ensure ensuring keep keeping put allowing
 should must shall will would need needs needed required necessary do does work works working operate operating stand
 standing stay staying present note rule safety important constraint ever access use visit visits occupy occupies occupied occupying
@@ -192,6 +197,10 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _HARM, "HARM")
     s = _tag(s, r"(?:(?:only\s+)?(?:big|large|wide|roomy|spacious) enough|(?:only\s+)?(?:room|space) enough) for (?:only |just )?(?:one|a single|1)(?: of (?:them|the robots|the two))?"
            r"(?: (?:robot|dog|spot|unit))?", "ONE")
+    # "the POIs are big enough for both robots", "there isn't room for two at a POI": a place's room for
+    # two is leave to share, and denied it is the rule
+    s = _tag(s, r"(?:(?:big|large|wide|roomy|spacious) enough|(?:room|space)(?: enough)?) (?:for|to (?:fit|hold|take|host)) (?:both|two|2|more than one|several)"
+               r"(?: of (?:them|the robots|the two))?(?: " + _ROBOT_NOUN + r")?", "PERM SHARE")
     s = _tag(s, _TIGHT, "TIGHT")
     s = _tag(s, _ROOMY, "ROOMY")
     s = _tag(s, _NO_RULE, "NEG RULE")
@@ -199,6 +208,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _ONE, "ONE")
     for rx in _RULE:
         s = _tag(s, rx, "RULE")
+    # "may only enter a POI once the other has left": the modal with "only" restricts to the rule, it gives no leave
+    s = _tag(s, r"(?:(?:may|can|could|should|must|is to|are to) )?only(?= \w+(?: \w+){0,3} RULE)", "")
     s = _tag(s, _SENSED_ROBOT, "ROBOT")
     s = _tag(s, _APART, "APART")
     s = _tag(s, _PRESENCE, "PRESENCE")
@@ -239,6 +250,8 @@ def _runs_on(text: str, robot_names: tuple[str, ...]) -> bool:
     ("...: not allowed", "if one robot is there, ...")? A list of places is not."""
     if re.fullmatch(r"(?:ok|okay|alright|all right|right|yes|agreed)", text):
         return False  # "Keep the robots from doubling up, ok?": a tag question, not leave
+    if re.fullmatch(r"(?:max|maximum|at most|tops|only|max \.)", text):
+        return True  # "One robot per POI, max": the bound of the number said before
     tags = _tags(text, robot_names)
     return bool({"NEG", "PERM", "NOTREQ", "if", "when", "whenever", "while", "once"} & set(tags))
 
@@ -275,6 +288,10 @@ def _polarity(tags: list[str]) -> str | None:
         if neg == 0 and not n["PERM"]:
             return "exclusive"  # "exclusive access", "the other waits"
         return None
+    if "APART" in tags and n["PLACE"] and not (n["PERM"] or n["SHARE"] or n["PRESENCE"] or n["TOGETHER"] or "MAYNOT" in tags):
+        # "keep out of each other's way at the POIs": apart at a place is the rule; not needed, leave
+        neg = n["NEG"] + n["NOTREQ"]
+        return "exclusive" if neg == 0 else "permitted" if neg == 1 else None
     tags = ["NEG" if t == "MAYNOT" else t for t in tags]  # "two robots may not share a POI": forbidden
     n["NEG"] = tags.count("NEG")
     if n["NOTREQ"] or n["NEG"] > 1:
@@ -348,7 +365,9 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
                 (concept(first, robot_names) and not concept(second, robot_names) and _runs_on(second, robot_names))
                 or (concept(second, robot_names) and not concept(first, robot_names) and _runs_on(first, robot_names))
                 # "they can work in parallel, including at the same POI": the place said after the leave
-                or (alone is None and words.tokens[a2] in ("including", "even"))) else None
+                or (alone is None and words.tokens[a2] in ("including", "even"))
+                # "Occupancy limit: one robot": the capacity's label, its number after the colon
+                or (words.tokens[b] == ":" and re.fullmatch(_CAP_LABEL, first) is not None)) else None
             if joined is not None:
                 out.append((a, b2, joined))
                 k += 2
