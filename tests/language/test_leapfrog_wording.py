@@ -41,6 +41,15 @@ def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, floa
     # the first robot's leg said after "first", the other's after "then"
     ("Spot A goes first 3 m, then spot B 3 m, and so on to 9 m.", "spot_a", 3, 3),
     ("spot_b first, leapfrog 3 m, up to 9 m", "spot_b", 3, 3),
+    # the manner before its verb, the other said following, and a cue kept up
+    ("In turn move the robots 4 m until both reach 8 m, spot_b first.", "spot_b", 4, 2),
+    ("Advance 8 m in 4 m moves, spot_a first, the other one following.", "spot_a", 4, 2),
+    ("Advance 8 m in 4 m legs, spot_b leading; keep the robots alternating throughout.", "spot_b", 4, 2),
+    ("Advance 8 m in 4 m legs; going together is not allowed; spot_b first.", "spot_b", 4, 2),
+    # base forms of the verbs, and "only one of them ... at a time"
+    ("Robots go 8 m with step 4 m, one advance and other hold, spot_a first.", "spot_a", 4, 2),
+    ("Advance 8 m in 4 m hops; only one of the two moving at a time; spot_b first.", "spot_b", 4, 2),
+    ("Leapfrog twice each, 4 m per hop, spot_a first.", "spot_a", 4, 2),
 ])
 def test_alternation_said_many_ways(text: str, first: str, seg: float, per_robot: int) -> None:
     legs, chained = _reading(text)
@@ -48,8 +57,13 @@ def test_alternation_said_many_ways(text: str, first: str, seg: float, per_robot
     assert legs == _alternating(first, seg, per_robot)
 
 
-def test_who_goes_first_said_not_to_matter_across_a_comma() -> None:
-    legs, chained = _reading("Leapfrog 8 m in 4 m hops. Who goes first, is irrelevant.")
+@pytest.mark.parametrize("text", [
+    "Leapfrog 8 m in 4 m hops. Who goes first, is irrelevant.",
+    "Leapfrog 8 m in 4 m hops; the start is unimportant.",
+    "Leapfrog 8 m in 4 m hops, with either robot first.",
+])
+def test_who_goes_first_said_not_to_matter(text: str) -> None:
+    legs, chained = _reading(text)
     assert chained and legs == _alternating(legs[0][0], 4, 2)
 
 
@@ -59,6 +73,7 @@ def test_who_goes_first_said_not_to_matter_across_a_comma() -> None:
     "Advance 9 m in 3 m legs. No turn-taking is needed.",
     "They needn't wait for each other or anything; 3 m steps to 9 m.",
     "They may move at once, that's fine; 3 m steps for 9 m.",
+    "Going together is okay; 3 m steps for 9 m.",
 ])
 def test_independence_and_what_carries_nothing(text: str) -> None:
     legs, chained = _reading(text)
@@ -70,6 +85,7 @@ def test_independence_and_what_carries_nothing(text: str) -> None:
     "Leapfrog 8 m.",  # the leg or how far?
     "Leapfrog the lane in big steps.",  # a size with no length
     "Advance 9 m in 3 m legs, taking turns; each robot completes its own legs in sequence.",  # alternation and independence
+    "Advance 9 m in 3 m legs, alternating; moving together is fine.",  # the same
 ])
 def test_what_does_not_settle_the_advance_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):

@@ -75,9 +75,10 @@ def counts(spec: Advance, w: Words) -> bool:
         legs(spec, n, m.group(4), w, said)
         w.use(a, b)
         found = True
-    for a, b, m in w.find(r"(?:" + MOVES + r"|bounding|hopping|moving|advancing|leaping|jumping|stepping|going|move|advance|bound|hop|leap|jump|step|go)(?:\s+(?:forward|ahead|on))?\s+"
+    for a, b, m in w.find(r"(?:" + MOVES + r"|bounding|hopping|moving|advancing|leaping|jumping|stepping|going|move|advance|bound|hop|leap|jump|step|go|leap-?frog(?:s|ging)?)(?:\s+(?:forward|ahead|on))?\s+"
                           r"(once(?!\s+(?:the|it|they|its|both|each|all|that|this|spot\w*|robot\w*|unit\w*|a|an|we|you|he|she|[a-z])\b)|twice|thrice|" + COUNT + r"\s+times)(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r"))?", free=True):
         legs(spec, {"once": 1, "twice": 2, "thrice": 3}.get(m.group(1)) or int(num(m.group(2))), m.group(3), w, w.source(a, b))
+        spec.alternate = spec.alternate or m.group(0).startswith("leap")  # "leapfrog three times each"
         w.use(a, b)
         found = True
     for a, b, _m in w.find(r"(?:in|with)\s+(?:one|a single|a)\s+(?:go|push|run|stretch|move|bound|hop|leg|dash|sprint)\s+(?:each|apiece|per robot|for each(?:\s+robot)?)", free=True):

@@ -53,15 +53,17 @@ ALTERNATE = (
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?|"
     r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+(?:pattern|fashion|manner|style|sequence|mode|rhythm))?(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
     r"(?:(?:in|play|playing|plays|do|doing|does)\s+)?leap-?frog\w*(?:\s+(?:over\s+|past\s+)?(?:each other|one another|the other(?:\s+one|\s+robot|\s+spot)?|fashion|style|maneuver|manoeuvre|pattern|formation|movement|drill|exercise|routine|"
-    r"operation|procedure|thing|demo|demonstration|trial|test|game|sequence|bit|mode|method|technique|approach|scheme|plan))?|(?:only\s+)?one (?:robot |spot )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
+    r"operation|procedure|thing|demo|demonstration|trial|test|game|sequence|bit|mode|method|technique|approach|scheme|plan))?|(?:only\s+)?one (?:robot |spot |of them |of the two )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
-    r"one (?:moving|moves|advancing|advances|going|goes|bounding|bounds)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
-    r"(?:holding|holds|waiting|waits|covering|covers|watching|watches|staying|stays|standing|stands|resting|rests)(?:\s+(?:still|put|overwatch|guard))?|"
-    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*|chang(?:e|es|ed|ing)(?=\s+(?:the\s+)?(?:turns?|lead|leader|roles|places)\b))"
+    r"one (?:moving|moves|move|advancing|advances|advance|going|goes|go|bounding|bounds|bound)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
+    r"(?:holding|holds|hold|waiting|waits|wait|covering|covers|cover|watching|watches|watch|staying|stays|stay|standing|stands|stand|resting|rests|rest)(?:\s+(?:still|put|overwatch|guard))?|"
+    r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|"
+    # "spot_a first, the other following": the other robot after the first, in turn
+    r"(?:and\s+|with\s+)?the other(?:\s+one|\s+robot|\s+spot)?\s+(?:following|follows|goes second|going second|moving second|second|next|after it)(?=\s*(?:,|;|$))|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*|chang(?:e|es|ed|ing)(?=\s+(?:the\s+)?(?:turns?|lead|leader|roles|places)\b))"
     r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point|turns?)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
     r"(?:\s+(?:robots|spots))?(?:\s+(?:each|every|per|after each|after every|at each|at every)\s+(?:time|turn|" + SEG + r"))?|trading off|keep alternating(?: like that)?|"
-    r"(?:and\s+)?(?:they\s+)?(?:keep|keeps|kept|go on|goes on|carry on|carries on)\s+(?:on\s+)?(?:swapping|switching|alternating|trading|taking turns|leapfrogging|rotating|exchanging)(?:\s+(?:roles|places|positions|like that))?|"
+    r"(?:and\s+)?(?:they\s+)?(?:keep|keeps|kept|go on|goes on|carry on|carries on)\s+(?:them\s+|the robots\s+|the spots\s+|both\s+)?(?:on\s+)?(?:swapping|switching|alternating|trading|taking turns|leapfrogging|rotating|exchanging)(?:\s+(?:roles|places|positions|like that))?|"
 
     r"one (?:robot )?(?:always )?(?:holds?|holding|keeps?|keeping|covers?|covering|provides?|providing|watch(?:es|ing)?|stays?|staying|stands?|standing|waits?|waiting)"
     r"(?:\s+(?:overwatch|guard|watch|cover|still|position|in place|put|back|behind|stationary))?\s+(?:while|as|when)\s+the other(?:\s+one)?\s+(?:moves?|advances?|bounds?|goes)"
@@ -118,7 +120,7 @@ FILLER = (r"(?:(?:(?:i|we|she|he|they)\s+)?(?:'d|would|just|really)?\s*(?:like|l
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
            r"down ?range|downrange|movements?|the two of them|(?:after that|after this|then)(?=\s+(?:you|they|the|both|spot|robot))|"
-           r"in (?:its|their|his|her) own lanes?|(?:its|their) own lanes?|or anything(?:\s+(?:like that|else))?|"
+           r"in (?:its|their|his|her) own lanes?|(?:its|their) own lanes?|throughout|the whole time|all along|or anything(?:\s+(?:like that|else))?|"
            r"(?:it's|that's|which is|it is|that is)\s+(?:fine|ok|okay|alright|all right)(?=\s*(?:,|;|$)))")
 
 

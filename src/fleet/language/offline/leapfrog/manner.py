@@ -110,7 +110,9 @@ def independence(spec: Advance, w: Words) -> bool:
     for a, b, m in w.find(r"(?:(" + _NOT + r")\s+)?(?:(?:it's|it is|that's)\s+(?:fine|ok|okay|alright|all right)\s+for\s+)?(?:" + _SUBJ + r"\s+)?(?:(" + _NOT + r")\s+)?"
                           r"(?:" + _MAY + r"\s+)?(?:(" + _NOT + r")\s+)?(?:(?:both|all)\s+)?(?:" + _GO + r"\s+)?(?:" + _OBJ + r"\s+)?(?:" + _SIM + r")(?:\s+(" + _BANNED + r"))?|"
                           r"(?:(" + _NOT + r")\s+)?(?:" + _SUBJ + r"\s+)?(?:(" + _NOT + r")\s+)?(?:" + _MAY + r"\s+)?(?:(" + _NOT + r")\s+)?(?:(?:both|all)\s+)?"
-                          + _GO + r"\s+(?:" + _OBJ + r"\s+)?(?:together|in lockstep|side by side|whenever(?:\s+(?:they|it)\s+(?:like|likes|want|wants|please|pleases))?(?=\s*(?:,|;|\.|$))|freely)|"
+                          + _GO + r"\s+(?:" + _OBJ + r"\s+)?(?:together|in lockstep|side by side|whenever(?:\s+(?:they|it)\s+(?:like|likes|want|wants|please|pleases))?(?=\s*(?:,|;|\.|$))|freely)"
+                          # "moving together is fine", "going together is not allowed"
+                          r"(?:\s+(?:is|are|'s)\s+(?:fine|ok|okay|alright|allowed|permitted|acceptable)|\s+(" + _BANNED + r"))?|"
                           r"(?:(no|without(?:\s+any)?|never any|not any)\s+)?(?:simultaneous|concurrent|parallel)\s+(?:movement|motion|moves|moving|advance|advancing|bounds)"
                           r"(?:\s+(?:is|are)\s+(?:fine|ok|okay|allowed|permitted|acceptable)|\s+(" + _BANNED + r"))?|"
                           r"no need to (?:alternate|take turns|wait for (?:each other|one another|the other))", free=True):

@@ -88,6 +88,13 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         spec.alternate = True
         w.use(a, b)
         cue = True
+    # "alternately advance each robot 3 m", "in turn move them 2 m": the manner before the verb, the length each turn's
+    for a, b, m in w.find(r"(?:alternately|in turns?|by turns)\s+(?:advance|move|bound|hop|step|walk|drive|send)\s+(?:each(?:\s+robot|\s+spot|\s+one)?\s+|them\s+|the robots\s+|the spots\s+|both(?:\s+robots|\s+spots)?\s+)?"
+                          r"(?:forward\s+|ahead\s+|on\s+)?(?:by\s+)?" + LEN, free=True):
+        segment(spec, num(m.group(1)), w.source(a, b))
+        spec.alternate = True
+        w.use(a, b)
+        cue = True
     for a, b, m in w.find(STOPS, free=True):
         segment(spec, num(m.group(1) or m.group(2)), w.source(a, b))
         w.use(a, b)

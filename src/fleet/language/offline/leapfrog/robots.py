@@ -108,7 +108,7 @@ _NOT_MOVING = r"(?!\s*(?:'s\s+)?(?:advances?|moves?|goes|go|bounds?|hops?|steps?
 _WHO = (r"(?:who|which(?:\s+(?:one|robot|spot|unit))?|whichever(?:\s+(?:one|robot|spot|unit))?)(?:\s+of (?:them|the two|the robots))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?")
 _GOES_FIRST = (r"(?:(?:" + _MODAL + r"|gets to)\s+)?(?:starts?|begins?|commences?|leads?(?:\s+off)?|kicks? off|goes first|go first|goes ahead first|moves first|move first|"
                r"is first|be first|comes first|starting|going first|moving first|(?:takes?|makes?|gets?) the first (?:SEG|turn|move|go))")
-_STARTER = (r"(?:the\s+)?(?:(?:starting|lead|leading|first|opening|initial)\s+(?:robot|spot|unit|mover|one)|starter|leader|first mover|first move|first turn|"
+_STARTER = (r"(?:the\s+)?(?:(?:starting|lead|leading|first|opening|initial)\s+(?:robot|spot|unit|mover|one)|starter|leader|first mover|first move|first turn|start|"
             r"start(?:ing)? order|order of (?:start|starting|the robots)|first (?:SEG))")
 _WHICH = r"(?:" + _WHO + r"\s+" + _GOES_FIRST + r"|" + _STARTER + r")"
 #: what leaves it open, said before it: "I don't care", "nobody minds", "it doesn't matter", "no preference on", "you pick"
@@ -130,6 +130,8 @@ _OPEN_START = (# "begin with whichever is ready": the one the run finds ready, n
                r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off)|"
                r"(?:start(?:ing)?|begin(?:ning)?)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot|of them))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
                r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)|either (?:way|one) is fine|"
+               # "with whichever robot first"
+               r"(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot|of them))?\s+(?:first|starting|leading|in front)(?=\s*(?:,|;|$))|"
                # "it's fine if either one starts", "it's OK for either robot to go first"
                r"(?:it's|it is|that's|that is)\s+(?:fine|ok|okay|alright|all right)\s+(?:if|for)\s+(?:either|any|whichever)(?:\s+(?:one|robot|spot|of them))?\s+(?:to\s+)?"
                r"(?:starts?|begin|begins|leads?|goes first|go first|moves first|move first|kicks? off)")
