@@ -134,3 +134,21 @@ def test_room_for_two_a_labelled_capacity_and_apart_at_a_place(text: str, exclus
 def test_room_and_the_rule_together_or_apart_alone_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):
         build_mission(WORK + text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    ("Access to each POI must be serialized.", True),
+    ("The POIs don't need to be locked.", False),
+    ("No locks.", False),
+    ("Occupancy per POI: 1.", True),
+    ("Both robots fit at a POI.", False),
+    ("There's no space for both at a POI.", True),
+    ("They can both be at the same POI, there's space.", False),
+])
+def test_locks_capacities_and_room_said_other_ways(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+def test_a_mutex_said_inside_the_sentence_of_work() -> None:
+    p = build_mission("Inspect both POIs thermally and visually with a mutex on each POI.", CROSS_TEAM)
+    assert len(p.mission.tasks) == 4 and p.unparsed == () and dict(p.mission.resources) == EXCLUSIVE

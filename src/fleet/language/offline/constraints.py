@@ -161,6 +161,8 @@ _RESTRICT = (
     # "..., and not while the RGB robot is there": not at a place while another robot is
     r"(?:not|never)\s+while\s+(?:the\s+|a\s+|another\s+)?(?:\S+\s+){0,2}?(?:robot|spot|one|unit)\s+is\s+(?:there|at it|present|working there|at (?:that|the same) (?:poi|point|place|location))",
     r"(?:the\s+)?(?:other|second|another)\s+(?:robot|one|spot|unit)\s+(?:(?:has to|must|should|needs to|will|is to|shall)\s+)?(?:stay|stays|keep|keeps|remain|remains)\s+(?:away|out|clear)\b",
+    # "..., with a mutex on each POI", "locking each POI": the rule as engineers say it, inside a sentence of work
+    r"(?:with\s+)?(?:an?\s+|the\s+)?(?:mutex(?:es)?|locks?|mutual exclusion)\s+(?:on|per|for|at)\s+(?:each|every|a|the|any)\s+" + _PLACE + r"\b",
 )
 _PERMIT = (
     # "don't worry about the robots crowding each other", "the robots don't need to take turns"
@@ -362,7 +364,7 @@ def _holds(body: str, verdict: str) -> bool:
         if re.match(r"(?:the )?(?:occupancy|capacity) (?:of|at|for|per) |(?:no|avoid|avoiding|without|never) (?:any )?" + _PLACE
                     + r" (?:sharing|overlap|co-?location|doubling up)\b", core):
             return True
-        turns = re.search(r"turns|wait for|wait their|wait(?:s)? (?:until|till) the other|mutual(?:ly)? exclus|side by side|crowd|to itself|to themselves|single[- ]server|exclusive|occupancy|"
+        turns = re.search(r"turns|wait for|mutex|\blocks?\b|mutual exclusion|wait their|wait(?:s)? (?:until|till) the other|mutual(?:ly)? exclus|side by side|crowd|to itself|to themselves|single[- ]server|exclusive|occupancy|"
                           r"one at a time|one after|one by one|fits|\bper\b|(?:one|single|1)-(?:robot|agent|unit|occupan|spot)|one-at-a-time|"
                           r"(?:room|space|capacity|place) for|\b(?:second|other|next|another) (?:robot|agent|unit|spot)\b|^(?:but )?(?:not|never) |"
                           r"^too \w+ (?:for|to)|^(?:cannot|can't|won't|doesn't|don't|do not|does not) (?:fit|hold|take|host|accommodate)|"

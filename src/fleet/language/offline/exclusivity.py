@@ -58,7 +58,7 @@ _RULE = (
     r"to (?:itself|themselves)",
     r"(?:restrictions?|limits?|limitations?|constraints?|caps?|rules?|bans?|prohibitions?) (?:on|against|about)",
     # the rule as engineers say it: a lock or mutex per place, serialised access, deconfliction
-    r"mutex(?:es)?|mutual exclusion|(?:poi|place|location|site) locks?|(?:a |an |one )?locks?(?= (?:per|on|for|at) )|lock(?:ed|ing)?(?= (?:the|a|each|every|that|this) )|locking|"
+    r"mutex(?:es)?|mutual exclusion|(?:poi|place|location|site) locks?|(?:a |an |one )?locks?(?= (?:per|on|for|at) )|lock(?:ed|ing)?(?= (?:the|a|each|every|that|this) )|locking|(?:be|being|get|stay|kept|are|is) locked|"
     r"seriali[sz](?:e|es|ed|ing|ation)(?: (?:of )?(?:the )?(?:access|use|visits?|occupancy))?|serial (?:access|use)|deconflict(?:ion|ed|ing|s)?|excl\.?(?= per )",
 )
 #: the rule said by a compound or a capacity: "one-robot-per-POI", "capacity-1 resources", "a single-server resource"
@@ -75,7 +75,7 @@ _PAST = r"(?:last|previous|the other|earlier) (?:time|week|weekend|month|run|tri
 #: other constraints" is not this: it closes a list of rules)
 _NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place|point|site|single-occupancy|single occupancy|"
             r"one-robot|single-robot|exclusive|mutex|locking)){0,2}"
-            r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?)|without the (?:\S+ )?(?:constraint|limit|restriction|rule|cap)")
+            r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?|locks?|mutex(?:es)?)|without the (?:\S+ )?(?:constraint|limit|restriction|rule|cap)")
 #: one robot said with a limiting word: "only one robot", "a single robot at a time", "one robot max"
 _ROBOT_NOUN = r"(?:robots?|agents?|units?|spots?|dogs?|bots?|assets?|platforms?|vehicles?|machines?)"
 #: ("one of them" may be one of the places: "Only one of them, POI 1, needs a thermal check")
@@ -85,9 +85,10 @@ _LIMIT = (r"(?:only|just|at most|no more than|not more than|a maximum of|max(?:i
 _ONE = (_LIMIT + r"(?: of (?:the|our|your) (?:two )?" + _ROBOT_NOUN + r"| " + _ROBOT_NOUN + r"(?: (?:only|alone|max|maximum|at most|tops))?)|"
         r"(?:one|a single|1|a lone) " + _ROBOT_NOUN + r" (?:only|alone|max|maximum|at most|tops)|(?:one|a single|1|a lone) " + _ROBOT_NOUN + r"(?= at a time| per )")
 #: one robot said as a capacity number: "occupancy max 1", "cap 1 robot per POI", "capacity: one"
-_CAP_ONE = (r"(?:(?:max(?:imum)?|max\.) )?(?:occupancy|capacity|cap|limit)(?: (?:limit|cap|max(?:imum)?|max\.))?(?: (?:is|of|at|=|:|set to|limited to|capped at))? (?:max(?:imum)? |max\. )?(?:1|one)"
+_CAP_ONE = (r"(?:(?:max(?:imum)?|max\.) )?(?:occupancy|capacity|cap|limit)(?: (?:limit|cap|max(?:imum)?|max\.))?(?: per (?:poi|point|place|site|location))?(?: (?:is|of|at|=|:|set to|limited to|capped at))? (?:max(?:imum)? |max\. )?(?:1|one)"
             r"(?: " + _ROBOT_NOUN + r")?|capped at (?:1|one)(?: " + _ROBOT_NOUN + r")?|max(?:imum)? (?:1|one) " + _ROBOT_NOUN + r"|(?:1|one) " + _ROBOT_NOUN + r" max(?:imum)?")
-_CAP_LABEL = r"(?:max(?:imum)? )?(?:(?:poi|point|place|site|location) )?(?:occupancy|capacity)(?: (?:limit|cap|max(?:imum)?))?|(?:occupancy |capacity )?(?:limit|cap)"
+_CAP_LABEL = (r"(?:max(?:imum)? )?(?:(?:poi|point|place|site|location) )?(?:occupancy|capacity)(?: (?:limit|cap|max(?:imum)?))?(?: per (?:poi|point|place|site|location))?|"
+              r"(?:occupancy |capacity )?(?:limit|cap)")
 #: why a rule is said: a tight place or safety goes with the one-robot rule, room to spare with leave
 #: to share ("for space reasons", "the points are tight", "there is plenty of room at each point")
 _TIGHT = (r"for (?:space|safety|practical|physical|capacity|collision) reasons|for reasons of (?:space|safety)|for safety(?: reasons)?|to be safe|"
@@ -158,7 +159,7 @@ should must shall will would need needs needed required necessary do does work w
 standing stay staying present note rule safety important constraint ever access use visit visits occupy occupies occupied occupying
 occupancy occupation presence about today now totally absolutely perfectly completely entirely fully quite
 modeled modelled treated considered regarded seen defined represented resource resources server servers go goes going in space room around near by
-has already accommodate accommodates accommodated fit fits host hosts usual standard customary normal including even
+has already there's accommodate accommodates accommodated fit fits host hosts usual standard customary normal including even
 yes SITE i.e ie e.g namely meaning stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
 """))
 
@@ -200,7 +201,10 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     # "the POIs are big enough for both robots", "there isn't room for two at a POI": a place's room for
     # two is leave to share, and denied it is the rule
     s = _tag(s, r"(?:(?:big|large|wide|roomy|spacious) enough|(?:room|space)(?: enough)?) (?:for|to (?:fit|hold|take|host)) (?:both|two|2|more than one|several)"
-               r"(?: of (?:them|the robots|the two))?(?: " + _ROBOT_NOUN + r")?", "PERM SHARE")
+               r"(?: of (?:them|the robots|the two))?(?: " + _ROBOT_NOUN + r")?|"
+               # "both robots fit at a POI", "two dogs can fit in a POI"
+               r"(?:both|two|2)(?: of them| " + _ROBOT_NOUN + r")? (?:(?:can|could|will|would) )?fit(?= (?:at|in|on|into|inside) )", "PERM SHARE")
+    s = _tag(s, r"(?:there is|there's|there will be) (?:room|space)(?: enough)?(?= *$| ,)", "ROOMY")  # "..., there's space"
     s = _tag(s, _TIGHT, "TIGHT")
     s = _tag(s, _ROOMY, "ROOMY")
     s = _tag(s, _NO_RULE, "NEG RULE")
