@@ -152,3 +152,23 @@ def test_locks_capacities_and_room_said_other_ways(text: str, exclusive: bool) -
 def test_a_mutex_said_inside_the_sentence_of_work() -> None:
     p = build_mission("Inspect both POIs thermally and visually with a mutex on each POI.", CROSS_TEAM)
     assert len(p.mission.tasks) == 4 and p.unparsed == () and dict(p.mission.resources) == EXCLUSIVE
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # the speaker's requirement, acceptance and reluctance
+    ("We require exclusive access at each POI.", True),
+    ("We don't require exclusive access.", False),
+    ("I'm fine with them sharing a POI.", False),
+    ("We'd rather not have two robots at a POI at once.", True),
+    # the robots understood in a number before a place, and one with a time
+    ("Two at a POI is fine.", False),
+    ("Two at a POI is too many.", True),
+    ("One per POI at a time.", True),
+])
+def test_the_speakers_stance_and_the_robots_understood(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+def test_one_per_place_without_a_time_is_not_the_rule() -> None:
+    # "one per POI" may count the work ("do one per POI"): only with a time is it one robot
+    assert _resources("Do one per POI.") == {}

@@ -299,7 +299,9 @@ _RULE_LABEL = (r"(?:(?:poi|point|place|location|site)\s+)?(?:occupancy|capacity|
 KEEP_RULE = (r"(?:and\s+)?(?:please\s+)?(?:enforce|keep|apply|respect|observe|follow|honou?r|keep to|stick to|stick with|maintain)\s+(?:that|this|it|the same|that rule|this rule|"
              r"the rule|that constraint|this constraint|the constraint|that restriction|the restriction)(?:\s+(?:rule|constraint|restriction|limit))?(?:\s+(?:here|today|again))?"
              r"(?:\s+(?:too|as well|also|please))?(?:\s+please)?|"
-             r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|understood|no problem|not a problem)(?:\s+(?:with me|by me|for me|with us|by us))?")
+             r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|understood|no problem|not a problem)(?:\s+(?:with me|by me|for me|with us|by us))?|"
+             # "..., within that restriction, ...": the work said inside the rule said before
+             r"(?:within|under|with|respecting|observing|given|subject to)\s+(?:that|this|the|these|those)\s+(?:restrictions?|rules?|constraints?|limits?|conditions?)")
 #: a clause that only agrees with the permission said before it ("that's fine", "no problem")
 AGREEMENT = (r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|allowed|acceptable|no problem|not a problem)"
              r"(?:\s+(?:too|as well|with me|by me))?|no problem|no worries")

@@ -159,7 +159,7 @@ should must shall will would need needs needed required necessary do does work w
 standing stay staying present note rule safety important constraint ever access use visit visits occupy occupies occupied occupying
 occupancy occupation presence about today now totally absolutely perfectly completely entirely fully quite
 modeled modelled treated considered regarded seen defined represented resource resources server servers go goes going in space room around near by
-has already there's accommodate accommodates accommodated fit fits host hosts usual standard customary normal including even
+has already there's require requires requiring we i you us accommodate accommodates accommodated fit fits host hosts usual standard customary normal including even
 yes SITE i.e ie e.g namely meaning stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
 """))
 
@@ -177,6 +177,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     NEG, PERM, NOTREQ, PLACE, ROBOT, TIME); the other words are left as they are."""
     s = " " + text + " "
     s = _tag(s, _PERMIT_UNITS, "PERM")
+    s = _tag(s, r"(?:i'm|i am|we're|we are|they're|they are) (?:fine|ok|okay|alright|happy|good|comfortable) with", "PERM")  # "I'm fine with them sharing"
+    s = _tag(s, r"(?:i'd|we'd|i would|we would) rather not|(?:is|are) (?:one )?too many", "NEG")  # "we'd rather not have two robots at a POI"
     s = _tag(s, _FORBID_UNITS, "NEG")
     s = _tag(s, _NOT_REQUIRED, "NOTREQ")
     # "may not": a prohibition or only a possibility; with the rule ("they may not take turns") unclear
@@ -219,6 +221,10 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _PRESENCE, "PRESENCE")
     s = _tag(s, _AT_ONCE, "TOGETHER")
     s = _tag(s, _TWO_AT_ONE, "SHARE")
+    # "two at a POI is fine": the robots understood in the number before a place
+    s = _tag(s, r"(?:two|both)(?= (?:at|in|on) (?:a|one|the same|same|a single) (?:poi|point|place|site|location|spot)s?(?![\w'-]))", "SHARE")
+    # "one per POI at a time": one with a time is one robot (not "one per POI", which may count work)
+    s = _tag(s, r"(?:only )?(?:one|1)(?= per \S+ (?:at (?:a|any|one|any one|any given) (?:time|moment)|at once|simultaneously|concurrently))", "ONE")
     s = _tag(s, r"occup(?:y|ies|ied|ying)(?= (?:the )?same )", "SHARE")  # "never occupying the same POI": co-presence by its verb
     s = _tag(s, _HOLDS_TWO, "SHARE ROBOT")
     s = _tag(s, _TIME, "TIME")
