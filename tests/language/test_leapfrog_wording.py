@@ -50,6 +50,9 @@ def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, floa
     ("Robots go 8 m with step 4 m, one advance and other hold, spot_a first.", "spot_a", 4, 2),
     ("Advance 8 m in 4 m hops; only one of the two moving at a time; spot_b first.", "spot_b", 4, 2),
     ("Leapfrog twice each, 4 m per hop, spot_a first.", "spot_a", 4, 2),
+    ("Advance 8 m in 4 m bounds, spot_b first; one robot moves, the other holds.", "spot_b", 4, 2),
+    ("Advance 8 m in 4 m bounds, starting with spot_a and alternating thereafter.", "spot_a", 4, 2),
+    ("Move 8m in 4m steps, alternating, spot_b 1st.", "spot_b", 4, 2),
 ])
 def test_alternation_said_many_ways(text: str, first: str, seg: float, per_robot: int) -> None:
     legs, chained = _reading(text)
@@ -74,6 +77,8 @@ def test_who_goes_first_said_not_to_matter(text: str) -> None:
     "They needn't wait for each other or anything; 3 m steps to 9 m.",
     "They may move at once, that's fine; 3 m steps for 9 m.",
     "Going together is okay; 3 m steps for 9 m.",
+    "Advance 9 m in 3 m bounds; each robot goes on its own.",
+    "Advance 9 m in 3 m bounds; synchronised movement is not required.",
 ])
 def test_independence_and_what_carries_nothing(text: str) -> None:
     legs, chained = _reading(text)

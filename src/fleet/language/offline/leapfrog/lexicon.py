@@ -56,8 +56,8 @@ ALTERNATE = (
     r"operation|procedure|thing|demo|demonstration|trial|test|game|sequence|bit|mode|method|technique|approach|scheme|plan))?|(?:only\s+)?one (?:robot |spot |of them |of the two )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
-    r"one (?:moving|moves|move|advancing|advances|advance|going|goes|go|bounding|bounds|bound)\s+(?:and|while|as)\s+(?:one|the other)(?:\s+one)?\s+"
-    r"(?:holding|holds|hold|waiting|waits|wait|covering|covers|cover|watching|watches|watch|staying|stays|stay|standing|stands|stand|resting|rests|rest)(?:\s+(?:still|put|overwatch|guard))?|"
+    r"one (?:robot |spot |of them )?(?:moving|moves|move|advancing|advances|advance|going|goes|go|bounding|bounds|bound)\s*(?:,\s*(?:and\s+)?|\s+(?:and|while|as)\s+)(?:one|the other)(?:\s+one|\s+robot|\s+spot)?\s+"
+    r"(?:holding|holds|hold|waiting|waits|wait|covering|covers|cover|watching|watches|watch|staying|stays|stay|standing|stands|stand|resting|rests|rest)(?:\s+(?:still|put|overwatch|guard|position|in place|stationary|watch))?|"
     r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|"
     # "spot_a first, the other following": the other robot after the first, in turn
     r"(?:and\s+|with\s+)?the other(?:\s+one|\s+robot|\s+spot)?\s+(?:following|follows|goes second|going second|moving second|second|next|after it)(?=\s*(?:,|;|$))|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*|chang(?:e|es|ed|ing)(?=\s+(?:the\s+)?(?:turns?|lead|leader|roles|places)\b))"
@@ -120,7 +120,7 @@ FILLER = (r"(?:(?:(?:i|we|she|he|they)\s+)?(?:'d|would|just|really)?\s*(?:like|l
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
            r"down ?range|downrange|movements?|the two of them|(?:after that|after this|then)(?=\s+(?:you|they|the|both|spot|robot))|"
-           r"in (?:its|their|his|her) own lanes?|(?:its|their) own lanes?|throughout|the whole time|all along|or anything(?:\s+(?:like that|else))?|"
+           r"in (?:its|their|his|her) own lanes?|(?:its|their) own lanes?|throughout|thereafter|from then on|the whole time|all along|or anything(?:\s+(?:like that|else))?|"
            r"(?:it's|that's|which is|it is|that is)\s+(?:fine|ok|okay|alright|all right)(?=\s*(?:,|;|$)))")
 
 
@@ -161,6 +161,9 @@ def normal(text: str) -> str:
                   "the other", text, flags=re.I)
     # "alt advance", "alt. bounds": the abbreviation of alternating before what alternates
     text = re.sub(r"\balt\.?(?=\s+(?:advanc\w*|mov\w*|bound\w*|legs?|hops?|steps?|segs?|segments?|leap\w*|increments?)\b)", "alternating", text, flags=re.I)
+    # an ordinal in figures: "spot_b 1st"
+    text = re.sub(r"\b1st\b", "first", text, flags=re.I)
+    text = re.sub(r"\b2nd\b", "second", text, flags=re.I)
     # the lane by other names: "down the hallway", "along the aisle"
     text = re.sub(r"\b(?:hallway|hall|aisle|walkway|passageway|passage|gangway)(s?)\b", r"corridor\1", text, flags=re.I)
     # the manner and its words as people also write them: "leap frog", "one after other"

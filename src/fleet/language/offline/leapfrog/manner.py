@@ -90,12 +90,15 @@ def independence(spec: Advance, w: Words) -> bool:
                            r"(?:without|with no)\s+(?:any\s+)?(?:waiting|coordination)(?:\s+(?:for|on|between|with)\s+(?:each other|one another|the other(?:\s+one|\s+robot)?|them))?|"
                            # "they don't need to coordinate", "no reason for either to wait on the other", "neither needs to wait"
                            r"(?:" + _NEED_NOT + r")\s+" + _WAIT + r"|"
+                           # "each robot goes on its own", "both move by themselves": each chain its own
+                           r"(?:each|every|both|either)(?:\s+(?:robot|spot|one|of them))?\s+(?:goes|go|moves?|advances?|runs?|drives?|walks?|travels?|proceeds?)\s+"
+                           r"(?:on\s+(?:its|their)\s+own|by\s+(?:itself|themselves)|alone|solo)(?!\s+[a-z])|"
                            # "each at its own pace", "any pace", "separately", "not in turns"
                            r"(?:each(?:\s+(?:one|robot|spot|of them))?\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:(?:at|in|on)\s+)?(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
                            r"(?:at\s+|in\s+)?(?:any|whatever)\s+(?:pace|speed|rhythm|tempo)(?:\s+(?:they|it)\s+(?:like|likes|want|wants))?|"
                            r"(?:they|the robots|the spots|both|the two)\s+(?:can|may|are free to)\s+(?:just|simply)\s+(?:go|move|advance|drive|walk)(?=\s*(?:,|;|\.|$))|"
                            # "taking turns isn't needed", "alternation is optional", "no need for turns"
-                           r"(?:alternat\w*|taking turns|turn[- ]taking|leap-?frog\w*|coordination|waiting)\s+(?:is\s+|are\s+)?(?:(?:not|n't|isn't|aren't)\s+(?:needed|required|necessary|wanted|mandatory|important)|unnecessary|optional|not a requirement)|"
+                           r"(?:alternat\w*|taking turns|turn[- ]taking|leap-?frog\w*|coordination|waiting|synchroni[sz]\w*(?:\s+(?:movement|motion|moves|moving))?)\s+(?:is\s+|are\s+)?(?:(?:not|n't|isn't|aren't)\s+(?:needed|required|necessary|wanted|mandatory|important)|unnecessary|optional|not a requirement)|"
                            r"(?:(?:there is|there's|with)\s+)?no\s+(?:need|requirement|call)\s+for\s+(?:turns|turn[- ]taking|alternat\w*|taking turns|waiting|coordination|leap-?frog\w*)|"
                            r"(?:(?:move|go|advance|moving|going|advancing)\s+)?abreast|"
                            # ... never after a negation: "don't forget about taking turns" asks for them
