@@ -172,3 +172,18 @@ def test_the_speakers_stance_and_the_robots_understood(text: str, exclusive: boo
 def test_one_per_place_without_a_time_is_not_the_rule() -> None:
     # "one per POI" may count the work ("do one per POI"): only with a time is it one robot
     assert _resources("Do one per POI.") == {}
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    ("No need to worry about them being at the same POI.", False),
+    ("The heat robot and the camera robot can be at the same point.", False),  # robots named by instrument
+    ("The photo robot and the thermal robot must never be at one POI together.", True),
+    ("Each POI: single robot.", True),  # a place label and one robot after its colon
+])
+def test_care_put_aside_robots_by_instrument_and_a_place_label(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+def test_care_asked_for_is_not_leave() -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + "Worry about them being at the same POI.", CROSS_TEAM)

@@ -89,6 +89,9 @@ _CAP_ONE = (r"(?:(?:max(?:imum)?|max\.) )?(?:occupancy|capacity|cap|limit)(?: (?
             r"(?: " + _ROBOT_NOUN + r")?|capped at (?:1|one)(?: " + _ROBOT_NOUN + r")?|max(?:imum)? (?:1|one) " + _ROBOT_NOUN + r"|(?:1|one) " + _ROBOT_NOUN + r" max(?:imum)?")
 _CAP_LABEL = (r"(?:max(?:imum)? )?(?:(?:poi|point|place|site|location) )?(?:occupancy|capacity)(?: (?:limit|cap|max(?:imum)?))?(?: per (?:poi|point|place|site|location))?|"
               r"(?:occupancy |capacity )?(?:limit|cap)")
+#: a place said as a label, and one robot said alone after it ("Each POI: single robot")
+_PLACE_LABEL = r"(?:(?:each|every|any|a|per|all)\s+)?(?:pois?|points?(?: of interest)?|places?|sites?|locations?)"
+_ONE_ROBOT = r"(?:a |one )?(?:single|one|1|a single) " + _ROBOT_NOUN + r"(?: (?:only|max|maximum|at most|tops))?"
 #: why a rule is said: a tight place or safety goes with the one-robot rule, room to spare with leave
 #: to share ("for space reasons", "the points are tight", "there is plenty of room at each point")
 _TIGHT = (r"for (?:space|safety|practical|physical|capacity|collision) reasons|for reasons of (?:space|safety)|for safety(?: reasons)?|to be safe|"
@@ -138,7 +141,9 @@ _PLACE = (r"(?:(?:the|a|an|each|every|any|all|both|that|this|either|any single|a
           r"(?:(?:single|given|inspection)\s+)?(?:(?:(?:point-of-interest|poi|inspection|taped-off|marked|fenced|fenced-off|painted|floor|work|working|standing)\s+)?(?:areas?|zones?|cells?|squares?|boxes?|bays?|circles?)|points? of interests?|point-of-interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
           r"(?:\s+(?:\d+|one|two))?|per-(?:pois?|points?|places?|locations?|sites?)|[a-z]+_\d+|there|it")
 #: a robot named by its sense or instrument: "the IR cam", "the RGB dog", "the thermal one"
-_SENSED_ROBOT = (r"(?:(?:the|a|an|our|its)\s+)?(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r")"
+#: (which robot does not matter to the frame: "the camera robot" is a robot at a place, whichever it is)
+_INSTRUMENT = "camera|photo|picture|imaging|image|video|sensor"
+_SENSED_ROBOT = (r"(?:(?:the|a|an|our|its)\s+)?(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + "|" + _INSTRUMENT + r")"
                  r"(?:[-\s/]+(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + r"))*"
                  r"[-\s]+(?:cams?|cameras?|robots?|spots?|dogs?|ones|one|units?|bots?|sensors?)")
 _ROBOT = (r"(?:(?:the|our|both|the two|two|2|all|several|multiple|any two|both of the|both our|one|a|any|each|every|whichever|whatever)\s+)?"
@@ -177,6 +182,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     NEG, PERM, NOTREQ, PLACE, ROBOT, TIME); the other words are left as they are."""
     s = " " + text + " "
     s = _tag(s, _PERMIT_UNITS, "PERM")
+    # "no need to worry about them being at the same POI": the care about co-presence put aside is leave
+    s = _tag(s, r"(?:don't|do not|no need to|needn't|need not|never mind|not to) (?:worry(?:ing)?|bother(?:ing)?|fuss(?:ing)?) (?:about|with|over)", "PERM")
     s = _tag(s, r"(?:i'm|i am|we're|we are|they're|they are) (?:fine|ok|okay|alright|happy|good|comfortable) with", "PERM")  # "I'm fine with them sharing"
     s = _tag(s, r"(?:i'd|we'd|i would|we would) rather not|(?:is|are) (?:one )?too many", "NEG")  # "we'd rather not have two robots at a POI"
     s = _tag(s, _FORBID_UNITS, "NEG")
@@ -378,6 +385,8 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
                 or (alone is None and words.tokens[a2] in ("including", "even"))
                 # "Occupancy limit: one robot": the capacity's label, its number after the colon
                 or (words.tokens[b] == ":" and re.fullmatch(_CAP_LABEL, first) is not None)) else None
+            if joined is None and words.tokens[b] == ":" and re.fullmatch(_PLACE_LABEL, first) and re.fullmatch(_ONE_ROBOT, second):
+                joined = "exclusive"  # "Each POI: single robot"
             if joined is not None:
                 out.append((a, b2, joined))
                 k += 2
