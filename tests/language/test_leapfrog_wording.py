@@ -53,6 +53,7 @@ def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, floa
     ("Advance 8 m in 4 m bounds, spot_b first; one robot moves, the other holds.", "spot_b", 4, 2),
     ("Advance 8 m in 4 m bounds, starting with spot_a and alternating thereafter.", "spot_a", 4, 2),
     ("Move 8m in 4m steps, alternating, spot_b 1st.", "spot_b", 4, 2),
+    ("Leapfrog until the corridor end, 4 m hops, spot_b first.", "spot_b", 4, 3),  # the 12 m lane
 ])
 def test_alternation_said_many_ways(text: str, first: str, seg: float, per_robot: int) -> None:
     legs, chained = _reading(text)

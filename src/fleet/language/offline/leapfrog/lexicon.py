@@ -33,6 +33,8 @@ LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lan
         r"(?:until|till|to)\s+(?:you\s+|they\s+|both\s+|we\s+)?(?:finish|finishing|complete|completing)\s+(?:the\s+|their\s+|its\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)|"
         r"(?:until|till)\s+(?:the\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+(?:(?:is|are)\s+(?:finished|done|covered|complete|completed|over)|ends?|runs out|finish(?:es)?)|"
         r"(?:up\s+)?to\s+the\s+finish(?:\s+line)?|"
+        # "to the lane end", "until the corridor end"
+        r"(?:(?:up\s+)?to|until|till|reach(?:es|ing)?|at)?\s*(?:the\s+|their\s+)?(?:far\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course)\s+ends?|"
          r"(?:down|along|up|through|across|over|to|toward|towards|for|on)?\s*(?:the\s+|their\s+|its\s+|our\s+|both\s+)?(?:far\s+)?(?:(?:full|whole|entire)\s+)?(?:length of (?:the\s+)?|end of (?:the\s+)?)?"
          r"(?:(?:parallel|separate|respective|own|individual|adjacent|side-by-side)\s+)?(?:lanes?|corridors?|routes?|paths?|tracks?|course|range)|(?:to|until)\s+(?:the\s+)?(?:far\s+)?end(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
          r"(?:the (?:full\s+|whole\s+|entire\s+)?|(?:full|whole|entire)\s+)length(?:\s+of the\s+(?:lane|corridor|route|path|track))?|"
