@@ -179,6 +179,8 @@ def test_one_per_place_without_a_time_is_not_the_rule() -> None:
     ("The heat robot and the camera robot can be at the same point.", False),  # robots named by instrument
     ("The photo robot and the thermal robot must never be at one POI together.", True),
     ("Each POI: single robot.", True),  # a place label and one robot after its colon
+    ("The POIs are not shareable.", True),  # the leave in the adjective, denied
+    ("POIs are sharable.", False),
 ])
 def test_care_put_aside_robots_by_instrument_and_a_place_label(text: str, exclusive: bool) -> None:
     assert _resources(text) == (EXCLUSIVE if exclusive else {})

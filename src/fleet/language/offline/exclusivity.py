@@ -228,6 +228,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _PRESENCE, "PRESENCE")
     s = _tag(s, _AT_ONCE, "TOGETHER")
     s = _tag(s, _TWO_AT_ONE, "SHARE")
+    s = _tag(s, r"(?:shareable|sharable|co-?locatable)", "PERM SHARE")  # "POIs are (not) shareable": the leave in the adjective
     # "two at a POI is fine": the robots understood in the number before a place
     s = _tag(s, r"(?:two|both)(?= (?:at|in|on) (?:a|one|the same|same|a single) (?:poi|point|place|site|location|spot)s?(?![\w'-]))", "SHARE")
     # "one per POI at a time": one with a time is one robot (not "one per POI", which may count work)
