@@ -171,6 +171,7 @@ def emit(st: ParseState, reading: Reading) -> None:
                 made += 1
         return made
 
+    labels: set[tuple[int, int]] = set()  # (label, place frame): "Thermal and visual: POI 1, then POI 2"
     # a place said alone (or a trip to an inspected place) in an ordering is all the work there:
     # "POI 1 before POI 2", "Do poi_1 before poi_2", "finish it before moving on to POI 1"
     # ("Do POI 1 and then POI 2, each with IR and RGB": a "then" between places orders their work too)
@@ -185,6 +186,7 @@ def emit(st: ParseState, reading: Reading) -> None:
                 # places with no place in the sentence of their own (a label) are the work the places order
                 # ("Photograph and thermally inspect the two POIs, with POI 1 done last" says its places)
                 its = tuple(dict.fromkeys(x for g in label for x in g.senses))
+                labels.update((frames.index(g), i) for g in label)
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate" and (not its or t[0] in its)]
             f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
             nothing = (f.text, "what should be done there was not understood")
@@ -218,7 +220,8 @@ def emit(st: ParseState, reading: Reading) -> None:
         if not made:
             reading.unread.append((frames[by_step[s1][0]].text, "the ordering relates no two different tasks"))
     for a, b in reading.then_pairs:
-        relate(a, b, phase=True)
+        if (a, b) not in labels:  # the label's work is what the places order, not work before the later place
+            relate(a, b, phase=True)
     # "visually and thermally, in that order": each sense after the one said before it, place by place
     for grp in dict.fromkeys(f.group for f in frames if f.in_order):
         members = [f for f in frames if f.group == grp and f.kind == "inspect" and not f.negative]
