@@ -83,9 +83,9 @@ _PLACE_ORDER_JOIN = re.compile(r",\s+(?:and\s+|but\s+|while\s+|whereas\s+)?(?=" 
 
 
 #: "scan POI 2 and after POI 1": "and after" with only a short name behind it, no clause, is "and
-#: afterwards" ("and after POI 1 is done, ..." keeps its clause)
+#: afterwards" ("and after POI 1 is done, ..." and "and after both of those, ..." keep their clause)
 _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had|gets?|got|been|done|finished|complete|completed|"
-                        r"that|this|which|it|they|them|you|we)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
+                        r"that|this|which|it|they|them|you|we|both|those|these|all|each|either)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
 
 
 def _place_order_clauses(sentence: str) -> list[str]:
