@@ -20,6 +20,9 @@ WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?
 #: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
 _DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
 
+#: work said done or delivered ("both IR readings are in", "the photos are finished")
+_DONE_OR_IN = re.compile(r"\b(?:is|are|has been|have been|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over|in|taken|available|ready)$")
+
 #: references to all the work said before ("do them in this order")
 _THE_WORK_SAID = frozenset(["them", "them all", "all of them", "each of them", "all of these", "all of those"])
 
@@ -202,7 +205,9 @@ class ClauseReader(ReaderState):
                 label_agent = frame.agent
                 continue
             subject = frame.agent is not None and frame.kind == "inspect" and not (frame.mentions or frame.action or frame.negative or frame.same)
-            if subject and gi + 1 < len(groups) and groups[gi + 1][0][2] == "then" and groups[gi + 1][0][3][0] == hi:
+            # (a "then" with nothing after it is the robot's own "afterwards": "the visual one only after it has finished")
+            said_after = gi + 1 < len(groups) and any(groups[gi + 1][0][0] <= it.lo < groups[gi + 1][-1][1] for it in items)
+            if subject and said_after and groups[gi + 1][0][2] == "then" and groups[gi + 1][0][3][0] == hi:
                 # "the other robot should then do the same", "the same robot should then check poi_2": the
                 # robot (and the senses it was said by) is the subject of what follows "then"
                 subject_agent, subject_senses = frame.agent, list(frame.senses)
@@ -245,6 +250,13 @@ class ClauseReader(ReaderState):
                     and re.search(r"\b(?:has|have|had)(?: all| both)?(?: been)?$", frame.text.lower()):
                 # "Once they have been, ...": the verb phrase is elided, the action said last on them
                 frame.kind, frame.senses, frame.action, frame.scope = "inspect", list(said_before[-1].senses), True, False
+                places_only = False
+            if places_only and len(here) > 1 and lab in ("after", "before", "until", "once") and self._subject_pronoun(frame, here[-1][0]):
+                # "spot ir goes first at each poi, spot rgb after it": the pronoun is the work said
+                # before the clause it is in (a robot, or "the thermal one"), not that clause's place
+                said = self.reading.frames[here[-2][0]]
+                frame.kind, frame.senses, frame.agent, frame.action, frame.scope = said.kind, list(said.senses), said.agent, True, False
+                frame.mentions, frame.all_senses = list(said.mentions), said.all_senses
                 places_only = False
             elided_then = False
             if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) \
@@ -380,12 +392,15 @@ class ClauseReader(ReaderState):
             mates = [j for j, _lab, _sp in here[:pos] if self.reading.frames[j].group == group and self.reading.frames[j].kind == "inspect"
                      and not self.reading.frames[j].negative and not self.reading.frames[j].mentions] if lab in ("before", "after", "until") else []
             earlier = [j for j in mates if j != prev] + [prev]
-            if lab == "before" and not self._no_start:
+            condition = (lab == "once" or (lab == "after" and self._said_again(idx))) and pos + 1 < len(here) and here[pos + 1][1] != "and"
+            if condition:
+                # "..., and once both are done, visually inspect them", "IR at both POIs, and after
+                # both of those, RGB at POI 1": the clause of work said already is the next one's condition
+                rel.append((idx, here[pos + 1][0]))
+            elif lab == "before" and not self._no_start:
                 rel.extend((j, idx) for j in earlier)
             elif lab == "before" or lab in ("after", "until"):
                 rel.extend((idx, j) for j in earlier)
-            elif lab == "once" and pos + 1 < len(here) and here[pos + 1][1] != "and":
-                rel.append((idx, here[pos + 1][0]))  # "..., and once both are done, visually inspect them"
             elif lab == "once":
                 rel.append((idx, prev))
             else:
@@ -398,6 +413,21 @@ class ClauseReader(ReaderState):
             rel.append((first, second) if here[0][1] in ("once", "after") else (second, first))
             w.use(*here[0][2])
             self._whole_place(w, first, second)
+
+    def _subject_pronoun(self, f: Frame, prev: int) -> bool:
+        """Is frame f only a pronoun ("it", "him", "her") after a clause that names no place of its
+        own ("spot rgb after it"), so that it refers to the work said before that clause?"""
+        p = self.reading.frames[prev]
+        return bool(f.mentions) and all(m.kind == "ref" and m.said in ("it", "him", "her") for m in f.mentions) \
+            and f.text.lower() in ("it", "him", "her") and p.kind == "inspect" and not p.negative \
+            and not any(m.kind in ("explicit", "all") for m in p.mentions) and (p.agent is not None or bool(p.senses))
+
+    def _said_again(self, i: int) -> bool:
+        """Does frame i only refer back to work said before ("both of those", "the IR readings are
+        in"): no place of its own named, no new action?"""
+        f = self.reading.frames[i]
+        return f.kind == "inspect" and not f.negative and not f.agent and all(m.kind == "ref" for m in f.mentions) \
+            and (bool(f.mentions) or bool(_DONE_OR_IN.search(f.text.lower())))
 
     def _whole_place(self, w: Words, *related: int) -> None:
         """"until all work at poi_1 is done", "before anything starts at poi_2", "nobody starts at

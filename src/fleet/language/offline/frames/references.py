@@ -239,6 +239,11 @@ def resolve_senses(r: ReaderState) -> None:
             # done": a robot said in an ordering stands for its own work (there, or all of it),
             # work said elsewhere, so it makes no step of its own
             f.senses, f.all_senses, f.action, f.stepless = list(r.senses.of_robot.get(f.agent or "", ())), False, True, True
+            spread = [frames[j] for pair in r.reading.relations if i in pair for j in pair
+                      if j != i and frames[j].sentence == f.sentence and frames[j].distributive]
+            if not f.places and spread:
+                # "spot ir goes first at each poi, spot rgb after it": the robot's work at each of those places
+                f.places, f.distributive = spread[0].places, True
             f.any_ = not f.places
             f.kind = "inspect"
             continue
