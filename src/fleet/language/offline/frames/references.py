@@ -10,6 +10,7 @@ from dataclasses import replace
 
 from fleet.language.offline import places as placefind
 from fleet.language.offline.frames.clauses import WHOLE_WORK
+from fleet.language.offline.frames.lexicon import ACTION_NOUNS
 from fleet.language.offline.frames.model import Frame, ReaderState
 from fleet.language.offline.text import pretty
 
@@ -249,6 +250,8 @@ def resolve_senses(r: ReaderState) -> None:
             continue
         if f.all_senses and not f.senses:
             f.senses = list(r.senses.all)
+        if not f.senses and not f.all_senses and f.action and not (f.same or f.negative or f.agent):
+            f.senses = _named_by_noun(frames[:i], f)
         if not f.senses and f.same:
             prev_group = next((g.group for g in reversed(frames[:i]) if g.kind == "inspect" and g.senses and (f.pro or not g.negative)), None)
             f.senses = list(dict.fromkeys(s for g in frames[:i] if g.group == prev_group for s in g.senses))
@@ -287,6 +290,24 @@ def resolve_senses(r: ReaderState) -> None:
             lacking = [s for s in f.senses if s not in r.senses.of_robot.get(f.agent, ())]
             if lacking:
                 f.bad_agent = f"{f.agent} cannot inspect {' or '.join(lacking)}ly"
+
+
+#: a definite action noun with no sense of its own: "the measurement", "that documentation"
+_DEFINITE_NOUN = re.compile(r"\b(?:the|that|this|those|these)\s+(" + ACTION_NOUNS + r")\b")
+
+
+def _named_by_noun(before: list[Frame], f: Frame) -> list[str]:
+    """"heat-signature measurement and visual documentation ..., with the measurement preceding the
+    documentation": a definite noun is the work said before by that noun, when that names some
+    senses only (a noun every work was said by names none)."""
+    m = _DEFINITE_NOUN.search(f.text.lower())
+    if m is None:
+        return []
+    stem = re.escape(m.group(1).rstrip("s"))
+    said = [g for g in before if g.kind == "inspect" and g.senses and not g.negative and re.search(r"\b" + stem + r"s?\b", g.text.lower())]
+    senses = list(dict.fromkeys(x for g in said for x in g.senses))
+    others = {x for g in before if g.kind == "inspect" and not g.negative for x in g.senses} - set(senses)
+    return senses if senses and others else []
 
 
 def copy_same(r: ReaderState) -> None:
