@@ -20,7 +20,7 @@ from fleet.language.offline.lexicon import ORDER_AFTER, ORDER_FIRST
 from fleet.language.offline.object_states import dedupe_states
 from fleet.language.offline.ordering import sentence
 from fleet.language.offline.state import Op, ParseOutput, ParseState
-from fleet.language.offline.text import HEADING, after_semicolon, sentences
+from fleet.language.offline.text import HEADING, after_semicolon, sentences, stop_labelled_lines
 from fleet.model import Mission
 from fleet.model.scene import Scene
 
@@ -43,7 +43,7 @@ _SPOKEN_STOP = re.compile(r"(?<!\ba)(?<!\bthe)(?<!\bthis)(?<!\bthat)(?<!\beach)(
 def _normal(text: str, world: bool = True) -> str:
     # "Lab run 7:", "Lab note, run 3:", "Trial 2:": a record's heading says nothing of the job
     text = re.sub(r"^\s*" + HEADING + r"\s*:\s*", "", text, flags=re.I)
-    text = _SPOKEN_STOP.sub(". ", _SPOKEN_COMMA.sub(", ", text))
+    text = _SPOKEN_STOP.sub(". ", _SPOKEN_COMMA.sub(", ", stop_labelled_lines(text)))
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     if not world:
         text = _DOG.sub(lambda m: "robot" + m.group(1), text)

@@ -82,6 +82,23 @@ _ORDER_WORD = re.compile(r"\b(?:first|before|after|then|afterwards|second|last|p
 _PLACE_ORDER_JOIN = re.compile(r",\s+(?:and\s+|but\s+|while\s+|whereas\s+)?(?=" + _FRONTED + r")", re.I)
 
 
+#: "visual checks: poi1 then poi2<newline>thermal checks: ...": a line that opens with a label of its
+#: own is a sentence of its own, though the line before ends with no stop
+_LABELLED_LINE = re.compile(r"(?<=[\w)])[ \t]*\n+\s*(?=[A-Za-z][\w +&/-]{0,40}:)")
+
+
+#: "[ ] visual @ POI 2 [ ] thermal @ POI 2": the boxes of a checklist, each before an item of its own
+_CHECKBOX = re.compile(r"\s*\[\s*[xX\u2713\u2714]?\s*\]\s*")
+
+
+def stop_labelled_lines(text: str) -> str:
+    """A stop before each line that opens with a label and before each box of a checklist (the
+    lines and the items are read as sentences, not as one list of senses and places)."""
+    if len(_CHECKBOX.findall(text)) > 1:
+        text = _CHECKBOX.sub(". ", text)
+    return _LABELLED_LINE.sub(". ", text)
+
+
 #: "scan POI 2 and after POI 1": "and after" with only a short name behind it, no clause, is "and
 #: afterwards" ("and after POI 1 is done, ..." and "and after both of those, ..." keep their clause)
 _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had|gets?|got|been|done|finished|complete|completed|"
