@@ -339,17 +339,22 @@ class Reader(ItemReaders, ClauseReader):
         """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""
         self._intro = False
         self._list_marks = []
-        for pattern in (r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|to do|todo|plan|"
+        # "Order: visual @ POI 2 before thermal @ POI 2", "Only ordering rule: ...": the order said after it,
+        # where an item starts ("order: any" says a free order, read with the other free orders)
+        # ("Lab note, run 3:", "Trial 7:", "Field log:": a record's heading)
+        for pattern in (HEADING + r"\s*:",
+                        _ORDER_LABEL,
+                        r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|checklist|check list|to do|todo|plan|"
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
-                        # "Lab note, run 3:", "Trial 7:", "Field log:": a record's heading
-                        HEADING + r"\s*:",
                         r"\(\s*(?:\d+|[a-h]|ii|iii|iv)\s*\)|\d+\s*\)|[a-h]\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         # "For today the work is:", "Today's tasks are -": a lead-in to the list after it
                         r"(?:(?:for\s+)?today\s+)?(?:the|our|today\s*'s|your)\s+(?:work|job|jobs|tasks?|plan)(?:\s+for\s+today)?\s+(?:is|are|will be)\s*(?::|[—–])",
                         r"out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
+                if pattern is _ORDER_LABEL and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "(", ")"):
+                    continue  # "nothing fancy about sequencing - ...": not a label
                 if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-", "poi", "point", "site", "target", "location", "no"):
                     continue  # "(12, 4)": coordinates, "(... at POI 2)": a place's number, not a list number
                 if re.fullmatch(r"[a-h]", w.tokens[a]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "."):
@@ -413,6 +418,11 @@ class Reader(ItemReaders, ClauseReader):
         if any(t in ("before", "after", "then", "first", "until", "once", "when", "while", "wait") for t in toks):
             return "an ordering was not understood"
         return "not understood"
+
+
+#: "Order:", "Only ordering rule:", "Job order -": a label of the order said after it
+_ORDER_LABEL = (r"(?:the\s+)?(?:only\s+)?(?:job\s+|work\s+|task\s+)?(?:order|ordering|sequence|sequencing|precedence)"
+                r"(?:\s+(?:rules?|constraints?|requirements?))?\s*(?::|[—–]|-(?=\s))(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|doesn't|does not|not)\b)")
 
 
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
