@@ -51,6 +51,7 @@ class Frame:
     pro: bool = False  # "do it for the first": the senses of the action said last, even a negated one
     after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
     instruments: bool = False  # "with both cameras": every instrument, so every sense (checked against the senses said)
+    said_order: str = ""  # "in the opposite order" (reverse) or "in the same order" (same): of the places an order said before
 
 
 @dataclass

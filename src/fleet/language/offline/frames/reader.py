@@ -181,6 +181,11 @@ class Reader(ItemReaders, ClauseReader):
                                r"(?=\s+(?:for|at|on|to|with|in|of)\b)(?!\s+in\s+(?:\w+\s+){0,2}(?:order|sequence|turn)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "pro"))
+        # "spot_rgb looks at them in the opposite order": the places of an order said before, reversed (or kept)
+        for a, b, m in w.find(r"(?:in\s+)?(?:the\s+)?(?:(opposite|reverse|reversed|inverse|inverted|backward|backwards)|(same|identical))\s+(?:order|sequence)|"
+                              r"(?:(?:the\s+)?other\s+way\s+(?:round|around)|in\s+reverse)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "said_order", "same" if m.group(2) else "reverse"))
         self._sense_questions(w, items)
         self._both_kinds(w, items)
         for mention in placefind.find(w, self.team, 0, n, self.aliases):
@@ -492,6 +497,25 @@ def _first_as_relations(reading: Reading) -> None:
             f.first = False
 
 
+def _said_orders(reading: Reading) -> None:
+    """"spot_ir looks at POI 2 and then POI 1, and spot_rgb at them in the opposite order": the frame
+    is its work at the places of the order said last between frames of one place each, in that
+    order reversed (or kept, "in the same order"); with no such order it is reported."""
+    frames = reading.frames
+    for i, f in enumerate(frames):
+        if not f.said_order:
+            continue
+        pairs = [(a, b) for a, b in (*reading.relations, *reading.then_pairs) if a < i and b < i
+                 and len(frames[a].places) == len(frames[b].places) == 1 and frames[a].places != frames[b].places]
+        if not pairs or f.negative:
+            reading.unread.append((f.text, "which order? say the places in turn"))
+            continue
+        last = frames[pairs[-1][0]].sentence
+        seq = list(dict.fromkeys(p for a, b in pairs if frames[a].sentence == last for p in (*frames[a].places, *frames[b].places)))
+        f.places = tuple(reversed(seq)) if f.said_order == "reverse" else tuple(seq)
+        f.distributive = False
+
+
 def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Reading:
     """The frames of the sentences of an instruction (`joined`: the sentences a semicolon joins to
     the one before)."""
@@ -500,6 +524,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     for k, text in enumerate(texts):
         r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
     resolve_places(r)
+    _said_orders(r.reading)
     _first_as_relations(r.reading)
     copy_same(r)
     resolve_senses(r)

@@ -252,6 +252,11 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue
         for j in others:
             relate(i, j, own=True)  # "POI 1 first": before the rest, never before its own tasks
+    for f in frames:
+        # "... and spot_rgb at them in the opposite order": its places in turn, as `_said_orders` set them
+        if f.said_order and not f.negative:
+            for s, (p0, p1) in itertools.product(f.senses, itertools.pairwise(f.places)):
+                edges.add(((s, p0), (s, p1)))
     for i, f in enumerate(frames):
         if f.last_here and of_frame.get(i):
             own = set(of_frame[i])
