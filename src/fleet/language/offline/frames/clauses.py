@@ -401,6 +401,11 @@ class ClauseReader(ReaderState):
                 rel.extend((j, idx) for j in earlier)
             elif lab == "before" or lab in ("after", "until"):
                 rel.extend((idx, j) for j in earlier)
+                if lab == "until":
+                    # "have it wait at each one until spot_ir is done there": the waiting is the relation's
+                    for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)",
+                                           self.reading.frames[prev].lo, self.reading.frames[prev].hi, free=True):
+                        w.use(a, b)
             elif lab == "once":
                 rel.append((idx, prev))
             else:

@@ -445,8 +445,9 @@ class ItemReaders(ReaderState):
             items.append(Item(a, b, "report"))
             for c, d, _m2 in w.find(r"(?:on|for|about|per|of)?\s*(?:the\s+)?(?:findings|results|inspections?|observations|outcome)", b, min(b + 5, len(w)), free=True):
                 w.use(c, d)
-        for a, b, _m in w.find(r"(?:happens?|comes?|goes?|is done|are done|be done|should be done|done|go)?\s*first|firstly|to begin with|to start with|"
-                               r"at first|beforehand", free=True):
+        # ("POI 2 first overall": first of all the work, which a "first" is unless a place scopes it)
+        for a, b, _m in w.find(r"(?:(?:happens?|comes?|goes?|is done|are done|be done|should be done|done|go)?\s*first|firstly|to begin with|to start with|"
+                               r"at first|beforehand)(?:\s+(?:overall|of all|across the board|in the whole (?:plan|run|job)))?", free=True):
             w.use(a, b)
             items.append(Item(a, b, "first"))
         for a, b, _m in w.find(ACTION_VERBS + "|" + ACTION_NOUNS, free=True):

@@ -151,7 +151,8 @@ def emit(st: ParseState, reading: Reading) -> None:
         # backward "each" only spreads the later work
         enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
         # "Once they have been, look at each of them": a plural "they" done is the whole set done
-        plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
+        # ("until spot_ir is done there": "there" is the place of the other clause, each of them in turn)
+        plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive and m.said not in ("there", "here") for m in fa.mentions)
         later = fb.distributive and not (not fa_dist and ((phase and enumerated) or plural_done) and bool(fb.mentions)
                                          and all(m.kind == "ref" for m in fb.mentions))
         # "Before the RGB robot looks at either POI, the IR robot must have finished both": the later
