@@ -50,6 +50,8 @@ def resolve_places(r: ReaderState) -> None:
         for m in refs:
             if explicit and m.said in ("it", "its", "them", "they", "there") and any(e.hi <= m.lo for e in explicit):
                 continue  # "Start with POI 2 and finish it": the place said just before in the same frame
+            if m.said in ("its", "their") and any(e.lo == m.hi or e.lo == m.hi + 1 for e in explicit):
+                continue  # "the camera robot starts on its two points": the robot's places, named after it
             if re.search(r"\b(?:one|either|any|some)\s+of\s+" + re.escape(m.said) + r"\b", f.text.lower()):
                 # "only one of them, POI 1": the place said beside it picks which one; alone it is a question
                 if not explicit and (f.text, "which one? name the point of interest") not in r.reading.unread:
