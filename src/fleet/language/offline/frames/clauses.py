@@ -486,8 +486,6 @@ class ClauseReader(ReaderState):
                 f.senses.append(str(it.value))
             elif it.kind == "missing":
                 f.missing.append(str(it.value))
-            elif it.kind == "said_order":
-                f.said_order = str(it.value)
             elif it.kind == "count":
                 f.count = int(str(it.value))
             elif it.kind == "agent":

@@ -12,7 +12,8 @@ from fleet.model import Mission
 
 #: items that only switch a frame's flag on: item kind -> Frame attribute
 FLAG_OF_ITEM = {"all": "all_senses", "neg": "negative", "same": "same", "action": "action", "first": "first",
-                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro", "tool": "tool"}
+                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro", "tool": "tool",
+                "reverse": "reverse"}
 
 
 @dataclass
@@ -51,7 +52,7 @@ class Frame:
     pro: bool = False  # "do it for the first": the senses of the action said last, even a negated one
     after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
     instruments: bool = False  # "with both cameras": every instrument, so every sense (checked against the senses said)
-    said_order: str = ""  # "in the opposite order" (reverse) or "in the same order" (same): of the places an order said before
+    reverse: bool = False  # "in the opposite order": the places of an order said before, reversed
 
 
 @dataclass

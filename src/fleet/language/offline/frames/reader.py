@@ -91,6 +91,9 @@ class Reader(ItemReaders, ClauseReader):
         self.reading.remarks.extend(use_remarks(w, tuple(pat for pat, _rid in self.robot_names)))
         step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
         self._no_order(w)  # before the labels take "there are"
+        for a, b, _m in w.find(_EACH_AFTER_PREVIOUS, free=True):
+            if re.search(r"\b(?:order|sequence|one after (?:the other|another))\b", w.joined(0, a)):
+                w.use(a, b)  # "Do them in this order, each one only after the previous is done": that order said again
         self._labels(w)
         # "POI 2 is by the freezer": the place of a statement is no work of the action said before
         self._intro = self._intro or stated > 0
@@ -181,11 +184,11 @@ class Reader(ItemReaders, ClauseReader):
                                r"(?=\s+(?:for|at|on|to|with|in|of)\b)(?!\s+in\s+(?:\w+\s+){0,2}(?:order|sequence|turn)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "pro"))
-        # "spot_rgb looks at them in the opposite order": the places of an order said before, reversed (or kept)
-        for a, b, m in w.find(r"(?:in\s+)?(?:the\s+)?(?:(opposite|reverse|reversed|inverse|inverted|backward|backwards)|(same|identical))\s+(?:order|sequence)|"
+        # "spot_rgb looks at them in the opposite order": the places of an order said before, reversed
+        for a, b, _m in w.find(r"(?:in\s+)?(?:the\s+)?(?:opposite|reverse|reversed|inverse|inverted|backward|backwards)\s+(?:order|sequence)|"
                               r"(?:(?:the\s+)?other\s+way\s+(?:round|around)|in\s+reverse)", free=True):
             w.use(a, b)
-            items.append(Item(a, b, "said_order", "same" if m.group(2) else "reverse"))
+            items.append(Item(a, b, "reverse"))
         self._sense_questions(w, items)
         self._both_kinds(w, items)
         for mention in placefind.find(w, self.team, 0, n, self.aliases):
@@ -430,6 +433,11 @@ _ORDER_LABEL = (r"(?:the\s+)?(?:only\s+)?(?:job\s+|work\s+|task\s+)?(?:order|ord
                 r"(?:\s+(?:rules?|constraints?|requirements?))?\s*(?::|[—–]|-(?=\s))(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|doesn't|does not|not)\b)")
 
 
+#: "each one only after the previous is done": each piece of work after the one said before it
+_EACH_AFTER_PREVIOUS = (r",?\s*each(?: one)? (?:only )?(?:after|once|when) the (?:previous|last|one before|preceding)(?: one)?"
+                        r"(?: (?:is|has been|was|are) (?:done|finished|complete|completed|over))?")
+
+
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
 _ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|"
               # "no sequencing needed", "nothing fancy about sequencing"
@@ -497,13 +505,13 @@ def _first_as_relations(reading: Reading) -> None:
             f.first = False
 
 
-def _said_orders(reading: Reading) -> None:
+def _reversed_orders(reading: Reading) -> None:
     """"spot_ir looks at POI 2 and then POI 1, and spot_rgb at them in the opposite order": the frame
     is its work at the places of the order said last between frames of one place each, in that
-    order reversed (or kept, "in the same order"); with no such order it is reported."""
+    order reversed; with no such order it is reported."""
     frames = reading.frames
     for i, f in enumerate(frames):
-        if not f.said_order:
+        if not f.reverse:
             continue
         pairs = [(a, b) for a, b in (*reading.relations, *reading.then_pairs) if a < i and b < i
                  and len(frames[a].places) == len(frames[b].places) == 1 and frames[a].places != frames[b].places]
@@ -512,7 +520,7 @@ def _said_orders(reading: Reading) -> None:
             continue
         last = frames[pairs[-1][0]].sentence
         seq = list(dict.fromkeys(p for a, b in pairs if frames[a].sentence == last for p in (*frames[a].places, *frames[b].places)))
-        f.places = tuple(reversed(seq)) if f.said_order == "reverse" else tuple(seq)
+        f.places = tuple(reversed(seq))
         f.distributive = False
 
 
@@ -524,7 +532,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     for k, text in enumerate(texts):
         r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
     resolve_places(r)
-    _said_orders(r.reading)
+    _reversed_orders(r.reading)
     _first_as_relations(r.reading)
     copy_same(r)
     resolve_senses(r)

@@ -254,8 +254,8 @@ def emit(st: ParseState, reading: Reading) -> None:
         for j in others:
             relate(i, j, own=True)  # "POI 1 first": before the rest, never before its own tasks
     for f in frames:
-        # "... and spot_rgb at them in the opposite order": its places in turn, as `_said_orders` set them
-        if f.said_order and not f.negative:
+        # "... and spot_rgb at them in the opposite order": its places in turn, as `_reversed_orders` set them
+        if f.reverse and not f.negative:
             for s, (p0, p1) in itertools.product(f.senses, itertools.pairwise(f.places)):
                 edges.add(((s, p0), (s, p1)))
     for i, f in enumerate(frames):
