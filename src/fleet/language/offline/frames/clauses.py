@@ -20,6 +20,10 @@ WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?
 #: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
 _DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
 
+#: a wait said not to be needed
+_NO_WAIT = (r"(?:doesn't|does not|don't|do not|didn't|did not|won't|will not|needn't|need not|needs not|not|never|no need(?:\s+for\s+\S+(?:\s+\S+)?)?\s+to|without)"
+            r"\s+(?:(?:have|has|need|needs|got)\s+to\s+)?(?:wait|waits|waiting)(?:\s+(?:until|till|for))?")
+
 #: work said done or delivered ("both IR readings are in", "the photos are finished")
 _DONE_OR_IN = re.compile(r"\b(?:is|are|has been|have been|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over|in|taken|available|ready)$")
 
@@ -66,6 +70,9 @@ class ClauseReader(ReaderState):
         marks: list[tuple[int, int, str]] = [(i, i + 1, ",") for i, t in enumerate(w.tokens)
                                              if t in (",", ";", ":", "(", ")", "-", "–", "—") and not w.used[i] and i not in inner]
         marks.extend(self._pre_marks)
+        # "spot_ir doesn't have to wait until ...", "no need for it to wait for ...": no order, never the
+        # order the "until" would say; its words are left unread (reported), not related
+        marks.extend((a, b, ",") for a, b, _m in w.find(_NO_WAIT))
         marks.extend((a, b, ",") for a, b in self._list_marks if a > 0 and not any(a < e and s < b for s, e, _l in marks))
         connectives = (
             (SEQ_HEAD, "then"),
