@@ -442,7 +442,7 @@ _EACH_AFTER_PREVIOUS = (r",?\s*each(?: one)? (?:only )?(?:after|once|when) the (
 _ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|"
               # "no sequencing needed", "nothing fancy about sequencing"
               r"no (?:sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:needed|required|necessary|wanted)|"
-              r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*any|(?:is\s+)?(?:free|open|flexible|optional))|"
+              r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*(?:any|free|open|flexible|optional|whatever)|(?:is\s+)?(?:free|open|flexible|optional))|"
               r"no (?:particular|specific|set|fixed|required) (?:order|sequence))(?:\s+(?:is|are|would be|will do|works)(?:\s+(?:fine|ok|okay|good|acceptable|allowed))?)?")
 
 
