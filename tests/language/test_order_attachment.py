@@ -159,3 +159,20 @@ def test_each_one_after_the_previous_says_the_order_again() -> None:
 
 def test_each_one_after_the_previous_with_no_order_said_is_reported() -> None:
     assert refused("Photograph POI 2 and heat-scan POI 2. Each one only after the previous is done.")
+
+
+@pytest.mark.parametrize("text", [
+    "Both robots photograph and heat-scan POI 2, and only when they're done there do they move on to POI 1 and do the same.",
+    "Both robots inspect POI 2 in both ways first, and only when they're both finished there do they head to POI 1 and do the same thing.",
+    "Photograph and heat-scan POI 2, then go to POI 1 and do the same.",
+])
+def test_only_when_done_there_do_they_go_on_orders_the_places(text: str) -> None:
+    assert closed(read(text)) == {V2: set(), T2: set(), V1: {V2, T2}, T1: {V2, T2}}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph both POIs; once they're both done, heat-scan them.", {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}),
+    ("Photograph both POIs, and once they're done, heat-scan each of them.", {V1: [], V2: [], T1: [V1], T2: [V2]}),
+])
+def test_once_theyre_done_is_the_work_said_before(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

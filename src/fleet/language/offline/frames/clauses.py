@@ -18,7 +18,7 @@ WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?
 
 
 #: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
-_DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
+_DONE = re.compile(r"(?:\b(?:is|are|has been|have been|gets?|got|was|were)|\w+'(?:re|s))\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
 
 #: a wait said not to be needed
 _NO_WAIT = (r"(?:doesn't|does not|don't|do not|didn't|did not|won't|will not|needn't|need not|needs not|not|never|no need(?:\s+for\s+\S+(?:\s+\S+)?)?\s+to|without)"
@@ -37,6 +37,11 @@ _THOSE_WORK = re.compile(r"\b(?:(?:those|these)\s+(?:two\s+)?(?:looks|checks|ins
 #: words after a completion word that still belong to its clause ("once it is done at POI 1")
 _CLAUSE_TAILS = frozenset(["at", "on", "in", "for", "with", "by", "from", "there", "here", "everywhere", "first", "too", "as", "both", "already", "and", "or"])
 
+
+#: place adverbs that end a clause said done ("once they're done there ...")
+_PLACE_ADVERBS = frozenset(["there", "here", "everywhere"])
+#: an auxiliary before its subject opens the main clause after an "only when" clause ("... do they go over")
+_INVERTED = frozenset(["do", "does", "can", "may", "should", "will", "shall", "must", "are", "is"])
 
 #: verbs of doing that open a clause of their own after "and" ("... and do POI 2 with both cameras")
 _DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
@@ -330,8 +335,11 @@ class ClauseReader(ReaderState):
             end = min((s for s, _e, _l in marks if s >= b), default=len(w))
             done = w.find(_DONE.pattern, b, end)
             # "... is finished at POI 1, ...": a phrase after the completion word is still its clause's
-            if done and done[0][1] < end and w.tokens[done[0][1]] not in _CLAUSE_TAILS:
-                out.append((done[0][1], done[0][1], ","))
+            k = done[0][1] if done else end
+            while k < end and w.tokens[k] in _PLACE_ADVERBS and k + 1 < end and w.tokens[k + 1] in _INVERTED:
+                k += 1  # "only when they're both done there do they go over to ...": the place adverb is the clause's
+            if done and k < end and w.tokens[k] not in _CLAUSE_TAILS:
+                out.append((k, k, ","))
         return out
 
     @staticmethod

@@ -160,11 +160,13 @@ class Reader(ItemReaders, ClauseReader):
         items.extend(Item(a, b, "neg") for a, b in self._pre_neg)
         self._pre_neg = []
         self._whole_marks = set()
-        for a, b, m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:all\s+(?:of\s+)?)?(?:that|this|it|they|those|these|both|all|everything)"
-                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?(?:\s+(?:all|both|each|fully|completely|entirely|totally))?"
+        for a, b, m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:all\s+(?:of\s+)?)?(?:(?:that|this|it|they|those|these|both|all|everything)"
+                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?|they're|it's|that's)(?:\s+(?:all|both|each|fully|completely|entirely|totally))?"
                                r"\s+(?:done|finished|complete|completed|over|ready)"
                                # "once it's done with both": the work said, at its places
-                               r"(?:\s+(?:with|at)\s+(?:both(?:\s+of\s+them)?|them(?:\s+both|\s+all)?|all(?:\s+of\s+them)?|it|that|those|these|everything))?",
+                               r"(?:\s+(?:with|at)\s+(?:both(?:\s+of\s+them)?|them(?:\s+both|\s+all)?|all(?:\s+of\s+them)?|it|that|those|these|everything))?"
+                               # ("once they're done there": the work at that place, which the connective reads)
+                               r"(?!\s+(?:there|here)\b)",
                                free=True):
             w.use(a, b)
             self._pre_marks.append((a, b, "then"))

@@ -50,6 +50,11 @@ def resolve_places(r: ReaderState) -> None:
         for m in refs:
             if explicit and m.said in ("it", "its", "them", "they", "there") and any(e.hi <= m.lo for e in explicit):
                 continue  # "Start with POI 2 and finish it": the place said just before in the same frame
+            if m.said == "both" and _FLOATING_BOTH.search(f.text.lower()) and any(o is not m and (o.kind != "ref" or o.said in ("there", "here"))
+                                                                                for o in f.mentions):
+                continue  # "only when they're both done there": both robots, the place said beside it
+            if m.said == "they" and any(e.lo >= m.hi for e in explicit):
+                continue  # "do they move on to POI 1": the robots, the subject of a clause that names its place
             if m.said in ("its", "their") and any(e.lo == m.hi or e.lo == m.hi + 1 for e in explicit):
                 continue  # "the camera robot starts on its two points": the robot's places, named after it
             if re.search(r"\b(?:one|either|any|some)\s+of\s+" + re.escape(m.said) + r"\b", f.text.lower()):
@@ -111,6 +116,11 @@ def resolve_places(r: ReaderState) -> None:
             f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
             f.distributive = any(m.distributive for m in shared) and len(f.places) > 1
             continue
+        trip = next((g for g in reversed(frames[:i]) if g.group == f.group and g.sentence == f.sentence and g.kind == "navigate" and g.places), None)
+        if f.same and trip is not None:
+            # "... do they move on to POI 1 and do the same": the same work at the place of the trip
+            f.places, f.distributive = trip.places, trip.distributive
+            continue
         if f.any_ and any(i in rel for rel in r.reading.relations):
             continue  # "POI 1 also: RGB, but only after every IR scan is in": every IR scan, not those of the sentence's places
         if f.sentence in scope:
@@ -159,6 +169,10 @@ def resolve_places(r: ReaderState) -> None:
             # them, so what they are for was not understood (an apposition, "the POIs, both of
             # them", names no new place)
             r.reading.unread.append((f.text, "what should be done there was not understood"))
+
+
+#: "they're both done", "have both finished": "both" of the subject, not of places
+_FLOATING_BOTH = re.compile(r"(?:'re|\bare|\bwere|\bhave|\bhad)\s+both\s+(?:been\s+)?(?:done|finished|complete|completed|over|through)\b")
 
 
 #: all the work at a place said by how much of it is done ("Do POI 1 completely (IR and RGB)")
