@@ -176,3 +176,12 @@ def test_only_when_done_there_do_they_go_on_orders_the_places(text: str) -> None
 ])
 def test_once_theyre_done_is_the_work_said_before(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("POI 2, then POI 1: photo and heat scan at each.", {V2: set(), T2: set(), V1: {V2, T2}, T1: {V2, T2}}),
+    ("POI 1 and then POI 2: heat scan and photo at each.", {V1: set(), T1: set(), V2: {V1, T1}, T2: {V1, T1}}),
+])
+def test_places_in_turn_as_the_label_of_the_work_after_a_colon(text: str, want: dict[str, set[str]]) -> None:
+    # the work after the colon is not a step after the first place: no order inside a place
+    assert closed(read(text)) == want

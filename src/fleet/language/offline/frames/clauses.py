@@ -311,6 +311,8 @@ class ClauseReader(ReaderState):
                 local_then = []
             if local_then and lab == "and" and here and self.reading.frames[here[-1][0]].closed:
                 local_then = []  # "..., and inspect POI 2 thermally": a clause of its own, after a comma
+            if local_then and lab == "," and w.tokens[sp[0]:sp[1]] == [":"]:
+                local_then = []  # "POI 2, then POI 1: photo and heat scan at each": the work the places in turn are a label of
             if local_then and lab in ("then", "and"):
                 self.reading.then_pairs.extend((j, idx) for j in local_then)
             frame.after_all, whole = frame.after_all or whole, False
