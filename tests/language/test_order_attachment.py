@@ -185,3 +185,11 @@ def test_once_theyre_done_is_the_work_said_before(text: str, want: dict[str, lis
 def test_places_in_turn_as_the_label_of_the_work_after_a_colon(text: str, want: dict[str, set[str]]) -> None:
     # the work after the colon is not a step after the first place: no order inside a place
     assert closed(read(text)) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Both robots inspect both POIs; nothing starts at POI 1 until both are finished at POI 2.",
+    "Both robots inspect both POIs, and nobody touches POI 1 until both have finished at POI 2.",
+])
+def test_both_of_the_robots_said_done_at_a_place_is_the_work_there(text: str) -> None:
+    assert closed(read(text)) == {V2: set(), T2: set(), V1: {V2, T2}, T1: {V2, T2}}

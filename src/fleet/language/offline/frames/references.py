@@ -171,8 +171,9 @@ def resolve_places(r: ReaderState) -> None:
             r.reading.unread.append((f.text, "what should be done there was not understood"))
 
 
-#: "they're both done", "have both finished": "both" of the subject, not of places
-_FLOATING_BOTH = re.compile(r"(?:'re|\bare|\bwere|\bhave|\bhad)\s+both\s+(?:been\s+)?(?:done|finished|complete|completed|over|through)\b")
+#: "they're both done", "have both finished", "both are done at the cone": "both" of the subject, not of places
+_FLOATING_BOTH = re.compile(r"(?:(?:'re|\bare|\bwere|\bhave|\bhad)\s+both|\bboth\s+(?:are|were|have|had|have been|are all))\s+(?:been\s+)?"
+                            r"(?:done|finished|complete|completed|over|through)\b")
 
 
 #: all the work at a place said by how much of it is done ("Do POI 1 completely (IR and RGB)")
