@@ -297,7 +297,7 @@ class ClauseReader(ReaderState):
             if {"but", "whereas", "while", "whilst"} & set(gap):
                 clause_start = len(here)  # "X at poi_1, but poi_2 needs A and then B": a clause of its own
             tasked = [j for j, _lab, _sp in here[clause_start:] if self.reading.frames[j].kind in ("inspect", "navigate", "places")
-                      and not self.reading.frames[j].negative]
+                      and not self.reading.frames[j].negative and not self._scope_label(w, j)]
             if lab == "then" and tasked and not any(self.reading.frames[j].first for j in tasked) and sp not in {(a, b) for a, b, _l in self._pre_marks} and not frame.negative:
                 # "poi_2 needs a thermal and then a visual inspection", "Visually inspect POI 1, then
                 # POI 2 thermally": a "then" inside a sentence orders the work of that sentence only,
@@ -436,6 +436,13 @@ class ClauseReader(ReaderState):
             w.use(*here[0][2])
             self._whole_place(w, first, second)
 
+    def _scope_label(self, w: Words, i: int) -> bool:
+        """Is frame i places that head the sentence's work ("At both POIs: heat scan, then photo",
+        "For each POI, photo then heat scan"), not work a "then" orders?"""
+        f = self.reading.frames[i]
+        return f.kind == "places" and f.scope and (w.tokens[f.hi:f.hi + 1] == [":"] or (
+            f.lo == 0 and f.closed and re.match(r"(?:at|for|on)\s", f.text.lower()) is not None))
+
     def _subject_pronoun(self, f: Frame, prev: int) -> bool:
         """Is frame f only a pronoun ("it", "him", "her") after a clause that names no place of its
         own ("spot rgb after it"), so that it refers to the work said before that clause?"""
@@ -486,7 +493,7 @@ class ClauseReader(ReaderState):
     def _frame(self, k: int, w: Words, lo: int, hi: int, mine: list[Item]) -> Frame | None:
         if not mine:
             return None
-        f = Frame(k, lo, hi, 0, text=w.source(lo, hi), closed=w.tokens[hi:hi + 1] in ([","], [";"]))
+        f = Frame(k, lo, hi, 0, text=w.source(lo, hi), closed=w.tokens[hi:hi + 1] in ([","], [";"], [":"]))
         strong = any(it.kind == "sense" for it in mine)
         for it in mine:
             if it.kind == "tool" and strong and self._coordinated(w, it, mine):
