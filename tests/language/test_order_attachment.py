@@ -193,3 +193,30 @@ def test_places_in_turn_as_the_label_of_the_work_after_a_colon(text: str, want: 
 ])
 def test_both_of_the_robots_said_done_at_a_place_is_the_work_there(text: str) -> None:
     assert closed(read(text)) == {V2: set(), T2: set(), V1: {V2, T2}, T1: {V2, T2}}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Photograph and heat-scan both POIs. At POI 1 thermal before visual; at POI 2 the order does not matter.", {T1: [], V1: [T1], T2: [], V2: []}),
+    ("At each POI the heat scan must come before the photo; the order between the two POIs is up to you.", {T1: [], V1: [T1], T2: [], V2: [T2]}),
+    ("Sequence at each POI: photo, then heat scan. Begin with whichever POI you like.", {V1: [], T1: [V1], V2: [], T2: [V2]}),
+    ("Photograph and heat-scan both POIs, in any order at each, POI 2 done before POI 1.",
+     {V2: [], T2: [], V1: [T2, V2], T1: [T2, V2]}),
+])
+def test_a_free_order_of_a_scope_leaves_the_rest_ordered(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph and heat-scan both POIs, thermal first at each; at POI 1 the order is free.",
+    "Heat-scan POI 1 before POI 2 and photograph both; the order between the POIs doesn't matter.",
+])
+def test_a_free_order_of_a_scope_at_odds_with_an_order_read_is_reported(text: str) -> None:
+    assert refused(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("At both POIs: heat scan, then photo.", {T1: [], V1: [T1], T2: [], V2: [T2]}),
+    ("For each POI, photo then heat scan.", {V1: [], T1: [V1], V2: [], T2: [V2]}),
+])
+def test_places_heading_the_work_are_no_step_of_a_then(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

@@ -77,6 +77,9 @@ class Reading:
     counts: list[tuple[str, int]] = field(default_factory=list)
     #: "any order", "either order is fine": no order, checked against the orders read
     any_order: list[str] = field(default_factory=list)
+    #: "at POI 1 the order is free", "the order between the two points does not matter": (span,
+    #: "within" | "between", places): no order among the work at each place, or across the places
+    free_orders: list[tuple[str, str, tuple[str, ...]]] = field(default_factory=list)
 
 
 @dataclass

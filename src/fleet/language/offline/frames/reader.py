@@ -91,6 +91,7 @@ class Reader(ItemReaders, ClauseReader):
         self.reading.remarks.extend(use_remarks(w, tuple(pat for pat, _rid in self.robot_names)))
         step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
         self._no_order(w)  # before the labels take "there are"
+        self._free_orders(w)  # before the free orders of the whole take "the order is free"
         for a, b, _m in w.find(_EACH_AFTER_PREVIOUS, free=True):
             if re.search(r"\b(?:order|sequence|one after (?:the other|another))\b", w.joined(0, a)):
                 w.use(a, b)  # "Do them in this order, each one only after the previous is done": that order said again
@@ -286,6 +287,16 @@ class Reader(ItemReaders, ClauseReader):
             if not m.group(1):
                 self.reading.any_order.append(w.source(a, b))
 
+    def _free_orders(self, w: Words) -> None:
+        """A free order said of a scope: among the work at places ("at POI 1 the order is free",
+        "sensors in any order at each") or between places ("the order between the two points does
+        not matter", "start at whichever POI you like"); checked against the orders read."""
+        for a, b, m in w.find(_SCOPED_FREE, free=True):
+            named = [p for mn in placefind.find(w, self.team, a, b, self.aliases) if mn.kind in ("explicit", "all") for p in mn.places]
+            places = tuple(dict.fromkeys(named)) or tuple(placefind.pois(self.team))
+            w.use(a, b)
+            self.reading.free_orders.append((w.source(a, b), "between" if m.group("across") else "within", places))
+
     def _step_refs(self, w: Words) -> list[tuple[int, int, str, int]]:
         """"2) visual @ POI 2 (after 1)", "3) photo of POI 1, after step 2": an item of a numbered
         list said after (or before) another by its number: (lo, hi, "after" | "before", number)."""
@@ -354,6 +365,8 @@ class Reader(ItemReaders, ClauseReader):
         # ("Lab note, run 3:", "Trial 7:", "Field log:": a record's heading)
         for pattern in (HEADING + r"\s*:",
                         _ORDER_LABEL,
+                        # "Sequence at each POI: RGB pass, then IR pass": the label word only; its places are the sentence's scope
+                        r"(?:the\s+)?(?:order|ordering|sequence|sequencing)(?=\s+(?:at|for|on)\s+(?:each|every|both|all)\b[^:;,.]{0,30}:)",
                         r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|checklist|check list|to do|todo|plan|"
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
@@ -438,6 +451,17 @@ _ORDER_LABEL = (r"(?:the\s+)?(?:only\s+)?(?:job\s+|work\s+|task\s+)?(?:order|ord
 #: "each one only after the previous is done": each piece of work after the one said before it
 _EACH_AFTER_PREVIOUS = (r",?\s*each(?: one)? (?:only )?(?:after|once|when) the (?:previous|last|one before|preceding)(?: one)?"
                         r"(?: (?:is|has been|was|are) (?:done|finished|complete|completed|over))?")
+
+
+#: a free order with its scope (see `Reader._free_orders`): "across" names a free order between places
+_FREE = r"(?:is\s+(?:free|open|flexible|up to you|not important|unimportant)|(?:does not|doesn't|do not|don't)\s+matter|can be anything)"
+_PLACE_WORDS = r"(?:pois?|points?(?: of interest)?|places?|spots?|sites?|locations?|targets?)"
+_SCOPED_FREE = (r"(?:at|for|on)\s+(?:\S+\s+){1,4}?,?\s*(?:the\s+)?(?:order|sequence)\s+" + _FREE + r"|"
+                r"(?:the\s+)?(?:order|sequence)\s+(?:at|for|on|within)\s+(?:\S+\s+){1,4}?" + _FREE + r"|"
+                r"(?:in\s+)?(?:any|either|whatever)\s+order\s+at\s+each(?:\s+(?:one|" + _PLACE_WORDS + r"))?|"
+                r"at\s+each(?:\s+(?:one|" + _PLACE_WORDS + r"))?\s*,?\s+in\s+(?:any|either|whatever)\s+order|"
+                r"(?P<across>(?:the\s+)?(?:order|sequence)\s+(?:between|among|across|of)\s+(?:the\s+)?(?:two\s+|both\s+)?" + _PLACE_WORDS + r"\s+" + _FREE + r"|"
+                r"(?:start|begin)\s+(?:at|with)\s+(?:whichever|either|any)\s+(?:one|" + _PLACE_WORDS + r")(?:\s+(?:you like|you want|you prefer|first))?)")
 
 
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
