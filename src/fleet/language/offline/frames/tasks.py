@@ -263,9 +263,9 @@ def emit(st: ParseState, reading: Reading) -> None:
             own = set(of_frame[i])
             edges.update((x, y) for x in tasks if x[1] in f.places and x not in own and x[0] != "navigate" for y in of_frame[i])
     edges = {(x, y) for x, y in edges if x in keep and y in keep}
-    for span, scope, places in reading.free_orders:
+    for span, scope, where in reading.free_orders:
         # "at POI 1 the order is free": no order read among the work there (or across the places)
-        if any(x[1] in places and y[1] in places and (x[1] == y[1]) == (scope == "within") for x, y in edges):
+        if any(x[1] in where and y[1] in where and (x[1] == y[1]) == (scope == "within") for x, y in edges):
             reading.unread.append((span, "an order was asked for too: which work may go in any order?"))
     # place by place, visual before thermal (then any other sense), as far as the order allows
     place_rank = {p: k for k, p in enumerate(dict.fromkeys(p for _s, p in tasks))}
