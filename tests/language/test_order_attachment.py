@@ -220,3 +220,16 @@ def test_a_free_order_of_a_scope_at_odds_with_an_order_read_is_reported(text: st
 ])
 def test_places_heading_the_work_are_no_step_of_a_then(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Inspect both POIs both ways; don't photograph POI 1 first.",
+    "Photograph and heat-scan both POIs. POI 2 should not go first.",
+    "Heat-scan both POIs and photograph them, but never do the thermal one at POI 1 first.",
+])
+def test_a_negated_first_is_reported_never_read_as_no_work(text: str) -> None:
+    assert refused(text)
+
+
+def test_a_negation_beside_a_first_still_takes_its_work_out() -> None:
+    assert read("Photograph POI 1 first, and don't heat-scan POI 2.") == {V1: []}

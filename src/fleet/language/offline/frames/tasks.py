@@ -54,6 +54,11 @@ def emit(st: ParseState, reading: Reading) -> None:
     for i, f in enumerate(frames):
         if not f.negative:
             continue
+        if f.first:
+            # "don't photograph POI 1 first", "POI 1 should not go first": the order is negated, not the
+            # work; which work goes first instead is not said
+            reading.unread.append((f.text, "an order said not to hold: say which work goes first"))
+            continue
         if not (f.senses or f.all_senses or f.mentions or f.action or f.same):
             # "but never at night": a negation of nothing the reader knows takes nothing out
             reading.unread.append((f.text, "a constraint was not understood"))
