@@ -18,7 +18,14 @@ WHOLE_WORK = re.compile(r"\b(?:(?:any|all)(?: of)?(?: the)? (?:work|tasks?|jobs?
 
 
 #: a place said done ("until POI 1 is completely done"): all the work there, not the work before it repeated
-_DONE = re.compile(r"\b(?:is|are|has been|have been|gets?|got|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
+_DONE = re.compile(r"(?:\b(?:is|are|has been|have been|gets?|got|was|were)|\w+'(?:re|s))\s+(?:\w+\s+)?(?:done|finished|complete|completed|over)\b")
+
+#: a wait said not to be needed
+_NO_WAIT = (r"(?:doesn't|does not|don't|do not|didn't|did not|won't|will not|needn't|need not|needs not|not|never|no need(?:\s+for\s+\S+(?:\s+\S+)?)?\s+to|without)"
+            r"\s+(?:(?:have|has|need|needs|got)\s+to\s+)?(?:wait|waits|waiting)(?:\s+(?:until|till|for))?")
+
+#: work said done or delivered ("both IR readings are in", "the photos are finished")
+_DONE_OR_IN = re.compile(r"\b(?:is|are|has been|have been|was|were)\s+(?:\w+\s+)?(?:done|finished|complete|completed|over|in|taken|available|ready)$")
 
 #: references to all the work said before ("do them in this order")
 _THE_WORK_SAID = frozenset(["them", "them all", "all of them", "each of them", "all of these", "all of those"])
@@ -30,6 +37,11 @@ _THOSE_WORK = re.compile(r"\b(?:(?:those|these)\s+(?:two\s+)?(?:looks|checks|ins
 #: words after a completion word that still belong to its clause ("once it is done at POI 1")
 _CLAUSE_TAILS = frozenset(["at", "on", "in", "for", "with", "by", "from", "there", "here", "everywhere", "first", "too", "as", "both", "already", "and", "or"])
 
+
+#: place adverbs that end a clause said done ("once they're done there ...")
+_PLACE_ADVERBS = frozenset(["there", "here", "everywhere"])
+#: an auxiliary before its subject opens the main clause after an "only when" clause ("... do they go over")
+_INVERTED = frozenset(["do", "does", "can", "may", "should", "will", "shall", "must", "are", "is"])
 
 #: verbs of doing that open a clause of their own after "and" ("... and do POI 2 with both cameras")
 _DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
@@ -63,6 +75,9 @@ class ClauseReader(ReaderState):
         marks: list[tuple[int, int, str]] = [(i, i + 1, ",") for i, t in enumerate(w.tokens)
                                              if t in (",", ";", ":", "(", ")", "-", "–", "—") and not w.used[i] and i not in inner]
         marks.extend(self._pre_marks)
+        # "spot_ir doesn't have to wait until ...", "no need for it to wait for ...": no order, never the
+        # order the "until" would say; its words are left unread (reported), not related
+        marks.extend((a, b, ",") for a, b, _m in w.find(_NO_WAIT))
         marks.extend((a, b, ",") for a, b in self._list_marks if a > 0 and not any(a < e and s < b for s, e, _l in marks))
         connectives = (
             (SEQ_HEAD, "then"),
@@ -202,7 +217,9 @@ class ClauseReader(ReaderState):
                 label_agent = frame.agent
                 continue
             subject = frame.agent is not None and frame.kind == "inspect" and not (frame.mentions or frame.action or frame.negative or frame.same)
-            if subject and gi + 1 < len(groups) and groups[gi + 1][0][2] == "then" and groups[gi + 1][0][3][0] == hi:
+            # (a "then" with nothing after it is the robot's own "afterwards": "the visual one only after it has finished")
+            said_after = gi + 1 < len(groups) and any(groups[gi + 1][0][0] <= it.lo < groups[gi + 1][-1][1] for it in items)
+            if subject and said_after and groups[gi + 1][0][2] == "then" and groups[gi + 1][0][3][0] == hi:
                 # "the other robot should then do the same", "the same robot should then check poi_2": the
                 # robot (and the senses it was said by) is the subject of what follows "then"
                 subject_agent, subject_senses = frame.agent, list(frame.senses)
@@ -246,6 +263,13 @@ class ClauseReader(ReaderState):
                 # "Once they have been, ...": the verb phrase is elided, the action said last on them
                 frame.kind, frame.senses, frame.action, frame.scope = "inspect", list(said_before[-1].senses), True, False
                 places_only = False
+            if places_only and len(here) > 1 and lab in ("after", "before", "until", "once") and self._subject_pronoun(frame, here[-1][0]):
+                # "spot ir goes first at each poi, spot rgb after it": the pronoun is the work said
+                # before the clause it is in (a robot, or "the thermal one"), not that clause's place
+                said = self.reading.frames[here[-2][0]]
+                frame.kind, frame.senses, frame.agent, frame.action, frame.scope = said.kind, list(said.senses), said.agent, True, False
+                frame.mentions, frame.all_senses = list(said.mentions), said.all_senses
+                places_only = False
             elided_then = False
             if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) \
                     and not _DONE.search(frame.text.lower()) and (
@@ -273,7 +297,7 @@ class ClauseReader(ReaderState):
             if {"but", "whereas", "while", "whilst"} & set(gap):
                 clause_start = len(here)  # "X at poi_1, but poi_2 needs A and then B": a clause of its own
             tasked = [j for j, _lab, _sp in here[clause_start:] if self.reading.frames[j].kind in ("inspect", "navigate", "places")
-                      and not self.reading.frames[j].negative]
+                      and not self.reading.frames[j].negative and not self._scope_label(w, j)]
             if lab == "then" and tasked and not any(self.reading.frames[j].first for j in tasked) and sp not in {(a, b) for a, b, _l in self._pre_marks} and not frame.negative:
                 # "poi_2 needs a thermal and then a visual inspection", "Visually inspect POI 1, then
                 # POI 2 thermally": a "then" inside a sentence orders the work of that sentence only,
@@ -287,6 +311,8 @@ class ClauseReader(ReaderState):
                 local_then = []
             if local_then and lab == "and" and here and self.reading.frames[here[-1][0]].closed:
                 local_then = []  # "..., and inspect POI 2 thermally": a clause of its own, after a comma
+            if local_then and lab == "," and w.tokens[sp[0]:sp[1]] == [":"]:
+                local_then = []  # "POI 2, then POI 1: photo and heat scan at each": the work the places in turn are a label of
             if local_then and lab in ("then", "and"):
                 self.reading.then_pairs.extend((j, idx) for j in local_then)
             frame.after_all, whole = frame.after_all or whole, False
@@ -311,8 +337,11 @@ class ClauseReader(ReaderState):
             end = min((s for s, _e, _l in marks if s >= b), default=len(w))
             done = w.find(_DONE.pattern, b, end)
             # "... is finished at POI 1, ...": a phrase after the completion word is still its clause's
-            if done and done[0][1] < end and w.tokens[done[0][1]] not in _CLAUSE_TAILS:
-                out.append((done[0][1], done[0][1], ","))
+            k = done[0][1] if done else end
+            while k < end and w.tokens[k] in _PLACE_ADVERBS and k + 1 < end and w.tokens[k + 1] in _INVERTED:
+                k += 1  # "only when they're both done there do they go over to ...": the place adverb is the clause's
+            if done and k < end and w.tokens[k] not in _CLAUSE_TAILS:
+                out.append((k, k, ","))
         return out
 
     @staticmethod
@@ -380,12 +409,20 @@ class ClauseReader(ReaderState):
             mates = [j for j, _lab, _sp in here[:pos] if self.reading.frames[j].group == group and self.reading.frames[j].kind == "inspect"
                      and not self.reading.frames[j].negative and not self.reading.frames[j].mentions] if lab in ("before", "after", "until") else []
             earlier = [j for j in mates if j != prev] + [prev]
-            if lab == "before" and not self._no_start:
+            condition = (lab == "once" or (lab == "after" and self._said_again(idx))) and pos + 1 < len(here) and here[pos + 1][1] != "and"
+            if condition:
+                # "..., and once both are done, visually inspect them", "IR at both POIs, and after
+                # both of those, RGB at POI 1": the clause of work said already is the next one's condition
+                rel.append((idx, here[pos + 1][0]))
+            elif lab == "before" and not self._no_start:
                 rel.extend((j, idx) for j in earlier)
             elif lab == "before" or lab in ("after", "until"):
                 rel.extend((idx, j) for j in earlier)
-            elif lab == "once" and pos + 1 < len(here) and here[pos + 1][1] != "and":
-                rel.append((idx, here[pos + 1][0]))  # "..., and once both are done, visually inspect them"
+                if lab == "until":
+                    # "have it wait at each one until spot_ir is done there": the waiting is the relation's
+                    for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)",
+                                           self.reading.frames[prev].lo, self.reading.frames[prev].hi, free=True):
+                        w.use(a, b)
             elif lab == "once":
                 rel.append((idx, prev))
             else:
@@ -398,6 +435,28 @@ class ClauseReader(ReaderState):
             rel.append((first, second) if here[0][1] in ("once", "after") else (second, first))
             w.use(*here[0][2])
             self._whole_place(w, first, second)
+
+    def _scope_label(self, w: Words, i: int) -> bool:
+        """Is frame i places that head the sentence's work ("At both POIs: heat scan, then photo",
+        "For each POI, photo then heat scan"), not work a "then" orders?"""
+        f = self.reading.frames[i]
+        return f.kind == "places" and f.scope and (w.tokens[f.hi:f.hi + 1] == [":"] or (
+            f.lo == 0 and f.closed and re.match(r"(?:at|for|on)\s", f.text.lower()) is not None))
+
+    def _subject_pronoun(self, f: Frame, prev: int) -> bool:
+        """Is frame f only a pronoun ("it", "him", "her") after a clause that names no place of its
+        own ("spot rgb after it"), so that it refers to the work said before that clause?"""
+        p = self.reading.frames[prev]
+        return bool(f.mentions) and all(m.kind == "ref" and m.said in ("it", "him", "her") for m in f.mentions) \
+            and f.text.lower() in ("it", "him", "her") and p.kind == "inspect" and not p.negative \
+            and not any(m.kind in ("explicit", "all") for m in p.mentions) and (p.agent is not None or bool(p.senses))
+
+    def _said_again(self, i: int) -> bool:
+        """Does frame i only refer back to work said before ("both of those", "the IR readings are
+        in"): no place of its own named, no new action?"""
+        f = self.reading.frames[i]
+        return f.kind == "inspect" and not f.negative and not f.agent and all(m.kind == "ref" for m in f.mentions) \
+            and (bool(f.mentions) or bool(_DONE_OR_IN.search(f.text.lower())))
 
     def _whole_place(self, w: Words, *related: int) -> None:
         """"until all work at poi_1 is done", "before anything starts at poi_2", "nobody starts at
@@ -434,7 +493,7 @@ class ClauseReader(ReaderState):
     def _frame(self, k: int, w: Words, lo: int, hi: int, mine: list[Item]) -> Frame | None:
         if not mine:
             return None
-        f = Frame(k, lo, hi, 0, text=w.source(lo, hi), closed=w.tokens[hi:hi + 1] in ([","], [";"]))
+        f = Frame(k, lo, hi, 0, text=w.source(lo, hi), closed=w.tokens[hi:hi + 1] in ([","], [";"], [":"]))
         strong = any(it.kind == "sense" for it in mine)
         for it in mine:
             if it.kind == "tool" and strong and self._coordinated(w, it, mine):

@@ -12,7 +12,8 @@ from fleet.model import Mission
 
 #: items that only switch a frame's flag on: item kind -> Frame attribute
 FLAG_OF_ITEM = {"all": "all_senses", "neg": "negative", "same": "same", "action": "action", "first": "first",
-                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro", "tool": "tool"}
+                 "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro", "tool": "tool",
+                "reverse": "reverse"}
 
 
 @dataclass
@@ -51,6 +52,7 @@ class Frame:
     pro: bool = False  # "do it for the first": the senses of the action said last, even a negated one
     after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
     instruments: bool = False  # "with both cameras": every instrument, so every sense (checked against the senses said)
+    reverse: bool = False  # "in the opposite order": the places of an order said before, reversed
 
 
 @dataclass
@@ -75,6 +77,9 @@ class Reading:
     counts: list[tuple[str, int]] = field(default_factory=list)
     #: "any order", "either order is fine": no order, checked against the orders read
     any_order: list[str] = field(default_factory=list)
+    #: "at POI 1 the order is free", "the order between the two points does not matter": (span,
+    #: "within" | "between", places): no order among the work at each place, or across the places
+    free_orders: list[tuple[str, str, tuple[str, ...]]] = field(default_factory=list)
 
 
 @dataclass

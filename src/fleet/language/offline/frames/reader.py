@@ -91,6 +91,10 @@ class Reader(ItemReaders, ClauseReader):
         self.reading.remarks.extend(use_remarks(w, tuple(pat for pat, _rid in self.robot_names)))
         step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
         self._no_order(w)  # before the labels take "there are"
+        self._free_orders(w)  # before the free orders of the whole take "the order is free"
+        for a, b, _m in w.find(_EACH_AFTER_PREVIOUS, free=True):
+            if re.search(r"\b(?:order|sequence|one after (?:the other|another))\b", w.joined(0, a)):
+                w.use(a, b)  # "Do them in this order, each one only after the previous is done": that order said again
         self._labels(w)
         # "POI 2 is by the freezer": the place of a statement is no work of the action said before
         self._intro = self._intro or stated > 0
@@ -157,11 +161,13 @@ class Reader(ItemReaders, ClauseReader):
         items.extend(Item(a, b, "neg") for a, b in self._pre_neg)
         self._pre_neg = []
         self._whole_marks = set()
-        for a, b, m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:all\s+(?:of\s+)?)?(?:that|this|it|they|those|these|both|all|everything)"
-                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?(?:\s+(?:all|both|each|fully|completely|entirely|totally))?"
+        for a, b, m in w.find(r"(?:and\s+)?(?:only\s+)?(?:once|when|after)\s+(?:all\s+(?:of\s+)?)?(?:(?:that|this|it|they|those|these|both|all|everything)"
+                               r"(?:'s|\s+is|\s+are|\s+has been|\s+have been|\s+was|\s+were|\s+has|\s+have)?|they're|it's|that's)(?:\s+(?:all|both|each|fully|completely|entirely|totally))?"
                                r"\s+(?:done|finished|complete|completed|over|ready)"
                                # "once it's done with both": the work said, at its places
-                               r"(?:\s+(?:with|at)\s+(?:both(?:\s+of\s+them)?|them(?:\s+both|\s+all)?|all(?:\s+of\s+them)?|it|that|those|these|everything))?",
+                               r"(?:\s+(?:with|at)\s+(?:both(?:\s+of\s+them)?|them(?:\s+both|\s+all)?|all(?:\s+of\s+them)?|it|that|those|these|everything))?"
+                               # ("once they're done there": the work at that place, which the connective reads)
+                               r"(?!\s+(?:there|here)\b)",
                                free=True):
             w.use(a, b)
             self._pre_marks.append((a, b, "then"))
@@ -181,6 +187,11 @@ class Reader(ItemReaders, ClauseReader):
                                r"(?=\s+(?:for|at|on|to|with|in|of)\b)(?!\s+in\s+(?:\w+\s+){0,2}(?:order|sequence|turn)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "pro"))
+        # "spot_rgb looks at them in the opposite order": the places of an order said before, reversed
+        for a, b, _m in w.find(r"(?:in\s+)?(?:the\s+)?(?:opposite|reverse|reversed|inverse|inverted|backward|backwards)\s+(?:order|sequence)|"
+                              r"(?:(?:the\s+)?other\s+way\s+(?:round|around)|in\s+reverse)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "reverse"))
         self._sense_questions(w, items)
         self._both_kinds(w, items)
         for mention in placefind.find(w, self.team, 0, n, self.aliases):
@@ -276,6 +287,16 @@ class Reader(ItemReaders, ClauseReader):
             if not m.group(1):
                 self.reading.any_order.append(w.source(a, b))
 
+    def _free_orders(self, w: Words) -> None:
+        """A free order said of a scope: among the work at places ("at POI 1 the order is free",
+        "sensors in any order at each") or between places ("the order between the two points does
+        not matter", "start at whichever POI you like"); checked against the orders read."""
+        for a, b, m in w.find(_SCOPED_FREE, free=True):
+            named = [p for mn in placefind.find(w, self.team, a, b, self.aliases) if mn.kind in ("explicit", "all") for p in mn.places]
+            places = tuple(dict.fromkeys(named)) or tuple(placefind.pois(self.team))
+            w.use(a, b)
+            self.reading.free_orders.append((w.source(a, b), "between" if m.group("across") else "within", places))
+
     def _step_refs(self, w: Words) -> list[tuple[int, int, str, int]]:
         """"2) visual @ POI 2 (after 1)", "3) photo of POI 1, after step 2": an item of a numbered
         list said after (or before) another by its number: (lo, hi, "after" | "before", number)."""
@@ -339,17 +360,24 @@ class Reader(ItemReaders, ClauseReader):
         """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""
         self._intro = False
         self._list_marks = []
-        for pattern in (r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|to do|todo|plan|"
+        # "Order: visual @ POI 2 before thermal @ POI 2", "Only ordering rule: ...": the order said after it,
+        # where an item starts ("order: any" says a free order, read with the other free orders)
+        # ("Lab note, run 3:", "Trial 7:", "Field log:": a record's heading)
+        for pattern in (HEADING + r"\s*:",
+                        _ORDER_LABEL,
+                        # "Sequence at each POI: RGB pass, then IR pass": the label word only; its places are the sentence's scope
+                        r"(?:the\s+)?(?:order|ordering|sequence|sequencing)(?=\s+(?:at|for|on)\s+(?:each|every|both|all)\b[^:;,.]{0,30}:)",
+                        r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|checklist|check list|to do|todo|plan|"
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
-                        # "Lab note, run 3:", "Trial 7:", "Field log:": a record's heading
-                        HEADING + r"\s*:",
                         r"\(\s*(?:\d+|[a-h]|ii|iii|iv)\s*\)|\d+\s*\)|[a-h]\s*\)",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         # "For today the work is:", "Today's tasks are -": a lead-in to the list after it
                         r"(?:(?:for\s+)?today\s+)?(?:the|our|today\s*'s|your)\s+(?:work|job|jobs|tasks?|plan)(?:\s+for\s+today)?\s+(?:is|are|will be)\s*(?::|[—–])",
                         r"out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
+                if pattern is _ORDER_LABEL and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "(", ")"):
+                    continue  # "nothing fancy about sequencing - ...": not a label
                 if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-", "poi", "point", "site", "target", "location", "no"):
                     continue  # "(12, 4)": coordinates, "(... at POI 2)": a place's number, not a list number
                 if re.fullmatch(r"[a-h]", w.tokens[a]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "."):
@@ -415,11 +443,32 @@ class Reader(ItemReaders, ClauseReader):
         return "not understood"
 
 
+#: "Order:", "Only ordering rule:", "Job order -": a label of the order said after it
+_ORDER_LABEL = (r"(?:the\s+)?(?:only\s+)?(?:job\s+|work\s+|task\s+)?(?:order|ordering|sequence|sequencing|precedence)"
+                r"(?:\s+(?:rules?|constraints?|requirements?))?\s*(?::|[—–]|-(?=\s))(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|doesn't|does not|not)\b)")
+
+
+#: "each one only after the previous is done": each piece of work after the one said before it
+_EACH_AFTER_PREVIOUS = (r",?\s*each(?: one)? (?:only )?(?:after|once|when) the (?:previous|last|one before|preceding)(?: one)?"
+                        r"(?: (?:is|has been|was|are) (?:done|finished|complete|completed|over))?")
+
+
+#: a free order with its scope (see `Reader._free_orders`): "across" names a free order between places
+_FREE = r"(?:is\s+(?:free|open|flexible|up to you|not important|unimportant)|(?:does not|doesn't|do not|don't)\s+matter|can be anything)"
+_PLACE_WORDS = r"(?:pois?|points?(?: of interest)?|places?|spots?|sites?|locations?|targets?)"
+_SCOPED_FREE = (r"(?:at|for|on)\s+(?:\S+\s+){1,4}?,?\s*(?:the\s+)?(?:order|sequence)\s+" + _FREE + r"|"
+                r"(?:the\s+)?(?:order|sequence)\s+(?:at|for|on|within)\s+(?:\S+\s+){1,4}?" + _FREE + r"|"
+                r"(?:in\s+)?(?:any|either|whatever)\s+order\s+at\s+each(?:\s+(?:one|" + _PLACE_WORDS + r"))?|"
+                r"at\s+each(?:\s+(?:one|" + _PLACE_WORDS + r"))?\s*,?\s+in\s+(?:any|either|whatever)\s+order|"
+                r"(?P<across>(?:the\s+)?(?:order|sequence)\s+(?:between|among|across|of)\s+(?:the\s+)?(?:two\s+|both\s+)?" + _PLACE_WORDS + r"\s+" + _FREE + r"|"
+                r"(?:start|begin)\s+(?:at|with)\s+(?:whichever|either|any)\s+(?:one|" + _PLACE_WORDS + r")(?:\s+(?:you like|you want|you prefer|first))?)")
+
+
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
 _ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|"
               # "no sequencing needed", "nothing fancy about sequencing"
               r"no (?:sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:needed|required|necessary|wanted)|"
-              r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*any|(?:is\s+)?(?:free|open|flexible|optional))|"
+              r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*(?:any|free|open|flexible|optional|whatever)|(?:is\s+)?(?:free|open|flexible|optional))|"
               r"no (?:particular|specific|set|fixed|required) (?:order|sequence))(?:\s+(?:is|are|would be|will do|works)(?:\s+(?:fine|ok|okay|good|acceptable|allowed))?)?")
 
 
@@ -482,6 +531,25 @@ def _first_as_relations(reading: Reading) -> None:
             f.first = False
 
 
+def _reversed_orders(reading: Reading) -> None:
+    """"spot_ir looks at POI 2 and then POI 1, and spot_rgb at them in the opposite order": the frame
+    is its work at the places of the order said last between frames of one place each, in that
+    order reversed; with no such order it is reported."""
+    frames = reading.frames
+    for i, f in enumerate(frames):
+        if not f.reverse:
+            continue
+        pairs = [(a, b) for a, b in (*reading.relations, *reading.then_pairs) if a < i and b < i
+                 and len(frames[a].places) == len(frames[b].places) == 1 and frames[a].places != frames[b].places]
+        if not pairs or f.negative:
+            reading.unread.append((f.text, "which order? say the places in turn"))
+            continue
+        last = frames[pairs[-1][0]].sentence
+        seq = list(dict.fromkeys(p for a, b in pairs if frames[a].sentence == last for p in (*frames[a].places, *frames[b].places)))
+        f.places = tuple(reversed(seq))
+        f.distributive = False
+
+
 def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Reading:
     """The frames of the sentences of an instruction (`joined`: the sentences a semicolon joins to
     the one before)."""
@@ -490,6 +558,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     for k, text in enumerate(texts):
         r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
     resolve_places(r)
+    _reversed_orders(r.reading)
     _first_as_relations(r.reading)
     copy_same(r)
     resolve_senses(r)

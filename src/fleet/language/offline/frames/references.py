@@ -10,6 +10,7 @@ from dataclasses import replace
 
 from fleet.language.offline import places as placefind
 from fleet.language.offline.frames.clauses import WHOLE_WORK
+from fleet.language.offline.frames.lexicon import ACTION_NOUNS
 from fleet.language.offline.frames.model import Frame, ReaderState
 from fleet.language.offline.text import pretty
 
@@ -49,6 +50,13 @@ def resolve_places(r: ReaderState) -> None:
         for m in refs:
             if explicit and m.said in ("it", "its", "them", "they", "there") and any(e.hi <= m.lo for e in explicit):
                 continue  # "Start with POI 2 and finish it": the place said just before in the same frame
+            if m.said == "both" and _FLOATING_BOTH.search(f.text.lower()) and any(o is not m and (o.kind != "ref" or o.said in ("there", "here"))
+                                                                                for o in f.mentions):
+                continue  # "only when they're both done there": both robots, the place said beside it
+            if m.said == "they" and any(e.lo >= m.hi for e in explicit):
+                continue  # "do they move on to POI 1": the robots, the subject of a clause that names its place
+            if m.said in ("its", "their") and any(e.lo == m.hi or e.lo == m.hi + 1 for e in explicit):
+                continue  # "the camera robot starts on its two points": the robot's places, named after it
             if re.search(r"\b(?:one|either|any|some)\s+of\s+" + re.escape(m.said) + r"\b", f.text.lower()):
                 # "only one of them, POI 1": the place said beside it picks which one; alone it is a question
                 if not explicit and (f.text, "which one? name the point of interest") not in r.reading.unread:
@@ -108,6 +116,11 @@ def resolve_places(r: ReaderState) -> None:
             f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
             f.distributive = any(m.distributive for m in shared) and len(f.places) > 1
             continue
+        trip = next((g for g in reversed(frames[:i]) if g.group == f.group and g.sentence == f.sentence and g.kind == "navigate" and g.places), None)
+        if f.same and trip is not None:
+            # "... do they move on to POI 1 and do the same": the same work at the place of the trip
+            f.places, f.distributive = trip.places, trip.distributive
+            continue
         if f.any_ and any(i in rel for rel in r.reading.relations):
             continue  # "POI 1 also: RGB, but only after every IR scan is in": every IR scan, not those of the sentence's places
         if f.sentence in scope:
@@ -156,6 +169,11 @@ def resolve_places(r: ReaderState) -> None:
             # them, so what they are for was not understood (an apposition, "the POIs, both of
             # them", names no new place)
             r.reading.unread.append((f.text, "what should be done there was not understood"))
+
+
+#: "they're both done", "have both finished", "both are done at the cone": "both" of the subject, not of places
+_FLOATING_BOTH = re.compile(r"(?:(?:'re|\bare|\bwere|\bhave|\bhad)\s+both|\bboth\s+(?:are|were|have|had|have been|are all))\s+(?:been\s+)?"
+                            r"(?:done|finished|complete|completed|over|through)\b")
 
 
 #: all the work at a place said by how much of it is done ("Do POI 1 completely (IR and RGB)")
@@ -239,11 +257,18 @@ def resolve_senses(r: ReaderState) -> None:
             # done": a robot said in an ordering stands for its own work (there, or all of it),
             # work said elsewhere, so it makes no step of its own
             f.senses, f.all_senses, f.action, f.stepless = list(r.senses.of_robot.get(f.agent or "", ())), False, True, True
+            spread = [frames[j] for pair in r.reading.relations if i in pair for j in pair
+                      if j != i and frames[j].sentence == f.sentence and frames[j].distributive]
+            if not f.places and spread:
+                # "spot ir goes first at each poi, spot rgb after it": the robot's work at each of those places
+                f.places, f.distributive = spread[0].places, True
             f.any_ = not f.places
             f.kind = "inspect"
             continue
         if f.all_senses and not f.senses:
             f.senses = list(r.senses.all)
+        if not f.senses and not f.all_senses and f.action and not (f.same or f.negative or f.agent):
+            f.senses = _named_by_noun(frames[:i], f)
         if not f.senses and f.same:
             prev_group = next((g.group for g in reversed(frames[:i]) if g.kind == "inspect" and g.senses and (f.pro or not g.negative)), None)
             f.senses = list(dict.fromkeys(s for g in frames[:i] if g.group == prev_group for s in g.senses))
@@ -282,6 +307,24 @@ def resolve_senses(r: ReaderState) -> None:
             lacking = [s for s in f.senses if s not in r.senses.of_robot.get(f.agent, ())]
             if lacking:
                 f.bad_agent = f"{f.agent} cannot inspect {' or '.join(lacking)}ly"
+
+
+#: a definite action noun with no sense of its own: "the measurement", "that documentation"
+_DEFINITE_NOUN = re.compile(r"\b(?:the|that|this|those|these)\s+(" + ACTION_NOUNS + r")\b")
+
+
+def _named_by_noun(before: list[Frame], f: Frame) -> list[str]:
+    """"heat-signature measurement and visual documentation ..., with the measurement preceding the
+    documentation": a definite noun is the work said before by that noun, when that names some
+    senses only (a noun every work was said by names none)."""
+    m = _DEFINITE_NOUN.search(f.text.lower())
+    if m is None:
+        return []
+    stem = re.escape(m.group(1).rstrip("s"))
+    said = [g for g in before if g.kind == "inspect" and g.senses and not g.negative and re.search(r"\b" + stem + r"s?\b", g.text.lower())]
+    senses = list(dict.fromkeys(x for g in said for x in g.senses))
+    others = {x for g in before if g.kind == "inspect" and not g.negative for x in g.senses} - set(senses)
+    return senses if senses and others else []
 
 
 def copy_same(r: ReaderState) -> None:

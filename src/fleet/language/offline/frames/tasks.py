@@ -54,6 +54,11 @@ def emit(st: ParseState, reading: Reading) -> None:
     for i, f in enumerate(frames):
         if not f.negative:
             continue
+        if f.first:
+            # "don't photograph POI 1 first", "POI 1 should not go first": the order is negated, not the
+            # work; which work goes first instead is not said
+            reading.unread.append((f.text, "an order said not to hold: say which work goes first"))
+            continue
         if not (f.senses or f.all_senses or f.mentions or f.action or f.same):
             # "but never at night": a negation of nothing the reader knows takes nothing out
             reading.unread.append((f.text, "a constraint was not understood"))
@@ -151,7 +156,8 @@ def emit(st: ParseState, reading: Reading) -> None:
         # backward "each" only spreads the later work
         enumerated = any(g.step == fa.step and re.search(r"\bfirst(?:ly)?\b", g.text.lower()) for g in frames)
         # "Once they have been, look at each of them": a plural "they" done is the whole set done
-        plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive for m in fa.mentions)
+        # ("until spot_ir is done there": "there" is the place of the other clause, each of them in turn)
+        plural_done = bool(fa.mentions) and all(m.kind == "ref" and not m.distributive and m.said not in ("there", "here") for m in fa.mentions)
         later = fb.distributive and not (not fa_dist and ((phase and enumerated) or plural_done) and bool(fb.mentions)
                                          and all(m.kind == "ref" for m in fb.mentions))
         # "Before the RGB robot looks at either POI, the IR robot must have finished both": the later
@@ -171,6 +177,7 @@ def emit(st: ParseState, reading: Reading) -> None:
                 made += 1
         return made
 
+    labels: set[tuple[int, int]] = set()  # (label, place frame): "Thermal and visual: POI 1, then POI 2"
     # a place said alone (or a trip to an inspected place) in an ordering is all the work there:
     # "POI 1 before POI 2", "Do poi_1 before poi_2", "finish it before moving on to POI 1"
     # ("Do POI 1 and then POI 2, each with IR and RGB": a "then" between places orders their work too)
@@ -185,6 +192,7 @@ def emit(st: ParseState, reading: Reading) -> None:
                 # places with no place in the sentence of their own (a label) are the work the places order
                 # ("Photograph and thermally inspect the two POIs, with POI 1 done last" says its places)
                 its = tuple(dict.fromkeys(x for g in label for x in g.senses))
+                labels.update((frames.index(g), i) for g in label)
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate" and (not its or t[0] in its)]
             f.stepless = not f.event  # ordered by what it is said before or after, not by the step it stands in
             nothing = (f.text, "what should be done there was not understood")
@@ -218,7 +226,8 @@ def emit(st: ParseState, reading: Reading) -> None:
         if not made:
             reading.unread.append((frames[by_step[s1][0]].text, "the ordering relates no two different tasks"))
     for a, b in reading.then_pairs:
-        relate(a, b, phase=True)
+        if (a, b) not in labels:  # the label's work is what the places order, not work before the later place
+            relate(a, b, phase=True)
     # "visually and thermally, in that order": each sense after the one said before it, place by place
     for grp in dict.fromkeys(f.group for f in frames if f.in_order):
         members = [f for f in frames if f.group == grp and f.kind == "inspect" and not f.negative]
@@ -249,11 +258,20 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue
         for j in others:
             relate(i, j, own=True)  # "POI 1 first": before the rest, never before its own tasks
+    for f in frames:
+        # "... and spot_rgb at them in the opposite order": its places in turn, as `_reversed_orders` set them
+        if f.reverse and not f.negative:
+            for s, (p0, p1) in itertools.product(f.senses, itertools.pairwise(f.places)):
+                edges.add(((s, p0), (s, p1)))
     for i, f in enumerate(frames):
         if f.last_here and of_frame.get(i):
             own = set(of_frame[i])
             edges.update((x, y) for x in tasks if x[1] in f.places and x not in own and x[0] != "navigate" for y in of_frame[i])
     edges = {(x, y) for x, y in edges if x in keep and y in keep}
+    for span, scope, where in reading.free_orders:
+        # "at POI 1 the order is free": no order read among the work there (or across the places)
+        if any(x[1] in where and y[1] in where and (x[1] == y[1]) == (scope == "within") for x, y in edges):
+            reading.unread.append((span, "an order was asked for too: which work may go in any order?"))
     # place by place, visual before thermal (then any other sense), as far as the order allows
     place_rank = {p: k for k, p in enumerate(dict.fromkeys(p for _s, p in tasks))}
     sense_rank = {"visual": 0, "thermal": 1, "navigate": 3}
