@@ -24,7 +24,7 @@ from fleet.language.offline.frames.lexicon import (
 from fleet.language.offline.frames.model import Frame, Item, Reading
 from fleet.language.offline.frames.references import copy_same, parallel_whole_work, resolve_places, resolve_senses
 from fleet.language.offline.remarks import use_remarks
-from fleet.language.offline.senses import Senses
+from fleet.language.offline.senses import SENSE_VERBS, Senses
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import HEADING
 from fleet.language.offline.words import Words
@@ -96,6 +96,7 @@ class Reader(ItemReaders, ClauseReader):
             if re.search(r"\b(?:order|sequence|one after (?:the other|another))\b", w.joined(0, a)):
                 w.use(a, b)  # "Do them in this order, each one only after the previous is done": that order said again
         self._labels(w)
+        self._robots_inspected(w)
         # "POI 2 is by the freezer": the place of a statement is no work of the action said before
         self._intro = self._intro or stated > 0
         counted = read_label(w)
@@ -350,11 +351,24 @@ class Reader(ItemReaders, ClauseReader):
             return
         if len(scopes) != 1 or not work or any(g.group == scopes[0].group for g in work):
             return
+        if any(self.reading.frames[i] is scopes[0] for pair in self.reading.then_pairs for i in pair):
+            return  # "Do IR then RGB at each POI, POI 2 first": a sense in an order is work, never the others' sense
         for f in work:
             f.senses, f.all_senses = list(scopes[0].senses), scopes[0].all_senses
             f.missing = f.missing + scopes[0].missing
             f.agent = f.agent or scopes[0].agent
         scopes[0].kind, scopes[0].missing = "senses", []
+
+    def _robots_inspected(self, w: Words) -> None:
+        """"I just want to film both robots", "photograph the dogs": a robot as what is inspected is no
+        place to work at; reported, never read as work at the places said elsewhere ("spots" may be the
+        places, so only a robot's name or a noun no place goes by)."""
+        names = "|".join(pat for pat, _rid in self.robot_names)
+        verbs = ACTION_VERBS + "|" + "|".join(v for vs in SENSE_VERBS.values() for v in vs)
+        for a, b, _m in w.find(r"(?:" + verbs + r")\s+(?:(?:the|both|all|our|your|two|these|those|of|each|either|my)\s+){0,3}"
+                               r"(?:robots?|dogs?|bots?|units?|machines?|drones?|agents?|" + names + r")(?!\s+(?:to|'s)\b)", free=True):
+            w.use(a, b)
+            self.reading.unread.append((w.source(a, b), "a robot is what is inspected here: say which point of interest to inspect"))
 
     def _labels(self, w: Words) -> None:
         """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""

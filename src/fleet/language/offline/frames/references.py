@@ -104,6 +104,18 @@ def resolve_places(r: ReaderState) -> None:
                     last = (f.places, f.distributive)
                 several = (last[0], f.sentence) if len(last[0]) > 1 else several
             continue
+        # "Thermal then visual at each POI", "a heat scan and then a photo of both POIs": with no comma
+        # between, the object said after an ordered pair is the object of both
+        later = next((frames[j] for a, j in r.reading.then_pairs if a == i and j == i + 1), None)
+        raised = [m for m in later.mentions if m.kind in ("explicit", "all")] if (
+            later is not None and not f.closed and not f.same and later.sentence == f.sentence and later.lo - f.hi <= 2
+            and later.kind == "inspect" and f.kind in ("inspect", "senses") and f.senses and not _agent_event(r, i)
+            and not any(i in rel for rel in r.reading.relations)) else []
+        if raised:
+            f.places = tuple(dict.fromkeys(p for m in raised for p in m.places))
+            f.distributive = any(m.distributive for m in raised) and len(f.places) > 1
+            f.kind, f.action = "inspect", True  # ("Do IR then RGB at each POI": a sense named alone is its work)
+            continue
         if f.kind in ("places", "report", "senses") or _agent_event(r, i):
             continue  # a report with no place is one report on everything; a robot's event all its work
         # no place said: the next frame of the same clause (a shared object: "Photograph and

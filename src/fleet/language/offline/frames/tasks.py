@@ -142,7 +142,7 @@ def emit(st: ParseState, reading: Reading) -> None:
     edges: set[tuple[tuple[str, str], tuple[str, str]]] = set()
 
     def relate(a: int, b: int, restated: frozenset[tuple[str, str]] | None = None, phase: bool = False,
-               own: bool = False) -> int:
+               own: bool = False, across: bool = False) -> int:
         """Every task of frame a before every task of frame b (place by place when either side is
         distributive); with `restated` (the tasks frames of b's step or later name), a task said
         again later keeps its later place in the order ("Inspect both POIs. Do the thermal ones
@@ -163,7 +163,7 @@ def emit(st: ParseState, reading: Reading) -> None:
         # "Before the RGB robot looks at either POI, the IR robot must have finished both": the later
         # work at any of its places waits for the whole set
         later = later and not (not fa_dist and _ANY_PLACE.search(fb.text.lower()) is not None)
-        distributive = (fa_dist or later) and not (fa.any_ or fb.any_ or fb.after_all)
+        distributive = (fa_dist or later) and not (fa.any_ or fb.any_ or fb.after_all or across)
         # "Each robot should do the farther POI before the nearer one": within each robot's own work
         per_robot = any(_PER_ROBOT.search(f.text.lower()) for f in (fa, fb))
         made = 0
@@ -256,8 +256,11 @@ def emit(st: ParseState, reading: Reading) -> None:
             for j in others:
                 edges.update((x, y) for x in of_frame[i] for y in of_frame[j] if y[1] in f.places and x != y)
             continue
+        # ("Thermal and visual at each POI, POI 2 first": a place said first orders across the places,
+        # whatever "each" spreads the rest over)
+        across = not f.senses and any(m.kind == "explicit" for m in f.mentions)
         for j in others:
-            relate(i, j, own=True)  # "POI 1 first": before the rest, never before its own tasks
+            relate(i, j, own=True, across=across)  # "POI 1 first": before the rest, never before its own tasks
     for f in frames:
         # "... and spot_rgb at them in the opposite order": its places in turn, as `_reversed_orders` set them
         if f.reverse and not f.negative:
