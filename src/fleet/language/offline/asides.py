@@ -1,0 +1,54 @@
+"""Asides: everyday words that say nothing a task graph could hold ("my boss asked", "sorry",
+"lol", "the weather is lovely").
+
+A run of words that no reader used is reported as not understood, so an unknown word refuses the
+instruction. A run whose every meaningful word is an aside word is chit-chat instead: the reading
+keeps it as a remark (reported, never refused). One word of any other kind in the run (a typo, an
+abbreviation, a place, a number, an order or a rule word) leaves the whole run unread.
+
+The words are in asides.txt beside this module, grouped by topic. None of them may bear on the
+graph: no negation, number, order, time, space, sharing, permission, condition, place, direction,
+physical thing, robot, sense, action or reference word (tests/language/test_asides.py holds the
+list to the parser's vocabularies).
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from importlib import resources
+
+from fleet.language.offline.vocabulary import noun_forms, verb_forms
+
+_GROUP = re.compile(r"\[([a-z-]+) (nouns|verbs|words)\]")
+
+
+@cache
+def groups() -> dict[str, frozenset[str]]:
+    """topic -> its words with their inflections, as asides.txt lists them."""
+    text = resources.files("fleet.language.offline").joinpath("asides.txt").read_text(encoding="utf-8")
+    out: dict[str, set[str]] = {}
+    words: set[str] = set()
+    kind = "words"
+    for line in text.splitlines():
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        head = _GROUP.fullmatch(line)
+        if head is not None:
+            words, kind = out.setdefault(head.group(1), set()), head.group(2)
+            continue
+        for word in line.split():
+            words |= noun_forms(word) if kind == "nouns" else verb_forms(word) if kind == "verbs" else {word}
+    return {topic: frozenset(ws) for topic, ws in out.items()}
+
+
+@cache
+def aside_words() -> frozenset[str]:
+    """Every aside word, in every form listed or inflected."""
+    return frozenset(w for ws in groups().values() for w in ws)
+
+
+def is_aside(token: str) -> bool:
+    """Is the (lower-case) word one that bears on no task, place, order, rule, count or sense?"""
+    return token in aside_words()
