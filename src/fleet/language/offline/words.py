@@ -3,7 +3,8 @@
 Every reader of the frame parser marks the words it used. At the end, a run of unused words that
 carries meaning (anything but articles, politeness and other function words) is reported as an
 unread span, and a constraint word ("only", "never", "before", "at a time", "next to" ...) left
-unused is always reported, so a clause can never be dropped in silence.
+unused is always reported, so a clause can never be dropped in silence. A run whose meaningful
+words are all everyday asides ("my boss asked", "sorry", "lol": `asides`) is kept apart as a remark.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from fleet.language.offline.asides import is_aside
 from fleet.language.offline.senses import SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS
 
 
@@ -113,6 +115,8 @@ class Words:
     tokens: list[str] = field(default_factory=list)
     spans: list[tuple[int, int]] = field(default_factory=list)
     used: list[bool] = field(default_factory=list)
+    #: the runs `unread` left out because every meaningful word of them is an aside (as said)
+    asides: list[str] = field(default_factory=list)
 
     @classmethod
     def of(cls, text: str) -> Words:
@@ -219,7 +223,7 @@ class Words:
 
     def unread(self, lo: int = 0, hi: int | None = None) -> list[tuple[int, int]]:
         """Runs of unused words in lo..hi-1 that hold a meaningful word (punctuation and function
-        words at either end trimmed)."""
+        words at either end trimmed); a run of asides only goes to `asides` instead."""
         hi = len(self.tokens) if hi is None else hi
         out: list[tuple[int, int]] = []
         i = lo
@@ -242,7 +246,18 @@ class Words:
                 merged[-1] = (merged[-1][0], b)
             else:
                 merged.append((a, b))
-        return merged
+        out = []
+        for a, b in merged:
+            # asides only, and not glued to a word a reader took ("nephew first", "the thermal kind":
+            # the word may belong to what was read)
+            glued = (a > 0 and self.used[a - 1] and meaningful(self.tokens[a - 1])) or (
+                b < len(self.tokens) and self.used[b] and meaningful(self.tokens[b]))
+            if not glued and all(is_aside(t) for t in self.tokens[a:b] if meaningful(t)):
+                if self.source(a, b) not in self.asides:
+                    self.asides.append(self.source(a, b))
+            else:
+                out.append((a, b))
+        return out
 
 
 def _on_words(m: re.Match[str], g: int, starts: dict[int, int], ends: dict[int, int]) -> bool:
