@@ -243,6 +243,7 @@ class Reader(ItemReaders, ClauseReader):
         w.use_framing()
         for a, b in w.unread():
             self.reading.unread.append((w.source(a, b), self._why(w, a, b)))
+        self.reading.remarks.extend(w.asides)  # chit-chat only ("my boss asked", "lol"): a remark
         for f in self.reading.frames[first_frame:]:
             for s in f.missing:
                 self.reading.unread.append((f.text, f"no robot of the team can do {_an(s)} {s} inspection"))

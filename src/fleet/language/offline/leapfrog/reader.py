@@ -327,6 +327,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     w.use_framing()
     for a, b in w.unread():
         spec.unread.append((w.source(a, b), "not understood in an advance"))
+    st.warnings.extend(note for note in (f"a remark, no task: {said!r}" for said in w.asides) if note not in st.warnings)
     return True
 
 
