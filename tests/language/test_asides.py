@@ -55,6 +55,9 @@ _DANGEROUS_BASES = {
               "work do make use try test show tell explain describe answer ask report play",
     "reference": "it them they this that these those he she him her his its their other others same each both either any "
                  "whichever whatever ones someone anyone everyone something anything everything",
+    "disapproval": "hate dislike loathe detest dread regret blame complain bad worse worst terrible awful horrible pointless "
+                   "useless needless unnecessary silly stupid ridiculous absurd annoying boring worried afraid scared "
+                   "upset angry unhappy sad unfortunately sadly jk kidding joking joke",
     "look": "big small little large tiny huge tall short long red blue green yellow black white grey gray orange purple pink "
             "brown round square old new young fresh wet dry icy frozen snow sun metal wooden plastic glass heavy",
 }
@@ -132,6 +135,14 @@ def test_no_aside_is_a_misspelling_of_a_meaningful_word() -> None:
     assert {a: vs for a, vs in close.items() if vs} == {}
 
 
+def test_apologies_and_hesitations_are_slips_only() -> None:
+    """Only the slips group holds the words that can take back what was just said."""
+    slips = asides.groups()["slips"]
+    assert {"sorry", "apologies", "oops", "um", "hmm"} <= slips
+    assert all(asides.is_slip(w) for w in slips)
+    assert not any(asides.is_slip(w) for topic, ws in asides.groups().items() if topic != "slips" for w in ws)
+
+
 def test_every_aside_is_one_token() -> None:
     for word in asides.aside_words():
         assert Words.of(word).tokens == [word], word
@@ -142,9 +153,13 @@ def test_every_aside_is_one_token() -> None:
 @pytest.mark.parametrize(("text", "aside"), [
     ("My nephew reckons these robots are brilliant. Heat and colour images of both POIs.", "nephew reckons"),
     ("Heat and colour images of both POIs, lol.", "lol"),
-    ("Apologies, heat and colour images of both POIs please.", "Apologies"),
-    ("Heat and colour images of both POIs. Drizzly weather here, ugh.", "Drizzly weather"),
+    ("Heat and colour images of both POIs please, apologies.", "apologies"),
+    ("Heat and colour images of both POIs. Drizzly weather here, haha.", "Drizzly weather"),
     ("Heat and colour images of both POIs, my supervisor is curious.", "supervisor is curious"),
+    # a slip where nothing read follows it in its sentence takes nothing back
+    ("Heat and colour images of both POIs, sorry!", "sorry"),
+    ("Sorry, my nephew is curious. Heat and colour images of both POIs.", "nephew is curious"),
+    ("Hmm. Heat and colour images of both POIs, cheers.", "Hmm"),
 ])
 def test_an_aside_is_a_remark_not_a_refusal(text: str, aside: str) -> None:
     mission = build_mission(text, CROSS_TEAM)
@@ -166,6 +181,15 @@ def test_an_aside_is_a_remark_not_a_refusal(text: str, aside: str) -> None:
     ("Heat and colour images of both POIs, no mutex lol.", "mutex"),
     # a person who could be the other robot, a size that picks one thing out
     ("Heat and colour images of both POIs, then its buddy again.", "buddy"),
+    ("Heat images of both POIs, and my nephew's colleague thinks so too.", "colleague"),
+    # an apology or a hesitation before more of the request may take back what came before it
+    ("Take a heat image of poi_1, sorry, poi_2.", "sorry"),
+    ("Heat images of poi_1, um, poi_2 I think.", "um"),
+    ("Take a heat image of poi_1. Oops, poi_2.", "Oops"),
+    # dislike and disapproval may take the work back
+    ("Thermal images of both POIs. My boss dislikes the photo of POI 2.", "dislikes"),
+    ("Thermal images of both POIs; honestly a photo of POI 2 would be pointless.", "pointless"),
+    ("Thermal images of both POIs, my professor regrets the photo of poi_1.", "regrets"),
 ])
 def test_an_aside_beside_a_meaningful_word_is_refused(text: str, span: str) -> None:
     assert any(span in s for s in refused(text)), refused(text)

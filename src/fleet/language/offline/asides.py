@@ -4,7 +4,9 @@
 A run of words that no reader used is reported as not understood, so an unknown word refuses the
 instruction. A run whose every meaningful word is an aside word is chit-chat instead: the reading
 keeps it as a remark (reported, never refused). One word of any other kind in the run (a typo, an
-abbreviation, a place, a number, an order or a rule word) leaves the whole run unread.
+abbreviation, a place, a number, an order or a rule word) leaves the whole run unread, and so
+does an apology or a hesitation with read words after it in its sentence ("POI 1, sorry, POI 2"
+takes POI 1 back).
 
 The words are in asides.txt beside this module, grouped by topic. None of them may bear on the
 graph: no negation, number, order, time, space, sharing, permission, condition, place, direction,
@@ -52,3 +54,9 @@ def aside_words() -> frozenset[str]:
 def is_aside(token: str) -> bool:
     """Is the (lower-case) word one that bears on no task, place, order, rule, count or sense?"""
     return token in aside_words()
+
+
+def is_slip(token: str) -> bool:
+    """Is the word an apology or a hesitation, which can take back what was just said ("POI 1,
+    sorry, POI 2")? It is an aside only where nothing read follows it in its sentence."""
+    return token in groups()["slips"]
