@@ -12,7 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from fleet.language.offline.asides import is_aside
+from fleet.language.offline.asides import is_aside, is_slip
 from fleet.language.offline.senses import SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS
 
 
@@ -252,6 +252,9 @@ class Words:
             # the word may belong to what was read)
             glued = (a > 0 and self.used[a - 1] and meaningful(self.tokens[a - 1])) or (
                 b < len(self.tokens) and self.used[b] and meaningful(self.tokens[b]))
+            # "POI 1, sorry, POI 2": an apology or a hesitation before more of the request may take back what it follows
+            glued = glued or (any(is_slip(t) for t in self.tokens[a:b])
+                              and any(u and meaningful(t) for t, u in zip(self.tokens[b:], self.used[b:], strict=True)))
             if not glued and all(is_aside(t) for t in self.tokens[a:b] if meaningful(t)):
                 if self.source(a, b) not in self.asides:
                     self.asides.append(self.source(a, b))
