@@ -119,8 +119,8 @@ def test_no_aside_is_a_constraint_function_or_dangerous_word() -> None:
 
 
 #: words the parser reads only inside a phrase whose other words are never asides ("first things
-#: first", "knock things over", "the leapfrog demo", "for this trial", "it would be great if")
-_READ_IN_PHRASES_ONLY = frozenset({"thing", "things", "demo", "demos", "demonstration", "trial", "trials", "mission", "missions", "great"})
+#: first", "knock things over", "it would be great if")
+_READ_IN_PHRASES_ONLY = frozenset({"thing", "things", "great"})
 
 
 def test_no_aside_is_a_word_the_parser_reads() -> None:
@@ -186,6 +186,15 @@ def test_an_aside_is_a_remark_not_a_refusal(text: str, aside: str) -> None:
     ("Take a heat image of poi_1, sorry, poi_2.", "sorry"),
     ("Heat images of poi_1, um, poi_2 I think.", "um"),
     ("Take a heat image of poi_1. Oops, poi_2.", "Oops"),
+    # a person or an organisation in a clause with work may be who does it
+    ("Heat images of both POIs; my nephew will photograph POI 1.", "nephew"),
+    ("Heat images of both POIs, the photo of poi_1 is for the intern to take.", "intern"),
+    ("Thermal and visual at both POIs. The university can handle the photos.", "university"),
+    # an order or a rule word said of the aside, past an article
+    ("Heat images of both POIs, then the kid.", "kid"),
+    ("Heat images of both POIs, but only the professor.", "professor"),
+    # an event is a time ("done by the wedding")
+    ("Heat images of both POIs, done by the wedding.", "wedding"),
     # dislike and disapproval may take the work back
     ("Thermal images of both POIs. My boss dislikes the photo of POI 2.", "dislikes"),
     ("Thermal images of both POIs; honestly a photo of POI 2 would be pointless.", "pointless"),

@@ -6,7 +6,8 @@ instruction. A run whose every meaningful word is an aside word is chit-chat ins
 keeps it as a remark (reported, never refused). One word of any other kind in the run (a typo, an
 abbreviation, a place, a number, an order or a rule word) leaves the whole run unread, and so
 does an apology or a hesitation with read words after it in its sentence ("POI 1, sorry, POI 2"
-takes POI 1 back).
+takes POI 1 back), and so does a person or an organisation in a clause with read words ("my
+nephew will photograph POI 1": the work is not the robots').
 
 The words are in asides.txt beside this module, grouped by topic. None of them may bear on the
 graph: no negation, number, order, time, space, sharing, permission, condition, place, direction,
@@ -54,6 +55,16 @@ def aside_words() -> frozenset[str]:
 def is_aside(token: str) -> bool:
     """Is the (lower-case) word one that bears on no task, place, order, rule, count or sense?"""
     return token in aside_words()
+
+
+#: the topics whose words could be who does the work or who gets it ("my nephew will photograph
+#: POI 1", "the press office takes the photos")
+_AGENT_TOPICS = ("people", "people-plurals", "office")
+
+
+def is_agent(token: str) -> bool:
+    """Is the word a person or an organisation? It is an aside only in a clause with nothing read."""
+    return any(token in groups()[topic] for topic in _AGENT_TOPICS)
 
 
 def is_slip(token: str) -> bool:
