@@ -12,7 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from fleet.language.offline.asides import is_aside, is_slip
+from fleet.language.offline.asides import is_agent, is_aside, is_slip
 from fleet.language.offline.senses import SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS
 
 
@@ -251,16 +251,36 @@ class Words:
             # asides only, and not glued to a word a reader took ("nephew first", "the thermal kind":
             # the word may belong to what was read)
             glued = (a > 0 and self.used[a - 1] and meaningful(self.tokens[a - 1])) or (
-                b < len(self.tokens) and self.used[b] and meaningful(self.tokens[b]))
+                b < len(self.tokens) and self.used[b] and meaningful(self.tokens[b])) or self._after_constraint(a)
             # "POI 1, sorry, POI 2": an apology or a hesitation before more of the request may take back what it follows
             glued = glued or (any(is_slip(t) for t in self.tokens[a:b])
                               and any(u and meaningful(t) for t, u in zip(self.tokens[b:], self.used[b:], strict=True)))
+            # "my nephew will photograph POI 1": a person in a clause with read words may be who does the work
+            glued = glued or (any(is_agent(t) for t in self.tokens[a:b]) and self._clause_read(a, b))
             if not glued and all(is_aside(t) for t in self.tokens[a:b] if meaningful(t)):
                 if self.source(a, b) not in self.asides:
                     self.asides.append(self.source(a, b))
             else:
                 out.append((a, b))
         return out
+
+
+    def _after_constraint(self, a: int) -> bool:
+        """Is the nearest meaningful word before token a, past function words, a constraint word a
+        reader took ("then the party", "only the boss")? It may have been said of the words at a."""
+        k = a - 1
+        while k >= 0 and not meaningful(self.tokens[k]) and self.tokens[k] not in ",;:()":
+            k -= 1
+        return k >= 0 and self.used[k] and self.tokens[k] in CONSTRAINT_WORDS
+
+    def _clause_read(self, a: int, b: int) -> bool:
+        """Does the clause around tokens a..b-1 (to the nearest , ; : or parenthesis) hold a used meaningful word?"""
+        lo, hi = a, b
+        while lo > 0 and self.tokens[lo - 1] not in ",;:()":
+            lo -= 1
+        while hi < len(self.tokens) and self.tokens[hi] not in ",;:()":
+            hi += 1
+        return any(self.used[k] and meaningful(self.tokens[k]) for k in range(lo, hi))
 
 
 def _on_words(m: re.Match[str], g: int, starts: dict[int, int], ends: dict[int, int]) -> bool:
