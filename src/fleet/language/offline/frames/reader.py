@@ -97,6 +97,23 @@ class Reader(ItemReaders, ClauseReader):
                 w.use(a, b)  # "Do them in this order, each one only after the previous is done": that order said again
         self._labels(w)
         self._robots_inspected(w)
+        for a, b, _m in w.find(r"(?:use|using|employ|employing|deploy|deploying|send|sending|with)\s+(?:only\s+|just\s+)?"
+                               r"(?:one|a single|a|1|single|one single)\s+(?:of\s+(?:the|our|your|my)\s+(?:\w+\s+)?)?(?:robots?|dogs?|bots?|units?|machines?|spots?)"
+                               r"(?!\s+(?:per|at|in|for|on)\b)(?!(?:\s+[^\s,;:]+){0,6}\s+(?:at a time|at once|at any (?:one )?time|per|each|simultaneously)\b)", free=True):
+            # "Use one robot", "with just one of the dogs": how many robots to use, which the plan does
+            # not take as a rule (the work's senses say which robots it needs); reported
+            w.use(a, b)
+            self.reading.unread.append((w.source(a, b), "a number of robots to use: the plan uses the robots the work needs"))
+        for a, b, _m in w.find(r"(?:,|-|–|—|;|\()\s+(?:no\s+)?(?:actually|wait|correction|scratch that|make that|or rather)(?=\s+[a-z0-9])", free=True):
+            # "a heat image of POI 1, actually POI 2": a correction of what was just said, which the
+            # reader does not apply; reported, never both read
+            w.use(a, b)
+            self.reading.unread.append((w.source(a + 1, b), "a correction of what was said: say once what is meant"))
+        for a, b, _m in w.find(r"(?:correction|corrections|update|edit|amendment|revision|erratum|change of plans?|scratch that|ignore (?:that|the above))"
+                               r"(?=\s+(?::|-|–|—|,))", 0, min(n, 4), free=True):
+            if a == 0:  # "Correction: POI 2.": what it corrects is not said; never a label that says nothing
+                w.use(a, b)
+                self.reading.unread.append((w.source(a, b), "a correction of what was said: say once what is meant"))
         # "POI 2 is by the freezer": the place of a statement is no work of the action said before
         self._intro = self._intro or stated > 0
         counted = read_label(w)
