@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from fleet.language.offline import frames, leapfrog, mentions
+from fleet.language.offline import frames, leapfrog, mentions, spelling
 from fleet.language.offline.constraints import apply_capacity
 from fleet.language.offline.lexicon import ORDER_AFTER, ORDER_FIRST
 from fleet.language.offline.object_states import dedupe_states
@@ -54,6 +54,16 @@ def _normal(text: str, world: bool = True) -> str:
 
 def parse(instruction: str, team: Mission, scene: Scene | None = None) -> ParseOutput:
     st = ParseState.new(team, scene)
+    # typos and shorthand of the parser's words are respelt first, and said; spans stay as typed
+    respelt_text, respelt = spelling.respell(instruction, spelling.names(st))
+    out = _parse(st, respelt_text)
+    out.unparsed[:] = [spelling.as_typed(span, respelt, instruction) for span in out.unparsed]
+    out.warnings[:] = [r.warning() for r in respelt] + [spelling.quoted_as_typed(w, respelt, instruction) for w in out.warnings]
+    return out
+
+
+def _parse(st: ParseState, instruction: str) -> ParseOutput:
+    scene = st.scene
     normal = _normal(instruction, world=scene is not None)
     texts = sentences(normal)
     joined = after_semicolon(normal)

@@ -1,0 +1,241 @@
+"""Misspellings and shorthand of the parser's own words, respelt once before any reader runs.
+
+People type instructions on phones and in chat: "thermla", "insepct", "modalites", "sopt b";
+"vis", "therm", "char.", "excl", "pt 2", "w/", "b4". Two rules, each reported to the user as a
+warning naming the typed word and what it was read as:
+
+1. A typo of a domain word (`TARGETS`: senses, inspection verbs and nouns, constraint, order,
+   place, robot and leapfrog words) is corrected when exactly one of them is one edit away
+   (Damerau-Levenshtein: a letter dropped, added, changed, or two neighbours swapped) and the
+   typed word has 5+ letters; a 4-letter word only when two neighbouring letters are swapped
+   ("sopt" -> "spot"). Never a word the parser spells anywhere (`known_words`), a common English
+   word (`english.NEAR_DOMAIN_WORDS`), a name of the team or the world, a number or an id.
+2. Shorthand (`SHORTHAND`, `_NUMBERED`) of exactly one domain word is written out.
+
+Two candidates at the same distance are never guessed between: the word stays as typed, and a
+reader that cannot use it reports it unread, as before.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+from fleet.language.offline.english import NEAR_DOMAIN_WORDS
+from fleet.language.offline.leapfrog.lexicon import TYPO_WORDS
+from fleet.language.offline.lexicon import ORDER_AFTER, ORDER_FIRST, ROOMS
+from fleet.language.offline.senses import SENSE_INSTRUMENTS, SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS
+from fleet.language.offline.state import ParseState
+from fleet.language.offline.vocabulary import inspect_noun_forms, inspect_verb_forms, noun_forms
+from fleet.language.offline.words import CONSTRAINT_WORDS, FUNCTION_WORDS
+
+#: shorthand -> the words it stands for; each key is no word the parser or English already has
+SHORTHAND: dict[str, str] = {
+    # senses clipped in notes ("IR+vis survey", "therm+vis")
+    "vis": "visual", "visu": "visual", "therm": "thermal", "thrm": "thermal", "thml": "thermal",
+    "temp": "temperature", "temps": "temperatures", "img": "image", "imgs": "images", "vid": "video", "vids": "videos",
+    "tqa": "thermal qa",
+    # inspection nouns clipped ("thermal char.", "visual insp of POI 1")
+    "char": "characterisation", "chars": "characterisations", "charac": "characterisation", "charact": "characterisation",
+    "insp": "inspection", "insps": "inspections", "inspec": "inspection", "meas": "measurement", "msmt": "measurement",
+    # places and robots ("both locs", "tgt 2")
+    "pts": "points", "locs": "locations", "tgt": "target", "tgts": "targets", "pnt": "point", "pnts": "points",
+    "rbt": "robot", "rbts": "robots",
+    # the one-robot-per-place rule ("excl per poi"; "mutex per poi", "no mutex": mutual exclusion)
+    "excl": "exclusive", "mutex": "exclusivity", "simul": "simultaneously", "simult": "simultaneously",
+    "concurr": "concurrently",
+    # leapfrog ("2 m segs", "fwd")
+    "segs": "segments", "fwd": "forward", "incr": "increment", "incrs": "increments",
+    # order and connectives ("b4 the photo", "w/ the IR dog", "thru")
+    "b4": "before", "w/": "with", "w/o": "without", "thru": "through",
+    # contractions typed without the apostrophe ("the other dog isnt needed"); "cant" and "wont" as
+    # English words (a jargon, a habit) are not said to robots
+    "isnt": "isn't", "arent": "aren't", "cant": "can't", "didnt": "didn't", "shouldnt": "shouldn't",
+    "mustnt": "mustn't", "couldnt": "couldn't", "wouldnt": "wouldn't", "wasnt": "wasn't", "werent": "weren't",
+    "hasnt": "hasn't", "havent": "haven't", "neednt": "needn't", "shant": "shan't",
+}
+#: a clipped word whose point is no full stop when a lower-case word, a number or a sign follows
+#: ("thermal char. poi_1 + poi_2")
+_POINTED = frozenset({"char", "charac", "charact", "insp", "inspec", "meas", "tgt", "pnt", "incr", "temp", "vis", "therm",
+                      "excl", "simul", "simult", "concurr"})
+#: shorthand of two words, written out only where the one meant stands: "excl per poi" is
+#: exclusive, "all POIs excl. poi_2" is excluding (left as typed)
+_ONLY_BEFORE = {"excl": re.compile(r"\s*(?:per|at|on|for|in|rule|constraint)\b|\s*[,;:)]|\s*$")}
+#: a place noun clipped before its number ("pt 2", "PT2", "pnt. 1"; "poi2" is read as it is)
+_NUMBERED = re.compile(r"(?<![\w-])(pts?|pnts?|tgts?)\.?\s*(\d+)(?![\w.-])", re.I)
+_PLACE_OF = {"pt": "point", "pts": "points", "pnt": "point", "pnts": "points", "tgt": "target", "tgts": "targets"}
+
+#: place, robot and work nouns the frame readers match in patterns, not in a table
+_DOMAIN_NOUNS = ("point", "interest", "location", "place", "site", "target", "waypoint", "robot", "sensor", "camera",
+                 "modality", "mode", "sense", "channel", "exclusivity", "occupancy", "rule", "constraint", "order",
+                 "sequence", "inspection", "characterization", "visit", "lane", "segment", "increment")
+_DOMAIN_WORDS = ("exclusive", "exclusively", "simultaneously", "concurrently", "together", "alternately", "respectively",
+                 "thermal", "visual", "thermally", "visually", "before", "after", "afterwards", "then", "first", "second",
+                 "finally", "lastly", "both", "each", "every", "others", "other", "except", "without", "between")
+
+
+@dataclass(frozen=True)
+class Respelling:
+    """One word respelt: as typed, what it is read as, and where it was in the text."""
+
+    typed: str
+    read_as: str
+    start: int
+    end: int
+
+    def warning(self) -> str:
+        return f"read {self.typed!r} as {self.read_as!r}"
+
+
+@cache
+def targets() -> frozenset[str]:
+    """The domain words a typo is corrected to."""
+    out: set[str] = set(inspect_verb_forms()) | set(inspect_noun_forms()) | set(CONSTRAINT_WORDS) | set(TYPO_WORDS) | set(_DOMAIN_WORDS)
+    for table in (SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS, SENSE_INSTRUMENTS):
+        for words in table.values():
+            out.update(words)
+    for noun in _DOMAIN_NOUNS:
+        out |= noun_forms(noun)
+    out.update(w for phrase in (*ORDER_FIRST, *ORDER_AFTER) for w in phrase.split())
+    return frozenset(w for w in out if re.fullmatch(r"[a-z]{4,}", w))
+
+
+@cache
+def known_words() -> frozenset[str]:
+    """Every word a string of the parser spells (its tables, patterns and messages): a word the
+    parser reads anywhere is never respelt."""
+    out: set[str] = set(FUNCTION_WORDS)
+    here = Path(__file__).parent
+    for path in sorted(here.rglob("*.py")):
+        if path.name in ("spelling.py", "english.py"):
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str):
+                out.update(re.findall(r"[a-z]+", node.value.lower()))
+    return frozenset(out)
+
+
+_LETTERS = "abcdefghijklmnopqrstuvwxyz"
+
+
+def _swaps(word: str) -> set[str]:
+    """`word` with two neighbouring letters swapped."""
+    return {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)}
+
+
+def one_edit(word: str) -> set[str]:
+    """Every string one Damerau-Levenshtein edit from `word` (a letter dropped, added or changed, or
+    two neighbours swapped)."""
+    splits = [(word[:i], word[i:]) for i in range(len(word) + 1)]
+    out = {a + b[1:] for a, b in splits if b} | _swaps(word)
+    out |= {a + c + b[1:] for a, b in splits if b for c in _LETTERS}
+    out |= {a + c + b for a, b in splits for c in _LETTERS}
+    out.discard(word)
+    return out
+
+
+def correction(word: str, names: frozenset[str] = frozenset()) -> str | None:
+    """The one domain word a typed lower-case `word` is a typo of (None: no such word, or two)."""
+    if (not word.isalpha() or len(word) < 4 or word in targets() or word in names or word in NEAR_DOMAIN_WORDS
+            or word in known_words()):
+        return None
+    found = (_swaps(word) if len(word) == 4 else one_edit(word)) & targets()
+    if len(found) > 1 and _one_family(found):
+        # "thermaly": "thermal" or "thermally", one word in two forms; the form that ends as typed
+        found = {f for f in found if f[-2:] == word[-2:]}
+    return found.pop() if len(found) == 1 else None
+
+
+def _one_family(words: set[str]) -> bool:
+    """Are the words forms of one word (the shortest begins each of the others)?"""
+    stem = min(words, key=len)
+    return all(w.startswith(stem) for w in words)
+
+
+def _cased(typed: str, new: str) -> str:
+    return new.capitalize() if typed[:1].isupper() and not typed.isupper() else new
+
+
+#: a word (or "w/", "w/o", "b4"), with the point after it when a lower-case word, a number or a sign follows
+_WORD = re.compile(r"(?<![\w'’-])([A-Za-z]+(?:/o?)?|[bB]4)(\.(?=\s*(?:[a-z0-9_+&,;(]|$)))?(?![\w'’-])")
+
+
+def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[Respelling]]:
+    """`text` with shorthand written out and typos corrected, and each change (spans in `text`).
+    `names`: the team's and the world's own words (robot ids, object names), never respelt."""
+    found: list[Respelling] = []
+
+    def numbered(m: re.Match[str]) -> str:
+        new = f"{_PLACE_OF[m.group(1).lower()]} {m.group(2)}"
+        found.append(Respelling(m.group(0), new, m.start(), m.end()))
+        return new
+
+    # the place numbers first, on the text as typed; then the words, each change's span mapped back
+    numbered_text = _NUMBERED.sub(numbered, text)
+    first = list(found)
+    found.clear()
+
+    def word(m: re.Match[str]) -> str:
+        typed, point = m.group(1), m.group(2) or ""
+        low = typed.lower()
+        if low in names:
+            return m.group(0)
+        new = SHORTHAND.get(low)
+        if new is not None and (low not in _ONLY_BEFORE or _ONLY_BEFORE[low].match(numbered_text, m.end())):
+            if point and low in _POINTED:  # "char." is "characterisation", no full stop
+                typed, point = m.group(0), ""
+        else:
+            new = correction(low, names)
+        if new is None:
+            return m.group(0)
+        found.append(Respelling(typed, new, m.start(), m.start() + len(typed)))
+        return _cased(typed, new) + point
+
+    out = _WORD.sub(word, numbered_text)
+    return out, sorted(first + [_back(r, first) for r in found], key=lambda r: r.start)
+
+
+def _back(r: Respelling, first: list[Respelling]) -> Respelling:
+    """A change found in the text after the place numbers were written out, with its span in `text`."""
+    shift = 0
+    for f in sorted(first, key=lambda f: f.start):
+        if f.start + shift >= r.start:
+            break
+        shift += len(f.read_as) - (f.end - f.start)
+    return Respelling(r.typed, r.read_as, r.start - shift, r.end - shift)
+
+
+def as_typed(span: str, changes: list[Respelling], typed: str) -> str:
+    """A span of the respelt text as the user typed it in `typed` ("visual characterisation" ->
+    "vis char"); a span the user typed as it is stays as it is."""
+    if not changes or span.lower() in typed.lower():
+        return span
+    out = span
+    for r in changes:
+        out = re.sub(r"(?<![\w'])" + re.escape(r.read_as) + r"(?![\w'])", r.typed.rstrip("."), out, flags=re.I)
+        if out.lower() in typed.lower():
+            break
+    return out
+
+
+_QUOTED = re.compile(r"'(?:[^'\\]|\\.)*'|\"(?:[^\"\\]|\\.)*\"")
+
+
+def quoted_as_typed(message: str, changes: list[Respelling], typed: str) -> str:
+    """A message with each span it quotes as the user typed it."""
+    if not changes:
+        return message
+    return _QUOTED.sub(lambda m: m.group(0)[0] + as_typed(m.group(0)[1:-1], changes, typed) + m.group(0)[-1], message)
+
+
+def names(st: ParseState) -> frozenset[str]:
+    """The words of the team's and the world's own names (robot ids and profiles, location ids,
+    object, furniture and room names): a user's name for a thing is never respelt."""
+    phrases = [*ROOMS, *st.world.furniture_phrases, *st.world.object_phrases, *st.team.location_ids]
+    phrases += [r.id for r in st.team.robots] + [r.profile for r in st.team.robots]
+    if st.scene is not None:
+        phrases += [o.id for o in st.scene.objects] + [f.id for f in st.scene.furniture]
+    return frozenset(w for p in phrases for w in re.split(r"[^a-z]+", p.lower()) if w)
