@@ -46,6 +46,8 @@ def test_a_typo_of_a_domain_word_is_read_and_said(text: str, graph: dict[str, li
     ("thermal char. poi_1 + poi_2", {T1: [], T2: []}),
     ("temp reading at poi_2", {T2: []}),
     ("tqa at poi_1, no vis anywhere", {T1: []}),
+    ("chk both pts w/ IR thn a foto of pt 1", {T1: [], T2: [], V1: [T1, T2]}),
+    ("Insp. POI 1 w/ IR, nxt a vis chk of POI 2", {T1: [], V2: [T1]}),
 ])
 def test_shorthand_of_a_domain_word_is_written_out(text: str, graph: dict[str, list[str]]) -> None:
     assert tasks(text) == graph
@@ -61,6 +63,15 @@ def test_shorthand_of_a_domain_word_is_written_out(text: str, graph: dict[str, l
 def test_shorthand_of_a_rule_keeps_its_polarity(text: str, exclusive: bool) -> None:
     mission = build_mission(text, CROSS_TEAM).mission
     assert bool(mission.resources) is exclusive
+
+
+@pytest.mark.parametrize(("text", "graph"), [
+    ("IR and RGB at both POIs, max. one robot per POI", ALL),
+    ("heat scan of the point approx. 21 m out", {T2: []}),
+])
+def test_the_point_of_an_abbreviation_is_no_full_stop(text: str, graph: dict[str, list[str]]) -> None:
+    assert tasks(text) == graph
+    assert "." not in spelling.respell(text)[0]
 
 
 def test_excl_before_a_place_is_excluding_and_stays_as_typed() -> None:

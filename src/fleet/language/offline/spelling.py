@@ -32,25 +32,29 @@ from fleet.language.offline.state import ParseState
 from fleet.language.offline.vocabulary import inspect_noun_forms, inspect_verb_forms, noun_forms
 from fleet.language.offline.words import CONSTRAINT_WORDS, FUNCTION_WORDS
 
-#: shorthand -> the words it stands for; each key is no word the parser or English already has
+#: shorthand -> the words it stands for; no key is a word the parser reads, and where one is also
+#: an English word ("char", "temp", "cant") the domain's sense is the one said to robots
 SHORTHAND: dict[str, str] = {
     # senses clipped in notes ("IR+vis survey", "therm+vis")
     "vis": "visual", "visu": "visual", "therm": "thermal", "thrm": "thermal", "thml": "thermal",
     "temp": "temperature", "temps": "temperatures", "img": "image", "imgs": "images", "vid": "video", "vids": "videos",
+    "foto": "photo", "fotos": "photos",
     "tqa": "thermal qa",
     # inspection nouns clipped ("thermal char.", "visual insp of POI 1")
     "char": "characterisation", "chars": "characterisations", "charac": "characterisation", "charact": "characterisation",
     "insp": "inspection", "insps": "inspections", "inspec": "inspection", "meas": "measurement", "msmt": "measurement",
+    "chk": "check", "chks": "checks",
     # places and robots ("both locs", "tgt 2")
     "pts": "points", "locs": "locations", "tgt": "target", "tgts": "targets", "pnt": "point", "pnts": "points",
-    "rbt": "robot", "rbts": "robots",
+    "rbt": "robot", "rbts": "robots", "spt": "spot",
     # the one-robot-per-place rule ("excl per poi"; "mutex per poi", "no mutex": mutual exclusion)
     "excl": "exclusive", "mutex": "exclusivity", "simul": "simultaneously", "simult": "simultaneously",
     "concurr": "concurrently",
     # leapfrog ("2 m segs", "fwd")
-    "segs": "segments", "fwd": "forward", "incr": "increment", "incrs": "increments",
+    "segs": "segments", "fwd": "forward", "incr": "increment", "incrs": "increments", "dist": "distance",
     # order and connectives ("b4 the photo", "w/ the IR dog", "thru")
-    "b4": "before", "w/": "with", "w/o": "without", "thru": "through",
+    "b4": "before", "bfr": "before", "aftr": "after", "thn": "then", "nxt": "next", "seq": "sequence",
+    "w/": "with", "w/o": "without", "thru": "through",
     # contractions typed without the apostrophe ("the other dog isnt needed"); "cant" and "wont" as
     # English words (a jargon, a habit) are not said to robots
     "isnt": "isn't", "arent": "aren't", "cant": "can't", "didnt": "didn't", "shouldnt": "shouldn't",
@@ -60,7 +64,10 @@ SHORTHAND: dict[str, str] = {
 #: a clipped word whose point is no full stop when a lower-case word, a number or a sign follows
 #: ("thermal char. poi_1 + poi_2")
 _POINTED = frozenset({"char", "charac", "charact", "insp", "inspec", "meas", "tgt", "pnt", "incr", "temp", "vis", "therm",
-                      "excl", "simul", "simult", "concurr"})
+                      "excl", "simul", "simult", "concurr", "chk", "dist", "seq"})
+#: abbreviations the parser reads as they are, whose point is no full stop either ("max. one robot
+#: per POI", "approx. 21 m out")
+_POINT_ONLY = frozenset({"max", "min", "approx", "incl", "excl"})
 #: shorthand of two words, written out only where the one meant stands: "excl per poi" is
 #: exclusive, "all POIs excl. poi_2" is excluding (left as typed)
 _ONLY_BEFORE = {"excl": re.compile(r"\s*(?:per|at|on|for|in|rule|constraint)\b|\s*[,;:)]|\s*$")}
@@ -160,7 +167,7 @@ def _cased(typed: str, new: str) -> str:
 
 
 #: a word (or "w/", "w/o", "b4"), with the point after it when a lower-case word, a number or a sign follows
-_WORD = re.compile(r"(?<![\w'’-])([A-Za-z]+(?:/o?)?|[bB]4)(\.(?=\s*(?:[a-z0-9_+&,;(]|$)))?(?![\w'’-])")
+_WORD = re.compile(r"(?<![\w'’-])([A-Za-z]+(?:/o?)?|[bB]4)(\.(?=\s*(?:[a-z0-9_+&,;(]|POIs?\b|$)))?(?![\w'’-])")
 
 
 def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[Respelling]]:
@@ -190,7 +197,7 @@ def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[R
         else:
             new = correction(low, names)
         if new is None:
-            return m.group(0)
+            return typed if point and low in _POINT_ONLY else m.group(0)
         found.append(Respelling(typed, new, m.start(), m.start() + len(typed)))
         return _cased(typed, new) + point
 
