@@ -112,15 +112,18 @@ def targets() -> frozenset[str]:
 
 @cache
 def known_words() -> frozenset[str]:
-    """Every word a string of the parser spells (its tables, patterns and messages): a word the
-    parser reads anywhere is never respelt."""
+    """Every word a string of the parser spells (its tables, patterns and messages, not its
+    docstrings): a word the parser reads anywhere is never respelt."""
     out: set[str] = set(FUNCTION_WORDS)
     here = Path(__file__).parent
     for path in sorted(here.rglob("*.py")):
         if path.name in ("spelling.py", "english.py"):
             continue
-        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            if isinstance(node, ast.Constant) and isinstance(node.value, str):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        # not the docstrings: they quote typos ("Talke the toy") as examples
+        docs = {id(n.value) for n in ast.walk(tree) if isinstance(n, ast.Expr) and isinstance(n.value, ast.Constant)}
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in docs:
                 out.update(re.findall(r"[a-z]+", node.value.lower()))
     return frozenset(out)
 
