@@ -18,11 +18,13 @@ reader that cannot use it reports it unread, as before.
 
 from __future__ import annotations
 
-import ast
+import importlib
+import pkgutil
 import re
+import types
+from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import cache
-from pathlib import Path
 
 from fleet.language.offline.english import NEAR_DOMAIN_WORDS
 from fleet.language.offline.leapfrog.lexicon import TYPO_WORDS
@@ -113,19 +115,48 @@ def targets() -> frozenset[str]:
 @cache
 def known_words() -> frozenset[str]:
     """Every word a string of the parser spells (its tables, patterns and messages, not its
-    docstrings): a word the parser reads anywhere is never respelt."""
+    docstrings, which quote typos as examples): a word the parser reads anywhere is never respelt."""
     out: set[str] = set(FUNCTION_WORDS)
-    here = Path(__file__).parent
-    for path in sorted(here.rglob("*.py")):
-        if path.name in ("spelling.py", "english.py"):
-            continue
-        tree = ast.parse(path.read_text(encoding="utf-8"))
-        # not the docstrings: they quote typos ("Talke the toy") as examples
-        docs = {id(n.value) for n in ast.walk(tree) if isinstance(n, ast.Expr) and isinstance(n.value, ast.Constant)}
-        for node in ast.walk(tree):
-            if isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in docs:
-                out.update(re.findall(r"[a-z]+", node.value.lower()))
+    package = importlib.import_module(__package__ or "fleet.language.offline")
+    for info in pkgutil.walk_packages(package.__path__, package.__name__ + "."):
+        if info.name.rsplit(".", 1)[-1] not in ("spelling", "english"):
+            module = importlib.import_module(info.name)
+            for text in _strings(module, module.__name__, set(), set()):
+                out.update(re.findall(r"[a-z]+", text.lower()))
     return frozenset(out)
+
+
+def _strings(obj: object, module: str, seen: set[int], docs: set[str]) -> Iterator[str]:
+    """The strings a module's tables, patterns and code hold, its docstrings (`docs`) left out."""
+    if id(obj) in seen:
+        return
+    seen.add(id(obj))
+    if isinstance(obj, (types.ModuleType, type, types.FunctionType)) and isinstance(obj.__doc__, str):
+        docs.add(obj.__doc__)
+    if isinstance(obj, str):
+        if obj not in docs:
+            yield obj
+    elif isinstance(obj, re.Pattern):
+        yield obj.pattern
+    elif isinstance(obj, (tuple, list, set, frozenset)):
+        for item in obj:
+            yield from _strings(item, module, seen, docs)
+    elif isinstance(obj, dict):
+        for key, value in obj.items():
+            yield from _strings(key, module, seen, docs)
+            yield from _strings(value, module, seen, docs)
+    elif isinstance(obj, types.CodeType):
+        for const in obj.co_consts:
+            yield from _strings(const, module, seen, docs)
+    elif isinstance(obj, types.FunctionType) and obj.__module__ == module:
+        yield from _strings(obj.__code__, module, seen, docs)
+    elif isinstance(obj, type) and obj.__module__ == module:
+        for value in vars(obj).values():
+            yield from _strings(value.__func__ if isinstance(value, (staticmethod, classmethod)) else value, module, seen, docs)
+    elif isinstance(obj, types.ModuleType) and obj.__name__ == module:
+        for name, value in vars(obj).items():
+            if not name.startswith("__"):
+                yield from _strings(value, module, seen, docs)
 
 
 _LETTERS = "abcdefghijklmnopqrstuvwxyz"
