@@ -59,6 +59,10 @@ def test_shorthand_of_a_domain_word_is_written_out(text: str, graph: dict[str, l
     ("IR and RGB at both POIs; mutex", True),
     ("IR and RGB at both POIs, no mutex", False),
     ("Heat scans of both POIs; the RGB dog isnt needed, and robots may share a POI", False),
+    # a typo of a permission or a prohibition keeps its polarity
+    ("Heat scans of both POIs; robots are alowed to share a POI", False),
+    ("Heat scans of both POIs; two robots at one POI are forbiden", True),
+    ("Heat scans of both POIs, no overlaping at a POI", True),
 ])
 def test_shorthand_of_a_rule_keeps_its_polarity(text: str, exclusive: bool) -> None:
     mission = build_mission(text, CROSS_TEAM).mission
@@ -113,6 +117,7 @@ def test_a_common_english_word_is_never_respelt(word: str) -> None:
 def test_words_the_parser_spells_are_never_respelt() -> None:
     known = spelling.known_words() | spelling.targets()
     assert {"scans", "poi", "thermo", "dont", "pls", "vqa", "pic"} <= known
+    assert "talke" not in known, "a typo a docstring quotes as an example is no known word"
     assert all(spelling.correction(w) is None for w in known)
     # every shorthand is of a word no table of the parser has yet
     assert not set(spelling.SHORTHAND) & known

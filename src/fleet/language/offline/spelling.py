@@ -83,7 +83,12 @@ _DOMAIN_NOUNS = ("point", "interest", "location", "place", "site", "target", "wa
                  "sequence", "inspection", "characterization", "visit", "lane", "segment", "increment")
 _DOMAIN_WORDS = ("exclusive", "exclusively", "simultaneously", "concurrently", "together", "alternately", "respectively",
                  "thermal", "visual", "thermally", "visually", "before", "after", "afterwards", "then", "first", "second",
-                 "finally", "lastly", "both", "each", "every", "others", "other", "except", "without", "between")
+                 "finally", "lastly", "both", "each", "every", "others", "other", "except", "without", "between",
+                 # permission and prohibition ("robots are alowed to share"), need and quantity
+                 "allowed", "permitted", "forbidden", "prohibited", "sharing", "occupy", "occupied", "occupying",
+                 "simultaneous", "concurrent", "overlap", "overlapping", "required", "necessary", "needed", "optional",
+                 "excluding", "including", "either", "neither", "instead", "separate", "sequence", "sequential",
+                 "sequentially", "ordering", "whichever", "anything", "everything", "everywhere", "anywhere")
 
 
 @dataclass(frozen=True)
