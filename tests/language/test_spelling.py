@@ -155,6 +155,16 @@ def test_a_span_reported_unread_is_quoted_as_typed() -> None:
     assert spelling.quoted_as_typed("not understood: 'point 2'", changes, "vis char. of pt 2") == "not understood: 'pt 2'"
 
 
+@pytest.mark.parametrize(("typed", "respelt"), [
+    ("photo of both POIs w/RGB dog, w/o the IR dog", "photo of both POIs with RGB dog, without the IR dog"),
+    ("heat scans w/out the RGB robot", "heat scans without the RGB robot"),
+    ("the robto's camera", "the robot's camera"),
+    ("and/or the IR/RGB, either/or", "and/or the IR/RGB, either/or"),
+])
+def test_glued_and_possessive_forms(typed: str, respelt: str) -> None:
+    assert spelling.respell(typed)[0] == respelt
+
+
 def test_each_change_keeps_its_span_in_the_text_as_typed() -> None:
     typed = "therm of pt2 b4 vis"
     _text, changes = spelling.respell(typed)

@@ -56,7 +56,7 @@ SHORTHAND: dict[str, str] = {
     "segs": "segments", "fwd": "forward", "incr": "increment", "incrs": "increments", "dist": "distance",
     # order and connectives ("b4 the photo", "w/ the IR dog", "thru")
     "b4": "before", "bfr": "before", "aftr": "after", "thn": "then", "nxt": "next", "seq": "sequence",
-    "w/": "with", "w/o": "without", "thru": "through",
+    "w/": "with", "w/o": "without", "w/out": "without", "thru": "through",
     # contractions typed without the apostrophe ("the other dog isnt needed"); "cant" and "wont" as
     # English words (a jargon, a habit) are not said to robots
     "isnt": "isn't", "arent": "aren't", "cant": "can't", "didnt": "didn't", "shouldnt": "shouldn't",
@@ -205,8 +205,10 @@ def _cased(typed: str, new: str) -> str:
     return new.capitalize() if typed[:1].isupper() and not typed.isupper() else new
 
 
-#: a word (or "w/", "w/o", "b4"), with the point after it when a lower-case word, a number or a sign follows
-_WORD = re.compile(r"(?<![\w'’-])([A-Za-z]+(?:/o?)?|[bB]4)(\.(?=\s*(?:[a-z0-9_+&,;(]|POIs?\b|$)))?(?![\w'’-])")
+#: a word (or "w/", "w/o", "w/out", "b4"; a possessive's noun), with the point after it when a lower-case word,
+#: a number, a sign or "POI" follows; or "w/" glued to its noun ("w/IR")
+_WORD = re.compile(r"(?<![\w'’-])(?:([wW]/)(?!o\b|out\b)(?=[A-Za-z])|([A-Za-z]+(?:/(?:o|out)?)?|[bB]4)(\.(?=\s*(?:[a-z0-9_+&,;(]|POIs?\b|$)))?"
+                   r"(?![\w-])(?!['’](?!s\b)))")
 
 
 def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[Respelling]]:
@@ -225,7 +227,10 @@ def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[R
     found.clear()
 
     def word(m: re.Match[str]) -> str:
-        typed, point = m.group(1), m.group(2) or ""
+        if m.group(1):  # "w/IR"
+            found.append(Respelling(m.group(1), "with", m.start(), m.end()))
+            return "with "
+        typed, point = m.group(2), m.group(3) or ""
         low = typed.lower()
         if low in names:
             return m.group(0)
