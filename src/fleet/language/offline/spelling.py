@@ -4,8 +4,8 @@ People type instructions on phones and in chat: "thermla", "insepct", "modalites
 "vis", "therm", "char.", "excl", "pt 2", "w/", "b4". Two rules, each reported to the user as a
 warning naming the typed word and what it was read as:
 
-1. A typo of a domain word (`TARGETS`: senses, inspection verbs and nouns, constraint, order,
-   place, robot and leapfrog words) is corrected when exactly one of them is one edit away
+1. A typo of a domain word (`targets`: senses, inspection verbs and nouns, constraint, order,
+   permission, place, robot and leapfrog words) is corrected when exactly one of them is one edit away
    (Damerau-Levenshtein: a letter dropped, added, changed, or two neighbours swapped) and the
    typed word has 5+ letters; a 4-letter word only when two neighbouring letters are swapped
    ("sopt" -> "spot"). Never a word the parser spells anywhere (`known_words`), a common English
