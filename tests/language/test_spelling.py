@@ -63,6 +63,9 @@ def test_shorthand_of_a_domain_word_is_written_out(text: str, graph: dict[str, l
     ("Heat scans of both POIs; robots are alowed to share a POI", False),
     ("Heat scans of both POIs; two robots at one POI are forbiden", True),
     ("Heat scans of both POIs, no overlaping at a POI", True),
+    # a 4-letter word with a letter dropped: "neer" is "never", the rule stays a prohibition
+    ("Heat scans of both POIs; two robots may neer share a POI", True),
+    ("Heat scans of both POIs; evry POI takes one robot at a time", True),
 ])
 def test_shorthand_of_a_rule_keeps_its_polarity(text: str, exclusive: bool) -> None:
     mission = build_mission(text, CROSS_TEAM).mission
@@ -104,11 +107,18 @@ def test_two_candidates_are_never_guessed_between(typed: str, candidates: set[st
     assert spelling.correction(typed) is None
 
 
+def test_chat_shorthand_is_not_read_as_a_near_domain_word() -> None:
+    """"prio" (a ticket's priority) is one letter from "prior", an order word: the table says what it is."""
+    assert spelling.respell("prio: high")[0] == "priority: high"
+    assert spelling.correction("prio") is None  # the table, not a guess, reads it
+
+
 def test_an_ambiguous_typo_stays_refused() -> None:
     assert "nything" in refused("Heat scans of both POIs, but do nything at POI 2")
 
 
-@pytest.mark.parametrize("word", ["sport", "insect", "white", "plates", "alteration", "evacuation", "print", "senior"])
+@pytest.mark.parametrize("word", ["sport", "insect", "white", "plates", "alteration", "evacuation", "print", "senior",
+                                  "root", "fist", "dept", "pint", "cones"])
 def test_a_common_english_word_is_never_respelt(word: str) -> None:
     assert word in NEAR_DOMAIN_WORDS
     assert spelling.correction(word) is None

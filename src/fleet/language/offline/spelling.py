@@ -8,7 +8,7 @@ warning naming the typed word and what it was read as:
    permission, place, robot and leapfrog words) is corrected when exactly one of them is one edit away
    (Damerau-Levenshtein: a letter dropped, added, changed, or two neighbours swapped) and the
    typed word has 5+ letters; a 4-letter word only when two neighbouring letters are swapped
-   ("sopt" -> "spot"). Never a word the parser spells anywhere (`known_words`), a common English
+   ("sopt" -> "spot") or a letter was dropped ("neer" -> "never"). Never a word the parser spells anywhere (`known_words`), a common English
    word (`english.NEAR_DOMAIN_WORDS`), a name of the team or the world, a number or an id.
 2. Shorthand (`SHORTHAND`, `_NUMBERED`) of exactly one domain word is written out.
 
@@ -57,6 +57,8 @@ SHORTHAND: dict[str, str] = {
     # order and connectives ("b4 the photo", "w/ the IR dog", "thru")
     "b4": "before", "bfr": "before", "aftr": "after", "thn": "then", "nxt": "next", "seq": "sequence",
     "w/": "with", "w/o": "without", "w/out": "without", "thru": "through",
+    # a ticket's priority ("prio: high"), never "prior" (an order word) by a dropped letter
+    "prio": "priority",
     # contractions typed without the apostrophe ("the other dog isnt needed"); "cant" and "wont" as
     # English words (a jargon, a habit) are not said to robots
     "isnt": "isn't", "arent": "aren't", "cant": "can't", "didnt": "didn't", "shouldnt": "shouldn't",
@@ -172,6 +174,11 @@ def _swaps(word: str) -> set[str]:
     return {word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)}
 
 
+def _inserts(word: str) -> set[str]:
+    """`word` with one letter added: what it is when a letter was dropped ("neer" for "never")."""
+    return {word[:i] + c + word[i:] for i in range(len(word) + 1) for c in _LETTERS}
+
+
 def one_edit(word: str) -> set[str]:
     """Every string one Damerau-Levenshtein edit from `word` (a letter dropped, added or changed, or
     two neighbours swapped)."""
@@ -186,9 +193,9 @@ def one_edit(word: str) -> set[str]:
 def correction(word: str, names: frozenset[str] = frozenset()) -> str | None:
     """The one domain word a typed lower-case `word` is a typo of (None: no such word, or two)."""
     if (not word.isalpha() or len(word) < 4 or word in targets() or word in names or word in NEAR_DOMAIN_WORDS
-            or word in known_words()):
+            or word in known_words() or word in SHORTHAND):
         return None
-    found = (_swaps(word) if len(word) == 4 else one_edit(word)) & targets()
+    found = (_swaps(word) | _inserts(word) if len(word) == 4 else one_edit(word)) & targets()
     if len(found) > 1 and _one_family(found):
         # "thermaly": "thermal" or "thermally", one word in two forms; the form that ends as typed
         found = {f for f in found if f[-2:] == word[-2:]}
