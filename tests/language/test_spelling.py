@@ -10,6 +10,7 @@ from fleet.language import PartialReading, build_mission
 from fleet.language.offline import spelling
 from fleet.language.offline.english import NEAR_DOMAIN_WORDS
 from fleet.language.offline.state import ParseState
+from fleet.language.offline.words import FUNCTION_WORDS
 from fleet.model.scene import load_scene
 from tests.language.houses import HOUSE, TEAMS
 from tests.language.test_frame_meaning import CROSS_TEAM, LEAP_TEAM, T1, T2, V1, V2, refused
@@ -63,8 +64,8 @@ def test_shorthand_of_a_domain_word_is_written_out(text: str, graph: dict[str, l
     ("Heat scans of both POIs; robots are alowed to share a POI", False),
     ("Heat scans of both POIs; two robots at one POI are forbiden", True),
     ("Heat scans of both POIs, no overlaping at a POI", True),
-    # a 4-letter word with a letter dropped: "neer" is "never", the rule stays a prohibition
-    ("Heat scans of both POIs; two robots may neer share a POI", True),
+    # a 4-letter word with a letter dropped: "nevr" is "never", the rule stays a prohibition
+    ("Heat scans of both POIs; two robots may nevr share a POI", True),
     ("Heat scans of both POIs; evry POI takes one robot at a time", True),
 ])
 def test_shorthand_of_a_rule_keeps_its_polarity(text: str, exclusive: bool) -> None:
@@ -100,10 +101,14 @@ def test_leapfrog_words_and_robot_names() -> None:
     ("nything", {"anything", "nothing"}),  # a negation or its opposite: never guessed
     ("bside", {"beside", "side"}),
     ("ounds", {"bounds", "sounds"}),
+    # a function word is the other candidate: "need" or "never", "should" or "sound", "been" or "begin"
+    ("neer", {"never"}),
+    ("sould", {"sound"}),
+    ("bein", {"begin"}),
 ])
 def test_two_candidates_are_never_guessed_between(typed: str, candidates: set[str]) -> None:
     assert candidates <= spelling.targets()
-    assert candidates <= spelling.one_edit(typed)
+    assert candidates <= spelling.one_edit(typed) and len(candidates | (spelling.one_edit(typed) & FUNCTION_WORDS)) > 1
     assert spelling.correction(typed) is None
 
 

@@ -5,11 +5,12 @@ People type instructions on phones and in chat: "thermla", "insepct", "modalites
 warning naming the typed word and what it was read as:
 
 1. A typo of a domain word (`targets`: senses, inspection verbs and nouns, constraint, order,
-   permission, place, robot and leapfrog words) is corrected when exactly one of them is one edit away
-   (Damerau-Levenshtein: a letter dropped, added, changed, or two neighbours swapped) and the
-   typed word has 5+ letters; a 4-letter word only when two neighbouring letters are swapped
-   ("sopt" -> "spot") or a letter was dropped ("neer" -> "never"). Never a word the parser spells anywhere (`known_words`), a common English
-   word (`english.NEAR_DOMAIN_WORDS`), a name of the team or the world, a number or an id.
+   permission, place, robot and leapfrog words) is corrected when exactly one of them, and no
+   function word, is one edit away (Damerau-Levenshtein: a letter dropped, added, changed, or two
+   neighbours swapped) and the typed word has 5+ letters; a 4-letter word only when two
+   neighbouring letters are swapped ("sopt" -> "spot") or a letter was dropped ("nevr" ->
+   "never"). Never a word the parser spells anywhere (`known_words`), a common English word
+   (`english.NEAR_DOMAIN_WORDS`), a name of the team or the world, a number or an id.
 2. Shorthand (`SHORTHAND`, `_NUMBERED`) of exactly one domain word is written out.
 
 Two candidates at the same distance are never guessed between: the word stays as typed, and a
@@ -175,7 +176,7 @@ def _swaps(word: str) -> set[str]:
 
 
 def _inserts(word: str) -> set[str]:
-    """`word` with one letter added: what it is when a letter was dropped ("neer" for "never")."""
+    """`word` with one letter added: what it is when a letter was dropped ("nevr" for "never")."""
     return {word[:i] + c + word[i:] for i in range(len(word) + 1) for c in _LETTERS}
 
 
@@ -195,11 +196,17 @@ def correction(word: str, names: frozenset[str] = frozenset()) -> str | None:
     if (not word.isalpha() or len(word) < 4 or word in targets() or word in names or word in NEAR_DOMAIN_WORDS
             or word in known_words() or word in SHORTHAND):
         return None
-    found = (_swaps(word) | _inserts(word) if len(word) == 4 else one_edit(word)) & targets()
+    edits = one_edit(word)
+    # a function word is a candidate too: "sould" is "should" or "could" as much as "sound"
+    found = ((_swaps(word) | _inserts(word) if len(word) == 4 else edits) & targets()) | (edits & _FUNCTION - targets())
     if len(found) > 1 and _one_family(found):
         # "thermaly": "thermal" or "thermally", one word in two forms; the form that ends as typed
         found = {f for f in found if f[-2:] == word[-2:]}
-    return found.pop() if len(found) == 1 else None
+    return found.pop() if len(found) == 1 and not found <= _FUNCTION - targets() else None
+
+
+#: function words, the other words a typo may be of (those that are domain words aside: "spot", "robot")
+_FUNCTION = frozenset(w for w in FUNCTION_WORDS if w.isalpha() and len(w) >= 3)
 
 
 def _one_family(words: set[str]) -> bool:
