@@ -2,7 +2,17 @@
 "insect" and "inspect", "alteration" and "alternation"): words people mean as written, so the
 spelling rules (`spelling`) never read them as the domain word. Made from a full English word list
 (Debian's wamerican) with `python benchmarks/scripts/near_domain_words.py WORDLIST`: every word of
-4+ letters that the rules would otherwise respell."""
+4+ letters that the rules would otherwise respell.
+
+The words are a selection from SCOWL (Spell Checker Oriented Word Lists), whose notice is kept as
+its licence asks: "Copyright 2000-2011 by Kevin Atkinson. Permission to use, copy, modify,
+distribute and sell these word lists, the associated scripts, the output created from the scripts,
+and its documentation for any purpose is hereby granted without fee, provided that the above
+copyright notice appears in all copies and that both that copyright notice and this permission
+notice appear in supporting documentation. Kevin Atkinson makes no representations about the
+suitability of this array for any purpose. It is provided "as is" without express or implied
+warranty."
+"""
 
 from __future__ import annotations
 
