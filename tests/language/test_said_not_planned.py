@@ -37,3 +37,17 @@ def test_a_number_of_robots_to_use_is_reported(text: str) -> None:
 def test_one_robot_per_place_is_still_the_rule() -> None:
     got = read("Photograph and heat-scan both POIs with one robot per POI.")
     assert got == {V1: [], T1: [], V2: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph both POIs. The robots may neer occupy a POI simultaneously.",
+    "Photograph both POIs. Two robots shoud neer share a POI.",
+])
+def test_a_rule_with_a_slip_of_its_polarity_is_reported(text: str) -> None:
+    # "neer" may be "never" or "need": the rule is reported, never read past the slip
+    assert refused(text)
+
+
+def test_a_robot_made_to_work_is_a_request_not_a_question() -> None:
+    assert refused("Photograph POI 1, and have the other robot frobnicate it thermally.")
+    assert read("Photograph POI 1, and have the other robot scan it thermally.") == {V1: [], T1: []}

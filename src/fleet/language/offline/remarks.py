@@ -143,12 +143,19 @@ _ASKED_ABOUT = re.compile(r"(?:tell|let)\s+(?:me|us)(?:\s+know)?\s+(?:afterwards
                           r"how\s+(?:does|do|will|would)\s+(?:the\s+)?(?:\S+\s+){1,3}?(?:work|operate|function)\b")
 
 
+#: "have the other robot ...", "get both dogs to ...": a robot made to do something
+_CAUSATIVE = re.compile(_LEAD + r"(?:have|has|get|let|make)\s+(?:the|a|an|one|both|each|either|our|your)\s+(?:\S+\s+)?"
+                        r"(?:robots?|dogs?|units?|bots?|spots?|machines?|one|ones)\b")
+
+
 def _question(w: Words, lo: int, n: int) -> int | None:
     """The end of an information question opening at lo (it runs to the end of its sentence), or None."""
     m = _QUESTION.match(w.joined(lo, n))
     if m is None or any(w.used[lo:n]):
         return None
     body = w.joined(lo, n)
+    if _CAUSATIVE.match(body):
+        return None  # "and have the other robot scan it thermally": a request, not "have they ...?"
     speaker = re.match(_LEAD + r"(?:can|could|may|might|should|shall|will|would)\s+(?:i|we)\b", body) is not None
     about = _ASKED_ABOUT.search(body)
     rest = body[:about.start()] + " " + body[about.end():] if about else body

@@ -6,9 +6,10 @@ from __future__ import annotations
 import itertools
 import re
 
-from fleet.language.offline import aliases, descriptions, place_facts
+from fleet.language.offline import aliases, asides, descriptions, place_facts, spelling
 from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
+from fleet.language.offline.english import NEAR_DOMAIN_WORDS
 from fleet.language.offline.exclusivity import reason
 from fleet.language.offline.frames.clauses import ClauseReader
 from fleet.language.offline.frames.counts import every_task, read_counts, read_label, read_place_count
@@ -27,7 +28,7 @@ from fleet.language.offline.remarks import use_remarks
 from fleet.language.offline.senses import SENSE_VERBS, Senses
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import HEADING
-from fleet.language.offline.words import Words
+from fleet.language.offline.words import CONSTRAINT_WORDS, FUNCTION_WORDS, Words
 from fleet.language.skills import robot_skills
 
 
@@ -123,6 +124,13 @@ class Reader(ItemReaders, ClauseReader):
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
         for a, b, verdict, scope in read_capacity(w, 0, n, tuple(pat for pat, _rid in self.robot_names)):
+            odd = [t for t in w.tokens[a:b] if _unknown(t)]
+            if odd:
+                # "Two robots may neer occupy a POI simultaneously": a word no reader knows may turn the
+                # rule around, so the rule is reported, never read past it
+                w.use(a, b)
+                self.reading.unread.append((w.source(a, b), f"a rule with a word not understood: {odd[0]!r}"))
+                continue
             # "waits until the first one has left": an ordinal "one" in a rule is a robot, not a place
             named = {p for m in placefind.find(w, self.team, a, b, self.aliases) if m.kind == "explicit"
                      and not re.fullmatch(r"the (?:first|second|other|next|earlier|later)(?: one)?", w.joined(m.lo, m.hi)) for p in m.places}
@@ -507,6 +515,13 @@ _ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|"
 #: a reason said before a rule in its own clause ("for space reasons", "to be safe", "because of the tight space")
 _FRONTED_REASON = (r"(?:(?:and|but|so)\s+)?(?:for (?:\w+\s+)?(?:reasons?|safety)|for safety's sake|to (?:be safe|stay safe|be on the safe side|avoid (?:any\s+)?"
                    r"(?:collisions?|crashes|interference))|(?:because of|due to|owing to|given) (?:the\s+)?(?:\w+\s+)?(?:space|safety|room|collisions?|reasons?))")
+
+
+def _unknown(token: str) -> bool:
+    """A word one slip from a constraint or function word ("neer": never or need) that no table of the
+    parser spells, no aside and no common word near a domain word: it may have been either."""
+    return token.isalpha() and len(token) > 2 and token not in spelling.known_words() and not asides.is_aside(token) \
+        and token not in NEAR_DOMAIN_WORDS and bool(spelling.one_edit(token) & (CONSTRAINT_WORDS | FUNCTION_WORDS))
 
 
 def _an(word: str) -> str:
