@@ -124,12 +124,12 @@ class Reader(ItemReaders, ClauseReader):
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
         for a, b, verdict, scope in read_capacity(w, 0, n, tuple(pat for pat, _rid in self.robot_names)):
-            odd = [t for t in w.tokens[a:b] if _unknown(t)]
-            if odd:
+            slips = [t for t in w.tokens[a:b] if _unknown(t)]
+            if slips:
                 # "Two robots may neer occupy a POI simultaneously": a word no reader knows may turn the
                 # rule around, so the rule is reported, never read past it
                 w.use(a, b)
-                self.reading.unread.append((w.source(a, b), f"a rule with a word not understood: {odd[0]!r}"))
+                self.reading.unread.append((w.source(a, b), f"a rule with a word not understood: {slips[0]!r}"))
                 continue
             # "waits until the first one has left": an ordinal "one" in a rule is a robot, not a place
             named = {p for m in placefind.find(w, self.team, a, b, self.aliases) if m.kind == "explicit"
