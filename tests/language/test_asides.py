@@ -178,7 +178,7 @@ def test_an_aside_is_a_remark_not_a_refusal(text: str, aside: str) -> None:
     ("Heat and colour images of both POIs, my supervisor is curious about POI 3.", "3"),
     # an unknown word (a typo, jargon, an abbreviation) is never an aside
     ("Heat and colour images of both POIs, my supervisro is curious.", "supervisro"),
-    ("Heat and colour images of both POIs, no mutex lol.", "mutex"),
+    ("Heat and colour images of both POIs, no semaphore lol.", "semaphore"),
     # a person who could be the other robot, a size that picks one thing out
     ("Heat and colour images of both POIs, then its buddy again.", "buddy"),
     ("Heat images of both POIs, and my nephew's colleague thinks so too.", "colleague"),

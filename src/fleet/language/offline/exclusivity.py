@@ -59,7 +59,7 @@ _RULE = (
     r"(?:restrictions?|limits?|limitations?|constraints?|caps?|rules?|bans?|prohibitions?) (?:on|against|about)",
     # the rule as engineers say it: a lock or mutex per place, serialised access, deconfliction
     r"mutex(?:es)?|mutual exclusion|(?:poi|place|location|site) locks?|(?:a |an |one )?locks?(?= (?:per|on|for|at) )|lock(?:ed|ing)?(?= (?:the|a|each|every|that|this) )|locking|(?:be|being|get|stay|kept|are|is) locked|"
-    r"seriali[sz](?:e|es|ed|ing|ation)(?: (?:of )?(?:the )?(?:access|use|visits?|occupancy))?|serial (?:access|use)|deconflict(?:ion|ed|ing|s)?|excl\.?(?= per )",
+    r"seriali[sz](?:e|es|ed|ing|ation)(?: (?:of )?(?:the )?(?:access|use|visits?|occupancy))?|serial (?:access|use)|deconflict(?:ion|ed|ing|s)?",
 )
 #: the rule said by a compound or a capacity: "one-robot-per-POI", "capacity-1 resources", "a single-server resource"
 _RULE_WORD = (r"(?:one|single|1)-(?:robot|agent|unit|spot|dog)s?-(?:per|at|on|in)-[a-z_0-9-]+(?: (?:rule|limit|policy|constraint|restriction))?|"
@@ -271,7 +271,12 @@ def _runs_on(text: str, robot_names: tuple[str, ...]) -> bool:
     if re.fullmatch(r"(?:max|maximum|at most|tops|only|max \.)", text):
         return True  # "One robot per POI, max": the bound of the number said before
     tags = _tags(text, robot_names)
-    return bool({"NEG", "PERM", "NOTREQ", "if", "when", "whenever", "while", "once"} & set(tags))
+    if {"if", "when", "whenever", "while", "once"} & set(tags):
+        return True
+    # ("the RGB dog isn't needed, and robots may share a POI": a clause with a subject of its own says
+    # its own thing; a polarity that runs on is said alone: "not allowed", "that's fine")
+    alone = len(text.split()) <= 3 or re.match(r"(?:not|never|no|isn't|is not|that's|that is|this is|it's|it is|which is)\b", text) is not None
+    return alone and bool({"NEG", "PERM", "NOTREQ"} & set(tags))
 
 
 def clause_verdict(text: str, robot_names: tuple[str, ...] = ()) -> str | None:

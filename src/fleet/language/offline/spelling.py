@@ -50,8 +50,8 @@ SHORTHAND: dict[str, str] = {
     # places and robots ("both locs", "tgt 2")
     "pts": "points", "locs": "locations", "tgt": "target", "tgts": "targets", "pnt": "point", "pnts": "points",
     "rbt": "robot", "rbts": "robots", "spt": "spot",
-    # the one-robot-per-place rule ("excl per poi"; "mutex per poi", "no mutex": mutual exclusion)
-    "excl": "exclusive", "mutex": "exclusivity", "simul": "simultaneously", "simult": "simultaneously",
+    # the one-robot-per-place rule ("excl per poi"; "mutex" is read by the rule itself)
+    "excl": "exclusive", "simul": "simultaneously", "simult": "simultaneously",
     "concurr": "concurrently",
     # leapfrog ("2 m segs", "fwd")
     "segs": "segments", "fwd": "forward", "incr": "increment", "incrs": "increments", "dist": "distance",

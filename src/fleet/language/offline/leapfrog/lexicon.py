@@ -162,7 +162,7 @@ def normal(text: str) -> str:
     text = re.sub(r"(?:(?<=^)|(?<=[,;:]\s)|(?<=\band\s)|(?<=\bthen\s))other\b(?=\s+(?:one|robot|spot|moves?|goes|advances?|bounds?|hops?|steps?|holds?|waits?)\b)",
                   "the other", text, flags=re.I)
     # "alt advance", "alt. bounds": the abbreviation of alternating before what alternates
-    text = re.sub(r"\balt\.?(?=\s+(?:advanc\w*|mov\w*|bound\w*|legs?|hops?|steps?|segs?|segments?|leap\w*|increments?)\b)", "alternating", text, flags=re.I)
+    text = re.sub(r"\balt\.?(?=\s+(?:advanc\w*|mov\w*|bound\w*|legs?|hops?|steps?|seg|segments?|leap\w*|increments?)\b)", "alternating", text, flags=re.I)
     # an ordinal in figures: "spot_b 1st"
     text = re.sub(r"\b1st\b", "first", text, flags=re.I)
     text = re.sub(r"\b2nd\b", "second", text, flags=re.I)
