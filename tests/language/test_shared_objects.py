@@ -50,3 +50,38 @@ def test_a_robot_as_what_is_inspected_is_reported(text: str) -> None:
 def test_robots_that_do_the_work_are_no_object() -> None:
     assert read("Have both robots inspect POI 1.") == {V1: [], T1: []}
     assert read("Get the two robots to check POI 2 visually.") == {V2: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("RGB before IR at both points of interest.", {V1: set(), T1: {V1}, V2: set(), T2: {V2}}),
+    ("IR ahead of RGB at POI 1 and POI 2.", {T1: set(), V1: {T1}, T2: set(), V2: {T2}}),
+    ("On both POIs the thermal scan goes before the photo.", {T1: set(), V1: {T1}, T2: set(), V2: {T2}}),
+])
+def test_an_order_of_senses_said_at_several_places_holds_at_each(text: str, want: dict[str, set[str]]) -> None:
+    assert closed(read(text)) == want
+
+
+def test_an_order_after_the_work_of_everything_said_is_of_the_whole_set() -> None:
+    text = "Both robots inspect both POIs, with the thermal robot starting only after the visual robot has finished everything."
+    assert closed(read(text)) == {V1: set(), V2: set(), T1: {V1, V2}, T2: {V1, V2}}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("RGB POI 2 -> IR POI 2 -> RGB POI 1", {V2: set(), T2: {V2}, V1: {V2, T2}}),
+    ("thermal poi_1 → visual poi_1", {T1: set(), V1: {T1}}),
+])
+def test_arrows_between_steps_of_work_order_them(text: str, want: dict[str, set[str]]) -> None:
+    assert closed(read(text)) == want
+
+
+def test_arrows_after_places_label_their_work() -> None:
+    assert closed(read("POI 1 -> heat + photo\nPOI 2 -> photo")) == {T1: set(), V1: set(), V2: set()}
+
+
+def test_everything_at_places_is_every_sense_there() -> None:
+    assert read("Everything at POI 2, please.") == {V2: [], T2: []}
+    assert refused("Everything at both POIs. Photograph POI 1 only.")
+
+
+def test_them_after_a_causative_verb_is_the_robots() -> None:
+    assert read("Walk both robots over to POI 2 and have them both do their inspections there.") == {V2: [], T2: []}

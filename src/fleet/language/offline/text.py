@@ -85,8 +85,9 @@ _PLACE_ORDER_JOIN = re.compile(r",\s+(?:and\s+|but\s+|while\s+|whereas\s+)?(?=" 
 
 
 #: "visual checks: poi1 then poi2<newline>thermal checks: ...": a line that opens with a label of its
-#: own is a sentence of its own, though the line before ends with no stop
-_LABELLED_LINE = re.compile(r"(?<=[\w)])[ \t]*\n+\s*(?=[A-Za-z][\w +&/-]{0,40}:)")
+#: own (or a place before an arrow: "POI 2 -> photo") is a sentence of its own, though the line
+#: before ends with no stop
+_LABELLED_LINE = re.compile(r"(?<=[\w)])[ \t]*\n+\s*(?=[A-Za-z][\w +&/-]{0,40}(?::|\s*(?:->|=>|\u2192|\u21d2)))")
 
 
 #: "[ ] visual @ POI 2 [ ] thermal @ POI 2": the boxes of a checklist, each before an item of its own

@@ -225,6 +225,9 @@ class Reader(ItemReaders, ClauseReader):
             if mention.kind == "ref" and mention.said in ("both", "all", "each") and re.match(
                     r"(?:" + ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
                 continue  # "get the two robots to both characterise poi_2": the robots, not the places
+            if mention.kind == "ref" and mention.lo > 0 and w.tokens[mention.lo - 1] in ("have", "has", "get", "let", "make", "ask", "tell") \
+                    and re.fullmatch(r"them(?: both| all)?|both of them|all of them|the two of them", mention.said):
+                continue  # "have them both do their thing there": the robots made to work, not places
             if mention.kind == "ref" and mention.said in ("both", "all") and mention.lo > 0 and w.tokens[mention.lo - 1] in ("then", ",", "and") \
                     and w.tokens[mention.hi:mention.hi + 1] == ["to"]:
                 continue  # "then both -> the far POI": the robots go, the place is said after the arrow
@@ -251,6 +254,11 @@ class Reader(ItemReaders, ClauseReader):
             read_things = sum(len(f.senses) or 1 for f in mine if f.kind in ("inspect", "report", "navigate") and not f.negative)
             if read_things != counted.n:
                 self.reading.unread.append((counted.said, f"{counted.n} things were said, {read_things} read"))
+        for f in mine if all(g.kind == "places" for g in mine) else []:
+            # (after other work in its sentence, "then everything at POI 2" may be that work: refused)
+            if not f.negative and _EVERYTHING.search(f.text.lower()):
+                # "everything at both POIs", "do all the work at POI 2": every sense at those places
+                f.kind, f.all_senses, f.action, f.scope = "inspect", True, True, False
         if not any(f.kind in ("inspect", "navigate", "report") for f in mine):
             # "All four tasks.": a count with no work of its own is every sense at every place, or nothing
             every = next((e for c in whole if (e := every_task(self.team, self.senses, c, k, self.step, self.group)) is not None), None)
@@ -532,6 +540,27 @@ def _an(word: str) -> str:
 _ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+|"
                              r"the\s+(?:\w+\s+)?(?:pois?|points?(?: of interest)?|locations?|sites?|targets?|spots?))\b)", re.I)
 
+#: the whole of the work, said of places ("everything at both POIs")
+_EVERYTHING = re.compile(r"^(?:(?:please|just|then|and)\s+)*(?:do\s+|perform\s+|run\s+)?(?:everything|all (?:the )?(?:work|tasks|jobs|inspections|checks))"
+                         r"(?=\s+(?:at|on|for|in)\b)(?!.*\b(?:is|are|was|were|has|have|be|been|gets?|done|finished|complete|completed|over)\b)")
+
+#: "IR POI 1 -> RGB POI 1 -> IR POI 2": an arrow between steps of work (not before a place) is "then"
+_ARROW_THEN = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*")
+
+
+#: a place alone before an arrow labels what follows it ("first point of interest -> IR + VLM")
+_PLACE_ONLY = re.compile(r"(?:the\s+)?(?:(?:first|second|near|nearer|nearest|far|farther|farthest|further|closer|closest|hot|cold|warm|other|last)\s+)?"
+                         r"(?:pois?|points? of interest|points?|locations?|sites?|targets?|spots?)(?:\s*[#_-]?\s*\d+)?|poi_?\d+", re.I)
+
+
+def _arrows_then(text: str) -> str:
+    """Arrows between steps of work are "then"; arrows after places ("first point of interest -> IR
+    + VLM") label the work at each, as said."""
+    arrows = list(_ARROW_THEN.finditer(text))
+    if not arrows or _PLACE_ONLY.fullmatch(re.split(r"[\n,;:]", text[:arrows[0].start()])[-1].strip()):
+        return text
+    return _ARROW_THEN.sub(", then ", text)
+
 
 #: "poi_1 = cone on the heat pad": a name given to a place
 _EQUALS = re.compile(r"\s*=\s*")
@@ -603,7 +632,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     r = Reader(st)
     texts, r.joined = _place_steps(texts, joined or set())
     for k, text in enumerate(texts):
-        r.sentence(k, _EQUALS.sub(" is ", _ARROW_TO_PLACE.sub(" to ", text)))
+        r.sentence(k, _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text))))
     resolve_places(r)
     _reversed_orders(r.reading)
     _first_as_relations(r.reading)

@@ -14,6 +14,9 @@ from fleet.language.offline.frames.lexicon import ACTION_NOUNS
 from fleet.language.offline.frames.model import Frame, ReaderState
 from fleet.language.offline.text import pretty
 
+#: a quantifier said of places, not of the work ("both POIs", not "everything")
+_PLACE_NOUN = re.compile(r"\b(?:pois?|points?|locations?|sites?|spots?|targets?|places?)\b")
+
 
 def resolve_places(r: ReaderState) -> None:
     frames = r.reading.frames
@@ -116,6 +119,18 @@ def resolve_places(r: ReaderState) -> None:
             f.distributive = any(m.distributive for m in raised) and len(f.places) > 1
             f.kind, f.action = "inspect", True  # ("Do IR then RGB at each POI": a sense named alone is its work)
             continue
+        # "Visual before thermal at both POIs", "IR after RGB at each POI": bare senses ordered by a
+        # connective, with the places said once after them, are ordered at each of those places
+        paired = next((frames[j if a == i else a] for a, j in r.reading.relations if (a, j) in ((i, i + 1), (i + 1, i))), None)
+        raised = [m for m in paired.mentions if m.kind == "explicit" or (m.kind == "all" and _PLACE_NOUN.search(paired.text.lower()))] if (
+            paired is not None and not f.closed and not f.same and not f.action and not f.mentions and paired.sentence == f.sentence
+            and paired.lo - f.hi <= 3 and paired.kind == "inspect" and paired.senses and f.kind in ("inspect", "senses") and f.senses
+            and not _agent_event(r, i)) else []
+        if raised:
+            f.places = tuple(dict.fromkeys(p for m in raised for p in m.places))
+            f.distributive = len(f.places) > 1
+            f.kind, f.action = "inspect", True
+            continue
         if f.kind in ("places", "report", "senses") or _agent_event(r, i):
             continue  # a report with no place is one report on everything; a robot's event all its work
         # no place said: the next frame of the same clause (a shared object: "Photograph and
@@ -137,6 +152,10 @@ def resolve_places(r: ReaderState) -> None:
             continue  # "POI 1 also: RGB, but only after every IR scan is in": every IR scan, not those of the sentence's places
         if f.sentence in scope:
             f.places, f.distributive = scope[f.sentence]
+            # "At both POIs the visual pass comes before the thermal pass": an order said under a
+            # fronted place holds at each of its places
+            f.distributive = f.distributive or (len(f.places) > 1 and any(
+                i in pair and all(frames[x].sentence == f.sentence for x in pair) for pair in (*r.reading.relations, *r.reading.then_pairs)))
             taken.add(f.sentence)
             continue
         if nxt is not None and not f.same:
