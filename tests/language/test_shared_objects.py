@@ -85,3 +85,19 @@ def test_everything_at_places_is_every_sense_there() -> None:
 
 def test_them_after_a_causative_verb_is_the_robots() -> None:
     assert read("Walk both robots over to POI 2 and have them both do their inspections there.") == {V2: [], T2: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A heat scan of POI 1, and on its completion a heat scan of POI 2.", {T1: set(), T2: {T1}}),
+    ("Photograph POI 2; after their completion, photograph POI 1.", {V2: set(), V1: {V2}}),
+])
+def test_after_its_completion_orders_the_work_said_after_it(text: str, want: dict[str, set[str]]) -> None:
+    assert closed(read(text)) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Heat scans of both POIs in whatever order suits the planner.",
+    "Only the colour camera this time, at POI 1 and POI 2.",
+])
+def test_words_of_the_occasion_and_of_a_free_order_add_nothing(text: str) -> None:
+    assert read(text)

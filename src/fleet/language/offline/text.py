@@ -105,7 +105,7 @@ def stop_labelled_lines(text: str) -> str:
 #: "scan POI 2 and after POI 1": "and after" with only a short name behind it, no clause, is "and
 #: afterwards" ("and after POI 1 is done, ..." and "and after both of those, ..." keep their clause)
 _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had|gets?|got|been|done|finished|complete|completed|"
-                        r"that|this|which|it|they|them|you|we|both|those|these|all|each|either)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
+                        r"that|this|which|it|its|their|they|them|you|we|both|those|these|all|each|either)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
 
 
 def _place_order_clauses(sentence: str) -> list[str]:

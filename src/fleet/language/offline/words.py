@@ -75,7 +75,10 @@ FILLER_PHRASES = (
     r"how(?=\s+(?:hot|warm|cold|cool)\b)|"
     # an order said not to matter adds none
     r"\(\s*(?:in\s+)?(?:any|whatever|whichever|either) (?:order|sequence)\s*\)|"
-    r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit))?|"
+    r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit)|"
+    r"\s+(?:suits|fits|works for|is best for|is easiest for|is convenient for) (?:the (?:scheduler|planner|robots|team|system)|you|them|it)|\s+(?:is|works) (?:best|easiest|fastest))?|"
+    # "only the rgb cam this time": which run the request is for, nothing of the work
+    r"(?:for\s+|in\s+|during\s+)?this\s+(?:time|time round|time around|session|sortie|cycle|shift|round)(?=\s*(?:[,;:.)]|$))|"
     r"(?:and\s+)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
     # "with no other ordering": no order beyond those said, which is all the reading has

@@ -148,6 +148,12 @@ class Reader(ItemReaders, ClauseReader):
         completion = [(a, b, "after") for a, b, _m in w.find(r"(?:only\s+)?(?:(?:up)?on|after|following) (?:the\s+)?(?:completion|conclusion|end) of", free=True)]
         for a, b, _lab in completion:
             w.use(a, b)
+        # "Visual inspection of POI 1, and after its completion, visual inspection of POI 2": after the
+        # work just said, which the next clause follows
+        for a, b, _m in w.find(r"(?:and\s+)?(?:only\s+)?(?:(?:up)?on|after|following)\s+(?:its|their|that|this|the)\s+(?:completion|conclusion)(?!\s+of\b)", free=True):
+            if b < n:  # (the later work follows it)
+                w.use(a, b)
+                completion.append((a, b, "then"))
         for a, b, _m in w.find(r"(?:and\s+)?(?:the\s+)?only\s+(?:sequencing|ordering|order|timing|precedence)\s+(?:requirement|constraint|rule|condition)\s+"
                                r"(?:is|here is|we have is)(?:\s+that)?", free=True):
             w.use(a, b)  # "the only sequencing requirement is that X comes before Y": the order that follows, no other
