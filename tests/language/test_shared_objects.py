@@ -101,3 +101,8 @@ def test_after_its_completion_orders_the_work_said_after_it(text: str, want: dic
 ])
 def test_words_of_the_occasion_and_of_a_free_order_add_nothing(text: str) -> None:
     assert read(text)
+
+
+def test_a_wait_on_other_work_orders_it() -> None:
+    assert closed(read("Photograph POI 1 and heat-scan POI 1; the photo waits on the heat scan.")) == {T1: set(), V1: {T1}}
+

@@ -41,7 +41,7 @@ have has had having get gets got getting let lets let's make makes making sure e
 just now here out there today right away ok okay go ahead some any one's their his her
 robot robots spot spots dog dogs bot bots team unit units you're we're i'm they're today i'd we'd you'd i'll we'll you'll let's
 basically actually really simply mainly generally essentially honestly literally anyway anyhow well alright though however pls plz own u ur thx thnx ty
-maybe perhaps probably possibly ideally hopefully preferably quickly carefully safely properly gently efficiently
+maybe perhaps probably possibly ideally hopefully preferably quickly carefully safely properly gently efficiently strictly
 promptly asap soon cheers hi hello hey guys folks team's robot's yourself ourselves try always
 you've we've i've they've appreciate love welcome grateful there's here's
 quick brief short detailed close closer careful good proper fresh new decent clear high-resolution high-res
