@@ -6,28 +6,10 @@ first robot's leg said after "first", "leapfrog 2 m, up to 8 m", and what carrie
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from fleet.language import PartialReading, build_mission
-from fleet.model import load_team
-
-TEAM = load_team(Path(__file__).resolve().parents[2] / "examples" / "teams" / "leapfrog.yaml")
-
-
-def _reading(text: str) -> tuple[list[tuple[str, float]], bool]:
-    """The legs in task order as (robot, x of the leg's end), and whether they form one chain."""
-    p = build_mission(text, TEAM)
-    assert p.unparsed == ()
-    legs = [(t["id"].removeprefix("advance_").rsplit("_", 1)[0], p.mission.locations[t["location"]][0]) for t in p.task_graph]
-    chained = all(nxt["dependencies"] == [prev["id"]] for prev, nxt in zip(p.task_graph, p.task_graph[1:], strict=False))
-    return legs, chained
-
-
-def _alternating(first: str, seg: float, per_robot: int) -> list[tuple[str, float]]:
-    other = "spot_b" if first == "spot_a" else "spot_a"
-    return [(r, k * seg) for k in range(1, per_robot + 1) for r in (first, other)]
+from tests.language.test_leapfrog_reading import TEAM, _alternating, _reading
 
 
 @pytest.mark.parametrize(("text", "first", "seg", "per_robot"), [
