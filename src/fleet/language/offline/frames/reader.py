@@ -97,24 +97,7 @@ class Reader(ItemReaders, ClauseReader):
             if re.search(r"\b(?:order|sequence|one after (?:the other|another))\b", w.joined(0, a)):
                 w.use(a, b)  # "Do them in this order, each one only after the previous is done": that order said again
         self._labels(w)
-        self._robots_inspected(w)
-        for a, b, _m in w.find(r"(?:use|using|employ|employing|deploy|deploying|send|sending|with)\s+(?:only\s+|just\s+)?"
-                               r"(?:one|a single|a|1|single|one single)\s+(?:of\s+(?:the|our|your|my)\s+(?:\w+\s+)?)?(?:robots?|dogs?|bots?|units?|machines?|spots?)"
-                               r"(?!\s+(?:per|at|in|for|on)\b)(?!(?:\s+[^\s,;:]+){0,6}\s+(?:at a time|at once|at any (?:one )?time|per|each|simultaneously)\b)", free=True):
-            # "Use one robot", "with just one of the dogs": how many robots to use, which the plan does
-            # not take as a rule (the work's senses say which robots it needs); reported
-            w.use(a, b)
-            self.reading.unread.append((w.source(a, b), "a number of robots to use: the plan uses the robots the work needs"))
-        for a, b, _m in w.find(r"(?:,|-|–|—|;|\()\s+(?:no\s+)?(?:actually|wait|correction|scratch that|make that|or rather)(?=\s+[a-z0-9])", free=True):
-            # "a heat image of POI 1, actually POI 2": a correction of what was just said, which the
-            # reader does not apply; reported, never both read
-            w.use(a, b)
-            self.reading.unread.append((w.source(a + 1, b), "a correction of what was said: say once what is meant"))
-        for a, b, _m in w.find(r"(?:correction|corrections|update|edit|amendment|revision|erratum|change of plans?|scratch that|ignore (?:that|the above))"
-                               r"(?=\s+(?::|-|–|—|,))", 0, min(n, 4), free=True):
-            if a == 0:  # "Correction: POI 2.": what it corrects is not said; never a label that says nothing
-                w.use(a, b)
-                self.reading.unread.append((w.source(a, b), "a correction of what was said: say once what is meant"))
+        self._said_not_planned(w)
         # "POI 2 is by the freezer": the place of a statement is no work of the action said before
         self._intro = self._intro or stated > 0
         counted = read_label(w)
@@ -399,16 +382,26 @@ class Reader(ItemReaders, ClauseReader):
             f.agent = f.agent or scopes[0].agent
         scopes[0].kind, scopes[0].missing = "senses", []
 
-    def _robots_inspected(self, w: Words) -> None:
-        """"I just want to film both robots", "photograph the dogs": a robot as what is inspected is no
-        place to work at; reported, never read as work at the places said elsewhere ("spots" may be the
-        places, so only a robot's name or a noun no place goes by)."""
+    def _said_not_planned(self, w: Words) -> None:
+        """What the plan cannot carry, reported and never read as something else: a robot as what is
+        inspected ("I just want to film both robots": "spots" may be the places, so only a robot's
+        name or a noun no place goes by), a number of robots to use ("Use one robot"; the work's
+        senses say which robots it needs), and a correction of what was just said ("a heat image of
+        POI 1, actually POI 2", "Correction: POI 2")."""
         names = "|".join(pat for pat, _rid in self.robot_names)
-        verbs = ACTION_VERBS + "|" + "|".join(v for vs in SENSE_VERBS.values() for v in vs)
-        for a, b, _m in w.find(r"(?:" + verbs + r")\s+(?:(?:the|both|all|our|your|two|these|those|of|each|either|my)\s+){0,3}"
-                               r"(?:robots?|dogs?|bots?|units?|machines?|drones?|agents?|" + names + r")(?!\s+(?:to|'s)\b)", free=True):
+        for a, b, _m in w.find(_INSPECTED + r"(?:" + _ROBOT_NOUN + "|" + names + r")(?!\s+(?:to|'s)\b)", free=True):
             w.use(a, b)
             self.reading.unread.append((w.source(a, b), "a robot is what is inspected here: say which point of interest to inspect"))
+        for a, b, _m in w.find(_ROBOTS_TO_USE, free=True):
+            w.use(a, b)
+            self.reading.unread.append((w.source(a, b), "a number of robots to use: the plan uses the robots the work needs"))
+        for a, b, _m in w.find(_CORRECTION, free=True):
+            w.use(a, b)
+            self.reading.unread.append((w.source(a + 1, b), "a correction of what was said: say once what is meant"))
+        for a, b, _m in w.find(_CORRECTION_LABEL, 0, min(len(w), 4), free=True):
+            if a == 0:  # (what it corrects is not said; never a label that says nothing)
+                w.use(a, b)
+                self.reading.unread.append((w.source(a, b), "a correction of what was said: say once what is meant"))
 
     def _labels(self, w: Words) -> None:
         """"Note:", "Important:", "Tasks:", "(1)", "There are": words that say nothing themselves."""
@@ -495,6 +488,22 @@ class Reader(ItemReaders, ClauseReader):
         if any(t in ("before", "after", "then", "first", "until", "once", "when", "while", "wait") for t in toks):
             return "an ordering was not understood"
         return "not understood"
+
+
+#: a verb of inspecting before what it inspects ("film both robots")
+_INSPECTED = (r"(?:" + ACTION_VERBS + "|" + "|".join(v for vs in SENSE_VERBS.values() for v in vs) + r")\s+"
+              r"(?:(?:the|both|all|our|your|two|these|those|of|each|either|my)\s+){0,3}")
+#: nouns for a robot that no place goes by (not "spots")
+_ROBOT_NOUN = r"(?:robots?|dogs?|bots?|units?|machines?|drones?|agents?)"
+#: "Use one robot", "with just one of the dogs" (not "one robot per POI", "one robot at a time": the rule)
+_ROBOTS_TO_USE = (r"(?:use|using|employ|employing|deploy|deploying|send|sending|with)\s+(?:only\s+|just\s+)?"
+                  r"(?:one|a single|a|1|single|one single)\s+(?:of\s+(?:the|our|your|my)\s+(?:\w+\s+)?)?(?:robots?|dogs?|bots?|units?|machines?|spots?)"
+                  r"(?!\s+(?:per|at|in|for|on)\b)(?!(?:\s+[^\s,;:]+){0,6}\s+(?:at a time|at once|at any (?:one )?time|per|each|simultaneously)\b)")
+#: ", actually POI 2", "- no wait, the second", ", or rather a photo"
+_CORRECTION = r"(?:,|-|–|—|;|\()\s+(?:no\s+)?(?:actually|wait|correction|scratch that|make that|or rather)(?=\s+[a-z0-9])"
+#: "Correction: POI 2." opening a sentence
+_CORRECTION_LABEL = (r"(?:correction|corrections|update|edit|amendment|revision|erratum|change of plans?|scratch that|ignore (?:that|the above))"
+                     r"(?=\s+(?::|-|–|—|,))")
 
 
 #: "Order:", "Only ordering rule:", "Job order -": a label of the order said after it

@@ -110,27 +110,19 @@ def resolve_places(r: ReaderState) -> None:
         # "Thermal then visual at each POI", "a heat scan and then a photo of both POIs": with no comma
         # between, the object said after an ordered pair is the object of both
         later = next((frames[j] for a, j in r.reading.then_pairs if a == i and j == i + 1), None)
-        raised = [m for m in later.mentions if m.kind in ("explicit", "all")] if (
-            later is not None and not f.closed and not f.same and later.sentence == f.sentence and later.lo - f.hi <= 2
-            and later.kind == "inspect" and f.kind in ("inspect", "senses") and f.senses and not _agent_event(r, i)
-            and not any(i in rel for rel in r.reading.relations)) else []
-        if raised:
-            f.places = tuple(dict.fromkeys(p for m in raised for p in m.places))
-            f.distributive = any(m.distributive for m in raised) and len(f.places) > 1
-            f.kind, f.action = "inspect", True  # ("Do IR then RGB at each POI": a sense named alone is its work)
-            continue
+        if later is not None and _shares_object(r, i, later, 2) and not any(i in rel for rel in r.reading.relations):
+            raised = [m for m in later.mentions if m.kind in ("explicit", "all")]
+            if raised:
+                _take_places(f, raised, any(m.distributive for m in raised))
+                continue
         # "Visual before thermal at both POIs", "IR after RGB at each POI": bare senses ordered by a
         # connective, with the places said once after them, are ordered at each of those places
         paired = next((frames[j if a == i else a] for a, j in r.reading.relations if (a, j) in ((i, i + 1), (i + 1, i))), None)
-        raised = [m for m in paired.mentions if m.kind == "explicit" or (m.kind == "all" and _PLACE_NOUN.search(paired.text.lower()))] if (
-            paired is not None and not f.closed and not f.same and not f.action and not f.mentions and paired.sentence == f.sentence
-            and paired.lo - f.hi <= 3 and paired.kind == "inspect" and paired.senses and f.kind in ("inspect", "senses") and f.senses
-            and not _agent_event(r, i)) else []
-        if raised:
-            f.places = tuple(dict.fromkeys(p for m in raised for p in m.places))
-            f.distributive = len(f.places) > 1
-            f.kind, f.action = "inspect", True
-            continue
+        if paired is not None and _shares_object(r, i, paired, 3) and not f.action and not f.mentions and paired.senses:
+            raised = [m for m in paired.mentions if m.kind == "explicit" or (m.kind == "all" and _PLACE_NOUN.search(paired.text.lower()))]
+            if raised:
+                _take_places(f, raised, True)
+                continue
         if f.kind in ("places", "report", "senses") or _agent_event(r, i):
             continue  # a report with no place is one report on everything; a robot's event all its work
         # no place said: the next frame of the same clause (a shared object: "Photograph and
@@ -269,6 +261,22 @@ def _opening_places(f: Frame) -> tuple[tuple[str, ...], bool] | None:
 #: a verb phrase left out after a robot: "Spot-RGB should too", "spot_rgb as well", "and so should spot_rgb"
 _SO_DOES = re.compile(r"^(?:and\s+|but\s+)?(?:so\s+(?:should|must|will|does|can|shall)\s+\S+|\S+(?:\s+\S+)?\s+(?:(?:should|must|will|does|can|shall|has to|needs to|is to)\s+)?"
                       r"(?:(?:do|does)\s+(?:so|it|that|the same)\s+)?(?:too|as well|also))$")
+
+
+def _shares_object(r: ReaderState, i: int, other: Frame, gap: int) -> bool:
+    """May frame i, a sense with no place of its own, take the places said with `other`, the next
+    piece of its sentence at most `gap` words on (no comma between)?"""
+    f = r.reading.frames[i]
+    return (not f.closed and not f.same and other.sentence == f.sentence and other.lo - f.hi <= gap and other.kind == "inspect"
+            and f.kind in ("inspect", "senses") and bool(f.senses) and not _agent_event(r, i))
+
+
+def _take_places(f: Frame, mentions: list[placefind.Mention], distributive: bool) -> None:
+    """The places said after a sense are its own: its work ("Do IR then RGB at each POI": a sense
+    named alone is its work)."""
+    f.places = tuple(dict.fromkeys(p for m in mentions for p in m.places))
+    f.distributive = distributive and len(f.places) > 1
+    f.kind, f.action = "inspect", True
 
 
 def _agent_event(r: ReaderState, i: int) -> bool:
