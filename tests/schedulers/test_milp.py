@@ -17,6 +17,7 @@ from fleet.schedulers import solve
 from fleet.schedulers.base import Clock, SolveParams
 from fleet.schedulers.greedy import list_schedule
 from fleet.schedulers.milp.cbc import MilpScheduler, solve_cbc
+from fleet.schedulers.milp.driver import _warm_stands
 from fleet.schedulers.milp.formulation import build, estimate_size, horizon
 from fleet.schedulers.milp.highs import HighsMilpScheduler
 from fleet.verify import verify
@@ -221,9 +222,24 @@ def test_cold_start_without_incumbent_falls_back_to_the_auction() -> None:
     res = HighsMilpScheduler().solve(m, dataclasses.replace(SolveParams(), time_limit=0.2, threads=1))
     assert verify(m, res).ok
     assert res.fallback_from == "milp-highs" and res.solver == "auction" and "auction" in res.message
-    # the opt-in greedy seed always has an incumbent, so no fallback
+    # the opt-in greedy seed is an incumbent from the start: HiGHS improves on it, or it stands
     seeded = HighsMilpScheduler(warm_start="greedy").solve(m, dataclasses.replace(SolveParams(), time_limit=0.2, threads=1))
-    assert verify(m, seeded).ok and seeded.fallback_from is None
+    assert verify(m, seeded).ok and seeded.fallback_from is None and seeded.solver == "milp-highs"
+    if seeded.extra["milp"].get("warm_start_kept"):
+        assert "the warm start, found no better, is returned" in seeded.message
+
+
+def test_a_warm_start_stands_only_if_it_still_holds_once_timed_exactly() -> None:
+    m = generate(5, 30, seed=1)
+    placed, _ = list_schedule(m, SolveParams())
+    warm = Schedule.of(m.name, placed)
+    clock = Clock.of(SolveParams())
+    kept = _warm_stands("milp-highs", m, SolveParams(), clock, warm, "milp-highs: no incumbent", [])
+    assert kept is not None and verify(m, kept).ok and kept.makespan <= warm.makespan + 1e-9
+    # a deadline the warm plan misses once timed: nothing stands, so the caller falls back
+    first = min(warm.assignments, key=lambda a: a.end)
+    late = m.with_tasks(dataclasses.replace(t, window=(0.0, first.end / 2)) if t.id == first.task else t for t in m.tasks)
+    assert _warm_stands("milp-highs", late, SolveParams(), clock, warm, "x", []) is None
 
 
 @pytest.mark.parametrize("solver", MILPS)

@@ -1,8 +1,9 @@
 """What both MILP back-ends share: limits, warm start, fallback, decoding and the Result.
 
 A back-end only turns a Formulation into solver calls and answers with a RawSolution; the rules
-of the paper's anytime MILP live here: on timeout the incumbent is used, with no incumbent (or a
-model too large to build and solve inside the cap) the auction runs and ``fallback_from`` says so.
+of the paper's anytime MILP live here: on timeout the incumbent is used. A warm start is the first
+incumbent, so a warm-started solve that finds nothing better returns it. With no incumbent at all (or
+a model too large to build and solve inside the cap) the auction runs and ``fallback_from`` says so.
 """
 
 from __future__ import annotations
@@ -95,7 +96,8 @@ def solve_milp(
     try:
         form = build(mission, params, travel, warm_schedule, clock, budget)
     except BuildTimeout as exc:
-        return _fallback(name, mission, params, clock, f"{name}: {exc}; the auction ran instead", history)
+        kept = _warm_stands(name, mission, params, clock, warm_schedule, f"{name}: {exc}", history)
+        return kept or _fallback(name, mission, params, clock, f"{name}: {exc}; the auction ran instead", history)
     warm = warm_values(form, mission, warm_schedule) if warm_schedule is not None else None
     solve_started = clock.elapsed
     reported = 0
@@ -120,8 +122,9 @@ def solve_milp(
         if raw.infeasible:
             return finish(name, mission, Status.INFEASIBLE, runtime_s=clock.elapsed, history=history,
                           message=f"{name}: the MILP is infeasible ({_infeasible_hint(mission, params)}). {raw.message}".strip())
-        why = f"{name}: no incumbent within the {params.time_limit:g} s cap ({raw.message or 'no solution'}); the auction ran instead"
-        return _fallback(name, mission, params, clock, why, history)
+        why = f"{name}: no incumbent within the {params.time_limit:g} s cap ({raw.message or 'no solution'})"
+        kept = _warm_stands(name, mission, params, clock, warm_schedule, why, history)
+        return kept or _fallback(name, mission, params, clock, f"{why}; the auction ran instead", history)
 
     dec = decode(form, mission, raw.values)
     placed, problems = forward_pass(mission, params, dec.robot, dec.start)
@@ -153,10 +156,26 @@ def solve_milp(
             "the MILP proved its model optimal; exact travel timing made the schedule longer than the model's"
         )
     status = Status.OPTIMAL if proven else Status.FEASIBLE
-    res = finish(name, mission, status, placed, runtime_s=clock.elapsed, lower_bound=lower, message=message,
-                 history=history)
-    return dataclasses.replace(res, extra={"milp": {"travel": travel, "big_m": form.big_m, "size": str(size),
-                                                    "model_objective": raw.objective, "model_bound": raw.bound}})
+    milp = {"travel": travel, "big_m": form.big_m, "size": str(size), "model_objective": raw.objective,
+            "model_bound": raw.bound}
+    return finish(name, mission, status, placed, runtime_s=clock.elapsed, lower_bound=lower, message=message,
+                  history=history, extra={"milp": milp})
+
+
+def _warm_stands(
+    name: str, mission: Mission, params: SolveParams, clock: Clock, warm: Schedule | None, why: str,
+    history: list[Progress],
+) -> Result | None:
+    """The warm start, timed exactly, when the engine gave nothing better; None if it does not hold."""
+    if warm is None or not warm.assignments:
+        return None
+    placed, problems = forward_pass(mission, params, warm.robot_of(), {a.task: a.start for a in warm.assignments})
+    if problems:
+        return None
+    message = f"{why}; the warm start, found no better, is returned"
+    return finish(name, mission, Status.FEASIBLE, placed, runtime_s=clock.elapsed,
+                  lower_bound=critical_path_bound(mission, params), message=message, history=history,
+                  extra={"milp": {"warm_start_kept": True}})
 
 
 def _covers(mission: Mission, schedule: Schedule) -> bool:
