@@ -197,7 +197,7 @@ _ALONG = re.compile(r"^(?:a|an|the|each|every|any|one|two|both|at|per|on|in|to|o
                     r"robots?|agents?|units?|points?|interest|pois?|locations?|places?|sites?|targets?|rooms?|[a-z]+_\d+)$")
 
 
-_LEAD_WORD = re.compile(r"^(?:with|while|whilst|so|keeping|keep|making|ensuring|ensure|but|and|such|provided|as|without|never|giving|give|granting|grant|letting)$")
+_LEAD_WORD = re.compile(r"^(?:with|while|whilst|so|keeping|keep|making|ensuring|ensure|but|though|although|and|such|provided|as|without|never|giving|give|granting|grant|letting)$")
 
 
 #: leave to do what the rule asks, or its possibility ("they may take turns", "the robots can wait
@@ -302,9 +302,44 @@ KEEP_RULE = (r"(?:and\s+)?(?:please\s+)?(?:enforce|keep|apply|respect|observe|fo
              r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|understood|no problem|not a problem)(?:\s+(?:with me|by me|for me|with us|by us))?|"
              # "..., within that restriction, ...": the work said inside the rule said before
              r"(?:within|under|with|respecting|observing|given|subject to)\s+(?:that|this|the|these|those)\s+(?:restrictions?|rules?|constraints?|limits?|conditions?)")
+#: how firm the rule said before it is, said firm: "please treat that as a firm rule rather than a
+#: preference", "this is a hard constraint", "no exceptions" (said soft, "take it as a preference", it
+#: is left unread: the plan holds hard rules only)
+_FIRM = r"(?:firm|hard|strict|absolute|binding|mandatory|fixed|rigid|non-negotiable|inviolable|real|must-have)"
+_SOFT = (r"(?:a |an |just a |merely a |only a |some )?(?:preference|wish|suggestion|guideline|nice-to-have|soft (?:rule|constraint|requirement)|"
+         r"(?:mere )?request)")
+FIRM_RULE = (r"(?:and\s+)?(?:please\s+)?(?:(?:treat|take|consider|regard|see|view|handle|count)\s+(?:that|this|it|the rule|that rule|this rule|the constraint|that constraint)"
+             r"(?:\s+as)?|(?:that|this|it)\s*(?:'s|is)|(?:that|this|it)\s+(?:has to|must|should|needs to)\s+be\s+(?:treated|taken|considered|regarded)\s+as)"
+             r"\s+(?:a |an )?(?:(?:very|really|completely|totally)\s+)?" + _FIRM + r"(?:\s+(?:rule|requirement|constraint|limit|restriction|must))?"
+             r"(?:\s*,?\s*(?:rather than|and not|not|instead of|never)\s+" + _SOFT + r")?|"
+             r"(?:(?:this|that|it) is\s+)?(?:non-negotiable|not negotiable|not optional)|no exceptions?(?:\s+(?:allowed|permitted|whatsoever))?|"
+             r"(?:that's|that is|this is|it's|it is) (?:not|no) " + _SOFT + r"|(?:(?:and|but)\s+)?(?:not|never|rather than|instead of)\s+" + _SOFT)
+#: words that only say that what follows restates what was said ("Put differently, ...", "In other words, ...")
+RESTATING = (r"(?:or\s+)?(?:put differently|put another way|to put it (?:differently|another way)|said differently|said another way|in other words|"
+             r"to be (?:clear|precise|explicit)|to spell it out|to rephrase)\s*[,:]?")
+#: the work said to be done inside the rule said before ("Within that rule, ...", "Subject to that, ...")
+WITHIN_RULE = (r"(?:but\s+|and\s+)?(?:within|under|with|respecting|observing|given|subject to|keeping to|sticking to)\s+(?:that|this|the|these|those)"
+               r"(?:\s+(?:one-robot|single-robot|same|occupancy|safety|sharing|exclusivity))?\s+(?:restrictions?|rules?|constraints?|limits?|conditions?|limitations?)"
+               r"(?:\s+(?:in place|in mind|in force))?|(?:but\s+|and\s+)?subject to (?:that|this)")
 #: a clause that only agrees with the permission said before it ("that's fine", "no problem")
 AGREEMENT = (r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|allowed|acceptable|no problem|not a problem)"
              r"(?:\s+(?:too|as well|with me|by me))?|no problem|no worries")
+
+
+def rule_follow_ups(words: Words, rule_said: bool) -> None:
+    """Mark the clauses of a sentence that only say how firm the rule said before is ("Treat that as
+    a hard rule, not a preference."), that the work is done inside it ("Within that rule, ...") or
+    that what follows restates what was said ("Put differently, ..."; what follows is read as usual)."""
+    n = len(words)
+    m = words.find(RESTATING, 0, min(n, 6), free=True)
+    if m and m[0][0] == 0 and m[0][1] < n:
+        words.use(0, m[0][1])
+    if not rule_said:
+        return
+    bounds = [-1] + [i for i, t in enumerate(words.tokens) if t in (",", ";", ":", "(", ")", "-", "–", "—")] + [n]
+    for c0, c1 in itertools.pairwise(bounds):
+        if c0 + 1 < c1 and not any(words.used[c0 + 1:c1]) and re.fullmatch(FIRM_RULE + "|" + KEEP_RULE + "|" + WITHIN_RULE, words.joined(c0 + 1, c1)):
+            words.use(c0 + 1, c1)
 
 
 def _agreements(words: Words, lo: int, hi: int, found: list[tuple[int, int, str, str]]) -> list[tuple[int, int, str, str]]:
@@ -319,7 +354,7 @@ def _agreements(words: Words, lo: int, hi: int, found: list[tuple[int, int, str,
             found.append((c0 + 1, c1, "permitted", found[-1][3]))
         # "they may never share a point, which is fine by me, please keep that rule": agreeing with the rule
         elif found and found[-1][2] == "exclusive" and found[-1][1] <= c0 and not any(words.used[c0 + 1:c1]) and re.fullmatch(
-                KEEP_RULE, words.joined(c0 + 1, c1)):
+                KEEP_RULE + "|" + FIRM_RULE, words.joined(c0 + 1, c1)):
             found.append((c0 + 1, c1, "exclusive", found[-1][3]))
     return found
 

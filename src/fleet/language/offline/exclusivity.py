@@ -132,7 +132,7 @@ _HOLDS_TWO = (r"(?:has|have|had|holds?|hosts?|sees?|gets?|takes?|fits?|accommoda
 _TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?|assets?|of them)"
                r"(?: (?:may|can|could|are|be|being|is|ever|to be))? (?:at|in|on|inside) (?:the same|same|one|a single|one and the same)")
 #: co-presence said only by time or sameness: read only with robots and a place said
-_AT_ONCE = r"(?:at|in) (?:the )?same time|simultaneously|concurrently|at once|in parallel|at one and the same time|simultaneous|concurrent"
+_AT_ONCE = r"(?:at|in) (?:the )?same (?:time|moment|instant)|simultaneously|concurrently|at once|in parallel|at one and the same time|simultaneous|concurrent"
 _TOGETHER = r"together|same"
 
 _TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point(?! of interest))|at all times|all the time|ever|always|at any point in time|"
@@ -159,7 +159,7 @@ a an the of at on in to by for with from into is are be been being was were 's i
 and or but so also please just strictly simply really at all there here if when whenever while once as long whether
 me us to me for me by me with me
 max maximum tops whichever whoever reaches reach arrives arrive gets get comes come enters enter first second later other another next
-each every all any same one let lets letting have having make making sure ensure ensuring keep keeping put allowing
+each every all any same one let lets letting have having make making sure ensure ensuring keep keeping kept put allowing want wants
 should must shall will would need needs needed required necessary do does work works working operate operating stand
 standing stay staying present note rule safety important constraint ever access use visit visits occupy occupies occupied occupying
 occupancy occupation presence about today now totally absolutely perfectly completely entirely fully quite
@@ -186,6 +186,9 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:don't|do not|no need to|needn't|need not|never mind|not to) (?:worry(?:ing)?|bother(?:ing)?|fuss(?:ing)?) (?:about|with|over)", "PERM")
     s = _tag(s, r"(?:i'm|i am|we're|we are|they're|they are) (?:fine|ok|okay|alright|happy|good|comfortable) with", "PERM")  # "I'm fine with them sharing"
     s = _tag(s, r"(?:i'd|we'd|i would|we would) rather not|(?:is|are) (?:one )?too many", "NEG")  # "we'd rather not have two robots at a POI"
+    # "I would prefer the robots not to share a POI": the speaker's wish takes the polarity of what is
+    # wished (a wish to share gives no leave: "I'd prefer they share" is left unread)
+    s = _tag(s, r"(?:i'd|we'd|i would|we would|i|we) (?:much |really |strongly )?prefer(?: (?:it|that))?(?: if)?", "")
     s = _tag(s, _FORBID_UNITS, "NEG")
     s = _tag(s, _NOT_REQUIRED, "NOTREQ")
     # "may not": a prohibition or only a possibility; with the rule ("they may not take turns") unclear
@@ -224,6 +227,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     # "may only enter a POI once the other has left": the modal with "only" restricts to the rule, it gives no leave
     s = _tag(s, r"(?:(?:may|can|could|should|must|is to|are to) )?only(?= \w+(?: \w+){0,3} RULE)", "")
     s = _tag(s, _SENSED_ROBOT, "ROBOT")
+    # "never both cameras at the same POI": each robot carries one, so the cameras together are the robots
+    s = _tag(s, r"(?:both|the two|two|2|both of the|the|our|the|either|neither) (?:cameras|cams|sensors|instruments|sensor platforms)", "ROBOT")
     s = _tag(s, _APART, "APART")
     s = _tag(s, _PRESENCE, "PRESENCE")
     s = _tag(s, _AT_ONCE, "TOGETHER")

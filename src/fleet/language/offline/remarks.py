@@ -340,7 +340,9 @@ def use_reasons(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
         if start == i and start > 0:  # "..., because ...": the clause before the comma
             start = max([b for b in bounds if b < i - 1], default=-1) + 1
         body = w.joined(i, end)
-        if end == i + 1 or any(w.used[i:end]) or not _with_rule_or_order(w, start, i, robot_names) or any(
+        # words used already inside it are a statement of what stands at a place ("because the bucket
+        # sits on a narrow ledge"): the remarks are read before any work, so nothing else is used yet
+        if end == i + 1 or w.used[i] or not _with_rule_or_order(w, start, i, robot_names) or any(
                 re.search(r"\b(?:" + name + r")\b", body) for name in robot_names):
             continue
         if _carries_work(body, _REASON_FREE) or _DECLINED.search(body) or _UNABLE.search(body) or _DOES_WORK.search(body) \

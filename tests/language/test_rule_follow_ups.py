@@ -1,0 +1,107 @@
+"""What is said around the one-robot rule: how firm it is ("treat that as a hard rule, not a
+preference"), that the work is done inside it ("Within that rule, ..."), a restatement marker ("In
+other words, ..."), the speaker's wish ("I'd prefer they not share"), the robots said by their
+cameras ("never both cameras at one POI"), leave to work at different places after it ("though they
+may work at different POIs in parallel"), and a reason after it that states what stands at a place
+("because the cone sits on a narrow ledge")."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language import PartialReading, build_mission
+from fleet.model import load_team
+from tests.language.houses import TEAMS
+
+CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
+WORK = "Thermally and visually check POI 1 and POI 2. "
+EXCLUSIVE = {"poi_1": 1, "poi_2": 1}
+
+
+def _resources(text: str) -> dict[str, int]:
+    p = build_mission(text, CROSS_TEAM)
+    assert len(p.mission.tasks) == 4
+    return dict(p.mission.resources)
+
+
+@pytest.mark.parametrize("text", [
+    WORK + "Robots never share a point. Consider this a hard requirement, not a wish.",
+    WORK + "Keep one robot per POI at a time, and please regard that as strict rather than a suggestion.",
+    WORK + "Two robots at one POI are not allowed. This is non-negotiable.",
+    WORK + "No two robots at a POI together; no exceptions.",
+    "Never two Spots at one point at a time. Under that constraint, " + WORK,
+    "One robot per POI at any moment. Subject to that, " + WORK,
+    WORK + "Only one robot may stand at a POI. In other words, the second one waits till the first has left.",
+    WORK + "One robot per POI at a time. To be clear, no sharing of a point.",
+])
+def test_firmness_scope_and_restatement_keep_the_rule(text: str) -> None:
+    assert _resources(text) == EXCLUSIVE
+
+
+@pytest.mark.parametrize("text", [
+    # said soft, the rule is not one the plan can hold as it is said
+    WORK + "Robots never share a point. Treat it as a preference only.",
+    WORK + "Robots never share a point. Take that as a wish rather than a rule.",
+    # firmness with no rule said before it is of nothing
+    WORK + "Treat that as a hard rule, not a preference.",
+    "Within that restriction, " + WORK,
+])
+def test_a_soft_rule_or_firmness_of_nothing_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    (WORK + "I'd much prefer that the dogs never overlap at a POI.", True),
+    (WORK + "We would prefer the robots not to be at one POI at the same time.", True),
+    (WORK + "I want the two Spots kept apart at the inspection points.", True),
+    (WORK + "I don't want the robots sharing a point of interest.", True),
+    (WORK + "The robots needn't be kept apart at the POIs.", False),
+])
+def test_a_wish_takes_the_polarity_of_what_is_wished(text: str, exclusive: bool) -> None:
+    assert (_resources(text) == EXCLUSIVE) is exclusive
+
+
+@pytest.mark.parametrize("text", [
+    WORK + "I'd prefer the robots share a POI.",
+    WORK + "I want the dogs to share a point.",
+])
+def test_a_wish_to_share_gives_no_leave(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    (WORK + "Never both cameras at the same point at once.", True),
+    (WORK + "The two sensors must not share a POI.", True),
+    (WORK + "Both cameras may work at the same POI at the same time.", False),
+    (WORK + "No two robots at a POI at the same moment.", True),
+])
+def test_the_robots_said_by_their_cameras(text: str, exclusive: bool) -> None:
+    assert (_resources(text) == EXCLUSIVE) is exclusive
+
+
+@pytest.mark.parametrize("text", [
+    WORK + "The robots can't be at the same POI at once, though they can work at different POIs simultaneously.",
+    WORK + "Never two robots at a point, although they may be at separate points in parallel.",
+])
+def test_leave_at_different_places_after_the_rule_keeps_it(text: str) -> None:
+    assert _resources(text) == EXCLUSIVE
+
+
+def test_leave_at_one_place_after_the_rule_is_refused() -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + "Never two robots at a point, though they may share POI 2.", CROSS_TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    WORK + "Only one robot at a POI at a time, because the cone sits on a narrow ledge.",
+    WORK + "Never two dogs at a point, since the bucket stands on a wobbly shelf and two of them would knock it over.",
+])
+def test_a_reason_that_says_what_stands_at_a_place(text: str) -> None:
+    assert _resources(text) == EXCLUSIVE
+
+
+def test_a_reason_with_a_place_by_number_is_still_reported() -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + "Only one robot at a POI at a time, because POI 2 sits on a narrow ledge.", CROSS_TEAM)
