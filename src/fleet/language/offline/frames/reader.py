@@ -8,7 +8,7 @@ import re
 
 from fleet.language.offline import aliases, asides, descriptions, place_facts, spelling
 from fleet.language.offline import places as placefind
-from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
+from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity, rule_follow_ups
 from fleet.language.offline.english import NEAR_DOMAIN_WORDS
 from fleet.language.offline.exclusivity import reason
 from fleet.language.offline.frames.clauses import ClauseReader
@@ -126,6 +126,7 @@ class Reader(ItemReaders, ClauseReader):
                 self.reading.permitted = True
             self._around_capacity(w, a, b, verdict)
         self._reasons_of_the_rule(w)
+        rule_follow_ups(w, bool(self.reading.capacity))
         # "begin only upon completion of the thermal inspection": a connective, read before the
         # fillers take "the completion of" ("I need the completion of a heat reading")
         completion = [(a, b, "after") for a, b, _m in w.find(r"(?:only\s+)?(?:(?:up)?on|after|following) (?:the\s+)?(?:completion|conclusion|end) of", free=True)]
