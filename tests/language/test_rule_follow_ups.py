@@ -105,3 +105,37 @@ def test_a_reason_that_says_what_stands_at_a_place(text: str) -> None:
 def test_a_reason_with_a_place_by_number_is_still_reported() -> None:
     with pytest.raises(PartialReading):
         build_mission(WORK + "Only one robot at a POI at a time, because POI 2 sits on a narrow ledge.", CROSS_TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    WORK + "No two robots at a point at once, because the site plan assumes one robot per zone.",
+    WORK + "Never let the Spots share a POI, as our safety case is written for a single machine per area.",
+    WORK + "The robots must not overlap at a point, as the other dog's heat would spoil the reading.",
+])
+def test_a_reason_that_says_the_rule_again(text: str) -> None:
+    assert _resources(text) == EXCLUSIVE
+
+
+def test_a_reason_for_leave_that_says_the_rule_is_refused() -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + "The robots may share a POI, because our insurance assumes one robot per zone.", CROSS_TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    "Take heat images of both POIs. The dogs needn't stay apart, since just one of them is taking part anyway.",
+    "Photograph POI 1 and POI 2. The robots may share a point, as only one robot is working today.",
+])
+def test_a_reason_that_makes_leave_moot(text: str) -> None:
+    p = build_mission(text, CROSS_TEAM)
+    assert len(p.mission.tasks) == 2 and not p.mission.resources
+
+
+@pytest.mark.parametrize("text", [
+    # both senses asked for: both robots take part, so the reason is wrong
+    WORK + "No need to keep the robots apart, since only one of them is involved anyway.",
+    # a reason that says only one robot works is no reason for the rule
+    "Take heat images of both POIs. Never two robots at a point, since only one of them is involved anyway.",
+])
+def test_a_reason_of_one_robot_at_odds_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, CROSS_TEAM)

@@ -360,6 +360,41 @@ def reason(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
     return said.pop() if len(said) == 1 else None
 
 
+#: a reason that says the rule again: "because our risk assessment assumes a single machine per cell"
+_ONE_PER_PLACE = (r"(?:a single|one|only one|just one|one single|a lone)\s+(?:robot|machine|unit|dog|spot|agent|bot|vehicle|platform)s?\s+"
+                  r"(?:per|in each|at each|for each|in any|at any|in a|at a|to a|to each)\s+(?:cell|poi|point|place|site|area|zone|location|square|box|bay|spot|target)s?"
+                  r"(?:\s+at (?:a|any|one) (?:time|moment))?")
+#: a reason that makes leave to share moot: "since only one of them is involved anyway"
+_ONE_AT_ALL = (r"(?:only|just)\s+(?:one|a single)\s+(?:of (?:them|the two|the robots|the dogs|the spots|our robots)|robot|dog|spot|unit|machine)\s+"
+               r"(?:is|will be|gets|'s)\s+(?:involved|in use|used|deployed|working|taking part|participating|active|running|on duty|out|going out|in the field)"
+               r"(?:\s+(?:anyway|anyhow|here|today|this time|in this run|for this))?")
+
+
+def restated(text: str) -> tuple[str, tuple[int, int]] | None:
+    """The verdict a reason says again and where in `text` it says it ("exclusive" for one robot per
+    place, "permitted" for only one robot working at all), or None."""
+    for verdict, pattern in (("exclusive", _ONE_PER_PLACE), ("permitted", _ONE_AT_ALL)):
+        m = re.search(r"(?<![\w'-])(?:" + pattern + r")(?![\w'-])", text)
+        if m is not None:
+            return verdict, m.span()
+    return None
+
+
+def leaning(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
+    """Which way a clause of the frame said with other words leans: "permitted" when it gives leave or
+    lifts the rule, "exclusive" when it names the rule or co-presence without either, else None."""
+    verdict = clause_verdict(text, robot_names)
+    if verdict is not None:
+        return verdict
+    tags = set(_tags(text, robot_names))
+    leave, neg = tags & {"PERM", "NOTREQ", "LET"}, "NEG" in tags
+    if leave and not neg:
+        return "permitted" if "ROBOT" in tags else None  # "no need to keep the robots apart"
+    if "NOTREQ" in tags:
+        return None
+    return "exclusive" if concept(text, robot_names) else None  # "never let the Spots share a POI"
+
+
 def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...] = ()) -> list[tuple[int, int, str]]:
     """Clauses of words lo..hi-1 that are wholly statements of the exclusivity frame -> (start, end,
     verdict). A clause may run on over one stop to its polarity or its condition ("Concurrent

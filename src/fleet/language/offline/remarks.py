@@ -17,7 +17,7 @@ from __future__ import annotations
 import itertools
 import re
 
-from fleet.language.offline.exclusivity import concept, reason
+from fleet.language.offline.exclusivity import concept, leaning, reason, restated
 from fleet.language.offline.vocabulary import alternation, inspect_verb_forms
 from fleet.language.offline.words import CONSTRAINT_WORDS, Words
 
@@ -333,7 +333,8 @@ def use_reasons(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
     out: list[tuple[int, int]] = []
     bounds = [i for i, t in enumerate(w.tokens) if t in _BOUNDS]
     for i, t in enumerate(w.tokens):
-        if t not in _BECAUSE or w.used[i] or i == 0:
+        # ", as the other robot's heat would spoil the reading": "as" opens a reason only after a stop
+        if (t not in _BECAUSE and not (t == "as" and w.tokens[i - 1] in ",;(")) or w.used[i] or i == 0:
             continue
         end = next((j for j in range(i + 1, n) if w.tokens[j] in ",;:()"), n)
         start = max([b for b in bounds if b < i], default=-1) + 1
@@ -342,8 +343,19 @@ def use_reasons(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
         body = w.joined(i, end)
         # words used already inside it are a statement of what stands at a place ("because the bucket
         # sits on a narrow ledge"): the remarks are read before any work, so nothing else is used yet
-        if end == i + 1 or w.used[i] or not _with_rule_or_order(w, start, i, robot_names) or any(
-                re.search(r"\b(?:" + name + r")\b", body) for name in robot_names):
+        if end == i + 1 or w.used[i] or any(re.search(r"\b(?:" + name + r")\b", body) for name in robot_names):
+            continue
+        again = restated(body)
+        if again is None and not _with_rule_or_order(w, start, i, robot_names):
+            continue
+        if again is not None:
+            # "because our risk assessment assumes a single machine per cell", "since only one of them is
+            # involved anyway": the rule (or the leave) said before, said again; the rest holds nothing
+            rest = body[:again[1][0]] + " " + body[again[1][1]:]
+            if again[0] == leaning(w.joined(start, i), robot_names) and not (
+                    _carries_work(rest, frozenset()) or _DECLINED.search(rest) or _DOES_WORK.search(rest) or _INSPECTING.search(rest)):
+                out.append((i, end))
+                w.use(i, end)
             continue
         if _carries_work(body, _REASON_FREE) or _DECLINED.search(body) or _UNABLE.search(body) or _DOES_WORK.search(body) \
                 or _INSPECTING.search(_NOUN_SAID.sub(" ", body)):
