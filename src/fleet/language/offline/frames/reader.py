@@ -10,7 +10,7 @@ from fleet.language.offline import aliases, asides, descriptions, place_facts, s
 from fleet.language.offline import places as placefind
 from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity, rule_follow_ups
 from fleet.language.offline.english import NEAR_DOMAIN_WORDS
-from fleet.language.offline.exclusivity import reason
+from fleet.language.offline.exclusivity import reason, restated
 from fleet.language.offline.frames.clauses import ClauseReader
 from fleet.language.offline.frames.counts import every_task, read_counts, read_label, read_place_count
 from fleet.language.offline.frames.items import ItemReaders
@@ -62,6 +62,7 @@ class Reader(ItemReaders, ClauseReader):
         self.joined: set[int] = set()  # sentences a semicolon joins to the one before
         self.aliases: dict[str, str] = {}
         self.rule_places: list[tuple[str, set[str]]] = []  # a rule's text and the places it names
+        self.one_robot_said: list[str] = []  # reasons that say only one robot takes part
         self.alias_defs: list[tuple[int, str, list[str]]] = []  # (sentence, "poi_2 is the ice bucket", the name's keys)  # names the instruction gave places ("poi_2 is the ice bucket")
 
     def _robot_names(self) -> list[tuple[str, str]]:
@@ -89,7 +90,10 @@ class Reader(ItemReaders, ClauseReader):
                 self.reading.unread.append((name, why))
         stated, odd = place_facts.read(w, self.team, self.aliases)
         self.reading.unread.extend(odd)
-        self.reading.remarks.extend(use_remarks(w, tuple(pat for pat, _rid in self.robot_names)))
+        said = use_remarks(w, tuple(pat for pat, _rid in self.robot_names))
+        self.reading.remarks.extend(said)
+        # "since only one of them is involved anyway": a reason checked against the work at the end
+        self.one_robot_said.extend(t for t in said if (again := restated(t.lower())) is not None and again[0] == "permitted")
         step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
         self._no_order(w)  # before the labels take "there are"
         self._free_orders(w)  # before the free orders of the whole take "the order is free"
@@ -665,6 +669,12 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
             # places only, which the one rule for every point of interest cannot carry
             r.reading.unread.append((text, "a rule said of some places only: the rule holds for every point of interest "
                                      "(say 'only one robot at a point of interest at a time')"))
+    senses = {x for f in r.reading.frames if f.kind == "inspect" and not f.negative for x in f.senses}
+    if len(senses) > 1 or any(f.all_senses and not f.negative for f in r.reading.frames):
+        # the work asks for more than one sense: more than one robot of a team with one sense each
+        for text in r.one_robot_said:
+            r.reading.remarks.remove(text)
+            r.reading.unread.append((text, "only one robot is said to take part, but the work asks for more than one kind"))
     frames = r.reading.frames
     if r.reading.any_order and (r.reading.relations or r.reading.then_pairs or len({f.step for f in frames}) > 1
                                 or any(f.first or f.in_order or f.last_here or f.event for f in frames)):
