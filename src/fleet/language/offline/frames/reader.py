@@ -90,10 +90,10 @@ class Reader(ItemReaders, ClauseReader):
                 self.reading.unread.append((name, why))
         stated, odd = place_facts.read(w, self.team, self.aliases)
         self.reading.unread.extend(odd)
-        said = use_remarks(w, tuple(pat for pat, _rid in self.robot_names))
-        self.reading.remarks.extend(said)
+        remarks = use_remarks(w, tuple(pat for pat, _rid in self.robot_names))
+        self.reading.remarks.extend(remarks)
         # "since only one of them is involved anyway": a reason checked against the work at the end
-        self.one_robot_said.extend(t for t in said if (again := restated(t.lower())) is not None and again[0] == "permitted")
+        self.one_robot_said.extend(t for t in remarks if (again := restated(t.lower())) is not None and again[0] == "permitted")
         step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
         self._no_order(w)  # before the labels take "there are"
         self._free_orders(w)  # before the free orders of the whole take "the order is free"
