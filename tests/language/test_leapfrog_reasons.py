@@ -35,3 +35,19 @@ def test_reason_for_alternating_is_passed_over(text: str) -> None:
 def test_reason_that_could_change_the_reading_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):
         build_mission(text, TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    # what the robot that stands does besides standing
+    "Leapfrog to the end of the lane in 4 m hops: one advances while the other stands still and observes.",
+    "Go down the lane in 4 m bounds, one moving while the other holds position and keeps watch.",
+])
+def test_the_standing_robot_may_watch_too(text: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(legs[0][0], 4, 3)
+
+
+def test_a_second_thing_the_standing_robot_does_that_is_no_standing_is_refused() -> None:
+    with pytest.raises(PartialReading):
+        build_mission("Leapfrog to the end of the lane in 4 m hops: one advances while the other stands still and scans.", TEAM)
