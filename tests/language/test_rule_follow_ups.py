@@ -139,3 +139,22 @@ def test_a_reason_that_makes_leave_moot(text: str) -> None:
 def test_a_reason_of_one_robot_at_odds_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):
         build_mission(text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    "Take heat images of both POIs. Only one robot.",
+    WORK + "Just one of the dogs, please.",
+    WORK + "One robot only.",
+])
+def test_one_robot_said_of_no_place_or_time_is_a_count_reported(text: str) -> None:
+    with pytest.raises(PartialReading, match="a number of robots to use"):
+        build_mission(text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize("text", [
+    WORK + "Only one robot per point.",
+    WORK + "Just one robot at a time.",
+    WORK + "Each POI: one robot only.",
+])
+def test_one_robot_with_its_place_or_time_is_the_rule(text: str) -> None:
+    assert _resources(text) == EXCLUSIVE

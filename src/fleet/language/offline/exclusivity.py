@@ -291,6 +291,9 @@ def clause_verdict(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
     if any(t not in _ALONG and not t.isupper() and t not in ",;:-–—" for t in tags):
         return None  # a word of something else: the clause is left to the other readers
     verdict = _polarity(tags)
+    if verdict == "exclusive" and "ONE" in tags and not {"PLACE", "TIME", "TOGETHER", "PRESENCE", "SHARE", "RULE"} & set(tags) \
+            and not re.search(r"\b(?:occupancy|occupied|capacity|cap|limit|per|fits?|room|space|enough)\b", text):
+        return None  # "Only one robot.": how many robots to use, not one robot per place (said of no place or time)
     harmless = "HARM" in tags and "NEG" in tags and verdict == "permitted"  # "they won't collide if they share"
     if ("TIGHT" in tags and verdict != "exclusive") or ("ROOMY" in tags and verdict != "permitted") or (
             "HARM" in tags and verdict != "exclusive" and not harmless):
