@@ -400,6 +400,14 @@ class Reader(ItemReaders, ClauseReader):
         for a, b, _m in w.find(_ROBOTS_TO_USE, free=True):
             w.use(a, b)
             self.reading.unread.append((w.source(a, b), "a number of robots to use: the plan uses the robots the work needs"))
+        n = len(w)
+        for a, b, _m in w.find(_ONE_ROBOT_ALONE, free=True):
+            # "Only one robot.", "Just one of the dogs, please.": said of no place or time, how many
+            # robots to use (the rule is read only with its place or time: "only one robot per POI")
+            # (not after a colon: "Each POI: one robot only" says its place before it)
+            if (a == 0 or w.tokens[a - 1] in _CLAUSE_STOPS - {":"}) and (b == n or w.tokens[b] in _CLAUSE_STOPS):
+                w.use(a, b)
+                self.reading.unread.append((w.source(a, b), "a number of robots to use: the plan uses the robots the work needs"))
         for a, b, _m in w.find(_CORRECTION, free=True):
             w.use(a, b)
             self.reading.unread.append((w.source(a + 1, b), "a correction of what was said: say once what is meant"))
@@ -504,6 +512,10 @@ _ROBOT_NOUN = r"(?:robots?|dogs?|bots?|units?|machines?|drones?|agents?)"
 _ROBOTS_TO_USE = (r"(?:use|using|employ|employing|deploy|deploying|send|sending|with)\s+(?:only\s+|just\s+)?"
                   r"(?:one|a single|a|1|single|one single)\s+(?:of\s+(?:the|our|your|my)\s+(?:\w+\s+)?)?(?:robots?|dogs?|bots?|units?|machines?|spots?)"
                   r"(?!\s+(?:per|at|in|for|on)\b)(?!(?:\s+[^\s,;:]+){0,6}\s+(?:at a time|at once|at any (?:one )?time|per|each|simultaneously)\b)")
+#: "Only one robot.", "one robot only, please" as a clause of its own
+_ONE_ROBOT_ALONE = (r"(?:(?:only|just)\s+(?:one|a single|1)\s+(?:of\s+(?:the|our|your|my)\s+(?:two\s+)?)?(?:robots?|dogs?|bots?|units?|machines?|spots?)|"
+                    r"(?:one|a single|1)\s+(?:robot|dog|bot|unit|machine|spot)\s+(?:only|alone))(?:\s*,?\s*please)?")
+_CLAUSE_STOPS = frozenset(",;:()-–—")
 #: ", actually POI 2", "- no wait, the second", ", or rather a photo"
 _CORRECTION = r"(?:,|-|–|—|;|\()\s+(?:no\s+)?(?:actually|wait|correction|scratch that|make that|or rather)(?=\s+[a-z0-9])"
 #: "Correction: POI 2." opening a sentence
