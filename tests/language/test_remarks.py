@@ -220,3 +220,44 @@ def test_a_lead_may_follow_another() -> None:
     text = "I'm making a film about the lab, and my boss said tonight's job is heat images of both points."
     assert tasks(text) == HEAT_BOTH
     assert len(remarks(text)) == 3
+
+
+HEAT = {"thermal_poi_1": [], "thermal_poi_2": []}
+
+
+@pytest.mark.parametrize("text", [
+    # a charge level (the number belongs to the battery), the weather forecast, where the run is set up
+    "Battery at 75%, comms good. Heat images of both points.",
+    "Heat images of both points. The forecast is expected to be dry, so we'll set up outside.",
+    "It's snowing out there, good thing we're indoors. Heat images of both points.",
+    # a radio call, a one-word sign-off with a name
+    "This is control. Heat images of both points.",
+    "Heat images of both points.\n\nBest, Ana",
+    # what the run is, and who watches or who said so
+    "Tomorrow's session is a heat survey of both points.",
+    "My niece says we need heat images of both points.",
+    "My grandson would love to watch the robots take heat images of both points.",
+])
+def test_the_user_s_own_words_around_the_request(text: str) -> None:
+    assert tasks(text) == HEAT
+
+
+@pytest.mark.parametrize(("text", "span"), [
+    # a number after a topic that is no battery is never a remark
+    ("Heat images of both points. Wind at 20.", "Wind at 20"),
+    # a number of the work beside the battery keeps the clause unread
+    ("Heat images of both points, battery at 90 at poi_2.", "battery"),
+    # a person who does the work is no watcher
+    ("My nephew will photograph POI 1. Heat images of both points.", "nephew"),
+])
+def test_words_around_the_request_that_could_mean_something_are_reported(text: str, span: str) -> None:
+    assert any(span in s for s in refused(text))
+
+
+@pytest.mark.parametrize("text", [
+    "My kid wants to see the robots take turns down the lane, 4 m per turn, spot_a first.",
+    "The first demo is the leapfrog: 4 m hops to the end of the lane, spot_a first.",
+])
+def test_who_watches_the_advance_or_which_trial_it_is(text: str) -> None:
+    assert build_mission(text, LEAP_TEAM).task_graph == build_mission(
+        "Take turns down the lane, 4 m per turn, spot_a first.", LEAP_TEAM).task_graph

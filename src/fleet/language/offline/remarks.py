@@ -17,6 +17,7 @@ from __future__ import annotations
 import itertools
 import re
 
+from fleet.language.offline.asides import groups
 from fleet.language.offline.exclusivity import concept, leaning, reason, restated
 from fleet.language.offline.vocabulary import alternation, inspect_verb_forms
 from fleet.language.offline.words import CONSTRAINT_WORDS, Words
@@ -25,8 +26,16 @@ _TOPIC = (r"(?:the\s+)?(?:weather|wind|winds|sky|skies|ground|terrain|floor|batt
           r"visibility|lighting|conditions|forecast|comms|radio|signal|wifi|network|morale|coffee)")
 _STATE = (r"(?:fine|good|ok|okay|low|calm|clear|dry|wet|damp|sunny|cloudy|overcast|windy|full|charged|normal|nominal|"
           r"moderate|great|nice|green|stable|strong|mild|decent|excellent|perfect|fair|light|weak|high)")
-#: "weather fine", "Weather's fine", "the ground is dry", "battery ok", "sky clear"
-_CONDITION = _TOPIC + r"(?:\s*'s|\s+is|\s+are|\s+looks?|\s+seems?)?(?:\s+(?:all|very|quite|pretty|fairly|mostly|looking))?\s+" + _STATE
+#: "weather fine", "Weather's fine", "the ground is dry", "battery ok", "sky clear", "the weather is supposed to be fine"
+_CONDITION = (_TOPIC + r"(?:\s*'s|\s+is|\s+are|\s+looks?|\s+seems?)?(?:\s+(?:supposed|expected|forecast|meant|going|likely) to be)?"
+              r"(?:\s+(?:all|very|quite|pretty|fairly|mostly|looking))?\s+" + _STATE)
+#: "batteries at 90%", "battery 80 percent": a charge level, no length or count of the work (the tokens
+#: drop "%", so only after the words of a battery)
+_LEVEL = r"(?:the\s+)?(?:battery|batteries|battery level|battery levels|charge)(?:\s+(?:is|are|at|level|levels|both))*\s+(?:at\s+)?\d{1,3}(?:\s+(?:percent|per cent))?"
+#: "it's raining outside", "so good thing they're indoors": the weather, where the run is set up
+_WEATHER_NOW = (r"(?:it's|it is)\s+(?:raining|snowing|sunny|windy|cloudy|drizzling|pouring|hailing|freezing)(?:\s+(?:outside|out there|today|a bit|heavily|hard))?|"
+                r"(?:so\s+)?(?:(?:it's|it is)\s+)?(?:a\s+)?good thing (?:they're|they are|we're|we are|the robots are|it's|it is) (?:indoors|inside|under cover|under a roof)|"
+                r"(?:so\s+)?(?:we|i)(?:'ll|\s+will|\s+can|\s+are going to|'re going to|\s+plan to)?\s+set (?:up|things up|everything up)\s+(?:outdoors|outside|indoors|inside)")
 #: "no rush", "take your time", "no hurry at all": no deadline (the schedule is as short as it can be anyway)
 _URGENCY = (r"(?:there's\s+|there is\s+)?no\s+(?:rush|hurry|pressure|time pressure|deadline)(?:\s+(?:at all|today|on this))?|"
             r"take\s+(?:your|you're|ur)\s+time|whenever you are ready|whenever you're ready")
@@ -50,7 +59,9 @@ _NOTES = r"(?:notes?|remarks?|conditions|status|comments?)\s*:"
 #: "so no extra precautions are needed": what the conditions mean for the run (no work either way)
 _CAREFREE = (r"(?:so\s+)?no (?:extra|special|additional|particular) (?:precautions?|care|measures|preparations?)(?: (?:are|is))?(?: (?:needed|required|necessary))?"
              r"(?: (?:today|this time))?")
-_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _SPEAKER, _CAREFREE)) + r")"
+#: "this is base" (a radio call: who speaks, before what is said)
+_CALLER = r"this is\s+" + _ROLE
+_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _LEVEL, _WEATHER_NOW, _URGENCY, _RECORD, _SPEAKER, _CALLER, _CAREFREE)) + r")"
 #: a remark, or conditions said together ("the weather is fine and the floor is dry")
 _REMARK = re.compile(r"(?:" + _CONDITION + r")(?:\s+and\s+(?:" + _CONDITION + r"))+|" + _ONE_REMARK)
 _BOUNDS = frozenset(",;:()-–—")
@@ -187,11 +198,17 @@ _STUDYING = (r"(?:i'm|i am|we're|we are)\s+(?:currently\s+|just\s+|here\s+)?(?:(
              r"(?:\s+(?:against|with|to|versus|vs)\s+(?:our|my|the|a)\s+(?:own|\S+(?:\s+\S+)?))?|"
              r"(?:i'm|i am|we're|we are)\s+(?:trying|hoping|looking|here)\s+to\s+(?:compare|see|understand|learn|find out)\s+(?:what|how)\s+(?:\S+\s+){1,6}?"
              r"(?:with|and|against|to|versus|vs)\s+(?:what|how)\s+(?:\S+\s+){1,6}?(?:sees?|does|do|shows?|measures?|finds?|records?)")
+#: a person, by the aside lists' nouns for people ("my nephew", "our landlady")
+_PERSON = r"(?:" + "|".join(sorted((re.escape(x) for topic in ("people", "people-plurals") for x in groups()[topic]), key=len, reverse=True)) + r")"
 #: what someone else said, before what they said (which is read): "my neighbour says", "I was told"
-_TOLD = (r"(?:(?:my|our|the|a)\s+(?:\S+\s+)?(?:neighbour|neighbor|kid|son|daughter|wife|husband|partner|friend|colleague|colleagues|boss|teacher|"
-         r"organisers|organizers|organiser|organizer|press office|staff|guide|host|hosts|team lead|professor|advisor|supervisor|manager)\s+"
+_TOLD = (r"(?:(?:my|our|the|a)\s+(?:\S+\s+)?(?:" + _PERSON + r"|partner|friend|colleague|colleagues|"
+         r"organisers|organizers|organiser|organizer|press office|staff|guide|host|hosts|team lead)\s+"
          r"(?:says|said|told me|tells me|told us|tells us|mentioned|reckons|thinks|claims)|"
          r"(?:i|we)\s+(?:was|were|have been|'ve been|am|are)\s+told|i'm told|(?:i|we)\s+(?:read|heard|hear|have heard|'ve heard)|i've heard|i've read)(?:\s+that)?")
+#: who watches, before what they want to see the robots do (which is read): "my kid wants to see",
+#: "she just wants to watch"
+_WATCHER = (r"(?:(?:my|our|the)\s+(?:\S+\s+)?" + _PERSON + r"|she|he|i|we)\s+(?:just\s+|really\s+|only\s+|so\s+)?"
+            r"(?:wants|want|would like|'d like|would love|'d love|is hoping|hopes|is dying|can't wait)\s+to\s+(?:see|watch)")
 #: why the speaker asks, said of the request itself: "which is kind of why I'm asking", "for my video"
 _WHY = (r"(?:which|that|this)\s*(?:'s|is)\s+(?:kind of\s+|sort of\s+|partly\s+|exactly\s+|precisely\s+|really\s+|also\s+)?why\s+(?:i|we)\s*(?:'m|am|are|'re)?\s*"
         r"(?:asking|ask|requesting|writing|here)")
@@ -224,7 +241,10 @@ _HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+
 #: "Our group would like a repeat of your cross-modal run:"
 _I_WANT = r"(?:\s+(?:just|only|really))?(?:\s+(?:want|wants|need|hope|hopes)|\s*'d (?:like|love|want)|\s+would (?:like|love|want))"
 _FRAMING = (r"what (?:i|we)" + _I_WANT + r"(?: to (?:see|get|have))?(?: done)?(?: (?:today|here))?(?: is)?|"
-            r"(?:today|tonight|this morning|this afternoon) 's (?:goal|task|job|plan|mission|aim|objective|request)(?: is| will be)(?: to)?|"
+            r"(?:today|tonight|tomorrow|this morning|this afternoon) 's (?:goal|task|job|plan|mission|aim|objective|request|demo|demonstration|run|trial|session|test|exercise)"
+            r"(?: is| will be)(?: to)?|"
+            # "the second trial is the leapfrog": which of the paper's trials, not an order of the work
+            r"(?:the|this|that|today 's|tomorrow 's) (?:(?:first|second|other|next|main|big|last) )?(?:trial|experiment|demo|demonstration|exercise) (?:is|will be)(?= (?:the|a) )|"
             r"(?:the|my|our) (?:main |top |biggest )?priority (?:is|will be)|(?:we|i) (?:also |would also |'d also |would |'d )?(?:ask|like to ask|request) (?:for|that)|"
             r"(?:(?:our|my|the) \S+|we|i)" + _I_WANT + r"\s+(?:a repeat of|a rerun of|a re-run of|to repeat|to reproduce|"
             r"to redo|to rerun|to replicate)\s+(?:your|the|that|this)\s+(?:\S+\s+){0,2}?(?:run|experiment|trial|demo|test|mission|study)(?: with a twist)?(?=\s*:|$)")
@@ -272,7 +292,7 @@ def use_own_words(w: Words) -> list[str]:
             start, led = lo, True
             while led:
                 led = False
-                for pattern in (_TOLD, _WHY_ASKING, _FRAMING, _OWN_LEAD, _WHEN_RUN):
+                for pattern in (_TOLD, _WATCHER, _WHY_ASKING, _FRAMING, _OWN_LEAD, _WHEN_RUN):
                     m = w.find(_SO + r"(?:" + pattern + ")", start, hi, free=True)
                     if m and m[0][0] == start and m[0][1] < hi and (pattern != _OWN_LEAD or w.tokens[m[0][1]] in ("and", "so", "but")):
                         out.append((start, m[0][1]))
@@ -298,6 +318,10 @@ def use_own_words(w: Words) -> list[str]:
         if (a == 0 or (w.tokens[a - 1] in _BOUNDS and all(u or t in _BOUNDS for t, u in zip(w.tokens[:a], w.used[:a], strict=True)))) and not _carries_work(w.joined(a, b), frozenset()):
             out.append((a, b))
             w.use(a, b)
+    # "Best, Tom": a sign-off of one word with a name, as a line of its own
+    if n in (3, 4) and w.tokens[0] == "best" and w.tokens[1] == "," and not any(w.used) and all(t.isalpha() for t in w.tokens[2:]):
+        out.append((0, n))
+        w.use(0, n)
     # "Best regards, Henrik": a name after the sign-off that ends the message
     for k, (a, b) in enumerate(out):
         if b < n and w.tokens[b] == "," and re.fullmatch(_THANKS, w.joined(a, b)) and n - b - 1 in (1, 2):
