@@ -121,7 +121,8 @@ def test_no_aside_is_a_constraint_function_or_dangerous_word() -> None:
 #: words the parser reads only inside a phrase whose other words are never asides ("first things
 #: first", "knock things over", "it would be great if")
 _READ_IN_PHRASES_ONLY = frozenset({"thing", "things", "great", "kind", "happy", "comfortable",  # ("happy with", "comfortable with": a permission phrase)
-                                   "firm", "wish", "suggestion"})  # ("treat that as a firm rule, not a wish": how firm a rule is)
+                                   "firm", "wish", "suggestion",  # ("treat that as a firm rule, not a wish": how firm a rule is)
+                                   "published"})  # ("as in the published trial": the rule as the paper had it)
 
 
 def test_no_aside_is_a_word_the_parser_reads() -> None:

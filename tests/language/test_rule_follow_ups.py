@@ -158,3 +158,29 @@ def test_one_robot_said_of_no_place_or_time_is_a_count_reported(text: str) -> No
 ])
 def test_one_robot_with_its_place_or_time_is_the_rule(text: str) -> None:
     assert _resources(text) == EXCLUSIVE
+
+
+@pytest.mark.parametrize("text", [
+    WORK + "No two robots at a point at once, as in the original experiment.",
+    WORK + "One robot per POI at a time, just like in the paper's trial.",
+])
+def test_the_rule_as_the_trial_had_it(text: str) -> None:
+    assert _resources(text) == EXCLUSIVE
+
+
+@pytest.mark.parametrize("text", [
+    # "as in the trial" is no reason after leave, nor after nothing
+    WORK + "The robots may share a point, as in the original experiment.",
+    WORK + "As in the published trial.",
+])
+def test_the_trial_said_with_leave_or_alone_is_refused(text: str) -> None:
+    with pytest.raises(PartialReading):
+        build_mission(text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize(("text", "tasks"), [
+    ("Is it possible for both Spots to check POI 1 visually and thermally?", 2),
+    ("Would it be feasible to take a heat image of POI 2?", 1),
+])
+def test_a_request_asked_as_whether_it_is_possible(text: str, tasks: int) -> None:
+    assert len(build_mission(text, CROSS_TEAM).mission.tasks) == tasks

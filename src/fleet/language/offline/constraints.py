@@ -300,6 +300,9 @@ KEEP_RULE = (r"(?:and\s+)?(?:please\s+)?(?:enforce|keep|apply|respect|observe|fo
              r"the rule|that constraint|this constraint|the constraint|that restriction|the restriction)(?:\s+(?:rule|constraint|restriction|limit))?(?:\s+(?:here|today|again))?"
              r"(?:\s+(?:too|as well|also|please))?(?:\s+please)?|"
              r"(?:and\s+)?(?:that's|that is|which is|it's|it is|this is)\s+(?:fine|ok|okay|alright|all right|understood|no problem|not a problem)(?:\s+(?:with me|by me|for me|with us|by us))?|"
+             # "..., as in the published trial": the rule as the paper's trial had it
+             r"(?:just\s+|exactly\s+)?(?:as|like) (?:in|on|during|for) (?:the|your|our) (?:(?:published|original|paper 's|real|actual|reference|earlier|first) )?"
+             r"(?:trial|trials|experiment|experiments|paper|study|run|demo|setup|set-up|hardware trial)|(?:just\s+)?as (?:published|in the paper)|"
              # "..., within that restriction, ...": the work said inside the rule said before
              r"(?:within|under|with|respecting|observing|given|subject to)\s+(?:that|this|the|these|those)\s+(?:restrictions?|rules?|constraints?|limits?|conditions?)")
 #: how firm the rule said before it is, said firm: "please treat that as a firm rule rather than a

@@ -330,6 +330,9 @@ def use_own_words(w: Words) -> list[str]:
     return [w.source(a, b) for a, b in sorted(out)]
 
 
+#: the words a clause's subject opens with, after a reason's "as"
+_SUBJECTS = frozenset({"the", "it", "it's", "they", "they're", "there", "there's", "we", "we're", "our", "this", "that", "its", "their", "a", "an",
+                       "i", "i'm", "you", "my", "your", "both", "each", "every", "one", "these", "those", "only"})
 #: what opens a reason or a consequence said with a rule or an order
 _BECAUSE = frozenset({"because", "since", "cause", "cos", "so", "otherwise"})
 #: a reason that says what a robot cannot do may mean less work: never a remark
@@ -358,7 +361,9 @@ def use_reasons(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
     bounds = [i for i, t in enumerate(w.tokens) if t in _BOUNDS]
     for i, t in enumerate(w.tokens):
         # ", as the other robot's heat would spoil the reading": "as" opens a reason only after a stop
-        if (t not in _BECAUSE and not (t == "as" and w.tokens[i - 1] in ",;(")) or w.used[i] or i == 0:
+        # and before the subject of its clause (not "as in the trial", "as well", "as before")
+        as_reason = t == "as" and i > 0 and w.tokens[i - 1] in ",;(" and w.tokens[i + 1:i + 2] != [] and w.tokens[i + 1] in _SUBJECTS
+        if (t not in _BECAUSE and not as_reason) or w.used[i] or i == 0:
             continue
         end = next((j for j in range(i + 1, n) if w.tokens[j] in ",;:()"), n)
         start = max([b for b in bounds if b < i], default=-1) + 1
