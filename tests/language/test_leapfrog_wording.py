@@ -78,3 +78,19 @@ def test_independence_and_what_carries_nothing(text: str) -> None:
 def test_what_does_not_settle_the_advance_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):
         build_mission(text, TEAM)
+
+
+@pytest.mark.parametrize(("text", "first"), [
+    # the other robot by its letter alone after the first was named in full
+    ("Leapfrog 8 m in 4 m hops; Spot B only moves once A has stopped.", "spot_a"),
+    ("Advance 8 m in 4 m bounds, taking turns: Spot A waits for B each time.", "spot_b"),
+])
+def test_the_other_robot_by_its_letter_in_an_order_of_the_two(text: str, first: str) -> None:
+    legs, chained = _reading(text)
+    assert chained
+    assert legs == _alternating(first, 4, 2)
+
+
+def test_a_small_letter_after_the_first_robot_is_no_robot() -> None:
+    with pytest.raises(PartialReading):
+        build_mission("Leapfrog 8 m in 4 m hops; Spot B only moves once a robot has stopped.", TEAM)

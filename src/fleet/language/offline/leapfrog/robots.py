@@ -173,7 +173,8 @@ def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, 
                                   # "after spot_b moves, spot_a moves": the one said after "after" leads
                                   r"(?:only\s+)?(after|once|when)\s+(?:" + pat2 + r")\s+(?:has\s+)?(?:moved|moves|gone|goes|bounded|bounds|advanced|advances|hopped|hops|stopped|stops|finished)"
                                   r"(?:\s+(?:its|a)\s+(?:" + SEG + r"|turn|move))?\s*,\s*(?:" + pat + r")\s+(?:" + _MODAL + r"\s+)?(?:moves?|goes|go|advances?|bounds?|hops?|steps?|follows?)", free=True):
-                if (letter and not _capital(w, a, a + 2, pat)) or (letter2 and not _capital(w, b - 2, b, pat2)):
+                # (the other robot's letter anywhere after the first's: "Spot B only starts once A has arrived")
+                if (letter and not _capital(w, a, a + 2, pat)) or (letter2 and not _capital(w, a + 1, b, pat2)):
                     continue
                 lead = rid if m.group(1) in ("before", "ahead of", "in front of") else rid2
                 if m.group(2) and (letter or letter2):
