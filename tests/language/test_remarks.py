@@ -261,3 +261,23 @@ def test_words_around_the_request_that_could_mean_something_are_reported(text: s
 def test_who_watches_the_advance_or_which_trial_it_is(text: str) -> None:
     assert build_mission(text, LEAP_TEAM).task_graph == build_mission(
         "Take turns down the lane, 4 m per turn, spot_a first.", LEAP_TEAM).task_graph
+
+
+@pytest.mark.parametrize("text", [
+    "Yesterday the two dogs bumped into each other at the heat pad, which ruined the readings. Heat images of both points.",
+    "Heat images of both points. In the previous trial the colour robot's shadow fell on the cone while the other one was measuring.",
+])
+def test_a_story_of_an_earlier_run_is_no_work(text: str) -> None:
+    assert tasks(text) == HEAT
+
+
+@pytest.mark.parametrize(("text", "span"), [
+    # work left out then, an order then, or a request in the story: never a remark
+    ("Heat images of both points. Last time they skipped poi_2.", "skipped"),
+    ("Heat images of both points. Last time the IR robot went first.", "first"),
+    ("Heat images of both points. Last time the robots collided, so please keep them apart.", "keep them apart"),
+    # a story in the present tense is not of the past
+    ("Heat images of both points. Last time is when the robots share a point.", "share"),
+])
+def test_a_story_that_could_bear_on_this_run_is_reported(text: str, span: str) -> None:
+    assert any(span in s for s in refused(text))

@@ -98,7 +98,40 @@ def use_remarks(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
     for a, b, _m in w.find(_NOTES, free=True):
         if b < n and all(w.used[b:]):
             w.use(a, b)
-    return use_own_words(w) + use_reasons(w, robot_names)
+    return use_own_words(w) + use_reasons(w, robot_names) + use_past_story(w)
+
+
+#: what opens a story of an earlier run: "last time", "yesterday", "in the previous trial"
+_STORY_OPENS = re.compile(r"(?:(?:and|but|so)\s+)?(?:last time|the last time|the previous time|yesterday|last week|(?:in|during|on) (?:the|our) (?:last|previous|first) "
+                          r"(?:run|trial|session|test|attempt|demo|experiment))\b")
+#: a verb in the past: the story says what happened, never what to do
+_PAST_VERB = re.compile(r"\b(?:was|were|had|did|fell|went|got|came|saw|took|made|ran|stood|sat|broke|caught|left|hit|\w{3,}ed)\b")
+#: what a story may not hold: a request, a modal, a time of this run, a place by number or an order
+_NOT_STORY = re.compile(r"\b(?:will|'ll|would|shall|can|could|may|might|must|should|let|let's|now|today|tonight|tomorrow|this time|next time|again|"
+                        r"do|don't|please|then|before|after|first|second|last|next|earlier|later|until|once|"
+                        # work left out then may be work asked for now ("last time they skipped POI 2")
+                        r"skipped|omitted|missed|forgot|forgotten|left out|didn't|did not|never|no|not|only)\b")
+
+
+def use_past_story(w: Words) -> list[str]:
+    """A story of an earlier run, from its opening ("last time ...") to the end of its sentence: what
+    happened then ("last time the RGB robot's shadow fell on the heat pad while the IR robot was reading
+    it, which spoiled the data"), no request. Only when every verb of it is in the past and it holds no
+    modal, request, time of this run, order word, or place by number (then it is read or reported)."""
+    n = len(w)
+    for lo in _clause_starts(w):
+        m = _STORY_OPENS.match(w.joined(lo, n))
+        if m is None or any(w.used[lo:n]):
+            continue
+        body = w.joined(lo, n)
+        rest = body[m.end():]
+        if _PAST_VERB.search(rest) is None or _NOT_STORY.search(rest) or _PLACE_SAID.search(rest) or _ASKING.search(rest) or _DECLINED.search(rest):
+            return []
+        if re.search(r"\b(?:is|are|am|'s|'re|goes|go|moves?|needs?|wants?|has|have|takes?|does|gets?)\b", rest):
+            return []  # a verb of now: what is, not what was
+        w.use(lo, n)
+        return [w.source(lo, n)]
+    return []
 
 
 # -- the user's own words: questions, who speaks and why, greetings, reasons ----------------------
