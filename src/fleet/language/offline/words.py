@@ -33,7 +33,7 @@ _CONTRACTIONS = frozenset(_split("it's that's let's what's there's here's he's s
 #: words that carry no task, place or constraint of their own: articles, prepositions, pronouns,
 #: auxiliaries, politeness, hedges, discourse markers and manner adverbs ("basically", "carefully")
 FUNCTION_WORDS = frozenset(_split("""
-a an the this that these those of at on in for with from by to into onto over around across through via using
+a an the this that these those of at on in within inside for with from by to into onto over around across through via using
 and or plus as well too also so and/or & + / , ; : ( ) - – — 's '
 i we you me us our my your it's its it is are was were be been being am do does did done doing
 should must can could would will shall may might need needs needed want wants wanted like 'd 'll
@@ -75,11 +75,11 @@ FILLER_PHRASES = (
     r"how(?=\s+(?:hot|warm|cold|cool)\b)|"
     # an order said not to matter adds none
     r"\(\s*(?:in\s+)?(?:any|whatever|whichever|either) (?:order|sequence)\s*\)|"
-    r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit)|"
+    r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+whatsoever|\s+at all)?(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit)|"
     r"\s+(?:suits|fits|works for|is best for|is easiest for|is convenient for) (?:the (?:scheduler|planner|robots|team|system)|you|them|it)|\s+(?:is|works) (?:best|easiest|fastest))?|"
     # "only the rgb cam this time": which run the request is for, nothing of the work
     r"(?:for\s+|in\s+|during\s+)?this\s+(?:time|time round|time around|session|sortie|cycle|shift|round)(?=\s*(?:[,;:.)]|$))|"
-    r"(?:and\s+)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
+    r"(?:and\s+)?(?:(?:for|among|between)\s+the\s+(?:others|rest|other tasks|remaining ones|remaining tasks)\s*,?\s*)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
     # "with no other ordering": no order beyond those said, which is all the reading has
     r"(?:with\s+|and\s+)?no (?:other|further|additional|extra|more) (?:ordering|order|sequencing|sequence|timing|precedence)(?:\s+(?:constraints?|requirements?|rules?|restrictions?))?"
@@ -101,6 +101,9 @@ _HEDGE = (r"(?:if|when|where|whenever|wherever) (?:possible|feasible|practical|p
 
 
 #: words that always change what a sentence means: reported when no reader used them
+#: "Sequence:", "Order:": a label that says an order (read by the order readers, never framing)
+_ORDER_NOUNS = frozenset(_split("order ordering sequence sequencing precedence"))
+
 CONSTRAINT_WORDS = frozenset(_split("""
 not no never don't dont doesn't didn't won't can't cannot mustn't shouldn't nothing none without except skip avoid
 only single alone exclusive exclusively separately
@@ -212,7 +215,7 @@ class Words:
         n = len(self.tokens)
         colons = [i for i, t in enumerate(self.tokens) if t == ":"]
         if colons and colons[0] <= 3 and all((not self.used[i] or self.tokens[i] in _LABEL_WORDS) and self.tokens[i] not in CONSTRAINT_WORDS
-                                             and not self.tokens[i].isdigit() for i in range(colons[0])):
+                                             and self.tokens[i] not in _ORDER_NOUNS and not self.tokens[i].isdigit() for i in range(colons[0])):
             self.use(0, colons[0] + 1)
         for i, t in enumerate(self.tokens):
             if t != "if" or self.used[i]:
