@@ -94,6 +94,29 @@ _LABELLED_LINE = re.compile(r"(?<=[\w)])[ \t]*\n+\s*(?=[A-Za-z][\w +&/-]{0,40}(?
 _CHECKBOX = re.compile(r"\s*\[\s*[xX\u2713\u2714]?\s*\]\s*")
 
 
+#: "1. Finish POI 2" at the start of a line: an item number, written as "1)" (which ends no sentence)
+_NUMBERED_LINE = re.compile(r"^([ \t]*)(\d{1,2})\.(?=[ \t]+\S)", re.M)
+
+
+#: "Sequence:" (or "Order:", "In this order:") on a line of its own, over numbered lines: the items in turn
+_ORDERED_LIST = re.compile(r"^[ \t]*(?:the\s+)?(?:sequence|order|steps in order|in this order|in the following order)[ \t]*:[ \t]*\n"
+                           r"((?:[ \t]*\d{1,2}[.)][ \t]+[^\n]*\S[^\n]*(?:\n|$))+)", re.I | re.M)
+_ITEM = re.compile(r"^[ \t]*\d{1,2}[.)][ \t]+(.*?)[ \t.;]*$")
+_THEN_ALREADY = re.compile(r"(?:then|next|after that|afterwards|finally|lastly)\b", re.I)
+
+
+def _in_turn(m: re.Match[str]) -> str:
+    items = [im.group(1) for line in m.group(1).splitlines() if (im := _ITEM.match(line))]
+    said = [item if k == 0 or _THEN_ALREADY.match(item) else "Then " + item for k, item in enumerate(items)]
+    return "".join(f"{item}.\n" for item in said)
+
+
+def numbered_lines(text: str) -> str:
+    """Items of a numbered list, one a line ("1. ...", "2. ..."), as the parser reads them: "1) ...";
+    under "Sequence:" on a line of its own, each item after the one before ("X. Then Y.")."""
+    return _NUMBERED_LINE.sub(r"\1\2)", _ORDERED_LIST.sub(_in_turn, text))
+
+
 def stop_labelled_lines(text: str) -> str:
     """A stop before each line that opens with a label and before each box of a checklist (the
     lines and the items are read as sentences, not as one list of senses and places)."""
