@@ -214,6 +214,12 @@ def _num(tok: str) -> int:
     return int(tok) if tok.isdigit() else _NUM_WORDS[tok]
 
 
+#: words before which "anywhere" and "either" are every place: a negation, or the earlier side of an
+#: order ("before the thermal work anywhere": before all of it)
+_UNIVERSAL = frozenset({"no", "not", "never", "nothing", "none", "don't", "dont", "doesn't", "isn't", "aren't", "without",
+                        "neither", "nor", "before", "until", "till", "prior"})
+
+
 def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliases: dict[str, str] | None = None) -> list[Mention]:
     """Place mentions among the unused words lo..hi-1, left to right (`aliases`: names the
     instruction gave places, `aliases.define`)."""
@@ -346,15 +352,18 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         if aside and _num(aside.group(1)) == len(ps):
             b += len(aside.group(0).split())
         add(aa, b, Mention(aa, b, tuple(ps), "all", distributive=distributive))
-    # "everywhere", "at every location": every POI
-    for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in)\s)|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
+    # "everywhere", "at every location": every POI (not "everything at the bucket", whose place was read first)
+    for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in)(?:\s|$))|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
         if ps:
             add(a, b, Mention(a, b, tuple(ps), "all"))
-    # "no thermal work is needed anywhere": under a negation, "anywhere" is every POI (said
-    # positively it may be any one of them, which is left unread)
-    for a, b, _m in words.find(r"anywhere|at any (?:of the )?(?:pois|points(?: of interest)?|places|locations|sites)", lo, hi, free=True):
-        if ps and any(t in ("no", "not", "never", "nothing", "none", "don't", "dont", "doesn't", "isn't", "aren't", "without", "neither", "nor")
-                      for t in words.tokens[lo:a]):
+    # "no thermal work is needed anywhere", "before the thermal work anywhere": under a negation or
+    # on the later side of "before"/"until", "anywhere" and "either" are every POI (said positively
+    # they may be any one of them, which is left unread)
+    for a, b, m in words.find(r"anywhere|at any (?:of the )?(?:pois|points(?: of interest)?|places|locations|sites)|at any (?:poi|place|location|site)|"
+                              r"(?:(?:of|at|on|for) )?either(?=$|\s*[,;:.)]|\s+(?:begins?|starts?|is|are|has|have|gets?|can|may|must|comes?)\b)",
+                              lo, hi, free=True):
+        a += 1 if m.group(0).endswith(" either") else 0  # the preposition is the frame's
+        if ps and any(t in _UNIVERSAL for t in words.tokens[lo:a]):
             add(a, b, Mention(a, b, tuple(ps), "all"))
     # "Neither POI needs a photo", "no point of interest gets a thermal pass": a negated singular
     # is every POI (the negation word is left to the reader of negation)
