@@ -298,7 +298,10 @@ class ClauseReader(ReaderState):
                 clause_start = len(here)  # "X at poi_1, but poi_2 needs A and then B": a clause of its own
             tasked = [j for j, _lab, _sp in here[clause_start:] if self.reading.frames[j].kind in ("inspect", "navigate", "places")
                       and not self.reading.frames[j].negative and not self._scope_label(w, j)]
-            if lab == "then" and tasked and not any(self.reading.frames[j].first for j in tasked) and sp not in {(a, b) for a, b, _l in self._pre_marks} and not frame.negative:
+            # "At POI 2, visual first, then thermal": under one place said in front, a "first ... then" is that place's order only
+            fronted = bool(here) and self._one_place_front(here[0][0])
+            if lab == "then" and tasked and (fronted or not any(self.reading.frames[j].first for j in tasked)) \
+                    and sp not in {(a, b) for a, b, _l in self._pre_marks} and not frame.negative:
                 # "poi_2 needs a thermal and then a visual inspection", "Visually inspect POI 1, then
                 # POI 2 thermally": a "then" inside a sentence orders the work of that sentence only,
                 # not what earlier sentences asked for
@@ -407,7 +410,8 @@ class ClauseReader(ReaderState):
             # ("Photograph POI 1 and heat-scan POI 2 after ..." orders its last clause only)
             group = self.reading.frames[prev].group
             mates = [j for j, _lab, _sp in here[:pos] if self.reading.frames[j].group == group and self.reading.frames[j].kind == "inspect"
-                     and not self.reading.frames[j].negative and not self.reading.frames[j].mentions] if lab in ("before", "after", "until") else []
+                     and not self.reading.frames[j].negative and not self.reading.frames[j].mentions
+                     and not self.reading.frames[j].free_time] if lab in ("before", "after", "until") else []  # (work said to go whenever waits for nothing)
             earlier = [j for j in mates if j != prev] + [prev]
             condition = (lab == "once" or (lab == "after" and self._said_again(idx))) and pos + 1 < len(here) and here[pos + 1][1] != "and"
             if condition:
@@ -435,6 +439,13 @@ class ClauseReader(ReaderState):
             rel.append((first, second) if here[0][1] in ("once", "after") else (second, first))
             w.use(*here[0][2])
             self._whole_place(w, first, second)
+
+    def _one_place_front(self, i: int) -> bool:
+        """Is frame i one place said in front of its sentence ("At POI 2, ...", "At POI 2 do it ...")?"""
+        f = self.reading.frames[i]
+        named = [m for m in f.mentions if m.kind == "explicit"]
+        return f.sentence > 0 and re.match(r"(?:at|for|on)\s", f.text.lower()) is not None and len(named) == 1 \
+            and len(named[0].places) == 1 and not named[0].distributive and named[0].lo == f.lo + 1
 
     def _scope_label(self, w: Words, i: int) -> bool:
         """Is frame i places that head the sentence's work ("At both POIs: heat scan, then photo",

@@ -181,6 +181,9 @@ class ItemReaders(ReaderState):
                                r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
+        # "before anyone does any visual work": the later side of an order waits whoever does it
+        for a, b, _m in w.find(r"(?:before|until|till)\s+(?:anyone|anybody|any robot|either robot)", free=True):
+            w.use(a + 1, b)
         for a, b, _m in w.find(r"(?:on|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
             w.use(a, b)  # "the IR camera on one Spot, the RGB camera on the other"
 

@@ -13,7 +13,7 @@ from fleet.model import Mission
 #: items that only switch a frame's flag on: item kind -> Frame attribute
 FLAG_OF_ITEM = {"all": "all_senses", "neg": "negative", "same": "same", "action": "action", "first": "first",
                  "any": "any_", "in_order": "in_order", "respectively": "respectively", "only": "only", "pro": "pro", "tool": "tool",
-                "reverse": "reverse"}
+                "reverse": "reverse", "free": "free_time"}
 
 
 @dataclass
@@ -53,6 +53,8 @@ class Frame:
     after_all: bool = False  # "once all of that is done, ...": after every task before it, never place by place
     instruments: bool = False  # "with both cameras": every instrument, so every sense (checked against the senses said)
     reverse: bool = False  # "in the opposite order": the places of an order said before, reversed
+    reverse_senses: bool = False  # "at POI 2 the other way round": the order among the work at another place, reversed
+    free_time: bool = False  # "the photo of POI 2 can happen whenever": no order, checked against the orders read
 
 
 @dataclass

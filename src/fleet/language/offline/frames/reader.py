@@ -207,6 +207,10 @@ class Reader(ItemReaders, ClauseReader):
                               r"(?:(?:the\s+)?other\s+way\s+(?:round|around)|in\s+reverse)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "reverse"))
+        # "the photo of POI 2 can happen whenever", ", whenever it likes": that work in no order
+        for a, b, _m in w.find(_WHENEVER, free=True):
+            w.use(a - 1 if a > 0 and w.tokens[a - 1] == "," else a, b)  # (the comma cuts it from the work it is said of)
+            items.append(Item(a, b, "free"))
         self._sense_questions(w, items)
         self._both_kinds(w, items)
         for mention in placefind.find(w, self.team, 0, n, self.aliases):
@@ -302,13 +306,13 @@ class Reader(ItemReaders, ClauseReader):
             items.append(Item(b - 1, b, "all"))
 
     def _no_order(self, w: Words) -> None:
-        """"apart from that there is no ordering": no order but those said; "there are no ordering
+        """"apart from that there is no ordering", "there is no other ordering": no order but those said; "there are no ordering
         constraints between the tasks at all": a free order, checked against the orders read."""
-        for a, b, m in w.find(r"(?:(?:and\s+)?(apart from that|otherwise|beyond that|other than that|besides that)\s*,?\s*)?there\s+(?:is|are|'s)\s+no\s+(?:other\s+|further\s+)?"
+        for a, b, m in w.find(r"(?:(?:and\s+)?(apart from that|otherwise|beyond that|other than that|besides that)\s*,?\s*)?there\s+(?:is|are|'s)\s+no\s+(other\s+|further\s+|additional\s+)?"
                               r"(?:ordering|order|sequencing|sequence)(?:\s+(?:constraints?|requirements?|rules?))?"
                               r"(?:\s+(?:between|among)\s+(?:the\s+)?(?:tasks|inspections|jobs|pois|points of interest))?(?:\s+at all)?", free=True):
             w.use(a, b)
-            if not m.group(1):
+            if not (m.group(1) or m.group(2)):  # "there is no other ordering": none but those said
                 self.reading.any_order.append(w.source(a, b))
 
     def _free_orders(self, w: Words) -> None:
@@ -374,8 +378,12 @@ class Reader(ItemReaders, ClauseReader):
             return
         if len(scopes) != 1 or not work or any(g.group == scopes[0].group for g in work):
             return
-        if any(self.reading.frames[i] is scopes[0] for pair in self.reading.then_pairs for i in pair):
-            return  # "Do IR then RGB at each POI, POI 2 first": a sense in an order is work, never the others' sense
+        if all(f.first and not f.action for f in work) and any(g.kind == "places" for g in mine):
+            return  # "IR and RGB, both POIs, POI 2 first": the senses are the places' work, the place first orders it
+        if any(self.reading.frames[i] is scopes[0] for pair in (*self.reading.then_pairs, *self.reading.relations) for i in pair):
+            # "Do IR then RGB at each POI, POI 2 first", "POI 1 first, then POI 2, with thermal before
+            # visual at each": a sense in an order is work, never the others' sense
+            return
         for f in work:
             f.senses, f.all_senses = list(scopes[0].senses), scopes[0].all_senses
             f.missing = f.missing + scopes[0].missing
@@ -425,6 +433,8 @@ class Reader(ItemReaders, ClauseReader):
             for a, b, _m in w.find(pattern, free=True):
                 if pattern is _ORDER_LABEL and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "(", ")"):
                     continue  # "nothing fancy about sequencing - ...": not a label
+                if pattern is _ORDER_LABEL and re.match(r"\(?\s*\d+\s*\)", w.joined(b, b + 3)):
+                    continue  # "Sequence: 1) ... 2) ...": items in turn, which is not read: left unread, never dropped
                 if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-", "poi", "point", "site", "target", "location", "no"):
                     continue  # "(12, 4)": coordinates, "(... at POI 2)": a place's number, not a list number
                 if re.fullmatch(r"[a-h]", w.tokens[a]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "."):
@@ -507,8 +517,8 @@ _CORRECTION_LABEL = (r"(?:correction|corrections|update|edit|amendment|revision|
 
 
 #: "Order:", "Only ordering rule:", "Job order -": a label of the order said after it
-_ORDER_LABEL = (r"(?:the\s+)?(?:only\s+)?(?:job\s+|work\s+|task\s+)?(?:order|ordering|sequence|sequencing|precedence)"
-                r"(?:\s+(?:rules?|constraints?|requirements?))?\s*(?::|[—–]|-(?=\s))(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|doesn't|does not|not)\b)")
+_ORDER_LABEL = (r"(?:the\s+)?(?:only\s+)?(?:(?:job|work|task|field|run|mission|visit|inspection|execution)\s+)?(?:order|ordering|sequence|sequencing|precedence)"
+                r"(?:\s+of\s+(?:ops|operations|work|tasks|jobs|events|visits|play))?(?:\s+(?:rules?|constraints?|requirements?))?\s*(?::|[—–]|-(?=\s))(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|doesn't|does not|not)\b)")
 
 
 #: "each one only after the previous is done": each piece of work after the one said before it
@@ -519,16 +529,26 @@ _EACH_AFTER_PREVIOUS = (r",?\s*each(?: one)? (?:only )?(?:after|once|when) the (
 #: a free order with its scope (see `Reader._free_orders`): "across" names a free order between places
 _FREE = r"(?:is\s+(?:free|open|flexible|up to you|not important|unimportant)|(?:does not|doesn't|do not|don't)\s+matter|can be anything)"
 _PLACE_WORDS = r"(?:pois?|points?(?: of interest)?|places?|spots?|sites?|locations?|targets?)"
-_SCOPED_FREE = (r"(?:at|for|on)\s+(?:\S+\s+){1,4}?,?\s*(?:the\s+)?(?:order|sequence)\s+" + _FREE + r"|"
+_SCOPED_FREE = (r"(?:at|for|on|within|inside)\s+(?:\S+\s+){1,4}?,?\s*(?:the\s+)?(?:order|sequence)\s+" + _FREE + r"|"
                 r"(?:the\s+)?(?:order|sequence)\s+(?:at|for|on|within)\s+(?:\S+\s+){1,4}?" + _FREE + r"|"
+                # ("sensors in any order at each": the work of the senses, not an instrument of none)
+                r"(?:(?:the\s+)?(?:two\s+|both\s+)?(?:sensors|modalities|cameras|checks|measurements|readings|inspections|tasks)\s+)?"
                 r"(?:in\s+)?(?:any|either|whatever)\s+order\s+at\s+each(?:\s+(?:one|" + _PLACE_WORDS + r"))?|"
                 r"at\s+each(?:\s+(?:one|" + _PLACE_WORDS + r"))?\s*,?\s+in\s+(?:any|either|whatever)\s+order|"
                 r"(?P<across>(?:the\s+)?(?:order|sequence)\s+(?:between|among|across|of)\s+(?:the\s+)?(?:two\s+|both\s+)?" + _PLACE_WORDS + r"\s+" + _FREE + r"|"
                 r"(?:start|begin)\s+(?:at|with)\s+(?:whichever|either|any)\s+(?:one|" + _PLACE_WORDS + r")(?:\s+(?:you like|you want|you prefer|first))?)")
 
 
+#: work said to go at any time: "can happen whenever", "may be done at any time", "whenever it likes"
+_WHENEVER = (r"(?:(?:can|may|could|should)\s+(?:happen|be done|go|run|take place|come|be taken|be made|start|be scheduled|be fitted in|slot in)"
+             r"\s+(?:whenever|at any time|any time|anytime)|whenever)"
+             r"(?:\s+(?:it|they|you|he|she|the scheduler|the planner)\s+(?:likes?|wants?|pleases?|prefers?|chooses?|sees? fit))?"
+             r"(?=\s*(?:[,;:.)]|$)|\s+(?:and|but)\b)")
+
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
-_ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)|"
+_ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)(?:\s+whatsoever)?|"
+              # "the schedule is unconstrained": no order at all
+              r"(?:the\s+)?(?:schedule|timing|sequencing|ordering)\s+is\s+(?:unconstrained|free|open|flexible|up to (?:you|the scheduler|the planner))|"
               # "no sequencing needed", "nothing fancy about sequencing"
               r"no (?:sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:needed|required|necessary|wanted)|"
               r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*(?:any|free|open|flexible|optional|whatever)|(?:is\s+)?(?:free|open|flexible|optional))|"
@@ -632,6 +652,14 @@ def _reversed_orders(reading: Reading) -> None:
             continue
         pairs = [(a, b) for a, b in (*reading.relations, *reading.then_pairs) if a < i and b < i
                  and len(frames[a].places) == len(frames[b].places) == 1 and frames[a].places != frames[b].places]
+        own = tuple(p for m in f.mentions if m.kind == "explicit" for p in m.places)
+        if not pairs and not f.negative and own:
+            # "At POI 1 the photo, then the heat scan; at POI 2 the other way round": the work at its own
+            # places, in the order said among the work at another place reversed (`tasks.emit`)
+            f.kind, f.places, f.reverse, f.reverse_senses = "inspect", own, False, True
+            f.senses = f.senses or list(dict.fromkeys(s for g in frames[:i] if g.kind == "inspect" and not g.negative
+                                                      and not set(g.places) & set(own) for s in g.senses))
+            continue
         if not pairs or f.negative:
             reading.unread.append((f.text, "which order? say the places in turn"))
             continue

@@ -18,6 +18,15 @@ from fleet.language.offline.text import pretty
 _PLACE_NOUN = re.compile(r"\b(?:pois?|points?|locations?|sites?|spots?|targets?|places?)\b")
 
 
+def _places_alone(f: Frame) -> bool:
+    """Places said with no work of their own named: a label, or places in turn ("POI 2 first, then
+    POI 1", "POI 1 entirely first and then POI 2")."""
+    if f.kind == "places":
+        return True
+    return f.kind == "inspect" and bool(f.mentions) and not (f.senses or f.negative or f.same or f.agent or f.tool) \
+        and all(m.kind == "explicit" for m in f.mentions)
+
+
 def resolve_places(r: ReaderState) -> None:
     frames = r.reading.frames
     last: tuple[tuple[str, ...], bool] | None = None  # the places said last, and whether distributively
@@ -101,8 +110,9 @@ def resolve_places(r: ReaderState) -> None:
                     scope[f.sentence] = (ps, f.distributive and len(ps) > 1)
             if f.places:
                 prev = frames[i - 1] if i else None
-                if f.kind == "places" and prev is not None and prev.kind == "places" and prev.sentence == f.sentence and last is not None:
-                    last = (tuple(dict.fromkeys(last[0] + f.places)), last[1])  # "Do POI 1 before POI 2, both ways at each"
+                if _places_alone(f) and prev is not None and _places_alone(prev) and prev.sentence == f.sentence and last is not None:
+                    # "Do POI 1 before POI 2, both ways at each", "POI 2 first, then POI 1: both sensors at each"
+                    last = (tuple(dict.fromkeys(last[0] + f.places)), last[1])
                 else:
                     last = (f.places, f.distributive)
                 several = (last[0], f.sentence) if len(last[0]) > 1 else several
@@ -203,10 +213,33 @@ _FLOATING_BOTH = re.compile(r"(?:(?:'re|\bare|\bwere|\bhave|\bhad)\s+both|\bboth
 _WHOLLY = re.compile(r"\b(?:completely|fully|entirely|in full|in its entirety)\b")
 
 
+#: finishing the work at a place, and starting on another: "Finish POI 2 (both analyses) before starting on POI 1"
+_FINISH = re.compile(r"\b(?:finish|finishes|finished|finishing|complete|completes|completing|wrap up|wraps up|wrapping up|done with)\b")
+_START_ON = re.compile(r"^(?:(?:you|we|they|anyone|anybody)\s+)?(?:start|starts|starting|begin|begins|beginning|move|moves|moving)\s+(?:on|with|at|on to|onto)\b")
+
+
+def _job_per_place(r: ReaderState) -> None:
+    """"Finish POI 2 (both analyses) before starting on POI 1": a place started on after the work at
+    another place is finished, with no work of its own said anywhere, is the same job there."""
+    frames = r.reading.frames
+    for i, f in enumerate(frames):
+        if not (f.kind == "inspect" and not (f.senses or f.all_senses or f.negative or f.same or f.agent or f.tool) and f.places
+                and all(m.kind == "explicit" for m in f.mentions) and _START_ON.match(f.text.lower())):
+            continue
+        if any(g is not f and g.kind == "inspect" and not g.negative and set(g.places) & set(f.places) for g in frames):
+            continue
+        earlier = [frames[a] for a, b in r.reading.relations if b == i and frames[a].kind == "inspect" and frames[a].senses
+                   and not frames[a].negative and not set(frames[a].places) & set(f.places)]
+        finished = any(g.sentence == f.sentence and g.lo < f.lo and _FINISH.search(g.text.lower()) for g in frames)
+        if len(earlier) == 1 and finished:
+            f.senses = list(earlier[0].senses)
+
+
 def parallel_whole_work(r: ReaderState) -> None:
     """"Finish everything at poi_1 (IR and RGB) before starting anything at poi_2": all the work at
     a place where nothing else is asked is, by the parallel "everything" it is ordered against, the
     same work there (without that parallel the place's work is not said, and is reported)."""
+    _job_per_place(r)
     frames = r.reading.frames
     for i, f in enumerate(frames):
         if f.kind != "places" or f.negative or not f.places or not WHOLE_WORK.search(f.text.lower()):
@@ -228,8 +261,8 @@ def _definite_beyond_said(r: ReaderState, scope: dict[int, tuple[tuple[str, ...]
     photo said before; a scope wider than where it was said leaves unclear whether more is asked."""
     frames = r.reading.frames
     for i, f in enumerate(frames):
-        if f.kind != "inspect" or f.negative or not f.senses or f.sentence not in scope or f.places != scope[f.sentence][0]:
-            continue
+        if f.kind != "inspect" or f.negative or not f.senses or f.sentence not in scope or f.places != scope[f.sentence][0] or f.reverse:
+            continue  # ("at POI 2 the other way round" is the work said before, at its own place)
         own = [m for m in f.mentions if m.kind in ("explicit", "all")]
         text = f.text.lower()
         if own and own[0] is (_opening_mention(f)):

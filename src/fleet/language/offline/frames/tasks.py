@@ -7,6 +7,7 @@ from __future__ import annotations
 import itertools
 import re
 
+from fleet.language.offline import places as placefind
 from fleet.language.offline.frames.counts import check as count_check
 from fleet.language.offline.frames.model import Frame, Reading
 from fleet.language.offline.senses import ADVERB, Senses, op_kind
@@ -35,6 +36,7 @@ def emit(st: ParseState, reading: Reading) -> None:
             if len(mates) == len(f.places) > 1 and all(len(g.senses) == 1 for g in mates):
                 for g, p in zip(mates, f.places, strict=True):
                     g.places, g.respectively = (p,), False
+    _everywhere(st, frames)
     for i, f in enumerate(frames):
         if f.kind == "inspect" and not f.negative:
             if f.any_ and not f.places:
@@ -271,6 +273,20 @@ def emit(st: ParseState, reading: Reading) -> None:
             own = set(of_frame[i])
             edges.update((x, y) for x in tasks if x[1] in f.places and x not in own and x[0] != "navigate" for y in of_frame[i])
     edges = {(x, y) for x, y in edges if x in keep and y in keep}
+    for i, f in enumerate(frames):
+        if f.reverse_senses:
+            # "at POI 2 it's the other way round": the order said among the work at one other place, reversed
+            its_places = set(f.places)
+            elsewhere = [(x, y) for x, y in edges if x[1] == y[1] and x[1] not in its_places and x[0] != y[0]]
+            if len({x[1] for x, _y in elsewhere}) != 1 or not of_frame.get(i):
+                reading.unread.append((f.text, "which order? say the work at its place in turn"))
+                continue
+            edges.update(((y[0], p), (x[0], p)) for x, y in elsewhere for p in its_places if (x[0], p) in keep and (y[0], p) in keep)
+    for i, f in enumerate(frames):
+        # "the visual reading at POI 2 can happen whenever": none of its work waits for other work
+        # (other work may still wait for it: "... whenever, but the photos wait for the thermal at POI 1")
+        if f.free_time and (not of_frame.get(i) or any(y in of_frame[i] for _x, y in edges)):
+            reading.unread.append((f.text, "an order was said of work said to go at any time"))
     for span, scope, where in reading.free_orders:
         # "at POI 1 the order is free": no order read among the work there (or across the places)
         if any(x[1] in where and y[1] in where and (x[1] == y[1]) == (scope == "within") for x, y in edges):
@@ -306,6 +322,17 @@ def emit(st: ParseState, reading: Reading) -> None:
         st.capacity_rule = reading.capacity
     if len(st.ops) == base and not reading.unread and frames:
         reading.unread.append((frames[-1].text, "no task is asked for"))
+
+
+def _everywhere(st: ParseState, frames: list[Frame]) -> None:
+    """"all thermal first, then visual" with no place said anywhere: a sense quantified as a whole
+    is its work at every point of interest of the team, and so is the work ordered beside it."""
+    if any(f.places or f.mentions for f in frames) or not any(f.any_ and f.kind == "inspect" and not f.negative for f in frames):
+        return
+    every = tuple(placefind.pois(st.team))
+    for f in frames:
+        if f.kind == "inspect" and not f.negative and f.senses:
+            f.places = every
 
 
 def _parallel_sentences(reading: Reading, of_frame: dict[int, list[tuple[str, str]]]) -> None:
