@@ -281,7 +281,9 @@ def test_everything_at_a_place_is_all_the_work_there() -> None:
 
 
 def test_places_for_the_sentence_that_no_work_takes_are_reported() -> None:
-    assert "Both POIs" in refused("Both POIs, thermal only, POI 2 first.")
+    assert "Both POIs" in refused("Both POIs, thermal only at POI 2.")
+    # a place said first orders the work at the places said before it, which the senses take
+    assert read("Both POIs, thermal only, POI 2 first.") == {T2: [], T1: [T2]}
 
 
 def test_keep_each_place_to_one_robot_restricts() -> None:

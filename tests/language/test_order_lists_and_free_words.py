@@ -67,3 +67,31 @@ def test_within_each_place_is_at_each_place() -> None:
 ])
 def test_an_order_label_with_a_qualifier_labels_the_order_after_it(text: str) -> None:
     assert read(text) == {T2: [], V2: [T2]}
+
+
+P2FIRST = {V2: [], T2: [], V1: [T2, V2], T1: [T2, V2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Photos and heat scans at both POIs. The order is: POI 2 first, then POI 1.",
+    "Photos and heat scans at both POIs. The sequence should be the bucket, then the cone.",
+    "Photos and heat scans at both POIs; the order we want is POI 2 before POI 1.",
+])
+def test_the_order_is_labels_the_order_said_after_it(text: str) -> None:
+    assert read(text) == P2FIRST
+
+
+@pytest.mark.parametrize("text", [
+    "Photos and heat scans at both POIs; the order is left to the scheduler.",
+    "Photos and heat scans at both POIs, and the sequence of the points is up to the planner.",
+])
+def test_an_order_left_to_the_scheduler_is_free(text: str) -> None:
+    assert read(text) == {V1: [], T1: [], V2: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Photos and heat scans at both POIs, POI 2 first; the order is left to the scheduler.",
+    "Photos and heat scans at both POIs. The order is important.",
+])
+def test_an_order_left_free_beside_an_order_or_said_to_matter_is_refused(text: str) -> None:
+    assert refused(text)

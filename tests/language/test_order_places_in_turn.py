@@ -71,3 +71,30 @@ def _before(deps: dict[str, list[str]]) -> dict[str, set[str]]:
                 out[t] |= more
                 changed = True
     return out
+
+
+@pytest.mark.parametrize("text", [
+    "Heat scan before photo at POI 1. Thermally scan POI 2 too.",
+    "Thermally scan POI 2. The heat scan ahead of the photo at POI 1.",
+])
+def test_action_nouns_ordered_before_one_place_both_take_it(text: str) -> None:
+    # never the thermal work said at another place in another sentence
+    assert read(text) == {T1: [], V1: [T1], T2: []}
+
+
+def test_a_clause_of_its_own_before_an_order_keeps_its_own_places() -> None:
+    # "both IR checks are finished" is the work said before, not work at the place of the next clause
+    text = "Heat-scan POI 1, heat-scan POI 2, and when both heat scans are done the camera robot photographs POI 2."
+    assert read(text) == {T1: [], T2: [], V2: [T1, T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Heat scans and photos at both POIs. Heat scan before photo at POI 2 only.",
+    "Heat scans and photos at both POIs; thermal ahead of visual only at POI 2.",
+])
+def test_only_after_an_ordered_pair_bounds_where_the_order_holds(text: str) -> None:
+    assert read(text) == {T1: [], V1: [], T2: [], V2: [T2]}
+
+
+def test_only_said_of_work_beside_more_work_is_still_refused() -> None:
+    assert refused("Heat scans and photos at both POIs. Only POI 2 needs a photo.")

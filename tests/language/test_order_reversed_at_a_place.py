@@ -38,3 +38,16 @@ def test_a_reversal_with_no_order_to_reverse_or_contradicted_is_refused(text: st
 ])
 def test_first_then_under_one_place_in_front_orders_that_place_only(text: str) -> None:
     assert read(text) == {T1: [], V1: [T1], V2: [], T2: [V2]}
+
+
+def test_again_beside_the_same_order_at_a_new_place_is_as_before() -> None:
+    text = "At POI 1 a heat scan, then a photo. At POI 2 a heat scan, then a photo again."
+    assert read(text) == {T1: [], V1: [T1], T2: [], V2: [T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph POI 1. Then photograph POI 1 again.",  # a second photo, which one task cannot carry
+    "Photograph POI 1. Photograph it once more.",
+])
+def test_again_of_work_asked_already_is_refused(text: str) -> None:
+    assert refused(text)

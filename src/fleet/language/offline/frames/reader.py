@@ -278,6 +278,7 @@ class Reader(ItemReaders, ClauseReader):
                                    r"(?:\s+(?:is|are|would be|will be)\s+(?:fine|ok|okay|allowed|acceptable|no problem))?", free=True):
                 w.use(a, b)
                 self.reading.parallel.append(w.source(a, b))
+        self._again(w, first_frame)
         w.use_framing()
         for a, b in w.unread():
             self.reading.unread.append((w.source(a, b), self._why(w, a, b)))
@@ -356,6 +357,24 @@ class Reader(ItemReaders, ClauseReader):
                 continue
             self.reading.relations.extend((x, y) if lab == "after" else (y, x) for x in theirs for y in mine)
 
+    def _again(self, w: Words, first_frame: int) -> None:
+        """"At the bucket, IR then RGB again": "again" beside work said in full at places where no
+        work of its senses was asked before is "as before", no second task; said of work asked
+        already (or beside a reference back) it is left unread."""
+        mine = [f for f in self.reading.frames[first_frame:] if not f.negative]
+        work = [f for f in mine if f.kind == "inspect" and f.senses]
+        named = {p for f in mine for m in f.mentions if m.kind == "explicit" for p in m.places}
+        if not work or not named or any(m.kind != "explicit" for f in mine for m in f.mentions):
+            return
+        earlier = self.reading.frames[:first_frame]
+        if any(m.kind != "explicit" for g in earlier for m in g.mentions):
+            return
+        asked = {(x, p) for g in earlier if g.kind == "inspect" and not g.negative for x in g.senses for m in g.mentions for p in m.places}
+        if {(x, p) for f in work for x in f.senses for p in named} & asked:
+            return
+        for a, b, _m in w.find(r"(?:once\s+)?again|once more", free=True):
+            w.use(a, b)
+
     def _sense_scope(self, mine: list[Frame]) -> None:
         """"Using the thermal imager, survey POI 1", "Inspect every POI apart from POI 2, visually and
         thermally": a piece that names only senses gives them to the sentence's work that names none."""
@@ -420,6 +439,7 @@ class Reader(ItemReaders, ClauseReader):
         # ("Lab note, run 3:", "Trial 7:", "Field log:": a record's heading)
         for pattern in (HEADING + r"\s*:",
                         _ORDER_LABEL,
+                        _ORDER_IS,
                         # "Sequence at each POI: RGB pass, then IR pass": the label word only; its places are the sentence's scope
                         r"(?:the\s+)?(?:order|ordering|sequence|sequencing)(?=\s+(?:at|for|on)\s+(?:each|every|both|all)\b[^:;,.]{0,30}:)",
                         r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|checklist|check list|to do|todo|plan|"
@@ -433,7 +453,9 @@ class Reader(ItemReaders, ClauseReader):
             for a, b, _m in w.find(pattern, free=True):
                 if pattern is _ORDER_LABEL and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "(", ")"):
                     continue  # "nothing fancy about sequencing - ...": not a label
-                if pattern is _ORDER_LABEL and re.match(r"\(?\s*\d+\s*\)", w.joined(b, b + 3)):
+                if pattern is _ORDER_IS and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "(", ")", "and", "so"):
+                    continue  # (where a clause starts)
+                if pattern in (_ORDER_LABEL, _ORDER_IS) and re.match(r"\(?\s*\d+\s*\)", w.joined(b, b + 3)):
                     continue  # "Sequence: 1) ... 2) ...": items in turn, which is not read: left unread, never dropped
                 if w.tokens[a].isdigit() and a > 0 and w.tokens[a - 1] in (",", "-", "poi", "point", "site", "target", "location", "no"):
                     continue  # "(12, 4)": coordinates, "(... at POI 2)": a place's number, not a list number
@@ -517,6 +539,11 @@ _CORRECTION_LABEL = (r"(?:correction|corrections|update|edit|amendment|revision|
 
 
 #: "Order:", "Only ordering rule:", "Job order -": a label of the order said after it
+#: "The order is: POI 2 first, then POI 1", "the sequence should be ...": the order said after it
+_ORDER_IS = (r"(?:the\s+)?(?:order|sequence|ordering|sequencing)(?:\s+of\s+(?:work|the work|tasks|the tasks|things|events))?\s+"
+             r"(?:is|should be|will be|must be|has to be|needs to be|i want is|we want is|i'd like is|we'd like is)(?:\s*:)?"
+             r"(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|not|unimportant|irrelevant|up to|left|unconstrained|important)\b)(?=\s+\S)")
+
 _ORDER_LABEL = (r"(?:the\s+)?(?:only\s+)?(?:(?:job|work|task|field|run|mission|visit|inspection|execution)\s+)?(?:order|ordering|sequence|sequencing|precedence)"
                 r"(?:\s+of\s+(?:ops|operations|work|tasks|jobs|events|visits|play))?(?:\s+(?:rules?|constraints?|requirements?))?\s*(?::|[—–]|-(?=\s))(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|doesn't|does not|not)\b)")
 
@@ -527,7 +554,8 @@ _EACH_AFTER_PREVIOUS = (r",?\s*each(?: one)? (?:only )?(?:after|once|when) the (
 
 
 #: a free order with its scope (see `Reader._free_orders`): "across" names a free order between places
-_FREE = r"(?:is\s+(?:free|open|flexible|up to you|not important|unimportant)|(?:does not|doesn't|do not|don't)\s+matter|can be anything)"
+_LEFT_TO = r"(?:left\s+(?:up\s+)?to|up\s+to)\s+(?:you|us|them|(?:the\s+)?(?:scheduler|planner|robots|system|team|operator|optimizer|optimiser))"
+_FREE = r"(?:is\s+(?:free|open|flexible|up to you|not important|unimportant|" + _LEFT_TO + r")|(?:does not|doesn't|do not|don't)\s+matter|can be anything)"
 _PLACE_WORDS = r"(?:pois?|points?(?: of interest)?|places?|spots?|sites?|locations?|targets?)"
 _SCOPED_FREE = (r"(?:at|for|on|within|inside)\s+(?:\S+\s+){1,4}?,?\s*(?:the\s+)?(?:order|sequence)\s+" + _FREE + r"|"
                 r"(?:the\s+)?(?:order|sequence)\s+(?:at|for|on|within)\s+(?:\S+\s+){1,4}?" + _FREE + r"|"
@@ -547,8 +575,9 @@ _WHENEVER = (r"(?:(?:can|may|could|should)\s+(?:happen|be done|go|run|take place
 
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
 _ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)(?:\s+whatsoever)?|"
-              # "the schedule is unconstrained": no order at all
-              r"(?:the\s+)?(?:schedule|timing|sequencing|ordering)\s+is\s+(?:unconstrained|free|open|flexible|up to (?:you|the scheduler|the planner))|"
+              # "the schedule is unconstrained", "the order is left to the scheduler": no order at all
+              r"(?:the\s+)?(?:schedule|timing|sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:unconstrained|" + _LEFT_TO + r")|"
+              r"(?:the\s+)?(?:schedule|timing|sequencing|ordering)\s+is\s+(?:free|open|flexible)|"
               # "no sequencing needed", "nothing fancy about sequencing"
               r"no (?:sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:needed|required|necessary|wanted)|"
               r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*(?:any|free|open|flexible|optional|whatever)|(?:is\s+)?(?:free|open|flexible|optional))|"

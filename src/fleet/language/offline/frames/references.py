@@ -18,6 +18,11 @@ from fleet.language.offline.text import pretty
 _PLACE_NOUN = re.compile(r"\b(?:pois?|points?|locations?|sites?|spots?|targets?|places?)\b")
 
 
+#: a verb that makes a piece a clause of its own, not a noun phrase ordered beside another
+_CLAUSE_VERB = re.compile(r"\b(?:is|are|was|were|be|been|being|has|have|had|may|must|can|could|should|will|would|start|starts|begin|begins|"
+                          r"done|finished|complete|completed|over|in)\b")
+
+
 def _places_alone(f: Frame) -> bool:
     """Places said with no work of their own named: a label, or places in turn ("POI 2 first, then
     POI 1", "POI 1 entirely first and then POI 2")."""
@@ -128,8 +133,12 @@ def resolve_places(r: ReaderState) -> None:
         # "Visual before thermal at both POIs", "IR after RGB at each POI": bare senses ordered by a
         # connective, with the places said once after them, are ordered at each of those places
         paired = next((frames[j if a == i else a] for a, j in r.reading.relations if (a, j) in ((i, i + 1), (i + 1, i))), None)
-        if paired is not None and _shares_object(r, i, paired, 3) and not f.action and not f.mentions and paired.senses:
+        if paired is not None and _shares_object(r, i, paired, 3) and not f.mentions and paired.senses:
             raised = [m for m in paired.mentions if m.kind == "explicit" or (m.kind == "all" and _PLACE_NOUN.search(paired.text.lower()))]
+            # ("Heat scan before photo at POI 1": an action noun shares the place said last, not the
+            # subject of a clause of its own: "no thermal scan may start until both POIs have been photographed")
+            if f.action and (f.any_ or _CLAUSE_VERB.search(f.text.lower()) or not (raised and all(m.hi == paired.hi for m in raised))):
+                raised = []
             if raised:
                 _take_places(f, raised, True)
                 continue

@@ -368,6 +368,9 @@ def _check_only(reading: Reading, frames: list[Frame], tasks: list[tuple[str, st
     for i, f in enumerate(frames):
         if not f.only or f.negative or f.kind != "inspect" or not f.places:
             continue
+        partners = [frames[j] for pair in reading.relations if i in pair for j in pair if j != i]
+        if any(g.places == f.places and g.senses != f.senses and not g.mentions for g in partners):
+            continue  # "thermal before visual at poi_1 only": where the order holds, said once for both
         mine = set(of_frame.get(i, []))
         ss = {s for s, _p in mine} or set(f.senses)
         other_places = [t for t in work if t not in mine and t[0] in ss and t[1] not in f.places]
