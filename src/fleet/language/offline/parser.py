@@ -20,7 +20,7 @@ from fleet.language.offline.lexicon import ORDER_AFTER, ORDER_FIRST
 from fleet.language.offline.object_states import dedupe_states
 from fleet.language.offline.ordering import sentence
 from fleet.language.offline.state import Op, ParseOutput, ParseState
-from fleet.language.offline.text import HEADING, after_semicolon, numbered_lines, sentences, stop_labelled_lines
+from fleet.language.offline.text import HEADING, after_semicolon, list_lines, sentences, stop_labelled_lines
 from fleet.model import Mission
 from fleet.model.scene import Scene
 
@@ -65,7 +65,7 @@ def parse(instruction: str, team: Mission, scene: Scene | None = None) -> ParseO
 def _parse(st: ParseState, instruction: str) -> ParseOutput:
     scene = st.scene
     # (an advance reads its numbered steps itself)
-    normal = _normal(instruction if leapfrog.is_advance(instruction) else numbered_lines(instruction), world=scene is not None)
+    normal = _normal(instruction if leapfrog.is_advance(instruction) else list_lines(instruction), world=scene is not None)
     texts = sentences(normal)
     joined = after_semicolon(normal)
     if leapfrog.is_advance(instruction):

@@ -98,10 +98,10 @@ _CHECKBOX = re.compile(r"\s*\[\s*[xX\u2713\u2714]?\s*\]\s*")
 _NUMBERED_LINE = re.compile(r"^([ \t]*)(\d{1,2})\.(?=[ \t]+\S)", re.M)
 
 
-#: "Sequence:" (or "Order:", "In this order:") on a line of its own, over numbered lines: the items in turn
+#: "Sequence:" (or "Order:", "In this order:") on a line of its own, over numbered or bulleted lines: the items in turn
 _ORDERED_LIST = re.compile(r"^[ \t]*(?:the\s+)?(?:sequence|order|steps in order|in this order|in the following order)[ \t]*:[ \t]*\n"
-                           r"((?:[ \t]*\d{1,2}[.)][ \t]+[^\n]*\S[^\n]*(?:\n|$))+)", re.I | re.M)
-_ITEM = re.compile(r"^[ \t]*\d{1,2}[.)][ \t]+(.*?)[ \t.;]*$")
+                           r"((?:[ \t]*(?:\d{1,2}[.)]|[-*•])[ \t]+[^\n]*\S[^\n]*(?:\n|$))+)", re.I | re.M)
+_ITEM = re.compile(r"^[ \t]*(?:\d{1,2}[.)]|[-*•])[ \t]+(.*?)[ \t.;]*$")
 _THEN_ALREADY = re.compile(r"(?:then|next|after that|afterwards|finally|lastly)\b", re.I)
 
 
@@ -111,10 +111,15 @@ def _in_turn(m: re.Match[str]) -> str:
     return "".join(f"{item}.\n" for item in said)
 
 
-def numbered_lines(text: str) -> str:
-    """Items of a numbered list, one a line ("1. ...", "2. ..."), as the parser reads them: "1) ...";
-    under "Sequence:" on a line of its own, each item after the one before ("X. Then Y.")."""
-    return _NUMBERED_LINE.sub(r"\1\2)", _ORDERED_LIST.sub(_in_turn, text))
+#: "- RGB at POI 2" on a line of its own: a bullet, which ends at the end of its line
+_BULLET_LINE = re.compile(r"^([ \t]*[-*•][ \t]+[^\n]*?[^\s.;:!?,])[ \t]*$(?=\n)", re.M)
+
+
+def list_lines(text: str) -> str:
+    """Items of a list one a line as the parser reads them: a numbered item ("1. ...") as "1) ...",
+    under "Sequence:" on a line of its own each item after the one before ("X. Then Y."), and a
+    bullet ("- ...") ending at its line (the line after it is not part of it)."""
+    return _BULLET_LINE.sub(r"\1.", _NUMBERED_LINE.sub(r"\1\2)", _ORDERED_LIST.sub(_in_turn, text)))
 
 
 def stop_labelled_lines(text: str) -> str:
