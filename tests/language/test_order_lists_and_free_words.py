@@ -23,6 +23,7 @@ def test_numbered_lines_with_an_order_word_in_an_item_keep_it() -> None:
 @pytest.mark.parametrize("text", [
     "Sequence:\n1. IR and RGB at POI 1\n2. IR and RGB at POI 2",
     "In this order:\n1) POI 1 with both cameras\n2) POI 2 with both cameras\nAt a POI the sequence does not matter.",
+    "Order:\n- POI 1, IR and RGB\n- POI 2, IR and RGB",
 ])
 def test_a_sequence_heading_over_numbered_lines_orders_the_items(text: str) -> None:
     assert read(text) == P1FIRST
@@ -95,3 +96,10 @@ def test_an_order_left_to_the_scheduler_is_free(text: str) -> None:
 ])
 def test_an_order_left_free_beside_an_order_or_said_to_matter_is_refused(text: str) -> None:
     assert refused(text)
+
+
+def test_a_bullet_ends_at_its_line() -> None:
+    # the line after the last bullet is a sentence of its own, not part of that item's work
+    text = "- photo of POI 1\n- heat scan of POI 2\n- photo of POI 2\nThe photo of POI 1 comes before the heat scan of POI 2."
+    assert read(text) == {V1: [], V2: [], T2: [V1]}
+    assert read("Plan:\n- photo of POI 1\n- then heat scan of POI 1") == {V1: [], T1: [V1]}

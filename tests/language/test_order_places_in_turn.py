@@ -98,3 +98,11 @@ def test_only_after_an_ordered_pair_bounds_where_the_order_holds(text: str) -> N
 
 def test_only_said_of_work_beside_more_work_is_still_refused() -> None:
     assert refused("Heat scans and photos at both POIs. Only POI 2 needs a photo.")
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph POI 2 and then POI 1, while the heat robot scans POI 1.",
+    "Photograph POI 2, then POI 1, whereas the IR robot just does POI 1.",
+])
+def test_a_while_clause_after_a_then_is_in_no_step_of_it(text: str) -> None:
+    assert read(text) == {V2: [], V1: [V2], T1: []}

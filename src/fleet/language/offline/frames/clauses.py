@@ -296,6 +296,8 @@ class ClauseReader(ReaderState):
             gap = w.tokens[self.reading.frames[here[-1][0]].hi:frame.lo + 1] if here else []
             if {"but", "whereas", "while", "whilst"} & set(gap):
                 clause_start = len(here)  # "X at poi_1, but poi_2 needs A and then B": a clause of its own
+            if {"whereas", "while", "whilst"} & set(gap):
+                local_then = []  # "A first and then B, while the other robot does C": C is in no step of that "then"
             tasked = [j for j, _lab, _sp in here[clause_start:] if self.reading.frames[j].kind in ("inspect", "navigate", "places")
                       and not self.reading.frames[j].negative and not self._scope_label(w, j)]
             # "At POI 2, visual first, then thermal": under one place said in front, a "first ... then" is that place's order only
