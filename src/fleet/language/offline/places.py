@@ -184,7 +184,8 @@ def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
            r"where (?:the robots|they|both robots|the team) (?:start|begin|are)|their start(?:ing point)?))?")
     # "the far POI", "the near one", a heading's "near POI" (never the preposition "near POI 1")
     for a, b, m in words.find(r"(?:the\s+)?(far|near)\s+(?:" + _NOUN + r"|one)(?!\s*(?:\d|#|no\b|number))", lo, hi, free=True):
-        if words.tokens[a] != "the" and words.tokens[a - 1:a] not in ([], [","], [":"], [";"], ["("], ["then"], ["and"], ["-"]):
+        if words.tokens[a] != "the" and words.tokens[a - 1:a] not in ([], [","], [":"], [";"], ["("], ["then"], ["and"], ["-"],
+                                                                   ["before"], ["after"], ["until"], ["till"]):
             continue  # "near POIs" after a verb is the preposition; "Scope: near POI, then far POI" names one
         loc = _by_distance(team, 1 if m.group(1) == "near" else -1, None)
         add(a, b, Mention(a, b, (loc,), "explicit") if loc is not None else Mention(a, b, (), "unknown", said=words.source(a, b)))
