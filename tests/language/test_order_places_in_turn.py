@@ -106,3 +106,11 @@ def test_only_said_of_work_beside_more_work_is_still_refused() -> None:
 ])
 def test_a_while_clause_after_a_then_is_in_no_step_of_it(text: str) -> None:
     assert read(text) == {V2: [], V1: [V2], T1: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Heat-scan both, near one before far one.", {T1: [], T2: [T1]}),
+    ("Photograph both POIs, far POI after near POI.", {V1: [], V2: [V1]}),
+])
+def test_near_and_far_without_an_article_beside_an_order_word(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
