@@ -184,7 +184,8 @@ def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
            r"where (?:the robots|they|both robots|the team) (?:start|begin|are)|their start(?:ing point)?))?")
     # "the far POI", "the near one", a heading's "near POI" (never the preposition "near POI 1")
     for a, b, m in words.find(r"(?:the\s+)?(far|near)\s+(?:" + _NOUN + r"|one)(?!\s*(?:\d|#|no\b|number))", lo, hi, free=True):
-        if words.tokens[a] != "the" and words.tokens[a - 1:a] not in ([], [","], [":"], [";"], ["("], ["then"], ["and"], ["-"]):
+        if words.tokens[a] != "the" and words.tokens[a - 1:a] not in ([], [","], [":"], [";"], ["("], ["then"], ["and"], ["-"],
+                                                                   ["before"], ["after"], ["until"], ["till"]):
             continue  # "near POIs" after a verb is the preposition; "Scope: near POI, then far POI" names one
         loc = _by_distance(team, 1 if m.group(1) == "near" else -1, None)
         add(a, b, Mention(a, b, (loc,), "explicit") if loc is not None else Mention(a, b, (), "unknown", said=words.source(a, b)))
@@ -212,6 +213,12 @@ def rank_of(said: str) -> int | None:
 
 def _num(tok: str) -> int:
     return int(tok) if tok.isdigit() else _NUM_WORDS[tok]
+
+
+#: words before which "anywhere" and "either" are every place: a negation, or the earlier side of an
+#: order ("before the thermal work anywhere": before all of it)
+_UNIVERSAL = frozenset({"no", "not", "never", "nothing", "none", "don't", "dont", "doesn't", "isn't", "aren't", "without",
+                        "neither", "nor", "before", "until", "till", "prior"})
 
 
 def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliases: dict[str, str] | None = None) -> list[Mention]:
@@ -346,15 +353,18 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         if aside and _num(aside.group(1)) == len(ps):
             b += len(aside.group(0).split())
         add(aa, b, Mention(aa, b, tuple(ps), "all", distributive=distributive))
-    # "everywhere", "at every location": every POI
-    for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in)\s)|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
+    # "everywhere", "at every location": every POI (not "everything at the bucket", whose place was read first)
+    for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in)(?:\s|$))|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
         if ps:
             add(a, b, Mention(a, b, tuple(ps), "all"))
-    # "no thermal work is needed anywhere": under a negation, "anywhere" is every POI (said
-    # positively it may be any one of them, which is left unread)
-    for a, b, _m in words.find(r"anywhere|at any (?:of the )?(?:pois|points(?: of interest)?|places|locations|sites)", lo, hi, free=True):
-        if ps and any(t in ("no", "not", "never", "nothing", "none", "don't", "dont", "doesn't", "isn't", "aren't", "without", "neither", "nor")
-                      for t in words.tokens[lo:a]):
+    # "no thermal work is needed anywhere", "before the thermal work anywhere": under a negation or
+    # on the later side of "before"/"until", "anywhere" and "either" are every POI (said positively
+    # they may be any one of them, which is left unread)
+    for a, b, m in words.find(r"anywhere|at any (?:of the )?(?:pois|points(?: of interest)?|places|locations|sites)|at any (?:poi|place|location|site)|"
+                              r"(?:(?:of|at|on|for) )?either(?=$|\s*[,;:.)]|\s+(?:begins?|starts?|is|are|has|have|gets?|can|may|must|comes?)\b)",
+                              lo, hi, free=True):
+        a += 1 if m.group(0).endswith(" either") else 0  # the preposition is the frame's
+        if ps and any(t in _UNIVERSAL for t in words.tokens[lo:a]):
             add(a, b, Mention(a, b, tuple(ps), "all"))
     # "Neither POI needs a photo", "no point of interest gets a thermal pass": a negated singular
     # is every POI (the negation word is left to the reader of negation)
