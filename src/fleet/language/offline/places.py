@@ -278,6 +278,19 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         if single is not None and not (after[:1] in (["and"], ["or"], ["&"]) or (after[:1] == [","] and any(
                 m.lo == single.hi + 1 for m in out))):
             add(a, b, Mention(a, b, single.places, "explicit", only=_only(words.joined(a, b))))
+    # "only one of the POIs (POI 2)", "one of the two points, poi_1,": the one place named beside it;
+    # with none named (or several) it is no place, reported ("one of the two points checked" is not both)
+    for a, b, _m in words.find(r"(?:(?:only|just)\s+)?one\s+of\s+(?:the|our|these|those|your)\s+(?:two\s+|2\s+)?(?:pois|points(?: of interest)?|places|sites|targets|locations)",
+                               lo, hi, free=True):
+        if words.tokens[a - 1:a] in (["any"], ["each"], ["every"], ["no"], ["at"]) and words.tokens[a] == "one":
+            continue  # "at any one of the POIs": each of them, left to the readers of the rule
+        single = next((m for m in out if m.lo == b + 1 and words.tokens[b] in ("(", ",", ":", "-", "–", "—") and m.kind == "explicit"
+                       and len(m.places) == 1), None)
+        after = words.tokens[single.hi:single.hi + 2] if single is not None else []
+        if single is not None and not (after[:1] in (["and"], ["or"], ["&"]) or any(m.lo == single.hi + 1 for m in out)):
+            add(a, b, Mention(a, b, single.places, "explicit", only=_only(words.joined(a, b))))
+        else:
+            add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b), why="which one? name the point of interest"))
     # "neither POI needs a visual check", "no point gets a thermal scan": every POI, under the
     # negation said before it (the negation word is left to the work's reader)
     for a, b, _m in words.find(r"(?:neither|no)\s+(?:single\s+)?" + sing + r"(?!\s*(?:\d|_|one\b|two\b))", lo, hi, free=True):
