@@ -13,7 +13,7 @@ from fleet.language.offline.senses import Senses
 from fleet.language.offline.words import Words
 from fleet.model import Mission
 
-_NUMBERS = {"both": 2, "one": 1, "a single": 1, "single": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}
+_NUMBERS = {"both": 2, "one": 1, "a single": 1, "single": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "twice": 2}
 _N = r"(one|two|three|four|five|six|[1-6])"
 _WORK = (r"(?:inspections|tasks|jobs|checks|scans|readings|characteri[sz]ations|measurements|captures|observations|"
          r"pieces of work|work items|things|items)")
@@ -23,7 +23,9 @@ _HEADING = r"(?:all|the|these|those)\s+" + _N + r"\s+" + _WORK
 _LABEL = (r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks|readings|inspections|scans|measurements|photos|pictures|images|looks)"
           r"(?:\s+(?:in total|total|altogether|overall|in all))?(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)|"
           r"(?:just\s+|only\s+|exactly\s+)?(one|a single|1)\s+(?:thing|task|job|item|check|reading|inspection|scan|measurement|photo|picture|image|look)"
-          r"(?:\s+(?:in total|total|altogether|overall|in all))?(?=\s*:)")
+          r"(?:\s+(?:in total|total|altogether|overall|in all))?(?=\s*:)|"
+          # "looked at twice: once thermally and once visually": the number of readings then said
+          r"(twice)(?=\s*:)")
 #: "2 POIs x 2 sensors", "two points by two modalities": places times senses
 _PLACES = r"(?:pois?|points?(?: of interest)?|places|sites|locations|targets)"
 _SENSES = r"(?:sensors?|modalities|senses|cameras|cams|modes)"
@@ -112,7 +114,7 @@ def read_label(w: Words) -> Count | None:
         if w.tokens[a - 1:a] == ["same"]:
             continue  # "the same two checks for POI 2": the number of the work copied (items._same)
         w.use(a, b)
-        return Count(w.source(a, b), _number(m.group(1) or m.group(2)), False)
+        return Count(w.source(a, b), _number(m.group(1) or m.group(2) or m.group(3)), False)
     return None
 
 

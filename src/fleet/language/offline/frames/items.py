@@ -38,6 +38,14 @@ _INTENSIFIER = r"fully|completely|entirely|totally|wholly|thoroughly|100 ?%|all 
 #: what names an instrument's sense before it: a sense word, or what it takes ("the photo cam", "a video camera")
 _MOD_OR_SHOT = r"(?:" + MOD + r"|photo|picture|video)"
 
+#: nouns of a kind of work ("both kinds", "the thermal type"), and what a kind may be of when it names
+#: the instruments ("both kinds of camera")
+_KINDS = r"kinds?|types?|sorts?|varieties|variety|flavou?rs?"
+_KIND_INSTRUMENT = r"cameras?|cams?|sensors?|sensing|imaging|imagers?|instruments?|data|readings?"
+
+#: a sense said after "once" ("once thermally", "once with heat", "once with the RGB camera")
+_ONCE_SENSE = r"(?:(?:with|using|by|in)\s+(?:the\s+|a\s+|an\s+)?)?(?:" + MOD + r")\b(?:\s+(?:cameras?|cams?|sensors?|imagers?))?"
+
 #: a robot kept out of the job: "leave/keep <robot> at home", "<robot> stays home", "don't send <robot>"
 #: ("without <robot>" is left unread: it is said inside the clause of the work)
 _BENCH_BEFORE = r"(?:leave|leaving|keep|keeping|don't send|do not send|don't use|do not use|don't bring|do not bring|don't deploy|do not deploy)"
@@ -81,6 +89,29 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             # "with both sensors" names every instrument, as "with both cameras" does
             items.append(Item(a, b, "all", "instrument" if w.tokens[b - 1] in ("sensors", "modalities", "senses") else None))
+        # "both kinds", "both types of camera", "all sorts of sensors": every sense, as "both modalities"
+        # ("of" anything else, "both kinds of robot", is left unread; "kinds of inspection" is read below)
+        for a, b, _m in w.find(r"(?:(?:of|in)\s+)?(?:both|all|all the|the two|either|every)\s+(?:" + _KINDS + r")(?:\s+of\s+(" + _KIND_INSTRUMENT + r"))?"
+                               r"(?!\s+of\b)", free=True):
+            if w.tokens[b:b + 1] == ["of"]:
+                continue  # (past the end of a free run too)
+            w.use(a, b)
+            items.append(Item(a, b, "all", "instrument" if _m.group(1) else None))
+        # "the thermal kind", "the visual type": the work of that sense, as "the thermal one"
+        for a, b, m in w.find(r"(" + _MOD_OR_SHOT + r")\s+(?:" + _KINDS + r")(?!\s+of\b)", free=True):
+            if w.tokens[b:b + 1] == ["of"]:
+                continue
+            w.use(a, b)
+            items.append(Item(a, b, "action"))
+            self._add_sense(items, a, b, m.group(1))
+        # "whatever kind of inspection it is capable of", "the one kind of analysis it can do", "each in
+        # its own way": each robot's own sense, as "its own sensor" is
+        for a, b, _m in w.find(r"(?:(?:whatever|whichever|the|the one|the only|its|their)\s+(?:own\s+)?(?:" + _KINDS + r")\s+of\s+(?:" + ACTION_NOUNS + r")"
+                               r"|(?:whatever|whichever)\s+(?:" + ACTION_NOUNS + r"))\s+(?:it|they|each(?: one)?)\s+(?:is|are|'s|'re)?\s*"
+                               r"(?:capable of|able to (?:do|perform|carry out)|equipped (?:for|to do)|can (?:do|perform|manage|carry out)|can)(?:\s+(?:doing|performing))?"
+                               r"|(?:each\s+)?in\s+(?:its|their)\s+own\s+(?:way|manner|fashion)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "action"))
         # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
         sense = r"(?:(?:a|an|the)\s+)?(?:" + SENSE_ALT + r"|looks)"
         for a, b, _m in w.find(r"both(?=\s+" + sense + r"(?:\s+\S+){0,3}?\s+(?:and|&|plus|as well as|or)\s+" + sense + r")", free=True):
@@ -267,6 +298,17 @@ class ItemReaders(ReaderState):
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
         for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes|get|gets)\s+)?everything(?:\s+(?:done|finished|completed?))?|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
             w.use(a, b)  # "Finish everything at POI 1": all the work there
+        # "visit each POI once", "use each sensor exactly once", "once thermally and once visually": how
+        # often, which a task said once is anyway (not the connective "once X is done"; "once there" is
+        # on arrival, left to it)
+        for a, b, _m in w.find(r"(?:(?:exactly|only|just|precisely)\s+)?(?:once|one time)(?:\s+(?:each|apiece|only|and only once))?"
+                               r"(?=\s*(?:[,;.:)]|$)|\s+(?:and|plus|but|then|per|in total|overall|altogether)\b)"
+                               r"|once(?=\s+" + _ONCE_SENSE + r"\s*(?:and|,|plus)\s+once\b)|(?<=\band )once(?=\s+" + _ONCE_SENSE + r"\s*(?:[,;.:)]|$))", free=True):
+            after = w.joined(b, len(w))  # (a run of free words ends where a read word starts: look past it)
+            if not re.match(r"(?:$|[,;.:)]|(?:and|plus|but|then|per|in total|overall|altogether)\b|" + _ONCE_SENSE + ")", after) or a == 0 \
+                    or (w.tokens[a - 1] in ("and", ",", ";", ":", "(", "but") and not re.match(_ONCE_SENSE, after)):
+                continue  # "..., once and for all", a clause-initial "once", "once POI 1 is done": not how often
+            w.use(a, b)
         for a, b, _m in w.find(r"(?:start|starts|starting|begin|begins|beginning)\s+(?:with|at)(?=\s+\S)", free=True):
             w.use(a, b)  # "Start with POI 2", "begin with the thermal scans": that first
             items.append(Item(a, b, "first"))
