@@ -62,10 +62,13 @@ FILLER_PHRASES = (
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"(?:with|bearing|keeping|having)\s+(?:that|this|these|those|all that|all this)\s+in mind|(?:i am\s+|we are\s+|i'm\s+|we're\s+)?requesting|alike|"
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
-    r"(?:would|will|'d) be (?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
+    r"(?:would|will|'d)(?:\s+(?:also|really|equally|still))? be (?:(?:also|really|very|equally)\s+)?(?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
     r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after|(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+(?:looking|hoping|asking)\s+for|"
     # framing of the request itself: "The goal is ...", "What I need from the team: ...", "... is what's needed", "Completion of ..."
     r"(?:the|my|our)\s+(?:goal|objective|aim|task|job|mission|request|plan|idea|ask)\s+(?:here\s+|today\s+|for today\s+)?is(?:\s+to)?|"
+    # "goal for this run = ...", "Objective of this sortie is": the request's own heading, at its start
+    r"^(?:the\s+|my\s+|our\s+)?(?:goal|objective|aim|mission|request|deliverable|task)\s+(?:for|of)\s+(?:this|the|today's|today 's)\s+"
+    r"(?:run|session|sortie|mission|trial|shift|day|week|test|outing|job)\s+(?:is|will be)(?:\s+to)?|"
     r"what (?:i|we) (?:need|want|would like|'d like|require)(?:\s+(?:from|of)\s+(?:the team|you|the robots|you all|them))?(?:\s+is)?|"
     r"(?:is|are)\s+(?:what's|what is)\s+(?:needed|wanted|required|asked for)|(?:is|are)\s+what\s+(?:i|we)\s+(?:need|want|require)|"
     r"(?:the\s+)?(?:completion|execution|performance|delivery|carrying out) of|"
@@ -78,7 +81,7 @@ FILLER_PHRASES = (
     r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit)|"
     r"\s+(?:suits|fits|works for|is best for|is easiest for|is convenient for) (?:the (?:scheduler|planner|robots|team|system)|you|them|it)|\s+(?:is|works) (?:best|easiest|fastest))?|"
     # "only the rgb cam this time": which run the request is for, nothing of the work
-    r"(?:for\s+|in\s+|during\s+)?this\s+(?:time|time round|time around|session|sortie|cycle|shift|round)(?=\s*(?:[,;:.)]|$))|"
+    r"(?:for\s+|in\s+|during\s+)?this\s+(?:time|time round|time around|session|sortie|cycle|shift|round|week|sprint|morning|afternoon|evening|trial|outing)(?=\s*(?:[,;:.)]|$))|"
     r"(?:and\s+)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
     # "with no other ordering": no order beyond those said, which is all the reading has
