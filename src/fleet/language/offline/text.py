@@ -94,11 +94,18 @@ _LABELLED_LINE = re.compile(r"(?<=[\w)])[ \t]*\n+\s*(?=[A-Za-z][\w +&/-]{0,40}(?
 _CHECKBOX = re.compile(r"\s*\[\s*[xX\u2713\u2714]?\s*\]\s*")
 
 
+#: "- RGB at POI 1", "* IR at POI 2", "• both at POI 2": a line of a bulleted list
+_BULLET_LINE = re.compile(r"^[ \t]*[-*\u2022\u2013][ \t]+(?=\S)", re.M)
+
+
 def stop_labelled_lines(text: str) -> str:
     """A stop before each line that opens with a label and before each box of a checklist (the
-    lines and the items are read as sentences, not as one list of senses and places)."""
+    lines and the items are read as sentences, not as one list of senses and places); in a
+    bulleted list, at the end of every line (the line after the list is no item of it)."""
     if len(_CHECKBOX.findall(text)) > 1:
         text = _CHECKBOX.sub(". ", text)
+    if len(_BULLET_LINE.findall(text)) > 1:
+        text = re.sub(r"(?<![.;:!?])[ \t]*\n\s*", ". ", _BULLET_LINE.sub("", text.strip()))
     return _LABELLED_LINE.sub(". ", text)
 
 
