@@ -418,6 +418,8 @@ class Reader(ItemReaders, ClauseReader):
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
                         r"\(\s*(?:\d+|[a-h]|ii|iii|iv)\s*\)|\d+\s*\)|[a-h]\s*\)",
+                        # "Checklist item 4:", "Item 5 (POI 2) ...": an item of the user's own list, named by what follows
+                        r"(?:(?:checklist|check list|list|action|agenda|to-?do|work)\s+)?item\s*(?:no\s*|#\s*)?\d+\s*(?::|[—–]|-(?=\s)|(?=\())",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         # "For today the work is:", "Today's tasks are -": a lead-in to the list after it
                         r"(?:(?:for\s+)?today\s+)?(?:the|our|today\s*'s|your)\s+(?:work|job|jobs|tasks?|plan)(?:\s+for\s+today)?\s+(?:is|are|will be)\s*(?::|[—–])",
@@ -577,6 +579,9 @@ def _arrows_then(text: str) -> str:
     return _ARROW_THEN.sub(", then ", text)
 
 
+#: "Item 5 (POI 2) is deferred": an item of the user's list with what it is in parentheses, read as "Item 5: POI 2 ..."
+_ITEM_NAMED = re.compile(r"^\s*((?:(?:checklist|check list|list|action|agenda|to-?do|work)\s+)?item\s*(?:no\.?\s*|#\s*)?\d+)\s*\(([^()]{1,40})\)", re.I)
+
 #: "poi_1 = cone on the heat pad": a name given to a place
 _EQUALS = re.compile(r"\s*=\s*")
 
@@ -647,7 +652,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     r = Reader(st)
     texts, r.joined = _place_steps(texts, joined or set())
     for k, text in enumerate(texts):
-        r.sentence(k, _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text))))
+        r.sentence(k, _ITEM_NAMED.sub(r"\1: \2", _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text)))))
     resolve_places(r)
     _reversed_orders(r.reading)
     _first_as_relations(r.reading)
