@@ -40,10 +40,16 @@ _SPOKEN_STOP = re.compile(r"(?<!\ba)(?<!\bthe)(?<!\bthis)(?<!\bthat)(?<!\beach)(
                           r"\s+(?:period|full stop|new sentence)\b(?!\s+of\b)\s*", re.I)
 
 
+#: a bar between the fields of a ticket or table line
+_FIELD_BAR = re.compile(r"\s+\|\s+")
+
+
 def _normal(text: str, world: bool = True) -> str:
     # "Lab run 7:", "Lab note, run 3:", "Trial 2:": a record's heading says nothing of the job
     text = re.sub(r"^\s*" + HEADING + r"\s*:\s*", "", text, flags=re.I)
     text = _SPOKEN_STOP.sub(". ", _SPOKEN_COMMA.sub(", ", stop_labelled_lines(text)))
+    # "FLT-212 | Inspection of POI 2 | Acceptance criterion: ...": the fields of a ticket line are sentences
+    text = _FIELD_BAR.sub(". ", text)
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     if not world:
         text = _DOG.sub(lambda m: "robot" + m.group(1), text)

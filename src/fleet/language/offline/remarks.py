@@ -32,6 +32,8 @@ _URGENCY = (r"(?:there's\s+|there is\s+)?no\s+(?:rush|hurry|pressure|time pressu
             r"take\s+(?:your|you're|ur)\s+time|whenever you are ready|whenever you're ready")
 #: "Ticket #4471", "Ticket FLD-221", "Ref. 17", "Work order 88": the record the request is filed under
 _RECORD = r"(?:ticket|ref|reference|work order|case|request)\s*(?:no\s*|#\s*)?(?:#\s*)?[a-z]*-?\d+[a-z0-9-]*"
+#: "FLT-212", "OPS-7": a record's id said as a clause of its own (never a place's or a leg's: "poi-2", "seg-3")
+_RECORD_ID = r"(?!(?:pois?|pts?|points?|wps?|waypoints?|locs?|sites?|targets?|spots?|segs?|segments?|legs?|lanes?)-)[a-z]{2,6}-\d{1,6}"
 #: "Priority: low", "priority normal": how the job ranks among others, nothing the schedule can use
 _PRIORITY = r"priority\s*:?\s*(?:low|normal|medium|routine|standard)"
 #: "For today the work is:", "Our job this morning is:", "The plan for today:": a heading that announces the job
@@ -50,7 +52,7 @@ _NOTES = r"(?:notes?|remarks?|conditions|status|comments?)\s*:"
 #: "so no extra precautions are needed": what the conditions mean for the run (no work either way)
 _CAREFREE = (r"(?:so\s+)?no (?:extra|special|additional|particular) (?:precautions?|care|measures|preparations?)(?: (?:are|is))?(?: (?:needed|required|necessary))?"
              r"(?: (?:today|this time))?")
-_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _SPEAKER, _CAREFREE)) + r")"
+_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _RECORD_ID, _SPEAKER, _CAREFREE)) + r")"
 #: a remark, or conditions said together ("the weather is fine and the floor is dry")
 _REMARK = re.compile(r"(?:" + _CONDITION + r")(?:\s+and\s+(?:" + _CONDITION + r"))+|" + _ONE_REMARK)
 _BOUNDS = frozenset(",;:()-–—")
