@@ -92,3 +92,25 @@ def test_a_number_word_after_a_poi_figure_is_no_poi(text: str, want: dict[str, l
 ])
 def test_lists_of_poi_numbers_still_read(text: str, want: dict[str, list[str]]) -> None:
     assert tasks(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("All four readings: heat and colour at poi_1, heat and colour at poi_2.", EVERY),
+    ("Two points, two modalities, four checks altogether.", EVERY),
+    ("Three readings in total: heat at both points and a photo of poi_1.", {T1: [], T2: [], V1: []}),
+    ("A single photo of poi_2.", {V2: []}),
+    ("Just one heat scan, at poi_1.", {T1: []}),
+    ("One task only: a photo of poi_1.", {V1: []}),
+])
+def test_a_count_of_the_whole_job_or_of_one_task_that_agrees_is_read(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Four scans in total: heat at both points.",
+    "All four readings: heat at poi_1 and poi_2.",
+    "A single photo of both points.",
+    "Take just one thermal image of every point.",
+])
+def test_a_count_of_the_whole_job_or_of_one_task_that_disagrees_is_refused(text: str) -> None:
+    assert refused(text)

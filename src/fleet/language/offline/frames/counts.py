@@ -5,6 +5,7 @@ sense of the team at every point of interest, when that is exactly the number sa
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from fleet.language.offline import places as placefind
@@ -23,9 +24,11 @@ _HEADING = r"(?:all|the|these|those)\s+" + _N + r"\s+" + _WORK
 _LABEL = (r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks|readings|inspections|scans|measurements|photos|pictures|images|looks)"
           r"(?:\s+(?:in total|total|altogether|overall|in all))?(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)|"
           r"(?:just\s+|only\s+|exactly\s+)?(one|a single|1)\s+(?:thing|task|job|item|check|reading|inspection|scan|measurement|photo|picture|image|look)"
-          r"(?:\s+(?:in total|total|altogether|overall|in all))?(?=\s*:)|"
+          r"(?:\s+(?:in total|total|altogether|overall|in all))?(?:\s+only)?(?=\s*:)|"
           # "looked at twice: once thermally and once visually": the number of readings then said
           r"(twice)(?=\s*:)")
+#: "four readings in total", "4 tasks altogether": a count of the whole job said with its word of totality
+_TOTAL = r"(?:(?:all|the|these|those)\s+)?" + _N + r"\s+" + _WORK + r"\s+(?:in total|total|altogether|overall|in all)"
 #: "2 POIs x 2 sensors", "two points by two modalities": places times senses
 _PLACES = r"(?:pois?|points?(?: of interest)?|places|sites|locations|targets)"
 _SENSES = r"(?:sensors?|modalities|senses|cameras|cams|modes)"
@@ -70,6 +73,9 @@ def read_counts(w: Words) -> list[Count]:
                 w.use(b, b + 1)
                 w.use(close, close + 1)
         out.append(Count(w.source(a, b), _number(m.group(1)), w.tokens[a] == "all"))
+    for a, b, m in w.find(_TOTAL, free=True):
+        w.use(a, b)
+        out.append(Count(w.source(a, b), _number(m.group(1)), True))
     for a, b, m in w.find(_PRODUCT, free=True):
         lo, hi = a, b
         if a > 0 and w.tokens[a - 1] == "(" and w.tokens[b:b + 1] == [")"]:
@@ -113,6 +119,8 @@ def read_label(w: Words) -> Count | None:
     for a, b, m in w.find(_LABEL, free=True):
         if w.tokens[a - 1:a] == ["same"]:
             continue  # "the same two checks for POI 2": the number of the work copied (items._same)
+        if w.tokens[a - 1:a] in (["all"], ["the"], ["these"], ["those"]) or re.search(r"\b(?:total|altogether|overall|in all)$", w.joined(a, b)):
+            continue  # "All four readings: ...", "four readings in total: ...": the whole job (`read_counts`), not a count per place
         w.use(a, b)
         return Count(w.source(a, b), _number(m.group(1) or m.group(2) or m.group(3)), False)
     return None

@@ -136,6 +136,13 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:all|every|each)\s+(?:the\s+)?(?:available|possible)(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
+        # "a single photo of POI 1", "just one heat scan": one task, checked against the tasks the frame reads
+        for a, b, _m in w.find(r"(?:(?:just|only)\s+)?(?:a|one)\s+single|(?:just|only|exactly)\s+one(?=\s+(?:(?:" + MOD + r")\s+)?(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + r")\b)",
+                               free=True):
+            if not re.match(r"(?:(?:" + MOD + r")\s+)?(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + r")\b", w.joined(b, min(len(w), b + 3))):
+                continue  # (the noun may stand past the end of the free run)
+            w.use(a, b)
+            items.append(Item(a, b, "count", 1))
         # "both characterizations", "all kinds of inspection": every sense
         for a, b, _m in w.find(r"(?:both|all|the two|two|all the)(?:\s+(?:kinds|types|sorts) of)?(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
             nxt = w.tokens[b] if b < len(w) else ""
@@ -334,6 +341,21 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:is|are)\s+(?:the\s+)?only\s+(?:thing|task|job|work|inspection|check)s?(?:\s+(?:needed|required|wanted|to do|we need|i need|asked for))?", free=True):
             w.use(a, b)  # "Thermal characterization of poi_2 is the only thing needed"
             items.append(Item(a, b, "only"))
+        # "... is today's priority", "... is the only deliverable for this sortie": the request's framing
+        # of the work said before it in its clause ("POI 2 is the priority" may rank places: left unread)
+        for a, b, m in w.find(r"(?:is|are)\s+(?:today\s*'s|tonight\s*'s|this run\s*'s|the|our|my)\s+(?:(only|sole|one|single|main|top|first|key|biggest)\s+)?"
+                              r"(?:priority|priorities|deliverables?|goal|objective|aim|focus|outcome|output|ask)"
+                              r"(?:\s+(?:for|of)\s+(?:this|the|today\s*'s)\s+(?:run|session|sortie|mission|trial|shift|day|week|job|test|outing))?"
+                              r"(?:\s+(?:today|for today|this time|here))?(?=\s*(?:[,;.:)]|$))", free=True):
+            start = max([i for i in range(a) if w.tokens[i] in (",", ";", ":", "(")], default=-1) + 1
+            work = any(it.kind in ("action", "sense", "wsense", "all") and start <= it.lo < a for it in items) or bool(
+                w.find(r"\b(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + r")\b", start, a))
+            end = next((i for i in range(b, len(w)) if w.tokens[i] in (",", ";", ".", ":", ")")), len(w))
+            if not work or not all(w.used[b:end]):
+                continue  # (past the end of the free run: only words read already, "for this sortie")
+            w.use(a, b)
+            if m.group(1) in ("only", "sole", "one", "single"):
+                items.append(Item(a, b, "only"))
         for a, b, _m in w.find(r"(?:only|solely|exclusively)(?!\s+(?:then|after|when|once|before|until|till|if|as soon|following|prior))|alone|"
                                r"(?:and\s+|but\s+)?(?:nowhere|no ?where|no place) else", free=True):
             w.use(a, b)
