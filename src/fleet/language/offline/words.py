@@ -100,7 +100,9 @@ _LABEL_WORDS = frozenset(_split("note notes important constraint constraints rul
 
 #: a conditional that adds nothing: "if you can", "if possible", "if that is faster", "where possible"
 _HEDGE = (r"(?:if|when|where|whenever|wherever) (?:possible|feasible|practical|practicable|convenient|needed|necessary|you can|you could|"
-          r"we can|you like|you want|you wish|you have time|time allows|time permits)|as (?:needed|required|necessary)")
+          r"we can|you like|you want|you wish|you have time|time allows|time permits)|as (?:needed|required|necessary)|"
+          # "if that works for everyone": courtesy, not a condition of the work
+          r"if (?:that|this|it) (?:works|is ok|is okay|is fine|suits)(?: for (?:you|everyone|everybody|all|all of you|the team|you all))?")
 
 
 #: words that always change what a sentence means: reported when no reader used them
