@@ -12,7 +12,7 @@ from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity
 from fleet.language.offline.english import NEAR_DOMAIN_WORDS
 from fleet.language.offline.exclusivity import reason
 from fleet.language.offline.frames.clauses import ClauseReader
-from fleet.language.offline.frames.counts import every_task, read_counts, read_label, read_place_count
+from fleet.language.offline.frames.counts import every_task, one_each, read_counts, read_label, read_place_count
 from fleet.language.offline.frames.items import ItemReaders
 from fleet.language.offline.frames.lexicon import (
     ACTION_NOUNS,
@@ -101,7 +101,7 @@ class Reader(ItemReaders, ClauseReader):
         # "POI 2 is by the freezer": the place of a statement is no work of the action said before
         self._intro = self._intro or stated > 0
         counted = read_label(w)
-        whole = read_counts(w)
+        whole = read_counts(w, len(self.senses.all) * len(placefind.pois(self.team)))
         self.reading.unread.extend(read_place_count(w, self.team, self.aliases))
         self.reading.counts.extend((c.said, c.n) for c in whole)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
@@ -652,7 +652,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     r = Reader(st)
     texts, r.joined = _place_steps(texts, joined or set())
     for k, text in enumerate(texts):
-        r.sentence(k, _ITEM_NAMED.sub(r"\1: \2", _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text)))))
+        r.sentence(k, one_each(_ITEM_NAMED.sub(r"\1: \2", _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text))))))
     resolve_places(r)
     _reversed_orders(r.reading)
     _first_as_relations(r.reading)
