@@ -114,3 +114,41 @@ def test_a_count_of_the_whole_job_or_of_one_task_that_agrees_is_read(text: str, 
 ])
 def test_a_count_of_the_whole_job_or_of_one_task_that_disagrees_is_refused(text: str) -> None:
     assert refused(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Three heat images (one per point) would be too many; two heat images, one at each site.", None),
+    ("Two photos, one per point of interest.", {V1: [], V2: []}),
+    ("A couple of heat readings (one at each of the two sites) and a pair of visual checks, one for each POI.", EVERY),
+    ("Two thermal readings, one at each site.", {T1: [], T2: []}),
+])
+def test_work_spread_one_at_each_place_is_counted_over_all_of_them(text: str, want: dict[str, list[str]] | None) -> None:
+    if want is None:
+        assert refused(text)
+    else:
+        assert tasks(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Three heat scans, one per point.",  # three said, two points
+    "Two photos, one per POI at a time.",  # a rule's words after it: not a spread
+])
+def test_a_spread_that_disagrees_or_is_a_rule_is_not_read_as_a_spread(text: str) -> None:
+    assert refused(text)
+
+
+@pytest.mark.parametrize("text", [
+    "each point x each sensor",
+    "All POIs times all modalities, please.",
+    "2 points x 2 cameras = 4 checks.",
+])
+def test_a_product_of_every_place_and_sense_is_every_task(text: str) -> None:
+    assert tasks(text) == EVERY
+
+
+@pytest.mark.parametrize("text", [
+    "2 points x 2 cameras = 3 checks.",
+    "Photograph both points, every POI x every modality.",
+])
+def test_a_product_that_disagrees_with_the_work_is_refused(text: str) -> None:
+    assert refused(text)

@@ -9,6 +9,7 @@ import re
 from dataclasses import dataclass
 
 from fleet.language.offline import places as placefind
+from fleet.language.offline.frames.lexicon import ACTION_NOUNS, NOUNS_SENSED
 from fleet.language.offline.frames.model import Frame
 from fleet.language.offline.senses import Senses
 from fleet.language.offline.words import Words
@@ -27,12 +28,19 @@ _LABEL = (r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks|readings|
           r"(?:\s+(?:in total|total|altogether|overall|in all))?(?:\s+only)?(?=\s*:)|"
           # "looked at twice: once thermally and once visually": the number of readings then said
           r"(twice)(?=\s*:)")
-#: "four readings in total", "4 tasks altogether": a count of the whole job said with its word of totality
-_TOTAL = r"(?:(?:all|the|these|those)\s+)?" + _N + r"\s+" + _WORK + r"\s+(?:in total|total|altogether|overall|in all)"
+_ONE_WORK = r"(?:inspection|task|job|check|scan|reading|characteri[sz]ation|measurement|capture|observation|piece of work|work item|thing|item)"
+#: "four readings in total", "4 tasks altogether", "just one reading in total": a count of the whole job said with its word of totality
+_TOTAL = (r"(?:(?:all|the|these|those|just|only|exactly)\s+)?(?:" + _N + r"\s+" + _WORK + r"|(one|a single|1)\s+" + _ONE_WORK + r")"
+          r"\s+(?:in total|total|altogether|overall|in all)")
 #: "2 POIs x 2 sensors", "two points by two modalities": places times senses
 _PLACES = r"(?:pois?|points?(?: of interest)?|places|sites|locations|targets)"
 _SENSES = r"(?:sensors?|modalities|senses|cameras|cams|modes)"
-_PRODUCT = _N + r"\s*" + _PLACES + r"\s*(?:x|×|\*|times|by)\s*" + _N + r"\s*" + _SENSES
+_PRODUCT = (_N + r"\s*" + _PLACES + r"\s*(?:x|×|\*|times|by)\s*" + _N + r"\s*" + _SENSES
+            # "2 POIs x 2 sensors = 4 tasks" (read with "is"): the product said too
+            + r"(?:\s*(?:is|are|makes?|gives?|equals?|=)\s*" + _N + r"\s+" + _WORK + r")?")
+#: "every POI x every modality": every sense at every point of interest, whatever their number
+_EVERY_PRODUCT = (r"(?:every|each|all(?: the)?)\s+" + _PLACES + r"\s*(?:x|×|\*|times|by)\s*(?:every|each|all(?: the)?)\s+"
+                  r"(?:modality|modalities|senses?|sensors?|cameras?|modes?)")
 #: "those two only", "only these two", "just those two", "these two and nothing else": the work said before, counted
 _THOSE = (r"(?:(?:only|just)\s+)?(?:those|these|the)\s+" + _N + r"(?:\s+(?:only|alone)|\s+and nothing (?:else|more))?")
 
@@ -56,8 +64,9 @@ def _number(word: str) -> int:
     return _NUMBERS.get(word) or int(word)
 
 
-def read_counts(w: Words) -> list[Count]:
-    """The counts a sentence says, their words marked used (checked later against the work read)."""
+def read_counts(w: Words, every: int) -> list[Count]:
+    """The counts a sentence says, their words marked used (checked later against the work read;
+    `every`: the team's senses times its points of interest, what "every POI x every modality" counts)."""
     n = len(w)
     out: list[Count] = []
     for a, b, m in w.find(_HEADING, free=True):
@@ -75,13 +84,18 @@ def read_counts(w: Words) -> list[Count]:
         out.append(Count(w.source(a, b), _number(m.group(1)), w.tokens[a] == "all"))
     for a, b, m in w.find(_TOTAL, free=True):
         w.use(a, b)
-        out.append(Count(w.source(a, b), _number(m.group(1)), True))
+        out.append(Count(w.source(a, b), _number(m.group(1) or m.group(2)), True))
     for a, b, m in w.find(_PRODUCT, free=True):
         lo, hi = a, b
         if a > 0 and w.tokens[a - 1] == "(" and w.tokens[b:b + 1] == [")"]:
             lo, hi = a - 1, b + 1
         w.use(lo, hi)
         out.append(Count(w.source(a, b), _number(m.group(1)) * _number(m.group(2)), True))
+        if m.group(3):
+            out.append(Count(w.source(a, b), _number(m.group(3)), True))
+    for a, b, _m in w.find(_EVERY_PRODUCT, free=True):
+        w.use(a, b)
+        out.append(Count(w.source(a, b), every, True))
     for a, b, m in w.find(_THOSE, free=True):
         # said after the work, as a clause of its own: "..., those two only"
         if (a > 0 and w.tokens[a - 1] in (",", ";", ":", "-", "–", "—") and (b == n or w.tokens[b] in (",", ";"))) or (a == 0 and b == n):
@@ -119,6 +133,8 @@ def read_label(w: Words) -> Count | None:
     for a, b, m in w.find(_LABEL, free=True):
         if w.tokens[a - 1:a] == ["same"]:
             continue  # "the same two checks for POI 2": the number of the work copied (items._same)
+        if ":" not in w.tokens[b:]:
+            continue  # "Two photos at both POIs": a number of the work said (`items`), not a label of what follows
         if w.tokens[a - 1:a] in (["all"], ["the"], ["these"], ["those"]) or re.search(r"\b(?:total|altogether|overall|in all)$", w.joined(a, b)):
             continue  # "All four readings: ...", "four readings in total: ...": the whole job (`read_counts`), not a count per place
         w.use(a, b)
@@ -142,3 +158,28 @@ def check(counts: list[tuple[str, int]], work: int) -> list[tuple[str, str]]:
     """The counts that disagree with the number of tasks read."""
     return [(said, f"{n} were said, {work} read") for said, n in counts if n != work]
 
+
+
+#: "two photos (one per POI)", "a couple of heat readings, one at each POI": work said with how it
+#: spreads over the places (one at each; never before a rule's "at a time")
+_ONE_EACH = re.compile(r"\b(?P<noun>[a-z][\w-]*s)\s*(?:,|\()\s*one\s+(?:per|at each|for each|at every|in each|on each)\s+(?:of\s+the\s+(?:two\s+)?)?"
+                       r"(?P<place>pois?|points? of interest|points?|sites?|locations?|places?|spots?|targets?)\s*\)?"
+                       r"(?=\s*(?:[,;.]|$|plus\b|and\b|but\b))(?!.{0,12}\b(?:at a time|at once|simultaneously|at any time)\b)", re.I)
+_WORK_NOUN = re.compile(r"(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + r")", re.I)
+
+
+def _plural(place: str) -> str:
+    place = place.lower()
+    if place.startswith("point") and "interest" in place:
+        return "points of interest"
+    return place if place.endswith("s") else place + "s"
+
+
+def one_each(text: str) -> str:
+    """"Two photos (one per POI)" is read as "Two photos at all the POIs": the count is checked
+    against the work read at those places, one task at each."""
+    def spread(m: re.Match[str]) -> str:
+        if not _WORK_NOUN.fullmatch(m.group("noun")):
+            return m.group(0)
+        return f"{m.group('noun')} at all the {_plural(m.group('place'))}"
+    return _ONE_EACH.sub(spread, text)

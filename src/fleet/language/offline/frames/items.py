@@ -136,6 +136,13 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:all|every|each)\s+(?:the\s+)?(?:available|possible)(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
+        # "two visual checks", "a couple of thermal readings": that many tasks of the sense said, checked
+        # against the tasks the frame reads
+        for a, b, m in w.find(r"(two|three|four|2|3|4|a couple of|a pair of)(?=\s+(?:" + MOD + r")\s+(?:(?:" + ACTION_NOUNS + r")s|" + NOUNS_SENSED + r")\b)", free=True):
+            if w.tokens[a - 1:a] in (["the"], ["same"], ["these"], ["those"], ["all"]):
+                continue  # "the two thermal scans": the work said (`_correlatives` above), not a new count
+            w.use(a, b)
+            items.append(Item(a, b, "count", {"two": 2, "three": 3, "four": 4, "a couple of": 2, "a pair of": 2}.get(m.group(1)) or int(m.group(1))))
         # "a single photo of POI 1", "just one heat scan": one task, checked against the tasks the frame reads
         for a, b, _m in w.find(r"(?:(?:just|only)\s+)?(?:a|one)\s+single|(?:just|only|exactly)\s+one(?=\s+(?:(?:" + MOD + r")\s+)?(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + r")\b)",
                                free=True):
