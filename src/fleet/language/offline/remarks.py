@@ -52,7 +52,9 @@ _NOTES = r"(?:notes?|remarks?|conditions|status|comments?)\s*:"
 #: "so no extra precautions are needed": what the conditions mean for the run (no work either way)
 _CAREFREE = (r"(?:so\s+)?no (?:extra|special|additional|particular) (?:precautions?|care|measures|preparations?)(?: (?:are|is))?(?: (?:needed|required|necessary))?"
              r"(?: (?:today|this time))?")
-_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _RECORD_ID, _SPEAKER, _CAREFREE)) + r")"
+#: radio procedure words said as a clause of their own: "Copy, ...", "..., over.", "Out."
+_RADIO = r"(?:copy(?: that)?|roger(?: that)?|wilco|over|out|over and out|affirmative|acknowledged|ack|standing by|go ahead)"
+_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _URGENCY, _RECORD, _RECORD_ID, _SPEAKER, _CAREFREE, _RADIO)) + r")"
 #: a remark, or conditions said together ("the weather is fine and the floor is dry")
 _REMARK = re.compile(r"(?:" + _CONDITION + r")(?:\s+and\s+(?:" + _CONDITION + r"))+|" + _ONE_REMARK)
 _BOUNDS = frozenset(",;:()-–—")
