@@ -261,6 +261,8 @@ class Reader(ItemReaders, ClauseReader):
                                               if self.reading.frames[j].kind in ("inspect", "navigate") and not self.reading.frames[j].negative)
         prev = next((f for f in reversed(self.reading.frames[:first_frame]) if f.kind in ("inspect", "navigate") and not f.negative), None)
         related = any(a >= first_frame or b >= first_frame for a, b in self.reading.relations)
+        if mine and prev is not None and not self._intro and not related and _places_of_placeless(self.reading, first_frame, prev.sentence, k):
+            mine = []  # "All the thermal readings first, then the visual ones. Both POIs.": the places of that work
         if mine and prev is not None and not self._intro and not related and all(f.kind == "places" for f in mine):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
             # (every sense of that sentence's work: "POI 1: thermal before visual. POI 2: both.")
@@ -609,6 +611,29 @@ def _place_steps(texts: list[str], joined: set[int]) -> tuple[list[str], set[int
         steps = re.findall(_PLACE_STEP, text.strip()[m.start(2) if m.group(1) else 0:], re.I)
         out.extend(f"{'Then ' if n else ''}{place.strip()}: {work.strip()}" for n, (place, work) in enumerate(steps))
     return out, out_joined
+
+
+def _places_of_placeless(reading: Reading, first: int, before: int, k: int) -> bool:
+    """A sentence of places only ("Both POIs.", "Scope: POI 1 and POI 2") right after a sentence
+    whose work names no place at all gives that work its places (and is no work of its own)."""
+    mine, said = reading.frames[first:], [f for f in reading.frames[:first] if f.sentence == before]
+    work = [f for f in said if f.kind in ("inspect", "navigate")]
+    if before != k - 1 or not work or any(f.mentions or f.negative or f.places for f in said) or any(f.kind != "places" or f.negative for f in mine) \
+            or any(a >= first or b >= first for a, b in reading.then_pairs):
+        return False
+    mentions = [m for f in mine for m in f.mentions]
+    if not mentions or any(m.kind not in ("explicit", "all") for m in mentions) or len({m.kind for m in mentions}) > 1 \
+            or any(f.only for f in mine) != any(m.only for m in mentions):
+        return False  # ("Locations: poi_2 only": the label's noun may be read as every location too)
+    ids = {i for i, f in enumerate(reading.frames[:first]) if f.sentence == before}
+    ordered = any(a in ids or b in ids for a, b in (*reading.relations, *reading.then_pairs)) or len({f.step for f in work}) > 1
+    if ordered and not all(f.any_ for f in work):
+        return False  # "Thermal first, then visual. At both POIs.": at each place, or all of one before the other? left unread
+    for f in work:
+        f.mentions = list(mentions)
+        f.only = f.only or any(m.only for m in mentions)
+    del reading.frames[first:]
+    return True
 
 
 def _first_as_relations(reading: Reading) -> None:
