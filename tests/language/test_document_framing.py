@@ -64,3 +64,40 @@ def test_a_deferral_until_something_is_not_read_as_no_work(text: str) -> None:
 def test_bulleted_lines_are_items_and_the_line_after_the_list_is_not() -> None:
     text = "Tasks:\n- colour at poi_2\n* heat at poi_1\n- heat at poi_2\nThe heat image of poi_1 goes before the photo of poi_2."
     assert tasks(text) == {V2: [T1], T1: [], T2: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Roger. Heat scan of poi_2, over.", {T2: []}),
+    ("Copy that, photos of both points. Over and out.", {V1: [], V2: []}),
+])
+def test_radio_procedure_words_said_alone_are_remarks(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want
+
+
+def test_over_as_being_done_is_still_read() -> None:
+    assert tasks("Photograph poi_1 once the heat scan of poi_1 is over.") == {T1: [], V1: [T1]}
+
+
+@pytest.mark.parametrize("text", [
+    "Heat images of both points, to be finished prior to commencement of any photography.",
+    "Both heat images must precede the commencement of the photos of both points.",
+])
+def test_commencement_of_work_is_its_start(text: str) -> None:
+    assert tasks(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Every heat reading first, and every photo after that. Points 1 and 2.", {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}),
+    ("Heat and colour readings, please.\nScope: poi_2 only.", {T2: [], V2: []}),
+])
+def test_a_sentence_of_places_gives_its_places_to_the_work_said_without_any(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want
+
+
+def test_a_sentence_of_places_after_ordered_senses_is_refused() -> None:
+    # at each place in turn, or all of one sense before the other? not said
+    assert refused("Heat first, then colour. Both points.")
+
+
+def test_a_sentence_of_places_that_may_name_more_places_is_refused() -> None:
+    assert refused("Heat and colour readings, please. Locations: poi_2 only.")

@@ -334,8 +334,11 @@ class ItemReaders(ReaderState):
                                r"(?:is|are) all (?:we|i|you) (?:need|want|require)|(?:is|are) all (?:that is|that's) (?:needed|required)", free=True):
             w.use(a, b)  # "must all be done", "is all we need"
         for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
-                               r"(?:done|finished|completed?|over|wrapped up|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?)", free=True):
+                               r"(?:done|finished|completed?|over|wrapped up|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?|"
+                               r"commences?|commenced)", free=True):
             w.use(a, b)
+        for a, b, _m in w.find(r"(?:the\s+)?(?:commencement|onset)(?=\s+of\b)", free=True):
+            w.use(a, b)  # "prior to commencement of any visual imaging": the start, said formally
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
         for a, b, _m in w.find(r"(?:strictly\s+|exactly\s+|precisely\s+)?in (?:exactly\s+|precisely\s+)?(?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
