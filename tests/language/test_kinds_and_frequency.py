@@ -89,3 +89,21 @@ def test_one_of_the_points_with_its_name_is_that_point(text: str, want: dict[str
 ])
 def test_one_of_the_points_without_which_is_refused(text: str) -> None:
     assert refused(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Take heat images of the two flagged points.", {T1: [], T2: []}),
+    ("Photograph each of the designated POIs.", {V1: [], V2: []}),
+    ("Heat and colour at each of the two locations.", EVERY),
+    ("Could the robots scan all the places thermally?", {T1: [], T2: []}),
+])
+def test_places_said_by_a_quantifier_with_a_word_that_singles_them_out(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph each of the three locations.",  # the team has two points of interest
+    "Take heat images of the two noisy points.",  # an unknown word about the places
+])
+def test_places_said_by_a_quantifier_that_do_not_fit_are_refused(text: str) -> None:
+    assert refused(text)

@@ -22,6 +22,8 @@ from fleet.model import Mission
 #: nouns for the places inspections happen at
 _NOUN = r"(?:points? of interest|pois?|inspection points?|points?|targets?|sites?|inspection sites?|waypoints?)"
 _NOUN_PL = r"(?:points of interest|pois|inspection points|points|targets|sites|inspection sites|locations|places|waypoints)"
+#: words that single places out without naming one ("the two marked points", "both flagged POIs")
+_PLACE_ADJ = r"(?:marked|flagged|designated|selected|chosen|tagged|labell?ed|numbered|specified|indicated|assigned|listed|given)"
 _NUM_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "last": -1, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4,
              "5th": 5}
@@ -334,9 +336,12 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         add(a, b, Mention(a, b, (), "ref"))
     # "each of the two POIs", "both points of interest", "all (of the) POIs", "every point", "the two points"
     count = r"(?:" + "|".join(_NUM_WORDS) + r"|\d+)"
-    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:the\s+)?(?:whole|entire|full|complete)\s+(?:set|list|lot)\s+of\s+(?:the\s+)?" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
-            + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + _NOUN_PL
-            + r"|" + count + r"\s+" + _NOUN_PL)
+    adj = r"(?:" + _PLACE_ADJ + r"\s+)?"
+    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:the\s+)?(?:whole|entire|full|complete)\s+(?:set|list|lot)\s+of\s+(?:the\s+)?" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + adj + _NOUN
+            # "each of the two locations", "all the places": the team's points of interest (a number said is checked)
+            + r"|(?:each|every|any|all|both|either)\s+(?:of\s+)?(?:the|our|these|those)\s+(?:" + count + r"\s+)?" + adj + r"(?:locations|places)"
+            + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + adj + _NOUN_PL
+            + r"|" + count + r"\s+" + adj + _NOUN_PL)
     for a, b, m in words.find(r"(?:at|for|on|of|in|to)?\s*(?:" + coll + r")", lo, hi, free=True):
         text = m.group(0)
         text_q = re.sub(r"^(?:at|for|on|of|in|to)\s+", "", text)
@@ -346,7 +351,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             if re.search(r"locations|places", text_q) and team.location_ids:
                 add(aa, b, Mention(aa, b, tuple(team.location_ids), "all", distributive=bool(re.match(r"(?:each|every|any)\b", text_q))))
             continue
-        if n_said is not None and n_said != len(ps) and not text_q.startswith(("each", "every", "all")):
+        if n_said is not None and n_said != len(ps) and (not text_q.startswith(("each", "every", "all")) or re.search(r"(?:locations|places)$", text_q)):
             add(aa, b, Mention(aa, b, (), "unknown", said=words.source(aa, b)))
             continue
         if re.match(r"(?:the\s+)?(?:both|pair)", text_q) and len(ps) != 2:
