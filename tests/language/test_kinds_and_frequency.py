@@ -107,3 +107,20 @@ def test_places_said_by_a_quantifier_with_a_word_that_singles_them_out(text: str
 ])
 def test_places_said_by_a_quantifier_that_do_not_fit_are_refused(text: str) -> None:
     assert refused(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("I need a temperature reading off poi_2.", {T2: []}),
+    ("Grab colour images off both points.", {V1: [], V2: []}),
+    ("Read the heat off the first point, no photos.", {T1: []}),
+])
+def test_a_reading_taken_off_a_place_is_taken_at_it(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Switch off the photos at poi_2.",  # not a reading's place
+    "Photograph poi_1 and cross poi_2 off the list.",
+])
+def test_off_that_is_no_place_of_a_reading_is_refused(text: str) -> None:
+    assert refused(text)

@@ -299,7 +299,13 @@ class ItemReaders(ReaderState):
             self._add_sense(items, a, b, m.group(1))
 
     def _purpose(self, w: Words, items: list[Item]) -> None:
-        """What to look for says no more than that it is an inspection ("for hot spots", "for gas leaks")."""
+        """What to look for says no more than that it is an inspection ("for hot spots", "for gas leaks");
+        "off" after a reading and before its place is where it is taken ("a heat reading off POI 1")."""
+        starts = {it.lo for it in items if it.kind == "place"}
+        for i in range(1, len(w) - 1):
+            if w.tokens[i] == "off" and not w.used[i] and i + 1 in starts and re.fullmatch(
+                    r"(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + "|" + MOD + r"|one|ones)", w.tokens[i - 1]):
+                w.use(i, i + 1)
         for a, b, m in w.find(r"for\s+(?:any\s+|possible\s+|signs of\s+)?(" + MOD + r"\s+)?(?:leaks?|hot ?spots?|damage|anomal(?:y|ies)|defects?|"
                               r"cracks?|faults?|problems?|issues?|corrosion|changes|intruders?|obstacles?|signatures?|readings?)", free=True):
             w.use(a, b)
