@@ -33,7 +33,7 @@ _URGENCY = (r"(?:there's\s+|there is\s+)?no\s+(?:rush|hurry|pressure|time pressu
 #: "Ticket #4471", "Ticket FLD-221", "Ref. 17", "Work order 88": the record the request is filed under
 _RECORD = r"(?:ticket|ref|reference|work order|case|request)\s*(?:no\s*|#\s*)?(?:#\s*)?[a-z]*-?\d+[a-z0-9-]*"
 #: "FLT-212", "OPS-7": a record's id said as a clause of its own (never a place's or a leg's: "poi-2", "seg-3")
-_RECORD_ID = r"(?!(?:pois?|pts?|points?|wps?|waypoints?|locs?|sites?|targets?|spots?|segs?|segments?|legs?|lanes?)-)[a-z]{2,6}-\d{1,6}"
+_RECORD_ID = r"(?!(?:pois?|points?|waypoints?|sites?|targets?|spots?|segments?|legs?|lanes?|locations?)-)[a-z]{2,6}-\d{1,6}"
 #: "Priority: low", "priority normal": how the job ranks among others, nothing the schedule can use
 _PRIORITY = r"priority\s*:?\s*(?:low|normal|medium|routine|standard)"
 #: "For today the work is:", "Our job this morning is:", "The plan for today:": a heading that announces the job
