@@ -92,3 +92,63 @@ def test_a_number_word_after_a_poi_figure_is_no_poi(text: str, want: dict[str, l
 ])
 def test_lists_of_poi_numbers_still_read(text: str, want: dict[str, list[str]]) -> None:
     assert tasks(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("All four readings: heat and colour at poi_1, heat and colour at poi_2.", EVERY),
+    ("Two points, two modalities, four checks altogether.", EVERY),
+    ("Three readings in total: heat at both points and a photo of poi_1.", {T1: [], T2: [], V1: []}),
+    ("A single photo of poi_2.", {V2: []}),
+    ("Just one heat scan, at poi_1.", {T1: []}),
+    ("One task only: a photo of poi_1.", {V1: []}),
+])
+def test_a_count_of_the_whole_job_or_of_one_task_that_agrees_is_read(text: str, want: dict[str, list[str]]) -> None:
+    assert tasks(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Four scans in total: heat at both points.",
+    "All four readings: heat at poi_1 and poi_2.",
+    "A single photo of both points.",
+    "Take just one thermal image of every point.",
+])
+def test_a_count_of_the_whole_job_or_of_one_task_that_disagrees_is_refused(text: str) -> None:
+    assert refused(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Three heat images (one per point) would be too many; two heat images, one at each site.", None),
+    ("Two photos, one per point of interest.", {V1: [], V2: []}),
+    ("A couple of heat readings (one at each of the two sites) and a pair of visual checks, one for each POI.", EVERY),
+    ("Two thermal readings, one at each site.", {T1: [], T2: []}),
+])
+def test_work_spread_one_at_each_place_is_counted_over_all_of_them(text: str, want: dict[str, list[str]] | None) -> None:
+    if want is None:
+        assert refused(text)
+    else:
+        assert tasks(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Three heat scans, one per point.",  # three said, two points
+    "Two photos, one per POI at a time.",  # a rule's words after it: not a spread
+])
+def test_a_spread_that_disagrees_or_is_a_rule_is_not_read_as_a_spread(text: str) -> None:
+    assert refused(text)
+
+
+@pytest.mark.parametrize("text", [
+    "each point x each sensor",
+    "All POIs times all modalities, please.",
+    "2 points x 2 cameras = 4 checks.",
+])
+def test_a_product_of_every_place_and_sense_is_every_task(text: str) -> None:
+    assert tasks(text) == EVERY
+
+
+@pytest.mark.parametrize("text", [
+    "2 points x 2 cameras = 3 checks.",
+    "Photograph both points, every POI x every modality.",
+])
+def test_a_product_that_disagrees_with_the_work_is_refused(text: str) -> None:
+    assert refused(text)

@@ -22,6 +22,8 @@ from fleet.model import Mission
 #: nouns for the places inspections happen at
 _NOUN = r"(?:points? of interest|pois?|inspection points?|points?|targets?|sites?|inspection sites?|waypoints?)"
 _NOUN_PL = r"(?:points of interest|pois|inspection points|points|targets|sites|inspection sites|locations|places|waypoints)"
+#: words that single places out without naming one ("the two marked points", "both flagged POIs")
+_PLACE_ADJ = r"(?:marked|flagged|designated|selected|chosen|tagged|labell?ed|numbered|specified|indicated|assigned|listed|given)"
 _NUM_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
 _ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "last": -1, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4,
              "5th": 5}
@@ -285,6 +287,19 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         if single is not None and not (after[:1] in (["and"], ["or"], ["&"]) or (after[:1] == [","] and any(
                 m.lo == single.hi + 1 for m in out))):
             add(a, b, Mention(a, b, single.places, "explicit", only=_only(words.joined(a, b))))
+    # "only one of the POIs (POI 2)", "one of the two points, poi_1,": the one place named beside it;
+    # with none named (or several) it is no place, reported ("one of the two points checked" is not both)
+    for a, b, _m in words.find(r"(?:(?:only|just)\s+)?one\s+of\s+(?:the|our|these|those|your)\s+(?:two\s+|2\s+)?(?:pois|points(?: of interest)?|places|sites|targets|locations)",
+                               lo, hi, free=True):
+        if words.tokens[a - 1:a] in (["any"], ["each"], ["every"], ["no"], ["at"]) and words.tokens[a] == "one":
+            continue  # "at any one of the POIs": each of them, left to the readers of the rule
+        single = next((m for m in out if m.lo == b + 1 and words.tokens[b] in ("(", ",", ":", "-", "–", "—") and m.kind == "explicit"
+                       and len(m.places) == 1), None)
+        after = words.tokens[single.hi:single.hi + 2] if single is not None else []
+        if single is not None and not (after[:1] in (["and"], ["or"], ["&"]) or any(m.lo == single.hi + 1 for m in out)):
+            add(a, b, Mention(a, b, single.places, "explicit", only=_only(words.joined(a, b))))
+        else:
+            add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b), why="which one? name the point of interest"))
     # "neither POI needs a visual check", "no point gets a thermal scan": every POI, under the
     # negation said before it (the negation word is left to the work's reader)
     for a, b, _m in words.find(r"(?:neither|no)\s+(?:single\s+)?" + sing + r"(?!\s*(?:\d|_|one\b|two\b))", lo, hi, free=True):
@@ -328,9 +343,12 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         add(a, b, Mention(a, b, (), "ref"))
     # "each of the two POIs", "both points of interest", "all (of the) POIs", "every point", "the two points"
     count = r"(?:" + "|".join(_NUM_WORDS) + r"|\d+)"
-    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:the\s+)?(?:whole|entire|full|complete)\s+(?:set|list|lot)\s+of\s+(?:the\s+)?" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + _NOUN
-            + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + _NOUN_PL
-            + r"|" + count + r"\s+" + _NOUN_PL)
+    adj = r"(?:" + _PLACE_ADJ + r"\s+)?"
+    coll = (r"(?:the\s+)?pair of\s+" + _NOUN_PL + r"|(?:the\s+)?(?:whole|entire|full|complete)\s+(?:set|list|lot)\s+of\s+(?:the\s+)?" + _NOUN_PL + r"|(?:each and every|every single|each single|each|every|any|all|both|either)(?:\s+of)?(?:\s+(?:the|our|these|those))?(?:\s+" + count + r")?\s+" + adj + _NOUN
+            # "each of the two locations", "all the places": the team's points of interest (a number said is checked)
+            + r"|(?:each|every|any|all|both|either)\s+(?:of\s+)?(?:the|our|these|those)\s+(?:" + count + r"\s+)?" + adj + r"(?:locations|places)"
+            + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + adj + _NOUN_PL
+            + r"|" + count + r"\s+" + adj + _NOUN_PL)
     for a, b, m in words.find(r"(?:at|for|on|of|in|to)?\s*(?:" + coll + r")", lo, hi, free=True):
         text = m.group(0)
         text_q = re.sub(r"^(?:at|for|on|of|in|to)\s+", "", text)
@@ -340,7 +358,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             if re.search(r"locations|places", text_q) and team.location_ids:
                 add(aa, b, Mention(aa, b, tuple(team.location_ids), "all", distributive=bool(re.match(r"(?:each|every|any)\b", text_q))))
             continue
-        if n_said is not None and n_said != len(ps) and not text_q.startswith(("each", "every", "all")):
+        if n_said is not None and n_said != len(ps) and (not text_q.startswith(("each", "every", "all")) or re.search(r"(?:locations|places)$", text_q)):
             add(aa, b, Mention(aa, b, (), "unknown", said=words.source(aa, b)))
             continue
         if re.match(r"(?:the\s+)?(?:both|pair)", text_q) and len(ps) != 2:

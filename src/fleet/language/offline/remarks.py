@@ -41,6 +41,8 @@ _URGENCY = (r"(?:there's\s+|there is\s+)?no\s+(?:rush|hurry|pressure|time pressu
             r"take\s+(?:your|you're|ur)\s+time|whenever you are ready|whenever you're ready")
 #: "Ticket #4471", "Ticket FLD-221", "Ref. 17", "Work order 88": the record the request is filed under
 _RECORD = r"(?:ticket|ref|reference|work order|case|request)\s*(?:no\s*|#\s*)?(?:#\s*)?[a-z]*-?\d+[a-z0-9-]*"
+#: "FLT-212", "OPS-7": a record's id said as a clause of its own (never a place's or a leg's: "poi-2", "seg-3")
+_RECORD_ID = r"(?!(?:pois?|points?|waypoints?|sites?|targets?|spots?|segments?|legs?|lanes?|locations?)-)[a-z]{2,6}-\d{1,6}"
 #: "Priority: low", "priority normal": how the job ranks among others, nothing the schedule can use
 _PRIORITY = r"priority\s*:?\s*(?:low|normal|medium|routine|standard)"
 #: "For today the work is:", "Our job this morning is:", "The plan for today:": a heading that announces the job
@@ -61,7 +63,10 @@ _CAREFREE = (r"(?:so\s+)?no (?:extra|special|additional|particular) (?:precautio
              r"(?: (?:today|this time))?")
 #: "this is base" (a radio call: who speaks, before what is said)
 _CALLER = r"this is\s+" + _ROLE
-_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _LEVEL, _WEATHER_NOW, _URGENCY, _RECORD, _SPEAKER, _CALLER, _CAREFREE)) + r")"
+#: radio procedure words said as a clause of their own: "Copy, ...", "..., over.", "Out."
+_RADIO = r"(?:copy(?: that)?|roger(?: that)?|wilco|over|out|over and out|affirmative|acknowledged|ack|standing by|go ahead)"
+_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _LEVEL, _WEATHER_NOW, _URGENCY, _RECORD, _RECORD_ID, _SPEAKER, _CALLER, _CAREFREE,
+                                 _RADIO)) + r")"
 #: a remark, or conditions said together ("the weather is fine and the floor is dry")
 _REMARK = re.compile(r"(?:" + _CONDITION + r")(?:\s+and\s+(?:" + _CONDITION + r"))+|" + _ONE_REMARK)
 _BOUNDS = frozenset(",;:()-–—")

@@ -122,11 +122,18 @@ def list_lines(text: str) -> str:
     return _BULLET_LINE.sub(r"\1.", _NUMBERED_LINE.sub(r"\1\2)", _ORDERED_LIST.sub(_in_turn, text)))
 
 
+#: "- RGB at POI 1", "* IR at POI 2", "• both at POI 2": a line of a bulleted list
+_BULLET_MARK = re.compile(r"^[ \t]*[-*\u2022\u2013][ \t]+(?=\S)", re.M)
+
+
 def stop_labelled_lines(text: str) -> str:
     """A stop before each line that opens with a label and before each box of a checklist (the
-    lines and the items are read as sentences, not as one list of senses and places)."""
+    lines and the items are read as sentences, not as one list of senses and places); in a
+    bulleted list, at the end of every line (the line after the list is no item of it)."""
     if len(_CHECKBOX.findall(text)) > 1:
         text = _CHECKBOX.sub(". ", text)
+    if len(_BULLET_MARK.findall(text)) > 1:
+        text = re.sub(r"(?<![.;:!?])[ \t]*\n\s*", ". ", _BULLET_MARK.sub("", text.strip()))
     return _LABELLED_LINE.sub(". ", text)
 
 

@@ -38,6 +38,14 @@ _INTENSIFIER = r"fully|completely|entirely|totally|wholly|thoroughly|100 ?%|all 
 #: what names an instrument's sense before it: a sense word, or what it takes ("the photo cam", "a video camera")
 _MOD_OR_SHOT = r"(?:" + MOD + r"|photo|picture|video)"
 
+#: nouns of a kind of work ("both kinds", "the thermal type"), and what a kind may be of when it names
+#: the instruments ("both kinds of camera")
+_KINDS = r"kinds?|types?|sorts?|varieties|variety|flavou?rs?"
+_KIND_INSTRUMENT = r"cameras?|cams?|sensors?|sensing|imaging|imagers?|instruments?|data|readings?"
+
+#: a sense said after "once" ("once thermally", "once with heat", "once with the RGB camera")
+_ONCE_SENSE = r"(?:(?:with|using|by|in)\s+(?:the\s+|a\s+|an\s+)?)?(?:" + MOD + r")\b(?:\s+(?:cameras?|cams?|sensors?|imagers?))?"
+
 #: a robot kept out of the job: "leave/keep <robot> at home", "<robot> stays home", "don't send <robot>"
 #: ("without <robot>" is left unread: it is said inside the clause of the work)
 _BENCH_BEFORE = r"(?:leave|leaving|keep|keeping|don't send|do not send|don't use|do not use|don't bring|do not bring|don't deploy|do not deploy)"
@@ -81,6 +89,29 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             # "with both sensors" names every instrument, as "with both cameras" does
             items.append(Item(a, b, "all", "instrument" if w.tokens[b - 1] in ("sensors", "modalities", "senses") else None))
+        # "both kinds", "both types of camera", "all sorts of sensors": every sense, as "both modalities"
+        # ("of" anything else, "both kinds of robot", is left unread; "kinds of inspection" is read below)
+        for a, b, _m in w.find(r"(?:(?:of|in)\s+)?(?:both|all|all the|the two|either|every)\s+(?:" + _KINDS + r")(?:\s+of\s+(" + _KIND_INSTRUMENT + r"))?"
+                               r"(?!\s+of\b)", free=True):
+            if w.tokens[b:b + 1] == ["of"]:
+                continue  # (past the end of a free run too)
+            w.use(a, b)
+            items.append(Item(a, b, "all", "instrument" if _m.group(1) else None))
+        # "the thermal kind", "the visual type": the work of that sense, as "the thermal one"
+        for a, b, m in w.find(r"(" + _MOD_OR_SHOT + r")\s+(?:" + _KINDS + r")(?!\s+of\b)", free=True):
+            if w.tokens[b:b + 1] == ["of"]:
+                continue
+            w.use(a, b)
+            items.append(Item(a, b, "action"))
+            self._add_sense(items, a, b, m.group(1))
+        # "whatever kind of inspection it is capable of", "the one kind of analysis it can do", "each in
+        # its own way": each robot's own sense, as "its own sensor" is
+        for a, b, _m in w.find(r"(?:(?:whatever|whichever|the|the one|the only|its|their)\s+(?:own\s+)?(?:" + _KINDS + r")\s+of\s+(?:" + ACTION_NOUNS + r")"
+                               r"|(?:whatever|whichever)\s+(?:" + ACTION_NOUNS + r"))\s+(?:it|they|each(?: one)?)\s+(?:is|are|'s|'re)?\s*"
+                               r"(?:capable of|able to (?:do|perform|carry out)|equipped (?:for|to do)|can (?:do|perform|manage|carry out)|can)(?:\s+(?:doing|performing))?"
+                               r"|(?:each\s+)?in\s+(?:its|their)\s+own\s+(?:way|manner|fashion)", free=True):
+            w.use(a, b)
+            items.append(Item(a, b, "action"))
         # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
         sense = r"(?:(?:a|an|the)\s+)?(?:" + SENSE_ALT + r"|looks)"
         for a, b, _m in w.find(r"both(?=\s+" + sense + r"(?:\s+\S+){0,3}?\s+(?:and|&|plus|as well as|or)\s+" + sense + r")", free=True):
@@ -105,6 +136,20 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:all|every|each)\s+(?:the\s+)?(?:available|possible)(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
+        # "two visual checks", "a couple of thermal readings": that many tasks of the sense said, checked
+        # against the tasks the frame reads
+        for a, b, m in w.find(r"(two|three|four|2|3|4|a couple of|a pair of)(?=\s+(?:" + MOD + r")\s+(?:(?:" + ACTION_NOUNS + r")s|" + NOUNS_SENSED + r")\b)", free=True):
+            if w.tokens[a - 1:a] in (["the"], ["same"], ["these"], ["those"], ["all"]):
+                continue  # "the two thermal scans": the work said (`_correlatives` above), not a new count
+            w.use(a, b)
+            items.append(Item(a, b, "count", {"two": 2, "three": 3, "four": 4, "a couple of": 2, "a pair of": 2}.get(m.group(1)) or int(m.group(1))))
+        # "a single photo of POI 1", "just one heat scan": one task, checked against the tasks the frame reads
+        for a, b, _m in w.find(r"(?:(?:just|only)\s+)?(?:a|one)\s+single|(?:just|only|exactly)\s+one(?=\s+(?:(?:" + MOD + r")\s+)?(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + r")\b)",
+                               free=True):
+            if not re.match(r"(?:(?:" + MOD + r")\s+)?(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + r")\b", w.joined(b, min(len(w), b + 3))):
+                continue  # (the noun may stand past the end of the free run)
+            w.use(a, b)
+            items.append(Item(a, b, "count", 1))
         # "both characterizations", "all kinds of inspection": every sense
         for a, b, _m in w.find(r"(?:both|all|the two|two|all the)(?:\s+(?:kinds|types|sorts) of)?(?=\s+(?:" + ACTION_NOUNS + r")\b)", free=True):
             nxt = w.tokens[b] if b < len(w) else ""
@@ -257,7 +302,13 @@ class ItemReaders(ReaderState):
             self._add_sense(items, a, b, m.group(1))
 
     def _purpose(self, w: Words, items: list[Item]) -> None:
-        """What to look for says no more than that it is an inspection ("for hot spots", "for gas leaks")."""
+        """What to look for says no more than that it is an inspection ("for hot spots", "for gas leaks");
+        "off" after a reading and before its place is where it is taken ("a heat reading off POI 1")."""
+        starts = {it.lo for it in items if it.kind == "place"}
+        for i in range(1, len(w) - 1):
+            if w.tokens[i] == "off" and not w.used[i] and i + 1 in starts and re.fullmatch(
+                    r"(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + "|" + MOD + r"|one|ones)", w.tokens[i - 1]):
+                w.use(i, i + 1)
         for a, b, m in w.find(r"for\s+(?:any\s+|possible\s+|signs of\s+)?(" + MOD + r"\s+)?(?:leaks?|hot ?spots?|damage|anomal(?:y|ies)|defects?|"
                               r"cracks?|faults?|problems?|issues?|corrosion|changes|intruders?|obstacles?|signatures?|readings?)", free=True):
             w.use(a, b)
@@ -270,6 +321,17 @@ class ItemReaders(ReaderState):
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
         for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes|get|gets)\s+)?everything(?:\s+(?:done|finished|completed?))?|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
             w.use(a, b)  # "Finish everything at POI 1": all the work there
+        # "visit each POI once", "use each sensor exactly once", "once thermally and once visually": how
+        # often, which a task said once is anyway (not the connective "once X is done"; "once there" is
+        # on arrival, left to it)
+        for a, b, _m in w.find(r"(?:(?:exactly|only|just|precisely)\s+)?(?:once|one time)(?:\s+(?:each|apiece|only|and only once))?"
+                               r"(?=\s*(?:[,;.:)]|$)|\s+(?:and|plus|but|then|per|in total|overall|altogether)\b)"
+                               r"|once(?=\s+" + _ONCE_SENSE + r"\s*(?:and|,|plus)\s+once\b)|(?<=\band )once(?=\s+" + _ONCE_SENSE + r"\s*(?:[,;.:)]|$))", free=True):
+            after = w.joined(b, len(w))  # (a run of free words ends where a read word starts: look past it)
+            if not re.match(r"(?:$|[,;.:)]|(?:and|plus|but|then|per|in total|overall|altogether)\b|" + _ONCE_SENSE + ")", after) or a == 0 \
+                    or (w.tokens[a - 1] in ("and", ",", ";", ":", "(", "but") and not re.match(_ONCE_SENSE, after)):
+                continue  # "..., once and for all", a clause-initial "once", "once POI 1 is done": not how often
+            w.use(a, b)
         for a, b, _m in w.find(r"(?:start|starts|starting|begin|begins|beginning)\s+(?:with|at)(?=\s+\S)", free=True):
             w.use(a, b)  # "Start with POI 2", "begin with the thermal scans": that first
             items.append(Item(a, b, "first"))
@@ -281,8 +343,11 @@ class ItemReaders(ReaderState):
                                r"(?:is|are) all (?:we|i|you) (?:need|want|require)|(?:is|are) all (?:that is|that's) (?:needed|required)", free=True):
             w.use(a, b)  # "must all be done", "is all we need"
         for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
-                               r"(?:done|finished|completed?|over|wrapped up|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?)", free=True):
+                               r"(?:done|finished|completed?|over|wrapped up|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?|"
+                               r"commences?|commenced)", free=True):
             w.use(a, b)
+        for a, b, _m in w.find(r"(?:the\s+)?(?:commencement|onset)(?=\s+of\b)", free=True):
+            w.use(a, b)  # "prior to commencement of any visual imaging": the start, said formally
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
         for a, b, _m in w.find(r"(?:strictly\s+|exactly\s+|precisely\s+)?in (?:exactly\s+|precisely\s+)?(?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
@@ -295,6 +360,21 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:is|are)\s+(?:the\s+)?only\s+(?:thing|task|job|work|inspection|check)s?(?:\s+(?:needed|required|wanted|to do|we need|i need|asked for))?", free=True):
             w.use(a, b)  # "Thermal characterization of poi_2 is the only thing needed"
             items.append(Item(a, b, "only"))
+        # "... is today's priority", "... is the only deliverable for this sortie": the request's framing
+        # of the work said before it in its clause ("POI 2 is the priority" may rank places: left unread)
+        for a, b, m in w.find(r"(?:is|are)\s+(?:today\s*'s|tonight\s*'s|this run\s*'s|the|our|my)\s+(?:(only|sole|one|single|main|top|first|key|biggest)\s+)?"
+                              r"(?:priority|priorities|deliverables?|goal|objective|aim|focus|outcome|output|ask)"
+                              r"(?:\s+(?:for|of)\s+(?:this|the|today\s*'s)\s+(?:run|session|sortie|mission|trial|shift|day|week|job|test|outing))?"
+                              r"(?:\s+(?:today|for today|this time|here))?(?=\s*(?:[,;.:)]|$))", free=True):
+            start = max([i for i in range(a) if w.tokens[i] in (",", ";", ":", "(")], default=-1) + 1
+            work = any(it.kind in ("action", "sense", "wsense", "all") and start <= it.lo < a for it in items) or bool(
+                w.find(r"\b(?:" + ACTION_NOUNS + "|" + NOUNS_SENSED + r")\b", start, a))
+            end = next((i for i in range(b, len(w)) if w.tokens[i] in (",", ";", ".", ":", ")")), len(w))
+            if not work or not all(w.used[b:end]):
+                continue  # (past the end of the free run: only words read already, "for this sortie")
+            w.use(a, b)
+            if m.group(1) in ("only", "sole", "one", "single"):
+                items.append(Item(a, b, "only"))
         for a, b, _m in w.find(r"(?:only|solely|exclusively)(?!\s+(?:then|after|when|once|before|until|till|if|as soon|following|prior))|alone|"
                                r"(?:and\s+|but\s+)?(?:nowhere|no ?where|no place) else", free=True):
             w.use(a, b)

@@ -12,7 +12,7 @@ from fleet.language.offline.constraints import AGREEMENT, REASON, read_capacity,
 from fleet.language.offline.english import NEAR_DOMAIN_WORDS
 from fleet.language.offline.exclusivity import reason, restated
 from fleet.language.offline.frames.clauses import ClauseReader
-from fleet.language.offline.frames.counts import every_task, read_counts, read_label, read_place_count
+from fleet.language.offline.frames.counts import every_task, one_each, read_counts, read_label, read_place_count
 from fleet.language.offline.frames.items import ItemReaders
 from fleet.language.offline.frames.lexicon import (
     ACTION_NOUNS,
@@ -105,7 +105,7 @@ class Reader(ItemReaders, ClauseReader):
         # "POI 2 is by the freezer": the place of a statement is no work of the action said before
         self._intro = self._intro or stated > 0
         counted = read_label(w)
-        whole = read_counts(w)
+        whole = read_counts(w, len(self.senses.all) * len(placefind.pois(self.team)))
         self.reading.unread.extend(read_place_count(w, self.team, self.aliases))
         self.reading.counts.extend((c.said, c.n) for c in whole)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
@@ -270,6 +270,8 @@ class Reader(ItemReaders, ClauseReader):
                                               if self.reading.frames[j].kind in ("inspect", "navigate") and not self.reading.frames[j].negative)
         prev = next((f for f in reversed(self.reading.frames[:first_frame]) if f.kind in ("inspect", "navigate") and not f.negative), None)
         related = any(a >= first_frame or b >= first_frame for a, b in self.reading.relations)
+        if mine and prev is not None and not self._intro and not related and _places_of_placeless(self.reading, first_frame, prev.sentence, k):
+            mine = []  # "All the thermal readings first, then the visual ones. Both POIs.": the places of that work
         if mine and prev is not None and not self._intro and not related and all(f.kind == "places" for f in mine):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
             # (every sense of that sentence's work: "POI 1: thermal before visual. POI 2: both.")
@@ -459,6 +461,8 @@ class Reader(ItemReaders, ClauseReader):
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
                         r"\(\s*(?:\d+|[a-h]|ii|iii|iv)\s*\)|\d+\s*\)|[a-h]\s*\)",
+                        # "Checklist item 4:", "Item 5 (POI 2) ...": an item of the user's own list, named by what follows
+                        r"(?:(?:checklist|check list|list|action|agenda|to-?do|work)\s+)?item\s*(?:no\s*|#\s*)?\d+\s*(?::|[—–]|-(?=\s)|(?=\())",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         # "For today the work is:", "Today's tasks are -": a lead-in to the list after it
                         r"(?:(?:for\s+)?today\s+)?(?:the|our|today\s*'s|your)\s+(?:work|job|jobs|tasks?|plan)(?:\s+for\s+today)?\s+(?:is|are|will be)\s*(?::|[—–])",
@@ -643,6 +647,9 @@ def _arrows_then(text: str) -> str:
     return _ARROW_THEN.sub(", then ", text)
 
 
+#: "Item 5 (POI 2) is deferred": an item of the user's list with what it is in parentheses, read as "Item 5: POI 2 ..."
+_ITEM_NAMED = re.compile(r"^\s*((?:(?:checklist|check list|list|action|agenda|to-?do|work)\s+)?item\s*(?:no\.?\s*|#\s*)?\d+)\s*\(([^()]{1,40})\)", re.I)
+
 #: "poi_1 = cone on the heat pad": a name given to a place
 _EQUALS = re.compile(r"\s*=\s*")
 
@@ -670,6 +677,29 @@ def _place_steps(texts: list[str], joined: set[int]) -> tuple[list[str], set[int
         steps = re.findall(_PLACE_STEP, text.strip()[m.start(2) if m.group(1) else 0:], re.I)
         out.extend(f"{'Then ' if n else ''}{place.strip()}: {work.strip()}" for n, (place, work) in enumerate(steps))
     return out, out_joined
+
+
+def _places_of_placeless(reading: Reading, first: int, before: int, k: int) -> bool:
+    """A sentence of places only ("Both POIs.", "Scope: POI 1 and POI 2") right after a sentence
+    whose work names no place at all gives that work its places (and is no work of its own)."""
+    mine, said = reading.frames[first:], [f for f in reading.frames[:first] if f.sentence == before]
+    work = [f for f in said if f.kind in ("inspect", "navigate")]
+    if before != k - 1 or not work or any(f.mentions or f.negative or f.places for f in said) or any(f.kind != "places" or f.negative for f in mine) \
+            or any(a >= first or b >= first for a, b in reading.then_pairs):
+        return False
+    mentions = [m for f in mine for m in f.mentions]
+    if not mentions or any(m.kind not in ("explicit", "all") for m in mentions) or len({m.kind for m in mentions}) > 1 \
+            or any(f.only for f in mine) != any(m.only for m in mentions):
+        return False  # ("Locations: poi_2 only": the label's noun may be read as every location too)
+    ids = {i for i, f in enumerate(reading.frames[:first]) if f.sentence == before}
+    ordered = any(a in ids or b in ids for a, b in (*reading.relations, *reading.then_pairs)) or len({f.step for f in work}) > 1
+    if ordered and not all(f.any_ for f in work):
+        return False  # "Thermal first, then visual. At both POIs.": at each place, or all of one before the other? left unread
+    for f in work:
+        f.mentions = list(mentions)
+        f.only = f.only or any(m.only for m in mentions)
+    del reading.frames[first:]
+    return True
 
 
 def _first_as_relations(reading: Reading) -> None:
@@ -721,7 +751,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     r = Reader(st)
     texts, r.joined = _place_steps(texts, joined or set())
     for k, text in enumerate(texts):
-        r.sentence(k, _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text))))
+        r.sentence(k, one_each(_ITEM_NAMED.sub(r"\1: \2", _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text))))))
     resolve_places(r)
     _reversed_orders(r.reading)
     _first_as_relations(r.reading)
