@@ -132,11 +132,20 @@ class ClauseReader(ReaderState):
         clause_start = 0  # where in `here` the clause after a "but" starts
 
         def agent_only(f: Frame) -> bool:
-            return f.agent is not None and not (f.senses or f.mentions or f.action or f.negative or f.same or f.all_senses) and f.kind == "inspect"
+            # ("Only the visual robot is needed: ...": the senses a robot is named by are its own)
+            return f.agent is not None and not (f.mentions or f.action or f.negative or f.same or f.all_senses) and f.kind == "inspect" \
+                and set(f.senses) <= set(self.senses.of_robot.get(f.agent, ()))
 
+        # "Spot-IR and Spot-RGB, please inspect ...": robots addressed together at the start of the
+        # sentence do the work after the comma, each in its own senses
+        addressed = self._addressed(w, items, groups)
+        label_team: list[str] = []
         for gi, g in enumerate(groups):
             lo, hi, lab, sp = g[0][0], g[-1][1], g[0][2], g[0][3]
             mine = [it for it in items if lo <= it.lo < hi]
+            if gi < len(addressed):
+                label_team.append(addressed[gi])
+                continue
             frame = self._frame(k, w, lo, hi, mine)
             if frame is None:
                 if lab in ("then", "before", "after", "until", "once"):
@@ -211,7 +220,7 @@ class ClauseReader(ReaderState):
                         f.in_order = f.in_order or f.group == said_with
                 continue
             if agent_only(frame) and gi + 1 < len(groups) and (w.tokens[g[-1][1]:g[-1][1] + 1] == [":"] or (
-                    gi == 0 and lo == 0 and w.tokens[g[-1][1]:g[-1][1] + 1] == [","])):
+                    gi == 0 and lo == 0 and w.tokens[g[-1][1]:g[-1][1] + 1] == [","] and (not frame.senses or self._addressed_by_description(w, lo, hi)))):
                 # "Spot-IR: thermal survey of both POIs": the robot does what follows the colon;
                 # "spot_ir, you take the same point": what follows the robot addressed
                 label_agent = frame.agent
@@ -240,6 +249,11 @@ class ClauseReader(ReaderState):
             if subject_agent is not None and frame.agent is None:
                 frame.agent, subject_agent = subject_agent, None
                 frame.senses = frame.senses or subject_senses
+            if label_team and frame.agent is None and frame.kind in ("inspect", "places"):
+                if not (frame.senses or frame.all_senses or frame.negative):
+                    frame.senses = [x for x in self.senses.all if any(x in self.senses.of_robot.get(r, ()) for r in label_team)]
+                if frame.kind == "places":
+                    frame.kind, frame.action, frame.scope = "inspect", True, False
             if label_agent is not None and frame.agent is None:
                 frame.agent = label_agent
                 if frame.kind == "places":
@@ -360,6 +374,29 @@ class ClauseReader(ReaderState):
     def _beside_senses(w: Words, it: Item, mine: list[Item], joins: Callable[[set[str]], bool]) -> bool:
         """Do the words between `it` and each sense said outright in its frame pass `joins`?"""
         return all(joins(set(w.tokens[s.hi:it.lo] if s.hi <= it.lo else w.tokens[it.hi:s.lo])) for s in mine if s.kind == "sense")
+
+    @staticmethod
+    def _addressed_by_description(w: Words, lo: int, hi: int) -> bool:
+        """"The dog with infrared, send him to ...": a robot named by what it carries, then a comma
+        ("The visual one, too" is the visual work again)."""
+        return any(t in ("with", "carrying", "equipped", "fitted", "having", "without", "lacking") for t in w.tokens[lo:hi])
+
+    def _addressed(self, w: Words, items: list[Item], groups: list[list[tuple[int, int, str, tuple[int, int]]]]) -> list[str]:
+        """The robots of "Spot-IR and Spot-RGB, please ...": two or more pieces from the start of the
+        sentence joined by "and", each only a robot (and the senses it is named by), then a comma
+        and more; [] otherwise."""
+        agents: list[str] = []
+        for gi, g in enumerate(groups):
+            lo, hi, lab = g[0][0], g[-1][1], g[0][2]
+            mine = [it for it in items if lo <= it.lo < hi]
+            robots = [str(it.value) for it in mine if it.kind == "agent"]
+            if (gi == 0) != (lab != "and") or len(robots) != 1 or not all(it.kind in ("agent", "sense") for it in mine) or (gi == 0 and lo != 0) \
+                    or not {str(it.value) for it in mine if it.kind == "sense"} <= set(self.senses.of_robot.get(robots[0], ())):
+                return []
+            agents.append(robots[0])
+            if w.tokens[hi:hi + 1] == [","]:
+                return agents if len(agents) > 1 and gi + 1 < len(groups) else []
+        return []
 
     @staticmethod
     def _senses_only(items: list[Item], lo: int, hi: int) -> bool:
