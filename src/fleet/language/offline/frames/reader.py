@@ -41,6 +41,10 @@ def applies(instruction: str, st: ParseState) -> bool:
     return not handles or not HOUSEHOLD.search(instruction.lower())
 
 
+#: a reference after senses that says only "at each of the places of the work" ("both sensors at each")
+_EACH_OF_THEM = frozenset({"each", "each one", "each of them", "every one", "both", "both of them", "all of them", "them all", "them both"})
+
+
 class Reader(ItemReaders, ClauseReader):
     """Reads the sentences of one instruction into frames, each reader marking the words it used."""
 
@@ -194,6 +198,7 @@ class Reader(ItemReaders, ClauseReader):
                 items.append(Item(mention.lo, mention.hi, "place", mention))
         self._correlatives(w, items)
         self._agents(w, items)
+        self._only_needed(w, items)
         self._benched(w, items)
         self._instruments(w, items)
         # "but do it for the first", "do that at POI 2 too": a pro-verb, the action said last (negated or not) at these places;
@@ -217,16 +222,33 @@ class Reader(ItemReaders, ClauseReader):
             if mention.kind == "ref" and mention.lo > 0 and w.tokens[mention.lo - 1] in ("have", "has", "get", "let", "make", "ask", "tell") \
                     and re.fullmatch(r"them(?: both| all)?|both of them|all of them|the two of them", mention.said):
                 continue  # "have them both do their thing there": the robots made to work, not places
+            if mention.kind == "ref" and mention.said == "it" and mention.lo > 0 and w.tokens[mention.lo - 1] in ("have", "let", "make", "ask", "tell") \
+                    and any(x.kind == "agent" for x in items) and re.match(r"(?:" + ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
+                continue  # "Only the visual robot is needed: have it describe both POIs": the robot said
             if mention.kind == "ref" and mention.said in ("both", "all") and mention.lo > 0 and w.tokens[mention.lo - 1] in ("then", ",", "and") \
                     and w.tokens[mention.hi:mention.hi + 1] == ["to"]:
                 continue  # "then both -> the far POI": the robots go, the place is said after the arrow
             items.append(Item(mention.lo, mention.hi, "place", mention))
+        # "a photo of POI 1 and one of POI 2", "a heat reading off the cone, then one off the bucket": the
+        # noun left out after "one" is the work said before it, as a pro-verb's
+        for i in range(1, len(w) - 2):
+            if w.tokens[i] == "one" and not w.used[i] and w.tokens[i - 1] in ("and", "then", ",", "plus", "&") \
+                    and w.tokens[i + 1] in ("of", "at", "for", "on", "from", "off") and any(
+                        it.kind == "place" and it.lo == i + 2 and it.value.kind in ("explicit", "all") for it in items):  # type: ignore[attr-defined]
+                w.use(i, i + 1)
+                items.append(Item(i, i + 1, "pro"))
         self._purpose(w, items)
         self._quantified(w, items)
         self._sense_words(w, items)
         self._negation(w, items)
         self._same(w, items)
         self._actions(w, items)
+        # "a heat reading off the cone", "RGB stills off POI 2": what is taken off a place is taken at it
+        # (only between the work and its place: "take POI 2 off the list" stays unread)
+        for it in [it for it in items if it.kind == "place" and it.lo > 1]:
+            if w.tokens[it.lo - 1] == "off" and not w.used[it.lo - 1] and any(
+                    x.hi == it.lo - 1 and x.kind in ("action", "sense", "wsense", "pro") for x in items):
+                w.use(it.lo - 1, it.lo)
         first_frame = len(self.reading.frames)
         agents = sorted((it for it in items if it.kind == "agent"), key=lambda it: it.lo)
         self._last_agent = str(agents[-1].value) if agents else self._last_agent
@@ -268,7 +290,17 @@ class Reader(ItemReaders, ClauseReader):
                                              and g.kind == prev.kind and not g.negative for x in g.senses)) or list(prev.senses)
             for f in mine:
                 f.kind, f.senses, f.action, f.scope = prev.kind, list(prev_senses), True, False
-        if self.reading.frames[first_frame:]:
+        whole_sentence = w.find(_RUN_TOGETHER) if prev is not None else []
+        related_here = any(a >= first_frame or b >= first_frame for a, b in (*self.reading.relations, *self.reading.then_pairs))
+        if whole_sentence and whole_sentence[0][:2] == (0, n) and not related_here:
+            # "They can run at the same time.", "Both may work simultaneously": a sentence of its own that
+            # the work said may overlap in time, what the schedule does anyway unless a rule says otherwise
+            # ("the same" in it is no copy of the work)
+            del self.reading.frames[first_frame:]
+            w.use(0, n)
+            self.reading.parallel.append(w.source(0, n))
+            self.reading.any_order.append(w.source(0, n))  # and no order between them: checked against the orders said
+        elif self.reading.frames[first_frame:]:
             # "Do both at every POI in parallel": what the schedule does anyway unless a rule says otherwise
             for a, b, _m in w.find(r"(?:all\s+)?(?:in parallel|simultaneously|concurrently|at the same time|at once)"
                                    r"(?:\s+(?:is|are|would be|will be)\s+(?:fine|ok|okay|allowed|acceptable|no problem))?", free=True):
@@ -357,12 +389,17 @@ class Reader(ItemReaders, ClauseReader):
         thermally": a piece that names only senses gives them to the sentence's work that names none."""
         fronted = r"(?:using|with|via|through|by means of|employing)\b"
         # ("Using only the infrared Spot, check ...": a robot said as the instrument is the work's robot too)
-        scopes = [f for f in mine if (f.senses or f.all_senses) and not (f.mentions or f.action or f.negative or f.same)
+        related = {i for rel in (*self.reading.relations, *self.reading.then_pairs) for i in rel}
+        ordered = {id(self.reading.frames[i]) for i in related}
+        # ("POI 1 first, then POI 2, both sensors at each": "at each" is the places of that work, one by
+        # one; "visual before thermal at each" is an order, not senses for the work)
+        scopes = [f for f in mine if (f.senses or f.all_senses) and not (f.action or f.negative or f.same)
+                  and (not f.mentions or (all(m.kind == "ref" and m.said in _EACH_OF_THEM for m in f.mentions)
+                                          and id(f) not in ordered and not (f.first or f.in_order)))
                   and (not f.agent or re.match(fronted, f.text.lower())) and f.kind == "inspect"]
         work = [f for f in mine if f not in scopes and f.kind == "inspect" and not f.senses and not f.all_senses and not f.negative
                 and (f.action or f.mentions)]
         sensed = [f for f in mine if f not in scopes and f.kind == "inspect" and f.senses and not f.negative and (f.action or f.mentions)]
-        related = {i for rel in (*self.reading.relations, *self.reading.then_pairs) for i in rel}
         # ("..., with the RGB before the IR at each one": a sense in an ordering is work, not an instrument)
         instrument = len(scopes) == 1 and re.match(fronted, scopes[0].text.lower()) is not None \
             and not scopes[0].first and not scopes[0].in_order and not any(self.reading.frames[i] is scopes[0] for i in related)
@@ -555,6 +592,9 @@ def _an(word: str) -> str:
 _ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|locations?|sites?|targets?|both|all|every|each|[a-z]+[_ ]?\d+|"
                              r"the\s+(?:\w+\s+)?(?:pois?|points?(?: of interest)?|locations?|sites?|targets?|spots?))\b)", re.I)
 
+#: a sentence that the work said may overlap in time: "They can run at the same time", "the two may work in parallel"
+_RUN_TOGETHER = (r"(?:and\s+|but\s+)?(?:they|both|both of them|the two|the two of them|the robots|both robots|the two robots|these|those)\s+(?:can|may|could|are free to|are allowed to|are welcome to)\s+"
+                 r"(?:run|work|go|operate|happen|proceed|be done)\s+(?:at the same time|simultaneously|in parallel|concurrently|at once)(?:\s*,?\s*(?:that's|that is)\s+(?:fine|ok|okay))?")
 #: the whole of the work, said of places ("everything at both POIs")
 _EVERYTHING = re.compile(r"^(?:(?:please|just|then|and)\s+)*(?:do\s+|perform\s+|run\s+)?(?:everything|all (?:the )?(?:work|tasks|jobs|inspections|checks))"
                          r"(?=\s+(?:at|on|for|in)\b)(?!.*\b(?:is|are|was|were|has|have|be|been|gets?|done|finished|complete|completed|over)\b)")
