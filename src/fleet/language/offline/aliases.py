@@ -71,6 +71,18 @@ def define(words: Words, team: Mission, aliases: dict[str, str]) -> list[tuple[s
                 aliases.setdefault(key, loc)
             out.append((words.source(c0 + 1, c1), keys(name.split())))
             words.use(c0 + 1, c1 + (1 if c1 < len(words) and words.tokens[c1] == "," else 0))
+    # "let's call poi_1 'A' and poi_2 'B'", "let me call poi_2 point A", "we'll refer to POI 1 as alpha"
+    one = r"(" + ids + r"|(?:poi|point of interest|point)\s*#?\s*\d+)\s+(?:as\s+)?(?:(?:point|poi|location|site|spot)\s+)?([a-z]+)"
+    for a, b, m in words.find(r"(?:(?:let's|let us|let me|i'll|we'll|i will|we will|we|i)\s+)?(?:call|name|label|refer to)\s+" + one
+                              + r"(?:\s*(?:,|and)\s*(?:\s*and\s+)?" + one + r")*", free=True):
+        given = re.findall(one, m.group(0))
+        places = [(_place_of(team, loc), name) for loc, name in given]
+        if not all(loc is not None and (len(name) == 1 or _name_words([name])) for loc, name in places):
+            continue
+        for loc, name in places:
+            aliases.setdefault(name, str(loc))
+        words.use(a, b)
+        out.append((words.source(a, b), [name for _loc, name in places]))
     # "poi_1 (the cone over the heat pad)": the parenthesis names the place before it
     for a, b, m in words.find(r"(" + ids + r")\s+\(\s*(?:" + _ARTICLE + r"\s+)?([a-z ]+?)\s*\)", free=True):
         name = m.group(2).split()
@@ -81,9 +93,40 @@ def define(words: Words, team: Mission, aliases: dict[str, str]) -> list[tuple[s
     return out
 
 
+def _place_of(team: Mission, said: str) -> str | None:
+    """A location id as said in a definition: "poi_1", "POI 1", "point of interest 2"."""
+    if said in team.location_ids:
+        return said
+    n = re.sub(r"\D", "", said)
+    found = [loc for loc in team.location_ids if re.match(r"^(?:poi|point|target|site)", loc) and re.sub(r"\D", "", loc) == n]
+    return found[0] if len(found) == 1 else None
+
+
+#: where a letter a place was called by stands for it: "A: thermal only", "at B", "A's photo", "point A"
+_LETTER_BEFORE = frozenset(_split("at of for to on off from point poi location site spot and , ; : ( then before after"))
+_LETTER_AFTER = frozenset(_split("'s : , ; ) and or first then last before after only too"))
+
+
+def letters(words: Words, aliases: dict[str, str], lo: int, hi: int) -> list[tuple[int, int, str]]:
+    """The letters the instruction called places by, where they stand for them: written as a
+    capital, after a preposition or a place noun or before a colon, never the article "A"."""
+    out: list[tuple[int, int, str]] = []
+    for i in range(lo, hi):
+        tok = words.tokens[i]
+        if len(tok) != 1 or tok not in aliases or words.used[i] or words.source(i, i + 1) != tok.upper():
+            continue
+        before = words.tokens[i - 1] if i > 0 else ""
+        after = words.tokens[i + 1] if i + 1 < len(words) else ""
+        if after in _LETTER_AFTER or after == "" or before in _LETTER_BEFORE - {"", "and"}:
+            start = i - 1 if before in ("point", "poi", "location", "site", "spot") and not words.used[i - 1] else i
+            out.append((start, i + 1, tok))
+    return out
+
+
 def pattern(aliases: dict[str, str]) -> str | None:
-    """A regex of the names, longest first, after a determiner ("the ice bucket", "that cone")."""
-    if not aliases:
+    """A regex of the names, longest first, after a determiner ("the ice bucket", "that cone");
+    a letter ("A") is found by `letters`."""
+    if not any(len(k) > 1 for k in aliases):
         return None
-    names = "|".join(re.escape(k).replace(r"\ ", r"\s+") for k in sorted(aliases, key=len, reverse=True))
+    names = "|".join(re.escape(k).replace(r"\ ", r"\s+") for k in sorted(aliases, key=len, reverse=True) if len(k) > 1)
     return r"(?:the|that|this|our)\s+(" + names + r")"

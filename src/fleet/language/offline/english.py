@@ -80,5 +80,6 @@ _WORDS = """
     visions vocation vocations void wafts waifs wails waists wallowed wanes watchers watts weeded weeds weeing
     weeks weep weeping weeps whale wheat whens whiled whiles whine white whits width wight wile witched
     witches witching wither wits woks words worms wounding writs yapped yapping zapped zapping zests zither
+    shills sills spills stalls stiles stilts swills
 """
 NEAR_DOMAIN_WORDS: frozenset[str] = frozenset(_WORDS.split())

@@ -15,6 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from fleet.language.offline import descriptions
+from fleet.language.offline.aliases import letters as alias_letters
 from fleet.language.offline.aliases import pattern as alias_pattern
 from fleet.language.offline.words import Words
 from fleet.model import Mission
@@ -180,13 +181,16 @@ def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
         else:
             add(a, b, Mention(a, b, (loc,), "explicit"))
-    ref = (r"(?:\s+(?:(?:to|from)\s+)?(?:the\s+)?(" + ids + r"|start|starting point|start point|robots|base|"
+    ref = (r"(?:\s+(?:away\s+)?(?:(?:to|from)\s+)?(?:the\s+)?(" + ids + r"|start|starting point|start point|robots|base|"
            r"where (?:the robots|they|both robots|the team) (?:start|begin|are)|their start(?:ing point)?))?")
-    # "the far POI", "the near one", a heading's "near POI" (never the preposition "near POI 1")
-    for a, b, m in words.find(r"(?:the\s+)?(far|near)\s+(?:" + _NOUN + r"|one)(?!\s*(?:\d|#|no\b|number))", lo, hi, free=True):
-        if words.tokens[a] != "the" and words.tokens[a - 1:a] not in ([], [","], [":"], [";"], ["("], ["then"], ["and"], ["-"]):
+    # "the far POI", "the near one", "the close one", a heading's "near POI" (never the preposition
+    # "near POI 1"); "Thermal Spot to near POI": after "to" it is no preposition either
+    for a, b, m in words.find(r"(?:the\s+)?(far|near|close|distant|faraway|far-away)\s+(?:" + _NOUN + r"|one)(?!\s*(?:\d|#|no\b|number))", lo, hi, free=True):
+        if words.tokens[a] != "the" and words.tokens[a - 1:a] not in ([], [","], [":"], [";"], ["("], ["then"], ["and"], ["-"], ["to"]):
             continue  # "near POIs" after a verb is the preposition; "Scope: near POI, then far POI" names one
-        loc = _by_distance(team, 1 if m.group(1) == "near" else -1, None)
+        if words.tokens[a] != "the" and m.group(1) == "close":
+            continue  # "close POIs": only "the close one" names a place
+        loc = _by_distance(team, 1 if m.group(1) in ("near", "close") else -1, None)
         add(a, b, Mention(a, b, (loc,), "explicit") if loc is not None else Mention(a, b, (), "unknown", said=words.source(a, b)))
     for a, b, m in words.find(r"(?:the|whichever)\s+(?:" + _NOUN + r"|one)\s+(?:that\s+is\s+|that's\s+|which\s+is\s+|is\s+)?(?:the\s+)?(" + _NEAR_WORD + r")" + ref
                               + r"|(?:the\s+)?(" + _NEAR_WORD + r")\s+(?:" + _NOUN + r"|one)" + ref
@@ -236,6 +240,8 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         for a, b, m in words.find(named, lo, hi, free=True):
             name = re.sub(r"\s+", " ", m.group(1))
             add(a, b, Mention(a, b, ((aliases or {})[name],), "explicit", said=name))
+    for a, b, name in alias_letters(words, aliases or {}, lo, hi):
+        add(a, b, Mention(a, b, ((aliases or {})[name],), "explicit", said=name))
     lex = descriptions.Lexicon.of(team, aliases)
     for ph in descriptions.phrases(words, lo, hi, lex):
         if ph.why:
@@ -283,6 +289,14 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     for a, b, _m in words.find(r"(?:neither|no)\s+(?:single\s+)?" + sing + r"(?!\s*(?:\d|_|one\b|two\b))", lo, hi, free=True):
         if ps and words.tokens[a + 1] != "single":
             add(a + 1, b, Mention(a + 1, b, tuple(ps), "all", distributive=True))
+    # "the second of the two points", "the first of our two POIs": the team's points of interest, by rank
+    for a, b, m in words.find(r"(?:the\s+)?(" + ords + r")\s+(?:one\s+)?of\s+(?:the|our|your)\s+(?:(" + _NUM + r")\s+)?" + _NOUN_PL, lo, hi, free=True):
+        k = _ORDINALS[m.group(1)]
+        total = _num(m.group(2)) if m.group(2) else len(ps)
+        if ps and total == len(ps) and (k == -1 or k <= len(ps)):
+            add(a, b, Mention(a, b, (ps[k - 1] if k > 0 else ps[-1],), "explicit"))
+        else:
+            add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
     # "the first of those", "the second of them": one of the places said last, by its rank
     for a, b, m in words.find(r"(?:the\s+)?(" + ords + r")\s+(?:one\s+)?of\s+(?:those|these|them|the two|the pair|the " + _NOUN_PL + r")", lo, hi, free=True):
         add(a, b, Mention(a, b, (), "ref", said="the " + m.group(1)))
@@ -375,11 +389,11 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
                               r"them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+other)|both|there|which|"
                               r"(?:(?:that|this|the)\s+)?(?:very\s+)?same\s+(?:" + _NOUN + r"|one|spot|place|location)|"
-                              r"(?:a|any|that|this|the same)\s+" + _NOUN + r"|(?:that|this)\s+one(?!\s+(?:robot|spot|unit|drone)\b)", lo, hi, free=True):
+                              r"(?:a|any|that|this|the same)\s+" + _NOUN + r"|(?:that|this)\s+one\s+(?:place|location)\b|(?:that|this)\s+one(?!\s+(?:robot|spot|unit|drone)\b)", lo, hi, free=True):
         t = m.group(0)
         # a singular reference to places said together is bound place by place ("the visual
         # inspection waits until the thermal inspection of that POI is done")
-        singular = t in ("it", "its", "each", "which", "that one", "this one") or t.startswith(("each of", "either of", "each one", "every one", "each single", "every single")) \
+        singular = t in ("it", "its", "each", "which", "that one", "this one", "that one place", "this one place") or t.startswith(("each of", "either of", "each one", "every one", "each single", "every single")) \
             or re.match(r"(?:a|any|that|this|the same)\s", t) is not None \
             or "same" in t
         add(a, b, Mention(a, b, (), "ref", distributive=singular, said=t))

@@ -35,7 +35,8 @@ SENSE_MODIFIERS: dict[str, tuple[str, ...]] = {
 #: nouns that name a reading of one sense on their own ("a photo" is visual)
 SENSE_NOUNS: dict[str, tuple[str, ...]] = {
     "visual": ("photo", "photos", "photograph", "photographs", "picture", "pictures", "snapshot", "snapshots",
-               "visuals", "video", "videos", "footage", "film", "photography", "pic", "pics", "appearance", "appearances"),
+               "visuals", "video", "videos", "footage", "film", "photography", "pic", "pics", "appearance", "appearances", "stills",
+               "description", "descriptions"),
     "thermal": ("thermogram", "thermograms", "thermograph", "thermographs", "thermography", "temperature", "temperatures",
                 "heatmap", "heatmaps", "heat-map", "heat-maps", "warmth"),
     "acoustic": ("recording", "recordings"),
@@ -43,7 +44,9 @@ SENSE_NOUNS: dict[str, tuple[str, ...]] = {
 #: verbs that name an inspection of one sense ("photograph POI 1")
 SENSE_VERBS: dict[str, tuple[str, ...]] = {
     "visual": ("photograph", "photographs", "photographed", "photographing", "film", "films", "filmed", "filming", "snap", "snapped",
-               "video", "videos", "videoed", "videotape", "videotaped", "eyeball", "eyeballs", "eyeballed", "eyeballing"),
+               "video", "videos", "videoed", "videotape", "videotaped", "eyeball", "eyeballs", "eyeballed", "eyeballing",
+               # what the vision-language model does: "have it describe both POIs"
+               "describe", "describes", "described", "describing"),
     "acoustic": ("listen", "listened"),
     "gas": ("sniff", "sniffed", "smell"),
 }

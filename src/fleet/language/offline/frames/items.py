@@ -44,7 +44,8 @@ _BENCH_BEFORE = r"(?:leave|leaving|keep|keeping|don't send|do not send|don't use
 _BENCH_TAIL = (r"(?:at\s+home|home|behind|back|at\s+(?:the\s+)?(?:base|dock|station)|docked|parked|in\s+reserve|on\s+standby|idle|out(?:\s+of\s+(?:it|this|the\s+(?:job|plan|mission|run)))?)"
                r"(?:\s+(?:today|this time|for (?:now|today|this one)))?")
 _BENCH_AFTER = (r"(?:(?:should|can|will|may|must|is to|gets to)\s+)?(?:stays?|staying|remains?|remaining|sits?|sitting|is staying|is sitting|rests?|resting)\s+"
-                r"(?:(?:this one|this|it|today's run)\s+)?" + _BENCH_TAIL + r"|(?:is|stays|remains)\s+(?:benched|off|out|off duty|not (?:needed|coming|used|required))"
+                r"(?:(?:this one|this|it|today's run)\s+)?" + _BENCH_TAIL + r"|(?:(?:is|stays|remains)\s+(?:benched|off|out|off duty|not (?:needed|coming|used|required))"
+                r"|(?:isn't|won't be|will not be)\s+(?:needed|coming|used|required)(?:\s+at all)?)"
                 r"(?:\s+(?:today|this time|for (?:now|today|this one)))?")
 
 
@@ -81,6 +82,13 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             # "with both sensors" names every instrument, as "with both cameras" does
             items.append(Item(a, b, "all", "instrument" if w.tokens[b - 1] in ("sensors", "modalities", "senses") else None))
+        # "with everything we have", "using all you've got": every instrument of the team
+        # ("we have" may be taken as framing already: only "with everything" has to be free)
+        for a, b, _m in w.find(r"(?:with|using)\s+(?:everything|all|whatever)\s+(?:(?:that\s+)?(?:we|you|they|the team|the robots)\s+(?:have|has|'ve got|have got|got|carry|bring)|available|on hand)"):
+            if any(w.used[a:a + 2]):
+                continue
+            w.use(a, b)
+            items.append(Item(a, b, "all", "instrument"))
         # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
         sense = r"(?:(?:a|an|the)\s+)?(?:" + SENSE_ALT + r"|looks)"
         for a, b, _m in w.find(r"both(?=\s+" + sense + r"(?:\s+\S+){0,3}?\s+(?:and|&|plus|as well as|or)\s+" + sense + r")", free=True):
@@ -120,9 +128,14 @@ class ItemReaders(ReaderState):
                         w.joined(max(0, a - 2), a) == "prior to":
                     items.append(Item(a, b, "any"))  # "after the two inspections": the work said, not new work
 
+        # "both sensors each time", "IR and RGB every time": at each of the places, which the work's places say
+        for it in [it for it in items if it.kind == "all"]:
+            if w.joined(it.hi, it.hi + 2) in ("each time", "every time") and w.tokens[it.hi + 2:it.hi + 3] in ([], [","], [";"], [")"]):
+                w.use(it.hi, it.hi + 2)
+
     def _agents(self, w: Words, items: list[Item]) -> None:
         for pat, rid in self.robot_names:
-            for a, b, _m in w.find(r"(?:have|get|let|ask|tell|use|send|with|by|using)?\s*(?:" + pat + r")(?:\s*'s)?", free=True):
+            for a, b, _m in w.find(r"(?:have|get|let|ask|tell|use|send|dispatch|deploy|assign|station|bring|route|with|by|using)?\s*(?:" + pat + r")(?:\s*'s)?", free=True):
                 w.use(a, b)
                 items.append(Item(a, b, "agent", rid))
         # "the IR Spot", "the RGB one", "the thermal robot"
@@ -139,6 +152,27 @@ class ItemReaders(ReaderState):
             items.extend(Item(a, b, "sense", s) for s in said)
             if len(robots) == 1:
                 items.append(Item(a, b, "agent", robots[0]))
+        # "the robot with infrared", "the dog with the colour camera", "the one carrying the thermal imager"
+        having = (r"(?:have|get|let|by|with|using)?\s*the\s+(?:robot|spot|one|unit|dog|bot)\s+(?:with|carrying|having|(?:that|which)\s+(?:has|carries)|"
+                  r"(?:equipped|fitted|outfitted)\s+with)\s+(?:an?\s+|the\s+|its\s+)?(" + mods + r")(?:\s+(?:camera|cam|sensor|imager|vision|sensing|imaging|model|language model|vision model))?")
+        for a, b, m in w.find(having, free=True):
+            said = [s for s in self.senses.all if any(x in SENSE_MODIFIERS[s] or sense_of_instrument(x) == s
+                                                      for x in modifier_words(m.group(1) or m.group(2)))]
+            robots = [r for r, ss in self.senses.of_robot.items() if set(said) & set(ss)]
+            if len(robots) == 1:
+                w.use(a, b)
+                items.extend(Item(a, b, "sense", s) for s in said)
+                items.append(Item(a, b, "agent", robots[0]))
+        # "the robot that can't see heat", "the one without the thermal camera": the robot lacking the sense said
+        lacking = (r"(?:have|get|let|by|with|using)?\s*the\s+(?:robot|spot|one|unit|dog|bot)\s+(?:(?:that|which)\s+)?(?:(?:can't|cannot|can not|doesn't|does not|isn't able to)\s+"
+                   r"(?:see|sees|sense|detect|measure|do|read|image|pick up|have|carry)|without|lacking|with no|(?:that|which)\s+(?:has|carries)\s+no)\s+(?:an?\s+|the\s+|any\s+)?"
+                   r"((?:" + SENSE_ALT + r")(?:\s*(?:/|-|and|or)\s*(?:" + SENSE_ALT + r"))*)(?:\s+(?:camera|sensor|imager|vision|sensing|imaging))?")
+        for a, b, m in w.find(lacking, free=True):
+            lacked = {x for x in (sense_of_word(t) for t in re.split(r"[\s/-]+", m.group(1))) if x is not None}
+            without = [r for r, ss in self.senses.of_robot.items() if lacked and not lacked & set(ss)]
+            if len(without) == 1:
+                w.use(a, b)
+                items.append(Item(a, b, "agent", without[0]))
         # "the other robot", "with the other Spot": the robot of the team that is not the one named last
         for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover|dog|bot)(?:\s*'s)?|the other one(?=\s+(?:should|must|will|can|could|may|"
                                r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?))", free=True):
@@ -183,6 +217,19 @@ class ItemReaders(ReaderState):
             items.append(Item(a, b, "all"))
         for a, b, _m in w.find(r"(?:on|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
             w.use(a, b)  # "the IR camera on one Spot, the RGB camera on the other"
+
+    def _only_needed(self, w: Words, items: list[Item]) -> None:
+        """"Only the visual robot is needed: have it ...", "just Spot-RGB is required:": the robot that
+        does the work after the colon (work another robot's senses need is refused there)."""
+        for it in [it for it in items if it.kind == "agent"]:
+            said_only = w.tokens[it.lo] in ("only", "just") or (it.lo > 0 and w.tokens[it.lo - 1] in ("only", "just") and not w.used[it.lo - 1])
+            if not said_only:
+                continue
+            tail = [(a, b) for a, b, _m in w.find(r"(?:is|will be)\s+(?:needed|required|enough|necessary|used)(?:\s+(?:today|here|for this(?: one)?))?(?=\s*:)",
+                                                    it.hi, min(len(w), it.hi + 6), free=True) if a == it.hi]
+            if tail:
+                w.use(it.lo - 1 if w.tokens[it.lo] not in ("only", "just") else it.lo, it.lo)
+                w.use(*tail[0])
 
     def _benched(self, w: Words, items: list[Item]) -> None:
         """"Leave the RGB unit at home", "Spot-IR stays home today", "the IR dog sits this one out",
@@ -291,6 +338,12 @@ class ItemReaders(ReaderState):
             items.append(Item(a, b, "respectively"))
         for a, b, _m in w.find(r"(?:is|are)\s+(?:the\s+)?only\s+(?:thing|task|job|work|inspection|check)s?(?:\s+(?:needed|required|wanted|to do|we need|i need|asked for))?", free=True):
             w.use(a, b)  # "Thermal characterization of poi_2 is the only thing needed"
+            items.append(Item(a, b, "only"))
+        for a, b, _m in w.find(r"(?:is|are)\s+(?:the\s+)?only\s+(?:one|place|point|poi|location|spot)s?\s+(?:that\s+)?(?:we|i)\s+(?:care about|need|want|are interested in|'re interested in|am interested in|'m interested in)"
+                               r"|(?:is|are)\s+(?:the\s+)?only\s+(?:one|place|point|poi|location|spot)s?\s+that\s+matters?", free=True):
+            if any(f.kind in ("inspect", "navigate") and not f.negative for f in self.reading.frames):
+                continue  # after work said elsewhere it may take some back: left unread
+            w.use(a, b)  # "the second of the two points is the only one we care about": that place only
             items.append(Item(a, b, "only"))
         for a, b, _m in w.find(r"(?:only|solely|exclusively)(?!\s+(?:then|after|when|once|before|until|till|if|as soon|following|prior))|alone|"
                                r"(?:and\s+|but\s+)?(?:nowhere|no ?where|no place) else", free=True):

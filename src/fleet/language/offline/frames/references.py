@@ -289,7 +289,7 @@ def _agent_event(r: ReaderState, i: int) -> bool:
 def resolve_senses(r: ReaderState) -> None:
     frames = r.reading.frames
     for i, f in enumerate(frames):
-        if f.kind != "inspect":
+        if f.kind != "inspect" and not (f.kind == "navigate" and f.agent is not None):
             continue
         if _agent_event(r, i):
             # "once spot_ir is done there", "with spot_rgb waiting until spot_ir is completely
@@ -339,6 +339,13 @@ def resolve_senses(r: ReaderState) -> None:
             # "spot_rgb first at each POI": the robot's own work asked for elsewhere, first
             f.senses = [x for x in r.senses.of_robot.get(f.agent, ()) if any(x in g.senses for g in frames if g is not f and not g.negative)]
             f.action = True
+        elif f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places", "navigate") and f.places \
+                and set(f.places) <= set(placefind.pois(r.team)) and r.senses.of_robot.get(f.agent) and not (f.negative or f.first) \
+                and not any(m.kind == "ref" and m.said in ("both", "all", "each") for m in f.mentions):
+            # "Send spot_rgb to the traffic cone", "spot_ir -> POI 1, POI 2", "Use Spot-IR on the closest
+            # POI": a robot sent to points of interest with nothing said to do there does its own work there
+            # ("Spot-IR gets both": both places, or both kinds of work? left unread)
+            f.senses, f.kind, f.action, f.scope = list(r.senses.of_robot[f.agent]), "inspect", True, False
         elif f.agent is not None and not (acting or f.senses or f.all_senses) and f.kind in ("inspect", "places"):
             # "Send spot_ir home": a trip of one named robot; the plan could give it to another
             f.bad_agent = f"what {f.agent} should do there is not understood (a trip of one named robot cannot be planned)"
