@@ -61,7 +61,7 @@ FILLER_PHRASES = (
     r"will you|would you mind|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"(?:with|bearing|keeping|having)\s+(?:that|this|these|those|all that|all this)\s+in mind|(?:i am\s+|we are\s+|i'm\s+|we're\s+)?requesting|alike|"
-    r"in addition(?!\s+to\b)|(?:re|regarding)\s*:?\s*(?:today\s*'s|tomorrow\s*'s|this|the|our|your)\s+(?:run|trial|session|mission|test|job|sortie)(?=\s*,)|(?:for (?:clarity|the record|reference)|to be clear|just to be clear|to avoid confusion)(?=\s*,)|for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
+    r"in addition(?!\s+to\b)|by the end(?:\s+of\s+(?:the|today\s*'s|this)\s+(?:run|day|mission|session|trial))?(?=\s*,?\s*(?:i|we)\s+(?:want|need|would like|'d like)\b)|(?:,\s*)?(?:how copy|do you copy|copy that|roger(?: that)?|over and out)(?=\s*(?:[,;]|$))|(?:re|regarding)\s*:?\s*(?:today\s*'s|tomorrow\s*'s|this|the|our|your)\s+(?:run|trial|session|mission|test|job|sortie)(?=\s*,)|(?:for (?:clarity|the record|reference)|to be clear|just to be clear|to avoid confusion)(?=\s*,)|for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
     r"(?:would|will|'d) be (?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
     r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after|(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+(?:looking|hoping|asking)\s+for|"
     # framing of the request itself: "The goal is ...", "What I need from the team: ...", "... is what's needed", "Completion of ..."
