@@ -15,7 +15,8 @@ unused is an unread span, so nothing is dropped in silence.
 
 Modules: `reader` (the sentences, one by one), `items` (what each word says), `clauses` (pieces,
 frames and the relations between them), `references` (what the frames refer to), `tasks` (the
-reading as operations), `model` (items, frames, the reading), `lexicon` (the words).
+reading as operations), `team_facts` (what the speaker says the team is), `model` (items, frames,
+the reading), `lexicon` (the words).
 """
 
 from __future__ import annotations

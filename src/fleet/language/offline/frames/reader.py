@@ -24,6 +24,7 @@ from fleet.language.offline.frames.lexicon import (
 )
 from fleet.language.offline.frames.model import Frame, Item, Reading
 from fleet.language.offline.frames.references import copy_same, parallel_whole_work, resolve_places, resolve_senses
+from fleet.language.offline.frames.team_facts import read_team_facts
 from fleet.language.offline.remarks import use_remarks
 from fleet.language.offline.senses import SENSE_VERBS, Senses
 from fleet.language.offline.state import ParseState
@@ -107,6 +108,7 @@ class Reader(ItemReaders, ClauseReader):
         counted = read_label(w)
         whole = read_counts(w)
         self.reading.unread.extend(read_place_count(w, self.team, self.aliases))
+        self.reading.unread.extend(read_team_facts(w, self.team, self.senses))
         self.reading.counts.extend((c.said, c.n) for c in whole)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
@@ -243,12 +245,20 @@ class Reader(ItemReaders, ClauseReader):
         self._negation(w, items)
         self._same(w, items)
         self._actions(w, items)
-        # "a heat reading off the cone", "RGB stills off POI 2": what is taken off a place is taken at it
-        # (only between the work and its place: "take POI 2 off the list" stays unread)
+        # "a heat reading off the cone", "RGB stills off POI 2": what is taken off a place is taken at it;
+        # "a visual question about each POI": asked of it (only between the work and its place: "take
+        # POI 2 off the list" stays unread)
         for it in [it for it in items if it.kind == "place" and it.lo > 1]:
-            if w.tokens[it.lo - 1] == "off" and not w.used[it.lo - 1] and any(
+            if w.tokens[it.lo - 1] in ("off", "about", "regarding", "concerning") and not w.used[it.lo - 1] and any(
                     x.hi == it.lo - 1 and x.kind in ("action", "sense", "wsense", "pro") for x in items):
                 w.use(it.lo - 1, it.lo)
+        # "the two places marked on the map", "the POIs shown on the plan": where they are drawn, not more places
+        for it in [it for it in items if it.kind == "place"]:
+            for a, b, _m in w.find(r"(?:that are\s+|which are\s+)?(?:marked|shown|drawn|indicated|highlighted|pinned|flagged|labell?ed)\s+(?:on|in)\s+(?:the|your|our|my)\s+(?:map|plan|chart|site plan|floor plan|screen|sheet|diagram)",
+                                   it.hi, min(len(w), it.hi + 8)):
+                if a == it.hi and not w.used[a]:
+                    w.use(a, b)
+                    items[:] = [x for x in items if not (x.kind == "action" and a <= x.lo < b)]  # "map" is no mapping here
         first_frame = len(self.reading.frames)
         agents = sorted((it for it in items if it.kind == "agent"), key=lambda it: it.lo)
         self._last_agent = str(agents[-1].value) if agents else self._last_agent
@@ -256,6 +266,7 @@ class Reader(ItemReaders, ClauseReader):
         mine = self.reading.frames[first_frame:]
         self._relate_steps(w, first_frame, step_refs)
         self._sense_scope(mine)
+        self._completes_sentence_before(k, first_frame)
         for f in mine:
             said = {s for g in mine if g.group == f.group for s in g.senses}
             if f.instruments and f.senses and said == set(f.senses) and said < set(self.senses.all):
@@ -418,6 +429,37 @@ class Reader(ItemReaders, ClauseReader):
             f.missing = f.missing + scopes[0].missing
             f.agent = f.agent or scopes[0].agent
         scopes[0].kind, scopes[0].missing = "senses", []
+
+    def _completes_sentence_before(self, k: int, first_frame: int) -> None:
+        """"POI 1 first, POI 2 second. Both sensors at each.": senses said alone (at most "at each")
+        are those of the places the sentence before ordered with no work said; "All the IR work first,
+        then all the RGB work. Both POIs, both sensors.": places said alone are those of the work the
+        sentence before ordered with no places (the senses said with them add nothing new)."""
+        frames = self.reading.frames
+        mine, before = frames[first_frame:], [f for f in frames[:first_frame] if f.sentence == k - 1]
+        if not mine or not before or any(f.negative or f.same or f.agent for f in (*mine, *before)) \
+                or any(first_frame <= i for rel in (*self.reading.relations, *self.reading.then_pairs) for i in rel if mine[0].kind != "inspect"):
+            return
+        each = all(m.kind == "ref" and m.said in _EACH_OF_THEM for m in mine[0].mentions)
+        senses_only = mine[0].kind == "inspect" and (mine[0].senses or mine[0].all_senses) and each \
+            and all(f.kind == "places" for f in mine[1:])
+        unsensed = all(f.kind in ("inspect", "places") and not (f.senses or f.all_senses) and f.mentions
+                       and all(m.kind == "explicit" for m in f.mentions) for f in before)
+        if senses_only and unsensed and len(before) > 1:
+            for f in before:
+                f.senses, f.all_senses = list(mine[0].senses), mine[0].all_senses
+                f.kind, f.action, f.scope = "inspect", True, False
+            mine[0].kind = "senses"
+            return
+        placed = [f for f in mine if f.kind == "places" and f.mentions and all(m.kind in ("explicit", "all") for m in f.mentions)]
+        said = {x for f in before for x in f.senses}
+        rest = [f for f in mine if f not in placed]
+        if len(placed) == 1 and len(mine) <= 2 and all(f.kind == "inspect" and not f.action and not f.mentions and set(f.senses) <= said for f in rest) \
+                and all(f.kind == "inspect" and f.senses and not f.mentions for f in before) and len(before) > 1 \
+                and not any(first_frame <= i for rel in (*self.reading.relations, *self.reading.then_pairs) for i in rel):
+            for f in before:
+                f.mentions = list(placed[0].mentions)
+            del frames[first_frame:]
 
     def _said_not_planned(self, w: Words) -> None:
         """What the plan cannot carry, reported and never read as something else: a robot as what is
