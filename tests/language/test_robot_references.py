@@ -133,6 +133,7 @@ def test_an_order_of_senses_at_each_place_is_not_a_sense_for_the_work() -> None:
     ("spot_ir and spot_rgb, take photos of POI 1.", {V1: []}),
     ("Just Spot-RGB is required: have it describe POI 1.", {V1: []}),
     ("Survey the cone and the bucket with everything we have.", {V1: [], T1: [], V2: [], T2: []}),
+    ("Spot-RGB takes POI 2 and its teammate takes POI 1.", {V2: [], T1: []}),
 ])
 def test_robots_by_what_they_carry_addressed_or_the_only_one_needed(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -181,4 +182,54 @@ def test_a_place_by_its_rank_the_only_one_that_matters_and_overlap_in_time(text:
     "Photograph POI 1 and heat-scan POI 2. They can work simultaneously. Only one robot per POI at a time.",
 ])
 def test_a_rank_of_no_place_an_only_after_work_or_overlap_against_an_order_is_refused(text: str) -> None:
+    assert refused(text)
+
+
+# what is asked about a place, where the places are drawn, and radio sign-offs --------------------------------
+@pytest.mark.parametrize(("text", "want"), [
+    ("Have the vision model answer a visual question regarding POI 2.", {V2: []}),
+    ("Heat-scan the two points shown on the site plan.", {T1: [], T2: []}),
+    ("Photograph POI 1 and heat-scan POI 2, do you copy.", {V1: [], T2: []}),
+])
+def test_a_question_about_a_place_places_on_a_map_and_radio_words(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_a_place_drawn_on_a_map_is_no_work_without_a_verb() -> None:
+    assert refused("The POIs marked on the map.")
+
+
+# what the speaker says the team is ------------------------------------------------------------------
+@pytest.mark.parametrize(("text", "want"), [
+    ("We've got two robots, one with an RGB camera and one with an infrared camera. Photograph POI 1.", {V1: []}),
+    ("There are two robots: one has a regular camera, the other has a heat camera. Heat-scan POI 2.", {T2: []}),
+    ("By the end of the day we want a photo of POI 2.", {V2: []}),
+])
+def test_a_statement_of_the_team_that_agrees_with_it_is_read(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "We have three robots. Photograph POI 1.",  # the team has two
+    "I have two robots, one with a thermal camera and one with an infrared camera. Photograph POI 1.",  # both thermal
+])
+def test_a_statement_of_the_team_that_disagrees_with_it_is_refused(text: str) -> None:
+    assert refused(text)
+
+
+# a sentence that completes the ordered work of the sentence before ------------------------------------
+@pytest.mark.parametrize(("text", "want"), [
+    ("The bucket first, the cone second. Both sensors at each.", {T2: [], V2: [], T1: [T2, V2], V1: [T2, V2]}),
+    ("POI 2 first, then POI 1. Heat scans.", {T2: [], T1: [T2]}),
+    ("Visual first, then thermal. Both POIs.", {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}),
+])
+def test_a_sentence_of_senses_or_places_completes_the_ordered_work_before(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "POI 2 first, then POI 1. Photograph POI 2.",  # new work of its own, not the senses of the places before
+    "Visual first, then thermal. Both POIs, with a heat scan of POI 1 too.",
+])
+def test_a_sentence_with_work_of_its_own_does_not_complete_the_one_before(text: str) -> None:
     assert refused(text)

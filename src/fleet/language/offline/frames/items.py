@@ -174,7 +174,8 @@ class ItemReaders(ReaderState):
                 w.use(a, b)
                 items.append(Item(a, b, "agent", without[0]))
         # "the other robot", "with the other Spot": the robot of the team that is not the one named last
-        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*the other (?:robot|spot|unit|drone|rover|dog|bot)(?:\s*'s)?|the other one(?=\s+(?:should|must|will|can|could|may|"
+        # ("its partner", "its teammate": the other robot of a team of two, named by the one said before)
+        for a, b, _m in w.find(r"(?:have|get|let|by|with|using)?\s*(?:the other (?:robot|spot|unit|drone|rover|dog|bot)|(?:its|his|her) (?:partner|teammate|colleague|buddy|companion|counterpart|twin))(?:\s*'s)?|the other one(?=\s+(?:should|must|will|can|could|may|"
                                r"has to|needs to|is to|shall|then|also|takes?|does|looks?|checks?|inspects?|scans?|photographs?|covers?))", free=True):
             named = [it for it in items if it.kind == "agent" and it.lo < a]
             ref = str(named[-1].value) if named else self._last_agent
