@@ -301,6 +301,9 @@ class Reader(ItemReaders, ClauseReader):
                                              and g.kind == prev.kind and not g.negative for x in g.senses)) or list(prev.senses)
             for f in mine:
                 f.kind, f.senses, f.action, f.scope = prev.kind, list(prev_senses), True, False
+            if len(mine) == 1 and prev.sentence == k - 1 and not (prev.mentions or prev.action or prev.same or prev.agent) and prev.senses:
+                # "Thermal cam only. POI 1 only.": the senses said alone are the work at the places said next
+                prev.mentions = list(mine[0].mentions)
         whole_sentence = w.find(_RUN_TOGETHER) if prev is not None else []
         related_here = any(a >= first_frame or b >= first_frame for a, b in (*self.reading.relations, *self.reading.then_pairs))
         if whole_sentence and whole_sentence[0][:2] == (0, n) and not related_here:
