@@ -222,6 +222,7 @@ def test_a_statement_of_the_team_that_disagrees_with_it_is_refused(text: str) ->
     ("The bucket first, the cone second. Both sensors at each.", {T2: [], V2: [], T1: [T2, V2], V1: [T2, V2]}),
     ("POI 2 first, then POI 1. Heat scans.", {T2: [], T1: [T2]}),
     ("Visual first, then thermal. Both POIs.", {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}),
+    ("RGB cam only. POI 2 only.", {V2: []}),
 ])
 def test_a_sentence_of_senses_or_places_completes_the_ordered_work_before(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
