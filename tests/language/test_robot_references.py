@@ -221,7 +221,7 @@ def test_a_statement_of_the_team_that_disagrees_with_it_is_refused(text: str) ->
 @pytest.mark.parametrize(("text", "want"), [
     ("The bucket first, the cone second. Both sensors at each.", {T2: [], V2: [], T1: [T2, V2], V1: [T2, V2]}),
     ("POI 2 first, then POI 1. Heat scans.", {T2: [], T1: [T2]}),
-    ("Visual first, then thermal. Both POIs.", {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}),
+    ("All the visual work first, then all the thermal. Both POIs.", {V1: [], V2: [], T1: [V1, V2], T2: [V1, V2]}),
     ("RGB cam only. POI 2 only.", {V2: []}),
 ])
 def test_a_sentence_of_senses_or_places_completes_the_ordered_work_before(text: str, want: dict[str, list[str]]) -> None:
@@ -231,6 +231,7 @@ def test_a_sentence_of_senses_or_places_completes_the_ordered_work_before(text: 
 @pytest.mark.parametrize("text", [
     "POI 2 first, then POI 1. Photograph POI 2.",  # new work of its own, not the senses of the places before
     "Visual first, then thermal. Both POIs, with a heat scan of POI 1 too.",
+    "Visual first, then thermal. Both POIs.",  # at each place in turn, or all of one sense first? not said
 ])
 def test_a_sentence_with_work_of_its_own_does_not_complete_the_one_before(text: str) -> None:
     assert refused(text)

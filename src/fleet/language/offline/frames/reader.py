@@ -471,7 +471,8 @@ class Reader(ItemReaders, ClauseReader):
         """"POI 1 first, POI 2 second. Both sensors at each.": senses said alone (at most "at each")
         are those of the places the sentence before ordered with no work said; "All the IR work first,
         then all the RGB work. Both POIs, both sensors.": places said alone are those of the work the
-        sentence before ordered with no places (the senses said with them add nothing new)."""
+        sentence before ordered with no places (the senses said with them add nothing new; the work
+        must be said as wholes: after "Thermal first, then visual." at each place or all of one first?)."""
         frames = self.reading.frames
         mine, before = frames[first_frame:], [f for f in frames[:first_frame] if f.sentence == k - 1]
         if not mine or not before or any(f.negative or f.same or f.agent for f in (*mine, *before)) \
@@ -492,7 +493,7 @@ class Reader(ItemReaders, ClauseReader):
         said = {x for f in before for x in f.senses}
         rest = [f for f in mine if f not in placed]
         if len(placed) == 1 and len(mine) <= 2 and all(f.kind == "inspect" and not f.action and not f.mentions and set(f.senses) <= said for f in rest) \
-                and all(f.kind == "inspect" and f.senses and not f.mentions for f in before) and len(before) > 1 \
+                and all(f.kind == "inspect" and f.senses and not f.mentions and f.any_ for f in before) and len(before) > 1 \
                 and not any(first_frame <= i for rel in (*self.reading.relations, *self.reading.then_pairs) for i in rel):
             for f in before:
                 f.mentions = list(placed[0].mentions)
