@@ -81,6 +81,24 @@ def counts(spec: Advance, w: Words) -> bool:
         spec.alternate = spec.alternate or m.group(0).startswith("leap")  # "leapfrog three times each"
         w.use(a, b)
         found = True
+    # a single leg said: "one 4 m run", "a single 12 m bound", "in one hop each" ("one 3 m bound at a time"
+    # is the manner; with the cycle said repeated, "one 3 m segment ... and so on" is one leg of the cycle)
+    cycle = re.search(r"\b(?:so on|so forth|etc|repeat\w*|again|keep going|carry on|over and over|(?:keep|keeps|kept|keeping) doing)\b", w.text.lower())
+    for a, b, m in w.find(r"(?:in\s+)?(?:(?:just|only)\s+)?(?:one|a single|single)\s+" + SEG_MOD + r"(?:" + LEN + r"\s+" + SEG_MOD + SEG
+                          # (without a length the noun is singular: "one advances 3 m" is a robot moving)
+                          + r"|(?![a-z-]*s\b)" + SEG + r")"
+                          + r"(?:\s+(?:of|at|of length)\s+" + LEN + r")?(?:\s+(" + PER_ROBOT + r"|" + IN_ALL + r"))?(?!\s+(?:at a time|ahead|behind|apart|after|of|more)\b)"
+                          # "one advance and other hold": one robot against the other, not a leg
+                          r"(?!\s*,?\s*(?:and|while|whilst|as|then)?\s*(?:the\s+)?other\b)", free=True):
+        if cycle and not re.match(r"(?:in\s+)?(?:(?:just|only)\s+)?(?:a\s+)?single\b", m.group(0)):
+            continue
+        said = w.source(a, b)
+        for length in (m.group(1), m.group(2)):
+            if length:
+                segment(spec, num(length), said)
+        legs(spec, 1, m.group(3), w, said)
+        w.use(a, b)
+        found = True
     for a, b, _m in w.find(r"(?:in|with)\s+(?:one|a single|a)\s+(?:go|push|run|stretch|move|bound|hop|leg|dash|sprint)\s+(?:each|apiece|per robot|for each(?:\s+robot)?)", free=True):
         spec.count = 1
         w.use(a, b)
