@@ -124,7 +124,7 @@ _RESTRICT = (
     _NEG + r"\s+(?:let|have|allow|put|send|make)?\s*(?:the\s+)?(?:two\s+)?(?:" + _ROBOT + r"|them)\s+(?:meet|overlap|collide|crowd|coincide|gather|share|"
     r"be together|work together|stand together|end up together)\b",
     r"(?:take|taking|takes|in) turns|wait for (?:each other|one another)|wait their turn|rather than (?:work|working) side by side|"
-    r"(?:never|not|don't|no|avoid|avoiding|without) crowd(?:ing)?|(?:no|avoid|avoiding|without|never)\s+(?:any\s+)?(?:overlap|overlapping|sharing|doubling up)\b",
+    r"(?:never|not|don't|no|avoid|avoiding|without) crowd(?:ing)?|(?:no|avoid|avoiding|without|never)\s+(?:ever\s+)?(?:any\s+)?(?:overlap|overlapping|sharing|doubling up)\b",
     r"(?:a|each|every|any|the|one)\s+" + _PLACE + r"\s+(?:(?:can|may|should|must|will|could)\s+)?(?:only\s+)?(?:ever\s+)?"
     r"(?:takes?|holds?|fits?|hosts?|serves?|allows?|admits?|accommodates?|have|has|be occupied by|is occupied by|gets?)\s+(?:only\s+|just\s+|at most\s+)?(?:one|a single|1)\b"
     + _NOT_WORK,

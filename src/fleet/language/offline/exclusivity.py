@@ -118,7 +118,7 @@ _APART = r"apart(?! from)|separate|separated|away from each other|clear of each 
 #: co-presence that needs no place said: the words name occupying a place ("double occupancy")
 _PRESENCE = (r"concurrency|simultaneity|(?:simultaneous|concurrent|joint|shared|multiple|parallel|overlapping|double|two-robot) (?:occupancy|occupation|presence|visits?|stays?|access|use)|"
              r"co-?locations?|colocations?|co-?located|colocated|co-?locating|co-?presence|co-?occupancy|co-?occupation|double[- ]occupancy|side[- ]by[- ]side|"
-             r"(?:next to|beside|alongside) (?:each other|one another)|shoulder to shoulder")
+             r"(?:next to|beside|alongside|near|close to|close by|nearby) (?:each other|one another)|shoulder to shoulder")
 #: co-presence said by a verb or noun of its own ("share", "overlap", "double up")
 _SHARE = (r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|crowd(?:s|ed|ing)?|doubl(?:e|es|ed|ing) up|stack(?:s|ed|ing)?|"
           r"bunch(?:es|ed|ing)? up|cluster(?:s|ed|ing)?|pil(?:e|es|ed|ing) up|cram(?:s|med|ming)?|squeez(?:e|es|ed|ing)")
@@ -240,6 +240,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:only )?(?:one|1)(?= per \S+ (?:at (?:a|any|one|any one|any given) (?:time|moment)|at once|simultaneously|concurrently))", "ONE")
     s = _tag(s, r"occup(?:y|ies|ied|ying)(?= (?:the )?same )", "SHARE")  # "never occupying the same POI": co-presence by its verb
     s = _tag(s, _HOLDS_TWO, "SHARE ROBOT")
+    # "they don't overlap at a point": a point said with an article is a place ("at any point" stays a time)
+    s = _tag(s, r"(?:at|on|in) a point(?! of interest| in time)", "at PLACE")
     s = _tag(s, _TIME, "TIME")
     # "at the same spot", "at a given spot": a spot said as where a robot is is a place, not a Spot
     s = _tag(s, r"(?:at|on|in|to) (?:the )?same spots?", "at TOGETHER PLACE")
@@ -250,6 +252,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:keep|keeps|keeping|kept|stop|stops|stopping|prevent|prevents|preventing|discourage|bar) (?:ROBOT )?from", "NEG ROBOT")
     s = _tag(s, r"(?:bunch(?:es|ed|ing)?|pil(?:e|es|ed|ing)|doubl(?:e|es|ed|ing)) ROBOT up", "SHARE ROBOT")  # "bunch the dogs up"
     s = _tag(s, _SHARE, "SHARE")
+    # "never occupying it at the same time": a place held at once by the robots is co-presence by its verb
+    s = _tag(s, r"occup(?:y|ies|ied|ying)(?= (?:at )?PLACE TOGETHER)", "SHARE")
     s = _tag(s, _TOGETHER, "TOGETHER")
     s = _tag(s, _NEG, "NEG")
     s = _tag(s, _PERMIT, "PERM")
