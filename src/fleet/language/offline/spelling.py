@@ -66,6 +66,17 @@ SHORTHAND: dict[str, str] = {
     "mustnt": "mustn't", "couldnt": "couldn't", "wouldnt": "wouldn't", "wasnt": "wasn't", "werent": "weren't",
     "hasnt": "hasn't", "havent": "haven't", "neednt": "needn't", "shant": "shan't",
 }
+#: two neighbouring letters swapped in a reference word ("its fine if tehy overlap"): function words are
+#: no targets of rule 1 (too many English words are one edit from one), so the common slips are listed;
+#: none is an English word (checked against a word list)
+SLIPS: dict[str, str] = {
+    "teh": "the", "hte": "the", "tehy": "they", "thye": "they", "htey": "they", "tehm": "them", "thme": "them",
+    "thier": "their", "theri": "their", "tehir": "their", "tehre": "there", "theer": "there", "thsee": "these", "tehse": "these",
+    "thsoe": "those", "thoes": "those", "tohse": "those", "tihs": "this", "thsi": "this", "htis": "this", "taht": "that", "thta": "that",
+    "htat": "that", "eahc": "each", "ecah": "each", "aech": "each", "btoh": "both", "boht": "both", "ohter": "other", "otehr": "other",
+    "othre": "other", "ohters": "others", "otehrs": "others", "eihter": "either", "etiher": "either", "niether": "neither",
+    "neihter": "neither",
+}
 #: a clipped word whose point is no full stop when a lower-case word, a number or a sign follows
 #: ("thermal char. poi_1 + poi_2")
 _POINTED = frozenset({"char", "charac", "charact", "insp", "inspec", "meas", "tgt", "pnt", "incr", "temp", "vis", "therm",
@@ -248,7 +259,7 @@ def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[R
         low = typed.lower()
         if low in names:
             return m.group(0)
-        new = SHORTHAND.get(low)
+        new = SHORTHAND.get(low) or SLIPS.get(low)
         if new is not None and (low not in _ONLY_BEFORE or _ONLY_BEFORE[low].match(numbered_text, m.end())):
             if point and low in _POINTED:  # "char." is "characterisation", no full stop
                 typed, point = m.group(0), ""
