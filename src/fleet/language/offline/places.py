@@ -324,6 +324,8 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         add(a, b, Mention(a, b, (), "ref", said="the " + m.group(1)))
     # "the first and the second point of interest", "the first and second POIs"
     for a, b, m in words.find(r"(?:the\s+)?((?:" + ords + r")(?:\s*(?:,|and|or|&)\s*(?:the\s+)?(?:" + ords + r"))+)\s+" + _NOUN + post, lo, hi, free=True):
+        if a > lo and taken[a - 1] and not m.group(0).startswith("the"):
+            continue  # "POI 1 first and the second point second": the first ordinal orders the place before it
         ks = [_ORDINALS[t] for t in re.findall(ords, m.group(1))]
         if ps and all(k == -1 or k <= len(ps) for k in ks):
             add(a, b, Mention(a, b, tuple(dict.fromkeys(ps[k - 1] if k > 0 else ps[-1] for k in ks)), "explicit", only=_only(m.group(0))))
@@ -415,7 +417,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     subject = r"(?:(?=" + passive + r")|(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b))"
     for a, b, m in words.find(r"the latter|the former|(?:each|every) (?:single )?one(?:\s+of\s+(?:them|these|those)(?!\s+(?:" + _NOUN_PL + r"))\b)?|(?:each|both|all|the two|the pair|either)\s+of\s+(?:them|these|those|the two)|them all|them both|"
                               r"them|they" + subject + r"|it" + subject
-                              + r"|its|their|each(?!\s+other)|both|there|which|"
+                              + r"|its|their|each(?!\s+(?:other|(?:single\s+)?(?:tasks?|jobs?|inspections?|checks?|measurements?|pieces? of work|bits? of work|work)\s+(?:at|for|on|in)\b))|both|there|which|"
                               r"(?:(?:that|this|the)\s+)?(?:very\s+)?same\s+(?:" + _NOUN + r"|one|spot|place|location)|"
                               r"(?:a|any|that|this|the same)\s+" + _NOUN + r"|(?:that|this)\s+one\s+(?:place|location)\b|(?:that|this)\s+one(?!\s+(?:robot|spot|unit|drone)\b)", lo, hi, free=True):
         t = m.group(0)

@@ -385,7 +385,7 @@ _NOUN_SAID = re.compile(r"\b(?:the|these|those|my|our|your|its|their|any|some|a|
 def _with_rule_or_order(w: Words, lo: int, hi: int, robot_names: tuple[str, ...]) -> bool:
     """Does the clause lo..hi-1 say a rule or an order (what a reason after it explains)?"""
     text = w.joined(lo, hi)
-    return any(t in CONSTRAINT_WORDS for t in w.tokens[lo:hi]) or concept(text, robot_names) or re.search(r"\b(?:at a time|at once|per)\b", text) is not None
+    return any(t in CONSTRAINT_WORDS for t in w.tokens[lo:hi]) or concept(text, robot_names) or re.search(r"\b(?:at a time|at once|per|in (?:that|this|the same|the given|the stated) (?:order|sequence))\b", text) is not None
 
 
 def use_reasons(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:

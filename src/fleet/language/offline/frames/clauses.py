@@ -87,6 +87,9 @@ class ClauseReader(ReaderState):
             (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
              r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
             (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|preceding|come before|comes before|coming before|go before|goes before|going before)", "before"),
+            # "X is a precondition for (the start of) Y", "X are prerequisites to Y": X before Y
+            (r"(?:is|are|(?:must|should|will|shall)\s+be)\s+(?:(?:a|an|the)\s+)?(?:(?:necessary|hard|strict|firm)\s+)?(?:precondition|prerequisite|pre-requisite|requirement|"
+             r"condition|must)s?\s+(?:for|of|to|before)(?:\s+(?:the\s+)?(?:start|beginning|starting|commencement)\s+of)?", "before"),
             (r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)\s+(?:until|till|for|on)|until|till", "until"),
             (r"(?:only\s+)?(?:once|when|as soon as)", "once"),
             (r"except(?:\s+for)?|apart from|other than|but not|excluding|not including|save for|with the exception of|without", "except"),

@@ -367,8 +367,11 @@ class ItemReaders(ReaderState):
     def _quantified(self, w: Words, items: list[Item]) -> None:
         """"every thermal task", "any visual characterization", "all thermal work": every task of
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
-        for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes|get|gets)\s+)?everything(?:\s+(?:done|finished|completed?))?|all the work)(?=\s+(?:at|for|on|in)\b)", free=True):
-            w.use(a, b)  # "Finish everything at POI 1": all the work there
+        for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes|get|gets)\s+)?everything(?:\s+(?:done|finished|completed?))?|all the work|"
+                               r"(?:every|each|any|all(?:\s+of)?(?:\s+the)?)\s+(?:single\s+)?(?:inspections?|tasks?|jobs?|checks?|measurements?|pieces? of work|work|bits? of work))"
+                               r"(?=\s+(?:at|for|on|in)\b)", free=True):
+            # "Finish everything at POI 1", "every inspection at POI 1 before any task at POI 2": all the work there
+            w.use(a, b)
         # "visit each POI once", "use each sensor exactly once", "once thermally and once visually": how
         # often, which a task said once is anyway (not the connective "once X is done"; "once there" is
         # on arrival, left to it)

@@ -82,6 +82,10 @@ class Reading:
     #: "at POI 1 the order is free", "the order between the two points does not matter": (span,
     #: "within" | "between", places): no order among the work at each place, or across the places
     free_orders: list[tuple[str, str, tuple[str, ...]]] = field(default_factory=list)
+    #: "in any order" said as a phrase: (span, the frames of the piece it closes, those of its sentence),
+    #: checked against the orders
+    #: among their tasks (`reader._free_said_checked`)
+    free_said: list[tuple[str, list[Frame], list[Frame]]] = field(default_factory=list)
 
 
 @dataclass

@@ -102,6 +102,11 @@ class Reader(ItemReaders, ClauseReader):
         step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
         self._no_order(w)  # before the labels take "there are"
         self._free_orders(w)  # before the free orders of the whole take "the order is free"
+        for a, b, _m in w.find(_MAY_PRECEDE, free=True):
+            # "the photo may start before the heat scan": leave to go first, which asks for no order and
+            # forbids none; neither is said, so it is reported rather than read as an order
+            w.use(a, b)
+            self.reading.unread.append((w.source(a, b), "leave to go first is no order: say which must come first, or that the order is free"))
         for a, b, _m in w.find(_EACH_AFTER_PREVIOUS, free=True):
             if re.search(r"\b(?:order|sequence|one after (?:the other|another))\b", w.joined(0, a)):
                 w.use(a, b)  # "Do them in this order, each one only after the previous is done": that order said again
@@ -151,7 +156,16 @@ class Reader(ItemReaders, ClauseReader):
         for a, b, _m in w.find(r"(?:and\s+)?(?:the\s+)?only\s+(?:sequencing|ordering|order|timing|precedence)\s+(?:requirement|constraint|rule|condition)\s+"
                                r"(?:is|here is|we have is)(?:\s+that)?", free=True):
             w.use(a, b)  # "the only sequencing requirement is that X comes before Y": the order that follows, no other
-        w.use_fillers()
+        # "in any order", "the order doesn't matter": checked against the orders read among the work it
+        # is said of ("for the rest, no order" is none beyond those said)
+        free_said = []
+        for a, b, m in w.find(_FREE_SAID, free=True):
+            if m.group("between"):  # "no ordering between the POIs": free across the places
+                self.reading.free_orders.append((w.source(a, b), "between", tuple(placefind.pois(self.team))))
+                w.use(a, b)
+            elif not re.search(_OF_THE_REST, w.joined(max(0, a - 6), a)):
+                free_said.append((a, b))
+        w.use_fillers()  # (which take these phrases too, and "otherwise" before them)
         for a, b, _m in w.find(_ANY_ORDER, free=True):
             w.use(a, b)
             self.reading.any_order.append(w.source(a, b))
@@ -331,6 +345,19 @@ class Reader(ItemReaders, ClauseReader):
                                    r"(?:\s+(?:is|are|would be|will be)\s+(?:fine|ok|okay|allowed|acceptable|no problem))?", free=True):
                 w.use(a, b)
                 self.reading.parallel.append(w.source(a, b))
+        stops = (",", ";", ":", "(", "-", "–", "—")
+        for a, b in free_said:
+            mine = self.reading.frames[first_frame:]
+            if a > 0 and w.tokens[a - 1] not in stops and w.tokens[a] != "(":
+                # "inspect both POIs in whatever order it likes": the work said just before it
+                piece = [f for f in mine if f.lo < a][-1:]
+            else:
+                # after a stop, the work of the piece it closes ("..., after that both checks at poi_1, in
+                # either order")
+                c = max((i for i in range(a - 1) if w.tokens[i] in stops), default=-1)
+                piece = [f for f in mine if c < f.lo < a]
+            # (a sentence of its own, "The order doesn't matter.": all the work said before it)
+            self.reading.free_said.append((w.source(a, b), piece, mine or self.reading.frames[:first_frame]))
         self._again(w, first_frame)
         w.use_framing()
         for a, b in w.unread():
@@ -677,6 +704,23 @@ _WHENEVER = (r"(?:(?:can|may|could|should)\s+(?:happen|be done|go|run|take place
              r"(?:\s+(?:it|they|you|he|she|the scheduler|the planner)\s+(?:likes?|wants?|pleases?|prefers?|chooses?|sees? fit))?"
              r"(?=\s*(?:[,;:.)]|$)|\s+(?:and|but)\b)")
 
+#: leave to go before ("may start before", "can go ahead of", "is allowed to come before"); "may only start
+#: before" asks for that order and is left to the order readers
+_MAY_PRECEDE = (r"(?:may|can|could|might|is allowed to|are allowed to|is free to|are free to|is permitted to|are permitted to)\s+"
+                r"(?:(?:start|begin|go|come|happen|run|be done|take place|be taken|be made)\s+)?(?:before|ahead of|prior to|earlier than)")
+
+
+#: an order said to be free as a phrase of its own ("in any order", "in no particular order", "the
+#: order doesn't matter", "no ordering constraints"); `_OF_THE_REST` before it limits it to the rest
+_FREE_SAID = (r"\(\s*(?:in\s+)?(?:any|whatever|whichever|either) (?:order|sequence)\s*\)|"
+              r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+whatsoever|\s+at all)?|"
+              r"no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:(?P<between>pois|points(?: of interest)?|places|locations|sites)|tasks|inspections))?"
+              r"(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
+              r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
+              r"(?:the\s+)?(?:order|sequence) (?:doesn't|doesnt|does not|won't|wont|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)")
+_OF_THE_REST = r"\b(?:others|rest|remaining|otherwise|apart from that|beyond that|besides that|other than that|aside from that)\b(?!.*[;:])"
+
+
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
 _ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)(?:\s+whatsoever)?|"
               # "the schedule is unconstrained", "the order is left to the scheduler": no order at all
@@ -831,6 +875,32 @@ def _reversed_orders(reading: Reading) -> None:
         f.distributive = False
 
 
+def _free_said_checked(reading: Reading) -> None:
+    """"in any order" said of some work is refused when an order among that work's tasks is read too
+    ("Photograph POI 1 then POI 2, in any order"; "Photograph both POIs, in any order. POI 2 first."):
+    a relation, a step or a "first" between frames that share its tasks."""
+    frames = reading.frames
+
+    def tasks(f: Frame) -> set[tuple[str, str]]:
+        return {(s, p) for s in (f.senses or ["*"]) for p in f.places}
+
+    def meets(x: set[tuple[str, str]], y: set[tuple[str, str]]) -> bool:
+        return any((p == q and "*" in (s, t)) or (s, p) == (t, q) for s, p in x for t, q in y)
+
+    for span, piece, whole in reading.free_said:
+        # the piece it closes when that holds more than one task ("..., then both checks at poi_1, in
+        # either order"); else all the work of its sentence ("Photograph POI 1, then POI 2, in any order")
+        said = piece if len({t for f in piece for t in tasks(f)}) > 1 else whole
+        scope = {(s, p) for f in said for s, p in tasks(f)}
+        near = [i for i, f in enumerate(frames) if not f.negative and meets(tasks(f), scope)]
+        pairs = {(a, b) for a, b in (*reading.relations, *reading.then_pairs) if a in near and b in near}
+        ordered = any(tasks(frames[a]) != tasks(frames[b]) for a, b in pairs) \
+            or len({frames[i].step for i in near}) > 1 \
+            or any(frames[i].first or frames[i].in_order or frames[i].last_here or frames[i].event for i in near)
+        if ordered or not said:
+            reading.unread.append((span, "an order was asked for too: which work may go in any order?"))
+
+
 def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Reading:
     """The frames of the sentences of an instruction (`joined`: the sentences a semicolon joins to
     the one before)."""
@@ -865,6 +935,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
                                 or any(f.first or f.in_order or f.last_here or f.event for f in frames)):
         # "Second POI: both, any order" after an order said: which work the freedom is for is not clear
         r.reading.unread.extend((text, "an order was asked for too: which work may go in any order?") for text in r.reading.any_order)
+    _free_said_checked(r.reading)
     if r.reading.capacity is not None and r.reading.permitted:
         r.reading.unread.append(("the rule", "both a one-robot rule and leave to share a place were said"))
     named = {m.said for f in r.reading.frames for m in f.mentions if m.kind == "explicit"}
