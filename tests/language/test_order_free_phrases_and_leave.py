@@ -47,9 +47,10 @@ def test_a_free_order_of_the_rest_keeps_the_order_said() -> None:
 @pytest.mark.parametrize("text", [
     "Heat-scan and photograph POI 2. The photo could start before the heat scan.",
     "Heat-scan and photograph POI 2. The heat scan is allowed to go ahead of the photo.",
+    "Heat-scan and photograph POI 2. The heat scan may precede the photo.",
 ])
 def test_leave_to_go_first_is_refused_not_read_as_an_order(text: str) -> None:
-    assert any("before" in s or "ahead" in s for s in refused(text))
+    assert any("before" in s or "ahead" in s or "precede" in s for s in refused(text))
 
 
 @pytest.mark.parametrize(("text", "want"), [

@@ -707,7 +707,7 @@ _WHENEVER = (r"(?:(?:can|may|could|should)\s+(?:happen|be done|go|run|take place
 #: leave to go before ("may start before", "can go ahead of", "is allowed to come before"); "may only start
 #: before" asks for that order and is left to the order readers
 _MAY_PRECEDE = (r"(?:may|can|could|might|is allowed to|are allowed to|is free to|are free to|is permitted to|are permitted to)\s+"
-                r"(?:(?:start|begin|go|come|happen|run|be done|take place|be taken|be made)\s+)?(?:before|ahead of|prior to|earlier than)")
+                r"(?:(?:(?:start|begin|go|come|happen|run|be done|take place|be taken|be made)\s+)?(?:before|ahead of|prior to|earlier than)|precede)")
 
 
 #: an order said to be free as a phrase of its own ("in any order", "in no particular order", "the
