@@ -246,6 +246,17 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:at|on|in|to) (?:a|each|any|one|a given|any given|every|that|this|the) spots?", "at PLACE")
     s = _tag(s, _PLACE, "PLACE")
     s = _tag(s, _ROBOT, "ROBOT")
+    # "the former must never be at a POI while the latter is there": the robots listed before (which
+    # is which does not matter to the rule; said of places, the clause holds no co-presence)
+    s = _tag(s, r"the (?:former|latter)", "ROBOT")
+    # "never at a POI while Spot-RGB is there", "a POI that the other robot occupies": a robot at a
+    # place with another robot said there is co-presence, whichever robots are named
+    # (not "if" or "when": "if one robot is already at a POI, the other waits" is a rule's condition)
+    for conj in ("while", "whilst", "as long as"):
+        s = _tag(s, conj + r" ROBOT (?:is|'s|are|remains|stays)(?: still| already)? (?:(?:at|in|on|inside|working at|working in|working) )?(?:PLACE|present|inside)",
+                 conj + " TOGETHER ROBOT")
+    s = _tag(s, r"PLACE (?:that|which|where) ROBOT (?:(?:already|currently|still) )?(?:occupies|is occupying|is using|uses|is (?:at|in|on|inside)(?: PLACE)?|is)", "PLACE TOGETHER ROBOT")
+    s = _tag(s, r"PLACE (?:(?:already|currently|still) )?(?:occupied|held|taken|in use) by ROBOT", "PLACE TOGETHER ROBOT")
     # "keep the robots from sharing", "stop them from overlapping": a negation of what follows
     s = _tag(s, r"(?:keep|keeps|keeping|kept|stop|stops|stopping|prevent|prevents|preventing|discourage|bar) (?:ROBOT )?from", "NEG ROBOT")
     s = _tag(s, r"(?:bunch(?:es|ed|ing)?|pil(?:e|es|ed|ing)|doubl(?:e|es|ed|ing)) ROBOT up", "SHARE ROBOT")  # "bunch the dogs up"
