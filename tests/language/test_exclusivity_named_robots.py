@@ -56,3 +56,18 @@ def test_the_former_and_the_latter(text: str, exclusive: bool) -> None:
 def test_a_robot_with_the_other_and_no_polarity_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):
         build_mission(WORK + text, CROSS_TEAM)
+
+
+@pytest.mark.parametrize(("text", "exclusive"), [
+    # the rule with its reason after "because" or "since" and no comma: a harm goes with the rule
+    ("Don't have them at the same POI at the same time because they would collide.", True),
+    ("Please don't let them be at one POI together because they might knock the tripod over.", True),
+    ("Do not have the dogs at one POI at the same time since they'd almost knock each other over.", True),
+])
+def test_the_rule_with_its_reason_and_no_comma(text: str, exclusive: bool) -> None:
+    assert _resources(text) == (EXCLUSIVE if exclusive else {})
+
+
+def test_a_reason_against_the_rule_leaves_it_unread() -> None:
+    with pytest.raises(PartialReading):
+        build_mission(WORK + "Don't have them at the same POI at the same time because there's plenty of room.", CROSS_TEAM)

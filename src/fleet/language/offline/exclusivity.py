@@ -108,9 +108,9 @@ _ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|
           r"(?:there is |there's |there will be |there'd be |with )?no (?:risk of )?(?:interference|collisions?|crashes|clashes)(?: (?:between|among) (?:the )?(?:sensors|cameras|robots|two|them))?")
 #: harm that co-presence would do: said with it ("they would block each other's view if they were at a
 #: point together", "if they both go in at once they'll collide") it is the one-robot rule
-_HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at risk of)\s+)?(?:collid(?:e|es|ed|ing)|crash(?:es|ed|ing)?|bump(?:s|ed|ing)? into (?:each other|one another)|"
+_HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at risk of)\s+)?(?:(?:nearly|almost)\s+)?(?:collid(?:e|es|ed|ing)|crash(?:es|ed|ing)?|bump(?:s|ed|ing)? into (?:each other|one another)|"
          r"get in (?:each other|one another) 's way|"
-         r"get in the way|interfere(?: with each other)?|knock (?:each other|it|things) (?:over|off)|"
+         r"get in the way|interfere(?: with each other)?|knock(?:s|ed|ing)? (?:each other|one another|it|things|something|the \S+) (?:over|off)|"
          r"block(?:s|ed)? (?:each other|one another)(?: 's)?(?: (?:view|views|sight|line of sight|cameras?|sensors?|path))?)")
 #: "stay apart", "keep them separate": apart in space, which says the one-robot rule only when a
 #: clause glosses it ("should stay apart: never at the same POI at the same time")
@@ -451,7 +451,9 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
                 out.append((a, b2, joined))
                 k += 2
                 continue
-        if alone is not None:
+        if alone is None and (verdict := _with_because(words, a, b, robot_names)) is not None:
+            out.append((a, b, verdict))  # "don't put them at one POI at once because they'd collide"
+        elif alone is not None:
             out.append((a, b, alone))
         else:
             # "Order doesn't matter and they can share": a clause of the frame after a conjunction,
@@ -467,3 +469,13 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
                     break
         k += 1
     return out
+
+
+def _with_because(words: Words, a: int, b: int, robot_names: tuple[str, ...]) -> str | None:
+    """The verdict of a clause of the frame with its reason after "because" or "since" and no comma,
+    when the reason goes with the verdict ("... at the same time because they might collide")."""
+    for j in range(a + 1, b - 1):
+        if words.tokens[j] in ("because", "since", "cause", "'cause"):
+            verdict = clause_verdict(words.joined(a, j), robot_names)
+            return verdict if verdict is not None and reason(words.joined(j, b), robot_names) == verdict else None
+    return None
