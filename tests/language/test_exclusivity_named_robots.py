@@ -63,6 +63,8 @@ def test_a_robot_with_the_other_and_no_polarity_is_refused(text: str) -> None:
     ("Don't have them at the same POI at the same time because they would collide.", True),
     ("Please don't let them be at one POI together because they might knock the tripod over.", True),
     ("Do not have the dogs at one POI at the same time since they'd almost knock each other over.", True),
+    # a thing at a place named in the reason is neither a slip nor a place the rule is said of
+    ("Don't let them stand at one POI at the same time because they almost knocked the bucket over.", True),
 ])
 def test_the_rule_with_its_reason_and_no_comma(text: str, exclusive: bool) -> None:
     assert _resources(text) == (EXCLUSIVE if exclusive else {})

@@ -117,7 +117,9 @@ class Reader(ItemReaders, ClauseReader):
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
         for a, b, verdict, scope in read_capacity(w, 0, n, tuple(pat for pat, _rid in self.robot_names)):
-            slips = [t for t in w.tokens[a:b] if _unknown(t)]
+            # (a word of what stands at a place, "the cone", is the team's own word, not a slip)
+            described = {t for text in self.team.descriptions.values() for t in re.findall(r"[a-z]+", text.lower())}
+            slips = [t for t in w.tokens[a:b] if _unknown(t) and t not in described]
             if slips:
                 # "Two robots may neer occupy a POI simultaneously": a word no reader knows may turn the
                 # rule around, so the rule is reported, never read past it
@@ -125,7 +127,9 @@ class Reader(ItemReaders, ClauseReader):
                 self.reading.unread.append((w.source(a, b), f"a rule with a word not understood: {slips[0]!r}"))
                 continue
             # "waits until the first one has left": an ordinal "one" in a rule is a robot, not a place
-            named = {p for m in placefind.find(w, self.team, a, b, self.aliases) if m.kind == "explicit"
+            # (a place in the rule's reason is not what the rule is said of: "... because they knocked the cone over")
+            reason_at = next((i for i in range(a, b) if w.tokens[i] in ("because", "since")), b)
+            named = {p for m in placefind.find(w, self.team, a, reason_at, self.aliases) if m.kind == "explicit"
                      and not re.fullmatch(r"the (?:first|second|other|next|earlier|later)(?: one)?", w.joined(m.lo, m.hi)) for p in m.places}
             if named:
                 self.rule_places.append((w.source(a, b), named))
