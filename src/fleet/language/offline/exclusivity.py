@@ -108,9 +108,9 @@ _ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|
           r"(?:there is |there's |there will be |there'd be |with )?no (?:risk of )?(?:interference|collisions?|crashes|clashes)(?: (?:between|among) (?:the )?(?:sensors|cameras|robots|two|them))?")
 #: harm that co-presence would do: said with it ("they would block each other's view if they were at a
 #: point together", "if they both go in at once they'll collide") it is the one-robot rule
-_HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at risk of)\s+)?(?:collid(?:e|es|ed|ing)|crash(?:es|ed|ing)?|bump(?:s|ed|ing)? into (?:each other|one another)|"
+_HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at risk of)\s+)?(?:(?:nearly|almost)\s+)?(?:collid(?:e|es|ed|ing)|crash(?:es|ed|ing)?|bump(?:s|ed|ing)? into (?:each other|one another)|"
          r"get in (?:each other|one another) 's way|"
-         r"get in the way|interfere(?: with each other)?|knock (?:each other|it|things) (?:over|off)|"
+         r"get in the way|interfere(?: with each other)?|knock(?:s|ed|ing)? (?:each other|one another|it|things|something|the \S+) (?:over|off)|"
          r"block(?:s|ed)? (?:each other|one another)(?: 's)?(?: (?:view|views|sight|line of sight|cameras?|sensors?|path))?)")
 #: "stay apart", "keep them separate": apart in space, which says the one-robot rule only when a
 #: clause glosses it ("should stay apart: never at the same POI at the same time")
@@ -248,6 +248,17 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:at|on|in|to) (?:a|each|any|one|a given|any given|every|that|this|the) spots?", "at PLACE")
     s = _tag(s, _PLACE, "PLACE")
     s = _tag(s, _ROBOT, "ROBOT")
+    # "the former must never be at a POI while the latter is there": the robots listed before (which
+    # is which does not matter to the rule; said of places, the clause holds no co-presence)
+    s = _tag(s, r"the (?:former|latter)", "ROBOT")
+    # "never at a POI while Spot-RGB is there", "a POI that the other robot occupies": a robot at a
+    # place with another robot said there is co-presence, whichever robots are named
+    # (not "if" or "when": "if one robot is already at a POI, the other waits" is a rule's condition)
+    for conj in ("while", "whilst", "as long as"):
+        s = _tag(s, conj + r" ROBOT (?:is|'s|are|remains|stays)(?: still| already)? (?:(?:at|in|on|inside|working at|working in|working) )?(?:PLACE|present|inside)",
+                 conj + " TOGETHER ROBOT")
+    s = _tag(s, r"PLACE (?:that|which|where) ROBOT (?:(?:already|currently|still) )?(?:occupies|is occupying|is using|uses|is (?:at|in|on|inside)(?: PLACE)?|is)", "PLACE TOGETHER ROBOT")
+    s = _tag(s, r"PLACE (?:(?:already|currently|still) )?(?:occupied|held|taken|in use) by ROBOT", "PLACE TOGETHER ROBOT")
     # "keep the robots from sharing", "stop them from overlapping": a negation of what follows
     s = _tag(s, r"(?:keep|keeps|keeping|kept|stop|stops|stopping|prevent|prevents|preventing|discourage|bar) (?:ROBOT )?from", "NEG ROBOT")
     s = _tag(s, r"(?:bunch(?:es|ed|ing)?|pil(?:e|es|ed|ing)|doubl(?:e|es|ed|ing)) ROBOT up", "SHARE ROBOT")  # "bunch the dogs up"
@@ -444,7 +455,9 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
                 out.append((a, b2, joined))
                 k += 2
                 continue
-        if alone is not None:
+        if alone is None and (verdict := _with_because(words, a, b, robot_names)) is not None:
+            out.append((a, b, verdict))  # "don't put them at one POI at once because they'd collide"
+        elif alone is not None:
             out.append((a, b, alone))
         else:
             # "Order doesn't matter and they can share": a clause of the frame after a conjunction,
@@ -460,3 +473,13 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
                     break
         k += 1
     return out
+
+
+def _with_because(words: Words, a: int, b: int, robot_names: tuple[str, ...]) -> str | None:
+    """The verdict of a clause of the frame with its reason after "because" or "since" and no comma,
+    when the reason goes with the verdict ("... at the same time because they might collide")."""
+    for j in range(a + 1, b - 1):
+        if words.tokens[j] in ("because", "since", "cause", "'cause"):
+            verdict = clause_verdict(words.joined(a, j), robot_names)
+            return verdict if verdict is not None and reason(words.joined(j, b), robot_names) == verdict else None
+    return None
