@@ -433,6 +433,14 @@ class ItemReaders(ReaderState):
                                r"(?:and\s+|but\s+)?(?:nowhere|no ?where|no place) else", free=True):
             w.use(a, b)
             items.append(Item(a, b, "only"))
+        # "Just the photos.", "actually, just thermal": a "just" opening a sentence or a correction says
+        # "only" of senses ("just photograph both POIs", "...; just thermal and visual" are softeners)
+        for a, b, _m in w.find(r"just(?=\s+(?:the\s+)?(?:" + MOD + "|" + NOUNS_SENSED + r")(?:\s+(?:work|ones?|part|side|stuff|tasks?|jobs?|inspections?|checks?))?"
+                               r"\s*(?:[,.;!)]|$|(?:please|actually|for now|today|then)\b))", free=True):
+            back = [t for t in w.tokens[max(0, a - 2):a] if t != ","]
+            if a == 0 or (back and back[-1] in ("actually", "no", "rather", "instead", "sorry")):
+                w.use(a, b)
+                items.append(Item(a, b, "only"))
 
     def _sense_questions(self, w: Words, items: list[Item]) -> None:
         """A question as the work: "how hot POI 2 is", "how hot things are at both places" (thermal, by

@@ -19,6 +19,14 @@ from fleet.language.skills import canonical
 _PER_ROBOT = re.compile(r"\b(?:each|every)\s+(?:one\s+of\s+the\s+|of\s+the\s+)?(?:robots?|spots?|dogs?|bots?|rovers?)\b")
 #: "both of its scans", "all their checks": the work of an instrument or robot as a whole set ("its" is the robot's, not a place's)
 _WHOLE_SET = re.compile(r"\b(?:both|all|the two)\s+(?:of\s+)?(?:its|their)\b")
+#: an "only" of a place: before it ("just POI 1", "only the second one") or closing the clause ("POI 2
+#: only.", "POI 2 alone"); "POI 2 only needs a photo", "poi_2 only thermally" are of what is done there
+_PLACE_ONLY = re.compile(r"\b(?:only|just|solely|exclusively)\s+(?:the\s+|at\s+|of\s+)?(?:pois?|points?|poi_\d|first|second|near|far|nearer|farther|"
+                         r"closer|further|one|places?|sites?|locations?|targets?)\b|\b(?:only|alone|by itself|on its own|nothing else)\s*(?:[,.;:!?)\u2014\u2013-]|$)|"
+                         r"\b(?:nothing|none) but\b")
+#: "Thermal only.", "Just the thermal.": an "only" of the senses a sentence names ("The visual work may only
+#: begin once ..." is of the verb)
+_SENSES_ONLY = re.compile(r"^(?:only|just|solely|exclusively)\b|\b(?:only|alone)\s*(?:[,.;:!?)]|$)")
 _ANY_PLACE = re.compile(r"\b(?:either|any)\s+(?:of\s+(?:the\s+)?(?:two\s+)?)?(?:pois?|points?|places?|locations?|sites?|targets?|one|of them)\b")
 
 
@@ -133,7 +141,7 @@ def emit(st: ParseState, reading: Reading) -> None:
         if f.kind == "places" and set(f.places) - worked and re.search(r"\b(?:needs?|requires?|wants?|gets?)\b", f.text.lower()):
             # "..., which needs both too": work asked for at a place where nothing the reader knows is asked
             reading.unread.append((f.text, "what should be done there was not understood"))
-    _check_only(reading, frames, tasks, of_frame)
+    tasks = _check_only(reading, frames, tasks, of_frame)
     _check_counts(reading, frames, of_frame)
     work = [t for t in tasks if t[0] != "navigate"]
     reading.unread.extend(count_check(reading.counts, len(work)))
@@ -358,26 +366,56 @@ def _parallel_sentences(reading: Reading, of_frame: dict[int, list[tuple[str, st
 
 
 def _check_only(reading: Reading, frames: list[Frame], tasks: list[tuple[str, str]],
-                of_frame: dict[int, list[tuple[str, str]]]) -> None:
+                of_frame: dict[int, list[tuple[str, str]]]) -> list[tuple[str, str]]:
     """"only" says a frame's tasks are all there is of its senses (at other places) or of its
-    places (in other senses): "visually inspect only the first one", "POI 2: thermal only". A
-    reading is taken when one of the two holds for what the rest of the instruction asks; when the
-    rest asks for more either way ("Inspect both POIs thermally and visually. Only POI 2 needs a
-    visual inspection."), the "only" is reported, never dropped."""
+    places (in other senses): "visually inspect only the first one", "POI 2: thermal only". Said
+    of a place ("POI 2 only", "just the second one") it rules out the other places; said of senses
+    alone ("Thermal only.") it rules out the other senses; otherwise a reading is taken when one of
+    the two holds. A sentence of its own after the work narrows it when that leaves no work outside
+    what it names ("Photograph both POIs. POI 2 only."); anything else asked for beside it is
+    reported, never kept or dropped in silence. Returns the tasks left."""
     work = [t for t in tasks if t[0] != "navigate"]
+    drop: set[tuple[str, str]] = set()
     for i, f in enumerate(frames):
-        if not f.only or f.negative or f.kind != "inspect" or not f.places:
+        only_places = {p for m in f.mentions if m.only for p in m.places} if _PLACE_ONLY.search(f.text.lower() + " .") else set()
+        if not (f.only or only_places) or f.negative or f.kind != "inspect" or not f.places:
             continue
+        if only_places and set(f.places) - only_places and not only_places <= {p for m in f.mentions if not m.only for p in m.places}:
+            only_places = set(f.places)  # "Thermal at POI 1 and POI 2 only": of the whole list
         partners = [frames[j] for pair in reading.relations if i in pair for j in pair if j != i]
         if any(g.places == f.places and g.senses != f.senses and not g.mentions for g in partners):
             continue  # "thermal before visual at poi_1 only": where the order holds, said once for both
+        if only_places and set(f.places) - only_places:
+            # "Heat-scan POI 1 and POI 2 -- POI 2 only": the same work said of more places than the "only"
+            reading.unread.append((f.text, "'only' said of " + ", ".join(pretty(p) for p in sorted(only_places))
+                                   + " and other places asked for beside it"))
+            continue
         mine = set(of_frame.get(i, []))
         ss = {s for s, _p in mine} or set(f.senses)
         other_places = [t for t in work if t not in mine and t[0] in ss and t[1] not in f.places]
         other_senses = [t for t in work if t not in mine and t[1] in f.places and t[0] not in ss]
-        if other_places and other_senses:
-            reading.unread.append((f.text, "'only' is contradicted by other tasks asked for: "
-                                   + ", ".join(f"{s} at {pretty(p)}" for s, p in other_places + other_senses)))
+        if only_places:
+            ruled_out = other_places
+        elif not f.mentions and _SENSES_ONLY.search(f.text.lower().strip()):
+            ruled_out = other_senses  # "Thermal only." after the work: of the senses
+        elif other_places and other_senses:
+            ruled_out = other_places + other_senses
+        else:
+            continue
+        if not ruled_out:
+            continue
+        earlier = {j for j, g in enumerate(frames) if set(of_frame.get(j, [])) & set(ruled_out)}
+        # (narrowed only when no work would be left outside what the "only" names)
+        outside = [t for t in work if t not in ruled_out and (t[1] not in f.places if only_places else t[0] not in ss)]
+        if earlier and all(frames[j].sentence < f.sentence and not frames[j].only for j in earlier) and not outside \
+                and mine <= {t for j, g in enumerate(frames) if g.sentence < f.sentence for t in of_frame.get(j, [])}:
+            drop.update(ruled_out)
+            continue
+        reading.unread.append((f.text, "'only' is contradicted by other tasks asked for: "
+                               + ", ".join(f"{s} at {pretty(p)}" for s, p in ruled_out)))
+    for j in of_frame:
+        of_frame[j] = [t for t in of_frame[j] if t not in drop]
+    return [t for t in tasks if t not in drop]
 
 
 def _check_counts(reading: Reading, frames: list[Frame], of_frame: dict[int, list[tuple[str, str]]]) -> None:
