@@ -33,7 +33,7 @@ NAV_VERBS = (r"go|goes|going|went|head|heads|heading|headed|navigate|navigates|d
 REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|draw up|put together|send|deliver|generate|provide|give|make|do)\s+"
            r"(?:(?:an?|the|one|a single|a separate|separate|a final|a short|a brief|a combined|a joint)\s+)?(?:\w+\s+)?(?:reports?|summary|summaries|write-ups?)"
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")
-NEGATION = (r"(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
+NEGATION = (r"never mind|(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
              r"need|needs|require|requires|want|worry about|care about|care for))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
              r"(?:is|are)\s+(?:out of scope|outside (?:the|our)? ?scope|excluded|not part of (?:this|the (?:job|task|mission|plan))|off the (?:list|table))|"
              # "POI 2 is deferred to next week", "the photos are on hold for now": not in this job (a deferral
@@ -41,7 +41,9 @@ NEGATION = (r"(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)
              r"(?:is|are|will be|can be|gets?|has been|have been)\s+(?:deferred|postponed|put off|pushed back|held over|on hold|moved|shifted|rescheduled)"
              r"(?:\s+(?:to|until|till|for)\s+(?:next|another|a later|later|the next|a future)\s+(?:week|day|time|run|sprint|session|month|visit|trial|shift|round|date|sortie))?"
              r"(?:\s+(?:for now|for later|for another day|until later|till later|until further notice))?(?=\s*(?:[,;.:)]|$))|"
-             r"can be (?:skipped|ignored|left out|dropped)|no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|nothing|no|not|none")
+             r"can be (?:skipped|ignored|left out|dropped)|no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|"
+             # work taken back: "scratch the thermal", "cancel the photo", "drop the photos" ("drop by" is a visit)
+             r"scratch|cancel|ditch|drop(?!\s+(?:by|in|off|over|round)\b)|nothing|no|not|none")
 SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that(?!\s+(?:one|same|pois?|points?|places?|locations?|sites?|targets?)\b)|after (?:those|these|them|which)(?:\s+(?:are|have been|were)\s+(?:done|finished|complete|taken))?|(?:end|ends|finish|finishes|finish off|close|wrap up|conclude)\s+(?:up\s+)?with|follow(?:s|ed)?\s+(?:(?:it|this|that|them)\s+)?(?:up\s+)?with|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
              r"followed by|only then|lastly|last of all|once (?:that's|that is|this is|it's|it is|they're|they are|those are|these are)\s+(?:done|finished|complete)|"
              r"when (?:that's|that is|this is|it's|it is|they're|they are)\s+(?:done|finished|complete)|(?:once|when) (?:done|finished|complete|completed|over))")
