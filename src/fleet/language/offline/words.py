@@ -61,6 +61,8 @@ FILLER_PHRASES = (
     r"will you|would you mind|(?:is|would|will)\s+it\s+(?:be\s+)?(?:possible|feasible)(?=\s+(?:for|to)\b)|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"(?:with|bearing|keeping|having)\s+(?:that|this|these|those|all that|all this)\s+in mind|(?:i am\s+|we are\s+|i'm\s+|we're\s+)?requesting|alike|"
+    # a calendar deadline of the whole request ("by end of day", "by COB"): the plan is made for now
+    r"by (?:the\s+)?(?:end of (?:the\s+)?(?:day|shift|business|working day|work day)|eod|cob|close of (?:business|play))|"
     r"in addition(?!\s+to\b)|by the end(?:\s+of\s+(?:the|today\s*'s|this)\s+(?:run|day|mission|session|trial))?(?=\s*,?\s*(?:i|we)\s+(?:want|need|would like|'d like)\b)|(?:,\s*)?(?:how copy|do you copy|copy that|roger(?: that)?|over and out)(?=\s*(?:[,;]|$))|(?:re|regarding)\s*:?\s*(?:today\s*'s|tomorrow\s*'s|this|the|our|your)\s+(?:run|trial|session|mission|test|job|sortie)(?=\s*,)|(?:for (?:clarity|the record|reference)|to be clear|just to be clear|to avoid confusion)(?=\s*,)|"
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
     r"(?:would|will|'d)(?:\s+(?:also|really|equally|still))? be (?:(?:also|really|very|equally)\s+)?(?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
