@@ -59,3 +59,10 @@ def test_work_taken_back_by_a_later_verb_of_cancelling_is_taken_out(text: str, w
 def test_a_visit_said_with_drop_is_no_cancelling() -> None:
     # "drop by" is a trip: never read as the photo taken out
     assert "Drop" in refused("Drop by POI 1 and photograph it.")
+
+
+@pytest.mark.parametrize("verb", ["Perform", "Run", "Execute", "Carry out"])
+def test_a_verb_of_doing_the_work_said_before_adds_nothing(verb: str) -> None:
+    text = f"The work is thermal and visual at both POIs. {verb} all of them."
+    assert read(text) == {V1: [], T1: [], V2: [], T2: []}
+    assert read(f"Heat-scan POI 1 and POI 2. {verb} them.") == {T1: [], T2: []}

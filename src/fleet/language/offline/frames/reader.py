@@ -199,6 +199,11 @@ class Reader(ItemReaders, ClauseReader):
             self._pre_marks.append((a, b, "then"))
             if re.search(r"\b(?:all|both|everything|fully|completely|entirely|totally)\b", m.group(0)):
                 self._whole_marks.add((a, b))  # "once all of that is finished": after the whole step, not place by place
+        # "plus a single thermal check, that one at POI 2": "that one" after a comma is the work just
+        # named, and the place said after it is that work's (never a place "that one" refers back to)
+        for a, b, _m in w.find(r"(?:that|this)\s+one(?=\s+(?:at|on|of|for|in)\b)", free=True):
+            if a >= 2 and w.tokens[a - 1] == "," and re.fullmatch(r"(?:" + ACTION_NOUNS + r")", w.tokens[a - 2]):
+                w.use(a, b)
         for mention in placefind.find(w, self.team, 0, n, self.aliases):
             if mention.described:  # "the hot spot" is a place, not the thermal Spot; "full of ice" is no "full"
                 w.use(mention.lo, mention.hi)
@@ -214,6 +219,11 @@ class Reader(ItemReaders, ClauseReader):
                                r"(?=\s+(?:for|at|on|to|with|in|of)\b)(?!\s+in\s+(?:\w+\s+){0,2}(?:order|sequence|turn)\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "pro"))
+        # "Run all of them.", "perform them all": a verb of doing whose object is the work said before
+        # says what "do" says (the reference carries the work)
+        for a, b, _m in w.find(r"(?:run|perform|execute|carry out|conduct|handle|get through)(?=\s+(?:them(?:\s+all)?|(?:all|each|every one) of (?:them|these|those)|all (?:four|4) of them)"
+                               r"(?:\s*(?:[,.;!]|$)))", free=True):
+            w.use(a, b)
         # "spot_rgb looks at them in the opposite order": the places of an order said before, reversed
         for a, b, _m in w.find(r"(?:in\s+)?(?:the\s+)?(?:opposite|reverse|reversed|inverse|inverted|backward|backwards)\s+(?:order|sequence)|"
                               r"(?:(?:the\s+)?other\s+way\s+(?:round|around)|in\s+reverse)", free=True):
