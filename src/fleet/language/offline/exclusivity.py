@@ -30,7 +30,7 @@ def _split(text: str) -> list[str]:
 
 #: polarity phrases that hold a negation word but do not negate ("no problem", "doesn't matter"),
 #: and indifference ("is irrelevant", "makes no difference", "I don't care if")
-_PERMIT_UNITS = (r"no (?:problem|issue|harm|objection|worries)|not (?:a|an) (?:problem|issue)|nothing wrong|"
+_PERMIT_UNITS = (r"no (?:problem|prob|probs|issue|harm|objection|worries)|not (?:a|an) (?:problem|issue)|nothing wrong|"
                  r"(?:don't|dont|do not|doesn't|doesnt|does not) (?:mind|matter)|(?:is|are) fine|(?:is|are) ok(?:ay)?|"
                  r"(?:is|are) (?:irrelevant|immaterial|unimportant|not important|of no (?:concern|importance))|"
                  r"(?:it )?(?:makes?|make) no difference|(?:it )?(?:doesn't|does not|won't|will not) make (?:a|any) difference|"
@@ -73,7 +73,7 @@ _LIFTED = (r"(?:has been|have been|was|were|is|are|got|'s been|been)?\s*(?:lifte
 _PAST = r"(?:last|previous|the other|earlier) (?:time|week|weekend|month|run|trial|session|year|visit|attempt)(?: 's)?|yesterday(?: 's)?|previously|before today"
 #: the rule denied by its noun: "no constraints", "no occupancy rule", "without any limits" ("no
 #: other constraints" is not this: it closes a list of rules)
-_NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place|point|site|single-occupancy|single occupancy|"
+_NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|ain't no|no such)(?: (?:occupancy|capacity|sharing|exclusivity|access|space|poi|location|place|point|site|single-occupancy|single occupancy|"
             r"one-robot|single-robot|exclusive|mutex|locking)){0,2}"
             r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?|locks?|mutex(?:es)?)|without the (?:\S+ )?(?:constraint|limit|restriction|rule|cap)")
 #: one robot said with a limiting word: "only one robot", "a single robot at a time", "one robot max"
@@ -95,10 +95,16 @@ _ONE_ROBOT = r"(?:a |one )?(?:single|one|1|a single) " + _ROBOT_NOUN + r"(?: (?:
 #: why a rule is said: a tight place or safety goes with the one-robot rule, room to spare with leave
 #: to share ("for space reasons", "the points are tight", "there is plenty of room at each point")
 _TIGHT = (r"for (?:space|safety|practical|physical|capacity|collision) reasons|for reasons of (?:space|safety)|for safety(?: reasons)?|to be safe|"
+          # what stands at a place would suffer: "they are delicate", "for the protection of the objects"
+          r"(?:the (?:objects?|items?|exhibits?|things|pieces?) )?(?:is|are|'s|it's|they're|'re) (?:so |very |quite |too |rather |really |a bit )?(?:delicate|fragile)|"
+          r"for (?:the )?(?:protection|safety) of (?:the )?(?:objects?|items?|exhibits?|pieces?|things|equipment)|to protect (?:the )?(?:objects?|items?|exhibits?|pieces?|things)|"
           r"for (?:collision|crash) (?:avoidance|prevention|safety)|(?:tight|narrow|cramped|confined|limited|small) (?:space|spaces|spot|fit|quarters|areas?|room)|"
           r"to avoid (?:collisions?|crashes|interference|bumping)|(?:there is |there's )?(?:not enough|too little|limited|little|no) (?:room|space)|"
           r"(?:is|are|'s|it's|that's|they're|'re) (?:so |very |quite |too |pretty |rather |really |a bit |a little |kind of )?(?:small|tight|narrow|cramped|confined|tiny)")
 _ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|ample|a lot of|loads of) (?:room|space)|"
+          # nothing there to suffer: "it is not fragile", "they're sturdy"
+          r"(?:the (?:objects?|items?|exhibits?|things|pieces?) )?(?:(?:is|are|'s|it's|they're|'re) (?:not|n't) |(?:isn't|aren't) )(?:very |so |too |that |at all )?(?:delicate|fragile)(?: at all)?|"
+          r"(?:is|are|'s|it's|they're|'re) (?:quite |very |pretty |really )?(?:sturdy|robust|tough)|"
           # sharing for speed: "it'll save time", "if it's faster"
           r"(?:it|that|this|it'll|that'll|which)?\s*(?:will |would |'ll |'d |can |could )?(?:save|saves|saving) (?:us )?(?:some |a lot of |lots of |a bit of )?time|"
           r"(?:if )?(?:it's|it is|that's|that is|it'd be|it would be|it will be|it'll be) (?:faster|quicker)|"
@@ -108,9 +114,11 @@ _ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|
           r"(?:there is |there's |there will be |there'd be |with )?no (?:risk of )?(?:interference|collisions?|crashes|clashes)(?: (?:between|among) (?:the )?(?:sensors|cameras|robots|two|them))?")
 #: harm that co-presence would do: said with it ("they would block each other's view if they were at a
 #: point together", "if they both go in at once they'll collide") it is the one-robot rule
-_HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at risk of)\s+)?(?:(?:nearly|almost)\s+)?(?:collid(?:e|es|ed|ing)|crash(?:es|ed|ing)?|bump(?:s|ed|ing)? into (?:each other|one another)|"
+_HARM = (r"(?:(?:will|would|could|might|may|can|'ll|'d)\s+)?(?:(?:risk|be at risk of)\s+)?(?:(?:nearly|almost)\s+)?(?:collid(?:e|es|ed|ing)|"
+         # co-presence said to be awkward or bad: "it would be frightfully awkward if both ended up at one POI"
+         r"be (?:\w+ly |rather |quite |very |so |a bit )?(?:awkward|bad|unfortunate|inconvenient|a nuisance|a pain|a mess|a disaster|trouble|unwise)|crash(?:es|ed|ing)?|bump(?:s|ed|ing)? into (?:each other|one another)|"
          r"get in (?:each other|one another) 's way|"
-         r"get in the way|interfere(?: with each other)?|knock(?:s|ed|ing)? (?:each other|one another|it|things|something|the \S+) (?:over|off)|"
+         r"get in the way|interfer(?:e|es|ed|ing)(?: with (?:each other|one another))?|knock(?:s|ed|ing)? (?:each other|one another|it|things|something|the \S+) (?:over|off)|"
          r"block(?:s|ed)? (?:each other|one another)(?: 's)?(?: (?:view|views|sight|line of sight|cameras?|sensors?|path))?)")
 #: "stay apart", "keep them separate": apart in space, which says the one-robot rule only when a
 #: clause glosses it ("should stay apart: never at the same POI at the same time")
@@ -120,7 +128,7 @@ _PRESENCE = (r"concurrency|simultaneity|(?:simultaneous|concurrent|joint|shared|
              r"co-?locations?|colocations?|co-?located|colocated|co-?locating|co-?presence|co-?occupancy|co-?occupation|double[- ]occupancy|side[- ]by[- ]side|"
              r"(?:next to|beside|alongside|near|close to|close by|nearby) (?:each other|one another)|shoulder to shoulder")
 #: co-presence said by a verb or noun of its own ("share", "overlap", "double up")
-_SHARE = (r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|crowd(?:s|ed|ing)?|doubl(?:e|es|ed|ing) up|stack(?:s|ed|ing)?|"
+_SHARE = (r"shar(?:e|es|ed|ing)|overlap(?:s|ped|ping)?|coincid(?:e|es|ed|ing)|crowd(?:s|ed|ing)?|crowdin'?|doubl(?:e|es|ed|ing) up|stack(?:s|ed|ing)?|"
           r"bunch(?:es|ed|ing)? up|cluster(?:s|ed|ing)?|pil(?:e|es|ed|ing) up|cram(?:s|med|ming)?|squeez(?:e|es|ed|ing)")
 #: "two robots at one POI": co-presence said by the number of robots at one place (the place word
 #: is left to be read as a place)
@@ -165,7 +173,7 @@ standing stay staying present note rule safety important constraint ever access 
 occupancy occupation presence about today now totally absolutely perfectly completely entirely fully quite
 modeled modelled treated considered regarded seen defined represented resource resources server servers go goes going in space room around near by
 has already there's require requires requiring we i you us accommodate accommodates accommodated fit fits host hosts usual standard customary normal including even
-yes SITE i.e ie e.g namely meaning stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
+yes SITE i.e ie e.g namely meaning between under stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
 """))
 
 
@@ -190,6 +198,15 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     # wished (a wish to share gives no leave: "I'd prefer they share" is left unread)
     s = _tag(s, r"(?:i'd|we'd|i would|we would|i|we) (?:much |really |strongly )?prefer(?: (?:it|that))?(?: if)?", "")
     s = _tag(s, _FORBID_UNITS, "NEG")
+    # "if they like": leave to do what was said
+    s = _tag(s, r"(?:if|whenever|as) (?:they|you|it) (?:like|likes|want|wants|wish|please|pleases)", "PERM")
+    # "nothing herein restricts sharing": what would forbid it denied, which is leave
+    s = _tag(s, r"nothing (?:herein |here |in this \w+ )?(?:restricts|prevents|forbids|prohibits|limits|stops|rules out)", "PERM")
+    s = _tag(s, r"notwithstanding (?:anything|any other \w+)(?: (?:herein|here|in this \w+|to the contrary|else))*|end(?:s|ed|ing)? up", "")
+    # "nobody shares a spot": no robot does it
+    s = _tag(s, r"nobody|no-one|no one(?! (?:of|robot|unit|dog|spot|bot|asset|platform|at a time|per)\b)", "NEG ROBOT")
+    # "..., so do avoid that": the co-presence said before it, avoided
+    s = _tag(s, r"(?:so |and )?(?:do |please )?(?:avoid|prevent) (?:that|this|it)(?: please)?", "AVOID")
     s = _tag(s, _NOT_REQUIRED, "NOTREQ")
     # "may not": a prohibition or only a possibility; with the rule ("they may not take turns") unclear
     s = _tag(s, r"(?:may|might) not", "MAYNOT")
@@ -204,6 +221,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"in (?:our|my|the|their) (?:lab|model|setup|set-up|simulation|formulation|system|planner|world)", "")
     s = re.sub(r"(?<![\w'-])(?:poi|point|place|location|site)-(occupancy|capacity)\b", r"PLACE \1", s)  # "the point-occupancy limit"
     s = _tag(s, _RULE_WORD, "RULE")
+    s = _tag(s, r"(?:follow|obey|respect|observe|enforce|apply|keep to|stick to)(?:s|ing|ed)?(?= (?:the |a |our |this |that )?RULE)", "")  # "follow the one-robot rule"
+    s = _tag(s, r"something (?:about|to do with)", "because")  # "..., something about the cameras interfering": a reason, hedged
     s = _tag(s, _LIFTED, "NOTREQ")
     # "skip the single-server constraint", "drop the rule": the rule not asked for
     s = _tag(s, r"(?:skip|drop|ignore|lift|waive|remove|relax|disable|forget(?: about)?|turn off|switch off)(?= (?:the |that |this |any )?RULE)", "NOTREQ")
@@ -233,6 +252,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, _PRESENCE, "PRESENCE")
     s = _tag(s, _AT_ONCE, "TOGETHER")
     s = _tag(s, _TWO_AT_ONE, "SHARE")
+    s = _tag(s, r"(?<=SHARE )spots?", "PLACE")  # "both dogs on one spot": the place after the number of robots at it
     s = _tag(s, r"(?:shareable|sharable|co-?locatable)", "PERM SHARE")  # "POIs are (not) shareable": the leave in the adjective
     # "two at a POI is fine": the robots understood in the number before a place
     s = _tag(s, r"(?:two|both)(?= (?:at|in|on) (?:a|one|the same|same|a single) (?:poi|point|place|site|location|spot)s?(?![\w'-]))", "SHARE")
@@ -246,6 +266,13 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     # "at the same spot", "at a given spot": a spot said as where a robot is is a place, not a Spot
     s = _tag(s, r"(?:at|on|in|to) (?:the )?same spots?", "at TOGETHER PLACE")
     s = _tag(s, r"(?:at|on|in|to) (?:a|each|any|one|a given|any given|every|that|this|the) spots?", "at PLACE")
+    # "nobody shares a spot": what is shared is a place, not a Spot
+    s = _tag(s, r"(share|shares|shared|sharing) (?:a|the|one|any|each|their|that|the same|same) spots?", r"\1 PLACE")
+    # "occupied by more than one robot": co-presence said by the number of occupants
+    s = _tag(s, r"(?:occupied|used|held|taken|visited|shared) by more than one " + _ROBOT_NOUN, "SHARE ROBOT")
+    # "both robots may approach the bucket together": a robot approaches a place (the place word
+    # another reader takes)
+    s = _tag(s, r"approach(?:es|ed|ing)?", "PLACE")
     s = _tag(s, _PLACE, "PLACE")
     s = _tag(s, _ROBOT, "ROBOT")
     # "the former must never be at a POI while the latter is there": the robots listed before (which
@@ -291,8 +318,8 @@ def _runs_on(text: str, robot_names: tuple[str, ...]) -> bool:
     if re.fullmatch(r"(?:max|maximum|at most|tops|only|max \.)", text):
         return True  # "One robot per POI, max": the bound of the number said before
     tags = _tags(text, robot_names)
-    if {"if", "when", "whenever", "while", "once"} & set(tags):
-        return True
+    if {"if", "when", "whenever", "while", "once"} & set(tags) or not tags or tags == ["AVOID"]:
+        return True  # (no tags: a lead-in that holds nothing, "Notwithstanding anything herein, ...")
     # ("the RGB dog isn't needed, and robots may share a POI": a clause with a subject of its own says
     # its own thing; a polarity that runs on is said alone: "not allowed", "that's fine")
     alone = len(text.split()) <= 3 or re.match(r"(?:not|never|no|isn't|is not|that's|that is|this is|it's|it is|which is)\b", text) is not None
@@ -317,6 +344,9 @@ def clause_verdict(text: str, robot_names: tuple[str, ...] = ()) -> str | None:
 
 
 def _polarity(tags: list[str]) -> str | None:
+    # "it would be awkward if ..., so avoid that": the avoidance says the harm again; said alone of
+    # co-presence it is its negation
+    tags = [t for t in tags if t != "AVOID"] if "HARM" in tags else ["NEG" if t == "AVOID" else t for t in tags]
     n = {t: tags.count(t) for t in ("RULE", "ONE", "PRESENCE", "SHARE", "TOGETHER", "NEG", "PERM", "NOTREQ", "PLACE", "ROBOT")}
     if n["ONE"]:
         # "only one robot may be at a POI at a time", "the occupation of a point by one robot only"
@@ -417,7 +447,9 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
     """Clauses of words lo..hi-1 that are wholly statements of the exclusivity frame -> (start, end,
     verdict). A clause may run on over one stop to its polarity or its condition ("Concurrent
     occupancy of a POI: not allowed", "if one robot is there, the other waits")."""
-    stops = [i for i in range(lo, hi) if words.tokens[i] in (",", ";", ":", "(", ")", "-", "–", "—")]
+    # (a slash with space around it divides the items of a list: "IR + RGB at each / sharing: allowed")
+    stops = [i for i in range(lo, hi) if words.tokens[i] in (",", ";", ":", "(", ")", "-", "–", "—") or (
+        words.tokens[i] == "/" and 0 < i < len(words) - 1 and words.spans[i - 1][1] < words.spans[i][0] < words.spans[i][1] < words.spans[i + 1][0])]
     clauses = [(a + 1, b) for a, b in zip([lo - 1, *stops], [*stops, hi], strict=True) if a + 1 < b]
     out: list[tuple[int, int, str]] = []
     k = 0
@@ -472,7 +504,32 @@ def read_exclusivity(words: Words, lo: int, hi: int, robot_names: tuple[str, ...
                     out.append((j, b, verdict))
                     break
         k += 1
-    return out
+    return [_run_on_places(words, clauses, a, b, verdict, robot_names) for a, b, verdict in out]
+
+
+#: "..., and in point 2 also": the statement before said again of other places
+_ALSO = r"(?:and )?(?:(?:in|at|on|for) )?PLACE(?: (?:and|or) PLACE)* (?:also|too|as well)|(?:and )?also (?:(?:in|at|on|for) )?PLACE(?: (?:and|or) PLACE)*"
+
+
+def _run_on_places(words: Words, clauses: list[tuple[int, int]], a: int, b: int, verdict: str,
+                   robot_names: tuple[str, ...]) -> tuple[int, int, str]:
+    """A statement read over a..b, run on over the clauses after it that only say it of other places
+    ("Two robots together is allowed in point 1, and in point 2 also"), and then over leave said
+    again ("..., no problem")."""
+    said_again = False
+    for a2, b2 in clauses:
+        if a2 <= b or any(words.used[a2:b2]):
+            continue
+        if a2 != b + 1:
+            break
+        tags = " ".join(_tags(words.joined(a2, b2), robot_names))
+        if not said_again and re.fullmatch(_ALSO, tags):
+            said_again, b = True, b2
+        elif said_again and verdict == "permitted" and re.fullmatch(r"(?:and )?PERM", tags):
+            b = b2
+        else:
+            break
+    return a, b, verdict
 
 
 def _with_because(words: Words, a: int, b: int, robot_names: tuple[str, ...]) -> str | None:

@@ -11,6 +11,7 @@ from fleet.language.offline.leapfrog.lexicon import (
     LEN,
     MOVES,
     NUM,
+    ONE_GO,
     PARTS,
     PER_ROBOT,
     SEG,
@@ -100,6 +101,12 @@ def counts(spec: Advance, w: Words) -> bool:
         w.use(a, b)
         found = True
     for a, b, _m in w.find(r"(?:in|with)\s+(?:one|a single|a)\s+(?:go|push|run|stretch|move|bound|hop|leg|dash|sprint)\s+(?:each|apiece|per robot|for each(?:\s+robot)?)", free=True):
+        spec.count = 1
+        w.use(a, b)
+        found = True
+    # "in one go", "in a single movement": each robot's whole way in one leg (how many legs all of
+    # them make is not what one go says)
+    for a, b, _m in w.find(ONE_GO, free=True):
         spec.count = 1
         w.use(a, b)
         found = True

@@ -25,6 +25,7 @@ IN_ALL = r"(?:in total|total|overall|altogether|in all|combined|all told|between
 VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:push|hop|step|creep|inch)(?:es|s|ed|ped|ping|ing)?\s+(?:forward|ahead|on|onwards?)|"
          r"mov(?:e|es|ed|ing)\s+(?:forward|ahead|onwards?|down|along|up)|go(?:es)?\s+(?:forward|ahead|down|along)|head(?:s)?\s+(?:down|forward)|"
          r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*|"
+         r"(?:pop|mosey|trundle|stroll|amble)(?:s|ed|ped|ing|ping)?\s+(?:down|along|over|up|on)|"
          r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
          r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
 LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lanes|"
@@ -41,7 +42,12 @@ LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lan
          r"until (?:both|they) reach the end(?:\s+of the\s+(?:lane|corridor))?|(?:at|to|until|reach|reaches)?\s*(?:the|its|their) (?:far\s+)?end(?:\s+of\s+(?:the|it))?|"
          r"(?:all\s+|the\s+)?(?:whole|entire|full) way(?:\s+(?:down|along|to the end of)\s+the\s+(?:lane|corridor|route|path|track))?")
 #: a robot's move: "spot_a advances 3 m", "B hops", "the other leaps"
-MOVES = r"advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?"
+MOVES = (r"advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|drives?|travels?|covers?|heads?|pushes|creeps?|dashes|rushes|sprints?|"
+         # the robot doing what the other did: "B does likewise", "the robot A do the same"
+         r"(?:does|do|did)\s+(?:likewise|the same(?:\s+thing)?|so too)|(?:pops|moseys|trundles|strolls|ambles)\s+(?:down|along|over|up|on)")
+#: the whole way in one leg: "in one go", "in a single movement", "one go each"
+ONE_GO = (r"(?:(?:in|with)\s+)?(?:one|a single)\s+(?:go|movement|push|stretch)(?:\s+(?:each|apiece|per robot|for each(?:\s+robot)?))?|"
+          r"(?:in|with)\s+(?:one|a single)\s+(?:move|run|dash|sprint)(?=\s*(?:,|;|$))")
 #: a second thing the robot that stands does, which it can do standing: "holds still and watches"
 STILL_TOO = (r"(?:\s+and\s+(?:watches|watching|observes|observing|looks on|looking on|keeps watch|keeping watch|films|filming|guards|guarding|"
              r"waits|waiting|covers|covering|provides cover|gives cover|keeps an eye out))?")
@@ -68,6 +74,8 @@ ALTERNATE = (
     r"(?:and\s+|with\s+)?the other(?:\s+one|\s+robot|\s+spot)?\s+(?:following|follows|goes second|going second|moving second|second|next|after it)(?=\s*(?:,|;|$))|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*|chang(?:e|es|ed|ing)(?=\s+(?:the\s+)?(?:turns?|lead|leader|roles|places)\b))"
     r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point|turns?)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
     r"(?:\s+(?:robots|spots))?(?:\s+(?:each|every|per|after each|after every|at each|at every)\s+(?:time|turn|" + SEG + r"))?|trading off|keep alternating(?: like that)?|"
+    # "Spot A holds while B moves, and the other way round": the roles swapped, which is alternation
+    r"(?:and\s+)?(?:the other way (?:round|around)|vice versa)|"
     r"(?:and\s+)?(?:they\s+)?(?:keep|keeps|kept|go on|goes on|carry on|carries on)\s+(?:them\s+|the robots\s+|the spots\s+|both\s+)?(?:on\s+)?(?:swapping|switching|alternating|trading|taking turns|leapfrogging|rotating|exchanging)(?:\s+(?:roles|places|positions|like that))?|"
 
     r"one (?:robot )?(?:always )?(?:holds?|holding|keeps?|keeping|covers?|covering|provides?|providing|watch(?:es|ing)?|stays?|staying|stands?|standing|waits?|waiting)"
@@ -180,6 +188,13 @@ def normal(text: str) -> str:
     text = re.sub(r"\b(they|you|we)(re|ve)\b", r"\1'\2", text, flags=re.I)
     text = re.sub(r"\b(do|does|did|is|are|should|must|need|would|could|have|has)nt\b", r"\1n't", text, flags=re.I)
     text = re.sub(r"\b(there|that)s\b", r"\1's", text, flags=re.I)
+    # "After, the robot A do the same", "once it's there B ...": the next robot's move after the first's
+    text = re.sub(r"^\s*after(?:wards|\s+that)?\s*,\s*", "then ", text, flags=re.I)
+    text = re.sub(r"\b(?:and\s+)?once\s+(?:it's|it is|it has got|it gets|it's got)\s+there\b\s*,?", "then", text, flags=re.I)
+    # "straight up their lanes": the lane is straight anyway
+    text = re.sub(r"\bstraight\s+(?=(?:up|down|along|ahead|forward)\b)", "", text, flags=re.I)
+    # "is left to the operators" leaves a choice to someone; it is not the left lane
+    text = re.sub(r"\b(is|are|be|been)\s+left\s+(?:up\s+)?to\b", r"\1 up to", text, flags=re.I)
     # a hedge after a length: "3 m or so" is 3 m
     text = re.sub(r"(\b\d+(?:\.\d+)?\s*(?:m|meters?|metres?)\b)\s+or\s+(?:so|thereabouts)\b", r"\1", text, flags=re.I)
     # "wait other robot": the preposition and article left out
@@ -208,6 +223,8 @@ def segment_patterns() -> tuple[str, ...]:
         r"(?:keep(?:ing)?|set(?:ting)?|fix(?:ing)?|hold(?:ing)?)\s+(?:the\s+)?" + SEG + r"\s+(?:at|to)\s+" + LEN,
         r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
         r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,
+        # "each movement being 5 metres" (a movement alone is no segment: "in one movement" is how many)
+        r"(?:each|every)\s+movement\s+(?:(?:is|being|of|will be|should be)\s+)?" + LEN,
         # "step 3 meter", "legs 2 m": the noun and its length, a clause of their own (not the verb: "to step 4 m")
         r"(?<!\bto )(?<!\bshall )(?<!\bwill )(?<!\bmust )(?<!\bshould )(?<!\bcan )(?:(?:each|every|per|one|a)\s+)?(?:segment|step|leg|stride|increment|stage)s?\s+(?:of\s+)?" + LEN + r"(?=\s*(?:,|;|$))",
         LEN + r"\s+(?:every|each)\s+(?:time|go)",

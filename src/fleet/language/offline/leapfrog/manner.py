@@ -82,7 +82,7 @@ def independence(spec: Advance, w: Words) -> bool:
     don't need to wait for one another": each robot's legs a chain of their own, said outright."""
     found = False
     for a, b, _m in w.find(r"(?:with\s+)?(?:no|without(?:\s+any)?|not)\s+(?:alternat\w*|taking turns|turn[- ]taking|leap-?frog\w*|coordination|coordinating|synchroni[sz]\w*|waiting)"
-                           r"(?:\s+(?:(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|expected)|between them|for (?:each other|one another|the other(?:\s+one|\s+robot)?)))?|"
+                           r"(?:\s+(?:(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|expected)|between them|(?:for|on) (?:each other|one another|the other(?:\s+one|\s+robot)?)))?|"
                            # "each robot simply completes its own segments in sequence": each chain its own
                            r"(?:each|every|either)(?:\s+(?:robot|spot|one|of them))?\s+(?:simply\s+|just\s+|only\s+)?(?:completes?|does|runs?|makes?|takes?|works? through|goes through|moves? through|follows?|covers?)\s+"
                            r"(?:its|their|his|her)\s+own\s+(?:" + SEG + r")(?:\s+(?:in sequence|in order|one after another|one after the other|sequentially|in turn))?|"
@@ -93,6 +93,8 @@ def independence(spec: Advance, w: Words) -> bool:
                            # "each robot goes on its own", "both move by themselves": each chain its own
                            r"(?:each|every|both|either)(?:\s+(?:robot|spot|one|of them))?\s+(?:goes|go|moves?|advances?|runs?|drives?|walks?|travels?|proceeds?)\s+"
                            r"(?:on\s+(?:its|their)\s+own|by\s+(?:itself|themselves)|alone|solo)(?!\s+[a-z])|"
+                           # ... the verb left out: "each one alone", "each robot on its own"
+                           r"(?:each|every)(?:\s+(?:robot|spot|one|of them))?\s+(?:on\s+(?:its|their)\s+own|by\s+(?:itself|themselves)|alone|solo)(?=\s*(?:,|;|\.|$))|"
                            # "each at its own pace", "any pace", "separately", "not in turns"
                            r"(?:each(?:\s+(?:one|robot|spot|of them))?\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:(?:at|in|on)\s+)?(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
                            r"(?:at\s+|in\s+)?(?:any|whatever)\s+(?:pace|speed|rhythm|tempo)(?:\s+(?:they|it)\s+(?:like|likes|want|wants))?|"

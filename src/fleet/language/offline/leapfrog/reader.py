@@ -14,6 +14,7 @@ from fleet.language.offline.leapfrog.lexicon import (
     LEN,
     MOVES,
     NUM_WORDS,
+    ONE_GO,
     SEG,
     STOPS,
     VERB,
@@ -43,6 +44,8 @@ def is_advance(instruction: str) -> bool:
         return True  # "move one robot 3 m, then the other 3 m, and repeat"
     if w.find(r"(?:advances?|moves?|go(?:es)?|bounds?|hops?|steps?)(?:\s+(?:forward|ahead|on|up))?\s+" + LEN) and ((verb and (lane or alternate)) or len(w.find(LEN)) > 1):
         return True  # "spot_b moves 4 m, then spot_a moves 4 m; repeat until the end of the lane"
+    if verb and lane and w.find(ONE_GO):
+        return True  # "spot_b goes to the end of the lane in one go, then spot_a does the same"
     return segment or (verb and (lane or alternate) and named) or (verb and lane and alternate)
 
 
@@ -123,6 +126,15 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         spec.alternate = True
         w.use(a, b)
         cue = True
+    # "Move 3 m, then the right robot 3 m": the leg of the robot said to start, the other's after "then"
+    # (not "Move 6 m, then stop": the other robot is named after "then")
+    others = "|".join([pat for pat, _rid in robots] + [r"the other"] + [letter + r"(?=\s+(?:" + LEN + "|" + MOVES + r"))" for letter in id_letters(st)])
+    for a, b, m in w.find(r"(?<![\w'-])(?:move|advance|go|bound|hop|step)(?:\s+(?:forward|ahead|up|on))?\s+" + LEN
+                          + r"(?=\s*,?\s*(?:and\s+)?then\s+(?:" + others + r")\b)", free=True):
+        if a == 0 or w.tokens[a - 1] in (",", ";", ":"):
+            segment(spec, num(m.group(1)), w.source(a, b))
+            w.use(a, b)
+            cue = True
     # a total said with a noun a segment could also be named by: "for a total advance of 8 m",
     # "until the team has advanced 12 m"
     for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + LEN + r"(?:" + _PER_ROBOT + r")?"
@@ -194,7 +206,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
             movers.append((a, b, m, rid))
     # ... and by the capital letter its id ends in: "A moves 3 m, then B moves 3 m, then A again"
     for letter, rid in letters.items():
-        for a, b, m in w.find(r"(?:then|and)?\s*" + letter + r"(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?)(?:\s+" + LEN
+        for a, b, m in w.find(r"(?:then|and)?\s*" + letter + r"(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?|does likewise|does the same|(?:pops|moseys|trundles)\s+(?:down|along|over|up))(?:\s+" + LEN
                               + r")?(?:\s+and holds)?|\s+again|\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?", free=True):
             k = next(i for i in range(a, b) if w.tokens[i] == letter)
             # a bare capital is a robot only in a list of moves ("B then A", "B, A, B, A"), not an article
@@ -249,11 +261,12 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         if spec.first is None and not spec.first_said and any(r != rid for r in spec.named):
             # "spot_a ..., and spot_b moves 3 m": a robot said before the first one moving, doing what is not read
             spec.unread.append((w.source(movers[0][0], b), "which robot goes first?"))
-        if not spec.movers_said and a > 0 and w.tokens[a - 1] in ("first", "firstly") and not w.used[a - 1]:
+        said_first = a - 2 if a > 1 and w.tokens[a - 1] == "the" else a - 1  # "First the robot B goes ..."
+        if not spec.movers_said and said_first >= 0 and w.tokens[said_first] in ("first", "firstly") and not w.used[said_first]:
             # "First Spot A moves 3 m, then Spot B ...": the robot that moves first in the list, said so
             if spec.first_said and spec.first != rid:
-                spec.unread.append((w.source(a - 1, b), f"two robots are said to go first ({spec.first} and {rid})"))
-            w.use(a - 1, a)
+                spec.unread.append((w.source(said_first, b), f"two robots are said to go first ({spec.first} and {rid})"))
+            w.use(said_first, a)
         if spec.first is None:
             spec.first = rid
         elif spec.first != rid or spec.movers_said:
@@ -275,9 +288,9 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     repeated = False
     # the repetition the legs already are: "and so on", "swap and repeat", "until both are at the end"
     for a, b, _m in w.find(r"(?:,\s*)?(?:and\s+)?(?:so on|so forth|etc|(?:they\s+)?(?:keep|keeps|kept|keeping)\s+doing\s+(?:that|this|it|so)|repeat(?:ing)?(?:\s+(?:it|that|this|the pattern|the cycle))?|keep going|carry on|continue|"
-                           r"again|and again|over and over)(?:\s+(?:like that|like this|in the same way|the same way))?"
+                           r"again|and again|over and over)(?:\s+(?:like that|like this|in the same way|the same way|the same))?"
                            r"(?:\s+(?:until|till|to)\s+(?:the end|the far end|you reach the end|they reach the end|both (?:are|get|have got) (?:at|to) the end|done))?|"
-                           r"(?:until|till)\s+(?:you|they|both(?: robots| spots)?|each(?: robot| spot)?|the robots|the spots|both of them|we|you've|they've|we've|you're|they're|we're)(?:\s+(?:both|all|each))?"
+                           r"(?:until|till)\s+(?:you|they|both(?: robots| spots| units| platforms)?|each(?: robot| spot| unit| platform)?|the robots|the spots|the units|both of them|we|you've|they've|we've|you're|they're|we're)(?:\s+(?:both|all|each))?"
                            r"\s+(?:(?:(?:have|has|had)\s+(?:both\s+|all\s+)?)?(?:reached|got to|gotten to|arrived at|covered|advanced|moved|gone|travell?ed|done|hit|finished)|"
                            r"reach|reaches|get to|gets to|are at|is at|arrive at|arrives at|hit|hits|at|done)"
                            r"|(?:until|till|to)\s+the\s+end", free=True):

@@ -113,7 +113,9 @@ _STARTER = (r"(?:the\s+)?(?:(?:starting|lead|leading|first|opening|initial)\s+(?
 _WHICH = r"(?:" + _WHO + r"\s+" + _GOES_FIRST + r"|" + _STARTER + r")"
 #: what leaves it open, said before it: "I don't care", "nobody minds", "it doesn't matter", "no preference on", "you pick"
 _OPEN_BEFORE = (r"(?:(?:i|we|you|they)\s+)?(?:really\s+|honestly\s+)?(?:don't|do not|doesn't|does not|won't|wouldn't)\s+(?:really\s+|much\s+)?(?:care|mind)(?:\s+(?:about|on|as to))?|"
-                r"(?:nobody|no one|no-one)\s+(?:really\s+)?(?:cares|minds)(?:\s+(?:about|on))?|(?:it\s+)?(?:doesn't|does not|won't|will not|wouldn't)\s+(?:really\s+)?matter|"
+                r"(?:nobody|no one|no-one)\s+(?:really\s+)?(?:cares|minds)(?:\s+(?:about|on))?|"
+                # "it doesn't matter", "don't matter none" (the double negative of speech is no second negation)
+                r"(?:it\s+)?(?:doesn't|does not|don't|won't|will not|wouldn't)\s+(?:really\s+)?matter(?:\s+(?:none|at all|much|one bit))?|"
                 r"(?:it\s+)?makes no difference|no matter|regardless of|"
                 r"(?:there is\s+|there's\s+|with\s+|(?:i|we)\s+have\s+)?no\s+(?:preference|constraint|requirement|rule|restriction)s?(?:\s+(?:on|about|for|as to|regarding|over|of))?|"
                 r"(?:you|we|they)\s+(?:can\s+|may\s+|could\s+)?(?:pick|choose|decide|select)|(?:i'm|i am|we're|we are)\s+(?:not (?:fussed|bothered|picky)|easy|indifferent|flexible)(?:\s+(?:about|on|as to))?|"
@@ -122,12 +124,14 @@ _OPEN_BEFORE = (r"(?:(?:i|we|you|they)\s+)?(?:really\s+|honestly\s+)?(?:don't|do
 _OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*|(?:\s+,)?\s+(?:is|can be|may be|will be|is left)\s+|\s+)(?:(?:totally|entirely|completely|really|quite)\s+)?"
                r"(?:fine|ok|okay|alright|all right|free|open|flexible|up to you|your call|your choice|unconstrained|unspecified|not specified|not fixed|arbitrary|"
                r"not important|unimportant|irrelevant|not relevant|of no importance|not a concern|no concern|(?:doesn't|does not|won't) matter|"
-               r"either way|any|either|either one|any robot|whichever|no preference|you choose|your pick)(?=\s*(?:,|;|\.|\)|$))")
+               r"either way|any|either|either one|any robot|whichever|no preference|you choose|your pick|"
+               # "is left to the operators": the people running the trial choose, the instruction asks for no robot
+               r"(?:up\s+)?to\s+(?:you|the\s+(?:operators?|crew|team|field team|controllers?|handlers?|people on site)))(?=\s*(?:,|;|\.|\)|$))")
 _OPEN_START = (# "begin with whichever is ready": the one the run finds ready, no robot asked for
                r"(?:start(?:ing)?|begin(?:ning)?)\s+with\s+whichever(?:\s+(?:one|robot|spot))?\s+is\s+(?:ready|free|available)(?:\s+first)?|"
                r"(?:" + _OPEN_BEFORE + r")\s+" + _WHICH + r"|" + _WHICH + _OPEN_AFTER + r"|"
-               r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them|of the two))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+"
-               r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off)|"
+               r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them|of the two|platform|unit))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+"
+               r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off|(?:take|make|have|do) the (?:first|opening) (?:SEG|turn|move|go))|"
                r"(?:start(?:ing)?|begin(?:ning)?)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot|of them))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
                r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)|either (?:way|one) is fine|"
                # "with whichever robot first"
