@@ -61,3 +61,15 @@ def test_leave_said_of_one_place_only_is_reported() -> None:
 def test_a_fragile_reason_against_leave_is_not_taken() -> None:
     p = build_mission(WORK + "The robots may share a POI; the objects are fragile.", CROSS_TEAM, allow_partial=True)
     assert p.unparsed
+
+
+def test_there_after_a_rule_is_the_place_it_named() -> None:
+    # the one place named by the leave said before, with no work said before it
+    p = build_mission("Both Spots can approach the ice bucket at the same time. Check it thermally and visually.", CROSS_TEAM)
+    assert sorted(t.location for t in p.mission.tasks) == ["poi_2", "poi_2"]
+    assert dict(p.mission.resources) == {}
+
+
+def test_there_before_the_rule_is_not_its_place() -> None:
+    p = build_mission("Get a heat scan there. Only one robot at POI 2 at a time.", CROSS_TEAM, allow_partial=True)
+    assert p.unparsed

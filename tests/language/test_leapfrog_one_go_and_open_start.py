@@ -26,6 +26,7 @@ def test_who_starts_left_open(text: str) -> None:
 @pytest.mark.parametrize(("text", "first"), [
     ("Spot B trundles down to the end of the lane in one go; once it's there, spot A does the same.", "spot_b"),
     ("First the robot A goes to the end of the lane in a single movement. After, the robot B does likewise.", "spot_a"),
+    ("Robot B trundles down to the end of the lane in one go, and once it's there A does likewise.", "spot_b"),
 ])
 def test_the_whole_way_in_one_go_then_the_other(text: str, first: str) -> None:
     legs, chained = _reading(text)

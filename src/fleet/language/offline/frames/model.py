@@ -110,7 +110,7 @@ class ReaderState:
     robot_names: list[tuple[str, str]]
     aliases: dict[str, str]
     alias_defs: list[tuple[int, str, list[str]]]
-    rule_places: list[tuple[str, set[str]]]
+    rule_places: list[tuple[int, str, set[str]]]
     _intro: bool
     _pre_marks: list[tuple[int, int, str]]
     _pre_neg: list[tuple[int, int]]

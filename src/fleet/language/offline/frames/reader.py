@@ -66,7 +66,7 @@ class Reader(ItemReaders, ClauseReader):
         self._last_agent: str | None = None  # the robot named last, for "the other robot"
         self.joined: set[int] = set()  # sentences a semicolon joins to the one before
         self.aliases: dict[str, str] = {}
-        self.rule_places: list[tuple[str, set[str]]] = []  # a rule's text and the places it names
+        self.rule_places: list[tuple[int, str, set[str]]] = []  # a rule's sentence, text and the places it names
         self.one_robot_said: list[str] = []  # reasons that say only one robot takes part
         self.alias_defs: list[tuple[int, str, list[str]]] = []  # (sentence, "poi_2 is the ice bucket", the name's keys)  # names the instruction gave places ("poi_2 is the ice bucket")
 
@@ -137,7 +137,7 @@ class Reader(ItemReaders, ClauseReader):
             named = {p for m in placefind.find(w, self.team, a, reason_at, self.aliases) if m.kind == "explicit"
                      and not re.fullmatch(r"the (?:first|second|other|next|earlier|later)(?: one)?", w.joined(m.lo, m.hi)) for p in m.places}
             if named:
-                self.rule_places.append((w.source(a, b), named))
+                self.rule_places.append((k, w.source(a, b), named))
             w.use(a, b)
             if verdict == "exclusive":
                 self.reading.capacity = "location" if scope == "location" or self.reading.capacity == "location" else "poi"
@@ -932,7 +932,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
         if f.bad_agent:
             r.reading.unread.append((f.text, f.bad_agent))
     worked = {p for f in r.reading.frames if f.kind in ("inspect", "navigate") and not f.negative for p in f.places}
-    for text, said in r.rule_places:
+    for _k, text, said in r.rule_places:
         if not worked <= said:
             # "only one robot at poi_2 at a time" with work at poi_1 too: a rule (or leave) for some
             # places only, which the one rule for every point of interest cannot carry

@@ -97,6 +97,10 @@ def resolve_places(r: ReaderState) -> None:
                 places.extend(last[0])
                 # a singular "it" for one place says nothing of how the others pair ("scan it and POI 1")
                 distributive = distributive or (m.distributive and len(last[0]) > 1)
+            elif m.said in ("there", "it") and len(ruled := {p for k, _t, ps in r.rule_places if k < f.sentence for p in ps}) == 1:
+                # "Both robots may approach the bucket together. Do both checks there.": the one place a
+                # rule or leave said before named, when no work was said before
+                places.extend(ruled)
             elif r.reading.capacity is not None and re.fullmatch(r"them|them all|each one|(?:all|both|each|the two) of (?:them|these|those)", m.said):
                 # "Every POI has room for one robot only. Characterize all of them.": the places of the rule
                 places.extend(placefind.pois(r.team))

@@ -190,7 +190,7 @@ def normal(text: str) -> str:
     text = re.sub(r"\b(there|that)s\b", r"\1's", text, flags=re.I)
     # "After, the robot A do the same", "once it's there B ...": the next robot's move after the first's
     text = re.sub(r"^\s*after(?:wards|\s+that)?\s*,\s*", "then ", text, flags=re.I)
-    text = re.sub(r"\b(?:and\s+)?once\s+(?:it's|it is|it has got|it gets|it's got)\s+there\b\s*,?", "then", text, flags=re.I)
+    text = re.sub(r"\b(?:and\s+)?once\s+(?:it's|it is|it has got|it gets|it's got)\s+there\b(?:\s*,)?", "then", text, flags=re.I)
     # "straight up their lanes": the lane is straight anyway
     text = re.sub(r"\bstraight\s+(?=(?:up|down|along|ahead|forward)\b)", "", text, flags=re.I)
     # "is left to the operators" leaves a choice to someone; it is not the left lane

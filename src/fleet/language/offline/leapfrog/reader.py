@@ -208,7 +208,9 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     for letter, rid in letters.items():
         for a, b, m in w.find(r"(?:then|and)?\s*" + letter + r"(?:\s+(?:advances?|moves?|goes|bounds?|hops?|steps?|does likewise|does the same|(?:pops|moseys|trundles)\s+(?:down|along|over|up))(?:\s+" + LEN
                               + r")?(?:\s+and holds)?|\s+again|\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?", free=True):
-            k = next(i for i in range(a, b) if w.tokens[i] == letter)
+            k = next((i for i in range(a, b) if w.tokens[i] == letter), None)
+            if k is None:
+                continue  # the letter inside a word ("thenb"): no robot
             # a bare capital is a robot only in a list of moves ("B then A", "B, A, B, A"), not an article
             listing = b > k + 1 or re.match(r"(?:then|and)\b", m.group(0).strip()) or (b < len(w.tokens) and w.tokens[b] in (",", "then")) \
                 or (k > 0 and w.tokens[k - 1] in (",", ":", "then"))
