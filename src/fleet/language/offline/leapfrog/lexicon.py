@@ -194,7 +194,8 @@ def normal(text: str) -> str:
     # "straight up their lanes": the lane is straight anyway
     text = re.sub(r"\bstraight\s+(?=(?:up|down|along|ahead|forward)\b)", "", text, flags=re.I)
     # "is left to the operators" leaves a choice to someone; it is not the left lane
-    text = re.sub(r"\b(is|are|be|been)\s+left\s+(?:up\s+)?to\b", r"\1 up to", text, flags=re.I)
+    text = re.sub(r"\b(is|are|be|been)\s+left\s+(?:up\s+)?to(?=\s+(?:you|us|them|the\s+(?:operators?|crew|team|field team|controllers?|handlers?|people))\b)",
+                  r"\1 up to", text, flags=re.I)
     # a hedge after a length: "3 m or so" is 3 m
     text = re.sub(r"(\b\d+(?:\.\d+)?\s*(?:m|meters?|metres?)\b)\s+or\s+(?:so|thereabouts)\b", r"\1", text, flags=re.I)
     # "wait other robot": the preposition and article left out
