@@ -70,3 +70,9 @@ def test_left_said_of_a_choice_is_no_lane() -> None:
 def test_one_go_with_a_different_leg_is_refused() -> None:
     with pytest.raises(PartialReading):
         build_mission("Leapfrog 12 m in 3 m hops, in one go.", TEAM)
+
+
+def test_a_bare_move_before_then_is_a_leg_only_before_the_other_robot() -> None:
+    # "then stop" names no robot: 6 m could be how far, and nothing says the leg
+    with pytest.raises(PartialReading):
+        build_mission("Spot A first. Move 6 m, then stop.", TEAM)
