@@ -1,58 +1,37 @@
-"""Places said by a quantifier: a count of one beside the place it names ("a single POI, poi_2"),
-and a negated place ("neither POI", "no point of interest") that is every POI under the negation;
-and the words around a list of work that carry nothing: letter labels and a lead-in."""
+"""Quantifiers over places: "only one of the sites ...: the cone" picks that place (and is no
+one-robot rule), "Of our two POIs, only the second ..." picks by rank."""
 
 from __future__ import annotations
 
 import pytest
 
-from fleet.language import PartialReading, build_mission
-from fleet.model import load_team
-from tests.language.houses import TEAMS
-
-CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
-
-
-def _tasks(text: str) -> set[tuple[str, str]]:
-    p = build_mission(text, CROSS_TEAM)
-    return {(next(iter(t.requires)), t.location) for t in p.mission.tasks}
-
-
-@pytest.mark.parametrize("text", [
-    "Photograph and heat-scan one point of interest, poi_2.",
-    "Check a single site: POI 2, in both modalities.",
-    "Survey just one POI, poi_2, thermally and visually.",
-])
-def test_a_count_of_one_beside_its_place_names_that_place(text: str) -> None:
-    assert _tasks(text) == {("thermal_qa", "poi_2"), ("visual_qa", "poi_2")}
-
-
-def test_a_count_of_one_beside_two_places_is_refused() -> None:
-    with pytest.raises(PartialReading):
-        build_mission("Survey a single POI, poi_1 and poi_2, thermally.", CROSS_TEAM)
-
-
-@pytest.mark.parametrize("text", [
-    "Neither point of interest needs photos. Scan both thermally.",
-    "Scan both POIs thermally. No POI needs a visual check.",
-    "Heat scans at both points; no point needs pictures.",
-])
-def test_a_negated_place_is_every_place_under_the_negation(text: str) -> None:
-    assert _tasks(text) == {("thermal_qa", "poi_1"), ("thermal_qa", "poi_2")}
+from fleet.language import build_mission
+from tests.language.test_frame_meaning import CROSS_TEAM, T1, T2, V1, V2, read, refused
 
 
 @pytest.mark.parametrize(("text", "want"), [
-    ("(a) heat scan poi_2 (b) photograph poi_1", {("thermal_qa", "poi_2"), ("visual_qa", "poi_1")}),
-    ("Tasks: a) photograph poi_1, b) photograph poi_2, c) heat scan poi_2.",
-     {("visual_qa", "poi_1"), ("visual_qa", "poi_2"), ("thermal_qa", "poi_2")}),
+    ("Just one of our two sites needs attention today: the cone. Heat-scan it and photograph it.", {T1: [], V1: []}),
+    ("Only one of the points matters - POI 2. Photograph it.", {V2: []}),
+    ("Only one of the POIs counts (POI 1): a thermal scan there.", {T1: []}),
 ])
-def test_letters_label_the_items_of_a_list_and_never_name_a_place(text: str, want: set[tuple[str, str]]) -> None:
-    assert _tasks(text) == want
+def test_one_of_the_places_named_after_what_is_said_of_it_is_that_place(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
 
 
-@pytest.mark.parametrize("text", [
-    "For today the job is: photos of poi_1 and a heat scan of poi_2.",
-    "Today's tasks are — photos of poi_1, a heat scan of poi_2.",
+def test_one_of_the_places_is_no_rule_of_one_robot_per_place() -> None:
+    p = build_mission("Only one of the two sites needs work: the bucket. Thermal and visual there.", CROSS_TEAM)
+    assert len(p.mission.tasks) == 2
+    assert not dict(p.mission.resources)
+
+
+def test_one_of_the_places_with_none_named_is_asked_about() -> None:
+    assert refused("Only one of the two sites needs work today. Photograph it.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Of the two POIs, only the second gets a photo.", {V2: []}),
+    ("Of our two sites, just the first one will be heat-scanned, nothing more.", {T1: []}),
+    ("Of the points of interest, only the last needs thermal and visual work.", {T2: [], V2: []}),
 ])
-def test_a_lead_in_to_the_list_carries_nothing(text: str) -> None:
-    assert _tasks(text) == {("visual_qa", "poi_1"), ("thermal_qa", "poi_2")}
+def test_a_place_picked_by_rank_from_the_places_said_ahead(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

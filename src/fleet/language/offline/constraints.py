@@ -109,8 +109,9 @@ _RESTRICT = (
     r"(?:the two|the pair|both of them)\s+(?:(?:should|must|may|can|will|shall|are to|have to)\s+)?(?:not|never)\b(?=.*\b(?:together|same|share|sharing|simultaneous(?:ly)?|at once|concurrently)\b)",
     # "no POI sharing", "without location sharing"
     r"(?:no|avoid|avoiding|without|never)\s+(?:any\s+)?" + _PLACE + r"\s+(?:sharing|overlap|co-?location|doubling up)\b",
-    # ("only one of the POIs matters": one of the places, not one robot)
+    # ("only one of the POIs matters", "only one of the two sites": one of the places, not one robot)
     r"(?:only|just|at most|no more than|not more than|never more than|a maximum of|maximum of|max|up to|a limit of|limit of|a cap of)\s+(?:one|1|a single|single)\b"
+    r"(?!\s+of\s+(?:the|these|those|our|its|their|your)\s+(?:(?:two|2)\s+)?(?:pois?|points?|places?|sites?|locations?|targets?|objects?|stations?|areas?)\b)"
     r"(?!\s+of\s+(?:the|these|those|our|its|their|your)\s+(?!robots?\b|agents?\b|units?\b|dogs?\b|bots?\b|machines?\b|spots?\b|two\b)\S+)",
     r"(?:limit|limits|limiting|restrict|restricts|restricting|cap|caps|capping|confine|confining|keep|keeping)\s+(?:each|every|a|the|any|all)\s+" + _PLACE
     + r"\s+to\s+(?:only\s+|just\s+)?(?:one|a single|1)\b",

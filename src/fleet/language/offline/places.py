@@ -299,11 +299,17 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
                                lo, hi, free=True):
         if words.tokens[a - 1:a] in (["any"], ["each"], ["every"], ["no"], ["at"]) and words.tokens[a] == "one":
             continue  # "at any one of the POIs": each of them, left to the readers of the rule
-        single = next((m for m in out if m.lo == b + 1 and words.tokens[b] in ("(", ",", ":", "-", "–", "—") and m.kind == "explicit"
+        # the place may follow what is said of it: "only one of the two sites needs work: the bucket"
+        gap = next((k for k in range(b, min(b + 6, hi)) if words.tokens[k] in ("(", ",", ":", "-", "–", "—")), b)
+        if any(t in ("and", "or", "but", ";", ".", "!", "?") for t in words.tokens[b:gap]) or any(b <= m.lo < gap for m in out):
+            gap = b
+        single = next((m for m in out if m.lo == gap + 1 and words.tokens[gap] in ("(", ",", ":", "-", "–", "—") and m.kind == "explicit"
                        and len(m.places) == 1), None)
         after = words.tokens[single.hi:single.hi + 2] if single is not None else []
         if single is not None and not (after[:1] in (["and"], ["or"], ["&"]) or any(m.lo == single.hi + 1 for m in out)):
-            add(a, b, Mention(a, b, single.places, "explicit", only=_only(words.joined(a, b))))
+            # "only one of the POIs matters": what is said of it is only that it is the one
+            end = b + 1 if words.tokens[b:b + 1] in (["matters"], ["counts"]) else b
+            add(a, end, Mention(a, end, single.places, "explicit", only=_only(words.joined(a, b)), described=single.described))
         else:
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b), why="which one? name the point of interest"))
     # "neither POI needs a visual check", "no point gets a thermal scan": every POI, under the
@@ -311,6 +317,13 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     for a, b, _m in words.find(r"(?:neither|no)\s+(?:single\s+)?" + sing + r"(?!\s*(?:\d|_|one\b|two\b))", lo, hi, free=True):
         if ps and words.tokens[a + 1] != "single":
             add(a + 1, b, Mention(a + 1, b, tuple(ps), "all", distributive=True))
+    # "Of our two points of interest, only the first ...": the team's places said ahead, one picked by rank
+    for a, b, m in words.find(r"of\s+(?:the|our|your)\s+(?:(" + _NUM + r")\s+)?" + _NOUN_PL + r"\s*,\s*(?:(?:only|just)\s+)?the\s+(" + ords + r")(?:\s+one)?\b",
+                              lo, hi, free=True):
+        k = _ORDINALS[m.group(2)]
+        total = _num(m.group(1)) if m.group(1) else len(ps)
+        if a == lo and ps and total == len(ps) and (k == -1 or k <= len(ps)):
+            add(a, b, Mention(a, b, (ps[k - 1] if k > 0 else ps[-1],), "explicit", only=bool(re.search(r",\s*(?:only|just)\b", m.group(0)))))
     # "the second of the two points", "the first of our two POIs": the team's points of interest, by rank
     for a, b, m in words.find(r"(?:the\s+)?(" + ords + r")\s+(?:one\s+)?of\s+(?:the|our|your)\s+(?:(" + _NUM + r")\s+)?" + _NOUN_PL, lo, hi, free=True):
         k = _ORDINALS[m.group(1)]
