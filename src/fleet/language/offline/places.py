@@ -22,7 +22,7 @@ from fleet.model import Mission
 
 #: nouns for the places inspections happen at
 _NOUN = r"(?:points? of interest|pois?|inspection points?|points?|targets?|sites?|inspection sites?|waypoints?)"
-_NOUN_PL = r"(?:points of interest|pois|inspection points|points|targets|sites|inspection sites|locations|places|waypoints)"
+_NOUN_PL = r"(?:points of interest|pois|inspection points|points|targets|sites|inspection sites|locations|places|waypoints|objects(?: on display)?)"
 #: words that single places out without naming one ("the two marked points", "both flagged POIs")
 _PLACE_ADJ = r"(?:marked|flagged|designated|selected|chosen|tagged|labell?ed|numbered|specified|indicated|assigned|listed|given)"
 _NUM_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
@@ -197,10 +197,12 @@ def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
         add(a, b, Mention(a, b, (loc,), "explicit") if loc is not None else Mention(a, b, (), "unknown", said=words.source(a, b)))
     for a, b, m in words.find(r"(?:the|whichever)\s+(?:" + _NOUN + r"|one)\s+(?:that\s+is\s+|that's\s+|which\s+is\s+|is\s+)?(?:the\s+)?(" + _NEAR_WORD + r")" + ref
                               + r"|(?:the\s+)?(" + _NEAR_WORD + r")\s+(?:" + _NOUN + r"|one)" + ref
-                              + r"|whichever(?:\s+of\s+(?:the\s+two|them|the\s+" + _NOUN_PL + r"|these|those))?\s+(?:is|lies|sits)\s+(" + _NEAR_WORD + r")" + ref,
+                              + r"|whichever(?:\s+of\s+(?:the\s+two|them|the\s+" + _NOUN_PL + r"|these|those))?\s+(?:is|lies|sits)\s+(" + _NEAR_WORD + r")" + ref
+                              # "the nearer of the two", "the farthest of our points"
+                              + r"|the\s+(" + _NEAR_WORD + r")\s+of\s+(?:the\s+two|them|them both|these|those|(?:the|our|your)\s+(?:two\s+)?" + _NOUN_PL + r")" + ref,
                               lo, hi, free=True):
-        word = m.group(1) or m.group(3) or m.group(5)
-        place = m.group(2) or m.group(4) or m.group(6)
+        word = m.group(1) or m.group(3) or m.group(5) or m.group(7)
+        place = m.group(2) or m.group(4) or m.group(6) or m.group(8)
         place = place if place in team.location_ids else None
         loc = _by_distance(team, _NEAR[word], place)
         if loc is None:
@@ -284,6 +286,12 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             add(a, b, Mention(a, b, (loc,), "explicit", only=_only(m.group(0))))
         elif re.match(r"^(?:poi|point|target|site)", tok):
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+    # "nothing at 2", "no work on 1": a bare figure after a negation of work is the point of interest
+    # of that number (a figure elsewhere may be a time or a count)
+    for a, b, m in words.find(r"(?:nothing|none|no work|no inspections?)\s+(?:at|on|for)\s+(\d)(?=\s*(?:[,;.:)!]|$))", lo, hi, free=True):
+        loc = _poi_number(team, int(m.group(1)))
+        if loc is not None:
+            add(b - 1, b, Mention(b - 1, b, (loc,), "explicit"))
     # "a single POI, poi_1", "one point of interest (POI 2)": a count of one said beside the one
     # place it names; beside several ("one POI, poi_1 and poi_2") it is left unread
     sing = r"(?:points? of interest|poi|inspection point|point|target|site|inspection site|waypoint|location|place)"

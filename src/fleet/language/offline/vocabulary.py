@@ -75,6 +75,7 @@ INSPECT_NOUNS = (
     "work", "task", "job", "one", "characterisation", "detection", "side", "part", "aspect", "half", "portion",
     "coverage", "once-over", "look-see", "walkthrough", "walk-through", "question", "question answering", "result",
     "readout", "treatment", "confirmation", "collection", "acquisition", "rundown", "report-out",
+    "recon", "reconnaissance", "thermography", "activity",
 )
 
 

@@ -238,8 +238,10 @@ class ClauseReader(ReaderState):
                 continue
             places_only = frame.kind == "places"
             if here and frame.negative and not (frame.senses or frame.all_senses or frame.mentions or frame.action or frame.same or frame.agent) \
-                    and self.reading.frames[here[-1][0]].kind == "places" and w.tokens[frame.lo - 1:frame.lo] in ([":"], ["-"], ["–"], ["—"]):
-                # "Point of interest #2: skip", "the further point: nothing": no work at the place of the label
+                    and self.reading.frames[here[-1][0]].kind == "places" and (w.tokens[frame.lo - 1:frame.lo] in ([":"], ["-"], ["–"], ["—"]) or (
+                        w.tokens[frame.lo - 1:frame.lo] == [","] and frame.hi == len(w) and self.reading.frames[here[-1][0]].lo == 0)):
+                # "Point of interest #2: skip", "the further point: nothing", "Other one, nothing.": no work at
+                # the place of the label (a comma only between a sentence's place and its closing negation)
                 frame.mentions = list(self.reading.frames[here[-1][0]].mentions)
             # (the frame an "after" relates this one to is not what it refers to: "X only on completion of that survey")
             partner = here[-1][0] if here and lab in ("after", "before", "until") else -1

@@ -24,8 +24,9 @@ _HEADING = r"(?:all|the|these|those)\s+" + _N + r"\s+" + _WORK
 #: "two things at each POI:", "just one thing:", "a single task:" (the number of things then said)
 _LABEL = (r"(two|three|four|2|3|4)\s+(?:things|tasks|jobs|items|checks|readings|inspections|scans|measurements|photos|pictures|images|looks)"
           r"(?:\s+(?:in total|total|altogether|overall|in all))?(?=\s+(?:at|for|on|to do|to be done)\b|\s*:)|"
-          r"(?:just\s+|only\s+|exactly\s+)?(one|a single|1)\s+(?:thing|task|job|item|check|reading|inspection|scan|measurement|photo|picture|image|look)"
-          r"(?:\s+(?:in total|total|altogether|overall|in all))?(?:\s+only)?(?=\s*:)|"
+          # ("just the one task, really:": "the one" after "just" is the count)
+          r"(?:(?:just|only)\s+the\s+|just\s+|only\s+|exactly\s+)?(one|a single|1)\s+(?:thing|task|job|item|check|reading|inspection|scan|measurement|photo|picture|image|look)"
+          r"(?:\s+(?:in total|total|altogether|overall|in all))?(?:\s+only)?(?:\s*,\s*(?:really|then|though|mind you))?(?=\s*:)|"
           # "looked at twice: once thermally and once visually": the number of readings then said
           r"(twice)(?=\s*:)")
 _ONE_WORK = r"(?:inspection|task|job|check|scan|reading|characteri[sz]ation|measurement|capture|observation|piece of work|work item|thing|item)"
@@ -98,7 +99,9 @@ def read_counts(w: Words, every: int) -> list[Count]:
         out.append(Count(w.source(a, b), every, True))
     for a, b, m in w.find(_THOSE, free=True):
         # said after the work, as a clause of its own: "..., those two only"
-        if (a > 0 and w.tokens[a - 1] in (",", ";", ":", "-", "–", "—") and (b == n or w.tokens[b] in (",", ";"))) or (a == 0 and b == n):
+        # or opening a sentence of its own that closes the list: "Those two only, nothing else."
+        closing = bool(re.fullmatch(r"[,;]\s*(?:and\s+)?nothing (?:else|more)", w.joined(b, n)) and re.search(r"\b(?:only|just|alone)\b", m.group(0)))
+        if (a > 0 and w.tokens[a - 1] in (",", ";", ":", "-", "–", "—") and (b == n or w.tokens[b] in (",", ";"))) or (a == 0 and (b == n or closing)):
             w.use(a, b)
             out.append(Count(w.source(a, b), _number(m.group(1)), False))
     return out

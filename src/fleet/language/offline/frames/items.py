@@ -49,7 +49,8 @@ _ONCE_SENSE = r"(?:(?:with|using|by|in)\s+(?:the\s+|a\s+|an\s+)?)?(?:" + MOD + r
 #: a robot kept out of the job: "leave/keep <robot> at home", "<robot> stays home", "don't send <robot>"
 #: ("without <robot>" is left unread: it is said inside the clause of the work)
 _BENCH_BEFORE = r"(?:leave|leaving|keep|keeping|don't send|do not send|don't use|do not use|don't bring|do not bring|don't deploy|do not deploy)"
-_BENCH_TAIL = (r"(?:at\s+home|home|behind|back|at\s+(?:the\s+)?(?:base|dock|station)|docked|parked|in\s+reserve|on\s+standby|idle|out(?:\s+of\s+(?:it|this|the\s+(?:job|plan|mission|run)))?)"
+_BENCH_TAIL = (r"(?:at\s+home|home|behind|back|at\s+(?:the\s+)?(?:base|dock|station)|docked|parked|in\s+reserve|on\s+standby|idle|out(?:\s+of\s+(?:it|this|the\s+(?:job|plan|mission|run)))?|"
+               r"(?:in|at)\s+(?:the|its|their)\s+(?:shed|garage|van|truck|depot|hangar|case|box|bag|locker|charger|kennel|store(?:room)?|lab))"
                r"(?:\s+(?:today|this time|for (?:now|today|this one)))?")
 _BENCH_AFTER = (r"(?:(?:should|can|will|may|must|is to|gets to)\s+)?(?:stays?|staying|remains?|remaining|sits?|sitting|is staying|is sitting|rests?|resting)\s+"
                 r"(?:(?:this one|this|it|today's run)\s+)?" + _BENCH_TAIL + r"|(?:(?:is|stays|remains)\s+(?:benched|off|out|off duty|not (?:needed|coming|used|required))"
@@ -333,6 +334,16 @@ class ItemReaders(ReaderState):
             if mods:
                 for word in modifier_words(mods):
                     self._add_sense(items, a, b, word)
+                # "keep the optical camera parked", "the heat camera can stay in the shed": that sense's
+                # work left out, as for a robot kept at home
+                rest = [(c, d) for c, d, _m in w.find(_BENCH_AFTER, b, len(w), free=True) if c == b]
+                lead = [(c, d) for c, d, _m in w.find(r"(?:leave|leaving|keep|keeping)(?:\s+(?:the|your|that|this))?", max(0, a - 3), a + 1, free=True)
+                        if d in (a, a + 1) and c < a + 1]
+                tail = [(c, d) for c, d, _m in w.find(_BENCH_TAIL, b, len(w), free=True) if c == b] if lead else []
+                if rest or (lead and tail):
+                    for c, d in rest + lead + tail:
+                        w.use(c, d)
+                    items.append(Item(min(c for c, _d in rest + lead + tail + [(a, b)]), a + 1, "neg"))
             elif head == "vlm" or "vision" in text:
                 self._add_sense(items, a, b, "vlm")
             elif not quantified and not owned and (bare := sense_of_instrument(head)) is not None and bare in self.senses.capability:
@@ -345,9 +356,15 @@ class ItemReaders(ReaderState):
             else:
                 # "with the sensor": which one is not said; never merged in silence (clauses._frame, tasks)
                 items.extend((Item(a, b, "action"), Item(a, b, "tool")))
-        for a, b, m in w.find(r"in\s+(?:the\s+)?(" + MOD + r")(?:\s+(?:spectrum|light|band|range|mode))?", free=True):
+        # "in the thermal band", "in both the thermal and the visible spectrum"
+        for a, b, m in w.find(r"in\s+(?:both\s+)?(?:the\s+)?(" + MOD + r"(?:\s*(?:and|&|,)\s*(?:the\s+)?" + MOD + r")*)"
+                              r"(?:\s+(?:spectrum|spectra|light|bands?|ranges?|modes?|wavelengths?|domains?))?", free=True):
             w.use(a, b)
-            self._add_sense(items, a, b, m.group(1))
+            for word in modifier_words(m.group(1)):
+                self._add_sense(items, a, b, word)
+        for a, b, _m in w.find(r"spectrum|spectra|bands|wavelengths", free=True):
+            if a > 0 and sense_of_word(w.tokens[a - 1]) is not None:
+                w.use(a, b)  # "both the thermal and the visible spectrum": the sense words say it (read by the correlative)
 
     def _purpose(self, w: Words, items: list[Item]) -> None:
         """What to look for says no more than that it is an inspection ("for hot spots", "for gas leaks");
@@ -556,6 +573,12 @@ class ItemReaders(ReaderState):
             items.append(Item(a, b, "neg"))
             for c, d, _m in w.find(r"(?:is|are|be)?\s*(?:needed|necessary|required|wanted|this time|for now|at all|bother)", b, min(b + 8, len(w)), free=True):
                 w.use(c, d)
+            if m.group(0) in ("no", "nothing", "none"):
+                # "no work at POI 2 is authorised", "no activity expected at the cone": none asked for
+                for c, d, _m in w.find(r"(?:is|are|will be)?\s*(?:authori[sz]ed|permitted|planned|expected|scheduled|foreseen|called for|asked for|requested)"
+                                       r"(?=\s*(?:[,;.:)!]|$)|\s+(?:at|on|for|in|under|today|this)\b)",
+                                       b, min(b + 8, len(w)), free=True):
+                    w.use(c, d)
             for c, d, _m in w.find(r"(?:is|are|be)?\s*(?:needed|necessary|required|wanted)", max(0, a - 8), a, free=True):
                 w.use(c, d)
 
@@ -588,6 +611,12 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:for|in|into|towards?)\s+(?:the|a|an|our|my|your|its|their)\s+(?:\w+\s+)?(?:reports?|summary|write-up)", free=True):
             if w.tokens[a - 1:a] != ["write"] and any(it.kind in ("sense", "wsense", "isense", "action") for it in items):
                 w.use(a, b)
+        # "A condition report is required for both POIs: a photo and a heat scan of each": the report is
+        # what the work listed after the colon makes up, not a report to write
+        for a, b, _m in w.find(r"(?:an?|the|one)\s+(?:\w+\s+)?reports?\s+(?:is|are)\s+(?:required|needed|wanted|requested|due|expected)\s+(?:for|on|of)", free=True):
+            colon = next((k for k in range(b, len(w)) if w.tokens[k] == ":"), None)
+            if colon is not None and re.search(r"\b(?:" + ACTION_NOUNS + r")\b", w.joined(colon + 1, len(w))):
+                w.use(a, b)
         for a, b, _m in w.find(REPORT, free=True):
             w.use(a, b)
             items.append(Item(a, b, "report"))
@@ -598,6 +627,10 @@ class ItemReaders(ReaderState):
                                r"at first|beforehand)(?:\s+(?:overall|of all|across the board|in the whole (?:plan|run|job)))?", free=True):
             w.use(a, b)
             items.append(Item(a, b, "first"))
+        # "the realisation of a thermal analysis", "the execution of a visual survey": the work itself
+        for a, b, _m in w.find(r"(?:the\s+)?(?:reali[sz]ation|execution|performance|performing|undertaking|conducting|carrying out)\s+of", free=True):
+            if re.match(r"(?:an?|the|some|one)\s+(?:\S+\s+){0,2}?(?:" + ACTION_NOUNS + r")\b", w.joined(b, min(len(w), b + 5))):
+                w.use(a, b)
         for a, b, _m in w.find(ACTION_VERBS + "|" + ACTION_NOUNS, free=True):
             w.use(a, b)
             items.append(Item(a, b, "action"))

@@ -18,7 +18,7 @@ LIGHT_VERBS = (
     r"record|records|recorded|recording|make|makes|made|acquire|acquires|acquired|obtain|obtains|obtained|produce|need|needs|needed|"
     r"want|wants|require|requires|required|have|has|had|send|sends|sent|let|give|gives|given|apply|applies|applied|put|complete|completes|completing|completed|finish|finishes|finishing|finished|"
     r"aim|aims|aimed|aiming|direct|directs|directed|directing|train|trains|trained|training|turn|turns|turned|bring|brings|deploy|deploys|"
-    r"request|requests|requested|appreciate|love|welcome|employ|employs|employing|handle|handles|handled|handling|cover|covers|covering|"
+    r"receive|receives|received|receiving|undergo|undergoes|undergoing|request|requests|requested|appreciate|love|welcome|employ|employs|employing|handle|handles|handled|handling|cover|covers|covering|"
     r"arrange|arranges|arranged|organi[sz]e|organi[sz]es|organi[sz]ed|schedule|schedules|scheduled|set up|sets up|line up|answer|answers|answered|answering|ask|asks|asked|"
     r"take care of|takes care of|look after|looks after|(?:is|are) responsible for|(?:is|are) in charge of|deal with|deals with"
 )
@@ -35,7 +35,7 @@ REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|dr
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")
 NEGATION = (r"never mind|(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
              r"need|needs|require|requires|want|worry about|care about|care for))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
-             r"(?:is|are)\s+(?:out of scope|outside (?:the|our)? ?scope|excluded|not part of (?:this|the (?:job|task|mission|plan))|off the (?:list|table))|"
+             r"(?:is|are)\s+(?:(?:expressly|explicitly|specifically|hereby|strictly)\s+)?(?:out of scope|outside (?:the|our)? ?scope|excluded|not part of (?:this|the (?:job|task|mission|plan))|off the (?:list|table))|"
              # "POI 2 is deferred to next week", "the photos are on hold for now": not in this job (a deferral
              # "until" some work is done is an order, left to the connective)
              r"(?:is|are|will be|can be|gets?|has been|have been)\s+(?:deferred|postponed|put off|pushed back|held over|on hold|moved|shifted|rescheduled)"
@@ -43,6 +43,8 @@ NEGATION = (r"never mind|(?:don't|do not|dont|never|doesn't|does not|won't|will 
              r"(?:\s+(?:for now|for later|for another day|until later|till later|until further notice))?(?=\s*(?:[,;.:)]|$))|"
              r"can be (?:skipped|ignored|left out|dropped)|no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|"
              # work taken back: "scratch the thermal", "cancel the photo", "drop the photos" ("drop by" is a visit)
+             # "nobody touches the cone with RGB": no robot does that work there
+             r"(?:nobody|no one|no-one)\s+(?:touches|visits|goes (?:to|near)|approaches|inspects|looks at|works (?:on|at))|"
              r"scratch|cancel|ditch|drop(?!\s+(?:by|in|off|over|round)\b)|nothing|no|not|none")
 SEQ_HEAD = (r"(?:and\s+)?(?:only\s+)?(?:then|after that(?!\s+(?:one|same|pois?|points?|places?|locations?|sites?|targets?)\b)|after (?:those|these|them|which)(?:\s+(?:are|have been|were)\s+(?:done|finished|complete|taken))?|(?:end|ends|finish|finishes|finish off|close|wrap up|conclude)\s+(?:up\s+)?with|follow(?:s|ed)?\s+(?:(?:it|this|that|them)\s+)?(?:up\s+)?with|after this|afterwards|afterward|next|finally|subsequently|later|thereafter|"
              r"followed by|only then|lastly|last of all|once (?:that's|that is|this is|it's|it is|they're|they are|those are|these are)\s+(?:done|finished|complete)|"

@@ -39,6 +39,7 @@ def resolve_places(r: ReaderState) -> None:
     several: tuple[tuple[str, ...], int] | None = None
     scope: dict[int, tuple[tuple[str, ...], bool]] = {}
     taken: set[int] = set()  # sentences whose scope a frame took
+    other_of: dict[int, tuple[str, ...]] = {}  # "the other one": the places each such mention was read as
     for f in frames:
         # "Thermal first, then visual, for each point of interest": places said for the whole
         # sentence hold for its frames before them too
@@ -102,8 +103,14 @@ def resolve_places(r: ReaderState) -> None:
                 places.extend(placefind.pois(r.team))
                 distributive = distributive or m.distributive
         others = [m for m in f.mentions if m.kind == "other"]
-        if others and last is not None:
-            places.extend(p for p in placefind.pois(r.team) if p not in last[0])
+        if others and all(id(m) in other_of for m in others):
+            # "Other one, nothing": a label's "other" lent to the frame after it is the place it was read as
+            places.extend(p for m in others for p in other_of[id(m)])
+            refs = refs + others
+        elif others and last is not None:
+            ps = tuple(p for p in placefind.pois(r.team) if p not in last[0])
+            places.extend(ps)
+            other_of.update((id(m), ps) for m in others)
             refs = refs + others
         if explicit or refs:
             f.places = tuple(dict.fromkeys(places))
