@@ -13,6 +13,9 @@ from tests.language.test_frame_meaning import CROSS_TEAM, T1, T2, V1, V2, read, 
     ("Just one of our two sites needs attention today: the cone. Heat-scan it and photograph it.", {T1: [], V1: []}),
     ("Only one of the points matters - POI 2. Photograph it.", {V2: []}),
     ("Only one of the POIs counts (POI 1): a thermal scan there.", {T1: []}),
+    # the one picked by its rank, said after it
+    ("We want just one of the sites photographed, the second one, nothing more.", {V2: []}),
+    ("Only one of the POIs needs a heat scan: the first.", {T1: []}),
 ])
 def test_one_of_the_places_named_after_what_is_said_of_it_is_that_place(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -24,8 +27,12 @@ def test_one_of_the_places_is_no_rule_of_one_robot_per_place() -> None:
     assert not dict(p.mission.resources)
 
 
-def test_one_of_the_places_with_none_named_is_asked_about() -> None:
-    assert refused("Only one of the two sites needs work today. Photograph it.")
+@pytest.mark.parametrize("text", [
+    "Only one of the two sites needs work today. Photograph it.",
+    "Only one of the points needs a photo, the third one.",
+])
+def test_one_of_the_places_with_none_named_is_asked_about(text: str) -> None:
+    assert refused(text)
 
 
 @pytest.mark.parametrize(("text", "want"), [

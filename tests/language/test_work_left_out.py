@@ -53,3 +53,12 @@ def test_nominal_ways_of_asking_for_the_work(text: str, want: dict[str, list[str
 
 def test_a_report_asked_for_a_place_is_still_a_report() -> None:
     assert set(read("A report is required for POI 2.")) == {"report_poi_2"}
+
+
+def test_work_left_out_of_the_request_it_names() -> None:
+    assert read("Photograph both POIs. Thermal imaging is not needed for this request.") == {V1: [], V2: []}
+    assert read("Photograph POI 1. No work at POI 2 is authorised under this order.") == {V1: []}
+
+
+def test_an_instrument_for_a_place_described_by_its_warmth() -> None:
+    assert read("Use the thermal camera for the warm one and the RGB camera for the cold one.") == {T1: [], V2: []}

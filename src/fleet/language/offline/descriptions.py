@@ -166,7 +166,8 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
                 continue
         two = re.match(r"of (?:the two (?:pois|points|spots|places|sites|targets|ones)|the two|them|both|the pair)(?: of interest)?\b", words.joined(j + 1, hi))
         if toks[i] in _DEFINITE and j + 1 < hi and toks[j] in WARMTH and (toks[j + 1] in _ONE_PLACE or two) and not any(words.used[i:j + 2]) \
-                and toks[i - 1:i] != ["for"]:
+                and (toks[i - 1:i] != ["for"] or toks[i - 2:i - 1] in (["camera"], ["cam"], ["sensor"], ["imager"], ["scanner"])):
+            # ("looking for the cold spot" is what to look for; "the IR camera for the cold one" is where)
             # "the hot one", "the cold spot", "the warmer POI", "the colder of the two"
             end = j + 1 + (len(two.group(0).split()) if two and toks[j + 1] not in _ONE_PLACE else 1)
             end += 2 if toks[end:end + 2] == ["of", "interest"] and toks[end - 1] == "point" else 0

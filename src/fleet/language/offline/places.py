@@ -313,6 +313,13 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             gap = b
         single = next((m for m in out if m.lo == gap + 1 and words.tokens[gap] in ("(", ",", ":", "-", "–", "—") and m.kind == "explicit"
                        and len(m.places) == 1), None)
+        rank = re.match(r"[(,:–—-]\s*the\s+(" + ords + r")(?:\s+one)?(?=\s*(?:[,;:)]|$))", words.joined(gap, hi))
+        if single is None and rank is not None and ps and _ORDINALS[rank.group(1)] <= len(ps):
+            # "one of the two points checked, the first one, ...": the one picked by its rank
+            k = _ORDINALS[rank.group(1)]
+            size = len(rank.group(0).split()) - (1 if rank.group(0).split()[0] in "(,:–—-" else 0)
+            single = Mention(gap + 1, gap + 1 + size, (ps[k - 1] if k > 0 else ps[-1],), "explicit")
+            add(single.lo, single.hi, single)
         after = words.tokens[single.hi:single.hi + 2] if single is not None else []
         if single is not None and not (after[:1] in (["and"], ["or"], ["&"]) or any(m.lo == single.hi + 1 for m in out)):
             # "only one of the POIs matters": what is said of it is only that it is the one

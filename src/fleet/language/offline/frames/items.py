@@ -573,14 +573,26 @@ class ItemReaders(ReaderState):
             items.append(Item(a, b, "neg"))
             for c, d, _m in w.find(r"(?:is|are|be)?\s*(?:needed|necessary|required|wanted|this time|for now|at all|bother)", b, min(b + 8, len(w)), free=True):
                 w.use(c, d)
+                # "... is not required for this ticket": the request it is left out of
+                self._left_out_of(w, d)
             if m.group(0) in ("no", "nothing", "none"):
                 # "no work at POI 2 is authorised", "no activity expected at the cone": none asked for
                 for c, d, _m in w.find(r"(?:is|are|will be)?\s*(?:authori[sz]ed|permitted|planned|expected|scheduled|foreseen|called for|asked for|requested)"
                                        r"(?=\s*(?:[,;.:)!]|$)|\s+(?:at|on|for|in|under|today|this)\b)",
                                        b, min(b + 8, len(w)), free=True):
                     w.use(c, d)
+                    self._left_out_of(w, d)
             for c, d, _m in w.find(r"(?:is|are|be)?\s*(?:needed|necessary|required|wanted)", max(0, a - 8), a, free=True):
                 w.use(c, d)
+
+    @staticmethod
+    def _left_out_of(w: Words, at: int) -> None:
+        """"... is not required for this ticket", "... authorised under this order": the request
+        the work is left out of, said right after the negated work."""
+        for a, b, _m in w.find(r"(?:for|on|under|in)\s+(?:this|the|today's)\s+(?:ticket|order|work order|request|job|run|phase|visit)(?=\s*(?:[,;.:)!]|$))",
+                               at, min(at + 5, len(w)), free=True):
+            if a == at:
+                w.use(a, b)
 
     def _same(self, w: Words, items: list[Item]) -> None:
         for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
