@@ -62,3 +62,17 @@ def test_work_left_out_of_the_request_it_names() -> None:
 
 def test_an_instrument_for_a_place_described_by_its_warmth() -> None:
     assert read("Use the thermal camera for the warm one and the RGB camera for the cold one.") == {T1: [], V2: []}
+
+
+def test_a_later_only_beside_a_place_left_out_narrows_the_work() -> None:
+    assert read("Heat-scan both POIs. Just POI 2, nothing at POI 1.") == {T2: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("A heat scan of POI 2, and after it a photo of POI 2.", {T2: [], V2: [T2]}),
+    ("Photograph POI 1 and after it the heat scan.", {V1: [], T1: [V1]}),
+    # "after it" before a verb is the work of the place said before
+    ("Photograph POI 1 after it is heat-scanned.", {T1: [], V1: [T1]}),
+])
+def test_after_it_before_the_next_work_is_after_the_work_just_said(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

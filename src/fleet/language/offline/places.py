@@ -438,6 +438,11 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         phrase = re.escape(loc.replace("_", " "))
         for a, b, _m in words.find(r"(?:the\s+)?(?:" + phrase + r"|" + re.escape(loc) + r")", lo, hi, free=True):
             add(a, b, Mention(a, b, (loc,), "explicit"))
+    # "A photo of POI 1, and after it a heat scan": "after it" is "after that", the work just said, no place
+    for k in range(max(lo + 1, 1), hi - 1):
+        if words.tokens[k] == "it" and words.tokens[k - 1] == "after" and words.tokens[k - 2:k - 1] in ([","], ["and"]) \
+                and words.tokens[k + 1] in ("the", "a", "an", "its"):
+            taken[k] = True
     # references: "it", "them", "each one", "each of them", "both of them", "both", "each", "there", "its", "a POI"
     # ("it" and "they" before a verb are the robots: "after it inspects POI 1")
     # ... unless the verb is passive: "after it has been thermally characterized", "once they have been"

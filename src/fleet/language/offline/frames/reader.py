@@ -333,11 +333,15 @@ class Reader(ItemReaders, ClauseReader):
         related = any(a >= first_frame or b >= first_frame for a, b in self.reading.relations)
         if mine and prev is not None and not self._intro and not related and _places_of_placeless(self.reading, first_frame, prev.sentence, k):
             mine = []  # "All the thermal readings first, then the visual ones. Both POIs.": the places of that work
-        if mine and prev is not None and not self._intro and not related and all(f.kind == "places" for f in mine):
+        # ("Only POI 1, nothing at POI 2.": a place left out beside them is no work of its own)
+        left_out = [f for f in mine if f.negative and f.mentions and not (f.senses or f.all_senses or f.action or f.agent)]
+        placed = [f for f in mine if f not in left_out]
+        if placed and prev is not None and not self._intro and not related and all(f.kind == "places" for f in placed):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
             # (every sense of that sentence's work: "POI 1: thermal before visual. POI 2: both.")
             prev_senses = list(dict.fromkeys(x for g in self.reading.frames[:first_frame] if g.sentence == prev.sentence
                                              and g.kind == prev.kind and not g.negative for x in g.senses)) or list(prev.senses)
+            mine = placed
             for f in mine:
                 f.kind, f.senses, f.action, f.scope = prev.kind, list(prev_senses), True, False
             if len(mine) == 1 and prev.sentence == k - 1 and not (prev.mentions or prev.action or prev.same or prev.agent) and prev.senses:
