@@ -336,6 +336,8 @@ class Reader(ItemReaders, ClauseReader):
         # ("Only POI 1, nothing at POI 2.": a place left out beside them is no work of its own)
         left_out = [f for f in mine if f.negative and f.mentions and not (f.senses or f.all_senses or f.action or f.agent)]
         placed = [f for f in mine if f not in left_out]
+        if any(m in g.mentions for f in left_out for g in placed for m in f.mentions):
+            placed = mine  # "POI 2, nothing.": the negation is of the place said beside it (clauses), not another
         if placed and prev is not None and not self._intro and not related and all(f.kind == "places" for f in placed):
             # "Thermally inspect POI 1. POI 2 as well.": the action before, at these places
             # (every sense of that sentence's work: "POI 1: thermal before visual. POI 2: both.")
