@@ -42,3 +42,12 @@ def test_one_of_the_places_with_none_named_is_asked_about(text: str) -> None:
 ])
 def test_a_place_picked_by_rank_from_the_places_said_ahead(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # after a preposition of place, "spots" are the places (not the Spot robots)
+    ("Take a heat reading at both spots.", {T1: [], T2: []}),
+    ("Both cameras on the two spots.", {T1: [], V1: [], T2: [], V2: []}),
+])
+def test_spots_after_a_preposition_of_place_are_the_places(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

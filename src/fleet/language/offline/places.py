@@ -245,6 +245,12 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         out.append(m)
 
     _described(words, team, lo, hi, add)
+    # "at both spots", "to the two spots": after a preposition of place "spots" are the places, not the
+    # Spot robots (read with the described places, before the robots' readers take "both spots")
+    for a, b, m in words.find(r"(?:at|on|to|of|across|around|between)\s+((?:both|all)(?:\s+(?:of\s+)?(?:the|these|those))?|the two|each of the two|"
+                              r"(?:them|these|those) two|every one of the)\s+spots\b", lo, hi, free=True):
+        if ps and (len(ps) == 2 or m.group(1).startswith("all")):
+            add(a + 1, b, Mention(a + 1, b, tuple(ps), "all", distributive=m.group(1).startswith(("each", "every")), described=True))
     _by_metres(words, team, lo, hi, add)
     named = alias_pattern(aliases or {})
     if named is not None:
@@ -288,7 +294,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
     # "nothing at 2", "no work on 1": a bare figure after a negation of work is the point of interest
     # of that number (a figure elsewhere may be a time or a count)
-    for a, b, m in words.find(r"(?:nothing|none|no work|no inspections?)\s+(?:at|on|for)\s+(\d)(?=\s*(?:[,;.:)!]|$))", lo, hi, free=True):
+    for _a, b, m in words.find(r"(?:nothing|none|no work|no inspections?)\s+(?:at|on|for)\s+(\d)(?=\s*(?:[,;.:)!]|$))", lo, hi, free=True):
         loc = _poi_number(team, int(m.group(1)))
         if loc is not None:
             add(b - 1, b, Mention(b - 1, b, (loc,), "explicit"))
