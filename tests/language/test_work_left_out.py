@@ -76,3 +76,7 @@ def test_a_later_only_beside_a_place_left_out_narrows_the_work() -> None:
 ])
 def test_after_it_before_the_next_work_is_after_the_work_just_said(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+def test_eo_is_the_visible_light_camera() -> None:
+    assert read("EO camera on POI 2 and IR on POI 1.") == {V2: [], T1: []}

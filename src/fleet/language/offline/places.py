@@ -249,8 +249,9 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     # Spot robots (read with the described places, before the robots' readers take "both spots")
     for a, b, m in words.find(r"(?:at|on|to|of|across|around|between)\s+((?:both|all)(?:\s+(?:of\s+)?(?:the|these|those))?|the two|each of the two|"
                               r"(?:them|these|those) two|every one of the)\s+spots\b", lo, hi, free=True):
-        if ps and (len(ps) == 2 or m.group(1).startswith("all")):
-            add(a + 1, b, Mention(a + 1, b, tuple(ps), "all", distributive=m.group(1).startswith(("each", "every")), described=True))
+        quant = m.group(1)
+        if ps and (len(ps) == 2 or quant.startswith(("all", "each", "every"))):
+            add(a + 1, b, Mention(a + 1, b, tuple(ps), "all", distributive=quant.startswith(("each", "every")), described=True))
     _by_metres(words, team, lo, hi, add)
     named = alias_pattern(aliases or {})
     if named is not None:
