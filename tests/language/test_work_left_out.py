@@ -46,6 +46,7 @@ def test_a_contradiction_or_a_bare_figure_is_reported(text: str) -> None:
     ("Heat-scan the farther of the two.", {T2: []}),
     ("Only the one job, mind you: a photo of POI 2.", {V2: []}),
     ("A status report is needed for both POIs: a photo and a heat reading of each.", {V1: [], T1: [], V2: [], T2: []}),
+    ("Could we get a photo-and-heat check of the second point?", {V2: [], T2: []}),
 ])
 def test_nominal_ways_of_asking_for_the_work(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want

@@ -143,8 +143,9 @@ class Words:
                 w.spans.extend(((m.start(), m.end() - 2), (m.end() - 2, m.end())))
                 continue
             parts = tok.split("-")
-            if len(parts) > 1 and tok not in _SENSE_WORDS and parts[0] in _SENSE_HEADS and all(p.isalpha() for p in parts):
-                # "a heat-signature sweep", "the IR-camera": the modifier and its noun, as if written apart
+            if len(parts) > 1 and tok not in _SENSE_WORDS and (parts[0] in _SENSE_HEADS or (parts[0] in _SENSE_WORDS and parts[1] == "and")) \
+                    and all(p.isalpha() for p in parts):
+                # "a heat-signature sweep", "the IR-camera", "a picture-and-temperature check": as if written apart
                 pos = m.start()
                 for p in parts:
                     w.tokens.append(p)
