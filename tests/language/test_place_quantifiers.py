@@ -51,3 +51,10 @@ def test_a_place_picked_by_rank_from_the_places_said_ahead(text: str, want: dict
 ])
 def test_spots_after_a_preposition_of_place_are_the_places(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+
+def test_a_dash_set_apart_by_spaces_ends_a_description() -> None:
+    # "the bucket - cone first": two pieces, never one place described by both words
+    assert "point of interest 1" in refused("Photograph the bucket - cone first, though.")
+    assert read("Photograph the ice-bucket.") == {V2: []}

@@ -126,7 +126,9 @@ def _run(words: Words, i: int, hi: int, lex: Lexicon) -> tuple[int, list[set[str
             strong = strong or named
             j += 1
             continue
-        if found and t in ("/", "-") and j + 1 < hi and lex.word(toks[j + 1]) is not None:
+        # ("the bucket - cone stuff": a dash set apart by spaces ends the description)
+        spaced = t == "-" and (words.spans[j][0] > words.spans[j - 1][1] or words.spans[j + 1][0] > words.spans[j][1]) if j + 1 < hi else False
+        if found and t in ("/", "-") and j + 1 < hi and lex.word(toks[j + 1]) is not None and not spaced:
             j += 1
             continue
         if found and (t in _JOINS or (t == "w" and toks[j + 1:j + 2] == ["/"])):
