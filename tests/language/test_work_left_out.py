@@ -1,5 +1,5 @@
 """Work left out said as a resting instrument, a place with nothing at it, or work not authorised,
-planned or expected; and nominal ways of asking for the work itself."""
+planned or expected, or left out of the request it names."""
 
 from __future__ import annotations
 
