@@ -58,3 +58,12 @@ def test_a_dash_set_apart_by_spaces_ends_a_description() -> None:
     # "the bucket - cone first": two pieces, never one place described by both words
     assert "point of interest 1" in refused("Photograph the bucket - cone first, though.")
     assert read("Photograph the ice-bucket.") == {V2: []}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "both its X and its Y" pairs the senses; it is no "both" of places
+    ("Check the bucket: both its temperature and its appearance.", {T2: [], V2: []}),
+    ("Look over POI 1, both its heat and its looks.", {T1: [], V1: []}),
+])
+def test_both_before_a_pair_of_senses_with_its_is_no_place(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

@@ -121,8 +121,9 @@ class ItemReaders(ReaderState):
                 continue
             w.use(a, b)
             items.append(Item(a, b, "all", "instrument"))
-        # "both visually and thermally" pairs senses; "inspect both visually", with no second sense, means both places
-        sense = r"(?:(?:a|an|the)\s+)?(?:" + SENSE_ALT + r"|looks)"
+        # "both visually and thermally", "both its temperature and its appearance" pair senses; "inspect
+        # both visually", with no second sense, means both places
+        sense = r"(?:(?:a|an|the|its|their)\s+)?(?:" + SENSE_ALT + r"|looks)"
         for a, b, _m in w.find(r"both(?=\s+" + sense + r"(?:\s+\S+){0,3}?\s+(?:and|&|plus|as well as|or)\s+" + sense + r")", free=True):
             w.use(a, b)
         # "heat and looks", "its looks": the noun "looks" is how a place looks (the verb, "looks at", is an action)
