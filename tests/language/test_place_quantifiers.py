@@ -67,3 +67,16 @@ def test_a_dash_set_apart_by_spaces_ends_a_description() -> None:
 ])
 def test_both_before_a_pair_of_senses_with_its_is_no_place(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # "each of the two sensors" counts instruments: every sense, no place
+    ("Each of the two sensors should be used once, at the first point.", {T1: [], V1: []}),
+    ("Use each of our sensors on POI 2.", {T2: [], V2: []}),
+])
+def test_each_of_the_instruments_is_every_sense(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_each_of_the_two_alone_is_still_the_places() -> None:
+    assert set(read("Photograph POI 1 and POI 2, then heat-scan each of the two.")) == {V1, V2, T1, T2}

@@ -86,7 +86,7 @@ class ItemReaders(ReaderState):
             cut = next((k for k, t in enumerate(back) if t in (",", ";", ":", "and", "then")), len(back))
             if any(re.fullmatch(_COMPLETION, t) for t in back[:cut]):
                 w.use(a, b)  # "finishing POI 2 fully"
-        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two)(?: of)?(?: the| our| its| their| your| the team 's| the robots ')? (?:sensing |sensor |imaging )?"
+        for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two|each of)(?: of)?(?: the| our| its| their| your| the team 's| the robots ')?(?: two)? (?:sensing |sensor |imaging )?"
                                r"(?:modalities|modality|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
             w.use(a, b)
             # "with both sensors" names every instrument, as "with both cameras" does
