@@ -80,3 +80,12 @@ def test_each_of_the_instruments_is_every_sense(text: str, want: dict[str, list[
 
 def test_each_of_the_two_alone_is_still_the_places() -> None:
     assert set(read("Photograph POI 1 and POI 2, then heat-scan each of the two.")) == {V1, V2, T1, T2}
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a bare ordinal that gets work is the place of that rank, not a step of a sequence
+    ("Take a photo of POI 2; the first needs a heat scan.", {V2: [], T1: []}),
+    ("Of the two POIs, only the second needs a photo; the first just needs a heat scan.", {V2: [], T1: []}),
+])
+def test_a_bare_ordinal_that_gets_work_is_a_place(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want

@@ -374,7 +374,9 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         else:
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
     # "the second point of interest but not the first": the noun said once for both
-    tail = r"(?=$|\s+(?:[,;:)]|(?:and|but|only|too|also|alone|either|then|as well|visually|thermally)(?![\w'])))"
+    # ("the second needs a heat scan": the place that gets the work, not the second step)
+    tail = (r"(?=$|\s+(?:[,;:)]|(?:and|but|only|too|also|alone|either|then|as well|visually|thermally)(?![\w'])|"
+            r"(?:needs|requires|gets|deserves|wants|should get|must get|will get|only needs|just needs)\s+(?:an?|one|only|just|some|both|its)\b))")
     for a, b, m in words.find(pre + r"the\s+(" + "|".join(_ORDINALS) + r")" + post + tail, lo, hi, free=True):
         k = _ORDINALS[m.group(1)]
         if ps and (k == -1 or k <= len(ps)):
