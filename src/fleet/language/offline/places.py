@@ -459,7 +459,7 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     subject = r"(?:(?=" + passive + r")|(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b))"
     for a, b, m in words.find(r"the latter|the former|(?:each|every) (?:single )?one(?:\s+of\s+(?:them|these|those)(?!\s+(?:" + _NOUN_PL + r"))\b)?|(?:each|both|all|the two|the pair|either)\s+of\s+(?:them|these|those|the two)"
                               # ("each of the two sensors" counts instruments, not places)
-                              r"(?!\s+(?:sensors?|cameras?|robots?|modalities|senses|instruments|dogs|bots|units|machines|kinds|types|spots|platforms|payloads)\b)|them all|them both|"
+                              r"(?!\s+(?:sensors?|cameras?|robots?|modalities|senses|instruments|dogs|bots|units|machines|spots|platforms|payloads)\b)|them all|them both|"
                               r"them|they" + subject + r"|it" + subject
                               + r"|its|their|each(?!\s+of\s+(?:the|our|your)\s+(?:two\s+)?(?:sensors?|cameras?|robots?|modalities|senses|instruments|dogs|bots|units|machines|spots|platforms)\b)(?!\s+(?:other|(?:single\s+)?(?:tasks?|jobs?|inspections?|checks?|measurements?|pieces? of work|bits? of work|work)\s+(?:at|for|on|in)\b))|both|there|which|"
                               r"(?:(?:that|this|the)\s+)?(?:very\s+)?same\s+(?:" + _NOUN + r"|one|spot|place|location)|"
