@@ -126,7 +126,9 @@ def _run(words: Words, i: int, hi: int, lex: Lexicon) -> tuple[int, list[set[str
             strong = strong or named
             j += 1
             continue
-        if found and t in ("/", "-") and j + 1 < hi and lex.word(toks[j + 1]) is not None:
+        # ("the bucket - cone stuff": a dash set apart by spaces ends the description)
+        spaced = t == "-" and (words.spans[j][0] > words.spans[j - 1][1] or words.spans[j + 1][0] > words.spans[j][1]) if j + 1 < hi else False
+        if found and t in ("/", "-") and j + 1 < hi and lex.word(toks[j + 1]) is not None and not spaced:
             j += 1
             continue
         if found and (t in _JOINS or (t == "w" and toks[j + 1:j + 2] == ["/"])):
@@ -166,7 +168,8 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
                 continue
         two = re.match(r"of (?:the two (?:pois|points|spots|places|sites|targets|ones)|the two|them|both|the pair)(?: of interest)?\b", words.joined(j + 1, hi))
         if toks[i] in _DEFINITE and j + 1 < hi and toks[j] in WARMTH and (toks[j + 1] in _ONE_PLACE or two) and not any(words.used[i:j + 2]) \
-                and toks[i - 1:i] != ["for"]:
+                and (toks[i - 1:i] != ["for"] or toks[i - 2:i - 1] in (["camera"], ["cam"], ["sensor"], ["imager"], ["scanner"])):
+            # ("looking for the cold spot" is what to look for; "the IR camera for the cold one" is where)
             # "the hot one", "the cold spot", "the warmer POI", "the colder of the two"
             end = j + 1 + (len(two.group(0).split()) if two and toks[j + 1] not in _ONE_PLACE else 1)
             end += 2 if toks[end:end + 2] == ["of", "interest"] and toks[end - 1] == "point" else 0

@@ -22,7 +22,7 @@ from fleet.model import Mission
 
 #: nouns for the places inspections happen at
 _NOUN = r"(?:points? of interest|pois?|inspection points?|points?|targets?|sites?|inspection sites?|waypoints?)"
-_NOUN_PL = r"(?:points of interest|pois|inspection points|points|targets|sites|inspection sites|locations|places|waypoints)"
+_NOUN_PL = r"(?:points of interest|pois|inspection points|points|targets|sites|inspection sites|locations|places|waypoints|objects(?: on display)?)"
 #: words that single places out without naming one ("the two marked points", "both flagged POIs")
 _PLACE_ADJ = r"(?:marked|flagged|designated|selected|chosen|tagged|labell?ed|numbered|specified|indicated|assigned|listed|given)"
 _NUM_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}
@@ -197,10 +197,12 @@ def _described(words: Words, team: Mission, lo: int, hi: int, add: Callable[[int
         add(a, b, Mention(a, b, (loc,), "explicit") if loc is not None else Mention(a, b, (), "unknown", said=words.source(a, b)))
     for a, b, m in words.find(r"(?:the|whichever)\s+(?:" + _NOUN + r"|one)\s+(?:that\s+is\s+|that's\s+|which\s+is\s+|is\s+)?(?:the\s+)?(" + _NEAR_WORD + r")" + ref
                               + r"|(?:the\s+)?(" + _NEAR_WORD + r")\s+(?:" + _NOUN + r"|one)" + ref
-                              + r"|whichever(?:\s+of\s+(?:the\s+two|them|the\s+" + _NOUN_PL + r"|these|those))?\s+(?:is|lies|sits)\s+(" + _NEAR_WORD + r")" + ref,
+                              + r"|whichever(?:\s+of\s+(?:the\s+two|them|the\s+" + _NOUN_PL + r"|these|those))?\s+(?:is|lies|sits)\s+(" + _NEAR_WORD + r")" + ref
+                              # "the nearer of the two", "the farthest of our points"
+                              + r"|the\s+(" + _NEAR_WORD + r")\s+of\s+(?:the\s+two|them|them both|these|those|(?:the|our|your)\s+(?:two\s+)?" + _NOUN_PL + r")" + ref,
                               lo, hi, free=True):
-        word = m.group(1) or m.group(3) or m.group(5)
-        place = m.group(2) or m.group(4) or m.group(6)
+        word = m.group(1) or m.group(3) or m.group(5) or m.group(7)
+        place = m.group(2) or m.group(4) or m.group(6) or m.group(8)
         place = place if place in team.location_ids else None
         loc = _by_distance(team, _NEAR[word], place)
         if loc is None:
@@ -243,6 +245,13 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         out.append(m)
 
     _described(words, team, lo, hi, add)
+    # "at both spots", "to the two spots": after a preposition of place "spots" are the places, not the
+    # Spot robots (read with the described places, before the robots' readers take "both spots")
+    for a, b, m in words.find(r"(?:at|on|to|of|across|around|between)\s+((?:both|all)(?:\s+(?:of\s+)?(?:the|these|those))?|the two|each of the two|"
+                              r"(?:them|these|those) two|every one of the)\s+spots\b", lo, hi, free=True):
+        quant = m.group(1)
+        if ps and (len(ps) == 2 or quant.startswith(("all", "each", "every"))):
+            add(a + 1, b, Mention(a + 1, b, tuple(ps), "all", distributive=quant.startswith(("each", "every")), described=True))
     _by_metres(words, team, lo, hi, add)
     named = alias_pattern(aliases or {})
     if named is not None:
@@ -284,6 +293,12 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             add(a, b, Mention(a, b, (loc,), "explicit", only=_only(m.group(0))))
         elif re.match(r"^(?:poi|point|target|site)", tok):
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+    # "nothing at 2", "no work on 1": a bare figure after a negation of work is the point of interest
+    # of that number (a figure elsewhere may be a time or a count)
+    for _a, b, m in words.find(r"(?:nothing|none|no work|no inspections?)\s+(?:at|on|for)\s+(\d)(?=\s*(?:[,;.:)!]|$))", lo, hi, free=True):
+        loc = _poi_number(team, int(m.group(1)))
+        if loc is not None:
+            add(b - 1, b, Mention(b - 1, b, (loc,), "explicit"))
     # "a single POI, poi_1", "one point of interest (POI 2)": a count of one said beside the one
     # place it names; beside several ("one POI, poi_1 and poi_2") it is left unread
     sing = r"(?:points? of interest|poi|inspection point|point|target|site|inspection site|waypoint|location|place)"
@@ -299,11 +314,24 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
                                lo, hi, free=True):
         if words.tokens[a - 1:a] in (["any"], ["each"], ["every"], ["no"], ["at"]) and words.tokens[a] == "one":
             continue  # "at any one of the POIs": each of them, left to the readers of the rule
-        single = next((m for m in out if m.lo == b + 1 and words.tokens[b] in ("(", ",", ":", "-", "–", "—") and m.kind == "explicit"
+        # the place may follow what is said of it: "only one of the two sites needs work: the bucket"
+        gap = next((k for k in range(b, min(b + 6, hi)) if words.tokens[k] in ("(", ",", ":", "-", "–", "—")), b)
+        if any(t in ("and", "or", "but", ";", ".", "!", "?") for t in words.tokens[b:gap]) or any(b <= m.lo < gap for m in out):
+            gap = b
+        single = next((m for m in out if m.lo == gap + 1 and words.tokens[gap] in ("(", ",", ":", "-", "–", "—") and m.kind == "explicit"
                        and len(m.places) == 1), None)
+        rank = re.match(r"[(,:–—-]\s*the\s+(" + ords + r")(?:\s+one)?(?=\s*(?:[,;:)]|$))", words.joined(gap, hi))
+        if single is None and rank is not None and ps and _ORDINALS[rank.group(1)] <= len(ps):
+            # "one of the two points checked, the first one, ...": the one picked by its rank
+            k = _ORDINALS[rank.group(1)]
+            size = len(rank.group(0).split()) - (1 if rank.group(0).split()[0] in "(,:–—-" else 0)
+            single = Mention(gap + 1, gap + 1 + size, (ps[k - 1] if k > 0 else ps[-1],), "explicit")
+            add(single.lo, single.hi, single)
         after = words.tokens[single.hi:single.hi + 2] if single is not None else []
         if single is not None and not (after[:1] in (["and"], ["or"], ["&"]) or any(m.lo == single.hi + 1 for m in out)):
-            add(a, b, Mention(a, b, single.places, "explicit", only=_only(words.joined(a, b))))
+            # "only one of the POIs matters": what is said of it is only that it is the one
+            end = b + 1 if words.tokens[b:b + 1] in (["matters"], ["counts"]) else b
+            add(a, end, Mention(a, end, single.places, "explicit", only=_only(words.joined(a, b)), described=single.described))
         else:
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b), why="which one? name the point of interest"))
     # "neither POI needs a visual check", "no point gets a thermal scan": every POI, under the
@@ -311,6 +339,13 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     for a, b, _m in words.find(r"(?:neither|no)\s+(?:single\s+)?" + sing + r"(?!\s*(?:\d|_|one\b|two\b))", lo, hi, free=True):
         if ps and words.tokens[a + 1] != "single":
             add(a + 1, b, Mention(a + 1, b, tuple(ps), "all", distributive=True))
+    # "Of our two points of interest, only the first ...": the team's places said ahead, one picked by rank
+    for a, b, m in words.find(r"of\s+(?:the|our|your)\s+(?:(" + _NUM + r")\s+)?" + _NOUN_PL + r"\s*,\s*(?:(?:only|just)\s+)?the\s+(" + ords + r")(?:\s+one)?\b",
+                              lo, hi, free=True):
+        k = _ORDINALS[m.group(2)]
+        total = _num(m.group(1)) if m.group(1) else len(ps)
+        if a == lo and ps and total == len(ps) and (k == -1 or k <= len(ps)):
+            add(a, b, Mention(a, b, (ps[k - 1] if k > 0 else ps[-1],), "explicit", only=bool(re.search(r",\s*(?:only|just)\b", m.group(0)))))
     # "the second of the two points", "the first of our two POIs": the team's points of interest, by rank
     for a, b, m in words.find(r"(?:the\s+)?(" + ords + r")\s+(?:one\s+)?of\s+(?:the|our|your)\s+(?:(" + _NUM + r")\s+)?" + _NOUN_PL, lo, hi, free=True):
         k = _ORDINALS[m.group(1)]
@@ -339,7 +374,9 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         else:
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
     # "the second point of interest but not the first": the noun said once for both
-    tail = r"(?=$|\s+(?:[,;:)]|(?:and|but|only|too|also|alone|either|then|as well|visually|thermally)(?![\w'])))"
+    # ("the second needs a heat scan": the place that gets the work, not the second step)
+    tail = (r"(?=$|\s+(?:[,;:)]|(?:and|but|only|too|also|alone|either|then|as well|visually|thermally)(?![\w'])|"
+            r"(?:needs|requires|gets|deserves|wants|should get|must get|will get|only needs|just needs)\s+(?:an?|one|only|just|some|both|its)\b))")
     for a, b, m in words.find(pre + r"the\s+(" + "|".join(_ORDINALS) + r")" + post + tail, lo, hi, free=True):
         k = _ORDINALS[m.group(1)]
         if ps and (k == -1 or k <= len(ps)):
@@ -410,14 +447,21 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         phrase = re.escape(loc.replace("_", " "))
         for a, b, _m in words.find(r"(?:the\s+)?(?:" + phrase + r"|" + re.escape(loc) + r")", lo, hi, free=True):
             add(a, b, Mention(a, b, (loc,), "explicit"))
+    # "A photo of POI 1, and after it a heat scan": "after it" is "after that", the work just said, no place
+    for k in range(max(lo + 1, 1), hi - 1):
+        if words.tokens[k] == "it" and words.tokens[k - 1] == "after" and words.tokens[k - 2:k - 1] in ([","], ["and"]) \
+                and words.tokens[k + 1] in ("the", "a", "an", "its"):
+            taken[k] = True
     # references: "it", "them", "each one", "each of them", "both of them", "both", "each", "there", "its", "a POI"
     # ("it" and "they" before a verb are the robots: "after it inspects POI 1")
     # ... unless the verb is passive: "after it has been thermally characterized", "once they have been"
     passive = r"\s+(?:(?:has|have|had)\s+been|(?:is|are|was|were|gets?|got)\s+(?:\w+ly\s+)?(?:\w+ed|done|taken|seen|shot|finished|complete))\b"
     subject = r"(?:(?=" + passive + r")|(?!\s+(?:is|are|was|were|has|have|had|will|would|can|could|should|must|may|does|did|\w+s)\b))"
-    for a, b, m in words.find(r"the latter|the former|(?:each|every) (?:single )?one(?:\s+of\s+(?:them|these|those)(?!\s+(?:" + _NOUN_PL + r"))\b)?|(?:each|both|all|the two|the pair|either)\s+of\s+(?:them|these|those|the two)|them all|them both|"
+    for a, b, m in words.find(r"the latter|the former|(?:each|every) (?:single )?one(?:\s+of\s+(?:them|these|those)(?!\s+(?:" + _NOUN_PL + r"))\b)?|(?:each|both|all|the two|the pair|either)\s+of\s+(?:them|these|those|the two)"
+                              # ("each of the two sensors" counts instruments, not places)
+                              r"(?!\s+(?:sensors?|cameras?|robots?|modalities|senses|instruments|dogs|bots|units|machines|spots|platforms|payloads)\b)|them all|them both|"
                               r"them|they" + subject + r"|it" + subject
-                              + r"|its|their|each(?!\s+(?:other|(?:single\s+)?(?:tasks?|jobs?|inspections?|checks?|measurements?|pieces? of work|bits? of work|work)\s+(?:at|for|on|in)\b))|both|there|which|"
+                              + r"|its|their|each(?!\s+of\s+(?:the|our|your)\s+(?:two\s+)?(?:sensors?|cameras?|robots?|modalities|senses|instruments|dogs|bots|units|machines|spots|platforms)\b)(?!\s+(?:other|(?:single\s+)?(?:tasks?|jobs?|inspections?|checks?|measurements?|pieces? of work|bits? of work|work)\s+(?:at|for|on|in)\b))|both|there|which|"
                               r"(?:(?:that|this|the)\s+)?(?:very\s+)?same\s+(?:" + _NOUN + r"|one|spot|place|location)|"
                               r"(?:a|any|that|this|the same)\s+" + _NOUN + r"|(?:that|this)\s+one\s+(?:place|location)\b|(?:that|this)\s+one(?!\s+(?:robot|spot|unit|drone)\b)", lo, hi, free=True):
         t = m.group(0)
