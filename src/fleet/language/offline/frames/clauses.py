@@ -101,6 +101,8 @@ class ClauseReader(ReaderState):
                     continue
                 # "..., thermal at both POIs after": "after" at the end of its piece is "afterwards"
                 trailing = label == "after" and w.tokens[b:b + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
+                if trailing and w.tokens[a - 1] == "and" and w.tokens[b:b + 1] == [","]:
+                    a -= 1  # "X and after, Y" is "X and afterwards, Y"
                 marks.append((a, b, "then" if trailing else label))
         marks.extend(self._done_ends(w, marks))
         marks.sort()

@@ -14,6 +14,7 @@ from fleet.language.offline.exclusivity import reason, restated
 from fleet.language.offline.frames.clauses import ClauseReader
 from fleet.language.offline.frames.counts import every_task, one_each, read_counts, read_label, read_place_count
 from fleet.language.offline.frames.items import ItemReaders
+from fleet.language.offline.frames.labels import Labels
 from fleet.language.offline.frames.lexicon import (
     ACTION_NOUNS,
     ACTION_VERBS,
@@ -61,6 +62,7 @@ class Reader(ItemReaders, ClauseReader):
         self._pre_marks: list[tuple[int, int, str]] = []
         self._pre_neg: list[tuple[int, int]] = []
         self._list_marks: list[tuple[int, int]] = []
+        self.labels = Labels()  # the user's own labelled items ("Step 1:", "(ii)")
         self._no_start = False
         self._whole_marks: set[tuple[int, int]] = set()
         self._last_agent: str | None = None  # the robot named last, for "the other robot"
@@ -100,6 +102,7 @@ class Reader(ItemReaders, ClauseReader):
         # "since only one of them is involved anyway": a reason checked against the work at the end
         self.one_robot_said.extend(t for t in remarks if (again := restated(t.lower())) is not None and again[0] == "permitted")
         step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
+        label_defs, label_orders = self.labels.read(k, w)  # before the labels take "(ii)" of "with (ii) commencing" for a list mark
         self._no_order(w)  # before the labels take "there are"
         self._free_orders(w)  # before the free orders of the whole take "the order is free"
         for a, b, _m in w.find(_MAY_PRECEDE, free=True):
@@ -302,6 +305,7 @@ class Reader(ItemReaders, ClauseReader):
         self._clauses(k, w, items)
         mine = self.reading.frames[first_frame:]
         self._relate_steps(w, first_frame, step_refs)
+        self.labels.relate(w, self.reading, first_frame, label_defs, label_orders)
         self._sense_scope(mine)
         self._completes_sentence_before(k, first_frame)
         for f in mine:
@@ -584,7 +588,7 @@ class Reader(ItemReaders, ClauseReader):
                         r"(?:note|important|constraint|constraints|rule|rules|requirement|requirements|tasks|task list|checklist|check list|to do|todo|plan|"
                         r"also note|please note|reminder|ps|nb|the job|job|mission|goal|the task|task|the tasks|the plan|the mission|the goal|"
                         r"objectives?|the objective|aim|deliverables?|request|scope)\s*(?::|[—–]|-(?=\s))",
-                        r"\(\s*(?:\d+|[a-h]|ii|iii|iv)\s*\)|\d+\s*\)|[a-h]\s*\)",
+                        r"\(\s*(?:\d+|[a-h]|i|ii|iii|iv)\s*\)|\d+\s*\)|[a-h]\s*\)",
                         # "Checklist item 4:", "Item 5 (POI 2) ...": an item of the user's own list, named by what follows
                         r"(?:(?:checklist|check list|list|action|agenda|to-?do|work)\s+)?item\s*(?:no\s*|#\s*)?\d+\s*(?::|[—–]|-(?=\s)|(?=\())",
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
