@@ -55,7 +55,8 @@ class ClauseReader(ReaderState):
         connective's words are marked used only when the relation it says was made."""
         n = len(w)
         # "both sensors (IR and RGB) used on both POIs": a parenthesis of senses only cuts nothing
-        sensed = {k for it in items if it.kind in ("sense", "wsense", "isense", "missing") for k in range(it.lo, it.hi)}
+        # ("(both cams)": every instrument is every sense)
+        sensed = {k for it in items if it.kind in ("sense", "wsense", "isense", "missing", "all") for k in range(it.lo, it.hi)}
         inner: set[int] = set()
         for i, t in enumerate(w.tokens):
             j = next((k for k in range(i + 1, n) if w.tokens[k] == ")"), None) if t == "(" else None
@@ -100,7 +101,10 @@ class ClauseReader(ReaderState):
                 if any(a < e and s < b for s, e, _l in marks):
                     continue
                 # "..., thermal at both POIs after": "after" at the end of its piece is "afterwards"
-                trailing = label == "after" and w.tokens[b:b + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
+                nxt = b
+                if b in inner and w.tokens[b] == "(":  # "poi 1 after (both cams)": past the parenthesis of senses
+                    nxt = next(j for j in range(b + 1, n) if w.tokens[j] == ")") + 1
+                trailing = label == "after" and w.tokens[nxt:nxt + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
                 if trailing and w.tokens[a - 1] == "and" and w.tokens[b:b + 1] == [","]:
                     a -= 1  # "X and after, Y" is "X and afterwards, Y"
                 marks.append((a, b, "then" if trailing else label))
@@ -267,8 +271,10 @@ class ClauseReader(ReaderState):
                     for a, b, _m in w.find(LIGHT_VERBS, frame.lo, frame.hi, free=True):
                         w.use(a, b)
             ordered_next = gi + 1 < len(groups) and groups[gi + 1][0][2] in ("before", "after", "until", "then")
-            if frame.kind == "places" and here and lab == "," and not frame.first and not ordered_next:
+            fronted_order = len(here) == 1 and here[0][1] in ("once", "after", "before", "until")
+            if frame.kind == "places" and here and lab == "," and not frame.first and not ordered_next and not fronted_order:
                 # "Thermally and visually inspect POI 1, POI 2": a list of the places of the frame before
+                # (not after a fronted ordering clause: "Before POI 1, POI 2" relates the two)
                 prev = self.reading.frames[here[-1][0]]
                 ends = [it.hi for it in items if it.kind == "place" and prev.lo <= it.lo < prev.hi]
                 if ends and max(ends) == prev.hi and all(m.kind == "explicit" for m in frame.mentions):
@@ -297,6 +303,7 @@ class ClauseReader(ReaderState):
                 # POI 1" relates two places, each all the work there)
                 prev = self.reading.frames[here[-1][0]]
                 frame.kind, frame.senses, frame.action, frame.scope = prev.kind, list(prev.senses), True, False
+                frame.all_senses = frame.all_senses or (prev.all_senses and prev.instruments)  # "the far POI first (both cams), then the near one"
                 frame.agent = frame.agent or prev.agent
                 # the order is between the two places of this action only, not a step of the whole
                 # instruction ("spot_rgb: POI 1 and then POI 2. spot_ir: POI 2 and then POI 1.")
