@@ -9,7 +9,7 @@ import re
 from collections.abc import Callable
 
 from fleet.language.offline import places as placefind
-from fleet.language.offline.frames.lexicon import LIGHT_VERBS, SEQ_HEAD
+from fleet.language.offline.frames.lexicon import ALL_SENSE_WORDS, LIGHT_VERBS, SEQ_HEAD
 from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
 from fleet.language.offline.words import Words
 
@@ -598,6 +598,11 @@ class ClauseReader(ReaderState):
             f.kind = "inspect"  # "send the robots to characterize ...": the trip is part of it
         if f.pro:
             f.same = True
+        if f.same and f.mentions and not (f.senses or f.all_senses or f.action or f.negative or f.agent) and w.tokens[hi:hi + 1] in ([":"], ["-"], ["–"], ["—"]) \
+                and any(t in ALL_SENSE_WORDS for t in w.tokens[hi + 1:]):
+            # "Same deal at the bucket: visual, then thermal": the work after the colon is what is the
+            # same, said again in full; the "same" is its label of places
+            f.same = False
         if f.action or f.senses or f.all_senses or f.same or f.negative or f.agent or f.kind != "inspect":
             for a, b, _m in w.find(LIGHT_VERBS, lo, hi, free=True):
                 w.use(a, b)

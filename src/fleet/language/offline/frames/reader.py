@@ -798,6 +798,9 @@ def _arrows_then(text: str) -> str:
 #: "Item 5 (POI 2) is deferred": an item of the user's list with what it is in parentheses, read as "Item 5: POI 2 ..."
 _ITEM_NAMED = re.compile(r"^\s*((?:(?:checklist|check list|list|action|agenda|to-?do|work)\s+)?item\s*(?:no\.?\s*|#\s*)?\d+)\s*\(([^()]{1,40})\)", re.I)
 
+#: "after the warm one's done": "is done" (an "'s" before a word of completion is no possessive)
+_DONE_CONTRACTED = re.compile(r"\b(\w+)['’]s\s+(done|finished|complete|completed|over)\b", re.I)
+
 #: "poi_1 = cone on the heat pad": a name given to a place
 _EQUALS = re.compile(r"\s*=\s*")
 
@@ -925,6 +928,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     r = Reader(st)
     texts, r.joined = _place_steps(texts, joined or set())
     for k, text in enumerate(texts):
+        text = _DONE_CONTRACTED.sub(r"\1 is \2", text)
         r.sentence(k, one_each(_ITEM_NAMED.sub(r"\1: \2", _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text))))))
     resolve_places(r)
     _reversed_orders(r.reading)
