@@ -259,6 +259,11 @@ def emit(st: ParseState, reading: Reading) -> None:
         if not f.first or i not in of_frame:
             continue
         others = [j for j in task_frames if j != i and frames[j].sentence == f.sentence and set(of_frame[j]) - set(of_frame[i])]
+        said = {t for j in others for t in of_frame[j]}
+        if others and not f.senses and not f.all_senses and said & set(of_frame[i]):
+            # "the thermal robot checks both, the cold one first": the sentence's work at that place,
+            # not work asked there elsewhere
+            of_frame[i] = [t for t in of_frame[i] if t in said]
         others = others or [j for j in task_frames if j != i and set(of_frame[j]) - set(of_frame[i])]
         opening = next(g for g in frames if g.sentence == f.sentence)
         if re.match(r"(?:at|for|on|in)\b", opening.text.lower()) and len(opening.places) == 1 and not opening.distributive and f.places == opening.places:
