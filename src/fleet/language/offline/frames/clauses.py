@@ -105,6 +105,12 @@ class ClauseReader(ReaderState):
                 if b in inner and w.tokens[b] == "(":  # "poi 1 after (both cams)": past the parenthesis of senses
                     nxt = next(j for j in range(b + 1, n) if w.tokens[j] == ")") + 1
                 trailing = label == "after" and w.tokens[nxt:nxt + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
+                start = max((i for i in range(a) if w.tokens[i] in (",", ";")), default=-1) + 1
+                if trailing and nxt != b and start > 0:
+                    # "X (both cams), POI 1 after (both cams)": the clause the "after" ends is the later one
+                    w.use(a, b)
+                    marks.append((start, start, "then"))
+                    continue
                 if trailing and w.tokens[a - 1] == "and" and w.tokens[b:b + 1] == [","]:
                     a -= 1  # "X and after, Y" is "X and afterwards, Y"
                 marks.append((a, b, "then" if trailing else label))

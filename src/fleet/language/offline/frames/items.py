@@ -393,7 +393,8 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:must|have|should|would|will|need|were|are|have been)\s+all(?=\s+(?:be|have|get|been|done|finished|completed?)\b)|"
                                r"(?:is|are) all (?:we|i|you) (?:need|want|require)|(?:is|are) all (?:that is|that's) (?:needed|required)", free=True):
             w.use(a, b)  # "must all be done", "is all we need"
-        for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
+        # (never the "to" of "prior to starting", the connective's)
+        for a, b, _m in w.find(r"(?<!prior )(?<!subsequent )(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
                                r"(?:done|finished|completed?|over|wrapped up|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?|"
                                r"commences?|commenced)", free=True):
             w.use(a, b)

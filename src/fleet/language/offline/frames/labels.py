@@ -95,12 +95,10 @@ class Labels:
     def _orders(self, k: int, w: Words, defs: list[Definition], refs: list[tuple[int, int, str]]) -> list[Order]:
         out: list[Order] = []
         for a, b, key in refs:
-            j = a
-            while j > 0 and w.tokens[j - 1] in ("only", "after", "following", "once", "when", "before", "prior", "to", "ahead", "of", "precede", "precedes",
-                                                 "preceding", "subsequent", "follow", "follows", "come", "comes"):
-                j -= 1
+            # the connective just before the label, its longest reading ("only after", "prior to")
+            j = next((j for j in range(max(0, a - 4), a) if _BEFORE.fullmatch(w.joined(j, a)) or _AFTER.fullmatch(w.joined(j, a))), a)
             said = w.joined(j, a)
-            if not said or not (_BEFORE.fullmatch(said) or _AFTER.fullmatch(said)):
+            if j == a:
                 continue
             end = b + len(Words.of(m.group(0)).tokens) if (m := _DONE.match(w.joined(b))) and m.group(0) else b
             before = bool(_BEFORE.fullmatch(said))

@@ -165,6 +165,13 @@ def resolve_places(r: ReaderState) -> None:
             continue
         if f.any_ and any(i in rel for rel in r.reading.relations):
             continue  # "POI 1 also: RGB, but only after every IR scan is in": every IR scan, not those of the sentence's places
+        label = [g for g in frames[:i] if g.sentence == f.sentence and g.kind == "places" and g.scope and g.places and not g.event]
+        if f.same and label:
+            # "POI 1 - same, but only once POI 2 is finished": the same at the places of its label, not
+            # at a place the order after it names
+            f.places = tuple(dict.fromkeys(p for g in label for p in g.places))
+            f.distributive = len(f.places) > 1
+            continue
         if f.sentence in scope:
             f.places, f.distributive = scope[f.sentence]
             # "At both POIs the visual pass comes before the thermal pass": an order said under a
