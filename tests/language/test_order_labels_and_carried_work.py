@@ -89,3 +89,39 @@ def test_an_elided_place_first_orders_its_sentences_work_only() -> None:
 def test_each_of_them_after_one_place_is_both() -> None:
     assert read("We want POI 1 done first, both cameras, then POI 2, both cameras. At each of them the heat scan goes before the photo.") == \
         {T1: [], V1: [T1], T2: [V1], V2: [T2]}
+
+
+def test_everything_there_then_its_work_and_the_same_two_things() -> None:
+    assert read("POI 2 first, everything there, photo and heat scan, then POI 1, same two things.") == \
+        {V2: [], T2: [], V1: [T2, V2], T1: [T2, V2]}
+
+
+def test_then_said_twice_is_one_step() -> None:
+    assert read("Heat-scan POI 2 and then, only after that, photograph it.") == {T2: [], V2: [T2]}
+
+
+def test_a_first_at_each_of_two_places() -> None:
+    assert read("Photos and heat scans of both POIs: the photo first at POI 2, the heat scan first at POI 1.") == \
+        {V2: [], T2: [V2], T1: [], V1: [T1]}
+
+
+def test_a_negated_order_by_label_is_not_read_as_the_order() -> None:
+    assert refused("We need (a) a heat scan of POI 1 and (b) a photo of POI 1. Item (b) must not start after item (a).")
+
+
+@pytest.mark.parametrize("text", [
+    "Please finish everything at POI 2 and after go to POI 1. Photos and heat scans at both POIs.",
+    "Photos and heat scans at both POIs. Do POI 2 and after move on to POI 1.",
+])
+def test_after_before_an_imperative_is_afterwards(text: str) -> None:
+    got = read(text)
+    assert got[V1] == got[T1] == [T2, V2] and got[V2] == got[T2] == []
+
+
+def test_after_before_a_gerund_stays_a_preposition() -> None:
+    assert read("Photograph POI 1 and after scanning it thermally, photograph POI 2.") == {T1: [], V1: [], V2: [T1]}
+
+
+def test_the_same_with_its_work_in_a_parenthesis() -> None:
+    assert read("Heat-scan POI 2, then photograph it, and after all of that the same happens at POI 1 (heat scan first, then photo).") == \
+        {T2: [], V2: [T2], T1: [V2], V1: [T1]}

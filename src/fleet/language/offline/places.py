@@ -387,8 +387,9 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         if aside and _num(aside.group(1)) == len(ps):
             b += len(aside.group(0).split())
         add(aa, b, Mention(aa, b, tuple(ps), "all", distributive=distributive))
-    # "everywhere", "at every location": every POI (not "everything at the bucket", whose place was read first)
-    for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in)(?:\s|$))|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
+    # "everywhere", "at every location": every POI (not "everything at the bucket", whose place was read
+    # first, nor "everything there")
+    for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in|there|here)(?:\s|$))|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
         if ps:
             add(a, b, Mention(a, b, tuple(ps), "all"))
     # "no thermal work is needed anywhere", "before the thermal work anywhere": under a negation or

@@ -9,7 +9,7 @@ import re
 from collections.abc import Callable
 
 from fleet.language.offline import places as placefind
-from fleet.language.offline.frames.lexicon import ALL_SENSE_WORDS, LIGHT_VERBS, SEQ_HEAD
+from fleet.language.offline.frames.lexicon import ACTION_VERBS, ALL_SENSE_WORDS, LIGHT_VERBS, NAV_VERBS, SEQ_HEAD
 from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
 from fleet.language.offline.words import Words
 
@@ -111,11 +111,21 @@ class ClauseReader(ReaderState):
                     w.use(a, b)
                     marks.append((start, start, "then"))
                     continue
-                if trailing and w.tokens[a - 1] == "and" and w.tokens[b:b + 1] == [","]:
+                # "finish POI 2 and after go to POI 1": "after" before an imperative is "afterwards"
+                verb_after = label == "after" and a > 0 and w.tokens[a - 1] in ("and", ",") and b < n and not w.tokens[b].endswith("ing") \
+                    and re.match(r"(?:" + NAV_VERBS + "|" + ACTION_VERBS + r"|do|take|make)\b", w.joined(b, n)) is not None
+                trailing = trailing or verb_after
+                if trailing and w.tokens[a - 1] == "and" and (w.tokens[b:b + 1] == [","] or verb_after):
                     a -= 1  # "X and after, Y" is "X and afterwards, Y"
                 marks.append((a, b, "then" if trailing else label))
         marks.extend(self._done_ends(w, marks))
         marks.sort()
+        twice = [(m1, m2) for m1, m2, m3 in zip(marks, marks[1:], marks[2:], strict=False)
+                 if m1[2] == m3[2] == "then" and m2[2] == "," and m1[1] == m2[0] and m2[1] == m3[0] and w.tokens[m2[0]] == ","]
+        for m1, m2 in twice:
+            # "and then, only after that, ...": one step said twice
+            w.use(m1[0], m2[1])
+            marks = [m for m in marks if m not in (m1, m2)]
         # pieces between marks: (lo, hi, label before, the mark's span)
         pieces: list[tuple[int, int, str, tuple[int, int]]] = []
         pos, label, span = 0, ",", (0, 0)
@@ -302,7 +312,7 @@ class ClauseReader(ReaderState):
                 frame.mentions, frame.all_senses = list(said.mentions), said.all_senses
                 places_only = False
             elided_then = False
-            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) \
+            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) and not frame.restated \
                     and not _DONE.search(frame.text.lower()) and (
                     lab in ("then", "before", "after", "until") or (lab == "and" and self.reading.frames[here[-1][0]].first)):
                 # "check the bedroom and then the living room": the verb is elided ("POI 2 before
@@ -604,11 +614,11 @@ class ClauseReader(ReaderState):
             f.kind = "inspect"  # "send the robots to characterize ...": the trip is part of it
         if f.pro:
             f.same = True
-        if f.same and f.mentions and not (f.senses or f.all_senses or f.action or f.negative or f.agent) and w.tokens[hi:hi + 1] in ([":"], ["-"], ["–"], ["—"]) \
+        if f.same and f.mentions and not (f.senses or f.all_senses or f.negative or f.agent) and w.tokens[hi:hi + 1] in ([":"], ["-"], ["–"], ["—"], ["("]) \
                 and any(t in ALL_SENSE_WORDS for t in w.tokens[hi + 1:]):
             # "Same deal at the bucket: visual, then thermal": the work after the colon is what is the
             # same, said again in full; the "same" is its label of places
-            f.same = False
+            f.same, f.action, f.kind, f.scope, f.restated = False, False, "places", True, True
         if f.action or f.senses or f.all_senses or f.same or f.negative or f.agent or f.kind != "inspect":
             for a, b, _m in w.find(LIGHT_VERBS, lo, hi, free=True):
                 w.use(a, b)

@@ -564,7 +564,7 @@ class ItemReaders(ReaderState):
         for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
                                r"(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?|"
                                r"(?:repeat|redo)(?:\s+(?:it|that|this|them|those|the same|this step|that step|the process|the procedure|the job|the whole thing))?"
-                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)|(?<=[-–—:] )same(?= [,;.]| but\b|$)|same (?:thing|again|deal|story|drill|routine|way)(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?", free=True):
+                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)|same(?=\s+(?:two|three|four|2|3|4)\s+(?:checks|inspections|tasks|things|jobs|steps|readings|scans|looks)\b)|(?<=[-–—:] )same(?= [,;.]| but\b|$)|same (?:thing|again|deal|story|drill|routine|way)(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?", free=True):
             if m.group(0).split()[0] in ("repeat", "redo") and len(m.group(0).split()) == 1:
                 continue  # "repeat" alone says nothing of where
             w.use(a, b)

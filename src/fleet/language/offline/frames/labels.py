@@ -23,9 +23,10 @@ _REFERENCE = re.compile(r"(?:(" + _NOUN + r")\s+)?(?:\(\s*" + _KEY + r"\s*\)|" +
 _BEFORE = re.compile(r"(?:only\s+)?(?:before|prior to|ahead of|precedes?|preceding|comes? before)")
 _AFTER = re.compile(r"(?:only\s+)?(?:after|following|once|when|subsequent to|follows?|comes? after)")
 #: words between a label and the connective of its order ("item (2) must happen after ...")
-_LINK = frozenset("must shall should will is are to has have needs need can may only be been get gets happen happens take takes place done completed finished "
-                  "complete carried out performed start starts begin begins commence commences commencing starting beginning come comes go goes "
-                  "not until".split())
+_LINK = frozenset(["must", "shall", "should", "will", "is", "are", "to", "has", "have", "needs", "need", "can", "may", "only", "be", "been",
+                   "get", "gets", "happen", "happens", "take", "takes", "place", "done", "completed", "finished", "complete", "carried",
+                   "out", "performed", "start", "starts", "begin", "begins", "commence", "commences", "commencing", "starting",
+                   "beginning", "come", "comes", "go", "goes"])  # (never "not": "item (2) must not start after item (1)")
 #: a label said done after the connective ("after (i) is complete at both POIs")
 _DONE = re.compile(r"(?:(?:is|are|has been|have been|was|were)\s+(?:fully\s+|entirely\s+|completely\s+)?(?:done|finished|complete|completed|over))?"
                    r"(?:\s*(?:at|on|for)\s+(?:both|all|each|every)\s+(?:of\s+the\s+)?(?:pois?|points?(?:\s+of\s+interest)?|sites?|places?|locations?|spots?))?")
@@ -132,6 +133,8 @@ class Labels:
         for o in orders:
             earlier, later = self.work.get(o.earlier, []), self.work.get(o.later, [])
             if not earlier or not later or o.earlier == o.later:
-                reading.unread.append((w.source(o.lo, o.hi), "which item? no labelled item of work goes by that label"))
+                why = "which item? no labelled item of work goes by that label" if o.earlier and o.later else \
+                    "an order said of a labelled item, but of what? say which item comes first"
+                reading.unread.append((w.source(o.lo, o.hi), why))
                 continue
             reading.relations.extend((x, y) for x in earlier for y in later)

@@ -55,6 +55,7 @@ class Frame:
     reverse: bool = False  # "in the opposite order": the places of an order said before, reversed
     reverse_senses: bool = False  # "at POI 2 the other way round": the order among the work at another place, reversed
     free_time: bool = False  # "the photo of POI 2 can happen whenever": no order, checked against the orders read
+    restated: bool = False  # "the same at POI 2 (photo, then heat scan)": places whose work is said after them in full
 
 
 @dataclass

@@ -317,6 +317,11 @@ class Reader(ItemReaders, ClauseReader):
             read_things = sum(len(f.senses) or 1 for f in mine if f.kind in ("inspect", "report", "navigate") and not f.negative)
             if read_things != counted.n:
                 self.reading.unread.append((counted.said, f"{counted.n} things were said, {read_things} read"))
+        for f, g in itertools.pairwise(mine):
+            if f.kind == "places" and g.kind == "inspect" and g.senses and not g.mentions and w.tokens[f.hi:g.lo] == [","] \
+                    and re.fullmatch(r"everything (?:there|here)", f.text.lower()):
+                # "the cone first, everything there, thermal and visual": the work after it says what "everything" is
+                w.use(f.lo, f.lo + 1)
         for f in mine if all(g.kind == "places" for g in mine) else []:
             # (after other work in its sentence, "then everything at POI 2" may be that work: refused)
             if not f.negative and _EVERYTHING.search(f.text.lower()):

@@ -91,8 +91,8 @@ def resolve_places(r: ReaderState) -> None:
                     several = (group, f.sentence)
                 else:
                     r.reading.unread.append((m.said, "which place? several must be said before"))
-            elif (re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2)
-                  or re.fullmatch(r"each of (?:them|these|those)", m.said) and last is not None and len(last[0]) == 1) and len(placefind.pois(r.team)) == 2:
+            elif ((re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2))
+                  or (re.fullmatch(r"each of (?:them|these|those)", m.said) and last is not None and len(last[0]) == 1)) and len(placefind.pois(r.team)) == 2:
                 # "Only the first POI needs a scan; both need pictures"; "the cold one, then the warm one. At
                 # each of them ...": a plural said after one place is both
                 places.extend(placefind.pois(r.team))

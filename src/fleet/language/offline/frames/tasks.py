@@ -266,7 +266,15 @@ def emit(st: ParseState, reading: Reading) -> None:
             of_frame[i] = [t for t in of_frame[i] if t in said]
         others = others or [j for j in task_frames if j != i and set(of_frame[j]) - set(of_frame[i])]
         opening = next(g for g in frames if g.sentence == f.sentence)
-        if re.match(r"(?:at|for|on|in)\b", opening.text.lower()) and len(opening.places) == 1 and not opening.distributive and f.places == opening.places:
+        if f.senses and len(f.places) == 1 and any(g.first and g is not f and g.sentence == f.sentence and len(g.places) == 1 and g.places != f.places
+                                                   for g in frames):
+            # "rgb first on the warm one, ir first on the cold one": a first at each place, among its work
+            for j in task_frames:
+                edges.update((x, y) for x in of_frame[i] for y in of_frame[j] if j != i and y[1] in f.places and x != y)
+            continue
+        # ("the same at POI 1 (heat scan first, then photo)": first among the work restated for the place)
+        restated = any(g.restated and g.sentence == f.sentence and g.lo < f.lo and g.places == f.places for g in frames)
+        if restated or (re.match(r"(?:at|for|on|in)\b", opening.text.lower()) and len(opening.places) == 1 and not opening.distributive and f.places == opening.places):
             # "At POI 2, do thermal first": first among the work at that place, not before the rest
             for j in others:
                 edges.update((x, y) for x in of_frame[i] for y in of_frame[j] if y[1] in f.places and x != y)
