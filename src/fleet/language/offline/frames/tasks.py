@@ -259,11 +259,11 @@ def emit(st: ParseState, reading: Reading) -> None:
         if not f.first or i not in of_frame:
             continue
         others = [j for j in task_frames if j != i and frames[j].sentence == f.sentence and set(of_frame[j]) - set(of_frame[i])]
-        said = {t for j in others for t in of_frame[j]}
-        if others and not f.senses and not f.all_senses and said & set(of_frame[i]):
+        sentence_work = {t for j in others for t in of_frame[j]}
+        if others and not f.senses and not f.all_senses and sentence_work & set(of_frame[i]):
             # "the thermal robot checks both, the cold one first": the sentence's work at that place,
             # not work asked there elsewhere
-            of_frame[i] = [t for t in of_frame[i] if t in said]
+            of_frame[i] = [t for t in of_frame[i] if t in sentence_work]
         others = others or [j for j in task_frames if j != i and set(of_frame[j]) - set(of_frame[i])]
         opening = next(g for g in frames if g.sentence == f.sentence)
         if f.senses and len(f.places) == 1 and any(g.first and g is not f and g.sentence == f.sentence and len(g.places) == 1 and g.places != f.places
