@@ -125,3 +125,7 @@ def test_after_before_a_gerund_stays_a_preposition() -> None:
 def test_the_same_with_its_work_in_a_parenthesis() -> None:
     assert read("Heat-scan POI 2, then photograph it, and after all of that the same happens at POI 1 (heat scan first, then photo).") == \
         {T2: [], V2: [T2], T1: [V2], V1: [T1]}
+
+
+def test_it_after_a_robots_clause_at_the_same_place_is_the_other_robot() -> None:
+    assert read("The IR robot should scan POI 1, and then the colour robot should photograph POI 1 after it.") == {T1: [], V1: [T1]}

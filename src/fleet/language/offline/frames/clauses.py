@@ -525,9 +525,18 @@ class ClauseReader(ReaderState):
         """Is frame f only a pronoun ("it", "him", "her") after a clause that names no place of its
         own ("spot rgb after it"), so that it refers to the work said before that clause?"""
         p = self.reading.frames[prev]
+
+        def named(g: Frame) -> set[str]:
+            return {x for m in g.mentions if m.kind in ("explicit", "all") for x in m.places}
+
+        # ("the heat robot checks point 2, then the camera robot checks point 2 after it": "it" is not
+        # the place both clauses name, but the other robot)
+        before = self.reading.frames[prev - 1] if prev > 0 else None
+        other_robot = before is not None and before.sentence == p.sentence and bool(named(p)) and named(p) == named(before) \
+            and p.agent is not None and before.agent not in (None, p.agent)
         return bool(f.mentions) and all(m.kind == "ref" and m.said in ("it", "him", "her") for m in f.mentions) \
             and f.text.lower() in ("it", "him", "her") and p.kind == "inspect" and not p.negative \
-            and not any(m.kind in ("explicit", "all") for m in p.mentions) and (p.agent is not None or bool(p.senses))
+            and (not named(p) or other_robot) and (p.agent is not None or bool(p.senses))
 
     def _said_again(self, i: int) -> bool:
         """Does frame i only refer back to work said before ("both of those", "the IR readings are
