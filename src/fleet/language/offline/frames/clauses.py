@@ -9,7 +9,7 @@ import re
 from collections.abc import Callable
 
 from fleet.language.offline import places as placefind
-from fleet.language.offline.frames.lexicon import LIGHT_VERBS, SEQ_HEAD
+from fleet.language.offline.frames.lexicon import ACTION_VERBS, ALL_SENSE_WORDS, LIGHT_VERBS, NAV_VERBS, SEQ_HEAD
 from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
 from fleet.language.offline.words import Words
 
@@ -55,7 +55,8 @@ class ClauseReader(ReaderState):
         connective's words are marked used only when the relation it says was made."""
         n = len(w)
         # "both sensors (IR and RGB) used on both POIs": a parenthesis of senses only cuts nothing
-        sensed = {k for it in items if it.kind in ("sense", "wsense", "isense", "missing") for k in range(it.lo, it.hi)}
+        # ("(both cams)": every instrument is every sense)
+        sensed = {k for it in items if it.kind in ("sense", "wsense", "isense", "missing", "all") for k in range(it.lo, it.hi)}
         inner: set[int] = set()
         for i, t in enumerate(w.tokens):
             j = next((k for k in range(i + 1, n) if w.tokens[k] == ")"), None) if t == "(" else None
@@ -100,10 +101,31 @@ class ClauseReader(ReaderState):
                 if any(a < e and s < b for s, e, _l in marks):
                     continue
                 # "..., thermal at both POIs after": "after" at the end of its piece is "afterwards"
-                trailing = label == "after" and w.tokens[b:b + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
+                nxt = b
+                if b in inner and w.tokens[b] == "(":  # "poi 1 after (both cams)": past the parenthesis of senses
+                    nxt = next(j for j in range(b + 1, n) if w.tokens[j] == ")") + 1
+                trailing = label == "after" and w.tokens[nxt:nxt + 1] in ([], [","], [";"], [")"]) and a > 0 and w.tokens[a - 1] not in (",", ";", ":")
+                start = max((i for i in range(a) if w.tokens[i] in (",", ";")), default=-1) + 1
+                if trailing and nxt != b and start > 0:
+                    # "X (both cams), POI 1 after (both cams)": the clause the "after" ends is the later one
+                    w.use(a, b)
+                    marks.append((start, start, "then"))
+                    continue
+                # "finish POI 2 and after go to POI 1": "after" before an imperative is "afterwards"
+                verb_after = label == "after" and a > 0 and w.tokens[a - 1] in ("and", ",") and b < n and not w.tokens[b].endswith("ing") \
+                    and re.match(r"(?:" + NAV_VERBS + "|" + ACTION_VERBS + r"|do|take|make)\b", w.joined(b, n)) is not None
+                trailing = trailing or verb_after
+                if trailing and w.tokens[a - 1] == "and" and (w.tokens[b:b + 1] == [","] or verb_after):
+                    a -= 1  # "X and after, Y" is "X and afterwards, Y"
                 marks.append((a, b, "then" if trailing else label))
         marks.extend(self._done_ends(w, marks))
         marks.sort()
+        twice = [(m1, m2) for m1, m2, m3 in zip(marks, marks[1:], marks[2:], strict=False)
+                 if m1[2] == m3[2] == "then" and m2[2] == "," and m1[1] == m2[0] and m2[1] == m3[0] and w.tokens[m2[0]] == ","]
+        for m1, m2 in twice:
+            # "and then, only after that, ...": one step said twice
+            w.use(m1[0], m2[1])
+            marks = [m for m in marks if m not in (m1, m2)]
         # pieces between marks: (lo, hi, label before, the mark's span)
         pieces: list[tuple[int, int, str, tuple[int, int]]] = []
         pos, label, span = 0, ",", (0, 0)
@@ -267,8 +289,10 @@ class ClauseReader(ReaderState):
                     for a, b, _m in w.find(LIGHT_VERBS, frame.lo, frame.hi, free=True):
                         w.use(a, b)
             ordered_next = gi + 1 < len(groups) and groups[gi + 1][0][2] in ("before", "after", "until", "then")
-            if frame.kind == "places" and here and lab == "," and not frame.first and not ordered_next:
+            fronted_order = len(here) == 1 and here[0][1] in ("once", "after", "before", "until")
+            if frame.kind == "places" and here and lab == "," and not frame.first and not ordered_next and not fronted_order:
                 # "Thermally and visually inspect POI 1, POI 2": a list of the places of the frame before
+                # (not after a fronted ordering clause: "Before POI 1, POI 2" relates the two)
                 prev = self.reading.frames[here[-1][0]]
                 ends = [it.hi for it in items if it.kind == "place" and prev.lo <= it.lo < prev.hi]
                 if ends and max(ends) == prev.hi and all(m.kind == "explicit" for m in frame.mentions):
@@ -290,13 +314,14 @@ class ClauseReader(ReaderState):
                 frame.mentions, frame.all_senses = list(said.mentions), said.all_senses
                 places_only = False
             elided_then = False
-            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) \
+            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) and not frame.restated \
                     and not _DONE.search(frame.text.lower()) and (
                     lab in ("then", "before", "after", "until") or (lab == "and" and self.reading.frames[here[-1][0]].first)):
                 # "check the bedroom and then the living room": the verb is elided ("POI 2 before
                 # POI 1" relates two places, each all the work there)
                 prev = self.reading.frames[here[-1][0]]
                 frame.kind, frame.senses, frame.action, frame.scope = prev.kind, list(prev.senses), True, False
+                frame.all_senses = frame.all_senses or (prev.all_senses and prev.instruments)  # "the far POI first (both cams), then the near one"
                 frame.agent = frame.agent or prev.agent
                 # the order is between the two places of this action only, not a step of the whole
                 # instruction ("spot_rgb: POI 1 and then POI 2. spot_ir: POI 2 and then POI 1.")
@@ -502,9 +527,18 @@ class ClauseReader(ReaderState):
         """Is frame f only a pronoun ("it", "him", "her") after a clause that names no place of its
         own ("spot rgb after it"), so that it refers to the work said before that clause?"""
         p = self.reading.frames[prev]
+
+        def named(g: Frame) -> set[str]:
+            return {x for m in g.mentions if m.kind in ("explicit", "all") for x in m.places}
+
+        # ("the heat robot checks point 2, then the camera robot checks point 2 after it": "it" is not
+        # the place both clauses name, but the other robot)
+        before = self.reading.frames[prev - 1] if prev > 0 else None
+        other_robot = before is not None and before.sentence == p.sentence and bool(named(p)) and named(p) == named(before) \
+            and p.agent is not None and before.agent not in (None, p.agent)
         return bool(f.mentions) and all(m.kind == "ref" and m.said in ("it", "him", "her") for m in f.mentions) \
             and f.text.lower() in ("it", "him", "her") and p.kind == "inspect" and not p.negative \
-            and not any(m.kind in ("explicit", "all") for m in p.mentions) and (p.agent is not None or bool(p.senses))
+            and (not named(p) or other_robot) and (p.agent is not None or bool(p.senses))
 
     def _said_again(self, i: int) -> bool:
         """Does frame i only refer back to work said before ("both of those", "the IR readings are
@@ -591,6 +625,11 @@ class ClauseReader(ReaderState):
             f.kind = "inspect"  # "send the robots to characterize ...": the trip is part of it
         if f.pro:
             f.same = True
+        if f.same and f.mentions and not (f.senses or f.all_senses or f.negative or f.agent) and w.tokens[hi:hi + 1] in ([":"], ["-"], ["–"], ["—"], ["("]) \
+                and any(t in ALL_SENSE_WORDS for t in w.tokens[hi + 1:]):
+            # "Same deal at the bucket: visual, then thermal": the work after the colon is what is the
+            # same, said again in full; the "same" is its label of places
+            f.same, f.action, f.kind, f.scope, f.restated = False, False, "places", True, True
         if f.action or f.senses or f.all_senses or f.same or f.negative or f.agent or f.kind != "inspect":
             for a, b, _m in w.find(LIGHT_VERBS, lo, hi, free=True):
                 w.use(a, b)

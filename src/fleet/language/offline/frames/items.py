@@ -411,7 +411,8 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:must|have|should|would|will|need|were|are|have been)\s+all(?=\s+(?:be|have|get|been|done|finished|completed?)\b)|"
                                r"(?:is|are) all (?:we|i|you) (?:need|want|require)|(?:is|are) all (?:that is|that's) (?:needed|required)", free=True):
             w.use(a, b)  # "must all be done", "is all we need"
-        for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
+        # (never the "to" of "prior to starting", the connective's)
+        for a, b, _m in w.find(r"(?<!prior )(?<!subsequent )(?:(?:has|have|must|should|will|needs?|is|are|may|can|shall)\s+)?(?:to\s+)?(?:be\s+|have been\s+|has been\s+)?"
                                r"(?:done|finished|completed?|over|wrapped up|started|starts?|begins?|began|starting|beginning|happens?|takes? place|finish(?:es)?|comes?|goes?|"
                                r"commences?|commenced)", free=True):
             w.use(a, b)
@@ -599,7 +600,7 @@ class ItemReaders(ReaderState):
         for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
                                r"(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?|"
                                r"(?:repeat|redo)(?:\s+(?:it|that|this|them|those|the same|this step|that step|the process|the procedure|the job|the whole thing))?"
-                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)|same (?:thing|again|deal|story|drill|routine)(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?", free=True):
+                               r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)|same(?=\s+(?:two|three|four|2|3|4)\s+(?:checks|inspections|tasks|things|jobs|steps|readings|scans|looks)\b)|(?<=[-–—:] )same(?= [,;.]| but\b|$)|same (?:thing|again|deal|story|drill|routine|way)(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?", free=True):
             if m.group(0).split()[0] in ("repeat", "redo") and len(m.group(0).split()) == 1:
                 continue  # "repeat" alone says nothing of where
             w.use(a, b)

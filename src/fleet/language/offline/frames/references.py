@@ -92,8 +92,12 @@ def resolve_places(r: ReaderState) -> None:
                     several = (group, f.sentence)
                 else:
                     r.reading.unread.append((m.said, "which place? several must be said before"))
-            elif re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2) and len(placefind.pois(r.team)) == 2:
-                places.extend(placefind.pois(r.team))  # "Only the first POI needs a scan; both need pictures"
+            elif ((re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2))
+                  or (re.fullmatch(r"each of (?:them|these|those)", m.said) and last is not None and len(last[0]) == 1)) and len(placefind.pois(r.team)) == 2:
+                # "Only the first POI needs a scan; both need pictures"; "the cold one, then the warm one. At
+                # each of them ...": a plural said after one place is both
+                places.extend(placefind.pois(r.team))
+                distributive = distributive or m.distributive
             elif last is not None:
                 places.extend(last[0])
                 # a singular "it" for one place says nothing of how the others pair ("scan it and POI 1")
@@ -172,6 +176,13 @@ def resolve_places(r: ReaderState) -> None:
             continue
         if f.any_ and any(i in rel for rel in r.reading.relations):
             continue  # "POI 1 also: RGB, but only after every IR scan is in": every IR scan, not those of the sentence's places
+        label = [g for g in frames[:i] if g.sentence == f.sentence and g.kind == "places" and g.scope and g.places and not g.event]
+        if f.same and label:
+            # "POI 1 - same, but only once POI 2 is finished": the same at the places of its label, not
+            # at a place the order after it names
+            f.places = tuple(dict.fromkeys(p for g in label for p in g.places))
+            f.distributive = len(f.places) > 1
+            continue
         if f.sentence in scope:
             f.places, f.distributive = scope[f.sentence]
             # "At both POIs the visual pass comes before the thermal pass": an order said under a
