@@ -83,6 +83,19 @@ def define(words: Words, team: Mission, aliases: dict[str, str]) -> list[tuple[s
             aliases.setdefault(name, str(loc))
         words.use(a, b)
         out.append((words.source(a, b), [name for _loc, name in places]))
+    # 'POI 2 (the "Site")', 'poi_1 (hereinafter "Location A")': a term defined in quotes, as a contract
+    # defines it, names the place before it even when it is a place noun
+    for a, b, m in words.find(r"(" + ids + r"|(?:poi|point of interest|point)\s*#?\s*\d+)\s+\(\s*(?:hereinafter\s+|referred to as\s+)?(?:the\s+)?"
+                              r"([a-z]+(?:\s+[a-z]+)?)\s*\)", free=True):
+        loc = _place_of(team, m.group(1))
+        name = m.group(2)
+        quoted = re.search(r"[\"“”]\s*" + re.escape(words.source(b - 2, b - 1)) + r"\s*[\"“”]", words.source(a, b), re.I)
+        if loc is None or quoted is None or not all(t.isalpha() and t not in CONSTRAINT_WORDS and t not in FUNCTION_WORDS and t not in _WORK
+                                                    and sense_of_word(t) is None for t in name.split()):
+            continue
+        aliases.setdefault(name, loc)
+        words.use(words.tokens.index("(", a), b)
+        out.append((words.source(a, b), [name]))
     # "poi_1 (the cone over the heat pad)": the parenthesis names the place before it
     for a, b, m in words.find(r"(" + ids + r")\s+\(\s*(?:" + _ARTICLE + r"\s+)?([a-z ]+?)\s*\)", free=True):
         name = m.group(2).split()

@@ -67,7 +67,27 @@ def is_agent(token: str) -> bool:
     return any(token in groups()[topic] for topic in _AGENT_TOPICS)
 
 
+#: the topics of words said between the words of a request that belong to none of them (laughter,
+#: chat fillers, thanks): "a photo of the cold one lol", "cone only needs IR tho"
+_INTERJECTION_TOPICS = ("chat", "courtesy")
+
+
+def is_interjection(token: str) -> bool:
+    """Is the word one that never belongs to the words beside it ("lol", "tho", "merci")?"""
+    return any(token in groups()[topic] for topic in _INTERJECTION_TOPICS)
+
+
 def is_slip(token: str) -> bool:
     """Is the word an apology or a hesitation, which can take back what was just said ("POI 1,
     sorry, POI 2")? It is an aside only where nothing read follows it in its sentence."""
     return token in groups()["slips"]
+
+
+#: the slips that are only a pause for thought, no apology: with nothing read before them in their
+#: sentence ("um, both thermal scans"), or before "and" ("oh and one dog per spot"), they take nothing back
+_HESITATIONS = frozenset(["um", "umm", "uh", "uhh", "erm", "hmm", "hmmm", "hm", "eh", "ah", "ahh", "oh", "ohh"])
+
+
+def is_hesitation(token: str) -> bool:
+    """Is the word a pause for thought ("um", "uh", "oh"), not an apology ("sorry", "oops")?"""
+    return token in _HESITATIONS

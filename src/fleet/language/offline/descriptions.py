@@ -165,10 +165,12 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
                 i = end
                 continue
         two = re.match(r"of (?:the two (?:pois|points|spots|places|sites|targets|ones)|the two|them|both|the pair)(?: of interest)?\b", words.joined(j + 1, hi))
-        if toks[i] in _DEFINITE and j + 1 < hi and toks[j] in WARMTH and (toks[j + 1] in _ONE_PLACE or two) and not any(words.used[i:j + 2]) \
-                and toks[i - 1:i] != ["for"]:
+        # ("the warm one's scan": "one's" is one word, the possessive of "the warm one")
+        if toks[i] in _DEFINITE and j + 1 < hi and toks[j] in WARMTH and (toks[j + 1] in _ONE_PLACE or toks[j + 1] == "one's" or two) and not any(words.used[i:j + 2]) \
+                and (toks[i - 1:i] != ["for"] or toks[i - 2:i - 1] in (["camera"], ["cam"], ["sensor"], ["imager"])):
+            # ("the infrared camera for the cold one": the place the instrument is for)
             # "the hot one", "the cold spot", "the warmer POI", "the colder of the two"
-            end = j + 1 + (len(two.group(0).split()) if two and toks[j + 1] not in _ONE_PLACE else 1)
+            end = j + 1 + (len(two.group(0).split()) if two and toks[j + 1] not in _ONE_PLACE and toks[j + 1] != "one's" else 1)
             end += 2 if toks[end:end + 2] == ["of", "interest"] and toks[end - 1] == "point" else 0
             places = lex.warmth.get(WARMTH[toks[j]], set())
             out.append(Phrase(i, end, set(places), "" if len(places) == 1 else _why(words, i, end, len(places) > 1)))

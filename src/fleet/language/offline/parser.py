@@ -40,6 +40,10 @@ _SPOKEN_STOP = re.compile(r"(?<!\ba)(?<!\bthe)(?<!\bthis)(?<!\bthat)(?<!\beach)(
                           r"\s+(?:period|full stop|new sentence)\b(?!\s+of\b)\s*", re.I)
 
 
+#: "Any questions? No? Good.": a briefing's close, its answers kept in one sentence (`remarks`)
+_QUESTIONS_CLOSE = re.compile(r"\b(any (?:questions|doubts|queries))\s*\?\s*(no|none|nope)\s*\?\s*(good|great|ok|okay|right|excellent)\b", re.I)
+
+
 #: a bar between the fields of a ticket or table line
 _FIELD_BAR = re.compile(r"\s+\|\s+")
 
@@ -48,6 +52,7 @@ def _normal(text: str, world: bool = True) -> str:
     # "Lab run 7:", "Lab note, run 3:", "Trial 2:": a record's heading says nothing of the job
     text = re.sub(r"^\s*" + HEADING + r"\s*:\s*", "", text, flags=re.I)
     text = _SPOKEN_STOP.sub(". ", _SPOKEN_COMMA.sub(", ", stop_labelled_lines(text)))
+    text = _QUESTIONS_CLOSE.sub(r"\1, \2, \3", text)
     # "FLT-212 | Inspection of POI 2 | Acceptance criterion: ...": the fields of a ticket line are sentences
     text = _FIELD_BAR.sub(". ", text)
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)

@@ -365,6 +365,8 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             + r"|(?:each|every|any|all|both|either)\s+(?:of\s+)?(?:the|our|these|those)\s+(?:" + count + r"\s+)?" + adj + r"(?:locations|places)"
             + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + adj + _NOUN_PL
             + r"|" + count + r"\s+" + adj + _NOUN_PL)
+    # "to both spots", "at both the spots": after a preposition of place, a Spot robot's name is the places
+    coll += r"|(?<=\b(?:at|on|of|in|to) )(?:both|all the|the two|both the|both of the)\s+spots"
     for a, b, m in words.find(r"(?:at|for|on|of|in|to)?\s*(?:" + coll + r")", lo, hi, free=True):
         text = m.group(0)
         text_q = re.sub(r"^(?:at|for|on|of|in|to)\s+", "", text)

@@ -31,7 +31,11 @@ _CONDITION = (_TOPIC + r"(?:\s*'s|\s+is|\s+are|\s+looks?|\s+seems?)?(?:\s+(?:sup
               r"(?:\s+(?:all|very|quite|pretty|fairly|mostly|looking))?\s+" + _STATE)
 #: "batteries at 90%", "battery 80 percent": a charge level, no length or count of the work (the tokens
 #: drop "%", so only after the words of a battery)
-_LEVEL = r"(?:the\s+)?(?:battery|batteries|battery level|battery levels|charge)(?:\s+(?:is|are|at|level|levels|both))*\s+(?:at\s+)?\d{1,3}(?:\s+(?:percent|per cent))?"
+_TENS = r"(?:twenty|thirty|forty|fifty|sixty|seventy|eighty|ninety)(?:[- ](?:one|two|three|four|five|six|seven|eight|nine))?|a hundred|one hundred|hundred"
+_LEVEL = (r"(?:the\s+)?(?:battery|batteries|battery level|battery levels|charge)(?:\s+(?:is|are|at|level|levels|both))*\s+(?:at\s+)?(?:\d{1,3}|" + _TENS + r")"
+          r"(?:\s+(?:percent|per cent))?")
+#: "light winds", "clear skies", "dry ground": a state before its topic
+_CONDITION_BEFORE = _STATE + r"\s+" + _TOPIC.replace("(?:the\\s+)?", "")
 #: "it's raining outside", "so good thing they're indoors": the weather, where the run is set up
 _WEATHER_NOW = (r"(?:it's|it is)\s+(?:raining|snowing|sunny|windy|cloudy|drizzling|pouring|hailing|freezing)(?:\s+(?:outside|out there|today|a bit|heavily|hard))?|"
                 r"(?:so\s+)?(?:(?:it's|it is)\s+)?(?:a\s+)?good thing (?:they're|they are|we're|we are|the robots are|it's|it is) (?:indoors|inside|under cover|under a roof)|"
@@ -59,17 +63,30 @@ _SAYS = r"(?:(?:the\s+)?" + _ROLE + r"\s+(?:says|said|reminds us|asks|wants us t
 _NOTES = r"(?:notes?|remarks?|conditions|status|comments?)\s*:"
 
 #: "so no extra precautions are needed": what the conditions mean for the run (no work either way)
+#: what the people around are asked to do: "Everyone stay behind the tape, please", "spectators keep clear of the barrier"
+_BYSTANDERS = (r"(?:(?:and\s+)?(?:everyone|everybody|all (?:spectators|visitors|guests|staff)|spectators|visitors|guests|onlookers)\s+(?:please\s+)?"
+               r"(?:stay|keep|remain|stand|wait)\s+(?:back\s+)?(?:behind|clear of|back from|away from|outside|off)\s+the\s+(?:safety\s+|yellow\s+)?(?:tape|barrier|barriers|rope|ropes|cordon|fence|line))(?:\s*,?\s*please)?")
 _CAREFREE = (r"(?:so\s+)?no (?:extra|special|additional|particular) (?:precautions?|care|measures|preparations?)(?: (?:are|is))?(?: (?:needed|required|necessary))?"
              r"(?: (?:today|this time))?")
-#: "this is base" (a radio call: who speaks, before what is said)
-_CALLER = r"this is\s+" + _ROLE
+#: "this is base", "Base to units", "All units, this is command", "Command out": a radio call's who
+#: speaks and to whom, and its end
+_STATION = r"(?:base|command|control|dispatch|hq|headquarters|ops|ground|tower)"
+_CALLER = (r"this is\s+(?:" + _ROLE + "|" + _STATION + r")|" + _STATION + r"\s+(?:to|calling)\s+(?:all\s+)?(?:units|robots|teams|stations|callsigns|dogs)|"
+           r"all\s+(?:units|stations|callsigns|robots)|" + _STATION + r"\s+(?:out|over|over and out|clear)")
 #: radio procedure words said as a clause of their own: "Copy, ...", "..., over.", "Out."
 _RADIO = r"(?:copy(?: that)?|roger(?: that)?|wilco|over|out|over and out|affirmative|acknowledged|ack|standing by|go ahead)"
-_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _LEVEL, _WEATHER_NOW, _URGENCY, _RECORD, _RECORD_ID, _SPEAKER, _CALLER, _CAREFREE,
-                                 _RADIO)) + r")"
+_ONE_REMARK = r"(?:" + "|".join((_CONDITION, _CONDITION_BEFORE, _LEVEL, _WEATHER_NOW, _URGENCY, _RECORD, _RECORD_ID, _SPEAKER, _CALLER, _CAREFREE,
+                                 _RADIO, _BYSTANDERS)) + r")"
 #: a remark, or conditions said together ("the weather is fine and the floor is dry")
 _REMARK = re.compile(r"(?:" + _CONDITION + r")(?:\s+and\s+(?:" + _CONDITION + r"))+|" + _ONE_REMARK)
 _BOUNDS = frozenset(",;:()-–—")
+#: a briefing's close: "Any questions? No? Good." (`parser._normal` keeps it one sentence)
+_QUESTIONS_CLOSE = r"any (?:questions|doubts|queries)(?: , (?:no|none|nope))?(?: , (?:good|great|ok|okay|right|excellent))?"
+#: a contract's party that does the work, before its "shall": "The Contractor shall inspect ...";
+#: the work and its places are read
+_PARTY = r"(?:the\s+)?(?:contractor|service provider|provider|supplier|vendor|licensee)(?=\s+shall\b)"
+#: a contract's words of precedence before its clause: "Notwithstanding anything herein, ..."
+_NOTWITHSTANDING = r"notwithstanding (?:anything|any other provision)(?: (?:herein|in this (?:order|agreement|contract|document)))?(?: to the contrary)?"
 
 
 def use_remarks(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
@@ -79,6 +96,15 @@ def use_remarks(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
     for a, b, _m in w.find(_PRIORITY, free=True):
         if (a == 0 or w.tokens[a - 1] in _BOUNDS) and (b == n or w.tokens[b] in _BOUNDS):
             w.use(a, b)
+    if re.fullmatch(_QUESTIONS_CLOSE, w.joined()):
+        w.use(0, n)
+        return [w.source(0, n)]
+    for a, b, _m in w.find(_PARTY, free=True):
+        if a == 0 or w.tokens[a - 1] in _BOUNDS:
+            w.use(a, b)
+    for a, b, _m in w.find(_NOTWITHSTANDING, free=True):
+        if a == 0 and b < n and w.tokens[b] == ",":
+            w.use(a, b + 1)
     cuts = [-1] + [i for i, t in enumerate(w.tokens) if t in _BOUNDS] + [n]
     remarks: list[tuple[int, int]] = []
     for lo, hi in itertools.pairwise(cuts):
@@ -224,7 +250,9 @@ _WHO = (r"(?:reporter|journalist|writer|student|students|visitor|visitors|roboti
 _FROM = r"(?:\s+(?:from|at|of|with|in)\s+(?:the|a|an|our|your|this)?\s*(?:\S+\s+){0,3}?\S+)?"
 _IDENTITY = (r"(?:(?:hi|hello|hey)\s*,?\s*)?(?:i'm|i am|we're|we are|this is)\s+(?:the|a|an|your|one of the|just a|just the)\s+(?:\S+\s+)?" + _WHO + _FROM + "|"
              r"(?:(?:the|a|an|your)\s+)?(?:\S+\s+)?" + _WHO + _FROM + r"\s+here|"
-             r"(?:i'm|i am|we're|we are)\s+(?:new to this(?: system| tool| site)?|new here|new|a beginner|not an expert)")
+             r"(?:i'm|i am|we're|we are)\s+(?:new to this(?: system| tool| site)?|new here|new|a beginner|not an expert)|"
+             # "hey its dave", "hi, it's Priya here": a greeting with the speaker's name
+             r"(?:hi|hello|hey)\s*,?\s*(?:it's|its|it is)\s+(?!(?:me\b|us\b))[a-z]+(?:\s+here)?")
 _WORK_OF_MINE = (r"(?:piece|article|story|report|lab report|video|film|documentary|paper|thesis|project|school project|blog post|post|feature|"
                  r"study|review|assignment|class|course|talk|presentation|demo|newsletter|podcast|vlog|channel|record|records)")
 _DOING = (r"(?:i'm|i am|we're|we are|i was|we were)\s+(?:currently\s+|just\s+|now\s+)?(?:writing|filming|making|doing|working on|preparing|putting together|"
@@ -242,6 +270,7 @@ _PERSON = r"(?:" + "|".join(sorted((re.escape(x) for topic in ("people", "people
 _TOLD = (r"(?:(?:my|our|the|a)\s+(?:\S+\s+)?(?:" + _PERSON + r"|partner|friend|colleague|colleagues|"
          r"organisers|organizers|organiser|organizer|press office|staff|guide|host|hosts|team lead)\s+"
          r"(?:says|said|told me|tells me|told us|tells us|mentioned|reckons|thinks|claims)|"
+         r"(?:(?:the|our|a|this)\s+)?(?:customer|client|requester|requestor)\s+(?:requests|has requested|asks for|has asked for|would like)|"
          r"(?:i|we)\s+(?:was|were|have been|'ve been|am|are)\s+told|i'm told|(?:i|we)\s+(?:read|heard|hear|have heard|'ve heard)|i've heard|i've read)(?:\s+that)?")
 #: who watches, before what they want to see the robots do (which is read): "my kid wants to see",
 #: "she just wants to watch"
@@ -261,8 +290,15 @@ _META = (r"(?:and\s+)?(?:i|we)\s+(?:could|can|may|should|might)\s+(?:send|make|s
          # courtesy said as a condition: "if it's not too much trouble", "if you don't mind"
          r"if (?:it's|it is|that's|that is) not too much (?:trouble|bother|to ask)|if you (?:don't|do not) mind|if (?:that's|that is) (?:ok|okay|alright|all right)")
 #: greetings and sign-offs: "Dear robotics team,", "thank you so much!!", "Best regards, Henrik"
-_GREETING = r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening)(?:\s+(?:\S+\s+){0,2}?(?:team|all|everyone|folks|colleagues|guys|there|friends|sir|madam))?"
-_THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
+_ADDRESSEES = (r"(?:team|all|everyone|everybody|folks|colleagues|guys|there|friends|sir|madam|operators|crew|staff|units|people|lads|"
+               r"you all|ladies and gentlemen)")
+_GREETING = (r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening|good day)(?:\s+(?:\S+\s+){0,2}?" + _ADDRESSEES + r")?|"
+             # "Alright team!", "Listen up, everyone.", "Heads up, folks": a call for attention
+             r"(?:alright|all right|right|okay|ok)\s+" + _ADDRESSEES + r"|(?:(?:alright|all right|right|okay|ok)\s+)?(?:listen up|listen in|heads up|gather round|"
+             r"eyes on me)(?:\s+" + _ADDRESSEES + r")?|" + _ADDRESSEES.replace("there|", "").replace("all|", ""))
+_THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty|with (?:many |warm |best |grateful )?thanks)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
+           # "cheers pal", "thanks mate": thanks with a word of address (never a robot's "mate" elsewhere)
+           r"(?:cheers|thanks|ta)\s+(?:mate|pal|buddy|bud|love|guys|folks|all|everyone)|"
            r"(?:best|kind|warm)\s+regards|regards|best wishes|cheers|all the best|sincerely|yours(?:\s+sincerely|\s+truly)?|have a (?:good|nice|great) (?:day|one)")
 #: a heading before a colon: "Pre-task checklist for today's robot run:", "Demo steps:", "Quick one:",
 #: "The way I picture it:", "The story of the run as I'd like it:", "the plan for my project:"
@@ -272,13 +308,17 @@ _HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+
             + _WORK_OF_MINE + r"))?(?:(?: as)? (?:i|we) (?:picture|see|imagine|want|'d like|would like|envision|envisage)(?: it)?)?\s*:|"
             r"(?:(?:pre-task|today 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
             r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|brief|briefing|details|overview|outline|setup|set-up|request)"
-            r"(?:\s+(?:for|of)\s+(?:(?:today 's|the|this|our|my|a)\s+)?(?:\S+\s+){0,2}?(?:run|trial|test|demo|session|mission|job|day|procedure))?\s*:")
+            r"(?:\s+(?:for|of)\s+(?:(?:today 's|the|this|our|my|a)\s+)?(?:\S+\s+){0,2}?(?:run|trial|test|demo|session|mission|job|day|procedure|phase|stage|sprint|"
+            r"week|ticket|order|project))?\s*:|"
+            # "Kindly note the following:", "Tasking:", "Task for robots:"
+            r"(?:(?:kindly|please)\s+)?note the following\s*:|tasking\s*:|(?:the\s+)?tasks?\s+for\s+(?:the\s+)?(?:robots|team|units|today)\s*:")
 
 
 #: the request framed as what the speaker wants to see: "what I'd love to see is", "today's goal is",
 #: "Our group would like a repeat of your cross-modal run:"
 _I_WANT = r"(?:\s+(?:just|only|really))?(?:\s+(?:want|wants|need|hope|hopes)|\s*'d (?:like|love|want)|\s+would (?:like|love|want))"
-_FRAMING = (r"what (?:i|we)" + _I_WANT + r"(?: to (?:see|get|have))?(?: done)?(?: (?:today|here))?(?: is)?|"
+_FRAMING = (r"(?:one|i|we)\s+(?:would|'d)\s+be\s+(?:rather|most|very|so|ever so|really|truly|extremely)?\s*(?:grateful|obliged|thankful)\s+for|"
+            r"what (?:i|we)" + _I_WANT + r"(?: to (?:see|get|have))?(?: done)?(?: (?:today|here))?(?: is)?|"
             r"(?:today|tonight|tomorrow|this morning|this afternoon) 's (?:goal|task|job|plan|mission|aim|objective|request|demo|demonstration|run|trial|session|test|exercise)"
             r"(?: is| will be)(?: to)?|"
             # "the second trial is the leapfrog": which of the paper's trials, not an order of the work
@@ -291,6 +331,17 @@ _DAY = r"(?:today|tomorrow|tonight|monday|tuesday|wednesday|thursday|friday|satu
 _WHEN_RUN = r"(?:for|on)\s+" + _DAY + r"(?:\s*'s\s+(?:session|run|trial|demo|test|visit|job|mission))?"
 #: who speaks or why, before the request they join with "and" or "so": "we're evaluating your planner and would like ..."
 _OWN_LEAD = _IDENTITY + "|" + _DOING + "|" + _STUDYING
+
+
+#: a word of address as a clause of its own: "..., mate.", "..., folks!"
+_VOCATIVE = r"(?:mate|pal|buddy|bud|folks|guys|everyone|everybody|y'all|you all|team|lads|chief|boss)"
+#: the speaker's own frame of the request, as a clause of its own: "ok quick one", "note to self",
+#: "note for the robot guys" (dictated), "gotta run", "and do the needful", "ya hear?", "Go.", "Let's go!"
+_HESITATE = r"(?:(?:um+|uh+|erm|oh|ok|okay|so|right)\s*,?\s+)*"
+_FRAME = (_HESITATE + r"(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|question|request|thing|ask)|"
+          + _HESITATE + r"(?:a\s+)?(?:quick\s+)?note (?:to self|for (?:the\s+)?(?:\S+\s+){0,2}?(?:guys|team|robots|operators|crew|folks|people|lads|techs))")
+_SIGN_OFF = (r"(?:(?:ok|okay|right|anyway|anyways)\s*,?\s+)?(?:i\s+)?(?:got to|have to|must|gotta)\s+(?:run|dash|fly)|ttyl|cya|see ya|"
+             r"(?:and\s+)?(?:please\s+)?do the needful|mind(?: you)?|(?:you|ya)\s+hear(?:\s+me)?|(?:go|let's go|move it|off you go|go go go|chop chop)")
 
 
 #: what may open a clause of the user's own words: "and", "so", "I think"
@@ -318,7 +369,8 @@ def use_own_words(w: Words) -> list[str]:
         hi = min(e for e in ends if e > lo)
         clause = w.joined(lo, hi)
         for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True),
-                               (_LATER, False), (_META, True), (_FRAMING, False), (_WHEN_RUN, True)):
+                               (_LATER, False), (_META, True), (_FRAMING, False), (_WHEN_RUN, True),
+                               (_VOCATIVE, True), (_FRAME, True), (_SIGN_OFF, False)):
             if re.fullmatch(_SO + r"(?:" + pattern + ")", clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
                 out.append((lo, hi))
                 w.use(lo, hi)

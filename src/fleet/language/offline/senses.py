@@ -26,7 +26,9 @@ SENSE_MODIFIERS: dict[str, tuple[str, ...]] = {
                "photographic", "photographically", "colored", "coloured", "full-colour", "full-color", "true-colour", "true-color",
                "optic", "vision-based", "sight", "eyesight", "eye", "pictorially",
                # what a scene looks like, and looking at it with eyes or a vision model
-               "appearance", "eyes-on", "eyeball", "vqa", "vision-language-model", "camera-eye"),
+               "appearance", "eyes-on", "eyeball", "vqa", "vision-language-model", "camera-eye",
+               # electro-optical: a camera of visible light, as a military or survey brief says it ("the EO camera")
+               "eo", "electro-optical", "electro-optic", "electrooptical"),
     "acoustic": ("acoustic", "acoustically", "audio", "sound", "sounds", "noise", "microphone", "ultrasonic"),
     "gas": ("gas", "gases", "chemical", "chemically", "methane", "smell", "odour", "odor", "air-quality"),
     "depth": ("lidar", "depth", "3d", "laser"),

@@ -27,6 +27,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import cache
 
+from fleet.language.offline import dialect
 from fleet.language.offline.english import NEAR_DOMAIN_WORDS
 from fleet.language.offline.leapfrog.lexicon import TYPO_WORDS
 from fleet.language.offline.lexicon import ORDER_AFTER, ORDER_FIRST, ROOMS
@@ -138,7 +139,7 @@ def known_words() -> frozenset[str]:
     out: set[str] = set(FUNCTION_WORDS)
     package = importlib.import_module(__package__ or "fleet.language.offline")
     for info in pkgutil.walk_packages(package.__path__, package.__name__ + "."):
-        if info.name.rsplit(".", 1)[-1] not in ("spelling", "english"):
+        if info.name.rsplit(".", 1)[-1] not in ("spelling", "english", "dialect"):
             module = importlib.import_module(info.name)
             for text in _strings(module, module.__name__, set(), set()):
                 out.update(re.findall(r"[a-z]+", text.lower()))
@@ -233,7 +234,7 @@ def _cased(typed: str, new: str) -> str:
 #: a word (or "w/", "w/o", "w/out", "b4"; a possessive's noun), with the point after it when a lower-case word,
 #: a number, a sign or "POI" follows; or "w/" glued to its noun ("w/IR")
 _WORD = re.compile(r"(?<![\w'’-])(?:([wW]/)(?!o\b|out\b)(?=[A-Za-z])|([A-Za-z]+(?:/(?:o|out)?)?|[bB]4)(\.(?=\s*(?:[a-z0-9_+&,;(]|POIs?\b|$)))?"
-                   r"(?![\w-])(?!['’](?!s\b)))")
+                   r"(?![\w-])(?!['’](?!s\b))|(" + dialect.APOSTROPHE_PATTERN + "))")
 
 
 def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[Respelling]]:
@@ -255,11 +256,14 @@ def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[R
         if m.group(1):  # "w/IR"
             found.append(Respelling(m.group(1), "with", m.start(), m.end()))
             return "with "
+        if m.group(4):  # "readin'", "y'all", "an' a'": a dialect form with an apostrophe
+            found.append(Respelling(m.group(4), dialect.written_out(m.group(4)) or m.group(4), m.start(), m.end()))
+            return _cased(m.group(4), found[-1].read_as)
         typed, point = m.group(2), m.group(3) or ""
         low = typed.lower()
         if low in names:
             return m.group(0)
-        new = SHORTHAND.get(low) or SLIPS.get(low)
+        new = SHORTHAND.get(low) or SLIPS.get(low) or dialect.WORDS.get(low)
         if new is not None and (low not in _ONLY_BEFORE or _ONLY_BEFORE[low].match(numbered_text, m.end())):
             if point and low in _POINTED:  # "char." is "characterisation", no full stop
                 typed, point = m.group(0), ""

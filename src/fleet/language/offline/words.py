@@ -12,7 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from fleet.language.offline.asides import is_agent, is_aside, is_slip
+from fleet.language.offline.asides import is_agent, is_aside, is_hesitation, is_interjection, is_slip
 from fleet.language.offline.senses import SENSE_MODIFIERS, SENSE_NOUNS, SENSE_VERBS
 
 
@@ -56,9 +56,9 @@ FILLER_PHRASES = (
     r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything|the (?:whole|entire|full) (?:job|task|list|thing|request))(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
     r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
     r"no more than that|(?:exactly|precisely)(?=\s+(?:one|two|three|four|1|2|3|4|a single|this|that|these|those|the same)\b)(?!\s+(?:this|that|the same)\s+(?:order|sequence)\b)|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
-    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted))?(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
-    r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|could you|can you|would you|"
-    r"will you|would you mind|(?:is|would|will)\s+it\s+(?:be\s+)?(?:possible|feasible)(?=\s+(?:for|to)\b)|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
+    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|authorised|authorized|requested))?(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
+    r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|would you mind|could you|can you|would you|"
+    r"will you|(?:is|would|will)\s+it\s+(?:be\s+)?(?:possible|feasible)(?=\s+(?:for|to)\b)|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"(?:with|bearing|keeping|having)\s+(?:that|this|these|those|all that|all this)\s+in mind|(?:i am\s+|we are\s+|i'm\s+|we're\s+)?requesting|alike|"
     # a calendar deadline of the whole request ("by end of day", "by COB"): the plan is made for now
@@ -84,7 +84,9 @@ FILLER_PHRASES = (
     r"in (?:any|whatever|whichever|either|no particular|any particular) (?:order|sequence)(?:\s+whatsoever|\s+at all)?(?:\s+(?:it|they|you|we|he|she)\s+(?:likes?|wants?|prefers?|chooses?|sees? fit)|"
     r"\s+(?:suits|fits|works for|is best for|is easiest for|is convenient for) (?:the (?:scheduler|planner|robots|team|system)|you|them|it)|\s+(?:is|works) (?:best|easiest|fastest))?|"
     # "only the rgb cam this time": which run the request is for, nothing of the work
-    r"(?:for\s+|in\s+|during\s+)?this\s+(?:time|time round|time around|session|sortie|cycle|shift|round|week|sprint|morning|afternoon|evening|trial|outing)(?=\s*(?:[,;:.)]|$))|"
+    r"(?:for\s+|in\s+|during\s+|under\s+)?this\s+(?:time|time round|time around|session|sortie|cycle|shift|round|week|sprint|morning|afternoon|evening|trial|outing|"
+    # "... is not required for this ticket": the record the request is filed under
+    r"ticket|work order|job|phase)(?=\s*(?:[,;:.)]|$))|"
     r"(?:and\s+)?(?:(?:for|among|between)\s+the\s+(?:others|rest|other tasks|remaining ones|remaining tasks)\s*,?\s*)?no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|locations|sites|tasks|inspections|robots))?(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
     # "with no other ordering": no order beyond those said, which is all the reading has
@@ -264,11 +266,15 @@ class Words:
         for a, b in merged:
             # asides only, and not glued to a word a reader took ("nephew first", "the thermal kind":
             # the word may belong to what was read)
-            glued = (a > 0 and self.used[a - 1] and meaningful(self.tokens[a - 1])) or (
-                b < len(self.tokens) and self.used[b] and meaningful(self.tokens[b])) or self._after_constraint(a)
+            # (laughter, chat fillers and thanks belong to no word beside them: "the cold one lol")
+            interjection = all(is_interjection(t) or is_hesitation(t) for t in self.tokens[a:b] if meaningful(t)) and (
+                not any(is_slip(t) for t in self.tokens[a:b]) or self._pause_only(a, b))
+            glued = not interjection and ((a > 0 and self.used[a - 1] and meaningful(self.tokens[a - 1])) or (
+                b < len(self.tokens) and self.used[b] and meaningful(self.tokens[b])) or self._after_constraint(a))
             # "POI 1, sorry, POI 2": an apology or a hesitation before more of the request may take back what it follows
             glued = glued or (any(is_slip(t) for t in self.tokens[a:b])
-                              and any(u and meaningful(t) for t, u in zip(self.tokens[b:], self.used[b:], strict=True)))
+                              and any(u and meaningful(t) for t, u in zip(self.tokens[b:], self.used[b:], strict=True))
+                              and not self._pause_only(a, b))
             # "my nephew will photograph POI 1": a person in a clause with read words may be who does the work
             glued = glued or (any(is_agent(t) for t in self.tokens[a:b]) and self._clause_read(a, b))
             if not glued and all(is_aside(t) for t in self.tokens[a:b] if meaningful(t)):
@@ -278,6 +284,14 @@ class Words:
                 out.append((a, b))
         return out
 
+
+    def _pause_only(self, a: int, b: int) -> bool:
+        """Are the slips of tokens a..b-1 pauses for thought that take nothing back: hesitations with
+        nothing read before them in the sentence, or before "and" ("oh and ...")?"""
+        if not all(is_hesitation(t) for t in self.tokens[a:b] if is_slip(t)):
+            return False
+        return not any(u and meaningful(t) for t, u in zip(self.tokens[:a], self.used[:a], strict=True)) or \
+            self.tokens[b:b + 1] in (["and"], ["also"], ["plus"])
 
     def _after_constraint(self, a: int) -> bool:
         """Is the nearest meaningful word before token a, past function words, a constraint word a

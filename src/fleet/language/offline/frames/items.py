@@ -99,7 +99,8 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             items.append(Item(a, b, "all", "instrument" if _m.group(1) else None))
         # "the thermal kind", "the visual type": the work of that sense, as "the thermal one"
-        for a, b, m in w.find(r"(" + _MOD_OR_SHOT + r")\s+(?:" + _KINDS + r")(?!\s+of\b)", free=True):
+        # ("the heat stuff", "the photo thing", "the visible spectrum": the vaguest nouns of work, and a band of light)
+        for a, b, m in w.find(r"(" + _MOD_OR_SHOT + r")\s+(?:" + _KINDS + r"|stuff|thing|things|spectrum|spectra|band|waveband)(?!\s+of\b)", free=True):
             if w.tokens[b:b + 1] == ["of"]:
                 continue
             w.use(a, b)
@@ -258,7 +259,7 @@ class ItemReaders(ReaderState):
             items.extend(Item(a, b, "sense", sense) for sense in senses)
             items.append(Item(a, b, "agent", agent))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each)\s+of\s+(?:the|your|our|my|these|those|the two)\s+(?:robots|spots|units|dogs|bots)|"
-                               r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+                               r"(?:by|with|using|for)?\s*(?<!\b(?:at|on|of|in|to) )(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
             w.use(a, b)
             items.append(Item(a, b, "all"))
         # "before anyone does any visual work": the later side of an order waits whoever does it
@@ -326,6 +327,8 @@ class ItemReaders(ReaderState):
                 continue
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
+            if not mods and head == "spots" and (w.tokens[a - 1:a] in (["at"], ["to"], ["in"], ["of"]) or w.tokens[a] == "on"):
+                continue  # "at both spots", "on both spots": the places (places.find), not the Spot robots
             if not mods and head in ("one", "ones") and w.tokens[a] not in ("with", "using", "via", "through", "by", "use", "employ", "employing"):
                 continue  # "first at each one", "on each one": the places said, one by one (places.find)
             w.use(a, b)

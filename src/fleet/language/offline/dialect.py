@@ -1,0 +1,50 @@
+"""Words of a regional or spoken register that stand for one plain word the parser reads: Scots
+("gie the cauld bucket a scan", "baith", "tae the cone"), US Southern ("y'all", "ain't"), the
+dropped final g of speech ("readin'", "takin' turns") and a few others ("have a squiz at").
+
+`spelling.respell` writes them out before any reader runs and reports each as it reports a typo
+("read 'baith' as 'both'"), so nothing is read past in silence. Only words that are no English word
+of their own in an instruction to robots are listed; a word that could be one ("wee", "aye") is
+left as typed and reported unread if no reader takes it.
+"""
+
+from __future__ import annotations
+
+import re
+
+#: dialect word -> the plain word(s) it stands for
+WORDS: dict[str, str] = {
+    # Scots
+    "gie": "give", "gies": "give", "tak": "take", "taks": "takes", "tae": "to", "dae": "do", "baith": "both", "yin": "one",
+    "wan": "one", "ane": "one", "twa": "two", "cauld": "cold", "photie": "photo", "photies": "photos", "oot": "out",
+    "efter": "after", "frae": "from", "nae": "no", "dinnae": "don't", "cannae": "can't", "didnae": "didn't",
+    "willnae": "won't", "awright": "alright",
+    # US Southern and spoken English ("them dogs" is read as it is)
+    "em": "them", "gotta": "got to", "mosey": "walk", "moseys": "walks",
+    # Australian
+    "squiz": "look",
+}
+
+#: forms with an apostrophe where a letter was left out, matched as written (case aside)
+_APOSTROPHE: dict[str, str] = {
+    "an' a'": "as well", "an'": "and", "o'": "of", "wi'": "with", "y'all": "you", "ain't no": "is no", "ain't": "isn't",
+    "'em": "them",
+}
+#: "readin'", "lookin'", "turn-takin'": an -ing form with its g dropped (a word of 2+ letters before "in'")
+_DROPPED_G = r"[A-Za-z]{2,}(?:-[A-Za-z]+)*in['’](?![\w'’])"
+
+#: the apostrophe forms and the dropped g, for `spelling._WORD`
+APOSTROPHE_PATTERN = "(?i:" + ("|".join(re.escape(k).replace("'", "['’]").replace(r"\ ", r"\s+") + r"(?![\w'’])"
+                              for k in sorted(_APOSTROPHE, key=len, reverse=True)) + "|" + _DROPPED_G) + ")"
+
+
+def written_out(typed: str) -> str | None:
+    """The plain words for a dialect word or apostrophe form as typed (None: not one)."""
+    low = re.sub(r"\s+", " ", typed.lower().replace("’", "'"))
+    if low in WORDS:
+        return WORDS[low]
+    if low in _APOSTROPHE:
+        return _APOSTROPHE[low]
+    if re.fullmatch(_DROPPED_G, low):
+        return low[:-1] + "g"
+    return None
