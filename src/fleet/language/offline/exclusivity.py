@@ -219,7 +219,7 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:there is|there's|there will be) (?:room|space)(?: enough)?(?= *$| ,)", "ROOMY")  # "..., there's space"
     # "they are delicate": what a second robot nearby could harm; "it is not fragile": nothing to harm
     s = _tag(s, r"(?:(?:is|are|'s|'re) not|isn't|aren't) (?:very |particularly |that |at all |so )?(?:fragile|delicate|breakable)", "ROOMY")
-    s = _tag(s, r"(?:is|are|'s|'re) (?:so |very |quite |too |rather |really |a bit |extremely )?(?:fragile|delicate|breakable)", "HARM")
+    s = _tag(s, r"(?:is|are|'s|'re) (?:so |very |quite |too |rather |really |a bit )?(?:fragile|delicate|breakable)", "HARM")
     s = _tag(s, _TIGHT, "TIGHT")
     s = _tag(s, _ROOMY, "ROOMY")
     s = _tag(s, _NO_RULE, "NEG RULE")

@@ -41,7 +41,7 @@ _SPOKEN_STOP = re.compile(r"(?<!\ba)(?<!\bthe)(?<!\bthis)(?<!\bthat)(?<!\beach)(
 
 
 #: "Any questions? No? Good.": a briefing's close, its answers kept in one sentence (`remarks`)
-_QUESTIONS_CLOSE = re.compile(r"\b(any (?:questions|doubts|queries))\s*\?\s*(no|none|nope)\s*\?\s*(good|great|ok|okay|right|excellent)\b", re.I)
+_QUESTIONS_CLOSE = re.compile(r"\b(any (?:questions|doubts|queries))\s*\?\s*(no|none|nope)\s*\?\s*(good|great|ok|okay|right)\b", re.I)
 
 
 #: a bar between the fields of a ticket or table line

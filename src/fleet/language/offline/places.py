@@ -17,6 +17,8 @@ from dataclasses import dataclass
 from fleet.language.offline import descriptions
 from fleet.language.offline.aliases import letters as alias_letters
 from fleet.language.offline.aliases import pattern as alias_pattern
+from fleet.language.offline.senses import SENSE_VERBS
+from fleet.language.offline.vocabulary import inspect_verb_forms
 from fleet.language.offline.words import Words
 from fleet.model import Mission
 
@@ -130,6 +132,16 @@ def _at_distance(team: Mission, metres: float, ref: str | None) -> str | None:
     near = [p for p in pois(team) if p != ref and p in team.locations
             and abs(team.distance(ref, p) - metres) <= DISTANCE_TOLERANCE * metres]
     return near[0] if len(near) == 1 else None
+
+
+#: verbs whose object is what is inspected: "photograph both spots" names places, never the robots
+_INSPECTING_VERBS = inspect_verb_forms() | {v for vs in SENSE_VERBS.values() for v in vs}
+
+
+def spots_are_places(words: Words, a: int) -> bool:
+    """Are "both spots" at token a the places (after a preposition of place or an inspection verb),
+    not the Spot robots ("both spots should scan POI 1")?"""
+    return a > 0 and (words.tokens[a - 1] in ("at", "on", "of", "in", "to") or words.tokens[a - 1] in _INSPECTING_VERBS)
 
 
 def _metres(said: str) -> float:
@@ -366,11 +378,13 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             + r"|(?:the|our|these|those|all)\s+(?:" + count + r"\s+)?" + adj + _NOUN_PL
             + r"|" + count + r"\s+" + adj + _NOUN_PL)
     # "to both spots", "at both the spots": after a preposition of place, a Spot robot's name is the places
-    coll += r"|(?<=\b(?:at|on|of|in|to) )(?:both|all the|the two|both the|both of the)\s+spots"
+    coll += r"|(?:both|all the|the two|both the|both of the)\s+spots"
     for a, b, m in words.find(r"(?:at|for|on|of|in|to)?\s*(?:" + coll + r")", lo, hi, free=True):
         text = m.group(0)
         text_q = re.sub(r"^(?:at|for|on|of|in|to)\s+", "", text)
         aa = a + (1 if text_q != text else 0)
+        if text_q.endswith("spots") and not spots_are_places(words, aa):
+            continue  # "both spots should scan POI 1": the Spot robots; "photograph both spots": the places
         n_said = next((_num(t) for t in text_q.split() if t in _NUM_WORDS or t.isdigit()), None)
         if not ps:
             if re.search(r"locations|places", text_q) and team.location_ids:

@@ -81,7 +81,7 @@ _ONE_REMARK = r"(?:" + "|".join((_CONDITION, _CONDITION_BEFORE, _LEVEL, _WEATHER
 _REMARK = re.compile(r"(?:" + _CONDITION + r")(?:\s+and\s+(?:" + _CONDITION + r"))+|" + _ONE_REMARK)
 _BOUNDS = frozenset(",;:()-–—")
 #: a briefing's close: "Any questions? No? Good." (`parser._normal` keeps it one sentence)
-_QUESTIONS_CLOSE = r"any (?:questions|doubts|queries)(?: , (?:no|none|nope))?(?: , (?:good|great|ok|okay|right|excellent))?"
+_QUESTIONS_CLOSE = r"any (?:questions|doubts|queries)(?: , (?:no|none|nope))?(?: , (?:good|great|ok|okay|right))?"
 #: a contract's party that does the work, before its "shall": "The Contractor shall inspect ...";
 #: the work and its places are read
 _PARTY = r"(?:the\s+)?(?:contractor|service provider|provider|supplier|vendor|licensee)(?=\s+shall\b)"
@@ -294,7 +294,7 @@ _ADDRESSEES = (r"(?:team|all|everyone|everybody|folks|colleagues|guys|there|frie
                r"you all|ladies and gentlemen)")
 _GREETING = (r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening|good day)(?:\s+(?:\S+\s+){0,2}?" + _ADDRESSEES + r")?|"
              # "Alright team!", "Listen up, everyone.", "Heads up, folks": a call for attention
-             r"(?:alright|all right|right|okay|ok)\s+" + _ADDRESSEES + r"|(?:(?:alright|all right|right|okay|ok)\s+)?(?:listen up|listen in|heads up|gather round|"
+             r"(?:alright|all right|right|okay|ok)\s+" + _ADDRESSEES + r"|(?:(?:alright|all right|right|okay|ok)\s+)?(?:listen up|listen in|listen|heads up|gather round|"
              r"eyes on me)(?:\s+" + _ADDRESSEES + r")?|" + _ADDRESSEES.replace("there|", "").replace("all|", ""))
 _THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty|with (?:many |warm |best |grateful )?thanks)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
            # "cheers pal", "thanks mate": thanks with a word of address (never a robot's "mate" elsewhere)
@@ -317,7 +317,7 @@ _HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+
 #: the request framed as what the speaker wants to see: "what I'd love to see is", "today's goal is",
 #: "Our group would like a repeat of your cross-modal run:"
 _I_WANT = r"(?:\s+(?:just|only|really))?(?:\s+(?:want|wants|need|hope|hopes)|\s*'d (?:like|love|want)|\s+would (?:like|love|want))"
-_FRAMING = (r"(?:one|i|we)\s+(?:would|'d)\s+be\s+(?:rather|most|very|so|ever so|really|truly|extremely)?\s*(?:grateful|obliged|thankful)\s+for|"
+_FRAMING = (r"(?:one|i|we)\s+(?:would|'d)\s+be\s+(?:rather|most|very|so|ever so|really|truly)?\s*(?:grateful|obliged|thankful)\s+for|"
             r"what (?:i|we)" + _I_WANT + r"(?: to (?:see|get|have))?(?: done)?(?: (?:today|here))?(?: is)?|"
             r"(?:today|tonight|tomorrow|this morning|this afternoon) 's (?:goal|task|job|plan|mission|aim|objective|request|demo|demonstration|run|trial|session|test|exercise)"
             r"(?: is| will be)(?: to)?|"
@@ -405,7 +405,8 @@ def use_own_words(w: Words) -> list[str]:
             w.use(a, b)
     for a, b, _m in w.find(_HEADING, free=True):
         # at the start, or after a greeting ("Hi all, just a quick one: ...")
-        if (a == 0 or (w.tokens[a - 1] in _BOUNDS and all(u or t in _BOUNDS for t, u in zip(w.tokens[:a], w.used[:a], strict=True)))) and not _carries_work(w.joined(a, b), frozenset()):
+        if (a == 0 or (w.tokens[a - 1] in _BOUNDS and all(u or t in _BOUNDS for t, u in zip(w.tokens[:a], w.used[:a], strict=True)))) \
+                and not _carries_work(re.sub(r"^(?:please|kindly)\s+", "", w.joined(a, b)), frozenset()):  # ("Please note the following:")
             out.append((a, b))
             w.use(a, b)
     # "Best, Tom": a sign-off of one word with a name, as a line of its own

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import re
 
+from fleet.language.offline import places as placefind
 from fleet.language.offline.frames.lexicon import (
     ACTION_NOUNS,
     ACTION_VERBS,
@@ -259,7 +260,9 @@ class ItemReaders(ReaderState):
             items.extend(Item(a, b, "sense", sense) for sense in senses)
             items.append(Item(a, b, "agent", agent))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each)\s+of\s+(?:the|your|our|my|these|those|the two)\s+(?:robots|spots|units|dogs|bots)|"
-                               r"(?:by|with|using|for)?\s*(?<!\b(?:at|on|of|in|to) )(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+                               r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+            if w.tokens[b - 1] == "spots" and placefind.spots_are_places(w, a):
+                continue  # "to both spots", "photograph both spots": the places
             w.use(a, b)
             items.append(Item(a, b, "all"))
         # "before anyone does any visual work": the later side of an order waits whoever does it
@@ -563,7 +566,9 @@ class ItemReaders(ReaderState):
                 w.use(c, d)
 
     def _same(self, w: Words, items: list[Item]) -> None:
-        for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
+        # ("then do the cone, same way", "the other one - same, but ...": "same" with no article, said as a clause)
+        for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?(?:the\s+)?same way|the same(?: thing)?|likewise|the same again|similarly|ditto|"
+                               r"(?<=[,;:(\-–—] )same(?=\s*(?:[,;:()]|$)))"
                                r"(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?|"
                                r"(?:repeat|redo)(?:\s+(?:it|that|this|them|those|the same|this step|that step|the process|the procedure|the job|the whole thing))?"
                                r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)|same (?:thing|again|deal|story|drill|routine)(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?", free=True):

@@ -39,6 +39,7 @@ def resolve_places(r: ReaderState) -> None:
     several: tuple[tuple[str, ...], int] | None = None
     scope: dict[int, tuple[tuple[str, ...], bool]] = {}
     taken: set[int] = set()  # sentences whose scope a frame took
+    said_in: dict[int, list[str]] = {}  # each sentence's places in the order said, for "the latter" of two said apart
     for f in frames:
         # "Thermal first, then visual, for each point of interest": places said for the whole
         # sentence hold for its frames before them too
@@ -85,6 +86,11 @@ def resolve_places(r: ReaderState) -> None:
                 # (a place said alone since, in another sentence, leaves it unclear which list is meant)
                 group = last[0] if last is not None and len(last[0]) > 1 else (
                     several[0] if several is not None and several[1] == f.sentence else None)
+                apart = said_in.get(f.sentence) or said_in.get(f.sentence - 1, [])
+                if group is None and len(apart) == 2:
+                    # "Scan the cone first, then the ice bucket. The latter ...": the two places of the
+                    # sentence before, said one by one
+                    group = tuple(apart)
                 if group is not None and rank <= len(group):
                     places.append(group[rank - 1] if rank > 0 else group[-1])
                     # "Don't start on the latter until the former is done": the other rank refers to the same list
@@ -121,6 +127,8 @@ def resolve_places(r: ReaderState) -> None:
                 else:
                     last = (f.places, f.distributive)
                 several = (last[0], f.sentence) if len(last[0]) > 1 else several
+                mine = said_in.setdefault(f.sentence, [])
+                mine.extend(p for p in f.places if p not in mine)
             continue
         # "Thermal then visual at each POI", "a heat scan and then a photo of both POIs": with no comma
         # between, the object said after an ordered pair is the object of both

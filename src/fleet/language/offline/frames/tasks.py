@@ -258,11 +258,11 @@ def emit(st: ParseState, reading: Reading) -> None:
     for i, f in enumerate(frames):
         if not f.first or i not in of_frame:
             continue
-        said = {x for g in frames if g is not f and g.sentence == f.sentence and g.kind == "inspect" and not g.negative for x in g.senses}
-        if not f.senses and said:
+        senses_said = {x for g in frames if g is not f and g.sentence == f.sentence and g.kind == "inspect" and not g.negative for x in g.senses}
+        if not f.senses and senses_said:
             # "The IR robot checks both, the cold one first. The RGB robot checks the cold one.": a place
             # first among the work of its sentence is its work there in the senses said, not the rest
-            of_frame[i] = [t for t in of_frame[i] if t[0] in said]
+            of_frame[i] = [t for t in of_frame[i] if t[0] in senses_said]
         others = [j for j in task_frames if j != i and frames[j].sentence == f.sentence and set(of_frame[j]) - set(of_frame[i])]
         others = others or [j for j in task_frames if j != i and set(of_frame[j]) - set(of_frame[i])]
         opening = next(g for g in frames if g.sentence == f.sentence)
