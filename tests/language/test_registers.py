@@ -95,6 +95,8 @@ def test_an_address_word_beside_work_is_never_a_remark() -> None:
     "Heat scans at both POIs. Clear skies, batteries at eighty percent.",
     "The client has requested heat scans at both POIs. Photos are not required for this work order.",
     "We would be most grateful for heat scans at both POIs.",
+    "Morning all, a short briefing before we begin. Heat scans at both POIs.",
+    "Hi team, many thanks for yesterday. Heat scans at both POIs.",
 ])
 def test_framing_around_the_request_is_a_remark(text: str) -> None:
     assert tasks(text) == {T1: [], T2: []}
@@ -171,3 +173,7 @@ def test_same_said_as_a_clause_copies_the_work() -> None:
 def test_a_place_first_in_a_sentence_about_one_robot_orders_that_robots_work() -> None:
     text = "The thermal robot checks both POIs, POI 2 first. The RGB robot photographs POI 2."
     assert tasks(text) == {T2: [], T1: [T2], V2: []}
+
+
+def test_at_every_place_is_each_place_in_turn() -> None:
+    assert tasks("Photos and heat scans at both POIs, the photo first at every location.") == {V1: [], T1: [V1], V2: [], T2: [V2]}

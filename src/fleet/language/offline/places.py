@@ -406,7 +406,8 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
     # "everywhere", "at every location": every POI (not "everything at the bucket", whose place was read first)
     for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in)(?:\s|$))|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
         if ps:
-            add(a, b, Mention(a, b, tuple(ps), "all"))
+            # "first at every location": each place in turn, as "at each POI"
+            add(a, b, Mention(a, b, tuple(ps), "all", distributive=re.match(r"at every ", words.joined(a, b)) is not None))
     # "no thermal work is needed anywhere", "before the thermal work anywhere": under a negation or
     # on the later side of "before"/"until", "anywhere" and "either" are every POI (said positively
     # they may be any one of them, which is left unread)

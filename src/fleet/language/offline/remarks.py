@@ -294,11 +294,13 @@ _ADDRESSEES = (r"(?:team|all|everyone|everybody|folks|colleagues|guys|there|frie
                r"you all|ladies and gentlemen)")
 _GREETING = (r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening|good day)(?:\s+(?:\S+\s+){0,2}?" + _ADDRESSEES + r")?|"
              # "Alright team!", "Listen up, everyone.", "Heads up, folks": a call for attention
-             r"(?:alright|all right|right|okay|ok)\s+" + _ADDRESSEES + r"|(?:(?:alright|all right|right|okay|ok)\s+)?(?:listen up|listen in|listen|heads up|gather round|"
+             r"(?:alright|all right|right|okay|ok|morning|afternoon|evening)\s+" + _ADDRESSEES + r"|(?:(?:alright|all right|right|okay|ok)\s+)?(?:listen up|listen in|listen|heads up|gather round|"
              r"eyes on me)(?:\s+" + _ADDRESSEES + r")?|" + _ADDRESSEES.replace("there|", "").replace("all|", ""))
 _THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty|with (?:many |warm |best |grateful )?thanks)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
            # "cheers pal", "thanks mate": thanks with a word of address (never a robot's "mate" elsewhere)
            r"(?:cheers|thanks|ta)\s+(?:mate|pal|buddy|bud|love|guys|folks|all|everyone)|"
+           # "thanks for last week": thanks for what was done before, no work of this run
+           r"(?:thanks|thank you|many thanks)\s+for\s+(?:last (?:week|time|month)|yesterday|the other day|your help|all your help|everything)|"
            r"(?:best|kind|warm)\s+regards|regards|best wishes|cheers|all the best|sincerely|yours(?:\s+sincerely|\s+truly)?|have a (?:good|nice|great) (?:day|one)")
 #: a heading before a colon: "Pre-task checklist for today's robot run:", "Demo steps:", "Quick one:",
 #: "The way I picture it:", "The story of the run as I'd like it:", "the plan for my project:"
@@ -343,6 +345,9 @@ _FRAME = (_HESITATE + r"(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|quest
 _SIGN_OFF = (r"(?:(?:ok|okay|right|anyway|anyways)\s*,?\s+)?(?:i\s+)?(?:got to|have to|must|gotta)\s+(?:run|dash|fly)|ttyl|cya|see ya|"
              r"(?:and\s+)?(?:please\s+)?do the needful|mind(?: you)?|(?:you|ya)\s+hear(?:\s+me)?|(?:go|let's go|move it|off you go|go go go|chop chop)")
 
+#: a briefing that announces itself: "quick safety brief before we start" (its "before" orders no work)
+_BRIEF = (r"(?:(?:a|our|the)\s+)?(?:(?:quick|short|brief|little)\s+)?(?:safety\s+)?(?:brief|briefing|rundown|reminder)\s+before\s+(?:we|you|they)\s+"
+          r"(?:start|begin|get going|kick off|get started)")
 
 #: what may open a clause of the user's own words: "and", "so", "I think"
 _SO = r"(?:(?:and|but|so|ok so|okay so|i think|i guess|i believe|honestly)\s+)?"
@@ -370,7 +375,7 @@ def use_own_words(w: Words) -> list[str]:
         clause = w.joined(lo, hi)
         for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True),
                                (_LATER, False), (_META, True), (_FRAMING, False), (_WHEN_RUN, True),
-                               (_VOCATIVE, True), (_FRAME, True), (_SIGN_OFF, False)):
+                               (_VOCATIVE, True), (_FRAME, True), (_SIGN_OFF, False), (_BRIEF, False)):
             if re.fullmatch(_SO + r"(?:" + pattern + ")", clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
                 out.append((lo, hi))
                 w.use(lo, hi)
