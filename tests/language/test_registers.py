@@ -177,3 +177,10 @@ def test_a_place_first_in_a_sentence_about_one_robot_orders_that_robots_work() -
 
 def test_at_every_place_is_each_place_in_turn() -> None:
     assert tasks("Photos and heat scans at both POIs, the photo first at every location.") == {V1: [], T1: [V1], V2: [], T2: [V2]}
+
+
+def test_a_call_to_watch_and_an_outlook_heading_carry_no_advance() -> None:
+    got = tasks("Now watch, everyone: spot_a moves two metres, then spot_b two metres, taking turns, four metres in all.", LEAP_TEAM)
+    assert sorted(got) == ["advance_spot_a_1", "advance_spot_a_2", "advance_spot_b_1", "advance_spot_b_2"]
+    got = tasks("Movement outlook: both robots advancing on their own to 4 m in 2 m steps, no alternation. Clear skies.", LEAP_TEAM)
+    assert got["advance_spot_a_2"] == ["advance_spot_a_1"] and got["advance_spot_b_1"] == []

@@ -294,7 +294,7 @@ _ADDRESSEES = (r"(?:team|all|everyone|everybody|folks|colleagues|guys|there|frie
                r"you all|ladies and gentlemen)")
 _GREETING = (r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening|good day)(?:\s+(?:\S+\s+){0,2}?" + _ADDRESSEES + r")?|"
              # "Alright team!", "Listen up, everyone.", "Heads up, folks": a call for attention
-             r"(?:alright|all right|right|okay|ok|morning|afternoon|evening)\s+" + _ADDRESSEES + r"|(?:(?:alright|all right|right|okay|ok)\s+)?(?:listen up|listen in|listen|heads up|gather round|"
+             r"(?:alright|all right|right|okay|ok|morning|afternoon|evening)\s+" + _ADDRESSEES + r"|(?:(?:alright|all right|right|okay|ok)\s+)?(?:listen up|listen in|listen|(?:now\s+)?watch(?: this| closely)?|heads up|gather round|"
              r"eyes on me)(?:\s+" + _ADDRESSEES + r")?|" + _ADDRESSEES.replace("there|", "").replace("all|", ""))
 _THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty|with (?:many |warm |best |grateful )?thanks)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
            # "cheers pal", "thanks mate": thanks with a word of address (never a robot's "mate" elsewhere)
@@ -309,7 +309,9 @@ _HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+
             r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:the|my|our) (?:story|way|picture|idea|version|plan)(?: (?:of|for) (?:the|this|today 's|my|our) (?:run|trial|day|demo|project|"
             + _WORK_OF_MINE + r"))?(?:(?: as)? (?:i|we) (?:picture|see|imagine|want|'d like|would like|envision|envisage)(?: it)?)?\s*:|"
             r"(?:(?:pre-task|today 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
-            r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|brief|briefing|details|overview|outline|setup|set-up|request)"
+            r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|brief|briefing|details|overview|outline|setup|set-up|request|"
+            # "Movement outlook:", as a forecast is headed
+            r"movement outlook|outlook)"
             r"(?:\s+(?:for|of)\s+(?:(?:today 's|the|this|our|my|a)\s+)?(?:\S+\s+){0,2}?(?:run|trial|test|demo|session|mission|job|day|procedure|phase|stage|sprint|"
             r"week|ticket|order|project))?\s*:|"
             # "Kindly note the following:", "Tasking:", "Task for robots:"
