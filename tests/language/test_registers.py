@@ -184,3 +184,12 @@ def test_a_call_to_watch_and_an_outlook_heading_carry_no_advance() -> None:
     assert sorted(got) == ["advance_spot_a_1", "advance_spot_a_2", "advance_spot_b_1", "advance_spot_b_2"]
     got = tasks("Movement outlook: both robots advancing on their own to 4 m in 2 m steps, no alternation. Clear skies.", LEAP_TEAM)
     assert got["advance_spot_a_2"] == ["advance_spot_a_1"] and got["advance_spot_b_1"] == []
+
+
+def test_an_instrument_kept_idle_is_its_sense_left_out() -> None:
+    assert tasks("Both cameras on POI 2. Keep the thermal camera switched off.") == {V2: []}
+    assert tasks("Photograph and heat-scan POI 1; the RGB camera can stay in the van.") == {T1: []}
+
+
+def test_an_instrument_kept_at_a_place_or_until_a_time_is_reported() -> None:
+    assert refused("Both cameras on POI 2. Keep the RGB camera parked until the thermal scan is done.")

@@ -197,6 +197,19 @@ class Reader(ItemReaders, ClauseReader):
             if lm.group(2) in ("alone", "untouched") and w.tokens[b:b + 1] in (["until"], ["till"], ["before"]):
                 continue  # "leave POI 1 alone until POI 2 is done": not yet, an ordering the connective reads
             self._pre_neg.append((a, a + 1))
+        # "Keep the optical camera parked", "the heat camera can stay in the shed": an instrument left
+        # idle, its sense not used (what it names is read by the instrument reader)
+        for a, b, lm in w.find(r"(?:(keep|leave)\s+(?:the|your|that|this)\s+(?:\S+\s+){0,2}?(?:cameras?|cams?|sensors?|imagers?)|"
+                               r"(?:cameras?|cams?|sensors?|imagers?)\s+(?:can|should|will|may|must|could)\s+(stay))\s+"
+                               r"(?:parked|idle|at home|at base|in the (?:shed|garage|van|truck|case|box)|packed away|switched off|unused)"
+                               # (not "parked at POI 1", "parked until the IR is done": a place or a time of it)
+                               r"(?!\s+(?:at|on|in|by|near|beside|next|until|till|while|for|during|when|once)\b)", free=True):
+            verb = lm.group(1) or lm.group(2)
+            at = next(k for k in range(a, b) if w.tokens[k] == verb)
+            tail = next(k for k in range(at + 1, b + 1) if k == b or w.tokens[k] in ("parked", "idle", "at", "in", "packed", "switched", "unused"))
+            w.use(at, at + 1)
+            w.use(tail, b)
+            self._pre_neg.append((at, at + 1))
         items: list[Item] = []
         # "..., and once that is finished, ...": an ordering the readers of "is finished" must leave whole
         # (a step reference ends its item's clause, as the parenthesis it took did: "... (after 2) no thermal at POI 1")
