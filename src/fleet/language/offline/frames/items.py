@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import re
 
+from fleet.language.offline import places as placefind
 from fleet.language.offline.frames.lexicon import (
     ACTION_NOUNS,
     ACTION_VERBS,
@@ -100,7 +101,8 @@ class ItemReaders(ReaderState):
             w.use(a, b)
             items.append(Item(a, b, "all", "instrument" if _m.group(1) else None))
         # "the thermal kind", "the visual type": the work of that sense, as "the thermal one"
-        for a, b, m in w.find(r"(" + _MOD_OR_SHOT + r")\s+(?:" + _KINDS + r")(?!\s+of\b)", free=True):
+        # ("the heat stuff", "the photo thing", "the visible spectrum": the vaguest nouns of work, and a band of light)
+        for a, b, m in w.find(r"(" + _MOD_OR_SHOT + r")\s+(?:" + _KINDS + r"|stuff|thing|things|spectrum|spectra|band|waveband)(?!\s+of\b)", free=True):
             if w.tokens[b:b + 1] == ["of"]:
                 continue
             w.use(a, b)
@@ -261,6 +263,8 @@ class ItemReaders(ReaderState):
             items.append(Item(a, b, "agent", agent))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each)\s+of\s+(?:the|your|our|my|these|those|the two)\s+(?:robots|spots|units|dogs|bots)|"
                                r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+            if w.tokens[b - 1] == "spots" and placefind.spots_are_places(w, a):
+                continue  # "to both spots", "photograph both spots": the places
             w.use(a, b)
             items.append(Item(a, b, "all"))
         # "before anyone does any visual work": the later side of an order waits whoever does it
@@ -328,6 +332,8 @@ class ItemReaders(ReaderState):
                 continue
             if not mods and head in ("one", "ones", "spot", "robot", "drone", "unit", "model") and not quantified:
                 continue
+            if not mods and head == "spots" and (w.tokens[a - 1:a] in (["at"], ["to"], ["in"], ["of"]) or w.tokens[a] == "on"):
+                continue  # "at both spots", "on both spots": the places (places.find), not the Spot robots
             if not mods and head in ("one", "ones") and w.tokens[a] not in ("with", "using", "via", "through", "by", "use", "employ", "employing"):
                 continue  # "first at each one", "on each one": the places said, one by one (places.find)
             w.use(a, b)
@@ -597,7 +603,9 @@ class ItemReaders(ReaderState):
                 w.use(a, b)
 
     def _same(self, w: Words, items: list[Item]) -> None:
-        for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?the same way|the same(?: thing)?|likewise|the same again|similarly|ditto)"
+        # ("then do the cone, same way", "the other one - same, but ...": "same" with no article, said as a clause)
+        for a, b, m in w.find(r"(?:do|repeat|and)?\s*(?:(?:in\s+)?(?:the\s+)?same way|the same(?: thing)?|likewise|the same again|similarly|ditto|"
+                               r"(?<=[,;:(\-–—] )same(?=\s*(?:[,;:()]|$)))"
                                r"(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?|"
                                r"(?:repeat|redo)(?:\s+(?:it|that|this|them|those|the same|this step|that step|the process|the procedure|the job|the whole thing))?"
                                r"(?:\s+(?:for|with|at|on))?|same (?:for|with|at|on)|same(?=\s+(?:two|three|four|2|3|4)\s+(?:checks|inspections|tasks|things|jobs|steps|readings|scans|looks)\b)|(?<=[-–—:] )same(?= [,;.]| but\b|$)|same (?:thing|again|deal|story|drill|routine|way)(?:\s+(?:goes|holds|applies))?(?:\s+(?:for|with|at|on|to))?", free=True):
