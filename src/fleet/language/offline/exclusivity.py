@@ -96,14 +96,14 @@ _ONE_ROBOT = r"(?:a |one )?(?:single|one|1|a single) " + _ROBOT_NOUN + r"(?: (?:
 #: to share ("for space reasons", "the points are tight", "there is plenty of room at each point")
 _TIGHT = (r"for (?:space|safety|practical|physical|capacity|collision) reasons|for reasons of (?:space|safety)|for safety(?: reasons)?|to be safe|"
           # what stands at a place would suffer: "they are delicate", "for the protection of the objects"
-          r"(?:the (?:objects?|items?|exhibits?|things|pieces?) )?(?:is|are|'s|it's|they're|'re) (?:so |very |quite |too |rather |really |a bit )?(?:delicate|fragile)|"
+          r"(?:the (?:objects?|items?|exhibits?|things|pieces?) )?(?:is|are|'s|it's|they're|'re) (?:so |very |quite |too |rather |really |a bit )?(?:delicate|fragile|breakable)|"
           r"for (?:the )?(?:protection|safety) of (?:the )?(?:objects?|items?|exhibits?|pieces?|things|equipment)|to protect (?:the )?(?:objects?|items?|exhibits?|pieces?|things)|"
           r"for (?:collision|crash) (?:avoidance|prevention|safety)|(?:tight|narrow|cramped|confined|limited|small) (?:space|spaces|spot|fit|quarters|areas?|room)|"
           r"to avoid (?:collisions?|crashes|interference|bumping)|(?:there is |there's )?(?:not enough|too little|limited|little|no) (?:room|space)|"
           r"(?:is|are|'s|it's|that's|they're|'re) (?:so |very |quite |too |pretty |rather |really |a bit |a little |kind of )?(?:small|tight|narrow|cramped|confined|tiny)")
 _ROOMY = (r"(?:there is |there's |there are |with )?(?:plenty of|enough|lots of|ample|a lot of|loads of) (?:room|space)|"
           # nothing there to suffer: "it is not fragile", "they're sturdy"
-          r"(?:the (?:objects?|items?|exhibits?|things|pieces?) )?(?:(?:is|are|'s|it's|they're|'re) (?:not|n't) |(?:isn't|aren't) )(?:very |so |too |that |at all )?(?:delicate|fragile)(?: at all)?|"
+          r"(?:the (?:objects?|items?|exhibits?|things|pieces?) )?(?:(?:is|are|'s|it's|they're|'re) (?:not|n't) |(?:isn't|aren't) )(?:very |particularly |so |too |that |at all )?(?:delicate|fragile|breakable)(?: at all)?|"
           r"(?:is|are|'s|it's|they're|'re) (?:quite |very |pretty |really )?(?:sturdy|robust|tough)|"
           # sharing for speed: "it'll save time", "if it's faster"
           r"(?:it|that|this|it'll|that'll|which)?\s*(?:will |would |'ll |'d |can |could )?(?:save|saves|saving) (?:us )?(?:some |a lot of |lots of |a bit of )?time|"
@@ -236,9 +236,6 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
                # "both robots fit at a POI", "two dogs can fit in a POI"
                r"(?:both|two|2)(?: of them| " + _ROBOT_NOUN + r")? (?:(?:can|could|will|would) )?fit(?= (?:at|in|on|into|inside) )", "PERM SHARE")
     s = _tag(s, r"(?:there is|there's|there will be) (?:room|space)(?: enough)?(?= *$| ,)", "ROOMY")  # "..., there's space"
-    # "they are delicate": what a second robot nearby could harm; "it is not fragile": nothing to harm
-    s = _tag(s, r"(?:(?:is|are|'s|'re) not|isn't|aren't) (?:very |particularly |that |at all |so )?(?:fragile|delicate|breakable)", "ROOMY")
-    s = _tag(s, r"(?:is|are|'s|'re) (?:so |very |quite |too |rather |really |a bit )?(?:fragile|delicate|breakable)", "HARM")
     s = _tag(s, _TIGHT, "TIGHT")
     s = _tag(s, _ROOMY, "ROOMY")
     s = _tag(s, _NO_RULE, "NEG RULE")
