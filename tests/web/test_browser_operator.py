@@ -50,10 +50,9 @@ def test_plan_run_offline_replan_stop_history_export(page: Any, server: str, tmp
     page.select_option("#d-task", queued)
     page.click("#inject")
     page.wait_for_function("() => document.getElementById('d-feedback').textContent.includes('is not running')")
+    # The robots keep moving after the refused injection (waited for, not slept: a loaded machine is slow).
     first = page.evaluate(ROBOT_XY)
-    page.wait_for_timeout(400)
-    second = page.evaluate(ROBOT_XY)
-    assert first != second, (first, second)
+    page.wait_for_function(f"(first) => JSON.stringify(({ROBOT_XY})()) !== JSON.stringify(first)", arg=first, timeout=15000)
     # Take spot_arm offline: the panel shows it within a second of the event reaching the page.
     page.evaluate("""() => {
         window.__offline = {};
@@ -136,8 +135,9 @@ def test_plan_run_offline_replan_stop_history_export(page: Any, server: str, tmp
     page.wait_for_function("() => document.querySelectorAll('#events li').length > 5")
     count = page.locator("#events li").count()
     xy = page.evaluate(ROBOT_XY)
-    page.wait_for_timeout(500)
-    assert page.locator("#events li").count() > count and page.evaluate(ROBOT_XY) != xy  # paced, moving
+    # paced, moving: more events and new positions arrive after the first ones
+    page.wait_for_function(f"([count, xy]) => document.querySelectorAll('#events li').length > count"
+                           f" && JSON.stringify(({ROBOT_XY})()) !== JSON.stringify(xy)", arg=[count, xy], timeout=15000)
     page.check(f"#history-table tr[data-run='{rid}'] input.pick")
     page.check(f"#history-table tr[data-run='{rid2}'] input.pick")
     page.click("#history-refresh")  # a refresh (also when a replay ends) keeps the ticks
