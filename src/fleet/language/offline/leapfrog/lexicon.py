@@ -62,7 +62,7 @@ ALTERNATE = (
     r"(?:while|as|whilst)\s+(?:spot|robot)\s*[-_]?\s*[a-z0-9]\w*\s+(?:holds?|waits?|covers?|stays?|stands?|remains?|watches|keeps? watch|overwatches|"
     r"(?:provides?|gives?|keeps?|maintains?|holds?)\s+(?:overwatch|cover))"
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?" + STILL_TOO + r"|"
-    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+)?(?:alternat\w*(?:\s+(?:pattern|fashion|manner|style|sequence|mode|rhythm))?(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
+    r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+|mutually\s+)?(?:alternat\w*(?:\s+(?:pattern|fashion|manner|style|sequence|mode|rhythm))?(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
     r"(?:(?:in|play|playing|plays|do|doing|does)\s+)?leap-?frog\w*(?:\s+(?:over\s+|past\s+)?(?:each other|one another|the other(?:\s+one|\s+robot|\s+spot)?|fashion|style|maneuver|manoeuvre|pattern|formation|movement|drill|exercise|routine|"
     r"operation|procedure|thing|demo|demonstration|trial|test|game|sequence|bit|mode|method|technique|approach|scheme|plan))?|(?:only\s+)?one (?:robot |spot |of them |of the two )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
@@ -72,11 +72,11 @@ ALTERNATE = (
     r"(?:using\s+|with\s+|in\s+)?(?:a\s+)?bounding overwatch|"
     # "spot_a first, the other following": the other robot after the first, in turn
     r"(?:and\s+|with\s+)?the other(?:\s+one|\s+robot|\s+spot)?\s+(?:following|follows|goes second|going second|moving second|second|next|after it)(?=\s*(?:,|;|$))|(?:and\s+|then\s+)?(?:they\s+)?(?:swap\w*|switch\w*|trad(?:e|es|ed|ing)|exchang\w*|rotat\w*|chang(?:e|es|ed|ing)(?=\s+(?:the\s+)?(?:turns?|lead|leader|roles|places)\b))"
-    r"(?:\s+(?:off|over|round|around))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point|turns?)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
+    r"(?:\s+(?:off|over|round|around|about))?(?:\s+(?:(?:the\s+)?(?:lead|leader|leaders|front|point|turns?)|roles|places|positions|over))?(?:\s+(?:between|among)\s+(?:the\s+)?(?:two\s+)?(?:robots|spots|them))?"
     r"(?:\s+(?:robots|spots))?(?:\s+(?:each|every|per|after each|after every|at each|at every)\s+(?:time|turn|" + SEG + r"))?|trading off|keep alternating(?: like that)?|"
     # "Spot A holds while B moves, and the other way round": the roles swapped, which is alternation
     r"(?:and\s+)?(?:the other way (?:round|around)|vice versa)|"
-    r"(?:and\s+)?(?:they\s+)?(?:keep|keeps|kept|go on|goes on|carry on|carries on)\s+(?:them\s+|the robots\s+|the spots\s+|both\s+)?(?:on\s+)?(?:swapping|switching|alternating|trading|taking turns|leapfrogging|rotating|exchanging)(?:\s+(?:roles|places|positions|like that))?|"
+    r"(?:and\s+)?(?:they\s+)?(?:(?:will|should|must|can|are to)\s+)?(?:keep|keeps|kept|go on|goes on|carry on|carries on)\s+(?:them\s+|the robots\s+|the spots\s+|both\s+)?(?:on\s+)?(?:swapping|switching|alternating|trading|taking turns|leapfrogging|rotating|exchanging)(?:\s+(?:roles|places|positions|like that))?|"
 
     r"one (?:robot )?(?:always )?(?:holds?|holding|keeps?|keeping|covers?|covering|provides?|providing|watch(?:es|ing)?|stays?|staying|stands?|standing|waits?|waiting)"
     r"(?:\s+(?:overwatch|guard|watch|cover|still|position|in place|put|back|behind|stationary))?" + STILL_TOO + r"\s+(?:while|as|when)\s+the other(?:\s+one)?\s+(?:moves?|advances?|bounds?|goes)"
@@ -191,8 +191,16 @@ def normal(text: str) -> str:
     # "After, the robot A do the same", "once it's there B ...": the next robot's move after the first's
     text = re.sub(r"^\s*after(?:wards|\s+that)?\s*,\s*", "then ", text, flags=re.I)
     text = re.sub(r"\b(?:and\s+)?once\s+(?:it's|it is|it has got|it gets|it's got)\s+there\b(?:\s*,)?", "then", text, flags=re.I)
-    # "straight up their lanes": the lane is straight anyway
-    text = re.sub(r"\bstraight\s+(?=(?:up|down|along|ahead|forward)\b)", "", text, flags=re.I)
+    # "straight up their lanes", "straight to the end": the lane is straight anyway
+    text = re.sub(r"\bstraight\s+(?=(?:up|down|along|ahead|forward|to the (?:far\s+)?end)\b)", "", text, flags=re.I)
+    # "two and a half metres" is 2.5 m, "a metre per move" 1 m
+    text = re.sub(r"\b(\d+|" + "|".join(k for k in NUM_WORDS if " " not in k) + r")\s+and\s+a\s+half\b(?=\s+(?:m|meters?|metres?)\b)",
+                  lambda m: f"{num(m.group(1).lower()) + 0.5:g}", text, flags=re.I)
+    text = re.sub(r"\ba\s+(?=(?:metre|meter)\s+(?:per|each|at a time|a go|a time)\b)", "1 ", text, flags=re.I)
+    # a bare number beside metres said elsewhere: "10 metres, 2.5 at a time", "over the full 12"
+    if re.search(r"\d\s*(?:m|meters?|metres?)\b|\b(?:meters?|metres?)\b", text, flags=re.I):
+        text = re.sub(r"(?<![\w.])(\d+(?:\.\d+)?)(?=\s+at a time\b)", r"\1 m", text, flags=re.I)
+        text = re.sub(r"\b((?:over|for|down|along|across)\s+the\s+(?:full|whole|entire)\s+\d+(?:\.\d+)?)(?!\s*(?:m|meters?|metres?)\b)(?!\.?\d)", r"\1 m", text, flags=re.I)
     # "is left to the operators" leaves a choice to someone; it is not the left lane
     text = re.sub(r"\b(is|are|be|been)\s+left\s+(?:up\s+)?to(?=\s+(?:you|us|them|the\s+(?:operators?|crew|team|field team|controllers?|handlers?|people))\b)",
                   r"\1 up to", text, flags=re.I)
@@ -221,6 +229,8 @@ def segment_patterns() -> tuple[str, ...]:
         LEN + r"\s+(?:each|every|per|a|for each)\s+" + SEG,
         LEN + r"\s+(?:at a time|per\s+(?:" + SEG + r"|move|turn)|(?:each|apiece)(?:\s+time|\s+(?:per|a|each|every)\s+(?:" + SEG + r"|move|turn))?|a go)",
         r"every\s+" + LEN,
+        # "in 4.5 m goes": a go as a noun, after "in" (not "B 3 m goes first")
+        r"in\s+" + LEN + r"\s+goes\b",
         r"(?:keep(?:ing)?|set(?:ting)?|fix(?:ing)?|hold(?:ing)?)\s+(?:the\s+)?" + SEG + r"\s+(?:at|to)\s+" + LEN,
         r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
         r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,

@@ -23,6 +23,8 @@ _NEED_NOT = (r"(?:(?:there is|there's|with)\s+)?no\s+(?:need|reason|requirement|
              r"the two|both|any of them|one|each(?:\s+(?:one|robot|spot))?)\s+)?to|"
              r"(?:(?:they|the robots|the spots|the two|robots|both|nobody|no robot|none of them|each(?:\s+(?:one|robot|spot))?)\s+)?"
              r"(?:don't|do not|doesn't|does not|needn't|need not|never|won't|will not|shouldn't|should not)(?:\s+(?:need to|have to|has to|needs to))?|"
+             # "don't make them take turns": the robots need not, said of whoever would make them
+             r"(?:don't|do not|no need to|never)\s+(?:make|have|force|get)\s+(?:them|the robots|the spots|the two|both)(?:\s+to)?|"
              r"neither(?:\s+(?:one|robot|spot|of them))?(?:\s+(?:needs to|need to|has to|have to|must|should|will|is required to))?")
 #: what the robots need not do for each other: wait, coordinate, alternate
 _WAIT = (r"(?:waits?(?:\s+(?:for|on)\s+(?:each other|one another|the other(?:\s+(?:one|robot|spot))?|them|it))?|"

@@ -71,7 +71,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     cue = landmarks(st, spec, w) or cue
     cue = counts(spec, w) or cue
     # "a leapfrog advance of twelve meters": how far, not a segment
-    for a, b, m in w.find(r"(?:an?|the|one|total|whole|full|single)\s+(?:leap-?frog\s+|bounding\s+|overwatch\s+|alternating\s+|one at a time\s+|turn-by-turn\s+|staggered\s+)?(?:advance|movement|run|traverse|trip|journey|push|maneuver|manoeuvre)\s+"
+    for a, b, m in w.find(r"(?:(?:an?|the|one|total|whole|full|single)\s+|^)(?:leap-?frog\s+|bounding\s+|overwatch\s+|alternating\s+|one at a time\s+|turn-by-turn\s+|staggered\s+)?(?:advance|movement|run|traverse|trip|journey|push|maneuver|manoeuvre)\s+"
                           r"(?:of|over|covering)\s+" + LEN, free=True):
         said_total(spec, num(m.group(1)), w.source(a, b))
         spec.alternate = spec.alternate or bool(re.search(r"\b(?:leap-?frog|bounding|overwatch|alternating|one at a time|turn-by-turn|staggered)\b", w.joined(a, b)))

@@ -19,7 +19,7 @@ def robot_patterns(st: ParseState) -> list[tuple[str, str]]:
         out.append((r"[-_ ]?".join(re.escape(p) for p in parts), r.id))
         if len(parts) == 2 and len(parts[1]) <= 2:
             # "spot_a" is also "robot A", "unit A", "Spot A"
-            out.append((r"(?:robot|unit|spot|agent|rover|dog)[-_ ]?" + re.escape(parts[1]), r.id))
+            out.append((r"(?:the\s+)?(?:robot|unit|spot|agent|rover|dog)[-_ ]?" + re.escape(parts[1]), r.id))
         if len(parts) == 2 and parts[1] in _SPELLING:
             # ... and its letter in the spelling alphabet: "Spot Alpha", "Bravo"
             out.append((r"(?:(?:robot|unit|spot|agent|rover|dog)[-_ ]?)?" + _SPELLING[parts[1]], r.id))
@@ -95,7 +95,7 @@ _ROLE = (r"(?:the\s+|a\s+)?(?:first(?:\s+(?:mover|one|robot|spot|unit|to (?:go|m
 #: what the robot that starts does: "leads off", "moves first", "takes the first bound", "is the first mover"
 _STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|make\s+|start\s+|begin\s+|advance\s+|step\s+|walk\s+|hop\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+(?:it\s+|things\s+)?off)?|starting(?:\s+(?:it\s+|things\s+)?off)?|"
            r"begins?|beginning|commences?|commencing|initiates?|initiating|at the front|at the head|go(?:es)? ahead first|kick(?:s|ing)? (?:off|things off|it off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
-           r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
+           r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have|having) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
            r"(?:is|as|being|be|will be|should be)\s+" + _ROLE)
 #: what the robot that does not start is not: "start", "go first", "be the one to start", "take the first bound"
 _STARTS_NOT = (r"(?:be\s+)?" + _ROLE + r"|start|begin|lead(?:\s+off)?|kick off|open|go first|move first|bound first|advance first|"
@@ -107,7 +107,8 @@ _NOT_MOVING = r"(?!\s*(?:'s\s+)?(?:advances?|moves?|goes|go|bounds?|hops?|steps?
 #: who starts, as a question: "who starts", "which one goes first", "whichever robot leads", "the starting robot"
 _WHO = (r"(?:who|which(?:\s+(?:one|robot|spot|unit))?|whichever(?:\s+(?:one|robot|spot|unit))?)(?:\s+of (?:them|the two|the robots))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?")
 _GOES_FIRST = (r"(?:(?:" + _MODAL + r"|gets to)\s+)?(?:starts?|begins?|commences?|leads?(?:\s+off)?|kicks? off|goes first|go first|goes ahead first|moves first|move first|"
-               r"is first|be first|comes first|starting|going first|moving first|(?:takes?|makes?|gets?) the first (?:SEG|turn|move|go))")
+               r"is first|be first|comes first|starting|going first|moving first|(?:takes?|makes?|gets?) the first (?:SEG|turn|move|go)|"
+               r"(?:jumps?|hops?|leaps?|bounds?|steps?|advances?)\s+first)")
 _STARTER = (r"(?:the\s+)?(?:(?:starting|lead|leading|first|opening|initial)\s+(?:robot|spot|unit|mover|one)|starter|leader|first mover|first move|first turn|start|"
             r"start(?:ing)? order|order of (?:start|starting|the robots)|first (?:SEG))")
 _WHICH = r"(?:" + _WHO + r"\s+" + _GOES_FIRST + r"|" + _STARTER + r")"
@@ -130,6 +131,8 @@ _OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*|(?:\s+,)?\s+(?:is|can be|may be|will be|is l
 _OPEN_START = (# "begin with whichever is ready": the one the run finds ready, no robot asked for
                r"(?:start(?:ing)?|begin(?:ning)?)\s+with\s+whichever(?:\s+(?:one|robot|spot))?\s+is\s+(?:ready|free|available)(?:\s+first)?|"
                r"(?:" + _OPEN_BEFORE + r")\s+" + _WHICH + r"|" + _WHICH + _OPEN_AFTER + r"|"
+               # "who will start, you decide": the question, then who answers it
+               + _WHICH + r"\s*[,:;-]?\s*(?:you|the crew|the operators?)\s+(?:decide|choose|pick|can decide|can choose|can pick)(?=\s*(?:,|;|\.|$))|"
                r"(?:either|any|whichever)(?:\s+(?:robot|spot|one|of them|of the two|platform|unit))?(?:\s+(?:you|we)\s+(?:like|want|choose|prefer|pick))?\s+"
                r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off|(?:take|make|have|do) the (?:first|opening) (?:SEG|turn|move|go))|"
                r"(?:start(?:ing)?|begin(?:ning)?)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot|of them))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
@@ -141,7 +144,28 @@ _OPEN_START = (# "begin with whichever is ready": the one the run finds ready, n
                r"(?:starts?|begin|begins|leads?|goes first|go first|moves first|move first|kicks? off)")
 
 
+#: a sentence that takes back what an earlier one said: "Correction: spot_b begins"
+_CORRECTION = r"^(?:correction|sorry|i mean|scratch that|actually|rather)\s*[:,;-]?"
+
+
 def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
+    """Which robot starts (`_read_first`); a sentence that opens with a correction and names a
+    robot to start replaces the robot an earlier sentence named."""
+    marker = w.find(_CORRECTION, free=True)
+    if not marker or not spec.first_said:
+        return _read_first(st, spec, w, robots)
+    earlier = (spec.first, spec.first_said)
+    spec.first, spec.first_said = None, False
+    found = _read_first(st, spec, w, robots)
+    if spec.first_said:
+        w.use(marker[0][0], marker[0][1])
+        st.warnings.append(f"{spec.first} goes first, as corrected (not {earlier[0]})")
+    else:
+        spec.first, spec.first_said = earlier
+    return found
+
+
+def _read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
     """Which robot starts, said outright: "Start with Spot B", "let robot B lead off", "The first
     bound is Spot A's", "first mover spot_b", "spot_b should not be the one to start" (the other
     one), "the robot in the left lane goes first", "spot_a going second", "B first"; and "either
