@@ -194,7 +194,7 @@ _PERMIT = (
 _ALONG = re.compile(r"^(?:a|an|the|each|every|any|one|two|both|at|per|on|in|to|of|for|be|is|are|has|have|had|must|should|may|can|"
                     r"could|will|shall|ever|only|just|no|not|never|work|works|working|worked|stay|remain|occupy|occupied|share|shared|there|it|they|"
                     r"visited|used|served|entered|accessed|handled|inspected|analy[sz]ed|characteri[sz]ed|scanned|attended|by|as|treat|treated|"
-                    r"consider|considered|regard|regarded|count|counted|"
+                    r"consider|considered|regard|regarded|count|counted|i|we|insist|insists|that|"
                     r"robots?|agents?|units?|points?|interest|pois?|locations?|places?|sites?|targets?|rooms?|[a-z]+_\d+)$")
 
 

@@ -68,7 +68,7 @@ _RULE_WORD = (r"(?:one|single|1)-(?:robot|agent|unit|spot|dog)s?-(?:per|at|on|in
               r"capacity (?:of )?(?:one|1)")
 #: the rule no longer in force: "has been lifted", "was dropped", "no longer applies"
 _LIFTED = (r"(?:has been|have been|was|were|is|are|got|'s been|been)?\s*(?:lifted|dropped|removed|waived|suspended|cancell?ed|relaxed|scrapped|abolished|revoked|off)|"
-           r"(?:no longer|doesn't|does not|won't|will not|don't|do not) (?:applies|apply|hold|holds|stand|stands|matter)|(?:is |are )?(?:no longer|not) (?:in force|in effect|valid|active)")
+           r"(?:no longer|doesn't|doesnt|does not|won't|will not|don't|dont|do not) (?:applies|apply|hold|holds|stand|stands|matter)|(?:is |are )?(?:no longer|not) (?:in force|in effect|valid|active)")
 #: a past run says nothing of this one: "last week's restriction"
 _PAST = r"(?:last|previous|the other|earlier) (?:time|week|weekend|month|run|trial|session|year|visit|attempt)(?: 's)?|yesterday(?: 's)?|previously|before today"
 #: the rule denied by its noun: "no constraints", "no occupancy rule", "without any limits" ("no
@@ -77,7 +77,7 @@ _NO_RULE = (r"(?:no|without(?: any)?|there (?:is|are) no|there's no|ain't no|no 
             r"one-robot|single-robot|exclusive|mutex|locking)){0,2}"
             r" (?:constraints?|limits?|limitations?|restrictions?|rules?|caps?|locks?|mutex(?:es)?)|without the (?:\S+ )?(?:constraint|limit|restriction|rule|cap)")
 #: one robot said with a limiting word: "only one robot", "a single robot at a time", "one robot max"
-_ROBOT_NOUN = r"(?:robots?|agents?|units?|spots?|dogs?|bots?|assets?|platforms?|vehicles?|machines?)"
+_ROBOT_NOUN = r"(?:robots?|agents?|units?|spots?|dogs?|bots?|assets?|platforms?|vehicles?|machines?|occupants?)"
 #: ("one of them" may be one of the places: "Only one of them, POI 1, needs a thermal check")
 _LIMIT = (r"(?:only|just|at most|no more than|not more than|a maximum of|max(?:imum)?(?: of)?|never more than|"
           r"(?:never|don't|do not|not)(?: ever)? (?:have|let|send|put|allow|place|keep) more than)(?: ever)?"
@@ -137,7 +137,7 @@ _HOLDS_TWO = (r"(?:has|have|had|holds?|hosts?|sees?|gets?|takes?|fits?|accommoda
               r"(?: of the| of our)? (?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?|assets?|of them)|"
               # "the area cannot accommodate two": a room's capacity, the robots understood
               r"(?:fit|fits|accommodate|accommodates|hold|holds|host|hosts|take|takes) (?:two|2|more than one|both)(?= *$| at | simultaneously| together| ,)")
-_TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?|assets?|of them)"
+_TWO_AT_ONE = (r"(?:two|both|multiple|several|more than one|any two)(?: of the| of our)? (?:robots?|agents?|units?|bots?|machines?|spots?|dogs?|drones?|assets?|pieces|of them)"
                r"(?: (?:may|can|could|are|be|being|is|ever|to be))? (?:at|in|on|inside) (?:the same|same|one|a single|one and the same)")
 #: co-presence said only by time or sameness: read only with robots and a place said
 _AT_ONCE = r"(?:at|in) (?:the )?same (?:time|moment|instant)|simultaneously|concurrently|at once|in parallel|at one and the same time|simultaneous|concurrent"
@@ -146,7 +146,7 @@ _TOGETHER = r"together|same"
 _TIME = (r"at (?:a|one|any|any one|any given|a given|all|the) (?:time|times|moment|point(?! of interest))|at all times|all the time|ever|always|at any point in time|"
          r"at any stage|during (?:the|their) (?:inspections?|work|visits?)")
 _PLACE = (r"(?:(?:the|a|an|each|every|any|all|both|that|this|either|any single|any one|a given|the two|any of the|all of the|all the)\s+)?"
-          r"(?:(?:single|given|inspection)\s+)?(?:(?:(?:point-of-interest|poi|inspection|taped-off|marked|fenced|fenced-off|painted|floor|work|working|standing)\s+)?(?:areas?|zones?|cells?|squares?|boxes?|bays?|circles?)|points? of interests?|point-of-interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
+          r"(?:(?:single|given|inspection)\s+)?(?:(?:(?:point-of-interest|poi|inspection|taped-off|marked|fenced|fenced-off|painted|floor|work|working|standing)\s+)?(?:areas?|zones?|cells?|squares?|boxes?|bays?|circles?|marks?)|points? of interests?|point-of-interests?|pois?|points?|locations?|places?|sites?|targets?|rooms?)"
           r"(?:\s+(?:\d+|one|two))?|per-(?:pois?|points?|places?|locations?|sites?)|[a-z]+_\d+|there|it")
 #: a robot named by its sense or instrument: "the IR cam", "the RGB dog", "the thermal one"
 #: (which robot does not matter to the frame: "the camera robot" is a robot at a place, whichever it is)
@@ -173,7 +173,7 @@ standing stay staying present note rule safety important constraint ever access 
 occupancy occupation presence about today now totally absolutely perfectly completely entirely fully quite
 modeled modelled treated considered regarded seen defined represented resource resources server servers go goes going in space room around near by
 has already there's require requires requiring we i you us accommodate accommodates accommodated fit fits host hosts usual standard customary normal including even
-yes SITE i.e ie e.g namely meaning between under stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
+yes SITE attend attends attended visited landing land lands i.e ie e.g namely meaning between under stand stands stood sit sits sat sitting applies apply holds per treat treats model models enter enters entered entering
 """))
 
 
@@ -215,17 +215,29 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:the|one|our|my) reason (?:for (?:this|that|it|the rule) )?is(?: that)?|(?:this|that) is because|(?:which is|that's) because", "because")
     # the speaker's place and insistence: "my garage is tiny", "I have to insist that", "there's a rule that"
     s = _tag(s, r"(?:my|our|the|this|that) (?:garage|workshop|shed|lab|hall|room|space|yard|basement|house|flat|apartment|office|site|venue|test area|arena)", "SITE")
-    s = _tag(s, r"(?:i|we) (?:have to |must |need to |'d like to |would like to |really )?insist(?: on it)?(?: that)?|(?:(?:there's|there is|we have) (?:a|the) |the |a )rule (?:is )?that", "")
+    s = _tag(s, r"(?:(?:i|we) (?:have to |must |need to |'d like to |would like to |really )?)?insist(?: on it)?(?: that)?|(?:tak(?:e|es|ing)|tak(?:e|es|ing) great) care(?: that| to)?|(?:(?:there's|there is|we have) (?:a|the) |the |a )rule (?:is )?that", "")
     s = _tag(s, r"from a (?:safety|practical) (?:standpoint|point of view|perspective)", "TIGHT")
     s = _tag(s, _PAST + r"|(?:for )?(?:this|that) (?:time|run|trial|session|mission|test)|for (?:now|today|the day)|today|tonight", "")
     s = _tag(s, r"in (?:our|my|the|their) (?:lab|model|setup|set-up|simulation|formulation|system|planner|world)", "")
     s = re.sub(r"(?<![\w'-])(?:poi|point|place|location|site)-(occupancy|capacity)\b", r"PLACE \1", s)  # "the point-occupancy limit"
     s = _tag(s, _RULE_WORD, "RULE")
+    # a place likened to what holds one at a time: "treat each POI like a single-aircraft stand"
+    s = _tag(s, r"(?:treat|treats|think of|regard|consider)( (?:the |each |every |a |any )?(?:pois?|points?|places?|sites?|locations?|spots?|marks?)) (?:like|as) (?:a |an )?single-[a-z]+(?: [a-z]+)?", r"\1 RULE")
+    # "single-unit occupancy": the occupancy of one robot, said by a compound
+    s = _tag(s, r"single-(?:unit|robot|agent|machine|dog|spot|vehicle) (?:occupancy|occupation|use|access)", "RULE")
+    # "keep the dogs off each other's marks": each robot's place kept from the other
+    s = _tag(s, r"(?:keep|keeps|keeping|kept|stay|stays|staying) (?:(?:the|both|our|the two) (?:robots|dogs|spots|units|machines) |them |they )?off (?:each other|one another) ?'s "
+                r"(?:marks?|spots?|places?|pois?|points?|squares?|sites?|locations?|turf|patch(?:es)?)", "ROBOT APART PLACE")
+    # "go where the other one is working": a place said by the other robot at it
+    s = _tag(s, r"(?:go|goes|be|enter|enters|come|comes|step|steps) (?:to )?where (?:the other|the first|another)(?: one| robot| dog| spot)? (?:is|'s)(?: (?:working|busy|inspecting|at work|still))?", "go PLACE TOGETHER ROBOT")
+    # "landing on the one spot together": "the one" place is the same place
+    s = _tag(s, r"(?:at|on|in|to) the one (?:spot|place|point|poi|site|location|mark)s?", "at TOGETHER PLACE")
     s = _tag(s, r"(?:follow|obey|respect|observe|enforce|apply|keep to|stick to)(?:s|ing|ed)?(?= (?:the |a |our |this |that )?RULE)", "")  # "follow the one-robot rule"
     s = _tag(s, r"something (?:about|to do with)", "because")  # "..., something about the cameras interfering": a reason, hedged
     s = _tag(s, _LIFTED, "NOTREQ")
     # "skip the single-server constraint", "drop the rule": the rule not asked for
     s = _tag(s, r"(?:skip|drop|ignore|lift|waive|remove|relax|disable|forget(?: about)?|turn off|switch off)(?= (?:the |that |this |any )?RULE)", "NOTREQ")
+    s = _tag(s, r"(?:have|has|had) (?:a|this) (?:way|habit|tendency) of", "")  # "they have a way of colliding": a habit of harm
     s = _tag(s, _HARM, "HARM")
     s = _tag(s, r"(?:(?:only\s+)?(?:big|large|wide|roomy|spacious) enough|(?:only\s+)?(?:room|space) enough) for (?:only |just )?(?:one|a single|1)(?: of (?:them|the robots|the two))?"
            r"(?: (?:robot|dog|spot|unit))?", "ONE")
@@ -261,6 +273,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:two|both)(?= (?:at|in|on) (?:a|one|the same|same|a single) (?:poi|point|place|site|location|spot)s?(?![\w'-]))", "SHARE")
     # "one per POI at a time": one with a time is one robot (not "one per POI", which may count work)
     s = _tag(s, r"(?:only )?(?:one|1)(?= per \S+ (?:at (?:a|any|one|any one|any given) (?:time|moment)|at once|simultaneously|concurrently))", "ONE")
+    # "one at a place": the count of robots said by "one" alone with a place
+    s = _tag(s, r"^ (?:only )?(?:one|1)(?= (?:at|in|on) (?:a|each|any|every) (?:poi|point|place|site|location|mark)s? *$)", "ONE")
     s = _tag(s, r"occup(?:y|ies|ied|ying)(?= (?:the )?same )", "SHARE")  # "never occupying the same POI": co-presence by its verb
     s = _tag(s, _HOLDS_TWO, "SHARE ROBOT")
     # "they don't overlap at a point": a point said with an article is a place ("at any point" stays a time)
@@ -276,6 +290,8 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     # "both robots may approach the bucket together": a robot approaches a place (the place word
     # another reader takes)
     s = _tag(s, r"approach(?:es|ed|ing)?", "PLACE")
+    # "never together on one": the place said by "one" after the robots together
+    s = _tag(s, r"(?<=together )(?:on|at|in) one(?= *$| ,)", "at PLACE")
     s = _tag(s, _PLACE, "PLACE")
     s = _tag(s, _ROBOT, "ROBOT")
     # "the former must never be at a POI while the latter is there": the robots listed before (which
@@ -387,7 +403,8 @@ def _polarity(tags: list[str]) -> str | None:
     if not strong and n["TOGETHER"] and n["PERM"] and not n["NEG"] and {t for t in tags if t.isupper()} <= {"TOGETHER", "PERM", "ROBOT"} \
             and {t for t in tags if not t.isupper()} <= _BARE:
         return "permitted"  # "together is fine", "both dogs together is ok": leave said of co-presence alone (not "they can work in parallel")
-    if not strong and not (n["TOGETHER"] and n["PLACE"] and n["ROBOT"]):
+    # ("never together on one": the robots understood in being together, denied at a place)
+    if not strong and not (n["TOGETHER"] and n["PLACE"] and (n["ROBOT"] or (n["NEG"] == 1 and not n["PERM"]))):
         return None
     if n["NEG"] == 1:
         # co-presence forbidden: the one-robot rule, when it is said of a place (sharing or

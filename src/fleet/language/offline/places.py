@@ -257,10 +257,10 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         out.append(m)
 
     _described(words, team, lo, hi, add)
-    # "at both spots", "to the two spots": after a preposition of place "spots" are the places, not the
-    # Spot robots (read with the described places, before the robots' readers take "both spots")
+    # "at both spots", "on both marks", "to the two spots": after a preposition of place "spots" (and
+    # the marks of a stage, the squares of a board) are the places, not the Spot robots (read with the described places, before the robots' readers take "both spots")
     for a, b, m in words.find(r"(?:at|on|to|of|across|around|between)\s+((?:both|all)(?:\s+(?:of\s+)?(?:the|these|those))?|the two|each of the two|"
-                              r"(?:them|these|those) two|every one of the)\s+spots\b", lo, hi, free=True):
+                              r"(?:them|these|those) two|every one of the)\s+(?:spots|marks|squares)\b", lo, hi, free=True):
         quant = m.group(1)
         if ps and (len(ps) == 2 or quant.startswith(("all", "each", "every"))):
             add(a + 1, b, Mention(a + 1, b, tuple(ps), "all", distributive=quant.startswith(("each", "every")), described=True))
