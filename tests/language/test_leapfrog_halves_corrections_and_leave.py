@@ -27,7 +27,7 @@ def test_lengths_said_loosely(text: str, first: str, seg: float, per_robot: int)
     ("Leapfrog 8 m in 4 m bounds, mutually alternating. The unit B leads.", "spot_b"),
     ("Go 8 m alternately in 4 m stages, the left robot having the first turn.", "spot_a"),
     ("Leapfrog 8 m in 4 m hops, spot_a goes first. Correction: spot_b goes first.", "spot_b"),
-    ("Leapfrog 8 m in 4 m hops, spot_a goes first. Sorry, spot_b starts.", "spot_b"),
+    ("Leapfrog 8 m in 4 m hops, spot_a goes first. Scratch that, spot_b starts.", "spot_b"),
     ("The right robot moves 4 m, then the left robot moves 4 m, and they should keep alternating like that until both have gone 8 m.", "spot_b"),
 ])
 def test_who_starts(text: str, first: str) -> None:

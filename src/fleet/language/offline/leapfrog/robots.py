@@ -145,7 +145,7 @@ _OPEN_START = (# "begin with whichever is ready": the one the run finds ready, n
 
 
 #: a sentence that takes back what an earlier one said: "Correction: spot_b begins"
-_CORRECTION = r"^(?:correction|sorry|i mean|scratch that|actually|rather)\s*[:,;-]?"
+_CORRECTION = r"^(?:correction|i mean|scratch that|actually|rather)\s*[:,;-]?"
 
 
 def read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
