@@ -1,6 +1,7 @@
 """Words of a regional or spoken register that stand for one plain word the parser reads: Scots
 ("gie the cauld bucket a scan", "baith", "tae the cone"), US Southern ("y'all", "ain't"), the
-dropped final g of speech ("readin'", "takin' turns") and a few others ("have a squiz at").
+dropped final g of speech ("readin'", "takin' turns"), Jamaican Patois ("check di point dem wid di heat
+camera") and a few others ("have a squiz at"), and dictation's sound-alikes ("four now" for "for now").
 
 `spelling.respell` writes them out before any reader runs and reports each as it reports a typo
 ("read 'baith' as 'both'"), so nothing is read past in silence. Only words that are no English word
@@ -23,12 +24,24 @@ WORDS: dict[str, str] = {
     "em": "them", "gotta": "got to", "mosey": "walk", "moseys": "walks",
     # Australian
     "squiz": "look",
+    # Jamaican Patois
+    "mi": "I", "yuh": "you", "fi": "to", "di": "the", "wid": "with", "pon": "on", "haffi": "have to", "cyaan": "can't",
+    "tenks": "thanks", "dem": "them",
 }
 
-#: forms with an apostrophe where a letter was left out, matched as written (case aside)
+#: forms with an apostrophe where a letter was left out, and phrases of a register or of dictation,
+#: matched as written (case aside)
 _APOSTROPHE: dict[str, str] = {
     "an' a'": "as well", "an'": "and", "o'": "of", "wi'": "with", "y'all": "you", "ain't no": "is no", "ain't": "isn't",
     "'em": "them",
+    # Jamaican Patois: "an" for "and" only before "di" ("an RGB camera" is English); "a dem" is "of them";
+    # "dem" after a noun makes its plural ("di two point dem")
+    "an di": "and the", "a dem": "of them", "point dem": "points", "spot dem": "spots", "robot dem": "robots",
+    "place dem": "places", "camera dem": "cameras",
+    # dictation that wrote a word for one that sounds the same: "no thermal four now", "in too metre
+    # steps", "for metres" (a count of metres is never "for")
+    "four now": "for now", "too metre": "two metre", "too meter": "two meter", "too metres": "two metres",
+    "too meters": "two meters", "for metres": "four metres", "for meters": "four meters",
 }
 #: "readin'", "lookin'", "turn-takin'": an -ing form with its g dropped (a word of 2+ letters before "in'")
 _DROPPED_G = r"[A-Za-z]{2,}(?:-[A-Za-z]+)*in['’](?![\w'’])"

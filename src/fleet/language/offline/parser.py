@@ -30,6 +30,11 @@ _ORDERED = re.compile(r"^(?:" + "|".join(re.escape(w) for w in (*ORDER_AFTER, *O
 #: other nouns for a robot of the team, read as "robot(s)" ("never have both bots on the same POI")
 _ROBOT_NOUNS = {"bot": "robot", "bots": "robots", "rover": "robot", "rovers": "robots", "quadruped": "robot", "quadrupeds": "robots"}
 _ROBOT_NOUN = re.compile(r"\b(" + "|".join(_ROBOT_NOUNS) + r")\b", re.I)
+#: a person said of a robot by its instrument: "the thermal guy", "the colour lad", "your man with the heat
+#: camera", "the lad on the right"; and an instrument said as an eye ("heat eye: cone, bucket")
+_SENSE = r"(?:thermal|heat|ir|infrared|visual|rgb|colou?r|camera|photo)"
+_PERSON_ROBOT = re.compile(r"\b(" + _SENSE + r")\s+(?:guy|lad|fella|fellow|chap)\b|\b(?:your man|the (other )?(?:guy|lad|fella|fellow|chap))(?=\s+(?:with\s+(?:the|its|his)|on\s+the\s+(?:left|right))\s+)", re.I)
+_SENSE_EYE = re.compile(r"\b(" + _SENSE + r")[\s-]eye\b", re.I)
 #: a Spot is a robot dog ("the IR dog", "never two dogs on one POI"); not in a world, where a dog may be a toy or a bowl's
 _DOG = re.compile(r"\b(?:robot\s+|robo-?)?dog(s?)\b", re.I)
 
@@ -55,6 +60,8 @@ def _normal(text: str, world: bool = True) -> str:
     text = _QUESTIONS_CLOSE.sub(r"\1, \2, \3", text)
     # "FLT-212 | Inspection of POI 2 | Acceptance criterion: ...": the fields of a ticket line are sentences
     text = _FIELD_BAR.sub(". ", text)
+    text = _PERSON_ROBOT.sub(lambda m: f"{m.group(1)} robot" if m.group(1) else f"the {m.group(2) or ''}robot", text)
+    text = _SENSE_EYE.sub(r"\1 camera", text)
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     if not world:
         text = _DOG.sub(lambda m: "robot" + m.group(1), text)

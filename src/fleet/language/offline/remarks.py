@@ -23,9 +23,9 @@ from fleet.language.offline.vocabulary import alternation, inspect_verb_forms
 from fleet.language.offline.words import CONSTRAINT_WORDS, Words
 
 _TOPIC = (r"(?:the\s+)?(?:weather|wind|winds|sky|skies|ground|terrain|floor|battery|batteries|battery level|charge|"
-          r"visibility|lighting|conditions|forecast|comms|radio|signal|wifi|network|morale|coffee)")
+          r"visibility|lighting|conditions|forecast|comms|radio|signal|wifi|network|morale|coffee|coffee machine|kettle|printer|vending machine)")
 _STATE = (r"(?:fine|good|ok|okay|low|calm|clear|dry|wet|damp|sunny|cloudy|overcast|windy|full|charged|normal|nominal|"
-          r"moderate|great|nice|green|stable|strong|mild|decent|excellent|perfect|fair|light|weak|high)")
+          r"moderate|great|nice|green|stable|strong|mild|decent|excellent|perfect|fair|light|weak|high|broken|broken again)")
 #: "weather fine", "Weather's fine", "the ground is dry", "battery ok", "sky clear", "the weather is supposed to be fine"
 _CONDITION = (_TOPIC + r"(?:\s*'s|\s+is|\s+are|\s+looks?|\s+seems?)?(?:\s+(?:supposed|expected|forecast|meant|going|likely) to be)?"
               r"(?:\s+(?:all|very|quite|pretty|fairly|mostly|looking))?\s+" + _STATE)
@@ -34,6 +34,8 @@ _CONDITION = (_TOPIC + r"(?:\s*'s|\s+is|\s+are|\s+looks?|\s+seems?)?(?:\s+(?:sup
 _TENS = r"(?:twenty|thirty|forty|fifty|sixty|seventy|eighty|ninety)(?:[- ](?:one|two|three|four|five|six|seven|eight|nine))?|a hundred|one hundred|hundred"
 _LEVEL = (r"(?:the\s+)?(?:battery|batteries|battery level|battery levels|charge)(?:\s+(?:is|are|at|level|levels|both))*\s+(?:at\s+)?(?:\d{1,3}|" + _TENS + r")"
           r"(?:\s+(?:percent|per cent))?")
+#: a conditions' state said without its verb ("the batteries charged"), after a wish
+_CONDITION_SAID = _TOPIC + r"\s+" + _STATE
 #: "light winds", "clear skies", "dry ground": a state before its topic
 _CONDITION_BEFORE = _STATE + r"\s+" + _TOPIC.replace("(?:the\\s+)?", "")
 #: "it's raining outside", "so good thing they're indoors": the weather, where the run is set up
@@ -44,7 +46,9 @@ _WEATHER_NOW = (r"(?:it's|it is)\s+(?:raining|snowing|sunny|windy|cloudy|drizzli
 _URGENCY = (r"(?:there's\s+|there is\s+)?no\s+(?:rush|hurry|pressure|time pressure|deadline)(?:\s+(?:at all|today|on this))?|"
             r"take\s+(?:your|you're|ur)\s+time|whenever you are ready|whenever you're ready")
 #: "Ticket #4471", "Ticket FLD-221", "Ref. 17", "Work order 88": the record the request is filed under
-_RECORD = r"(?:ticket|ref|reference|work order|case|request)\s*(?:no\s*|#\s*)?(?:#\s*)?[a-z]*-?\d+[a-z0-9-]*"
+#: and "Shift log 0340", "Scene 12", "Audit requirement 4.2": a log's, a script's or an audit's entry
+_RECORD = (r"(?:ticket|ref|reference|work order|case|request|(?:shift |daily |ops )?log|log entry|scene|(?:audit )?requirement|clause|section)"
+           r"\s*(?:no\s*|#\s*)?(?:#\s*)?[a-z]*-?\d+(?:\.\d+)*[a-z0-9-]*")
 #: "FLT-212", "OPS-7": a record's id said as a clause of its own (never a place's or a leg's: "poi-2", "seg-3")
 _RECORD_ID = r"(?!(?:pois?|points?|waypoints?|sites?|targets?|spots?|segments?|legs?|lanes?|locations?)-)[a-z]{2,6}-\d{1,6}"
 #: "Priority: low", "priority normal": how the job ranks among others, nothing the schedule can use
@@ -56,7 +60,7 @@ _ANNOUNCE = (r"(?:" + _WHEN + r"\s*,?\s*)?(?:the|our|your|my)\s+(?:work|job|task
 #: who speaks: "Manager here", "This is the site lead speaking", "Safety officer says:", "As the operator, ..."
 _ROLE = (r"(?:the\s+|your\s+|our\s+|a\s+|an\s+)?(?:safety\s+|site\s+|team\s+|field\s+|project\s+|mission\s+)?"
          r"(?:(?:base|ground|mission|ops)\s+)?(?:manager|supervisor|operator|pilot|lead|engineer|scientist|officer|control|base|ops|dispatch|"
-         r"researcher|coordinator|chief|boss)")
+         r"researcher|coordinator|chief|boss|guy|fella)")
 _SPEAKER = r"(?:this is\s+)?" + _ROLE + r"\s+(?:here|speaking)"
 _SAYS = r"(?:(?:the\s+)?" + _ROLE + r"\s+(?:says|said|reminds us|asks|wants us to know)(?:\s+that)?\s*:?|as\s+" + _ROLE + r"\s*,)"
 #: "Notes: battery ok, sky clear": a heading of remarks only
@@ -71,7 +75,8 @@ _CAREFREE = (r"(?:so\s+)?no (?:extra|special|additional|particular) (?:precautio
 #: "this is base", "Base to units", "All units, this is command", "Command out": a radio call's who
 #: speaks and to whom, and its end
 _STATION = r"(?:base|command|control|dispatch|hq|headquarters|ops|ground|tower)"
-_CALLER = (r"this is\s+(?:" + _ROLE + "|" + _STATION + r")|" + _STATION + r"\s+(?:to|calling)\s+(?:all\s+)?(?:units|robots|teams|stations|callsigns|dogs)|"
+_CALLER = (r"this is\s+(?:" + _ROLE + "|" + _STATION + r")|" + _STATION + r"\s+(?:to|calling)\s+(?:all\s+|both\s+)?(?:units|robots|teams|stations|callsigns|dogs|spots)|"
+           r"(?:an\s+)?update from\s+(?:the\s+)?" + _STATION + "|"
            r"all\s+(?:units|stations|callsigns|robots)|" + _STATION + r"\s+(?:out|over|over and out|clear)")
 #: radio procedure words said as a clause of their own: "Copy, ...", "..., over.", "Out."
 _RADIO = r"(?:copy(?: that)?|roger(?: that)?|wilco|over|out|over and out|affirmative|acknowledged|ack|standing by|go ahead)"
@@ -133,8 +138,8 @@ def use_remarks(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
 
 
 #: what opens a story of an earlier run: "last time", "yesterday", "in the previous trial"
-_STORY_OPENS = re.compile(r"(?:(?:and|but|so)\s+)?(?:last time|the last time|the previous time|yesterday|last week|(?:in|during|on) (?:the|our) (?:last|previous|first) "
-                          r"(?:run|trial|session|test|attempt|demo|experiment))\b")
+_STORY_OPENS = re.compile(r"(?:(?:and|but|so)\s+)?(?:last time|the last time|the previous time|yesterday|last week|(?:(?:in|during|on) )?(?:the|our) (?:last|previous|first) "
+                          r"(?:run|trial|session|test|attempt|demo|experiment)|last (?:run|trial|session|test|attempt|demo|experiment))\b")
 #: a verb in the past: the story says what happened, never what to do
 _PAST_VERB = re.compile(r"\b(?:was|were|had|did|fell|went|got|came|saw|took|made|ran|stood|sat|broke|caught|left|hit|\w{3,}ed)\b")
 #: what a story may not hold: a request, a modal, a time of this run, a place by number or an order
@@ -252,7 +257,9 @@ _IDENTITY = (r"(?:(?:hi|hello|hey)\s*,?\s*)?(?:i'm|i am|we're|we are|this is)\s+
              r"(?:(?:the|a|an|your)\s+)?(?:\S+\s+)?" + _WHO + _FROM + r"\s+here|"
              r"(?:i'm|i am|we're|we are)\s+(?:new to this(?: system| tool| site)?|new here|new|a beginner|not an expert)|"
              # "hey its dave", "hi, it's Priya here": a greeting with the speaker's name
-             r"(?:hi|hello|hey)\s*,?\s*(?:it's|its|it is)\s+(?!(?:me\b|us\b))[a-z]+(?:\s+here)?")
+             r"(?:hi|hello|hey)\s*,?\s*(?:it's|its|it is)\s+(?!(?:me\b|us\b))[a-z]+(?:\s+here)?|"
+             # "hi this is Dale from facilities"
+             r"(?:hi|hello|hey)\s*,?\s*this is\s+[a-z]+(?:\s+from\s+(?:the\s+)?[a-z]+)?(?:\s+here)?")
 _WORK_OF_MINE = (r"(?:piece|article|story|report|lab report|video|film|documentary|paper|thesis|project|school project|blog post|post|feature|"
                  r"study|review|assignment|class|course|talk|presentation|demo|newsletter|podcast|vlog|channel|record|records)")
 _DOING = (r"(?:i'm|i am|we're|we are|i was|we were)\s+(?:currently\s+|just\s+|now\s+)?(?:writing|filming|making|doing|working on|preparing|putting together|"
@@ -291,25 +298,31 @@ _META = (r"(?:and\s+)?(?:i|we)\s+(?:could|can|may|should|might)\s+(?:send|make|s
          r"if (?:it's|it is|that's|that is) not too much (?:trouble|bother|to ask)|if you (?:don't|do not) mind|if (?:that's|that is) (?:ok|okay|alright|all right)")
 #: greetings and sign-offs: "Dear robotics team,", "thank you so much!!", "Best regards, Henrik"
 _ADDRESSEES = (r"(?:team|all|everyone|everybody|folks|colleagues|guys|there|friends|sir|madam|operators|crew|staff|units|people|lads|"
-               r"you all|ladies and gentlemen)")
-_GREETING = (r"(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening|good day)(?:\s+(?:\S+\s+){0,2}?" + _ADDRESSEES + r")?|"
+               r"you all|ladies and gentlemen|class)")
+_GREETING = (r"excuse me|(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening|good day)(?:\s+(?:\S+\s+){0,2}?" + _ADDRESSEES + r")?|"
              # "Alright team!", "Listen up, everyone.", "Heads up, folks": a call for attention
              r"(?:alright|all right|right|okay|ok|morning|afternoon|evening)\s+" + _ADDRESSEES + r"|(?:(?:alright|all right|right|okay|ok)\s+)?(?:listen up|listen in|listen|(?:now\s+)?watch(?: this| closely)?|heads up|gather round|"
-             r"eyes on me)(?:\s+" + _ADDRESSEES + r")?|" + _ADDRESSEES.replace("there|", "").replace("all|", ""))
+             r"eyes on me|eyes up here|eyes front)(?:\s+" + _ADDRESSEES + r")?|"
+             # a stage's or a set's calls: "Places please.", "Quiet on set!", "Action!", "ok recording."
+             r"places(?:\s+please|\s+everyone)?|quiet(?:\s+on set|\s+please)(?:\s+please)?|(?:and\s+)?action|(?:ok|okay|right)\s+(?:we're\s+)?(?:recording|rolling)|" + _ADDRESSEES.replace("there|", "").replace("all|", ""))
 _THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty|with (?:many |warm |best |grateful )?thanks)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
            # "cheers pal", "thanks mate": thanks with a word of address (never a robot's "mate" elsewhere)
            r"(?:cheers|thanks|ta)\s+(?:mate|pal|buddy|bud|love|guys|folks|all|everyone)|"
            # "thanks for last week": thanks for what was done before, no work of this run
            r"(?:thanks|thank you|many thanks)\s+for\s+(?:last (?:week|time|month)|yesterday|the other day|your help|all your help|everything)|"
-           r"(?:best|kind|warm)\s+regards|regards|best wishes|cheers|all the best|sincerely|yours(?:\s+sincerely|\s+truly)?|have a (?:good|nice|great) (?:day|one)")
+           r"(?:with\s+)?(?:(?:best|kind|warm|warmest|kindest)\s+)?regards|best wishes|cheers|all the best|sincerely|yours(?:\s+sincerely|\s+truly|\s+faithfully)?|"
+           r"have a (?:good|nice|great) (?:day|one)|"
+           # "thank you for your hard work", "I hope this finds you well and the batteries charged"
+           r"(?:thanks|thank you|many thanks)\s+for\s+(?:all\s+)?(?:your|the)\s+(?:hard\s+)?work|"
+           r"(?:i\s+)?hope (?:this|my|the)(?: (?:note|message|email|letter))? finds you (?:well|in good health)(?:\s+and\s+" + _CONDITION_SAID + ")?")
 #: a heading before a colon: "Pre-task checklist for today's robot run:", "Demo steps:", "Quick one:",
 #: "The way I picture it:", "The story of the run as I'd like it:", "the plan for my project:"
 _HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|question|request|thing|ask)\s*:|"
             r"(?:a |one )?(?:note|word|reminder)(?: for (?:the )?(?:\S+ ){0,2}?\S+)?(?: on| about)? why (?:we have|there's|there is|we use|we need) (?:this|that|the|a) (?:constraint|rule|restriction)\s*:|"
             r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:the|my|our) (?:story|way|picture|idea|version|plan)(?: (?:of|for) (?:the|this|today 's|my|our) (?:run|trial|day|demo|project|"
             + _WORK_OF_MINE + r"))?(?:(?: as)? (?:i|we) (?:picture|see|imagine|want|'d like|would like|envision|envisage)(?: it)?)?\s*:|"
-            r"(?:(?:pre-task|today 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
-            r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|brief|briefing|details|overview|outline|setup|set-up|request|"
+            r"(?:(?:pre-task|today 's|tonight 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
+            r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|running list|run list|cue sheet|shot list|call sheet|brief|briefing|details|overview|outline|setup|set-up|request|"
             # "Movement outlook:", as a forecast is headed
             r"movement outlook|outlook)"
             r"(?:\s+(?:for|of)\s+(?:(?:today 's|the|this|our|my|a)\s+)?(?:\S+\s+){0,2}?(?:run|trial|test|demo|session|mission|job|day|procedure|phase|stage|sprint|"
@@ -322,12 +335,15 @@ _HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+
 #: "Our group would like a repeat of your cross-modal run:"
 _I_WANT = r"(?:\s+(?:just|only|really))?(?:\s+(?:want|wants|need|hope|hopes)|\s*'d (?:like|love|want)|\s+would (?:like|love|want))"
 _FRAMING = (r"(?:one|i|we)\s+(?:would|'d)\s+be\s+(?:rather|most|very|so|ever so|really|truly)?\s*(?:grateful|obliged|thankful)\s+for|"
+            # "I would be most grateful if you would kindly ...", "Pray ...": the request follows
+            r"(?:one|i|we)\s+(?:would|should|'d)\s+be\s+(?:rather|most|very|so|ever so|really|truly|much)?\s*(?:grateful|obliged|thankful)\s+if\s+you\s+"
+            r"(?:would|could|will|can)(?:\s+kindly|\s+please)?|pray|is it possible (?:that|for you to)|"
             r"what (?:i|we)" + _I_WANT + r"(?: to (?:see|get|have))?(?: done)?(?: (?:today|here))?(?: is)?|"
             r"(?:today|tonight|tomorrow|this morning|this afternoon) 's (?:goal|task|job|plan|mission|aim|objective|request|demo|demonstration|run|trial|session|test|exercise)"
             r"(?: is| will be)(?: to)?|"
             # "the second trial is the leapfrog": which of the paper's trials, not an order of the work
             r"(?:the|this|that|today 's|tomorrow 's) (?:(?:first|second|other|next|main|big|last) )?(?:trial|experiment|demo|demonstration|exercise) (?:is|will be)(?= (?:the|a) )|"
-            r"(?:the|my|our) (?:main |top |biggest )?priority (?:is|will be)|(?:we|i) (?:also |would also |'d also |would |'d )?(?:ask|like to ask|request) (?:for|that)|"
+            r"(?:the|my|our) (?:main |top |biggest )?priority (?:is|will be)|(?:we|i) (?:also |would also |'d also |would |'d |must |have to )?(?:ask|like to ask|request) (?:for|that)|"
             r"(?:(?:our|my|the) \S+|we|i)" + _I_WANT + r"\s+(?:a repeat of|a rerun of|a re-run of|to repeat|to reproduce|"
             r"to redo|to rerun|to replicate)\s+(?:your|the|that|this)\s+(?:\S+\s+){0,2}?(?:run|experiment|trial|demo|test|mission|study)(?: with a twist)?(?=\s*:|$)")
 #: when the run is, said before the request: "For tomorrow's session", "For Thursday,"
@@ -338,26 +354,33 @@ _OWN_LEAD = _IDENTITY + "|" + _DOING + "|" + _STUDYING
 
 
 #: a word of address as a clause of its own: "..., mate.", "..., folks!"
-_VOCATIVE = r"(?:mate|pal|buddy|bud|folks|guys|everyone|everybody|y'all|you all|team|lads|chief|boss)"
+_VOCATIVE = r"(?:mate|pal|buddy|bud|folks|guys|everyone|everybody|y'all|you all|team|lads|chief|boss|class|people)"
 #: the speaker's own frame of the request, as a clause of its own: "ok quick one", "note to self",
 #: "note for the robot guys" (dictated), "gotta run", "and do the needful", "ya hear?", "Go.", "Let's go!"
 _HESITATE = r"(?:(?:um+|uh+|erm|oh|ok|okay|so|right)\s*,?\s+)*"
 _FRAME = (_HESITATE + r"(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|question|request|thing|ask)|"
+          # "Yeah nah, ...": a spoken opener that answers nothing asked (what it leads is read)
+          r"yeah nah|nah yeah|yeah no|(?:right|ok|okay|alright) so|further|furthermore|"
           + _HESITATE + r"(?:a\s+)?(?:quick\s+)?note (?:to self|for (?:the\s+)?(?:\S+\s+){0,2}?(?:guys|team|robots|operators|crew|folks|people|lads|techs))")
 _SIGN_OFF = (r"(?:(?:ok|okay|right|anyway|anyways)\s*,?\s+)?(?:i\s+)?(?:got to|have to|must|gotta)\s+(?:run|dash|fly)|ttyl|cya|see ya|"
-             r"(?:and\s+)?(?:please\s+)?do the needful|mind(?: you)?|(?:you|ya)\s+hear(?:\s+me)?|(?:go|let's go|move it|off you go|go go go|chop chop)")
+             r"(?:and\s+)?(?:please\s+|kindly\s+)?do the needful|ship it|sweet as|grand|lovely|"
+             r"mind(?: you)?|(?:you|ya)\s+hear(?:\s+me)?|(?:go|let's go|move it|off you go|go go go|chop chop)")
 
 #: a briefing that announces itself: "quick safety brief before we start" (its "before" orders no work)
 _BRIEF = (r"(?:(?:a|our|the)\s+)?(?:(?:quick|short|brief|little)\s+)?(?:safety\s+)?(?:brief|briefing|rundown|reminder)\s+before\s+(?:we|you|they)\s+"
           r"(?:start|begin|get going|kick off|get started)")
 
 #: what may open a clause of the user's own words: "and", "so", "I think"
-_SO = r"(?:(?:and|but|so|ok so|okay so|i think|i guess|i believe|honestly)\s+)?"
+_SO = r"(?:(?:and|but|so|ok so|okay so|right so|ah sure|i think|i guess|i believe|honestly)\s+)?"
 
 
 def _clause_starts(w: Words) -> list[int]:
     n = len(w)
     return [0] + [i + 1 for i, t in enumerate(w.tokens) if t in _BOUNDS and i + 1 < n]
+
+
+#: a name that signs the message: "Henrik", "H Pemberton (ret.)", "Dr Ana Costa"
+_SIGNATURE = re.compile(r"(?:[A-Z][a-z]*\.?\s*){1,4}(?:\(\s*[A-Za-z]{2,5}\s*\.?\s*\)\s*)?")
 
 
 def use_own_words(w: Words) -> list[str]:
@@ -422,7 +445,7 @@ def use_own_words(w: Words) -> list[str]:
         w.use(0, n)
     # "Best regards, Henrik": a name after the sign-off that ends the message
     for k, (a, b) in enumerate(out):
-        if b < n and w.tokens[b] == "," and re.fullmatch(_THANKS, w.joined(a, b)) and n - b - 1 in (1, 2):
+        if b < n and w.tokens[b] == "," and re.fullmatch(_THANKS, w.joined(a, b)) and _SIGNATURE.fullmatch(w.source(b + 1, n)):
             out[k] = (a, n)
             w.use(a, n)
     return [w.source(a, b) for a, b in sorted(out)]

@@ -233,8 +233,9 @@ def _cased(typed: str, new: str) -> str:
 
 #: a word (or "w/", "w/o", "w/out", "b4"; a possessive's noun), with the point after it when a lower-case word,
 #: a number, a sign or "POI" follows; or "w/" glued to its noun ("w/IR")
-_WORD = re.compile(r"(?<![\w'’-])(?:([wW]/)(?!o\b|out\b)(?=[A-Za-z])|([A-Za-z]+(?:/(?:o|out)?)?|[bB]4)(\.(?=\s*(?:[a-z0-9_+&,;(]|POIs?\b|$)))?"
-                   r"(?![\w-])(?!['’](?!s\b))|(" + dialect.APOSTROPHE_PATTERN + "))")
+#: (a dialect form or phrase first: "an di" is one, before "an" is a word of its own)
+_WORD = re.compile(r"(?<![\w'’-])(?:(" + dialect.APOSTROPHE_PATTERN + r")|([wW]/)(?!o\b|out\b)(?=[A-Za-z])|([A-Za-z]+(?:/(?:o|out)?)?|[bB]4)"
+                   r"(\.(?=\s*(?:[a-z0-9_+&,;(]|POIs?\b|$)))?(?![\w-])(?!['’](?!s\b)))")
 
 
 def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[Respelling]]:
@@ -253,13 +254,13 @@ def respell(text: str, names: frozenset[str] = frozenset()) -> tuple[str, list[R
     found.clear()
 
     def word(m: re.Match[str]) -> str:
-        if m.group(1):  # "w/IR"
-            found.append(Respelling(m.group(1), "with", m.start(), m.end()))
+        if m.group(2):  # "w/IR"
+            found.append(Respelling(m.group(2), "with", m.start(), m.end()))
             return "with "
-        if m.group(4):  # "readin'", "y'all", "an' a'": a dialect form with an apostrophe
-            found.append(Respelling(m.group(4), dialect.written_out(m.group(4)) or m.group(4), m.start(), m.end()))
-            return _cased(m.group(4), found[-1].read_as)
-        typed, point = m.group(2), m.group(3) or ""
+        if m.group(1):  # "readin'", "y'all", "an' a'", "an di": a dialect form with an apostrophe, or a phrase
+            found.append(Respelling(m.group(1), dialect.written_out(m.group(1)) or m.group(1), m.start(), m.end()))
+            return _cased(m.group(1), found[-1].read_as)
+        typed, point = m.group(3), m.group(4) or ""
         low = typed.lower()
         if low in names:
             return m.group(0)

@@ -62,6 +62,8 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     text = re.sub(r"\b(max|min|approx|ca)\.\s*(?=\d|one\b|a single\b)", r"\1 ", text, flags=re.I)
     # "i.e. let them share", "e.g. the cone", "Dr. Okafor": an abbreviation's point ends no sentence
     text = re.sub(r"\b(i\.e|e\.g|viz|dr|mr|mrs|ms|prof)\.(?=\s)", r"\1", text, flags=re.I)
+    # "Yours faithfully, H. Pemberton (ret.)": a signature's initial ends no sentence
+    text = re.sub(r"(?<=, )([A-Z])\.\s+(?=[A-Z][a-z]+(?:\s*\([^)]*\))?\s*$)", r"\1 ", text)
     text = _LOST_STOP.sub(". ", text)
     text = _AND_AFTER.sub("and afterwards", text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)

@@ -292,7 +292,7 @@ class Words:
         if not all(is_hesitation(t) for t in self.tokens[a:b] if is_slip(t)):
             return False
         return not any(u and meaningful(t) for t, u in zip(self.tokens[:a], self.used[:a], strict=True)) or \
-            self.tokens[b:b + 1] in (["and"], ["also"], ["plus"])
+            [t for t in self.tokens[b:b + 2] if t != ","][:1] in (["and"], ["also"], ["plus"])  # ("the cone, eh, and the bucket")
 
     def _after_constraint(self, a: int) -> bool:
         """Is the nearest meaningful word before token a, past function words, a constraint word a
