@@ -58,6 +58,7 @@ def test_a_patois_request_is_read() -> None:
     "Pray take a heat image of poi_2. Yours faithfully, J. Okafor (retd.)",
     "I hope this note finds you well and the weather fine. Heat image of poi_2. Thanks for all your work.",
     "Please do the needful: a heat image of poi_2. Ship it.",
+    "Control to all units. The weather's turning, so keep it snappy. Heat image of poi_2.",
 ])
 def test_registers_around_the_request_carry_no_work(text: str) -> None:
     assert tasks(text) == {T2: []}

@@ -25,7 +25,7 @@ from fleet.language.offline.words import CONSTRAINT_WORDS, Words
 _TOPIC = (r"(?:the\s+)?(?:weather|wind|winds|sky|skies|ground|terrain|floor|battery|batteries|battery level|charge|"
           r"visibility|lighting|conditions|forecast|comms|radio|signal|wifi|network|morale|coffee|coffee machine|kettle|printer|vending machine)")
 _STATE = (r"(?:fine|good|ok|okay|low|calm|clear|dry|wet|damp|sunny|cloudy|overcast|windy|full|charged|normal|nominal|"
-          r"moderate|great|nice|green|stable|strong|mild|decent|excellent|perfect|fair|light|weak|high|broken|broken again)")
+          r"moderate|great|nice|green|stable|strong|mild|decent|excellent|perfect|fair|light|weak|high|broken|broken again|turning)")
 #: "weather fine", "Weather's fine", "the ground is dry", "battery ok", "sky clear", "the weather is supposed to be fine"
 _CONDITION = (_TOPIC + r"(?:\s*'s|\s+is|\s+are|\s+looks?|\s+seems?)?(?:\s+(?:supposed|expected|forecast|meant|going|likely) to be)?"
               r"(?:\s+(?:all|very|quite|pretty|fairly|mostly|looking))?\s+" + _STATE)
@@ -44,7 +44,9 @@ _WEATHER_NOW = (r"(?:it's|it is)\s+(?:raining|snowing|sunny|windy|cloudy|drizzli
                 r"(?:so\s+)?(?:we|i)(?:'ll|\s+will|\s+can|\s+are going to|'re going to|\s+plan to)?\s+set (?:up|things up|everything up)\s+(?:outdoors|outside|indoors|inside)")
 #: "no rush", "take your time", "no hurry at all": no deadline (the schedule is as short as it can be anyway)
 _URGENCY = (r"(?:there's\s+|there is\s+)?no\s+(?:rush|hurry|pressure|time pressure|deadline)(?:\s+(?:at all|today|on this))?|"
-            r"take\s+(?:your|you're|ur)\s+time|whenever you are ready|whenever you're ready")
+            r"take\s+(?:your|you're|ur)\s+time|whenever you are ready|whenever you're ready|"
+            # "so keep it tight": a hurry without a deadline
+            r"(?:so\s+)?keep it (?:tight|brief|snappy|quick)")
 #: "Ticket #4471", "Ticket FLD-221", "Ref. 17", "Work order 88": the record the request is filed under
 #: and "Shift log 0340", "Scene 12", "Audit requirement 4.2": a log's, a script's or an audit's entry
 _RECORD = (r"(?:ticket|ref|reference|work order|case|request|(?:shift |daily |ops )?log|log entry|scene|(?:audit )?requirement|clause|section)"
