@@ -403,6 +403,8 @@ def use_own_words(w: Words) -> list[str]:
         for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True),
                                (_LATER, False), (_META, True), (_FRAMING, False), (_WHEN_RUN, True),
                                (_VOCATIVE, True), (_FRAME, True), (_SIGN_OFF, False), (_BRIEF, False)):
+            if pattern is _SIGN_OFF and w.tokens[hi:hi + 1] == [":"] and w.tokens[hi - 1] in ("mind", "you"):
+                continue  # "the one job, mind you: ...": an aside inside a heading, read with it
             if re.fullmatch(_SO + r"(?:" + pattern + ")", clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
                 out.append((lo, hi))
                 w.use(lo, hi)
