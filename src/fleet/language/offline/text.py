@@ -98,6 +98,19 @@ _CHECKBOX = re.compile(r"\s*\[\s*[xX\u2713\u2714]?\s*\]\s*")
 _NUMBERED_LINE = re.compile(r"^([ \t]*)(\d{1,2})\.(?=[ \t]+\S)", re.M)
 
 
+#: "1. Visual, POI 2. 2. Thermal, POI 2.": item numbers inside a line, each after a sentence's end
+_NUMBERED_INLINE = re.compile(r"(?:^|(?<=[.!?;]))([ \t]*)(\d{1,2})\.(?=[ \t]+[A-Za-z])")
+
+
+def _inline_items(text: str) -> str:
+    """Item numbers said in a line, read as "1)" as at the start of a line, when they count 1, 2, 3, ...
+    (a lone "2." after "POI 2." may be the place's number repeated, or nothing of a list)."""
+    found = list(_NUMBERED_INLINE.finditer(text))
+    if len(found) < 2 or [int(m.group(2)) for m in found] != list(range(1, len(found) + 1)):
+        return text
+    return _NUMBERED_INLINE.sub(r"\1\2)", text)
+
+
 #: "Sequence:" (or "Order:", "In this order:") on a line of its own, over numbered or bulleted lines: the items in turn
 _ORDERED_LIST = re.compile(r"^[ \t]*(?:the\s+)?(?:sequence|order|steps in order|in this order|in the following order)[ \t]*:[ \t]*\n"
                            r"((?:[ \t]*(?:\d{1,2}[.)]|[-*•])[ \t]+[^\n]*\S[^\n]*(?:\n|$))+)", re.I | re.M)
@@ -119,7 +132,7 @@ def list_lines(text: str) -> str:
     """Items of a list one a line as the parser reads them: a numbered item ("1. ...") as "1) ...",
     under "Sequence:" on a line of its own each item after the one before ("X. Then Y."), and a
     bullet ("- ...") ending at its line (the line after it is not part of it)."""
-    return _BULLET_LINE.sub(r"\1.", _NUMBERED_LINE.sub(r"\1\2)", _ORDERED_LIST.sub(_in_turn, text)))
+    return _BULLET_LINE.sub(r"\1.", _NUMBERED_LINE.sub(r"\1\2)", _inline_items(_ORDERED_LIST.sub(_in_turn, text))))
 
 
 #: "- RGB at POI 1", "* IR at POI 2", "• both at POI 2": a line of a bulleted list

@@ -206,10 +206,10 @@ class ClauseReader(ReaderState):
                 pass  # "and afterwards, only when X is done, Y": X relates to Y, and Y is the later step
             elif carry[0] != ",":
                 (lab, sp), carry = carry, (",", (0, 0))
-            if frame.in_order and not here and len(groups) == 1 and not (frame.senses or frame.all_senses or frame.negative) and frame.mentions \
+            if frame.in_order and not here and len(groups) == 1 and not (frame.senses or frame.all_senses or frame.negative or frame.action) \
                     and all(m.kind == "ref" and m.said in _THE_WORK_SAID for m in frame.mentions):
-                # "Do them in exactly this order." as a sentence of its own: the work said before, in
-                # the order it was said; it adds no work
+                # "Do them in exactly this order.", "In that order." as a sentence of its own: the work
+                # said before, in the order it was said; it adds no work
                 chain = [idx for idx, f in enumerate(self.reading.frames) if f.sentence < k and f.kind == "inspect" and not f.negative]
                 if len(chain) > 1:
                     self.reading.relations.extend(itertools.pairwise(chain))

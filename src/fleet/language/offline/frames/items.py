@@ -41,6 +41,8 @@ _MOD_OR_SHOT = r"(?:" + MOD + r"|photo|picture|video)"
 
 #: nouns of a kind of work ("both kinds", "the thermal type"), and what a kind may be of when it names
 #: the instruments ("both kinds of camera")
+#: the items of a list said before, as the subject of their order ("Steps strictly in that order")
+_LIST_SAID = re.compile(r"(?:(?:all|the|these|those|all the|all of the)\s+)?(?:steps|items|lines|entries)(?:\s+(?:are|must be|should be|are to be|to be)(?:\s+(?:done|run|carried out|performed))?)?")
 _KINDS = r"kinds?|types?|sorts?|varieties|variety|flavou?rs?"
 _KIND_INSTRUMENT = r"cameras?|cams?|sensors?|sensing|imaging|imagers?|instruments?|data|readings?"
 
@@ -429,6 +431,8 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:strictly\s+|exactly\s+|precisely\s+)?in (?:exactly\s+|precisely\s+)?(?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
                                r"(?:strictly\s+|exactly\s+)?one (?:task |job |check |thing |inspection )?after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
             w.use(a, b)
+            if a and _LIST_SAID.fullmatch(w.joined(0, a)):
+                w.use(0, a)  # "Steps strictly in that order.": the items of the list said before, their order
             items.append(Item(a, b, "in_order"))
         for a, b, _m in w.find(r"respectively|in (?:the same|that) order respectively", free=True):
             w.use(a, b)

@@ -728,6 +728,8 @@ _EACH_AFTER_PREVIOUS = (r",?\s*each(?: one)? (?:only )?(?:after|once|when) the (
 
 #: a free order with its scope (see `Reader._free_orders`): "across" names a free order between places
 _LEFT_TO = r"(?:left\s+(?:up\s+)?to|up\s+to)\s+(?:you|us|them|(?:the\s+)?(?:scheduler|planner|robots|system|team|operator|optimizer|optimiser))"
+#: "at your discretion", "at operator discretion": the order is left to whoever runs the work
+_AT_DISCRETION = r"at\s+(?:the\s+)?(?:your|their|our|(?:operator|scheduler|planner|team|robots?)(?:\s*'s|s\s*')?)\s+discretion"
 _FREE = r"(?:is\s+(?:free|open|flexible|up to you|not important|unimportant|" + _LEFT_TO + r")|(?:does not|doesn't|do not|don't)\s+matter|can be anything)"
 _PLACE_WORDS = r"(?:pois?|points?(?: of interest)?|places?|spots?|sites?|locations?|targets?)"
 _SCOPED_FREE = (r"(?:at|for|on|within|inside)\s+(?:\S+\s+){1,4}?,?\s*(?:the\s+)?(?:order|sequence)\s+" + _FREE + r"|"
@@ -766,7 +768,7 @@ _OF_THE_REST = r"\b(?:others|rest|remaining|otherwise|apart from that|beyond tha
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
 _ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)(?:\s+whatsoever)?|"
               # "the schedule is unconstrained", "the order is left to the scheduler": no order at all
-              r"(?:the\s+)?(?:schedule|timing|sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:unconstrained|" + _LEFT_TO + r")|"
+              r"(?:the\s+)?(?:schedule|timing|sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:unconstrained|" + _LEFT_TO + r"|" + _AT_DISCRETION + r")|"
               r"(?:the\s+)?(?:schedule|timing|sequencing|ordering)\s+is\s+(?:free|open|flexible)|"
               # "no sequencing needed", "nothing fancy about sequencing"
               r"no (?:sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:needed|required|necessary|wanted)|"

@@ -1,0 +1,38 @@
+"""Item numbers inside one line ("1. ... 2. ..."), an order of the work said as a sentence of its own
+("In that order.", "The steps in exactly this order."), and an order left to someone's discretion."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.language.test_frame_meaning import T1, T2, V1, V2, read, refused
+
+
+def test_inline_item_numbers_are_items_and_order_nothing() -> None:
+    assert read("1. Photo at POI 1. 2. Heat scan at POI 2.") == {V1: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "1. Heat scan, POI 1. 2. Photo, POI 1. 3. Photo, POI 2. The steps in exactly this order.",
+    "1) Heat scan, POI 1. 2) Photo, POI 1. 3) Photo, POI 2. In that order.",
+    "Heat scan, POI 1. Photo, POI 1. Photo, POI 2. Items to be done in this order.",
+])
+def test_an_order_said_alone_chains_the_work_said_before(text: str) -> None:
+    assert read(text) == {T1: [], V1: [T1], V2: [V1]}
+
+
+def test_inline_numbers_out_of_count_are_not_items() -> None:
+    # "2." after "POI 2." that counts nothing is no item number: still reported, not dropped
+    assert refused("Photograph POI 2. 2. Heat scan POI 1.")
+
+
+@pytest.mark.parametrize("text", [
+    "Heat-scan and photograph POI 1, order at your discretion.",
+    "Heat-scan and photograph POI 1. Sequence at operator discretion.",
+])
+def test_an_order_at_discretion_is_free(text: str) -> None:
+    assert read(text) == {T1: [], V1: []}
+
+
+def test_an_order_at_discretion_beside_an_order_said_is_refused() -> None:
+    assert refused("Heat-scan POI 1, then photograph it. Sequence at your discretion.")
