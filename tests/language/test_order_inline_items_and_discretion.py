@@ -36,3 +36,16 @@ def test_an_order_at_discretion_is_free(text: str) -> None:
 
 def test_an_order_at_discretion_beside_an_order_said_is_refused() -> None:
     assert refused("Heat-scan POI 1, then photograph it. Sequence at your discretion.")
+
+
+@pytest.mark.parametrize("text", [
+    "Photograph POI 1. The heat scan of POI 1 is to follow it. POI 2: heat scan only.",
+    "Photograph POI 1. A heat scan of the same point comes after that. POI 2: heat scan only.",
+    "Photograph POI 1. Heat scan of POI 1 must follow it. Heat-scan POI 2 too.",
+])
+def test_work_said_to_follow_it_comes_after_the_sentence_before(text: str) -> None:
+    assert read(text) == {V1: [], T1: [V1], T2: []}
+
+
+def test_work_said_to_follow_it_with_nothing_before_is_refused() -> None:
+    assert "is to follow it" in refused("The heat scan of POI 1 is to follow it. Photograph POI 1.")

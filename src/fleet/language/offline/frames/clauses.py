@@ -86,8 +86,8 @@ class ClauseReader(ReaderState):
             (r"second|secondly|third|thirdly|(?:the\s+)?(?:very\s+)?last(?:\s+(?:thing|step|task|job|one)(?:\s+(?:of all|to do|to be done|on the list))?|\s+of all)?|lastly", "then"),
             (r"(?:only\s+)?(?:before|prior to|ahead of)(?:\s+(?:you|we|they|starting|beginning|doing))?", "before"),
             (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
-             r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
-            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|preceding|come before|comes before|coming before|go before|goes before|going before)", "before"),
+             r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to|is to|are to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
+            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to|is to|are to)\s+)?(?:precede|precedes|preceding|come before|comes before|coming before|go before|goes before|going before)", "before"),
             # "X is a precondition for (the start of) Y", "X are prerequisites to Y": X before Y
             (r"(?:is|are|(?:must|should|will|shall)\s+be)\s+(?:(?:a|an|the)\s+)?(?:(?:necessary|hard|strict|firm)\s+)?(?:precondition|prerequisite|pre-requisite|requirement|"
              r"condition|must)s?\s+(?:for|of|to|before)(?:\s+(?:the\s+)?(?:start|beginning|starting|commencement)\s+of)?", "before"),

@@ -114,6 +114,7 @@ class Reader(ItemReaders, ClauseReader):
             if re.search(r"\b(?:order|sequence|one after (?:the other|another))\b", w.joined(0, a)):
                 w.use(a, b)  # "Do them in this order, each one only after the previous is done": that order said again
         self._labels(w)
+        after_before = self._after_sentence_before(w)
         self._said_not_planned(w)
         # "POI 2 is by the freezer": the place of a statement is no work of the action said before
         self._intro = self._intro or stated > 0
@@ -319,6 +320,8 @@ class Reader(ItemReaders, ClauseReader):
         mine = self.reading.frames[first_frame:]
         self._relate_steps(w, first_frame, step_refs)
         self.labels.relate(w, self.reading, first_frame, label_defs, label_orders)
+        if after_before is not None:
+            self._follow_sentence_before(k, first_frame, after_before)
         self._sense_scope(mine)
         self._completes_sentence_before(k, first_frame)
         for f in mine:
@@ -535,6 +538,26 @@ class Reader(ItemReaders, ClauseReader):
             f.missing = f.missing + scopes[0].missing
             f.agent = f.agent or scopes[0].agent
         scopes[0].kind, scopes[0].missing = "senses", []
+
+    def _after_sentence_before(self, w: Words) -> str | None:
+        """"Visual survey of POI 2 is to follow it.", "The photo comes after that.": the sentence's
+        work after that of the sentence before (its words used; the order is related once read)."""
+        found = w.find(_FOLLOWS_IT, free=True)
+        if not found or found[-1][1] != len(w) or found[-1][0] == 0 or any(w.used[: found[-1][0]]) \
+                or re.search(r"\b(?:then|after|before|first|once|when|until|and|or|but|not|never)\b", w.joined(0, found[-1][0])):
+            return None
+        a, b, _m = found[-1]
+        w.use(a, b)
+        return w.source(a, b)
+
+    def _follow_sentence_before(self, k: int, first_frame: int, said: str) -> None:
+        frames = self.reading.frames
+        mine = [i for i in range(first_frame, len(frames)) if frames[i].kind == "inspect" and not frames[i].negative]
+        before = [i for i in range(first_frame) if frames[i].sentence == k - 1 and frames[i].kind == "inspect" and not frames[i].negative]
+        if not mine or not before:
+            self.reading.unread.append((said, "an order said of the work before, but no work was said before it"))
+            return
+        self.reading.relations.extend((x, y) for x in before for y in mine)
 
     def _completes_sentence_before(self, k: int, first_frame: int) -> None:
         """"POI 1 first, POI 2 second. Both sensors at each.": senses said alone (at most "at each")
@@ -790,6 +813,11 @@ def _unknown(token: str) -> bool:
 
 def _an(word: str) -> str:
     return "an" if word[:1] in "aeiou" else "a"
+
+
+#: "... is to follow it", "... comes after that" closing a sentence: after the work of the sentence before
+_FOLLOWS_IT = (r"(?:(?:is to|are to|must|should|will|shall|has to|have to|needs to|need to)\s+)?"
+               r"(?:follows?|comes? after|goes? after|happens? after|(?:be\s+)?done after)\s+(?:it|that|this|them|those|these)")
 
 
 #: "thermal cam -> poi_2": an arrow before places sends the work there (before work it may be an order, left as said)
