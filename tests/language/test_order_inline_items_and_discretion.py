@@ -49,3 +49,20 @@ def test_work_said_to_follow_it_comes_after_the_sentence_before(text: str) -> No
 
 def test_work_said_to_follow_it_with_nothing_before_is_refused() -> None:
     assert "is to follow it" in refused("The heat scan of POI 1 is to follow it. Photograph POI 1.")
+
+
+@pytest.mark.parametrize("text", [
+    "At both points, take the heat scan first and the photo after it.",
+    "Heat-scan POI 1 and POI 2 first, and the photos after that.",
+])
+def test_work_after_and_said_after_it_is_the_later(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2] if "POI 1 and" in text else [T1], V2: [T1, T2] if "POI 1 and" in text else [T2]}
+
+
+def test_the_same_pattern_said_again_after_a_colon_is_read_as_said() -> None:
+    text = "Photograph POI 2, then heat-scan it. Same procedure for POI 1: photo, then heat scan."
+    assert read(text) == {V2: [], T2: [V2], V1: [], T1: [V1]}
+
+
+def test_the_same_pattern_with_no_order_after_the_colon_is_refused() -> None:
+    assert "Same procedure" in refused("Photograph POI 2, then heat-scan it. Same procedure for POI 1: photo, heat scan.")

@@ -64,12 +64,13 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     text = re.sub(r"\b(i\.e|e\.g|viz|dr|mr|mrs|ms|prof)\.(?=\s)", r"\1", text, flags=re.I)
     text = _LOST_STOP.sub(". ", text)
     text = _AND_AFTER.sub("and afterwards", text)
+    text = _AND_WORK_AFTER_IT.sub(r"and then \1", text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out: list[tuple[str, bool]] = []
     semi = False
     for part in parts:
         ends_semi = part.rstrip().endswith(";")
-        clauses = [p for p in _place_order_clauses(part.strip().rstrip(".!?;").strip()) if p]
+        clauses = [p for p in _place_order_clauses(_same_pattern(part.strip().rstrip(".!?;").strip())) if p]
         out.extend((p, semi and k == 0) for k, p in enumerate(clauses))
         if clauses:
             semi = ends_semi
@@ -154,6 +155,23 @@ def stop_labelled_lines(text: str) -> str:
 #: afterwards" ("and after POI 1 is done, ..." and "and after both of those, ..." keep their clause)
 _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had|gets?|got|been|done|finished|complete|completed|"
                         r"that|this|which|it|its|their|they|them|you|we|both|those|these|all|each|either)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
+
+
+#: "do the photo first and the heat scan after it": the work after "and" is the later, as "and then ..." says
+_AND_WORK_AFTER_IT = re.compile(r"\band\s+((?:the|a|an)\s+[\w-]+(?:\s+[\w-]+)?)\s+after\s+(?:it|that)(?=\s*(?:[.,;!?]|$))", re.I)
+
+
+#: "Same pattern at POI 2: thermal, then visual.": the pattern is said again in full after the colon
+_SAME_PATTERN = re.compile(r"(?:the\s+)?same\s+(?:pattern|procedure|drill|routine|deal|thing|again)\s+(?=(?:at|for|on)\s+[^:,.]{1,30}:\s*\S)", re.I)
+
+
+def _same_pattern(sentence: str) -> str:
+    """The work said after the colon, when it says its own order (else "the same" may carry an order
+    of the work before that the words after the colon leave out, and it stays to be reported)."""
+    m = _SAME_PATTERN.match(sentence)
+    if not m or not _ORDER_WORD.search(sentence[sentence.index(":", m.end()):]):
+        return sentence
+    return sentence[m.end():]
 
 
 def _place_order_clauses(sentence: str) -> list[str]:
