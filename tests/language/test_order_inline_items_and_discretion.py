@@ -66,3 +66,19 @@ def test_the_same_pattern_said_again_after_a_colon_is_read_as_said() -> None:
 
 def test_the_same_pattern_with_no_order_after_the_colon_is_refused() -> None:
     assert "Same procedure" in refused("Photograph POI 2, then heat-scan it. Same procedure for POI 1: photo, heat scan.")
+
+
+@pytest.mark.parametrize("text", [
+    "Heat-scan POI 1 and POI 2. When both of these are finished, photograph both of them.",
+    "Heat-scan POI 1 and POI 2; once both of them have been done, photos at both POIs.",
+])
+def test_both_of_those_done_is_the_two_said_before(text: str) -> None:
+    assert read(text) == {T1: [], T2: [], V1: [T1, T2], V2: [T1, T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Cue 1: photo at POI 1. Cue 2: heat scan at POI 1, not before cue 1 is done.",
+    "Step 1: photo at POI 1. Step 2: heat scan at POI 1, not before step 1.",
+])
+def test_not_before_a_labelled_item_is_after_it(text: str) -> None:
+    assert read(text) == {V1: [], T1: [V1]}

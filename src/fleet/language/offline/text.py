@@ -65,6 +65,7 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     text = _LOST_STOP.sub(". ", text)
     text = _AND_AFTER.sub("and afterwards", text)
     text = _AND_WORK_AFTER_IT.sub(r"and then \1", text)
+    text = _BOTH_OF_THOSE_DONE.sub("both", text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out: list[tuple[str, bool]] = []
     semi = False
@@ -157,6 +158,8 @@ _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had
                         r"that|this|which|it|its|their|they|them|you|we|both|those|these|all|each|either)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
 
 
+#: "once both of those are done": the two said before, as "once both are done" says them
+_BOTH_OF_THOSE_DONE = re.compile(r"\bboth of (?:those|these|them)(?=\s+(?:are|were|have|had|get|got)\b)", re.I)
 #: "do the photo first and the heat scan after it": the work after "and" is the later, as "and then ..." says
 _AND_WORK_AFTER_IT = re.compile(r"\band\s+((?:the|a|an)\s+[\w-]+(?:\s+[\w-]+)?)\s+after\s+(?:it|that)(?=\s*(?:[.,;!?]|$))", re.I)
 

@@ -12,7 +12,7 @@ from fleet.language.offline.frames.model import Frame, Reading
 from fleet.language.offline.words import Words
 
 #: nouns that name an item of a list by its label
-_NOUN = r"(?:step|objective|item|task|part|stage|phase|goal)"
+_NOUN = r"(?:step|objective|item|task|part|stage|phase|goal|cue)"
 _NUMBERS = {"one": "1", "two": "2", "three": "3", "four": "4", "five": "5", "six": "6", "first": "1", "second": "2", "third": "3", "fourth": "4"}
 _KEY = r"(\d|one|two|three|four|five|six|first|second|third|fourth|[a-h]|i|ii|iii|iv|v|vi)(?![\w'])"
 #: "Step 1:", "Objective two -": a labelled item where a piece starts
@@ -21,7 +21,8 @@ _DEFINITION = re.compile(r"(" + _NOUN + r")\s+" + _KEY + r"\s*(?::|-|–|—)")
 _REFERENCE = re.compile(r"(?:(" + _NOUN + r")\s+)?(?:\(\s*" + _KEY + r"\s*\)|" + _KEY + r")")
 #: the connective of an order said of labelled items, and what "before" it means
 _BEFORE = re.compile(r"(?:only\s+)?(?:before|prior to|ahead of|precedes?|preceding|comes? before)")
-_AFTER = re.compile(r"(?:only\s+)?(?:after|following|once|when|subsequent to|follows?|comes? after)")
+#: ("not before cue 1 is complete" is after it: the "not" is read with its connective, never left out)
+_AFTER = re.compile(r"(?:only\s+)?(?:after|following|once|when|subsequent to|follows?|comes? after)|not\s+(?:before|prior to|ahead of|until|till)")
 #: words between a label and the connective of its order ("item (2) must happen after ...")
 _LINK = frozenset(["must", "shall", "should", "will", "is", "are", "to", "has", "have", "needs", "need", "can", "may", "only", "be", "been",
                    "get", "gets", "happen", "happens", "take", "takes", "place", "done", "completed", "finished", "complete", "carried",
