@@ -66,12 +66,14 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     text = re.sub(r"(?<=, )([A-Z])\.\s+(?=[A-Z][a-z]+(?:\s*\([^)]*\))?\s*$)", r"\1 ", text)
     text = _LOST_STOP.sub(". ", text)
     text = _AND_AFTER.sub("and afterwards", text)
+    text = _AND_WORK_AFTER_IT.sub(r"and then \1", text)
+    text = _BOTH_OF_THOSE_DONE.sub("both", text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out: list[tuple[str, bool]] = []
     semi = False
     for part in parts:
         ends_semi = part.rstrip().endswith(";")
-        clauses = [p for p in _place_order_clauses(part.strip().rstrip(".!?;").strip()) if p]
+        clauses = [p for p in _place_order_clauses(_same_pattern(part.strip().rstrip(".!?;").strip())) if p]
         out.extend((p, semi and k == 0) for k, p in enumerate(clauses))
         if clauses:
             semi = ends_semi
@@ -100,6 +102,19 @@ _CHECKBOX = re.compile(r"\s*\[\s*[xX\u2713\u2714]?\s*\]\s*")
 _NUMBERED_LINE = re.compile(r"^([ \t]*)(\d{1,2})\.(?=[ \t]+\S)", re.M)
 
 
+#: "1. Visual, POI 2. 2. Thermal, POI 2.": item numbers inside a line, each after a sentence's end
+_NUMBERED_INLINE = re.compile(r"(?:^|(?<=[.!?;]))([ \t]*)(\d{1,2})\.(?=[ \t]+[A-Za-z])")
+
+
+def _inline_items(text: str) -> str:
+    """Item numbers said in a line, read as "1)" as at the start of a line, when they count 1, 2, 3, ...
+    (a lone "2." after "POI 2." may be the place's number repeated, or nothing of a list)."""
+    found = list(_NUMBERED_INLINE.finditer(text))
+    if len(found) < 2 or [int(m.group(2)) for m in found] != list(range(1, len(found) + 1)):
+        return text
+    return _NUMBERED_INLINE.sub(r"\1\2)", text)
+
+
 #: "Sequence:" (or "Order:", "In this order:") on a line of its own, over numbered or bulleted lines: the items in turn
 _ORDERED_LIST = re.compile(r"^[ \t]*(?:the\s+)?(?:sequence|order|steps in order|in this order|in the following order)[ \t]*:[ \t]*\n"
                            r"((?:[ \t]*(?:\d{1,2}[.)]|[-*•])[ \t]+[^\n]*\S[^\n]*(?:\n|$))+)", re.I | re.M)
@@ -121,7 +136,7 @@ def list_lines(text: str) -> str:
     """Items of a list one a line as the parser reads them: a numbered item ("1. ...") as "1) ...",
     under "Sequence:" on a line of its own each item after the one before ("X. Then Y."), and a
     bullet ("- ...") ending at its line (the line after it is not part of it)."""
-    return _BULLET_LINE.sub(r"\1.", _NUMBERED_LINE.sub(r"\1\2)", _ORDERED_LIST.sub(_in_turn, text)))
+    return _BULLET_LINE.sub(r"\1.", _NUMBERED_LINE.sub(r"\1\2)", _inline_items(_ORDERED_LIST.sub(_in_turn, text))))
 
 
 #: "- RGB at POI 1", "* IR at POI 2", "• both at POI 2": a line of a bulleted list
@@ -143,6 +158,25 @@ def stop_labelled_lines(text: str) -> str:
 #: afterwards" ("and after POI 1 is done, ..." and "and after both of those, ..." keep their clause)
 _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had|gets?|got|been|done|finished|complete|completed|"
                         r"that|this|which|it|its|their|they|them|you|we|both|those|these|all|each|either)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
+
+
+#: "once both of those are done": the two said before, as "once both are done" says them
+_BOTH_OF_THOSE_DONE = re.compile(r"\bboth of (?:those|these|them)(?=\s+(?:are|were|have|had|get|got)\b)", re.I)
+#: "do the photo first and the heat scan after it": the work after "and" is the later, as "and then ..." says
+_AND_WORK_AFTER_IT = re.compile(r"\band\s+((?:the|a|an)\s+[\w-]+(?:\s+[\w-]+)?)\s+after\s+(?:it|that)(?=\s*(?:[.,;!?]|$))", re.I)
+
+
+#: "Same pattern at POI 2: thermal, then visual.": the pattern is said again in full after the colon
+_SAME_PATTERN = re.compile(r"(?:the\s+)?same\s+(?:pattern|procedure|drill|routine|deal|thing|again)\s+(?=(?:at|for|on)\s+[^:,.]{1,30}:\s*\S)", re.I)
+
+
+def _same_pattern(sentence: str) -> str:
+    """The work said after the colon, when it says its own order (else "the same" may carry an order
+    of the work before that the words after the colon leave out, and it stays to be reported)."""
+    m = _SAME_PATTERN.match(sentence)
+    if not m or not _ORDER_WORD.search(sentence[sentence.index(":", m.end()):]):
+        return sentence
+    return sentence[m.end():]
 
 
 def _place_order_clauses(sentence: str) -> list[str]:

@@ -86,8 +86,8 @@ class ClauseReader(ReaderState):
             (r"second|secondly|third|thirdly|(?:the\s+)?(?:very\s+)?last(?:\s+(?:thing|step|task|job|one)(?:\s+(?:of all|to do|to be done|on the list))?|\s+of all)?|lastly", "then"),
             (r"(?:only\s+)?(?:before|prior to|ahead of)(?:\s+(?:you|we|they|starting|beginning|doing))?", "before"),
             (r"(?:only\s+)?(?:after|following|subsequent to)(?:\s+(?:you|we|they|doing))?|"
-             r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
-            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to)\s+)?(?:precede|precedes|preceding|come before|comes before|coming before|go before|goes before|going before)", "before"),
+             r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to|is to|are to)\s+)?(?:follow|follows|come after|comes after|go after|goes after)", "after"),
+            (r"(?:(?:should|must|will|shall|has to|have to|can|may|need to|needs to|is to|are to)\s+)?(?:precede|precedes|preceding|come before|comes before|coming before|go before|goes before|going before)", "before"),
             # "X is a precondition for (the start of) Y", "X are prerequisites to Y": X before Y
             (r"(?:is|are|(?:must|should|will|shall)\s+be)\s+(?:(?:a|an|the)\s+)?(?:(?:necessary|hard|strict|firm)\s+)?(?:precondition|prerequisite|pre-requisite|requirement|"
              r"condition|must)s?\s+(?:for|of|to|before)(?:\s+(?:the\s+)?(?:start|beginning|starting|commencement)\s+of)?", "before"),
@@ -206,10 +206,10 @@ class ClauseReader(ReaderState):
                 pass  # "and afterwards, only when X is done, Y": X relates to Y, and Y is the later step
             elif carry[0] != ",":
                 (lab, sp), carry = carry, (",", (0, 0))
-            if frame.in_order and not here and len(groups) == 1 and not (frame.senses or frame.all_senses or frame.negative) and frame.mentions \
+            if frame.in_order and not here and len(groups) == 1 and not (frame.senses or frame.all_senses or frame.negative or frame.action) \
                     and all(m.kind == "ref" and m.said in _THE_WORK_SAID for m in frame.mentions):
-                # "Do them in exactly this order." as a sentence of its own: the work said before, in
-                # the order it was said; it adds no work
+                # "Do them in exactly this order.", "In that order." as a sentence of its own: the work
+                # said before, in the order it was said; it adds no work
                 chain = [idx for idx, f in enumerate(self.reading.frames) if f.sentence < k and f.kind == "inspect" and not f.negative]
                 if len(chain) > 1:
                     self.reading.relations.extend(itertools.pairwise(chain))
