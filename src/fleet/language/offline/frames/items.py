@@ -271,7 +271,20 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:before|until|till)\s+(?:anyone|anybody|any robot|either robot)", free=True):
             w.use(a + 1, b)
         for a, b, _m in w.find(r"(?:on|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
+            if self._other_place(w, a, b):
+                continue
             w.use(a, b)  # "the IR camera on one Spot, the RGB camera on the other"
+
+    def _other_place(self, w: Words, a: int, b: int) -> bool:
+        """"Thermal on the warm one. Visual on the other one.": after work at one place, with no robot
+        counted out ("on one Spot"), "on the other (one)" is the other place."""
+        if w.tokens[a] != "on" or w.tokens[a + 1:a + 3] != ["the", "other"] or b - a > 4:
+            return False
+        said = " ".join([f.text.lower() for f in self.reading.frames] + [w.joined(0, a)])
+        if re.search(r"\b(?:one|a|each|either|first)\s+(?:spot|robot|unit|dog|bot)\b", said):
+            return False
+        last = next((f for f in reversed(self.reading.frames) if f.mentions), None)
+        return last is not None and len({p for m in last.mentions for p in m.places}) == 1
 
     def _only_needed(self, w: Words, items: list[Item]) -> None:
         """"Only the visual robot is needed: have it ...", "just Spot-RGB is required:": the robot that

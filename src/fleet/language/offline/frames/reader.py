@@ -280,6 +280,10 @@ class Reader(ItemReaders, ClauseReader):
             if mention.kind == "ref" and mention.said == "it" and mention.lo > 0 and w.tokens[mention.lo - 1] in ("have", "let", "make", "ask", "tell") \
                     and any(x.kind == "agent" for x in items) and re.match(r"(?:" + ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
                 continue  # "Only the visual robot is needed: have it describe both POIs": the robot said
+            if mention.kind == "ref" and mention.said == "it" and mention.lo > 1 and w.tokens[mention.lo - 1] in ("let", "make", "have") \
+                    and w.tokens[mention.lo - 2] == "," and re.search(r"(?:camera|sensor|imager|robot|spot|unit|dog|bot)$", w.joined(0, mention.lo - 2)) \
+                    and re.match(r"(?:" + ACTION_VERBS + r")\b", re.sub(r"^(\w+) (?:only|just|solely)\b", r"\1", w.joined(mention.hi, n))):
+                continue  # "The colour camera, let it look at POI 2": the instrument said before the comma
             if mention.kind == "ref" and mention.said in ("both", "all") and mention.lo > 0 and w.tokens[mention.lo - 1] in ("then", ",", "and") \
                     and w.tokens[mention.hi:mention.hi + 1] == ["to"]:
                 continue  # "then both -> the far POI": the robots go, the place is said after the arrow
