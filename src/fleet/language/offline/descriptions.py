@@ -166,6 +166,11 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
                 out.append(_phrase(words, i, end, found))
                 i = end
                 continue
+        rel = _relative(words, i, hi, lex)
+        if rel is not None:
+            out.append(rel)
+            i = rel.hi
+            continue
         two = re.match(r"of (?:the two (?:pois|points|spots|places|sites|targets|ones)|the two|them|both|the pair)(?: of interest)?\b", words.joined(j + 1, hi))
         # ("the warm one's scan": "one's" is one word, the possessive of "the warm one")
         if toks[i] in _DEFINITE and j + 1 < hi and toks[j] in WARMTH and (toks[j + 1] in _ONE_PLACE or toks[j + 1] == "one's" or two) and not any(words.used[i:j + 2]) \
@@ -189,6 +194,35 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
             continue
         i += 1
     return out
+
+
+#: "the one that's warm", "whichever of them has the ice in it": a place picked by a relative clause
+_RELATIVE_HEAD = re.compile(r"(?:the (?:one|spot|point|place|site|poi|location)|whichever(?: one| of them| of the two(?: pois| points| places| sites)?)?) "
+                            r"(?:that|which|where)? ?('s|is|has|holds|contains|has got|'s got|got)(?: got)? ")
+
+
+def _relative(words: Words, i: int, hi: int, lex: Lexicon) -> Phrase | None:
+    m = _RELATIVE_HEAD.match(words.joined(i, hi) + " ")
+    if m is None:
+        return None
+    k = i + len(m.group(0).split())
+    if k >= hi or any(words.used[i:k]):
+        return None
+    toks = words.tokens
+    being = m.group(1) in ("'s", "is") and not m.group(0).rstrip().endswith("got")
+    if being and toks[k] in WARMTH:
+        # "the one that's warm": how warm it is
+        places = lex.warmth.get(WARMTH[toks[k]], set())
+        return Phrase(i, k + 1, set(places), "" if len(places) == 1 else _why(words, i, k + 1, len(places) > 1))
+    if being:
+        return None  # "the one that's done": not what stands there
+    k += 1 if toks[k] in _DETERMINERS else 0
+    end, found, strong = _run(words, k, hi, lex)
+    if not (found and strong) or any(words.used[k:end]):
+        return None
+    if toks[end:end + 2] in (["in", "it"], ["on", "it"], ["under", "it"], ["inside", "it"]) and not any(words.used[end:end + 2]):
+        end += 2  # "whichever of them has the ice in it"
+    return _phrase(words, i, end, found)
 
 
 def _phrase(words: Words, lo: int, hi: int, found: list[set[str]]) -> Phrase:

@@ -49,14 +49,17 @@ _ONCE_SENSE = r"(?:(?:with|using|by|in)\s+(?:the\s+|a\s+|an\s+)?)?(?:" + MOD + r
 
 #: a robot kept out of the job: "leave/keep <robot> at home", "<robot> stays home", "don't send <robot>"
 #: ("without <robot>" is left unread: it is said inside the clause of the work)
+#: how long a robot is kept out: "today", "this shift", "for this evolution" (one outing, by any name)
+_BENCH_WHEN = (r"(?:\s+(?:today|this time|for (?:now|today|this one)|(?:for\s+)?(?:this|the|today's)\s+(?:shift|game|round|run|session|evolution|sortie|exercise|outing|trial|mission|job|operation|op)))?")
 _BENCH_BEFORE = r"(?:leave|leaving|keep|keeping|don't send|do not send|don't use|do not use|don't bring|do not bring|don't deploy|do not deploy)"
-_BENCH_TAIL = (r"(?:at\s+home|home|behind|back|at\s+(?:the\s+)?(?:base|dock|station)|docked|parked|in\s+reserve|on\s+standby|idle|out(?:\s+of\s+(?:it|this|the\s+(?:job|plan|mission|run)))?|"
+_BENCH_TAIL = (r"(?:at\s+home|home|behind|back|put|at\s+(?:the\s+)?(?:base|dock|station)|docked|parked|in\s+reserve|on\s+standby|idle|out(?:\s+of\s+(?:it|this|the\s+(?:job|plan|mission|run)))?|"
                r"(?:in|at)\s+(?:the|its|their)\s+(?:shed|garage|van|truck|depot|hangar|case|box|bag|locker|charger|kennel|store(?:room)?|lab))"
-               r"(?:\s+(?:today|this time|for (?:now|today|this one)))?")
-_BENCH_AFTER = (r"(?:(?:should|can|will|may|must|is to|gets to)\s+)?(?:stays?|staying|remains?|remaining|sits?|sitting|is staying|is sitting|rests?|resting)\s+"
+               + _BENCH_WHEN)
+# ("Spot-IR, hold at home": the robot addressed, then told to stay)
+_BENCH_AFTER = (r"(?:,\s*)?(?:(?:should|can|will|may|must|is to|gets to)\s+)?(?:stays?|staying|remains?|remaining|sits?|sitting|is staying|is sitting|rests?|resting|holds?|holding)\s+"
                 r"(?:(?:this one|this|it|today's run)\s+)?" + _BENCH_TAIL + r"|(?:(?:is|stays|remains)\s+(?:benched|off|out|off duty|not (?:needed|coming|used|required))"
                 r"|(?:isn't|won't be|will not be)\s+(?:needed|coming|used|required)(?:\s+at all)?)"
-                r"(?:\s+(?:today|this time|for (?:now|today|this one)))?")
+                + _BENCH_WHEN)
 
 
 class ItemReaders(ReaderState):
@@ -277,14 +280,20 @@ class ItemReaders(ReaderState):
 
     def _other_place(self, w: Words, a: int, b: int) -> bool:
         """"Thermal on the warm one. Visual on the other one.": after work at one place, with no robot
-        counted out ("on one Spot"), "on the other (one)" is the other place."""
-        if w.tokens[a] != "on" or w.tokens[a + 1:a + 3] != ["the", "other"] or b - a > 4:
+        counted out ("on one Spot"), "on the other (one)" is the other place, and so is "don't bother
+        with the other one"."""
+        on = w.tokens[a] == "on" or (w.tokens[a] == "with" and a > 0 and w.tokens[a - 1] in ("bother", "deal", "worry"))
+        if not on or w.tokens[a + 1:a + 3] != ["the", "other"] or b - a > 4:
             return False
         said = " ".join([f.text.lower() for f in self.reading.frames] + [w.joined(0, a)])
         if re.search(r"\b(?:one|a|each|either|first)\s+(?:spot|robot|unit|dog|bot)\b", said):
             return False
-        last = next((f for f in reversed(self.reading.frames) if f.mentions), None)
-        return last is not None and len({p for m in last.mentions for p in m.places}) == 1
+        for f in reversed(self.reading.frames):
+            if f.mentions and all(m.kind == "ref" and m.said in ("it", "its", "there") for m in f.mentions):
+                continue  # "take its picture": the place said before it
+            if f.mentions:
+                return len({p for m in f.mentions for p in m.places}) == 1 and all(m.kind == "explicit" or m.said in ("it", "its", "there") for m in f.mentions)
+        return False
 
     def _only_needed(self, w: Words, items: list[Item]) -> None:
         """"Only the visual robot is needed: have it ...", "just Spot-RGB is required:": the robot that

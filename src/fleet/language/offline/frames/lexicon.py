@@ -41,6 +41,9 @@ NEGATION = (r"never mind|(?:don't|do not|dont|never|doesn't|does not|won't|will 
              r"(?:is|are|will be|can be|gets?|has been|have been)\s+(?:deferred|postponed|put off|pushed back|held over|on hold|moved|shifted|rescheduled)"
              r"(?:\s+(?:to|until|till|for)\s+(?:next|another|a later|later|the next|a future)\s+(?:week|day|time|run|sprint|session|month|visit|trial|shift|round|date|sortie))?"
              r"(?:\s+(?:for now|for later|for another day|until later|till later|until further notice))?(?=\s*(?:[,;.:)]|$))|"
+             # a place kept out of the job: "the bucket stays untouched this shift", "POI 1 is closed", "no entry to POI 2"
+             r"(?:(?:stays?|remains?|is left|are left|goes|go)\s+(?:untouched|alone)|(?:is|are)\s+(?:closed|off[- ]limits|out of bounds)|no (?:entry|access|going)\s+(?:to|into|at))"
+             r"(?:\s+(?:today|for now|(?:for\s+)?(?:this|today's)\s+(?:game|shift|round|run|session|time|evolution|trial|sortie|exercise)))?|"
              r"can be (?:skipped|ignored|left out|dropped)|no need (?:for|to)|neither(?:\s+of them)?|skip(?:ping)?|leave out|leaving out|omit(?:ting)?|forget(?: about)?|"
              # work taken back: "scratch the thermal", "cancel the photo", "drop the photos" ("drop by" is a visit)
              # "nobody touches the cone with RGB": no robot does that work there

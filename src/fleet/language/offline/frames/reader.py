@@ -193,8 +193,9 @@ class Reader(ItemReaders, ClauseReader):
         if before_prev:
             w.use(earlier[0][0], earlier[0][1])
             self.reading.headed.add(k)
-        # "Leave POI 2 alone": a negation around its places
-        for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan))", free=True):
+        # "Leave POI 2 alone", "leave the bucket for tomorrow": a negation around its places
+        for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan)|"
+                               r"for (?:tomorrow|later|another day|next time|next week|a later (?:date|visit|run|day)))", free=True):
             w.use(a, a + 1)
             w.use(b - len(lm.group(2).split()), b)
             if lm.group(2) in ("alone", "untouched") and w.tokens[b:b + 1] in (["until"], ["till"], ["before"]):
@@ -622,7 +623,7 @@ class Reader(ItemReaders, ClauseReader):
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         # "For today the work is:", "Today's tasks are -": a lead-in to the list after it
                         r"(?:(?:for\s+)?today\s+)?(?:the|our|today\s*'s|your)\s+(?:work|job|jobs|tasks?|plan)(?:\s+for\s+today)?\s+(?:is|are|will be)\s*(?::|[—–])",
-                        r"out there|over there|in the field|on site"):
+                        r"(?<!things )out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
                 if pattern is _ORDER_LABEL and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "(", ")"):
                     continue  # "nothing fancy about sequencing - ...": not a label

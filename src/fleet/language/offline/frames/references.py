@@ -37,6 +37,7 @@ def resolve_places(r: ReaderState) -> None:
     last: tuple[tuple[str, ...], bool] | None = None  # the places said last, and whether distributively
     # the places said together last ("poi_1 and poi_2") and the sentence, for "the latter", "the first of them"
     several: tuple[tuple[str, ...], int] | None = None
+    ranked: tuple[tuple[str, ...], int] | None = None  # the list a "latter" or "former" was read against
     scope: dict[int, tuple[tuple[str, ...], bool]] = {}
     taken: set[int] = set()  # sentences whose scope a frame took
     other_of: dict[int, tuple[str, ...]] = {}  # "the other one": the places each such mention was read as
@@ -85,8 +86,10 @@ def resolve_places(r: ReaderState) -> None:
             if rank is not None:
                 # "the latter", "the first of those": by its rank among the places said last together
                 # (a place said alone since, in another sentence, leaves it unclear which list is meant)
+                # ("The latter needs both; the former nothing": a rank said in the clause before holds its list)
                 group = last[0] if last is not None and len(last[0]) > 1 else (
-                    several[0] if several is not None and several[1] == f.sentence else None)
+                    several[0] if several is not None and several[1] == f.sentence else
+                    ranked[0] if ranked is not None and ranked[1] == f.sentence - 1 else None)
                 apart = said_in.get(f.sentence) or said_in.get(f.sentence - 1, [])
                 if group is None and len(apart) == 2:
                     # "Scan the cone first, then the ice bucket. The latter ...": the two places of the
@@ -95,7 +98,7 @@ def resolve_places(r: ReaderState) -> None:
                 if group is not None and rank <= len(group):
                     places.append(group[rank - 1] if rank > 0 else group[-1])
                     # "Don't start on the latter until the former is done": the other rank refers to the same list
-                    several = (group, f.sentence)
+                    several = ranked = (group, f.sentence)
                 else:
                     r.reading.unread.append((m.said, "which place? several must be said before"))
             elif ((re.fullmatch(r"both|them both|(?:both|the two|the pair) of (?:them|these|those)", m.said) and (last is None or len(last[0]) != 2))
