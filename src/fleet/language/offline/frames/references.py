@@ -86,10 +86,10 @@ def resolve_places(r: ReaderState) -> None:
             if rank is not None:
                 # "the latter", "the first of those": by its rank among the places said last together
                 # (a place said alone since, in another sentence, leaves it unclear which list is meant)
-                # ("The latter needs both; the former nothing": a rank said in the clause before holds its list)
+                # ("The latter needs both; the former nothing": a rank said in the clause a semicolon joins holds its list)
                 group = last[0] if last is not None and len(last[0]) > 1 else (
                     several[0] if several is not None and several[1] == f.sentence else
-                    ranked[0] if ranked is not None and ranked[1] == f.sentence - 1 else None)
+                    ranked[0] if ranked is not None and ranked[1] == f.sentence - 1 and f.sentence in r.joined else None)
                 apart = said_in.get(f.sentence) or said_in.get(f.sentence - 1, [])
                 if group is None and len(apart) == 2:
                     # "Scan the cone first, then the ice bucket. The latter ...": the two places of the
