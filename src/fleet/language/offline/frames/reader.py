@@ -194,8 +194,9 @@ class Reader(ItemReaders, ClauseReader):
         if before_prev:
             w.use(earlier[0][0], earlier[0][1])
             self.reading.headed.add(k)
-        # "Leave POI 2 alone": a negation around its places
-        for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan))", free=True):
+        # "Leave POI 2 alone", "leave the bucket for tomorrow": a negation around its places
+        for a, b, lm in w.find(r"(leave|leaving)\s+(?:\S+\s+){1,5}?(alone|untouched|be|out of (?:it|this|the plan)|"
+                               r"for (?:tomorrow|later|another day|next time|next week|a later (?:date|visit|run|day)))", free=True):
             w.use(a, a + 1)
             w.use(b - len(lm.group(2).split()), b)
             if lm.group(2) in ("alone", "untouched") and w.tokens[b:b + 1] in (["until"], ["till"], ["before"]):
@@ -281,6 +282,10 @@ class Reader(ItemReaders, ClauseReader):
             if mention.kind == "ref" and mention.said == "it" and mention.lo > 0 and w.tokens[mention.lo - 1] in ("have", "let", "make", "ask", "tell") \
                     and any(x.kind == "agent" for x in items) and re.match(r"(?:" + ACTION_VERBS + r")\b", w.joined(mention.hi, n)):
                 continue  # "Only the visual robot is needed: have it describe both POIs": the robot said
+            if mention.kind == "ref" and mention.said == "it" and mention.lo > 1 and w.tokens[mention.lo - 1] in ("let", "make", "have") \
+                    and w.tokens[mention.lo - 2] == "," and re.search(r"(?:camera|sensor|imager|robot|spot|unit|dog|bot)$", w.joined(0, mention.lo - 2)) \
+                    and re.match(r"(?:" + ACTION_VERBS + r")\b", re.sub(r"^(\w+) (?:only|just|solely)\b", r"\1", w.joined(mention.hi, n))):
+                continue  # "The colour camera, let it look at POI 2": the instrument said before the comma
             if mention.kind == "ref" and mention.said in ("both", "all") and mention.lo > 0 and w.tokens[mention.lo - 1] in ("then", ",", "and") \
                     and w.tokens[mention.hi:mention.hi + 1] == ["to"]:
                 continue  # "then both -> the far POI": the robots go, the place is said after the arrow
@@ -641,7 +646,7 @@ class Reader(ItemReaders, ClauseReader):
                         r"(?:there (?:are|is)|we (?:have|'ve got)|we've got|you have|here are)\b",
                         # "For today the work is:", "Today's tasks are -": a lead-in to the list after it
                         r"(?:(?:for\s+)?today\s+)?(?:the|our|today\s*'s|your)\s+(?:work|job|jobs|tasks?|plan)(?:\s+for\s+today)?\s+(?:is|are|will be)\s*(?::|[—–])",
-                        r"out there|over there|in the field|on site"):
+                        r"(?<!things )out there|over there|in the field|on site"):
             for a, b, _m in w.find(pattern, free=True):
                 if pattern is _ORDER_LABEL and a > 0 and w.tokens[a - 1] not in (",", ";", ":", "(", ")"):
                     continue  # "nothing fancy about sequencing - ...": not a label
