@@ -68,6 +68,7 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     text = _AND_AFTER.sub("and afterwards", text)
     text = _AND_WORK_AFTER_IT.sub(r"and then \1", text)
     text = _BOTH_OF_THOSE_DONE.sub("both", text)
+    text = _split_labels(text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out: list[tuple[str, bool]] = []
     semi = False
@@ -161,6 +162,19 @@ _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had
 
 
 #: "once both of those are done": the two said before, as "once both are done" says them
+#: "colour camera: POI 1, heat camera: POI 2", "IR: cone / RGB: bucket": a second label after a comma or a
+#: spaced slash, in a sentence already labelled, opens a part of its own (read together, each label's
+#: places ran into the other's)
+_NEXT_LABEL = re.compile(r"(?<=\w)\s*(?:,|\s/)\s+(?=[A-Za-z][\w+&-]*(?:\s+[\w+&-]+){0,2}\s*:\s)")
+
+
+def _split_labels(text: str) -> str:
+    def part(m: re.Match[str]) -> str:
+        before = re.split(r"[.!?;\n]", text[:m.start()])[-1]
+        return ". " if ":" in before else m.group(0)
+    return _NEXT_LABEL.sub(part, text)
+
+
 _BOTH_OF_THOSE_DONE = re.compile(r"\bboth of (?:those|these|them)(?=\s+(?:are|were|have|had|get|got)\b)", re.I)
 #: "do the photo first and the heat scan after it": the work after "and" is the later, as "and then ..." says
 _AND_WORK_AFTER_IT = re.compile(r"\band\s+((?:the|a|an)\s+[\w-]+(?:\s+[\w-]+)?)\s+after\s+(?:it|that)(?=\s*(?:[.,;!?]|$))", re.I)
