@@ -69,6 +69,7 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     text = _AND_WORK_AFTER_IT.sub(r"and then \1", text)
     text = _BOTH_OF_THOSE_DONE.sub("both", text)
     text = _split_labels(text)
+    text = _join_requests(text)
     parts = re.split(r"(?<=[.!?;])\s+|(?<=[.!?])$", text)
     out: list[tuple[str, bool]] = []
     semi = False
@@ -166,6 +167,19 @@ _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had
 #: spaced slash, in a sentence already labelled, opens a part of its own (read together, each label's
 #: places ran into the other's)
 _NEXT_LABEL = re.compile(r"(?<=\w)\s*(?:,|\s/)\s+(?=[A-Za-z][\w+&-]*(?:\s+[\w+&-]+){0,2}\s*:\s)")
+
+
+#: "thermal at POI 1 / visual at POI 2": a spaced slash between two requests, each with its own place,
+#: joins them as a comma does ("IR / RGB at both POIs" and "POI 1 / POI 2" stay lists)
+_CLAUSE_SLASH = re.compile(r"(?<=\w)\s+/\s+(?=[A-Za-z][\w-]*\s+(?:at|on|of|for|to)\s)")
+_PLACED = re.compile(r"\b(?:at|on|of|for|to)\s+[\w-]+(?:\s+[\w-]+)?$")
+
+
+def _join_requests(text: str) -> str:
+    def join(m: re.Match[str]) -> str:
+        before = re.split(r"[.!?;,:\n]", text[:m.start()])[-1]
+        return ", " if _PLACED.search(before) else m.group(0)
+    return _CLAUSE_SLASH.sub(join, text)
 
 
 def _split_labels(text: str) -> str:
