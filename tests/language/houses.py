@@ -34,6 +34,14 @@ def graph(p: Parsed) -> dict[str, tuple[Any, ...]]:
     return {t["id"]: (tuple(t["capabilities"]), t["location"], tuple(t["dependencies"]), tuple(t["resources"])) for t in p.task_graph}
 
 
+def four_task_resources(text: str, team: Mission) -> dict[str, int]:
+    """The capacity resources of an instruction read in full as the four cross-modal tasks."""
+    p = build_mission(text, team)
+    assert len(p.mission.tasks) == 4
+    assert p.unparsed == ()
+    return dict(p.mission.resources)
+
+
 def without_tasks(name: str) -> Mission:
     d = yaml.safe_load((ROOT / "examples" / name).read_text())
     for key in ("tasks", "fitness"):

@@ -8,7 +8,7 @@ import pytest
 
 from fleet.language import PartialReading, build_mission
 from fleet.model import load_team
-from tests.language.houses import TEAMS
+from tests.language.houses import TEAMS, four_task_resources
 
 CROSS_TEAM = load_team(TEAMS / "cross_modal.yaml")
 WORK = "Check POI 1 and POI 2 with both the thermal and the visual camera. "
@@ -16,10 +16,7 @@ EXCLUSIVE = {"poi_1": 1, "poi_2": 1}
 
 
 def _resources(text: str) -> dict[str, int]:
-    p = build_mission(WORK + text, CROSS_TEAM)
-    assert len(p.mission.tasks) == 4
-    assert p.unparsed == ()
-    return dict(p.mission.resources)
+    return four_task_resources(WORK + text, CROSS_TEAM)
 
 
 @pytest.mark.parametrize(("text", "exclusive"), [
