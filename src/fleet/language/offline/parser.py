@@ -65,6 +65,8 @@ def _normal(text: str, world: bool = True) -> str:
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     if not world:
         text = _DOG.sub(lambda m: "robot" + m.group(1), text)
+    # "do the lot", "check the whole lot": all the work (never "the lot of", "the parking lot")
+    text = re.sub(r"\b(do|check|inspect|cover)\s+the\s+(?:whole\s+)?lot\b(?!\s+of\b)", r"\1 everything", text, flags=re.I)
     # "leapfrog-style", "bounding-fashion": the manner said as a compound, read as "in leapfrog fashion"
     text = re.sub(r"\b(?<!in )([A-Za-z]+)-(?:style|fashion)\b", r"in \1 fashion", text)
     return re.sub(r"\s+", " ", text.replace("?", ".")).strip()

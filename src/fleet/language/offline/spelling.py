@@ -66,6 +66,8 @@ SHORTHAND: dict[str, str] = {
     "isnt": "isn't", "arent": "aren't", "cant": "can't", "didnt": "didn't", "shouldnt": "shouldn't",
     "mustnt": "mustn't", "couldnt": "couldn't", "wouldnt": "wouldn't", "wasnt": "wasn't", "werent": "weren't",
     "hasnt": "hasn't", "havent": "haven't", "neednt": "needn't", "shant": "shan't",
+    # ("thats all", "thats it": the closer of a list)
+    "thats": "that's",
 }
 #: two neighbouring letters swapped in a reference word ("its fine if tehy overlap"): function words are
 #: no targets of rule 1 (too many English words are one edit from one), so the common slips are listed;

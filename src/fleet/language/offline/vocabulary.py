@@ -76,6 +76,8 @@ INSPECT_NOUNS = (
     "coverage", "once-over", "look-see", "walkthrough", "walk-through", "question", "question answering", "result",
     "readout", "treatment", "confirmation", "collection", "acquisition", "rundown", "report-out",
     "recon", "reconnaissance", "thermography", "activity",
+    # a film set's and an airfield's words for a take ("a beauty shot of the bucket")
+    "beauty shot",
 )
 
 

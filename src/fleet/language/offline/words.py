@@ -53,16 +53,24 @@ u ur
 #: the whole job, which the reading already is), hedges and polite frames ("if you can", "go ahead
 #: and", "don't forget to"), read before the negation reader so "nothing" is not a negation
 FILLER_PHRASES = (
-    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything|the (?:whole|entire|full) (?:job|task|list|thing|request))(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
+    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:(?:literally|really|basically|honestly|just)\s+)?(?:all|it|everything|the (?:whole|entire|full) (?:job|task|list|thing|request))(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
     r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
     r"no more than that|(?:exactly|precisely)(?=\s+(?:one|two|three|four|1|2|3|4|a single|this|that|these|those|the same)\b)(?!\s+(?:this|that|the same)\s+(?:order|sequence)\b)|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
-    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|authorised|authorized|requested))?(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
+    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|authorised|authorized|requested)"
+    # "no other inspections are within scope", "no other tasks are part of this mission": the list said is the whole job
+    r"|\s+(?:is|are)\s+(?:within|in)\s+(?:the\s+)?scope|\s+(?:is|are)\s+(?:part of|included in)\s+(?:this|the|today's)\s+(?:mission|job|request|plan|run|work order|audit|trial|session))?"
+    r"(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
+    # "I don't care about anything else", "we don't need anything more": a closer, as "nothing else"
+    r"(?:(?:i|we)\s+)?(?:don't|do not|dont)\s+(?:care about|need|want|mind about)\s+anything\s+(?:else|more|further)(?=\s*(?:[,;.:)]|$))|"
     r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|would you mind|could you|can you|would you|"
     r"will you|(?:is|would|will)\s+it\s+(?:be\s+)?(?:possible|feasible)(?=\s+(?:for|to)\b)|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"(?:with|bearing|keeping|having)\s+(?:that|this|these|those|all that|all this)\s+in mind|(?:i am\s+|we are\s+|i'm\s+|we're\s+)?requesting|alike|"
     # a calendar deadline of the whole request ("by end of day", "by COB"): the plan is made for now
     r"by (?:the\s+)?(?:end of (?:the\s+)?(?:day|shift|business|working day|work day)|eod|cob|close of (?:business|play))|"
+    # ", per the lab's standard procedure": whose rule the order or the rule is, nothing more of it
+    r"(?:as\s+)?(?:per|according to|in line with|in accordance with)\s+(?:the|our|your|their)\s+(?:[a-z]+\s+'s\s+)?(?:(?:standard|usual|normal|safety|own|house)\s+)?"
+    r"(?:procedures?|protocols?|policy|policies|rules|sop|guidelines|practice)(?=\s*(?:[,;.:)!]|$))|"
     r"in addition(?!\s+to\b)|by the end(?:\s+of\s+(?:the|today\s*'s|this)\s+(?:run|day|mission|session|trial))?(?=\s*,?\s*(?:i|we)\s+(?:want|need|would like|'d like)\b)|(?:,\s*)?(?:how copy|do you copy|copy that|roger(?: that)?|over and out)(?=\s*(?:[,;]|$))|(?:re|regarding)\s*:?\s*(?:today\s*'s|tomorrow\s*'s|this|the|our|your)\s+(?:run|trial|session|mission|test|job|sortie)(?=\s*,)|(?:for (?:clarity|the record|reference)|to be clear|just to be clear|to avoid confusion)(?=\s*,)|"
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
     r"(?:would|will|'d)(?:\s+(?:also|really|equally|still))? be (?:(?:also|really|very|equally)\s+)?(?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"

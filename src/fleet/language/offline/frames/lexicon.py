@@ -20,7 +20,9 @@ LIGHT_VERBS = (
     r"aim|aims|aimed|aiming|direct|directs|directed|directing|train|trains|trained|training|turn|turns|turned|bring|brings|deploy|deploys|"
     r"receive|receives|received|receiving|undergo|undergoes|undergoing|request|requests|requested|appreciate|love|welcome|employ|employs|employing|handle|handles|handled|handling|cover|covers|covering|"
     r"arrange|arranges|arranged|organi[sz]e|organi[sz]es|organi[sz]ed|schedule|schedules|scheduled|set up|sets up|line up|answer|answers|answered|answering|ask|asks|asked|"
-    r"take care of|takes care of|look after|looks after|(?:is|are) responsible for|(?:is|are) in charge of|deal with|deals with"
+    r"take care of|takes care of|look after|looks after|(?:is|are) responsible for|(?:is|are) in charge of|deal with|deals with|"
+    # a film set's "roll the colour camera on both marks": run it there
+    r"roll|rolls|rolled|rolling"
 )
 ACTION_NOUNS = alternation(inspect_noun_forms())
 GENERIC_ACTION = (
@@ -29,7 +31,7 @@ GENERIC_ACTION = (
     r"check (?:on|up on)|look into|take care of|have a look|attend to|deal with"
 )
 NAV_VERBS = (r"go|goes|going|went|head|heads|heading|headed|navigate|navigates|drive|drives|walk|walks|visit|visits|visited|proceed|proceeds|"
-              r"travel|travels|fly|flies|patrol|patrols|move|moves|approach|reach|return|returns|come back|go back|head back|drive back|send\s+\S+(?:\s+\S+)?\s+(?:to|back)")
+              r"travel|travels|fly|flies|patrol|patrols|move|moves|approach|reach|return|returns|taxi|taxis|taxiing|taxies|come back|go back|head back|drive back|send\s+\S+(?:\s+\S+)?\s+(?:to|back)")
 REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|draw up|put together|send|deliver|generate|provide|give|make|do)\s+"
            r"(?:(?:an?|the|one|a single|a separate|separate|a final|a short|a brief|a combined|a joint)\s+)?(?:\w+\s+)?(?:reports?|summary|summaries|write-ups?)"
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")

@@ -79,6 +79,8 @@ class Reader(ItemReaders, ClauseReader):
             parts = [p for p in re.split(r"[_\-\s]+", r.id.lower()) if p]
             out.append((r"[-_ ]?".join(re.escape(p) for p in parts), r.id))
             out.append((re.escape(r.id.lower()), r.id))
+            if len(parts) == 2 and parts[0] in ("spot", "robot", "dog", "bot", "unit"):
+                out.append((re.escape(parts[1]) + r"[-_ ]?" + re.escape(parts[0]), r.id))  # "RGB Spot", "IR-robot": the name turned round
         return sorted(out, key=lambda x: -len(x[0]))
 
     # a sentence -------------------------------------------------------------------------------------
@@ -87,6 +89,9 @@ class Reader(ItemReaders, ClauseReader):
         n = len(w)
         if n == 0:
             return
+        for a, b, _m in w.find(_WORK_HEADING):
+            if b < n:  # (the work said after it is read as said)
+                w.use(a, b)
         had = set(self.aliases)
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
         told: set[str] = set()
@@ -832,6 +837,12 @@ _ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|
 #: a sentence that the work said may overlap in time: "They can run at the same time", "the two may work in parallel"
 _RUN_TOGETHER = (r"(?:and\s+|but\s+)?(?:they|both|both of them|the two|the two of them|the robots|both robots|the two robots|these|those)\s+(?:can|may|could|are free to|are allowed to|are welcome to)\s+"
                  r"(?:run|work|go|operate|happen|proceed|be done)\s+(?:at the same time|simultaneously|in parallel|concurrently|at once)(?:\s*,?\s*(?:that's|that is)\s+(?:fine|ok|okay))?")
+#: a heading that names the job before the colon of its list ("Measurements required:", "Checks
+#: needed:", "Scope of work:", "Scope of this audit:"): the work is what follows it
+_WORK_HEADING = (r"^(?:(?:the\s+)?(?:work|tasks|jobs|inspections|measurements|checks|scans|readings|observations|captures)"
+                 r"\s+(?:required|needed|requested|wanted|to do|to be done|to perform)|scope(?:\s+of\s+(?:the\s+|this\s+|today's\s+)?"
+                 r"(?:work|job|audit|request|task|mission|survey|inspection|visit|run|trial|session))?)\s*:")
+
 #: the whole of the work, said of places ("everything at both POIs")
 _EVERYTHING = re.compile(r"^(?:(?:please|just|then|and)\s+)*(?:do\s+|perform\s+|run\s+)?(?:everything|all (?:the )?(?:work|tasks|jobs|inspections|checks))"
                          r"(?=\s+(?:at|on|for|in)\b)(?!.*\b(?:is|are|was|were|has|have|be|been|gets?|done|finished|complete|completed|over)\b)")
