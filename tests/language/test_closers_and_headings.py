@@ -71,3 +71,79 @@ def test_a_verb_of_an_airfield_or_a_film_set(text: str) -> None:
 
 def test_a_beauty_shot_is_a_take_of_the_place() -> None:
     assert read("A colour beauty shot of POI 1, please.") == {V1: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Check POI 1 by the eyes, please.",
+    "We need eyes on POI 1.",
+    "Inspect POI 1 by eye.",
+])
+def test_eyes_said_of_the_look_are_the_visual_work(text: str) -> None:
+    assert read(text) == {V1: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Check POI 1 with both robots' eyes.",
+    "Check POI 1 by the eyes of both robots.",
+])
+def test_the_eyes_of_both_robots_are_every_sensor(text: str) -> None:
+    assert read(text) == {V1: [], T1: []}
+
+
+def test_a_word_passed_on_from_a_person_is_read_as_the_users_own() -> None:
+    assert read("Heat-scan POI 2; and my coworker said that POI 1 needs a photo.") == {T2: [], V1: []}
+
+
+def test_a_person_passed_on_inside_a_clause_stays_unread() -> None:
+    assert refused("Heat-scan POI 2 while my coworker said nothing.")
+
+
+@pytest.mark.parametrize(("text", "ok"), [
+    ("Photograph both POIs. There are two POIs, and two robots.", True),
+    ("Photograph both POIs. There are two POIs, and three robots.", False),
+])
+def test_robots_counted_after_the_places_of_a_statement_are_checked(text: str, ok: bool) -> None:
+    if ok:
+        assert read(text) == {V1: [], V2: []}
+    else:
+        assert refused(text) == ["and three robots"]
+
+
+@pytest.mark.parametrize("text", [
+    "We would be most grateful if the robots could photograph POI 1.",
+    "I'd be obliged if you would photograph POI 1.",
+])
+def test_a_letters_courtesy_is_no_condition(text: str) -> None:
+    assert read(text) == {V1: []}
+
+
+def test_no_precedence_beyond_the_orders_said_adds_none() -> None:
+    assert read("Photograph POI 1 before its heat scan. No order required beyond that.") == {V1: [], T1: [V1]}
+
+
+@pytest.mark.parametrize("text", [
+    "A check of POI 2, meaning both its heat and its looks.",
+    "A check of POI 2, i.e. both heat and colour.",
+])
+def test_the_work_said_again_in_full_after_meaning(text: str) -> None:
+    assert read(text) == {V2: [], T2: []}
+
+
+def test_a_narrower_restatement_stays_unread() -> None:
+    assert refused("Check POI 2, i.e. just a photo.")
+
+
+def test_carry_that_out_does_the_work_said_before() -> None:
+    assert read("Heat-scan POI 1. Can the team carry it out today?") == {T1: []}
+
+
+def test_only_one_place_needs_anything_is_work_there() -> None:
+    assert read("Just one of the POIs needs anything: POI 2, a photo.") == {V2: []}
+
+
+def test_dont_go_messing_with_a_place_leaves_it_out() -> None:
+    assert read("Heat-scan both POIs, but don't go messing around with POI 1.") == {T2: []}
+
+
+def test_stations_are_the_places() -> None:
+    assert read("Each station gets a photo, then a heat scan.") == {V1: [], V2: [], T1: [V1], T2: [V2]}

@@ -65,6 +65,13 @@ def _normal(text: str, world: bool = True) -> str:
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     if not world:
         text = _DOG.sub(lambda m: "robot" + m.group(1), text)
+    # "by the eyes", "I need eyes on both marks": a look by eye (never "the eyes of both robots", "their eyes")
+    text = re.sub((r"\b(by|need|needs|want|wants|get|put)\s+(?:the\s+)?eyes\b"
+                  r"(?!\s+of\s+(?:the\s+|both\s+|each\s+|all\s+|every\s+|their\s+)?(?:robots?|spots?|dogs?|bots?|units?|them|both|each|all|every|two)\b)"), r"\1 the eye", text, flags=re.I)
+    # "carry that out", "carry it out": do the work said before
+    text = re.sub(r"\b(?:carry|carries|carried|carrying)\s+(it|that|this|them|those|these)\s+out\b", r"do \1", text, flags=re.I)
+    # "only one of the sites needs anything": needs work (not "anything else", a closer)
+    text = re.sub(r"\b(needs?|needed|requires?|required)\s+anything\b(?!\s+(?:else|more|further)\b)", r"\1 work", text, flags=re.I)
     # "do the lot", "check the whole lot": all the work (never "the lot of", "the parking lot")
     text = re.sub(r"\b(do|check|inspect|cover)\s+the\s+(?:whole\s+)?lot\b(?!\s+of\b)", r"\1 everything", text, flags=re.I)
     # "leapfrog-style", "bounding-fashion": the manner said as a compound, read as "in leapfrog fashion"

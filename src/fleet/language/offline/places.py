@@ -24,9 +24,9 @@ from fleet.model import Mission
 
 #: nouns for the places inspections happen at
 # (a film set's "marks", a chessboard's "squares", "the things out there": the places in the talk of a trade)
-_NOUN = r"(?:points? of interest|pois?|inspection points?|points?|targets?|sites?|inspection sites?|waypoints?|marks?)"
+_NOUN = r"(?:points? of interest|pois?|inspection points?|points?|targets?|sites?|inspection sites?|waypoints?|marks?|stations?)"
 _NOUN_PL = (r"(?:points of interest|pois|inspection points|points|targets|sites|inspection sites|locations|places|waypoints|objects(?: on display)?|"
-            r"marks|squares|things out there)")
+            r"marks|squares|stations|things out there)")
 #: words that single places out without naming one ("the two marked points", "both flagged POIs")
 _PLACE_ADJ = r"(?:marked|flagged|designated|selected|chosen|tagged|labell?ed|numbered|specified|indicated|assigned|listed|given)"
 _NUM_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10}

@@ -14,6 +14,7 @@ quantifier, no order or rule word, no asking for work (`_carries_work`)."""
 
 from __future__ import annotations
 
+import functools
 import itertools
 import re
 
@@ -65,6 +66,18 @@ _ROLE = (r"(?:the\s+|your\s+|our\s+|a\s+|an\s+)?(?:safety\s+|site\s+|team\s+|fie
          r"researcher|coordinator|chief|boss|guy|fella)")
 _SPEAKER = r"(?:this is\s+)?" + _ROLE + r"\s+(?:here|speaking)"
 _SAYS = r"(?:(?:the\s+)?" + _ROLE + r"\s+(?:says|said|reminds us|asks|wants us to know)(?:\s+that)?\s*:?|as\s+" + _ROLE + r"\s*,)"
+
+
+@functools.cache
+def _person_says() -> str:
+    """"my colleague says", "and our landlord told us that": a person of the asides passing a word on."""
+    people = groups()["people"] | groups()["people-plurals"]
+    # (one's colleague is no aside, "its colleague" may be the other robot: only "my colleague" here)
+    mates = r"|(?<=my )(?:colleague|coworker|co-worker|workmate)s?|(?<=our )(?:colleague|coworker|co-worker|workmate)s?"
+    return (r"(?:(?:also|and|but|plus|oh)\s+)?(?:my|our|the)\s+(?:" + alternation(set(people)) + mates + r")\s+"
+            r"(?:says|said|reckons|mentioned|tells me|told me|tells us|told us|warned(?:\s+(?:me|us))?)(?:\s+that)?\s*:?")
+
+
 #: "Notes: battery ok, sky clear": a heading of remarks only
 _NOTES = r"(?:notes?|remarks?|conditions|status|comments?)\s*:"
 
@@ -136,7 +149,11 @@ def use_remarks(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
     for a, b, _m in w.find(_NOTES, free=True):
         if b < n and all(w.used[b:]):
             w.use(a, b)
-    return use_own_words(w) + use_reasons(w, robot_names) + use_past_story(w)
+    own = use_own_words(w)  # (before a person's word passed on: "the organisers told me it's ..." may be who speaks)
+    for a, b, _m in w.find(_person_says(), free=True):
+        if (a == 0 or w.tokens[a - 1] in _BOUNDS) and b < n:
+            w.use(a, b)  # "also my colleague says the robots shouldn't ...": passed on, and read as the user's own
+    return own + use_reasons(w, robot_names) + use_past_story(w)
 
 
 #: what opens a story of an earlier run: "last time", "yesterday", "in the previous trial"

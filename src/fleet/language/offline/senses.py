@@ -59,7 +59,9 @@ SENSE_QUALIFIERS = ("surface", "skin", "external", "exterior", "outer", "outside
 #: "a camera inspection", "the camera robot" are visual; "the thermal camera" is thermal). Not the
 #: plural: "the cams" may be every robot's camera, thermal ones too.
 SENSE_INSTRUMENTS: dict[str, tuple[str, ...]] = {
-    "visual": ("camera", "cam"),
+    "visual": ("camera", "cam",
+               # an eye sees light: "inspect it by eye" (not "eyes": "both robots' eyes" may be every sensor)
+               "eye"),
 }
 #: words of capability names and profiles that mean no sense (moving, holding, reporting)
 _NOT_SENSING = frozenset({"navigate", "wait", "pick", "place", "open", "close", "clean", "fill", "power_on", "power_off"})

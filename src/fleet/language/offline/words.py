@@ -63,7 +63,9 @@ FILLER_PHRASES = (
     # "I don't care about anything else", "we don't need anything more": a closer, as "nothing else"
     r"(?:(?:i|we)\s+)?(?:don't|do not|dont)\s+(?:care about|need|want|mind about)\s+anything\s+(?:else|more|further)(?=\s*(?:[,;.:)]|$))|"
     r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|would you mind|could you|can you|would you|"
-    r"will you|(?:is|would|will)\s+it\s+(?:be\s+)?(?:possible|feasible)(?=\s+(?:for|to)\b)|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
+    r"will you|(?:is|would|will)\s+it\s+(?:be\s+)?(?:possible|feasible)(?=\s+(?:for|to)\b)|"
+    # a letter's courtesy: "I should be obliged if the robots would ...", "we'd be grateful if you could ..."
+    r"(?:i|we)\s*(?:should|would|'d)\s+be\s+(?:(?:most|very|much|greatly|so)\s+)?(?:obliged|grateful|thankful)\s+if(?:\s+(?:you|the robots|they)\s+(?:would|could|can))?|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"(?:with|bearing|keeping|having)\s+(?:that|this|these|those|all that|all this)\s+in mind|(?:i am\s+|we are\s+|i'm\s+|we're\s+)?requesting|alike|"
     # a calendar deadline of the whole request ("by end of day", "by COB"): the plan is made for now
@@ -99,7 +101,12 @@ FILLER_PHRASES = (
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
     # "with no other ordering": no order beyond those said, which is all the reading has
     r"(?:with\s+|and\s+)?no (?:other|further|additional|extra|more) (?:ordering|order|sequencing|sequence|timing|precedence)(?:\s+(?:constraints?|requirements?|rules?|restrictions?))?"
-    r"(?=\s*(?:,|;|:|\)|$|and\b|but\b))|(?:and\s+|otherwise\s+|beyond that\s+|apart from that\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
+    r"(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
+    # "an inspection of POI 1, meaning both its temperature and its appearance", "i.e. both kinds at
+    # both places": the work said again in full (a narrower restatement, "i.e. just the photo", stays unread)
+    r"(?:meaning|i\.e|ie|that is|namely)(?:\s*,)?(?=\s+(?:both|all|every|each)\b)|"
+    # "No precedence imposed beyond that": the same, said after the orders
+    r"no (?:ordering|order|sequencing|sequence|precedence)\s+(?:is\s+)?(?:imposed|required|needed|wanted|asked for)\s+(?:beyond|besides|other than) (?:that|this|those|these)(?=\s*(?:[,;:.)]|$))|(?:and\s+|otherwise\s+|beyond that\s+|apart from that\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
     # "the rest can happen whenever": no order beyond those said
     r"(?:and\s+|but\s+)?the rest (?:can|may|could) (?:happen|go|be done|come|run) (?:whenever|in any order|at any time|any time|as (?:it|they) (?:likes?|wants?|pleases?))|"
     r"(?:otherwise|beyond that|apart from that|besides that|other than that)\s*,?\s*no (?:constraints?|rules?|restrictions?|requirements?)(?=\s*(?:,|;|\.|\)|$))|"

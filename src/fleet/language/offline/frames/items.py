@@ -267,7 +267,7 @@ class ItemReaders(ReaderState):
             items.extend(Item(a, b, "sense", sense) for sense in senses)
             items.append(Item(a, b, "agent", agent))
         for a, b, _m in w.find(r"(?:by|with|using|for)?\s*(?:both|all|each)\s+of\s+(?:the|your|our|my|these|those|the two)\s+(?:robots|spots|units|dogs|bots)|"
-                               r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload)s?\b)", free=True):
+                               r"(?:by|with|using|for)?\s*(?:both|all|each of the|the two|all the)\s+(?:robots|spots|units|dogs|bots)|(?:each|every|either) (?:robot|spot|dog)(?:\s*'s)?(?=\s+(?:camera|sensor|imager|payload|eye)s?\b)", free=True):
             if w.tokens[b - 1] == "spots" and placefind.spots_are_places(w, a):
                 continue  # "to both spots", "photograph both spots": the places
             w.use(a, b)

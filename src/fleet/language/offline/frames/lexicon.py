@@ -35,7 +35,7 @@ NAV_VERBS = (r"go|goes|going|went|head|heads|heading|headed|navigate|navigates|d
 REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|draw up|put together|send|deliver|generate|provide|give|make|do)\s+"
            r"(?:(?:an?|the|one|a single|a separate|separate|a final|a short|a brief|a combined|a joint)\s+)?(?:\w+\s+)?(?:reports?|summary|summaries|write-ups?)"
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")
-NEGATION = (r"never mind|(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
+NEGATION = (r"never mind|(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:(?:go\s+)?mess(?:ing)?(?:\s+(?:around|about))?\s+with|bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
              r"need|needs|require|requires|want|worry about|care about|care for))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
              r"(?:is|are)\s+(?:(?:expressly|explicitly|specifically|hereby|strictly)\s+)?(?:out of scope|outside (?:the|our)? ?scope|excluded|not part of (?:this|the (?:job|task|mission|plan))|off the (?:list|table))|"
              # "POI 2 is deferred to next week", "the photos are on hold for now": not in this job (a deferral

@@ -21,6 +21,10 @@ _EACH = (r"\s*(?:,|:|-)?\s*one\s+(?:with|has|carries|carrying)\s+(?:an?\s+|the\s
          + r"\s*(?:,|and|,\s*and)\s*(?:one|the other(?: one)?)\s+(?:with|has|carries|carrying)\s+(?:an?\s+|the\s+)?" + _SENSED + _GEAR)
 _HAVE = (r"(?:(?:i|we)\s+(?:have|have got|got|are using|will be using|use)|(?:i've|we've|you've)\s+got|there\s+(?:are|'re)|you\s+have)\s+"
          r"(two|three|four|2|3|4|both|the two|a pair of)\s+" + _ROBOTS + r"(?:\s+(?:here|today|available|on the team|in the team))?")
+#: "There are two places I think, and two robots": the robots said after the places of a statement
+#: of what there is (only in a sentence that opens as one)
+_AND_HAVE = (r"(?:and|plus)\s+(two|three|four|2|3|4|both|the two|a pair of)\s+" + _ROBOTS)
+_STATEMENT = re.compile(r"(?:there are|there're|(?:i|we) have|(?:i|we) have got|(?:i|we)'ve got)\b")
 #: a camera word that means the visual one when no sense is said ("a normal camera")
 _PLAIN = frozenset({"normal", "regular", "ordinary", "plain"})
 
@@ -38,7 +42,10 @@ def read_team_facts(w: Words, team: Mission, senses: Senses) -> list[tuple[str, 
     ones that do not, with why."""
     out: list[tuple[str, str]] = []
     # (the lead "we have" may be taken as the speaker's framing already: the rest has to be free)
-    for a, b, m in w.find(_HAVE + r"(?:" + _EACH + r")?"):
+    found = w.find(_HAVE + r"(?:" + _EACH + r")?")
+    if _STATEMENT.match(w.joined()):
+        found += [(a, b, m) for a, b, m in w.find(_AND_HAVE + r"(?:" + _EACH + r")?") if w.tokens[a - 1:a] == [","]]
+    for a, b, m in found:
         count_at = a + len(re.split(r"\s+", m.group(0)[:m.start(1) - m.start(0)].strip()))
         if any(w.used[count_at:b]) or (a > 0 and w.tokens[a - 1] not in (",", ";", ":", "(", "and", "so", "ok", "okay")):
             continue  # "... before we have two robots ...": not a statement that opens its clause
