@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import pytest
 
-from tests.language.test_frame_meaning import T1, T2, V1, V2, read, refused
+from fleet.language import build_mission
+from tests.language.test_frame_meaning import CROSS_TEAM, T1, T2, V1, V2, read, refused
 
 
 @pytest.mark.parametrize("text", [
@@ -147,3 +148,22 @@ def test_dont_go_messing_with_a_place_leaves_it_out() -> None:
 
 def test_stations_are_the_places() -> None:
     assert read("Each station gets a photo, then a heat scan.") == {V1: [], V2: [], T1: [V1], T2: [V2]}
+
+
+def test_a_place_left_open_before_a_rule_of_one_robot_at_a_time() -> None:
+    reading = build_mission("Photograph both POIs. Whatever point it is, the robots must never be there together.", CROSS_TEAM)
+    assert {t["id"] for t in reading.task_graph} == {V1, V2}
+    assert dict(reading.mission.resources) == {"poi_1": 1, "poi_2": 1}
+    assert refused("Photograph POI 1; whichever POI it is, photograph it.")
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("All of POI 2, with both cameras.", {V2: [], T2: []}),
+    ("All of POI 1 by heat, and POI 2 by colour.", {T1: [], V2: []}),
+])
+def test_all_of_a_place_is_the_work_there_its_senses_say(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
+
+
+def test_all_of_a_place_with_no_sense_is_asked() -> None:
+    assert refused("All of POI 2.")

@@ -415,6 +415,11 @@ class ItemReaders(ReaderState):
     def _quantified(self, w: Words, items: list[Item]) -> None:
         """"every thermal task", "any visual characterization", "all thermal work": every task of
         the sense; "... must be finished", "... may start", "... is done": the words of an ordering."""
+        for i in range(len(w) - 2):
+            # "All of POI 1 (both sensors)": the work there, as its senses say (with none said it is asked which)
+            if w.tokens[i:i + 2] == ["all", "of"] and not any(w.used[i:i + 2]) and any(
+                    it.kind == "place" and it.lo == i + 2 and it.value.kind == "explicit" for it in items):  # type: ignore[attr-defined]
+                w.use(i, i + 2)
         for a, b, _m in w.find(r"(?:(?:(?:do|does|finish|finishes|complete|completes|get|gets)\s+)?everything(?:\s+(?:done|finished|completed?))?|all the work|"
                                r"(?:every|each|any|all(?:\s+of)?(?:\s+the)?)\s+(?:single\s+)?(?:inspections?|tasks?|jobs?|checks?|measurements?|pieces? of work|work|bits? of work))"
                                r"(?=\s+(?:at|for|on|in)\b)", free=True):

@@ -130,6 +130,7 @@ class Reader(ItemReaders, ClauseReader):
         self.reading.counts.extend((c.said, c.n) for c in whole)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
+        ruled = False
         for a, b, verdict, scope in read_capacity(w, 0, n, tuple(pat for pat, _rid in self.robot_names)):
             # (a word of what stands at a place, "the cone", is the team's own word, not a slip)
             described = {t for text in self.team.descriptions.values() for t in re.findall(r"[a-z]+", text.lower())}
@@ -149,10 +150,14 @@ class Reader(ItemReaders, ClauseReader):
                 self.rule_places.append((k, w.source(a, b), named))
             w.use(a, b)
             if verdict == "exclusive":
+                ruled = True
                 self.reading.capacity = "location" if scope == "location" or self.reading.capacity == "location" else "poi"
             else:
                 self.reading.permitted = True
             self._around_capacity(w, a, b, verdict)
+        if ruled:
+            for a, b, _m in w.find(_ANY_PLACE, free=True):
+                w.use(a, b)  # "whichever POI it is, the two robots must never both be there": the rule holds at each
         self._reasons_of_the_rule(w)
         rule_follow_ups(w, bool(self.reading.capacity))
         # "begin only upon completion of the thermal inspection": a connective, read before the
@@ -842,6 +847,10 @@ _RUN_TOGETHER = (r"(?:and\s+|but\s+)?(?:they|both|both of them|the two|the two o
 _WORK_HEADING = (r"^(?:(?:the\s+)?(?:work|tasks|jobs|inspections|measurements|checks|scans|readings|observations|captures)"
                  r"\s+(?:required|needed|requested|wanted|to do|to be done|to perform)|scope(?:\s+of\s+(?:the\s+|this\s+|today's\s+)?"
                  r"(?:work|job|audit|request|task|mission|survey|inspection|visit|run|trial|session))?)\s*:")
+
+#: a place left open before a rule of one robot at a time ("whichever POI it is, ..."): the rule is of every place
+_ANY_PLACE = (r"(?:and\s+)?(?:whichever|whatever|no matter which|regardless of which)\s+(?:poi|point(?: of interest)?|place|site|spot|location)"
+              r"(?:\s+it\s+is|\s+they\s+are\s+at|\s+it\s+may be)?(?=\s*,)")
 
 #: the whole of the work, said of places ("everything at both POIs")
 _EVERYTHING = re.compile(r"^(?:(?:please|just|then|and)\s+)*(?:do\s+|perform\s+|run\s+)?(?:everything|all (?:the )?(?:work|tasks|jobs|inspections|checks))"
