@@ -53,16 +53,26 @@ u ur
 #: the whole job, which the reading already is), hedges and polite frames ("if you can", "go ahead
 #: and", "don't forget to"), read before the negation reader so "nothing" is not a negation
 FILLER_PHRASES = (
-    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything|the (?:whole|entire|full) (?:job|task|list|thing|request))(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
+    r"(?:and\s+)?(?:that's|that is|this is)\s+(?:(?:literally|really|basically|honestly|just)\s+)?(?:all|it|everything|the (?:whole|entire|full) (?:job|task|list|thing|request))(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
     r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
     r"no more than that|(?:exactly|precisely)(?=\s+(?:one|two|three|four|1|2|3|4|a single|this|that|these|those|the same)\b)(?!\s+(?:this|that|the same)\s+(?:order|sequence)\b)|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
-    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|authorised|authorized|requested))?(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
+    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|authorised|authorized|requested)"
+    # "no other inspections are within scope", "no other tasks are part of this mission": the list said is the whole job
+    r"|\s+(?:is|are)\s+(?:within|in)\s+(?:the\s+)?scope|\s+(?:is|are)\s+(?:part of|included in)\s+(?:this|the|today's)\s+(?:mission|job|request|plan|run|work order|audit|trial|session))?"
+    r"(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
+    # "I don't care about anything else", "we don't need anything more": a closer, as "nothing else"
+    r"(?:(?:i|we)\s+)?(?:don't|do not|dont)\s+(?:care about|need|want|mind about)\s+anything\s+(?:else|more|further)(?=\s*(?:[,;.:)]|$))|"
     r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|would you mind|could you|can you|would you|"
-    r"will you|(?:is|would|will)\s+it\s+(?:be\s+)?(?:possible|feasible)(?=\s+(?:for|to)\b)|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
+    r"will you|(?:is|would|will)\s+it\s+(?:be\s+)?(?:possible|feasible)(?=\s+(?:for|to)\b)|"
+    # a letter's courtesy: "I should be obliged if the robots would ...", "we'd be grateful if you could ..."
+    r"(?:i|we)\s*(?:should|would|'d)\s+be\s+(?:(?:most|very|much|greatly|so)\s+)?(?:obliged|grateful|thankful)\s+if(?:\s+(?:you|the robots|they)\s+(?:would|could|can))?|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
     r"when you get a chance|at your convenience|as soon as possible|as quickly as possible|as usual|as planned|as always|"
     r"(?:with|bearing|keeping|having)\s+(?:that|this|these|those|all that|all this)\s+in mind|(?:i am\s+|we are\s+|i'm\s+|we're\s+)?requesting|alike|"
     # a calendar deadline of the whole request ("by end of day", "by COB"): the plan is made for now
     r"by (?:the\s+)?(?:end of (?:the\s+)?(?:day|shift|business|working day|work day)|eod|cob|close of (?:business|play))|"
+    # ", per the lab's standard procedure": whose rule the order or the rule is, nothing more of it
+    r"(?:as\s+)?(?:per|according to|in line with|in accordance with)\s+(?:the|our|your|their)\s+(?:[a-z]+\s+'s\s+)?(?:(?:standard|usual|normal|safety|own|house)\s+)?"
+    r"(?:procedures?|protocols?|policy|policies|rules|sop|guidelines|practice)(?=\s*(?:[,;.:)!]|$))|"
     r"in addition(?!\s+to\b)|by the end(?:\s+of\s+(?:the|today\s*'s|this)\s+(?:run|day|mission|session|trial))?(?=\s*,?\s*(?:i|we)\s+(?:want|need|would like|'d like)\b)|(?:,\s*)?(?:how copy|do you copy|copy that|roger(?: that)?|over and out)(?=\s*(?:[,;]|$))|(?:re|regarding)\s*:?\s*(?:today\s*'s|tomorrow\s*'s|this|the|our|your)\s+(?:run|trial|session|mission|test|job|sortie)(?=\s*,)|(?:for (?:clarity|the record|reference)|to be clear|just to be clear|to avoid confusion)(?=\s*,)|"
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
     r"(?:would|will|'d)(?:\s+(?:also|really|equally|still))? be (?:(?:also|really|very|equally)\s+)?(?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
@@ -91,7 +101,12 @@ FILLER_PHRASES = (
     r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
     # "with no other ordering": no order beyond those said, which is all the reading has
     r"(?:with\s+|and\s+)?no (?:other|further|additional|extra|more) (?:ordering|order|sequencing|sequence|timing|precedence)(?:\s+(?:constraints?|requirements?|rules?|restrictions?))?"
-    r"(?=\s*(?:,|;|:|\)|$|and\b|but\b))|(?:and\s+|otherwise\s+|beyond that\s+|apart from that\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
+    r"(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
+    # "an inspection of POI 1, meaning both its temperature and its appearance", "i.e. both kinds at
+    # both places": the work said again in full (a narrower restatement, "i.e. just the photo", stays unread)
+    r"(?:meaning|i\.e|ie|that is|namely)(?:\s*,)?(?=\s+(?:both|all|every|each)\b)|"
+    # "No precedence imposed beyond that": the same, said after the orders
+    r"no (?:ordering|order|sequencing|sequence|precedence)\s+(?:is\s+)?(?:imposed|required|needed|wanted|asked for)\s+(?:beyond|besides|other than) (?:that|this|those|these)(?=\s*(?:[,;:.)]|$))|(?:and\s+|otherwise\s+|beyond that\s+|apart from that\s+)?no (?:other|further|additional|extra) (?:constraints?|rules?|requirements?|restrictions?)|"
     # "the rest can happen whenever": no order beyond those said
     r"(?:and\s+|but\s+)?the rest (?:can|may|could) (?:happen|go|be done|come|run) (?:whenever|in any order|at any time|any time|as (?:it|they) (?:likes?|wants?|pleases?))|"
     r"(?:otherwise|beyond that|apart from that|besides that|other than that)\s*,?\s*no (?:constraints?|rules?|restrictions?|requirements?)(?=\s*(?:,|;|\.|\)|$))|"

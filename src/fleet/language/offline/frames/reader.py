@@ -79,6 +79,8 @@ class Reader(ItemReaders, ClauseReader):
             parts = [p for p in re.split(r"[_\-\s]+", r.id.lower()) if p]
             out.append((r"[-_ ]?".join(re.escape(p) for p in parts), r.id))
             out.append((re.escape(r.id.lower()), r.id))
+            if len(parts) == 2 and parts[0] in ("spot", "robot", "dog", "bot", "unit"):
+                out.append((re.escape(parts[1]) + r"[-_ ]?" + re.escape(parts[0]), r.id))  # "RGB Spot", "IR-robot": the name turned round
         return sorted(out, key=lambda x: -len(x[0]))
 
     # a sentence -------------------------------------------------------------------------------------
@@ -87,6 +89,9 @@ class Reader(ItemReaders, ClauseReader):
         n = len(w)
         if n == 0:
             return
+        for a, b, _m in w.find(_WORK_HEADING):
+            if b < n:  # (the work said after it is read as said)
+                w.use(a, b)
         had = set(self.aliases)
         self.alias_defs.extend((k, text, keys) for text, keys in aliases.define(w, self.team, self.aliases))
         told: set[str] = set()
@@ -125,6 +130,7 @@ class Reader(ItemReaders, ClauseReader):
         self.reading.counts.extend((c.said, c.n) for c in whole)
         if self.reading.permitted and re.fullmatch(AGREEMENT, w.joined()):
             w.use(0, n)  # "The robots may share a POI. That's no problem.": agrees with the permission before it
+        ruled = False
         for a, b, verdict, scope in read_capacity(w, 0, n, tuple(pat for pat, _rid in self.robot_names)):
             # (a word of what stands at a place, "the cone", is the team's own word, not a slip)
             described = {t for text in self.team.descriptions.values() for t in re.findall(r"[a-z]+", text.lower())}
@@ -144,10 +150,14 @@ class Reader(ItemReaders, ClauseReader):
                 self.rule_places.append((k, w.source(a, b), named))
             w.use(a, b)
             if verdict == "exclusive":
+                ruled = True
                 self.reading.capacity = "location" if scope == "location" or self.reading.capacity == "location" else "poi"
             else:
                 self.reading.permitted = True
             self._around_capacity(w, a, b, verdict)
+        if ruled:
+            for a, b, _m in w.find(_ANY_PLACE, free=True):
+                w.use(a, b)  # "whichever POI it is, the two robots must never both be there": the rule holds at each
         self._reasons_of_the_rule(w)
         rule_follow_ups(w, bool(self.reading.capacity))
         # "begin only upon completion of the thermal inspection": a connective, read before the
@@ -832,6 +842,16 @@ _ARROW_TO_PLACE = re.compile(r"\s*(?:->|=>|\u2192|\u21d2)\s*(?=(?:pois?|points?|
 #: a sentence that the work said may overlap in time: "They can run at the same time", "the two may work in parallel"
 _RUN_TOGETHER = (r"(?:and\s+|but\s+)?(?:they|both|both of them|the two|the two of them|the robots|both robots|the two robots|these|those)\s+(?:can|may|could|are free to|are allowed to|are welcome to)\s+"
                  r"(?:run|work|go|operate|happen|proceed|be done)\s+(?:at the same time|simultaneously|in parallel|concurrently|at once)(?:\s*,?\s*(?:that's|that is)\s+(?:fine|ok|okay))?")
+#: a heading that names the job before the colon of its list ("Measurements required:", "Checks
+#: needed:", "Scope of work:", "Scope of this audit:"): the work is what follows it
+_WORK_HEADING = (r"^(?:(?:the\s+)?(?:work|tasks|jobs|inspections|measurements|checks|scans|readings|observations|captures)"
+                 r"\s+(?:required|needed|requested|wanted|to do|to be done|to perform)|scope(?:\s+of\s+(?:the\s+|this\s+|today's\s+)?"
+                 r"(?:work|job|audit|request|task|mission|survey|inspection|visit|run|trial|session))?)\s*:")
+
+#: a place left open before a rule of one robot at a time ("whichever POI it is, ..."): the rule is of every place
+_ANY_PLACE = (r"(?:and\s+)?(?:whichever|whatever|no matter which|regardless of which)\s+(?:poi|point(?: of interest)?|place|site|spot|location)"
+              r"(?:\s+it\s+is|\s+they\s+are\s+at|\s+it\s+may be)?(?=\s*,)")
+
 #: the whole of the work, said of places ("everything at both POIs")
 _EVERYTHING = re.compile(r"^(?:(?:please|just|then|and)\s+)*(?:do\s+|perform\s+|run\s+)?(?:everything|all (?:the )?(?:work|tasks|jobs|inspections|checks))"
                          r"(?=\s+(?:at|on|for|in)\b)(?!.*\b(?:is|are|was|were|has|have|be|been|gets?|done|finished|complete|completed|over)\b)")
