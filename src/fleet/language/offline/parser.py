@@ -39,6 +39,28 @@ _SENSE_EYE = re.compile(r"\b(" + _SENSE + r")[\s-]eye\b", re.I)
 _DOG = re.compile(r"\b(?:robot\s+|robo-?)?dog(s?)\b", re.I)
 
 
+#: work said with a verb of its own: "hit the cone with thermal" (a check; not "hit the end of the lane"), "once IR has cleared it"
+#: (finished there and left; not "cleared to the cone", a leave to go)
+_HIT = re.compile(r"\bhit(s|ting)?\b(?=(?:\s+[\w'-]+){1,4}\s+with\b)", re.I)
+#: touching a place is working there: "before anyone touches POI 1" (before POI 1), "nobody touches the
+#: bucket till ..." (no robot goes to it till ...)
+_TOUCH_BEFORE = re.compile(r"\b(before|until|till)\s+(?:anyone|anybody|any robot|either robot|a robot)\s+touch(?:es)?\b", re.I)
+_NOBODY_TOUCHES = re.compile(r"\b(?:nobody|no one|no-one)\s+touches\b", re.I)
+#: a photo or a reading "taken" (made, recorded) before an order word is work done: "which should be
+#: taken after its IR image" orders it as "be done after" does
+_TAKEN = re.compile(r"\b(be|been|is|are|gets?)\s+(?:taken|captured|snapped|shot|recorded|acquired|performed|carried out|conducted)\b"
+                    r"(?=\s+(?:only\s+)?(?:after|before|first|once|until|till)\b)", re.I)
+#: a robot said unneeded, then told to stay put: "the heat robot isn't needed, it can stay home" says it once
+_STAYS_HOME = re.compile(r"\b((?:isn't|is not|aren't|are not|not)\s+(?:needed|required|necessary|wanted))\s*,?\s*(?:(?:so|and)\s+)?(?:it|they)\s+"
+                         r"(?:can|may|will|should)\s+(?:just\s+)?(?:stay|remain|rest|sit|wait)\s+(?:at\s+)?(?:home|put|behind|at base|base|docked|parked|idle)\b", re.I)
+#: "when it's done with its scan": done with its own work is done ("of POI 2" after it names other work, and stays)
+_DONE_WITH_ITS = re.compile(r"\b(done|finished|through)\s+with\s+(?:its|their)\s+(?:own\s+)?(?:scan|reading|check|job|work|measurement|inspection|pass|part|bit|turn|photo|picture)s?\b"
+                            r"(?!\s+(?:of|at|on|for)\b)", re.I)
+#: "at the far one nothing is fixed": no order there
+_NOTHING_FIXED = re.compile(r"\b(at\s+(?:the\s+)?[\w-]+(?:\s+[\w-]+){0,3}?)\s*,?\s+nothing\s+(?:is|'s)\s+(?:fixed|set|prescribed)\b", re.I)
+_CLEARED = re.compile(r"\b(has|have|had)\s+cleared\b(?!\s+(?:to|for)\b)", re.I)
+
+
 #: punctuation said as a word (dictated text): "comma", "period", "full stop" (not "a period of", "the waiting period")
 _SPOKEN_COMMA = re.compile(r"\s+comma\b\s*", re.I)
 _SPOKEN_STOP = re.compile(r"(?<!\ba)(?<!\bthe)(?<!\bthis)(?<!\bthat)(?<!\beach)(?<!\btime)(?<!\bwaiting)(?<!\bany)"
@@ -65,6 +87,11 @@ def _normal(text: str, world: bool = True) -> str:
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     if not world:
         text = _DOG.sub(lambda m: "robot" + m.group(1), text)
+        text = _HIT.sub(lambda m: "check" + {"s": "s", "ting": "ing"}.get(m.group(1) or "", ""), text)
+        text = _TAKEN.sub(r"\1 done", _CLEARED.sub(r"\1 finished", text))
+        text = _STAYS_HOME.sub(r"\1", text)
+        text = _NOTHING_FIXED.sub(r"\1 the order is free", _DONE_WITH_ITS.sub(r"\1", text))
+        text = _NOBODY_TOUCHES.sub("no robot goes to", _TOUCH_BEFORE.sub(r"\1", text))
     # "leapfrog-style", "bounding-fashion": the manner said as a compound, read as "in leapfrog fashion"
     text = re.sub(r"\b(?<!in )([A-Za-z]+)-(?:style|fashion)\b", r"in \1 fashion", text)
     return re.sub(r"\s+", " ", text.replace("?", ".")).strip()

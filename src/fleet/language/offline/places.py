@@ -444,10 +444,10 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
         add(aa, b, Mention(aa, b, tuple(ps), "all", distributive=distributive))
     # "everywhere", "at every location": every POI (not "everything at the bucket", whose place was read
     # first, nor "everything there")
-    for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in|there|here)(?:\s|$))|all over|at every (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
+    for a, b, _m in words.find(r"everywhere|everything(?!(?:\s+(?:done|finished|completed?|needed|required|asked for))?\s+(?:at|for|on|in|there|here)(?:\s|$))|all over|at (?:every|each) (?:place|location|spot|stop)|at all (?:places|locations|of them)", lo, hi, free=True):
         if ps:
-            # "first at every location": each place in turn, as "at each POI"
-            add(a, b, Mention(a, b, tuple(ps), "all", distributive=re.match(r"at every ", words.joined(a, b)) is not None))
+            # "first at every location", "at each location": each place in turn, as "at each POI"
+            add(a, b, Mention(a, b, tuple(ps), "all", distributive=re.match(r"at (?:every|each) ", words.joined(a, b)) is not None))
     # "no thermal work is needed anywhere", "before the thermal work anywhere": under a negation or
     # on the later side of "before"/"until", "anywhere" and "either" are every POI (said positively
     # they may be any one of them, which is left unread)

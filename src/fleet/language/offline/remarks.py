@@ -46,7 +46,11 @@ _WEATHER_NOW = (r"(?:it's|it is)\s+(?:raining|snowing|sunny|windy|cloudy|drizzli
 _URGENCY = (r"(?:there's\s+|there is\s+)?no\s+(?:rush|hurry|pressure|time pressure|deadline)(?:\s+(?:at all|today|on this))?|"
             r"take\s+(?:your|you're|ur)\s+time|whenever you are ready|whenever you're ready|"
             # "so keep it tight": a hurry without a deadline
-            r"(?:so\s+)?keep it (?:tight|brief|snappy|quick)")
+            r"(?:so\s+)?keep it (?:tight|brief|snappy|quick)|"
+            # "we've got ten minutes", "we only have an hour": the time at hand, no deadline of any task
+            r"(?:(?:so|but|and)\s+)?(?:we've|we have|we)\s+(?:only\s+|just\s+)?(?:got|have)\s+(?:only\s+|just\s+)?(?:about\s+|around\s+|roughly\s+)?"
+            r"(?:a|an|one|two|three|four|five|ten|fifteen|twenty|thirty|forty|forty-five|sixty|ninety|a few|a couple of|\d{1,3})\s+(?:minutes?|mins?|hours?|hrs?)"
+            r"(?:\s+(?:left|tops|max|at most|or so))?")
 #: "Ticket #4471", "Ticket FLD-221", "Ref. 17", "Work order 88": the record the request is filed under
 #: and "Shift log 0340", "Scene 12", "Audit requirement 4.2": a log's, a script's or an audit's entry
 _RECORD = (r"(?:ticket|ref|reference|work order|case|request|(?:shift |daily |ops )?log|log entry|scene|(?:audit )?requirement|clause|section)"
@@ -96,6 +100,16 @@ _PARTY = r"(?:the\s+)?(?:contractor|service provider|provider|supplier|vendor|li
 _NOTWITHSTANDING = r"notwithstanding (?:anything|any other provision)(?: (?:herein|in this (?:order|agreement|contract|document)))?(?: to the contrary)?"
 
 
+#: a radio roll call, the robots called by their sensor or name and asked to answer: "IR unit, RGB unit, copy."
+_CALLED = r"(?:the\s+)?(?:thermal|heat|ir|infrared|visual|rgb|colou?r|optical|camera)\s+(?:unit|robot|spot|dog|team)"
+_ROLL_ANSWER = r"(?:copy|do you copy|how copy|come in|radio check|respond)"
+
+
+def _roll_call(w: Words, robot_names: tuple[str, ...]) -> bool:
+    called = "(?:" + "|".join((_CALLED, *robot_names)) + ")"
+    return re.fullmatch(called + r"(?:\s*,\s*(?:and\s+)?" + called + r")*\s*,\s*" + _ROLL_ANSWER, w.joined()) is not None
+
+
 def use_remarks(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
     """Mark the clauses of a sentence that are remarks, when no reader used any of their words;
     return the user's own words among them (`use_own_words`, `use_reasons`), which the reading reports."""
@@ -103,7 +117,7 @@ def use_remarks(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
     for a, b, _m in w.find(_PRIORITY, free=True):
         if (a == 0 or w.tokens[a - 1] in _BOUNDS) and (b == n or w.tokens[b] in _BOUNDS):
             w.use(a, b)
-    if re.fullmatch(_QUESTIONS_CLOSE, w.joined()):
+    if re.fullmatch(_QUESTIONS_CLOSE, w.joined()) or (not any(w.used) and _roll_call(w, robot_names)):
         w.use(0, n)
         return [w.source(0, n)]
     for a, b, _m in w.find(_PARTY, free=True):
@@ -299,7 +313,7 @@ _META = (r"(?:and\s+)?(?:i|we)\s+(?:could|can|may|should|might)\s+(?:send|make|s
          # courtesy said as a condition: "if it's not too much trouble", "if you don't mind"
          r"if (?:it's|it is|that's|that is) not too much (?:trouble|bother|to ask)|if you (?:don't|do not) mind|if (?:that's|that is) (?:ok|okay|alright|all right)")
 #: greetings and sign-offs: "Dear robotics team,", "thank you so much!!", "Best regards, Henrik"
-_ADDRESSEES = (r"(?:team|all|everyone|everybody|folks|colleagues|guys|there|friends|sir|madam|operators|crew|staff|units|people|lads|"
+_ADDRESSEES = (r"(?:team|all|everyone|everybody|folks|colleagues|guys|there|friends|sir|madam|operators|crew|staff|units|people|lads|(?:new\s+)?users|"
                r"you all|ladies and gentlemen|class)")
 _GREETING = (r"excuse me|(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening|good day)(?:\s+(?:\S+\s+){0,2}?" + _ADDRESSEES + r")?|"
              # "Alright team!", "Listen up, everyone.", "Heads up, folks": a call for attention
@@ -317,26 +331,39 @@ _THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty|with (?:many |war
            # "thank you for your hard work", "I hope this finds you well and the batteries charged"
            r"(?:thanks|thank you|many thanks)\s+for\s+(?:all\s+)?(?:your|the)\s+(?:hard\s+)?work|"
            r"(?:i\s+)?hope (?:this|my|the)(?: (?:note|message|email|letter))? finds you (?:well|in good health)(?:\s+and\s+" + _CONDITION_SAID + ")?")
+#: the name of a document or a list that heads a request: "Pre-task checklist for today's robot run",
+#: "Demo steps", "Mission brief", "Cue sheet for tonight"
+_HEAD_NAME = (r"(?:(?:pre-task|today 's|tonight 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full|mission|safety|task|job|"
+              r"experimental|inspection|operations|work)\s+)*"
+              r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|running list|run list|cue sheet|shot list|call sheet|brief|briefing|details|overview|outline|setup|set-up|request|"
+              # "Movement outlook:", as a forecast is headed
+              r"movement outlook|outlook)"
+              r"(?:\s+(?:for|of)\s+(?:(?:today 's|the|this|our|my|a)\s+)?(?:\S+\s+){0,2}?(?:run|trial|test|demo|session|mission|job|day|procedure|phase|stage|sprint|"
+              r"week|ticket|order|project)|\s+for\s+(?:today|tonight|tomorrow|this morning|this afternoon|this evening))?")
 #: a heading before a colon: "Pre-task checklist for today's robot run:", "Demo steps:", "Quick one:",
 #: "The way I picture it:", "The story of the run as I'd like it:", "the plan for my project:"
-_HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|question|request|thing|ask)\s*:|"
+_HEADING = (r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:just\s+)?(?:a\s+)?(?:quick|small|simple|short) (?:one|question|request|thing|ask)"
+            r"(?:\s+(?:today|for today|this time|now))?\s*:|"
+            # "And the big one: only one robot ...": the weight of the rule after it
+            r"(?:and\s+)?the (?:big|main|important|key|crucial|golden) (?:one|thing|rule)\s*:(?=\s*(?:only|never|no|nobody|at most|one (?:robot|unit|dog|spot))\b)|"
+            # "Nothing elaborate:", "Nothing fancy:": how simple the request is, said before it
+            r"nothing (?:elaborate|fancy|complicated|special|too complicated|too fancy)\s*:|"
             r"(?:a |one )?(?:note|word|reminder)(?: for (?:the )?(?:\S+ ){0,2}?\S+)?(?: on| about)? why (?:we have|there's|there is|we use|we need) (?:this|that|the|a) (?:constraint|rule|restriction)\s*:|"
             r"(?:(?:ok|okay|so|ok so|okay so|right)\s*,?\s+)?(?:the|my|our) (?:story|way|picture|idea|version|plan)(?: (?:of|for) (?:the|this|today 's|my|our) (?:run|trial|day|demo|project|"
-            + _WORK_OF_MINE + r"))?(?:(?: as)? (?:i|we) (?:picture|see|imagine|want|'d like|would like|envision|envisage)(?: it)?)?\s*:|"
-            r"(?:(?:pre-task|today 's|tonight 's|the|our|my|a|this|robot|demo|run|test|trial|quick|short|final|full)\s+)*"
-            r"(?:checklist|steps|demo steps|procedure|protocol|summary|deliverables|instructions|run sheet|running list|run list|cue sheet|shot list|call sheet|brief|briefing|details|overview|outline|setup|set-up|request|"
-            # "Movement outlook:", as a forecast is headed
-            r"movement outlook|outlook)"
-            r"(?:\s+(?:for|of)\s+(?:(?:today 's|the|this|our|my|a)\s+)?(?:\S+\s+){0,2}?(?:run|trial|test|demo|session|mission|job|day|procedure|phase|stage|sprint|"
-            r"week|ticket|order|project))?\s*:|"
-            # "Kindly note the following:", "Tasking:", "Task for robots:"
-            r"(?:(?:kindly|please)\s+)?note the following\s*:|tasking\s*:|(?:the\s+)?tasks?\s+for\s+(?:the\s+)?(?:robots|team|units|today)\s*:")
+            + _WORK_OF_MINE + r"))?(?:(?: as)? (?:i|we)(?: (?:picture|see|imagine|want|would like|envision|envisage)|\s*'d like)(?: it)?)?\s*:|"
+            + _HEAD_NAME + r"\s*:|"
+            # "Kindly note the following:", "please note the procedure:", "Tasking:", "Task for robots:"
+            r"(?:(?:kindly|please)\s+)?note the (?:following|procedure|steps|instructions|rules|points below)\s*:|tasking\s*:|(?:the\s+)?tasks?\s+for\s+(?:the\s+)?(?:robots|team|units|today)\s*:")
+#: a heading that is a sentence of its own, with no colon: "Mission brief.", "Cue sheet for tonight."
+_TITLE = re.compile(_HEAD_NAME)
 
 
 #: the request framed as what the speaker wants to see: "what I'd love to see is", "today's goal is",
 #: "Our group would like a repeat of your cross-modal run:"
 _I_WANT = r"(?:\s+(?:just|only|really))?(?:\s+(?:want|wants|need|hope|hopes)|\s*'d (?:like|love|want)|\s+would (?:like|love|want))"
 _FRAMING = (r"(?:one|i|we)\s+(?:would|'d)\s+be\s+(?:rather|most|very|so|ever so|really|truly)?\s*(?:grateful|obliged|thankful)\s+for|"
+            # "Standby leapfrog.", "Stand by for the advance": a radio call that announces what follows
+            r"stand(?:-|\s+)?by(?:\s+for)?(?=\s+(?:the\s+|a\s+)?(?:leap-?frog|advance|bounding|run|mission|inspection)\b)|"
             # "I would be most grateful if you would kindly ...", "Pray ...": the request follows
             r"(?:one|i|we)\s+(?:would|should|'d)\s+be\s+(?:rather|most|very|so|ever so|really|truly|much)?\s*(?:grateful|obliged|thankful)\s+if\s+you\s+"
             r"(?:would|could|will|can)(?:\s+kindly|\s+please)?|pray|is it possible (?:that|for you to)|"
@@ -372,6 +399,10 @@ _SIGN_OFF = (r"(?:(?:ok|okay|right|anyway|anyways)\s*,?\s+)?(?:i\s+)?(?:got to|h
 _BRIEF = (r"(?:(?:a|our|the)\s+)?(?:(?:quick|short|brief|little)\s+)?(?:safety\s+)?(?:brief|briefing|rundown|reminder)\s+before\s+(?:we|you|they)\s+"
           r"(?:start|begin|get going|kick off|get started)")
 
+#: the rules announced before they are said: "There are two constraints, and here is why:" (each is read where it is said)
+_RULES_AHEAD = (r"there (?:are|is)\s+(?:(?:just|only)\s+)?(?:a|one|two|three|four|a few|a couple of|some)\s+(?:(?:simple|important|strict|hard)\s+)?"
+                r"(?:constraints?|rules?|conditions?|requirements?|restrictions?)|(?:and\s+)?here(?:'s| is)\s+why")
+
 #: what may open a clause of the user's own words: "and", "so", "I think"
 _SO = r"(?:(?:and|but|so|ok so|okay so|right so|ah sure|i think|i guess|i believe|honestly)\s+)?"
 
@@ -389,6 +420,9 @@ def use_own_words(w: Words) -> list[str]:
     """Mark the user's own words around the request (`use_remarks`' second half) and return them."""
     n = len(w)
     out: list[tuple[int, int]] = []
+    if n and not any(w.used) and _TITLE.fullmatch(w.joined()) and not _carries_work(w.joined(), frozenset()):
+        w.use(0, n)  # "Mission brief.": a heading as a sentence of its own
+        return [w.source(0, n)]
     ends = [i for i, t in enumerate(w.tokens) if t in _BOUNDS] + [n]
     for lo in _clause_starts(w):
         if w.used[lo]:
@@ -402,7 +436,7 @@ def use_own_words(w: Words) -> list[str]:
         clause = w.joined(lo, hi)
         for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True),
                                (_LATER, False), (_META, True), (_FRAMING, False), (_WHEN_RUN, True),
-                               (_VOCATIVE, True), (_FRAME, True), (_SIGN_OFF, False), (_BRIEF, False)):
+                               (_VOCATIVE, True), (_FRAME, True), (_SIGN_OFF, False), (_BRIEF, False), (_RULES_AHEAD, False)):
             if pattern is _SIGN_OFF and w.tokens[hi:hi + 1] == [":"] and w.tokens[hi - 1] in ("mind", "you"):
                 continue  # "the one job, mind you: ...": an aside inside a heading, read with it
             if re.fullmatch(_SO + r"(?:" + pattern + ")", clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
@@ -440,7 +474,7 @@ def use_own_words(w: Words) -> list[str]:
     for a, b, _m in w.find(_HEADING, free=True):
         # at the start, or after a greeting ("Hi all, just a quick one: ...")
         if (a == 0 or (w.tokens[a - 1] in _BOUNDS and all(u or t in _BOUNDS for t, u in zip(w.tokens[:a], w.used[:a], strict=True)))) \
-                and not _carries_work(re.sub(r"^(?:please|kindly)\s+", "", w.joined(a, b)), frozenset()):  # ("Please note the following:")
+                and not _carries_work(re.sub(r"^(?:please|kindly|nothing)\s+", "", w.joined(a, b)), frozenset()):  # ("Please note the following:", "Nothing fancy:")
             out.append((a, b))
             w.use(a, b)
     # "Best, Tom": a sign-off of one word with a name, as a line of its own

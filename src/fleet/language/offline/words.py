@@ -55,7 +55,7 @@ u ur
 FILLER_PHRASES = (
     r"(?:and\s+)?(?:that's|that is|this is)\s+(?:all|it|everything|the (?:whole|entire|full) (?:job|task|list|thing|request))(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
     r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
-    r"no more than that|(?:exactly|precisely)(?=\s+(?:one|two|three|four|1|2|3|4|a single|this|that|these|those|the same)\b)(?!\s+(?:this|that|the same)\s+(?:order|sequence)\b)|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
+    r"(?:only|just)\s+(?:this|that|so)\s+much(?=\s*(?:[,;.:)]|$))|no more than that|(?:exactly|precisely)(?=\s+(?:one|two|three|four|1|2|3|4|a single|this|that|these|those|the same)\b)(?!\s+(?:this|that|the same)\s+(?:order|sequence)\b)|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
     r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|authorised|authorized|requested))?(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
     r"(?:go ahead and|make sure to|be sure to|remember to|don't forget to|do not forget to|try to|please|would you mind|could you|can you|would you|"
     r"will you|(?:is|would|will)\s+it\s+(?:be\s+)?(?:possible|feasible)(?=\s+(?:for|to)\b)|i'd like you to|i want you to|we want you to|we'd like you to|i need you to|we need you to|"
@@ -66,6 +66,11 @@ FILLER_PHRASES = (
     r"in addition(?!\s+to\b)|by the end(?:\s+of\s+(?:the|today\s*'s|this)\s+(?:run|day|mission|session|trial))?(?=\s*,?\s*(?:i|we)\s+(?:want|need|would like|'d like)\b)|(?:,\s*)?(?:how copy|do you copy|copy that|roger(?: that)?|over and out)(?=\s*(?:[,;]|$))|(?:re|regarding)\s*:?\s*(?:today\s*'s|tomorrow\s*'s|this|the|our|your)\s+(?:run|trial|session|mission|test|job|sortie)(?=\s*,)|(?:for (?:clarity|the record|reference)|to be clear|just to be clear|to avoid confusion)(?=\s*,)|"
     r"for me|for us|thank you|many thanks|if you would|i think|i guess|i believe|as discussed|as agreed|in the field|on site|"
     r"(?:would|will|'d)(?:\s+(?:also|really|equally|still))? be (?:(?:also|really|very|equally)\s+)?(?:great|nice|good|ideal|perfect|appreciated|helpful|lovely|awesome|handy)|"
+    # "we only care about POI 2": caring about a place is needing it ("don't care about" is a negation)
+    # (not "the only one we care about", read with its place or reported)
+    r"(?:(?<=\bwe )|(?<=\bi )|(?<=\bonly )|(?<=\bjust )|(?<=\bmostly ))(?<!\bone we )(?<!\bone i )(?<!\bones we )(?<!\bthat we )(?<!\bthat i )(?:care|cares) about|"
+    # "we'd like a run where Spot-IR covers both POIs": the run is the work said after it
+    r"(?<=\blike )a (?:run|trial|test|session|demo) (?:where|in which)|"
     r"(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+after|(?:what\s+)?(?:we're|we are|i'm|i am|we were)\s+(?:looking|hoping|asking)\s+for|"
     # framing of the request itself: "The goal is ...", "What I need from the team: ...", "... is what's needed", "Completion of ..."
     r"(?:the|my|our)\s+(?:goal|objective|aim|task|job|mission|request|plan|idea|ask)\s+(?:here\s+|today\s+|for today\s+)?is(?:\s+to)?|"

@@ -478,6 +478,8 @@ class ItemReaders(ReaderState):
             if m.group(1) in ("only", "sole", "one", "single"):
                 items.append(Item(a, b, "only"))
         for a, b, _m in w.find(r"(?:is|are)\s+(?:the\s+)?only\s+(?:one|place|point|poi|location|spot)s?\s+(?:that\s+)?(?:we|i)\s+(?:care about|need|want|are interested in|'re interested in|am interested in|'m interested in)"
+                               # "the bucket is the one we care about": the one singled out, without "only"
+                               r"|(?:is|are)\s+the\s+(?:one|place|point|poi|location|spot)s?\s+(?:that\s+)?(?:we|i)\s+(?:really\s+)?(?:care about|are interested in|'re interested in|am interested in|'m interested in)(?=\s*(?:[,;.:)]|$))"
                                r"|(?:is|are)\s+(?:the\s+)?only\s+(?:one|place|point|poi|location|spot)s?\s+that\s+matters?", free=True):
             if any(f.kind in ("inspect", "navigate") and not f.negative for f in self.reading.frames):
                 continue  # after work said elsewhere it may take some back: left unread
