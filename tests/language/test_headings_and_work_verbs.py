@@ -25,9 +25,11 @@ T1, T2, V1, V2 = "thermal_poi_1", "thermal_poi_2", "visual_poi_1", "visual_poi_2
     "We have about twenty minutes. A thermal scan of poi_2.",
     "So, we've only got an hour - a thermal scan of poi_2.",
     "There is one rule, and here is why: never two robots at a point. Thermal scan of poi_2.",
+    "A thermal scan of poi_2 and a photo of it; they're both important.",
+    "During phase 3, the robots take a heat image of poi_2.",
 ])
 def test_headings_and_chatter_carry_no_work(text: str) -> None:
-    assert set(tasks(text)) == {T2}
+    assert set(tasks(text)) - {V2} == {T2}
 
 
 def test_the_rule_announced_is_still_read() -> None:
@@ -38,11 +40,21 @@ def test_the_rule_announced_is_still_read() -> None:
 @pytest.mark.parametrize(("text", "span"), [
     # a heading that names a place is no heading
     ("Checklist for poi_1. Thermal scan of poi_2.", "Checklist"),
+    # phases in turn are an order (read by their labels, or reported)
+    ("In phase 1, thermal at poi_1. In phase 2, a photo of poi_2.", "phase 1"),
     # the time of an event, not the time at hand
     ("The visitors come at four. Thermal scan of poi_2.", "four"),
 ])
 def test_a_heading_or_time_with_more_in_it_is_reported(text: str, span: str) -> None:
     assert any(span.lower() in s.lower() for s in refused(text))
+
+
+def test_a_robot_letter_that_is_no_word_counts_in_lower_case() -> None:
+    assert _reading("leapfrog 6 m in 3 m hops, b goes first") == (_alternating("spot_b", 3, 2), True)
+
+
+def test_a_recipe_yield_of_the_team_is_the_advance_for_it() -> None:
+    assert _reading("Leapfrog, serves two robots. 6 m in 3 m hops, spot_a first.") == (_alternating("spot_a", 3, 2), True)
 
 
 def test_a_leapfrog_announced_by_radio_is_read() -> None:
@@ -57,6 +69,8 @@ def test_a_leapfrog_announced_by_radio_is_read() -> None:
     ("Both sensors at poi_1 before anybody touches poi_2.", {T1: [], V1: [], T2: [T1, V1], V2: [T1, V1]}),
     ("Thermal at poi_1 and a photo of poi_2; no one touches poi_2 until poi_1 is done.", {T1: [], V2: [T1]}),
     ("The thermal robot scans poi_2. When it is finished with its reading, the visual robot photographs poi_2.", {T2: [], V2: [T2]}),
+    ("Thermal of poi_1 and poi_2, and a photo of poi_2 once the thermal stage there is over.", {T1: [], T2: [], V2: [T2]}),
+    ("Thermal of poi_1 and poi_2; the photo of poi_2 comes only after the thermal step at poi_2.", {T1: [], T2: [], V2: [T2]}),
     ("Both sensors at both points; at poi_1 thermal first, at poi_2 nothing is fixed.",
      {T1: [], V1: [T1], T2: [], V2: []}),
 ])

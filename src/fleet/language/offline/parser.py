@@ -42,6 +42,7 @@ _DOG = re.compile(r"\b(?:robot\s+|robo-?)?dog(s?)\b", re.I)
 #: work said with a verb of its own: "hit the cone with thermal" (a check; not "hit the end of the lane"), "once IR has cleared it"
 #: (finished there and left; not "cleared to the cone", a leave to go)
 _HIT = re.compile(r"\bhit(s|ting)?\b(?=(?:\s+[\w'-]+){1,4}\s+with\b)", re.I)
+_CLEARED = re.compile(r"\b(has|have|had)\s+cleared\b(?!\s+(?:to|for)\b)", re.I)
 #: touching a place is working there: "before anyone touches POI 1" (before POI 1), "nobody touches the
 #: bucket till ..." (no robot goes to it till ...)
 _TOUCH_BEFORE = re.compile(r"\b(before|until|till)\s+(?:anyone|anybody|any robot|either robot|a robot)\s+touch(?:es)?\b", re.I)
@@ -58,7 +59,13 @@ _DONE_WITH_ITS = re.compile(r"\b(done|finished|through)\s+with\s+(?:its|their)\s
                             r"(?!\s+(?:of|at|on|for)\b)", re.I)
 #: "at the far one nothing is fixed": no order there
 _NOTHING_FIXED = re.compile(r"\b(at\s+(?:the\s+)?[\w-]+(?:\s+[\w-]+){0,3}?)\s*,?\s+nothing\s+(?:is|'s)\s+(?:fixed|set|prescribed)\b", re.I)
-_CLEARED = re.compile(r"\b(has|have|had)\s+cleared\b(?!\s+(?:to|for)\b)", re.I)
+#: "after the IR step at that POI": a sense's step or stage is its work there
+_SENSE_STEP = re.compile(r"\b(" + _SENSE + r"|vlm|optical)\s+(?:step|stage)(s?)\b", re.I)
+
+
+#: a recipe's yield said of the team: "Leapfrog, serves two robots." is the advance for two robots (the
+#: number is checked as "for two robots" is)
+_SERVES = re.compile(r"\bserves\s*:?\s+(?=(?:one|two|three|four|both|\d+)\s+(?:robots?|spots?|dogs?|units?)\b)", re.I)
 
 
 #: punctuation said as a word (dictated text): "comma", "period", "full stop" (not "a period of", "the waiting period")
@@ -78,18 +85,23 @@ _FIELD_BAR = re.compile(r"\s+\|\s+")
 def _normal(text: str, world: bool = True) -> str:
     # "Lab run 7:", "Lab note, run 3:", "Trial 2:": a record's heading says nothing of the job
     text = re.sub(r"^\s*" + HEADING + r"\s*:\s*", "", text, flags=re.I)
+    # "In Phase 2 the team will ...": the phase of a plan the whole request belongs to, when no other phase is said
+    if len(re.findall(r"\bphases?\b", text, re.I)) == 1:
+        text = re.sub(r"^\s*(?:in|for|during)\s+phase\s+(?:\d+|[ivx]+|one|two|three|four)\s*,?\s+", "", text, flags=re.I)
     text = _SPOKEN_STOP.sub(". ", _SPOKEN_COMMA.sub(", ", stop_labelled_lines(text)))
     text = _QUESTIONS_CLOSE.sub(r"\1, \2, \3", text)
     # "FLT-212 | Inspection of POI 2 | Acceptance criterion: ...": the fields of a ticket line are sentences
     text = _FIELD_BAR.sub(". ", text)
     text = _PERSON_ROBOT.sub(lambda m: f"{m.group(1)} robot" if m.group(1) else f"the {m.group(2) or ''}robot", text)
     text = _SENSE_EYE.sub(r"\1 camera", text)
+    text = _SERVES.sub("for ", text)
     text = _ROBOT_NOUN.sub(lambda m: _ROBOT_NOUNS[m.group(1).lower()], text)
     if not world:
         text = _DOG.sub(lambda m: "robot" + m.group(1), text)
         text = _HIT.sub(lambda m: "check" + {"s": "s", "ting": "ing"}.get(m.group(1) or "", ""), text)
         text = _TAKEN.sub(r"\1 done", _CLEARED.sub(r"\1 finished", text))
         text = _STAYS_HOME.sub(r"\1", text)
+        text = _SENSE_STEP.sub(lambda m: m.group(1) + (" tasks" if m.group(2) else " work"), text)
         text = _NOTHING_FIXED.sub(r"\1 the order is free", _DONE_WITH_ITS.sub(r"\1", text))
         text = _NOBODY_TOUCHES.sub("no robot goes to", _TOUCH_BEFORE.sub(r"\1", text))
     # "leapfrog-style", "bounding-fashion": the manner said as a compound, read as "in leapfrog fashion"

@@ -57,6 +57,9 @@ _RECORD = (r"(?:ticket|ref|reference|work order|case|request|(?:shift |daily |op
            r"\s*(?:no\s*|#\s*)?(?:#\s*)?[a-z]*-?\d+(?:\.\d+)*[a-z0-9-]*")
 #: "FLT-212", "OPS-7": a record's id said as a clause of its own (never a place's or a leg's: "poi-2", "seg-3")
 _RECORD_ID = r"(?!(?:pois?|points?|waypoints?|sites?|targets?|spots?|segments?|legs?|lanes?|locations?)-)[a-z]{2,6}-\d{1,6}"
+#: "they're both important", "all equally urgent": the same weight for all of the work, nothing to order by
+_EQUAL_WEIGHT = (r"(?:they're|they are|their|theyre|both are|both of them are|all are|all of them are|these are)\s+(?:both\s+|all\s+)?(?:equally\s+)?"
+                 r"(?:important|urgent|high priority|a priority|priorities)|(?:both|all)\s+(?:equally\s+)?(?:important|urgent)")
 #: "Priority: low", "priority normal": how the job ranks among others, nothing the schedule can use
 _PRIORITY = r"priority\s*:?\s*(?:low|normal|medium|routine|standard)"
 #: "For today the work is:", "Our job this morning is:", "The plan for today:": a heading that announces the job
@@ -87,7 +90,7 @@ _CALLER = (r"this is\s+(?:" + _ROLE + "|" + _STATION + r")|" + _STATION + r"\s+(
 #: radio procedure words said as a clause of their own: "Copy, ...", "..., over.", "Out."
 _RADIO = r"(?:copy(?: that)?|roger(?: that)?|wilco|over|out|over and out|affirmative|acknowledged|ack|standing by|go ahead)"
 _ONE_REMARK = r"(?:" + "|".join((_CONDITION, _CONDITION_BEFORE, _LEVEL, _WEATHER_NOW, _URGENCY, _RECORD, _RECORD_ID, _SPEAKER, _CALLER, _CAREFREE,
-                                 _RADIO, _BYSTANDERS)) + r")"
+                                 _RADIO, _BYSTANDERS, _EQUAL_WEIGHT)) + r")"
 #: a remark, or conditions said together ("the weather is fine and the floor is dry")
 _REMARK = re.compile(r"(?:" + _CONDITION + r")(?:\s+and\s+(?:" + _CONDITION + r"))+|" + _ONE_REMARK)
 _BOUNDS = frozenset(",;:()-–—")

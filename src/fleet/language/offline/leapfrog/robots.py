@@ -285,8 +285,9 @@ def _read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str,
 
 
 def _capital(w: Words, a: int, b: int, letter: str) -> bool:
-    """Is the robot's letter in tokens a..b-1 written as a capital ("B first"; "a first move" is an article)?"""
-    return any(w.tokens[k] == letter and w.source(k, k + 1).isupper() for k in range(a, b))
+    """Is the robot's letter in tokens a..b-1 written as a capital ("B first"; "a first move" is an article)?
+    A letter that is no word of its own counts in lower case too ("b goes first")."""
+    return any(w.tokens[k] == letter and (letter not in ("a", "i", "o") or w.source(k, k + 1).isupper()) for k in range(a, b))
 
 
 def first_of(spec: Advance, robots: list[str]) -> tuple[str | None, str | None]:
