@@ -286,8 +286,11 @@ def _read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str,
 
 def _capital(w: Words, a: int, b: int, letter: str) -> bool:
     """Is the robot's letter in tokens a..b-1 written as a capital ("B first"; "a first move" is an article)?
-    A letter that is no word of its own counts in lower case too ("b goes first")."""
-    return any(w.tokens[k] == letter and (letter not in ("a", "i", "o") or w.source(k, k + 1).isupper()) for k in range(a, b))
+    A letter that is no word of its own counts in lower case too as the subject of a move ("b goes
+    first"; "stop b first" is left unread)."""
+    return any(w.tokens[k] == letter and (w.source(k, k + 1).isupper() or (
+        letter not in ("a", "i", "o") and w.tokens[k + 1:k + 2] in (["goes"], ["moves"], ["starts"], ["leads"], ["advances"], ["bounds"], ["hops"])))
+        for k in range(a, b))
 
 
 def first_of(spec: Advance, robots: list[str]) -> tuple[str | None, str | None]:
