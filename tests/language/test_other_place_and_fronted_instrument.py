@@ -21,6 +21,9 @@ def read(text: str) -> dict[str, list[str]]:
     ("Photograph the cone. Heat scan on the other.", {V1: [], T2: []}),
     ("IR on POI 2. RGB on the other one.", {T2: [], V1: []}),
     ("Heat check on the cold one; photo on the other one.", {T2: [], V1: []}),
+    # in the same sentence, after a comma or "and": no robot was counted out, so the other place
+    ("Heat check on the cold one, photo on the other one.", {T2: [], V1: []}),
+    ("colour cam on POI 2 and the infrared on the other one please", {V2: [], T1: []}),
 ])
 def test_on_the_other_after_one_place_is_the_other_place(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want

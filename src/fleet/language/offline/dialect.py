@@ -1,7 +1,8 @@
 """Words of a regional or spoken register that stand for one plain word the parser reads: Scots
 ("gie the cauld bucket a scan", "baith", "tae the cone"), US Southern ("y'all", "ain't"), the
 dropped final g of speech ("readin'", "takin' turns"), Jamaican Patois ("check di point dem wid di heat
-camera") and a few others ("have a squiz at"), and dictation's sound-alikes ("four now" for "for now").
+camera"), Nigerian Pidgin ("dem fit share", "abeg"), the particles of Filipino English ("po",
+"lang") and a few others ("have a squiz at"), and dictation's sound-alikes ("four now" for "for now").
 
 `spelling.respell` writes them out before any reader runs and reports each as it reports a typo
 ("read 'baith' as 'both'"), so nothing is read past in silence. Only words that are no English word
@@ -27,6 +28,13 @@ WORDS: dict[str, str] = {
     # Jamaican Patois
     "mi": "I", "yuh": "you", "fi": "to", "di": "the", "wid": "with", "pon": "on", "haffi": "have to", "cyaan": "can't",
     "tenks": "thanks", "dem": "them",
+    # Filipino English: "po" marks respect and "naman" softens a request wherever they stand, as
+    # "please" does ("advance 6 meters po"); "lang" is "only" ("one robot lang per POI"), "pero" "but"
+    "po": "please", "naman": "please", "lang": "only", "pero": "but", "salamat": "thanks",
+    # Nigerian Pidgin
+    "abeg": "please", "wahala": "problem", "una": "you",
+    # South African and Australian greetings
+    "howzit": "hello", "lekker": "great",
 }
 
 #: forms with an apostrophe where a letter was left out, and phrases of a register or of dictation,
@@ -38,6 +46,12 @@ _APOSTROPHE: dict[str, str] = {
     # "dem" after a noun makes its plural ("di two point dem")
     "an di": "and the", "a dem": "of them", "point dem": "points", "spot dem": "spots", "robot dem": "robots",
     "place dem": "places", "camera dem": "cameras",
+    # Nigerian Pidgin: "fit" before a bare verb is "can" ("dem fit share one spot"); "fit" alone is
+    # English ("only one robot fits at a point")
+    "fit share": "can share", "fit stand": "can stand", "fit work": "can work", "fit go": "can go",
+    "fit be": "can be", "fit wait": "can wait", "e no matter": "it does not matter", "g'day": "hello",
+    # Filipino English: "paki-" before a verb asks for it ("pakicheck" is "please check")
+    "pakicheck": "please check", "pakiscan": "please scan", "pakitake": "please take", "pakido": "please do",
     # dictation that wrote a word for one that sounds the same: "no thermal four now", "in too metre
     # steps", "for metres" (a count of metres is never "for")
     "four now": "for now", "too metre": "two metre", "too meter": "two meter", "too metres": "two metres",

@@ -278,6 +278,10 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:on|with|by)\s+(?:(?:one|the other|either)(?:\s+(?:one|spot|robot|unit))?|(?:each|the first|the second)\s+(?:spot|robot|unit))(?=\s*(?:,|$|and|\.))", free=True):
             if self._other_place(w, a, b):
                 continue
+            if w.tokens[a + 1:a + 3] == ["the", "other"] and not self._robot_counted(w, a):
+                # "photo on the cone, and heat on the other one": with no robot counted out before, the
+                # other place (read with the places, or reported), never a robot read past in silence
+                continue
             w.use(a, b)  # "the IR camera on one Spot, the RGB camera on the other"
 
     def _other_place(self, w: Words, a: int, b: int) -> bool:
@@ -287,8 +291,7 @@ class ItemReaders(ReaderState):
         on = w.tokens[a] == "on" or (w.tokens[a] == "with" and a > 0 and w.tokens[a - 1] in ("bother", "deal", "worry"))
         if not on or w.tokens[a + 1:a + 3] != ["the", "other"] or b - a > 4:
             return False
-        said = " ".join([f.text.lower() for f in self.reading.frames] + [w.joined(0, a)])
-        if re.search(r"\b(?:one|a|each|either|first)\s+(?:spot|robot|unit|dog|bot)\b", said):
+        if self._robot_counted(w, a):
             return False
         for f in reversed(self.reading.frames):
             if f.mentions and all(m.kind == "ref" and m.said in ("it", "its", "there") for m in f.mentions):
@@ -296,6 +299,12 @@ class ItemReaders(ReaderState):
             if f.mentions:
                 return len({p for m in f.mentions for p in m.places}) == 1 and all(m.kind == "explicit" or m.said in ("it", "its", "there") for m in f.mentions)
         return False
+
+    def _robot_counted(self, w: Words, a: int) -> bool:
+        """A robot counted out before word `a` ("on one Spot", "a robot", "the first unit"), so that
+        "the other" after it is the other robot."""
+        said = " ".join([f.text.lower() for f in self.reading.frames] + [w.joined(0, a)])
+        return re.search(r"\b(?:one|a|each|either|first)\s+(?:spot|robot|unit|dog|bot)\b", said) is not None
 
     def _only_needed(self, w: Words, items: list[Item]) -> None:
         """"Only the visual robot is needed: have it ...", "just Spot-RGB is required:": the robot that

@@ -1,0 +1,41 @@
+"""Particles and words of Filipino English and Nigerian Pidgin, and greetings of South African and
+Australian English, are written out as the plain words they stand for, and each change is said."""
+
+from __future__ import annotations
+
+import pytest
+
+from fleet.language.offline import spelling
+from tests.language.test_frame_meaning import read as tasks
+
+T1, T2, V1, V2 = "thermal_poi_1", "thermal_poi_2", "visual_poi_1", "visual_poi_2"
+
+
+@pytest.mark.parametrize(("typed", "read_as"), [
+    ("scan the bucket po", "scan the bucket please"),
+    ("only the thermal lang", "only the thermal only"),
+    ("Pero po, no photo", "But please, no photo"),
+    ("pakiscan naman the cone", "please scan please the cone"),
+    ("abeg, dem fit share one spot, no wahala", "please, them can share one spot, no problem"),
+    ("e no matter", "it does not matter"),
+    ("G'day mate", "Hello mate"),
+])
+def test_the_words_are_written_out_and_said(typed: str, read_as: str) -> None:
+    text, changes = spelling.respell(typed)
+    assert text == read_as
+    assert changes
+
+
+@pytest.mark.parametrize("english", ["it fits", "one robot fits at a time", "the pot of ice", "a poem"])
+def test_english_words_that_look_alike_stay(english: str) -> None:
+    assert spelling.respell(english)[0] == english
+
+
+def test_a_filipino_english_request_is_read_with_its_particles() -> None:
+    assert tasks("Hello po! Pakicheck po the cone with the heat camera lang, then photograph it po. Salamat!") == {
+        T1: [], V1: [T1]}
+
+
+def test_pidgin_permission_to_share_is_read() -> None:
+    assert tasks("Abeg, scan the two points with the heat camera. The robots fit stand for one point together, no wahala.") == {
+        T1: [], T2: []}
