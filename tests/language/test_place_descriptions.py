@@ -54,6 +54,9 @@ def test_a_place_is_named_by_the_words_of_what_stands_there(text: str, want: dic
     ("Photograph the hot target after the icy one has been scanned thermally.", {T2: [], V1: [T2]}),
     ("Photograph the warmer of the two and scan the chilly one thermally.", {V1: [], T2: []}),
     ("Photograph the colder of the two POIs.", {V2: []}),
+    # no article, as in the English of many mother tongues
+    ("Make photo of cold point, after that thermal of warm point.", {V2: [], T1: [V2]}),
+    ("Warm site: heat camera only. Cold site nothing.", {T1: []}),
 ])
 def test_a_place_is_named_by_how_warm_what_stands_there_is(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want

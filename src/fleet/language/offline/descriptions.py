@@ -37,6 +37,8 @@ _DETERMINERS = _split("the a an that this our your")
 #: "the hot one", never "a hot spot" (a thermal anomaly to look for)
 _DEFINITE = _split("the that this")
 _ONE_PLACE = _split("spot point location place site target poi area zone station one side")
+#: the nouns a warmth word names a place with when no article is said ("warm point", "cold site")
+_BARE_PLACE = _split("point poi location place site station position")
 #: words of a description that never name it ("point", "robot")
 _GENERIC = PLACE_NOUNS | _split("interest thing things object objects robot robots")
 
@@ -180,6 +182,16 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
             end = j + 1 + (len(two.group(0).split()) if two and toks[j + 1] not in _ONE_PLACE and toks[j + 1] != "one's" else 1)
             end += 2 if toks[end:end + 2] == ["of", "interest"] and toks[end - 1] == "point" else 0
             places = lex.warmth.get(WARMTH[toks[j]], set())
+            out.append(Phrase(i, end, set(places), "" if len(places) == 1 else _why(words, i, end, len(places) > 1)))
+            i = end
+            continue
+        if not det and toks[i] in WARMTH and i + 1 < hi and toks[i + 1] in _BARE_PLACE and not any(words.used[i:i + 2]) \
+                and (i == 0 or toks[i - 1] not in _DETERMINERS) and not re.fullmatch(r"\d+|one|two|[a-z]", toks[i + 2] if i + 2 < hi else ""):
+            # "thermal of warm point", "cold point: photo only": the article an English of another
+            # mother tongue leaves out (never "spot": "look for hot spots" is what to look for; nor
+            # before a number: "how hot POI 2 gets")
+            end = i + 2 + (2 if toks[i + 1] == "point" and toks[i + 2:i + 4] == ["of", "interest"] else 0)
+            places = lex.warmth.get(WARMTH[toks[i]], set())
             out.append(Phrase(i, end, set(places), "" if len(places) == 1 else _why(words, i, end, len(places) > 1)))
             i = end
             continue
