@@ -94,6 +94,7 @@ def _parse(st: ParseState, instruction: str) -> ParseOutput:
         reading = frames.read(st, texts, joined)
         frames.emit(st, reading)
         st.warnings.extend(f"a remark, no task: {span!r}" for span in reading.remarks)
+        st.warnings.extend(reading.warnings)
         for span, why in reading.unread:
             st.unparsed.append(span)
             st.warnings.append(f"{why}: {span!r}")

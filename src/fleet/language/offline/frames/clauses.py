@@ -9,7 +9,7 @@ import re
 from collections.abc import Callable
 
 from fleet.language.offline import places as placefind
-from fleet.language.offline.frames.lexicon import ACTION_VERBS, ALL_SENSE_WORDS, LIGHT_VERBS, NAV_VERBS, SEQ_HEAD
+from fleet.language.offline.frames.lexicon import ACTION_VERBS, ALL_SENSE_WORDS, LIGHT_VERBS, MOD, NAV_VERBS, SEQ_HEAD
 from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
 from fleet.language.offline.words import Words
 
@@ -119,6 +119,7 @@ class ClauseReader(ReaderState):
                     a -= 1  # "X and after, Y" is "X and afterwards, Y"
                 marks.append((a, b, "then" if trailing else label))
         marks.extend(self._done_ends(w, marks))
+        marks.extend(self._gerund_ends(w, marks))
         marks.sort()
         twice = [(m1, m2) for m1, m2, m3 in zip(marks, marks[1:], marks[2:], strict=False)
                  if m1[2] == m3[2] == "then" and m2[2] == "," and m1[1] == m2[0] and m2[1] == m3[0] and w.tokens[m2[0]] == ","]
@@ -190,6 +191,7 @@ class ClauseReader(ReaderState):
                         self.step += 1
                         self.reading.frames[here[-1][0]].step = self.step
                         self.reading.frames[here[-1][0]].event = True
+                        self.reading.tailed.add(k)
                         w.use(*sp)
                     elif later and lab in ("then", "once", "after") and (
                             not here or (lab != "then" and re.search(r"\b(?:done|finished|complete|completed|over|ready)$", w.joined(lo, hi)))):
@@ -199,6 +201,11 @@ class ClauseReader(ReaderState):
                         self.step += 1
                         w.use(*sp)
                         whole = whole or sp in self._whole_marks
+                    elif lab == "before" and here and re.fullmatch(r"(?:that|this|doing (?:so|that|this)|it)", w.joined(lo, hi)):
+                        # "Photograph POI 1 and, before that, heat-scan POI 2": before the clause said
+                        # before, so the work after it is what that clause comes after
+                        w.use(lo, hi)
+                        carry = ("after", sp)
                     else:
                         carry = (lab, sp)
                 continue
@@ -394,6 +401,26 @@ class ClauseReader(ReaderState):
         return out
 
     @staticmethod
+    def _gerund_ends(w: Words, marks: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:
+        """"..., and after photographing POI 1 heat-scan POI 2": a clause of a connective and a gerund
+        ends where an imperative verb starts the clause it is fronted in, even with no comma."""
+        out: list[tuple[int, int, str]] = []
+        for _a, b, lab in marks:
+            if lab not in ("once", "after", "before", "until") or b >= len(w) or not w.tokens[b].endswith("ing"):
+                continue
+            end = min((s for s, _e, _l in marks if s >= b), default=len(w))
+            for k in range(b + 2, end):
+                if w.tokens[k].endswith(("ing", "ed")) or not re.match(r"(?:" + ACTION_VERBS + r")\b", w.joined(k, end)):
+                    continue
+                while k > b + 2 and re.fullmatch(MOD, w.tokens[k - 1]):
+                    k -= 1  # "heat scan POI 2": the verb's sense word starts the clause
+                # (only after the gerund's place: "after taking a thermal image of it" holds a noun "image")
+                if re.fullmatch(r"\d+|it|them|both|pois?|there|[a-z]+_\d+", w.tokens[k - 1]):
+                    out.append((k, k, ","))
+                    break
+        return out
+
+    @staticmethod
     def _coordinated(w: Words, it: Item, mine: list[Item]) -> bool:
         """Is a conjunction between the instrument `it` and every sense said outright in its frame?"""
         return ClauseReader._beside_senses(w, it, mine, lambda between: bool({"and", "&", "+", "plus", "or", ",", "/"} & between))
@@ -483,7 +510,18 @@ class ClauseReader(ReaderState):
                      and not self.reading.frames[j].free_time] if lab in ("before", "after", "until") else []  # (work said to go whenever waits for nothing)
             earlier = [j for j in mates if j != prev] + [prev]
             condition = (lab == "once" or (lab == "after" and self._said_again(idx))) and pos + 1 < len(here) and here[pos + 1][1] != "and"
-            if condition:
+            if lab == "until" and self._fronted_in_clause(w, here, pos):
+                # "..., and until POI 2 is photographed, do not scan it": the wait is the next clause's,
+                # whose work may be asked for or not; reported, never read as the clause before waiting
+                self.reading.unread.append((w.source(sp[0], self.reading.frames[idx].hi), "an 'until' said before the work that waits: say 'X only after Y'"))
+                w.use(*sp)
+                continue
+            if lab in ("after", "before") and self._fronted_in_clause(w, here, pos):
+                # "Photograph POI 2, and after scanning POI 1, photograph POI 1": the "after" clause is
+                # fronted in the clause it opens, so it relates to the work after its comma, not before
+                nxt = here[pos + 1][0]
+                rel.append((idx, nxt) if lab == "after" else (nxt, idx))
+            elif condition:
                 # "..., and once both are done, visually inspect them", "IR at both POIs, and after
                 # both of those, RGB at POI 1": the clause of work said already is the next one's condition
                 rel.append((idx, here[pos + 1][0]))
@@ -508,6 +546,17 @@ class ClauseReader(ReaderState):
             rel.append((first, second) if here[0][1] in ("once", "after") else (second, first))
             w.use(*here[0][2])
             self._whole_place(w, first, second)
+
+    def _fronted_in_clause(self, w: Words, here: list[tuple[int, str, tuple[int, int]]], pos: int) -> bool:
+        """Does the connective of here[pos] open a new clause ("..., and after X, Y"), its piece closed
+        by a comma before the work of the next piece?"""
+        _idx, _lab, sp = here[pos]
+        if pos + 1 >= len(here) or sp[0] == 0 or w.tokens[sp[0] - 1] not in ("and", ",", ";", "but", "then"):
+            return False
+        nxt, nlab, nsp = here[pos + 1]
+        # (a "then" before the connective is carried to the piece after its comma: "..., then after X, Y")
+        closed = (nlab == "," and w.tokens[nsp[0]:nsp[1]] in ([","], [])) or (nlab == "then" and "then" in w.tokens[max(0, sp[0] - 2):sp[0]])
+        return closed and self.reading.frames[nxt].kind in ("inspect", "navigate")
 
     def _one_place_front(self, i: int) -> bool:
         """Is frame i one place said in front of its sentence ("At POI 2, ...", "At POI 2 do it ...")?"""

@@ -76,6 +76,8 @@ class Reading:
     remarks: list[str] = field(default_factory=list)
     #: sentences that open with an ordering word ("Then ...", "Before that, ...")
     headed: set[int] = field(default_factory=set)
+    #: sentences whose step an ordering word at their end opens ("Photograph it afterwards.")
+    tailed: set[int] = field(default_factory=set)
     #: "All four inspections (...)": a count of the whole job, checked against the tasks read
     counts: list[tuple[str, int]] = field(default_factory=list)
     #: "any order", "either order is fine": no order, checked against the orders read

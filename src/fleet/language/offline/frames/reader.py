@@ -43,6 +43,25 @@ def applies(instruction: str, st: ParseState) -> bool:
     return not handles or not HOUSEHOLD.search(instruction.lower())
 
 
+#: a rule said of an ordinal with no noun ("the second needs to wait", "once the first is done") ...
+_BARE_ORDINAL = re.compile(r"\b(?:the|a|any)\s+(?:first|second|other|next|later|latter|former|previous|earlier)\b(?:\s+one\b)?(?!\s+(?:robot|spot|unit|agent|dog)s?\b)"
+                           # (a place is never said to leave: "once the first has left" is of robots)
+                           r"(?!.*\b(?:left|leaves?|gone|exits?|exited|departed|vacated|moved on|out|clear)\b)")
+#: ... unless the first of them is said to be a robot ("the first robot goes in, the second waits")
+_ROBOT_FIRST = re.compile(r"\b(?:first|one)\s+(?:robot|spot|unit|agent|dog)s?\b")
+
+#: a clause that only takes back what was said before ("no wait, ignore that", "it doesn't apply today")
+_INTERJECTION = r"(?:oh|ah|um|no|wait|actually|sorry|hmm|on second thought)(?:\s+(?:oh|ah|um|no|wait|actually|sorry|hmm))*"
+_TAKE_BACK = re.compile(r"(?:(?:oh|ah|um|no|wait|actually|sorry|hmm|on second thought|and)\s+)*(?:"
+                        r"(?:ignore|disregard|scratch|forget(?: about)?|drop|never ?mind|strike|cancel)\s+(?:that|it|this|that one|"
+                        r"(?:that|the|this) (?:rule|restriction|limit|constraint|bit|part|last (?:bit|part|one|sentence)))(?: rule| restriction)?"
+                        r"(?: (?:today|for today|this time|for now))?|"
+                        r"(?:(?:it|that|this|the rule|that rule)\s+)?(?:doesn't|doesnt|does not|won't|wont|will not|no longer)\s+(?:apply|applies|hold|holds)"
+                        r"(?: (?:today|this time|now|here|anymore|any more|for this run))?|not (?:today|this time|now|for this run))")
+#: the rule said by its noun before what it says ("the rule from last time about one robot per POI")
+_RULE_ABOUT = (r"(?:(?:and|oh|so)\s+)*(?:the|that|our|your)\s+(?:usual\s+|old\s+)?(?:rule|restriction|limit|constraint)"
+               r"(?:\s+(?:from|of)\s+(?:last time|before|yesterday|last week|the last run))?\s+(?:about|on|of|that says)")
+
 #: a reference after senses that says only "at each of the places of the work" ("both sensors at each")
 _EACH_OF_THEM = frozenset({"each", "each one", "each of them", "every one", "both", "both of them", "all of them", "them all", "them both"})
 
@@ -70,6 +89,8 @@ class Reader(ItemReaders, ClauseReader):
         self.aliases: dict[str, str] = {}
         self.rule_places: list[tuple[int, str, set[str]]] = []  # a rule's sentence, text and the places it names
         self.one_robot_said: list[str] = []  # reasons that say only one robot takes part
+        self._said = ""  # the sentences read so far, lower-cased
+        self._last_rule: tuple[int, str, str] | None = None  # the sentence, verdict and text of the rule read last
         self.alias_defs: list[tuple[int, str, list[str]]] = []  # (sentence, "poi_2 is the ice bucket", the name's keys)  # names the instruction gave places ("poi_2 is the ice bucket")
 
     def _robot_names(self) -> list[tuple[str, str]]:
@@ -83,6 +104,12 @@ class Reader(ItemReaders, ClauseReader):
 
     # a sentence -------------------------------------------------------------------------------------
     def sentence(self, k: int, text: str) -> None:
+        try:
+            self._sentence(k, text)
+        finally:
+            self._said = f"{self._said} {text.lower()}"
+
+    def _sentence(self, k: int, text: str) -> None:
         w = Words.of(text)
         n = len(w)
         if n == 0:
@@ -113,6 +140,7 @@ class Reader(ItemReaders, ClauseReader):
         for a, b, _m in w.find(_EACH_AFTER_PREVIOUS, free=True):
             if re.search(r"\b(?:order|sequence|one after (?:the other|another))\b", w.joined(0, a)):
                 w.use(a, b)  # "Do them in this order, each one only after the previous is done": that order said again
+        taken_back = self._taken_back(w)
         self._labels(w)
         after_before = self._after_sentence_before(w)
         self._said_not_planned(w)
@@ -135,6 +163,13 @@ class Reader(ItemReaders, ClauseReader):
                 w.use(a, b)
                 self.reading.unread.append((w.source(a, b), f"a rule with a word not understood: {slips[0]!r}"))
                 continue
+            if verdict == "exclusive" and _BARE_ORDINAL.search(w.joined(a, b)) and not self._robots_listed(f"{self._said} {w.joined()}") \
+                    and not re.search(r"\b(?:robot|spot|unit|agent|dog|bot)s?\b", w.joined()):
+                # "POI 1 first; the second needs to wait": the second may be the second place's work as
+                # well as a second robot, so the rule is reported, never read either way
+                w.use(a, b)
+                self.reading.unread.append((w.source(a, b), "'the second' may be a robot or the work at the second place: say which"))
+                continue
             # "waits until the first one has left": an ordinal "one" in a rule is a robot, not a place
             # (a place in the rule's reason is not what the rule is said of: "... because they knocked the cone over")
             reason_at = next((i for i in range(a, b) if w.tokens[i] in ("because", "since")), b)
@@ -143,11 +178,33 @@ class Reader(ItemReaders, ClauseReader):
             if named:
                 self.rule_places.append((k, w.source(a, b), named))
             w.use(a, b)
+            # "the rule from last time about one robot per POI": the rule said by its noun
+            for c, _d, _m in w.find(_RULE_ABOUT, max(0, a - 8), a, free=True):
+                if _d == a:
+                    w.use(c, a)
+            if taken_back is not None and b <= taken_back:
+                # "Only one robot at a POI at a time - no wait, ignore that": the rule is taken back
+                self.reading.warnings.append(f"a rule said and taken back, not applied: {w.source(a, b)!r}")
+                taken_back = None
+                continue
             if verdict == "exclusive":
                 self.reading.capacity = "location" if scope == "location" or self.reading.capacity == "location" else "poi"
             else:
                 self.reading.permitted = True
+            self._last_rule = (k, verdict, w.source(a, b))
             self._around_capacity(w, a, b, verdict)
+        if taken_back is not None:
+            rule = self._last_rule
+            if rule is not None and rule[0] == k - 1:
+                # "One robot per POI. Actually, forget that.": the rule of the sentence before is taken back
+                if rule[1] == "exclusive":
+                    self.reading.capacity = None
+                else:
+                    self.reading.permitted = False
+                self.reading.warnings.append(f"a rule said and taken back, not applied: {rule[2]!r}")
+            else:
+                self.reading.unread.append((w.source(taken_back, n), "a correction of what was said: say once what is meant"))
+            self._last_rule = None
         self._reasons_of_the_rule(w)
         rule_follow_ups(w, bool(self.reading.capacity))
         # "begin only upon completion of the thermal inspection": a connective, read before the
@@ -343,6 +400,11 @@ class Reader(ItemReaders, ClauseReader):
                     and re.fullmatch(r"everything (?:there|here)", f.text.lower()):
                 # "the cone first, everything there, thermal and visual": the work after it says what "everything" is
                 w.use(f.lo, f.lo + 1)
+        for f, g in itertools.pairwise(mine):
+            if f.kind == "places" and f.mentions and g.kind == "places" and w.tokens[f.hi:g.lo] == [":"] and g.hi == n \
+                    and re.fullmatch(r"everything|all the work|the lot|the works|all checks|every check", g.text.lower()):
+                # "POI 1: everything.": every sense at the places of the label
+                g.kind, g.all_senses, g.action, g.scope, g.mentions = "inspect", True, True, False, list(f.mentions)
         for f in mine if all(g.kind == "places" for g in mine) else []:
             # (after other work in its sentence, "then everything at POI 2" may be that work: refused)
             if not f.negative and _EVERYTHING.search(f.text.lower()):
@@ -543,6 +605,35 @@ class Reader(ItemReaders, ClauseReader):
             f.missing = f.missing + scopes[0].missing
             f.agent = f.agent or scopes[0].agent
         scopes[0].kind, scopes[0].missing = "senses", []
+
+    def _robots_listed(self, said: str) -> bool:
+        """Has the text said a first robot or named robots, which "the second" or "the latter" is one of?"""
+        return bool(_ROBOT_FIRST.search(said)) or len({rid for pat, rid in self.robot_names if re.search(r"\b" + pat + r"\b", said)}) > 1 \
+            or len(re.findall(r"\b(?:robot|spot|unit|agent|dog|bot)s?\b", said)) > 1
+
+    def _taken_back(self, w: Words) -> int | None:
+        """Where the clauses that only take back what was said before start ("ignore that", "scratch
+        that, it doesn't apply today", "never mind that rule"), their words used; or None."""
+        bounds = [-1] + [i for i, t in enumerate(w.tokens) if t in _CLAUSE_STOPS] + [len(w)]
+        start, lead = None, None
+        for c0, c1 in itertools.pairwise(bounds):
+            if c0 + 1 >= c1:
+                continue
+            clause = w.joined(c0 + 1, c1)
+            if any(w.used[c0 + 1:c1]):
+                pass
+            elif _TAKE_BACK.fullmatch(clause):
+                start = (c0 + 1 if lead is None else lead) if start is None else start
+                continue
+            elif start is None and re.fullmatch(_INTERJECTION, clause):
+                lead = c0 + 1 if lead is None else lead  # "..., no wait, ignore that"
+                continue
+            if start is not None:
+                return None  # what follows says more: a correction, left to the readers of corrections
+            lead = None
+        if start is not None:
+            w.use(start, len(w))
+        return start
 
     def _after_sentence_before(self, w: Words) -> str | None:
         """"Visual survey of POI 2 is to follow it.", "The photo comes after that.": the sentence's

@@ -42,6 +42,7 @@ def resolve_places(r: ReaderState) -> None:
     taken: set[int] = set()  # sentences whose scope a frame took
     other_of: dict[int, tuple[str, ...]] = {}  # "the other one": the places each such mention was read as
     said_in: dict[int, list[str]] = {}  # each sentence's places in the order said, for "the latter" of two said apart
+    shares: list[tuple[int, int]] = []  # (frame, the next conjunct whose reference it shares)
     for f in frames:
         # "Thermal first, then visual, for each point of interest": places said for the whole
         # sentence hold for its frames before them too
@@ -156,6 +157,15 @@ def resolve_places(r: ReaderState) -> None:
             if raised:
                 _take_places(f, raised, any(m.distributive for m in raised))
                 continue
+        earlier = [g for g in frames[:i] if g.places and g.kind == "inspect" and not g.negative and set(g.senses) & set(f.senses)
+                   and g.sentence < f.sentence]
+        if f.senses and earlier and not f.same and re.fullmatch(r"the\s+[\w-]+(?:\s+[\w-]+)?", f.text.lower()) \
+                and any(a == i and frames[b].sentence == f.sentence and frames[b].hi <= f.lo for a, b in r.reading.relations):
+            # "Photograph POI 2. POI 1 gets a heat scan, after the photo.": the work an order is said
+            # after, named by its noun alone, is that work said before, not work at the sentence's place
+            f.places = tuple(dict.fromkeys(p for g in earlier for p in g.places))
+            f.distributive = any(g.distributive for g in earlier) and len(f.places) > 1
+            continue
         # "Visual before thermal at both POIs", "IR after RGB at each POI": bare senses ordered by a
         # connective, with the places said once after them, are ordered at each of those places
         paired = next((frames[j if a == i else a] for a, j in r.reading.relations if (a, j) in ((i, i + 1), (i + 1, i))), None)
@@ -204,6 +214,11 @@ def resolve_places(r: ReaderState) -> None:
             continue
         if nxt is not None and not f.same:
             ex = [m for m in nxt.mentions if m.kind in ("explicit", "all")]
+            if not ex and any(m.kind in ("ref", "other") for m in nxt.mentions):
+                # "Go to POI 1. Photos and heat scans at both.": the object shared with the next conjunct
+                # is what its reference is read as (below), not the place said last
+                shares.append((i, frames.index(nxt)))
+                continue
             if ex:
                 f.places = tuple(dict.fromkeys(p for m in ex for p in m.places))
                 f.distributive = any(m.distributive for m in ex) and len(f.places) > 1
@@ -234,6 +249,8 @@ def resolve_places(r: ReaderState) -> None:
             # "The visual inspections must wait until both thermal inspections are done. Inspect
             # both POIs ...": work of a sense said in an order before any place, every task of it
             f.any_ = True
+    for i, j in shares:
+        frames[i].places, frames[i].distributive = frames[j].places, frames[j].distributive
     _definite_beyond_said(r, scope)
     for i, f in enumerate(frames):
         said = {p for g in frames if g is not f and g.sentence == f.sentence and g.kind in ("inspect", "navigate", "report") for p in g.places}

@@ -79,7 +79,9 @@ def emit(st: ParseState, reading: Reading) -> None:
             # "Photograph both POIs, then thermally scan POI 1 but not POI 2": out of its own step only
             earlier_step = {a for a, b in reading.then_pairs if b <= i}  # before a "then" of the sentence
             for j in of_frame:
-                if j < i and frames[j].sentence == f.sentence and frames[j].step == f.step and j not in earlier_step:
+                # (nor out of a clause a comma closed before: "Scan POI 1 but not POI 2, and photograph POI 2 but not POI 1")
+                if j < i and frames[j].sentence == f.sentence and frames[j].step == f.step and j not in earlier_step \
+                        and not any(frames[x].closed for x in range(j + 1, i)):
                     of_frame[j] = [t for t in of_frame[j] if not (t[0] in ss and t[1] in ps)]
             still = {t for j in of_frame for t in of_frame[j] if not frames[j].negative}
             tasks = [t for t in tasks if t in still]
@@ -279,7 +281,10 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue
         # ("the same at POI 1 (heat scan first, then photo)": first among the work restated for the place)
         restated = any(g.restated and g.sentence == f.sentence and g.lo < f.lo and g.places == f.places for g in frames)
-        if restated or (re.match(r"(?:at|for|on|in)\b", opening.text.lower()) and len(opening.places) == 1 and not opening.distributive and f.places == opening.places):
+        # ("POI 2: heat scan first": a label of one place is said in front as "At POI 2," is)
+        labelled = opening is not f and opening.kind == "places" and opening.scope and opening.closed and bool(f.senses)
+        if restated or ((labelled or re.match(r"(?:at|for|on|in)\b", opening.text.lower())) and len(opening.places) == 1
+                        and not opening.distributive and f.places == opening.places):
             # "At POI 2, do thermal first": first among the work at that place, not before the rest
             for j in others:
                 edges.update((x, y) for x in of_frame[i] for y in of_frame[j] if y[1] in f.places and x != y)
@@ -364,17 +369,24 @@ def _everywhere(st: ParseState, frames: list[Frame]) -> None:
 def _parallel_sentences(reading: Reading, of_frame: dict[int, list[tuple[str, str]]]) -> None:
     """"POI 1: photo, then heat scan. POI 2: heat scan only.": a sentence that opens with no
     ordering word, after a sentence with steps of its own, about places none said before, is
-    work beside those steps, not after their last one; a later "Then ..." still follows it."""
+    work beside those steps, not after their last one; a later "Then ..." still follows it. So is a
+    sentence after one whose closing "afterwards" ordered it after the sentence before it ("Heat-scan
+    POI 2. Photograph it afterwards. POI 1: photo only."); there, work at a place said before is
+    reported (beside the steps or after them?)."""
     frames = reading.frames
     for k in sorted({f.sentence for f in frames}):
         mine = [i for i, f in enumerate(frames) if f.sentence == k and of_frame.get(i)]
-        before = [i for i, f in enumerate(frames) if f.sentence == k - 1 and of_frame.get(i)]
-        if not mine or not before or k in reading.headed or any(i in rel for rel in reading.relations for i in mine):
+        tailed = k - 1 in reading.tailed
+        opened = tailed or k - 1 in reading.headed  # the sentence before is a step of its own
+        before = [i for i, f in enumerate(frames) if (f.sentence == k - 1 or (opened and f.sentence == k - 2)) and of_frame.get(i)]
+        if not mine or not before or k in reading.headed or (opened and k in reading.tailed) or any(i in rel for rel in reading.relations for i in mine):
             continue
         if len({frames[i].step for i in before}) < 2 or len({frames[i].step for i in mine}) != 1:
             continue
         said = {t[1] for j, f in enumerate(frames) if f.sentence < k for t in of_frame.get(j, [])}
         if said & {t[1] for i in mine for t in of_frame[i]}:
+            if tailed and frames[mine[0]].step == max(frames[i].step for i in before):
+                reading.unread.append((frames[mine[0]].text, "after the work the order before was said of, or beside it? say which"))
             continue
         step = frames[mine[0]].step
         for i in mine:
