@@ -158,3 +158,22 @@ def test_everything_after_a_label_is_every_sense_at_the_labels_place(text: str, 
 ])
 def test_first_under_a_label_of_one_place_is_first_there_only(text: str) -> None:
     assert read(text) == {V1: [], T2: [], V2: [T2]}
+
+
+@pytest.mark.parametrize("text", [
+    "Heat-scan both POIs. Forget it.",
+    "Photograph POI 1. One robot per POI. Photograph POI 2. Ignore that.",
+    "Heat-scan both POIs, then photograph POI 1. Scratch that.",
+])
+def test_a_take_back_after_work_is_reported_not_read_as_a_rule_taken_back(text: str) -> None:
+    assert refused(text)
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Heat-scan POI 1, and before that, photograph it.", {V1: [], T1: [V1]}),
+    ("Photograph POI 2, and after that, heat-scan POI 1.", {V2: [], T1: [V2]}),
+    ("Photograph POI 1 first. The second one needs a heat scan.", {V1: [], T2: [V1]}),
+    ("Photograph both POIs; POI 2: everything.", {V1: [], V2: [], T2: []}),
+])
+def test_more_of_the_shapes_read_right(text: str, want: dict[str, list[str]]) -> None:
+    assert read(text) == want
