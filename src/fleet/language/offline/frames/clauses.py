@@ -47,6 +47,9 @@ _INVERTED = frozenset(["do", "does", "can", "may", "should", "will", "shall", "m
 _DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
 
 
+#: a conjunct that is a noun phrase, not a clause of its own: "the visual at poi_2", "its heat scan"
+_NOUN_PHRASE = re.compile(r"(?:and\s+)?(?:the|its|their|both|all)\b")
+
 class ClauseReader(ReaderState):
     """Cuts a sentence into pieces, reads a frame per piece and relates the pieces."""
 
@@ -190,6 +193,8 @@ class ClauseReader(ReaderState):
                         self.step += 1
                         self.reading.frames[here[-1][0]].step = self.step
                         self.reading.frames[here[-1][0]].event = True
+                        # "..., and the thermal goes last": after all the work before it, not place by place
+                        self.reading.frames[here[-1][0]].after_all = re.search(r"\blast\b", w.joined(*sp)) is not None
                         w.use(*sp)
                     elif later and lab in ("then", "once", "after") and (
                             not here or (lab != "then" and re.search(r"\b(?:done|finished|complete|completed|over|ready)$", w.joined(lo, hi)))):
@@ -488,16 +493,16 @@ class ClauseReader(ReaderState):
                 # both of those, RGB at POI 1": the clause of work said already is the next one's condition
                 rel.append((idx, here[pos + 1][0]))
             elif lab == "before" and not self._no_start:
-                rel.extend((j, idx) for j in earlier)
+                rel.extend((j, x) for x in self._listed_with(here, pos) for j in earlier)
             elif lab == "before" or lab in ("after", "until"):
-                rel.extend((idx, j) for j in earlier)
+                rel.extend((x, j) for x in self._listed_with(here, pos) for j in earlier)
                 if lab == "until":
                     # "have it wait at each one until spot_ir is done there": the waiting is the relation's
                     for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)",
                                            self.reading.frames[prev].lo, self.reading.frames[prev].hi, free=True):
                         w.use(a, b)
             elif lab == "once":
-                rel.append((idx, prev))
+                rel.extend((x, prev) for x in self._listed_with(here, pos))
             else:
                 continue
             w.use(*sp)
@@ -508,6 +513,19 @@ class ClauseReader(ReaderState):
             rel.append((first, second) if here[0][1] in ("once", "after") else (second, first))
             w.use(*here[0][2])
             self._whole_place(w, first, second)
+
+    def _listed_with(self, here: list[tuple[int, str, tuple[int, int]]], pos: int) -> list[int]:
+        """The frame after an order word and the noun phrases "and" lists with it in its clause
+        ("only after the visual at poi_1 and the visual at poi_2 are complete": both are before)."""
+        out, listed = [here[pos][0]], 1
+        for idx, lab, _sp in here[pos + 1:]:
+            f = self.reading.frames[idx]
+            if lab not in ("and", ",") or f.negative or f.kind != "inspect" or not _NOUN_PHRASE.match(f.text.lower()):
+                break
+            out.append(idx)
+            if lab == "and":
+                listed = len(out)  # ("A, B and C": a comma lists only when an "and" closes the list)
+        return out[:listed]
 
     def _one_place_front(self, i: int) -> bool:
         """Is frame i one place said in front of its sentence ("At POI 2, ...", "At POI 2 do it ...")?"""

@@ -64,6 +64,17 @@ _BENCH_AFTER = (r"(?:,\s*)?(?:(?:should|can|will|may|must|is to|gets to)\s+)?(?:
                 + _BENCH_WHEN)
 
 
+#: a place's turn said with how whole it is: "POI 2 entirely first", "bucket first (completely)", "last, in full"
+_TURN = frozenset(("first", "last", "firstly", "lastly"))
+
+
+def _wholly_in_turn(tokens: list[str], a: int, b: int) -> bool:
+    """Is the intensifier at a..b said of a turn in an order (next to "first" or "last", brackets aside)?"""
+    before = [t for t in tokens[max(0, a - 3):a] if t not in ("(", ")", ",", "-")][-1:]
+    after = [t for t in tokens[b:b + 3] if t not in ("(", ")", ",", "-")][:1]
+    return bool(set(before + after) & _TURN)
+
+
 class ItemReaders(ReaderState):
     """Readers of a whole sentence: each finds its words, marks them used and adds items."""
 
@@ -95,6 +106,8 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two|each of)(?: of)?(?: the| our| its| their| your| the team 's| the robots ')?(?: two)? (?:sensing |sensor |imaging )?"
                                r"(?:modalities|modality|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
             w.use(a, b)
+            if _wholly_in_turn(w.tokens, a, b):
+                continue  # "the bucket first (entirely)": the place's work done whole before the next, not every sense
             # "with both sensors" names every instrument, as "with both cameras" does
             items.append(Item(a, b, "all", "instrument" if w.tokens[b - 1] in ("sensors", "modalities", "senses") else None))
         # "both kinds", "both types of camera", "all sorts of sensors": every sense, as "both modalities"

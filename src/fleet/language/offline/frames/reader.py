@@ -47,6 +47,9 @@ def applies(instruction: str, st: ParseState) -> bool:
 _EACH_OF_THEM = frozenset({"each", "each one", "each of them", "every one", "both", "both of them", "all of them", "them all", "them both"})
 
 
+#: work named as a whole before the part of it wanted: "of the thermal readings, ...", "among the photos, ..."
+_PARTITIVE = re.compile(r"(?:of|out of|among|amongst|from|as for|as to|regarding|concerning)\b")
+
 class Reader(ItemReaders, ClauseReader):
     """Reads the sentences of one instruction into frames, each reader marking the words it used."""
 
@@ -337,7 +340,7 @@ class Reader(ItemReaders, ClauseReader):
         self.labels.relate(w, self.reading, first_frame, label_defs, label_orders)
         if after_before is not None:
             self._follow_sentence_before(k, first_frame, after_before)
-        self._sense_scope(mine)
+        self._sense_scope(w, mine)
         self._completes_sentence_before(k, first_frame)
         for f in mine:
             said = {s for g in mine if g.group == f.group for s in g.senses}
@@ -515,7 +518,7 @@ class Reader(ItemReaders, ClauseReader):
         for a, b, _m in w.find(r"(?:once\s+)?again|once more", free=True):
             w.use(a, b)
 
-    def _sense_scope(self, mine: list[Frame]) -> None:
+    def _sense_scope(self, w: Words, mine: list[Frame]) -> None:
         """"Using the thermal imager, survey POI 1", "Inspect every POI apart from POI 2, visually and
         thermally": a piece that names only senses gives them to the sentence's work that names none."""
         fronted = r"(?:using|with|via|through|by means of|employing)\b"
@@ -524,12 +527,24 @@ class Reader(ItemReaders, ClauseReader):
         ordered = {id(self.reading.frames[i]) for i in related}
         # ("POI 1 first, then POI 2, both sensors at each": "at each" is the places of that work, one by
         # one; "visual before thermal at each" is an order, not senses for the work)
-        scopes = [f for f in mine if (f.senses or f.all_senses) and not (f.action or f.negative or f.same)
+        # ("Of the thermal readings, only the one at the bucket", "IR scans: just POI 2": work named as
+        # a whole, then the part of it wanted: its senses are the places' work, not work of their own)
+        partitive = [f for f in mine if f.action and (f.senses or f.all_senses) and not (f.mentions or f.negative or f.same or f.agent)
+                     and (_PARTITIVE.match(f.text.lower()) or w.tokens[f.hi:f.hi + 1] == [":"])
+                     and any(g.lo > f.lo and g.mentions and not (g.senses or g.all_senses) for g in mine)]
+        for f in partitive:
+            left_out = [g for g in mine if g.lo > f.lo and g.negative and g.mentions and not (g.senses or g.all_senses)]
+            if left_out:
+                # "Of the thermal readings, none at the bucket": the work said, but not of its senses at those places
+                for g in left_out:
+                    g.kind, g.senses, g.all_senses = "inspect", list(f.senses), f.all_senses
+                return
+        scopes = [f for f in mine if (f.senses or f.all_senses) and (not (f.action or f.negative or f.same) or f in partitive)
                   and (not f.mentions or (all(m.kind == "ref" and m.said in _EACH_OF_THEM for m in f.mentions)
                                           and id(f) not in ordered and not (f.first or f.in_order)))
                   and (not f.agent or re.match(fronted, f.text.lower())) and f.kind == "inspect"]
-        work = [f for f in mine if f not in scopes and f.kind == "inspect" and not f.senses and not f.all_senses and not f.negative
-                and (f.action or f.mentions)]
+        work = [f for f in mine if f not in scopes and (f.kind == "inspect" or (f.kind == "places" and partitive))
+                and not f.senses and not f.all_senses and not f.negative and (f.action or f.mentions)]
         sensed = [f for f in mine if f not in scopes and f.kind == "inspect" and f.senses and not f.negative and (f.action or f.mentions)]
         # ("..., with the RGB before the IR at each one": a sense in an ordering is work, not an instrument)
         instrument = len(scopes) == 1 and re.match(fronted, scopes[0].text.lower()) is not None \
@@ -549,7 +564,7 @@ class Reader(ItemReaders, ClauseReader):
             # visual at each": a sense in an order is work, never the others' sense
             return
         for f in work:
-            f.senses, f.all_senses = list(scopes[0].senses), scopes[0].all_senses
+            f.kind, f.senses, f.all_senses = "inspect", list(scopes[0].senses), scopes[0].all_senses
             f.missing = f.missing + scopes[0].missing
             f.agent = f.agent or scopes[0].agent
         scopes[0].kind, scopes[0].missing = "senses", []

@@ -20,7 +20,7 @@ _PLACE_NOUN = re.compile(r"\b(?:pois?|points?|locations?|sites?|spots?|targets?|
 
 #: a verb that makes a piece a clause of its own, not a noun phrase ordered beside another
 _CLAUSE_VERB = re.compile(r"\b(?:is|are|was|were|be|been|being|has|have|had|may|must|can|could|should|will|would|start|starts|begin|begins|"
-                          r"done|finished|complete|completed|over|in)\b")
+                          r"waits?|goes|comes|follows|happens|done|finished|complete|completed|over|in)\b")
 
 
 def _places_alone(f: Frame) -> bool:
@@ -159,7 +159,10 @@ def resolve_places(r: ReaderState) -> None:
         # "Visual before thermal at both POIs", "IR after RGB at each POI": bare senses ordered by a
         # connective, with the places said once after them, are ordered at each of those places
         paired = next((frames[j if a == i else a] for a, j in r.reading.relations if (a, j) in ((i, i + 1), (i + 1, i))), None)
-        if paired is not None and _shares_object(r, i, paired, 3) and not f.mentions and paired.senses:
+        # ("The photo waits until the thermal at poi_1 and the thermal at poi_2 are done": ordered against a
+        # list, it is the subject of its own clause, sharing no object with the list's first item)
+        listed = len({a if j == i else j for a, j in r.reading.relations if i in (a, j)}) > 1
+        if paired is not None and _shares_object(r, i, paired, 3) and not f.mentions and paired.senses and not listed:
             raised = [m for m in paired.mentions if m.kind == "explicit" or (m.kind == "all" and _PLACE_NOUN.search(paired.text.lower()))]
             # ("Heat scan before photo at POI 1": an action noun shares the place said last, not the
             # subject of a clause of its own: "no thermal scan may start until both POIs have been photographed")

@@ -29,6 +29,8 @@ _PLACE_ONLY = re.compile(r"\b(?:only|just|solely|exclusively)\s+(?:the\s+|at\s+|
 _SENSES_ONLY = re.compile(r"^(?:only|just|solely|exclusively)\b|\b(?:only|alone)\s*(?:[,.;:!?)]|$)")
 _ANY_PLACE = re.compile(r"\b(?:either|any)\s+(?:of\s+(?:the\s+)?(?:two\s+)?)?(?:pois?|points?|places?|locations?|sites?|targets?|one|of them)\b")
 
+_SELF_WAIT = "which work? it is said to wait for part of itself"
+
 
 def emit(st: ParseState, reading: Reading) -> None:
     """The reading's tasks as operations, in an order every edge points forward in."""
@@ -122,6 +124,10 @@ def emit(st: ParseState, reading: Reading) -> None:
             continue
         if covered:
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
+            # "Thermal at both POIs, cone first and then bucket": places said beside the work of their
+            # sentence are that work there, not work a later sentence adds at them
+            said_here = {x for g in frames if g.sentence == f.sentence and g is not f and g.kind == "inspect" and not g.negative for x in g.senses}
+            of_frame[i] = [t for t in of_frame[i] if t[0] in said_here] or of_frame[i]
             continue
         if len(senses.all) == 1:
             new = [(senses.all[0], p) for p in f.places]
@@ -216,6 +222,12 @@ def emit(st: ParseState, reading: Reading) -> None:
             # an order said of work that is not asked for (or was taken out) would be lost
             said = frames[a] if not of_frame.get(a) else frames[b]
             reading.unread.append((said.text, "an ordering was said of work that is not asked for"))
+            continue
+        if not frames[b].mentions and set(of_frame[a]) & set(of_frame[b]):
+            # "Thermal goes last: only after the thermal at poi_1 and ...": work with no place of its own
+            # said after some of itself; which of it is meant is not said
+            if (frames[b].text, _SELF_WAIT) not in reading.unread:
+                reading.unread.append((frames[b].text, _SELF_WAIT))
             continue
         if not relate(a, b):
             reading.unread.append((frames[b].text, "the ordering relates no two different tasks"))
