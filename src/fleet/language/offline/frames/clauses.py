@@ -9,7 +9,7 @@ import re
 from collections.abc import Callable
 
 from fleet.language.offline import places as placefind
-from fleet.language.offline.frames.lexicon import ACTION_VERBS, ALL_SENSE_WORDS, LIGHT_VERBS, NAV_VERBS, SEQ_HEAD
+from fleet.language.offline.frames.lexicon import ACTION_VERBS, ALL_SENSE_WORDS, LIGHT_VERBS, MOD, NAV_VERBS, SEQ_HEAD
 from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
 from fleet.language.offline.words import Words
 
@@ -47,8 +47,9 @@ _INVERTED = frozenset(["do", "does", "can", "may", "should", "will", "shall", "m
 _DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
 
 
-#: a conjunct that is a noun phrase, not a clause of its own: "the visual at poi_2", "its heat scan"
-_NOUN_PHRASE = re.compile(r"(?:and\s+)?(?:the|its|their|both|all)\b")
+#: a conjunct that is a noun phrase, not a clause of its own: "the visual at poi_2", "its heat scan",
+#: "heat scan at poi_2" (not "heat-scan poi_2")
+_NOUN_PHRASE = re.compile(r"(?:and\s+)?(?:(?:the|its|their|both|all)\b|(?:" + MOD + r")(?<!ly)\s)")
 
 class ClauseReader(ReaderState):
     """Cuts a sentence into pieces, reads a frame per piece and relates the pieces."""
@@ -508,19 +509,22 @@ class ClauseReader(ReaderState):
             w.use(*sp)
             self._whole_place(w, prev, idx)
         if here and len(here) > 1 and here[0][1] in ("once", "after", "before", "until"):
-            first, second = here[0][0], here[1][0]
             # "Once a POI has been photographed, take ...", "Prior to any thermal imaging, take ..."
-            rel.append((first, second) if here[0][1] in ("once", "after") else (second, first))
+            # ("Once the thermal at POI 1 and the thermal at POI 2 are done, ...": a list ends at the comma)
+            fronted = self._listed_with(here, 0, commas=False)
+            first, second = here[0][0], here[min(len(fronted), len(here) - 1)][0]
+            main = self._listed_with(here, len(fronted)) if len(fronted) < len(here) else [second]
+            rel.extend((x, y) if here[0][1] in ("once", "after") else (y, x) for x in fronted for y in main if x != y)
             w.use(*here[0][2])
             self._whole_place(w, first, second)
 
-    def _listed_with(self, here: list[tuple[int, str, tuple[int, int]]], pos: int) -> list[int]:
+    def _listed_with(self, here: list[tuple[int, str, tuple[int, int]]], pos: int, commas: bool = True) -> list[int]:
         """The frame after an order word and the noun phrases "and" lists with it in its clause
         ("only after the visual at poi_1 and the visual at poi_2 are complete": both are before)."""
         out, listed = [here[pos][0]], 1
         for idx, lab, _sp in here[pos + 1:]:
             f = self.reading.frames[idx]
-            if lab not in ("and", ",") or f.negative or f.kind != "inspect" or not _NOUN_PHRASE.match(f.text.lower()):
+            if lab not in (("and", ",") if commas else ("and",)) or f.negative or f.kind != "inspect" or not _NOUN_PHRASE.match(f.text.lower()):
                 break
             out.append(idx)
             if lab == "and":

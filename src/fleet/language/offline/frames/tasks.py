@@ -300,7 +300,9 @@ def emit(st: ParseState, reading: Reading) -> None:
         # whatever "each" spreads the rest over)
         across = not f.senses and any(m.kind == "explicit" for m in f.mentions)
         for j in others:
-            relate(i, j, own=True, across=across)  # "POI 1 first": before the rest, never before its own tasks
+            # ("..., and the thermal camera on poi_1; the thermal goes first": said after the rest, with no
+            # place of its own, it is first before all of that work, not place by place)
+            relate(i, j, own=True, across=across or (not (f.mentions or f.distributive) and j < i and frames[j].group != f.group))
     for f in frames:
         # "... and spot_rgb at them in the opposite order": its places in turn, as `_reversed_orders` set them
         if f.reverse and not f.negative:
