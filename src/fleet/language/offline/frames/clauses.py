@@ -47,6 +47,10 @@ _INVERTED = frozenset(["do", "does", "can", "may", "should", "will", "shall", "m
 _DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
 
 
+#: a conjunct with a predicate of its own is a clause ("..., and the photo of POI 2 can go whenever"); a
+#: plural "are done" closes the whole list
+_OWN_PREDICATE = re.compile(r"\b(?:can|may|must|should|will|would|could|might|is|has|needs?|goes|comes|happens|waits)\b")
+_LIST_DONE = re.compile(r"\s+(?:(?:must|should|will|shall|need to|have to)\s+)?(?:be|are|have been|were)\s+(?:all\s+)?(?:done|complete|completed|finished|over)$")
 #: a conjunct that is a noun phrase, not a clause of its own: "the visual at poi_2", "its heat scan",
 #: "heat scan at poi_2" (not "heat-scan poi_2")
 _NOUN_PHRASE = re.compile(r"(?:and\s+)?(?:(?:the|its|their|both|all)\b|(?:" + MOD + r")(?<!ly)\s)")
@@ -524,7 +528,8 @@ class ClauseReader(ReaderState):
         out, listed = [here[pos][0]], 1
         for idx, lab, _sp in here[pos + 1:]:
             f = self.reading.frames[idx]
-            if lab not in (("and", ",") if commas else ("and",)) or f.negative or f.kind != "inspect" or not _NOUN_PHRASE.match(f.text.lower()):
+            if lab not in (("and", ",") if commas else ("and",)) or f.negative or f.free_time or f.kind != "inspect" \
+                    or not _NOUN_PHRASE.match(f.text.lower()) or _OWN_PREDICATE.search(_LIST_DONE.sub("", f.text.lower())):
                 break
             out.append(idx)
             if lab == "and":

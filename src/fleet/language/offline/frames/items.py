@@ -66,6 +66,7 @@ _BENCH_AFTER = (r"(?:,\s*)?(?:(?:should|can|will|may|must|is to|gets to)\s+)?(?:
 
 #: a place's turn said with how whole it is: "POI 2 entirely first", "bucket first (completely)", "last, in full"
 _TURN = frozenset(("first", "last", "firstly", "lastly"))
+_WHOLLY = re.compile(r"in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality")
 
 
 def _wholly_in_turn(tokens: list[str], a: int, b: int) -> bool:
@@ -106,7 +107,7 @@ class ItemReaders(ReaderState):
         for a, b, _m in w.find(r"(?:in\s+)?(?:both|all|either|every|two|the two) ways?|(?:all|both|two|the two|each of)(?: of)?(?: the| our| its| their| your| the team 's| the robots ')?(?: two)? (?:sensing |sensor |imaging )?"
                                r"(?:modalities|modality|senses|sensors|modes|sensing modes|sensor modes|channels|spectra|spectrums)|(?:a\s+)?full|in full|fully|thoroughly|completely|entirely|in (?:its|their) entirety|in (?:its|their) totality", free=True):
             w.use(a, b)
-            if _wholly_in_turn(w.tokens, a, b):
+            if _WHOLLY.fullmatch(w.joined(a, b)) and _wholly_in_turn(w.tokens, a, b):
                 continue  # "the bucket first (entirely)": the place's work done whole before the next, not every sense
             # "with both sensors" names every instrument, as "with both cameras" does
             items.append(Item(a, b, "all", "instrument" if w.tokens[b - 1] in ("sensors", "modalities", "senses") else None))

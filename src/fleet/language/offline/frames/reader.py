@@ -257,6 +257,9 @@ class Reader(ItemReaders, ClauseReader):
             if mention.described:  # "the hot spot" is a place, not the thermal Spot; "full of ice" is no "full"
                 w.use(mention.lo, mention.hi)
                 items.append(Item(mention.lo, mention.hi, "place", mention))
+        # "Leave the thermal imaging of poi_2 for last": the work said is done last, the verb adds none
+        for a, b, _m in w.find(r"(?:leave|save|keep)(?=\s+(?:\S+\s+){1,8}?(?:for|till|until)\s+(?:the\s+)?(?:very\s+)?(?:last|end)\b)", free=True):
+            w.use(a, b)
         self._correlatives(w, items)
         self._agents(w, items)
         self._only_needed(w, items)

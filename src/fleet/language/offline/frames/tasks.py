@@ -126,8 +126,9 @@ def emit(st: ParseState, reading: Reading) -> None:
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
             # "Thermal at both POIs, cone first and then bucket": places said beside the work of their
             # sentence are that work there, not work a later sentence adds at them
-            said_here = {x for g in frames if g.sentence == f.sentence and g is not f and g.kind == "inspect" and not g.negative for x in g.senses}
-            of_frame[i] = [t for t in of_frame[i] if t[0] in said_here] or of_frame[i]
+            if not f.action and f.mentions and all(m.kind == "explicit" for m in f.mentions):
+                said_here = {x for g in frames if g.sentence == f.sentence and g is not f and g.kind == "inspect" and not g.negative for x in g.senses}
+                of_frame[i] = [t for t in of_frame[i] if t[0] in said_here] or of_frame[i]
             continue
         if len(senses.all) == 1:
             new = [(senses.all[0], p) for p in f.places]
@@ -223,7 +224,7 @@ def emit(st: ParseState, reading: Reading) -> None:
             said = frames[a] if not of_frame.get(a) else frames[b]
             reading.unread.append((said.text, "an ordering was said of work that is not asked for"))
             continue
-        if not frames[b].mentions and set(of_frame[a]) & set(of_frame[b]):
+        if not frames[b].mentions and any(m.kind == "explicit" for m in frames[a].mentions) and set(of_frame[a]) & set(of_frame[b]):
             # "Thermal goes last: only after the thermal at poi_1 and ...": work with no place of its own
             # said after some of itself; which of it is meant is not said
             if (frames[b].text, _SELF_WAIT) not in reading.unread:
