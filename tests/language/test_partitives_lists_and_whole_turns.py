@@ -33,6 +33,9 @@ def test_a_part_of_work_named_as_a_whole_is_the_work_at_those_places(text: str, 
     ("Photograph each POI, and scan the bucket thermally; thermal last.", {V1: [], V2: [], T2: [V1, V2]}),
     ("Heat-scan both POIs and photograph the bucket. The photo comes last.", {T1: [], T2: [], V2: [T1, T2]}),
     ("Use the vision model on every POI, and the heat camera on the cone; the heat camera goes first.", {T1: [], V1: [T1], V2: [T1]}),
+    ("Photograph both POIs and heat-scan the cone; save the heat scan for last.", {V1: [], V2: [], T1: [V1, V2]}),
+    ("Keep the photo of poi_2 for last: it starts only after the heat scan of poi_1, the photo of poi_1 and the heat scan of poi_2 are done.",
+     {T1: [], V1: [], T2: [], V2: [T1, T2, V1]}),
 ])
 def test_last_or_first_said_after_the_work_is_before_or_after_all_of_it(text: str, want: dict[str, list[str]]) -> None:
     assert read(text) == want
@@ -82,6 +85,8 @@ def test_a_turn_said_whole_is_the_work_asked_there_not_every_sense(text: str, wa
     ("Thermal at both POIs, poi_1 first, then poi_2. Also photograph poi_1 after its thermal.", {T1: [], T2: [T1], V1: [T1]}),
     ("Photograph both POIs, cone first then bucket. Thermal is needed only at the bucket, after the bucket's photo.",
      {V1: [], V2: [V1], T2: [V2]}),
+    ("Heat-scan both POIs, cone first and then bucket. Visual is only needed at the bucket, before the bucket's heat scan.",
+     {T1: [], V2: [], T2: [T1, V2]}),
     # a place order said in a sentence of places only orders all the work there
     ("Photograph and heat-scan both POIs. Cone first, then bucket.", {V1: [], T1: [], V2: [T1, V1], T2: [T1, V1]}),
 ])

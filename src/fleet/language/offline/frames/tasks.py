@@ -126,7 +126,7 @@ def emit(st: ParseState, reading: Reading) -> None:
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate"]
             # "Thermal at both POIs, cone first and then bucket": places said beside the work of their
             # sentence are that work there, not work a later sentence adds at them
-            if not f.action and f.mentions and all(m.kind == "explicit" for m in f.mentions):
+            if f.mentions and all(m.kind == "explicit" for m in f.mentions):
                 said_here = {x for g in frames if g.sentence == f.sentence and g is not f and g.kind == "inspect" and not g.negative for x in g.senses}
                 of_frame[i] = [t for t in of_frame[i] if t[0] in said_here] or of_frame[i]
             continue
