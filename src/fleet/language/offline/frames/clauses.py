@@ -47,6 +47,14 @@ _INVERTED = frozenset(["do", "does", "can", "may", "should", "will", "shall", "m
 _DOING = frozenset(["do", "does", "run", "runs", "perform", "performs", "conduct", "conducts", "carry", "carries", "take", "takes", "get", "gets", "use", "uses", "handle", "handles", "cover", "covers"])
 
 
+#: a conjunct with a predicate of its own is a clause ("..., and the photo of POI 2 can go whenever"); a
+#: plural "are done" closes the whole list
+_OWN_PREDICATE = re.compile(r"\b(?:can|may|must|should|will|would|could|might|is|has|needs?|goes|comes|happens|waits)\b")
+_LIST_DONE = re.compile(r"\s+(?:(?:must|should|will|shall|need to|have to)\s+)?(?:be|are|have been|were)\s+(?:all\s+)?(?:done|complete|completed|finished|over)$")
+#: a conjunct that is a noun phrase, not a clause of its own: "the visual at poi_2", "its heat scan",
+#: "heat scan at poi_2" (not "heat-scan poi_2")
+_NOUN_PHRASE = re.compile(r"(?:and\s+)?(?:(?:the|its|their|both|all)\b|(?:" + MOD + r")(?<!ly)\s)")
+
 class ClauseReader(ReaderState):
     """Cuts a sentence into pieces, reads a frame per piece and relates the pieces."""
 
@@ -192,6 +200,8 @@ class ClauseReader(ReaderState):
                         self.reading.frames[here[-1][0]].step = self.step
                         self.reading.frames[here[-1][0]].event = True
                         self.reading.tailed.add(k)
+                        # "..., and the thermal goes last": after all the work before it, not place by place
+                        self.reading.frames[here[-1][0]].after_all = re.search(r"\blast\b", w.joined(*sp)) is not None
                         w.use(*sp)
                     elif later and lab in ("then", "once", "after") and (
                             not here or (lab != "then" and re.search(r"\b(?:done|finished|complete|completed|over|ready)$", w.joined(lo, hi)))):
@@ -526,24 +536,27 @@ class ClauseReader(ReaderState):
                 # both of those, RGB at POI 1": the clause of work said already is the next one's condition
                 rel.append((idx, here[pos + 1][0]))
             elif lab == "before" and not self._no_start:
-                rel.extend((j, idx) for j in earlier)
+                rel.extend((j, x) for x in self._listed_with(here, pos) for j in earlier)
             elif lab == "before" or lab in ("after", "until"):
-                rel.extend((idx, j) for j in earlier)
+                rel.extend((x, j) for x in self._listed_with(here, pos) for j in earlier)
                 if lab == "until":
                     # "have it wait at each one until spot_ir is done there": the waiting is the relation's
                     for a, b, _m in w.find(r"(?:(?:has|have|must|should|will|needs?) to\s+|must\s+|should\s+|will\s+|may\s+|can\s+)?(?:wait|waits|waiting)",
                                            self.reading.frames[prev].lo, self.reading.frames[prev].hi, free=True):
                         w.use(a, b)
             elif lab == "once":
-                rel.append((idx, prev))
+                rel.extend((x, prev) for x in self._listed_with(here, pos))
             else:
                 continue
             w.use(*sp)
             self._whole_place(w, prev, idx)
         if here and len(here) > 1 and here[0][1] in ("once", "after", "before", "until"):
-            first, second = here[0][0], here[1][0]
             # "Once a POI has been photographed, take ...", "Prior to any thermal imaging, take ..."
-            rel.append((first, second) if here[0][1] in ("once", "after") else (second, first))
+            # ("Once the thermal at POI 1 and the thermal at POI 2 are done, ...": a list ends at the comma)
+            fronted = self._listed_with(here, 0, commas=False)
+            first, second = here[0][0], here[min(len(fronted), len(here) - 1)][0]
+            main = self._listed_with(here, len(fronted)) if len(fronted) < len(here) else [second]
+            rel.extend((x, y) if here[0][1] in ("once", "after") else (y, x) for x in fronted for y in main if x != y)
             w.use(*here[0][2])
             self._whole_place(w, first, second)
 
@@ -557,6 +570,20 @@ class ClauseReader(ReaderState):
         # (a "then" before the connective is carried to the piece after its comma: "..., then after X, Y")
         closed = (nlab == "," and w.tokens[nsp[0]:nsp[1]] in ([","], [])) or (nlab == "then" and "then" in w.tokens[max(0, sp[0] - 2):sp[0]])
         return closed and self.reading.frames[nxt].kind in ("inspect", "navigate")
+
+    def _listed_with(self, here: list[tuple[int, str, tuple[int, int]]], pos: int, commas: bool = True) -> list[int]:
+        """The frame after an order word and the noun phrases "and" lists with it in its clause
+        ("only after the visual at poi_1 and the visual at poi_2 are complete": both are before)."""
+        out, listed = [here[pos][0]], 1
+        for idx, lab, _sp in here[pos + 1:]:
+            f = self.reading.frames[idx]
+            if lab not in (("and", ",") if commas else ("and",)) or f.negative or f.free_time or f.kind != "inspect" \
+                    or not _NOUN_PHRASE.match(f.text.lower()) or _OWN_PREDICATE.search(_LIST_DONE.sub("", f.text.lower())):
+                break
+            out.append(idx)
+            if lab == "and":
+                listed = len(out)  # ("A, B and C": a comma lists only when an "and" closes the list)
+        return out[:listed]
 
     def _one_place_front(self, i: int) -> bool:
         """Is frame i one place said in front of its sentence ("At POI 2, ...", "At POI 2 do it ...")?"""
