@@ -39,3 +39,12 @@ def test_a_filipino_english_request_is_read_with_its_particles() -> None:
 def test_pidgin_permission_to_share_is_read() -> None:
     assert tasks("Abeg, scan the two points with the heat camera. The robots fit stand for one point together, no wahala.") == {
         T1: [], T2: []}
+
+
+@pytest.mark.parametrize("text", [
+    "Karibu! Photograph POI 1. Asante sana.",
+    "Salaam. Photograph POI 1, please. JazakAllah.",
+    "Photograph POI 1, ta.",
+])
+def test_greetings_and_thanks_of_other_englishes_are_remarks(text: str) -> None:
+    assert tasks(text) == {V1: []}
