@@ -181,8 +181,7 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
             # "the hot one", "the cold spot", "the warmer POI", "the colder of the two"
             end = j + 1 + (len(two.group(0).split()) if two and toks[j + 1] not in _ONE_PLACE and toks[j + 1] != "one's" else 1)
             end += 2 if toks[end:end + 2] == ["of", "interest"] and toks[end - 1] == "point" else 0
-            places = lex.warmth.get(WARMTH[toks[j]], set())
-            out.append(Phrase(i, end, set(places), "" if len(places) == 1 else _why(words, i, end, len(places) > 1)))
+            out.append(_warmth(words, i, end, toks[j], lex))
             i = end
             continue
         if not det and toks[i] in WARMTH and i + 1 < hi and toks[i + 1] in _BARE_PLACE and not any(words.used[i:i + 2]) \
@@ -191,8 +190,7 @@ def phrases(words: Words, lo: int, hi: int, lex: Lexicon) -> list[Phrase]:
             # mother tongue leaves out (never "spot": "look for hot spots" is what to look for; nor
             # before a number: "how hot POI 2 gets")
             end = i + 2 + (2 if toks[i + 1] == "point" and toks[i + 2:i + 4] == ["of", "interest"] else 0)
-            places = lex.warmth.get(WARMTH[toks[i]], set())
-            out.append(Phrase(i, end, set(places), "" if len(places) == 1 else _why(words, i, end, len(places) > 1)))
+            out.append(_warmth(words, i, end, toks[i], lex))
             i = end
             continue
         end, found, strong = _run(words, j, hi, lex)
@@ -224,8 +222,7 @@ def _relative(words: Words, i: int, hi: int, lex: Lexicon) -> Phrase | None:
     being = m.group(1) in ("'s", "is") and not m.group(0).rstrip().endswith("got")
     if being and toks[k] in WARMTH:
         # "the one that's warm": how warm it is
-        places = lex.warmth.get(WARMTH[toks[k]], set())
-        return Phrase(i, k + 1, set(places), "" if len(places) == 1 else _why(words, i, k + 1, len(places) > 1))
+        return _warmth(words, i, k + 1, toks[k], lex)
     if being:
         return None  # "the one that's done": not what stands there
     k += 1 if toks[k] in _DETERMINERS else 0
@@ -238,7 +235,16 @@ def _relative(words: Words, i: int, hi: int, lex: Lexicon) -> Phrase | None:
 
 
 def _phrase(words: Words, lo: int, hi: int, found: list[set[str]]) -> Phrase:
-    places = set.intersection(*found)
+    return _named(words, lo, hi, set.intersection(*found))
+
+
+def _warmth(words: Words, lo: int, hi: int, word: str, lex: Lexicon) -> Phrase:
+    """The phrase lo..hi that picks a place by how warm it is (`word`: "hot", "colder" ...)."""
+    return _named(words, lo, hi, set(lex.warmth.get(WARMTH[word], set())))
+
+
+def _named(words: Words, lo: int, hi: int, places: set[str]) -> Phrase:
+    """The phrase lo..hi naming `places`, with why it names no one place when it does not."""
     return Phrase(lo, hi, places, "" if len(places) == 1 else _why(words, lo, hi, len(places) > 1))
 
 
