@@ -41,7 +41,7 @@ WORDS: dict[str, str] = {
 #: matched as written (case aside)
 _APOSTROPHE: dict[str, str] = {
     "an' a'": "as well", "an'": "and", "o'": "of", "wi'": "with", "y'all": "you", "ain't no": "is no", "ain't": "isn't",
-    "'em": "them",
+    "'em": "them", "'oo": "who",
     # Jamaican Patois: "an" for "and" only before "di" ("an RGB camera" is English); "a dem" is "of them";
     # "dem" after a noun makes its plural ("di two point dem")
     "an di": "and the", "a dem": "of them", "point dem": "points", "spot dem": "spots", "robot dem": "robots",

@@ -40,7 +40,12 @@ def legs(spec: Advance, n: int, qualifier: str | None, w: Words, said: str) -> N
         re.search(r"\b(?:each|every|per)\s+(?:robot|spot|one|of them)\b|\bapiece\b|^(?:each|both)\s+(?:should|must|will|makes?|does|do|takes?)\b", text)))
     whole = bool(re.fullmatch(IN_ALL, qualifier or "")) or (qualifier is None and bool(
         re.search(r"\b(?:in total|total|overall|altogether|in all|all told|combined)\b", text)))
-    if per == whole:
+    # a single leg that is the whole way ("to the end of the lane. One step of 12 m."): one leg in all
+    # would leave a robot behind, so it is each robot's
+    whole_way = spec.to_end or (spec.total is not None and spec.segment is not None and abs(spec.total - spec.segment) < 1e-6)
+    if n == 1 and not per and not whole and whole_way:
+        spec.count = 1
+    elif per == whole:
         spec.unread.append((said, "how many legs: per robot or in total?"))
     elif whole:
         spec.legs = n

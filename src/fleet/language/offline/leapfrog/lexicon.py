@@ -14,7 +14,7 @@ COUNT = r"(\d+|" + "|".join(sorted((k for k in NUM_WORDS if k != "one"), key=len
 UNIT = r"(?:m|meters?|metres?|mtrs?)"
 LEN = NUM + r"\s+" + UNIT
 SEG = (r"(?:segments?|steps?|legs?|bounds?|increments?|hops?|stages?|jumps?|chunks?|stretches?|sections?|moves?|advances?|strides?|"
-        r"dashes|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?|leaps?|leapfrogs|shifts?|relocations?|displacements?)")
+        r"dash(?:es)?|rushes|sprints?|pieces?|portions?|intervals?|spans?|lengths?|bursts?|runs?|leaps?|leapfrogs|shifts?|relocations?|displacements?)")
 #: what a segment may be called besides its noun: "2 m leapfrog segments", "three equal bounds", "3 m alternating hops"
 SEG_MOD = (r"(?:(?:equal|even|equal-length|equally sized|same-length|alternating|alternate|successive|consecutive|separate|individual|"
            r"leap-?frog|overwatch|bounding|forward)\s+)*")
@@ -26,7 +26,7 @@ VERB = (r"advanc\w*|leap-?frog\w*|bound(?:s|ed|ing)?|travers\w*|progress\w*|(?:p
          r"mov(?:e|es|ed|ing)\s+(?:forward|ahead|onwards?|down|along|up)|go(?:es)?\s+(?:forward|ahead|down|along)|head(?:s)?\s+(?:down|forward)|"
          r"cover(?:s|ed|ing)?|get(?:s)?\s+(?:\S+\s+){0,3}?to|mov(?:e|es|ed|ing)|walk\w*|drive\w*|"
          r"(?:pop|mosey|trundle|stroll|amble)(?:s|ed|ped|ing|ping)?\s+(?:down|along|over|up|on)|"
-         r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide)\w*"
+         r"(?:press|push|edge|inch|creep|crawl|roll|march|proceed|continue|travel|leap|jump|hop|step|go|head|take|bring|send|lead|guide|mobili[sz])\w*"
          r"(?:\s+(?:on|forward|ahead|onwards?|along|down|up))?|(?:make|makes|making|work|works|working)\s+(?:your|their|its|our) way")
 LANE = (r"(?:one|a) lane each|(?:each\s+)?in (?:separate|parallel|different) lanes|"
         r"(?:down|along|up|through|across|over|to|toward|towards|for|on|until|till|reach(?:ing|es)?)?\s*(?:the\s+)?(?:lane|corridor|route|path|track|course)\s*'s\s+(?:far\s+|full\s+|whole\s+|entire\s+)?(?:end|length)|"
@@ -46,7 +46,8 @@ MOVES = (r"advances?|moves?|goes|go|bounds?|hops?|steps?|leaps?|jumps?|walks?|dr
          # the robot doing what the other did: "B does likewise", "the robot A do the same"
          r"(?:does|do|did)\s+(?:likewise|the same(?:\s+thing)?|so too)|(?:pops|moseys|trundles|strolls|ambles)\s+(?:down|along|over|up|on)")
 #: the whole way in one leg: "in one go", "in a single movement", "one go each"
-ONE_GO = (r"(?:(?:in|with)\s+)?(?:one|a single)\s+(?:go|movement|push|stretch)(?:\s+(?:each|apiece|per robot|for each(?:\s+robot)?))?|"
+#: (not "the left one go first": "one" a robot there, "go" its verb)
+ONE_GO = (r"(?:(?:in|with)\s+)?(?:one|a single)\s+(?:go(?!\s+(?:first|second|next|last|ahead|forward)\b)|movement|push|stretch)(?:\s+(?:each|apiece|per robot|for each(?:\s+robot)?))?|"
           r"(?:in|with)\s+(?:one|a single)\s+(?:move|run|dash|sprint)(?=\s*(?:,|;|$))")
 #: a second thing the robot that stands does, which it can do standing: "holds still and watches"
 STILL_TOO = (r"(?:\s+and\s+(?:watches|watching|observes|observing|looks on|looking on|keeps watch|keeping watch|films|filming|guards|guarding|"
@@ -54,6 +55,8 @@ STILL_TOO = (r"(?:\s+and\s+(?:watches|watching|observes|observing|looks on|looki
 ALTERNATE = (
     # "take turns advancing 3 m", "alternate advancing by 4 m": the length is each turn's
     r"(?!alternating\s+(?:advance|move|bound|hop|step|leap|jump)\s+\d)(?:(?:take|taking|takes|took)\s+(?:it\s+in\s+)?turns?(?:\s+to)?|alternat(?:e|es|ing))\s+(?:advancing|moving|bounding|hopping|going|stepping|leaping|jumping|advance|move|bound|hop|go|step|leap|jump)(?:\s+(?:forward|ahead|on))?(?:\s+by)?(?:\s+" + LEN + r")?|"
+    # "the robots alternate legs", "alternate turns": what alternates, its noun
+    r"alternat(?:e|es|ing)\s+(?:the\s+|their\s+)?(?:turns|" + SEG + r")(?!\s+of\b)|"
     # "in sequence", "one by one", "never both moving"
     r"(?:in\s+sequence|sequentially|one by one|in series|serially|one after another|in succession|successively)|"
     r"(?:but\s+)?never both(?:\s+(?:moving|at once|at the same time|together|in motion))?|"
@@ -64,7 +67,7 @@ ALTERNATE = (
     r"(?:\s+(?:overwatch|still|put|stationary|in place|position|guard|watch))?" + STILL_TOO + r"|"
     r"(?:while\s+|by\s+|in\s+)?(?:strictly\s+|always\s+|mutually\s+)?(?:alternat\w*(?:\s+(?:pattern|fashion|manner|style|sequence|mode|rhythm))?(?:\s+with\s+the\s+other(?:\s+one|\s+robot)?)?(?:\s+(?:who|which (?:robot|spot|one))\s+(?:moves|goes|leads|advances|bounds)(?:\s+(?:first|next))?)?|(?:take|taking|takes|in) (?:it\s+)?(?:in\s+)?turns?|turn by turn|by turns?|turn and turn about|turn about|"
     r"(?:(?:in|play|playing|plays|do|doing|does)\s+)?leap-?frog\w*(?:\s+(?:over\s+|past\s+)?(?:each other|one another|the other(?:\s+one|\s+robot|\s+spot)?|fashion|style|maneuver|manoeuvre|pattern|formation|movement|drill|exercise|routine|"
-    r"operation|procedure|thing|demo|demonstration|trial|test|game|sequence|bit|mode|method|technique|approach|scheme|plan))?|(?:only\s+)?one (?:robot |spot |of them |of the two )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|"
+    r"operation|procedure|thing|demo|demonstration|trial|test|game|sequence|bit|mode|method|technique|approach|scheme|plan))?|(?:only\s+)?one (?:robot |spot |of them |of the two )?(?:(?:moving|moves|advancing|going|bounding|in motion)\s+)?at a time|(?:only\s+)?one (?:robot|spot|of them) (?:each|every|per) (?:time|turn)|"
     r"(?:each|every|one) (?:robot|spot)\s+in turn\s+(?:advances?|moves?|goes|bounds?|steps?|hops?)(?:\s+" + LEN + r")?|"
     r"(?:(?:the\s+)?(?:robots|spots|they)\s+(?:advance|move|go|bound|step|hop)\s+" + LEN + r"\s+)?(?:each\s+)?(?:in turns?|by turns|alternately|in alternation)|"
     r"one (?:robot |spot |of them )?(?:moving|moves|move|advancing|advances|advance|going|goes|go|bounding|bounds|bound)\s*(?:,\s*(?:and\s+)?|\s+(?:and|while|as)\s+)(?:one|the other)(?:\s+one|\s+robot|\s+spot)?\s+"
@@ -127,9 +130,11 @@ ALTERNATE = (
     # overwatch as the manner of the advance: "an overwatch advance", "under overwatch"
     r"(?:in\s+|with\s+|under\s+|using\s+)?(?:an?\s+)?overwatch(?:es|ing|ed)?(?:\s+(?:style|fashion|mode|pattern|formation|manner|drill|exercise|maneuver|manoeuvre|operation|routine))?"
 )
-FILLER = (r"(?:(?:(?:i|we|she|he|they)\s+)?(?:'d|would|just|really)?\s*(?:like|love|want|wants|wanted)\s+to\s+(?:see|watch|film|observe)(?=\s+(?:the|them|it|how|both|a|an|this|robots?|spots?)\b)|"
-          r"(?:demo|demonstration|trial|test|run|drill|exercise|procedure|mission|advance)\s+(?:steps|settings|parameters|params|config|configuration|details|spec|instructions|plan)(?=\s*:)|for the record|just so you know|fyi|as discussed|as agreed|as planned|as usual|(?:would|will|could)\s+it\s+be\s+possible\s+to|is\s+it\s+possible\s+to|they'll|they will|you'll|we'll|(?:a\s+|quick\s+)?(?:reminder|recap|refresher)\s+(?:of|on|about)(?:\s+the)?(?=\s*$)|(?:they|them|the robots|the spots|the two)\s+both|(?:i think\s+)?it(?:\s+would|'d)\s+be\s+(?:best|better|good|great|nice|ideal)\s+if|the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
-           r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
+FILLER = (r"(?:(?:what|how) about if (?:we|you)\s+(?:had|have|got|get|let|made)(?=\s+(?:them|the|both)\b)|what if (?:we|you)\s+(?:had|have|got|get|let|made)(?=\s+(?:them|the|both)\b)|"
+          r"yeah|yep|"  # a suggestion: "what if we had them leapfrog ..."
+          r"(?:(?:i|we|she|he|they)\s+)?(?:'d|would|just|really)?\s*(?:like|love|want|wants|wanted)\s+to\s+(?:see|watch|film|observe)(?=\s+(?:the|them|it|how|both|a|an|this|robots?|spots?)\b)|"
+          r"(?:demo|demonstration|trial|test|run|drill|exercise|procedure|mission|advance)\s+(?:steps|settings|parameters|params|config|configuration|details|spec|instructions|plan)(?=\s*:)|for the record|just so you know|fyi|as discussed|as agreed|as planned|as usual|(?:would|will|could)\s+it\s+be\s+possible\s+to|is\s+it\s+possible\s+to|they'll|they will|you'll|we'll|(?:a\s+|quick\s+)?(?:reminder|recap|refresher)\s+(?:of|on|about)(?:\s+the)?(?=\s*$)|(?:they|them|the robots|the spots|the two)\s+both|(?:i think\s+)?it(?:\s+(?:would|might|could)|'d)\s+be\s+(?:best|better|good|great|nice|ideal)\s+(?:if|to)|the two of them|complete|undertake|where|whereby|in which|but|(?:in\s+)?(?:the|this)\s+(?:order|sequence)(?:\s+of\s+(?:moves|movement|bounds))?(?:\s+is)?(?=\s*(?::|$))|(?:order|sequence)\s*(?=:)|the two(?=(?:\s+(?:then|now|together|both|should|must|will|can|are to))*\s*$)|both of them|please|perform|do|carry out|conduct|execute|run|make|use|using|we need to|need to|needs to|have to|has to|should|must|will|can|shall|are to|let|make|have|get|then|and|so|with|by|"
+           r"(?:both|the two|the|all|two|our|my|these|those)?\s*(?:robots?|spots?|agents?|units|team|them|they)(?:\s+together)?|forward|ahead|onwards?|"
            r"total|in total|overall|like that|each other|one another|each|the|a|an|of|in|at|to|it|its|is|are|be|like|(?:the\s+)?pair|duo|both of them|"
            r"along|on|onwards?|all|way|over|up|down|by|for|between|among|amongst|(?:a\s+)?(?:total\s+)?distance(?:\s+of)?|long|time|each time|every time|"
            r"down ?range|downrange|movements?|the two of them|(?:after that|after this|then)(?=\s+(?:you|they|the|both|spot|robot))|"
@@ -174,11 +179,29 @@ def normal(text: str) -> str:
                   "the other", text, flags=re.I)
     # "alt advance", "alt. bounds": the abbreviation of alternating before what alternates
     text = re.sub(r"\balt\.?(?=\s+(?:advanc\w*|mov\w*|bound\w*|legs?|hops?|steps?|seg|segments?|leap\w*|increments?)\b)", "alternating", text, flags=re.I)
+    # ... or a clause of its own: "3 m hops, alt, B first"
+    text = re.sub(r"(?<=[,;:]\s)alt\.?(?=\s*(?:,|;|\.|$))|^alt\.?(?=\s*(?:,|;|$))", "alternating", text, flags=re.I)
+    # "A+B", "A & B": both robots by their letters
+    text = re.sub(r"\b([A-Z])\s*(?:\+|&)\s*([A-Z])\b", r"\1 and \2", text)
+    # a setting written as code or a form: "lead = spot_a", "segment_m=1.5" (a key with its unit: "1.5 m")
+    text = re.sub(r"\b([a-z]+)_(m|cm)\s*=\s*(\d+(?:\.\d+)?)\b", lambda m: f"{m.group(1)}: {m.group(3)} {m.group(2)}", text, flags=re.I)
+    text = re.sub(r"(?<=[A-Za-z_]{2})\s*=\s*(?=[\"'\w])", ": ", text)  # (not a coordinate: "x = 12")
     # an ordinal in figures: "spot_b 1st"
     text = re.sub(r"\b1st\b", "first", text, flags=re.I)
     text = re.sub(r"\b2nd\b", "second", text, flags=re.I)
+    # "Right, A and B, ...": the word that opens a talk, not the right robot (unless the left one is said too)
+    if not re.search(r"\bleft\b", text, flags=re.I):
+        text = re.sub(r"^\s*right(?:\s+(?:then|so|crew|team|folks|everyone|lads|guys))?\s*,(?!\s*(?:[\d,;]|then\b|(?:" + "|".join(NUM_WORDS) + r")\b))\s*", "", text, flags=re.I)
+    # "a formation advance" is the advance by the drill's name
+    text = re.sub(r"\bformation\s+(?=(?:advance|movement|drill)\b)", "", text, flags=re.I)
+    # "one single segment" is a single one
+    text = re.sub(r"\bone\s+single\b", "a single", text, flags=re.I)
+    # the sides as sailors say them: "the starboard unit", "the port robot"
+    text = re.sub(r"\bstarboard\b", "right", text, flags=re.I)
+    text = re.sub(r"\bport\b(?=\s+(?:units?|robots?|spots?|sides?|ones?|lanes?)\b)", "left", text, flags=re.I)
     # the lane by other names: "down the hallway", "along the aisle"
     text = re.sub(r"\b(?:hallway|hall|aisle|walkway|passageway|passage|gangway)(s?)\b", r"corridor\1", text, flags=re.I)
+    text = re.sub(r"\b(the|their|its)\s+rows?\b", r"\1 lane", text, flags=re.I)  # "up the row" ("in a row" is consecutive)
     # the manner and its words as people also write them: "leap frog", "one after other"
     text = re.sub(r"\bone-at-a-time\b", "one at a time", text, flags=re.I)
     text = re.sub(r"\b(two|three)-(thirds|quarters)\b", r"\1 \2", text, flags=re.I)
@@ -191,6 +214,8 @@ def normal(text: str) -> str:
     # "After, the robot A do the same", "once it's there B ...": the next robot's move after the first's
     text = re.sub(r"^\s*after(?:wards|\s+that)?\s*,\s*", "then ", text, flags=re.I)
     text = re.sub(r"\b(?:and\s+)?once\s+(?:it's|it is|it has got|it gets|it's got)\s+there\b(?:\s*,)?", "then", text, flags=re.I)
+    # "First the right robot moves, after the left robot": "after" as "afterwards" once the first mover was said
+    text = re.sub(r"(\bfirst\b[^,;.]*\b(?:moves|goes|advances|bounds|steps|hops|starts)\b\s*),\s*after\s+(?=the\s|spot|robot|unit)", r"\1, then ", text, flags=re.I)
     # "straight up their lanes", "straight to the end": the lane is straight anyway
     text = re.sub(r"\bstraight\s+(?=(?:up|down|along|ahead|forward|to the (?:far\s+)?end)\b)", "", text, flags=re.I)
     # "two and a half metres" is 2.5 m, "a metre per move" 1 m
@@ -221,6 +246,8 @@ STOPS = (r"(?:stopp(?:ing)?|stops?|paus(?:e|es|ing)|halt(?:s|ing)?|hold(?:s|ing)
 
 def segment_patterns() -> tuple[str, ...]:
     return (
+        # a label first: "Hop length: 4 m each" (before "4 m each" leaves the label unread)
+        r"(?:segment|seg|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
         LEN + r"\s+(?:each|every|per|a)\s+turn",
         r"(?:in\s+)?(?:" + SEG + r")\s+of\s+" + LEN,
         # "twelve metres in steps of three": the unit said once, for the distance
@@ -232,7 +259,7 @@ def segment_patterns() -> tuple[str, ...]:
         # "in 4.5 m goes": a go as a noun, after "in" (not "B 3 m goes first")
         r"in\s+" + LEN + r"\s+goes\b",
         r"(?:keep(?:ing)?|set(?:ting)?|fix(?:ing)?|hold(?:ing)?)\s+(?:the\s+)?" + SEG + r"\s+(?:at|to)\s+" + LEN,
-        r"(?:segment|step|leg|bound|hop|increment|stride|jump|leap)s?(?:\s+(?:length|size))?\s*(?::|=|-)\s*" + LEN,
+
         r"(?:each|every)\s+(?:time|turn|go)\s+" + LEN,
         # "each movement being 5 metres" (a movement alone is no segment: "in one movement" is how many)
         r"(?:each|every)\s+movement\s+(?:(?:is|being|of|will be|should be)\s+)?" + LEN,

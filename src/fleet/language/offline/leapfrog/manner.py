@@ -97,6 +97,8 @@ def independence(spec: Advance, w: Words) -> bool:
                            r"(?:on\s+(?:its|their)\s+own|by\s+(?:itself|themselves)|alone|solo)(?!\s+[a-z])|"
                            # ... the verb left out: "each one alone", "each robot on its own"
                            r"(?:each|every)(?:\s+(?:robot|spot|one|of them))?\s+(?:on\s+(?:its|their)\s+own|by\s+(?:itself|themselves)|alone|solo)(?=\s*(?:,|;|\.|$))|"
+                           # "whenever it's ready", "when it wants": each robot's own time ("they" may be the team's start)
+                           r"(?:whenever|when|as soon as)\s+(?:it's|it is|it)\s+(?:ready|wants(?:\s+to)?|likes|pleases|feels like it|chooses)(?=\s*(?:,|;|\.|$))|"
                            # "each at its own pace", "any pace", "separately", "not in turns"
                            r"(?:each(?:\s+(?:one|robot|spot|of them))?\s+|both\s+|every\s+(?:robot|spot)\s+)?(?:(?:at|in|on)\s+)?(?:its|their|his|her)\s+own\s+(?:pace|speed|rate|rhythm|tempo|time|schedule|timing|clock)|"
                            r"(?:at\s+|in\s+)?(?:any|whatever)\s+(?:pace|speed|rhythm|tempo)(?:\s+(?:they|it)\s+(?:like|likes|want|wants))?|"

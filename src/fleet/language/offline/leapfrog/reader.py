@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 import re
 
+from fleet.language.offline.asides import is_hesitation
 from fleet.language.offline.leapfrog.amounts import counts, divided, landmarks, segment, segment_of_lane, stops
 from fleet.language.offline.leapfrog.legs import emit
 from fleet.language.offline.leapfrog.lexicon import (
@@ -24,7 +25,14 @@ from fleet.language.offline.leapfrog.lexicon import (
 )
 from fleet.language.offline.leapfrog.manner import SETTING, TOGETHER, independence, labelled
 from fleet.language.offline.leapfrog.reasons import reasons
-from fleet.language.offline.leapfrog.robots import id_letters, read_first, robot_patterns, typo_vocabulary, who_moves
+from fleet.language.offline.leapfrog.robots import (
+    apposed,
+    id_letters,
+    read_first,
+    robot_patterns,
+    typo_vocabulary,
+    who_moves,
+)
 from fleet.language.offline.leapfrog.spec import Advance, said_total
 from fleet.language.offline.remarks import use_remarks
 from fleet.language.offline.state import ParseState
@@ -59,7 +67,7 @@ _PER_ROBOT = r"\s+(?:per|for each|for every|by each)\s+(?:robot|spot|unit)"
 def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[str, str]]) -> bool:
     """Read one sentence of an advance instruction into `spec`; False when it says nothing about
     the advance (it is then read as usual)."""
-    w = Words.of(normal(text))
+    w = Words.of(apposed(normal(text), st, robots))
     use_remarks(w)
     moved_before = bool(spec.movers_said)
     cue = labelled(spec, w)
@@ -139,7 +147,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     # "until the team has advanced 12 m"
     for a, b, m in w.find(r"(?:for\s+|over\s+|with\s+)?(?:a\s+|the\s+)?total\s+(?:advance|distance|length|travel|progress|run)?\s*(?:of\s+)?" + LEN + r"(?:" + _PER_ROBOT + r")?"
                           + r"|(?:until|till)\s+(?:the\s+team|the\s+pair|(?:both|all|the two|the)\s+(?:robots|spots|units|of them)|both|the two|they|you|we|"
-                          r"each(?:\s+(?:robot|spot|one|of them))?|you've|they've|we've|you're|they're|we're)"
+                          r"(?:each|both|all) of (?:you|them|us)|each(?:\s+(?:robot|spot|one|of them))?|you've|they've|we've|you're|they're|we're)"
                           r"(?:\s+(?:both|each|all))?\s+(?:(?:(?:has|have|had)\s+)?(?:advanced|covered|gone|moved|travell?ed|made|done)|"
                           r"(?:are|is|get|gets|reach|reaches)(?:\s+(?:both|each|all))?(?:\s+at)?|at|to)?\s*" + LEN + r"(?:\s+(?:down|along|up)\s+(?:the|their|its)\s+(?:lanes?|corridors?|routes?|paths?|tracks?)|\s+(?:along|down|in|forward|out)|"
                           r"\s+(?:from|past|beyond)\s+(?:its|their|the)\s+(?:start(?:ing)?(?:\s+(?:point|line|position|spot))?|origin))?"
@@ -154,7 +162,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         w.use(a, b)
         cue = True
     # how far as a bare length: "until 12 m", "up to 8 m", "stop at 8 m", "Distance: 12 m"
-    for a, b, m in w.find(r"(?:until|till|up\s+to|as\s+far\s+as|and\s+stop\s+at|stopping\s+at|stop\s+at|(?:total\s+)?(?:distance|range)\s*(?::|=|-)|"
+    for a, b, m in w.find(r"(?:until|till|up\s+to|as\s+far\s+as|and\s+stop\s+at|stopping\s+at|stop\s+at|(?:total\s+)?(?:distance|range|how far(?:\s+(?:should|do|does|will|must|can|are)\s+(?:they|the robots|the two|both|we|each(?:\s+robot)?)(?:\s+(?:go|advance|move|travel|get))?)?)\s*(?::|=|-)|"
                           # "length: 12 m", "lane length - 12 m" (not a segment's length)
                           r"(?<!segment )(?<!step )(?<!leg )(?<!bound )(?<!hop )(?<!stride )(?<!increment )(?<!jump )(?<!leap )(?<!move )(?<!stage )(?<!section )(?<!interval )(?:(?:total|lane|overall|advance)\s+)?length\s*(?::|-))\s*(?:the\s+)?" + LEN
                           + r"(?!\s+(?:mark|line|marker|point|waypoint|post|flag|stake)\b)", free=True):
@@ -182,7 +190,10 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     letters = id_letters(st)
     if len(letters) == 2:
         x, y = sorted(letters)
-        for a, b, _m in w.find(r"(?:the\s+)?(?:robots|spots|units)\s+(?:" + x + r"\s+(?:and|&)\s+" + y + "|" + y + r"\s+(?:and|&)\s+" + x + r")", free=True):
+        # "the robots A and B", or the capitals alone ("Right, A and B, take turns")
+        for a, b, m in w.find(r"(?:(?:the\s+)?(?:robots|spots|units)\s+)?(?:" + x + r"\s+(?:and|&)\s+" + y + "|" + y + r"\s+(?:and|&)\s+" + x + r")", free=True):
+            if m.group(0)[:1] in (x, y) and not (w.source(a, a + 1).isupper() and w.source(b - 1, b).isupper()):
+                continue
             w.use(a, b)
     # "spot_b holds while spot_a makes the first move", "spot_a covers, spot_b moves 4 m": the robot
     # said holding is the one that does not move first
@@ -200,7 +211,7 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
     movers = []
     for pat, rid in robots:
         # ... or addressed: "spot_a, move up 4 m. Then spot_b, 4 m." (a bare "Spot A, 3 m" first says no move)
-        for a, b, m in w.find(r"(?:then|and)\s+(?:" + pat + r")\s*,\s*" + LEN + r"(?=\s*(?:,|;|$|then\b))|(?:then|and)?\s*(?:" + pat + r")(?:(?:\s+(?:should|must|will|can|is to|has to|needs to|shall))?\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
+        for a, b, m in w.find(r"(?:then|and|now)\s+(?:" + pat + r")\s*,\s*" + LEN + r"(?=\s*(?:,|;|$|then\b))|(?:then|and)?\s*(?:" + pat + r")(?:(?:\s+(?:should|must|will|can|is to|has to|needs to|shall))?\s+(?:" + MOVES + r")(?:\s+(?:forward|ahead|on|up))?(?:\s+" + LEN
                               + r")?|\s*,\s*(?:move|go|advance|hop|bound|step)(?:\s+(?:forward|ahead|on|up))?\s+" + LEN
                               + r"|\s+(?:takes?|makes?|does|do)(?:\s+(?:a|an|one|its|the))?(?:\s+" + LEN + r")?(?:\s+" + SEG + r")?|\s+" + LEN + r"(?=\s*(?:,|;|$|then\b)))?(?:\s+and holds)?", free=True):
             movers.append((a, b, m, rid))
@@ -340,6 +351,11 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
         w.use(a, b)
     for a, b, _m in w.find(FILLER, free=True):
         w.use(a, b)
+    # a hesitation as a clause of its own (", uh, "): a pause here, since two lengths or robots said
+    # around it are each read, and reported when they differ
+    for k, t in enumerate(w.tokens):
+        if is_hesitation(t) and not w.used[k] and (k == 0 or w.tokens[k - 1] == ",") and w.tokens[k + 1:k + 2] in ([","], []):
+            w.use(k, k + 1)
     # a hedge on a length read ("about 3 metres per turn"): the length is still the one said
     for k, t in enumerate(w.tokens[:-1]):
         if t in ("about", "around", "roughly", "approximately", "approx", "circa", "some") and w.used[k + 1] and w.tokens[k + 1][:1].isdigit():
@@ -370,6 +386,11 @@ def read_sentence(st: ParseState, spec: Advance, text: str, robots: list[tuple[s
 _HEADING = r"(?:ticket|job|task|work order|order|request|ref|reference|mission|op|operation|run|trial|test|drill|exercise)\s*(?:no\.?|#|:)?\s*[a-z]*[-_]?\d+[a-z0-9-]*"
 
 
+#: a sign-off asking to hear when the advance is done: "Report when set", "call back once in position"
+_REPORT_BACK = (r"(?:and\s+|then\s+)?(?:please\s+)?(?:report|call|radio|signal|shout|check in|let me know)(?:\s+(?:back|in|me))?\s+(?:when|once|as soon as)\s+(?:you're\s+|you are\s+|they're\s+|they are\s+)?"
+                r"(?:set|done|ready|complete|finished|in position|there|at the end|through)")
+
+
 def _respelled(text: str, words: set[str], vocabulary: frozenset[str]) -> tuple[str, list[str]]:
     """`text` with each of `words` that is one edit from a word of `vocabulary` replaced by it."""
     notes: list[str] = []
@@ -393,17 +414,42 @@ def _enumerators(sentences: list[str]) -> set[int]:
     return set(bare) if len(bare) > 1 and numbers == list(range(1, len(bare) + 1)) and steps else set()
 
 
+def _answered(instruction: str, sentences: list[str]) -> list[str]:
+    """A quoted question and the reply after it as one labelled setting: "> How far?" then "4 m."
+    is "How far: 4 m" (the reply alone says nothing of what it answers)."""
+    if not re.search(r"(?m)^\s*>", instruction):
+        return sentences
+    # a reply with no stop of its own runs into the next quoted line: "8 m > Segments"
+    sentences = [part for s in sentences for part in re.split(r"\s+(?=>\s)", s)]
+    out: list[str] = []
+    k = 0
+    while k < len(sentences):
+        s = sentences[k].strip()
+        reply = sentences[k + 1].strip() if k + 1 < len(sentences) else ""
+        if s.startswith(">") and reply and not reply.startswith(">"):
+            out.append(s.lstrip("> ").rstrip(".?") + ": " + reply)
+            k += 2
+            continue
+        out.append(sentences[k])
+        k += 1
+    return out
+
+
 def read(st: ParseState, instruction: str, sentences: list[str]) -> list[str]:
     """Read the advance of an instruction; returns the sentences that said nothing about it."""
     spec = Advance()
     robots = robot_patterns(st)
     rest = []
+    sentences = _answered(instruction, sentences)
     marks = _enumerators(sentences)
     for k, s in enumerate(sentences):
         if k in marks:
             continue
         if re.fullmatch(_HEADING, s.strip(), flags=re.I):
             st.warnings.append(f"a heading says nothing of the advance: {s!r}")
+            continue
+        if re.fullmatch(_REPORT_BACK, s.strip(), flags=re.I):
+            st.warnings.append(f"a remark, no task: {s!r}")
             continue
         before = copy.deepcopy(spec)
         if not read_sentence(st, spec, s, robots):

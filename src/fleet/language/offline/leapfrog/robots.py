@@ -52,6 +52,22 @@ def _profile_patterns(st: ParseState) -> list[tuple[str, str]]:
 
 
 
+def apposed(text: str, st: ParseState, robots: list[tuple[str, str]]) -> str:
+    """`text` with a robot named twice side by side said once: "the left-lane robot, spot_a, goes
+    first", "B (right lane) leads" (the second name only says again which robot the first is)."""
+    letters = {rid: letter for letter, rid in id_letters(st).items()}
+    for rid in {r for _p, r in robots}:
+        names = [p for p, r in robots if r == rid] + ([r"(?-i:" + letters[rid].upper() + r")"] if rid in letters else [])
+        name = r"(?:" + "|".join(names) + r")"
+        text = re.sub(r"(?<![\w'])(" + name + r")\s*(?:,\s*" + name + r"\s*,|\(\s*" + name + r"\s*\))(?![\w'])", r"\1", text, flags=re.I)
+    # the robot addressed after its verb: "Step forward, spot_a, 2 m" is "spot_a step forward 2 m"
+    for rid in {r for _p, r in robots}:
+        name = r"(?:" + "|".join(p for p, r in robots if r == rid) + r")"
+        text = re.sub(r"(?<![\w'])((?:step|move|go|advance|hop|walk|bound)(?:\s+(?:forward|ahead|on|up))?)\s*,\s*(" + name + r")\s*,\s*(?=\d)",
+                      r"\2 \1 ", text, flags=re.I)
+    return text
+
+
 def who_moves(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str, str]]) -> bool:
     """"Only spot_b: ...", "just spot_a advances", "spot_a stays where it is", "spot_b doesn't move"."""
     found = False
@@ -93,7 +109,7 @@ _ROLE = (r"(?:the\s+|a\s+)?(?:first(?:\s+(?:mover|one|robot|spot|unit|to (?:go|m
          r"one (?:to start|to go first|to move first|to lead|to begin|to kick off|who starts|that starts|who goes first|that goes first|who leads|"
          r"that leads|starting|going first|moving first|leading))")
 #: what the robot that starts does: "leads off", "moves first", "takes the first bound", "is the first mover"
-_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|move\s+|make\s+|start\s+|begin\s+|advance\s+|step\s+|walk\s+|hop\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+(?:it\s+|things\s+)?off)?|starting(?:\s+(?:it\s+|things\s+)?off)?|"
+_STARTS = (r"(?:leads?|leading)(?:\s+(?:off|the way|out))?|(?:is\s+|goes\s+)?up first|(?:[a-z]+(?:s|ing)\s+(?:off\s+|out\s+|away\s+)?|go\s+|went\s+|moved\s+|led\s+|move\s+|make\s+|start\s+|begin\s+|advance\s+|step\s+|walk\s+|hop\s+|set\s+off\s+|sets\s+off\s+)?first|starts?(?:\s+(?:it\s+|things\s+)?off)?|starting(?:\s+(?:it\s+|things\s+)?off)?|"
            r"begins?|beginning|commences?|commencing|initiates?|initiating|at the front|at the head|go(?:es)? ahead first|kick(?:s|ing)? (?:off|things off|it off)|opens?(?:\s+up)?|opening|in front|up front|in the lead|on point|takes? point|"
            r"(?:takes?|taking|makes?|making|does|doing|gets?|getting|has|have|having) the (?:first|lead|opening|initial)(?:\s+(?:SEG|turn|move|go))?|"
            r"(?:is|as|being|be|will be|should be)\s+" + _ROLE)
@@ -117,12 +133,12 @@ _OPEN_BEFORE = (r"(?:(?:i|we|you|they)\s+)?(?:really\s+|honestly\s+)?(?:don't|do
                 r"(?:nobody|no one|no-one)\s+(?:really\s+)?(?:cares|minds)(?:\s+(?:about|on))?|"
                 # "it doesn't matter", "don't matter none" (the double negative of speech is no second negation)
                 r"(?:it\s+)?(?:doesn't|does not|don't|won't|will not|wouldn't)\s+(?:really\s+)?matter(?:\s+(?:none|at all|much|one bit))?|"
-                r"(?:it\s+)?makes no difference|no matter|regardless of|"
+                r"(?:it\s+)?makes no difference|no matter|regardless of|(?:without|not)\s+(?:caring|minding|worrying|fussing)(?:\s+(?:about|over|as to))?|"
                 r"(?:there is\s+|there's\s+|with\s+|(?:i|we)\s+have\s+)?no\s+(?:preference|constraint|requirement|rule|restriction)s?(?:\s+(?:on|about|for|as to|regarding|over|of))?|"
                 r"(?:you|we|they)\s+(?:can\s+|may\s+|could\s+)?(?:pick|choose|decide|select)|(?:i'm|i am|we're|we are)\s+(?:not (?:fussed|bothered|picky)|easy|indifferent|flexible)(?:\s+(?:about|on|as to))?|"
                 r"(?:it's\s+|it is\s+)?(?:up to you|your call|your choice)")
 #: ... or after it: "whichever robot starts is fine", "starting robot unconstrained", "who goes first: either"
-_OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*|(?:\s+,)?\s+(?:is|can be|may be|will be|is left)\s+|\s+)(?:(?:totally|entirely|completely|really|quite)\s+)?"
+_OPEN_AFTER = (r"(?:\s*(?::|=|-)\s*(?:\(\s*)?|(?:\s+,)?\s+(?:is|can be|may be|will be|is left)\s+|\s+)(?:(?:totally|entirely|completely|really|quite)\s+)?"
                r"(?:fine|ok|okay|alright|all right|free|open|flexible|up to you|your call|your choice|unconstrained|unspecified|not specified|not fixed|arbitrary|"
                r"not important|unimportant|irrelevant|not relevant|of no importance|not a concern|no concern|(?:doesn't|does not|won't) matter|"
                r"either way|any|either|either one|any robot|whichever|no preference|you choose|your pick|"
@@ -137,6 +153,9 @@ _OPEN_START = (# "begin with whichever is ready": the one the run finds ready, n
                r"(?:can|may|could|is free to|is allowed to|gets to)\s+(?:start|begin|lead|go first|move first|be first|kick off|(?:take|make|have|do) the (?:first|opening) (?:SEG|turn|move|go))|"
                r"(?:start(?:ing)?|begin(?:ning)?)\s+(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot|of them))?(?:\s+(?:you|we)\s+(?:like|want|prefer|choose|pick))?|"
                r"(?:whichever|either|any)(?:\s+(?:robot|spot|one|of them))?\s+(?:" + _WHO_STARTS + r")(?=\s*$)|either (?:way|one) is fine|"
+               # "whichever one wants to go first can", "whichever you reckon should start": the choice left to the robots or the crew
+               r"whichever(?:\s+(?:one|robot|spot|unit))?(?:\s+(?:you|we)\s+[a-z]+)?\s+(?:wants to|likes to|is ready to|should|can|may)\s+"
+               r"(?:go|move|start|lead|begin)(?:\s+first)?(?:\s+(?:can|may|is fine|does))?(?=\s*(?:,|;|$))|"
                # "with whichever robot first"
                r"(?:with\s+)?(?:whichever|either|any)(?:\s+(?:robot|one|spot|of them))?\s+(?:first|starting|leading|in front)(?=\s*(?:,|;|$))|"
                # "it's fine if either one starts", "it's OK for either robot to go first"
@@ -214,7 +233,7 @@ def _read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str,
                 found = True
     # what the robot does first ("spot_b moves first"), before "first" is read as a role ("first: spot_a")
     said_as = (lambda p: r"(?:with\s+)?" + p + r"\s*,?\s*(?:you've got|you have|you get|you take|you make) the (?:first|opening|initial|lead)(?:\s+(?:" + seg + r"|turn|move|go))?|"
-               r"(?:let\s+|letting\s+|have\s+|having\s+|with\s+)?" + p + r"(?:\s*,\s*(?:you're|you are|you))?\s+(?:" + _MODAL + r"\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
+               r"(?:let\s+|letting\s+|have\s+|having\s+|with\s+)?" + p + r"(?:\s*,\s*(?:you're|you are|you))?\s+(?:" + _MODAL + r"\s+)?(?:always\s+)?(?:" + starts + r")|" + p + r"\s+as\s+" + _ROLE,
                lambda p: r"(?:start(?:ing)?|begin(?:ning)?|open(?:ing)?|kick(?:ing)?\s+off|lead(?:ing)?\s+off)\s+(?:with|from|on|in)\s+" + p + r"(?:\s*'s)?|led by\s+" + p + r"|"
                # "start robot A", "first go robot B": the preposition or the order of words left out
                r"(?:start|begin|first go|first move|first goes|first moves)\s+" + p + r"(?=\s*(?:,|;|$))|"
