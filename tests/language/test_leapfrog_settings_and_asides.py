@@ -1,7 +1,8 @@
 """Advance wordings read by `fleet.language.offline.leapfrog` in forms and speech: settings written
 as code ("seg_m=2"), quoted questions answered on the next line, a robot named twice side by side
 ("the right one (spot_b)"), the robots by their capitals together ("B & A"), a robot addressed
-after its verb, the sailors' sides, who starts left to the robots or the crew, "one robot per turn",
+after its verb, the sailors' sides, the other robot said "next", who starts left to the robots or
+the crew, "one robot per turn", how far as a bare number ("3 m hops, to nine"),
 a single leg that is the whole way, each robot at its own time, and the words around the advance
 that ask for nothing (hesitations, "report back when done", "what if we had them ...")."""
 
@@ -44,6 +45,8 @@ from tests.language.test_leapfrog_reading import TEAM, _alternating, _reading
     ("Leapfrog 6 m in 2 m hops, spot_a first. Report back when done.", "spot_a", 2, 3),
     ("It could be nice to leapfrog 8 m in 4 m hops, spot_b leading.", "spot_b", 4, 2),
     ("Mobilize the robots down the row, 4 m hops to 8 m, alternating, spot_a first.", "spot_a", 4, 2),
+    # the other robot said "next"; how far as a bare number at its clause's end, metres said before
+    ("Right robot hops first, left robot next, 3 m hops, up to nine.", "spot_b", 3, 3),
 ])
 def test_alternation_in_forms_and_speech(text: str, first: str, seg: float, per_robot: int) -> None:
     legs, chained = _reading(text)
@@ -80,6 +83,8 @@ def test_each_robot_at_its_own_time(text: str) -> None:
     "Leapfrog 8 m; one single 4 m hop.",  # one leg, but not the whole way
     "Right, 4 m hops to 8 m, alternating.",  # the right robot, or the opening word? (a length after)
     "Advance 8 m in 4 m hops; Q and B start.",  # a capital that is no robot's
+    "Alternating, spot_a first, three metres, to six.",  # "three metres" is how far, and so is "to six"
+    "Advance 8 m in 4 m hops. First the right robot moves, after the left robot has stopped.",  # which is first?
 ])
 def test_what_stays_unsettled_is_refused(text: str) -> None:
     with pytest.raises(PartialReading):

@@ -215,7 +215,9 @@ def normal(text: str) -> str:
     text = re.sub(r"^\s*after(?:wards|\s+that)?\s*,\s*", "then ", text, flags=re.I)
     text = re.sub(r"\b(?:and\s+)?once\s+(?:it's|it is|it has got|it gets|it's got)\s+there\b(?:\s*,)?", "then", text, flags=re.I)
     # "First the right robot moves, after the left robot": "after" as "afterwards" once the first mover was said
-    text = re.sub(r"(\bfirst\b[^,;.]*\b(?:moves|goes|advances|bounds|steps|hops|starts)\b\s*),\s*after\s+(?=the\s|spot|robot|unit)", r"\1, then ", text, flags=re.I)
+    # ("..., after the left robot has stopped" is a clause of its own, and left as said)
+    text = re.sub(r"(\bfirst\b[^,;.]*\b(?:moves|goes|advances|bounds|steps|hops|starts)\b\s*),\s*after\s+(?=the\s|spot|robot|unit)"
+                  r"(?![^,;.]*\b(?:has|have|had|is|are|was|finish\w*|stop\w*|moves|moved|goes|went|arriv\w*|complet\w*|done|ends?|ended)\b)", r"\1, then ", text, flags=re.I)
     # "straight up their lanes", "straight to the end": the lane is straight anyway
     text = re.sub(r"\bstraight\s+(?=(?:up|down|along|ahead|forward|to the (?:far\s+)?end)\b)", "", text, flags=re.I)
     # "two and a half metres" is 2.5 m, "a metre per move" 1 m
@@ -226,6 +228,9 @@ def normal(text: str) -> str:
     if re.search(r"\d\s*(?:m|meters?|metres?)\b|\b(?:meters?|metres?)\b", text, flags=re.I):
         text = re.sub(r"(?<![\w.])(\d+(?:\.\d+)?)(?=\s+at a time\b)", r"\1 m", text, flags=re.I)
         text = re.sub(r"\b((?:over|for|down|along|across)\s+the\s+(?:full|whole|entire)\s+\d+(?:\.\d+)?)(?!\s*(?:m|meters?|metres?)\b)(?!\.?\d)", r"\1 m", text, flags=re.I)
+        # "three metres, to six": how far, the number alone at the end of its clause
+        text = re.sub(r"(?<=[,;:]\s)((?:up\s+)?(?:to|until|till)\s+(?:\d+(?:\.\d+)?|" + "|".join(k for k in NUM_WORDS if " " not in k) + r"))(?=\s*(?:[,;.!]|$))",
+                      r"\1 m", text, flags=re.I)
     # "is left to the operators" leaves a choice to someone; it is not the left lane
     text = re.sub(r"\b(is|are|be|been)\s+left\s+(?:up\s+)?to(?=\s+(?:you|us|them|the\s+(?:operators?|crew|team|field team|controllers?|handlers?|people))\b)",
                   r"\1 up to", text, flags=re.I)

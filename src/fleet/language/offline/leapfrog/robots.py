@@ -293,7 +293,7 @@ def _read_first(st: ParseState, spec: Advance, w: Words, robots: list[tuple[str,
             found = True
     # the robot said to go second: "with spot_b moving first and spot_a following"
     for pat, rid, letter in named:
-        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")(?:\s*,\s*you)?\s+(?:(?:" + _MODAL + r")\s+)?(?:following|follows|follow|goes second|go second|moves second|going second|moving second|second|is second|goes next|moves next|last|goes last|moves last|is last)", free=True):
+        for a, b, _m in w.find(r"(?:and\s+)?(?:" + pat + r")(?:\s*,\s*you)?\s+(?:(?:" + _MODAL + r")\s+)?(?:following|follows|follow|goes second|go second|moves second|going second|moving second|second|is second|goes next|moves next|next(?=\s*(?:,|;|$))|last|goes last|moves last|is last)", free=True):
             if letter and not _capital(w, a, b, pat):
                 continue
             if rid not in spec.second:
