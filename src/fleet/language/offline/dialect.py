@@ -25,6 +25,10 @@ WORDS: dict[str, str] = {
     "em": "them", "gotta": "got to", "mosey": "walk", "moseys": "walks",
     # Australian
     "squiz": "look",
+    # Geordie ("gan an' scan it") and Cockney ("wiv the heat camera")
+    "gan": "go", "gans": "goes", "wiv": "with",
+    # Trinidadian ("check de bucket", "dey could share", "allyuh")
+    "de": "the", "dey": "they", "allyuh": "you all",
     # Jamaican Patois
     "mi": "I", "yuh": "you", "fi": "to", "di": "the", "wid": "with", "pon": "on", "haffi": "have to", "cyaan": "can't",
     "tenks": "thanks", "dem": "them",
@@ -42,6 +46,10 @@ WORDS: dict[str, str] = {
 _APOSTROPHE: dict[str, str] = {
     "an' a'": "as well", "an'": "and", "o'": "of", "wi'": "with", "y'all": "you", "ain't no": "is no", "ain't": "isn't",
     "'em": "them",
+    # Cockney's dropped h ("'ave a look", "the 'eat camera", "don't matter 'oo starts")
+    "'ave": "have", "'eat": "heat", "'oo": "who",
+    # a clipped word of a form or a note, its letters left out at the apostrophe ("thermal obs req'd")
+    "req'd": "required",
     # Jamaican Patois: "an" for "and" only before "di" ("an RGB camera" is English); "a dem" is "of them";
     # "dem" after a noun makes its plural ("di two point dem")
     "an di": "and the", "a dem": "of them", "point dem": "points", "spot dem": "spots", "robot dem": "robots",

@@ -335,13 +335,15 @@ _META = (r"(?:and\s+)?(?:i|we)\s+(?:could|can|may|should|might)\s+(?:send|make|s
 #: greetings and sign-offs: "Dear robotics team,", "thank you so much!!", "Best regards, Henrik"
 _ADDRESSEES = (r"(?:team|all|everyone|everybody|folks|colleagues|guys|there|friends|sir|madam|operators|crew|staff|units|people|lads|(?:new\s+)?users|"
                r"you all|ladies and gentlemen|class)")
-_GREETING = (r"excuse me|(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening|good day)(?:\s+(?:\S+\s+){0,2}?" + _ADDRESSEES + r")?|"
+_GREETING = (r"excuse me|(?:good\s+)?mornin'|(?:dear|hi|hello|hey|greetings|good morning|good afternoon|good evening|good day)(?:\s+(?:\S+\s+){0,2}?" + _ADDRESSEES + r")?|"
              # "Alright team!", "Listen up, everyone.", "Heads up, folks": a call for attention
              r"(?:alright|all right|right|okay|ok|morning|afternoon|evening)\s+" + _ADDRESSEES + r"|(?:(?:alright|all right|right|okay|ok)\s+)?(?:listen up|listen in|listen|(?:now\s+)?watch(?: this| closely)?|heads up|gather round|"
              r"eyes on me|eyes up here|eyes front)(?:\s+" + _ADDRESSEES + r")?|"
              # a stage's or a set's calls: "Places please.", "Quiet on set!", "Action!", "ok recording."
              r"places(?:\s+please|\s+everyone)?|quiet(?:\s+on set|\s+please)(?:\s+please)?|(?:and\s+)?action|(?:ok|okay|right)\s+(?:we're\s+)?(?:recording|rolling)|" + _ADDRESSEES.replace("there|", "").replace("all|", ""))
-_THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty|with (?:many |warm |best |grateful )?thanks)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+in advance|\s+again|\s+all)*|much appreciated|"
+#: "Morning!", "Mornin, all": a greeting only where a sentence opens (elsewhere a time of the work)
+_MORNING = r"mornin[g']?"
+_THANKS = (r"(?:and\s+)?(?:thank you|thanks|many thanks|thx|ty|with (?:many |warm |best |grateful )?thanks)(?:\s+(?:so|very)\s+much|\s+a lot|\s+a million|\s+a bunch|\s+heaps|\s+ever so(?:\s+much)?|\s+in advance|\s+again|\s+all)*|much appreciated|"
            # "cheers pal", "thanks mate": thanks with a word of address (never a robot's "mate" elsewhere)
            r"(?:cheers|thanks|ta)\s+(?:mate|pal|buddy|bud|love|guys|folks|all|everyone)|"
            # "thanks for last week": thanks for what was done before, no work of this run
@@ -413,7 +415,11 @@ _FRAME = (_HESITATE + r"(?:just\s+)?(?:a\s+)?(?:quick|small|simple) (?:one|quest
           + _HESITATE + r"(?:a\s+)?(?:quick\s+)?note (?:to self|for (?:the\s+)?(?:\S+\s+){0,2}?(?:guys|team|robots|operators|crew|folks|people|lads|techs))")
 _SIGN_OFF = (r"(?:(?:ok|okay|right|anyway|anyways)\s*,?\s+)?(?:i\s+)?(?:got to|have to|must|gotta)\s+(?:run|dash|fly)|ttyl|cya|see ya|"
              r"(?:and\s+)?(?:please\s+|kindly\s+)?do the needful|ship it|sweet as|grand|lovely|"
-             r"mind(?: you)?|(?:you|ya)\s+hear(?:\s+me)?|(?:go|let's go|move it|off you go|go go go|chop chop)")
+             r"mind(?: you)?|(?:you|ya)\s+hear(?:\s+me)?|(?:go|let's go|move it|off you go|go go go|chop chop)|"
+             # "Kindly revert once done", "Please confirm": a reply asked of the reader of the message, no work
+             r"(?:please|kindly)\s+(?:revert|confirm|acknowledge|reply|respond)(?:\s+(?:back|asap|(?:once|when)\s+(?:done|finished|complete|completed)))?|"
+             # "Simple as.", "Cheers, off to lunch": a closer, the speaker leaving
+             r"simple as(?: that)?|(?:(?:i'm|i am|we're|we are)\s+)?off to (?:lunch|bed|the pub|a meeting|my meeting|the shops)(?:\s+now)?")
 
 #: a briefing that announces itself: "quick safety brief before we start" (its "before" orders no work)
 _BRIEF = (r"(?:(?:a|our|the)\s+)?(?:(?:quick|short|brief|little)\s+)?(?:safety\s+)?(?:brief|briefing|rundown|reminder)\s+before\s+(?:we|you|they)\s+"
@@ -456,9 +462,11 @@ def use_own_words(w: Words) -> list[str]:
         clause = w.joined(lo, hi)
         for pattern, check in ((_IDENTITY, True), (_DOING, True), (_STUDYING, False), (_WHY_ASKING, True), (_GREETING, True), (_THANKS, True),
                                (_LATER, False), (_META, True), (_FRAMING, False), (_WHEN_RUN, True),
-                               (_VOCATIVE, True), (_FRAME, True), (_SIGN_OFF, False), (_BRIEF, False), (_RULES_AHEAD, False)):
+                               (_VOCATIVE, True), (_FRAME, True), (_SIGN_OFF, False), (_MORNING, True), (_BRIEF, False), (_RULES_AHEAD, False)):
             if pattern is _SIGN_OFF and w.tokens[hi:hi + 1] == [":"] and w.tokens[hi - 1] in ("mind", "you"):
                 continue  # "the one job, mind you: ...": an aside inside a heading, read with it
+            if pattern is _MORNING and lo > 0:
+                continue
             if re.fullmatch(_SO + r"(?:" + pattern + ")", clause) and not any(w.used[lo:hi]) and not (check and _carries_work(clause, frozenset())):
                 out.append((lo, hi))
                 w.use(lo, hi)

@@ -40,7 +40,9 @@ SENSE_NOUNS: dict[str, tuple[str, ...]] = {
                "visuals", "video", "videos", "footage", "film", "photography", "pic", "pics", "appearance", "appearances", "stills",
                "description", "descriptions"),
     "thermal": ("thermogram", "thermograms", "thermograph", "thermographs", "thermography", "temperature", "temperatures",
-                "heatmap", "heatmaps", "heat-map", "heat-maps", "warmth"),
+                "heatmap", "heatmaps", "heat-map", "heat-maps", "warmth",
+                # "the thermals", as "the visuals": the readings themselves
+                "thermals"),
     "acoustic": ("recording", "recordings"),
 }
 #: verbs that name an inspection of one sense ("photograph POI 1")

@@ -48,8 +48,10 @@ SHORTHAND: dict[str, str] = {
     "char": "characterisation", "chars": "characterisations", "charac": "characterisation", "charact": "characterisation",
     "insp": "inspection", "insps": "inspections", "inspec": "inspection", "meas": "measurement", "msmt": "measurement",
     "chk": "check", "chks": "checks",
+    # a chart's and a log's "obs" ("thermal obs due", "visual obs at POI 1"), and "reqd" ("IR reqd")
+    "obs": "observation", "reqd": "required",
     # places and robots ("both locs", "tgt 2")
-    "pts": "points", "locs": "locations", "tgt": "target", "tgts": "targets", "pnt": "point", "pnts": "points",
+    "pts": "points", "locs": "locations", "stn": "station", "stns": "stations", "tgt": "target", "tgts": "targets", "pnt": "point", "pnts": "points",
     "rbt": "robot", "rbts": "robots", "spt": "spot",
     # the one-robot-per-place rule ("excl per poi"; "mutex" is read by the rule itself)
     "excl": "exclusive", "simul": "simultaneously", "simult": "simultaneously",
@@ -83,7 +85,7 @@ SLIPS: dict[str, str] = {
 #: a clipped word whose point is no full stop when a lower-case word, a number or a sign follows
 #: ("thermal char. poi_1 + poi_2")
 _POINTED = frozenset({"char", "charac", "charact", "insp", "inspec", "meas", "tgt", "pnt", "incr", "temp", "vis", "therm",
-                      "excl", "simul", "simult", "concurr", "chk", "dist", "seq"})
+                      "excl", "simul", "simult", "concurr", "chk", "dist", "seq", "obs"})
 #: abbreviations the parser reads as they are, whose point is no full stop either ("max. one robot
 #: per POI", "approx. 21 m out")
 _POINT_ONLY = frozenset({"max", "min", "approx", "incl", "excl"})

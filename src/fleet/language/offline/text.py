@@ -66,6 +66,7 @@ def _pieces(text: str) -> list[tuple[str, bool]]:
     text = re.sub(r"(?<=, )([A-Z])\.\s+(?=[A-Z][a-z]+(?:\s*\([^)]*\))?\s*$)", r"\1 ", text)
     text = _LOST_STOP.sub(". ", text)
     text = _AND_AFTER.sub("and afterwards", text)
+    text = _THEN_AFTER_THAT.sub("", text)
     text = _AND_WORK_AFTER_IT.sub(r"and then \1", text)
     text = _BOTH_OF_THOSE_DONE.sub("both", text)
     text = _split_labels(text)
@@ -141,6 +142,11 @@ def list_lines(text: str) -> str:
     return _BULLET_LINE.sub(r"\1.", _NUMBERED_LINE.sub(r"\1\2)", _inline_items(_ORDERED_LIST.sub(_in_turn, text))))
 
 
+#: "## Rules" on a line of its own: a heading of the lines under it, a sentence of its own (the line
+#: before it ends there too)
+_MARKDOWN_HEADING = re.compile(r"(?:(?<=[^\s.;:!?])([ \t]*\n)|^)[ \t]*#{1,6}[ \t]+([^\n#]*?[^\s.;:!?#])[ \t]*#*[ \t]*$", re.M)
+
+
 #: "- RGB at POI 1", "* IR at POI 2", "• both at POI 2": a line of a bulleted list
 _BULLET_MARK = re.compile(r"^[ \t]*[-*\u2022\u2013][ \t]+(?=\S)", re.M)
 
@@ -149,6 +155,7 @@ def stop_labelled_lines(text: str) -> str:
     """A stop before each line that opens with a label and before each box of a checklist (the
     lines and the items are read as sentences, not as one list of senses and places); in a
     bulleted list, at the end of every line (the line after the list is no item of it)."""
+    text = _MARKDOWN_HEADING.sub(lambda m: (".\n" if m.group(1) else "") + m.group(2) + ".", text)
     if len(_CHECKBOX.findall(text)) > 1:
         text = _CHECKBOX.sub(". ", text)
     if len(_BULLET_MARK.findall(text)) > 1:
@@ -160,6 +167,10 @@ def stop_labelled_lines(text: str) -> str:
 #: afterwards" ("and after POI 1 is done, ..." and "and after both of those, ..." keep their clause)
 _AND_AFTER = re.compile(r"\band after(?=(?:\s+(?!(?:is|are|was|were|has|have|had|gets?|got|been|done|finished|complete|completed|"
                         r"that|this|which|it|its|their|they|them|you|we|both|those|these|all|each|either)\b)[\w-]+){1,3}\s*(?:[.,;!?)]|$))", re.I)
+
+
+#: "then after that", "then afterwards": two words for the one order, read as the second says it
+_THEN_AFTER_THAT = re.compile(r"\bthen\s*,?\s+(?=(?:after (?:that|this)|afterwards?)\b)", re.I)
 
 
 #: "once both of those are done": the two said before, as "once both are done" says them

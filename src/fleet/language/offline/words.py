@@ -49,6 +49,17 @@ equipped fitted outfitted respective
 u ur
 """))
 
+#: the value of a form's field left empty ("n/a", "none", "nil", "-", "(not applicable)"), to the end of its clause
+NO_VALUE = r"\(?\s*(?:n\s*/\s*a|none|nil|nothing|not applicable|-|–|—)\s*\)?(?=\s*(?:[,;.)]|$))"
+
+#: "Order: doesn't matter", "Order irrelevant", "sequence of the sites immaterial": an order said not to
+#: matter as a form's field or a note's clause, to the end of its clause (checked by the frame reader
+#: against the orders said, as "in any order" is)
+ORDER_NOT_MATTERING = (r"(?:the\s+)?(?:order|ordering|sequence|sequencing)(?:\s+of\s+(?:the\s+)?(?:pois|points(?: of interest)?|places|"
+                       r"locations|sites|stations|tasks|inspections|visits|jobs|checks))?(?:\s*:|\s+is)?\s+(?:(?:doesn't|doesnt|does not|don't|dont|"
+                       r"won't|wont|will not) matter|(?:not|of no) (?:important|importance|relevant)|unimportant|irrelevant|immaterial|up to you)"
+                       r"(?=\s*(?:[,;.)]|$))")
+
 #: phrases that say nothing about the tasks: closers ("that's all", "nothing else": the list said is
 #: the whole job, which the reading already is), hedges and polite frames ("if you can", "go ahead
 #: and", "don't forget to"), read before the negation reader so "nothing" is not a negation
@@ -116,12 +127,24 @@ FILLER_PHRASES = (
     r"(?:and\s+|but\s+)?the rest (?:can|may|could) (?:happen|go|be done|come|run) (?:whenever|in any order|at any time|any time|as (?:it|they) (?:likes?|wants?|pleases?))|"
     r"(?:otherwise|beyond that|apart from that|besides that|other than that)\s*,?\s*no (?:constraints?|rules?|restrictions?|requirements?)(?=\s*(?:,|;|\.|\)|$))|"
     r"(?:the\s+)?(?:order|sequence) (?:doesn't|doesnt|does not|won't|wont|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
+    + ORDER_NOT_MATTERING + "|"
+    # "Notes: n/a", "AOB: none", "Remarks: nil": a form's field of notes left empty says nothing (a field
+    # of work, "Thermal: none", is a negation read elsewhere)
+    r"(?:(?:additional|other|further|extra|special)\s+)?(?:notes?|comments?|remarks?|aob|any other business|misc|miscellaneous|"
+    r"special instructions)\s*:\s*" + NO_VALUE + r"|"
     r"(?:otherwise|apart from that|other than that|besides that|beyond that|aside from that|for the rest)(?=\s*,|\s+\w))"
 )
 
 #: words a label before a colon is made of ("Safety rule:", "Important note:")
 _LABEL_WORDS = frozenset(_split("note notes important constraint constraints rule rules requirement requirements task tasks plan reminder "
                                 "ps nb job mission goal also please objective objectives aim deliverable deliverables request scope"))
+
+#: nouns of the request itself, which "itself" after them only stresses ("the job itself")
+_SAID_AGAIN = frozenset(_split("job work task request mission plan"))
+
+#: the words of a heading over a list of rules or notes ("## Rules", "Safety notes"), read as a sentence of their own
+_HEADING_NOUNS = frozenset(_split("rules rule constraints notes note remarks comments reminders restrictions"))
+_HEADING_WORDS = _HEADING_NOUNS | {"safety", "house", "general", "other"}
 
 #: a conditional that adds nothing: "if you can", "if possible", "if that is faster", "where possible"
 _HEDGE = (r"(?:if|when|where|whenever|wherever) (?:possible|feasible|practical|practicable|convenient|needed|necessary|you can|you could|"
@@ -244,6 +267,16 @@ class Words:
         clause ("if that is faster", "if it helps") whose words no reader used and that hold no
         constraint word or number say nothing themselves."""
         n = len(self.tokens)
+        if n and not any(self.used) and all(t in _HEADING_WORDS or not meaningful(t) for t in self.tokens) \
+                and any(t in _HEADING_NOUNS for t in self.tokens):
+            self.use(0, n)  # "## Rules", "Notes" on a line of its own: the heading of the lines under it
+            return
+        for i, t in enumerate(self.tokens):
+            # "on POI 1 itself", "the job itself is just photos": the word said again for weight ("by
+            # itself", "to itself" are read with a rule or an only)
+            if t == "itself" and not self.used[i] and i > 0 and self.used[i - 1] and (
+                    self.tokens[i - 1].isdigit() or re.fullmatch(r"[a-z]+_\d+", self.tokens[i - 1]) or self.tokens[i - 1] in _SAID_AGAIN):
+                self.use(i, i + 1)
         colons = [i for i, t in enumerate(self.tokens) if t == ":"]
         if colons and colons[0] <= 3 and all((not self.used[i] or self.tokens[i] in _LABEL_WORDS) and self.tokens[i] not in CONSTRAINT_WORDS
                                              and self.tokens[i] not in _ORDER_NOUNS and not self.tokens[i].isdigit() for i in range(colons[0])):
@@ -311,8 +344,11 @@ class Words:
         nothing read before them in the sentence, or before "and" ("oh and ...")?"""
         if not all(is_hesitation(t) for t in self.tokens[a:b] if is_slip(t)):
             return False
+        before = [t for t in self.tokens[max(a - 2, 0):a] if t != ","][-1:]
         return not any(u and meaningful(t) for t, u in zip(self.tokens[:a], self.used[:a], strict=True)) or \
-            [t for t in self.tokens[b:b + 2] if t != ","][:1] in (["and"], ["also"], ["plus"])  # ("the cone, eh, and the bucket")
+            [t for t in self.tokens[b:b + 2] if t != ","][:1] in (["and"], ["also"], ["plus"]) or (  # ("the cone, eh, and the bucket")
+                # "and, uh, no sharing", "in, um, two metre legs": after a word that needs more, nothing is finished to take back
+                bool(before) and before[0] in _NEEDS_MORE)
 
     def _after_constraint(self, a: int) -> bool:
         """Is the nearest meaningful word before token a, past function words, a constraint word a
@@ -330,6 +366,10 @@ class Words:
         while hi < len(self.tokens) and self.tokens[hi] not in ",;:()":
             hi += 1
         return any(self.used[k] and meaningful(self.tokens[k]) for k in range(lo, hi))
+
+
+#: words that cannot end a phrase: a hesitation right after one takes nothing back
+_NEEDS_MORE = frozenset(_split("and or but then so plus also in on at of to for with by from into the a an"))
 
 
 def _on_words(m: re.Match[str], g: int, starts: dict[int, int], ends: dict[int, int]) -> bool:

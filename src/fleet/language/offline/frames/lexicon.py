@@ -22,7 +22,9 @@ LIGHT_VERBS = (
     r"arrange|arranges|arranged|organi[sz]e|organi[sz]es|organi[sz]ed|schedule|schedules|scheduled|set up|sets up|line up|answer|answers|answered|answering|ask|asks|asked|"
     r"take care of|takes care of|look after|looks after|(?:is|are) responsible for|(?:is|are) in charge of|deal with|deals with|"
     # a film set's "roll the colour camera on both marks": run it there
-    r"roll|rolls|rolled|rolling"
+    r"roll|rolls|rolled|rolling|"
+    # a ward chart's "thermal obs due": the work wanted now ("due to" gives a reason)
+    r"due(?!\s+to\b)"
 )
 ACTION_NOUNS = alternation(inspect_noun_forms())
 GENERIC_ACTION = (
@@ -37,7 +39,10 @@ REPORT = (r"(?:write(?: up)?|writes|wrote|produce|compile|file|submit|prepare|dr
            r"|report(?:s|ing)?(?: (?:on|the findings|the results|back))?|summari[sz]e(?: the (?:findings|results))?")
 NEGATION = (r"never mind|(?:don't|do not|dont|never|doesn't|does not|won't|will not|shan't)(?:\s+(?:(?:go\s+)?mess(?:ing)?(?:\s+(?:around|about))?\s+with|bother(?:\s+with)?|do|take|get|perform|carry out|inspect|use|run|"
              r"need|needs|require|requires|want|worry about|care about|care for))?|(?:isn't|is not|aren't|are not)(?=\s+(?:needed|necessary|required|wanted)\b)|"
-             r"(?:is|are)\s+(?:(?:expressly|explicitly|specifically|hereby|strictly)\s+)?(?:out of scope|outside (?:the|our)? ?scope|excluded|not part of (?:this|the (?:job|task|mission|plan))|off the (?:list|table))|"
+             # ("the bucket's not in the plan", "POI 2 isn't on today's list": kept out of the job)
+             r"(?:is|are|'s)\s+(?:(?:expressly|explicitly|specifically|hereby|strictly)\s+)?(?:out of scope|outside (?:the|our)? ?scope|excluded|"
+             r"not (?:part of|in|on|included in) (?:this|the (?:job|task|mission|plan|list|schedule|brief)|today\s*'s (?:job|plan|list|schedule))|off the (?:list|table))|"
+             r"(?:isn't|aren't)\s+(?:part of|in|on|included in) (?:this|the (?:job|task|mission|plan|list|schedule|brief)|today\s*'s (?:job|plan|list|schedule))|"
              # "POI 2 is deferred to next week", "the photos are on hold for now": not in this job (a deferral
              # "until" some work is done is an order, left to the connective)
              r"(?:is|are|will be|can be|gets?|has been|have been)\s+(?:deferred|postponed|put off|pushed back|held over|on hold|moved|shifted|rescheduled)"

@@ -30,7 +30,7 @@ from fleet.language.offline.remarks import use_remarks
 from fleet.language.offline.senses import SENSE_VERBS, Senses
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import HEADING
-from fleet.language.offline.words import CONSTRAINT_WORDS, FUNCTION_WORDS, Words
+from fleet.language.offline.words import CONSTRAINT_WORDS, FUNCTION_WORDS, NO_VALUE, ORDER_NOT_MATTERING, Words
 from fleet.language.skills import robot_skills
 
 
@@ -786,6 +786,9 @@ class Reader(ItemReaders, ClauseReader):
         """A time phrase or a reason said in a clause of its own next to a capacity statement
         ("At any time, at most one robot ...", "The POIs are small, so only one robot fits")."""
         bounds = [i for i, t in enumerate(w.tokens) if t in (",", ";", ":", "-", "–", "—")]
+        close = next((i for i in range(b + 1, len(w)) if w.tokens[i] == ")"), None) if w.tokens[b:b + 1] == ["("] else None
+        if verdict == "exclusive" and close is not None and not any(w.used[b:close]) and re.fullmatch(_ONE_BOUND, w.joined(b + 1, close)):
+            w.use(b, close + 1)  # "sharing not permitted (max 1 robot)": the rule's bound said again
         if b < len(w) and w.tokens[b] in (",", ";", "-", "–", "—"):
             # "..., otherwise they get in each other's way", "..., they won't collide": the rule's reason
             end = min([i for i in bounds if i > b] + [len(w)])
@@ -862,10 +865,11 @@ _CORRECTION_LABEL = (r"(?:correction|corrections|update|edit|amendment|revision|
 #: "The order is: POI 2 first, then POI 1", "the sequence should be ...": the order said after it
 _ORDER_IS = (r"(?:the\s+)?(?:order|sequence|ordering|sequencing)(?:\s+of\s+(?:work|the work|tasks|the tasks|things|events))?\s+"
              r"(?:is|should be|will be|must be|has to be|needs to be|i want is|we want is|i'd like is|we'd like is)(?:\s*:)?"
-             r"(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|not|unimportant|irrelevant|up to|left|unconstrained|important)\b)(?=\s+\S)")
+             r"(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|not|unimportant|irrelevant|immaterial|of no|up to|left|unconstrained|important)\b)(?=\s+\S)")
 
 _ORDER_LABEL = (r"(?:the\s+)?(?:only\s+)?(?:(?:job|work|task|field|run|mission|visit|inspection|execution)\s+)?(?:order|ordering|sequence|sequencing|precedence)"
-                r"(?:\s+of\s+(?:ops|operations|work|tasks|jobs|events|visits|play))?(?:\s+(?:rules?|constraints?|requirements?))?\s*(?::|[—–]|-(?=\s))(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|doesn't|does not|not)\b)")
+                r"(?:\s+of\s+(?:ops|operations|work|tasks|jobs|events|visits|play))?(?:\s+(?:rules?|constraints?|requirements?))?\s*(?::|[—–]|-(?=\s))"
+                r"(?!\s*(?:any|free|open|flexible|optional|none|whatever|either|doesn't|doesnt|does not|don't|dont|not|n\s*/\s*a|nil|irrelevant|immaterial|unimportant)\b)")
 
 
 #: "each one only after the previous is done": each piece of work after the one said before it
@@ -892,7 +896,9 @@ _SCOPED_FREE = (r"(?:at|for|on|within|inside)\s+(?:\S+\s+){1,4}?,?\s*(?:the\s+)?
 #: work said to go at any time: "can happen whenever", "may be done at any time", "whenever it likes"
 _WHENEVER = (r"(?:(?:can|may|could|should)\s+(?:happen|be done|go|run|take place|come|be taken|be made|start|be scheduled|be fitted in|slot in)"
              r"\s+(?:whenever|at any time|any time|anytime)|whenever)"
-             r"(?:\s+(?:it|they|you|he|she|the scheduler|the planner)\s+(?:likes?|wants?|pleases?|prefers?|chooses?|sees? fit))?"
+             r"(?:\s+(?:it|they|you|he|she|the scheduler|the planner)\s+(?:likes?|wants?|pleases?|prefers?|chooses?|sees? fit)"
+             # "whenever suits", "whenever it suits them", "whenever's convenient"
+             r"|\s+(?:(?:it|that)\s+)?suits(?:\s+(?:you|them|it|the robots|the team))?|\s*(?:'s|is)\s+(?:convenient|easiest|best))?"
              r"(?=\s*(?:[,;:.)]|$)|\s+(?:and|but)\b)")
 
 #: leave to go before ("may start before", "can go ahead of", "is allowed to come before"); "may only start
@@ -908,7 +914,8 @@ _FREE_SAID = (r"\(\s*(?:in\s+)?(?:any|whatever|whichever|either) (?:order|sequen
               r"no (?:ordering|order|sequencing|sequence)(?:\s+(?:between|among|across|of)\s+(?:the\s+)?(?:(?P<between>pois|points(?: of interest)?|places|locations|sites)|tasks|inspections))?"
               r"(?=\s*(?:,|;|:|\)|$|and\b|but\b))|"
               r"(?:there are\s+)?no (?:ordering|order|sequence|sequencing|timing) (?:constraints?|requirements?|preferences?|rules?)|"
-              r"(?:the\s+)?(?:order|sequence) (?:doesn't|doesnt|does not|won't|wont|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)")
+              r"(?:the\s+)?(?:order|sequence) (?:doesn't|doesnt|does not|won't|wont|will not) matter|(?:the\s+)?(?:order|sequence) is (?:not important|unimportant|up to you)|"
+              + ORDER_NOT_MATTERING)
 _OF_THE_REST = r"\b(?:others|rest|remaining|otherwise|apart from that|beyond that|besides that|other than that|aside from that)\b(?!.*[;:])"
 
 
@@ -919,8 +926,13 @@ _ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)(?:\s+w
               r"(?:the\s+)?(?:schedule|timing|sequencing|ordering)\s+is\s+(?:free|open|flexible)|"
               # "no sequencing needed", "nothing fancy about sequencing"
               r"no (?:sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:needed|required|necessary|wanted)|"
-              r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*(?:any|free|open|flexible|optional|whatever)|(?:is\s+)?(?:free|open|flexible|optional))|"
+              r"(?:there(?:'s| is)\s+)?nothing (?:fancy|special|particular|complicated|tricky) (?:about|regarding|with|on) (?:the\s+)?(?:sequencing|ordering|order|sequence)|(?:the\s+)?(?:order|sequence)\s*(?::\s*(?:any|free|open|flexible|optional|whatever|" + NO_VALUE + r")|(?:is\s+)?(?:free|open|flexible|optional))|"
               r"no (?:particular|specific|set|fixed|required) (?:order|sequence))(?:\s+(?:is|are|would be|will do|works)(?:\s+(?:fine|ok|okay|good|acceptable|allowed))?)?")
+
+
+#: a bound of one robot said again after a rule of one robot at a place ("(max 1 robot)", "(at most one unit per POI)")
+_ONE_BOUND = (r"(?:max|maximum|max\.|at most|no more than|only|just)\s+(?:1|one|a single)(?:\s+(?:robot|unit|dog|spot|bot|machine|agent)s?)?"
+              r"(?:\s+(?:per|at a|at each|at any one|on a|on each)\s+(?:poi|point(?: of interest)?|site|place|spot|location))?(?:\s+at (?:a|any one|any) time)?")
 
 
 #: a reason said before a rule in its own clause ("for space reasons", "to be safe", "because of the tight space")

@@ -59,7 +59,7 @@ def emit(st: ParseState, reading: Reading) -> None:
                     reading.unread.append((f.text, "'respectively' pairs lists of the same length"))
             of_frame[i] = mine
             tasks.extend(t for t in mine if t not in tasks)
-        elif f.kind == "navigate":
+        elif f.kind == "navigate" and not f.negative:  # ("don't go to POI 2" takes its work out, below)
             of_frame[i] = [("navigate", p) for p in f.places]
             tasks.extend(t for t in of_frame[i] if t not in tasks)
     # negations take tasks out; an exception only out of the frames of its sentence before it
