@@ -197,3 +197,17 @@ def test_work_said_to_go_whenever_it_suits_waits_for_nothing(text: str, graph: d
 
 def test_whenever_it_suits_beside_an_order_of_that_work_is_reported() -> None:
     assert any("whenever suits" in s for s in refused("Photograph POI 2 first, then POI 1. POI 1 whenever suits."))
+
+
+@pytest.mark.parametrize("text", [
+    "Heat images of both POIs, photos of both. No other checks are instructed.",
+    "Heat images of both POIs, photos of both. Nothing further expected.",
+    "Heat images of both POIs, photos of both; nothing else is scheduled.",
+])
+def test_a_closer_said_as_a_report_or_an_order_adds_nothing(text: str) -> None:
+    mission = build_mission(text, CROSS_TEAM)
+    assert {t["id"]: sorted(t["dependencies"]) for t in mission.task_graph} == ALL  # (a refusal raises)
+
+
+def test_a_closer_with_a_place_after_it_is_reported() -> None:
+    assert refused("Heat images of both POIs. No other checks are planned at POI 3.")

@@ -65,9 +65,11 @@ ORDER_NOT_MATTERING = (r"(?:the\s+)?(?:order|ordering|sequence|sequencing)(?:\s+
 #: and", "don't forget to"), read before the negation reader so "nothing" is not a negation
 FILLER_PHRASES = (
     r"(?:and\s+)?(?:that's|that is|this is)\s+(?:(?:literally|really|basically|honestly|just)\s+)?(?:all|it|everything|the (?:whole|entire|full) (?:job|task|list|thing|request))(?!\s+(?:done|finished|complete|completed|over|ready)\b)(?:\s+(?:for now|for today|i need|we need|thanks))?|"
-    r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today))?|"
+    r"(?:and\s+|but\s+)?nothing (?:else|more|further|beyond that)(?:\s+(?:is needed|needed|required|is required|for now|today|"
+    # "Nothing further expected.", "nothing else is instructed": a report's or an order's closer
+    r"(?:is\s+)?(?:expected|instructed|planned|scheduled)))?|"
     r"(?:only|just)\s+(?:this|that|so)\s+much(?=\s*(?:[,;.:)]|$))|no more than that|(?:exactly|precisely)(?=\s+(?:one|two|three|four|1|2|3|4|a single|this|that|these|those|the same)\b)(?!\s+(?:this|that|the same)\s+(?:order|sequence)\b)|(?:and\s+)?(?:no|nothing) (?:other|further|more|additional|extra) (?:work|tasks?|jobs?|inspections?|checks?|scans?|readings?|measurements?)"
-    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|authorised|authorized|requested)"
+    r"(?:\s+(?:(?:is|are)\s+)?(?:needed|required|necessary|wanted|authorised|authorized|requested|instructed|expected|planned|scheduled)"
     # "no other inspections are within scope", "no other tasks are part of this mission": the list said is the whole job
     r"|\s+(?:is|are)\s+(?:within|in)\s+(?:the\s+)?scope|\s+(?:is|are)\s+(?:part of|included in)\s+(?:this|the|today's)\s+(?:mission|job|request|plan|run|work order|audit|trial|session))?"
     r"(?!(?:\s+\S+){0,3}\s+(?:at|for|on|in|of)\b)|"
