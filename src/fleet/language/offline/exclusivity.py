@@ -21,6 +21,7 @@ from __future__ import annotations
 import re
 
 from fleet.language.offline.senses import SENSE_MODIFIERS
+from fleet.language.offline.vocabulary import alternation, inspect_noun_forms
 from fleet.language.offline.words import Words
 
 
@@ -89,6 +90,9 @@ _CAP_ONE = (r"(?:(?:max(?:imum)?|max\.) )?(?:occupancy|capacity|cap|limit)(?: (?
             r"(?: " + _ROBOT_NOUN + r")?|capped at (?:1|one)(?: " + _ROBOT_NOUN + r")?|max(?:imum)? (?:1|one) " + _ROBOT_NOUN + r"|(?:1|one) " + _ROBOT_NOUN + r" max(?:imum)?")
 _CAP_LABEL = (r"(?:max(?:imum)? )?(?:(?:poi|point|place|site|location) )?(?:occupancy|capacity)(?: (?:limit|cap|max(?:imum)?))?(?: per (?:poi|point|place|site|location))?|"
               r"(?:occupancy |capacity )?(?:limit|cap)")
+#: work and its words, never an occupant of a place ("one scan per POI at a time")
+_WORK_NOUN = (r"(?:" + "|".join(re.escape(w) for t in SENSE_MODIFIERS.values() for w in t) + "|" + alternation(inspect_noun_forms())
+              + r"|task|job|work|check|pass|look|visit|step|thing|image|picture|photo|scan|reading)s?\b")
 #: a place said as a label, and one robot said alone after it ("Each POI: single robot")
 _PLACE_LABEL = r"(?:(?:each|every|any|a|per|all)\s+)?(?:pois?|points?(?: of interest)?|places?|sites?|locations?)"
 _ONE_ROBOT = r"(?:a |one )?(?:single|one|1|a single) " + _ROBOT_NOUN + r"(?: (?:only|max|maximum|at most|tops))?"
@@ -270,6 +274,10 @@ def _tags(text: str, robot_names: tuple[str, ...]) -> list[str]:
     s = _tag(s, r"(?:two|both)(?= (?:at|in|on) (?:a|one|the same|same|a single) (?:poi|point|place|site|location|spot)s?(?![\w'-]))", "SHARE")
     # "one per POI at a time": one with a time is one robot (not "one per POI", which may count work)
     s = _tag(s, r"(?:only )?(?:one|1)(?= per \S+ (?:at (?:a|any|one|any one|any given) (?:time|moment)|at once|simultaneously|concurrently))", "ONE")
+    # "one visitor per site at a time": whatever the occupant is called, one of it per place at a time is
+    # the rule (never work: "one photo per POI at a time" counts photos)
+    s = _tag(s, r"(?:only )?(?:one|1|a single) (?!" + _WORK_NOUN + r")[a-z]+(?= per (?:pois?|points?(?: of interest)?|places?|sites?|locations?) "
+                r"(?:at (?:a|any|one|any one|any given) (?:time|moment)|at once|simultaneously|concurrently))", "ONE")
     # "one at a place": the count of robots said by "one" alone with a place
     s = _tag(s, r"^ (?:only )?(?:one|1)(?= (?:at|in|on) (?:a|each|any|every) (?:poi|point|place|site|location|mark)s? *$)", "ONE")
     s = _tag(s, r"occup(?:y|ies|ied|ying)(?= (?:the )?same )", "SHARE")  # "never occupying the same POI": co-presence by its verb

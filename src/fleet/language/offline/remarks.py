@@ -20,7 +20,8 @@ import re
 
 from fleet.language.offline.asides import groups
 from fleet.language.offline.exclusivity import concept, leaning, reason, restated
-from fleet.language.offline.vocabulary import alternation, inspect_verb_forms
+from fleet.language.offline.senses import SENSE_MODIFIERS, SENSE_NOUNS
+from fleet.language.offline.vocabulary import alternation, inspect_noun_forms, inspect_verb_forms
 from fleet.language.offline.words import CONSTRAINT_WORDS, Words
 
 _TOPIC = (r"(?:the\s+)?(?:weather|wind|winds|sky|skies|ground|terrain|floor|battery|batteries|battery level|charge|"
@@ -573,3 +574,36 @@ def use_reasons(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
         out.append((i, end))
         w.use(i, end)
     return [w.source(a, b) for a, b in out]
+
+
+#: a sense or an inspection named ("the VLM needs the IR results", "the photos need the heat data"); not the
+#: words that name work only beside one of those ("only one robot", "the other side", "the data")
+_GENERIC_WORK = frozenset({"one", "ones", "work", "part", "side", "half", "data", "info", "job", "jobs", "task", "tasks", "pass", "look",
+                           "view", "read", "see", "saw", "seen", "sees", "test", "map", "maps", "log", "logs", "film", "exam"})
+_WORK_NAMED = re.compile(r"\b(?:" + "|".join(re.escape(x) for x in sorted(
+    {x for t in (*SENSE_MODIFIERS.values(), *SENSE_NOUNS.values()) for x in t} | set(inspect_noun_forms()) | set(inspect_verb_forms()), key=len, reverse=True)
+    if x not in _GENERIC_WORK) + r")\b")
+
+
+def use_worded_reasons(w: Words, robot_names: tuple[str, ...] = ()) -> list[str]:
+    """Mark the reasons ("because ...") said after an order or a rule that still name work ("ALL thermal
+    before ANY visual because the VLM needs the IR results") and return them: reported, never read as
+    work of the request, nor taken as a remark (left after `use_reasons`, which takes those that hold none)."""
+    n = len(w)
+    out: list[str] = []
+    bounds = [i for i, t in enumerate(w.tokens) if t in _BOUNDS]
+    for i, t in enumerate(w.tokens):
+        if t not in ("because", "cause", "cos") or w.used[i] or i == 0:
+            continue
+        end = next((j for j in range(i + 1, n) if w.tokens[j] in ",;:()"), n)
+        start = max([b for b in bounds if b < i], default=-1) + 1
+        if start == i and start > 0:
+            start = max([b for b in bounds if b < i - 1], default=-1) + 1
+        if end == i + 1 or any(w.used[i:end]) or not _with_rule_or_order(w, start, i, robot_names):
+            continue
+        body = w.joined(i, end)
+        if not _WORK_NAMED.search(body) or restated(body) is not None or reason(body, robot_names) is not None or concept(body, robot_names):
+            continue  # no work in it, or a rule's reason the exclusivity frame reads
+        out.append(w.source(i, end))
+        w.use(i, end)
+    return out

@@ -104,6 +104,10 @@ _CHECKBOX = re.compile(r"\s*\[\s*[xX\u2713\u2714]?\s*\]\s*")
 _NUMBERED_LINE = re.compile(r"^([ \t]*)(\d{1,2})\.(?=[ \t]+\S)", re.M)
 
 
+#: a numbered line's end, where no stop ends it
+_NUMBERED_LINE_END = re.compile(r"^([ \t]*\d{1,2}\.[ \t]+[^\n]*?[^\s.;:!?,])[ \t]*$(?=\n)", re.M)
+
+
 #: "1. Visual, POI 2. 2. Thermal, POI 2.": item numbers inside a line, each after a sentence's end
 _NUMBERED_INLINE = re.compile(r"(?:^|(?<=[.!?;]))([ \t]*)(\d{1,2})\.(?=[ \t]+[A-Za-z])")
 
@@ -118,10 +122,32 @@ def _inline_items(text: str) -> str:
 
 
 #: "Sequence:" (or "Order:", "In this order:") on a line of its own, over numbered or bulleted lines: the items in turn
-_ORDERED_LIST = re.compile(r"^[ \t]*(?:the\s+)?(?:sequence|order|steps in order|in this order|in the following order)[ \t]*:[ \t]*\n"
+_SEQ_HEADING = (r"(?:the\s+)?(?:sequence|order|steps in order|(?:(?:do|please do|carry out|perform)\s+(?:these|them|the work|the following|it all)\s+)?"
+                r"in (?:this|the following) order)(?:\s*,?\s*please)?")
+_ORDERED_LIST = re.compile(r"^[ \t]*" + _SEQ_HEADING + r"[ \t]*:[ \t]*\n"
                            r"((?:[ \t]*(?:\d{1,2}[.)]|[-*•])[ \t]+[^\n]*\S[^\n]*(?:\n|$))+)", re.I | re.M)
 _ITEM = re.compile(r"^[ \t]*(?:\d{1,2}[.)]|[-*•])[ \t]+(.*?)[ \t.;]*$")
 _THEN_ALREADY = re.compile(r"(?:then|next|after that|afterwards|finally|lastly)\b", re.I)
+
+
+#: "In this order, please: 1. X. 2. Y.": the same heading in a line, over items numbered 1, 2, ... in that line
+_ORDERED_INLINE = re.compile(r"(?:^|(?<=[.!?]\s))[ \t]*" + _SEQ_HEADING + r"[ \t]*:[ \t]*(?=1[.)][ \t]+\S)([^\n]*)", re.I | re.M)
+_INLINE_NUMBER = re.compile(r"(?:^|(?<=[.!?;,]\s)|(?<=[.!?;,]))[ \t]*(\d{1,2})[.)][ \t]+")
+
+
+def _inline_in_turn(m: re.Match[str]) -> str:
+    found = list(_INLINE_NUMBER.finditer(m.group(1)))
+    if len(found) < 2 or [int(n.group(1)) for n in found] != list(range(1, len(found) + 1)):
+        return m.group(0)
+    ends = [n.start() for n in found[1:]] + [len(m.group(1))]
+    items = [m.group(1)[n.end():e].strip(" \t.;,") for n, e in zip(found, ends, strict=True)]
+    # the last item ends at its sentence's end; what follows it is no item ("... 3. Y. Thanks.")
+    last = re.match(r"(.*?[^.!?;])[.!?;]\s+(\S.*)$", items[-1])
+    rest = ""
+    if last:
+        items[-1], rest = last.group(1), " " + last.group(2)
+    said = [item if k == 0 or _THEN_ALREADY.match(item) else "Then " + item for k, item in enumerate(items)]
+    return " ".join(f"{item}." for item in said) + rest
 
 
 def _in_turn(m: re.Match[str]) -> str:
@@ -138,7 +164,11 @@ def list_lines(text: str) -> str:
     """Items of a list one a line as the parser reads them: a numbered item ("1. ...") as "1) ...",
     under "Sequence:" on a line of its own each item after the one before ("X. Then Y."), and a
     bullet ("- ...") ending at its line (the line after it is not part of it)."""
-    return _BULLET_LINE.sub(r"\1.", _NUMBERED_LINE.sub(r"\1\2)", _inline_items(_ORDERED_LIST.sub(_in_turn, text))))
+    text = _inline_items(_ORDERED_INLINE.sub(_inline_in_turn, _ORDERED_LIST.sub(_in_turn, text)))
+    if len(_NUMBERED_LINE.findall(text)) > 1:
+        # each numbered line ends at its line, as a bullet does ("1. thermal - cone" is not one list with the next line)
+        text = _NUMBERED_LINE_END.sub(r"\1.", text)
+    return _BULLET_LINE.sub(r"\1.", _NUMBERED_LINE.sub(r"\1\2)", text))
 
 
 #: "- RGB at POI 1", "* IR at POI 2", "• both at POI 2": a line of a bulleted list
@@ -150,7 +180,10 @@ def stop_labelled_lines(text: str) -> str:
     lines and the items are read as sentences, not as one list of senses and places); in a
     bulleted list, at the end of every line (the line after the list is no item of it)."""
     if len(_CHECKBOX.findall(text)) > 1:
-        text = _CHECKBOX.sub(". ", text)
+        # (a box's item number says no more than the box: "[ ] 2. photo - cone")
+        text = _CHECKBOX.sub(". ", re.sub(r"(" + _CHECKBOX.pattern + r")\d{1,2}[.)][ \t]+", r"\1", text))
+    # "(do them in this order)" on a line of its own: a sentence of its own, not part of the line above
+    text = re.sub(r"(?<=[\w)])[ \t]*\n\s*(?=\([^()\n]*\)[ \t]*(?:\n|$))", ". ", text)
     if len(_BULLET_MARK.findall(text)) > 1:
         text = re.sub(r"(?<![.;:!?])[ \t]*\n\s*", ". ", _BULLET_MARK.sub("", text.strip()))
     return _LABELLED_LINE.sub(". ", text)

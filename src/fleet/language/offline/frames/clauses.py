@@ -30,6 +30,10 @@ _DONE_OR_IN = re.compile(r"\b(?:is|are|has been|have been|was|were)\s+(?:\w+\s+)
 #: references to all the work said before ("do them in this order")
 _THE_WORK_SAID = frozenset(["them", "them all", "all of them", "each of them", "all of these", "all of those"])
 
+#: the work said before, said over in a word of its own ("once that's wrapped", "when it is all sorted"): the
+#: subordinate clause (the word, unknown to the reader, is still reported)
+_SAID_WORK_OVER = re.compile(r"(?:that|this|it|they|those|these|all that|all of that)\s*(?:'s|'re|is|are|has been|have been|was|were|gets|get)(?:\s+all)?\s+[a-z]+(?:\s+up)?")
+
 #: work referred back to by a demonstrative ("both of those looks", "these checks")
 _THOSE_WORK = re.compile(r"\b(?:(?:those|these)\s+(?:two\s+)?(?:looks|checks|inspections|surveys|scans|jobs|tasks|ones|passes|rounds|sweeps)|"
                          r"(?:that|this)\s+(?:look|check|inspection|survey|scan|job|task|pass|round|sweep|work))\b")
@@ -204,7 +208,8 @@ class ClauseReader(ReaderState):
                         self.reading.frames[here[-1][0]].after_all = re.search(r"\blast\b", w.joined(*sp)) is not None
                         w.use(*sp)
                     elif later and lab in ("then", "once", "after") and (
-                            not here or (lab != "then" and re.search(r"\b(?:done|finished|complete|completed|over|ready)$", w.joined(lo, hi)))):
+                            not here or (lab != "then" and (re.search(r"\b(?:done|finished|complete|completed|over|ready)$", w.joined(lo, hi))
+                                                            or _SAID_WORK_OVER.fullmatch(w.joined(lo, hi))))):
                         # "Once finished, ...", "After that, ...": after the sentence before; "X, and
                         # once that is done, Y": a clause of nothing but "that is done" is the
                         # subordinate one, so Y is the later step, not the earlier
@@ -223,13 +228,21 @@ class ClauseReader(ReaderState):
                 pass  # "and afterwards, only when X is done, Y": X relates to Y, and Y is the later step
             elif carry[0] != ",":
                 (lab, sp), carry = carry, (",", (0, 0))
-            if frame.in_order and not here and len(groups) == 1 and not (frame.senses or frame.all_senses or frame.negative or frame.action) \
+            alone = all(not any(g2[0][0] <= it.lo < g2[-1][1] for it in items) for g2 in groups if g2 is not g)
+            if frame.in_order and not here and alone and not (frame.senses or frame.all_senses or frame.negative or frame.action) \
                     and all(m.kind == "ref" and m.said in _THE_WORK_SAID for m in frame.mentions):
                 # "Do them in exactly this order.", "In that order." as a sentence of its own: the work
                 # said before, in the order it was said; it adds no work
                 chain = [idx for idx, f in enumerate(self.reading.frames) if f.sentence < k and f.kind == "inspect" and not f.negative]
+                frames = self.reading.frames
+                if any(frames[i].first or frames[i].last_here for i in chain):
+                    # "The heat scan goes first; it must be in this order": the order said, said again (the work
+                    # in the order it was said would undo it)
+                    frame.in_order = False
+                    continue
                 if len(chain) > 1:
                     self.reading.relations.extend(itertools.pairwise(chain))
+                    frame.in_order = False  # said of the work before, as relations
                     continue
                 said = self.reading.frames[chain[0]] if chain else None
                 if said is None or (len(said.senses) < 2 and sum(len(m.places) for m in said.mentions) < 2 and not said.all_senses):
@@ -589,7 +602,7 @@ class ClauseReader(ReaderState):
         """Is frame i one place said in front of its sentence ("At POI 2, ...", "At POI 2 do it ...")?"""
         f = self.reading.frames[i]
         named = [m for m in f.mentions if m.kind == "explicit"]
-        return f.sentence > 0 and re.match(r"(?:at|for|on)\s", f.text.lower()) is not None and len(named) == 1 \
+        return f.sentence > 0 and re.match(r"(?:at|for|on|in)\s", f.text.lower()) is not None and len(named) == 1 \
             and len(named[0].places) == 1 and not named[0].distributive and named[0].lo == f.lo + 1
 
     def _scope_label(self, w: Words, i: int) -> bool:
@@ -597,7 +610,7 @@ class ClauseReader(ReaderState):
         "For each POI, photo then heat scan"), not work a "then" orders?"""
         f = self.reading.frames[i]
         return f.kind == "places" and f.scope and (w.tokens[f.hi:f.hi + 1] == [":"] or (
-            f.lo == 0 and f.closed and re.match(r"(?:at|for|on)\s", f.text.lower()) is not None))
+            f.lo == 0 and f.closed and re.match(r"(?:at|for|on|in)\s", f.text.lower()) is not None))
 
     def _subject_pronoun(self, f: Frame, prev: int) -> bool:
         """Is frame f only a pronoun ("it", "him", "her") after a clause that names no place of its

@@ -39,10 +39,13 @@ _INTENSIFIER = r"fully|completely|entirely|totally|wholly|thoroughly|100 ?%|all 
 #: what names an instrument's sense before it: a sense word, or what it takes ("the photo cam", "a video camera")
 _MOD_OR_SHOT = r"(?:" + MOD + r"|photo|picture|video)"
 
-#: nouns of a kind of work ("both kinds", "the thermal type"), and what a kind may be of when it names
-#: the instruments ("both kinds of camera")
+#: the work one after another, as said; twice is said once ("strictly in this order, one after another")
+_IN_ORDER = (r"(?:(?:strictly|exactly|precisely)\s+)?in (?:exactly\s+|precisely\s+)?(?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
+             r"(?:(?:strictly|exactly)\s+)?one (?:task |job |check |thing |inspection )?after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially")
 #: the items of a list said before, as the subject of their order ("Steps strictly in that order")
 _LIST_SAID = re.compile(r"(?:(?:all|the|these|those|all the|all of the)\s+)?(?:steps|items|lines|entries)(?:\s+(?:are|must be|should be|are to be|to be)(?:\s+(?:done|run|carried out|performed))?)?")
+#: nouns of a kind of work ("both kinds", "the thermal type"), and what a kind may be of when it names
+#: the instruments ("both kinds of camera")
 _KINDS = r"kinds?|types?|sorts?|varieties|variety|flavou?rs?"
 _KIND_INSTRUMENT = r"cameras?|cams?|sensors?|sensing|imaging|imagers?|instruments?|data|readings?"
 
@@ -478,8 +481,7 @@ class ItemReaders(ReaderState):
             w.use(a, b)  # "prior to commencement of any visual imaging": the start, said formally
         for a, b, _m in w.find(r"complete|finish|wrap up", free=True):
             w.use(a, b)
-        for a, b, _m in w.find(r"(?:strictly\s+|exactly\s+|precisely\s+)?in (?:exactly\s+|precisely\s+)?(?:that|this|the same|the given|the stated|the said|this very) (?:order|sequence)|in sequence|"
-                               r"(?:strictly\s+|exactly\s+)?one (?:task |job |check |thing |inspection )?after (?:the other|another)|one by one|one at a time in turn|consecutively|successively|sequentially", free=True):
+        for a, b, _m in w.find(f"(?:{_IN_ORDER})(?:\\s*,?\\s*(?:and\\s+)?(?:{_IN_ORDER}))?", free=True):
             w.use(a, b)
             if a and _LIST_SAID.fullmatch(w.joined(0, a)):
                 w.use(0, a)  # "Steps strictly in that order.": the items of the list said before, their order

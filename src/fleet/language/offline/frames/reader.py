@@ -26,10 +26,11 @@ from fleet.language.offline.frames.lexicon import (
 from fleet.language.offline.frames.model import Frame, Item, Reading
 from fleet.language.offline.frames.references import copy_same, parallel_whole_work, resolve_places, resolve_senses
 from fleet.language.offline.frames.team_facts import read_team_facts
-from fleet.language.offline.remarks import use_remarks
+from fleet.language.offline.remarks import use_remarks, use_worded_reasons
 from fleet.language.offline.senses import SENSE_VERBS, Senses
 from fleet.language.offline.state import ParseState
 from fleet.language.offline.text import HEADING
+from fleet.language.offline.vocabulary import alternation, inspect_noun_forms
 from fleet.language.offline.words import CONSTRAINT_WORDS, FUNCTION_WORDS, Words
 from fleet.language.skills import robot_skills
 
@@ -134,6 +135,7 @@ class Reader(ItemReaders, ClauseReader):
         self.reading.unread.extend(odd)
         remarks = use_remarks(w, tuple(pat for pat, _rid in self.robot_names))
         self.reading.remarks.extend(remarks)
+        self.reading.unread.extend((said, "a reason that names work: is that work asked for too?") for said in use_worded_reasons(w, tuple(pat for pat, _rid in self.robot_names)))
         # "since only one of them is involved anyway": a reason checked against the work at the end
         self.one_robot_said.extend(t for t in remarks if (again := restated(t.lower())) is not None and again[0] == "permitted")
         step_refs = self._step_refs(w)  # before the labels take "1 )" of "(after 1)" for a list mark
@@ -914,6 +916,8 @@ _OF_THE_REST = r"\b(?:others|rest|remaining|otherwise|apart from that|beyond tha
 
 #: an order said to be free, outside "in any order" ("..., any order, ...", "either order is fine", "order: any")
 _ANY_ORDER = (r"(?:(?:any|either|whatever|whichever)\s+(?:order|sequence)(?:\s+whatsoever)?|"
+              # "either one first", "whichever first": either may go first (never "whichever is nearer first", a rule)
+              r"(?:either|whichever)(?:\s+(?:one|of them|of the two))?\s+(?:first|(?:can|may|could)\s+go\s+first|goes\s+first)|"
               # "the schedule is unconstrained", "the order is left to the scheduler": no order at all
               r"(?:the\s+)?(?:schedule|timing|sequencing|ordering|order|sequence)\s+(?:is\s+)?(?:unconstrained|" + _LEFT_TO + r"|" + _AT_DISCRETION + r")|"
               r"(?:the\s+)?(?:schedule|timing|sequencing|ordering)\s+is\s+(?:free|open|flexible)|"
@@ -988,6 +992,32 @@ _ITEM_NAMED = re.compile(r"^\s*((?:(?:checklist|check list|list|action|agenda|to
 
 #: "after the warm one's done": "is done" (an "'s" before a word of completion is no possessive)
 _DONE_CONTRACTED = re.compile(r"\b(\w+)['’]s\s+(done|finished|complete|completed|over)\b", re.I)
+
+#: "first thermal, after visual": after work said first, a bare "after" opening the next piece is
+#: "then" (the work said first cannot wait for it); "after it is done", "after which" keep their clause
+_FIRST_AFTER = re.compile(r"((?<!\bthe )(?<!\ba )\bfirst\b(?!\s+(?:one|ones|point|poi|place|site|spot|target|location|of)\b)[^,;:.]*,\s*(?:and\s+)?)after(?=\s+(?!(?:that|this|it|which|they|them|those|these|both|all|each|every)\b)[^,;:]*$)", re.I)
+_FIRST_AFTER_CLAUSE = re.compile(r"\b(?:is|are|was|were|has|have|had|been|done|finish|finishes|finished|ends?|ended|completes?|completed?|over|leaves?|left|gets?)\b", re.I)
+
+
+#: "..., the photo before": work named alone at the end, with "before" and nothing it is before, goes first
+#: (as "the photo after" goes last); "as before", "the day before" name no work
+_WORK_BEFORE = re.compile(r"(,\s*(?:the|its|a|an)\s+(?:" + "|".join(re.escape(x) for x in ALL_SENSE_WORDS) + r"|"
+                          + alternation(inspect_noun_forms()) + r")(?:\s+(?:one|work|scan|check|reading|inspection|photo|picture|image))?)\s+before\s*$", re.I)
+
+
+#: "make same", "do same": the article dropped, as non-native speakers often do
+_BARE_SAME = re.compile(r"\b(do|does|make|makes|repeat|repeats)\s+same\b(?!\s+(?:time|moment|place|poi|point|spot|site)\b)", re.I)
+#: "Same rule at POI 2", "the same order for POI 1": the work and its order said before, at that place
+#: (with a colon the work said after it is what is meant, read by `text`)
+_SAME_RULE_AT = re.compile(r"^(?:the\s+)?same\s+(?:rule|order|sequence|procedure|drill|routine)\s+(?=(?:at|for|on|in)\s)(?![^:]*:)", re.I)
+
+
+def _first_after(text: str) -> str:
+    m = _FIRST_AFTER.search(text)
+    if m is None or _FIRST_AFTER_CLAUSE.search(text[m.end():]):
+        return text
+    return text[:m.start()] + m.group(1) + "then" + text[m.end():]
+
 
 #: "poi_1 = cone on the heat pad": a name given to a place
 _EQUALS = re.compile(r"\s*=\s*")
@@ -1117,7 +1147,7 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     texts, r.joined = _place_steps(texts, joined or set())
     for k, text in enumerate(texts):
         text = _DONE_CONTRACTED.sub(r"\1 is \2", text)
-        r.sentence(k, one_each(_ITEM_NAMED.sub(r"\1: \2", _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text))))))
+        r.sentence(k, one_each(_first_after(_SAME_RULE_AT.sub("the same ", _BARE_SAME.sub(r"\1 the same", _WORK_BEFORE.sub(r"\1 first", _ITEM_NAMED.sub(r"\1: \2", _EQUALS.sub(" is ", _arrows_then(_ARROW_TO_PLACE.sub(" to ", text))))))))))
     resolve_places(r)
     _reversed_orders(r.reading)
     _first_as_relations(r.reading)

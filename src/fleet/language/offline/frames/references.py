@@ -52,7 +52,7 @@ def resolve_places(r: ReaderState) -> None:
             before = scope.get(f.sentence, ((), False))
             ps = tuple(dict.fromkeys(before[0] + tuple(p for m in named for p in m.places)))
             # "At both points, first the photo, then the heat scan": what is said at the places is said at each
-            fronted = re.match(r"(?:at|for|on)\s", f.text.lower()) is not None and f.closed
+            fronted = re.match(r"(?:at|for|on|in)\s", f.text.lower()) is not None and f.closed
             scope[f.sentence] = (ps, (before[1] or fronted or any(m.distributive for m in named)) and len(ps) > 1)
     for i, f in enumerate(frames):
         opening = _opening_places(f)
@@ -342,7 +342,7 @@ def _definite_beyond_said(r: ReaderState, scope: dict[int, tuple[tuple[str, ...]
 
 def _opening_mention(f: Frame) -> placefind.Mention | None:
     named = [m for m in f.mentions if m.kind in ("explicit", "all")]
-    if not named or named[0].lo != f.lo + 1 or not re.match(r"(?:at|for|on)\s", f.text.lower()):
+    if not named or named[0].lo != f.lo + 1 or not re.match(r"(?:at|for|on|in)\s", f.text.lower()):
         return None
     return named[0]
 

@@ -256,6 +256,7 @@ def emit(st: ParseState, reading: Reading) -> None:
     # "visually and thermally, in that order": each sense after the one said before it, place by place
     for grp in dict.fromkeys(f.group for f in frames if f.in_order):
         members = [f for f in frames if f.group == grp and f.kind == "inspect" and not f.negative]
+        made = len(edges)
         order_said = list(dict.fromkeys(sense for f in members for sense in f.senses))
         for first, then in itertools.pairwise(order_said):
             for p in dict.fromkeys(p for f in members for p in f.places):
@@ -269,6 +270,10 @@ def emit(st: ParseState, reading: Reading) -> None:
             for p0, p1 in itertools.pairwise(places):
                 if (order_said[0], p0) in keep and (order_said[0], p1) in keep:
                     edges.add(((order_said[0], p0), (order_said[0], p1)))
+        if len(edges) == made and not any(f.first or f.reverse for f in members):
+            # "Do it in this order" read as one task: an order of nothing, which would drop the order meant
+            said = next(f for f in frames if f.group == grp and f.in_order)
+            reading.unread.append((said.text, "an order was said of one task: which tasks does it order?"))
     # "the thermal one first": before every other task of the sentence (or of the instruction)
     for i, f in enumerate(frames):
         if not f.first or i not in of_frame:
