@@ -9,7 +9,7 @@ import re
 from collections.abc import Callable
 
 from fleet.language.offline import places as placefind
-from fleet.language.offline.frames.lexicon import ACTION_VERBS, ALL_SENSE_WORDS, LIGHT_VERBS, MOD, NAV_VERBS, SEQ_HEAD
+from fleet.language.offline.frames.lexicon import ACTION_NOUNS, ACTION_VERBS, ALL_SENSE_WORDS, LIGHT_VERBS, MOD, NAV_VERBS, SENSE_ALT, SEQ_HEAD
 from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
 from fleet.language.offline.words import Words
 
@@ -654,6 +654,11 @@ class ClauseReader(ReaderState):
                     return True
         return False
 
+    @staticmethod
+    def _work_follows(w: Words, lo: int) -> bool:
+        """Work is named in the rest of the sentence (a sense or an action noun)."""
+        return re.search(r"\b(?:" + SENSE_ALT + "|" + ACTION_NOUNS + r")\b", w.joined(lo)) is not None
+
     # one frame ---------------------------------------------------------------------------------------
     def _frame(self, k: int, w: Words, lo: int, hi: int, mine: list[Item]) -> Frame | None:
         if not mine:
@@ -706,6 +711,11 @@ class ClauseReader(ReaderState):
             # "Same deal at the bucket: visual, then thermal": the work after the colon is what is the
             # same, said again in full; the "same" is its label of places
             f.same, f.action, f.kind, f.scope, f.restated = False, False, "places", True, True
+        if f.kind == "navigate" and f.mentions and not (f.negative or f.agent or f.first or f.same) \
+                and w.tokens[hi:hi + 1] in ([":"], ["-"], ["–"], ["—"]) and self._work_follows(w, hi + 1):
+            # "Visit POI 1: a heat scan, then a photo": the trip names the places of the work listed
+            # after it, for every item of the list, as "At POI 1:" does
+            f.kind, f.scope = "places", True
         if f.action or f.senses or f.all_senses or f.same or f.negative or f.agent or f.kind != "inspect":
             for a, b, _m in w.find(LIGHT_VERBS, lo, hi, free=True):
                 w.use(a, b)
