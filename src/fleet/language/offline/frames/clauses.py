@@ -331,7 +331,12 @@ class ClauseReader(ReaderState):
                 frame.mentions, frame.all_senses = list(said.mentions), said.all_senses
                 places_only = False
             elided_then = False
-            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) and not frame.restated \
+            # ("a photo, then POI 2: a heat scan": a label of its own after work, no elided verb)
+            ahead = self.reading.frames[here[-1][0]] if here else None
+            label_after_work = frame.heads and ahead is not None and (
+                ahead.kind == "navigate" or bool(ahead.senses or ahead.all_senses))
+            if places_only and here and self.reading.frames[here[-1][0]].kind != "places" and not WHOLE_WORK.search(frame.text.lower()) \
+                    and not (frame.restated or label_after_work) \
                     and not _DONE.search(frame.text.lower()) and (
                     lab in ("then", "before", "after", "until") or (lab == "and" and self.reading.frames[here[-1][0]].first)):
                 # "check the bedroom and then the living room": the verb is elided ("POI 2 before
@@ -344,6 +349,11 @@ class ClauseReader(ReaderState):
                 # instruction ("spot_rgb: POI 1 and then POI 2. spot_ir: POI 2 and then POI 1.")
                 elided_then = lab == "then"
                 lab = "after_local" if elided_then else lab
+            trip = self.reading.frames[here[-1][0]] if here else None
+            if frame.heads and trip is not None and lab in ("then", "and", ",") and trip.kind == "navigate" and trip.mentions \
+                    and all(m.kind in ("explicit", "all") for m in trip.mentions) and not (trip.negative or trip.agent or trip.first):
+                # "Visit POI 1 then POI 2: a photo and a heat scan": the trip is the first part of the label
+                trip.kind, trip.scope = "places", True
             if lab == "except":
                 # "all POIs except POI 2": what follows is taken out of what was said before
                 frame.negative = True
@@ -586,11 +596,12 @@ class ClauseReader(ReaderState):
         return out[:listed]
 
     def _one_place_front(self, i: int) -> bool:
-        """Is frame i one place said in front of its sentence ("At POI 2, ...", "At POI 2 do it ...")?"""
+        """Is frame i one place said in front of its sentence ("At POI 2, ...", "At POI 2 do it ...",
+        "POI 2: ...", "Visit POI 2: ...")?"""
         f = self.reading.frames[i]
         named = [m for m in f.mentions if m.kind == "explicit"]
-        return f.sentence > 0 and re.match(r"(?:at|for|on)\s", f.text.lower()) is not None and len(named) == 1 \
-            and len(named[0].places) == 1 and not named[0].distributive and named[0].lo == f.lo + 1
+        one = len(named) == 1 and len(named[0].places) == 1 and not named[0].distributive
+        return one and (f.heads or f.sentence > 0 and re.match(r"(?:at|for|on)\s", f.text.lower()) is not None and named[0].lo == f.lo + 1)
 
     def _scope_label(self, w: Words, i: int) -> bool:
         """Is frame i places that head the sentence's work ("At both POIs: heat scan, then photo",
@@ -711,17 +722,20 @@ class ClauseReader(ReaderState):
             # "Same deal at the bucket: visual, then thermal": the work after the colon is what is the
             # same, said again in full; the "same" is its label of places
             f.same, f.action, f.kind, f.scope, f.restated = False, False, "places", True, True
-        if f.kind == "navigate" and f.mentions and not (f.negative or f.agent or f.first or f.same) \
+        if f.kind == "navigate" and f.mentions and all(m.kind in ("explicit", "all") for m in f.mentions) \
+                and not (f.negative or f.agent or f.first or f.same) \
                 and w.tokens[hi:hi + 1] in ([":"], ["-"], ["–"], ["—"]) and self._work_follows(w, hi + 1):
             # "Visit POI 1: a heat scan, then a photo": the trip names the places of the work listed
             # after it, for every item of the list, as "At POI 1:" does
-            f.kind, f.scope = "places", True
+            f.kind, f.scope, f.heads = "places", True, True
         if f.action or f.senses or f.all_senses or f.same or f.negative or f.agent or f.kind != "inspect":
             for a, b, _m in w.find(LIGHT_VERBS, lo, hi, free=True):
                 w.use(a, b)
         elif f.mentions and not f.first:
             f.kind = "places"  # "At each point of interest, ...", "Both POIs: ...": places for the sentence
             f.scope = True
+            f.heads = w.tokens[hi:hi + 1] in ([":"], ["-"], ["–"], ["—"]) and self._work_follows(w, hi + 1) \
+                and all(m.kind in ("explicit", "all") for m in f.mentions)
             # "Do poi_1 before poi_2", "finish POI 2", "move on to POI 1": all the work at a place
             for a, b, _m in w.find(r"do|does|doing|handle|handles|handling|tackle|tackles|finish|finishes|finishing|complete|completes|completing|"
                                    r"(?:start|starts|starting|begin|begins|beginning|work|working)\s+on|"

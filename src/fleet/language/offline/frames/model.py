@@ -56,6 +56,7 @@ class Frame:
     reverse_senses: bool = False  # "at POI 2 the other way round": the order among the work at another place, reversed
     free_time: bool = False  # "the photo of POI 2 can happen whenever": no order, checked against the orders read
     restated: bool = False  # "the same at POI 2 (photo, then heat scan)": places whose work is said after them in full
+    heads: bool = False  # "POI 1: ...", "Visit POI 2 - ...": a label of places closed by a colon or dash, with work listed after it
 
 
 @dataclass

@@ -149,6 +149,13 @@ def resolve_places(r: ReaderState) -> None:
                 mine = said_in.setdefault(f.sentence, [])
                 mine.extend(p for p in f.places if p not in mine)
             continue
+        heads = [g for g in frames if g.sentence == f.sentence and g.heads]
+        if len(heads) > 1 and heads[0].lo < f.lo:
+            # "At POI 1: a photo, then at POI 2: a heat scan": each label holds up to the next one
+            head = next(g for g in reversed(heads) if g.lo < f.lo)
+            f.places = tuple(dict.fromkeys(p for m in head.mentions for p in m.places))
+            f.distributive = len(f.places) > 1
+            continue
         # "Thermal then visual at each POI", "a heat scan and then a photo of both POIs": with no comma
         # between, the object said after an ordered pair is the object of both
         later = next((frames[j] for a, j in r.reading.then_pairs if a == i and j == i + 1), None)
@@ -193,9 +200,12 @@ def resolve_places(r: ReaderState) -> None:
             f.places = tuple(dict.fromkeys(p for m in shared for p in m.places))
             f.distributive = any(m.distributive for m in shared) and len(f.places) > 1
             continue
-        trip = next((g for g in reversed(frames[:i]) if g.group == f.group and g.sentence == f.sentence and g.kind == "navigate" and g.places), None)
-        if f.same and trip is not None:
-            # "... do they move on to POI 1 and do the same": the same work at the place of the trip
+        trip = next((g for g in reversed(frames[:i]) if g.sentence == f.sentence and g.kind == "navigate" and g.places), None)
+        if trip is not None and any(g.mentions for g in frames[frames.index(trip) + 1:i]):
+            trip = None  # another place said since
+        if trip is not None and (trip.group == f.group if f.same else not f.any_):
+            # "... do they move on to POI 1 and do the same": the same work at the place of the trip;
+            # "Go to POI 1 and take a photo": work said after a trip is done there, not where its sense was said before
             f.places, f.distributive = trip.places, trip.distributive
             continue
         if f.any_ and any(i in rel for rel in r.reading.relations):

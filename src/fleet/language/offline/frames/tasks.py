@@ -206,10 +206,11 @@ def emit(st: ParseState, reading: Reading) -> None:
             # "Spot-RGB should visit POI 2 first and then POI 1": a robot's trips order its own work only
             its = senses.of_robot.get(f.agent, ()) if f.agent else ()
             label = [g for g in frames if g.sentence == f.sentence and g.kind == "inspect" and not g.negative and g.lo < f.lo]
-            if not its and label and not any(g.mentions for g in label):
+            if not its and label and not f.heads and not any(g.mentions for g in label):
                 # "Thermal: POI 1, then POI 2.", "IR Spot: POI 1 and then POI 2.": senses said before the
                 # places with no place in the sentence of their own (a label) are the work the places order
-                # ("Photograph and thermally inspect the two POIs, with POI 1 done last" says its places)
+                # ("Photograph and thermally inspect the two POIs, with POI 1 done last" says its places;
+                # "..., then POI 2: a photo" is a label of its own, not places the senses before it order)
                 its = tuple(dict.fromkeys(x for g in label for x in g.senses))
                 labels.update((frames.index(g), i) for g in label)
             of_frame[i] = [t for t in tasks if t[1] in f.places and t[0] != "navigate" and (not its or t[0] in its)]
