@@ -9,7 +9,16 @@ import re
 from collections.abc import Callable
 
 from fleet.language.offline import places as placefind
-from fleet.language.offline.frames.lexicon import ACTION_NOUNS, ACTION_VERBS, ALL_SENSE_WORDS, LIGHT_VERBS, MOD, NAV_VERBS, SENSE_ALT, SEQ_HEAD
+from fleet.language.offline.frames.lexicon import (
+    ACTION_NOUNS,
+    ACTION_VERBS,
+    ALL_SENSE_WORDS,
+    LIGHT_VERBS,
+    MOD,
+    NAV_VERBS,
+    SENSE_ALT,
+    SEQ_HEAD,
+)
 from fleet.language.offline.frames.model import FLAG_OF_ITEM, Frame, Item, ReaderState
 from fleet.language.offline.words import Words
 
@@ -601,7 +610,7 @@ class ClauseReader(ReaderState):
         f = self.reading.frames[i]
         named = [m for m in f.mentions if m.kind == "explicit"]
         one = len(named) == 1 and len(named[0].places) == 1 and not named[0].distributive
-        return one and (f.heads or f.sentence > 0 and re.match(r"(?:at|for|on)\s", f.text.lower()) is not None and named[0].lo == f.lo + 1)
+        return one and (f.heads or (f.sentence > 0 and re.match(r"(?:at|for|on)\s", f.text.lower()) is not None and named[0].lo == f.lo + 1))
 
     def _scope_label(self, w: Words, i: int) -> bool:
         """Is frame i places that head the sentence's work ("At both POIs: heat scan, then photo",
