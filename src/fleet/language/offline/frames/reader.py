@@ -1002,6 +1002,9 @@ def _arrows_then(text: str) -> str:
 #: "Item 5 (POI 2) is deferred": an item of the user's list with what it is in parentheses, read as "Item 5: POI 2 ..."
 _ITEM_NAMED = re.compile(r"^\s*((?:(?:checklist|check list|list|action|agenda|to-?do|work)\s+)?item\s*(?:no\.?\s*|#\s*)?\d+)\s*\(([^()]{1,40})\)", re.I)
 
+#: an "or" between two things the work names: a choice (not "or so", "or rather", "whether or not",
+#: "more or less", "a photo or two")
+_CHOICE = re.compile(r"(?<!\bwhether )(?<!\bmore )(?<!\bless )\bor\b(?!\s+(?:so|else|rather|not|two|three|less|more|thereabouts)\b)", re.I)
 #: "after the warm one's done": "is done" (an "'s" before a word of completion is no possessive)
 _DONE_CONTRACTED = re.compile(r"\b(\w+)['’]s\s+(done|finished|complete|completed|over)\b", re.I)
 
@@ -1190,6 +1193,12 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     _free_said_checked(r.reading)
     if r.reading.capacity is not None and r.reading.permitted:
         r.reading.unread.append(("the rule", "both a one-robot rule and leave to share a place were said"))
+    for f in r.reading.frames:
+        if f.kind in ("inspect", "navigate") and not f.negative and (len(f.places) > 1 or len(f.senses) > 1) \
+                and _CHOICE.search(f.text):
+            # "Thermally inspect POI 1 or POI 2", "the IR or the RGB camera": one of them, and which one
+            # is not said (an "or" under a negation is both: "don't photograph POI 1 or POI 2")
+            r.reading.unread.append((f.text, "'or' offers a choice the reading cannot make: say which, or 'and' for both"))
     named = {m.said for f in r.reading.frames for m in f.mentions if m.kind == "explicit"}
     legends = {k for k, _text, keys in r.alias_defs if set(keys) & named}
     for k, text, keys in r.alias_defs:
