@@ -79,6 +79,39 @@ def _wholly_in_turn(tokens: list[str], a: int, b: int) -> bool:
     return bool(set(before + after) & _TURN)
 
 
+#: the start of the work said of what goes first: "start with", "begin at", "lead with", "kick off with"
+_START_WITH = (r"(?:(?:start|starts|starting|begin|begins|beginning)(?:\s+off)?|(?:lead|leads|leading|kick|kicks|kicking)\s+off|lead|leads|leading|open|opens|opening)"
+               r"\s+(?:with|at|from|by)")
+#: what makes a start the start of the later work of an order ("before starting with POI 1")
+_ORDERED_START = frozenset(("before", "after", "until", "till", "once", "when", "then", "prior", "following", "soon", "afterwards", "later", "next"))
+
+#: words before "to start" that make it a verb of its own ("ready to start", "is to begin")
+_TO_DO = frozenset(("is", "are", "was", "were", "be", "has", "have", "had", "need", "needs", "want", "wants", "ought", "going", "about", "supposed",
+                    "allowed", "ready", "able", "due", "set", "scheduled", "permitted", "free", "cleared", "wait", "waits", "not", "never"))
+
+
+def _starts_work(tokens: list[str], a: int, b: int) -> bool:
+    """Does the start at a..b say what goes first? Not in a clause an ordering word opens ("before
+    starting with POI 1": the later work), nor a robot's place to start from ("the robots start at
+    POI 1"): "start at" is said of work as an imperative or a gerund only; "open" and "lead" only "with"."""
+    cuts = [i for i in range(a) if tokens[i] in (",", ";", ":", "(", ".")]
+    lo = (cuts[-1] if cuts else -1) + 1
+    if _ORDERED_START & set(tokens[lo:a]):
+        return False
+    if len(cuts) > 0 and tokens[cuts[-1]] == "," and tokens[(cuts[-2] + 1 if len(cuts) > 1 else 0):][:1] in (["once"], ["when"], ["after"], ["until"]) \
+            and not _ORDERED_START & set(tokens[(cuts[-2] + 1 if len(cuts) > 1 else 0) + 1:cuts[-1]]) - {"then"}:
+        return False  # "once that is done, begin with POI 2": the later work of a fronted clause
+    return tokens[b - 1] == "with" or not (tokens[a].startswith(("open", "lead")) or (
+        tokens[a] in ("start", "starts", "begin", "begins") and tokens[a - 1:a] not in ([], [","], [";"], [":"], ["("], ["and"], ["so"], ["please"])))
+
+
+def _heads_or_relates(tokens: list[str], b: int) -> bool:
+    """"Start with POI 2: ...": a heading of the work after it; "start with POI 2 and finish it before
+    POI 1": the order the relation says (both read as places, as "Do POI 2 before POI 1" is)."""
+    end = next((i for i in range(b, len(tokens)) if tokens[i] in (",", ";", ".", ":")), len(tokens))
+    return tokens[end:end + 1] == [":"] or bool({"before", "until", "till", "prior"} & set(tokens[b:]))
+
+
 class ItemReaders(ReaderState):
     """Readers of a whole sentence: each finds its words, marks them used and adds items."""
 
@@ -462,8 +495,20 @@ class ItemReaders(ReaderState):
                     or (w.tokens[a - 1] in ("and", ",", ";", ":", "(", "but") and not re.match(_ONCE_SENSE, after)):
                 continue  # "..., once and for all", a clause-initial "once", "once POI 1 is done": not how often
             w.use(a, b)
-        for a, b, _m in w.find(r"(?:start|starts|starting|begin|begins|beginning)\s+(?:with|at)(?=\s+\S)", free=True):
-            w.use(a, b)  # "Start with POI 2", "begin with the thermal scans": that first
+        # "Start with POI 2", "beginning with the thermal scans", "kick off with the photos": that first
+        # (a free run ends at a place read already: what follows is looked for in the whole sentence)
+        for a, b, _m in w.find(_START_WITH, free=True):
+            if b == len(w) or w.tokens[b] in (",", ";", ".", ":", ")") or not _starts_work(w.tokens, a, b) or _heads_or_relates(w.tokens, b):
+                continue
+            w.use(a, b)
+            items.append(Item(a, b, "first"))
+        # "Do POI 2 to begin.", "the photos to start with", "POI 2 for starters": that first, said at the
+        # end of its clause ("POI 2 is to begin once ...", "ready to start" are not)
+        for a, b, _m in w.find(r"to\s+(?:start|begin)(?:\s+(?:with|off))?|for\s+(?:a\s+)?starters?|first\s+(?:up|thing|off)", free=True):
+            if (b < len(w) and w.tokens[b] not in (",", ";", ".", ":", ")", "!")) or not _starts_work(w.tokens, a, b) \
+                    or w.tokens[a - 1:a] in ([t] for t in _TO_DO):
+                continue
+            w.use(a, b)
             items.append(Item(a, b, "first"))
         for a, b, _m in w.find(r"(?:any|every|all(?: the)?|each)(?=\s+(?:of the\s+)?(?:" + MOD + r"|" + NOUNS_SENSED + r"))|any|"
                                r"the first(?=\s+(?:" + MOD + r")\s+(?:" + ACTION_NOUNS + r")\s+(?:\w+\s+)?(?:starts?|begins?|started|begun|starting|beginning)\b)", free=True):

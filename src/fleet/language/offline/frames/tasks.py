@@ -314,6 +314,12 @@ def emit(st: ParseState, reading: Reading) -> None:
             # ("..., and the thermal camera on poi_1; the thermal goes first": said after the rest, with no
             # place of its own, it is first before all of that work, not place by place)
             relate(i, j, own=True, across=across or (not (f.mentions or f.distributive) and j < i and frames[j].group != f.group))
+    for i, f in enumerate(frames):
+        # "POI 2 first and photograph both POIs", "begin with POI 2 and scan both": one frame took in
+        # the place said first and the rest, so its "first" orders nothing; which goes first is reported
+        if f.first and not f.negative and len(f.mentions) > 1 and len(of_frame.get(i, ())) > 1 \
+                and not any(x in of_frame[i] for x, _y in edges):
+            reading.unread.append((f.text, "a 'first' was said inside the work it would order: which goes first?"))
     for f in frames:
         # "... and spot_rgb at them in the opposite order": its places in turn, as `_reversed_orders` set them
         if f.reverse and not f.negative:
