@@ -387,6 +387,12 @@ def find(words: Words, team: Mission, lo: int = 0, hi: int | None = None, aliase
             add(a, b, Mention(a, b, (ps[k - 1] if k > 0 else ps[-1],), "explicit", only=_only(m.group(0))))
         else:
             add(a, b, Mention(a, b, (), "unknown", said=words.source(a, b)))
+    # "at just the second spot", "photograph the first spot": a spot by rank is a place where it is
+    # the object of a place preposition or of an inspection (elsewhere "the second Spot" is a robot)
+    for a, b, m in words.find(pre + r"the\s+(" + ords + r")\s+spot(?![\w'])" + post, lo, hi, free=True):
+        k = _ORDINALS[m.group(1)]
+        if spots_are_places(words, a) and ps and (k == -1 or k <= len(ps)):
+            add(a, b, Mention(a, b, (ps[k - 1] if k > 0 else ps[-1],), "explicit", only=_only(m.group(0))))
     # "the second point of interest but not the first": the noun said once for both
     # ("the second needs a heat scan": the place that gets the work, not the second step)
     tail = (r"(?=$|\s+(?:[,;:)]|(?:and|but|only|too|also|alone|either|then|as well|visually|thermally)(?![\w'])|"

@@ -122,13 +122,15 @@ def _inline_items(text: str) -> str:
     return _NUMBERED_INLINE.sub(r"\1\2)", text)
 
 
-#: "Sequence:" (or "Order:", "In this order:") on a line of its own, over numbered or bulleted lines: the items in turn
-_SEQ_HEADING = (r"(?:the\s+)?(?:sequence|order|steps in order|(?:(?:do|please do|carry out|perform)\s+(?:these|them|the work|the following|it all)\s+)?"
+#: "Sequence:" (or "Order:", "In this order:", "Steps:", "Procedure:") on a line of its own, over numbered or
+#: bulleted lines: the items in turn (a list of "Tasks:" names work, in no order)
+_SEQ_HEADING = (r"(?:the\s+)?(?:sequence|order|steps(?: in order)?|procedure|(?:run|running) order|(?:(?:do|please do|carry out|perform)\s+(?:these|them|the work|the following|it all)\s+)?"
                 r"in (?:this|the following) order)(?:\s*,?\s*please)?")
 _ORDERED_LIST = re.compile(r"^[ \t]*" + _SEQ_HEADING + r"[ \t]*:[ \t]*\n"
                            r"((?:[ \t]*(?:\d{1,2}[.)]|[-*•])[ \t]+[^\n]*\S[^\n]*(?:\n|$))+)", re.I | re.M)
 _ITEM = re.compile(r"^[ \t]*(?:\d{1,2}[.)]|[-*•])[ \t]+(.*?)[ \t.;]*$")
-_THEN_ALREADY = re.compile(r"(?:then|next|after that|afterwards|finally|lastly)\b", re.I)
+#: an item that says its own order ("then ...", "once both are done, ...") is given no other
+_THEN_ALREADY = re.compile(r"(?:then|next|after that|afterwards|finally|lastly|once|after|when|as soon as|following)\b", re.I)
 
 
 #: "In this order, please: 1. X. 2. Y.": the same heading in a line, over items numbered 1, 2, ... in that line
