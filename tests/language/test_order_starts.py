@@ -80,6 +80,12 @@ def test_a_start_said_with_its_own_relation_is_that_relation() -> None:
         V2: [], T2: [], V1: sorted([T2, V2]), T1: sorted([T2, V2])}
 
 
-def test_a_robot_starting_at_a_place_orders_no_work() -> None:
-    # where a robot stands at the start is no turn of the work: "start at" is said of work as an imperative
-    assert read("The robots start at POI 2. Photograph POI 1 and POI 2.") == {V1: [], V2: []}
+@pytest.mark.parametrize("text", [
+    "The robots start at POI 2. Photograph POI 1 and POI 2.",
+    "Both robots start at POI 1. Heat-scan POI 1 and POI 2.",
+    "Heat-scan both POIs. Spot-IR begins at POI 2.",
+    "The dogs start from the cone; photograph the bucket.",
+])
+def test_where_the_robots_start_is_the_teams_and_is_reported(text: str) -> None:
+    # no turn of the work ("start at" is said of work as an imperative), and no work there either
+    assert any("start" in span or "begin" in span for span in refused(text))

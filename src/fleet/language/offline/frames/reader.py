@@ -1002,6 +1002,9 @@ def _arrows_then(text: str) -> str:
 #: "Item 5 (POI 2) is deferred": an item of the user's list with what it is in parentheses, read as "Item 5: POI 2 ..."
 _ITEM_NAMED = re.compile(r"^\s*((?:(?:checklist|check list|list|action|agenda|to-?do|work)\s+)?item\s*(?:no\.?\s*|#\s*)?\d+)\s*\(([^()]{1,40})\)", re.I)
 
+#: a robot's position at the start said as a fact ("Both robots start at POI 1", "Spot-IR begins at POI 2")
+_START_POSITION = re.compile(r"\b(?:robots?|spots?|dogs?|units?|both|they|spot[-_ ]?(?:ir|rgb|[ab]))\s+(?:start|starts|begin|begins|are starting|is starting)"
+                             r"\s+(?:at|from)\b[^,;.]*", re.I)
 #: an "or" between two things the work names: a choice (not "or so", "or rather", "whether or not",
 #: "more or less", "a photo or two")
 _CHOICE = re.compile(r"(?<!\bwhether )(?<!\bmore )(?<!\bless )\bor\b(?!\s+(?:so|else|rather|not|two|three|less|more|thereabouts)\b)", re.I)
@@ -1193,6 +1196,12 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
     _free_said_checked(r.reading)
     if r.reading.capacity is not None and r.reading.permitted:
         r.reading.unread.append(("the rule", "both a one-robot rule and leave to share a place were said"))
+    for text in texts:
+        start = _START_POSITION.search(text)
+        if start is not None and not re.search(r"\b(?:before|until|till|after|once|when|while|as soon as)\s+(?:\S+\s+)?$", text[:start.start()], re.I):
+            # "Both robots start at POI 1": where the robots stand at the start is the team file's, and
+            # read as work it would be work invented at that place
+            r.reading.unread.append((start.group(0), "where the robots start is set by the team, not by the instruction"))
     for f in r.reading.frames:
         if f.kind in ("inspect", "navigate") and not f.negative and (len(f.places) > 1 or len(f.senses) > 1) \
                 and _CHOICE.search(f.text):
