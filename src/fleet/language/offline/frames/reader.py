@@ -1198,7 +1198,10 @@ def read(st: ParseState, texts: list[str], joined: set[int] | None = None) -> Re
         r.reading.unread.append(("the rule", "both a one-robot rule and leave to share a place were said"))
     for text in texts:
         start = _START_POSITION.search(text)
-        if start is not None and not re.search(r"\b(?:before|until|till|after|once|when|while|as soon as)\s+(?:\S+\s+)?$", text[:start.start()], re.I):
+        # (not an order: "before either robot starts at POI 1", "no robot starts at POI 1 until ...")
+        if start is not None and not re.search(r"\b(?:before|until|till|after|once|when|while|as soon as|no|not|never|neither|nor)\s+(?:\S+\s+)?$",
+                                               text[:start.start()], re.I) \
+                and not re.search(r"\b(?:until|till|before|after|once|unless|when)\b", start.group(0), re.I):
             # "Both robots start at POI 1": where the robots stand at the start is the team file's, and
             # read as work it would be work invented at that place
             r.reading.unread.append((start.group(0), "where the robots start is set by the team, not by the instruction"))
